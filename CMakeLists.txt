@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.16)
+project(multigoal VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Planning robot-arm motions to a goal set of equivalent configurations")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(MULTIGOAL_WERROR "Treat compiler warnings as errors" OFF)
+option(MULTIGOAL_BUILD_TESTS "Build the test suite" ON)
+option(MULTIGOAL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Where the robot, profile and task data live: the source tree while building, the install
+# prefix once installed. The environment variable MULTIGOAL_DATA_DIR overrides both at run time.
+set(MULTIGOAL_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
+set(MULTIGOAL_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/multigoal")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+# Warnings for our own targets only (third-party headers are included as SYSTEM).
+add_library(multigoal_warnings INTERFACE)
+target_compile_options(multigoal_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                       -Wconversion -Wsign-conversion -Wdouble-promotion)
+if(MULTIGOAL_WERROR)
+  target_compile_options(multigoal_warnings INTERFACE -Werror)
+endif()
+
+# multigoal_add_library(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
+# One static library per folder, exported as multigoal::<name>.
+function(multigoal_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(multigoal_${name} ${ARG_SOURCES})
+  add_library(multigoal::${name} ALIAS multigoal_${name})
+  set_target_properties(multigoal_${name} PROPERTIES EXPORT_NAME ${name}
+                        OUTPUT_NAME multigoal_${name})
+  target_include_directories(multigoal_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(multigoal_${name} PUBLIC ${ARG_PUBLIC_DEPS}
+                        PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:multigoal_warnings>)
+  install(TARGETS multigoal_${name} EXPORT multigoalTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(kinematics)
+add_subdirectory(goalsets)
+add_subdirectory(cli)
+
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/multigoal)
+install(EXPORT multigoalTargets NAMESPACE multigoal::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multigoal)
+configure_package_config_file(cmake/multigoalConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/multigoalConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multigoal)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/multigoalConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/multigoalConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/multigoalConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multigoal)
+
+if(MULTIGOAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MULTIGOAL_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,46 @@
+#include "arguments.h"
+
+#include <cmath>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
+#include "multigoal/kinematics/pose.h"
+
+namespace multigoal::cli {
+
+std::vector<double> parseNumbers(const std::vector<std::string>& words, std::size_t count,
+                                 const std::string& option, const std::string& meaning) {
+  if (words.size() != count) {
+    throw UsageError(option + ": expected " + std::to_string(count) + " numbers (" + meaning +
+                     "), got " + std::to_string(words.size()));
+  }
+  std::vector<double> values;
+  values.reserve(count);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const auto v = parseDouble(words[i]);
+    const std::string which = "value " + std::to_string(i + 1) + " '" + words[i] + "'";
+    if (!v) throw UsageError(option + ": " + which + " is not a number");
+    if (std::isnan(*v)) throw UsageError(option + ": " + which + " is NaN");
+    if (!std::isfinite(*v)) throw UsageError(option + ": " + which + " is infinite");
+    values.push_back(*v);
+  }
+  return values;
+}
+
+kinematics::Pose parsePose(const std::vector<std::string>& words, const std::string& option) {
+  const auto v = parseNumbers(words, 7, option, "X Y Z QW QX QY QZ");
+  if (std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]) < 1e-12) {
+    throw UsageError(option + ": the quaternion QW QX QY QZ is zero");
+  }
+  return kinematics::poseFromPositionQuaternion(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+}
+
+kinematics::Configuration parseConfiguration(const std::vector<std::string>& words,
+                                             const std::string& option) {
+  const auto v = parseNumbers(words, kinematics::kNumJoints, option, "Q1 Q2 Q3 Q4 Q5 Q6, radians");
+  kinematics::Configuration q;
+  for (int i = 0; i < kinematics::kNumJoints; ++i) q[i] = v[static_cast<std::size_t>(i)];
+  return q;
+}
+
+}  // namespace multigoal::cli

@@ -1,0 +1,40 @@
+#pragma once
+/// \file
+/// \brief Argument checking shared by the `multigoal` subcommands: every problem becomes a
+/// UsageError with one line that names the option and what was wrong.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "multigoal/kinematics/types.h"
+
+namespace multigoal::cli {
+
+/// \brief Exit codes of the `multigoal` command.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitUnreachable = 1,  ///< The pose has no IK solution ("pose unreachable").
+  kExitUsage = 2,        ///< Bad command line: wrong counts, non-numbers, NaN, unknown names.
+  kExitData = 3,         ///< A data file is missing or malformed.
+  kExitInternal = 4,     ///< Anything else: a bug.
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// \brief Parses exactly `count` finite numbers given to `option`; `meaning` names them in the
+/// message ("X Y Z QW QX QY QZ").
+std::vector<double> parseNumbers(const std::vector<std::string>& words, std::size_t count,
+                                 const std::string& option, const std::string& meaning);
+
+/// \brief --pose X Y Z QW QX QY QZ as a pose (the quaternion normalised; zero norm rejected).
+kinematics::Pose parsePose(const std::vector<std::string>& words, const std::string& option);
+
+/// \brief Six joint angles in radians.
+kinematics::Configuration parseConfiguration(const std::vector<std::string>& words,
+                                             const std::string& option);
+
+}  // namespace multigoal::cli

@@ -1,0 +1,17 @@
+#pragma once
+/// \file
+/// \brief The subcommands of `multigoal`. Each registers its options on the app and returns the
+/// function that runs it; the functions print results to `out` and return an exit code.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iosfwd>
+
+namespace multigoal::cli {
+
+using Command = std::function<int(std::ostream& out)>;
+
+Command addIkCommand(CLI::App& app);
+Command addGoalsCommand(CLI::App& app);
+
+}  // namespace multigoal::cli

@@ -1,0 +1,52 @@
+// The `multigoal` command: parses arguments, calls the library, reports. No algorithm here.
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "arguments.h"
+#include "commands.h"
+#include "multigoal/core/errors.h"
+
+int main(int argc, char** argv) {
+  using namespace multigoal::cli;
+  CLI::App app{"multigoal: robot-arm motion planning to a goal set of configurations"};
+  app.require_subcommand(1);
+  std::map<std::string, Command> commands;
+  commands["ik"] = addIkCommand(app);
+  commands["goals"] = addGoalsCommand(app);
+
+  std::string name = "multigoal";
+  try {
+    app.parse(argc, argv);
+    const CLI::App* sub = app.get_subcommands().front();
+    name += " " + sub->get_name();
+    // Print to a buffer first so that a failure leaves no partial output on stdout.
+    std::ostringstream buffer;
+    const int code = commands.at(sub->get_name())(buffer);
+    std::cout << buffer.str() << std::flush;
+    return code;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (!app.get_subcommands().empty()) name += " " + app.get_subcommands().front()->get_name();
+    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << name << ": error: " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const multigoal::InvalidArgument& e) {
+    std::cerr << name << ": error: " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const multigoal::DataError& e) {
+    std::cerr << name << ": error: " << e.what() << '\n';
+    return kExitData;
+  } catch (const std::domain_error& e) {
+    std::cerr << name << ": " << e.what() << '\n';
+    return kExitUnreachable;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": internal error: " << e.what() << '\n';
+    return kExitInternal;
+  }
+}

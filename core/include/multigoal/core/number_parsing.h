@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// \brief Strict parsing of numbers from text (command lines, CSV, data files).
+
+#include <optional>
+#include <string>
+
+namespace multigoal {
+
+/// \brief Parses the whole of `text` as a decimal floating-point number. Returns nothing when
+/// the text is empty, has trailing characters or is out of range. NaN and infinity parse (as
+/// strtod does); callers that need finite values check with std::isfinite.
+std::optional<double> parseDouble(const std::string& text);
+
+/// \brief Parses an angle in radians written as a number or as a multiple of pi:
+/// "1.5", "pi", "-pi", "2*pi", "-2pi", "pi/2", "-3*pi/4". Returns nothing otherwise.
+std::optional<double> parseAngle(const std::string& text);
+
+/// \brief Parses the whole of `text` as a base-10 integer.
+std::optional<long long> parseInteger(const std::string& text);
+
+}  // namespace multigoal

@@ -1,0 +1,40 @@
+#include "multigoal/kinematics/pose.h"
+
+#include <algorithm>
+
+#include "multigoal/core/errors.h"
+
+namespace multigoal::kinematics {
+
+Pose poseFromPositionQuaternion(double x, double y, double z, double qw, double qx, double qy,
+                                double qz) {
+  for (double v : {x, y, z, qw, qx, qy, qz}) {
+    if (!std::isfinite(v)) throw InvalidArgument("pose has a value that is not finite");
+  }
+  Eigen::Quaterniond quat(qw, qx, qy, qz);
+  if (quat.norm() < 1e-12) throw InvalidArgument("pose quaternion has zero norm");
+  quat.normalize();
+  Pose pose = Pose::Identity();
+  pose.linear() = quat.toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(x, y, z);
+  return pose;
+}
+
+double translationError(const Pose& a, const Pose& b) {
+  return (a.translation() - b.translation()).norm();
+}
+
+double rotationError(const Pose& a, const Pose& b) {
+  const Eigen::Matrix3d r = a.linear().transpose() * b.linear();
+  // atan2 form: accurate near 0 and pi, unlike acos of the trace.
+  const Eigen::Vector3d axis(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
+  return std::atan2(0.5 * axis.norm(), 0.5 * (r.trace() - 1.0));
+}
+
+Configuration wrapToPi(const Configuration& q) {
+  Configuration w;
+  for (int i = 0; i < kNumJoints; ++i) w[i] = wrapToPi(q[i]);
+  return w;
+}
+
+}  // namespace multigoal::kinematics

@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# multigoal_add_test(<name> <source> LIBS ...)
+function(multigoal_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main multigoal_warnings)
+  target_compile_definitions(${name} PRIVATE
+    MULTIGOAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    MULTIGOAL_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endfunction()
+
+multigoal_add_test(test_number_parsing core/test_number_parsing.cpp LIBS multigoal::core)
+multigoal_add_test(test_yaml_reader core/test_yaml_reader.cpp LIBS multigoal::core)
+multigoal_add_test(test_atomic_file core/test_atomic_file.cpp LIBS multigoal::core)
+multigoal_add_test(test_random core/test_random.cpp LIBS multigoal::core)
+multigoal_add_test(test_ur_model kinematics/test_ur_model.cpp LIBS multigoal::kinematics)
+multigoal_add_test(test_forward_kinematics kinematics/test_forward_kinematics.cpp
+                   LIBS multigoal::kinematics)
+multigoal_add_test(test_ur_ik kinematics/test_ur_ik.cpp LIBS multigoal::kinematics)
+multigoal_add_test(test_equivalent_configurations goalsets/test_equivalent_configurations.cpp
+                   LIBS multigoal::goalsets)
+multigoal_add_test(test_goal_set goalsets/test_goal_set.cpp LIBS multigoal::goalsets)
+multigoal_add_test(test_goal_region goalsets/test_goal_region.cpp LIBS multigoal::goalsets)
+multigoal_add_test(test_cli cli/test_cli.cpp LIBS multigoal::kinematics)
+target_compile_definitions(test_cli PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>")
+add_dependencies(test_cli multigoal)
+
+# The installed package works from a plain find_package(multigoal): install this build into a
+# temporary prefix, then configure, build and run a tiny consumer project against it.
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "consumer: 8 IK solutions, 256 goals")

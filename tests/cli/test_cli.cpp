@@ -1,0 +1,169 @@
+// The `multigoal` command end to end: output format, and one-line errors with exit codes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/kinematics/pose.h"
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run(const std::string& args) {
+  // ctest runs tests in parallel: each run gets files of its own.
+  static int counter = 0;
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string stem =
+      "multigoal_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::string out = (dir / (stem + ".out")).string();
+  const std::string err = (dir / (stem + ".err")).string();
+  const std::string command = std::string(MULTIGOAL_EXE) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  Result result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return result;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
+// A pose the UR5 reaches with 8 solutions (from FK of a well-conditioned configuration).
+const char* kPose = "--pose -0.4 0.3 0.45 0 1 0 0";
+
+TEST(CliIk, PrintsOneRowPerSolutionThatReachesThePose) {
+  const Result r = run(std::string("ik --robot ur5 ") + kPose);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 9u);
+  EXPECT_EQ(rows[0], "ik_index,q1,q2,q3,q4,q5,q6");
+  const auto ur5 = multigoal::kinematics::urModel("ur5");
+  const auto target =
+      multigoal::kinematics::poseFromPositionQuaternion(-0.4, 0.3, 0.45, 0, 1, 0, 0);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    std::stringstream s(rows[i]);
+    std::string cell;
+    std::getline(s, cell, ',');
+    multigoal::kinematics::Configuration q;
+    for (int j = 0; j < 6; ++j) {
+      std::getline(s, cell, ',');
+      q[j] = std::stod(cell);
+    }
+    // 12 significant digits in the CSV: the pose is reproduced to about 1e-11.
+    EXPECT_LT(
+        multigoal::kinematics::translationError(multigoal::kinematics::flangePose(ur5, q), target),
+        1e-10);
+  }
+}
+
+TEST(CliGoals, CubicleProfileGives256RowsAndRanksWithAStart) {
+  Result r = run(std::string("goals --robot ur5 --limits cubicle ") + kPose);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto rows = lines(r.out);
+  EXPECT_EQ(rows.size(), 257u);
+  EXPECT_EQ(rows[0], "ik_index,equivalent_index,q1,q2,q3,q4,q5,q6");
+
+  r = run(std::string("goals --limits cubicle ") + kPose +
+          " --start 0 -1.57 1.57 -1.57 -1.57 0 --select closest --count 5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0], "ik_index,equivalent_index,q1,q2,q3,q4,q5,q6,distance,rank");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].substr(rows[i].rfind(',') + 1), std::to_string(i));
+  }
+  const Result a =
+      run(std::string("goals --limits vine ") + kPose + " --select random --count 4 --seed 9");
+  const Result b =
+      run(std::string("goals --limits vine ") + kPose + " --select random --count 4 --seed 9");
+  EXPECT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(lines(a.out).size(), 5u);
+}
+
+struct BadInput {
+  const char* name;
+  const char* args;
+  int code;
+  const char* message;  // the whole stderr line
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, OneLineErrorAndExitCode) {
+  const BadInput& c = GetParam();
+  const Result r = run(c.args);
+  EXPECT_EQ(r.code, c.code) << r.err;
+  EXPECT_EQ(r.err, std::string(c.message) + "\n");
+  EXPECT_EQ(r.out, "") << "nothing half-written on stdout";
+}
+
+const BadInput kBadInputs[] = {
+    {"WrongCount", "ik --pose 0.4 0.3 0.45 0 1 0", 2,
+     "multigoal ik: error: --pose: expected 7 numbers (X Y Z QW QX QY QZ), got 6"},
+    {"NotANumber", "ik --pose 0.4 abc 0.45 0 1 0 0", 2,
+     "multigoal ik: error: --pose: value 2 'abc' is not a number"},
+    {"NaN", "ik --pose 0.4 0.3 nan 0 1 0 0", 2,
+     "multigoal ik: error: --pose: value 3 'nan' is NaN"},
+    {"Infinity", "ik --pose 0.4 0.3 0.45 inf 1 0 0", 2,
+     "multigoal ik: error: --pose: value 4 'inf' is infinite"},
+    {"ZeroQuaternion", "ik --pose 0.4 0.3 0.45 0 0 0 0", 2,
+     "multigoal ik: error: --pose: the quaternion QW QX QY QZ is zero"},
+    {"UnknownRobot", "ik --robot ur7 --pose 0.4 0.3 0.45 0 1 0 0", 3,
+     "multigoal ik: error: unknown robot 'ur7' (known: ur10, ur10e, ur16e, ur3, ur3e, ur5, "
+     "ur5e)"},
+    {"UnknownProfile", "goals --limits elbow --pose 0.4 0.3 0.45 0 1 0 0", 3,
+     "multigoal goals: error: unknown profile 'elbow' (known: cubicle, full, vine)"},
+    {"Unreachable", "ik --pose 3 0 0 1 0 0 0", 1, "multigoal ik: pose unreachable"},
+    {"UnreachableGoals", "goals --pose 3 0 0 1 0 0 0", 1,
+     "multigoal goals: pose unreachable within profile 'full'"},
+    {"StartWrongCount", "goals --pose 0.4 0.3 0.45 0 1 0 0 --start 1 2 3", 2,
+     "multigoal goals: error: --start: expected 6 numbers (Q1 Q2 Q3 Q4 Q5 Q6, radians), got 3"},
+    {"ClosestWithoutStart", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select closest", 2,
+     "multigoal goals: error: --select closest needs --start"},
+    {"BadCount", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select random --count 0", 2,
+     "multigoal goals: error: --count: '0' is not an integer >= 1"},
+    {"BadSelection", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select best", 2,
+     "multigoal goals: error: --select: 'best' is not one of closest, random, all"},
+    {"MissingPose", "ik", 2, "multigoal ik: error: --pose is required (see --help)"},
+};
+
+INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),
+                         [](const ::testing::TestParamInfo<BadInput>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
+
+TEST(CliBadRobotFile, NamesTheFileAndLine) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_cli_robot_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << "name: broken\ndh:\n  d1: 0.1\n  a2: x\n";
+  const Result r = run("ik --robot " + path.string() + " --pose 0.4 0.3 0.45 0 1 0 0");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err,
+            "multigoal ik: error: " + path.string() + ":4: dh.a2: expected a number, got 'x'\n");
+}
+
+}  // namespace

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(multigoal_consumer LANGUAGES CXX)
+find_package(multigoal 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE multigoal::goalsets)

@@ -1,0 +1,64 @@
+#include "multigoal/core/yaml_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "multigoal/core/errors.h"
+
+namespace multigoal {
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_yaml_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlFile, ReportsFileLineAndKey) {
+  const std::string path = writeTemp("bad_number.yaml", "a: 1\nb:\n  c: abc\n");
+  const YamlFile file(path);
+  const std::string message = errorOf(
+      [&] { file.number(file.required(file.required(file.root(), "", "b"), "b", "c"), "b.c"); });
+  EXPECT_EQ(message, path + ":3: b.c: expected a number, got 'abc'");
+}
+
+TEST(YamlFile, MissingKeyAndWrongCount) {
+  const std::string path = writeTemp("count.yaml", "v: [1, 2]\n");
+  const YamlFile file(path);
+  EXPECT_EQ(errorOf([&] { file.required(file.root(), "", "w"); }), path + ":1: missing key 'w'");
+  EXPECT_EQ(errorOf([&] { file.vector(file.root()["v"], "v", 3); }),
+            path + ":1: v: expected 3 numbers, got 2");
+}
+
+TEST(YamlFile, SyntaxErrorHasLine) {
+  const std::string path = writeTemp("syntax.yaml", "a: 1\nb: [1, 2\nc: 3\n");
+  const std::string message = errorOf([&] { YamlFile file(path); });
+  EXPECT_EQ(message.rfind(path + ":", 0), 0u) << message;
+  EXPECT_NE(message.find(":3:"), std::string::npos) << message;
+}
+
+TEST(YamlFile, MissingFileAndNonFiniteAngle) {
+  EXPECT_EQ(errorOf([] { YamlFile file("/nonexistent/x.yaml"); }),
+            "/nonexistent/x.yaml: cannot open file");
+  const std::string path = writeTemp("angles.yaml", "v: [pi, .nan]\n");
+  const YamlFile file(path);
+  EXPECT_NE(errorOf([&] { file.vector(file.root()["v"], "v", 2, true); }).find("v[1]"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace multigoal
