@@ -56,6 +56,8 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(kinematics)
 add_subdirectory(goalsets)
+add_subdirectory(collision)
+add_subdirectory(tasks)
 add_subdirectory(cli)
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/multigoal)

@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE multigoal::goalsets benchmark::benchmark
                       multigoal_warnings)
+
+add_executable(bench_collision bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE multigoal::tasks benchmark::benchmark
+                      multigoal_warnings)

@@ -13,5 +13,8 @@ using Command = std::function<int(std::ostream& out)>;
 
 Command addIkCommand(CLI::App& app);
 Command addGoalsCommand(CLI::App& app);
+Command addTaskCommand(CLI::App& app);
+Command addCheckCommand(CLI::App& app);
+Command addGenerateCommand(CLI::App& app);
 
 }  // namespace multigoal::cli

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   std::map<std::string, Command> commands;
   commands["ik"] = addIkCommand(app);
   commands["goals"] = addGoalsCommand(app);
+  commands["task"] = addTaskCommand(app);
+  commands["check"] = addCheckCommand(app);
+  commands["generate-task"] = addGenerateCommand(app);
 
   std::string name = "multigoal";
   try {

@@ -39,3 +39,7 @@ add_test(NAME consumer_find_package
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "consumer: 8 IK solutions, 256 goals")
+
+multigoal_add_test(test_scene collision/test_scene.cpp LIBS multigoal::collision)
+multigoal_add_test(test_collision_world collision/test_collision_world.cpp LIBS multigoal::collision)
+multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks)

@@ -92,29 +92,39 @@ GoalSet select(const GoalSet& set, Selection selection, std::size_t n, std::uint
 }
 
 GoalSet computeGoalConfigurations(const kinematics::UrModel& model, const JointLimits& limits,
-                                  const std::vector<Pose>& task_poses, const Pose& X_FT,
+                                  const std::vector<GoalPose>& goal_poses, const Pose& X_FT,
                                   double q6_hint) {
   std::vector<GoalConfiguration> goals;
   std::vector<Pose> flange_poses;
-  flange_poses.reserve(task_poses.size());
+  flange_poses.reserve(goal_poses.size());
   const Pose X_TF = X_FT.inverse();
-  for (std::size_t p = 0; p < task_poses.size(); ++p) {
-    const Pose X_BF = task_poses[p] * X_TF;
+  for (std::size_t p = 0; p < goal_poses.size(); ++p) {
+    const Pose X_BF = goal_poses[p].X_WT * X_TF;
     flange_poses.push_back(X_BF);
     const kinematics::IkSolutions ik = kinematics::inverseKinematics(model, X_BF, q6_hint);
     for (int s = 0; s < ik.count; ++s) {
+      const int branch = ik.branch[static_cast<std::size_t>(s)];
+      if (goal_poses[p].branch >= 0 && branch != goal_poses[p].branch) continue;
       const auto equivalents = equivalentConfigurations(ik.q[static_cast<std::size_t>(s)], limits);
       for (std::size_t e = 0; e < equivalents.size(); ++e) {
         GoalConfiguration g;
         g.q = equivalents[e];
         g.pose_index = static_cast<int>(p);
-        g.ik_index = ik.branch[static_cast<std::size_t>(s)];
+        g.ik_index = branch;
         g.equivalent_index = static_cast<int>(e);
         goals.push_back(g);
       }
     }
   }
   return GoalSet(std::move(goals), std::move(flange_poses));
+}
+
+GoalSet computeGoalConfigurations(const kinematics::UrModel& model, const JointLimits& limits,
+                                  const std::vector<Pose>& task_poses, const Pose& X_FT,
+                                  double q6_hint) {
+  std::vector<GoalPose> goal_poses;
+  for (const auto& pose : task_poses) goal_poses.push_back({pose, -1});
+  return computeGoalConfigurations(model, limits, goal_poses, X_FT, q6_hint);
 }
 
 }  // namespace multigoal::goalsets

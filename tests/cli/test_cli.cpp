@@ -156,6 +156,58 @@ INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),
                            return std::string(param_info.param.name);
                          });
 
+TEST(CliCheck, ValidAndInvalidConfigurationsNameTheBodies) {
+  Result r = run("check --task cubicle --config 0 -1.5708 1.5708 -1.5708 -1.5708 0");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, "valid\n");
+  r = run("check --task cubicle --config 0 0 3.14159 0 0 0");  // elbow folded onto the shoulder
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out.rfind("invalid: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("shoulder - wrist1 (self)"), std::string::npos) << r.out;
+  r = run("check --task vine --query 5 --config 0 0.5 0 0 0 0");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "invalid: joint 2 outside limits; upper_arm - wall\n");
+}
+
+TEST(CliTask, SummaryAndAStartInCollision) {
+  Result r = run("task --task cubicle");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 103u);
+  EXPECT_EQ(rows[1], "query,id,scene,goal_poses,goal_configurations,collision_free");
+  EXPECT_EQ(rows.back().rfind("total: 25600 goal configurations", 0), 0u) << rows.back();
+
+  // The same task with its first start reaching into the shelf's walls.
+  std::ifstream in(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tasks/cubicle.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from =
+      "start: [0.959131875, -2.219173262, -2.101649917, 1.179230525, 0.611664452, 1.570796327]";
+  text.replace(text.find(from), from.size(), "start: [3.14159, -0.8, 0.8, -1.5, 0, 0]");
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_cli_task_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << text;
+  r = run("task --task " + path.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "multigoal task: error: " + path.string() +
+                       ": query '0:I->B': start configuration is invalid: wrist1 - shelf_wall_2; "
+                       "wrist2 - shelf_wall_2; wrist3 - shelf_wall_2; gripper_palm - shelf_back; "
+                       "gripper_finger_left - shelf_back\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(CliGenerateTask, WritesTheCommittedFileAndNothingOnFailure) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_cli_gen_" + std::to_string(::getpid()) + ".yaml");
+  const Result r = run("generate-task --kind cubicle --seed 1 --out " + path.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(path.string()),
+            slurp(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tasks/cubicle.yaml"));
+  std::filesystem::remove(path);
+  const Result bad = run("generate-task --kind cubicle --seed -3 --out " + path.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 TEST(CliBadRobotFile, NamesTheFileAndLine) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("multigoal_cli_robot_" + std::to_string(::getpid()) + ".yaml");

@@ -76,6 +76,19 @@ const char* toString(Selection selection);
 GoalSet select(const GoalSet& set, Selection selection, std::size_t n, std::uint64_t seed,
                const std::optional<Configuration>& start);
 
+/// \brief A task pose of the tool centre point, and which IK branch (arm posture) it is to be
+/// reached with: -1 for every branch.
+struct GoalPose {
+  Pose X_WT = Pose::Identity();
+  int branch = -1;
+};
+
+/// \brief ComputeGoalConfigurations for goal poses that may each name one IK branch (the vine
+/// task's "arm poses"); otherwise as below.
+GoalSet computeGoalConfigurations(const kinematics::UrModel& model, const JointLimits& limits,
+                                  const std::vector<GoalPose>& goal_poses, const Pose& X_FT,
+                                  double q6_hint = 0.0);
+
 /// \brief ComputeGoalConfigurations: for each task pose X_WT of the tool centre point, the
 /// flange pose X_BF = X_WT * X_FT^-1, its analytic IK solutions, and for each solution every
 /// equivalent configuration inside `limits`. Unreachable poses contribute nothing.

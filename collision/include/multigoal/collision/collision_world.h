@@ -1,0 +1,116 @@
+#pragma once
+/// \file
+/// \brief One collision world for both planner families: configuration and motion validity for
+/// sampling planners, signed distances with joint-space gradients for trajectory optimisers.
+/// FCL answers every geometric query; a dynamic AABB tree holds the scene.
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "multigoal/collision/robot_geometry.h"
+#include "multigoal/collision/scene.h"
+#include "multigoal/goalsets/joint_limits.h"
+#include "multigoal/kinematics/ur_model.h"
+
+namespace multigoal::collision {
+
+using kinematics::Configuration;
+
+/// \brief Two things in contact: a robot body and a scene object or another robot body.
+struct Contact {
+  std::string body;
+  std::string other;
+  bool self = false;  ///< other is a robot body
+};
+
+/// \brief Why a configuration is invalid.
+struct ValidityReport {
+  bool valid = true;
+  int joint_outside_limits = -1;  ///< 0-based joint index, or -1
+  std::vector<Contact> contacts;
+  /// \brief "valid", or what is wrong: "joint 3 outside limits", "forearm - shelf_top", ...
+  std::string describe() const;
+};
+
+/// \brief Signed distance from one robot body to the nearest scene object.
+struct BodyDistance {
+  int body = -1;
+  int object = -1;  ///< Scene object index; -1 when the scene is empty (distance is +inf).
+  double distance = std::numeric_limits<double>::infinity();  ///< Negative: penetration depth.
+  Eigen::Vector3d point_on_body_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point_on_object_W = Eigen::Vector3d::Zero();
+  /// \brief Unit direction, world frame, in which moving the body's point increases distance.
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();
+  /// \brief d(distance)/dq: normal_W^T times the point Jacobian of point_on_body_W.
+  Configuration gradient = Configuration::Zero();
+};
+
+/// \brief The robot (kinematics + bodies, tool included), a scene and the joint-limit profile.
+/// Queries reuse internal FCL objects, so one instance must not be used from two threads at
+/// once; copies are independent (each thread takes its own copy).
+class CollisionWorld {
+ public:
+  CollisionWorld(kinematics::UrModel model, RobotGeometry geometry, Scene scene,
+                 goalsets::JointLimits limits);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld& other);
+  CollisionWorld& operator=(const CollisionWorld& other);
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+
+  /// \brief Robot body / scene object pairs that may touch (the cutter and the cane it cuts).
+  /// Throws InvalidArgument for an unknown name.
+  void setAllowedContacts(const std::vector<std::pair<std::string, std::string>>& pairs);
+
+  /// \brief Inside the limits, no self-collision between checked pairs, no contact with the
+  /// scene except allowed ones.
+  bool isValid(const Configuration& q) const;
+
+  /// \brief The same test, saying why; `all_contacts` lists every contact, not just the first.
+  ValidityReport check(const Configuration& q, bool all_contacts = true) const;
+
+  /// \brief Whether the straight joint-space segment from a to b is valid: b and intermediate
+  /// configurations are checked so that no point of any body moves more than
+  /// motionResolution() metres between two checks (a is assumed valid).
+  bool isMotionValid(const Configuration& a, const Configuration& b) const;
+
+  /// \brief How many checks isMotionValid makes from a to b (at least 1).
+  int motionSteps(const Configuration& a, const Configuration& b) const;
+
+  /// \brief The largest workspace step between motion checks; default 0.01 m.
+  double motionResolution() const { return resolution_; }
+  void setMotionResolution(double metres);
+
+  /// \brief Upper bounds r_i (m) on the distance of any body point from joint i's axis: a joint
+  /// step dq moves no body point more than sum_i r_i |dq_i|.
+  const Configuration& sweepRadii() const { return sweep_radii_; }
+
+  /// \brief For every robot body, the signed distance to the nearest scene object that it may
+  /// not touch, with closest points, normal and gradient.
+  std::vector<BodyDistance> bodyDistances(const Configuration& q) const;
+
+  const kinematics::UrModel& model() const { return model_; }
+  const RobotGeometry& geometry() const { return geometry_; }
+  const Scene& scene() const { return scene_; }
+  const goalsets::JointLimits& limits() const { return limits_; }
+
+ private:
+  struct Fcl;
+  void build();
+
+  kinematics::UrModel model_;
+  RobotGeometry geometry_;
+  Scene scene_;
+  goalsets::JointLimits limits_;
+  double resolution_ = 0.01;
+  Configuration sweep_radii_ = Configuration::Zero();
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<char> allowed_contact_;  ///< body * objects + object
+  std::vector<std::pair<std::string, std::string>> allowed_contact_names_;
+  std::unique_ptr<Fcl> fcl_;
+};
+
+}  // namespace multigoal::collision

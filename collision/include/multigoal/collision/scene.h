@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// \brief Scenes: named collision primitives with poses in the world (= DH base) frame. Loaded
+/// from multigoal's YAML scenes or from MoveIt's .scene text format.
+
+#include <string>
+#include <vector>
+
+#include "multigoal/collision/shape.h"
+
+namespace multigoal::collision {
+
+struct SceneObject {
+  std::string id;
+  Shape shape;
+  Pose X_WS = Pose::Identity();  ///< The shape's frame in the world.
+};
+
+struct Scene {
+  std::string name;
+  std::vector<SceneObject> objects;
+
+  /// \brief Index of the object with this id, or -1.
+  int find(const std::string& id) const;
+};
+
+/// \brief A YAML scene file:
+///   name: NAME
+///   objects:
+///     - {id: ID, shape: box, size: [x, y, z], position: [...], orientation: [w, x, y, z]}
+/// Throws DataError naming the file, line, object and problem; ids must be unique.
+Scene loadSceneYaml(const std::string& path);
+
+/// \brief The `objects` list of a YAML node (a scene file or the scene section of a task).
+Scene readScene(const YamlFile& file, const YAML::Node& node, const std::string& where);
+
+/// \brief MoveIt's .scene text format (PlanningScene::saveGeometryToStream). An object with
+/// several shapes becomes objects "ID", "ID/1", "ID/2", ...; meshes are rejected.
+Scene loadMoveItScene(const std::string& path);
+
+/// \brief By extension: ".scene" is MoveIt's format, anything else YAML.
+Scene loadScene(const std::string& path);
+
+}  // namespace multigoal::collision

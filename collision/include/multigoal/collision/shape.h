@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// \brief Collision primitives. Each is centred on its own frame, with the axis of cylinders,
+/// capsules and cones along the frame's z (FCL's convention).
+
+#include <string>
+
+#include "multigoal/kinematics/types.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace multigoal {
+class YamlFile;
+}
+
+namespace multigoal::collision {
+
+using kinematics::Pose;
+
+struct Shape {
+  enum class Type { kBox, kSphere, kCylinder, kCapsule, kCone };
+  Type type = Type::kSphere;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< Box edge lengths (m).
+  double radius = 0.0;                             ///< Sphere, cylinder, capsule, cone.
+  double length = 0.0;  ///< Cylinder, cone: height; capsule: length of the axis segment.
+
+  static Shape box(double x, double y, double z);
+  static Shape sphere(double radius);
+  static Shape cylinder(double radius, double length);
+  static Shape capsule(double radius, double length);
+
+  /// \brief Radius of a sphere about the shape's origin that contains it.
+  double boundingRadius() const;
+};
+
+const char* toString(Shape::Type type);
+
+/// \brief A shape and its pose in a parent frame, read from YAML:
+///   shape: box | sphere | cylinder | capsule | cone
+///   size: [x, y, z] (box) / radius: R (others) / length: L (cylinder, capsule, cone)
+///   position: [x, y, z] and orientation: [w, x, y, z] (both optional), or, for cylinders and
+///   capsules, from: [x, y, z] and to: [x, y, z], the axis end points, instead of length and pose.
+/// Throws DataError naming the file, line, `where` and the problem (unknown type, a missing,
+/// negative or zero dimension, a zero quaternion).
+struct PlacedShape {
+  Shape shape;
+  Pose pose = Pose::Identity();
+};
+PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node, const std::string& where);
+
+/// \brief A pose from YAML keys position and orientation (w x y z), both optional.
+Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& where);
+
+}  // namespace multigoal::collision

@@ -1,0 +1,340 @@
+#include "multigoal/collision/collision_world.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+
+namespace multigoal::collision {
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& s) {
+  switch (s.type) {
+    case Shape::Type::kBox:
+      return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case Shape::Type::kSphere:
+      return std::make_shared<fcl::Sphered>(s.radius);
+    case Shape::Type::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+    case Shape::Type::kCapsule:
+      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
+    case Shape::Type::kCone:
+      return std::make_shared<fcl::Coned>(s.radius, s.length);
+  }
+  throw InvalidArgument("unknown shape type");
+}
+
+// What an FCL object's user data points at.
+struct Tag {
+  bool robot;
+  int index;
+};
+
+}  // namespace
+
+struct CollisionWorld::Fcl {
+  std::vector<Tag> body_tags;
+  std::vector<Tag> object_tags;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> bodies;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  // Per query: link frames of the last configuration placed.
+  kinematics::LinkFrames frames;
+};
+
+std::string ValidityReport::describe() const {
+  if (valid) return "valid";
+  std::string out;
+  if (joint_outside_limits >= 0) {
+    out = "joint " + std::to_string(joint_outside_limits + 1) + " outside limits";
+  }
+  for (const auto& c : contacts) {
+    if (!out.empty()) out += "; ";
+    out += c.body + " - " + c.other + (c.self ? " (self)" : "");
+  }
+  return out;
+}
+
+CollisionWorld::CollisionWorld(kinematics::UrModel model, RobotGeometry geometry, Scene scene,
+                               goalsets::JointLimits limits)
+    : model_(std::move(model)),
+      geometry_(std::move(geometry)),
+      scene_(std::move(scene)),
+      limits_(std::move(limits)) {
+  // Pairs checked for self-collision: bodies on links two or more apart, less allowed pairs.
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    for (std::size_t j = i + 1; j < geometry_.bodies.size(); ++j) {
+      const auto& a = geometry_.bodies[i];
+      const auto& b = geometry_.bodies[j];
+      if (std::abs(a.link - b.link) < 2) continue;
+      const bool allowed = std::any_of(geometry_.allowed_pairs.begin(),
+                                       geometry_.allowed_pairs.end(), [&](const auto& p) {
+                                         return (p.first == a.name && p.second == b.name) ||
+                                                (p.first == b.name && p.second == a.name);
+                                       });
+      if (!allowed) self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    }
+  }
+  // Sweep radii: the chain length from frame i-1 to the body's link plus the body's reach.
+  for (int i = 0; i < kinematics::kNumJoints; ++i) {
+    double r = 0.0;
+    for (const auto& body : geometry_.bodies) {
+      if (body.link < i + 1) continue;
+      double chain = 0.0;
+      for (int k = i + 1; k <= body.link; ++k) chain += std::hypot(model_.a(k), model_.d(k));
+      r = std::max(r, chain + body.X_LS.translation().norm() + body.shape.boundingRadius());
+    }
+    sweep_radii_[i] = r;
+  }
+  allowed_contact_.assign(geometry_.bodies.size() * scene_.objects.size(), 0);
+  build();
+}
+
+void CollisionWorld::build() {
+  fcl_ = std::make_unique<Fcl>();
+  fcl_->body_tags.resize(geometry_.bodies.size());
+  fcl_->object_tags.resize(scene_.objects.size());
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    fcl_->body_tags[i] = {true, static_cast<int>(i)};
+    auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(geometry_.bodies[i].shape));
+    obj->setUserData(&fcl_->body_tags[i]);
+    fcl_->bodies.push_back(std::move(obj));
+  }
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    fcl_->object_tags[i] = {false, static_cast<int>(i)};
+    auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(scene_.objects[i].shape),
+                                                       scene_.objects[i].X_WS);
+    obj->computeAABB();
+    obj->setUserData(&fcl_->object_tags[i]);
+    raw.push_back(obj.get());
+    fcl_->objects.push_back(std::move(obj));
+  }
+  fcl_->manager.registerObjects(raw);
+  fcl_->manager.setup();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+CollisionWorld::CollisionWorld(const CollisionWorld& other)
+    : model_(other.model_),
+      geometry_(other.geometry_),
+      scene_(other.scene_),
+      limits_(other.limits_),
+      resolution_(other.resolution_),
+      sweep_radii_(other.sweep_radii_),
+      self_pairs_(other.self_pairs_),
+      allowed_contact_(other.allowed_contact_),
+      allowed_contact_names_(other.allowed_contact_names_) {
+  build();
+}
+
+CollisionWorld& CollisionWorld::operator=(const CollisionWorld& other) {
+  if (this != &other) *this = CollisionWorld(other);
+  return *this;
+}
+
+void CollisionWorld::setAllowedContacts(
+    const std::vector<std::pair<std::string, std::string>>& pairs) {
+  std::fill(allowed_contact_.begin(), allowed_contact_.end(), 0);
+  for (const auto& [body, object] : pairs) {
+    const int b = geometry_.find(body);
+    const int o = scene_.find(object);
+    if (b < 0) throw InvalidArgument("allowed contact: unknown robot body '" + body + "'");
+    if (o < 0) throw InvalidArgument("allowed contact: unknown scene object '" + object + "'");
+    allowed_contact_[static_cast<std::size_t>(b) * scene_.objects.size() +
+                     static_cast<std::size_t>(o)] = 1;
+  }
+  allowed_contact_names_ = pairs;
+}
+
+void CollisionWorld::setMotionResolution(double metres) {
+  if (!(metres > 0.0)) throw InvalidArgument("motion resolution must be positive");
+  resolution_ = metres;
+}
+
+namespace {
+
+struct WorldQuery {
+  const std::vector<char>* allowed;
+  std::size_t objects;
+  int body;
+  bool found = false;
+  int object = -1;
+};
+
+bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  auto* q = static_cast<WorldQuery*>(data);
+  const Tag* t1 = static_cast<const Tag*>(o1->getUserData());
+  fcl::CollisionObjectd* body = t1->robot ? o1 : o2;
+  fcl::CollisionObjectd* object = t1->robot ? o2 : o1;
+  const int index = static_cast<const Tag*>(object->getUserData())->index;
+  if ((*q->allowed)[static_cast<std::size_t>(q->body) * q->objects +
+                    static_cast<std::size_t>(index)]) {
+    return false;
+  }
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(body, object, request, result);
+  if (result.isCollision()) {
+    q->found = true;
+    q->object = index;
+    return true;  // stop: this body is in collision
+  }
+  return false;
+}
+
+struct DistanceQuery {
+  const std::vector<char>* allowed;
+  std::size_t objects;
+  int body;
+  BodyDistance best;
+};
+
+bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
+                      double& dist) {
+  auto* q = static_cast<DistanceQuery*>(data);
+  const Tag* t1 = static_cast<const Tag*>(o1->getUserData());
+  fcl::CollisionObjectd* body = t1->robot ? o1 : o2;
+  fcl::CollisionObjectd* object = t1->robot ? o2 : o1;
+  const int index = static_cast<const Tag*>(object->getUserData())->index;
+  if ((*q->allowed)[static_cast<std::size_t>(q->body) * q->objects +
+                    static_cast<std::size_t>(index)]) {
+    return false;
+  }
+  fcl::DistanceRequestd request;
+  request.enable_signed_distance = true;
+  request.enable_nearest_points = true;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::DistanceResultd result;
+  fcl::distance(body, object, request, result);
+  if (result.min_distance < q->best.distance) {
+    q->best.distance = result.min_distance;
+    q->best.object = index;
+    q->best.point_on_body_W = result.nearest_points[0];
+    q->best.point_on_object_W = result.nearest_points[1];
+  }
+  // Prune boxes farther than the best so far, but keep visiting overlapping ones so that the
+  // deepest penetration is found.
+  dist = std::max(q->best.distance, 0.0);
+  return false;
+}
+
+}  // namespace
+
+bool CollisionWorld::isValid(const Configuration& q) const { return check(q, false).valid; }
+
+ValidityReport CollisionWorld::check(const Configuration& q, bool all_contacts) const {
+  ValidityReport report;
+  report.joint_outside_limits = limits_.firstViolation(q);
+  if (report.joint_outside_limits >= 0) {
+    report.valid = false;
+    if (!all_contacts) return report;
+  }
+  if (!q.allFinite()) {
+    report.valid = false;
+    return report;
+  }
+  Fcl& f = *fcl_;
+  f.frames = kinematics::forwardKinematics(model_, q);
+  const std::size_t n = geometry_.bodies.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Body& body = geometry_.bodies[i];
+    const Pose X_WS = f.frames[static_cast<std::size_t>(body.link)] * body.X_LS;
+    f.bodies[i]->setTransform(X_WS);
+    f.bodies[i]->computeAABB();
+  }
+  // Self-collision, with a bounding-sphere test before FCL's narrow phase.
+  for (const auto& [i, j] : self_pairs_) {
+    const auto ui = static_cast<std::size_t>(i);
+    const auto uj = static_cast<std::size_t>(j);
+    const double reach =
+        geometry_.bodies[ui].shape.boundingRadius() + geometry_.bodies[uj].shape.boundingRadius();
+    if ((f.bodies[ui]->getTranslation() - f.bodies[uj]->getTranslation()).squaredNorm() >
+        reach * reach) {
+      continue;
+    }
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(f.bodies[ui].get(), f.bodies[uj].get(), request, result);
+    if (result.isCollision()) {
+      report.valid = false;
+      report.contacts.push_back({geometry_.bodies[ui].name, geometry_.bodies[uj].name, true});
+      if (!all_contacts) return report;
+    }
+  }
+  if (scene_.objects.empty()) return report;
+  for (std::size_t i = 0; i < n; ++i) {
+    WorldQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i)};
+    f.manager.collide(f.bodies[i].get(), &query, collideCallback);
+    if (query.found) {
+      report.valid = false;
+      report.contacts.push_back({geometry_.bodies[i].name,
+                                 scene_.objects[static_cast<std::size_t>(query.object)].id, false});
+      if (!all_contacts) return report;
+    }
+  }
+  return report;
+}
+
+int CollisionWorld::motionSteps(const Configuration& a, const Configuration& b) const {
+  const double sweep = sweep_radii_.dot((b - a).cwiseAbs());
+  return std::max(1, static_cast<int>(std::ceil(sweep / resolution_)));
+}
+
+bool CollisionWorld::isMotionValid(const Configuration& a, const Configuration& b) const {
+  if (!a.allFinite() || !b.allFinite()) return false;
+  const int steps = motionSteps(a, b);
+  if (!isValid(b)) return false;
+  for (int k = 1; k < steps; ++k) {
+    const double t = static_cast<double>(k) / static_cast<double>(steps);
+    if (!isValid(a + t * (b - a))) return false;
+  }
+  return true;
+}
+
+std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) const {
+  Fcl& f = *fcl_;
+  f.frames = kinematics::forwardKinematics(model_, q);
+  std::vector<BodyDistance> out;
+  out.reserve(geometry_.bodies.size());
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    const Body& body = geometry_.bodies[i];
+    const Pose X_WS = f.frames[static_cast<std::size_t>(body.link)] * body.X_LS;
+    f.bodies[i]->setTransform(X_WS);
+    f.bodies[i]->computeAABB();
+    DistanceQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i), {}};
+    query.best.body = static_cast<int>(i);
+    if (!scene_.objects.empty()) {
+      f.manager.distance(f.bodies[i].get(), &query, distanceCallback);
+    }
+    BodyDistance& d = query.best;
+    if (d.object >= 0) {
+      Eigen::Vector3d dir = d.point_on_body_W - d.point_on_object_W;
+      if (d.distance < 0.0) dir = -dir;  // in penetration the points swap sides
+      if (dir.norm() < 1e-9) dir = X_WS.translation() - d.point_on_object_W;
+      d.normal_W = dir.normalized();
+      if (body.link > 0) {
+        d.gradient =
+            (kinematics::pointJacobian(f.frames, body.link, d.point_on_body_W).transpose() *
+             d.normal_W);
+      }
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace multigoal::collision

@@ -1,0 +1,110 @@
+#include "multigoal/collision/robot_geometry.h"
+
+#include <set>
+
+#include "multigoal/core/data_paths.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/core/yaml_reader.h"
+
+namespace multigoal::collision {
+namespace {
+
+std::vector<Body> readBodies(const YamlFile& file, const YAML::Node& list, bool tool) {
+  if (!list.IsSequence()) file.fail(list, "bodies", "expected a list of bodies");
+  std::vector<Body> bodies;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    const std::string at = "bodies[" + std::to_string(i) + "]";
+    Body body;
+    body.name = file.text(file.required(item, at, "name"), at + ".name");
+    const std::string named = "body '" + body.name + "'";
+    if (!names.insert(body.name).second) file.fail(item, named, "duplicate name");
+    if (tool) {
+      body.link = 6;
+    } else {
+      const double link = file.number(file.required(item, named, "link"), named + ".link");
+      if (link != static_cast<int>(link) || link < 0 || link > 6) {
+        file.fail(item["link"], named + ".link", "must be an integer in 0..6");
+      }
+      body.link = static_cast<int>(link);
+    }
+    const PlacedShape placed = readPlacedShape(file, item, named);
+    body.shape = placed.shape;
+    body.X_LS = placed.pose;
+    bodies.push_back(body);
+  }
+  return bodies;
+}
+
+std::vector<std::pair<std::string, std::string>> readPairs(const YamlFile& file,
+                                                           const YAML::Node& node) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  if (!node) return pairs;
+  if (!node.IsSequence()) file.fail(node, "allowed_pairs", "expected a list of [a, b] pairs");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node p = node[i];
+    const std::string at = "allowed_pairs[" + std::to_string(i) + "]";
+    if (!p.IsSequence() || p.size() != 2) file.fail(p, at, "expected a pair [a, b]");
+    pairs.emplace_back(file.text(p[0], at), file.text(p[1], at));
+  }
+  return pairs;
+}
+
+}  // namespace
+
+int RobotGeometry::find(const std::string& name) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+RobotGeometry loadRobotGeometry(const std::string& path) {
+  const YamlFile file(path);
+  RobotGeometry geometry;
+  geometry.robot = file.text(file.required(file.root(), "", "robot"), "robot");
+  geometry.bodies = readBodies(file, file.required(file.root(), "", "bodies"), false);
+  geometry.allowed_pairs = readPairs(file, file.root()["allowed_pairs"]);
+  for (const auto& [a, b] : geometry.allowed_pairs) {
+    for (const auto& n : {a, b}) {
+      if (geometry.find(n) < 0) {
+        file.fail(file.root()["allowed_pairs"], "allowed_pairs", "unknown body '" + n + "'");
+      }
+    }
+  }
+  return geometry;
+}
+
+RobotGeometry robotGeometry(const std::string& name_or_path) {
+  return loadRobotGeometry(resolveDataFile("robots/collision", name_or_path));
+}
+
+Tool loadTool(const std::string& path) {
+  const YamlFile file(path);
+  Tool t;
+  t.name = file.text(file.required(file.root(), "", "name"), "name");
+  t.bodies = readBodies(file, file.required(file.root(), "", "bodies"), true);
+  t.X_FT = readPose(file, file.required(file.root(), "", "tool_centre_point"), "tool_centre_point");
+  t.allowed_pairs = readPairs(file, file.root()["allowed_pairs"]);
+  return t;
+}
+
+Tool tool(const std::string& name_or_path) {
+  return loadTool(resolveDataFile("tools", name_or_path));
+}
+
+RobotGeometry withTool(const RobotGeometry& robot, const Tool& t) {
+  RobotGeometry out = robot;
+  for (const auto& body : t.bodies) {
+    if (out.find(body.name) >= 0) {
+      throw InvalidArgument("tool '" + t.name + "' body '" + body.name +
+                            "' has the name of a robot body");
+    }
+    out.bodies.push_back(body);
+  }
+  for (const auto& pair : t.allowed_pairs) out.allowed_pairs.push_back(pair);
+  return out;
+}
+
+}  // namespace multigoal::collision

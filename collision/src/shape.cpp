@@ -1,0 +1,136 @@
+#include "multigoal/collision/shape.h"
+
+#include <cmath>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/core/yaml_reader.h"
+
+namespace multigoal::collision {
+
+Shape Shape::box(double x, double y, double z) {
+  Shape s;
+  s.type = Type::kBox;
+  s.size = Eigen::Vector3d(x, y, z);
+  return s;
+}
+
+Shape Shape::sphere(double radius) {
+  Shape s;
+  s.type = Type::kSphere;
+  s.radius = radius;
+  return s;
+}
+
+Shape Shape::cylinder(double radius, double length) {
+  Shape s;
+  s.type = Type::kCylinder;
+  s.radius = radius;
+  s.length = length;
+  return s;
+}
+
+Shape Shape::capsule(double radius, double length) {
+  Shape s;
+  s.type = Type::kCapsule;
+  s.radius = radius;
+  s.length = length;
+  return s;
+}
+
+double Shape::boundingRadius() const {
+  switch (type) {
+    case Type::kBox:
+      return 0.5 * size.norm();
+    case Type::kSphere:
+      return radius;
+    case Type::kCapsule:
+      return 0.5 * length + radius;
+    case Type::kCylinder:
+    case Type::kCone:
+      return std::hypot(0.5 * length, radius);
+  }
+  return 0.0;
+}
+
+const char* toString(Shape::Type type) {
+  switch (type) {
+    case Shape::Type::kBox:
+      return "box";
+    case Shape::Type::kSphere:
+      return "sphere";
+    case Shape::Type::kCylinder:
+      return "cylinder";
+    case Shape::Type::kCapsule:
+      return "capsule";
+    case Shape::Type::kCone:
+      return "cone";
+  }
+  return "?";
+}
+
+Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+  Pose pose = Pose::Identity();
+  if (node["position"]) {
+    pose.translation() = file.vector(node["position"], where + ".position", 3);
+  }
+  if (node["orientation"]) {
+    const Eigen::VectorXd q = file.vector(node["orientation"], where + ".orientation", 4);
+    if (q.norm() < 1e-12) file.fail(node["orientation"], where + ".orientation", "zero quaternion");
+    pose.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  }
+  return pose;
+}
+
+namespace {
+
+double positive(const YamlFile& file, const YAML::Node& node, const std::string& where,
+                const char* key) {
+  const YAML::Node value = file.required(node, where, key);
+  const double v = file.number(value, where + "." + key);
+  if (!(v > 0.0)) file.fail(value, where + "." + key, "must be positive, got " + value.Scalar());
+  return v;
+}
+
+}  // namespace
+
+PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node,
+                            const std::string& where) {
+  PlacedShape out;
+  const std::string type = file.text(file.required(node, where, "shape"), where + ".shape");
+  const bool has_ends = node["from"] || node["to"];
+  if (type == "box") {
+    const YAML::Node size = file.required(node, where, "size");
+    const Eigen::VectorXd s = file.vector(size, where + ".size", 3);
+    if (!(s.minCoeff() > 0.0)) file.fail(size, where + ".size", "box sizes must be positive");
+    out.shape = Shape::box(s[0], s[1], s[2]);
+  } else if (type == "sphere") {
+    out.shape = Shape::sphere(positive(file, node, where, "radius"));
+  } else if (type == "cylinder" || type == "capsule" || type == "cone") {
+    const double radius = positive(file, node, where, "radius");
+    double length = 0.0;
+    if (has_ends && type != "cone") {
+      const Eigen::Vector3d a = file.vector(file.required(node, where, "from"), where + ".from", 3);
+      const Eigen::Vector3d b = file.vector(file.required(node, where, "to"), where + ".to", 3);
+      length = (b - a).norm();
+      if (!(length > 0.0)) file.fail(node, where, "from and to are the same point");
+      out.pose.translation() = 0.5 * (a + b);
+      out.pose.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / length)
+              .toRotationMatrix();
+    } else {
+      length = positive(file, node, where, "length");
+    }
+    out.shape.type = type == "cylinder"  ? Shape::Type::kCylinder
+                     : type == "capsule" ? Shape::Type::kCapsule
+                                         : Shape::Type::kCone;
+    out.shape.radius = radius;
+    out.shape.length = length;
+  } else {
+    file.fail(node["shape"], where + ".shape",
+              "unknown shape type '" + type + "' (known: box, sphere, cylinder, capsule, cone)");
+  }
+  if (!has_ends) out.pose = readPose(file, node, where);
+  return out;
+}
+
+}  // namespace multigoal::collision

@@ -1,0 +1,3 @@
+multigoal_add_library(tasks
+  SOURCES src/task.cpp src/task_writer.cpp src/cubicle_task.cpp src/vine_task.cpp
+  PUBLIC_DEPS multigoal::collision multigoal::goalsets)

@@ -1,0 +1,96 @@
+#pragma once
+/// \file
+/// \brief A task: the robot, its tool, the joint-limit profile, one or more scenes and the
+/// queries (a start configuration and a task goal each). Goal configurations are computed
+/// from the task goal with the analytic IK, never stored.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "multigoal/collision/collision_world.h"
+#include "multigoal/goalsets/goal_set.h"
+
+namespace multigoal::tasks {
+
+using kinematics::Configuration;
+using kinematics::Pose;
+
+/// \brief A goal region kept with a query for reference (the vine cut: TCP at the cut point,
+/// free rotation about the cane); the query's goal poses were sampled from it.
+struct RegionDescription {
+  Pose nominal = Pose::Identity();
+  Eigen::Vector3d free_axis_W = Eigen::Vector3d::UnitZ();
+};
+
+struct Query {
+  std::string id;
+  int scene = 0;  ///< Index into Task::scenes.
+  Configuration start = Configuration::Zero();
+  /// \brief Task poses of the tool centre point, each with the IK branch to use or -1 for all.
+  std::vector<goalsets::GoalPose> goal_poses;
+  bool has_region = false;
+  RegionDescription region;
+  /// \brief Robot body / scene object pairs that may touch in this query (cutter and cane).
+  std::vector<std::pair<std::string, std::string>> allowed_contacts;
+};
+
+struct Task {
+  std::string name;
+  std::string robot;      ///< Robot name or file (data/robots).
+  std::string tool;       ///< Tool name or file (data/tools).
+  std::string profile;    ///< Joint-limit profile name or file (data/profiles).
+  std::string generator;  ///< How the file was made: "cubicle seed 1", "vine seed 1".
+  std::vector<collision::Scene> scenes;
+  std::vector<Query> queries;
+  std::string source;  ///< The file it was loaded from (for messages); empty when generated.
+};
+
+/// \brief The parts of a task that its file names, loaded once.
+struct TaskContext {
+  kinematics::UrModel model;
+  collision::RobotGeometry geometry;  ///< Robot bodies with the tool's.
+  collision::Tool tool;
+  goalsets::JointLimits limits;  ///< The profile within the robot's hardware limits.
+};
+
+/// \brief Loads a task file. Throws DataError with file, line and what is wrong (also for a
+/// query whose scene index is out of range or whose start has a wrong number of joints).
+Task loadTask(const std::string& path);
+
+/// \brief "cubicle" or "vine" (data/tasks/NAME.yaml), or a path.
+Task task(const std::string& name_or_path);
+
+TaskContext loadContext(const Task& task);
+
+/// \brief Throws DataError "FILE: query 'ID': start configuration ..." for the first query whose
+/// start is outside the limits or in collision (naming the bodies in contact).
+void validateStarts(const Task& task, const TaskContext& context);
+
+/// \brief A collision world for query `k`: its scene and allowed contacts.
+collision::CollisionWorld collisionWorld(const Task& task, const TaskContext& context,
+                                         std::size_t k);
+
+/// \brief The query's goal set: ComputeGoalConfigurations over its goal poses.
+goalsets::GoalSet goalSet(const Task& task, const TaskContext& context, std::size_t k);
+
+/// \brief Writes a task file (atomically: temporary file, then rename). Numbers are written in
+/// the shortest form that reads back to the same double, so load(write(t)) == t.
+void writeTask(const Task& task, const std::string& path);
+
+/// \brief The task as YAML text, exactly as writeTask writes it.
+std::string formatTask(const Task& task);
+
+/// \brief Rounds to 1e-9 (positions in metres, angles in radians): generators store numbers
+/// this way so that they read back exactly and print compactly.
+double quantise(double value);
+Configuration quantise(const Configuration& q);
+/// \brief A pose as the loader rebuilds it from quantised position and quaternion.
+Pose quantise(const Pose& pose);
+
+/// \brief The generators of the paper's two tasks; the same seed gives the same file.
+Task generateCubicleTask(std::uint64_t seed, int queries = 100);
+Task generateVineTask(std::uint64_t seed, int cuts = 303);
+
+}  // namespace multigoal::tasks

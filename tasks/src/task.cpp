@@ -1,0 +1,151 @@
+#include "multigoal/tasks/task.h"
+
+#include <cmath>
+
+#include "multigoal/core/data_paths.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/core/yaml_reader.h"
+#include "multigoal/kinematics/pose.h"
+
+namespace multigoal::tasks {
+
+double quantise(double value) {
+  const double q = std::round(value * 1e9) / 1e9;
+  return q == 0.0 ? 0.0 : q;  // no negative zero
+}
+
+Configuration quantise(const Configuration& q) {
+  Configuration out;
+  for (int i = 0; i < kinematics::kNumJoints; ++i) out[i] = quantise(q[i]);
+  return out;
+}
+
+Pose quantise(const Pose& pose) {
+  Eigen::Quaterniond quat(pose.linear());
+  if (quat.w() < 0.0) quat.coeffs() *= -1.0;
+  const Eigen::Vector3d p = pose.translation();
+  return kinematics::poseFromPositionQuaternion(quantise(p.x()), quantise(p.y()), quantise(p.z()),
+                                                quantise(quat.w()), quantise(quat.x()),
+                                                quantise(quat.y()), quantise(quat.z()));
+}
+
+Task loadTask(const std::string& path) {
+  const YamlFile file(path);
+  const YAML::Node& root = file.root();
+  Task t;
+  t.source = path;
+  t.name = file.text(file.required(root, "", "name"), "name");
+  t.robot = file.text(file.required(root, "", "robot"), "robot");
+  t.tool = file.text(file.required(root, "", "tool"), "tool");
+  t.profile = file.text(file.required(root, "", "profile"), "profile");
+  if (root["generator"]) t.generator = file.text(root["generator"], "generator");
+  const YAML::Node scenes = file.required(root, "", "scenes");
+  if (!scenes.IsSequence() || scenes.size() == 0) {
+    file.fail(scenes, "scenes", "expected a non-empty list of scenes");
+  }
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    t.scenes.push_back(collision::readScene(file, scenes[s], "scenes[" + std::to_string(s) + "]."));
+  }
+  const YAML::Node queries = file.required(root, "", "queries");
+  if (!queries.IsSequence()) file.fail(queries, "queries", "expected a list of queries");
+  for (std::size_t k = 0; k < queries.size(); ++k) {
+    const YAML::Node node = queries[k];
+    const std::string at = "queries[" + std::to_string(k) + "]";
+    Query q;
+    q.id = node["id"] ? file.text(node["id"], at + ".id") : std::to_string(k);
+    const std::string named = "query '" + q.id + "'";
+    if (node["scene"]) {
+      const double s = file.number(node["scene"], named + ".scene");
+      if (s != std::floor(s) || s < 0 || s >= static_cast<double>(t.scenes.size())) {
+        file.fail(node["scene"], named + ".scene",
+                  "no scene " + node["scene"].Scalar() + " (the task has " +
+                      std::to_string(t.scenes.size()) + ")");
+      }
+      q.scene = static_cast<int>(s);
+    }
+    q.start = file.vector(file.required(node, named, "start"), named + ".start",
+                          kinematics::kNumJoints, true);
+    const YAML::Node goal = file.required(node, named, "goal");
+    const YAML::Node poses = file.required(goal, named + ".goal", "poses");
+    if (!poses.IsSequence() || poses.size() == 0) {
+      file.fail(poses, named + ".goal.poses", "expected a non-empty list of poses");
+    }
+    for (std::size_t p = 0; p < poses.size(); ++p) {
+      const std::string pat = named + ".goal.poses[" + std::to_string(p) + "]";
+      goalsets::GoalPose gp;
+      file.required(poses[p], pat, "position");
+      file.required(poses[p], pat, "orientation");
+      gp.X_WT = collision::readPose(file, poses[p], pat);
+      if (poses[p]["branch"]) {
+        const double b = file.number(poses[p]["branch"], pat + ".branch");
+        if (b != std::floor(b) || b < 0 || b > 7) {
+          file.fail(poses[p]["branch"], pat + ".branch", "must be an integer in 0..7");
+        }
+        gp.branch = static_cast<int>(b);
+      }
+      q.goal_poses.push_back(gp);
+    }
+    if (goal["region"]) {
+      const YAML::Node region = goal["region"];
+      q.has_region = true;
+      q.region.nominal = collision::readPose(file, region, named + ".goal.region");
+      const Eigen::Vector3d axis =
+          file.vector(file.required(region, named + ".goal.region", "free_axis"),
+                      named + ".goal.region.free_axis", 3);
+      if (axis.norm() < 1e-12) file.fail(region, named + ".goal.region", "zero free_axis");
+      q.region.free_axis_W = axis.normalized();
+    }
+    if (node["allowed_contacts"]) {
+      const YAML::Node list = node["allowed_contacts"];
+      if (!list.IsSequence()) file.fail(list, named + ".allowed_contacts", "expected pairs");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!list[i].IsSequence() || list[i].size() != 2) {
+          file.fail(list[i], named + ".allowed_contacts", "expected a pair [body, object]");
+        }
+        const std::string object = file.text(list[i][1], named + ".allowed_contacts");
+        if (t.scenes[static_cast<std::size_t>(q.scene)].find(object) < 0) {
+          file.fail(list[i], named + ".allowed_contacts", "no scene object '" + object + "'");
+        }
+        q.allowed_contacts.emplace_back(file.text(list[i][0], named + ".allowed_contacts"), object);
+      }
+    }
+    t.queries.push_back(q);
+  }
+  return t;
+}
+
+Task task(const std::string& name_or_path) {
+  return loadTask(resolveDataFile("tasks", name_or_path));
+}
+
+TaskContext loadContext(const Task& t) {
+  TaskContext c{kinematics::urModel(t.robot), {}, collision::tool(t.tool), {}};
+  c.geometry = collision::withTool(collision::robotGeometry(c.model.name), c.tool);
+  c.limits = goalsets::intersect(goalsets::jointLimitProfile(t.profile), c.model);
+  return c;
+}
+
+collision::CollisionWorld collisionWorld(const Task& t, const TaskContext& c, std::size_t k) {
+  const Query& q = t.queries.at(k);
+  collision::CollisionWorld world(c.model, c.geometry,
+                                  t.scenes.at(static_cast<std::size_t>(q.scene)), c.limits);
+  world.setAllowedContacts(q.allowed_contacts);
+  return world;
+}
+
+void validateStarts(const Task& t, const TaskContext& c) {
+  for (std::size_t k = 0; k < t.queries.size(); ++k) {
+    const auto report = collisionWorld(t, c, k).check(t.queries[k].start);
+    if (!report.valid) {
+      throw DataError((t.source.empty() ? t.name : t.source) + ": query '" + t.queries[k].id +
+                      "': start configuration is invalid: " + report.describe());
+    }
+  }
+}
+
+goalsets::GoalSet goalSet(const Task& t, const TaskContext& c, std::size_t k) {
+  return goalsets::computeGoalConfigurations(c.model, c.limits, t.queries.at(k).goal_poses,
+                                             c.tool.X_FT);
+}
+
+}  // namespace multigoal::tasks

@@ -1,0 +1,230 @@
+#include "multigoal/collision/collision_world.h"
+
+#include <gtest/gtest.h>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/core/random.h"
+#include "multigoal/core/yaml_reader.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+
+namespace multigoal::collision {
+namespace {
+
+using kinematics::Configuration;
+
+Configuration config(double a, double b, double c, double d, double e, double f) {
+  Configuration q;
+  q << a, b, c, d, e, f;
+  return q;
+}
+
+// A robot whose only body is a capsule on the flange: radius 0.05, axis along the flange's z
+// from 0 to 0.1. Boxes are placed against it along the flange's x axis.
+class CapsuleAgainstBox : public ::testing::Test {
+ protected:
+  CapsuleAgainstBox()
+      : model_(kinematics::urModel("ur5")), q_(config(0.3, -1.2, 1.4, -0.5, 1.1, 0.2)) {
+    Body body;
+    body.name = "probe";
+    body.link = 6;
+    body.shape = Shape::capsule(0.05, 0.1);
+    body.X_LS.translation() << 0, 0, 0.05;
+    geometry_.robot = "probe";
+    geometry_.bodies.push_back(body);
+  }
+
+  // A 0.2 m box whose face is `gap` metres from the capsule's surface, beside its middle.
+  CollisionWorld worldWithGap(double gap) const {
+    const Pose X_WF = kinematics::flangePose(model_, q_);
+    SceneObject box;
+    box.id = "box";
+    box.shape = Shape::box(0.2, 0.2, 0.2);
+    box.X_WS = X_WF;
+    box.X_WS.translation() = X_WF * Eigen::Vector3d(0.05 + gap + 0.1, 0, 0.05);
+    Scene scene;
+    scene.objects.push_back(box);
+    return CollisionWorld(model_, geometry_, scene, goalsets::jointLimitProfile("full"));
+  }
+
+  kinematics::UrModel model_;
+  Configuration q_;
+  RobotGeometry geometry_;
+};
+
+TEST_F(CapsuleAgainstBox, NamedCases) {
+  struct Case {
+    const char* name;
+    double gap;
+    bool valid;
+    double distance;  // expected signed distance
+  };
+  const Case cases[] = {
+      {"clear by 1 cm", 0.01, true, 0.01},
+      {"just clear (0.5 mm)", 0.0005, true, 0.0005},
+      {"just touching (0.5 mm overlap)", -0.0005, false, -0.0005},
+      {"deep (2 cm overlap)", -0.02, false, -0.02},
+  };
+  for (const auto& c : cases) {
+    const CollisionWorld world = worldWithGap(c.gap);
+    const ValidityReport report = world.check(q_);
+    EXPECT_EQ(report.valid, c.valid) << c.name << ": " << report.describe();
+    const auto distances = world.bodyDistances(q_);
+    ASSERT_EQ(distances.size(), 1u);
+    EXPECT_NEAR(distances[0].distance, c.distance, 1e-4) << c.name;  // GJK/EPA tolerance
+    // The normal points from the box towards the capsule: along -x of the flange.
+    const Eigen::Vector3d away = -kinematics::flangePose(model_, q_).linear().col(0);
+    EXPECT_GT(distances[0].normal_W.dot(away), 0.99) << c.name;
+    if (!c.valid) {
+      ASSERT_EQ(report.contacts.size(), 1u);
+      EXPECT_EQ(report.contacts[0].body, "probe");
+      EXPECT_EQ(report.contacts[0].other, "box");
+    }
+  }
+}
+
+TEST_F(CapsuleAgainstBox, InsideTheBoxAndAllowedContacts) {
+  const Pose X_WF = kinematics::flangePose(model_, q_);
+  SceneObject box;
+  box.id = "crate";
+  box.shape = Shape::box(0.5, 0.5, 0.5);
+  box.X_WS = X_WF;  // the capsule sits wholly inside
+  Scene scene;
+  scene.objects.push_back(box);
+  CollisionWorld world(model_, geometry_, scene, goalsets::jointLimitProfile("full"));
+  EXPECT_FALSE(world.isValid(q_));
+  const auto d = world.bodyDistances(q_);
+  EXPECT_LT(d[0].distance, -0.1) << "penetration depth of a body 0.2 m inside";
+  world.setAllowedContacts({{"probe", "crate"}});
+  EXPECT_TRUE(world.isValid(q_));
+  EXPECT_THROW(world.setAllowedContacts({{"probe", "nothing"}}), InvalidArgument);
+}
+
+TEST(SelfCollision, Ur5ElbowAtPlusMinusPiForAnyOtherJoints) {
+  const auto ur5 = kinematics::urModel("ur5");
+  const CollisionWorld world(ur5, robotGeometry("ur5"), Scene{},
+                             goalsets::jointLimitProfile("full"));
+  Random rng(77);
+  for (int trial = 0; trial < 1000; ++trial) {
+    Configuration q;
+    for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-2 * M_PI, 2 * M_PI);
+    q[2] = trial % 2 == 0 ? M_PI : -M_PI;
+    const ValidityReport report = world.check(q);
+    ASSERT_FALSE(report.valid) << "elbow at +-pi must self-collide: " << q.transpose();
+    ASSERT_FALSE(report.contacts.empty());
+    EXPECT_TRUE(report.contacts[0].self);
+  }
+  // And the usual poses are free.
+  EXPECT_TRUE(world.isValid(Configuration::Zero()));
+  EXPECT_TRUE(world.isValid(config(0, -1.5708, 1.5708, -1.5708, -1.5708, 0)));
+}
+
+TEST(JointLimits, OutsideTheProfileIsInvalid) {
+  const auto ur5 = kinematics::urModel("ur5");
+  const CollisionWorld world(ur5, robotGeometry("ur5"), Scene{},
+                             goalsets::jointLimitProfile("vine"));
+  const ValidityReport report = world.check(config(0, 0.5, 1.0, -1.5, -1.5, 0));
+  EXPECT_FALSE(report.valid);
+  EXPECT_EQ(report.joint_outside_limits, 1);
+  EXPECT_EQ(report.describe(), "joint 2 outside limits");
+}
+
+// The cubicle task's shelf, read from the committed task file.
+Scene shelfScene() {
+  const YamlFile file(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tasks/cubicle.yaml");
+  return readScene(file, file.root()["scenes"][0], "scenes[0].");
+}
+
+class CubicleWorld : public ::testing::Test {
+ protected:
+  CubicleWorld()
+      : world_(kinematics::urModel("ur5"), withTool(robotGeometry("ur5"), tool("gripper")),
+               shelfScene(), goalsets::jointLimitProfile("cubicle")) {}
+
+  Configuration randomValid(Random& rng) const {
+    while (true) {
+      Configuration q;
+      for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-M_PI, M_PI);
+      if (world_.isValid(q)) return q;
+    }
+  }
+
+  CollisionWorld world_;
+};
+
+TEST_F(CubicleWorld, DistanceGradientsAgreeWithFiniteDifferences) {
+  Random rng(3);
+  const double h = 1e-4;
+  int compared = 0;
+  int close = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Configuration q = randomValid(rng);
+    const auto distances = world_.bodyDistances(q);
+    for (const auto& d : distances) {
+      if (d.object < 0 || d.distance > 0.3) continue;
+      for (int j = 0; j < 6; ++j) {
+        Configuration qp = q, qm = q;
+        qp[j] += h;
+        qm[j] -= h;
+        const double numeric =
+            (world_.bodyDistances(qp)[static_cast<std::size_t>(d.body)].distance -
+             world_.bodyDistances(qm)[static_cast<std::size_t>(d.body)].distance) /
+            (2 * h);
+        // FCL's GJK/EPA answers to about 1e-6 m, which central differences with a 1e-4 rad
+        // step turn into up to ~1e-2 of noise; nearly all agree far better than that.
+        EXPECT_NEAR(d.gradient[j], numeric, 5e-3) << "body " << d.body << " joint " << j;
+        close += std::abs(d.gradient[j] - numeric) < 1e-3 ? 1 : 0;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_GE(close, compared * 95 / 100) << close << " of " << compared << " within 1e-3";
+}
+
+TEST_F(CubicleWorld, MotionChecksStepAtMostTheResolution) {
+  Random rng(8);
+  const auto& geometry = world_.geometry();
+  for (int trial = 0; trial < 50; ++trial) {
+    const Configuration a = randomValid(rng), b = randomValid(rng);
+    const int steps = world_.motionSteps(a, b);
+    Configuration previous = a;
+    double worst = 0.0;
+    for (int k = 1; k <= steps; ++k) {
+      const Configuration q = a + (b - a) * (static_cast<double>(k) / steps);
+      const auto fa = kinematics::forwardKinematics(world_.model(), previous);
+      const auto fb = kinematics::forwardKinematics(world_.model(), q);
+      for (const auto& body : geometry.bodies) {
+        // The body's farthest points: its centre pushed out by its bounding radius.
+        for (const Eigen::Vector3d& offset :
+             {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1),
+              Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, -1)}) {
+          const Eigen::Vector3d local = body.X_LS * (body.shape.boundingRadius() * offset);
+          const auto link = static_cast<std::size_t>(body.link);
+          worst = std::max(worst, (fb[link] * local - fa[link] * local).norm());
+        }
+      }
+      previous = q;
+    }
+    EXPECT_LE(worst, world_.motionResolution() + 1e-12);
+  }
+}
+
+TEST_F(CubicleWorld, MotionThroughTheShelfIsInvalid) {
+  Random rng(21);
+  int found = 0;
+  for (int trial = 0; trial < 200 && found < 5; ++trial) {
+    const Configuration a = randomValid(rng), b = randomValid(rng);
+    if (world_.isValid(0.5 * (a + b))) continue;
+    EXPECT_FALSE(world_.isMotionValid(a, b));
+    ++found;
+  }
+  EXPECT_EQ(found, 5);
+  // A tiny motion from a valid configuration stays valid.
+  const Configuration a = randomValid(rng);
+  Configuration b = a;
+  b[5] += 1e-3;
+  EXPECT_TRUE(world_.isMotionValid(a, b));
+}
+
+}  // namespace
+}  // namespace multigoal::collision

@@ -1,0 +1,139 @@
+#include "multigoal/tasks/task.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/goalsets/goal_region.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/kinematics/pose.h"
+
+namespace multigoal::tasks {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kData = MULTIGOAL_TEST_DATA_DIR;
+
+TEST(CubicleTask, LoadsWithValidStartsAndGoalsThatReachTheirPoses) {
+  const Task t = task("cubicle");
+  ASSERT_EQ(t.queries.size(), 100u);
+  ASSERT_EQ(t.scenes.size(), 1u);
+  const TaskContext c = loadContext(t);
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < t.queries.size(); ++k) {
+    const auto world = collisionWorld(t, c, k);
+    EXPECT_TRUE(world.isValid(t.queries[k].start)) << t.queries[k].id;
+    const auto goals = goalSet(t, c, k);
+    EXPECT_EQ(goals.size(), 256u) << "8 IK solutions x 32 equivalents, " << t.queries[k].id;
+    total += goals.size();
+    for (const auto& g : goals) {
+      const Pose tcp = kinematics::flangePose(c.model, g.q) * c.tool.X_FT;
+      ASSERT_LT(kinematics::translationError(tcp, t.queries[k].goal_poses[0].X_WT), 1e-9);
+      ASSERT_LT(kinematics::rotationError(tcp, t.queries[k].goal_poses[0].X_WT), 1e-9);
+    }
+  }
+  EXPECT_EQ(total, 25600u);
+}
+
+TEST(VineTask, LoadsWith303CutsOf80GoalsEachInsideTheirRegions) {
+  const Task t = task("vine");
+  ASSERT_EQ(t.queries.size(), 303u);
+  const TaskContext c = loadContext(t);
+  for (std::size_t k = 0; k < t.queries.size(); ++k) {
+    const Query& q = t.queries[k];
+    const auto world = collisionWorld(t, c, k);
+    EXPECT_TRUE(world.isValid(q.start)) << q.id;
+    ASSERT_EQ(q.goal_poses.size(), 5u);
+    ASSERT_TRUE(q.has_region);
+    goalsets::GoalRegion region;
+    region.nominal = q.region.nominal;
+    region.free_axis_W = q.region.free_axis_W;
+    for (const auto& gp : q.goal_poses) EXPECT_TRUE(region.contains(gp.X_WT, 1e-7)) << q.id;
+    const auto goals = goalSet(t, c, k);
+    EXPECT_EQ(goals.size(), 80u) << "5 arm poses x 16 equivalents, " << q.id;
+    for (const auto& g : goals) {
+      // The cutter touches only the cane it cuts: every goal configuration is valid.
+      EXPECT_TRUE(world.isValid(g.q)) << q.id;
+      const Pose tcp = kinematics::flangePose(c.model, g.q) * c.tool.X_FT;
+      const Pose& target = q.goal_poses[static_cast<std::size_t>(g.pose_index)].X_WT;
+      ASSERT_LT(kinematics::translationError(tcp, target), 1e-9);
+      ASSERT_LT(kinematics::rotationError(tcp, target), 1e-9);
+    }
+    // Each start after a vine's first is the previous cut's goal configuration.
+    if (k > 0 && t.queries[k - 1].scene == q.scene) {
+      const auto previous = goalSet(t, c, k - 1);
+      double nearest = 1e9;
+      for (const auto& g : previous) nearest = std::min(nearest, (g.q - q.start).norm());
+      EXPECT_LT(nearest, 1e-8) << q.id;
+    }
+  }
+}
+
+TEST(TaskGenerators, RegenerateTheCommittedFilesBitIdentically) {
+  EXPECT_EQ(formatTask(generateCubicleTask(1)), slurp(kData + "/tasks/cubicle.yaml"));
+  EXPECT_EQ(formatTask(generateVineTask(1)), slurp(kData + "/tasks/vine.yaml"));
+  EXPECT_NE(formatTask(generateCubicleTask(2)), formatTask(generateCubicleTask(1)));
+}
+
+TEST(TaskFiles, WriteThenLoadGivesTheSameTask) {
+  const Task t = generateCubicleTask(5, 10);
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_task_" + std::to_string(::getpid()) + ".yaml");
+  writeTask(t, path.string());
+  const Task back = loadTask(path.string());
+  EXPECT_EQ(formatTask(back), formatTask(t));
+  ASSERT_EQ(back.queries.size(), 10u);
+  EXPECT_EQ(back.queries[3].start, t.queries[3].start);
+  EXPECT_TRUE(back.queries[3].goal_poses[0].X_WT.isApprox(t.queries[3].goal_poses[0].X_WT, 0.0));
+}
+
+TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
+  const std::string good = slurp(kData + "/tasks/cubicle.yaml");
+  struct Case {
+    const char* name;
+    std::string from, to;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"scene", "    scene: 0\n    start: [0.959131875", "    scene: 4\n    start: [0.959131875",
+       "query '0:I->B'.scene: no scene 4 (the task has 1)"},
+      {"start",
+       "start: [0.959131875, -2.219173262, -2.101649917, 1.179230525, 0.611664452, 1.570796327]",
+       "start: [0.959131875, -2.219173262]", "query '0:I->B'.start: expected 6 numbers, got 2"},
+      {"nan", "start: [0.959131875,", "start: [nan,",
+       "query '0:I->B'.start[0]: expected a finite angle, got 'nan'"},
+      {"radius", "size: [0.37, 0.83, 0.02], position: [0.585, 0, -0.2]",
+       "size: [0.37, -0.83, 0.02], position: [0.585, 0, -0.2]",
+       "scenes[0].object 'shelf_board_0'.size: box sizes must be positive"},
+  };
+  for (const auto& c : cases) {
+    std::string text = good;
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.name;
+    text.replace(at, c.from.size(), c.to);
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("multigoal_bad_task_" + std::to_string(::getpid()) + c.name + ".yaml");
+    std::ofstream(path) << text;
+    try {
+      loadTask(path.string());
+      ADD_FAILURE() << c.name << ": no error";
+    } catch (const DataError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
+      EXPECT_NE(message.find(c.message), std::string::npos) << c.name << ": " << message;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace multigoal::tasks
