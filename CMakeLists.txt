@@ -58,6 +58,7 @@ add_subdirectory(kinematics)
 add_subdirectory(goalsets)
 add_subdirectory(collision)
 add_subdirectory(tasks)
+add_subdirectory(trajectory)
 add_subdirectory(cli)
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/multigoal)

@@ -6,3 +6,7 @@ target_link_libraries(bench_kinematics PRIVATE multigoal::goalsets benchmark::be
 add_executable(bench_collision bench_collision.cpp)
 target_link_libraries(bench_collision PRIVATE multigoal::tasks benchmark::benchmark
                       multigoal_warnings)
+
+add_executable(bench_trajectory bench_trajectory.cpp)
+target_link_libraries(bench_trajectory PRIVATE multigoal::trajectory benchmark::benchmark
+                      multigoal_warnings)

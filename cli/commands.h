@@ -16,5 +16,6 @@ Command addGoalsCommand(CLI::App& app);
 Command addTaskCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
+Command addTimeCommand(CLI::App& app);
 
 }  // namespace multigoal::cli

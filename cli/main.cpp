@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   commands["task"] = addTaskCommand(app);
   commands["check"] = addCheckCommand(app);
   commands["generate-task"] = addGenerateCommand(app);
+  commands["time"] = addTimeCommand(app);
 
   std::string name = "multigoal";
   try {

@@ -208,6 +208,58 @@ TEST(CliGenerateTask, WritesTheCommittedFileAndNothingOnFailure) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+std::string writeFile(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_cli_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+TEST(CliTime, BothParameterisationsAndTheSampledTrajectory) {
+  // A single-joint move of 6.2 rad (never wrapped) at the UR5's pi rad/s and 1.4 rad/s^2:
+  // a triangle of 2 sqrt(6.2 / 1.4) = 4.208834 s for both parameterisations.
+  const std::string path =
+      writeFile("path.csv", "q1,q2,q3,q4,q5,q6\n-3.1,0,0,0,0,0\n3.1,0,0,0,0,0\n");
+  const std::string out = writeFile("traj.csv", "");
+  const Result r = run("time --path " + path + " --rate 50 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("time_optimal_s: 4.208834\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stop_at_waypoints_s: 4.208834\n"), std::string::npos) << r.out;
+  const auto rows = lines(slurp(out));
+  EXPECT_EQ(rows.size(), 1u + 211u + 1u) << "header, 0..4.2 s at 50 Hz, and the end";
+  EXPECT_EQ(rows[0].substr(0, 12), "t,q1,q2,q3,q");
+  // Halving the acceleration limit: 2 sqrt(6.2 / 0.7) s.
+  const Result half = run("time --path " + path + " --acceleration-scale 0.5");
+  EXPECT_NE(half.out.find("time_optimal_s: 5.952190\n"), std::string::npos) << half.out;
+}
+
+TEST(CliTime, BadPathFiles) {
+  struct Case {
+    const char* name;
+    const char* content;
+    const char* message;  // after the path
+  };
+  const Case cases[] = {
+      {"cols.csv", "1,2,3\n", ":1: expected 6 columns, got 3"},
+      {"nan.csv", "1,2,3,4,5,nan\n1,2,3,4,5,6\n", ":1: column 6: 'nan' is not a finite number"},
+      {"one.csv", "q1,q2,q3,q4,q5,q6\n1,2,3,4,5,6\n",
+       ": a path needs at least two waypoints, got 1"},
+      {"same.csv", "1,2,3,4,5,6\n1,2,3,4,5,6\n", ": every waypoint is the same; nothing to time"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = writeFile(c.name, c.content);
+    const Result r = run("time --path " + path);
+    EXPECT_NE(r.code, 0) << c.name;
+    EXPECT_EQ(r.err, "multigoal time: error: " + path + c.message + "\n") << c.name;
+    EXPECT_EQ(r.out, "");
+  }
+  const std::string ok = writeFile("ok.csv", "0,0,0,0,0,0\n1,0,0,0,0,0\n");
+  EXPECT_EQ(run("time --path " + ok + " --rate -5").err,
+            "multigoal time: error: --rate: '-5' is not a positive number\n");
+  EXPECT_EQ(run("time --path " + ok + " --out x.csv").err,
+            "multigoal time: error: --out needs --rate\n");
+}
+
 TEST(CliBadRobotFile, NamesTheFileAndLine) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("multigoal_cli_robot_" + std::to_string(::getpid()) + ".yaml");

@@ -1,0 +1,85 @@
+#include <iomanip>
+#include <memory>
+#include <ostream>
+
+#include "arguments.h"
+#include "commands.h"
+#include "multigoal/core/number_parsing.h"
+#include "multigoal/kinematics/ur_model.h"
+#include "multigoal/trajectory/path_csv.h"
+#include "multigoal/trajectory/time_optimal.h"
+
+namespace multigoal::cli {
+namespace {
+
+double positiveNumber(const std::string& text, const std::string& option) {
+  const auto v = parseDouble(text);
+  if (!v || !std::isfinite(*v) || !(*v > 0.0)) {
+    throw UsageError(option + ": '" + text + "' is not a positive number");
+  }
+  return *v;
+}
+
+}  // namespace
+
+Command addTimeCommand(CLI::App& app) {
+  struct Options {
+    std::string path;
+    std::string robot = "ur5";
+    std::string velocity_scale = "1";
+    std::string acceleration_scale = "1";
+    std::string deviation = "0.1";
+    std::string rate;
+    std::string out;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "time", "Execution time of a joint-space path: time-optimal and stop-at-every-waypoint");
+  cmd->add_option("--path", opt->path, "Path CSV: one waypoint per row, q1..q6")->required();
+  cmd->add_option("--robot", opt->robot, "Robot whose joint limits to use")->capture_default_str();
+  cmd->add_option("--velocity-scale", opt->velocity_scale, "Scale of the velocity limits")
+      ->capture_default_str();
+  cmd->add_option("--acceleration-scale", opt->acceleration_scale,
+                  "Scale of the acceleration limits")
+      ->capture_default_str();
+  cmd->add_option("--deviation", opt->deviation, "Largest blend deviation at a waypoint (rad)")
+      ->capture_default_str();
+  cmd->add_option("--rate", opt->rate, "Sample the trajectory at this rate (Hz)");
+  cmd->add_option("--out", opt->out, "Write the sampled trajectory CSV here (needs --rate)");
+  return [opt](std::ostream& out) {
+    const double vs = positiveNumber(opt->velocity_scale, "--velocity-scale");
+    const double as = positiveNumber(opt->acceleration_scale, "--acceleration-scale");
+    trajectory::TimeOptimalOptions options;
+    options.max_deviation = positiveNumber(opt->deviation, "--deviation");
+    double rate = 0.0;
+    if (!opt->rate.empty()) rate = positiveNumber(opt->rate, "--rate");
+    if (!opt->out.empty() && opt->rate.empty()) throw UsageError("--out needs --rate");
+    const kinematics::UrModel model = kinematics::urModel(opt->robot);
+    const trajectory::Waypoints path = trajectory::readPathCsv(opt->path, kinematics::kNumJoints);
+    const trajectory::Waypoints distinct = trajectory::removeRepeatedWaypoints(path);
+    if (distinct.size() < 2) {
+      throw UsageError(opt->path + ": every waypoint is the same; nothing to time");
+    }
+    const Eigen::VectorXd v = model.max_velocity * vs;
+    const Eigen::VectorXd a = model.max_acceleration * as;
+    const trajectory::TimeOptimalTrajectory traj(distinct, v, a, options);
+    out << std::setprecision(6) << std::fixed;
+    out << "waypoints: " << path.size() << " (" << path.size() - distinct.size()
+        << " repeated dropped)\n";
+    out << "path_length_rad: " << trajectory::pathLength(distinct) << '\n';
+    out << "time_optimal_s: " << traj.duration() << '\n';
+    out << "stop_at_waypoints_s: " << trajectory::stopAtWaypointsDuration(distinct, v, a) << '\n';
+    if (rate > 0.0) {
+      const auto samples = traj.sampleAtRate(rate);
+      if (!opt->out.empty()) {
+        trajectory::writeTrajectoryCsv(samples, opt->out);
+        out << "wrote " << samples.size() << " samples to " << opt->out << '\n';
+      } else {
+        out << "samples: " << samples.size() << '\n';
+      }
+    }
+    return static_cast<int>(kExitOk);
+  };
+}
+
+}  // namespace multigoal::cli

@@ -1,0 +1,3 @@
+multigoal_add_library(trajectory
+  SOURCES src/path.cpp src/blended_path.cpp src/time_optimal.cpp src/path_csv.cpp
+  PUBLIC_DEPS multigoal::core Eigen3::Eigen)

@@ -1,0 +1,99 @@
+#include "multigoal/trajectory/path_csv.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "multigoal/core/atomic_file.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
+
+namespace multigoal::trajectory {
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string cell; std::getline(s, cell, ',');) {
+    const auto first = cell.find_first_not_of(" \t\r");
+    const auto last = cell.find_last_not_of(" \t\r");
+    cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+  }
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+std::string number(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0);
+  return std::string(buffer, r.ptr);
+}
+
+}  // namespace
+
+Waypoints readPathCsv(const std::string& file, int joints) {
+  std::ifstream in(file);
+  if (!in) throw DataError(file + ": cannot open file");
+  Waypoints path;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto cells = splitCsv(line);
+    const std::string where = file + ":" + std::to_string(line_number) + ": ";
+    if (path.empty() && !cells.empty() && !cells[0].empty() && cells[0][0] == 'q') continue;
+    if (static_cast<int>(cells.size()) != joints) {
+      throw DataError(where + "expected " + std::to_string(joints) + " columns, got " +
+                      std::to_string(cells.size()));
+    }
+    Eigen::VectorXd q(joints);
+    for (int j = 0; j < joints; ++j) {
+      const auto v = parseDouble(cells[static_cast<std::size_t>(j)]);
+      if (!v || !std::isfinite(*v)) {
+        throw DataError(where + "column " + std::to_string(j + 1) + ": '" +
+                        cells[static_cast<std::size_t>(j)] + "' is not a finite number");
+      }
+      q[j] = *v;
+    }
+    path.push_back(q);
+  }
+  if (path.size() < 2) {
+    throw DataError(file + ": a path needs at least two waypoints, got " +
+                    std::to_string(path.size()));
+  }
+  return path;
+}
+
+void writePathCsv(const Waypoints& path, const std::string& file) {
+  AtomicFile out(file);
+  const Eigen::Index n = path.empty() ? 0 : path.front().size();
+  for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? ",q" : "q") << j + 1;
+  out.stream() << '\n';
+  for (const auto& q : path) {
+    for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? "," : "") << number(q[j]);
+    out.stream() << '\n';
+  }
+  out.commit();
+}
+
+void writeTrajectoryCsv(const std::vector<TrajectorySample>& samples, const std::string& file) {
+  AtomicFile out(file);
+  const Eigen::Index n = samples.empty() ? 0 : samples.front().q.size();
+  out.stream() << 't';
+  for (const char* prefix : {"q", "qd", "qdd"}) {
+    for (Eigen::Index j = 0; j < n; ++j) out.stream() << ',' << prefix << j + 1;
+  }
+  out.stream() << '\n';
+  for (const auto& s : samples) {
+    out.stream() << number(s.t);
+    for (const Eigen::VectorXd* v : {&s.q, &s.qd, &s.qdd}) {
+      for (Eigen::Index j = 0; j < n; ++j) out.stream() << ',' << number((*v)[j]);
+    }
+    out.stream() << '\n';
+  }
+  out.commit();
+}
+
+}  // namespace multigoal::trajectory

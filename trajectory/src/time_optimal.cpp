@@ -1,0 +1,264 @@
+#include "multigoal/trajectory/time_optimal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "multigoal/core/errors.h"
+
+namespace multigoal::trajectory {
+namespace {
+
+constexpr double kHuge = 1e12;        // stands in for "no bound" on path acceleration
+constexpr double kTangentEps = 1e-9;  // joints barely moving along the path bound nothing
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
+                                             const Eigen::VectorXd& max_velocity,
+                                             const Eigen::VectorXd& max_acceleration,
+                                             const TimeOptimalOptions& options)
+    : path_(waypoints, options.max_deviation),
+      max_velocity_(max_velocity),
+      max_acceleration_(max_acceleration) {
+  const Eigen::Index m = path_.joints();
+  if (max_velocity.size() != m || max_acceleration.size() != m) {
+    throw InvalidArgument("limits have " + std::to_string(max_velocity.size()) + " and " +
+                          std::to_string(max_acceleration.size()) + " entries for a path of " +
+                          std::to_string(m) + " joints");
+  }
+  if (!max_velocity.allFinite() || !max_acceleration.allFinite() ||
+      !(max_velocity.minCoeff() > 0.0) || !(max_acceleration.minCoeff() > 0.0)) {
+    throw InvalidArgument("velocity and acceleration limits must be positive and finite");
+  }
+  if (!(options.path_step > 0.0)) throw InvalidArgument("path_step must be positive");
+
+  // The grid. A straight piece is one cell: its bounds are constant, so its fastest profile
+  // (accelerate, cruise, decelerate) is known in closed form. A blend of radius R is cut into
+  // cells no longer than min(path_step, R / 100), so q' and q'' turn by at most 0.01 rad in
+  // a cell.
+  //
+  // Per cell, admissible path accelerations at x = sdot^2 (x at the cell's start) are
+  // lo(x) <= u <= hi(x), lo = max_c (-A_c - B_c x), hi = min_c (A_c - B_c x). Each joint j
+  // gives three constraints: -a_j <= q'_j u + q''_j x <= a_j at the cell's start, and the
+  // same at its middle and end, where x is x + ds u and x + 2 ds u, i.e. with q'_j + ds q''_j
+  // and q'_j + 2 ds q''_j in place of q'_j. Straight cells have B = 0.
+  struct GridCell {
+    double s0, ds;
+    bool straight;
+    double cap;  // velocity and acceleration limit curves, the lower of both ends
+  };
+  std::vector<GridCell> grid;
+  std::vector<double> A, B;
+  const auto width = static_cast<std::size_t>(3 * m);
+  const auto bounds = path_.pieceBoundaries();
+  const auto radii = path_.pieceRadii();
+  Eigen::VectorXd d1(m), d2(m), d1r(m), d2r(m), d1m(m), d2m(m);
+  for (std::size_t p = 0; p + 1 < bounds.size(); ++p) {
+    const double len = bounds[p + 1] - bounds[p];
+    const bool straight = radii[p] == 0.0;
+    const int count =
+        straight ? 1
+                 : static_cast<int>(std::ceil(len / std::min(options.path_step, 0.01 * radii[p])));
+    const double inset = 1e-9 * len;  // evaluate inside the piece at its two ends
+    path_.derivatives(bounds[p] + inset, d1, d2);
+    double cap_start = capFrom(d1, d2, !straight);
+    for (int c = 0; c < count; ++c) {
+      const double s0 = bounds[p] + len * c / count;
+      const double s1 = c + 1 == count ? bounds[p + 1] : bounds[p] + len * (c + 1) / count;
+      const double ds = s1 - s0;
+      path_.derivatives(c + 1 == count ? s1 - inset : s1, d1r, d2r);
+      if (!straight) path_.derivatives(0.5 * (s0 + s1), d1m, d2m);
+      const double cap_end = capFrom(d1r, d2r, !straight);
+      grid.push_back({s0, ds, straight, std::min(cap_start, cap_end)});
+      A.resize(A.size() + width, kInf);
+      B.resize(B.size() + width, 0.0);
+      const std::size_t base = A.size() - width;
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const int ends = straight ? 1 : 3;
+        const double tangents[3] = {d1[j], straight ? 0.0 : d1m[j] + ds * d2m[j],
+                                    straight ? 0.0 : d1r[j] + 2.0 * ds * d2r[j]};
+        const double curvatures[3] = {d2[j], straight ? 0.0 : d2m[j], straight ? 0.0 : d2r[j]};
+        for (int e = 0; e < ends; ++e) {
+          if (std::abs(tangents[e]) <= kTangentEps) continue;
+          const std::size_t k = base + static_cast<std::size_t>(3 * j + e);
+          A[k] = max_acceleration_[j] / std::abs(tangents[e]);
+          B[k] = straight ? 0.0 : curvatures[e] / tangents[e];
+        }
+      }
+      d1.swap(d1r);
+      d2.swap(d2r);
+      cap_start = cap_end;
+    }
+  }
+  const std::size_t n = grid.size();
+  auto hi = [&](std::size_t k, double x) {
+    double v = kHuge;
+    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::min(v, A[c] - B[c] * x);
+    return v;
+  };
+  auto lo = [&](std::size_t k, double x) {
+    double v = -kHuge;
+    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::max(v, -A[c] - B[c] * x);
+    return v;
+  };
+
+  // Backward from rest at the end: x_max[k], the highest x at the start of cell k from which
+  // the rest of the path can still be followed within the limits. With u = lo_k(x), the
+  // condition x + 2 ds lo_k(x) <= x_max[k + 1] is one linear bound on x per constraint.
+  std::vector<double> x_max(n + 1, 0.0);
+  for (std::size_t k = n; k-- > 0;) {
+    const GridCell& g = grid[k];
+    double bound = g.cap * g.cap;
+    if (k > 0) bound = std::min(bound, grid[k - 1].cap * grid[k - 1].cap);
+    for (std::size_t c = k * width; c < (k + 1) * width; ++c) {
+      if (!std::isfinite(A[c])) continue;
+      const double slope = 1.0 - 2.0 * g.ds * B[c];
+      if (slope > 0.0) bound = std::min(bound, (x_max[k + 1] + 2.0 * g.ds * A[c]) / slope);
+    }
+    x_max[k] = std::max(0.0, bound);
+  }
+
+  // Forward from rest at the largest admissible acceleration below the backward curve.
+  cells_.reserve(n);
+  double x = 0.0;
+  double t = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const GridCell& g = grid[k];
+    Cell c{};
+    c.s0 = g.s0;
+    c.ds = g.ds;
+    c.t0 = t;
+    c.v0 = std::sqrt(x);
+    if (g.straight) {
+      // Accelerate at A, cruise at the cap, decelerate at A to the highest admissible end.
+      const double a = std::min(hi(k, 0.0), kHuge);
+      const double x_end = std::min({x_max[k + 1], x + 2.0 * a * g.ds, g.cap * g.cap});
+      c.v1 = std::sqrt(x_end);
+      c.accel = c.decel = a;
+      const double peak2 = std::min(g.cap * g.cap, 0.5 * (x + x_end) + a * g.ds);
+      c.peak = std::sqrt(std::max({peak2, x, x_end}));
+      c.t_accel = (c.peak - c.v0) / a;
+      c.t_decel = (c.peak - c.v1) / a;
+      const double cruise =
+          g.ds - (c.peak * c.peak - x) / (2 * a) - (c.peak * c.peak - x_end) / (2 * a);
+      c.t_cruise = c.peak > 0.0 ? std::max(0.0, cruise) / c.peak : 0.0;
+      x = x_end;
+    } else {
+      double u = std::min(hi(k, x), (x_max[k + 1] - x) / (2.0 * g.ds));
+      u = std::max(u, lo(k, x));  // below lo only by rounding
+      const double x_end = std::min(std::max(0.0, x + 2.0 * g.ds * u), x_max[k + 1]);
+      u = (x_end - x) / (2.0 * g.ds);
+      c.v1 = std::sqrt(x_end);
+      const double duration = 2.0 * g.ds / std::max(c.v0 + c.v1, 1e-300);
+      if (u >= 0.0) {
+        c.accel = u;
+        c.decel = 0.0;
+        c.peak = c.v1;
+        c.t_accel = duration;
+      } else {
+        c.accel = 0.0;
+        c.decel = -u;
+        c.peak = c.v0;
+        c.t_decel = duration;
+      }
+      x = x_end;
+    }
+    t += c.t_accel + c.t_cruise + c.t_decel;
+    cells_.push_back(c);
+  }
+  duration_ = t;
+}
+
+double TimeOptimalTrajectory::speedCap(double s) const {
+  Eigen::VectorXd d1(path_.joints()), d2(path_.joints());
+  path_.derivatives(s, d1, d2);
+  return capFrom(d1, d2, path_.isCircular(s));
+}
+
+double TimeOptimalTrajectory::capFrom(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2,
+                                      bool circular) const {
+  double cap = kInf;
+  for (Eigen::Index j = 0; j < d1.size(); ++j) {
+    if (std::abs(d1[j]) > kTangentEps) cap = std::min(cap, max_velocity_[j] / std::abs(d1[j]));
+  }
+  if (!circular) return cap;
+  // Acceleration limit curve: the largest sdot at which some sddot satisfies every joint's
+  // bound -a_j <= q'_j sddot + q''_j sdot^2 <= a_j (pairs of joints whose intervals for
+  // sddot stop overlapping, and joints that do not move along the path).
+  for (Eigen::Index i = 0; i < d1.size(); ++i) {
+    if (std::abs(d1[i]) <= kTangentEps) {
+      if (std::abs(d2[i]) > 0.0) {
+        cap = std::min(cap, std::sqrt(max_acceleration_[i] / std::abs(d2[i])));
+      }
+      continue;
+    }
+    for (Eigen::Index j = i + 1; j < d1.size(); ++j) {
+      if (std::abs(d1[j]) <= kTangentEps) continue;
+      const double gap = std::abs(d2[i] / d1[i] - d2[j] / d1[j]);
+      if (gap > 0.0) {
+        const double room =
+            max_acceleration_[i] / std::abs(d1[i]) + max_acceleration_[j] / std::abs(d1[j]);
+        cap = std::min(cap, std::sqrt(room / gap));
+      }
+    }
+  }
+  return cap;
+}
+
+TrajectorySample TimeOptimalTrajectory::sample(double t) const {
+  t = std::clamp(t, 0.0, duration_);
+  auto it = std::upper_bound(cells_.begin(), cells_.end(), t,
+                             [](double value, const Cell& c) { return value < c.t0; });
+  if (it != cells_.begin()) --it;
+  const Cell& c = *it;
+  double tau = t - c.t0;
+  double s = c.s0, sdot = 0.0, sddot = 0.0;
+  if (tau <= c.t_accel) {
+    sdot = c.v0 + c.accel * tau;
+    s += c.v0 * tau + 0.5 * c.accel * tau * tau;
+    sddot = c.accel;
+  } else {
+    s += 0.5 * (c.v0 + c.peak) * c.t_accel;
+    tau -= c.t_accel;
+    if (tau <= c.t_cruise) {
+      sdot = c.peak;
+      s += c.peak * tau;
+    } else {
+      s += c.peak * c.t_cruise;
+      tau = std::min(tau - c.t_cruise, c.t_decel);
+      sdot = std::max(0.0, c.peak - c.decel * tau);
+      s += c.peak * tau - 0.5 * c.decel * tau * tau;
+      sddot = -c.decel;
+    }
+  }
+  s = std::clamp(s, c.s0, c.s0 + c.ds);
+  // Evaluate the path inside this cell's piece (at a piece's end, pieceAt would pick the next).
+  const double s_eval = std::min(s, c.s0 + c.ds * (1.0 - 1e-12));
+  TrajectorySample out;
+  out.t = t;
+  out.q = path_.position(s);
+  Eigen::VectorXd d1(path_.joints()), d2(path_.joints());
+  path_.derivatives(s_eval, d1, d2);
+  out.qd = d1 * sdot;
+  out.qdd = d1 * sddot + d2 * (sdot * sdot);
+  return out;
+}
+
+std::vector<TrajectorySample> TimeOptimalTrajectory::sampleAtRate(double rate_hz) const {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
+    throw InvalidArgument("sample rate must be positive");
+  }
+  std::vector<TrajectorySample> out;
+  const double dt = 1.0 / rate_hz;
+  for (long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (t >= duration_ - 1e-12) break;
+    out.push_back(sample(t));
+  }
+  out.push_back(sample(duration_));
+  return out;
+}
+
+}  // namespace multigoal::trajectory
