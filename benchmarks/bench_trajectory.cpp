@@ -25,14 +25,14 @@ const Eigen::VectorXd kAcceleration = Eigen::VectorXd::Constant(6, 1.4);
 
 void BM_TimeOptimal(benchmark::State& state) {
   const Waypoints w = randomPath(static_cast<int>(state.range(0)), 7);
-  double duration = 0.0;
   for (auto _ : state) {
     TimeOptimalTrajectory traj(w, kVelocity, kAcceleration);
-    duration = traj.duration();
-    benchmark::DoNotOptimize(duration);
+    benchmark::DoNotOptimize(traj.duration());
   }
-  state.counters["duration_s"] = duration;
-  state.counters["path_rad"] = pathLength(w);
+  state.SetLabel("path " + std::to_string(pathLength(w)).substr(0, 5) + " rad, " +
+                 std::to_string(TimeOptimalTrajectory(w, kVelocity, kAcceleration).duration())
+                     .substr(0, 5) +
+                 " s");
 }
 BENCHMARK(BM_TimeOptimal)->Arg(2)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 
