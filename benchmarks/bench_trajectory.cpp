@@ -29,10 +29,10 @@ void BM_TimeOptimal(benchmark::State& state) {
     TimeOptimalTrajectory traj(w, kVelocity, kAcceleration);
     benchmark::DoNotOptimize(traj.duration());
   }
-  state.SetLabel("path " + std::to_string(pathLength(w)).substr(0, 5) + " rad, " +
-                 std::to_string(TimeOptimalTrajectory(w, kVelocity, kAcceleration).duration())
-                     .substr(0, 5) +
-                 " s");
+  state.SetLabel(
+      "path " + std::to_string(pathLength(w)).substr(0, 5) + " rad, " +
+      std::to_string(TimeOptimalTrajectory(w, kVelocity, kAcceleration).duration()).substr(0, 5) +
+      " s");
 }
 BENCHMARK(BM_TimeOptimal)->Arg(2)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 

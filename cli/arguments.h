@@ -18,6 +18,7 @@ enum ExitCode : int {
   kExitUsage = 2,        ///< Bad command line: wrong counts, non-numbers, NaN, unknown names.
   kExitData = 3,         ///< A data file is missing or malformed.
   kExitInternal = 4,     ///< Anything else: a bug.
+  kExitNoPath = 5,       ///< A planner ran and found no path (reported in its summary).
 };
 
 class UsageError : public std::runtime_error {

@@ -17,5 +17,6 @@ Command addTaskCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
 Command addTimeCommand(CLI::App& app);
+Command addPlanCommand(CLI::App& app);
 
 }  // namespace multigoal::cli

@@ -3,8 +3,10 @@
 #include <map>
 #include <sstream>
 
+#include <ompl/util/Console.h>
 #include "arguments.h"
 #include "commands.h"
+
 #include "multigoal/core/errors.h"
 
 int main(int argc, char** argv) {
@@ -18,7 +20,9 @@ int main(int argc, char** argv) {
   commands["check"] = addCheckCommand(app);
   commands["generate-task"] = addGenerateCommand(app);
   commands["time"] = addTimeCommand(app);
+  commands["plan"] = addPlanCommand(app);
 
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress chatter off
   std::string name = "multigoal";
   try {
     app.parse(argc, argv);

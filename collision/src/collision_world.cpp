@@ -18,7 +18,9 @@
 namespace multigoal::collision {
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& s) {
+std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(Shape s, double padding = 0.0) {
+  s.radius += padding;
+  s.size += Eigen::Vector3d::Constant(2.0 * padding);
   switch (s.type) {
     case Shape::Type::kBox:
       return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
@@ -85,19 +87,24 @@ CollisionWorld::CollisionWorld(kinematics::UrModel model, RobotGeometry geometry
       if (!allowed) self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
     }
   }
-  // Sweep radii: the chain length from frame i-1 to the body's link plus the body's reach.
+  computeSweepRadii();
+  allowed_contact_.assign(geometry_.bodies.size() * scene_.objects.size(), 0);
+  build();
+}
+
+void CollisionWorld::computeSweepRadii() {
+  // The chain length from frame i-1 to the body's link plus the (padded) body's reach.
   for (int i = 0; i < kinematics::kNumJoints; ++i) {
     double r = 0.0;
     for (const auto& body : geometry_.bodies) {
       if (body.link < i + 1) continue;
       double chain = 0.0;
       for (int k = i + 1; k <= body.link; ++k) chain += std::hypot(model_.a(k), model_.d(k));
-      r = std::max(r, chain + body.X_LS.translation().norm() + body.shape.boundingRadius());
+      r = std::max(r,
+                   chain + body.X_LS.translation().norm() + body.shape.boundingRadius() + padding_);
     }
     sweep_radii_[i] = r;
   }
-  allowed_contact_.assign(geometry_.bodies.size() * scene_.objects.size(), 0);
-  build();
 }
 
 void CollisionWorld::build() {
@@ -106,7 +113,8 @@ void CollisionWorld::build() {
   fcl_->object_tags.resize(scene_.objects.size());
   for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
     fcl_->body_tags[i] = {true, static_cast<int>(i)};
-    auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(geometry_.bodies[i].shape));
+    auto obj =
+        std::make_unique<fcl::CollisionObjectd>(makeGeometry(geometry_.bodies[i].shape, padding_));
     obj->setUserData(&fcl_->body_tags[i]);
     fcl_->bodies.push_back(std::move(obj));
   }
@@ -134,6 +142,7 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
       scene_(other.scene_),
       limits_(other.limits_),
       resolution_(other.resolution_),
+      padding_(other.padding_),
       sweep_radii_(other.sweep_radii_),
       self_pairs_(other.self_pairs_),
       allowed_contact_(other.allowed_contact_),
@@ -158,6 +167,15 @@ void CollisionWorld::setAllowedContacts(
                      static_cast<std::size_t>(o)] = 1;
   }
   allowed_contact_names_ = pairs;
+}
+
+void CollisionWorld::setPadding(double metres) {
+  if (!(metres >= 0.0) || !std::isfinite(metres)) {
+    throw InvalidArgument("padding must be finite and >= 0");
+  }
+  padding_ = metres;
+  computeSweepRadii();
+  build();
 }
 
 void CollisionWorld::setMotionResolution(double metres) {
@@ -322,6 +340,7 @@ std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) 
     }
     BodyDistance& d = query.best;
     if (d.object >= 0) {
+      d.distance += padding_;  // report the distance of the body as it is
       Eigen::Vector3d dir = d.point_on_body_W - d.point_on_object_W;
       if (d.distance < 0.0) dir = -dir;  // in penetration the points swap sides
       if (dir.norm() < 1e-9) dir = X_WS.translation() - d.point_on_object_W;

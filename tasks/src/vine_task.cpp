@@ -6,8 +6,8 @@
 // 0.4-0.9 m long). Cut points are near the head, 3-14 cm along each cane from its base.
 //
 // A cut's goal region: the cutter's tool centre point at the cut point, the cane along the
-// TCP's y axis (so it crosses the saw disc 45 mm from its centre, clear of the motor), the disc
-// axis perpendicular to the cane, and the rotation about the cane free. As in the paper, a cut
+// TCP's y axis (so it crosses the saw disc 30 mm from its centre, clear of the 20 mm motor), the
+// disc axis perpendicular to the cane, and the rotation about the cane free. As in the paper, a cut
 // is kept when 5 distinct collision-free arm poses are found by sampling that rotation; its
 // goal is those 5 (pose, IK branch) pairs, 5 x 16 = 80 goal configurations in the vine profile.
 // Each cut starts where the previous cut of the vine ended (a home pose for a vine's first).
@@ -27,7 +27,7 @@ namespace {
 constexpr int kPosesPerCut = 5;
 constexpr int kAngleSamplesPerCut = 60;
 constexpr double kSegmentLength = 0.06;
-constexpr double kContactReach = 0.08;  // disc radius 0.06 + margin: cane segments it may touch
+constexpr double kContactReach = 0.06;  // disc radius 0.045 + margin: cane segments it may touch
 
 collision::SceneObject cylinder(const std::string& id, double radius, const Eigen::Vector3d& a,
                                 const Eigen::Vector3d& b) {

@@ -166,7 +166,8 @@ TEST(CliCheck, ValidAndInvalidConfigurationsNameTheBodies) {
   EXPECT_NE(r.out.find("shoulder - wrist1 (self)"), std::string::npos) << r.out;
   r = run("check --task vine --query 5 --config 0 0.5 0 0 0 0");
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.out, "invalid: joint 2 outside limits; upper_arm - wall\n");
+  // Bodies are checked grown by 5 mm: the upper arm passing 2 cm from the base now touches it.
+  EXPECT_EQ(r.out, "invalid: joint 2 outside limits; base - upper_arm (self); upper_arm - wall\n");
 }
 
 TEST(CliTask, SummaryAndAStartInCollision) {
@@ -258,6 +259,48 @@ TEST(CliTime, BadPathFiles) {
             "multigoal time: error: --rate: '-5' is not a positive number\n");
   EXPECT_EQ(run("time --path " + ok + " --out x.csv").err,
             "multigoal time: error: --out needs --rate\n");
+}
+
+TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("multigoal_cli_plan_" + std::to_string(::getpid()));
+  Result r =
+      run("plan --task cubicle --query 3 --goals 8 --select random --iterations 1500 "
+          "--seed 2 --out " +
+          dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = slurp((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"status\": \"solved\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"goals\": 8"), std::string::npos);
+  EXPECT_NE(summary.find("\"ik_index\""), std::string::npos);
+  const auto rows = lines(slurp((dir / "path.csv").string()));
+  ASSERT_GE(rows.size(), 3u);
+  EXPECT_EQ(rows[0], "q1,q2,q3,q4,q5,q6");
+  // One iteration cannot find a path: a status with its own exit code, not a crash.
+  std::filesystem::remove_all(dir);
+  r = run("plan --task cubicle --query 3 --goals 8 --iterations 1 --out " + dir.string());
+  EXPECT_EQ(r.code, 5) << r.err;
+  EXPECT_NE(slurp((dir / "summary.json").string()).find("\"status\": \"no_path\""),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "path.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliPlan, StartInCollisionIsRejected) {
+  std::ifstream in(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tasks/cubicle.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from =
+      "start: [0.959131875, -2.219173262, -2.101649917, 1.179230525, 0.611664452, 1.570796327]";
+  text.replace(text.find(from), from.size(), "start: [3.14159, -0.8, 0.8, -1.5, 0, 0]");
+  const std::string path = writeFile("plan_task.yaml", text);
+  const Result r = run("plan --task " + path + " --iterations 10 --out /tmp/never");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("multigoal plan: error: query 0: start configuration is invalid: wrist1 - "
+                        "shelf_wall_2",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists("/tmp/never/summary.json"));
 }
 
 TEST(CliBadRobotFile, NamesTheFileAndLine) {

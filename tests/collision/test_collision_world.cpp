@@ -43,8 +43,11 @@ class CapsuleAgainstBox : public ::testing::Test {
     box.X_WS.translation() = X_WF * Eigen::Vector3d(0.05 + gap + 0.1, 0, 0.05);
     Scene scene;
     scene.objects.push_back(box);
-    return CollisionWorld(model_, geometry_, scene, goalsets::jointLimitProfile("full"));
+    CollisionWorld world(model_, geometry_, scene, goalsets::jointLimitProfile("full"));
+    world.setPadding(padding);
+    return world;
   }
+  double padding = 0.0;  // the named cases are about the bodies as they are
 
   kinematics::UrModel model_;
   Configuration q_;
@@ -80,6 +83,15 @@ TEST_F(CapsuleAgainstBox, NamedCases) {
       EXPECT_EQ(report.contacts[0].other, "box");
     }
   }
+}
+
+TEST_F(CapsuleAgainstBox, PaddingGrowsTheBodiesButNotTheReportedDistance) {
+  padding = 0.005;
+  const CollisionWorld clear_by_3mm = worldWithGap(0.003);
+  EXPECT_FALSE(clear_by_3mm.isValid(q_)) << "within the 5 mm padding";
+  EXPECT_NEAR(clear_by_3mm.bodyDistances(q_)[0].distance, 0.003, 1e-4);
+  EXPECT_TRUE(worldWithGap(0.006).isValid(q_));
+  EXPECT_DOUBLE_EQ(clear_by_3mm.padding(), 0.005);
 }
 
 TEST_F(CapsuleAgainstBox, InsideTheBoxAndAllowedContacts) {
@@ -125,7 +137,7 @@ TEST(JointLimits, OutsideTheProfileIsInvalid) {
   const ValidityReport report = world.check(config(0, 0.5, 1.0, -1.5, -1.5, 0));
   EXPECT_FALSE(report.valid);
   EXPECT_EQ(report.joint_outside_limits, 1);
-  EXPECT_EQ(report.describe(), "joint 2 outside limits");
+  EXPECT_EQ(report.describe().rfind("joint 2 outside limits", 0), 0u) << report.describe();
 }
 
 // The cubicle task's shelf, read from the committed task file.

@@ -84,6 +84,14 @@ class CollisionWorld {
   double motionResolution() const { return resolution_; }
   void setMotionResolution(double metres);
 
+  /// \brief Robot bodies are checked grown by this much (default 0.005 m, half the motion
+  /// resolution). Signed distance changes no faster than the bodies move, so a motion whose
+  /// checks, at most `resolution` apart, all pass with bodies grown by resolution / 2 is free
+  /// of contact everywhere between them, not only at the checks (also between two robot
+  /// bodies, which both grow). Distances are reported for the bodies as they are.
+  double padding() const { return padding_; }
+  void setPadding(double metres);
+
   /// \brief Upper bounds r_i (m) on the distance of any body point from joint i's axis: a joint
   /// step dq moves no body point more than sum_i r_i |dq_i|.
   const Configuration& sweepRadii() const { return sweep_radii_; }
@@ -100,12 +108,14 @@ class CollisionWorld {
  private:
   struct Fcl;
   void build();
+  void computeSweepRadii();
 
   kinematics::UrModel model_;
   RobotGeometry geometry_;
   Scene scene_;
   goalsets::JointLimits limits_;
   double resolution_ = 0.01;
+  double padding_ = 0.005;
   Configuration sweep_radii_ = Configuration::Zero();
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<char> allowed_contact_;  ///< body * objects + object

@@ -1,0 +1,170 @@
+#include <charconv>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "arguments.h"
+#include "commands.h"
+#include "multigoal/core/atomic_file.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
+#include "multigoal/sampling/plan.h"
+#include "multigoal/sampling/planner_factory.h"
+#include "multigoal/tasks/task.h"
+#include "multigoal/trajectory/path_csv.h"
+
+namespace multigoal::cli {
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0);
+  return std::string(buffer, r.ptr);
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+Command addPlanCommand(CLI::App& app) {
+  struct Options {
+    std::string task;
+    std::string query = "0";
+    std::string planner = "RRTConnect*+S";
+    std::string goals = "32";
+    std::string select = "closest";
+    std::string time;
+    std::string iterations;
+    std::string seed = "1";
+    std::string out;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan one query of a task to its goal set");
+  cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
+  cmd->add_option("--query", opt->query, "Query index")->capture_default_str();
+  cmd->add_option("--planner", opt->planner, "Planner name (see --help of the factory)")
+      ->capture_default_str();
+  cmd->add_option("--goals", opt->goals, "Number of goal configurations N, or 'all'")
+      ->capture_default_str();
+  cmd->add_option("--select", opt->select, "closest | random")->capture_default_str();
+  cmd->add_option("--time", opt->time, "Planning time budget (s)");
+  cmd->add_option("--iterations", opt->iterations, "Iteration budget (bit-identical runs)");
+  cmd->add_option("--seed", opt->seed, "Seed of the goal selection and the planner")
+      ->capture_default_str();
+  cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
+
+  return [opt](std::ostream& out) {
+    const tasks::Task task = tasks::task(opt->task);
+    const auto k = parseInteger(opt->query);
+    if (!k || *k < 0 || static_cast<std::size_t>(*k) >= task.queries.size()) {
+      throw UsageError("--query: '" + opt->query + "' is not a query index in 0.." +
+                       std::to_string(task.queries.size() - 1));
+    }
+    const auto names = sampling::plannerNames();
+    if (std::find(names.begin(), names.end(), opt->planner) == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw UsageError("--planner: unknown planner '" + opt->planner + "' (known: " + known + ")");
+    }
+    std::size_t count = std::numeric_limits<std::size_t>::max();
+    if (opt->goals != "all") {
+      const auto n = parseInteger(opt->goals);
+      if (!n || *n < 1)
+        throw UsageError("--goals: '" + opt->goals + "' is not an integer >= 1 or 'all'");
+      count = static_cast<std::size_t>(*n);
+    }
+    const auto selection = goalsets::parseSelection(opt->select);
+    if (!selection || *selection == goalsets::Selection::kAll) {
+      throw UsageError("--select: '" + opt->select + "' is not one of closest, random");
+    }
+    if (!opt->time.empty() && !opt->iterations.empty()) {
+      throw UsageError("--time and --iterations: give one budget, not both");
+    }
+    sampling::Budget budget;
+    if (!opt->iterations.empty()) {
+      const auto n = parseInteger(opt->iterations);
+      if (!n || *n < 1)
+        throw UsageError("--iterations: '" + opt->iterations + "' is not an integer >= 1");
+      budget.iterations = static_cast<std::uint64_t>(*n);
+    } else if (!opt->time.empty()) {
+      const auto t = parseDouble(opt->time);
+      if (!t || !std::isfinite(*t) || !(*t > 0.0)) {
+        throw UsageError("--time: '" + opt->time + "' is not a positive number of seconds");
+      }
+      budget.seconds = *t;
+    }
+    const auto seed = parseInteger(opt->seed);
+    if (!seed || *seed < 0) throw UsageError("--seed: '" + opt->seed + "' is not an integer >= 0");
+
+    const auto q = static_cast<std::size_t>(*k);
+    const tasks::TaskContext context = tasks::loadContext(task);
+    auto world =
+        std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, q));
+    const auto& start = task.queries[q].start;
+    const auto report = world->check(start);
+    if (!report.valid) {
+      throw UsageError("query " + opt->query +
+                       ": start configuration is invalid: " + report.describe());
+    }
+    const goalsets::GoalSet goals =
+        goalsets::select(tasks::goalSet(task, context, q), *selection, count,
+                         static_cast<std::uint64_t>(*seed), start);
+    const sampling::Problem problem = sampling::makeProblem(world, start, goals);
+    const sampling::PlanResult result =
+        sampling::plan(problem, opt->planner, budget, static_cast<std::uint64_t>(*seed));
+
+    std::filesystem::create_directories(opt->out);
+    const bool solved = result.status == sampling::PlanResult::Status::kSolved;
+    if (solved) {
+      trajectory::Waypoints w;
+      for (const auto& c : result.path) w.push_back(c);
+      trajectory::writePathCsv(w, (std::filesystem::path(opt->out) / "path.csv").string());
+    }
+    std::ostringstream json;
+    json << "{\n  \"status\": " << quoted(solved ? "solved" : "no_path") << ",\n"
+         << "  \"task\": " << quoted(task.name) << ",\n  \"query\": " << q
+         << ",\n  \"query_id\": " << quoted(task.queries[q].id)
+         << ",\n  \"planner\": " << quoted(result.planner) << ",\n  \"goals\": " << goals.size()
+         << ",\n  \"select\": " << quoted(opt->select) << ",\n  \"seed\": " << *seed
+         << ",\n  \"path_length\": " << (solved ? num(result.length) : "null")
+         << ",\n  \"planning_time\": " << num(result.planning_time)
+         << ",\n  \"time_to_first_solution\": "
+         << (result.time_to_first_solution >= 0 ? num(result.time_to_first_solution) : "null")
+         << ",\n  \"iterations\": " << result.iterations << ",\n  \"progress\": [";
+    for (std::size_t i = 0; i < result.progress.size(); ++i) {
+      const auto& p = result.progress[i];
+      json << (i ? ", " : "") << "{\"time\": " << num(p.time) << ", \"cost\": " << num(p.cost)
+           << ", \"goal_rank\": " << p.rank << "}";
+    }
+    json << "],\n  \"goal\": ";
+    if (solved) {
+      json << "{\"ik_index\": " << result.goal.ik_index
+           << ", \"equivalent_index\": " << result.goal.equivalent_index
+           << ", \"pose_index\": " << result.goal.pose_index << ", \"rank\": " << result.goal.rank
+           << "}";
+    } else {
+      json << "null";
+    }
+    json << "\n}\n";
+    AtomicFile summary((std::filesystem::path(opt->out) / "summary.json").string());
+    summary.stream() << json.str();
+    summary.commit();
+    out << (solved ? "solved" : "no path") << ": " << result.planner << ", " << goals.size()
+        << " goals, path length " << (solved ? num(result.length) : "-") << " rad, "
+        << result.iterations << " iterations, " << std::setprecision(3) << result.planning_time
+        << " s; wrote " << opt->out << '\n';
+    return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
+  };
+}
+
+}  // namespace multigoal::cli

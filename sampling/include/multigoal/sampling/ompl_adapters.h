@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// \brief The OMPL glue: a RealVectorStateSpace with the profile's joint limits (no angle
+/// wrapping), validity and motion checks on the collision module, and the GoalSet as OMPL
+/// GoalStates that remember each goal's tags.
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <memory>
+
+#include "multigoal/collision/collision_world.h"
+#include "multigoal/goalsets/goal_set.h"
+
+namespace multigoal::sampling {
+
+using kinematics::Configuration;
+
+/// \brief A 6-D RealVectorStateSpace bounded by the limits (joint i in [lower, upper]).
+std::shared_ptr<ompl::base::RealVectorStateSpace> makeStateSpace(
+    const goalsets::JointLimits& limits);
+
+Configuration toConfiguration(const ompl::base::State* state);
+void fromConfiguration(const Configuration& q, ompl::base::State* state);
+
+/// \brief Valid when CollisionWorld::isValid says so (limits, self and world collision).
+class CollisionValidityChecker : public ompl::base::StateValidityChecker {
+ public:
+  CollisionValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                           std::shared_ptr<const collision::CollisionWorld> world);
+  bool isValid(const ompl::base::State* state) const override;
+
+ private:
+  std::shared_ptr<const collision::CollisionWorld> world_;
+};
+
+/// \brief Straight joint-space motions checked by CollisionWorld::isMotionValid (no body point
+/// moves more than the world's motion resolution between two checks).
+class CollisionMotionValidator : public ompl::base::MotionValidator {
+ public:
+  CollisionMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                           std::shared_ptr<const collision::CollisionWorld> world);
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& last_valid) const override;
+
+ private:
+  std::shared_ptr<const collision::CollisionWorld> world_;
+};
+
+/// \brief The goal set as OMPL GoalStates, in the set's order; tags (ik_index,
+/// equivalent_index, rank) stay available by index.
+class GoalSetStates : public ompl::base::GoalStates {
+ public:
+  GoalSetStates(const ompl::base::SpaceInformationPtr& si, goalsets::GoalSet goals);
+  const goalsets::GoalSet& goalSet() const { return goals_; }
+  /// \brief Index of the goal state equal to `state` (within 1e-9), or -1.
+  int indexOf(const ompl::base::State* state) const;
+
+ private:
+  goalsets::GoalSet goals_;
+};
+
+/// \brief Everything a planner needs for one query.
+struct Problem {
+  std::shared_ptr<const collision::CollisionWorld> world;
+  ompl::base::SpaceInformationPtr si;
+  ompl::base::ProblemDefinitionPtr pdef;
+  std::shared_ptr<GoalSetStates> goal;
+};
+
+/// \brief The SpaceInformation (validity checker, motion validator), and the ProblemDefinition
+/// with the start state and the goal set. Throws InvalidArgument when the goal set is empty or
+/// the start is invalid (naming why).
+Problem makeProblem(std::shared_ptr<const collision::CollisionWorld> world,
+                    const Configuration& start, const goalsets::GoalSet& goals);
+
+}  // namespace multigoal::sampling

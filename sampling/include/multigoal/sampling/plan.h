@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// \brief One planning run, by any planner of the factory, with its anytime record.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "multigoal/sampling/ompl_adapters.h"
+
+namespace multigoal::sampling {
+
+/// \brief A time budget (seconds) or an iteration budget (iterations > 0 wins). With an
+/// iteration budget RRTConnect* is bit-identical for a seed; OMPL's planners count one
+/// iteration per evaluation of their termination condition.
+struct Budget {
+  double seconds = 1.0;
+  std::uint64_t iterations = 0;
+};
+
+struct PlanResult {
+  enum class Status { kSolved, kNoPath };
+  Status status = Status::kNoPath;
+  std::string planner;
+  std::vector<Configuration> path;  ///< Start first, a goal configuration last.
+  double length = 0.0;              ///< Joint-space path length (rad).
+  double planning_time = 0.0;       ///< Seconds the planner ran.
+  double time_to_first_solution = -1.0;
+  std::uint64_t iterations = 0;
+  struct Progress {
+    double time;
+    double cost;
+    int rank;
+  };
+  std::vector<Progress> progress;    ///< Each improvement of the best path.
+  int goal_index = -1;               ///< Index in the goal set the path ends at.
+  goalsets::GoalConfiguration goal;  ///< Its tags (ik_index, equivalent_index, rank).
+};
+
+/// \brief Runs `planner_name` on the problem. Throws InvalidArgument for an unknown planner.
+PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
+                std::uint64_t seed);
+
+}  // namespace multigoal::sampling

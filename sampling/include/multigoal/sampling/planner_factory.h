@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// \brief Every planner of the comparison by name, on the same SpaceInformation and goal set.
+
+#include <ompl/base/Planner.h>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace multigoal::sampling {
+
+/// \brief "RRTConnect*+S" (the paper's planner), "RRTConnect*" (without short-cutting),
+/// "RRTConnect+S", "MRRTConnect+S", "RRTConnect", "RRT*", "InformedRRT*", "BIT*", "ABIT*",
+/// "AIT*", "LBTRRT".
+std::vector<std::string> plannerNames();
+
+/// \brief A planner by name. `seed` seeds RRTConnect*'s own generator; OMPL's planners draw from
+/// OMPL's global generator (seed it once per process with ompl::RNG::setSeed). Planners that
+/// have a "range" parameter (RRTConnect, RRT*, InformedRRT*, LBTRRT) get RRTConnect*'s 0.5 rad,
+/// so that every planner extends by the same step (RRTConnect+S and MRRTConnect+S keep OMPL's
+/// default, 0.2 x the space's extent). Throws
+/// InvalidArgument for an unknown name, listing the known ones.
+ompl::base::PlannerPtr makePlanner(const std::string& name,
+                                   const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,
+                                   std::uint64_t max_iterations = 0);
+
+}  // namespace multigoal::sampling

@@ -1,0 +1,116 @@
+#pragma once
+/// \file
+/// \brief RRTConnect* with integrated short-cutting (RRTConnect*+S), planning to a whole goal
+/// set. S. Paulin, T. Botterill, R. Green, X. Chen, "Integrating asymptotically-optimal path
+/// planning with local optimization", arXiv 1708.06056; the bidirectional RRT* of S. Klemm et
+/// al., "RRT*-Connect: Faster, asymptotically optimal motion planning", IEEE ROBIO 2015.
+///
+/// Two RRT* trees, one rooted at the start and one rooted at every goal configuration from the
+/// outset (unlike OMPL's RRTConnect, which adds goal roots only while its goal tree is small),
+/// grow towards the same samples with choose-parent and rewiring over the k nearest
+/// (k = ceil(e (1 + 1/d) log n), OMPL's RRT* rule), and connect greedily as in RRTConnect.
+/// Once a path exists, samples come from the union of the informed ellipsoids of the start and
+/// each goal (uniformly: an ellipsoid is picked by volume and a sample kept with probability one
+/// over the number of ellipsoids that contain it), and new vertices whose heuristic cost
+/// (|x - start| + min_g |x - g|) cannot beat the best path are rejected. Whenever the best cost
+/// has dropped by more than `improvement_threshold` (relative) since the last short-cut, the
+/// best path is short-cut for `shortcut_iterations` tries and its vertices are inserted into
+/// the start tree with RRT*'s own insertion, each one's neighbourhood widened to include the
+/// previous path vertex, so that the short-cut path stays in the tree and cannot degrade
+/// another path. Path cost is Euclidean joint-space length; angles are never wrapped.
+///
+/// Every random choice comes from the planner's own seeded generator: with an iteration budget
+/// a run is bit-identical for a seed.
+
+#include <ompl/base/Planner.h>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "multigoal/core/random.h"
+#include "multigoal/kinematics/types.h"
+
+namespace multigoal::sampling {
+
+class RRTConnectStar : public ompl::base::Planner {
+ public:
+  struct Options {
+    /// \brief Largest extension (rad). OMPL's default, 0.2 x the space's extent, is 5.8 rad
+    /// here and makes every choose-parent and rewire check a long motion; 0.5 rad found
+    /// first solutions 3-6 times sooner on cubicle queries (measured, 1 s budgets).
+    double range = 0.5;
+    bool shortcut = true;                 ///< Integrated short-cutting (+S).
+    double improvement_threshold = 0.01;  ///< Relative cost drop that triggers a short-cut.
+    int shortcut_iterations = 100;
+    bool informed = true;
+    std::uint64_t seed = 1;
+    std::uint64_t max_iterations = 0;  ///< 0: stop only on the termination condition.
+  };
+
+  /// \brief One point of the anytime record: after `iteration` iterations at `time` seconds,
+  /// the best cost and the rank of the goal the best path ends at.
+  struct Progress {
+    double time;
+    std::uint64_t iteration;
+    double cost;
+    int rank;
+  };
+
+  RRTConnectStar(const ompl::base::SpaceInformationPtr& si, Options options);
+  ~RRTConnectStar() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  const std::vector<Progress>& progress() const { return progress_; }
+  double bestCost() const;
+  /// \brief Index (in the goal states) of the goal the best path ends at, or -1.
+  int bestGoal() const;
+  std::uint64_t iterations() const { return iterations_; }
+  double timeToFirstSolution() const { return first_solution_time_; }
+
+ private:
+  struct Motion;
+  struct Tree;
+  struct Connection {
+    Motion* start_side;
+    Motion* goal_side;
+  };
+  enum class Extension { kTrapped, kAdvanced, kReached };
+
+  Extension extend(Tree& tree, const kinematics::Configuration& target, Motion** added);
+  Motion* insert(Tree& tree, const kinematics::Configuration& q, Motion* must_consider, bool prune);
+  void rewire(Tree& tree, Motion* m, const std::vector<Motion*>& neighbours,
+              const std::vector<signed char>& known);
+  void updateCosts(Motion* m);
+  std::vector<Motion*> near(Tree& tree, const kinematics::Configuration& q);
+  bool motionValid(const kinematics::Configuration& a, const kinematics::Configuration& b) const;
+  double heuristic(const kinematics::Configuration& q) const;
+  bool sample(kinematics::Configuration& q);
+  void refreshBest();
+  std::vector<kinematics::Configuration> bestPath() const;
+  std::vector<kinematics::Configuration> shortcutPath(std::vector<kinematics::Configuration> path);
+  void insertPath(const std::vector<kinematics::Configuration>& path, Motion* goal_root);
+  int rankOf(int goal_index) const;
+
+  Options options_;
+  Random rng_;
+  std::unique_ptr<Tree> start_tree_;
+  std::unique_ptr<Tree> goal_tree_;
+  std::vector<Connection> connections_;
+  int best_connection_ = -1;
+  double best_cost_;
+  std::vector<kinematics::Configuration> goals_;  // valid goal configurations
+  std::vector<int> goal_index_;                   // their indices in the goal states
+  std::vector<int> goal_rank_;                    // their ranks
+  kinematics::Configuration start_;
+  Eigen::Matrix<double, kinematics::kNumJoints, 1> lower_, upper_;
+  std::vector<Progress> progress_;
+  std::uint64_t iterations_ = 0;
+  double first_solution_time_ = -1.0;
+  double range_ = 0.0;
+};
+
+}  // namespace multigoal::sampling

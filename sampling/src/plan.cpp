@@ -1,0 +1,86 @@
+#include "multigoal/sampling/plan.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <chrono>
+
+#include "multigoal/sampling/planner_factory.h"
+#include "multigoal/sampling/rrt_connect_star.h"
+
+namespace multigoal::sampling {
+namespace ob = ompl::base;
+
+PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
+                std::uint64_t seed) {
+  PlanResult result;
+  result.planner = planner_name;
+  problem.pdef->clearSolutionPaths();
+  problem.pdef->setOptimizationObjective(
+      std::make_shared<ob::PathLengthOptimizationObjective>(problem.si));
+  ob::PlannerPtr planner = makePlanner(planner_name, problem.si, seed, budget.iterations);
+  planner->setProblemDefinition(problem.pdef);
+  planner->setup();
+
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto& goals = problem.goal->goalSet();
+  auto rankOfState = [&](const ob::State* s) {
+    const int i = problem.goal->indexOf(s);
+    return i < 0 ? 0 : goals[static_cast<std::size_t>(i)].rank;
+  };
+  auto* ours = dynamic_cast<RRTConnectStar*>(planner.get());
+  if (ours == nullptr) {
+    problem.pdef->setIntermediateSolutionCallback(
+        [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+          if (!result.progress.empty() && cost.value() >= result.progress.back().cost) return;
+          // OMPL hands the states goal-first for some planners: the goal end is the one in the set.
+          const int rank = states.empty()
+                               ? 0
+                               : std::max(rankOfState(states.front()), rankOfState(states.back()));
+          result.progress.push_back({elapsed(), cost.value(), rank});
+        });
+  }
+
+  // With an iteration budget RRTConnect* counts its own iterations (its termination condition
+  // is also polled inside the greedy connect); OMPL's planners count condition evaluations.
+  std::uint64_t evaluations = 0;
+  ob::PlannerTerminationCondition ptc =
+      budget.iterations == 0 ? ob::timedPlannerTerminationCondition(budget.seconds)
+      : ours != nullptr
+          ? ob::plannerNonTerminatingCondition()
+          : ob::PlannerTerminationCondition([&] { return ++evaluations > budget.iterations; });
+  const ob::PlannerStatus status = planner->solve(ptc);
+  result.planning_time = elapsed();
+  problem.pdef->setIntermediateSolutionCallback(nullptr);
+  result.iterations = ours != nullptr ? ours->iterations() : evaluations;
+
+  if (ours != nullptr) {
+    result.time_to_first_solution = ours->timeToFirstSolution();
+    for (const auto& p : ours->progress()) result.progress.push_back({p.time, p.cost, p.rank});
+  } else if (!result.progress.empty()) {
+    result.time_to_first_solution = result.progress.front().time;
+  }
+  if (status == ob::PlannerStatus::EXACT_SOLUTION && problem.pdef->hasExactSolution()) {
+    auto* path = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    for (const ob::State* s : path->getStates()) result.path.push_back(toConfiguration(s));
+    // Some planners end the path within a tolerance of a goal: it must end exactly at one.
+    result.goal_index = problem.goal->indexOf(path->getStates().back());
+    if (result.goal_index >= 0) {
+      result.status = PlanResult::Status::kSolved;
+      result.goal = goals[static_cast<std::size_t>(result.goal_index)];
+      for (std::size_t i = 1; i < result.path.size(); ++i) {
+        result.length += (result.path[i] - result.path[i - 1]).norm();
+      }
+      if (result.time_to_first_solution < 0.0) result.time_to_first_solution = result.planning_time;
+      if (result.progress.empty() || result.progress.back().cost > result.length + 1e-9) {
+        result.progress.push_back({result.planning_time, result.length, result.goal.rank});
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace multigoal::sampling

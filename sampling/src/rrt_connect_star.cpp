@@ -1,0 +1,469 @@
+#include "multigoal/sampling/rrt_connect_star.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "multigoal/sampling/ompl_adapters.h"
+
+namespace multigoal::sampling {
+namespace ob = ompl::base;
+using kinematics::Configuration;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+struct RRTConnectStar::Motion {
+  Configuration q;
+  Motion* parent = nullptr;
+  double cost = 0.0;  // path length to the tree's root
+  std::vector<Motion*> children;
+  int root = -1;  // goal tree: which goal this vertex descends from
+};
+
+struct RRTConnectStar::Tree {
+  bool is_start = true;
+  std::vector<std::unique_ptr<Motion>> motions;
+  ompl::NearestNeighborsGNATNoThreadSafety<Motion*> nn;
+  Tree() {
+    nn.setDistanceFunction([](const Motion* a, const Motion* b) { return (a->q - b->q).norm(); });
+  }
+  Motion* add(std::unique_ptr<Motion> m) {
+    Motion* raw = m.get();
+    motions.push_back(std::move(m));
+    nn.add(raw);
+    return raw;
+  }
+};
+
+RRTConnectStar::RRTConnectStar(const ob::SpaceInformationPtr& si, Options options)
+    : ob::Planner(si, options.shortcut ? "RRTConnect*+S" : "RRTConnect*"),
+      options_(options),
+      rng_(options.seed),
+      best_cost_(kInf) {
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = true;
+  specs_.recognizedGoal = ob::GOAL_STATES;
+  specs_.directed = false;
+  addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost()); });
+  addPlannerProgressProperty("goal rank INTEGER", [this] {
+    return std::to_string(best_connection_ < 0 ? 0 : rankOf(bestGoal()));
+  });
+  addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
+}
+
+RRTConnectStar::~RRTConnectStar() = default;
+
+void RRTConnectStar::setup() {
+  ob::Planner::setup();
+  range_ = options_.range;
+  const auto* space = si_->getStateSpace()->as<ob::RealVectorStateSpace>();
+  const auto& bounds = space->getBounds();
+  for (int i = 0; i < kinematics::kNumJoints; ++i) {
+    lower_[i] = bounds.low[static_cast<std::size_t>(i)];
+    upper_[i] = bounds.high[static_cast<std::size_t>(i)];
+  }
+}
+
+void RRTConnectStar::clear() {
+  ob::Planner::clear();
+  start_tree_.reset();
+  goal_tree_.reset();
+  connections_.clear();
+  best_connection_ = -1;
+  best_cost_ = kInf;
+  goals_.clear();
+  goal_index_.clear();
+  goal_rank_.clear();
+  progress_.clear();
+  iterations_ = 0;
+  first_solution_time_ = -1.0;
+  rng_ = Random(options_.seed);
+}
+
+double RRTConnectStar::bestCost() const { return best_cost_; }
+
+int RRTConnectStar::bestGoal() const {
+  if (best_connection_ < 0) return -1;
+  const Motion* m = connections_[static_cast<std::size_t>(best_connection_)].goal_side;
+  return goal_index_[static_cast<std::size_t>(m->root)];
+}
+
+int RRTConnectStar::rankOf(int goal_index) const {
+  for (std::size_t i = 0; i < goal_index_.size(); ++i) {
+    if (goal_index_[i] == goal_index) return goal_rank_[i];
+  }
+  return 0;
+}
+
+bool RRTConnectStar::motionValid(const Configuration& a, const Configuration& b) const {
+  ob::State* s1 = si_->allocState();
+  ob::State* s2 = si_->allocState();
+  fromConfiguration(a, s1);
+  fromConfiguration(b, s2);
+  const bool valid = si_->checkMotion(s1, s2);
+  si_->freeState(s1);
+  si_->freeState(s2);
+  return valid;
+}
+
+double RRTConnectStar::heuristic(const Configuration& q) const {
+  double to_goal = kInf;
+  for (const auto& g : goals_) to_goal = std::min(to_goal, (q - g).norm());
+  return (q - start_).norm() + to_goal;
+}
+
+bool RRTConnectStar::sample(Configuration& q) {
+  auto uniform = [&] {
+    for (int i = 0; i < kinematics::kNumJoints; ++i) q[i] = rng_.uniform(lower_[i], upper_[i]);
+  };
+  if (!options_.informed || !std::isfinite(best_cost_)) {
+    uniform();
+    return true;
+  }
+  // Union of the prolate hyperspheroids {x : |x - start| + |x - g| <= c_best}.
+  const double c = best_cost_;
+  const int n = kinematics::kNumJoints;
+  std::vector<double> weight(goals_.size(), 0.0);
+  double total = 0.0;
+  for (std::size_t g = 0; g < goals_.size(); ++g) {
+    const double d = (goals_[g] - start_).norm();
+    if (d >= c) continue;
+    // Volume up to a constant: semi-axes c/2 and (sqrt(c^2 - d^2)/2)^(n-1).
+    weight[g] = 0.5 * c * std::pow(0.5 * std::sqrt(c * c - d * d), n - 1);
+    total += weight[g];
+  }
+  if (total <= 0.0) {
+    uniform();
+    return true;
+  }
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    double pick = rng_.uniform() * total;
+    std::size_t g = 0;
+    while (g + 1 < goals_.size() && pick >= weight[g]) pick -= weight[g++];
+    if (weight[g] <= 0.0) continue;
+    // A uniform point in the unit ball, mapped into the spheroid with foci start and goal g.
+    Eigen::Matrix<double, kinematics::kNumJoints, 1> ball;
+    for (int i = 0; i < n; ++i) ball[i] = rng_.normal();
+    ball *= std::pow(rng_.uniform(), 1.0 / n) / ball.norm();
+    const Configuration f1 = start_, f2 = goals_[g];
+    const double d = (f2 - f1).norm();
+    const Configuration axis = d > 0.0 ? Configuration((f2 - f1) / d) : Configuration::UnitX();
+    // Rotation taking e1 to the focal axis: a Householder reflection (orientation does not
+    // matter for a spheroid).
+    Configuration v = Configuration::UnitX() - axis;
+    Configuration x;
+    x[0] = 0.5 * c * ball[0];
+    const double minor = 0.5 * std::sqrt(c * c - d * d);
+    for (int i = 1; i < n; ++i) x[i] = minor * ball[i];
+    if (v.norm() > 1e-12) {
+      v.normalize();
+      x = x - 2.0 * v * v.dot(x);
+    }
+    q = 0.5 * (f1 + f2) + x;
+    if ((q.array() < lower_.array()).any() || (q.array() >= upper_.array()).any()) continue;
+    int containing = 0;
+    for (std::size_t h = 0; h < goals_.size(); ++h) {
+      if (weight[h] > 0.0 && (q - start_).norm() + (q - goals_[h]).norm() <= c) ++containing;
+    }
+    if (containing > 0 && rng_.uniform() * containing < 1.0) return true;
+  }
+  return false;
+}
+
+std::vector<RRTConnectStar::Motion*> RRTConnectStar::near(Tree& tree, const Configuration& q) {
+  const double n = static_cast<double>(tree.motions.size());
+  const double k_rrg = std::exp(1.0) * (1.0 + 1.0 / kinematics::kNumJoints);
+  const auto k = static_cast<std::size_t>(std::ceil(k_rrg * std::log(n + 1.0)));
+  Motion probe;
+  probe.q = q;
+  std::vector<Motion*> out;
+  tree.nn.nearestK(&probe, k, out);
+  return out;
+}
+
+void RRTConnectStar::updateCosts(Motion* m) {
+  for (Motion* c : m->children) {
+    c->cost = m->cost + (c->q - m->q).norm();
+    c->root = m->root;
+    updateCosts(c);
+  }
+}
+
+// RRT* insertion of q: the parent is the neighbour (or `must_consider`) that gives the lowest
+// cost through a valid motion; then the neighbours are rewired through the new vertex.
+RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& q,
+                                               Motion* must_consider, bool prune) {
+  std::vector<Motion*> neighbours = near(tree, q);
+  if (must_consider != nullptr &&
+      std::find(neighbours.begin(), neighbours.end(), must_consider) == neighbours.end()) {
+    neighbours.push_back(must_consider);
+  }
+  std::vector<std::size_t> order(neighbours.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<double> through(neighbours.size());
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    through[i] = neighbours[i]->cost + (neighbours[i]->q - q).norm();
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return through[a] < through[b]; });
+  std::vector<signed char> known(neighbours.size(), 0);  // 1 valid, -1 invalid
+  Motion* parent = nullptr;
+  double cost = kInf;
+  for (std::size_t i : order) {
+    const bool valid = motionValid(neighbours[i]->q, q);
+    known[i] = valid ? 1 : -1;
+    if (valid) {
+      parent = neighbours[i];
+      cost = through[i];
+      break;
+    }
+  }
+  if (parent == nullptr) return nullptr;
+  if (prune && std::isfinite(best_cost_)) {
+    // Its cost so far plus an admissible estimate of the rest cannot beat the best path.
+    double rest = (q - start_).norm();
+    if (tree.is_start) {
+      rest = kInf;
+      for (const auto& g : goals_) rest = std::min(rest, (q - g).norm());
+    }
+    if (cost + rest >= best_cost_) return nullptr;
+  }
+  auto m = std::make_unique<Motion>();
+  m->q = q;
+  m->parent = parent;
+  m->cost = cost;
+  m->root = parent->root;
+  Motion* added = tree.add(std::move(m));
+  parent->children.push_back(added);
+  rewire(tree, added, neighbours, known);
+  return added;
+}
+
+void RRTConnectStar::rewire(Tree& tree, Motion* m, const std::vector<Motion*>& neighbours,
+                            const std::vector<signed char>& known) {
+  (void)tree;
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    Motion* n = neighbours[i];
+    if (n == m->parent) continue;
+    const double through = m->cost + (n->q - m->q).norm();
+    if (through >= n->cost - 1e-12) continue;
+    if (known[i] < 0) continue;
+    if (known[i] == 0 && !motionValid(m->q, n->q)) continue;
+    // Never make a vertex its own ancestor.
+    bool ancestor = false;
+    for (Motion* p = m; p != nullptr; p = p->parent) ancestor = ancestor || p == n;
+    if (ancestor) continue;
+    auto& siblings = n->parent->children;
+    siblings.erase(std::find(siblings.begin(), siblings.end(), n));
+    n->parent = m;
+    n->cost = through;
+    n->root = m->root;
+    m->children.push_back(n);
+    updateCosts(n);
+  }
+}
+
+RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration& target,
+                                                 Motion** added) {
+  Motion probe;
+  probe.q = target;
+  Motion* nearest = tree.nn.nearest(&probe);
+  const double d = (target - nearest->q).norm();
+  const bool reach = d <= range_;
+  const Configuration q =
+      reach ? target : Configuration(nearest->q + (target - nearest->q) * (range_ / d));
+  if (options_.informed && std::isfinite(best_cost_) && heuristic(q) >= best_cost_) {
+    return Extension::kTrapped;
+  }
+  ob::State* s = si_->allocState();
+  fromConfiguration(q, s);
+  const bool valid = si_->isValid(s);
+  si_->freeState(s);
+  if (!valid) return Extension::kTrapped;
+  Motion* m = insert(tree, q, nearest, options_.informed);
+  if (m == nullptr) return Extension::kTrapped;
+  *added = m;
+  return reach ? Extension::kReached : Extension::kAdvanced;
+}
+
+void RRTConnectStar::refreshBest() {
+  best_connection_ = -1;
+  best_cost_ = kInf;
+  for (std::size_t i = 0; i < connections_.size(); ++i) {
+    const double c = connections_[i].start_side->cost + connections_[i].goal_side->cost;
+    if (c < best_cost_) {
+      best_cost_ = c;
+      best_connection_ = static_cast<int>(i);
+    }
+  }
+}
+
+std::vector<Configuration> RRTConnectStar::bestPath() const {
+  std::vector<Configuration> path;
+  if (best_connection_ < 0) return path;
+  const Connection& c = connections_[static_cast<std::size_t>(best_connection_)];
+  for (const Motion* m = c.start_side; m != nullptr; m = m->parent) path.push_back(m->q);
+  std::reverse(path.begin(), path.end());
+  const Motion* m = c.goal_side;
+  if ((m->q - path.back()).norm() < 1e-12) m = m->parent;
+  for (; m != nullptr; m = m->parent) path.push_back(m->q);
+  return path;
+}
+
+// Random short-cuts between two points anywhere on the path (by arc length): a valid straight
+// motion replaces what lies between them when it is shorter.
+std::vector<Configuration> RRTConnectStar::shortcutPath(std::vector<Configuration> path) {
+  for (int it = 0; it < options_.shortcut_iterations && path.size() > 2; ++it) {
+    std::vector<double> at(path.size(), 0.0);
+    for (std::size_t i = 1; i < path.size(); ++i)
+      at[i] = at[i - 1] + (path[i] - path[i - 1]).norm();
+    const double total = at.back();
+    double s1 = rng_.uniform(0.0, total), s2 = rng_.uniform(0.0, total);
+    if (s1 > s2) std::swap(s1, s2);
+    auto locate = [&](double s, std::size_t& seg) {
+      seg = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), s) - at.begin()) - 1;
+      seg = std::min(seg, path.size() - 2);
+      const double len = at[seg + 1] - at[seg];
+      const double t = len > 0.0 ? (s - at[seg]) / len : 0.0;
+      return Configuration(path[seg] + t * (path[seg + 1] - path[seg]));
+    };
+    std::size_t i1, i2;
+    const Configuration a = locate(s1, i1);
+    const Configuration b = locate(s2, i2);
+    if (i1 == i2) continue;  // same segment: already straight
+    if ((b - a).norm() >= s2 - s1 - 1e-9) continue;
+    if (!motionValid(a, b)) continue;
+    std::vector<Configuration> shorter(path.begin(), path.begin() + static_cast<long>(i1) + 1);
+    if ((a - shorter.back()).norm() > 1e-12) shorter.push_back(a);
+    shorter.push_back(b);
+    for (std::size_t i = i2 + 1; i < path.size(); ++i) {
+      if ((path[i] - shorter.back()).norm() > 1e-12) shorter.push_back(path[i]);
+    }
+    path = std::move(shorter);
+  }
+  return path;
+}
+
+// InsertPath (Paulin et al., Fig. 4): each vertex of the short-cut path enters the start tree
+// by RRT* insertion with the previous path vertex among its candidate parents, so the whole
+// path is always recoverable from the tree.
+void RRTConnectStar::insertPath(const std::vector<Configuration>& path, Motion* goal_root) {
+  Motion* previous = start_tree_->motions.front().get();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    Motion* m = insert(*start_tree_, path[i], previous, false);
+    if (m == nullptr) return;  // cannot happen: the motion from `previous` is valid
+    previous = m;
+  }
+  connections_.push_back({previous, goal_root});
+}
+
+ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  const auto start_time = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  };
+  if (!start_tree_) {
+    const ob::State* start_state = pis_.nextStart();
+    if (start_state == nullptr) return ob::PlannerStatus::INVALID_START;
+    start_ = toConfiguration(start_state);
+    const auto* goal = pdef_->getGoal()->as<ob::GoalStates>();
+    const auto* tagged = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
+    std::vector<std::pair<double, std::size_t>> by_distance;
+    for (std::size_t i = 0; i < goal->getStateCount(); ++i) {
+      by_distance.emplace_back(
+          (toConfiguration(goal->getState(static_cast<unsigned>(i))) - start_).norm(), i);
+    }
+    std::stable_sort(by_distance.begin(), by_distance.end());
+    std::vector<int> local_rank(goal->getStateCount());
+    for (std::size_t r = 0; r < by_distance.size(); ++r) {
+      local_rank[by_distance[r].second] = static_cast<int>(r + 1);
+    }
+    start_tree_ = std::make_unique<Tree>();
+    goal_tree_ = std::make_unique<Tree>();
+    goal_tree_->is_start = false;
+    auto root = std::make_unique<Motion>();
+    root->q = start_;
+    start_tree_->add(std::move(root));
+    for (std::size_t i = 0; i < goal->getStateCount(); ++i) {
+      const ob::State* s = goal->getState(static_cast<unsigned>(i));
+      if (!si_->isValid(s)) continue;  // goal configurations in collision are no roots
+      auto g = std::make_unique<Motion>();
+      g->q = toConfiguration(s);
+      g->root = static_cast<int>(goals_.size());
+      goals_.push_back(g->q);
+      goal_index_.push_back(static_cast<int>(i));
+      const int tag_rank = tagged != nullptr ? tagged->goalSet()[i].rank : 0;
+      goal_rank_.push_back(tag_rank > 0 ? tag_rank : local_rank[i]);
+      goal_tree_->add(std::move(g));
+    }
+    if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
+  }
+
+  double last_shortcut_cost = kInf;
+  Tree* a = start_tree_.get();
+  Tree* b = goal_tree_.get();
+  while (!ptc && (options_.max_iterations == 0 || iterations_ < options_.max_iterations)) {
+    ++iterations_;
+    Configuration target;
+    if (sample(target)) {
+      Motion* added = nullptr;
+      if (extend(*a, target, &added) != Extension::kTrapped) {
+        // Greedy connect of the other tree towards the new vertex.
+        Motion* other = nullptr;
+        Extension e = Extension::kAdvanced;
+        while (e == Extension::kAdvanced && !ptc) {
+          Motion* step = nullptr;
+          e = extend(*b, added->q, &step);
+          if (step != nullptr) other = step;
+        }
+        if (e == Extension::kReached && other != nullptr) {
+          connections_.push_back(a->is_start ? Connection{added, other} : Connection{other, added});
+          if (first_solution_time_ < 0.0) first_solution_time_ = elapsed();
+        }
+      }
+      std::swap(a, b);
+    }
+    const double before = best_cost_;
+    refreshBest();
+    if (options_.shortcut && best_connection_ >= 0 &&
+        (!std::isfinite(last_shortcut_cost) ||
+         (last_shortcut_cost - best_cost_) / last_shortcut_cost > options_.improvement_threshold)) {
+      Motion* goal_root = connections_[static_cast<std::size_t>(best_connection_)].goal_side;
+      while (goal_root->parent != nullptr) goal_root = goal_root->parent;
+      insertPath(shortcutPath(bestPath()), goal_root);
+      refreshBest();
+      last_shortcut_cost = best_cost_;
+    }
+    if (best_cost_ < before) {
+      progress_.push_back({elapsed(), iterations_, best_cost_, rankOf(bestGoal())});
+    }
+  }
+
+  if (best_connection_ < 0) return ob::PlannerStatus::TIMEOUT;
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  ob::State* s = si_->allocState();
+  for (const auto& q : bestPath()) {
+    fromConfiguration(q, s);
+    path->append(s);
+  }
+  si_->freeState(s);
+  pdef_->clearSolutionPaths();
+  pdef_->addSolutionPath(path, false, 0.0, getName());
+  return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void RRTConnectStar::getPlannerData(ob::PlannerData& data) const {
+  // The trees hold configurations, not OMPL states; only the base data (start and goal
+  // vertices known to the planner) is reported.
+  ob::Planner::getPlannerData(data);
+}
+
+}  // namespace multigoal::sampling

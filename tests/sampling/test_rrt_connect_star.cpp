@@ -1,0 +1,159 @@
+#include "multigoal/sampling/rrt_connect_star.h"
+
+#include <gtest/gtest.h>
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/sampling/plan.h"
+#include "multigoal/sampling/planner_factory.h"
+#include "multigoal/tasks/task.h"
+
+namespace multigoal::sampling {
+namespace {
+
+struct Query {
+  std::shared_ptr<collision::CollisionWorld> world;
+  Configuration start;
+  goalsets::GoalSet all;
+};
+
+Query load(const tasks::Task& task, const tasks::TaskContext& context, std::size_t k) {
+  Query q;
+  q.world = std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, k));
+  q.start = task.queries[k].start;
+  q.all = tasks::goalSet(task, context, k);
+  return q;
+}
+
+class Planning : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    cubicle_ = std::make_unique<tasks::Task>(tasks::task("cubicle"));
+    cubicle_context_ = std::make_unique<tasks::TaskContext>(tasks::loadContext(*cubicle_));
+    vine_ = std::make_unique<tasks::Task>(tasks::task("vine"));
+    vine_context_ = std::make_unique<tasks::TaskContext>(tasks::loadContext(*vine_));
+  }
+  static std::unique_ptr<tasks::Task> cubicle_, vine_;
+  static std::unique_ptr<tasks::TaskContext> cubicle_context_, vine_context_;
+};
+std::unique_ptr<tasks::Task> Planning::cubicle_, Planning::vine_;
+std::unique_ptr<tasks::TaskContext> Planning::cubicle_context_, Planning::vine_context_;
+
+PlanResult run(const Query& q, std::size_t goals, std::uint64_t iterations, std::uint64_t seed,
+               const std::string& planner = "RRTConnect*+S", bool random = false) {
+  const goalsets::GoalSet set =
+      random ? q.all.random(goals, seed, q.start) : q.all.closest(q.start, goals);
+  const Problem problem = makeProblem(q.world, q.start, set);
+  return plan(problem, planner, Budget{0.0, iterations}, seed);
+}
+
+// Every segment checked again with the bodies as they are (no padding) and 2 mm instead of
+// 1 cm between checks: the planner's padded 1 cm checks guarantee this.
+void expectDenselyValid(const Query& q, const PlanResult& r) {
+  collision::CollisionWorld dense = *q.world;
+  dense.setPadding(0.0);
+  dense.setMotionResolution(0.002);
+  ASSERT_GE(r.path.size(), 2u);
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    EXPECT_TRUE(dense.isMotionValid(r.path[i - 1], r.path[i])) << "segment " << i;
+  }
+}
+
+TEST_F(Planning, PathsStartAtTheStartEndExactlyAtAGoalAndAreValid) {
+  const Query q = load(*cubicle_, *cubicle_context_, 0);
+  const PlanResult r = run(q, 32, 1500, 3);
+  ASSERT_EQ(r.status, PlanResult::Status::kSolved);
+  EXPECT_EQ(r.path.front(), q.start);
+  bool exact = false;
+  for (const auto& g : q.all) exact = exact || g.q == r.path.back();
+  EXPECT_TRUE(exact) << "ends exactly at a configuration of the goal set";
+  EXPECT_EQ(r.goal.q, r.path.back());
+  EXPECT_GE(r.goal.rank, 1);
+  EXPECT_LE(r.goal.rank, 32);
+  expectDenselyValid(q, r);
+  double length = 0.0;
+  for (std::size_t i = 1; i < r.path.size(); ++i) length += (r.path[i] - r.path[i - 1]).norm();
+  EXPECT_NEAR(r.length, length, 1e-12);
+  // The anytime record: the best cost never increases and ends at the returned path.
+  ASSERT_FALSE(r.progress.empty());
+  for (std::size_t i = 1; i < r.progress.size(); ++i) {
+    EXPECT_LE(r.progress[i].cost, r.progress[i - 1].cost);
+    EXPECT_GE(r.progress[i].time, r.progress[i - 1].time);
+  }
+  EXPECT_NEAR(r.progress.back().cost, r.length, 1e-9);
+}
+
+TEST_F(Planning, IterationBudgetRunsAreBitIdenticalForASeed) {
+  const Query q = load(*cubicle_, *cubicle_context_, 1);
+  const PlanResult a = run(q, 32, 1000, 11), b = run(q, 32, 1000, 11), c = run(q, 32, 1000, 12);
+  ASSERT_EQ(a.status, PlanResult::Status::kSolved);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.iterations, b.iterations);
+  ASSERT_EQ(a.progress.size(), b.progress.size());
+  for (std::size_t i = 0; i < a.progress.size(); ++i) {
+    EXPECT_EQ(a.progress[i].cost, b.progress[i].cost);
+    EXPECT_EQ(a.progress[i].rank, b.progress[i].rank);
+  }
+  EXPECT_NE(a.path, c.path) << "another seed, another path";
+}
+
+TEST_F(Planning, ThirtyTwoGoalsGiveShorterPathsThanOneOnAverage) {
+  // Cubicle queries 0-3 and the first cut of the first two vines (from the home pose).
+  std::vector<Query> queries;
+  for (std::size_t k : {0u, 1u, 2u, 3u}) queries.push_back(load(*cubicle_, *cubicle_context_, k));
+  int vines = 0;
+  for (std::size_t k = 0; k < vine_->queries.size() && vines < 2; ++k) {
+    if (k == 0 || vine_->queries[k].scene != vine_->queries[k - 1].scene) {
+      queries.push_back(load(*vine_, *vine_context_, k));
+      ++vines;
+    }
+  }
+  double one = 0.0, many = 0.0;
+  int solved_one = 0, solved_many = 0, both = 0;
+  for (const auto& q : queries) {
+    // Random selection, as in the paper's first experiment: the 32 goals drawn with a seed
+    // begin with the single goal drawn with it.
+    const PlanResult r1 = run(q, 1, 1500, 5, "RRTConnect*+S", true);
+    const PlanResult r32 = run(q, 32, 1500, 5, "RRTConnect*+S", true);
+    const bool s1 = r1.status == PlanResult::Status::kSolved;
+    const bool s32 = r32.status == PlanResult::Status::kSolved;
+    solved_one += s1 ? 1 : 0;
+    solved_many += s32 ? 1 : 0;
+    if (s1 && s32) {  // lengths compared where both solved
+      one += r1.length;
+      many += r32.length;
+      ++both;
+    }
+  }
+  std::printf(
+      "queries solved: %d with 1 goal, %d with 32; where both solved (%d): mean %.3f rad "
+      "with 1 goal, %.3f rad with 32\n",
+      solved_one, solved_many, both, both ? one / both : 0.0, both ? many / both : 0.0);
+  ASSERT_GE(both, 3);
+  EXPECT_GE(solved_many, solved_one) << "more goals never solve fewer of these queries";
+  EXPECT_LE(many / both, one / both) << "32 goals: no longer on average than 1";
+}
+
+TEST_F(Planning, EveryPlannerOfTheFactoryRunsOnTheSameGoalSet) {
+  ompl::RNG::setSeed(7);
+  // The cubicle robot with the shelf removed: every planner should connect.
+  const Query shelf = load(*cubicle_, *cubicle_context_, 0);
+  Query q = shelf;
+  q.world = std::make_shared<collision::CollisionWorld>(
+      cubicle_context_->model, cubicle_context_->geometry, collision::Scene{},
+      cubicle_context_->limits);
+  for (const auto& name : plannerNames()) {
+    const PlanResult r = run(q, 32, 5000, 1, name);
+    EXPECT_EQ(r.planner, name);
+    ASSERT_EQ(r.status, PlanResult::Status::kSolved) << name;
+    expectDenselyValid(q, r);
+    EXPECT_GE(r.goal.rank, 1) << name;
+  }
+  EXPECT_THROW(makePlanner("RRT#", nullptr, 1), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace multigoal::sampling
