@@ -10,3 +10,8 @@ target_link_libraries(bench_collision PRIVATE multigoal::tasks benchmark::benchm
 add_executable(bench_trajectory bench_trajectory.cpp)
 target_link_libraries(bench_trajectory PRIVATE multigoal::trajectory benchmark::benchmark
                       multigoal_warnings)
+
+# Not a Google Benchmark: a program whose tables go into the README.
+add_executable(bench_planners bench_planners.cpp)
+target_link_libraries(bench_planners PRIVATE multigoal::sampling multigoal::tasks
+                      multigoal_warnings)

@@ -271,7 +271,7 @@ void RRTConnectStar::rewire(Tree& tree, Motion* m, const std::vector<Motion*>& n
 }
 
 RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration& target,
-                                                 Motion** added) {
+                                                 Motion** added, bool lazy) {
   Motion probe;
   probe.q = target;
   Motion* nearest = tree.nn.nearest(&probe);
@@ -287,6 +287,18 @@ RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration
   const bool valid = si_->isValid(s);
   si_->freeState(s);
   if (!valid) return Extension::kTrapped;
+  if (lazy) {
+    if (!motionValid(nearest->q, q)) return Extension::kTrapped;
+    auto lazy_motion = std::make_unique<Motion>();
+    lazy_motion->q = q;
+    lazy_motion->parent = nearest;
+    lazy_motion->cost = nearest->cost + (q - nearest->q).norm();
+    lazy_motion->root = nearest->root;
+    Motion* m = tree.add(std::move(lazy_motion));
+    nearest->children.push_back(m);
+    *added = m;
+    return reach ? Extension::kReached : Extension::kAdvanced;
+  }
   Motion* m = insert(tree, q, nearest, options_.informed);
   if (m == nullptr) return Extension::kTrapped;
   *added = m;
@@ -415,13 +427,14 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
     Configuration target;
     if (sample(target)) {
       Motion* added = nullptr;
-      if (extend(*a, target, &added) != Extension::kTrapped) {
+      const bool lazy = options_.lazy_until_solution && connections_.empty();
+      if (extend(*a, target, &added, lazy) != Extension::kTrapped) {
         // Greedy connect of the other tree towards the new vertex.
         Motion* other = nullptr;
         Extension e = Extension::kAdvanced;
         while (e == Extension::kAdvanced && !ptc) {
           Motion* step = nullptr;
-          e = extend(*b, added->q, &step);
+          e = extend(*b, added->q, &step, options_.lazy_connect);
           if (step != nullptr) other = step;
         }
         if (e == Extension::kReached && other != nullptr) {

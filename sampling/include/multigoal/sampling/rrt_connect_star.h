@@ -43,6 +43,13 @@ class RRTConnectStar : public ompl::base::Planner {
     double improvement_threshold = 0.01;  ///< Relative cost drop that triggers a short-cut.
     int shortcut_iterations = 100;
     bool informed = true;
+    /// \brief In the greedy connect, add vertices as RRTConnect does (the nearest vertex as
+    /// parent, no rewiring); they are rewired later as neighbours of RRT* insertions.
+    bool lazy_connect = true;
+    /// \brief Until the first solution, extend as RRTConnect does too; RRT* insertion (choose
+    /// parent, rewire) starts with the first path. The trees' early vertices are rewired by
+    /// later insertions, so the path still converges.
+    bool lazy_until_solution = true;
     std::uint64_t seed = 1;
     std::uint64_t max_iterations = 0;  ///< 0: stop only on the termination condition.
   };
@@ -80,7 +87,8 @@ class RRTConnectStar : public ompl::base::Planner {
   };
   enum class Extension { kTrapped, kAdvanced, kReached };
 
-  Extension extend(Tree& tree, const kinematics::Configuration& target, Motion** added);
+  Extension extend(Tree& tree, const kinematics::Configuration& target, Motion** added,
+                   bool lazy = false);
   Motion* insert(Tree& tree, const kinematics::Configuration& q, Motion* must_consider, bool prune);
   void rewire(Tree& tree, Motion* m, const std::vector<Motion*>& neighbours,
               const std::vector<signed char>& known);
