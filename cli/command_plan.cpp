@@ -132,6 +132,7 @@ Command addPlanCommand(CLI::App& app) {
     }
     std::ostringstream json;
     json << "{\n  \"status\": " << quoted(solved ? "solved" : "no_path") << ",\n"
+         << "  \"reason\": " << quoted(result.reason) << ",\n"
          << "  \"task\": " << quoted(task.name) << ",\n  \"query\": " << q
          << ",\n  \"query_id\": " << quoted(task.queries[q].id)
          << ",\n  \"planner\": " << quoted(result.planner) << ",\n  \"goals\": " << goals.size()
@@ -159,8 +160,8 @@ Command addPlanCommand(CLI::App& app) {
     AtomicFile summary((std::filesystem::path(opt->out) / "summary.json").string());
     summary.stream() << json.str();
     summary.commit();
-    out << (solved ? "solved" : "no path") << ": " << result.planner << ", " << goals.size()
-        << " goals, path length " << (solved ? num(result.length) : "-") << " rad, "
+    out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
+        << goals.size() << " goals, path length " << (solved ? num(result.length) : "-") << " rad, "
         << result.iterations << " iterations, " << std::setprecision(3) << result.planning_time
         << " s; wrote " << opt->out << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);

@@ -54,6 +54,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
           : ob::PlannerTerminationCondition([&] { return ++evaluations > budget.iterations; });
   const ob::PlannerStatus status = planner->solve(ptc);
   result.planning_time = elapsed();
+  result.reason = status.asString();
   problem.pdef->setIntermediateSolutionCallback(nullptr);
   result.iterations = ours != nullptr ? ours->iterations() : evaluations;
 

@@ -21,6 +21,7 @@ struct Budget {
 struct PlanResult {
   enum class Status { kSolved, kNoPath };
   Status status = Status::kNoPath;
+  std::string reason;  ///< OMPL's status: "Exact solution", "Timeout", "Invalid goal", ...
   std::string planner;
   std::vector<Configuration> path;  ///< Start first, a goal configuration last.
   double length = 0.0;              ///< Joint-space path length (rad).
