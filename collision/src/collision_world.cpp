@@ -214,6 +214,54 @@ bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void*
   return false;
 }
 
+// Signed distance between two FCL objects with witness points, a on o1 and b on o2, and the
+// unit direction n in which moving o1 increases the distance. FCL's signed distance (GJK, and
+// EPA in penetration) is accurate, but FCL 0.7's EPA aborts on an assertion for some
+// penetrations of cylinders (seen with the vine's canes); for pairs with a cylinder or cone,
+// overlaps go through fcl::collide's contact (libccd's MPR, a coarser depth) instead.
+struct SignedDistance {
+  double distance;
+  Eigen::Vector3d on_first, on_second, normal;
+};
+
+bool hasCylinder(const fcl::CollisionObjectd* o) {
+  const auto type = o->collisionGeometry()->getNodeType();
+  return type == fcl::GEOM_CYLINDER || type == fcl::GEOM_CONE;
+}
+
+SignedDistance signedDistance(const fcl::CollisionObjectd* o1, const fcl::CollisionObjectd* o2) {
+  SignedDistance out;
+  const bool avoid_epa = hasCylinder(o1) || hasCylinder(o2);
+  if (avoid_epa) {
+    fcl::CollisionRequestd creq(1, true);
+    creq.gjk_solver_type = fcl::GST_LIBCCD;
+    fcl::CollisionResultd cres;
+    fcl::collide(o1, o2, creq, cres);
+    if (cres.isCollision() && cres.numContacts() > 0) {
+      const auto& c = cres.getContact(0);
+      out.distance = -c.penetration_depth;
+      out.normal = -c.normal.normalized();  // FCL's contact normal points from o1 into o2
+      out.on_first = c.pos;
+      out.on_second = c.pos;
+      return out;
+    }
+  }
+  fcl::DistanceRequestd dreq;
+  dreq.enable_nearest_points = true;
+  dreq.enable_signed_distance = !avoid_epa;
+  dreq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::DistanceResultd dres;
+  fcl::distance(o1, o2, dreq, dres);
+  out.distance = avoid_epa ? std::max(dres.min_distance, 0.0) : dres.min_distance;
+  out.on_first = dres.nearest_points[0];
+  out.on_second = dres.nearest_points[1];
+  Eigen::Vector3d dir = out.on_first - out.on_second;
+  if (out.distance < 0.0) dir = -dir;  // in penetration EPA's witness points swap sides
+  if (dir.norm() < 1e-12) dir = o1->getTranslation() - o2->getTranslation();
+  out.normal = dir.norm() > 0.0 ? Eigen::Vector3d(dir.normalized()) : Eigen::Vector3d::UnitZ();
+  return out;
+}
+
 struct DistanceQuery {
   const std::vector<char>* allowed;
   std::size_t objects;
@@ -232,17 +280,13 @@ bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
                     static_cast<std::size_t>(index)]) {
     return false;
   }
-  fcl::DistanceRequestd request;
-  request.enable_signed_distance = true;
-  request.enable_nearest_points = true;
-  request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::DistanceResultd result;
-  fcl::distance(body, object, request, result);
-  if (result.min_distance < q->best.distance) {
-    q->best.distance = result.min_distance;
+  const SignedDistance d = signedDistance(body, object);
+  if (d.distance < q->best.distance) {
+    q->best.distance = d.distance;
     q->best.object = index;
-    q->best.point_on_body_W = result.nearest_points[0];
-    q->best.point_on_object_W = result.nearest_points[1];
+    q->best.point_on_body_W = d.on_first;
+    q->best.point_on_object_W = d.on_second;
+    q->best.normal_W = d.normal;
   }
   // Prune boxes farther than the best so far, but keep visiting overlapping ones so that the
   // deepest penetration is found.
@@ -341,16 +385,46 @@ std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) 
     BodyDistance& d = query.best;
     if (d.object >= 0) {
       d.distance += padding_;  // report the distance of the body as it is
-      Eigen::Vector3d dir = d.point_on_body_W - d.point_on_object_W;
-      if (d.distance < 0.0) dir = -dir;  // in penetration the points swap sides
-      if (dir.norm() < 1e-9) dir = X_WS.translation() - d.point_on_object_W;
-      d.normal_W = dir.normalized();
       if (body.link > 0) {
         d.gradient =
             (kinematics::pointJacobian(f.frames, body.link, d.point_on_body_W).transpose() *
              d.normal_W);
       }
     }
+    out.push_back(d);
+  }
+  return out;
+}
+
+std::vector<PairDistance> CollisionWorld::selfDistances(const Configuration& q,
+                                                        double range) const {
+  Fcl& f = *fcl_;
+  f.frames = kinematics::forwardKinematics(model_, q);
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    const Body& body = geometry_.bodies[i];
+    f.bodies[i]->setTransform(f.frames[static_cast<std::size_t>(body.link)] * body.X_LS);
+    f.bodies[i]->computeAABB();
+  }
+  std::vector<PairDistance> out;
+  for (const auto& [i, j] : self_pairs_) {
+    const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+    const double reach = geometry_.bodies[ui].shape.boundingRadius() +
+                         geometry_.bodies[uj].shape.boundingRadius() + 2.0 * padding_;
+    const double gap =
+        (f.bodies[ui]->getTranslation() - f.bodies[uj]->getTranslation()).norm() - reach;
+    if (gap > range) continue;
+    const SignedDistance sd = signedDistance(f.bodies[ui].get(), f.bodies[uj].get());
+    PairDistance d;
+    d.body_a = i;
+    d.body_b = j;
+    d.distance = sd.distance + 2.0 * padding_;
+    const Eigen::Vector3d& n = sd.normal;
+    const int la = geometry_.bodies[ui].link, lb = geometry_.bodies[uj].link;
+    Eigen::Matrix<double, 3, kinematics::kNumJoints> ja = Eigen::Matrix<double, 3, 6>::Zero();
+    Eigen::Matrix<double, 3, kinematics::kNumJoints> jb = ja;
+    if (la > 0) ja = kinematics::pointJacobian(f.frames, la, sd.on_first);
+    if (lb > 0) jb = kinematics::pointJacobian(f.frames, lb, sd.on_second);
+    d.gradient = (ja - jb).transpose() * n;
     out.push_back(d);
   }
   return out;

@@ -193,6 +193,37 @@ TEST_F(CubicleWorld, DistanceGradientsAgreeWithFiniteDifferences) {
   EXPECT_GE(close, compared * 95 / 100) << close << " of " << compared << " within 1e-3";
 }
 
+TEST_F(CubicleWorld, SelfDistanceGradientsAgreeWithFiniteDifferences) {
+  Random rng(12);
+  const double h = 1e-4;
+  int compared = 0, close = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Configuration q;
+    for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-M_PI, M_PI);
+    for (const auto& p : world_.selfDistances(q, 0.05)) {
+      Configuration numeric;
+      for (int j = 0; j < 6; ++j) {
+        Configuration a = q, b = q;
+        a[j] += h;
+        b[j] -= h;
+        double da = 0.0, db = 0.0;
+        for (const auto& x : world_.selfDistances(a, 1.0)) {
+          if (x.body_a == p.body_a && x.body_b == p.body_b) da = x.distance;
+        }
+        for (const auto& x : world_.selfDistances(b, 1.0)) {
+          if (x.body_a == p.body_a && x.body_b == p.body_b) db = x.distance;
+        }
+        numeric[j] = (da - db) / (2 * h);
+      }
+      ++compared;
+      close += (numeric - p.gradient).norm() < 1e-2 * std::max(1.0, numeric.norm()) ? 1 : 0;
+    }
+  }
+  ASSERT_GT(compared, 100);
+  // FCL's GJK answers cylinder and box distances to a few 1e-6 m: most, not all, agree to 1e-2.
+  EXPECT_GE(close, compared * 9 / 10) << close << " of " << compared;
+}
+
 TEST_F(CubicleWorld, MotionChecksStepAtMostTheResolution) {
   Random rng(8);
   const auto& geometry = world_.geometry();

@@ -48,6 +48,15 @@ struct BodyDistance {
   Configuration gradient = Configuration::Zero();
 };
 
+/// \brief Signed distance between two robot bodies of a checked pair.
+struct PairDistance {
+  int body_a = -1;
+  int body_b = -1;
+  double distance = std::numeric_limits<double>::infinity();
+  /// \brief d(distance)/dq: n^T (J_a(p_a) - J_b(p_b)), n the unit direction from b to a.
+  Configuration gradient = Configuration::Zero();
+};
+
 /// \brief The robot (kinematics + bodies, tool included), a scene and the joint-limit profile.
 /// Queries reuse internal FCL objects, so one instance must not be used from two threads at
 /// once; copies are independent (each thread takes its own copy).
@@ -99,6 +108,11 @@ class CollisionWorld {
   /// \brief For every robot body, the signed distance to the nearest scene object that it may
   /// not touch, with closest points, normal and gradient.
   std::vector<BodyDistance> bodyDistances(const Configuration& q) const;
+
+  /// \brief Signed distances of the self-collision pairs whose bounding spheres come within
+  /// `range` of each other (the others are farther apart than `range`), for the bodies as they
+  /// are (no padding).
+  std::vector<PairDistance> selfDistances(const Configuration& q, double range) const;
 
   const kinematics::UrModel& model() const { return model_; }
   const RobotGeometry& geometry() const { return geometry_; }
