@@ -59,6 +59,7 @@ add_subdirectory(goalsets)
 add_subdirectory(collision)
 add_subdirectory(tasks)
 add_subdirectory(trajectory)
+add_subdirectory(optimisation)
 add_subdirectory(sampling)
 add_subdirectory(cli)
 

@@ -15,3 +15,7 @@ target_link_libraries(bench_trajectory PRIVATE multigoal::trajectory benchmark::
 add_executable(bench_planners bench_planners.cpp)
 target_link_libraries(bench_planners PRIVATE multigoal::sampling multigoal::tasks
                       multigoal_warnings)
+
+add_executable(bench_optimiser bench_optimiser.cpp)
+target_link_libraries(bench_optimiser PRIVATE multigoal::optimisation multigoal::tasks
+                      multigoal_warnings)

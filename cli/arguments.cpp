@@ -1,6 +1,8 @@
 #include "arguments.h"
 
+#include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
@@ -41,6 +43,35 @@ kinematics::Configuration parseConfiguration(const std::vector<std::string>& wor
   kinematics::Configuration q;
   for (int i = 0; i < kinematics::kNumJoints; ++i) q[i] = v[static_cast<std::size_t>(i)];
   return q;
+}
+
+std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option) {
+  const auto k = parseInteger(text);
+  if (!k || *k < 0 || static_cast<std::size_t>(*k) >= count) {
+    throw UsageError(option + ": '" + text + "' is not a query index in 0.." +
+                     std::to_string(count - 1));
+  }
+  return static_cast<std::size_t>(*k);
+}
+
+std::size_t parseGoalCount(const std::string& text, const std::string& option) {
+  if (text == "all") return std::numeric_limits<std::size_t>::max();
+  const auto n = parseInteger(text);
+  if (!n || *n < 1) throw UsageError(option + ": '" + text + "' is not an integer >= 1 or 'all'");
+  return static_cast<std::size_t>(*n);
+}
+
+std::uint64_t parseSeed(const std::string& text, const std::string& option) {
+  const auto seed = parseInteger(text);
+  if (!seed || *seed < 0) throw UsageError(option + ": '" + text + "' is not an integer >= 0");
+  return static_cast<std::uint64_t>(*seed);
+}
+
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value + 0.0);
+  return std::string(buffer, r.ptr);
 }
 
 }  // namespace multigoal::cli

@@ -3,6 +3,7 @@
 /// \brief Argument checking shared by the `multigoal` subcommands: every problem becomes a
 /// UsageError with one line that names the option and what was wrong.
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,5 +38,17 @@ kinematics::Pose parsePose(const std::vector<std::string>& words, const std::str
 /// \brief Six joint angles in radians.
 kinematics::Configuration parseConfiguration(const std::vector<std::string>& words,
                                              const std::string& option);
+
+/// \brief A query index in 0..count-1 given to `option`.
+std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option);
+
+/// \brief --goals: an integer >= 1, or "all" (the largest size_t).
+std::size_t parseGoalCount(const std::string& text, const std::string& option);
+
+/// \brief --seed: an integer >= 0.
+std::uint64_t parseSeed(const std::string& text, const std::string& option);
+
+/// \brief A double for JSON: the shortest text that reads back to it, or null when not finite.
+std::string jsonNumber(double value);
 
 }  // namespace multigoal::cli

@@ -56,8 +56,7 @@ Command addGoalsCommand(CLI::App& app) {
       if (!n || *n < 1) throw UsageError("--count: '" + opt->count + "' is not an integer >= 1");
       count = static_cast<std::size_t>(*n);
     }
-    const auto seed = parseInteger(opt->seed);
-    if (!seed || *seed < 0) throw UsageError("--seed: '" + opt->seed + "' is not an integer >= 0");
+    const std::uint64_t seed = parseSeed(opt->seed, "--seed");
 
     const kinematics::UrModel model = kinematics::urModel(opt->robot);
     const goalsets::JointLimits limits =
@@ -67,8 +66,7 @@ Command addGoalsCommand(CLI::App& app) {
     if (all.empty()) {
       throw std::domain_error("pose unreachable within profile '" + limits.name + "'");
     }
-    const goalsets::GoalSet chosen =
-        goalsets::select(all, *selection, count, static_cast<std::uint64_t>(*seed), start);
+    const goalsets::GoalSet chosen = goalsets::select(all, *selection, count, seed, start);
 
     out << "ik_index,equivalent_index,q1,q2,q3,q4,q5,q6";
     if (start) out << ",distance,rank";

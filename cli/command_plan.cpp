@@ -18,13 +18,6 @@
 namespace multigoal::cli {
 namespace {
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0);
-  return std::string(buffer, r.ptr);
-}
-
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -65,24 +58,14 @@ Command addPlanCommand(CLI::App& app) {
 
   return [opt](std::ostream& out) {
     const tasks::Task task = tasks::task(opt->task);
-    const auto k = parseInteger(opt->query);
-    if (!k || *k < 0 || static_cast<std::size_t>(*k) >= task.queries.size()) {
-      throw UsageError("--query: '" + opt->query + "' is not a query index in 0.." +
-                       std::to_string(task.queries.size() - 1));
-    }
+    const std::size_t q = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const auto names = sampling::plannerNames();
     if (std::find(names.begin(), names.end(), opt->planner) == names.end()) {
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
       throw UsageError("--planner: unknown planner '" + opt->planner + "' (known: " + known + ")");
     }
-    std::size_t count = std::numeric_limits<std::size_t>::max();
-    if (opt->goals != "all") {
-      const auto n = parseInteger(opt->goals);
-      if (!n || *n < 1)
-        throw UsageError("--goals: '" + opt->goals + "' is not an integer >= 1 or 'all'");
-      count = static_cast<std::size_t>(*n);
-    }
+    const std::size_t count = parseGoalCount(opt->goals, "--goals");
     const auto selection = goalsets::parseSelection(opt->select);
     if (!selection || *selection == goalsets::Selection::kAll) {
       throw UsageError("--select: '" + opt->select + "' is not one of closest, random");
@@ -103,10 +86,8 @@ Command addPlanCommand(CLI::App& app) {
       }
       budget.seconds = *t;
     }
-    const auto seed = parseInteger(opt->seed);
-    if (!seed || *seed < 0) throw UsageError("--seed: '" + opt->seed + "' is not an integer >= 0");
+    const std::uint64_t seed = parseSeed(opt->seed, "--seed");
 
-    const auto q = static_cast<std::size_t>(*k);
     const tasks::TaskContext context = tasks::loadContext(task);
     auto world =
         std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, q));
@@ -117,11 +98,9 @@ Command addPlanCommand(CLI::App& app) {
                        ": start configuration is invalid: " + report.describe());
     }
     const goalsets::GoalSet goals =
-        goalsets::select(tasks::goalSet(task, context, q), *selection, count,
-                         static_cast<std::uint64_t>(*seed), start);
+        goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, start);
     const sampling::Problem problem = sampling::makeProblem(world, start, goals);
-    const sampling::PlanResult result =
-        sampling::plan(problem, opt->planner, budget, static_cast<std::uint64_t>(*seed));
+    const sampling::PlanResult result = sampling::plan(problem, opt->planner, budget, seed);
 
     std::filesystem::create_directories(opt->out);
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;
@@ -136,16 +115,17 @@ Command addPlanCommand(CLI::App& app) {
          << "  \"task\": " << quoted(task.name) << ",\n  \"query\": " << q
          << ",\n  \"query_id\": " << quoted(task.queries[q].id)
          << ",\n  \"planner\": " << quoted(result.planner) << ",\n  \"goals\": " << goals.size()
-         << ",\n  \"select\": " << quoted(opt->select) << ",\n  \"seed\": " << *seed
-         << ",\n  \"path_length\": " << (solved ? num(result.length) : "null")
-         << ",\n  \"planning_time\": " << num(result.planning_time)
+         << ",\n  \"select\": " << quoted(opt->select) << ",\n  \"seed\": " << seed
+         << ",\n  \"path_length\": " << (solved ? jsonNumber(result.length) : "null")
+         << ",\n  \"planning_time\": " << jsonNumber(result.planning_time)
          << ",\n  \"time_to_first_solution\": "
-         << (result.time_to_first_solution >= 0 ? num(result.time_to_first_solution) : "null")
+         << (result.time_to_first_solution >= 0 ? jsonNumber(result.time_to_first_solution)
+                                                : "null")
          << ",\n  \"iterations\": " << result.iterations << ",\n  \"progress\": [";
     for (std::size_t i = 0; i < result.progress.size(); ++i) {
       const auto& p = result.progress[i];
-      json << (i ? ", " : "") << "{\"time\": " << num(p.time) << ", \"cost\": " << num(p.cost)
-           << ", \"goal_rank\": " << p.rank << "}";
+      json << (i ? ", " : "") << "{\"time\": " << jsonNumber(p.time)
+           << ", \"cost\": " << jsonNumber(p.cost) << ", \"goal_rank\": " << p.rank << "}";
     }
     json << "],\n  \"goal\": ";
     if (solved) {
@@ -161,9 +141,9 @@ Command addPlanCommand(CLI::App& app) {
     summary.stream() << json.str();
     summary.commit();
     out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
-        << goals.size() << " goals, path length " << (solved ? num(result.length) : "-") << " rad, "
-        << result.iterations << " iterations, " << std::setprecision(3) << result.planning_time
-        << " s; wrote " << opt->out << '\n';
+        << goals.size() << " goals, path length " << (solved ? jsonNumber(result.length) : "-")
+        << " rad, " << result.iterations << " iterations, " << std::setprecision(3)
+        << result.planning_time << " s; wrote " << opt->out << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

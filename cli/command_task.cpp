@@ -9,19 +9,6 @@
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::cli {
-namespace {
-
-std::size_t parseQuery(const std::string& text, const tasks::Task& task) {
-  const auto k = parseInteger(text);
-  if (!k || *k < 0 || static_cast<std::size_t>(*k) >= task.queries.size()) {
-    throw UsageError("--query: '" + text + "' is not a query index in 0.." +
-                     std::to_string(task.queries.size() - 1));
-  }
-  return static_cast<std::size_t>(*k);
-}
-
-}  // namespace
-
 Command addTaskCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
@@ -73,7 +60,7 @@ Command addCheckCommand(CLI::App& app) {
   return [opt](std::ostream& out) {
     const auto q = parseConfiguration(opt->config, "--config");
     const tasks::Task task = tasks::task(opt->task);
-    const std::size_t k = parseQuery(opt->query, task);
+    const std::size_t k = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const tasks::TaskContext context = tasks::loadContext(task);
     const auto world = tasks::collisionWorld(task, context, k);
     const auto report = world.check(q, true);
@@ -95,13 +82,12 @@ Command addGenerateCommand(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Seed")->capture_default_str();
   cmd->add_option("--out", opt->out, "Output task file")->required();
   return [opt](std::ostream& out) {
-    const auto seed = parseInteger(opt->seed);
-    if (!seed || *seed < 0) throw UsageError("--seed: '" + opt->seed + "' is not an integer >= 0");
+    const std::uint64_t seed = parseSeed(opt->seed, "--seed");
     tasks::Task task;
     if (opt->kind == "cubicle") {
-      task = tasks::generateCubicleTask(static_cast<std::uint64_t>(*seed));
+      task = tasks::generateCubicleTask(seed);
     } else if (opt->kind == "vine") {
-      task = tasks::generateVineTask(static_cast<std::uint64_t>(*seed));
+      task = tasks::generateVineTask(seed);
     } else {
       throw UsageError("--kind: '" + opt->kind + "' is not one of cubicle, vine");
     }

@@ -18,5 +18,6 @@ Command addCheckCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
 Command addTimeCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
+Command addOptimiseCommand(CLI::App& app);
 
 }  // namespace multigoal::cli

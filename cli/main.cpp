@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   commands["generate-task"] = addGenerateCommand(app);
   commands["time"] = addTimeCommand(app);
   commands["plan"] = addPlanCommand(app);
+  commands["optimise"] = addOptimiseCommand(app);
 
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress chatter off
   std::string name = "multigoal";

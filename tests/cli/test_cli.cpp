@@ -149,6 +149,37 @@ const BadInput kBadInputs[] = {
     {"BadSelection", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select best", 2,
      "multigoal goals: error: --select: 'best' is not one of closest, random, all"},
     {"MissingPose", "ik", 2, "multigoal ik: error: --pose is required (see --help)"},
+    {"CheckWrongCount", "check --task cubicle --config 1 2 3", 2,
+     "multigoal check: error: --config: expected 6 numbers (Q1 Q2 Q3 Q4 Q5 Q6, radians), got 3"},
+    {"CheckQueryOutOfRange", "check --task vine --query 303 --config 0 -1 1 0 0 0", 2,
+     "multigoal check: error: --query: '303' is not a query index in 0..302"},
+    {"UnknownTask", "task --task kitchen", 3,
+     "multigoal task: error: unknown task 'kitchen' (known: cubicle, vine)"},
+    {"PlanUnknownPlanner", "plan --task cubicle --planner RRT# --iterations 10 --out /tmp/x", 2,
+     "multigoal plan: error: --planner: unknown planner 'RRT#' (known: RRTConnect*+S, "
+     "RRTConnect*, RRTConnect+S, MRRTConnect+S, RRTConnect, RRT*, InformedRRT*, BIT*, ABIT*, "
+     "AIT*, LBTRRT)"},
+    {"PlanNoGoals", "plan --task cubicle --goals 0 --iterations 10 --out /tmp/x", 2,
+     "multigoal plan: error: --goals: '0' is not an integer >= 1 or 'all'"},
+    {"PlanQueryOutOfRange", "plan --task cubicle --query 100 --iterations 10 --out /tmp/x", 2,
+     "multigoal plan: error: --query: '100' is not a query index in 0..99"},
+    {"PlanTwoBudgets", "plan --task cubicle --time 1 --iterations 10 --out /tmp/x", 2,
+     "multigoal plan: error: --time and --iterations: give one budget, not both"},
+    {"OptimiseUnknownBackend", "optimise --task cubicle --backend snopt --out /tmp/x", 2,
+     "multigoal optimise: error: --backend: 'snopt' is not one of ipopt, nlopt, nlopt-auglag, "
+     "ceres"},
+    {"OptimiseCeresContinuous",
+     "optimise --task cubicle --backend ceres --mode continuous --out /tmp/x", 2,
+     "multigoal optimise: error: --backend ceres solves the discrete mode only (its end point is "
+     "fixed)"},
+    {"OptimiseBadMode", "optimise --task cubicle --mode sliding --out /tmp/x", 2,
+     "multigoal optimise: error: --mode: 'sliding' is not one of discrete, continuous"},
+    {"OptimiseNoGoals", "optimise --task vine --goals 0 --out /tmp/x", 2,
+     "multigoal optimise: error: --goals: '0' is not an integer >= 1 or 'all'"},
+    {"GenerateUnknownKind", "generate-task --kind forest --out /tmp/x.yaml", 2,
+     "multigoal generate-task: error: --kind: 'forest' is not one of cubicle, vine"},
+    {"TimeBadScale", "time --path /nonexistent.csv --velocity-scale 0", 2,
+     "multigoal time: error: --velocity-scale: '0' is not a positive number"},
 };
 
 INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),
@@ -301,6 +332,19 @@ TEST(CliPlan, StartInCollisionIsRejected) {
             0u)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists("/tmp/never/summary.json"));
+}
+
+TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("multigoal_cli_optimise_" + std::to_string(::getpid()));
+  const Result r =
+      run("optimise --task cubicle --query 5 --goals 1 --backend ceres --out " + dir.string());
+  EXPECT_TRUE(r.code == 0 || r.code == 5) << r.err;
+  const std::string summary = slurp((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"planner\": \"optimiser-ceres-discrete\""), std::string::npos)
+      << summary;
+  EXPECT_EQ(std::filesystem::exists(dir / "path.csv"), r.code == 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CliBadRobotFile, NamesTheFileAndLine) {

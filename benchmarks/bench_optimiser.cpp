@@ -1,0 +1,91 @@
+// Success and speed of the goal-set optimiser on both tasks, with the goal sets of
+// bench_planners (the N goal configurations closest to each start).
+//
+//   build/benchmarks/bench_optimiser [--queries Q] [--goals N] [--backends ipopt,nlopt,ceres]
+//                                    [--mode discrete|continuous]
+//
+// Prints one row per task and backend: queries solved, starts feasible, median seconds per
+// start and per query, median length of the solved queries.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/tasks/task.h"
+
+namespace {
+using namespace multigoal;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return -1.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  int queries = 4;
+  std::size_t goals = 4;
+  std::string backends = "ipopt,nlopt,ceres";
+  std::string mode_name = "discrete";
+  for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
+    if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
+    if (args[i] == "--goals") goals = static_cast<std::size_t>(std::stoul(args[i + 1]));
+    if (args[i] == "--backends") backends = args[i + 1];
+    if (args[i] == "--mode") mode_name = args[i + 1];
+  }
+  const auto mode =
+      optimisation::parseGoalMode(mode_name).value_or(optimisation::GoalMode::kDiscrete);
+  std::printf(
+      "| task | backend | mode | queries solved | starts feasible | median s per start | "
+      "median s per query | median length (rad) |\n| --- | --- | --- | --- | --- | --- | --- | --- "
+      "|\n");
+  std::stringstream list(backends);
+  std::vector<std::string> names;
+  for (std::string b; std::getline(list, b, ',');) names.push_back(b);
+  for (const char* name : {"cubicle", "vine"}) {
+    const tasks::Task task = tasks::task(name);
+    const tasks::TaskContext context = tasks::loadContext(task);
+    for (const auto& backend_name : names) {
+      const auto backend = optimisation::parseBackend(backend_name);
+      if (!backend) continue;
+      if (*backend == optimisation::Backend::kCeres && mode == optimisation::GoalMode::kContinuous)
+        continue;
+      int solved = 0, feasible = 0, starts = 0;
+      std::vector<double> per_start, per_query, lengths;
+      for (int i = 0; i < queries; ++i) {
+        const std::size_t k =
+            static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries);
+        const auto world = tasks::collisionWorld(task, context, k);
+        const auto& q = task.queries[k];
+        const auto set = tasks::goalSet(task, context, k).closest(q.start, goals);
+        optimisation::OptimiserOptions options;
+        options.backend = *backend;
+        options.mode = mode;
+        options.X_FT = context.tool.X_FT;
+        if (q.has_region) options.free_axis_W = q.region.free_axis_W;
+        const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
+        solved += r.status == optimisation::OptimisationResult::Status::kSolved ? 1 : 0;
+        feasible += r.feasible_starts;
+        starts += r.starts;
+        per_query.push_back(r.seconds);
+        per_start.push_back(r.seconds / std::max(1, r.starts));
+        if (r.status == optimisation::OptimisationResult::Status::kSolved)
+          lengths.push_back(r.length);
+        std::fprintf(
+            stderr, "%s %zu %s: %s %d/%d %.2f s\n", name, k, backend_name.c_str(),
+            r.status == optimisation::OptimisationResult::Status::kSolved ? "solved" : "no",
+            r.feasible_starts, r.starts, r.seconds);
+      }
+      std::printf("| %s | %s | %s | %d/%d | %d/%d | %.2f | %.2f | %.2f |\n", name,
+                  backend_name.c_str(), mode_name.c_str(), solved, queries, feasible, starts,
+                  median(per_start), median(per_query), median(lengths));
+    }
+  }
+  return 0;
+}

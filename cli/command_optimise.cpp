@@ -1,0 +1,129 @@
+#include <charconv>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "arguments.h"
+#include "commands.h"
+#include "multigoal/core/atomic_file.h"
+#include "multigoal/core/number_parsing.h"
+#include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/tasks/task.h"
+#include "multigoal/trajectory/path_csv.h"
+
+namespace multigoal::cli {
+namespace {}  // namespace
+
+Command addOptimiseCommand(CLI::App& app) {
+  struct Options {
+    std::string task;
+    std::string query = "0";
+    std::string backend = "ipopt";
+    std::string mode = "discrete";
+    std::string goals = "32";
+    std::string select = "closest";
+    std::string seed = "1";
+    std::string out;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimise", "Goal-set trajectory optimisation of one query (multi-start over the goals)");
+  cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
+  cmd->add_option("--query", opt->query, "Query index")->capture_default_str();
+  cmd->add_option("--backend", opt->backend, "ipopt | nlopt | nlopt-auglag | ceres")
+      ->capture_default_str();
+  cmd->add_option("--mode", opt->mode, "discrete | continuous")->capture_default_str();
+  cmd->add_option("--goals", opt->goals, "Number of goal configurations N, or 'all'")
+      ->capture_default_str();
+  cmd->add_option("--select", opt->select, "closest | random")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Seed of the random goal selection")->capture_default_str();
+  cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
+
+  return [opt](std::ostream& out) {
+    const tasks::Task task = tasks::task(opt->task);
+    const std::size_t q = parseQueryIndex(opt->query, task.queries.size(), "--query");
+    const auto backend = optimisation::parseBackend(opt->backend);
+    if (!backend) {
+      throw UsageError("--backend: '" + opt->backend +
+                       "' is not one of ipopt, nlopt, nlopt-auglag, ceres");
+    }
+    const auto mode = optimisation::parseGoalMode(opt->mode);
+    if (!mode) throw UsageError("--mode: '" + opt->mode + "' is not one of discrete, continuous");
+    if (*backend == optimisation::Backend::kCeres && *mode == optimisation::GoalMode::kContinuous) {
+      throw UsageError("--backend ceres solves the discrete mode only (its end point is fixed)");
+    }
+    const std::size_t count = parseGoalCount(opt->goals, "--goals");
+    const auto selection = goalsets::parseSelection(opt->select);
+    if (!selection || *selection == goalsets::Selection::kAll) {
+      throw UsageError("--select: '" + opt->select + "' is not one of closest, random");
+    }
+    const std::uint64_t seed = parseSeed(opt->seed, "--seed");
+
+    const tasks::TaskContext context = tasks::loadContext(task);
+    const collision::CollisionWorld world = tasks::collisionWorld(task, context, q);
+    const auto& query = task.queries[q];
+    const auto report = world.check(query.start);
+    if (!report.valid) {
+      throw UsageError("query " + opt->query +
+                       ": start configuration is invalid: " + report.describe());
+    }
+    const goalsets::GoalSet goals =
+        goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, query.start);
+    optimisation::OptimiserOptions options;
+    options.backend = *backend;
+    options.mode = *mode;
+    options.X_FT = context.tool.X_FT;
+    if (query.has_region) options.free_axis_W = query.region.free_axis_W;
+    const auto result = optimisation::optimiseToGoalSet(world, query.start, goals, options);
+
+    std::filesystem::create_directories(opt->out);
+    const bool solved = result.status == optimisation::OptimisationResult::Status::kSolved;
+    if (solved) {
+      trajectory::Waypoints w(result.path.begin(), result.path.end());
+      trajectory::writePathCsv(w, (std::filesystem::path(opt->out) / "path.csv").string());
+    }
+    auto goalJson = [](const goalsets::GoalConfiguration& g) {
+      return "{\"ik_index\": " + std::to_string(g.ik_index) +
+             ", \"equivalent_index\": " + std::to_string(g.equivalent_index) +
+             ", \"pose_index\": " + std::to_string(g.pose_index) +
+             ", \"rank\": " + std::to_string(g.rank) + "}";
+    };
+    std::ostringstream json;
+    json << "{\n  \"status\": \"" << (solved ? "solved" : "no_path") << "\",\n  \"task\": \""
+         << task.name << "\",\n  \"query\": " << q << ",\n  \"planner\": \"optimiser-"
+         << result.backend << "-" << opt->mode << "\",\n  \"goals\": " << goals.size()
+         << ",\n  \"select\": \"" << opt->select << "\",\n  \"seed\": " << seed
+         << ",\n  \"path_length\": " << (solved ? jsonNumber(result.length) : "null")
+         << ",\n  \"cost\": " << (solved ? jsonNumber(result.cost) : "null")
+         << ",\n  \"planning_time\": " << jsonNumber(result.seconds)
+         << ",\n  \"iterations\": " << result.iterations << ",\n  \"starts\": " << result.starts
+         << ",\n  \"converged_starts\": " << result.converged_starts
+         << ",\n  \"feasible_starts\": " << result.feasible_starts << ",\n  \"stop_reason\": \""
+         << result.stop_reason << "\",\n  \"progress\": [";
+    bool first = true;
+    for (const auto& [t, len] : result.progress) {
+      if (!std::isfinite(len)) continue;
+      json << (first ? "" : ", ") << "{\"time\": " << jsonNumber(t)
+           << ", \"cost\": " << jsonNumber(len) << "}";
+      first = false;
+    }
+    json << "],\n  \"goal\": " << (solved ? goalJson(result.goal) : "null");
+    if (solved && *mode == optimisation::GoalMode::kContinuous) {
+      json << ",\n  \"nearest_goal\": " << goalJson(result.nearest_goal)
+           << ",\n  \"nearest_goal_distance\": " << jsonNumber(result.nearest_goal_distance);
+    }
+    json << "\n}\n";
+    AtomicFile summary((std::filesystem::path(opt->out) / "summary.json").string());
+    summary.stream() << json.str();
+    summary.commit();
+    out << (solved ? "solved" : "no feasible result") << ": " << result.backend << " " << opt->mode
+        << ", " << goals.size() << " goals, " << result.feasible_starts << "/" << result.starts
+        << " starts feasible, path length " << (solved ? jsonNumber(result.length) : "-")
+        << " rad, " << std::setprecision(3) << result.seconds << " s; wrote " << opt->out << '\n';
+    return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
+  };
+}
+
+}  // namespace multigoal::cli

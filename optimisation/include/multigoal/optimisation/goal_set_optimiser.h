@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// \brief The goal-set optimiser: one trajectory optimisation per goal of the selected subset
+/// (multi-start), keeping the shortest result that passes a dense re-check by the collision
+/// module. Discrete mode: each start's end point is that goal configuration, initialised with
+/// the straight line to it. Continuous mode (after Dragan, Ratliff and Srinivasa 2011): the end
+/// point is free but constrained to the goal's task pose (or goal region), started from that
+/// goal configuration, so it can slide along the goal manifold.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "multigoal/goalsets/goal_set.h"
+#include "multigoal/optimisation/backends.h"
+
+namespace multigoal::optimisation {
+
+enum class GoalMode { kDiscrete, kContinuous };
+std::optional<GoalMode> parseGoalMode(const std::string& text);  ///< discrete, continuous
+
+struct OptimiserOptions {
+  Backend backend = Backend::kIpopt;
+  GoalMode mode = GoalMode::kDiscrete;
+  ProblemOptions problem;
+  SolverOptions solver;
+  /// \brief Continuous mode: the TCP y axis stays along this world axis and the rotation about
+  /// it is free (the vine cut); unset: the full goal orientation is kept.
+  std::optional<Eigen::Vector3d> free_axis_W;
+  Pose X_FT = Pose::Identity();  ///< The tool, for the continuous mode's TCP pose.
+};
+
+/// \brief One result type for every backend.
+struct OptimisationResult {
+  enum class Status { kSolved, kNoFeasibleResult };
+  Status status = Status::kNoFeasibleResult;
+  std::string backend;
+  std::vector<Configuration> path;
+  double length = 0.0;   ///< Joint-space path length (rad).
+  double cost = 0.0;     ///< F_s + F_o of the kept result.
+  int iterations = 0;    ///< Summed over all starts.
+  double seconds = 0.0;  ///< Wall time of all starts.
+  int starts = 0;
+  int converged_starts = 0;
+  int feasible_starts = 0;  ///< Starts whose result passed the dense re-check.
+  /// \brief The goal the kept result was started from (discrete: where it ends).
+  goalsets::GoalConfiguration goal;
+  /// \brief Continuous mode: the goal-set configuration nearest the result's end point.
+  goalsets::GoalConfiguration nearest_goal;
+  double nearest_goal_distance = 0.0;
+  std::string stop_reason;  ///< Of the kept start, or why none was kept.
+  /// \brief Best length after each start (for anytime records), +inf before the first.
+  std::vector<std::pair<double, double>> progress;  ///< (seconds, length)
+};
+
+/// \brief Why a result fails the dense re-check, or "" when it passes: every waypoint valid
+/// (limits, collisions) and every segment valid at the world's motion resolution.
+std::string recheck(const collision::CollisionWorld& world, const std::vector<Configuration>& path);
+
+/// \brief Runs the multi-start over `goals` (already selected: closest-N or random-N). Throws
+/// InvalidArgument when the start is invalid or the goal set empty. `after_start` (optional)
+/// sees the result so far after each start and may return false to stop early.
+OptimisationResult optimiseToGoalSet(
+    const collision::CollisionWorld& world, const Configuration& start,
+    const goalsets::GoalSet& goals, const OptimiserOptions& options,
+    const std::function<bool(const OptimisationResult&)>& after_start = {});
+
+}  // namespace multigoal::optimisation

@@ -1,0 +1,201 @@
+// Ceres backend: the penalty form. Residuals r with 1/2 |r|^2 = F_s + F_o: sqrt(w_v) times the
+// velocity differences, sqrt(w_a) times the acceleration differences, and per interior waypoint
+// one residual per moving body, sqrt(2 w_o c(d) s); the end point fixed (discrete mode only).
+// Levenberg-Marquardt with a dense QR solver; bounds from the joint-limit profile.
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/optimisation/backends.h"
+
+namespace multigoal::optimisation {
+namespace {
+
+// weight * (sum_i coefficient_i * q_i) over 2 or 3 consecutive waypoints.
+class DifferenceCost : public ceres::CostFunction {
+ public:
+  DifferenceCost(std::vector<double> coefficients, double weight)
+      : coefficients_(std::move(coefficients)), scale_(std::sqrt(weight)) {
+    set_num_residuals(6);
+    for (std::size_t i = 0; i < coefficients_.size(); ++i)
+      mutable_parameter_block_sizes()->push_back(6);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    for (int j = 0; j < 6; ++j) {
+      residuals[j] = 0.0;
+      for (std::size_t i = 0; i < coefficients_.size(); ++i) {
+        residuals[j] += scale_ * coefficients_[i] * parameters[i][j];
+      }
+    }
+    if (jacobians == nullptr) return true;
+    for (std::size_t i = 0; i < coefficients_.size(); ++i) {
+      if (jacobians[i] == nullptr) continue;
+      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> J(jacobians[i]);
+      J = Eigen::Matrix<double, 6, 6>::Identity() * (scale_ * coefficients_[i]);
+    }
+    return true;
+  }
+
+ private:
+  std::vector<double> coefficients_;
+  double scale_;
+};
+
+// The obstacle residuals of waypoint t: parameters q_{t-1}, q_t, q_{t+1}.
+class ObstacleCost : public ceres::CostFunction {
+ public:
+  explicit ObstacleCost(const TrajectoryProblem& problem) : problem_(problem) {
+    set_num_residuals(static_cast<int>(problem.bodies().size()));
+    for (int i = 0; i < 3; ++i) mutable_parameter_block_sizes()->push_back(6);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const auto& world = problem_.world();
+    kinematics::LinkFrames frames[3];
+    for (int i = 0; i < 3; ++i) {
+      frames[i] = kinematics::forwardKinematics(world.model(),
+                                                Eigen::Map<const Configuration>(parameters[i]));
+    }
+    const auto distances = world.bodyDistances(Eigen::Map<const Configuration>(parameters[1]));
+    const double w = problem_.options().obstacle_weight, eps = problem_.options().epsilon;
+    const auto& bodies = problem_.bodies();
+    for (int i = 0; i < 3; ++i) {
+      if (jacobians != nullptr && jacobians[i] != nullptr) {
+        Eigen::Map<Eigen::MatrixXd>(jacobians[i], 6, static_cast<Eigen::Index>(bodies.size()))
+            .setZero();
+      }
+    }
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const int b = bodies[k];
+      const auto& d = distances[static_cast<std::size_t>(b)];
+      const int link = world.geometry().bodies[static_cast<std::size_t>(b)].link;
+      const Eigen::Vector3d x0 = problem_.bodyCentre(frames[0], b);
+      const Eigen::Vector3d x2 = problem_.bodyCentre(frames[2], b);
+      const double c = TrajectoryProblem::chompCost(d.distance, eps);
+      const Eigen::Vector3d span = x2 - x0;
+      const double speed = 0.5 * span.norm();
+      const double r = std::sqrt(2.0 * w * c * speed);
+      residuals[k] = r;
+      if (jacobians == nullptr || r <= 0.0) continue;
+      // d(1/2 r^2) = w (c' s dd + c ds)  =>  dr = w (c' s dd + c ds) / r.
+      const double dc = TrajectoryProblem::chompCostDerivative(d.distance, eps);
+      const Eigen::Vector3d u = span / span.norm();
+      const Configuration grads[3] = {
+          -0.5 * c * (kinematics::pointJacobian(frames[0], link, x0).transpose() * u),
+          dc * speed * d.gradient,
+          0.5 * c * (kinematics::pointJacobian(frames[2], link, x2).transpose() * u)};
+      for (int i = 0; i < 3; ++i) {
+        if (jacobians[i] == nullptr) continue;
+        // Row-major: residual k, parameter j.
+        for (int j = 0; j < 6; ++j) {
+          jacobians[i][k * 6 + static_cast<std::size_t>(j)] = w * grads[i][j] / r;
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  const TrajectoryProblem& problem_;
+};
+
+}  // namespace
+
+SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
+                       const SolverOptions& options) {
+  if (problem.continuous()) {
+    throw InvalidArgument("the Ceres backend solves the discrete mode only (end point fixed)");
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  const int n = problem.segments();
+  std::vector<Configuration> q = problem.path(x0);  // q[0] start, q[n] end: held constant
+  ceres::Problem cp;
+  const ProblemOptions& po = problem.options();
+  for (int t = 0; t < n; ++t) {
+    cp.AddResidualBlock(new DifferenceCost({-1.0, 1.0}, po.velocity_weight), nullptr,
+                        q[static_cast<std::size_t>(t)].data(),
+                        q[static_cast<std::size_t>(t + 1)].data());
+  }
+  for (int t = 1; t < n; ++t) {
+    double* a = q[static_cast<std::size_t>(t - 1)].data();
+    double* b = q[static_cast<std::size_t>(t)].data();
+    double* c = q[static_cast<std::size_t>(t + 1)].data();
+    cp.AddResidualBlock(new DifferenceCost({1.0, -2.0, 1.0}, po.acceleration_weight), nullptr, a, b,
+                        c);
+    cp.AddResidualBlock(new ObstacleCost(problem), nullptr, a, b, c);
+  }
+  cp.SetParameterBlockConstant(q.front().data());
+  cp.SetParameterBlockConstant(q.back().data());
+  const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
+  for (int t = 1; t < n; ++t) {
+    for (int j = 0; j < 6; ++j) {
+      cp.SetParameterLowerBound(q[static_cast<std::size_t>(t)].data(), j, lo[6 * (t - 1) + j]);
+      cp.SetParameterUpperBound(q[static_cast<std::size_t>(t)].data(), j, hi[6 * (t - 1) + j]);
+    }
+  }
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.tolerance;
+  so.max_solver_time_in_seconds = options.max_seconds;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &cp, &summary);
+  SolveResult result;
+  result.x.resize(problem.variables());
+  for (int t = 1; t < n; ++t) result.x.segment<6>(6 * (t - 1)) = q[static_cast<std::size_t>(t)];
+  result.cost = problem.cost(result.x, nullptr);
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  result.stop_reason = summary.termination_type == ceres::CONVERGENCE      ? "converged"
+                       : summary.termination_type == ceres::NO_CONVERGENCE ? "iteration limit"
+                                                                           : summary.message;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return result;
+}
+
+std::optional<Backend> parseBackend(const std::string& text) {
+  if (text == "ipopt") return Backend::kIpopt;
+  if (text == "nlopt") return Backend::kNloptSlsqp;
+  if (text == "nlopt-auglag") return Backend::kNloptAuglag;
+  if (text == "ceres") return Backend::kCeres;
+  return std::nullopt;
+}
+
+const char* toString(Backend backend) {
+  switch (backend) {
+    case Backend::kIpopt:
+      return "ipopt";
+    case Backend::kNloptSlsqp:
+      return "nlopt";
+    case Backend::kNloptAuglag:
+      return "nlopt-auglag";
+    case Backend::kCeres:
+      return "ceres";
+  }
+  return "?";
+}
+
+SolveResult solve(Backend backend, const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
+                  const SolverOptions& options) {
+  switch (backend) {
+    case Backend::kIpopt:
+      return solveIpopt(problem, x0, options);
+    case Backend::kNloptSlsqp:
+      return solveNlopt(problem, x0, options, false);
+    case Backend::kNloptAuglag:
+      return solveNlopt(problem, x0, options, true);
+    case Backend::kCeres:
+      return solveCeres(problem, x0, options);
+  }
+  return {};
+}
+
+}  // namespace multigoal::optimisation

@@ -1,0 +1,329 @@
+#include "multigoal/optimisation/trajectory_problem.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+
+namespace multigoal::optimisation {
+
+TrajectoryProblem::TrajectoryProblem(const collision::CollisionWorld& world,
+                                     const Configuration& start, const Configuration& goal,
+                                     const ProblemOptions& options)
+    : world_(world), start_(start), end_(goal), options_(options) {
+  world_.setPadding(0.0);
+  if (options.waypoints == 1 || options.waypoints < 0) {
+    throw InvalidArgument("a trajectory needs at least 2 segments");
+  }
+  for (std::size_t b = 0; b < world.geometry().bodies.size(); ++b) {
+    if (world.geometry().bodies[b].link > 0) bodies_.push_back(static_cast<int>(b));
+  }
+  chooseSegments();
+  free_waypoints_ = segments_ - 1;
+  const double step = std::max((end_ - start_).norm() / segments_, 1e-3);
+  segment_limit_ = options_.max_stretch * options_.max_stretch * step * step;
+}
+
+Eigen::Vector3d TrajectoryProblem::bodyCentre(const kinematics::LinkFrames& frames,
+                                              int body) const {
+  const auto& b = world_.geometry().bodies[static_cast<std::size_t>(body)];
+  return frames[static_cast<std::size_t>(b.link)] * b.X_LS.translation();
+}
+
+void TrajectoryProblem::chooseSegments() {
+  if (options_.waypoints > 0) {
+    segments_ = options_.waypoints;
+    return;
+  }
+  // The longest path of a body centre along the straight line, sampled finely.
+  constexpr int kSamples = 64;
+  std::vector<double> travelled(bodies_.size(), 0.0);
+  std::vector<Eigen::Vector3d> previous(bodies_.size());
+  for (int i = 0; i <= kSamples; ++i) {
+    const auto frames = kinematics::forwardKinematics(
+        world_.model(), start_ + (end_ - start_) * (static_cast<double>(i) / kSamples));
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const Eigen::Vector3d c = bodyCentre(frames, bodies_[b]);
+      if (i > 0) travelled[b] += (c - previous[b]).norm();
+      previous[b] = c;
+    }
+  }
+  const double longest =
+      travelled.empty() ? 0.0 : *std::max_element(travelled.begin(), travelled.end());
+  segments_ = std::clamp(static_cast<int>(std::ceil(longest / options_.max_step)),
+                         options_.min_waypoints, options_.max_waypoints);
+}
+
+TrajectoryProblem::TrajectoryProblem(const collision::CollisionWorld& world,
+                                     const Configuration& start,
+                                     const GoalPoseConstraint& goal_pose,
+                                     const Configuration& seed_goal, const ProblemOptions& options)
+    : TrajectoryProblem(world, start, seed_goal, options) {
+  goal_pose_ = goal_pose;
+  free_waypoints_ = segments_;
+}
+
+double TrajectoryProblem::chompCost(double d, double epsilon) {
+  if (d < 0.0) return -d + 0.5 * epsilon;
+  if (d <= epsilon) return (d - epsilon) * (d - epsilon) / (2.0 * epsilon);
+  return 0.0;
+}
+
+double TrajectoryProblem::chompCostDerivative(double d, double epsilon) {
+  if (d < 0.0) return -1.0;
+  if (d <= epsilon) return (d - epsilon) / epsilon;
+  return 0.0;
+}
+
+Configuration TrajectoryProblem::waypoint(const Eigen::VectorXd& x, int t) const {
+  const int i = variableIndex(t);
+  if (i >= 0) return x.segment<6>(i);
+  return t == 0 ? start_ : end_;
+}
+
+int TrajectoryProblem::variableIndex(int t) const {
+  if (t <= 0 || t > free_waypoints_) return -1;
+  return 6 * (t - 1);
+}
+
+Eigen::VectorXd TrajectoryProblem::initialGuess() const {
+  Eigen::VectorXd x(variables());
+  const int n = segments_;
+  for (int t = 1; t <= free_waypoints_; ++t) {
+    x.segment<6>(6 * (t - 1)) = start_ + (end_ - start_) * (static_cast<double>(t) / n);
+  }
+  return x;
+}
+
+Eigen::VectorXd TrajectoryProblem::lowerBounds() const {
+  Eigen::VectorXd b(variables());
+  for (int t = 0; t < free_waypoints_; ++t) b.segment<6>(6 * t) = world_.limits().lower;
+  return b;
+}
+
+Eigen::VectorXd TrajectoryProblem::upperBounds() const {
+  Eigen::VectorXd b(variables());
+  // Half-open limits: stay a hair below the upper one.
+  for (int t = 0; t < free_waypoints_; ++t) {
+    b.segment<6>(6 * t) = world_.limits().upper.array() - 1e-9;
+  }
+  return b;
+}
+
+std::vector<Configuration> TrajectoryProblem::path(const Eigen::VectorXd& x) const {
+  std::vector<Configuration> out;
+  for (int t = 0; t <= segments_; ++t) out.push_back(waypoint(x, t));
+  return out;
+}
+
+double TrajectoryProblem::smoothness(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  const int n = segments_;
+  std::vector<Configuration> q(static_cast<std::size_t>(n + 1));
+  for (int t = 0; t <= n; ++t) q[static_cast<std::size_t>(t)] = waypoint(x, t);
+  double f = 0.0;
+  auto add = [&](int t, const Configuration& g) {
+    const int i = variableIndex(t);
+    if (gradient != nullptr && i >= 0) gradient->segment<6>(i) += g;
+  };
+  const double wv = options_.velocity_weight, wa = options_.acceleration_weight;
+  for (int t = 0; t < n; ++t) {
+    const Configuration d = q[static_cast<std::size_t>(t + 1)] - q[static_cast<std::size_t>(t)];
+    f += 0.5 * wv * d.squaredNorm();
+    add(t + 1, wv * d);
+    add(t, -wv * d);
+  }
+  for (int t = 1; t < n; ++t) {
+    const Configuration a = q[static_cast<std::size_t>(t + 1)] -
+                            2.0 * q[static_cast<std::size_t>(t)] +
+                            q[static_cast<std::size_t>(t - 1)];
+    f += 0.5 * wa * a.squaredNorm();
+    add(t + 1, wa * a);
+    add(t, -2.0 * wa * a);
+    add(t - 1, wa * a);
+  }
+  return f;
+}
+
+std::vector<TrajectoryProblem::CheckPoint> TrajectoryProblem::checkPoints() const {
+  std::vector<CheckPoint> points;
+  for (int t = 1; t < segments_; ++t) points.push_back({t, 0.0});
+  for (int t = 0; t < segments_; ++t) {
+    for (int k = 1; k <= options_.segment_checks; ++k) {
+      points.push_back({t, static_cast<double>(k) / (options_.segment_checks + 1)});
+    }
+  }
+  return points;
+}
+
+double TrajectoryProblem::obstacles(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  const int n = segments_;
+  std::vector<kinematics::LinkFrames> frames(static_cast<std::size_t>(n + 1));
+  for (int t = 0; t <= n; ++t) {
+    frames[static_cast<std::size_t>(t)] =
+        kinematics::forwardKinematics(world_.model(), waypoint(x, t));
+  }
+  const double w = options_.obstacle_weight, eps = options_.epsilon;
+  double f = 0.0;
+  for (const CheckPoint& cp : checkPoints()) {
+    // A waypoint weighs the centre speed over its two segments (CHOMP's central difference);
+    // a point inside segment t the speed along that segment.
+    const int lo = cp.f == 0.0 ? cp.t - 1 : cp.t;
+    const int hi = cp.t + 1;
+    const double span_scale = cp.f == 0.0 ? 0.5 : 1.0;
+    const Configuration q = (1.0 - cp.f) * waypoint(x, cp.t) + cp.f * waypoint(x, cp.t + 1);
+    const auto distances = world_.bodyDistances(q);
+    const int ia = variableIndex(cp.t), ib = variableIndex(cp.t + 1);
+    for (int b : bodies_) {
+      const auto& d = distances[static_cast<std::size_t>(b)];
+      const double c = chompCost(d.distance, eps);
+      if (c == 0.0) continue;
+      const auto& fl = frames[static_cast<std::size_t>(lo)];
+      const auto& fh = frames[static_cast<std::size_t>(hi)];
+      const Eigen::Vector3d span = bodyCentre(fh, b) - bodyCentre(fl, b);
+      const double speed = span_scale * span.norm();
+      f += w * c * speed;
+      if (gradient == nullptr) continue;
+      const Configuration dd = w * chompCostDerivative(d.distance, eps) * speed * d.gradient;
+      if (ia >= 0) gradient->segment<6>(ia) += (1.0 - cp.f) * dd;
+      if (ib >= 0 && cp.f > 0.0) gradient->segment<6>(ib) += cp.f * dd;
+      if (speed <= 0.0) continue;
+      const Eigen::Vector3d u = span / span.norm();
+      const int link = world_.geometry().bodies[static_cast<std::size_t>(b)].link;
+      for (int side : {1, -1}) {
+        const int tt = side > 0 ? hi : lo;
+        const int i = variableIndex(tt);
+        if (i < 0) continue;
+        const auto& other = frames[static_cast<std::size_t>(tt)];
+        const auto jacobian = kinematics::pointJacobian(other, link, bodyCentre(other, b));
+        gradient->segment<6>(i) += (span_scale * side * w * c) * (jacobian.transpose() * u);
+      }
+    }
+  }
+  for (int t = 1; t < n; ++t) {
+    for (const auto& pair : world_.selfDistances(waypoint(x, t), eps)) {
+      const double c = chompCost(pair.distance, eps);
+      if (c == 0.0) continue;
+      f += options_.self_weight * c;
+      if (const int i = variableIndex(t); gradient != nullptr && i >= 0) {
+        gradient->segment<6>(i) +=
+            options_.self_weight * chompCostDerivative(pair.distance, eps) * pair.gradient;
+      }
+    }
+  }
+  return f;
+}
+
+double TrajectoryProblem::cost(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
+  if (gradient != nullptr) gradient->setZero(x.size());
+  return smoothness(x, gradient) + obstacles(x, gradient);
+}
+
+int TrajectoryProblem::inequalityCount() const {
+  const int points = (segments_ - 1) + segments_ * options_.segment_checks;
+  return points * static_cast<int>(bodies_.size()) + segments_;
+}
+
+int TrajectoryProblem::equalityCount() const {
+  if (!goal_pose_) return 0;
+  return goal_pose_->free_axis_W ? 5 : 6;
+}
+
+void TrajectoryProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values,
+                                    std::vector<Eigen::Triplet<double>>* jacobian) const {
+  values.resize(inequalityCount() + equalityCount());
+  if (jacobian != nullptr) jacobian->clear();
+  const int n = segments_;
+  int row = 0;
+  kinematics::LinkFrames frames;
+  for (const CheckPoint& cp : checkPoints()) {
+    const Configuration q = (1.0 - cp.f) * waypoint(x, cp.t) + cp.f * waypoint(x, cp.t + 1);
+    const auto distances = world_.bodyDistances(q);
+    const int ia = variableIndex(cp.t), ib = variableIndex(cp.t + 1);
+    for (int b : bodies_) {
+      const auto& d = distances[static_cast<std::size_t>(b)];
+      // An empty scene reports +inf: a large finite clearance keeps solvers sane.
+      values[row] = (std::isfinite(d.distance) ? d.distance : 10.0) - options_.margin;
+      if (jacobian != nullptr) {
+        // In constraintPattern's order: waypoint t's entries, then waypoint t + 1's.
+        for (int j = 0; j < 6 && ia >= 0; ++j) {
+          jacobian->emplace_back(row, ia + j, (1.0 - cp.f) * d.gradient[j]);
+        }
+        for (int j = 0; j < 6 && ib >= 0 && cp.f > 0.0; ++j) {
+          jacobian->emplace_back(row, ib + j, cp.f * d.gradient[j]);
+        }
+      }
+      ++row;
+    }
+  }
+  for (int t = 0; t < n; ++t, ++row) {
+    const Configuration d = waypoint(x, t + 1) - waypoint(x, t);
+    values[row] = segment_limit_ - d.squaredNorm();
+    if (jacobian == nullptr) continue;
+    // In constraintPattern's order: waypoint t's entries, then waypoint t + 1's.
+    const int a = variableIndex(t), b = variableIndex(t + 1);
+    for (int j = 0; j < 6 && a >= 0; ++j) jacobian->emplace_back(row, a + j, 2.0 * d[j]);
+    for (int j = 0; j < 6 && b >= 0; ++j) jacobian->emplace_back(row, b + j, -2.0 * d[j]);
+  }
+  if (!goal_pose_) return;
+  const int i = variableIndex(n);
+  frames = kinematics::forwardKinematics(world_.model(), waypoint(x, n));
+  const Pose X_WT = frames[6] * goal_pose_->X_FT;
+  const Eigen::Vector3d p = X_WT.translation();
+  const auto jp = kinematics::pointJacobian(frames, 6, p);
+  for (int r = 0; r < 3; ++r, ++row) {
+    values[row] = p[r] - goal_pose_->X_WT.translation()[r];
+    if (jacobian != nullptr) {
+      for (int j = 0; j < 6; ++j) jacobian->emplace_back(row, i + j, jp(r, j));
+    }
+  }
+  // Orientation conditions a . b = 0 with a turning with the flange: d(a)/dq_j = z_{j-1} x a.
+  auto orthogonal = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    values[row] = a.dot(b);
+    if (jacobian != nullptr) {
+      for (int j = 0; j < 6; ++j) {
+        const Eigen::Vector3d axis = frames[static_cast<std::size_t>(j)].linear().col(2);
+        jacobian->emplace_back(row, i + j, axis.cross(a).dot(b));
+      }
+    }
+    ++row;
+  };
+  const Eigen::Matrix3d& R = X_WT.linear();
+  const Eigen::Matrix3d& G = goal_pose_->X_WT.linear();
+  if (goal_pose_->free_axis_W) {
+    const Eigen::Vector3d a = goal_pose_->free_axis_W->normalized();
+    const Eigen::Vector3d e1 = a.unitOrthogonal();
+    const Eigen::Vector3d e2 = a.cross(e1);
+    orthogonal(R.col(1), e1);
+    orthogonal(R.col(1), e2);
+  } else {
+    orthogonal(R.col(0), G.col(1));
+    orthogonal(R.col(0), G.col(2));
+    orthogonal(R.col(1), G.col(2));
+  }
+}
+
+std::vector<std::pair<int, int>> TrajectoryProblem::constraintPattern() const {
+  std::vector<std::pair<int, int>> pattern;
+  const int n = segments_;
+  int row = 0;
+  for (const CheckPoint& cp : checkPoints()) {
+    const int ia = variableIndex(cp.t), ib = variableIndex(cp.t + 1);
+    for (std::size_t k = 0; k < bodies_.size(); ++k, ++row) {
+      for (int j = 0; j < 6 && ia >= 0; ++j) pattern.emplace_back(row, ia + j);
+      for (int j = 0; j < 6 && ib >= 0 && cp.f > 0.0; ++j) pattern.emplace_back(row, ib + j);
+    }
+  }
+  for (int t = 0; t < n; ++t, ++row) {
+    for (int tt : {t, t + 1}) {
+      if (variableIndex(tt) < 0) continue;
+      for (int j = 0; j < 6; ++j) pattern.emplace_back(row, variableIndex(tt) + j);
+    }
+  }
+  for (int r = 0; r < equalityCount(); ++r, ++row) {
+    for (int j = 0; j < 6; ++j) pattern.emplace_back(row, variableIndex(n) + j);
+  }
+  return pattern;
+}
+
+}  // namespace multigoal::optimisation

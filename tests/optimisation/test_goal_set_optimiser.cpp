@@ -1,0 +1,218 @@
+#include "multigoal/optimisation/goal_set_optimiser.h"
+
+#include <gtest/gtest.h>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/core/random.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/kinematics/pose.h"
+#include "multigoal/tasks/task.h"
+
+namespace multigoal::optimisation {
+namespace {
+
+class Optimiser : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    cubicle_ = std::make_unique<tasks::Task>(tasks::task("cubicle"));
+    cubicle_context_ = std::make_unique<tasks::TaskContext>(tasks::loadContext(*cubicle_));
+    vine_ = std::make_unique<tasks::Task>(tasks::task("vine"));
+    vine_context_ = std::make_unique<tasks::TaskContext>(tasks::loadContext(*vine_));
+  }
+  static collision::CollisionWorld emptyWorld() {
+    return collision::CollisionWorld(cubicle_context_->model, cubicle_context_->geometry,
+                                     collision::Scene{}, cubicle_context_->limits);
+  }
+  static std::unique_ptr<tasks::Task> cubicle_, vine_;
+  static std::unique_ptr<tasks::TaskContext> cubicle_context_, vine_context_;
+};
+std::unique_ptr<tasks::Task> Optimiser::cubicle_, Optimiser::vine_;
+std::unique_ptr<tasks::TaskContext> Optimiser::cubicle_context_, Optimiser::vine_context_;
+
+Eigen::VectorXd numericGradient(const TrajectoryProblem& p, const Eigen::VectorXd& x, double h) {
+  Eigen::VectorXd g(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    Eigen::VectorXd a = x, b = x;
+    a[i] += h;
+    b[i] -= h;
+    g[i] = (p.cost(a, nullptr) - p.cost(b, nullptr)) / (2 * h);
+  }
+  return g;
+}
+
+TEST_F(Optimiser, CostGradientsAgreeWithFiniteDifferences) {
+  // Short valid trajectories near the shelf, inside the cost's range (epsilon 0.1 m) but clear
+  // of contact: penetration depth is not smooth (its witness features jump), clearance is.
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, 0);
+  Random rng(4);
+  int trials = 0, self_compared = 0, self_close = 0;
+  while (trials < 6) {
+    Configuration a, b;
+    for (int j = 0; j < 6; ++j) a[j] = rng.uniform(-M_PI, M_PI);
+    for (int j = 0; j < 6; ++j) b[j] = a[j] + rng.uniform(-0.2, 0.2);
+    collision::CollisionWorld unpadded = world;
+    unpadded.setPadding(0.0);
+    if (!unpadded.isMotionValid(a, b) || !unpadded.isValid(a)) continue;
+    ProblemOptions options;
+    options.waypoints = 6;
+    options.epsilon = 0.1;
+    options.self_weight = 0.0;  // the world term first
+    const TrajectoryProblem world_only(world, a, b, options);
+    const Eigen::VectorXd x = world_only.initialGuess();
+    if (!(world_only.obstacles(x, nullptr) > 0.0)) continue;  // the term must be exercised
+    ++trials;
+    Eigen::VectorXd g;
+    world_only.cost(x, &g);
+    // Smoothness alone is a quadratic: exact.
+    Eigen::VectorXd gs = Eigen::VectorXd::Zero(x.size());
+    world_only.smoothness(x, &gs);
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      Eigen::VectorXd xa = x, xb = x;
+      xa[i] += 1e-6;
+      xb[i] -= 1e-6;
+      EXPECT_NEAR(gs[i],
+                  (world_only.smoothness(xa, nullptr) - world_only.smoothness(xb, nullptr)) / 2e-6,
+                  1e-6);
+    }
+    // World distances from FCL are smooth to about 1e-6 m here: a 1e-4 step.
+    const Eigen::VectorXd numeric = numericGradient(world_only, x, 1e-4);
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      EXPECT_NEAR(g[i], numeric[i], 2e-2 * std::max(1.0, std::abs(numeric[i]))) << "variable " << i;
+    }
+    // The self-collision term: FCL's distances between the robot's own cylinders, capsules and
+    // boxes jitter by up to about 1e-5 m, so a 1e-3 step and a statistical check.
+    options.self_weight = 20.0;
+    options.obstacle_weight = 0.0;
+    const TrajectoryProblem self_only(world, a, b, options);
+    Eigen::VectorXd gc;
+    self_only.cost(x, &gc);
+    const Eigen::VectorXd numeric_self = numericGradient(self_only, x, 1e-3);
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      self_close +=
+          std::abs(gc[i] - numeric_self[i]) < 0.1 * std::max(1.0, std::abs(numeric_self[i])) ? 1
+                                                                                             : 0;
+      ++self_compared;
+    }
+  }
+  EXPECT_GE(self_close, self_compared * 9 / 10) << self_close << " of " << self_compared;
+}
+
+TEST_F(Optimiser, GoalConstraintJacobianAgreesWithFiniteDifferences) {
+  const auto world = emptyWorld();
+  const auto& start = cubicle_->queries[2].start;
+  const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 2);
+  for (bool region : {false, true}) {
+    GoalPoseConstraint c;
+    c.X_FT = cubicle_context_->tool.X_FT;
+    c.X_WT = goals.flangePoses()[0] * c.X_FT;
+    if (region) c.free_axis_W = c.X_WT.linear().col(1);
+    ProblemOptions options;
+    options.waypoints = 5;
+    const TrajectoryProblem p(world, start, c, goals[0].q, options);
+    ASSERT_EQ(p.equalityCount(), region ? 5 : 6);
+    Eigen::VectorXd x = p.initialGuess();
+    Eigen::VectorXd values;
+    std::vector<Eigen::Triplet<double>> jac;
+    p.constraints(x, values, &jac);
+    // At the goal configuration every equality holds.
+    EXPECT_LT(values.tail(p.equalityCount()).cwiseAbs().maxCoeff(), 1e-9);
+    x.tail(6) += Eigen::VectorXd::Constant(6, 0.1);
+    p.constraints(x, values, &jac);
+    for (const auto& t : jac) {
+      if (t.row() < p.inequalityCount()) continue;
+      Eigen::VectorXd a = x, b = x, va, vb;
+      a[t.col()] += 1e-6;
+      b[t.col()] -= 1e-6;
+      p.constraints(a, va, nullptr);
+      p.constraints(b, vb, nullptr);
+      EXPECT_NEAR(t.value(), (va[t.row()] - vb[t.row()]) / 2e-6, 1e-6);
+    }
+  }
+}
+
+TEST_F(Optimiser, InFreeSpaceTheOptimumToOneGoalIsTheStraightLine) {
+  const auto world = emptyWorld();
+  const auto& start = cubicle_->queries[0].start;
+  const auto goal = tasks::goalSet(*cubicle_, *cubicle_context_, 0).closest(start, 1)[0].q;
+  ProblemOptions options;
+  options.waypoints = 10;
+  options.self_weight = 0.0;  // free space: no obstacles and no self-collision term
+  const TrajectoryProblem p(world, start, goal, options);
+  // Start from a bent guess: the solver must straighten it.
+  Eigen::VectorXd x0 = p.initialGuess();
+  for (Eigen::Index i = 0; i < x0.size(); ++i) x0[i] += 0.2 * std::sin(static_cast<double>(i));
+  SolverOptions so;
+  so.tolerance = 1e-8;
+  so.max_iterations = 500;
+  const SolveResult r = solveIpopt(p, x0, so);
+  EXPECT_TRUE(r.converged) << r.stop_reason;
+  const Eigen::VectorXd line = p.initialGuess();
+  EXPECT_LT((r.x - line).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST_F(Optimiser, EveryBackendReachesTheSameOptimum) {
+  const auto world = emptyWorld();
+  const auto& start = cubicle_->queries[1].start;
+  const auto goal = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 1)[0].q;
+  ProblemOptions options;
+  options.waypoints = 8;
+  options.self_weight = 0.0;  // a convex problem: smoothness only
+  const TrajectoryProblem p(world, start, goal, options);
+  Eigen::VectorXd x0 = p.initialGuess();
+  for (Eigen::Index i = 0; i < x0.size(); ++i) x0[i] += 0.1 * std::cos(static_cast<double>(i));
+  SolverOptions so;
+  so.max_iterations = 500;
+  so.tolerance = 1e-8;
+  const double optimum = p.cost(p.initialGuess(), nullptr);  // the straight line
+  for (Backend b :
+       {Backend::kIpopt, Backend::kNloptSlsqp, Backend::kNloptAuglag, Backend::kCeres}) {
+    const SolveResult r = solve(b, p, x0, so);
+    EXPECT_NEAR(r.cost, optimum, 1e-4 * std::max(1.0, optimum))
+        << toString(b) << ": " << r.stop_reason;
+    EXPECT_LT((r.x - p.initialGuess()).cwiseAbs().maxCoeff(), 1e-3) << toString(b);
+  }
+}
+
+TEST_F(Optimiser, ResultsArePassedOnlyAfterADenseRecheck) {
+  // Whatever the solver makes of a cubicle query, a returned path passes the collision
+  // module's re-check and ends at its goal; otherwise the status says no feasible result, and
+  // why. (The optimiser does not yet find feasible cubicle paths often: see the README.)
+  const std::size_t k = 5;
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, k);
+  const auto& start = cubicle_->queries[k].start;
+  const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, k).closest(start, 2);
+  OptimiserOptions options;
+  options.solver.max_iterations = 50;
+  const auto r = optimiseToGoalSet(world, start, goals, options);
+  EXPECT_EQ(r.starts, 2);
+  if (r.status == OptimisationResult::Status::kSolved) {
+    EXPECT_EQ(recheck(world, r.path), "");
+    EXPECT_EQ(r.path.front(), start);
+    EXPECT_EQ(r.path.back(), r.goal.q);
+    EXPECT_GE(r.feasible_starts, 1);
+  } else {
+    EXPECT_EQ(r.feasible_starts, 0);
+    EXPECT_NE(r.stop_reason.find("re-check"), std::string::npos) << r.stop_reason;
+  }
+}
+
+TEST_F(Optimiser, AStartInCollisionIsRejected) {
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, 0);
+  Configuration bad;
+  bad << 3.14159, -0.8, 0.8, -1.5, 0, 0;
+  const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 0);
+  try {
+    optimiseToGoalSet(world, bad, goals, OptimiserOptions{});
+    FAIL() << "no error";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("start configuration is invalid: wrist1 - shelf_wall_2", 0), 0u)
+        << e.what();
+  }
+  EXPECT_THROW(
+      optimiseToGoalSet(world, cubicle_->queries[0].start, goalsets::GoalSet{}, OptimiserOptions{}),
+      InvalidArgument);
+}
+
+}  // namespace
+}  // namespace multigoal::optimisation
