@@ -193,16 +193,32 @@ struct WorldQuery {
   int object = -1;
 };
 
+// The robot body and the scene object of a broadphase pair (FCL hands them in either order),
+// and whether the query's body may touch that object.
+struct ScenePair {
+  fcl::CollisionObjectd* body;
+  fcl::CollisionObjectd* object;
+  int index;
+  bool allowed;
+};
+
+ScenePair scenePair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
+                    const std::vector<char>& allowed, std::size_t objects, int body) {
+  const bool first_is_robot = static_cast<const Tag*>(o1->getUserData())->robot;
+  ScenePair p{first_is_robot ? o1 : o2, first_is_robot ? o2 : o1, 0, false};
+  p.index = static_cast<const Tag*>(p.object->getUserData())->index;
+  p.allowed =
+      allowed[static_cast<std::size_t>(body) * objects + static_cast<std::size_t>(p.index)] != 0;
+  return p;
+}
+
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
   auto* q = static_cast<WorldQuery*>(data);
-  const Tag* t1 = static_cast<const Tag*>(o1->getUserData());
-  fcl::CollisionObjectd* body = t1->robot ? o1 : o2;
-  fcl::CollisionObjectd* object = t1->robot ? o2 : o1;
-  const int index = static_cast<const Tag*>(object->getUserData())->index;
-  if ((*q->allowed)[static_cast<std::size_t>(q->body) * q->objects +
-                    static_cast<std::size_t>(index)]) {
-    return false;
-  }
+  const ScenePair pair = scenePair(o1, o2, *q->allowed, q->objects, q->body);
+  if (pair.allowed) return false;
+  fcl::CollisionObjectd* body = pair.body;
+  fcl::CollisionObjectd* object = pair.object;
+  const int index = pair.index;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::collide(body, object, request, result);
@@ -272,14 +288,11 @@ struct DistanceQuery {
 bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
                       double& dist) {
   auto* q = static_cast<DistanceQuery*>(data);
-  const Tag* t1 = static_cast<const Tag*>(o1->getUserData());
-  fcl::CollisionObjectd* body = t1->robot ? o1 : o2;
-  fcl::CollisionObjectd* object = t1->robot ? o2 : o1;
-  const int index = static_cast<const Tag*>(object->getUserData())->index;
-  if ((*q->allowed)[static_cast<std::size_t>(q->body) * q->objects +
-                    static_cast<std::size_t>(index)]) {
-    return false;
-  }
+  const ScenePair pair = scenePair(o1, o2, *q->allowed, q->objects, q->body);
+  if (pair.allowed) return false;
+  fcl::CollisionObjectd* body = pair.body;
+  fcl::CollisionObjectd* object = pair.object;
+  const int index = pair.index;
   const SignedDistance d = signedDistance(body, object);
   if (d.distance < q->best.distance) {
     q->best.distance = d.distance;
