@@ -33,6 +33,7 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
     throw InvalidArgument("velocity and acceleration limits must be positive and finite");
   }
   if (!(options.path_step > 0.0)) throw InvalidArgument("path_step must be positive");
+  if (m > 16) throw InvalidArgument("at most 16 joints");
 
   // The grid. A straight piece is one cell: its bounds are constant, so its fastest profile
   // (accelerate, cruise, decelerate) is known in closed form. A blend of radius R is cut into
@@ -54,13 +55,24 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
   const auto width = static_cast<std::size_t>(3 * m);
   const auto bounds = path_.pieceBoundaries();
   const auto radii = path_.pieceRadii();
+  auto cellsOf = [&](std::size_t p) {
+    const double len = bounds[p + 1] - bounds[p];
+    return radii[p] == 0.0
+               ? 1
+               : static_cast<int>(std::ceil(len / std::min(options.path_step, 0.01 * radii[p])));
+  };
+  std::size_t total_cells = 0;
+  for (std::size_t p = 0; p + 1 < bounds.size(); ++p) {
+    total_cells += static_cast<std::size_t>(cellsOf(p));
+  }
+  grid.reserve(total_cells);
+  A.assign(total_cells * width, kInf);
+  B.assign(total_cells * width, 0.0);
   Eigen::VectorXd d1(m), d2(m), d1r(m), d2r(m), d1m(m), d2m(m);
   for (std::size_t p = 0; p + 1 < bounds.size(); ++p) {
     const double len = bounds[p + 1] - bounds[p];
     const bool straight = radii[p] == 0.0;
-    const int count =
-        straight ? 1
-                 : static_cast<int>(std::ceil(len / std::min(options.path_step, 0.01 * radii[p])));
+    const int count = cellsOf(p);
     const double inset = 1e-9 * len;  // evaluate inside the piece at its two ends
     path_.derivatives(bounds[p] + inset, d1, d2);
     double cap_start = capFrom(d1, d2, !straight);
@@ -72,9 +84,7 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
       if (!straight) path_.derivatives(0.5 * (s0 + s1), d1m, d2m);
       const double cap_end = capFrom(d1r, d2r, !straight);
       grid.push_back({s0, ds, straight, std::min(cap_start, cap_end)});
-      A.resize(A.size() + width, kInf);
-      B.resize(B.size() + width, 0.0);
-      const std::size_t base = A.size() - width;
+      const std::size_t base = (grid.size() - 1) * width;
       for (Eigen::Index j = 0; j < m; ++j) {
         const int ends = straight ? 1 : 3;
         const double tangents[3] = {d1[j], straight ? 0.0 : d1m[j] + ds * d2m[j],
@@ -186,25 +196,27 @@ double TimeOptimalTrajectory::capFrom(const Eigen::VectorXd& d1, const Eigen::Ve
   if (!circular) return cap;
   // Acceleration limit curve: the largest sdot at which some sddot satisfies every joint's
   // bound -a_j <= q'_j sddot + q''_j sdot^2 <= a_j (pairs of joints whose intervals for
-  // sddot stop overlapping, and joints that do not move along the path).
-  for (Eigen::Index i = 0; i < d1.size(); ++i) {
+  // sddot stop overlapping, and joints that do not move along the path). The squared cap is
+  // kept, one sqrt at the end.
+  double cap2 = cap * cap;
+  double room[16], ratio[16];
+  int moving = 0;
+  for (Eigen::Index i = 0; i < d1.size() && moving < 16; ++i) {
     if (std::abs(d1[i]) <= kTangentEps) {
-      if (std::abs(d2[i]) > 0.0) {
-        cap = std::min(cap, std::sqrt(max_acceleration_[i] / std::abs(d2[i])));
-      }
+      if (std::abs(d2[i]) > 0.0) cap2 = std::min(cap2, max_acceleration_[i] / std::abs(d2[i]));
       continue;
     }
-    for (Eigen::Index j = i + 1; j < d1.size(); ++j) {
-      if (std::abs(d1[j]) <= kTangentEps) continue;
-      const double gap = std::abs(d2[i] / d1[i] - d2[j] / d1[j]);
-      if (gap > 0.0) {
-        const double room =
-            max_acceleration_[i] / std::abs(d1[i]) + max_acceleration_[j] / std::abs(d1[j]);
-        cap = std::min(cap, std::sqrt(room / gap));
-      }
+    room[moving] = max_acceleration_[i] / std::abs(d1[i]);
+    ratio[moving] = d2[i] / d1[i];
+    ++moving;
+  }
+  for (int i = 0; i < moving; ++i) {
+    for (int j = i + 1; j < moving; ++j) {
+      const double gap = std::abs(ratio[i] - ratio[j]);
+      if (gap > 0.0) cap2 = std::min(cap2, (room[i] + room[j]) / gap);
     }
   }
-  return cap;
+  return std::sqrt(cap2);
 }
 
 TrajectorySample TimeOptimalTrajectory::sample(double t) const {
