@@ -1,0 +1,57 @@
+#include "multigoal/sampling/optimiser_planner.h"
+
+#include <ompl/geometric/PathGeometric.h>
+#include <limits>
+
+#include "multigoal/sampling/ompl_adapters.h"
+
+namespace multigoal::sampling {
+namespace ob = ompl::base;
+
+OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
+                                   std::shared_ptr<const collision::CollisionWorld> world,
+                                   optimisation::OptimiserOptions options)
+    : ob::Planner(si, std::string("GoalSetOptimiser-") + optimisation::toString(options.backend)),
+      world_(std::move(world)),
+      options_(options),
+      best_cost_(std::numeric_limits<double>::infinity()) {
+  specs_.recognizedGoal = ob::GOAL_STATES;
+  specs_.optimizingPaths = true;
+  addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(best_cost_); });
+}
+
+void OptimiserPlanner::clear() {
+  ob::Planner::clear();
+  result_ = {};
+  best_cost_ = std::numeric_limits<double>::infinity();
+}
+
+ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  const auto* goal = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
+  if (goal == nullptr) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  const ob::State* start = pis_.nextStart();
+  if (start == nullptr) return ob::PlannerStatus::INVALID_START;
+  result_ = optimisation::optimiseToGoalSet(
+      *world_, toConfiguration(start), goal->goalSet(), options_,
+      [&](const optimisation::OptimisationResult& so_far) {
+        if (so_far.status == optimisation::OptimisationResult::Status::kSolved) {
+          best_cost_ = so_far.length;
+        }
+        return !ptc();
+      });
+  if (result_.status != optimisation::OptimisationResult::Status::kSolved) {
+    return ob::PlannerStatus::TIMEOUT;
+  }
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  ob::State* s = si_->allocState();
+  for (const auto& q : result_.path) {
+    fromConfiguration(q, s);
+    path->append(s);
+  }
+  si_->freeState(s);
+  pdef_->addSolutionPath(path, false, 0.0, getName());
+  return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+}  // namespace multigoal::sampling

@@ -1,0 +1,53 @@
+#include "multigoal/sampling/optimiser_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "multigoal/sampling/ompl_adapters.h"
+#include "multigoal/tasks/task.h"
+
+namespace multigoal::sampling {
+namespace {
+
+TEST(OptimiserPlanner, RunsThroughOmplOnTheSameProblemAndReportsItsBestCost) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const tasks::Task vine = tasks::task("vine");
+  const tasks::TaskContext context = tasks::loadContext(vine);
+  auto world = std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(vine, context, 0));
+  const auto& start = vine.queries[0].start;
+  const auto goals = tasks::goalSet(vine, context, 0).closest(start, 3);
+  const Problem problem = makeProblem(world, start, goals);
+
+  optimisation::OptimiserOptions options;
+  options.backend = optimisation::Backend::kCeres;
+  auto planner = std::make_shared<OptimiserPlanner>(problem.si, world, options);
+  planner->setProblemDefinition(problem.pdef);
+  planner->setup();
+  ASSERT_EQ(planner->solve(ompl::base::plannerNonTerminatingCondition()),
+            ompl::base::PlannerStatus::EXACT_SOLUTION);
+  const auto& r = planner->result();
+  EXPECT_EQ(r.starts, 3);
+  ASSERT_EQ(r.status, optimisation::OptimisationResult::Status::kSolved) << r.stop_reason;
+  EXPECT_EQ(optimisation::recheck(*world, r.path), "");
+  // The solution OMPL holds is the optimiser's path; the progress property reports its length.
+  auto* path = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  EXPECT_NEAR(path->length(), r.length, 1e-9);
+  EXPECT_EQ(toConfiguration(path->getStates().back()), r.goal.q);
+  EXPECT_NEAR(std::stod(planner->getPlannerProgressProperties().at("best cost REAL")()), r.length,
+              1e-5);
+
+  // The termination condition is checked between starts.
+  problem.pdef->clearSolutionPaths();
+  auto once = std::make_shared<OptimiserPlanner>(problem.si, world, options);
+  once->setProblemDefinition(problem.pdef);
+  once->setup();
+  int polls = 0;
+  once->solve(ompl::base::PlannerTerminationCondition([&] { return ++polls > 0; }));
+  EXPECT_EQ(once->result().starts, 1);
+}
+
+}  // namespace
+}  // namespace multigoal::sampling
