@@ -47,3 +47,5 @@ multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multi
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_optimiser_planner sampling/test_optimiser_planner.cpp LIBS multigoal::sampling multigoal::tasks)
+find_package(fcl REQUIRED)
+multigoal_add_test(test_distance_field collision/test_distance_field.cpp LIBS multigoal::collision fcl)

@@ -73,6 +73,9 @@ class CollisionWorld {
   /// \brief Robot body / scene object pairs that may touch (the cutter and the cane it cuts).
   /// Throws InvalidArgument for an unknown name.
   void setAllowedContacts(const std::vector<std::pair<std::string, std::string>>& pairs);
+  const std::vector<std::pair<std::string, std::string>>& allowedContacts() const {
+    return allowed_contact_names_;
+  }
 
   /// \brief Inside the limits, no self-collision between checked pairs, no contact with the
   /// scene except allowed ones.
