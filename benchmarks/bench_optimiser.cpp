@@ -2,7 +2,9 @@
 // bench_planners (the N goal configurations closest to each start).
 //
 //   build/benchmarks/bench_optimiser [--queries Q] [--goals N] [--backends ipopt,nlopt,ceres]
-//                                    [--mode discrete|continuous]
+//                                    [--mode discrete|continuous] [--exact 1]
+//                                    [--tasks cubicle,vine] [--constraints 0|1]
+//                                    [--iterations I] [--select closest|random]
 //
 // Prints one row per task and backend: queries solved, starts feasible, median seconds per
 // start and per query, median length of the solved queries.
@@ -33,11 +35,21 @@ int main(int argc, char** argv) {
   std::size_t goals = 4;
   std::string backends = "ipopt,nlopt,ceres";
   std::string mode_name = "discrete";
+  bool exact = false;  // FCL's exact distances instead of the field
+  bool constraints = true;
+  int iterations = optimisation::SolverOptions{}.max_iterations;
+  std::string select = "closest";
+  std::string task_list = "cubicle,vine";
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
     if (args[i] == "--goals") goals = static_cast<std::size_t>(std::stoul(args[i + 1]));
     if (args[i] == "--backends") backends = args[i + 1];
     if (args[i] == "--mode") mode_name = args[i + 1];
+    if (args[i] == "--exact") exact = args[i + 1] == "1";
+    if (args[i] == "--constraints") constraints = args[i + 1] == "1";
+    if (args[i] == "--iterations") iterations = std::stoi(args[i + 1]);
+    if (args[i] == "--select") select = args[i + 1];
+    if (args[i] == "--tasks") task_list = args[i + 1];
   }
   const auto mode =
       optimisation::parseGoalMode(mode_name).value_or(optimisation::GoalMode::kDiscrete);
@@ -48,8 +60,10 @@ int main(int argc, char** argv) {
   std::stringstream list(backends);
   std::vector<std::string> names;
   for (std::string b; std::getline(list, b, ',');) names.push_back(b);
-  for (const char* name : {"cubicle", "vine"}) {
-    const tasks::Task task = tasks::task(name);
+  std::stringstream task_stream(task_list);
+  for (std::string task_name; std::getline(task_stream, task_name, ',');) {
+    const char* name = task_name.c_str();
+    const tasks::Task task = tasks::task(task_name);
     const tasks::TaskContext context = tasks::loadContext(task);
     for (const auto& backend_name : names) {
       const auto backend = optimisation::parseBackend(backend_name);
@@ -63,11 +77,16 @@ int main(int argc, char** argv) {
             static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries);
         const auto world = tasks::collisionWorld(task, context, k);
         const auto& q = task.queries[k];
-        const auto set = tasks::goalSet(task, context, k).closest(q.start, goals);
+        const auto all = tasks::goalSet(task, context, k);
+        const auto set =
+            select == "random" ? all.random(goals, 1, q.start) : all.closest(q.start, goals);
         optimisation::OptimiserOptions options;
         options.backend = *backend;
         options.mode = mode;
-        options.X_FT = context.tool.X_FT;
+        options.use_distance_field = !exact;
+        options.solver.use_constraints = constraints;
+        options.solver.max_iterations = iterations;
+        options.setTool(context.tool);
         if (q.has_region) options.free_axis_W = q.region.free_axis_W;
         const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
         solved += r.status == optimisation::OptimisationResult::Status::kSolved ? 1 : 0;

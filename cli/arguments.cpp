@@ -74,4 +74,12 @@ std::string jsonNumber(double value) {
   return std::string(buffer, r.ptr);
 }
 
+double parseSeconds(const std::string& text, const std::string& option) {
+  const auto t = parseDouble(text);
+  if (!t || !std::isfinite(*t) || !(*t > 0.0)) {
+    throw UsageError(option + ": '" + text + "' is not a positive number of seconds");
+  }
+  return *t;
+}
+
 }  // namespace multigoal::cli

@@ -48,6 +48,9 @@ std::size_t parseGoalCount(const std::string& text, const std::string& option);
 /// \brief --seed: an integer >= 0.
 std::uint64_t parseSeed(const std::string& text, const std::string& option);
 
+/// \brief A positive, finite number of seconds; UsageError otherwise.
+double parseSeconds(const std::string& text, const std::string& option);
+
 /// \brief A double for JSON: the shortest text that reads back to it, or null when not finite.
 std::string jsonNumber(double value);
 

@@ -1,6 +1,7 @@
 #include <charconv>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -26,6 +27,9 @@ Command addOptimiseCommand(CLI::App& app) {
     std::string select = "closest";
     std::string seed = "1";
     std::string out;
+    std::string time = "inf";
+    bool constraints = false;
+    bool exact = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -40,6 +44,12 @@ Command addOptimiseCommand(CLI::App& app) {
   cmd->add_option("--select", opt->select, "closest | random")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "Seed of the random goal selection")->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
+  cmd->add_option("--time", opt->time, "Budget for all starts (s): no start begins after it")
+      ->capture_default_str();
+  cmd->add_flag("--constraints", opt->constraints,
+                "Clearance and segment-length constraints (default: the penalty form only)");
+  cmd->add_flag("--exact-distances", opt->exact,
+                "FCL's exact body distances instead of the scene's distance field");
 
   return [opt](std::ostream& out) {
     const tasks::Task task = tasks::task(opt->task);
@@ -60,6 +70,8 @@ Command addOptimiseCommand(CLI::App& app) {
       throw UsageError("--select: '" + opt->select + "' is not one of closest, random");
     }
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
+    double budget = std::numeric_limits<double>::infinity();
+    if (opt->time != "inf") budget = parseSeconds(opt->time, "--time");
 
     const tasks::TaskContext context = tasks::loadContext(task);
     const collision::CollisionWorld world = tasks::collisionWorld(task, context, q);
@@ -74,7 +86,10 @@ Command addOptimiseCommand(CLI::App& app) {
     optimisation::OptimiserOptions options;
     options.backend = *backend;
     options.mode = *mode;
-    options.X_FT = context.tool.X_FT;
+    options.setTool(context.tool);
+    options.max_seconds = budget;
+    options.solver.use_constraints = opt->constraints;
+    options.use_distance_field = !opt->exact;
     if (query.has_region) options.free_axis_W = query.region.free_axis_W;
     const auto result = optimisation::optimiseToGoalSet(world, query.start, goals, options);
 

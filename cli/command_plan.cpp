@@ -80,11 +80,7 @@ Command addPlanCommand(CLI::App& app) {
         throw UsageError("--iterations: '" + opt->iterations + "' is not an integer >= 1");
       budget.iterations = static_cast<std::uint64_t>(*n);
     } else if (!opt->time.empty()) {
-      const auto t = parseDouble(opt->time);
-      if (!t || !std::isfinite(*t) || !(*t > 0.0)) {
-        throw UsageError("--time: '" + opt->time + "' is not a positive number of seconds");
-      }
-      budget.seconds = *t;
+      budget.seconds = parseSeconds(opt->time, "--time");
     }
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
 

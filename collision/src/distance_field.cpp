@@ -63,14 +63,33 @@ DistanceField::DistanceField(const Scene& scene, const std::vector<int>& objects
     throw InvalidArgument("distance field: resolution and band must be positive");
   }
   const std::vector<int>& chosen = objects;
-  // Each object's reach: the ball bounding it, grown by the band.
+  // Where each object's values are computed: its bounding box grown by the band.
   std::vector<Eigen::AlignedBox3d> reach;
   Eigen::AlignedBox3d all;  // empty
   for (int o : chosen) {
     const auto& object = scene.objects.at(static_cast<std::size_t>(o));
-    const double r = object.shape.boundingRadius() + band;
+    // The shape's box in its own frame, turned into the world and grown by the band.
+    const Shape& shape = object.shape;
+    Eigen::Vector3d half = Eigen::Vector3d::Constant(shape.boundingRadius());
+    switch (shape.type) {
+      case Shape::Type::kBox:
+        half = 0.5 * shape.size;
+        break;
+      case Shape::Type::kSphere:
+        half.setConstant(shape.radius);
+        break;
+      case Shape::Type::kCapsule:
+        half << shape.radius, shape.radius, 0.5 * shape.length + shape.radius;
+        break;
+      case Shape::Type::kCylinder:
+      case Shape::Type::kCone:
+        half << shape.radius, shape.radius, 0.5 * shape.length;
+        break;
+    }
+    const Eigen::Vector3d extent = object.X_WS.linear().cwiseAbs() * half;
     const Eigen::Vector3d c = object.X_WS.translation();
-    reach.emplace_back(c.array() - r, c.array() + r);
+    reach.emplace_back(c - extent - Eigen::Vector3d::Constant(band),
+                       c + extent + Eigen::Vector3d::Constant(band));
     all.extend(reach.back());
   }
   const Eigen::AlignedBox3d box = all.intersection(bounds);

@@ -87,6 +87,17 @@ Tool loadTool(const std::string& path) {
   t.bodies = readBodies(file, file.required(file.root(), "", "bodies"), true);
   t.X_FT = readPose(file, file.required(file.root(), "", "tool_centre_point"), "tool_centre_point");
   t.allowed_pairs = readPairs(file, file.root()["allowed_pairs"]);
+  if (const YAML::Node approach = file.root()["approach"]) {
+    const Eigen::VectorXd axis =
+        file.vector(file.required(approach, "approach", "axis"), "approach.axis", 3);
+    if (axis.norm() < 1e-9) file.fail(approach["axis"], "approach.axis", "zero axis");
+    t.approach_axis_T = axis.normalized();
+    t.approach_distance =
+        file.number(file.required(approach, "approach", "distance"), "approach.distance");
+    if (!(t.approach_distance > 0.0)) {
+      file.fail(approach["distance"], "approach.distance", "must be positive");
+    }
+  }
   return t;
 }
 

@@ -1,6 +1,6 @@
 // Ceres backend: the penalty form. Residuals r with 1/2 |r|^2 = F_s + F_o: sqrt(w_v) times the
-// velocity differences, sqrt(w_a) times the acceleration differences, and per interior waypoint
-// one residual per moving body, sqrt(2 w_o c(d) s); the end point fixed (discrete mode only).
+// velocity differences, sqrt(w_a) times the acceleration differences, and sqrt(2 F_o) for the
+// obstacle and self-collision terms; the end point fixed (discrete mode only).
 // Levenberg-Marquardt with a dense QR solver; bounds from the joint-limit profile.
 #include <ceres/ceres.h>
 
@@ -45,56 +45,29 @@ class DifferenceCost : public ceres::CostFunction {
   double scale_;
 };
 
-// The obstacle residuals of waypoint t: parameters q_{t-1}, q_t, q_{t+1}.
+// The obstacle and self-collision cost as one residual, r = sqrt(2 F_o), over every interior
+// waypoint (the problem's own F_o, with its segment check points): dr = grad F_o / r.
 class ObstacleCost : public ceres::CostFunction {
  public:
   explicit ObstacleCost(const TrajectoryProblem& problem) : problem_(problem) {
-    set_num_residuals(static_cast<int>(problem.bodies().size()));
-    for (int i = 0; i < 3; ++i) mutable_parameter_block_sizes()->push_back(6);
+    set_num_residuals(1);
+    for (int t = 1; t < problem.segments(); ++t) mutable_parameter_block_sizes()->push_back(6);
   }
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    const auto& world = problem_.world();
-    kinematics::LinkFrames frames[3];
-    for (int i = 0; i < 3; ++i) {
-      frames[i] = kinematics::forwardKinematics(world.model(),
-                                                Eigen::Map<const Configuration>(parameters[i]));
+    const int blocks = problem_.segments() - 1;
+    Eigen::VectorXd x(6 * blocks);
+    for (int t = 0; t < blocks; ++t) {
+      x.segment<6>(6 * t) = Eigen::Map<const Configuration>(parameters[t]);
     }
-    const auto distances = world.bodyDistances(Eigen::Map<const Configuration>(parameters[1]));
-    const double w = problem_.options().obstacle_weight, eps = problem_.options().epsilon;
-    const auto& bodies = problem_.bodies();
-    for (int i = 0; i < 3; ++i) {
-      if (jacobians != nullptr && jacobians[i] != nullptr) {
-        Eigen::Map<Eigen::MatrixXd>(jacobians[i], 6, static_cast<Eigen::Index>(bodies.size()))
-            .setZero();
-      }
-    }
-    for (std::size_t k = 0; k < bodies.size(); ++k) {
-      const int b = bodies[k];
-      const auto& d = distances[static_cast<std::size_t>(b)];
-      const int link = world.geometry().bodies[static_cast<std::size_t>(b)].link;
-      const Eigen::Vector3d x0 = problem_.bodyCentre(frames[0], b);
-      const Eigen::Vector3d x2 = problem_.bodyCentre(frames[2], b);
-      const double c = TrajectoryProblem::chompCost(d.distance, eps);
-      const Eigen::Vector3d span = x2 - x0;
-      const double speed = 0.5 * span.norm();
-      const double r = std::sqrt(2.0 * w * c * speed);
-      residuals[k] = r;
-      if (jacobians == nullptr || r <= 0.0) continue;
-      // d(1/2 r^2) = w (c' s dd + c ds)  =>  dr = w (c' s dd + c ds) / r.
-      const double dc = TrajectoryProblem::chompCostDerivative(d.distance, eps);
-      const Eigen::Vector3d u = span / span.norm();
-      const Configuration grads[3] = {
-          -0.5 * c * (kinematics::pointJacobian(frames[0], link, x0).transpose() * u),
-          dc * speed * d.gradient,
-          0.5 * c * (kinematics::pointJacobian(frames[2], link, x2).transpose() * u)};
-      for (int i = 0; i < 3; ++i) {
-        if (jacobians[i] == nullptr) continue;
-        // Row-major: residual k, parameter j.
-        for (int j = 0; j < 6; ++j) {
-          jacobians[i][k * 6 + static_cast<std::size_t>(j)] = w * grads[i][j] / r;
-        }
-      }
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(x.size());
+    const double f = problem_.obstacles(x, jacobians != nullptr ? &gradient : nullptr);
+    const double r = std::sqrt(2.0 * std::max(f, 0.0));
+    residuals[0] = r;
+    if (jacobians == nullptr) return true;
+    for (int t = 0; t < blocks; ++t) {
+      if (jacobians[t] == nullptr) continue;
+      for (int j = 0; j < 6; ++j) jacobians[t][j] = r > 0.0 ? gradient[6 * t + j] / r : 0.0;
     }
     return true;
   }
@@ -126,8 +99,10 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
     double* c = q[static_cast<std::size_t>(t + 1)].data();
     cp.AddResidualBlock(new DifferenceCost({1.0, -2.0, 1.0}, po.acceleration_weight), nullptr, a, b,
                         c);
-    cp.AddResidualBlock(new ObstacleCost(problem), nullptr, a, b, c);
   }
+  std::vector<double*> interior;
+  for (int t = 1; t < n; ++t) interior.push_back(q[static_cast<std::size_t>(t)].data());
+  cp.AddResidualBlock(new ObstacleCost(problem), nullptr, interior);
   cp.SetParameterBlockConstant(q.front().data());
   cp.SetParameterBlockConstant(q.back().data());
   const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();

@@ -3,7 +3,9 @@
 // constraintPattern's order); the Hessian is Ipopt's L-BFGS approximation; MUMPS solves the
 // linear systems (the solver Debian's Ipopt has). Options used: tol, max_iter, max_cpu_time,
 // hessian_approximation limited-memory, linear_solver mumps, print_level 0, sb yes.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
@@ -16,8 +18,12 @@ namespace {
 
 class TrajectoryNlp : public Ipopt::TNLP {
  public:
-  TrajectoryNlp(const TrajectoryProblem& problem, const Eigen::VectorXd& x0, bool constraints)
-      : problem_(problem), x0_(x0), use_constraints_(constraints) {
+  TrajectoryNlp(const TrajectoryProblem& problem, const Eigen::VectorXd& x0, bool constraints,
+                std::function<bool(const Eigen::VectorXd&, double)> on_iterate)
+      : problem_(problem),
+        x0_(x0),
+        use_constraints_(constraints),
+        on_iterate_(std::move(on_iterate)) {
     if (use_constraints_) {
       pattern_ = problem_.constraintPattern();
     } else {
@@ -95,6 +101,18 @@ class TrajectoryNlp : public Ipopt::TNLP {
     return true;
   }
 
+  // Ipopt 3.11 does not hand out the iterate here; the point of the last cost evaluation is
+  // the accepted iterate when its cost is the iteration's objective (it is after a line search
+  // that accepted its first trial, the common case), and only then is it reported.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number obj_value,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (!on_iterate_ || !have_cost_) return true;
+    if (std::abs(cost_ - obj_value) > 1e-12 * std::max(1.0, std::abs(obj_value))) return true;
+    return on_iterate_(last_x_, cost_);
+  }
+
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number obj,
@@ -116,6 +134,7 @@ class TrajectoryNlp : public Ipopt::TNLP {
     if (!new_x && have_cost_) return;
     const Eigen::Map<const Eigen::VectorXd> v(x, n);
     cost_ = problem_.cost(v, &gradient_);
+    last_x_ = v;
     have_cost_ = true;
     have_constraints_ = have_constraints_ && !new_x;
   }
@@ -138,6 +157,8 @@ class TrajectoryNlp : public Ipopt::TNLP {
   const TrajectoryProblem& problem_;
   Eigen::VectorXd x0_;
   bool use_constraints_;
+  std::function<bool(const Eigen::VectorXd&, double)> on_iterate_;
+  Eigen::VectorXd last_x_;
   std::vector<std::pair<int, int>> pattern_;
   bool have_cost_ = false, have_constraints_ = false;
   double cost_ = 0.0;
@@ -160,6 +181,8 @@ const char* describe(Ipopt::SolverReturn s) {
       return "locally infeasible";
     case Ipopt::RESTORATION_FAILURE:
       return "restoration failed";
+    case Ipopt::USER_REQUESTED_STOP:
+      return "stopped by the caller";
     case Ipopt::ERROR_IN_STEP_COMPUTATION:
       return "error in step computation";
     default:
@@ -172,7 +195,8 @@ const char* describe(Ipopt::SolverReturn s) {
 SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
                        const SolverOptions& options) {
   const auto begin = std::chrono::steady_clock::now();
-  Ipopt::SmartPtr<TrajectoryNlp> nlp = new TrajectoryNlp(problem, x0, options.use_constraints);
+  Ipopt::SmartPtr<TrajectoryNlp> nlp =
+      new TrajectoryNlp(problem, x0, options.use_constraints, options.on_iterate);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", 0);

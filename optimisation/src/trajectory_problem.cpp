@@ -16,12 +16,32 @@ TrajectoryProblem::TrajectoryProblem(const collision::CollisionWorld& world,
   if (options.waypoints == 1 || options.waypoints < 0) {
     throw InvalidArgument("a trajectory needs at least 2 segments");
   }
+  body_slot_.assign(world.geometry().bodies.size(), -1);
   for (std::size_t b = 0; b < world.geometry().bodies.size(); ++b) {
-    if (world.geometry().bodies[b].link > 0) bodies_.push_back(static_cast<int>(b));
+    if (world.geometry().bodies[b].link > 0) {
+      body_slot_[b] = static_cast<int>(bodies_.size());
+      bodies_.push_back(static_cast<int>(b));
+    }
   }
+  if (options_.field) {
+    spheres_ = collision::coveringSpheres(world.geometry(), options.sphere_spacing);
+    // coveringSpheres lists each body's balls together, in body order.
+    sphere_range_.assign(world.geometry().bodies.size(), {0, 0});
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+      auto& range = sphere_range_[static_cast<std::size_t>(spheres_[i].body)];
+      if (range.first == range.second) range.first = static_cast<int>(i);
+      range.second = static_cast<int>(i) + 1;
+    }
+  }
+  initial_.push_back(start_);
+  for (const auto& q : options_.via) initial_.push_back(q);
+  initial_.push_back(end_);
+  double length = 0.0;
+  for (std::size_t i = 1; i < initial_.size(); ++i)
+    length += (initial_[i] - initial_[i - 1]).norm();
   chooseSegments();
   free_waypoints_ = segments_ - 1;
-  const double step = std::max((end_ - start_).norm() / segments_, 1e-3);
+  const double step = std::max(length / segments_, 1e-3);
   segment_limit_ = options_.max_stretch * options_.max_stretch * step * step;
 }
 
@@ -36,13 +56,13 @@ void TrajectoryProblem::chooseSegments() {
     segments_ = options_.waypoints;
     return;
   }
-  // The longest path of a body centre along the straight line, sampled finely.
-  constexpr int kSamples = 64;
+  // The longest path of a body centre along the initial path, sampled finely.
+  const int kSamples = 64 * static_cast<int>(initial_.size() - 1);
   std::vector<double> travelled(bodies_.size(), 0.0);
   std::vector<Eigen::Vector3d> previous(bodies_.size());
   for (int i = 0; i <= kSamples; ++i) {
-    const auto frames = kinematics::forwardKinematics(
-        world_.model(), start_ + (end_ - start_) * (static_cast<double>(i) / kSamples));
+    const auto frames =
+        kinematics::forwardKinematics(world_.model(), initialAt(static_cast<double>(i) / kSamples));
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       const Eigen::Vector3d c = bodyCentre(frames, bodies_[b]);
       if (i > 0) travelled[b] += (c - previous[b]).norm();
@@ -87,13 +107,28 @@ int TrajectoryProblem::variableIndex(int t) const {
   return 6 * (t - 1);
 }
 
+Configuration TrajectoryProblem::initialAt(double s) const {
+  double total = 0.0;
+  for (std::size_t i = 1; i < initial_.size(); ++i) total += (initial_[i] - initial_[i - 1]).norm();
+  double target = s * total;
+  for (std::size_t i = 1; i < initial_.size(); ++i) {
+    const double l = (initial_[i] - initial_[i - 1]).norm();
+    if (target <= l || i + 1 == initial_.size()) {
+      const double f = l > 0.0 ? std::clamp(target / l, 0.0, 1.0) : 1.0;
+      return initial_[i - 1] + f * (initial_[i] - initial_[i - 1]);
+    }
+    target -= l;
+  }
+  return initial_.back();
+}
+
 Eigen::VectorXd TrajectoryProblem::initialGuess() const {
   Eigen::VectorXd x(variables());
   const int n = segments_;
   for (int t = 1; t <= free_waypoints_; ++t) {
-    x.segment<6>(6 * (t - 1)) = start_ + (end_ - start_) * (static_cast<double>(t) / n);
+    x.segment<6>(6 * (t - 1)) = initialAt(static_cast<double>(t) / n);
   }
-  return x;
+  return x.cwiseMax(lowerBounds()).cwiseMin(upperBounds());
 }
 
 Eigen::VectorXd TrajectoryProblem::lowerBounds() const {
@@ -156,6 +191,115 @@ std::vector<TrajectoryProblem::CheckPoint> TrajectoryProblem::checkPoints() cons
   return points;
 }
 
+void TrajectoryProblem::obstacleTerms(const Configuration& q, const kinematics::LinkFrames& frames,
+                                      double range, std::vector<Term>& terms) const {
+  terms.clear();
+  if (!options_.field) {
+    const auto distances = world_.bodyDistances(q);
+    for (int b : bodies_) {
+      const auto& d = distances[static_cast<std::size_t>(b)];
+      if (!(d.distance < range)) continue;
+      const auto& body = world_.geometry().bodies[static_cast<std::size_t>(b)];
+      terms.push_back({b, body.link, body.X_LS.translation(), d.distance, d.gradient});
+    }
+    return;
+  }
+  for (const auto& s : spheres_) {
+    const Eigen::Vector3d x = frames[static_cast<std::size_t>(s.link)] * s.centre_L;
+    Eigen::Vector3d g;
+    const double d = options_.field->distance(x, &g) - s.radius;
+    if (!(d < range)) continue;
+    const Configuration gradient = kinematics::pointJacobian(frames, s.link, x).transpose() * g;
+    terms.push_back({s.body, s.link, s.centre_L, d, gradient});
+  }
+}
+
+double TrajectoryProblem::selfCost(const Configuration& q, const kinematics::LinkFrames& frames,
+                                   Configuration* gradient) const {
+  const double w = options_.self_weight, eps = options_.epsilon;
+  double f = 0.0;
+  if (!options_.field) {
+    for (const auto& pair : world_.selfDistances(q, eps)) {
+      const double c = chompCost(pair.distance, eps);
+      if (c == 0.0) continue;
+      f += w * c;
+      if (gradient != nullptr)
+        *gradient += w * chompCostDerivative(pair.distance, eps) * pair.gradient;
+    }
+    return f;
+  }
+  // Ball against ball over the checked pairs, after a bounding-ball test per body pair.
+  const auto& bodies = world_.geometry().bodies;
+  for (const auto& [a, b] : world_.selfPairs()) {
+    const auto& ba = bodies[static_cast<std::size_t>(a)];
+    const auto& bb = bodies[static_cast<std::size_t>(b)];
+    const Eigen::Vector3d ca = frames[static_cast<std::size_t>(ba.link)] * ba.X_LS.translation();
+    const Eigen::Vector3d cb = frames[static_cast<std::size_t>(bb.link)] * bb.X_LS.translation();
+    if ((ca - cb).norm() - 1.2 * (ba.shape.boundingRadius() + bb.shape.boundingRadius()) > eps) {
+      continue;  // covering balls stay within 1.2 bounding radii of a body's centre
+    }
+    {
+      const auto [i0, i1] = sphere_range_[static_cast<std::size_t>(a)];
+      for (int i = i0; i < i1; ++i) {
+        const auto& si = spheres_[static_cast<std::size_t>(i)];
+        const Eigen::Vector3d xi = frames[static_cast<std::size_t>(si.link)] * si.centre_L;
+        const auto [j0, j1] = sphere_range_[static_cast<std::size_t>(b)];
+        for (int j = j0; j < j1; ++j) {
+          const auto& sj = spheres_[static_cast<std::size_t>(j)];
+          const Eigen::Vector3d xj = frames[static_cast<std::size_t>(sj.link)] * sj.centre_L;
+          const Eigen::Vector3d v = xi - xj;
+          const double r = v.norm();
+          const double d = r - si.radius - sj.radius;
+          const double c = chompCost(d, eps);
+          if (c == 0.0) continue;
+          f += w * c;
+          if (gradient == nullptr || r <= 0.0) continue;
+          const Eigen::Vector3d u = v / r;
+          *gradient += w * chompCostDerivative(d, eps) *
+                       (kinematics::pointJacobian(frames, si.link, xi).transpose() * u -
+                        kinematics::pointJacobian(frames, sj.link, xj).transpose() * u);
+        }
+      }
+    }
+  }
+  return f;
+}
+
+void TrajectoryProblem::bodyClearances(const Configuration& q, const kinematics::LinkFrames& frames,
+                                       std::vector<std::pair<double, Configuration>>& out) const {
+  out.assign(bodies_.size(), {10.0, Configuration::Zero()});
+  if (!options_.field) {
+    const auto distances = world_.bodyDistances(q);
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      const auto& d = distances[static_cast<std::size_t>(bodies_[k])];
+      // An empty scene reports +inf: a large finite clearance keeps solvers sane.
+      if (std::isfinite(d.distance)) out[k] = {d.distance, d.gradient};
+    }
+    return;
+  }
+  // The smallest ball clearance of each body, with that ball's gradient.
+  std::vector<int> nearest(bodies_.size(), -1);
+  std::vector<Eigen::Vector3d> where(bodies_.size()), direction(bodies_.size());
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    const auto& s = spheres_[i];
+    const Eigen::Vector3d x = frames[static_cast<std::size_t>(s.link)] * s.centre_L;
+    Eigen::Vector3d g;
+    const double d = options_.field->distance(x, &g) - s.radius;
+    const auto k = static_cast<std::size_t>(body_slot_[static_cast<std::size_t>(s.body)]);
+    if (nearest[k] < 0 || d < out[k].first) {
+      out[k].first = d;
+      nearest[k] = static_cast<int>(i);
+      where[k] = x;
+      direction[k] = g;
+    }
+  }
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    if (nearest[k] < 0) continue;
+    const int link = spheres_[static_cast<std::size_t>(nearest[k])].link;
+    out[k].second = kinematics::pointJacobian(frames, link, where[k]).transpose() * direction[k];
+  }
+}
+
 double TrajectoryProblem::obstacles(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
   const int n = segments_;
   std::vector<kinematics::LinkFrames> frames(static_cast<std::size_t>(n + 1));
@@ -165,51 +309,51 @@ double TrajectoryProblem::obstacles(const Eigen::VectorXd& x, Eigen::VectorXd* g
   }
   const double w = options_.obstacle_weight, eps = options_.epsilon;
   double f = 0.0;
+  std::vector<Term> terms;
   for (const CheckPoint& cp : checkPoints()) {
-    // A waypoint weighs the centre speed over its two segments (CHOMP's central difference);
-    // a point inside segment t the speed along that segment.
+    // A waypoint weighs the speed over its two segments (CHOMP's central difference); a point
+    // inside segment t the speed along that segment.
     const int lo = cp.f == 0.0 ? cp.t - 1 : cp.t;
     const int hi = cp.t + 1;
     const double span_scale = cp.f == 0.0 ? 0.5 : 1.0;
     const Configuration q = (1.0 - cp.f) * waypoint(x, cp.t) + cp.f * waypoint(x, cp.t + 1);
-    const auto distances = world_.bodyDistances(q);
+    const kinematics::LinkFrames at = cp.f == 0.0
+                                          ? frames[static_cast<std::size_t>(cp.t)]
+                                          : kinematics::forwardKinematics(world_.model(), q);
+    obstacleTerms(q, at, eps, terms);
     const int ia = variableIndex(cp.t), ib = variableIndex(cp.t + 1);
-    for (int b : bodies_) {
-      const auto& d = distances[static_cast<std::size_t>(b)];
-      const double c = chompCost(d.distance, eps);
+    for (const Term& term : terms) {
+      const double c = chompCost(term.distance, eps);
       if (c == 0.0) continue;
       const auto& fl = frames[static_cast<std::size_t>(lo)];
       const auto& fh = frames[static_cast<std::size_t>(hi)];
-      const Eigen::Vector3d span = bodyCentre(fh, b) - bodyCentre(fl, b);
+      const Eigen::Vector3d span = fh[static_cast<std::size_t>(term.link)] * term.point_L -
+                                   fl[static_cast<std::size_t>(term.link)] * term.point_L;
       const double speed = span_scale * span.norm();
       f += w * c * speed;
       if (gradient == nullptr) continue;
-      const Configuration dd = w * chompCostDerivative(d.distance, eps) * speed * d.gradient;
+      const Configuration dd = w * chompCostDerivative(term.distance, eps) * speed * term.gradient;
       if (ia >= 0) gradient->segment<6>(ia) += (1.0 - cp.f) * dd;
       if (ib >= 0 && cp.f > 0.0) gradient->segment<6>(ib) += cp.f * dd;
       if (speed <= 0.0) continue;
       const Eigen::Vector3d u = span / span.norm();
-      const int link = world_.geometry().bodies[static_cast<std::size_t>(b)].link;
       for (int side : {1, -1}) {
         const int tt = side > 0 ? hi : lo;
         const int i = variableIndex(tt);
         if (i < 0) continue;
         const auto& other = frames[static_cast<std::size_t>(tt)];
-        const auto jacobian = kinematics::pointJacobian(other, link, bodyCentre(other, b));
+        const Eigen::Vector3d p = other[static_cast<std::size_t>(term.link)] * term.point_L;
+        const auto jacobian = kinematics::pointJacobian(other, term.link, p);
         gradient->segment<6>(i) += (span_scale * side * w * c) * (jacobian.transpose() * u);
       }
     }
   }
-  for (int t = 1; t < n; ++t) {
-    for (const auto& pair : world_.selfDistances(waypoint(x, t), eps)) {
-      const double c = chompCost(pair.distance, eps);
-      if (c == 0.0) continue;
-      f += options_.self_weight * c;
-      if (const int i = variableIndex(t); gradient != nullptr && i >= 0) {
-        gradient->segment<6>(i) +=
-            options_.self_weight * chompCostDerivative(pair.distance, eps) * pair.gradient;
-      }
-    }
+  for (int t = 1; t < n && options_.self_weight > 0.0; ++t) {
+    const int i = variableIndex(t);
+    Configuration g = Configuration::Zero();
+    f += selfCost(waypoint(x, t), frames[static_cast<std::size_t>(t)],
+                  gradient != nullptr && i >= 0 ? &g : nullptr);
+    if (gradient != nullptr && i >= 0) gradient->segment<6>(i) += g;
   }
   return f;
 }
@@ -236,21 +380,20 @@ void TrajectoryProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& v
   const int n = segments_;
   int row = 0;
   kinematics::LinkFrames frames;
+  std::vector<std::pair<double, Configuration>> clearances;
   for (const CheckPoint& cp : checkPoints()) {
     const Configuration q = (1.0 - cp.f) * waypoint(x, cp.t) + cp.f * waypoint(x, cp.t + 1);
-    const auto distances = world_.bodyDistances(q);
+    bodyClearances(q, kinematics::forwardKinematics(world_.model(), q), clearances);
     const int ia = variableIndex(cp.t), ib = variableIndex(cp.t + 1);
-    for (int b : bodies_) {
-      const auto& d = distances[static_cast<std::size_t>(b)];
-      // An empty scene reports +inf: a large finite clearance keeps solvers sane.
-      values[row] = (std::isfinite(d.distance) ? d.distance : 10.0) - options_.margin;
+    for (const auto& [distance, g] : clearances) {
+      values[row] = distance - options_.margin;
       if (jacobian != nullptr) {
         // In constraintPattern's order: waypoint t's entries, then waypoint t + 1's.
         for (int j = 0; j < 6 && ia >= 0; ++j) {
-          jacobian->emplace_back(row, ia + j, (1.0 - cp.f) * d.gradient[j]);
+          jacobian->emplace_back(row, ia + j, (1.0 - cp.f) * g[j]);
         }
         for (int j = 0; j < 6 && ib >= 0 && cp.f > 0.0; ++j) {
-          jacobian->emplace_back(row, ib + j, cp.f * d.gradient[j]);
+          jacobian->emplace_back(row, ib + j, cp.f * g[j]);
         }
       }
       ++row;

@@ -176,7 +176,7 @@ TEST_F(Optimiser, EveryBackendReachesTheSameOptimum) {
 TEST_F(Optimiser, ResultsArePassedOnlyAfterADenseRecheck) {
   // Whatever the solver makes of a cubicle query, a returned path passes the collision
   // module's re-check and ends at its goal; otherwise the status says no feasible result, and
-  // why. (The optimiser does not yet find feasible cubicle paths often: see the README.)
+  // why.
   const std::size_t k = 5;
   const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, k);
   const auto& start = cubicle_->queries[k].start;
@@ -194,6 +194,128 @@ TEST_F(Optimiser, ResultsArePassedOnlyAfterADenseRecheck) {
     EXPECT_EQ(r.feasible_starts, 0);
     EXPECT_NE(r.stop_reason.find("re-check"), std::string::npos) << r.stop_reason;
   }
+}
+
+// With the scene's distance field (the optimiser's default) the cost's gradient is that of
+// the interpolated field: exact within a grid cell, so a small step agrees almost everywhere.
+TEST_F(Optimiser, FieldCostGradientsAgreeWithFiniteDifferences) {
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, 0);
+  const auto field = std::make_shared<collision::DistanceField>(collision::distanceField(world));
+  Random rng(6);
+  int trials = 0, compared = 0, close = 0;
+  while (trials < 6) {
+    Configuration a, b;
+    for (int j = 0; j < 6; ++j) a[j] = rng.uniform(-M_PI, M_PI);
+    for (int j = 0; j < 6; ++j) b[j] = a[j] + rng.uniform(-0.3, 0.3);
+    if (!world.isValid(a) || !world.isValid(b)) continue;
+    ProblemOptions options;
+    options.waypoints = 6;
+    options.field = field;
+    const TrajectoryProblem p(world, a, b, options);
+    const Eigen::VectorXd x = p.initialGuess();
+    if (!(p.obstacles(x, nullptr) > 0.0)) continue;
+    ++trials;
+    Eigen::VectorXd g;
+    p.cost(x, &g);
+    const Eigen::VectorXd numeric = numericGradient(p, x, 1e-7);
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      ++compared;
+      close += std::abs(g[i] - numeric[i]) < 1e-3 * std::max(1.0, std::abs(numeric[i])) ? 1 : 0;
+    }
+  }
+  EXPECT_GE(close, compared * 95 / 100) << close << " of " << compared;
+}
+
+// Clear of contact, a body's clearance from its covering balls in the field is conservative:
+// never more than the interpolation error (5 mm, test_distance_field) above FCL's exact
+// distance, and at most the balls' bulge (3 cm here) below it.
+TEST_F(Optimiser, FieldClearancesBoundTheExactOnes) {
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, 3);
+  const auto& start = cubicle_->queries[3].start;
+  const auto goal = tasks::goalSet(*cubicle_, *cubicle_context_, 3).closest(start, 1)[0].q;
+  ProblemOptions exact_options;
+  exact_options.waypoints = 12;
+  ProblemOptions field_options = exact_options;
+  field_options.field = std::make_shared<collision::DistanceField>(collision::distanceField(world));
+  const TrajectoryProblem exact(world, start, goal, exact_options);
+  const TrajectoryProblem fielded(world, start, goal, field_options);
+  Eigen::VectorXd ve, vf;
+  const Eigen::VectorXd x = exact.initialGuess();
+  exact.constraints(x, ve, nullptr);
+  fielded.constraints(x, vf, nullptr);
+  const int rows = exact.inequalityCount() - exact.segments();  // the clearance rows
+  int near = 0;
+  for (int r = 0; r < rows; ++r) {
+    // Beyond the field's band, or in penetration (where depths differ by definition: FCL's is
+    // the body's, the field's the point's inside the object).
+    if (ve[r] > 0.1 || ve[r] < 0.0) continue;
+    ++near;
+    EXPECT_LT(vf[r], ve[r] + 5e-3) << "row " << r;
+    EXPECT_GT(vf[r], ve[r] - 3e-2) << "row " << r;
+  }
+  EXPECT_GT(near, 20);
+}
+
+// The cases: a cubicle query and a vine cut solved collision-free from their closest
+// goals, on iteration budgets.
+TEST_F(Optimiser, SolvesACubicleQuery) {
+  const std::size_t k = 12;
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, k);
+  const auto& start = cubicle_->queries[k].start;
+  const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, k).closest(start, 4);
+  OptimiserOptions options;
+  options.setTool(cubicle_context_->tool);
+  const auto r = optimiseToGoalSet(world, start, goals, options);
+  ASSERT_EQ(r.status, OptimisationResult::Status::kSolved) << r.stop_reason;
+  EXPECT_EQ(recheck(world, r.path), "");
+  EXPECT_EQ(r.path.front(), start);
+  EXPECT_EQ(r.path.back(), r.goal.q);
+  EXPECT_GE(r.feasible_starts, 2);
+}
+
+TEST_F(Optimiser, SolvesAVineCut) {
+  const std::size_t k = 0;
+  const auto world = tasks::collisionWorld(*vine_, *vine_context_, k);
+  const auto& query = vine_->queries[k];
+  const auto goals = tasks::goalSet(*vine_, *vine_context_, k).closest(query.start, 2);
+  OptimiserOptions options;
+  options.setTool(vine_context_->tool);
+  options.solver.max_iterations = 50;
+  const auto r = optimiseToGoalSet(world, query.start, goals, options);
+  ASSERT_EQ(r.status, OptimisationResult::Status::kSolved) << r.stop_reason;
+  EXPECT_EQ(recheck(world, r.path), "");
+  EXPECT_EQ(r.path.back(), r.goal.q);
+}
+
+// Multi-start over the 32 closest goals keeps the best result, so it is never longer than
+// the closest goal's alone.
+TEST_F(Optimiser, ThirtyTwoGoalsAreNoWorseThanTheClosestOne) {
+  const std::size_t k = 12;
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, k);
+  const auto& start = cubicle_->queries[k].start;
+  const auto all = tasks::goalSet(*cubicle_, *cubicle_context_, k);
+  OptimiserOptions options;
+  options.setTool(cubicle_context_->tool);
+  options.solver.max_iterations = 30;
+  const auto one = optimiseToGoalSet(world, start, all.closest(start, 1), options);
+  const auto many = optimiseToGoalSet(world, start, all.closest(start, 32), options);
+  ASSERT_EQ(one.status, OptimisationResult::Status::kSolved) << one.stop_reason;
+  ASSERT_EQ(many.status, OptimisationResult::Status::kSolved) << many.stop_reason;
+  EXPECT_EQ(many.starts, 32);
+  EXPECT_GT(many.feasible_starts, 1);
+  EXPECT_LE(many.length, one.length + 1e-12);
+}
+
+TEST_F(Optimiser, NoStartBeginsAfterTheTimeBudget) {
+  const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, 12);
+  const auto& start = cubicle_->queries[12].start;
+  OptimiserOptions options;
+  options.max_seconds = 0.0;
+  const auto r = optimiseToGoalSet(
+      world, start, tasks::goalSet(*cubicle_, *cubicle_context_, 12).closest(start, 4), options);
+  EXPECT_EQ(r.starts, 0);
+  EXPECT_EQ(r.status, OptimisationResult::Status::kNoFeasibleResult);
+  EXPECT_EQ(r.stop_reason, "time budget");
 }
 
 TEST_F(Optimiser, AStartInCollisionIsRejected) {

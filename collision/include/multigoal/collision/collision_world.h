@@ -117,6 +117,9 @@ class CollisionWorld {
   /// are (no padding).
   std::vector<PairDistance> selfDistances(const Configuration& q, double range) const;
 
+  /// \brief The body pairs checked for self-collision (indices into geometry().bodies).
+  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+
   const kinematics::UrModel& model() const { return model_; }
   const RobotGeometry& geometry() const { return geometry_; }
   const Scene& scene() const { return scene_; }

@@ -38,6 +38,11 @@ struct Tool {
   std::vector<Body> bodies;
   Pose X_FT = Pose::Identity();
   std::vector<std::pair<std::string, std::string>> allowed_pairs;
+  /// \brief How the tool enters and leaves a task pose (optional `approach: {axis, distance}`):
+  /// along `approach_axis_T` (unit, TCP frame) over the last `approach_distance` metres, as a
+  /// gripper goes into a bin. Zero distance: no such direction (the vine cutter).
+  Eigen::Vector3d approach_axis_T = Eigen::Vector3d::UnitZ();
+  double approach_distance = 0.0;
 };
 
 RobotGeometry loadRobotGeometry(const std::string& path);

@@ -4,6 +4,7 @@
 /// and says how it stopped.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -25,7 +26,14 @@ struct SolverOptions {
   int max_iterations = 100;
   double tolerance = 1e-4;  ///< Relative tolerance on the cost (and Ipopt's tol).
   double max_seconds = 10.0;
-  bool use_constraints = true;  ///< Clearance inequalities (Ipopt, NLopt); goal equalities always.
+  /// \brief Clearance and segment-length inequalities (Ipopt, NLopt); the goal equalities are
+  /// always kept. Off by default: the penalty form (CHOMP's) is as successful on the tasks and
+  /// about 3 times faster with Ipopt (bench_optimiser --constraints 0|1).
+  bool use_constraints = false;
+  /// \brief Sees each accepted iterate (Ipopt: from its intermediate callback) with its cost,
+  /// so that a caller can keep the best one that passes its own test; returning false stops
+  /// the solver.
+  std::function<bool(const Eigen::VectorXd& x, double cost)> on_iterate;
 };
 
 struct SolveResult {

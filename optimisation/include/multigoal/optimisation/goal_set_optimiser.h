@@ -8,6 +8,7 @@
 /// goal configuration, so it can slide along the goal manifold.
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,7 +30,33 @@ struct OptimiserOptions {
   /// it is free (the vine cut); unset: the full goal orientation is kept.
   std::optional<Eigen::Vector3d> free_axis_W;
   Pose X_FT = Pose::Identity();  ///< The tool, for the continuous mode's TCP pose.
+  /// \brief The tool's approach (collision::Tool): with a positive distance the initial path
+  /// backs the TCP out of the start pose along -axis, goes to the same offset before the goal
+  /// and moves in (a pick from a bin), each offset configuration from the analytic IK on the
+  /// configuration's own branch; otherwise the straight line.
+  Eigen::Vector3d approach_axis_T = Eigen::Vector3d::UnitZ();
+  double approach_distance = 0.0;
+  /// \brief Distances from the scene's signed distance field (built once per call unless
+  /// `problem.field` is given) rather than FCL's exact body distances.
+  bool use_distance_field = true;
+  collision::DistanceFieldOptions field;
+  /// \brief Wall-clock budget for all starts (s): each start gets what is left (up to
+  /// solver.max_seconds) and no start begins after it.
+  double max_seconds = std::numeric_limits<double>::infinity();
+
+  /// \brief Takes X_FT and the approach from the task's tool.
+  void setTool(const collision::Tool& tool) {
+    X_FT = tool.X_FT;
+    approach_axis_T = tool.approach_axis_T;
+    approach_distance = tool.approach_distance;
+  }
 };
+
+/// \brief The configuration with the TCP moved `distance` along -axis_T (TCP frame) from its
+/// pose at q, on q's IK branch and the nearest to q joint by joint; nullopt when unreachable.
+std::optional<Configuration> backedOff(const kinematics::UrModel& model, const Configuration& q,
+                                       const Pose& X_FT, const Eigen::Vector3d& axis_T,
+                                       double distance);
 
 /// \brief One result type for every backend.
 struct OptimisationResult {

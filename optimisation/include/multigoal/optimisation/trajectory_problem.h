@@ -16,7 +16,8 @@
 ///    speed, here that of the body's centre x_b (central difference). CHOMP sums over many
 ///    points per body; one exact distance per body is cheaper with FCL and as smooth;
 ///  * self-collision F_c = w_c sum_{t=1}^{n-1} sum_pairs c(d_ab(q_t)) over the robot's checked
-///    body pairs (CollisionWorld::selfDistances), unweighted by speed;
+///    body pairs (CollisionWorld::selfDistances; with a field, over the pairs' covering balls),
+///    unweighted by speed;
 ///  * constraints (for the constrained backends): d_b(q_t) >= margin for every body and
 ///    interior waypoint; every segment no longer in joint space than `max_stretch` times the
 ///    straight line's (so that waypoints cannot jump through a thin obstacle between two
@@ -26,7 +27,14 @@
 ///    that axis along the region's axis (2 conditions).
 /// Gradients are analytic (distance gradients from FCL's normals and point Jacobians).
 ///
-/// The number of waypoints, unless given, follows the straight line's workspace motion: no body
+/// Distances come from one of two sources. With `ProblemOptions::field` set (what the
+/// optimiser uses), CHOMP's own: a signed distance field of the scene and covering balls on
+/// every body, each ball a term of F_o weighted by its own workspace speed, and a body's
+/// clearance the smallest of its balls'. Without it, FCL's exact signed distance of each body,
+/// weighted by the speed of the body's centre. The field is tens of times faster on the vine
+/// scenes; the exact form is the reference the tests compare it with.
+///
+/// The number of waypoints, unless given, follows the initial path's workspace motion: no body
 /// centre moves more than `max_step` between waypoints on it (between 8 and 60 waypoints). The
 /// default margin is half of that step, so a trajectory that meets its constraints and keeps
 /// its spacing clears obstacles between waypoints too (signed distance is Lipschitz in the
@@ -34,10 +42,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "multigoal/collision/collision_world.h"
+#include "multigoal/collision/distance_field.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 
 namespace multigoal::optimisation {
@@ -60,6 +70,14 @@ struct ProblemOptions {
   /// \brief Extra distance checks inside each segment (at i / (k + 1), i = 1..k), in the cost
   /// and the constraints, so that no waypoint pair straddles a thin obstacle.
   int segment_checks = 1;
+  /// \brief The scene's distance field (collision::distanceField of the same world); unset:
+  /// FCL's exact body distances.
+  std::shared_ptr<const collision::DistanceField> field;
+  double sphere_spacing = 0.03;  ///< Covering balls' spacing on the bodies, with a field (m).
+  /// \brief Configurations the initial path passes through between the start and the (seed)
+  /// goal, in order; empty: the straight line. The waypoint count and the segment-length bound
+  /// follow this path.
+  std::vector<Configuration> via;
 };
 
 /// \brief The goal of the continuous mode: the task pose of the tool centre point.
@@ -85,7 +103,8 @@ class TrajectoryProblem {
   int variables() const { return 6 * free_waypoints_; }
   const ProblemOptions& options() const { return options_; }
 
-  /// \brief The straight line from the start to the (seed) goal, sampled at the waypoints.
+  /// \brief The initial path (start, the via configurations, the (seed) goal) sampled at the
+  /// waypoints evenly by joint-space length.
   Eigen::VectorXd initialGuess() const;
   Eigen::VectorXd lowerBounds() const;
   Eigen::VectorXd upperBounds() const;
@@ -134,17 +153,41 @@ class TrajectoryProblem {
   };
   std::vector<CheckPoint> checkPoints() const;
   int variableIndex(int t) const;  // first variable of waypoint t, or -1 when fixed
+  /// \brief A distance term at a check point: a body (exact) or one of its balls (field), the
+  /// point whose speed weighs it (in its link's frame), its clearance and joint gradient.
+  struct Term {
+    int body;
+    int link;
+    Eigen::Vector3d point_L;
+    double distance;
+    Configuration gradient;
+  };
+  /// \brief The terms closer than `range` at q (frames: FK of q).
+  void obstacleTerms(const Configuration& q, const kinematics::LinkFrames& frames, double range,
+                     std::vector<Term>& terms) const;
+  /// \brief F_c at waypoint q and its gradient (added to `gradient` when given).
+  double selfCost(const Configuration& q, const kinematics::LinkFrames& frames,
+                  Configuration* gradient) const;
+  /// \brief Each body's clearance and its gradient at q, in bodies_ order.
+  void bodyClearances(const Configuration& q, const kinematics::LinkFrames& frames,
+                      std::vector<std::pair<double, Configuration>>& out) const;
   void chooseSegments();
 
   collision::CollisionWorld world_;  // a copy with the bodies as they are (no padding)
   Configuration start_;
-  Configuration end_;  // fixed goal (discrete) or seed goal (continuous)
+  Configuration end_;                   // fixed goal (discrete) or seed goal (continuous)
+  std::vector<Configuration> initial_;  // start, via..., end
+  /// \brief The initial polyline at fraction s of its joint-space length.
+  Configuration initialAt(double s) const;
   std::optional<GoalPoseConstraint> goal_pose_;
   ProblemOptions options_;
   int segments_ = 0;
   double segment_limit_ = 0.0;  // (max_stretch x straight-line segment length)^2
   int free_waypoints_ = 0;
   std::vector<int> bodies_;
+  std::vector<collision::BodySphere> spheres_;     // with a field
+  std::vector<int> body_slot_;                     // body index -> position in bodies_
+  std::vector<std::pair<int, int>> sphere_range_;  // body index -> its balls [first, last)
 };
 
 }  // namespace multigoal::optimisation
