@@ -9,6 +9,7 @@
 // Prints one row per task and backend: queries solved, starts feasible, median seconds per
 // start and per query, median length of the solved queries.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -55,8 +56,8 @@ int main(int argc, char** argv) {
       optimisation::parseGoalMode(mode_name).value_or(optimisation::GoalMode::kDiscrete);
   std::printf(
       "| task | backend | mode | queries solved | starts feasible | median s per start | "
-      "median s per query | median length (rad) |\n| --- | --- | --- | --- | --- | --- | --- | --- "
-      "|\n");
+      "median s per query | median s to first feasible | median length (rad) |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   std::stringstream list(backends);
   std::vector<std::string> names;
   for (std::string b; std::getline(list, b, ',');) names.push_back(b);
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
       if (*backend == optimisation::Backend::kCeres && mode == optimisation::GoalMode::kContinuous)
         continue;
       int solved = 0, feasible = 0, starts = 0;
-      std::vector<double> per_start, per_query, lengths;
+      std::vector<double> per_start, per_query, lengths, first;
       for (int i = 0; i < queries; ++i) {
         const std::size_t k =
             static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries);
@@ -94,16 +95,23 @@ int main(int argc, char** argv) {
         starts += r.starts;
         per_query.push_back(r.seconds);
         per_start.push_back(r.seconds / std::max(1, r.starts));
-        if (r.status == optimisation::OptimisationResult::Status::kSolved)
+        if (r.status == optimisation::OptimisationResult::Status::kSolved) {
           lengths.push_back(r.length);
+          for (const auto& [t, length] : r.progress) {
+            if (std::isfinite(length)) {
+              first.push_back(t);
+              break;
+            }
+          }
+        }
         std::fprintf(
             stderr, "%s %zu %s: %s %d/%d %.2f s\n", name, k, backend_name.c_str(),
             r.status == optimisation::OptimisationResult::Status::kSolved ? "solved" : "no",
             r.feasible_starts, r.starts, r.seconds);
       }
-      std::printf("| %s | %s | %s | %d/%d | %d/%d | %.2f | %.2f | %.2f |\n", name,
+      std::printf("| %s | %s | %s | %d/%d | %d/%d | %.2f | %.2f | %.2f | %.2f |\n", name,
                   backend_name.c_str(), mode_name.c_str(), solved, queries, feasible, starts,
-                  median(per_start), median(per_query), median(lengths));
+                  median(per_start), median(per_query), median(first), median(lengths));
     }
   }
   return 0;

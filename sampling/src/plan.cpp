@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <algorithm>
 #include <chrono>
 
 #include "multigoal/sampling/planner_factory.h"
@@ -12,7 +13,7 @@ namespace multigoal::sampling {
 namespace ob = ompl::base;
 
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
-                std::uint64_t seed) {
+                std::uint64_t seed, const std::vector<double>& checkpoints) {
   PlanResult result;
   result.planner = planner_name;
   problem.pdef->clearSolutionPaths();
@@ -46,13 +47,45 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
 
   // With an iteration budget RRTConnect* counts its own iterations (its termination condition
   // is also polled inside the greedy connect); OMPL's planners count condition evaluations.
+  // One solve() per checkpoint, the last at the whole budget.
+  const bool by_iterations = budget.iterations > 0;
+  const double total = by_iterations ? static_cast<double>(budget.iterations) : budget.seconds;
+  std::vector<double> marks;
+  for (double c : checkpoints) {
+    if (c > 0.0 && c < total) marks.push_back(c);
+  }
+  std::sort(marks.begin(), marks.end());
+  marks.push_back(total);
   std::uint64_t evaluations = 0;
-  ob::PlannerTerminationCondition ptc =
-      budget.iterations == 0 ? ob::timedPlannerTerminationCondition(budget.seconds)
-      : ours != nullptr
-          ? ob::plannerNonTerminatingCondition()
-          : ob::PlannerTerminationCondition([&] { return ++evaluations > budget.iterations; });
-  const ob::PlannerStatus status = planner->solve(ptc);
+  ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+  for (double mark : marks) {
+    ob::PlannerTerminationCondition ptc = ob::plannerNonTerminatingCondition();
+    if (!by_iterations) {
+      ptc = ob::timedPlannerTerminationCondition(std::max(0.0, mark - elapsed()));
+    } else if (ours != nullptr) {
+      ours->setMaxIterations(static_cast<std::uint64_t>(mark));
+    } else {
+      const auto limit = static_cast<std::uint64_t>(mark);
+      ptc =
+          ob::PlannerTerminationCondition([&evaluations, limit] { return ++evaluations > limit; });
+    }
+    const ob::PlannerStatus s = planner->solve(ptc);
+    if (s == ob::PlannerStatus::EXACT_SOLUTION || status != ob::PlannerStatus::EXACT_SOLUTION) {
+      status = s;
+    }
+    if (checkpoints.empty()) break;
+    PlanResult::Snapshot snap{
+        mark, elapsed(), ours != nullptr ? ours->iterations() : evaluations, {}, {}};
+    if (problem.pdef->hasExactSolution()) {
+      auto* path = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+      const int g = problem.goal->indexOf(path->getStates().back());
+      if (g >= 0) {
+        for (const ob::State* st : path->getStates()) snap.path.push_back(toConfiguration(st));
+        snap.goal = goals[static_cast<std::size_t>(g)];
+      }
+    }
+    result.snapshots.push_back(std::move(snap));
+  }
   result.planning_time = elapsed();
   result.reason = status.asString();
   problem.pdef->setIntermediateSolutionCallback(nullptr);

@@ -84,6 +84,9 @@ void RRTConnectStar::clear() {
   progress_.clear();
   iterations_ = 0;
   first_solution_time_ = -1.0;
+  solve_seconds_ = 0.0;
+  last_shortcut_cost_ = std::numeric_limits<double>::infinity();
+  start_extends_ = true;
   rng_ = Random(options_.seed);
 }
 
@@ -379,9 +382,20 @@ void RRTConnectStar::insertPath(const std::vector<Configuration>& path, Motion* 
 ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   const auto start_time = std::chrono::steady_clock::now();
+  // Times are since the first solve() call's start, summed over calls: a run in slices (the
+  // comparison's checkpoints) keeps one clock.
+  const double offset = solve_seconds_;
   auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    return offset +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   };
+  struct AddToClock {
+    double& total;
+    std::chrono::steady_clock::time_point begin;
+    ~AddToClock() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    }
+  } add_to_clock{solve_seconds_, start_time};
   if (!start_tree_) {
     const ob::State* start_state = pis_.nextStart();
     if (start_state == nullptr) return ob::PlannerStatus::INVALID_START;
@@ -419,9 +433,11 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
     if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
   }
 
-  double last_shortcut_cost = kInf;
-  Tree* a = start_tree_.get();
-  Tree* b = goal_tree_.get();
+  // Which tree extends next and the cost at the last short-cut carry over between solve()
+  // calls, so that a run in slices is the same run.
+  double& last_shortcut_cost = last_shortcut_cost_;
+  Tree* a = start_extends_ ? start_tree_.get() : goal_tree_.get();
+  Tree* b = start_extends_ ? goal_tree_.get() : start_tree_.get();
   while (!ptc && (options_.max_iterations == 0 || iterations_ < options_.max_iterations)) {
     ++iterations_;
     Configuration target;
@@ -443,6 +459,7 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
         }
       }
       std::swap(a, b);
+      start_extends_ = !start_extends_;
     }
     const double before = best_cost_;
     refreshBest();

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -98,6 +101,42 @@ TEST_F(Planning, IterationBudgetRunsAreBitIdenticalForASeed) {
     EXPECT_EQ(a.progress[i].rank, b.progress[i].rank);
   }
   EXPECT_NE(a.path, c.path) << "another seed, another path";
+}
+
+// The comparison's checkpoints: one run in slices is the same run as in one piece, and its
+// best path at each checkpoint never gets longer.
+TEST_F(Planning, ARunInSlicesIsTheSameRun) {
+  const Query q = load(*cubicle_, *cubicle_context_, 1);
+  const goalsets::GoalSet set = q.all.closest(q.start, 32);
+  const PlanResult whole =
+      plan(makeProblem(q.world, q.start, set), "RRTConnect*+S", Budget{0.0, 1200}, 5);
+  const PlanResult sliced = plan(makeProblem(q.world, q.start, set), "RRTConnect*+S",
+                                 Budget{0.0, 1200}, 5, {100, 300, 600});
+  ASSERT_EQ(whole.status, PlanResult::Status::kSolved);
+  EXPECT_EQ(sliced.path, whole.path);
+  EXPECT_EQ(sliced.iterations, whole.iterations);
+  ASSERT_EQ(sliced.snapshots.size(), 4u);
+  EXPECT_EQ(sliced.snapshots.back().at, 1200.0);
+  EXPECT_EQ(sliced.snapshots.back().path, whole.path);
+  double previous = std::numeric_limits<double>::infinity();
+  for (const auto& snap : sliced.snapshots) {
+    EXPECT_EQ(snap.iterations, static_cast<std::uint64_t>(snap.at));
+    if (snap.path.empty()) {
+      EXPECT_FALSE(std::isfinite(previous)) << "a path, once found, stays";
+      continue;
+    }
+    double length = 0.0;
+    for (std::size_t i = 1; i < snap.path.size(); ++i) {
+      length += (snap.path[i] - snap.path[i - 1]).norm();
+    }
+    EXPECT_LE(length, previous + 1e-12);
+    previous = length;
+    EXPECT_EQ(snap.goal.q, snap.path.back());
+  }
+  // OMPL's planners resume too: RRTConnect's snapshots count its condition's evaluations.
+  const PlanResult baseline =
+      plan(makeProblem(q.world, q.start, set), "RRTConnect", Budget{0.0, 3000}, 5, {1000});
+  ASSERT_EQ(baseline.snapshots.size(), 2u);
 }
 
 TEST_F(Planning, ThirtyTwoGoalsGiveShorterPathsThanOneOnAverage) {

@@ -36,10 +36,22 @@ struct PlanResult {
   std::vector<Progress> progress;    ///< Each improvement of the best path.
   int goal_index = -1;               ///< Index in the goal set the path ends at.
   goalsets::GoalConfiguration goal;  ///< Its tags (ik_index, equivalent_index, rank).
+  /// \brief The best path at each checkpoint (plan()'s `checkpoints`), from the one run.
+  struct Snapshot {
+    double at;  ///< The checkpoint, in the budget's unit (seconds or iterations).
+    double time;
+    std::uint64_t iterations;
+    std::vector<Configuration> path;  ///< Empty: no path yet.
+    goalsets::GoalConfiguration goal;
+  };
+  std::vector<Snapshot> snapshots;
 };
 
 /// \brief Runs `planner_name` on the problem. Throws InvalidArgument for an unknown planner.
+/// With `checkpoints` (in the budget's unit, each at most the budget) the run is one solve()
+/// per checkpoint, each continuing the last (OMPL's planners and RRTConnect* keep their trees),
+/// and the best path at each is kept in `snapshots`.
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
-                std::uint64_t seed);
+                std::uint64_t seed, const std::vector<double>& checkpoints = {});
 
 }  // namespace multigoal::sampling

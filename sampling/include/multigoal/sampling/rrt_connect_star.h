@@ -24,6 +24,7 @@
 
 #include <ompl/base/Planner.h>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -76,6 +77,9 @@ class RRTConnectStar : public ompl::base::Planner {
   /// \brief Index (in the goal states) of the goal the best path ends at, or -1.
   int bestGoal() const;
   std::uint64_t iterations() const { return iterations_; }
+  /// \brief The iteration budget (Options::max_iterations) for the next solve() calls: a run
+  /// continues from its trees when solve() is called again.
+  void setMaxIterations(std::uint64_t iterations) { options_.max_iterations = iterations; }
   double timeToFirstSolution() const { return first_solution_time_; }
 
  private:
@@ -118,6 +122,9 @@ class RRTConnectStar : public ompl::base::Planner {
   std::vector<Progress> progress_;
   std::uint64_t iterations_ = 0;
   double first_solution_time_ = -1.0;
+  double solve_seconds_ = 0.0;  // time spent in solve() so far
+  double last_shortcut_cost_ = std::numeric_limits<double>::infinity();
+  bool start_extends_ = true;  // the start tree extends next
   double range_ = 0.0;
 };
 
