@@ -61,6 +61,7 @@ add_subdirectory(tasks)
 add_subdirectory(trajectory)
 add_subdirectory(optimisation)
 add_subdirectory(sampling)
+add_subdirectory(comparison)
 add_subdirectory(cli)
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/multigoal)

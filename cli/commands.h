@@ -19,5 +19,8 @@ Command addGenerateCommand(CLI::App& app);
 Command addTimeCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addOptimiseCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
+Command addReportCommand(CLI::App& app);
+Command addMergeCommand(CLI::App& app);
 
 }  // namespace multigoal::cli

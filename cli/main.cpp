@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   commands["time"] = addTimeCommand(app);
   commands["plan"] = addPlanCommand(app);
   commands["optimise"] = addOptimiseCommand(app);
+  commands["compare"] = addCompareCommand(app);
+  commands["report"] = addReportCommand(app);
+  commands["merge"] = addMergeCommand(app);
 
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress chatter off
   std::string name = "multigoal";

@@ -49,3 +49,13 @@ multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.
 multigoal_add_test(test_optimiser_planner sampling/test_optimiser_planner.cpp LIBS multigoal::sampling multigoal::tasks)
 find_package(fcl REQUIRED)
 multigoal_add_test(test_distance_field collision/test_distance_field.cpp LIBS multigoal::collision fcl)
+multigoal_add_test(test_statistics comparison/test_statistics.cpp LIBS multigoal::comparison)
+# The comparison's sweeps are shared by its cases, so the binary runs as one ctest case (one
+# set of reference sweeps) rather than one process per case.
+add_executable(test_compare comparison/test_compare.cpp)
+target_link_libraries(test_compare PRIVATE GTest::gtest_main multigoal_warnings)
+target_compile_definitions(test_compare PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>")
+add_dependencies(test_compare multigoal)
+add_test(NAME comparison_sweeps COMMAND test_compare)
+set_tests_properties(comparison_sweeps PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")

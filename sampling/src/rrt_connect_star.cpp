@@ -430,8 +430,9 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
       goal_rank_.push_back(tag_rank > 0 ? tag_rank : local_rank[i]);
       goal_tree_->add(std::move(g));
     }
-    if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
   }
+  // No valid goal configuration: nothing to grow, now or in a later call.
+  if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
 
   // Which tree extends next and the cost at the last short-cut carry over between solve()
   // calls, so that a run in slices is the same run.

@@ -1,0 +1,218 @@
+// multigoal compare / report / merge: the comparison sweep, its summary and plots.
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "arguments.h"
+#include "commands.h"
+#include "multigoal/comparison/report.h"
+#include "multigoal/comparison/sweep.h"
+#include "multigoal/core/number_parsing.h"
+
+namespace multigoal::cli {
+namespace {
+
+std::vector<std::string> splitList(const std::string& text, const std::string& option) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) throw UsageError(option + ": empty item in '" + text + "'");
+    out.push_back(item);
+  }
+  if (out.empty()) throw UsageError(option + ": nothing given");
+  return out;
+}
+
+std::vector<double> parseList(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  for (const auto& item : splitList(text, option)) {
+    const auto v = parseDouble(item);
+    if (!v || !std::isfinite(*v)) throw UsageError(option + ": '" + item + "' is not a number");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+void printReport(const comparison::ReportFiles& files, const std::string& dir, std::ostream& out) {
+  out << files.table << "\nwrote " << dir << "/summary.csv, summary.md, ompl/*.log";
+  out << (files.plotted ? ", plots/*.png and plots/*.svg\n"
+                        : " (gnuplot is missing: plots/*.gp and .dat only)\n");
+}
+
+}  // namespace
+
+Command addCompareCommand(CLI::App& app) {
+  struct Options {
+    std::string task;
+    std::string queries;
+    std::string query_list;
+    std::string planners = "RRTConnect*+S,optimiser-discrete,optimiser-continuous";
+    std::string goals = "1,2,5,10,20,32,64,all";
+    std::string select = "random,closest";
+    std::string seeds = "1";
+    std::string checkpoints;
+    std::string time;
+    std::string iterations;
+    std::string jobs = "2";
+    std::string shard = "0/1";
+    std::string out;
+    bool no_report = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Run a comparison sweep (resumable, shardable), then write its summary and plots");
+  cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
+  cmd->add_option("--queries", opt->queries,
+                  "Use Q queries spread evenly over the task (default: all)");
+  cmd->add_option("--query-list", opt->query_list, "Or these query indices: 0,5,9");
+  cmd->add_option("--planners", opt->planners,
+                  "Comma-separated: sampling planners by name, optimiser-discrete, "
+                  "optimiser-continuous, optimiser-MODE-BACKEND")
+      ->capture_default_str();
+  cmd->add_option("--goals", opt->goals, "Numbers of goal configurations N (or all)")
+      ->capture_default_str();
+  cmd->add_option("--select", opt->select, "Goal selections: random, closest")
+      ->capture_default_str();
+  cmd->add_option("--seeds", opt->seeds, "Seeds: a list, or 1-K")->capture_default_str();
+  cmd->add_option("--time", opt->time,
+                  "Budget in seconds; checkpoints 0.1, 0.2, 0.5, 1, 2, 5, 10 below it, and it");
+  cmd->add_option("--iterations", opt->iterations,
+                  "Budget in iterations instead (reproducible); checkpoints at 1/10, 1/4, 1/2, 1");
+  cmd->add_option("--checkpoints", opt->checkpoints,
+                  "Explicit checkpoints, increasing; the last is the budget");
+  cmd->add_option("--jobs", opt->jobs, "Runs in parallel (each single-threaded)")
+      ->capture_default_str();
+  cmd->add_option("--shard", opt->shard, "I/N: run the I-th of N deterministic slices")
+      ->capture_default_str();
+  cmd->add_flag("--no-report", opt->no_report, "Only run; write no summary or plots");
+  cmd->add_option("--out", opt->out, "Directory: runs.csv, summary, plots")->required();
+
+  return [opt](std::ostream& out) {
+    comparison::SweepSpec spec;
+    spec.task = opt->task;
+    const tasks::Task task = tasks::task(opt->task);
+    if (!opt->query_list.empty()) {
+      for (const auto& q : splitList(opt->query_list, "--query-list")) {
+        spec.queries.push_back(parseQueryIndex(q, task.queries.size(), "--query-list"));
+      }
+    } else {
+      std::size_t n = task.queries.size();
+      if (!opt->queries.empty()) {
+        const auto v = parseInteger(opt->queries);
+        if (!v || *v < 1) throw UsageError("--queries: '" + opt->queries + "' is not a count >= 1");
+        n = std::min(task.queries.size(), static_cast<std::size_t>(*v));
+      }
+      for (std::size_t i = 0; i < n; ++i) spec.queries.push_back(i * task.queries.size() / n);
+    }
+    spec.planners = splitList(opt->planners, "--planners");
+    spec.goal_counts = splitList(opt->goals, "--goals");
+    spec.selections = splitList(opt->select, "--select");
+    spec.seeds.clear();
+    if (const auto dash = opt->seeds.find('-'); dash != std::string::npos && dash > 0) {
+      const auto a = parseSeed(opt->seeds.substr(0, dash), "--seeds");
+      const auto b = parseSeed(opt->seeds.substr(dash + 1), "--seeds");
+      if (b < a) throw UsageError("--seeds: '" + opt->seeds + "' is an empty range");
+      for (auto s = a; s <= b; ++s) spec.seeds.push_back(s);
+    } else {
+      for (const auto& s : splitList(opt->seeds, "--seeds"))
+        spec.seeds.push_back(parseSeed(s, "--seeds"));
+    }
+    if (!opt->time.empty() && !opt->iterations.empty()) {
+      throw UsageError("--time and --iterations: give one budget");
+    }
+    if (!opt->iterations.empty()) {
+      const auto v = parseInteger(opt->iterations);
+      if (!v || *v < 1) {
+        throw UsageError("--iterations: '" + opt->iterations + "' is not an integer >= 1");
+      }
+      spec.by_iterations = true;
+      const double i = static_cast<double>(*v);
+      spec.checkpoints.clear();
+      for (double f : {0.1, 0.25, 0.5}) {
+        const double c = std::ceil(f * i);
+        if (c >= 1.0 && c < i && (spec.checkpoints.empty() || c > spec.checkpoints.back())) {
+          spec.checkpoints.push_back(c);
+        }
+      }
+      spec.checkpoints.push_back(i);
+    } else {
+      const double budget = opt->time.empty() ? 1.0 : parseSeconds(opt->time, "--time");
+      spec.checkpoints.clear();
+      for (double c : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}) {
+        if (c < budget) spec.checkpoints.push_back(c);
+      }
+      spec.checkpoints.push_back(budget);
+    }
+    if (!opt->checkpoints.empty()) spec.checkpoints = parseList(opt->checkpoints, "--checkpoints");
+    const auto jobs = parseInteger(opt->jobs);
+    if (!jobs || *jobs < 1) throw UsageError("--jobs: '" + opt->jobs + "' is not a count >= 1");
+    spec.jobs = static_cast<int>(*jobs);
+    const auto slash = opt->shard.find('/');
+    const auto i = parseInteger(opt->shard.substr(0, slash));
+    const auto n =
+        slash == std::string::npos ? std::nullopt : parseInteger(opt->shard.substr(slash + 1));
+    if (!i || !n || *n < 1 || *i < 0 || *i >= *n) {
+      throw UsageError("--shard: '" + opt->shard + "' is not I/N with 0 <= I < N");
+    }
+    spec.shard = static_cast<int>(*i);
+    spec.shards = static_cast<int>(*n);
+    comparison::validate(spec, task);  // InvalidArgument: a usage error (exit 2)
+
+    // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
+    std::size_t last_tenth = 0;
+    comparison::runSweep(spec, opt->out, [&](const comparison::SweepProgress& p) {
+      const std::string line = comparison::progressLine(p);
+      if (tty) {
+        std::cerr << '\r' << line << "\033[K" << std::flush;
+      } else if (p.total > 0) {
+        const std::size_t tenth = 10 * (p.skipped + p.done) / p.total;
+        if (tenth > last_tenth || (p.done == 0 && last_tenth == 0 && p.seconds < 0.6)) {
+          std::cerr << line << '\n';
+          last_tenth = std::max(last_tenth, tenth);
+        }
+      }
+    });
+    if (tty) std::cerr << '\n';
+    if (opt->no_report) {
+      out << "wrote " << opt->out << "/runs.csv\n";
+      return static_cast<int>(kExitOk);
+    }
+    printReport(comparison::writeReport(opt->out), opt->out, out);
+    return static_cast<int>(kExitOk);
+  };
+}
+
+Command addReportCommand(CLI::App& app) {
+  auto dir = std::make_shared<std::string>();
+  CLI::App* cmd =
+      app.add_subcommand("report", "Redraw a sweep's summary and plots from its runs.csv");
+  cmd->add_option("dir", *dir, "The sweep's directory")->required();
+  return [dir](std::ostream& out) {
+    printReport(comparison::writeReport(*dir), *dir, out);
+    return static_cast<int>(kExitOk);
+  };
+}
+
+Command addMergeCommand(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string out;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("merge", "Join the runs of sweep shards, then report");
+  cmd->add_option("inputs", opt->inputs, "Shard directories")->required();
+  cmd->add_option("--out", opt->out, "Directory for the merged runs.csv and its report")
+      ->required();
+  return [opt](std::ostream& out) {
+    comparison::mergeRuns(opt->inputs, opt->out);
+    printReport(comparison::writeReport(opt->out), opt->out, out);
+    return static_cast<int>(kExitOk);
+  };
+}
+
+}  // namespace multigoal::cli

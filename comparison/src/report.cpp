@@ -1,0 +1,383 @@
+#include "multigoal/comparison/report.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "format.h"
+#include "multigoal/core/atomic_file.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/sampling/planner_factory.h"
+
+namespace multigoal::comparison {
+namespace fs = std::filesystem;
+namespace {
+
+// ompl::tools::Benchmark writes the log format; we fill its experiment from our rows.
+class LogWriter : public ompl::tools::Benchmark {
+ public:
+  explicit LogWriter(ompl::geometric::SimpleSetup& setup) : Benchmark(setup) {}
+  CompleteExperiment& experiment() { return exp_; }
+};
+
+std::string fileStem(const std::string& text) {
+  std::string s;
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '-') {
+      s += c;
+    } else if (c == '*') {
+      s += "star";
+    } else {
+      s += '_';
+    }
+  }
+  return s;
+}
+
+std::string dat(double v) { return std::isfinite(v) ? formatNumber(v) : "NaN"; }
+
+// The x of a group: N as asked, or for "all" the mean size of the goal sets.
+double goalsAxis(const Summary& s) {
+  char* end = nullptr;
+  const double n = std::strtod(s.goals.c_str(), &end);
+  return end != s.goals.c_str() && *end == '\0' ? n : s.goal_count;
+}
+
+void writeFile(const fs::path& path, const std::string& text, ReportFiles& files) {
+  AtomicFile f(path.string());
+  f.stream() << text;
+  f.commit();
+  files.written.push_back(path.string());
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+bool isSampling(const std::string& planner) {
+  const auto names = sampling::plannerNames();
+  return std::find(names.begin(), names.end(), planner) != names.end();
+}
+
+// The figure header: both formats from one script, written under temporary names.
+std::string terminal(const std::string& stem, int width, int height) {
+  std::ostringstream s;
+  s << "if (!exists(\"fmt\")) fmt = 'png'\n"
+    << "if (fmt eq 'png') { set terminal pngcairo size " << width << "," << height
+    << " font ',11' } else { set terminal svg size " << width << "," << height
+    << " font 'sans,11' }\n"
+    << "set output '" << stem << ".'.fmt.'.tmp'\n"
+    << "set grid\nset key top right\nset style data yerrorlines\n";
+  return s.str();
+}
+
+// Whether block `block` (blocks end with two blank lines) has a number in column `column`.
+bool hasData(const std::string& data, std::size_t block, int column) {
+  std::istringstream in(data);
+  std::size_t current = 0;
+  int blank = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) {
+      if (++blank == 2) ++current;
+      continue;
+    }
+    blank = 0;
+    if (line[0] == '#' || current != block) continue;
+    std::istringstream fields(line);
+    std::string f;
+    for (int c = 1; c <= column && fields >> f; ++c) {
+      if (c == column && f != "NaN") return true;
+    }
+  }
+  return false;
+}
+
+// An empty panel with a note, for a quantity no run produced (no path found).
+constexpr const char* kNoData =
+    "set label 1 'no run found a path' at graph 0.5, graph 0.5 center\n"
+    "set xrange [1:64]\nset yrange [0:1]\nplot -1 notitle\n"
+    "unset label 1\nset xrange [*:*]\nset yrange [*:*]\n";
+
+struct Figure {
+  std::string stem;
+  std::string data;
+  std::string script;
+};
+
+std::vector<Figure> figures(const std::vector<Summary>& all) {
+  std::vector<Figure> out;
+  std::vector<std::string> tasks;
+  for (const auto& s : all) {
+    if (std::find(tasks.begin(), tasks.end(), s.task) == tasks.end()) tasks.push_back(s.task);
+  }
+  for (const auto& task : tasks) {
+    double last = 0.0;
+    std::vector<std::string> planners, selects;
+    for (const auto& s : all) {
+      if (s.task != task) continue;
+      last = std::max(last, s.checkpoint);
+      if (std::find(planners.begin(), planners.end(), s.planner) == planners.end())
+        planners.push_back(s.planner);
+      if (std::find(selects.begin(), selects.end(), s.select) == selects.end())
+        selects.push_back(s.select);
+    }
+    const std::string unit = [&] {
+      for (const auto& s : all) {
+        if (s.task == task) return s.budget == "s" ? std::string(" s") : std::string(" iterations");
+      }
+      return std::string();
+    }();
+    auto at = [&](const std::string& planner, const std::string& select, double checkpoint) {
+      std::vector<const Summary*> v;
+      for (const auto& s : all) {
+        if (s.task == task && s.planner == planner && s.select == select &&
+            s.checkpoint == checkpoint) {
+          v.push_back(&s);
+        }
+      }
+      std::sort(v.begin(), v.end(),
+                [](const Summary* a, const Summary* b) { return goalsAxis(*a) < goalsAxis(*b); });
+      return v;
+    };
+    // A plot of the blocks that have a value in the y column; gnuplot refuses a plot with no
+    // points, so a panel without any says so instead.
+    auto blockPlot = [](const std::string& file, const std::string& data,
+                        const std::vector<std::string>& titles, const std::string& columns) {
+      const int y = std::stoi(columns.substr(columns.find(':') + 1));
+      std::string p;
+      for (std::size_t i = 0; i < titles.size(); ++i) {
+        if (!hasData(data, i, y)) continue;
+        p += (p.empty() ? "plot " : ", ") + std::string("'") + file + "' index " +
+             std::to_string(i) + " using " + columns + " title '" + titles[i] + "'";
+      }
+      return p.empty() ? std::string(kNoData) : p + "\n";
+    };
+    // Per planner: length and execution time against N, beside the improvement over N = 1.
+    for (const auto& planner : planners) {
+      Figure f;
+      f.stem = fileStem(task + "_" + planner + "_goals");
+      std::ostringstream d;
+      d << "# N length ci execution_time ci length_improvement ci time_improvement ci solved "
+           "runs\n";
+      for (const auto& select : selects) {
+        d << "# " << select << "\n";
+        for (const Summary* s : at(planner, select, last)) {
+          const bool base = s->goals == "1";
+          d << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
+            << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width) << ' '
+            << (base ? "0" : dat(s->length_improvement.mean)) << ' '
+            << (base ? "0" : dat(s->length_improvement.half_width)) << ' '
+            << (base ? "0" : dat(s->time_improvement.mean)) << ' '
+            << (base ? "0" : dat(s->time_improvement.half_width)) << ' ' << s->solved << ' '
+            << s->runs << '\n';
+        }
+        d << "\n\n";
+      }
+      f.data = d.str();
+      const std::string file = f.stem + ".dat";
+      std::ostringstream g;
+      g << terminal(f.stem, 1400, 1000) << "set multiplot layout 2,2 title '" << task << ": "
+        << planner << ", " << formatNumber(last) << unit << " budget, means with 95% CI'\n"
+        << "set logscale x 2\nset xlabel 'goal configurations N'\n"
+        << "set ylabel 'path length (rad)'\n"
+        << blockPlot(file, f.data, selects, "1:2:3")
+        << "set ylabel 'path length: shorter than N = 1 (%)'\n"
+        << blockPlot(file, f.data, selects, "1:6:7") << "set ylabel 'execution time (s)'\n"
+        << blockPlot(file, f.data, selects, "1:4:5")
+        << "set ylabel 'execution time: faster than N = 1 (%)'\n"
+        << blockPlot(file, f.data, selects, "1:8:9") << "unset multiplot\n";
+      f.script = g.str();
+      out.push_back(f);
+
+      // The rank of the goal the best path ends at, over planning time, for the largest N.
+      Figure r;
+      r.stem = fileStem(task + "_" + planner + "_rank");
+      std::ostringstream rd;
+      rd << "# checkpoint median_rank rank_p90 N\n";
+      std::vector<std::string> titles;
+      for (const auto& select : selects) {
+        const auto final_groups = at(planner, select, last);
+        if (final_groups.empty()) continue;
+        const std::string goals = final_groups.back()->goals;
+        rd << "# " << select << " N = " << goals << "\n";
+        for (const auto& s : all) {
+          if (s.task == task && s.planner == planner && s.select == select && s.goals == goals) {
+            rd << dat(s.checkpoint) << ' ' << dat(s.median_rank) << ' ' << dat(s.rank_90) << ' '
+               << dat(s.goal_count) << '\n';
+          }
+        }
+        rd << "\n\n";
+        titles.push_back(select + ", N = " + goals);
+      }
+      r.data = rd.str();
+      std::ostringstream rg;
+      rg << terminal(r.stem, 1000, 700) << "set title '" << task << ": " << planner
+         << ", rank of the goal the best path ends at (1 = closest to the start)'\n"
+         << "set logscale x 10\nset xlabel 'planning budget ("
+         << (unit == " s" ? "s" : "iterations") << ")'\nset ylabel 'goal rank'\n";
+      std::string curves;
+      for (std::size_t i = 0; i < titles.size(); ++i) {
+        if (!hasData(r.data, i, 2)) continue;
+        std::ostringstream c;
+        c << (curves.empty() ? "plot " : ", ") << "'" << r.stem << ".dat' index " << i
+          << " using 1:2 with linespoints lw 2 title 'median, " << titles[i] << "', '" << r.stem
+          << ".dat' index " << i << " using 1:3 with lines dashtype 2 title '90th percentile, "
+          << titles[i] << "'";
+        curves += c.str();
+      }
+      rg << (curves.empty() ? std::string(kNoData) : curves + "\n");
+      r.script = titles.empty() ? "" : rg.str();
+      if (!r.script.empty()) out.push_back(r);
+    }
+    // Both families on one chart.
+    Figure b;
+    b.stem = fileStem(task + "_families");
+    std::ostringstream bd;
+    std::vector<std::string> titles;
+    for (const auto& planner : planners) {
+      for (const auto& select : selects) {
+        bd << "# " << planner << ", " << select << "\n# N length ci execution_time ci\n";
+        for (const Summary* s : at(planner, select, last)) {
+          bd << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
+             << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width)
+             << '\n';
+        }
+        bd << "\n\n";
+        titles.push_back(planner + ", " + select);
+      }
+    }
+    b.data = bd.str();
+    std::ostringstream bg;
+    bg << terminal(b.stem, 1400, 600) << "set multiplot layout 1,2 title '" << task
+       << ": both planner families, " << formatNumber(last) << unit
+       << " budget, means with 95% CI'\nset logscale x 2\nset xlabel 'goal configurations N'\n"
+       << "set ylabel 'path length (rad)'\n"
+       << blockPlot(b.stem + ".dat", b.data, titles, "1:2:3") << "set ylabel 'execution time (s)'\n"
+       << blockPlot(b.stem + ".dat", b.data, titles, "1:4:5") << "unset multiplot\n";
+    b.script = bg.str();
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& task,
+                             const std::string& select, const std::string& goals) {
+  double last = 0.0;
+  for (const Row& r : rows) {
+    if (r.key.task == task) last = std::max(last, r.checkpoint);
+  }
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(6);
+  ompl::geometric::SimpleSetup setup(space);
+  LogWriter writer(setup);
+  auto& e = writer.experiment();
+  e.name = task + " " + select + " " + goals + " goals";
+  char host[256] = {};
+  e.host = ::gethostname(host, sizeof host - 1) == 0 ? host : "UNKNOWN";
+  e.startTime = ompl::time::now();
+  e.seed = 0;
+  e.maxMem = 0.0;
+  e.totalDuration = 0.0;
+  e.runCount = 0;
+  std::map<std::string, std::size_t> index;
+  for (const Row& r : rows) {
+    if (r.key.task != task || r.key.select != select || r.key.goals != goals ||
+        r.checkpoint != last || !isSampling(r.key.planner)) {
+      continue;
+    }
+    e.maxTime = r.budget == "s" ? last : 0.0;
+    e.setupInfo = "multigoal comparison: task " + task + ", " + select + " selection of " + goals +
+                  " goal configurations, budget " + formatNumber(last) + " " + r.budget;
+    if (!index.count(r.key.planner)) {
+      index[r.key.planner] = e.planners.size();
+      e.planners.emplace_back();
+      e.planners.back().name = r.key.planner;
+    }
+    ompl::tools::Benchmark::RunProperties p;
+    p["solved BOOLEAN"] = r.solved ? "1" : "0";
+    p["status ENUM"] = std::to_string(r.solved ? ompl::base::PlannerStatus::EXACT_SOLUTION
+                                               : ompl::base::PlannerStatus::TIMEOUT);
+    p["time REAL"] = formatNumber(r.elapsed);
+    p["iterations INTEGER"] = std::to_string(r.iterations);
+    p["query INTEGER"] = std::to_string(r.key.query);
+    p["seed INTEGER"] = std::to_string(r.key.seed);
+    p["goal configurations INTEGER"] = std::to_string(r.goal_count);
+    if (r.solved) {
+      p["solution length REAL"] = formatNumber(r.path_length);
+      p["execution time REAL"] = formatNumber(r.execution_time);
+      p["goal rank INTEGER"] = std::to_string(r.goal_rank);
+      if (r.time_to_first >= 0.0) p["time to first solution REAL"] = formatNumber(r.time_to_first);
+    }
+    e.totalDuration += r.elapsed;
+    auto& planner = e.planners[index[r.key.planner]];
+    planner.runs.push_back(p);
+    e.runCount = std::max(e.runCount, static_cast<unsigned>(planner.runs.size()));
+  }
+  if (e.planners.empty()) return "";
+  std::ostringstream s;
+  writer.saveResultsToStream(s);
+  return s.str();
+}
+
+ReportFiles writeReport(const std::string& dir) {
+  const fs::path root(dir);
+  const std::vector<Row> rows = readRows((root / "runs.csv").string());
+  if (rows.empty()) throw DataError((root / "runs.csv").string() + ": no runs yet");
+  const std::vector<Summary> summaries = summarise(rows);
+  ReportFiles files;
+  writeFile(root / "summary.csv", formatSummaryCsv(summaries), files);
+  files.table = formatSummaryTable(summaries);
+  writeFile(root / "summary.md", files.table, files);
+
+  // OMPL benchmark logs of the sampling runs, one per task, selection and N.
+  std::set<std::tuple<std::string, std::string, std::string>> experiments;
+  for (const Row& r : rows) {
+    if (isSampling(r.key.planner)) experiments.insert({r.key.task, r.key.select, r.key.goals});
+  }
+  if (!experiments.empty()) fs::create_directories(root / "ompl");
+  for (const auto& [task, select, goals] : experiments) {
+    const std::string log = omplBenchmarkLog(rows, task, select, goals);
+    if (!log.empty()) {
+      writeFile(root / "ompl" / (fileStem(task + "_" + select + "_" + goals) + ".log"), log, files);
+    }
+  }
+
+  const fs::path plots = root / "plots";
+  fs::create_directories(plots);
+  const bool have_gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  files.plotted = have_gnuplot;
+  for (const Figure& f : figures(summaries)) {
+    writeFile(plots / (f.stem + ".dat"), f.data, files);
+    writeFile(plots / (f.stem + ".gp"), f.script, files);
+    if (!have_gnuplot) continue;
+    for (const char* fmt : {"png", "svg"}) {
+      const std::string command = "cd " + shellQuote(plots.string()) + " && gnuplot -e \"fmt='" +
+                                  fmt + "'\" " + shellQuote(f.stem + ".gp") + " 2>/dev/null";
+      const fs::path tmp = plots / (f.stem + "." + fmt + ".tmp");
+      if (std::system(command.c_str()) != 0 || !fs::exists(tmp)) {
+        fs::remove(tmp);
+        throw std::runtime_error("gnuplot failed on " + (plots / (f.stem + ".gp")).string());
+      }
+      const fs::path target = plots / (f.stem + "." + fmt);
+      fs::rename(tmp, target);
+      files.written.push_back(target.string());
+    }
+  }
+  return files;
+}
+
+}  // namespace multigoal::comparison

@@ -1,0 +1,112 @@
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "format.h"
+#include "multigoal/comparison/sweep.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
+
+namespace multigoal::comparison {
+
+std::string formatNumber(double value) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, r.ptr);
+}
+
+const std::string& csvHeader() {
+  static const std::string header =
+      "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
+      "execution_time,goal_rank,iterations,time_to_first,elapsed";
+  return header;
+}
+
+std::string formatRow(const Row& r) {
+  std::string s = r.key.task + "," + std::to_string(r.key.query) + "," + r.key.planner + "," +
+                  r.key.select + "," + r.key.goals + "," + std::to_string(r.goal_count) + "," +
+                  std::to_string(r.key.seed) + "," + r.budget + "," + formatNumber(r.checkpoint) +
+                  "," + (r.solved ? "1" : "0") + ",";
+  if (r.solved) {
+    s += formatNumber(r.path_length) + "," + formatNumber(r.execution_time) + "," +
+         std::to_string(r.goal_rank);
+  } else {
+    s += ",,";
+  }
+  s += "," + std::to_string(r.iterations) + ",";
+  if (r.solved && r.time_to_first >= 0.0) s += formatNumber(r.time_to_first);
+  s += "," + formatNumber(r.elapsed);
+  return s;
+}
+
+Row parseRow(const std::string& line, const std::string& where) {
+  std::vector<std::string> f;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) f.push_back(field);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  if (f.size() != 16) {
+    throw DataError(where + ": expected 16 fields, found " + std::to_string(f.size()));
+  }
+  static const char* names[] = {"task",       "query",      "planner",       "select",
+                                "goals",      "goal_count", "seed",          "budget",
+                                "checkpoint", "solved",     "path_length",   "execution_time",
+                                "goal_rank",  "iterations", "time_to_first", "elapsed"};
+  auto number = [&](int i) {
+    const auto v = parseDouble(f[static_cast<std::size_t>(i)]);
+    if (!v)
+      throw DataError(where + ": " + names[i] + ": '" + f[static_cast<std::size_t>(i)] +
+                      "' is not a number");
+    return *v;
+  };
+  auto integer = [&](int i) {
+    const auto v = parseInteger(f[static_cast<std::size_t>(i)]);
+    if (!v || *v < 0) {
+      throw DataError(where + ": " + names[i] + ": '" + f[static_cast<std::size_t>(i)] +
+                      "' is not a non-negative integer");
+    }
+    return *v;
+  };
+  Row r;
+  r.key.task = f[0];
+  r.key.query = static_cast<std::size_t>(integer(1));
+  r.key.planner = f[2];
+  r.key.select = f[3];
+  r.key.goals = f[4];
+  r.goal_count = static_cast<std::size_t>(integer(5));
+  r.key.seed = static_cast<std::uint64_t>(integer(6));
+  r.budget = f[7];
+  if (r.budget != "s" && r.budget != "iterations") {
+    throw DataError(where + ": budget: '" + r.budget + "' is not s or iterations");
+  }
+  r.checkpoint = number(8);
+  if (f[9] != "0" && f[9] != "1") throw DataError(where + ": solved: '" + f[9] + "' is not 0 or 1");
+  r.solved = f[9] == "1";
+  if (r.solved) {
+    r.path_length = number(10);
+    r.execution_time = number(11);
+    r.goal_rank = static_cast<int>(integer(12));
+    if (!f[14].empty()) r.time_to_first = number(14);
+  }
+  r.iterations = static_cast<std::uint64_t>(integer(13));
+  r.elapsed = number(15);
+  return r;
+}
+
+std::vector<Row> readRows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DataError(path + ": cannot be read");
+  std::string line;
+  if (!std::getline(in, line) || line != csvHeader()) {
+    throw DataError(path + ":1: not a runs file (expected the header '" + csvHeader() + "')");
+  }
+  std::vector<Row> rows;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    rows.push_back(parseRow(line, path + ":" + std::to_string(number)));
+  }
+  return rows;
+}
+
+}  // namespace multigoal::comparison

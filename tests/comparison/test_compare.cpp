@@ -1,0 +1,272 @@
+// The reproducible comparison: a tiny sweep of each task on iteration budgets with fixed seeds,
+// run by the `multigoal` command as a user runs it. Bit-identical on rerun (every column but
+// the two measured in seconds), resumable after the sweep is killed in the middle, and its
+// summary statistics equal to values computed here from its CSV.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;  // as std::system returns it
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    const fs::path d =
+        fs::temp_directory_path() / ("multigoal_compare_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Result run(const std::string& args, const std::string& env = "") {
+  static int counter = 0;
+  const fs::path out = scratch() / ("out" + std::to_string(counter));
+  const fs::path err = scratch() / ("err" + std::to_string(counter++));
+  const std::string command =
+      env + " " + MULTIGOAL_EXE + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(command.c_str());
+  return {status, slurp(out), slurp(err)};
+}
+
+int exitCode(const Result& r) { return WIFEXITED(r.status) ? WEXITSTATUS(r.status) : -1; }
+
+std::vector<std::vector<std::string>> csv(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+// The rows without the measured seconds (time_to_first, elapsed), sorted by run and checkpoint.
+std::vector<std::string> deterministic(const fs::path& runs) {
+  auto rows = csv(runs);
+  std::vector<std::string> out;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    std::string line;
+    for (std::size_t j = 0; j < 14; ++j) line += rows[i][j] + ",";
+    out.push_back(line);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string sweep(const std::string& task, const std::string& queries, const fs::path& dir) {
+  return "compare --task " + task + " --query-list " + queries +
+         " --planners 'RRTConnect*+S,optimiser-discrete' --goals 1,3 --select random,closest"
+         " --seeds 1 --iterations 1000 --jobs 2 --out " +
+         dir.string();
+}
+
+class Compare : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // Reference sweeps, run once and shared by the tests below.
+    for (const char* task : {"cubicle", "vine"}) {
+      const Result r = run(sweep(task, queries(task), scratch() / (std::string(task) + "_a")));
+      ASSERT_EQ(exitCode(r), 0) << r.err;
+    }
+  }
+  static std::string queries(const std::string& task) {
+    return task == "cubicle" ? "3,12" : "0,40";
+  }
+};
+
+TEST_F(Compare, RerunIsBitIdentical) {
+  for (const char* task : {"cubicle", "vine"}) {
+    const fs::path a = scratch() / (std::string(task) + "_a"),
+                   b = scratch() / (std::string(task) + "_b");
+    const Result r = run(sweep(task, queries(task), b));
+    ASSERT_EQ(exitCode(r), 0) << r.err;
+    const auto ra = deterministic(a / "runs.csv"), rb = deterministic(b / "runs.csv");
+    EXPECT_EQ(ra.size(), 2u * 2 * 2 * 2 * 4)
+        << "queries x planners x selections x N, 4 checkpoints";
+    EXPECT_EQ(ra, rb) << task;
+    // Somewhere in the sweep both planner families found paths.
+    int solved_sampling = 0, solved_optimiser = 0;
+    for (const auto& row : csv(a / "runs.csv")) {
+      if (row.size() > 9 && row[9] == "1")
+        (row[2] == "RRTConnect*+S" ? solved_sampling : solved_optimiser)++;
+    }
+    EXPECT_GT(solved_sampling, 0) << task;
+    EXPECT_GT(solved_optimiser, 0) << task;
+  }
+}
+
+TEST_F(Compare, ResumesAfterBeingKilledInTheMiddle) {
+  const fs::path c = scratch() / "cubicle_killed";
+  // The sweep kills itself (SIGKILL) once 5 runs are in, with another run in flight.
+  const Result killed =
+      run(sweep("cubicle", queries("cubicle"), c), "MULTIGOAL_TEST_KILL_AFTER_RUNS=5");
+  ASSERT_NE(exitCode(killed), 0);
+  const auto partial = deterministic(c / "runs.csv");
+  EXPECT_EQ(partial.size() % 4, 0u) << "whole runs only";
+  EXPECT_GE(partial.size(), 5u * 4);
+  EXPECT_LT(partial.size(), 16u * 4);
+  const Result resumed = run(sweep("cubicle", queries("cubicle"), c));
+  ASSERT_EQ(exitCode(resumed), 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("from before"), std::string::npos) << resumed.err;
+  EXPECT_EQ(deterministic(c / "runs.csv"), deterministic(scratch() / "cubicle_a" / "runs.csv"));
+  // A different budget in the same directory is refused.
+  const Result other =
+      run("compare --task cubicle --query-list 3 --iterations 100 --out " + c.string());
+  EXPECT_EQ(exitCode(other), 3);
+  EXPECT_NE(other.err.find("sweep.txt: this directory holds a sweep with other checkpoints"),
+            std::string::npos)
+      << other.err;
+}
+
+TEST_F(Compare, WritesPlotsAndALogOmplReads) {
+  const fs::path a = scratch() / "cubicle_a";
+  for (const char* stem : {"cubicle_RRTConnectstar_S_goals", "cubicle_optimiser-discrete_goals",
+                           "cubicle_RRTConnectstar_S_rank", "cubicle_families"}) {
+    for (const char* ext : {".png", ".svg", ".gp", ".dat"}) {
+      const fs::path p = a / "plots" / (std::string(stem) + ext);
+      EXPECT_TRUE(fs::exists(p)) << p;
+      if (fs::exists(p)) {
+        EXPECT_GT(fs::file_size(p), 100u) << p;
+      }
+    }
+  }
+  const std::string log = slurp(a / "ompl" / "cubicle_closest_3.log");
+  EXPECT_EQ(log.rfind("OMPL version", 0), 0u) << log.substr(0, 200);
+  EXPECT_NE(log.find("\nExperiment cubicle closest 3 goals\n"), std::string::npos);
+  EXPECT_NE(log.find("1 planners\nRRTConnect*+S\n"), std::string::npos);
+  EXPECT_NE(log.find("2 runs\n"), std::string::npos);
+  EXPECT_NE(log.find("solution length REAL\n"), std::string::npos);
+}
+
+// summary.csv against the mean, the t interval and the paired improvement computed here.
+TEST_F(Compare, SummaryMatchesTheCsvByHand) {
+  const fs::path a = scratch() / "vine_a";
+  std::map<std::string, std::vector<double>> lengths;  // group -> solved lengths
+  std::map<std::string, double> one;                   // "planner,select,query" -> N = 1 length
+  std::map<std::string, std::vector<double>> gains;    // group -> paired % shorter
+  const auto rows = csv(a / "runs.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    if (r[8] != "1000" || r[9] != "1") continue;
+    lengths[r[2] + "," + r[3] + "," + r[4]].push_back(std::stod(r[10]));
+    if (r[4] == "1") one[r[2] + "," + r[3] + "," + r[1]] = std::stod(r[10]);
+  }
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    if (r[8] != "1000" || r[9] != "1" || r[4] != "3") continue;
+    const auto base = one.find(r[2] + "," + r[3] + "," + r[1]);
+    if (base != one.end())
+      gains[r[2] + "," + r[3] + ",3"].push_back(100.0 * (1.0 - std::stod(r[10]) / base->second));
+  }
+  const auto summary = csv(a / "summary.csv");
+  ASSERT_GT(summary.size(), 1u);
+  EXPECT_EQ(summary[0][9], "length_mean");
+  int checked = 0;
+  for (std::size_t i = 1; i < summary.size(); ++i) {
+    const auto& s = summary[i];
+    if (s[6] != "1000") continue;
+    const std::string group = s[1] + "," + s[2] + "," + s[3];
+    const auto& v = lengths[group];
+    EXPECT_EQ(s[8], std::to_string(v.size())) << group;
+    if (v.empty()) continue;
+    double mean = 0.0;
+    for (double x : v) mean += x;
+    mean /= static_cast<double>(v.size());
+    EXPECT_NEAR(std::stod(s[9]), mean, 1e-12) << group;
+    if (v.size() == 2) {
+      // t(0.975, 1) = 12.706205: the half-width is 12.706205 |a - b| / 2.
+      EXPECT_NEAR(std::stod(s[10]), 12.706205 * std::abs(v[0] - v[1]) / 2.0, 1e-5) << group;
+    }
+    const auto g = gains.find(group);
+    if (g != gains.end()) {
+      double m = 0.0;
+      for (double x : g->second) m += x;
+      EXPECT_NEAR(std::stod(s[13]), m / static_cast<double>(g->second.size()), 1e-9) << group;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+  // `report` redraws the same summary from the CSV.
+  const std::string before = slurp(a / "summary.csv");
+  const Result r = run("report " + a.string());
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_EQ(slurp(a / "summary.csv"), before);
+  EXPECT_NE(r.out.find("| vine | RRTConnect*+S | random | 3 |"), std::string::npos) << r.out;
+}
+
+TEST_F(Compare, ShardsMergeIntoTheWholeSweep) {
+  const fs::path s0 = scratch() / "shard0", s1 = scratch() / "shard1", m = scratch() / "merged";
+  for (const auto& [shard, dir] : {std::pair{"0/2", s0}, std::pair{"1/2", s1}}) {
+    const Result r =
+        run(sweep("cubicle", queries("cubicle"), dir) + " --shard " + shard + " --no-report");
+    ASSERT_EQ(exitCode(r), 0) << r.err;
+  }
+  EXPECT_EQ(deterministic(s0 / "runs.csv").size(), 8u * 4);
+  const Result r = run("merge " + s0.string() + " " + s1.string() + " --out " + m.string());
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_EQ(deterministic(m / "runs.csv"), deterministic(scratch() / "cubicle_a" / "runs.csv"));
+}
+
+// The scratch directory goes when the tests are done.
+class Cleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(scratch()); }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
+
+TEST(CompareErrors, OneLineMessagesAndExitCodes) {
+  const fs::path d = scratch() / "errors";
+  Result r = run("compare --task cubicle --goals 0 --out " + d.string());
+  EXPECT_EQ(exitCode(r), 2);
+  EXPECT_EQ(r.err, "multigoal compare: error: --goals: '0' is not a count >= 1 or 'all'\n");
+  r = run("compare --task cubicle --planners RRTConnect,Nope --out " + d.string());
+  EXPECT_EQ(exitCode(r), 2);
+  EXPECT_EQ(r.err.rfind("multigoal compare: error: --planners: unknown planner 'Nope'", 0), 0u)
+      << r.err;
+  r = run("compare --task cubicle --checkpoints 1,0.5 --out " + d.string());
+  EXPECT_EQ(exitCode(r), 2);
+  r = run("compare --task cubicle --shard 2/2 --out " + d.string());
+  EXPECT_EQ(exitCode(r), 2);
+  EXPECT_EQ(r.err, "multigoal compare: error: --shard: '2/2' is not I/N with 0 <= I < N\n");
+  EXPECT_FALSE(fs::exists(d / "runs.csv"));
+  r = run("report " + (scratch() / "nothing").string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_EQ(r.err, "multigoal report: error: " + (scratch() / "nothing" / "runs.csv").string() +
+                       ": cannot be read\n");
+  // A torn runs file is named with its line.
+  fs::create_directories(scratch() / "bad");
+  std::ofstream(scratch() / "bad" / "runs.csv")
+      << "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
+         "execution_time,goal_rank,iterations,time_to_first,elapsed\ncubicle,0,P\n";
+  r = run("report " + (scratch() / "bad").string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_NE(r.err.find("runs.csv:2: expected 16 fields, found 3"), std::string::npos) << r.err;
+}
+
+}  // namespace
