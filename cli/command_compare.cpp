@@ -61,6 +61,7 @@ Command addCompareCommand(CLI::App& app) {
     std::string shard = "0/1";
     std::string out;
     bool no_report = false;
+    bool colliding = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -89,6 +90,8 @@ Command addCompareCommand(CLI::App& app) {
   cmd->add_option("--shard", opt->shard, "I/N: run the I-th of N deterministic slices")
       ->capture_default_str();
   cmd->add_flag("--no-report", opt->no_report, "Only run; write no summary or plots");
+  cmd->add_flag("--with-colliding-goals", opt->colliding,
+                "Select among all goal configurations, not only the collision-free ones");
   cmd->add_option("--out", opt->out, "Directory: runs.csv, summary, plots")->required();
 
   return [opt](std::ostream& out) {
@@ -109,6 +112,7 @@ Command addCompareCommand(CLI::App& app) {
       for (std::size_t i = 0; i < n; ++i) spec.queries.push_back(i * task.queries.size() / n);
     }
     spec.planners = splitList(opt->planners, "--planners");
+    spec.collision_free_goals = !opt->colliding;
     spec.goal_counts = splitList(opt->goals, "--goals");
     spec.selections = splitList(opt->select, "--select");
     spec.seeds.clear();

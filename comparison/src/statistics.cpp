@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -112,6 +113,17 @@ std::vector<Summary> summarise(const std::vector<Row>& rows) {
     s.time_improvement = meanInterval(dt);
     out.push_back(s);
   }
+  // A stable, readable order whatever order the runs finished in: task, planner, selection,
+  // N (numerically, "all" last), checkpoint.
+  auto n = [](const std::string& goals) {
+    char* end = nullptr;
+    const double v = std::strtod(goals.c_str(), &end);
+    return end != goals.c_str() && *end == '\0' ? v : std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const Summary& a, const Summary& b) {
+    return std::make_tuple(a.task, a.planner, a.select, n(a.goals), a.checkpoint) <
+           std::make_tuple(b.task, b.planner, b.select, n(b.goals), b.checkpoint);
+  });
   return out;
 }
 

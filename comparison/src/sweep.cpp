@@ -189,8 +189,13 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   const auto& query = task.queries.at(key.query);
   auto world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(task, loaded.context, key.query));
-  const goalsets::GoalSet all = tasks::goalSet(task, loaded.context, key.query);
-  const goalsets::GoalSet ranked = all.closest(query.start, all.size());
+  const goalsets::GoalSet computed = tasks::goalSet(task, loaded.context, key.query);
+  std::vector<goalsets::GoalConfiguration> pool;
+  for (const auto& g : computed) {
+    if (!spec.collision_free_goals || world->isValid(g.q)) pool.push_back(g);
+  }
+  const goalsets::GoalSet all(pool, computed.flangePoses());
+  const goalsets::GoalSet ranked = all.rankedFrom(query.start);
   const std::size_t n =
       key.goals == "all" ? all.size() : static_cast<std::size_t>(*parseInteger(key.goals));
   const auto selection = *goalsets::parseSelection(key.select);
@@ -199,7 +204,10 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
 
   std::vector<Snapshot> snapshots;  // one per checkpoint
   double first = -1.0;
-  if (isSamplingPlanner(key.planner)) {
+  if (goals.empty()) {
+    // No collision-free goal configuration: the run fails without planning.
+    for (std::size_t c = 0; c < spec.checkpoints.size(); ++c) snapshots.emplace_back();
+  } else if (isSamplingPlanner(key.planner)) {
     sampling::Budget b;
     if (spec.by_iterations) {
       b.iterations = static_cast<std::uint64_t>(budget);
@@ -288,7 +296,8 @@ namespace {
 
 std::string sweepDescription(const SweepSpec& spec) {
   return "budget: " + std::string(spec.by_iterations ? "iterations" : "s") +
-         "\ncheckpoints: " + joinNumbers(spec.checkpoints) + "\n";
+         "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
+         "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\n";
 }
 
 // Rows grouped by run, in file order; a run is complete with one row per checkpoint.
@@ -384,9 +393,11 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
     std::ifstream in(description_path);
     const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (old != description) {
-      throw DataError(description_path + ": this directory holds a sweep with other checkpoints (" +
-                      old.substr(0, old.find('\n')) + "; " +
-                      old.substr(old.find('\n') + 1, old.size() - old.find('\n') - 2) +
+      std::string summary = old;
+      while (!summary.empty() && summary.back() == '\n') summary.pop_back();
+      std::replace(summary.begin(), summary.end(), '\n', ';');
+      throw DataError(description_path +
+                      ": this directory holds a sweep with other checkpoints or goals (" + summary +
                       "); use another --out");
     }
   } else {

@@ -139,8 +139,9 @@ TEST_F(Compare, ResumesAfterBeingKilledInTheMiddle) {
   const Result other =
       run("compare --task cubicle --query-list 3 --iterations 100 --out " + c.string());
   EXPECT_EQ(exitCode(other), 3);
-  EXPECT_NE(other.err.find("sweep.txt: this directory holds a sweep with other checkpoints"),
-            std::string::npos)
+  EXPECT_NE(
+      other.err.find("sweep.txt: this directory holds a sweep with other checkpoints or goals"),
+      std::string::npos)
       << other.err;
 }
 

@@ -29,6 +29,9 @@ struct SweepSpec {
   /// The last is the run's budget.
   std::vector<double> checkpoints = {0.1, 0.2, 0.5, 1.0};
   bool by_iterations = false;
+  /// \brief Select the N goals among the collision-free goal configurations (as a user
+  /// checks IK solutions before planning), ranks counted among them; false: among all.
+  bool collision_free_goals = true;
   int jobs = 2;
   int shard = 0;  ///< This machine's slice: runs with index % shards == shard.
   int shards = 1;
@@ -55,7 +58,9 @@ struct Row {
   bool solved = false;
   double path_length = 0.0;     ///< rad
   double execution_time = 0.0;  ///< s, time-optimal parameterisation at the robot's limits
-  int goal_rank = 0;            ///< Rank (1 = closest to the start) of the goal it ends at.
+  /// \brief Rank (1 = closest to the start) of the goal it ends at among the goals selection
+  /// draws from (the collision-free ones by default), or of the nearest one (continuous mode).
+  int goal_rank = 0;
   std::uint64_t iterations = 0;
   double time_to_first = -1.0;  ///< s; -1: none by this checkpoint
   double elapsed = 0.0;         ///< s of planning when the row was taken
