@@ -80,7 +80,8 @@ std::string terminal(const std::string& stem, int width, int height) {
     << " font ',11' } else { set terminal svg size " << width << "," << height
     << " font 'sans,11' }\n"
     << "set output '" << stem << ".'.fmt.'.tmp'\n"
-    << "set grid\nset key top right\nset style data yerrorlines\n";
+    << "set grid\nset key top right\nset style data yerrorlines\n"
+    << "set offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n";
   return s.str();
 }
 

@@ -100,6 +100,17 @@ int rankOfNearest(const goalsets::GoalSet& ranked, const kinematics::Configurati
   return rank;
 }
 
+// The seed of a run's random choices (the random goal subset, the planner's samples): the
+// sweep's seed mixed with the query index (SplitMix64's finaliser), so that queries draw
+// independently; with the sweep's seed alone every query would draw the goal at the same
+// place in its list.
+std::uint64_t runSeed(const RunKey& key) {
+  std::uint64_t z = key.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(key.query) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 // One checkpoint's view of a run: its best path then.
 struct Snapshot {
   double time = 0.0;
@@ -199,7 +210,8 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   const std::size_t n =
       key.goals == "all" ? all.size() : static_cast<std::size_t>(*parseInteger(key.goals));
   const auto selection = *goalsets::parseSelection(key.select);
-  const goalsets::GoalSet goals = goalsets::select(all, selection, n, key.seed, query.start);
+  const std::uint64_t seed = runSeed(key);
+  const goalsets::GoalSet goals = goalsets::select(all, selection, n, seed, query.start);
   const double budget = spec.checkpoints.back();
 
   std::vector<Snapshot> snapshots;  // one per checkpoint
@@ -215,8 +227,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
       b.seconds = budget;
     }
     const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
-    const sampling::PlanResult r =
-        sampling::plan(problem, key.planner, b, key.seed, spec.checkpoints);
+    const sampling::PlanResult r = sampling::plan(problem, key.planner, b, seed, spec.checkpoints);
     first = r.time_to_first_solution;
     for (const auto& s : r.snapshots) snapshots.push_back({s.time, s.iterations, s.path});
   } else {

@@ -1,5 +1,6 @@
 #include "multigoal/optimisation/goal_set_optimiser.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -94,7 +95,14 @@ OptimisationResult optimiseToGoalSet(
   OptimisationResult best;
   best.backend = toString(options.backend);
   double best_length = std::numeric_limits<double>::infinity();
-  for (std::size_t g = 0; g < goals.size(); ++g) {
+  std::vector<std::size_t> order(goals.size());
+  for (std::size_t g = 0; g < order.size(); ++g) order[g] = g;
+  if (options.nearest_first) {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return (goals[a].q - start).squaredNorm() < (goals[b].q - start).squaredNorm();
+    });
+  }
+  for (const std::size_t g : order) {
     const auto& goal = goals[g];
     const double left = options.max_seconds - elapsed();
     if (left <= 0.0) {

@@ -23,6 +23,8 @@ struct SweepSpec {
   std::vector<std::string> planners = {"RRTConnect*+S", "optimiser-discrete"};
   std::vector<std::string> selections = {"random", "closest"};
   std::vector<std::string> goal_counts = {"1", "5", "32"};  ///< N, or "all".
+  /// \brief Each run's random choices (the random-N subset, the planner's samples) take a seed
+  /// mixed from one of these and the query index, so that queries draw independently.
   std::vector<std::uint64_t> seeds = {1};
   /// \brief Checkpoints, ascending: seconds of planning, or iterations with `by_iterations`
   /// (sampling: planner iterations; optimiser: solver iterations summed over its starts).
@@ -99,10 +101,10 @@ struct SweepProgress {
 };
 
 /// \brief Runs the sweep into DIR/runs.csv with `spec.jobs` worker processes (one forked per
-/// run; each run single-threaded), each run's rows appended in one write when it finishes. Runs already complete in the file are skipped;
-/// rows of an incomplete run (a torn write) are dropped first. `report` is called about
-/// twice a second from the calling thread. Throws DataError when DIR holds a sweep with other
-/// checkpoints.
+/// run; each run single-threaded), each run's rows appended in one write when it finishes. Runs
+/// already complete in the file are skipped; rows of an incomplete run (a torn write) are dropped
+/// first. `report` is called about twice a second from the calling thread. Throws DataError when
+/// DIR holds a sweep with other checkpoints.
 void runSweep(const SweepSpec& spec, const std::string& dir,
               const std::function<void(const SweepProgress&)>& report = {});
 

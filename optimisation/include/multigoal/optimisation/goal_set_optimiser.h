@@ -43,6 +43,9 @@ struct OptimiserOptions {
   /// \brief Wall-clock budget for all starts (s): each start gets what is left (up to
   /// solver.max_seconds) and no start begins after it.
   double max_seconds = std::numeric_limits<double>::infinity();
+  /// \brief Try the goals in order of joint-space distance from the start (the nearest first),
+  /// not in the order given: with a budget, the starts most likely to pay come first.
+  bool nearest_first = true;
 
   /// \brief Takes X_FT and the approach from the task's tool.
   void setTool(const collision::Tool& tool) {
