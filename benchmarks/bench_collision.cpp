@@ -3,9 +3,12 @@
 // ones: a planner's samples are like that), 4096 of them, cycled.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <vector>
 
+#include "multigoal/collision/distance_field.h"
 #include "multigoal/core/random.h"
+#include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/tasks/task.h"
 
 namespace {
@@ -78,5 +81,37 @@ BENCHMARK_CAPTURE(BM_MotionValidStartToClosestGoal, cubicle, std::string("cubicl
 BENCHMARK_CAPTURE(BM_MotionValidStartToClosestGoal, vine, std::string("vine"));
 
 }  // namespace
+
+// The optimiser's distances: the scene's field, built once per world, then every covering
+// ball of the robot looked up at a configuration (what one check point of a trajectory costs).
+void BM_DistanceFieldBuild(benchmark::State& state, const std::string& name) {
+  const auto& f = fixture(name);
+  for (auto _ : state) benchmark::DoNotOptimize(collision::distanceField(f.world));
+}
+BENCHMARK_CAPTURE(BM_DistanceFieldBuild, cubicle, std::string("cubicle"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DistanceFieldBuild, vine, std::string("vine"))->Unit(benchmark::kMillisecond);
+
+void BM_DistanceFieldAllBalls(benchmark::State& state, const std::string& name) {
+  const auto& f = fixture(name);
+  const collision::DistanceField field = collision::distanceField(f.world);
+  const auto balls = collision::coveringSpheres(f.world.geometry(), 0.03);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto frames =
+        kinematics::forwardKinematics(f.world.model(), f.configurations[i++ % kInputs]);
+    double least = 1e9;
+    for (const auto& b : balls) {
+      Eigen::Vector3d g;
+      least = std::min(
+          least,
+          field.distance(frames[static_cast<std::size_t>(b.link)] * b.centre_L, &g) - b.radius);
+    }
+    benchmark::DoNotOptimize(least);
+  }
+  state.counters["balls"] = static_cast<double>(balls.size());
+}
+BENCHMARK_CAPTURE(BM_DistanceFieldAllBalls, cubicle, std::string("cubicle"));
+BENCHMARK_CAPTURE(BM_DistanceFieldAllBalls, vine, std::string("vine"));
 
 BENCHMARK_MAIN();
