@@ -165,6 +165,44 @@ TEST_F(Compare, WritesPlotsAndALogOmplReads) {
   EXPECT_NE(log.find("solution length REAL\n"), std::string::npos);
 }
 
+// OMPL's own reader (ompl-demos' ompl_benchmark_statistics, from scripts/setup-deps) loads the
+// sampling runs' log into its database with the runs and lengths of runs.csv.
+TEST_F(Compare, OmplsBenchmarkStatisticsReadsTheLog) {
+  const fs::path a = scratch() / "cubicle_a";
+  const fs::path db = scratch() / "benchmark.db";
+  fs::remove(db);
+  const std::string load = "ompl_benchmark_statistics " +
+                           (a / "ompl" / "cubicle_closest_3.log").string() + " -d " + db.string() +
+                           " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(load.c_str()), 0) << load;
+  const fs::path answer = scratch() / "benchmark.txt";
+  const std::string query = "python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
+                            "'); print(*c.execute('select count(*), sum(solved), "
+                            "total(solution_length) from runs').fetchone())\" >" +
+                            answer.string();
+  ASSERT_EQ(std::system(query.c_str()), 0) << query;
+  int runs = 0, solved = 0;
+  double total = 0.0;
+  for (const auto& r : csv(a / "runs.csv")) {
+    if (r.size() < 11 || r[2] != "RRTConnect*+S" || r[3] != "closest" || r[4] != "3" ||
+        r[8] != "1000")
+      continue;
+    ++runs;
+    if (r[9] == "1") {
+      ++solved;
+      total += std::stod(r[10]);
+    }
+  }
+  std::istringstream got(slurp(answer));
+  int db_runs = -1, db_solved = -1;
+  double db_total = -1.0;
+  got >> db_runs >> db_solved >> db_total;
+  EXPECT_EQ(db_runs, runs);
+  EXPECT_EQ(db_solved, solved);
+  EXPECT_NEAR(db_total, total, 1e-9 * std::max(1.0, total));
+  EXPECT_EQ(runs, 2);
+}
+
 // summary.csv against the mean, the t interval and the paired improvement computed here.
 TEST_F(Compare, SummaryMatchesTheCsvByHand) {
   const fs::path a = scratch() / "vine_a";
