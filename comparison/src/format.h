@@ -1,5 +1,6 @@
 #pragma once
-// Number formatting shared by the comparison's files (internal).
+// Helpers shared by the comparison's sources (internal).
+#include <optional>
 #include <string>
 
 namespace multigoal::comparison {
@@ -7,5 +8,11 @@ namespace multigoal::comparison {
 /// \brief The shortest text that reads back to the same double ("nan" never appears: callers
 /// write empty fields instead).
 std::string formatNumber(double value);
+
+/// \brief N of a goals label ("32"), or nothing for "all".
+std::optional<double> goalsNumber(const std::string& goals);
+
+/// \brief Whether `name` is one of the sampling planner factory's.
+bool isSamplingPlanner(const std::string& name);
 
 }  // namespace multigoal::comparison

@@ -18,7 +18,6 @@
 #include "format.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
-#include "multigoal/sampling/planner_factory.h"
 
 namespace multigoal::comparison {
 namespace fs = std::filesystem;
@@ -48,11 +47,7 @@ std::string fileStem(const std::string& text) {
 std::string dat(double v) { return std::isfinite(v) ? formatNumber(v) : "NaN"; }
 
 // The x of a group: N as asked, or for "all" the mean size of the goal sets.
-double goalsAxis(const Summary& s) {
-  char* end = nullptr;
-  const double n = std::strtod(s.goals.c_str(), &end);
-  return end != s.goals.c_str() && *end == '\0' ? n : s.goal_count;
-}
+double goalsAxis(const Summary& s) { return goalsNumber(s.goals).value_or(s.goal_count); }
 
 void writeFile(const fs::path& path, const std::string& text, ReportFiles& files) {
   AtomicFile f(path.string());
@@ -65,11 +60,6 @@ std::string shellQuote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
-}
-
-bool isSampling(const std::string& planner) {
-  const auto names = sampling::plannerNames();
-  return std::find(names.begin(), names.end(), planner) != names.end();
 }
 
 // The figure header: both formats from one script, written under temporary names.
@@ -297,7 +287,7 @@ std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& ta
   std::map<std::string, std::size_t> index;
   for (const Row& r : rows) {
     if (r.key.task != task || r.key.select != select || r.key.goals != goals ||
-        r.checkpoint != last || !isSampling(r.key.planner)) {
+        r.checkpoint != last || !isSamplingPlanner(r.key.planner)) {
       continue;
     }
     e.maxTime = r.budget == "s" ? last : 0.0;
@@ -347,7 +337,8 @@ ReportFiles writeReport(const std::string& dir) {
   // OMPL benchmark logs of the sampling runs, one per task, selection and N.
   std::set<std::tuple<std::string, std::string, std::string>> experiments;
   for (const Row& r : rows) {
-    if (isSampling(r.key.planner)) experiments.insert({r.key.task, r.key.select, r.key.goals});
+    if (isSamplingPlanner(r.key.planner))
+      experiments.insert({r.key.task, r.key.select, r.key.goals});
   }
   if (!experiments.empty()) fs::create_directories(root / "ompl");
   for (const auto& [task, select, goals] : experiments) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -6,6 +7,7 @@
 #include "multigoal/comparison/sweep.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
+#include "multigoal/sampling/planner_factory.h"
 
 namespace multigoal::comparison {
 
@@ -13,6 +15,17 @@ std::string formatNumber(double value) {
   char buffer[64];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, r.ptr);
+}
+
+std::optional<double> goalsNumber(const std::string& goals) {
+  const auto n = parseInteger(goals);
+  if (!n) return std::nullopt;
+  return static_cast<double>(*n);
+}
+
+bool isSamplingPlanner(const std::string& name) {
+  const auto names = sampling::plannerNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 const std::string& csvHeader() {

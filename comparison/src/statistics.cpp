@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -116,9 +115,7 @@ std::vector<Summary> summarise(const std::vector<Row>& rows) {
   // A stable, readable order whatever order the runs finished in: task, planner, selection,
   // N (numerically, "all" last), checkpoint.
   auto n = [](const std::string& goals) {
-    char* end = nullptr;
-    const double v = std::strtod(goals.c_str(), &end);
-    return end != goals.c_str() && *end == '\0' ? v : std::numeric_limits<double>::infinity();
+    return goalsNumber(goals).value_or(std::numeric_limits<double>::infinity());
   };
   std::stable_sort(out.begin(), out.end(), [&](const Summary& a, const Summary& b) {
     return std::make_tuple(a.task, a.planner, a.select, n(a.goals), a.checkpoint) <

@@ -64,11 +64,6 @@ std::optional<OptimiserName> parseOptimiserName(const std::string& name) {
   return OptimiserName{*mode, *b};
 }
 
-bool isSamplingPlanner(const std::string& name) {
-  const auto names = sampling::plannerNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 std::string joinNumbers(const std::vector<double>& values) {
   std::string out;
   for (double v : values) out += (out.empty() ? "" : ",") + formatNumber(v);
@@ -84,20 +79,6 @@ double executionTime(const std::vector<kinematics::Configuration>& path,
   if (w.size() < 2) return 0.0;
   return trajectory::TimeOptimalTrajectory(w, model.max_velocity, model.max_acceleration)
       .duration();
-}
-
-// Rank of the goal configuration nearest to q in the whole ranked set.
-int rankOfNearest(const goalsets::GoalSet& ranked, const kinematics::Configuration& q) {
-  double best = std::numeric_limits<double>::infinity();
-  int rank = 0;
-  for (const auto& g : ranked) {
-    const double d = (g.q - q).squaredNorm();
-    if (d < best) {
-      best = d;
-      rank = g.rank;
-    }
-  }
-  return rank;
 }
 
 // The seed of a run's random choices (the random goal subset, the planner's samples): the
@@ -208,7 +189,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   const goalsets::GoalSet all(pool, computed.flangePoses());
   const goalsets::GoalSet ranked = all.rankedFrom(query.start);
   const std::size_t n =
-      key.goals == "all" ? all.size() : static_cast<std::size_t>(*parseInteger(key.goals));
+      key.goals == "all" ? all.size() : static_cast<std::size_t>(*goalsNumber(key.goals));
   const auto selection = *goalsets::parseSelection(key.select);
   const std::uint64_t seed = runSeed(key);
   const goalsets::GoalSet goals = goalsets::select(all, selection, n, seed, query.start);
@@ -295,7 +276,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
         previous = &s.path;
       }
       row.execution_time = previous_time;
-      row.goal_rank = rankOfNearest(ranked, s.path.back());
+      row.goal_rank = ranked[ranked.nearest(s.path.back())].rank;
       row.time_to_first = first;
     }
     rows.push_back(row);

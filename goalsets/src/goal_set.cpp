@@ -35,6 +35,14 @@ GoalSet GoalSet::rankedFrom(const Configuration& start) const {
   return out;
 }
 
+std::size_t GoalSet::nearest(const Configuration& q) const {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < goals_.size(); ++i) {
+    if ((goals_[i].q - q).squaredNorm() < (goals_[best].q - q).squaredNorm()) best = i;
+  }
+  return best;
+}
+
 GoalSet GoalSet::closest(const Configuration& start, std::size_t n) const {
   GoalSet ranked = rankedFrom(start);
   std::vector<GoalConfiguration> picked = ranked.goals_;

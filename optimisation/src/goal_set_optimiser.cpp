@@ -150,16 +150,14 @@ OptimisationResult optimiseToGoalSet(
       return why;
     };
     // The solver's iterates are not all feasible (an interior-point method's need not be, and
-    // one stopped at its limit may end in contact): keep the lowest-cost iterate that passes.
-    std::optional<Eigen::VectorXd> kept;
-    double kept_cost = std::numeric_limits<double>::infinity();
+    // one stopped at its limit may end in contact): the result is the cheapest iterate that
+    // passes the re-check. Iterates are kept and re-checked afterwards, cheapest first, so
+    // that usually one or two re-checks are made rather than one per iteration.
+    std::vector<std::pair<double, Eigen::VectorXd>> iterates;
     SolverOptions solver = options.solver;
     solver.max_seconds = std::min(solver.max_seconds, left);
     solver.on_iterate = [&](const Eigen::VectorXd& x, double cost) {
-      if (cost < kept_cost && failureOf(problem->path(x)).empty()) {
-        kept = x;
-        kept_cost = cost;
-      }
+      iterates.emplace_back(cost, x);
       return true;
     };
     const SolveResult r = solve(options.backend, *problem, problem->initialGuess(), solver);
@@ -168,10 +166,17 @@ OptimisationResult optimiseToGoalSet(
     std::vector<Configuration> path = problem->path(r.x);
     std::string failure = failureOf(path);
     double cost = r.cost;
-    if (kept && (!failure.empty() || kept_cost < r.cost)) {
-      path = problem->path(*kept);
-      cost = kept_cost;
-      failure.clear();
+    std::stable_sort(iterates.begin(), iterates.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [c, x] : iterates) {
+      if (failure.empty() && !(c < r.cost)) break;  // the final point is as cheap and feasible
+      std::vector<Configuration> candidate = problem->path(x);
+      if (failureOf(candidate).empty()) {
+        path = std::move(candidate);
+        cost = c;
+        failure.clear();
+        break;
+      }
     }
     if (failure.empty()) {
       ++best.feasible_starts;
@@ -194,15 +199,8 @@ OptimisationResult optimiseToGoalSet(
   }
   best.seconds = elapsed();
   if (best.status == OptimisationResult::Status::kSolved) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const auto& g : goals) {
-      const double d = (g.q - best.path.back()).norm();
-      if (d < nearest) {
-        nearest = d;
-        best.nearest_goal = g;
-      }
-    }
-    best.nearest_goal_distance = nearest;
+    best.nearest_goal = goals[goals.nearest(best.path.back())];
+    best.nearest_goal_distance = (best.nearest_goal.q - best.path.back()).norm();
   }
   return best;
 }

@@ -50,6 +50,10 @@ class GoalSet {
   /// position in the set, so ranks are a permutation of 1..size().
   GoalSet rankedFrom(const Configuration& start) const;
 
+  /// \brief Index of the goal nearest to q in joint space (the first of equals); the set must
+  /// not be empty.
+  std::size_t nearest(const Configuration& q) const;
+
   /// \brief The `n` closest goals to `start`, closest first (ranks filled). n >= size(): all.
   GoalSet closest(const Configuration& start, std::size_t n) const;
 
