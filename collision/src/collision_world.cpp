@@ -18,9 +18,15 @@
 namespace multigoal::collision {
 namespace {
 
+// The shape grown by `padding` in every direction (for a cylinder or cone, the cylinder that
+// holds the grown shape: its flat ends move out too).
 std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(Shape s, double padding = 0.0) {
   s.radius += padding;
   s.size += Eigen::Vector3d::Constant(2.0 * padding);
+  if (padding > 0.0 && (s.type == Shape::Type::kCylinder || s.type == Shape::Type::kCone)) {
+    s.type = Shape::Type::kCylinder;
+    s.length += 2.0 * padding;
+  }
   switch (s.type) {
     case Shape::Type::kBox:
       return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
@@ -113,8 +119,10 @@ void CollisionWorld::build() {
   fcl_->object_tags.resize(scene_.objects.size());
   for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
     fcl_->body_tags[i] = {true, static_cast<int>(i)};
+    // Only moving bodies are padded: a static one (the base) moves no point between checks.
+    const double grow = geometry_.bodies[i].link > 0 ? padding_ : 0.0;
     auto obj =
-        std::make_unique<fcl::CollisionObjectd>(makeGeometry(geometry_.bodies[i].shape, padding_));
+        std::make_unique<fcl::CollisionObjectd>(makeGeometry(geometry_.bodies[i].shape, grow));
     obj->setUserData(&fcl_->body_tags[i]);
     fcl_->bodies.push_back(std::move(obj));
   }
@@ -146,8 +154,12 @@ CollisionWorld::CollisionWorld(const CollisionWorld& other)
       sweep_radii_(other.sweep_radii_),
       self_pairs_(other.self_pairs_),
       allowed_contact_(other.allowed_contact_),
-      allowed_contact_names_(other.allowed_contact_names_) {
+      allowed_contact_names_(other.allowed_contact_names_),
+      checker_(other.checker_),
+      sphere_options_(other.sphere_options_) {
   build();
+  if (other.spheres_) spheres_ = std::make_unique<SphereChecker>(*other.spheres_);
+  static_contacts_ = other.static_contacts_;
 }
 
 CollisionWorld& CollisionWorld::operator=(const CollisionWorld& other) {
@@ -167,6 +179,7 @@ void CollisionWorld::setAllowedContacts(
                      static_cast<std::size_t>(o)] = 1;
   }
   allowed_contact_names_ = pairs;
+  buildSpheres();
 }
 
 void CollisionWorld::setPadding(double metres) {
@@ -176,6 +189,7 @@ void CollisionWorld::setPadding(double metres) {
   padding_ = metres;
   computeSweepRadii();
   build();
+  buildSpheres();
 }
 
 void CollisionWorld::setMotionResolution(double metres) {
@@ -309,9 +323,79 @@ bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
 
 }  // namespace
 
-bool CollisionWorld::isValid(const Configuration& q) const { return check(q, false).valid; }
+void CollisionWorld::setChecker(Checker checker, const SphereCheckerOptions& options) {
+  checker_ = checker;
+  sphere_options_ = options;
+  buildSpheres();
+}
+
+void CollisionWorld::buildSpheres() {
+  spheres_.reset();
+  static_contacts_.clear();
+  if (checker_ != Checker::kSpheres) return;
+  // Static bodies against the scene: the same at every configuration, so asked of FCL once.
+  Fcl& f = *fcl_;
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    if (geometry_.bodies[i].link != 0 || scene_.objects.empty()) continue;
+    f.bodies[i]->setTransform(geometry_.bodies[i].X_LS);
+    f.bodies[i]->computeAABB();
+    WorldQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i)};
+    f.manager.collide(f.bodies[i].get(), &query, collideCallback);
+    if (query.found) {
+      static_contacts_.push_back({geometry_.bodies[i].name,
+                                  scene_.objects[static_cast<std::size_t>(query.object)].id,
+                                  false});
+    }
+  }
+  spheres_ = std::make_unique<SphereChecker>(model_, geometry_, scene_, self_pairs_,
+                                             allowed_contact_, padding_, sphere_options_);
+}
+
+bool CollisionWorld::isValid(const Configuration& q) const {
+  if (!spheres_) return checkFcl(q, false).valid;
+  if (!static_contacts_.empty() || !q.allFinite() || limits_.firstViolation(q) >= 0) return false;
+  return decide(q, spheres_->classify(q));
+}
+
+bool CollisionWorld::decide(const Configuration& q, SphereChecker::Verdict verdict) const {
+  ++sphere_counts_.checks;
+  if (verdict == SphereChecker::Verdict::kFree) return true;
+  if (verdict == SphereChecker::Verdict::kContact) return false;
+  ++sphere_counts_.uncertain;
+  return checkFcl(q, false).valid;
+}
+
+std::size_t CollisionWorld::areValid(const std::vector<Configuration>& qs,
+                                     std::vector<unsigned char>& valid) const {
+  valid.assign(qs.size(), 0);
+  std::vector<SphereChecker::Verdict> verdicts;
+  if (spheres_) {
+    verdicts.resize(qs.size());
+    spheres_->classify(qs.data(), qs.size(), verdicts.data());
+  }
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    if (!spheres_) {
+      valid[i] = checkFcl(qs[i], false).valid ? 1 : 0;
+    } else if (static_contacts_.empty() && qs[i].allFinite() && limits_.firstViolation(qs[i]) < 0) {
+      valid[i] = decide(qs[i], verdicts[i]) ? 1 : 0;
+    }
+    count += valid[i];
+  }
+  return count;
+}
 
 ValidityReport CollisionWorld::check(const Configuration& q, bool all_contacts) const {
+  // The sphere checker answers "free" when it can; every other answer, with its contacts,
+  // is FCL's.
+  if (spheres_ && static_contacts_.empty() && q.allFinite() && limits_.firstViolation(q) < 0 &&
+      spheres_->classify(q) == SphereChecker::Verdict::kFree) {
+    return ValidityReport{};
+  }
+  return checkFcl(q, all_contacts);
+}
+
+ValidityReport CollisionWorld::checkFcl(const Configuration& q, bool all_contacts) const {
   ValidityReport report;
   report.joint_outside_limits = limits_.firstViolation(q);
   if (report.joint_outside_limits >= 0) {
@@ -369,9 +453,47 @@ int CollisionWorld::motionSteps(const Configuration& a, const Configuration& b) 
   return std::max(1, static_cast<int>(std::ceil(sweep / resolution_)));
 }
 
+namespace {
+
+// Indices 1..steps in a coarse-to-fine order: steps (the end) first, then the multiples of
+// the largest power of two below steps, then of half of it, and so on, so that every batch of
+// checks is spread along the whole motion and a collision shows up early.
+void coarseToFine(int steps, std::vector<int>& order) {
+  order.clear();
+  order.push_back(steps);
+  int top = 1;
+  while (top * 2 < steps) top *= 2;
+  // Every k in 1..steps-1 is an odd multiple of exactly one power of two.
+  for (int stride = top; stride >= 1; stride /= 2) {
+    for (int k = stride; k < steps; k += 2 * stride) order.push_back(k);
+  }
+}
+
+}  // namespace
+
 bool CollisionWorld::isMotionValid(const Configuration& a, const Configuration& b) const {
   if (!a.allFinite() || !b.allFinite()) return false;
   const int steps = motionSteps(a, b);
+  if (spheres_) {
+    if (limits_.firstViolation(b) >= 0 || !static_contacts_.empty()) return false;
+    static thread_local std::vector<int> order;
+    static thread_local std::vector<SphereChecker::Verdict> verdicts;
+    coarseToFine(steps, order);
+    motion_states_.resize(order.size());
+    verdicts.resize(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const double t = static_cast<double>(order[i]) / static_cast<double>(steps);
+      motion_states_[i] = a + t * (b - a);
+    }
+    if (spheres_->firstContact(motion_states_.data(), motion_states_.size(), verdicts.data()) >=
+        0) {
+      return false;
+    }
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (!decide(motion_states_[i], verdicts[i])) return false;
+    }
+    return true;
+  }
   if (!isValid(b)) return false;
   for (int k = 1; k < steps; ++k) {
     const double t = static_cast<double>(k) / static_cast<double>(steps);

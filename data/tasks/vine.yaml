@@ -850,82 +850,6 @@ scenes:
       - {id: v9_cane4_7, shape: cylinder, radius: 0.004250959, length: 0.06, position: [0.3790016, 0.531130441, 0.459285142], orientation: [0.567835311, -0.241375694, 0.786956691, 0]}
       - {id: v9_cane4_8, shape: cylinder, radius: 0.003976704, length: 0.06, position: [0.432248197, 0.549394163, 0.43861165], orientation: [0.577065733, -0.289973411, 0.763485796, 0]}
       - {id: v9_cane4_9, shape: cylinder, radius: 0.003702448, length: 0.06, position: [0.484346926, 0.57254602, 0.420258448], orientation: [0.600922979, -0.363658183, 0.711789504, 0]}
-  - name: vine_10
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v10_trunk, shape: cylinder, radius: 0.03, length: 0.800518451, position: [-0.412986106, -0.112329424, 0.548141322], orientation: [0.701683498, -0.023214686, 0.712110487, 0]}
-      - {id: v10_cordonL1, shape: cylinder, radius: 0.018, length: 0.156583239, position: [-0.022049338, -0.177027941, 0.539983445], orientation: [0.697825852, 0.711448655, -0.082945113, 0]}
-      - {id: v10_cordonL2, shape: cylinder, radius: 0.018, length: 0.1556741, position: [-0.034446194, -0.332504846, 0.535885929], orientation: [0.697706325, 0.715726117, -0.030692162, 0]}
-      - {id: v10_cordonL3, shape: cylinder, radius: 0.018, length: 0.1574457, position: [-0.025396249, -0.48798175, 0.534647054], orientation: [0.71076628, 0.694669562, 0.110659366, 0]}
-      - {id: v10_cordonR1, shape: cylinder, radius: 0.018, length: 0.119628315, position: [-0.023626182, -0.040531041, 0.538565816], orientation: [0.686354629, -0.715628726, -0.129587227, 0]}
-      - {id: v10_cordonR2, shape: cylinder, radius: 0.018, length: 0.117707876, position: [-0.035688112, 0.076985856, 0.538141131], orientation: [0.72510769, -0.688433961, -0.016658918, 0]}
-      - {id: v10_cordonR3, shape: cylinder, radius: 0.018, length: 0.118869379, position: [-0.028182185, 0.194502753, 0.540704804], orientation: [0.704299577, -0.701847725, 0.106639002, 0]}
-      - {id: v10_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.032986106, 0, 0.542025146], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v10_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.287013894, 0, 0.572025146], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v10_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.537013894, 0, 0.572025146], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v10_cane0_0, shape: cylinder, radius: 0.00484442, length: 0.06, position: [0.036761527, -0.079828598, 0.539447626], orientation: [0.68553063, 0.083613801, 0.723226443, 0]}
-      - {id: v10_cane0_1, shape: cylinder, radius: 0.004602199, length: 0.06, position: [0.096404963, -0.085746142, 0.537958975], orientation: [0.710800191, 0.058111859, 0.700989373, 0]}
-      - {id: v10_cane0_2, shape: cylinder, radius: 0.004359978, length: 0.06, position: [0.156236007, -0.086814164, 0.536897588], orientation: [0.690704934, -0.034031265, 0.722335495, 0]}
-      - {id: v10_cane0_3, shape: cylinder, radius: 0.004117757, length: 0.06, position: [0.215755568, -0.080469666, 0.534872299], orientation: [0.699408233, -0.117579479, 0.704984532, 0]}
-      - {id: v10_cane0_4, shape: cylinder, radius: 0.003875536, length: 0.06, position: [0.27437259, -0.068101823, 0.5328652], orientation: [0.690924368, -0.179317262, 0.700334804, 0]}
-      - {id: v10_cane0_5, shape: cylinder, radius: 0.003633315, length: 0.06, position: [0.332337619, -0.05346774, 0.528179923], orientation: [0.666735002, -0.179991636, 0.723234021, 0]}
-      - {id: v10_cane0_6, shape: cylinder, radius: 0.003391094, length: 0.06, position: [0.390949735, -0.042188915, 0.523278365], orientation: [0.688310836, -0.098754343, 0.718662489, 0]}
-      - {id: v10_cane0_7, shape: cylinder, radius: 0.003148873, length: 0.06, position: [0.45051641, -0.035870031, 0.5203801], orientation: [0.691320309, -0.054014102, 0.720526687, 0]}
-      - {id: v10_cane0_8, shape: cylinder, radius: 0.002906652, length: 0.06, position: [0.510380626, -0.033410415, 0.517910313], orientation: [0.693478991, -0.005267002, 0.720457596, 0]}
-      - {id: v10_cane1_0, shape: cylinder, radius: 0.006214903, length: 0.06, position: [0.034647592, -0.050020736, 0.539052174], orientation: [0.814013887, -0.131385289, 0.565790861, 0]}
-      - {id: v10_cane1_1, shape: cylinder, radius: 0.005988907, length: 0.06, position: [0.089352482, -0.035280599, 0.558702485], orientation: [0.815405776, -0.170123284, 0.553327651, 0]}
-      - {id: v10_cane1_2, shape: cylinder, radius: 0.00576291, length: 0.06, position: [0.143346533, -0.021104064, 0.580465723], orientation: [0.835364616, -0.116782625, 0.537147817, 0]}
-      - {id: v10_cane1_3, shape: cylinder, radius: 0.005536914, length: 0.06, position: [0.196513594, -0.011877208, 0.606472996], orientation: [0.857683221, -0.065554335, 0.509982472, 0]}
-      - {id: v10_cane1_4, shape: cylinder, radius: 0.005310917, length: 0.06, position: [0.249952761, -0.004797158, 0.632722015], orientation: [0.837772736, -0.073738366, 0.541017094, 0]}
-      - {id: v10_cane1_5, shape: cylinder, radius: 0.005084921, length: 0.06, position: [0.305402069, -0.001263396, 0.654916566], orientation: [0.817340818, 0.003523586, 0.576143707, 0]}
-      - {id: v10_cane1_6, shape: cylinder, radius: 0.004858924, length: 0.06, position: [0.362400675, -0.000418536, 0.673527627], orientation: [0.801335351, -0.021165899, 0.597840831, 0]}
-      - {id: v10_cane1_7, shape: cylinder, radius: 0.004632928, length: 0.06, position: [0.420251967, 0.003134749, 0.688864103], orientation: [0.783242995, -0.053955697, 0.619369998, 0]}
-      - {id: v10_cane1_8, shape: cylinder, radius: 0.004406931, length: 0.06, position: [0.478415677, 0.008144616, 0.702714127], orientation: [0.785725234, -0.05248319, 0.616345172, 0]}
-      - {id: v10_cane1_9, shape: cylinder, radius: 0.004180935, length: 0.06, position: [0.537075514, 0.011147625, 0.714590577], orientation: [0.761955834, -0.011566007, 0.647525701, 0]}
-      - {id: v10_cane1_10, shape: cylinder, radius: 0.003954938, length: 0.06, position: [0.596222977, 0.007799303, 0.722904015], orientation: [0.746980986, 0.086505756, 0.659193568, 0]}
-      - {id: v10_cane1_11, shape: cylinder, radius: 0.003728942, length: 0.06, position: [0.654583577, -0.003659029, 0.729867932], orientation: [0.74705066, 0.169137188, 0.642890288, 0]}
-      - {id: v10_cane2_0, shape: cylinder, radius: 0.004752499, length: 0.06, position: [0.03651918, -0.024612543, 0.564483303], orientation: [0.767789848, 0.016820044, 0.640480941, 0]}
-      - {id: v10_cane2_1, shape: cylinder, radius: 0.004514874, length: 0.06, position: [0.095801877, -0.023091877, 0.572688231], orientation: [0.739761818, -0.051717591, 0.670878338, 0]}
-      - {id: v10_cane2_2, shape: cylinder, radius: 0.004277249, length: 0.06, position: [0.15548943, -0.02208837, 0.577450273], orientation: [0.729465428, 0.029519679, 0.683380405, 0]}
-      - {id: v10_cane2_3, shape: cylinder, radius: 0.004039624, length: 0.06, position: [0.215372744, -0.0224902, 0.580281118], orientation: [0.717677461, -0.020672812, 0.696068744, 0]}
-      - {id: v10_cane2_4, shape: cylinder, radius: 0.003801999, length: 0.06, position: [0.275309249, -0.022708118, 0.582170024], orientation: [0.71862426, 0.025699608, 0.694923523, 0]}
-      - {id: v10_cane2_5, shape: cylinder, radius: 0.003564374, length: 0.06, position: [0.33520525, -0.022002526, 0.584018974], orientation: [0.71721337, -0.042146761, 0.695577912, 0]}
-      - {id: v10_cane2_6, shape: cylinder, radius: 0.003326749, length: 0.06, position: [0.394746177, -0.015669488, 0.586593362], orientation: [0.726987926, -0.103608888, 0.678788446, 0]}
-      - {id: v10_cane2_7, shape: cylinder, radius: 0.003089124, length: 0.06, position: [0.454343823, -0.010701388, 0.588963878], orientation: [0.714840649, -0.010462832, 0.699209107, 0]}
-      - {id: v10_cane2_8, shape: cylinder, radius: 0.002851499, length: 0.06, position: [0.514306971, -0.010023464, 0.588390416], orientation: [0.692419775, -0.005516124, 0.721473789, 0]}
-      - {id: v10_cane3_0, shape: cylinder, radius: 0.004686217, length: 0.06, position: [0.033739093, -0.036878184, 0.534021101], orientation: [0.696930879, 0.325296059, 0.63911644, 0]}
-      - {id: v10_cane3_1, shape: cylinder, radius: 0.00453001, length: 0.06, position: [0.085581213, -0.066846266, 0.532019719], orientation: [0.693491876, 0.393312702, 0.603634108, 0]}
-      - {id: v10_cane3_2, shape: cylinder, radius: 0.004373803, length: 0.06, position: [0.136200109, -0.098936899, 0.529335749], orientation: [0.688720683, 0.380538463, 0.61713394, 0]}
-      - {id: v10_cane3_3, shape: cylinder, radius: 0.004217595, length: 0.06, position: [0.186664506, -0.131292564, 0.527247095], orientation: [0.700608971, 0.395622072, 0.593826781, 0]}
-      - {id: v10_cane3_4, shape: cylinder, radius: 0.004061388, length: 0.06, position: [0.234953714, -0.1667859, 0.52693819], orientation: [0.709928628, 0.442832166, 0.547632191, 0]}
-      - {id: v10_cane3_5, shape: cylinder, radius: 0.003905181, length: 0.06, position: [0.279794698, -0.206490242, 0.528841683], orientation: [0.726447675, 0.478162179, 0.493593664, 0]}
-      - {id: v10_cane3_6, shape: cylinder, radius: 0.003748974, length: 0.06, position: [0.321769068, -0.249240616, 0.531682759], orientation: [0.720850216, 0.506549647, 0.473056468, 0]}
-      - {id: v10_cane3_7, shape: cylinder, radius: 0.003592766, length: 0.06, position: [0.362043138, -0.29343412, 0.536146707], orientation: [0.744831592, 0.498652286, 0.443364181, 0]}
-      - {id: v10_cane3_8, shape: cylinder, radius: 0.003436559, length: 0.06, position: [0.400879049, -0.338546024, 0.543566269], orientation: [0.75424483, 0.504415913, 0.420332396, 0]}
-      - {id: v10_cane3_9, shape: cylinder, radius: 0.003280352, length: 0.06, position: [0.441511328, -0.382078032, 0.549774643], orientation: [0.731155, 0.471966098, 0.492605693, 0]}
-      - {id: v10_cane3_10, shape: cylinder, radius: 0.003124145, length: 0.06, position: [0.487070788, -0.420671841, 0.55438374], orientation: [0.736363132, 0.404895039, 0.542060279, 0]}
-      - {id: v10_cane3_11, shape: cylinder, radius: 0.002967937, length: 0.06, position: [0.535910246, -0.454734751, 0.561262558], orientation: [0.756581987, 0.356293701, 0.548305112, 0]}
-      - {id: v10_cane3_12, shape: cylinder, radius: 0.00281173, length: 0.06, position: [0.585532885, -0.487736403, 0.567874109], orientation: [0.733332263, 0.382448914, 0.562100187, 0]}
-      - {id: v10_cane4_0, shape: cylinder, radius: 0.006570312, length: 0.06, position: [0.03682136, 0.061278517, 0.539054506], orientation: [0.745594005, -0.011430871, 0.66630242, 0]}
-      - {id: v10_cane4_1, shape: cylinder, radius: 0.006331391, length: 0.06, position: [0.096260761, 0.058494552, 0.545739172], orientation: [0.745319187, 0.073689507, 0.662622944, 0]}
-      - {id: v10_cane4_2, shape: cylinder, radius: 0.006092471, length: 0.06, position: [0.155698882, 0.052977359, 0.551648872], orientation: [0.736881469, 0.050253695, 0.674151516, 0]}
-      - {id: v10_cane4_3, shape: cylinder, radius: 0.00585355, length: 0.06, position: [0.214789486, 0.044706549, 0.556643705], orientation: [0.735018992, 0.137160836, 0.664028604, 0]}
-      - {id: v10_cane4_4, shape: cylinder, radius: 0.00561463, length: 0.06, position: [0.273437696, 0.033234954, 0.561950701], orientation: [0.740403278, 0.122065137, 0.660986451, 0]}
-      - {id: v10_cane4_5, shape: cylinder, radius: 0.00537571, length: 0.06, position: [0.332411067, 0.025980429, 0.569305374], orientation: [0.757879195, 0.040285211, 0.651149927, 0]}
-      - {id: v10_cane4_6, shape: cylinder, radius: 0.005136789, length: 0.06, position: [0.391944756, 0.023934915, 0.575890021], orientation: [0.731685208, 0.004866254, 0.68162532, 0]}
-      - {id: v10_cane4_7, shape: cylinder, radius: 0.004897869, length: 0.06, position: [0.451601042, 0.025049662, 0.581784491], orientation: [0.750251903, -0.029509648, 0.660493197, 0]}
-      - {id: v10_cane4_8, shape: cylinder, radius: 0.004658948, length: 0.06, position: [0.510755562, 0.03038802, 0.589828678], orientation: [0.755772365, -0.088430031, 0.648836083, 0]}
-      - {id: v10_cane4_9, shape: cylinder, radius: 0.004420028, length: 0.06, position: [0.569976662, 0.036482555, 0.596873042], orientation: [0.739063061, -0.047008973, 0.671994009, 0]}
-      - {id: v10_cane4_10, shape: cylinder, radius: 0.004181107, length: 0.06, position: [0.629366281, 0.042239014, 0.602947101], orientation: [0.744996712, -0.082145857, 0.661990904, 0]}
-      - {id: v10_cane4_11, shape: cylinder, radius: 0.003942187, length: 0.06, position: [0.687859126, 0.053449708, 0.609048684], orientation: [0.739373346, -0.169936489, 0.651497234, 0]}
-      - {id: v10_cane5_0, shape: cylinder, radius: 0.005776723, length: 0.06, position: [0.035825827, 0.215702817, 0.517351223], orientation: [0.632398697, 0.15326732, 0.75932932, 0]}
-      - {id: v10_cane5_1, shape: cylinder, radius: 0.005446625, length: 0.06, position: [0.093154133, 0.201237213, 0.507883782], orientation: [0.665042258, 0.216779217, 0.714650661, 0]}
-      - {id: v10_cane5_2, shape: cylinder, radius: 0.005116526, length: 0.06, position: [0.150228635, 0.183639002, 0.502331749], orientation: [0.682044657, 0.218660422, 0.697855791, 0]}
-      - {id: v10_cane5_3, shape: cylinder, radius: 0.004786428, length: 0.06, position: [0.206974791, 0.164903641, 0.497137043], orientation: [0.669504775, 0.243642557, 0.701713375, 0]}
-      - {id: v10_cane5_4, shape: cylinder, radius: 0.004456329, length: 0.06, position: [0.264202648, 0.149117112, 0.489481931], orientation: [0.651289619, 0.153524557, 0.743136625, 0]}
-      - {id: v10_cane5_5, shape: cylinder, radius: 0.004126231, length: 0.06, position: [0.322115574, 0.13635448, 0.480393661], orientation: [0.651422023, 0.173039263, 0.738719677, 0]}
-      - {id: v10_cane5_6, shape: cylinder, radius: 0.003796132, length: 0.06, position: [0.380032218, 0.125635446, 0.469465297], orientation: [0.627303722, 0.105098988, 0.771650337, 0]}
-      - {id: v10_cane5_7, shape: cylinder, radius: 0.003466034, length: 0.06, position: [0.437883375, 0.116846444, 0.456237675], orientation: [0.621312856, 0.129651877, 0.772761753, 0]}
   - name: vine_11
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -1303,218 +1227,6 @@ scenes:
       - {id: v14_cane7_6, shape: cylinder, radius: 0.003011273, length: 0.06, position: [0.378551063, 0.305645807, 0.695325993], orientation: [0.82607139, -0.122559424, 0.55007749, 0]}
       - {id: v14_cane7_7, shape: cylinder, radius: 0.002796182, length: 0.06, position: [0.433134971, 0.320288997, 0.715225749], orientation: [0.805772086, -0.177234161, 0.565083532, 0]}
       - {id: v14_cane7_8, shape: cylinder, radius: 0.002581091, length: 0.06, position: [0.488377498, 0.336613655, 0.731938177], orientation: [0.793266553, -0.162955676, 0.586663126, 0]}
-  - name: vine_15
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v15_trunk, shape: cylinder, radius: 0.03, length: 0.800837755, position: [-0.447105358, 0.02334959, 0.61009895], orientation: [0.697962144, 0.027096739, 0.715621836, 0]}
-      - {id: v15_cordonL1, shape: cylinder, radius: 0.018, length: 0.156005088, position: [-0.052555849, -0.06959346, 0.598298021], orientation: [0.700224145, 0.712177368, -0.049895318, 0]}
-      - {id: v15_cordonL2, shape: cylinder, radius: 0.018, length: 0.156150873, position: [-0.063974642, -0.225187877, 0.594003484], orientation: [0.694387948, 0.71749259, -0.055043263, 0]}
-      - {id: v15_cordonL3, shape: cylinder, radius: 0.018, length: 0.160030778, position: [-0.053560722, -0.380782293, 0.600257719], orientation: [0.745972289, 0.651685114, 0.137229214, 0]}
-      - {id: v15_cordonR1, shape: cylinder, radius: 0.018, length: 0.148730319, position: [-0.056223276, 0.081884278, 0.604077593], orientation: [0.727117246, -0.681316314, -0.084312455, 0]}
-      - {id: v15_cordonR2, shape: cylinder, radius: 0.018, length: 0.148288569, position: [-0.062993051, 0.229245338, 0.600406265], orientation: [0.668174391, -0.743627156, 0.023698845, 0]}
-      - {id: v15_cordonR3, shape: cylinder, radius: 0.018, length: 0.149645831, position: [-0.049096729, 0.376606399, 0.598490386], orientation: [0.735020136, -0.669867461, 0.104990404, 0]}
-      - {id: v15_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.067105358, 0, 0.599809109], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v15_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.252894642, 0, 0.629809109], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v15_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.502894642, 0, 0.629809109], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v15_cane0_0, shape: cylinder, radius: 0.006489096, length: 0.06, position: [0.001359152, -0.373163242, 0.590449714], orientation: [0.745348959, -0.198325745, 0.636491814, 0]}
-      - {id: v15_cane0_1, shape: cylinder, radius: 0.006289432, length: 0.06, position: [0.058369178, -0.35655646, 0.598810855], orientation: [0.764072822, -0.168776852, 0.622661302, 0]}
-      - {id: v15_cane0_2, shape: cylinder, radius: 0.006089767, length: 0.06, position: [0.115097138, -0.338829576, 0.606280879], orientation: [0.735318377, -0.226419287, 0.638781019, 0]}
-      - {id: v15_cane0_3, shape: cylinder, radius: 0.005890103, length: 0.06, position: [0.17068189, -0.317413864, 0.613029824], orientation: [0.756167506, -0.251846666, 0.603973476, 0]}
-      - {id: v15_cane0_4, shape: cylinder, radius: 0.005690438, length: 0.06, position: [0.225592191, -0.294152573, 0.619138064], orientation: [0.728021089, -0.270939842, 0.629743516, 0]}
-      - {id: v15_cane0_5, shape: cylinder, radius: 0.005490774, length: 0.06, position: [0.279173503, -0.267479089, 0.620975396], orientation: [0.707536215, -0.349534263, 0.614181002, 0]}
-      - {id: v15_cane0_6, shape: cylinder, radius: 0.005291109, length: 0.06, position: [0.332648, -0.240625356, 0.618818843], orientation: [0.680771592, -0.294157511, 0.670836342, 0]}
-      - {id: v15_cane0_7, shape: cylinder, radius: 0.005091445, length: 0.06, position: [0.388107848, -0.218439595, 0.613580885], orientation: [0.670261696, -0.252899125, 0.697704301, 0]}
-      - {id: v15_cane0_8, shape: cylinder, radius: 0.00489178, length: 0.06, position: [0.444919568, -0.201011014, 0.605999138], orientation: [0.651449766, -0.185690089, 0.735617015, 0]}
-      - {id: v15_cane0_9, shape: cylinder, radius: 0.004692116, length: 0.06, position: [0.501122612, -0.182986365, 0.595932553], orientation: [0.638621015, -0.280985197, 0.716387129, 0]}
-      - {id: v15_cane0_10, shape: cylinder, radius: 0.004492451, length: 0.06, position: [0.55554, -0.161239901, 0.583177681], orientation: [0.616102252, -0.297025384, 0.729516234, 0]}
-      - {id: v15_cane0_11, shape: cylinder, radius: 0.004292787, length: 0.06, position: [0.608995606, -0.137710121, 0.569559262], orientation: [0.627251436, -0.33346276, 0.703816897, 0]}
-      - {id: v15_cane0_12, shape: cylinder, radius: 0.004093122, length: 0.06, position: [0.661418107, -0.112703533, 0.55466631], orientation: [0.598614885, -0.346819757, 0.7220639, 0]}
-      - {id: v15_cane0_13, shape: cylinder, radius: 0.003893458, length: 0.06, position: [0.712982829, -0.087475685, 0.537223626], orientation: [0.592409336, -0.359299977, 0.721078848, 0]}
-      - {id: v15_cane1_0, shape: cylinder, radius: 0.005916499, length: 0.06, position: [0.002422249, -0.272553728, 0.609664846], orientation: [0.704619207, 0.125331963, 0.698429433, 0]}
-      - {id: v15_cane1_1, shape: cylinder, radius: 0.005734453, length: 0.06, position: [0.061887035, -0.279754711, 0.609071263], orientation: [0.702580046, 0.045126658, 0.710172418, 0]}
-      - {id: v15_cane1_2, shape: cylinder, radius: 0.005552407, length: 0.06, position: [0.12132371, -0.287076695, 0.609326206], orientation: [0.714584028, 0.126406368, 0.688034227, 0]}
-      - {id: v15_cane1_3, shape: cylinder, radius: 0.005370361, length: 0.06, position: [0.180154257, -0.298400154, 0.612162852], orientation: [0.732562009, 0.134318108, 0.667316678, 0]}
-      - {id: v15_cane1_4, shape: cylinder, radius: 0.005188315, length: 0.06, position: [0.238467468, -0.311938177, 0.615685568], orientation: [0.72254055, 0.176097209, 0.66852444, 0]}
-      - {id: v15_cane1_5, shape: cylinder, radius: 0.005006269, length: 0.06, position: [0.29720816, -0.322974465, 0.61869941], orientation: [0.726750195, 0.078019602, 0.682456663, 0]}
-      - {id: v15_cane1_6, shape: cylinder, radius: 0.004824223, length: 0.06, position: [0.356847606, -0.328131156, 0.62240235], orientation: [0.730444945, 0.040035996, 0.681797112, 0]}
-      - {id: v15_cane1_7, shape: cylinder, radius: 0.004642176, length: 0.06, position: [0.416290191, -0.332667658, 0.628701239], orientation: [0.755930994, 0.06133399, 0.651771795, 0]}
-      - {id: v15_cane1_8, shape: cylinder, radius: 0.00446013, length: 0.06, position: [0.475533618, -0.334431953, 0.637224816], orientation: [0.755399207, -0.022450835, 0.654880141, 0]}
-      - {id: v15_cane1_9, shape: cylinder, radius: 0.004278084, length: 0.06, position: [0.535132669, -0.332577564, 0.643525296], orientation: [0.731013021, -0.019079184, 0.682096729, 0]}
-      - {id: v15_cane1_10, shape: cylinder, radius: 0.004096038, length: 0.06, position: [0.594493993, -0.327180054, 0.649088012], orientation: [0.747216089, -0.101726091, 0.65674951, 0]}
-      - {id: v15_cane1_11, shape: cylinder, radius: 0.003913992, length: 0.06, position: [0.653469493, -0.317545882, 0.654054849], orientation: [0.724188334, -0.116762666, 0.679645302, 0]}
-      - {id: v15_cane1_12, shape: cylinder, radius: 0.003731946, length: 0.06, position: [0.712455374, -0.306777365, 0.655588624], orientation: [0.707894186, -0.134083771, 0.693474848, 0]}
-      - {id: v15_cane1_13, shape: cylinder, radius: 0.0035499, length: 0.06, position: [0.771480812, -0.296033233, 0.655409002], orientation: [0.70419608, -0.119500451, 0.699876792, 0]}
-      - {id: v15_cane2_0, shape: cylinder, radius: 0.006160295, length: 0.06, position: [0.001607507, -0.253126986, 0.610175248], orientation: [0.612941071, 0.121441126, 0.780740223, 0]}
-      - {id: v15_cane2_1, shape: cylinder, radius: 0.005852281, length: 0.06, position: [0.059030422, -0.264037126, 0.596868264], orientation: [0.634444778, 0.169280943, 0.754204075, 0]}
-      - {id: v15_cane2_2, shape: cylinder, radius: 0.005544266, length: 0.06, position: [0.115974794, -0.278973686, 0.585478818], orientation: [0.638479222, 0.221688122, 0.737020122, 0]}
-      - {id: v15_cane2_3, shape: cylinder, radius: 0.005236251, length: 0.06, position: [0.171263181, -0.298342862, 0.572882837], orientation: [0.618394107, 0.293140467, 0.729148404, 0]}
-      - {id: v15_cane2_4, shape: cylinder, radius: 0.004928236, length: 0.06, position: [0.224981889, -0.322068321, 0.560938434], orientation: [0.646927617, 0.331023097, 0.68695587, 0]}
-      - {id: v15_cane2_5, shape: cylinder, radius: 0.004620222, length: 0.06, position: [0.279380004, -0.345234298, 0.5511085], orientation: [0.646260342, 0.266071762, 0.715229605, 0]}
-      - {id: v15_cane2_6, shape: cylinder, radius: 0.004312207, length: 0.06, position: [0.334502406, -0.366066625, 0.539900553], orientation: [0.628926431, 0.278655519, 0.725811715, 0]}
-      - {id: v15_cane2_7, shape: cylinder, radius: 0.004004192, length: 0.06, position: [0.390484018, -0.383638452, 0.527918306], orientation: [0.636197632, 0.184863893, 0.749051343, 0]}
-      - {id: v15_cane2_8, shape: cylinder, radius: 0.003696177, length: 0.06, position: [0.448079403, -0.394066258, 0.515312715], orientation: [0.620612102, 0.090534472, 0.778873628, 0]}
-      - {id: v15_cane3_0, shape: cylinder, radius: 0.005412489, length: 0.06, position: [0.00182091, -0.168684438, 0.5774527], orientation: [0.656315235, -0.17224529, 0.734562368, 0]}
-      - {id: v15_cane3_1, shape: cylinder, radius: 0.005171934, length: 0.06, position: [0.059731327, -0.156643826, 0.567616578], orientation: [0.63664351, -0.137643216, 0.758774925, 0]}
-      - {id: v15_cane3_2, shape: cylinder, radius: 0.004931379, length: 0.06, position: [0.117531243, -0.148002562, 0.554306352], orientation: [0.610612759, -0.092352168, 0.786525992, 0]}
-      - {id: v15_cane3_3, shape: cylinder, radius: 0.004690824, length: 0.06, position: [0.175305659, -0.143430031, 0.538932368], orientation: [0.609031193, -0.032539288, 0.792478517, 0]}
-      - {id: v15_cane3_4, shape: cylinder, radius: 0.004450269, length: 0.06, position: [0.232945168, -0.141393129, 0.522430261], orientation: [0.595017554, -0.02374873, 0.803361754, 0]}
-      - {id: v15_cane3_5, shape: cylinder, radius: 0.004209714, length: 0.06, position: [0.289846174, -0.138939309, 0.503620935], orientation: [0.576598076, -0.04642072, 0.815708144, 0]}
-      - {id: v15_cane3_6, shape: cylinder, radius: 0.003969159, length: 0.06, position: [0.345593751, -0.137046243, 0.481645851], orientation: [0.548892751, -0.00871756, 0.835847326, 0]}
-      - {id: v15_cane3_7, shape: cylinder, radius: 0.003728604, length: 0.06, position: [0.400884264, -0.136256547, 0.458366846], orientation: [0.557434593, -0.015027032, 0.830084853, 0]}
-      - {id: v15_cane3_8, shape: cylinder, radius: 0.003488049, length: 0.06, position: [0.455497098, -0.139079817, 0.434048231], orientation: [0.532875631, 0.104022553, 0.839775488, 0]}
-      - {id: v15_cane3_9, shape: cylinder, radius: 0.003247493, length: 0.06, position: [0.50912741, -0.14379155, 0.407636413], orientation: [0.525211001, 0.043978125, 0.849834883, 0]}
-      - {id: v15_cane4_0, shape: cylinder, radius: 0.006325338, length: 0.06, position: [-0.000352956, -0.159901058, 0.599590662], orientation: [0.662336224, 0.328839784, 0.67318283, 0]}
-      - {id: v15_cane4_1, shape: cylinder, radius: 0.006044212, length: 0.06, position: [0.054263673, -0.183926532, 0.59403533], orientation: [0.684632648, 0.26674461, 0.678325475, 0]}
-      - {id: v15_cane4_2, shape: cylinder, radius: 0.005763085, length: 0.06, position: [0.108983015, -0.207695093, 0.588327852], orientation: [0.660419182, 0.323310736, 0.677729055, 0]}
-      - {id: v15_cane4_3, shape: cylinder, radius: 0.005481959, length: 0.06, position: [0.161446602, -0.235794855, 0.581261756], orientation: [0.667890886, 0.381512549, 0.639038292, 0]}
-      - {id: v15_cane4_4, shape: cylinder, radius: 0.005200833, length: 0.06, position: [0.212293014, -0.26648266, 0.572936407], orientation: [0.644333729, 0.398325662, 0.652817519, 0]}
-      - {id: v15_cane4_5, shape: cylinder, radius: 0.004919707, length: 0.06, position: [0.263539549, -0.294812444, 0.560339365], orientation: [0.612277178, 0.351978519, 0.70797442, 0]}
-      - {id: v15_cane4_6, shape: cylinder, radius: 0.004638581, length: 0.06, position: [0.316337464, -0.319062535, 0.545470348], orientation: [0.614247264, 0.307139771, 0.726887515, 0]}
-      - {id: v15_cane4_7, shape: cylinder, radius: 0.004357455, length: 0.06, position: [0.370407431, -0.340435652, 0.530712869], orientation: [0.613793391, 0.27298901, 0.740766274, 0]}
-      - {id: v15_cane4_8, shape: cylinder, radius: 0.004076329, length: 0.06, position: [0.425791686, -0.359324615, 0.517649754], orientation: [0.63681951, 0.231238514, 0.735519994, 0]}
-      - {id: v15_cane4_9, shape: cylinder, radius: 0.003795203, length: 0.06, position: [0.481539325, -0.377764425, 0.50538183], orientation: [0.624496202, 0.256323379, 0.737768812, 0]}
-      - {id: v15_cane5_0, shape: cylinder, radius: 0.005455282, length: 0.06, position: [0.002110456, -0.134164003, 0.589746207], orientation: [0.669043386, 0.150622345, 0.727800699, 0]}
-      - {id: v15_cane5_1, shape: cylinder, radius: 0.005299416, length: 0.06, position: [0.060170186, -0.147599854, 0.582939444], orientation: [0.662521618, 0.185892754, 0.725609392, 0]}
-      - {id: v15_cane5_2, shape: cylinder, radius: 0.005143551, length: 0.06, position: [0.118645077, -0.158683083, 0.576383932], orientation: [0.672165585, 0.09158833, 0.734714233, 0]}
-      - {id: v15_cane5_3, shape: cylinder, radius: 0.004987686, length: 0.06, position: [0.178167107, -0.164820455, 0.572748198], orientation: [0.69828208, 0.058324579, 0.713442626, 0]}
-      - {id: v15_cane5_4, shape: cylinder, radius: 0.004831821, length: 0.06, position: [0.237978356, -0.16944975, 0.572072113], orientation: [0.707908215, 0.051458518, 0.704427413, 0]}
-      - {id: v15_cane5_5, shape: cylinder, radius: 0.004675956, length: 0.06, position: [0.297626948, -0.175645759, 0.572513979], orientation: [0.711498695, 0.093941013, 0.696379704, 0]}
-      - {id: v15_cane5_6, shape: cylinder, radius: 0.00452009, length: 0.06, position: [0.356534527, -0.186181522, 0.575336076], orientation: [0.735394154, 0.147889591, 0.661304852, 0]}
-      - {id: v15_cane5_7, shape: cylinder, radius: 0.004364225, length: 0.06, position: [0.414152571, -0.20142087, 0.581695718], orientation: [0.751790842, 0.193181375, 0.630469258, 0]}
-      - {id: v15_cane5_8, shape: cylinder, radius: 0.00420836, length: 0.06, position: [0.469727133, -0.222740749, 0.58778504], orientation: [0.732324534, 0.286893758, 0.617570035, 0]}
-      - {id: v15_cane5_9, shape: cylinder, radius: 0.004052495, length: 0.06, position: [0.524625505, -0.245870459, 0.594262391], orientation: [0.756079783, 0.23198057, 0.611987235, 0]}
-      - {id: v15_cane5_10, shape: cylinder, radius: 0.00389663, length: 0.06, position: [0.579223286, -0.269160396, 0.602672905], orientation: [0.754001715, 0.282187419, 0.593170864, 0]}
-      - {id: v15_cane5_11, shape: cylinder, radius: 0.003740764, length: 0.06, position: [0.634324907, -0.291470104, 0.609934522], orientation: [0.74330906, 0.213987272, 0.633798934, 0]}
-      - {id: v15_cane5_12, shape: cylinder, radius: 0.003584899, length: 0.06, position: [0.691739939, -0.30663841, 0.61741231], orientation: [0.756387099, 0.123939738, 0.642275251, 0]}
-      - {id: v15_cane5_13, shape: cylinder, radius: 0.003429034, length: 0.06, position: [0.749481327, -0.320908099, 0.62451695], orientation: [0.73911381, 0.19493849, 0.644755582, 0]}
-      - {id: v15_cane5_14, shape: cylinder, radius: 0.003273169, length: 0.06, position: [0.805932979, -0.339861984, 0.631491076], orientation: [0.754947818, 0.227587052, 0.615026768, 0]}
-      - {id: v15_cane6_0, shape: cylinder, radius: 0.005890674, length: 0.06, position: [0.001168703, 0.247543241, 0.611340789], orientation: [0.650401914, 0.228115416, 0.72452792, 0]}
-      - {id: v15_cane6_1, shape: cylinder, radius: 0.005596141, length: 0.06, position: [0.058403473, 0.231454021, 0.603620344], orientation: [0.669554526, 0.178905458, 0.720894981, 0]}
-      - {id: v15_cane6_2, shape: cylinder, radius: 0.005301607, length: 0.06, position: [0.117225943, 0.221681622, 0.599256731], orientation: [0.692076478, 0.062256639, 0.719134382, 0]}
-      - {id: v15_cane6_3, shape: cylinder, radius: 0.005007073, length: 0.06, position: [0.17691916, 0.218354971, 0.594907149], orientation: [0.66972914, 0.01845199, 0.742376187, 0]}
-      - {id: v15_cane6_4, shape: cylinder, radius: 0.00471254, length: 0.06, position: [0.236567545, 0.214397335, 0.5910402], orientation: [0.697863687, 0.076809779, 0.712100086, 0]}
-      - {id: v15_cane6_5, shape: cylinder, radius: 0.004418006, length: 0.06, position: [0.296378482, 0.210807525, 0.589792201], orientation: [0.701559896, 0.008876534, 0.712555204, 0]}
-      - {id: v15_cane6_6, shape: cylinder, radius: 0.004123472, length: 0.06, position: [0.356061002, 0.206278761, 0.588171278], orientation: [0.693396229, 0.099873591, 0.713601384, 0]}
-      - {id: v15_cane6_7, shape: cylinder, radius: 0.003828938, length: 0.06, position: [0.414933375, 0.195411831, 0.585215354], orientation: [0.685518985, 0.163180783, 0.709532066, 0]}
-      - {id: v15_cane6_8, shape: cylinder, radius: 0.003534405, length: 0.06, position: [0.472555842, 0.179810549, 0.579915387], orientation: [0.664628422, 0.222918313, 0.713145488, 0]}
-      - {id: v15_cane7_0, shape: cylinder, radius: 0.00695215, length: 0.06, position: [0.000568463, 0.275437085, 0.59014273], orientation: [0.63175212, -0.260520034, 0.730081208, 0]}
-      - {id: v15_cane7_1, shape: cylinder, radius: 0.006674064, length: 0.06, position: [0.057059587, 0.292576346, 0.579991297], orientation: [0.657037828, -0.184266808, 0.730990449, 0]}
-      - {id: v15_cane7_2, shape: cylinder, radius: 0.006395978, length: 0.06, position: [0.115152072, 0.305341987, 0.572329791], orientation: [0.663784253, -0.138132868, 0.735057668, 0]}
-      - {id: v15_cane7_3, shape: cylinder, radius: 0.006117892, length: 0.06, position: [0.173025239, 0.319720481, 0.566935267], orientation: [0.68518737, -0.215927998, 0.695624445, 0]}
-      - {id: v15_cane7_4, shape: cylinder, radius: 0.005839806, length: 0.06, position: [0.230813808, 0.334647625, 0.561741673], orientation: [0.666302002, -0.151334681, 0.730163993, 0]}
-      - {id: v15_cane7_5, shape: cylinder, radius: 0.00556172, length: 0.06, position: [0.289536262, 0.343881852, 0.554168498], orientation: [0.655608165, -0.080946506, 0.750750023, 0]}
-      - {id: v15_cane7_6, shape: cylinder, radius: 0.005283634, length: 0.06, position: [0.348960957, 0.346015772, 0.547652162], orientation: [0.679391154, 0.025764047, 0.733323853, 0]}
-      - {id: v15_cane7_7, shape: cylinder, radius: 0.005005548, length: 0.06, position: [0.408709938, 0.343205974, 0.542998348], orientation: [0.67886971, 0.043198422, 0.732986912, 0]}
-      - {id: v15_cane7_8, shape: cylinder, radius: 0.004727462, length: 0.06, position: [0.468279129, 0.340431806, 0.536636942], orientation: [0.658112825, 0.025694716, 0.752480758, 0]}
-      - {id: v15_cane7_9, shape: cylinder, radius: 0.004449376, length: 0.06, position: [0.527664361, 0.341832114, 0.528918436], orientation: [0.662001306, -0.0607982, 0.747032696, 0]}
-      - {id: v15_cane7_10, shape: cylinder, radius: 0.00417129, length: 0.06, position: [0.586737288, 0.349324297, 0.522079751], orientation: [0.66916082, -0.126458722, 0.732278628, 0]}
-  - name: vine_16
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v16_trunk, shape: cylinder, radius: 0.03, length: 0.800329108, position: [-0.414884988, -0.053379361, 0.554424814], orientation: [0.698469006, -0.010918639, 0.715557007, 0]}
-      - {id: v16_cordonL1, shape: cylinder, radius: 0.018, length: 0.158716033, position: [-0.021755076, -0.126295374, 0.547238099], orientation: [0.718290446, 0.693128676, -0.060261706, 0]}
-      - {id: v16_cordonL2, shape: cylinder, radius: 0.018, length: 0.158311148, position: [-0.033246479, -0.284334548, 0.550159622], orientation: [0.708852859, 0.704153209, -0.041181104, 0]}
-      - {id: v16_cordonL3, shape: cylinder, radius: 0.018, length: 0.160383205, position: [-0.024222514, -0.442373722, 0.549915152], orientation: [0.704297719, 0.699551328, 0.120800093, 0]}
-      - {id: v16_cordonR1, shape: cylinder, radius: 0.018, length: 0.133670804, position: [-0.022276098, 0.01905563, 0.541174487], orientation: [0.688161104, -0.721095179, -0.080349474, 0]}
-      - {id: v16_cordonR2, shape: cylinder, radius: 0.018, length: 0.13321449, position: [-0.032548758, 0.151718463, 0.542966866], orientation: [0.734833092, -0.677608899, -0.029436476, 0]}
-      - {id: v16_cordonR3, shape: cylinder, radius: 0.018, length: 0.134643649, position: [-0.024713899, 0.284381296, 0.544105872], orientation: [0.684765726, -0.719434705, 0.116230831, 0]}
-      - {id: v16_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.034884988, 0, 0.544707981], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v16_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.285115012, 0, 0.574707981], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v16_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.535115012, 0, 0.574707981], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v16_cane0_0, shape: cylinder, radius: 0.005348099, length: 0.06, position: [0.033403308, -0.289942342, 0.530763923], orientation: [0.719463515, 0.230089425, 0.655309932, 0]}
-      - {id: v16_cane0_1, shape: cylinder, radius: 0.005110405, length: 0.06, position: [0.090812218, -0.306670739, 0.534230946], orientation: [0.734953028, 0.154112798, 0.6603736, 0]}
-      - {id: v16_cane0_2, shape: cylinder, radius: 0.004872712, length: 0.06, position: [0.148889867, -0.319964628, 0.541029696], orientation: [0.757071038, 0.143050173, 0.637479484, 0]}
-      - {id: v16_cane0_3, shape: cylinder, radius: 0.004635019, length: 0.06, position: [0.207293824, -0.33019707, 0.549770227], orientation: [0.756649821, 0.082259405, 0.648625037, 0]}
-      - {id: v16_cane0_4, shape: cylinder, radius: 0.004397325, length: 0.06, position: [0.266427233, -0.334095954, 0.558444027], orientation: [0.756336158, 0.003622498, 0.654173137, 0]}
-      - {id: v16_cane0_5, shape: cylinder, radius: 0.004159632, length: 0.06, position: [0.325922897, -0.332517536, 0.565660759], orientation: [0.740428578, -0.0392297, 0.670989233, 0]}
-      - {id: v16_cane0_6, shape: cylinder, radius: 0.003921939, length: 0.06, position: [0.385650917, -0.330176611, 0.57067733], orientation: [0.73169327, -0.013624053, 0.681497868, 0]}
-      - {id: v16_cane0_7, shape: cylinder, radius: 0.003684246, length: 0.06, position: [0.445385051, -0.332826111, 0.57350801], orientation: [0.715404054, 0.075659281, 0.694602557, 0]}
-      - {id: v16_cane0_8, shape: cylinder, radius: 0.003446552, length: 0.06, position: [0.505083694, -0.336026742, 0.576858706], orientation: [0.737592007, -0.001061704, 0.67524581, 0]}
-      - {id: v16_cane0_9, shape: cylinder, radius: 0.003208859, length: 0.06, position: [0.56453944, -0.333341024, 0.583803638], orientation: [0.75611302, -0.058164396, 0.651851213, 0]}
-      - {id: v16_cane1_0, shape: cylinder, radius: 0.006957451, length: 0.06, position: [0.034932482, -0.167615727, 0.548609532], orientation: [0.74323671, 0.022796524, 0.668640046, 0]}
-      - {id: v16_cane1_1, shape: cylinder, radius: 0.006725536, length: 0.06, position: [0.094517072, -0.171063573, 0.55458334], orientation: [0.739704445, 0.054779839, 0.670698519, 0]}
-      - {id: v16_cane1_2, shape: cylinder, radius: 0.006493621, length: 0.06, position: [0.154036309, -0.173180428, 0.56124882], orientation: [0.750951837, -0.006977782, 0.660320111, 0]}
-      - {id: v16_cane1_3, shape: cylinder, radius: 0.006261706, length: 0.06, position: [0.213718816, -0.172085221, 0.566971873], orientation: [0.729009981, -0.017850877, 0.684270264, 0]}
-      - {id: v16_cane1_4, shape: cylinder, radius: 0.006029791, length: 0.06, position: [0.273447498, -0.17157066, 0.572322009], orientation: [0.746802107, 0.005941922, 0.665019779, 0]}
-      - {id: v16_cane1_5, shape: cylinder, radius: 0.005797876, length: 0.06, position: [0.332928624, -0.170361908, 0.57987793], orientation: [0.753802775, -0.032612391, 0.656290948, 0]}
-      - {id: v16_cane1_6, shape: cylinder, radius: 0.005565961, length: 0.06, position: [0.392028054, -0.167837165, 0.589764327], orientation: [0.772369508, -0.022652028, 0.634769429, 0]}
-      - {id: v16_cane1_7, shape: cylinder, radius: 0.005334046, length: 0.06, position: [0.450475416, -0.169279755, 0.602699223], orientation: [0.786782657, 0.052795906, 0.614968002, 0]}
-      - {id: v16_cane1_8, shape: cylinder, radius: 0.005102131, length: 0.06, position: [0.508134469, -0.177375952, 0.616842135], orientation: [0.785295009, 0.118933296, 0.607590833, 0]}
-      - {id: v16_cane1_9, shape: cylinder, radius: 0.004870216, length: 0.06, position: [0.565609532, -0.189113423, 0.629342714], orientation: [0.769190961, 0.1329017, 0.625045921, 0]}
-      - {id: v16_cane1_10, shape: cylinder, radius: 0.004638301, length: 0.06, position: [0.624056662, -0.198125497, 0.638783283], orientation: [0.752122383, 0.063785419, 0.655929373, 0]}
-      - {id: v16_cane1_11, shape: cylinder, radius: 0.004406386, length: 0.06, position: [0.682929319, -0.204339599, 0.648381915], orientation: [0.770901502, 0.072115479, 0.632858777, 0]}
-      - {id: v16_cane1_12, shape: cylinder, radius: 0.004174471, length: 0.06, position: [0.74177908, -0.207289475, 0.659041799], orientation: [0.76379029, -0.008417659, 0.645409587, 0]}
-      - {id: v16_cane2_0, shape: cylinder, radius: 0.006070998, length: 0.06, position: [0.032559723, -0.113145802, 0.521804526], orientation: [0.650732168, -0.287146099, 0.702918745, 0]}
-      - {id: v16_cane2_1, shape: cylinder, radius: 0.005724084, length: 0.06, position: [0.08865663, -0.0950805, 0.511548235], orientation: [0.636874764, -0.179365191, 0.749812418, 0]}
-      - {id: v16_cane2_2, shape: cylinder, radius: 0.00537717, length: 0.06, position: [0.146730592, -0.083479667, 0.50244574], orientation: [0.66534373, -0.118907035, 0.737006674, 0]}
-      - {id: v16_cane2_3, shape: cylinder, radius: 0.005030256, length: 0.06, position: [0.206066302, -0.078279246, 0.496781768], orientation: [0.680380909, -0.011110884, 0.732774431, 0]}
-      - {id: v16_cane2_4, shape: cylinder, radius: 0.004683342, length: 0.06, position: [0.26557094, -0.081534048, 0.491295145], orientation: [0.667561309, 0.092585269, 0.738775925, 0]}
-      - {id: v16_cane2_5, shape: cylinder, radius: 0.004336427, length: 0.06, position: [0.325038195, -0.087564661, 0.48661981], orientation: [0.690246087, 0.056072566, 0.721398785, 0]}
-      - {id: v16_cane2_6, shape: cylinder, radius: 0.003989513, length: 0.06, position: [0.384894259, -0.090918323, 0.485613038], orientation: [0.711885382, 0.024147831, 0.701880392, 0]}
-      - {id: v16_cane2_7, shape: cylinder, radius: 0.003642599, length: 0.06, position: [0.444861583, -0.092773956, 0.485793318], orientation: [0.704431594, 0.019500442, 0.709503955, 0]}
-      - {id: v16_cane3_0, shape: cylinder, radius: 0.006969294, length: 0.06, position: [0.034482783, -0.122014258, 0.543346182], orientation: [0.707265846, 0.144370252, 0.692049314, 0]}
-      - {id: v16_cane3_1, shape: cylinder, radius: 0.006690522, length: 0.06, position: [0.093111471, -0.134684629, 0.54434777], orientation: [0.71865719, 0.151761782, 0.678601654, 0]}
-      - {id: v16_cane3_2, shape: cylinder, radius: 0.006411751, length: 0.06, position: [0.152169276, -0.144596154, 0.544438922], orientation: [0.696456056, 0.080589998, 0.713059755, 0]}
-      - {id: v16_cane3_3, shape: cylinder, radius: 0.006132979, length: 0.06, position: [0.21193024, -0.149426606, 0.543661503], orientation: [0.708513923, 0.034410254, 0.704857401, 0]}
-      - {id: v16_cane3_4, shape: cylinder, radius: 0.005854207, length: 0.06, position: [0.271596581, -0.155055958, 0.544425534], orientation: [0.714662077, 0.097168148, 0.692687857, 0]}
-      - {id: v16_cane3_5, shape: cylinder, radius: 0.005575435, length: 0.06, position: [0.331202277, -0.161598281, 0.544695256], orientation: [0.702675939, 0.056350752, 0.709275065, 0]}
-      - {id: v16_cane3_6, shape: cylinder, radius: 0.005296664, length: 0.06, position: [0.390943014, -0.165957509, 0.541911918], orientation: [0.678127986, 0.048748157, 0.733325338, 0]}
-      - {id: v16_cane3_7, shape: cylinder, radius: 0.005017892, length: 0.06, position: [0.45065196, -0.170703418, 0.539271034], orientation: [0.704363322, 0.065365405, 0.706823652, 0]}
-      - {id: v16_cane3_8, shape: cylinder, radius: 0.00473912, length: 0.06, position: [0.510382015, -0.175780929, 0.540803777], orientation: [0.727611177, 0.053028593, 0.68393709, 0]}
-      - {id: v16_cane3_9, shape: cylinder, radius: 0.004460348, length: 0.06, position: [0.569787639, -0.182310637, 0.545601874], orientation: [0.74199075, 0.094670008, 0.663692185, 0]}
-      - {id: v16_cane3_10, shape: cylinder, radius: 0.004181576, length: 0.06, position: [0.629115044, -0.189464305, 0.550756706], orientation: [0.731685438, 0.066946144, 0.678346986, 0]}
-      - {id: v16_cane4_0, shape: cylinder, radius: 0.005954938, length: 0.06, position: [0.0330421, 0.006868008, 0.556441587], orientation: [0.657764005, -0.258090618, 0.707626842, 0]}
-      - {id: v16_cane4_1, shape: cylinder, radius: 0.00575644, length: 0.06, position: [0.088824245, 0.027527716, 0.548607077], orientation: [0.660886782, -0.264138653, 0.702466677, 0]}
-      - {id: v16_cane4_2, shape: cylinder, radius: 0.005557942, length: 0.06, position: [0.145084268, 0.046712915, 0.540657405], orientation: [0.65630339, -0.221220198, 0.721337289, 0]}
-      - {id: v16_cane4_3, shape: cylinder, radius: 0.005359444, length: 0.06, position: [0.202089844, 0.062090929, 0.530372878], orientation: [0.630759123, -0.176157049, 0.755719275, 0]}
-      - {id: v16_cane4_4, shape: cylinder, radius: 0.005160946, length: 0.06, position: [0.260198946, 0.072335949, 0.520189069], orientation: [0.657581008, -0.090692519, 0.747905131, 0]}
-      - {id: v16_cane4_5, shape: cylinder, radius: 0.004962448, length: 0.06, position: [0.31897887, 0.080350519, 0.511285902], orientation: [0.647457414, -0.114198217, 0.753496957, 0]}
-      - {id: v16_cane4_6, shape: cylinder, radius: 0.00476395, length: 0.06, position: [0.3779334, 0.086023409, 0.502268491], orientation: [0.656131627, -0.031410894, 0.753992469, 0]}
-      - {id: v16_cane4_7, shape: cylinder, radius: 0.004565452, length: 0.06, position: [0.436448184, 0.092493396, 0.491668976], orientation: [0.626763676, -0.139164807, 0.766681454, 0]}
-      - {id: v16_cane4_8, shape: cylinder, radius: 0.004366954, length: 0.06, position: [0.494414011, 0.102137124, 0.479604153], orientation: [0.63724948, -0.115347849, 0.76197636, 0]}
-      - {id: v16_cane4_9, shape: cylinder, radius: 0.004168456, length: 0.06, position: [0.55256187, 0.110320727, 0.467338635], orientation: [0.624089577, -0.100767617, 0.774827779, 0]}
-      - {id: v16_cane4_10, shape: cylinder, radius: 0.003969959, length: 0.06, position: [0.611166817, 0.114087887, 0.455772415], orientation: [0.646329541, 0.000157836, 0.763058385, 0]}
-      - {id: v16_cane4_11, shape: cylinder, radius: 0.003771461, length: 0.06, position: [0.670187955, 0.116603863, 0.445591016], orientation: [0.64231467, -0.065442916, 0.763641991, 0]}
-      - {id: v16_cane4_12, shape: cylinder, radius: 0.003572963, length: 0.06, position: [0.729427177, 0.117554065, 0.437356148], orientation: [0.670957577, 0.039046054, 0.740466971, 0]}
-      - {id: v16_cane5_0, shape: cylinder, radius: 0.005452209, length: 0.06, position: [0.034015619, 0.022040805, 0.559267096], orientation: [0.743178178, 0.166169967, 0.648130957, 0]}
-      - {id: v16_cane5_1, shape: cylinder, radius: 0.005234121, length: 0.06, position: [0.091549148, 0.006808746, 0.566760858], orientation: [0.756691634, 0.172294431, 0.630660289, 0]}
-      - {id: v16_cane5_2, shape: cylinder, radius: 0.005016032, length: 0.06, position: [0.14785416, -0.011085212, 0.576844636], orientation: [0.771673983, 0.217525657, 0.597663662, 0]}
-      - {id: v16_cane5_3, shape: cylinder, radius: 0.004797944, length: 0.06, position: [0.203497737, -0.028691961, 0.590371969], orientation: [0.793709533, 0.158227798, 0.587357762, 0]}
-      - {id: v16_cane5_4, shape: cylinder, radius: 0.004579856, length: 0.06, position: [0.25992807, -0.039686722, 0.60700933], orientation: [0.80455859, 0.071665518, 0.589533315, 0]}
-      - {id: v16_cane5_5, shape: cylinder, radius: 0.004361767, length: 0.06, position: [0.317123373, -0.047684645, 0.623170712], orientation: [0.788696289, 0.095904625, 0.607256508, 0]}
-      - {id: v16_cane5_6, shape: cylinder, radius: 0.004143679, length: 0.06, position: [0.374694027, -0.055124808, 0.638250072], orientation: [0.79327223, 0.060966579, 0.605807103, 0]}
-      - {id: v16_cane5_7, shape: cylinder, radius: 0.003925591, length: 0.06, position: [0.432096278, -0.057157183, 0.655123415], orientation: [0.807428981, -0.017946073, 0.589691767, 0]}
-      - {id: v16_cane5_8, shape: cylinder, radius: 0.003707502, length: 0.06, position: [0.489064605, -0.057937643, 0.673763686], orientation: [0.811621604, 0.033880122, 0.583200231, 0]}
-      - {id: v16_cane5_9, shape: cylinder, radius: 0.003489414, length: 0.06, position: [0.545546018, -0.063884209, 0.692930497], orientation: [0.81284514, 0.088099922, 0.575778761, 0]}
-      - {id: v16_cane5_10, shape: cylinder, radius: 0.003271325, length: 0.06, position: [0.601873114, -0.072161578, 0.711864392], orientation: [0.809226601, 0.081985139, 0.581748009, 0]}
-      - {id: v16_cane6_0, shape: cylinder, radius: 0.00543688, length: 0.06, position: [0.033930359, 0.06075415, 0.531139207], orientation: [0.754907892, 0.159347594, 0.636177977, 0]}
-      - {id: v16_cane6_1, shape: cylinder, radius: 0.005255651, length: 0.06, position: [0.091455003, 0.045277, 0.538081084], orientation: [0.738790926, 0.186331126, 0.647664017, 0]}
-      - {id: v16_cane6_2, shape: cylinder, radius: 0.005074422, length: 0.06, position: [0.149723099, 0.032539362, 0.543324707], orientation: [0.73592233, 0.101415894, 0.669427473, 0]}
-      - {id: v16_cane6_3, shape: cylinder, radius: 0.004893192, length: 0.06, position: [0.208952673, 0.025363152, 0.54933599], orientation: [0.747399746, 0.060167641, 0.661644522, 0]}
-      - {id: v16_cane6_4, shape: cylinder, radius: 0.004711963, length: 0.06, position: [0.267951486, 0.017682751, 0.556730972], orientation: [0.751427517, 0.110506215, 0.650496013, 0]}
-      - {id: v16_cane6_5, shape: cylinder, radius: 0.004530734, length: 0.06, position: [0.326857704, 0.009074669, 0.564071433], orientation: [0.746791614, 0.08092032, 0.660116798, 0]}
-      - {id: v16_cane6_6, shape: cylinder, radius: 0.004349504, length: 0.06, position: [0.38560743, 0.001220304, 0.573113666], orientation: [0.770068936, 0.091518383, 0.631362194, 0]}
-      - {id: v16_cane6_7, shape: cylinder, radius: 0.004168275, length: 0.06, position: [0.443600226, -0.009811715, 0.583494869], orientation: [0.761586426, 0.148888569, 0.630728396, 0]}
-      - {id: v16_cane6_8, shape: cylinder, radius: 0.003987046, length: 0.06, position: [0.501993716, -0.020788342, 0.591136057], orientation: [0.739823794, 0.094011951, 0.66620005, 0]}
-      - {id: v16_cane6_9, shape: cylinder, radius: 0.003805816, length: 0.06, position: [0.561419753, -0.02657552, 0.596455441], orientation: [0.735742589, 0.036562642, 0.676273625, 0]}
-      - {id: v16_cane6_10, shape: cylinder, radius: 0.003624587, length: 0.06, position: [0.621151235, -0.026076738, 0.600625637], orientation: [0.726764134, -0.048452767, 0.685176053, 0]}
-      - {id: v16_cane6_11, shape: cylinder, radius: 0.003443357, length: 0.06, position: [0.680781189, -0.020234481, 0.603262136], orientation: [0.718161227, -0.086550507, 0.690473361, 0]}
-      - {id: v16_cane6_12, shape: cylinder, radius: 0.003262128, length: 0.06, position: [0.740347499, -0.013225943, 0.603598712], orientation: [0.699895739, -0.078085562, 0.709963802, 0]}
-      - {id: v16_cane7_0, shape: cylinder, radius: 0.006221437, length: 0.06, position: [0.031945535, 0.077032564, 0.541436666], orientation: [0.772299987, 0.261325878, 0.579017717, 0]}
-      - {id: v16_cane7_1, shape: cylinder, radius: 0.006043681, length: 0.06, position: [0.084639077, 0.05067769, 0.552530891], orientation: [0.767109168, 0.309507354, 0.561915226, 0]}
-      - {id: v16_cane7_2, shape: cylinder, radius: 0.005865926, length: 0.06, position: [0.137184699, 0.023571905, 0.562597816], orientation: [0.761134429, 0.28160223, 0.58427268, 0]}
-      - {id: v16_cane7_3, shape: cylinder, radius: 0.005688171, length: 0.06, position: [0.191322177, -0.00027337, 0.572412905], orientation: [0.764368488, 0.239523356, 0.598639605, 0]}
-      - {id: v16_cane7_4, shape: cylinder, radius: 0.005510415, length: 0.06, position: [0.247589314, -0.019088093, 0.580392454], orientation: [0.740765353, 0.176161863, 0.64825434, 0]}
-      - {id: v16_cane7_5, shape: cylinder, radius: 0.00533266, length: 0.06, position: [0.305018529, -0.034785049, 0.587695473], orientation: [0.756956846, 0.173221681, 0.630087758, 0]}
-      - {id: v16_cane7_6, shape: cylinder, radius: 0.005154905, length: 0.06, position: [0.361580803, -0.052486779, 0.596801304], orientation: [0.760776046, 0.215447747, 0.61221081, 0]}
-      - {id: v16_cane7_7, shape: cylinder, radius: 0.004977149, length: 0.06, position: [0.417822239, -0.069925419, 0.607970635], orientation: [0.779342875, 0.162619714, 0.605127683, 0]}
-      - {id: v16_cane7_8, shape: cylinder, radius: 0.004799394, length: 0.06, position: [0.473911579, -0.088023303, 0.61858678], orientation: [0.754692282, 0.231743305, 0.613787096, 0]}
-      - {id: v16_cane7_9, shape: cylinder, radius: 0.004621639, length: 0.06, position: [0.530905336, -0.104780752, 0.62560543], orientation: [0.739876379, 0.141099161, 0.657779576, 0]}
-      - {id: v16_cane7_10, shape: cylinder, radius: 0.004443883, length: 0.06, position: [0.589375776, -0.117235511, 0.630673993], orientation: [0.732843082, 0.140798747, 0.665670136, 0]}
-      - {id: v16_cane7_11, shape: cylinder, radius: 0.004266128, length: 0.06, position: [0.648276583, -0.127082929, 0.635836966], orientation: [0.740938984, 0.082247324, 0.666516917, 0]}
-      - {id: v16_cane7_12, shape: cylinder, radius: 0.004088373, length: 0.06, position: [0.706817831, -0.13801571, 0.64212997], orientation: [0.7455822, 0.162655129, 0.646258843, 0]}
-      - {id: v16_cane7_13, shape: cylinder, radius: 0.003910617, length: 0.06, position: [0.765299232, -0.149157969, 0.648740457], orientation: [0.744501158, 0.086543245, 0.661988136, 0]}
-      - {id: v16_cane7_14, shape: cylinder, radius: 0.003732862, length: 0.06, position: [0.8242716, -0.15621195, 0.657037113], orientation: [0.764196064, 0.069530331, 0.641225318, 0]}
   - name: vine_17
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -3012,83 +2724,6 @@ scenes:
       - {id: v33_cane6_9, shape: cylinder, radius: 0.004548619, length: 0.06, position: [0.523068795, 0.15485149, 0.486802729], orientation: [0.669112846, 0.143045372, 0.729264027, 0]}
       - {id: v33_cane6_10, shape: cylinder, radius: 0.004302748, length: 0.06, position: [0.581731465, 0.145878069, 0.478558533], orientation: [0.644115462, 0.08359296, 0.760346953, 0]}
       - {id: v33_cane6_11, shape: cylinder, radius: 0.004056876, length: 0.06, position: [0.640275133, 0.140966883, 0.466599461], orientation: [0.621125916, 0.045094874, 0.782412327, 0]}
-  - name: vine_34
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v34_trunk, shape: cylinder, radius: 0.03, length: 0.801040168, position: [-0.464575461, 0.028846949, 0.588515263], orientation: [0.704988835, 0.035881624, 0.708310138, 0]}
-      - {id: v34_cordonL1, shape: cylinder, radius: 0.018, length: 0.12770626, position: [-0.077831772, -0.053810921, 0.583221094], orientation: [0.69087167, 0.707192631, -0.150249521, 0]}
-      - {id: v34_cordonL2, shape: cylinder, radius: 0.018, length: 0.125221808, position: [-0.085888878, -0.178600204, 0.580370218], orientation: [0.707375453, 0.704396744, 0.058695789, 0]}
-      - {id: v34_cordonL3, shape: cylinder, radius: 0.018, length: 0.127168074, position: [-0.068736345, -0.303389488, 0.583055297], orientation: [0.721623309, 0.679921306, 0.130256735, 0]}
-      - {id: v34_cordonR1, shape: cylinder, radius: 0.018, length: 0.161592221, position: [-0.075728594, 0.08860328, 0.586819063], orientation: [0.710161128, -0.69729862, -0.097189541, 0]}
-      - {id: v34_cordonR2, shape: cylinder, radius: 0.018, length: 0.160082187, position: [-0.086551804, 0.248642397, 0.585691536], orientation: [0.698989926, -0.715125436, 0.002948483, 0]}
-      - {id: v34_cordonR3, shape: cylinder, radius: 0.018, length: 0.160564023, position: [-0.080001057, 0.408681514, 0.585701078], orientation: [0.715149119, -0.69686925, 0.054175517, 0]}
-      - {id: v34_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.084575461, 0, 0.586119558], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v34_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.235424539, 0, 0.616119558], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v34_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.485424539, 0, 0.616119558], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v34_cane0_0, shape: cylinder, radius: 0.005888363, length: 0.06, position: [-0.015186764, -0.369320234, 0.570895631], orientation: [0.653126924, 0.104891999, 0.749948592, 0]}
-      - {id: v34_cane0_1, shape: cylinder, radius: 0.005720124, length: 0.06, position: [0.043224221, -0.380341363, 0.563335827], orientation: [0.668900958, 0.172189457, 0.723133666, 0]}
-      - {id: v34_cane0_2, shape: cylinder, radius: 0.005551885, length: 0.06, position: [0.100459976, -0.397094902, 0.557513573], orientation: [0.674932544, 0.243058301, 0.696698445, 0]}
-      - {id: v34_cane0_3, shape: cylinder, radius: 0.005383646, length: 0.06, position: [0.158038581, -0.412155695, 0.551611098], orientation: [0.667900795, 0.130206845, 0.732771933, 0]}
-      - {id: v34_cane0_4, shape: cylinder, radius: 0.005215407, length: 0.06, position: [0.216810262, -0.421245623, 0.543875176], orientation: [0.651902216, 0.098992667, 0.751813776, 0]}
-      - {id: v34_cane0_5, shape: cylinder, radius: 0.005047168, length: 0.06, position: [0.275168078, -0.430486882, 0.533629633], orientation: [0.635817939, 0.140743821, 0.758898363, 0]}
-      - {id: v34_cane0_6, shape: cylinder, radius: 0.004878929, length: 0.06, position: [0.332779731, -0.440304476, 0.520217728], orientation: [0.61008507, 0.121522616, 0.782961341, 0]}
-      - {id: v34_cane0_7, shape: cylinder, radius: 0.00471069, length: 0.06, position: [0.389776256, -0.447640994, 0.503130751], orientation: [0.585673342, 0.082189428, 0.806369416, 0]}
-      - {id: v34_cane0_8, shape: cylinder, radius: 0.004542451, length: 0.06, position: [0.446936479, -0.453653021, 0.486003497], orientation: [0.609534664, 0.08541646, 0.788144354, 0]}
-      - {id: v34_cane0_9, shape: cylinder, radius: 0.004374212, length: 0.06, position: [0.50518302, -0.458658595, 0.472747673], orientation: [0.638386315, 0.049126896, 0.76814677, 0]}
-      - {id: v34_cane0_10, shape: cylinder, radius: 0.004205973, length: 0.06, position: [0.563623575, -0.459800962, 0.459623375], orientation: [0.611330199, -0.020156831, 0.791118885, 0]}
-      - {id: v34_cane0_11, shape: cylinder, radius: 0.004037734, length: 0.06, position: [0.621023797, -0.458045915, 0.442381291], orientation: [0.582157476, -0.029078575, 0.812555912, 0]}
-      - {id: v34_cane0_12, shape: cylinder, radius: 0.003869495, length: 0.06, position: [0.677038643, -0.452616153, 0.421901431], orientation: [0.565474736, -0.130099049, 0.814440029, 0]}
-      - {id: v34_cane0_13, shape: cylinder, radius: 0.003701256, length: 0.06, position: [0.732447678, -0.444274209, 0.400454737], orientation: [0.568149111, -0.115224443, 0.814818946, 0]}
-      - {id: v34_cane0_14, shape: cylinder, radius: 0.003533018, length: 0.06, position: [0.788464016, -0.440664908, 0.37970306], orientation: [0.575626011, 0.009224109, 0.817661061, 0]}
-      - {id: v34_cane1_0, shape: cylinder, radius: 0.006199173, length: 0.06, position: [-0.016868229, -0.345576899, 0.583882207], orientation: [0.774626357, -0.21111341, 0.596141874, 0]}
-      - {id: v34_cane1_1, shape: cylinder, radius: 0.005992534, length: 0.06, position: [0.037806479, -0.324512581, 0.596677721], orientation: [0.783078904, -0.239487948, 0.573962501, 0]}
-      - {id: v34_cane1_2, shape: cylinder, radius: 0.005785895, length: 0.06, position: [0.092050557, -0.303256696, 0.610948098], orientation: [0.7903335, -0.210957503, 0.575212909, 0]}
-      - {id: v34_cane1_3, shape: cylinder, radius: 0.005579256, length: 0.06, position: [0.144769873, -0.279392062, 0.626206479], orientation: [0.793523353, -0.291128309, 0.534382818, 0]}
-      - {id: v34_cane1_4, shape: cylinder, radius: 0.005372617, length: 0.06, position: [0.194823051, -0.249869218, 0.640989564], orientation: [0.785305955, -0.33239311, 0.522311571, 0]}
-      - {id: v34_cane1_5, shape: cylinder, radius: 0.005165978, length: 0.06, position: [0.243054338, -0.216802738, 0.65424764], orientation: [0.777343216, -0.373165572, 0.506443462, 0]}
-      - {id: v34_cane1_6, shape: cylinder, radius: 0.004959339, length: 0.06, position: [0.291595587, -0.184989492, 0.66895118], orientation: [0.800497676, -0.29999216, 0.518852749, 0]}
-      - {id: v34_cane1_7, shape: cylinder, radius: 0.0047527, length: 0.06, position: [0.33981224, -0.154439983, 0.687235445], orientation: [0.814825884, -0.330150853, 0.476507285, 0]}
-      - {id: v34_cane1_8, shape: cylinder, radius: 0.004546061, length: 0.06, position: [0.387604137, -0.124075892, 0.70695442], orientation: [0.815296488, -0.290756462, 0.500751752, 0]}
-      - {id: v34_cane1_9, shape: cylinder, radius: 0.004339421, length: 0.06, position: [0.438261414, -0.100077887, 0.727792409], orientation: [0.826190932, -0.197186911, 0.527755498, 0]}
-      - {id: v34_cane1_10, shape: cylinder, radius: 0.004132782, length: 0.06, position: [0.491353295, -0.082070169, 0.749091019], orientation: [0.819991088, -0.167336687, 0.547369207, 0]}
-      - {id: v34_cane1_11, shape: cylinder, radius: 0.003926143, length: 0.06, position: [0.545822681, -0.065904831, 0.768303936], orientation: [0.804878803, -0.164257909, 0.570253848, 0]}
-      - {id: v34_cane1_12, shape: cylinder, radius: 0.003719504, length: 0.06, position: [0.599560486, -0.04675037, 0.786538308], orientation: [0.809985376, -0.230909481, 0.539077455, 0]}
-      - {id: v34_cane2_0, shape: cylinder, radius: 0.005358654, length: 0.06, position: [-0.014783855, -0.083972848, 0.596837457], orientation: [0.7178102, 0.079157914, 0.691724325, 0]}
-      - {id: v34_cane2_1, shape: cylinder, radius: 0.005180032, length: 0.06, position: [0.044915424, -0.089589449, 0.598564097], orientation: [0.716607184, 0.051338664, 0.695584995, 0]}
-      - {id: v34_cane2_2, shape: cylinder, radius: 0.005001411, length: 0.06, position: [0.104810403, -0.092196755, 0.598600067], orientation: [0.697906614, 0.009550637, 0.716125089, 0]}
-      - {id: v34_cane2_3, shape: cylinder, radius: 0.004822789, length: 0.06, position: [0.164566564, -0.09629543, 0.597457737], orientation: [0.702771315, 0.087718152, 0.705987256, 0]}
-      - {id: v34_cane2_4, shape: cylinder, radius: 0.004644167, length: 0.06, position: [0.223861571, -0.104945062, 0.599013272], orientation: [0.72940939, 0.113125394, 0.674658868, 0]}
-      - {id: v34_cane2_5, shape: cylinder, radius: 0.004465545, length: 0.06, position: [0.283061149, -0.113932716, 0.602722223], orientation: [0.727858368, 0.092434903, 0.679468899, 0]}
-      - {id: v34_cane2_6, shape: cylinder, radius: 0.004286923, length: 0.06, position: [0.342199485, -0.123310092, 0.606324685], orientation: [0.72819175, 0.122234396, 0.674385296, 0]}
-      - {id: v34_cane2_7, shape: cylinder, radius: 0.004108302, length: 0.06, position: [0.401444982, -0.132258395, 0.608458353], orientation: [0.7108431, 0.084587305, 0.698245712, 0]}
-      - {id: v34_cane2_8, shape: cylinder, radius: 0.00392968, length: 0.06, position: [0.461190378, -0.135584291, 0.610201329], orientation: [0.723706903, -0.006489777, 0.690076953, 0]}
-      - {id: v34_cane2_9, shape: cylinder, radius: 0.003751058, length: 0.06, position: [0.520971615, -0.135993179, 0.614867338], orientation: [0.744321929, 0.015465737, 0.667641878, 0]}
-      - {id: v34_cane2_10, shape: cylinder, radius: 0.003572436, length: 0.06, position: [0.580448288, -0.138504575, 0.622225885], orientation: [0.754073811, 0.040241569, 0.655555721, 0]}
-      - {id: v34_cane2_11, shape: cylinder, radius: 0.003393814, length: 0.06, position: [0.639847172, -0.138568059, 0.629882658], orientation: [0.747653384, -0.039171948, 0.662932859, 0]}
-      - {id: v34_cane2_12, shape: cylinder, radius: 0.003215193, length: 0.06, position: [0.699046765, -0.131979437, 0.636373033], orientation: [0.741071736, -0.10865794, 0.66257538, 0]}
-      - {id: v34_cane3_0, shape: cylinder, radius: 0.006271967, length: 0.06, position: [-0.014586438, 0.06826781, 0.573767485], orientation: [0.715209687, 0.009896198, 0.698839874, 0]}
-      - {id: v34_cane3_1, shape: cylinder, radius: 0.005993213, length: 0.06, position: [0.045297009, 0.070226498, 0.575260836], orientation: [0.716494442, -0.055440302, 0.695386287, 0]}
-      - {id: v34_cane3_2, shape: cylinder, radius: 0.005714459, length: 0.06, position: [0.104853068, 0.076975946, 0.575002156], orientation: [0.69449578, -0.104778363, 0.711826599, 0]}
-      - {id: v34_cane3_3, shape: cylinder, radius: 0.005435705, length: 0.06, position: [0.163799322, 0.0877894, 0.574859499], orientation: [0.717842601, -0.149693105, 0.679922036, 0]}
-      - {id: v34_cane3_4, shape: cylinder, radius: 0.005156951, length: 0.06, position: [0.222563479, 0.098912293, 0.578793397], orientation: [0.741799815, -0.105049194, 0.662342586, 0]}
-      - {id: v34_cane3_5, shape: cylinder, radius: 0.004878197, length: 0.06, position: [0.281745399, 0.105550902, 0.585539655], orientation: [0.749780408, -0.043636774, 0.660246296, 0]}
-      - {id: v34_cane3_6, shape: cylinder, radius: 0.004599443, length: 0.06, position: [0.340916645, 0.107094665, 0.594874392], orientation: [0.770329985, 0.009072235, 0.637580904, 0]}
-      - {id: v34_cane3_7, shape: cylinder, radius: 0.004320688, length: 0.06, position: [0.399545224, 0.109197812, 0.607062809], orientation: [0.780853387, -0.053839914, 0.622389952, 0]}
-      - {id: v34_cane3_8, shape: cylinder, radius: 0.004041934, length: 0.06, position: [0.457646886, 0.117205739, 0.619327715], orientation: [0.771156977, -0.118554805, 0.625509133, 0]}
-      - {id: v34_cane3_9, shape: cylinder, radius: 0.00376318, length: 0.06, position: [0.515004981, 0.130184545, 0.631039636], orientation: [0.774929415, -0.161161854, 0.611155675, 0]}
-      - {id: v34_cane4_0, shape: cylinder, radius: 0.00632904, length: 0.06, position: [-0.015593653, 0.394947833, 0.576898811], orientation: [0.79079795, 0.03931096, 0.610813597, 0]}
-      - {id: v34_cane4_1, shape: cylinder, radius: 0.006118072, length: 0.06, position: [0.042391601, 0.393412271, 0.59208153], orientation: [0.792265056, -0.006934949, 0.610137679, 0]}
-      - {id: v34_cane4_2, shape: cylinder, radius: 0.005907104, length: 0.06, position: [0.100861926, 0.393068068, 0.605332641], orientation: [0.77017396, 0.014582451, 0.637667173, 0]}
-      - {id: v34_cane4_3, shape: cylinder, radius: 0.005696136, length: 0.06, position: [0.159631948, 0.391859395, 0.617328948], orientation: [0.778954764, 0.011442943, 0.626975705, 0]}
-      - {id: v34_cane4_4, shape: cylinder, radius: 0.005485168, length: 0.06, position: [0.217846749, 0.390708599, 0.6317187], orientation: [0.79564984, 0.01290316, 0.605619386, 0]}
-      - {id: v34_cane4_5, shape: cylinder, radius: 0.0052742, length: 0.06, position: [0.276021452, 0.391165216, 0.646223241], orientation: [0.780181828, -0.02291348, 0.625133016, 0]}
-      - {id: v34_cane4_6, shape: cylinder, radius: 0.005063232, length: 0.06, position: [0.334784511, 0.39126308, 0.658110739], orientation: [0.767750798, 0.021160011, 0.640399068, 0]}
-      - {id: v34_cane4_7, shape: cylinder, radius: 0.004852264, length: 0.06, position: [0.393783737, 0.386994138, 0.667829766], orientation: [0.756665377, 0.072559711, 0.649763493, 0]}
-      - {id: v34_cane4_8, shape: cylinder, radius: 0.004641296, length: 0.06, position: [0.453112251, 0.384360613, 0.675309015], orientation: [0.743042161, -0.014819273, 0.669080516, 0]}
-      - {id: v34_cane4_9, shape: cylinder, radius: 0.004430328, length: 0.06, position: [0.512895028, 0.386047027, 0.679753755], orientation: [0.722473075, -0.023662546, 0.690994023, 0]}
-      - {id: v34_cane4_10, shape: cylinder, radius: 0.00421936, length: 0.06, position: [0.572594536, 0.388756951, 0.684584198], orientation: [0.747355367, -0.037558912, 0.663362106, 0]}
-      - {id: v34_cane4_11, shape: cylinder, radius: 0.004008392, length: 0.06, position: [0.632249156, 0.389100929, 0.690015005], orientation: [0.729365071, 0.030625119, 0.683438874, 0]}
-      - {id: v34_cane4_12, shape: cylinder, radius: 0.003797424, length: 0.06, position: [0.691637727, 0.382293481, 0.692953156], orientation: [0.71902418, 0.126728104, 0.683333167, 0]}
   - name: vine_35
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -5465,72 +5100,6 @@ scenes:
       - {id: v62_cane6_5, shape: cylinder, radius: 0.004232337, length: 0.06, position: [0.277586203, 0.152246006, 0.547562315], orientation: [0.69560266, -0.107911293, 0.710276068, 0]}
       - {id: v62_cane6_6, shape: cylinder, radius: 0.00389375, length: 0.06, position: [0.33706501, 0.159858133, 0.546110089], orientation: [0.701379481, -0.073862162, 0.708950777, 0]}
       - {id: v62_cane6_7, shape: cylinder, radius: 0.003555163, length: 0.06, position: [0.396831237, 0.161925515, 0.54388975], orientation: [0.68633896, 0.02527766, 0.726842398, 0]}
-  - name: vine_63
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v63_trunk, shape: cylinder, radius: 0.03, length: 0.800189482, position: [-0.450912829, -0.047268227, 0.535420409], orientation: [0.709616708, 0.014490916, 0.704438883, 0]}
-      - {id: v63_cordonL1, shape: cylinder, radius: 0.018, length: 0.123724158, position: [-0.061401187, -0.116442248, 0.539858193], orientation: [0.716149893, 0.687835297, -0.118372018, 0]}
-      - {id: v63_cordonL2, shape: cylinder, radius: 0.018, length: 0.122521458, position: [-0.072406048, -0.2383336, 0.535267182], orientation: [0.670471409, 0.741908725, -0.006287542, 0]}
-      - {id: v63_cordonL3, shape: cylinder, radius: 0.018, length: 0.123928024, position: [-0.063607895, -0.360224952, 0.535280575], orientation: [0.741622107, 0.663117831, 0.101347878, 0]}
-      - {id: v63_cordonR1, shape: cylinder, radius: 0.018, length: 0.137584936, position: [-0.058857045, 0.012753363, 0.541618298], orientation: [0.724131818, -0.685036527, -0.079737483, 0]}
-      - {id: v63_cordonR2, shape: cylinder, radius: 0.018, length: 0.136694041, position: [-0.064500843, 0.149253234, 0.542147762], orientation: [0.692349372, -0.721152907, 0.024307034, 0]}
-      - {id: v63_cordonR3, shape: cylinder, radius: 0.018, length: 0.136618725, position: [-0.060177005, 0.285753105, 0.541329983], orientation: [0.71741054, -0.696344681, 0.020644665, 0]}
-      - {id: v63_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.070912829, 0, 0.538265781], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v63_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.249087171, 0, 0.568265781], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v63_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.499087171, 0, 0.568265781], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v63_cane0_0, shape: cylinder, radius: 0.005602365, length: 0.06, position: [-0.002843935, -0.224495957, 0.532886254], orientation: [0.744484308, 0.225585178, 0.628374445, 0]}
-      - {id: v63_cane0_1, shape: cylinder, radius: 0.005353371, length: 0.06, position: [0.052795949, -0.24634492, 0.537261423], orientation: [0.720182331, 0.272437621, 0.63805576, 0]}
-      - {id: v63_cane0_2, shape: cylinder, radius: 0.005104377, length: 0.06, position: [0.109011535, -0.266935829, 0.53969227], orientation: [0.72239292, 0.203458608, 0.660872956, 0]}
-      - {id: v63_cane0_3, shape: cylinder, radius: 0.004855383, length: 0.06, position: [0.166836849, -0.282692806, 0.540416016], orientation: [0.700150626, 0.165163345, 0.69462952, 0]}
-      - {id: v63_cane0_4, shape: cylinder, radius: 0.004606389, length: 0.06, position: [0.225196859, -0.296593776, 0.540130158], orientation: [0.710650973, 0.163291996, 0.684332462, 0]}
-      - {id: v63_cane0_5, shape: cylinder, radius: 0.004357395, length: 0.06, position: [0.283540465, -0.3103823, 0.538743521], orientation: [0.686923993, 0.165615285, 0.707606533, 0]}
-      - {id: v63_cane0_6, shape: cylinder, radius: 0.004108401, length: 0.06, position: [0.341992986, -0.322910532, 0.533943414], orientation: [0.669427855, 0.141970129, 0.729185045, 0]}
-      - {id: v63_cane0_7, shape: cylinder, radius: 0.003859407, length: 0.06, position: [0.400040435, -0.337114792, 0.530042064], orientation: [0.697741961, 0.203082097, 0.686959837, 0]}
-      - {id: v63_cane0_8, shape: cylinder, radius: 0.003610413, length: 0.06, position: [0.456387035, -0.357298355, 0.527678775], orientation: [0.688308074, 0.282858541, 0.667999282, 0]}
-      - {id: v63_cane0_9, shape: cylinder, radius: 0.003361419, length: 0.06, position: [0.510471758, -0.382895675, 0.524044958], orientation: [0.682398991, 0.339871816, 0.647162086, 0]}
-      - {id: v63_cane1_0, shape: cylinder, radius: 0.006339126, length: 0.06, position: [-0.003073931, -0.204194334, 0.552617316], orientation: [0.760557596, -0.222228635, 0.610054569, 0]}
-      - {id: v63_cane1_1, shape: cylinder, radius: 0.006127822, length: 0.06, position: [0.053682531, -0.187015942, 0.561099164], orientation: [0.750277464, -0.156327321, 0.642374888, 0]}
-      - {id: v63_cane1_2, shape: cylinder, radius: 0.005916517, length: 0.06, position: [0.112134145, -0.175402412, 0.567481496], orientation: [0.737194635, -0.103459742, 0.667712626, 0]}
-      - {id: v63_cane1_3, shape: cylinder, radius: 0.005705213, length: 0.06, position: [0.171174234, -0.165857482, 0.572258035], orientation: [0.732224735, -0.113096684, 0.671607086, 0]}
-      - {id: v63_cane1_4, shape: cylinder, radius: 0.005493909, length: 0.06, position: [0.230465424, -0.157668334, 0.576000027], orientation: [0.725405725, -0.073991159, 0.684333137, 0]}
-      - {id: v63_cane1_5, shape: cylinder, radius: 0.005282605, length: 0.06, position: [0.289863393, -0.150762387, 0.580654694], orientation: [0.742539099, -0.082723608, 0.664674725, 0]}
-      - {id: v63_cane1_6, shape: cylinder, radius: 0.005071301, length: 0.06, position: [0.348738981, -0.142555701, 0.588558324], orientation: [0.761815501, -0.098911856, 0.640198084, 0]}
-      - {id: v63_cane1_7, shape: cylinder, radius: 0.004859996, length: 0.06, position: [0.406753965, -0.130685806, 0.597773977], orientation: [0.757120435, -0.161769499, 0.632929124, 0]}
-      - {id: v63_cane1_8, shape: cylinder, radius: 0.004648692, length: 0.06, position: [0.464243472, -0.118072322, 0.608983315], orientation: [0.783320467, -0.11201768, 0.611441809, 0]}
-      - {id: v63_cane1_9, shape: cylinder, radius: 0.004437388, length: 0.06, position: [0.520956879, -0.104732614, 0.623019021], orientation: [0.787615053, -0.17087373, 0.592000588, 0]}
-      - {id: v63_cane1_10, shape: cylinder, radius: 0.004226084, length: 0.06, position: [0.576366537, -0.085809029, 0.635689785], orientation: [0.76866243, -0.235227274, 0.594832916, 0]}
-      - {id: v63_cane1_11, shape: cylinder, radius: 0.00401478, length: 0.06, position: [0.631152707, -0.064766051, 0.648061927], orientation: [0.784449126, -0.216592671, 0.581142998, 0]}
-      - {id: v63_cane1_12, shape: cylinder, radius: 0.003803475, length: 0.06, position: [0.684934195, -0.041507754, 0.660537718], orientation: [0.769785306, -0.282848152, 0.572212815, 0]}
-      - {id: v63_cane2_0, shape: cylinder, radius: 0.006818458, length: 0.06, position: [-0.003134309, 0.036289729, 0.551196953], orientation: [0.702700052, 0.268564099, 0.658852003, 0]}
-      - {id: v63_cane2_1, shape: cylinder, radius: 0.006515415, length: 0.06, position: [0.052849874, 0.01486198, 0.552353468], orientation: [0.724905435, 0.232318783, 0.648490627, 0]}
-      - {id: v63_cane2_2, shape: cylinder, radius: 0.006212372, length: 0.06, position: [0.108488288, -0.007052548, 0.556705608], orientation: [0.73962678, 0.266124726, 0.618166528, 0]}
-      - {id: v63_cane2_3, shape: cylinder, radius: 0.00590933, length: 0.06, position: [0.162519505, -0.032693897, 0.560630646], orientation: [0.719978843, 0.320180042, 0.61572332, 0]}
-      - {id: v63_cane2_4, shape: cylinder, radius: 0.005606287, length: 0.06, position: [0.217126325, -0.057044626, 0.5639408], orientation: [0.732666154, 0.239294014, 0.637133174, 0]}
-      - {id: v63_cane2_5, shape: cylinder, radius: 0.005303245, length: 0.06, position: [0.272677562, -0.079423954, 0.567003606], orientation: [0.717110229, 0.275642669, 0.640135953, 0]}
-      - {id: v63_cane2_6, shape: cylinder, radius: 0.005000202, length: 0.06, position: [0.327208565, -0.104348589, 0.568836145], orientation: [0.718536864, 0.303038582, 0.625997118, 0]}
-      - {id: v63_cane2_7, shape: cylinder, radius: 0.00469716, length: 0.06, position: [0.380112864, -0.132227462, 0.572795615], orientation: [0.741414824, 0.333016662, 0.582583867, 0]}
-      - {id: v63_cane2_8, shape: cylinder, radius: 0.004394117, length: 0.06, position: [0.430053837, -0.164718945, 0.578990358], orientation: [0.744009255, 0.395991354, 0.538183126, 0]}
-      - {id: v63_cane2_9, shape: cylinder, radius: 0.004091075, length: 0.06, position: [0.477470331, -0.201067642, 0.584254267], orientation: [0.730877589, 0.42577634, 0.53341584, 0]}
-      - {id: v63_cane3_0, shape: cylinder, radius: 0.006201169, length: 0.06, position: [-0.004294386, 0.116474708, 0.525300523], orientation: [0.736649897, 0.307656947, 0.602240926, 0]}
-      - {id: v63_cane3_1, shape: cylinder, radius: 0.005994463, length: 0.06, position: [0.048063156, 0.087644514, 0.53020126], orientation: [0.734183821, 0.345782316, 0.584301898, 0]}
-      - {id: v63_cane3_2, shape: cylinder, radius: 0.005787758, length: 0.06, position: [0.100466243, 0.059064871, 0.535840394], orientation: [0.744956154, 0.29862106, 0.596544877, 0]}
-      - {id: v63_cane3_3, shape: cylinder, radius: 0.005581052, length: 0.06, position: [0.152721286, 0.030221915, 0.541372042], orientation: [0.732962803, 0.352345753, 0.581908928, 0]}
-      - {id: v63_cane3_4, shape: cylinder, radius: 0.005374346, length: 0.06, position: [0.205743289, 0.003088217, 0.54708356], orientation: [0.746965528, 0.259679946, 0.61205296, 0]}
-      - {id: v63_cane3_5, shape: cylinder, radius: 0.005167641, length: 0.06, position: [0.260505585, -0.020467122, 0.553874919], orientation: [0.745138792, 0.266550381, 0.61132567, 0]}
-      - {id: v63_cane3_6, shape: cylinder, radius: 0.004960935, length: 0.06, position: [0.315898071, -0.042747306, 0.559464232], orientation: [0.73343261, 0.235494527, 0.637666789, 0]}
-      - {id: v63_cane3_7, shape: cylinder, radius: 0.00475423, length: 0.06, position: [0.371190158, -0.065277373, 0.564971011], orientation: [0.744215188, 0.272477304, 0.609835939, 0]}
-      - {id: v63_cane3_8, shape: cylinder, radius: 0.004547524, length: 0.06, position: [0.427052106, -0.085133962, 0.572799634], orientation: [0.759355516, 0.168776551, 0.628405662, 0]}
-      - {id: v63_cane3_9, shape: cylinder, radius: 0.004340818, length: 0.06, position: [0.483464936, -0.103883776, 0.579814193], orientation: [0.735043217, 0.25078185, 0.629936451, 0]}
-      - {id: v63_cane3_10, shape: cylinder, radius: 0.004134113, length: 0.06, position: [0.538902976, -0.126557023, 0.582750719], orientation: [0.713199528, 0.27138541, 0.646294355, 0]}
-      - {id: v63_cane3_11, shape: cylinder, radius: 0.003927407, length: 0.06, position: [0.595624945, -0.145223905, 0.585599323], orientation: [0.734045745, 0.160157265, 0.659944312, 0]}
-      - {id: v63_cane3_12, shape: cylinder, radius: 0.003720701, length: 0.06, position: [0.654288823, -0.157171006, 0.588009941], orientation: [0.708063423, 0.115181183, 0.696691814, 0]}
-      - {id: v63_cane4_0, shape: cylinder, radius: 0.006744752, length: 0.06, position: [-0.001493996, 0.271716505, 0.5330346], orientation: [0.734208014, 0.12232724, 0.667813326, 0]}
-      - {id: v63_cane4_1, shape: cylinder, radius: 0.006295102, length: 0.06, position: [0.057185773, 0.26037719, 0.538274714], orientation: [0.740455142, 0.133937813, 0.658624966, 0]}
-      - {id: v63_cane4_2, shape: cylinder, radius: 0.005845452, length: 0.06, position: [0.115431114, 0.246743004, 0.542101232], orientation: [0.717984319, 0.17836251, 0.672818945, 0]}
-      - {id: v63_cane4_3, shape: cylinder, radius: 0.005395801, length: 0.06, position: [0.173530206, 0.231841455, 0.542543814], orientation: [0.701337931, 0.171525965, 0.691884347, 0]}
-      - {id: v63_cane4_4, shape: cylinder, radius: 0.004946151, length: 0.06, position: [0.231947535, 0.218276332, 0.541023238], orientation: [0.694825285, 0.152250813, 0.702878022, 0]}
-      - {id: v63_cane4_5, shape: cylinder, radius: 0.004496501, length: 0.06, position: [0.291035556, 0.208465867, 0.539074937], orientation: [0.696237127, 0.082902852, 0.713008402, 0]}
-      - {id: v63_cane4_6, shape: cylinder, radius: 0.004046851, length: 0.06, position: [0.350243396, 0.199192819, 0.538910887], orientation: [0.715904807, 0.135256466, 0.684971529, 0]}
   - name: vine_64
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -5611,17 +5180,1317 @@ scenes:
       - {id: v64_cane5_10, shape: cylinder, radius: 0.003453135, length: 0.06, position: [0.625292947, 0.170762482, 0.509582389], orientation: [0.659540114, 0.238268073, 0.71290614, 0]}
       - {id: v64_cane5_11, shape: cylinder, radius: 0.003280479, length: 0.06, position: [0.680501481, 0.148419593, 0.50358848], orientation: [0.681988532, 0.315597881, 0.659764822, 0]}
       - {id: v64_cane5_12, shape: cylinder, radius: 0.003107822, length: 0.06, position: [0.735694686, 0.125728281, 0.498431309], orientation: [0.67002895, 0.243204994, 0.701364768, 0]}
+  - name: vine_65
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v65_trunk, shape: cylinder, radius: 0.03, length: 0.800187461, position: [-0.403746548, 0.036769665, 0.524451279], orientation: [0.713828637, -0.007128659, 0.700284127, 0]}
+      - {id: v65_cordonL1, shape: cylinder, radius: 0.018, length: 0.159191196, position: [-0.01120208, -0.038388377, 0.533673952], orientation: [0.714089672, 0.696975252, -0.06558535, 0]}
+      - {id: v65_cordonL2, shape: cylinder, radius: 0.018, length: 0.159104979, position: [-0.015770633, -0.196848194, 0.528705075], orientation: [0.67737758, 0.735147642, 0.026787301, 0]}
+      - {id: v65_cordonL3, shape: cylinder, radius: 0.018, length: 0.158859088, position: [-0.012969138, -0.355308012, 0.527783698], orientation: [0.731726285, 0.681598198, -0.000735394, 0]}
+      - {id: v65_cordonR1, shape: cylinder, radius: 0.018, length: 0.161717501, position: [-0.007619492, 0.121589372, 0.53380415], orientation: [0.714544697, -0.698786476, -0.033516202, 0]}
+      - {id: v65_cordonR2, shape: cylinder, radius: 0.018, length: 0.161600023, position: [-0.014349439, 0.283085052, 0.534998719], orientation: [0.704847729, -0.708915043, -0.025082682, 0]}
+      - {id: v65_cordonR3, shape: cylinder, radius: 0.018, length: 0.16224533, position: [-0.010907488, 0.444580732, 0.529901096], orientation: [0.686846245, -0.72460142, 0.056524493, 0]}
+      - {id: v65_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.023746548, 0, 0.532094129], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v65_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.296253452, 0, 0.562094129], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v65_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.546253452, 0, 0.562094129], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v65_cane0_0, shape: cylinder, radius: 0.004658187, length: 0.06, position: [0.044088323, -0.322414229, 0.536289416], orientation: [0.771249124, 0.208230203, 0.601510575, 0]}
+      - {id: v65_cane0_1, shape: cylinder, radius: 0.004425278, length: 0.06, position: [0.100960249, -0.337301114, 0.547389651], orientation: [0.768230894, 0.113920691, 0.629955053, 0]}
+      - {id: v65_cane0_2, shape: cylinder, radius: 0.004192368, length: 0.06, position: [0.158893362, -0.348811898, 0.557883045], orientation: [0.764664106, 0.136437694, 0.629820261, 0]}
+      - {id: v65_cane0_3, shape: cylinder, radius: 0.003959459, length: 0.06, position: [0.216853398, -0.361622572, 0.566482871], orientation: [0.74740834, 0.146081078, 0.648105772, 0]}
+      - {id: v65_cane0_4, shape: cylinder, radius: 0.00372655, length: 0.06, position: [0.274952523, -0.375595459, 0.571369305], orientation: [0.723063864, 0.171076516, 0.669261888, 0]}
+      - {id: v65_cane0_5, shape: cylinder, radius: 0.00349364, length: 0.06, position: [0.332885642, -0.390272888, 0.576240755], orientation: [0.747241243, 0.161828008, 0.644548075, 0]}
+      - {id: v65_cane0_6, shape: cylinder, radius: 0.003260731, length: 0.06, position: [0.389734628, -0.408082028, 0.58245605], orientation: [0.738389312, 0.238213695, 0.630900515, 0]}
+      - {id: v65_cane0_7, shape: cylinder, radius: 0.003027822, length: 0.06, position: [0.445336677, -0.430266531, 0.585548425], orientation: [0.711562224, 0.272424892, 0.647660312, 0]}
+      - {id: v65_cane0_8, shape: cylinder, radius: 0.002794912, length: 0.06, position: [0.500011772, -0.454900475, 0.585140621], orientation: [0.69776965, 0.310587421, 0.645486615, 0]}
+      - {id: v65_cane1_0, shape: cylinder, radius: 0.006210348, length: 0.06, position: [0.044159136, -0.318727805, 0.525852303], orientation: [0.634834094, 0.245454035, 0.732624044, 0]}
+      - {id: v65_cane1_1, shape: cylinder, radius: 0.005984518, length: 0.06, position: [0.099996192, -0.335353083, 0.511853962], orientation: [0.603058852, 0.201083807, 0.771936088, 0]}
+      - {id: v65_cane1_2, shape: cylinder, radius: 0.005758687, length: 0.06, position: [0.155872609, -0.351295212, 0.497043664], orientation: [0.624084715, 0.231437778, 0.74629406, 0]}
+      - {id: v65_cane1_3, shape: cylinder, radius: 0.005532856, length: 0.06, position: [0.210143282, -0.371912488, 0.482404252], orientation: [0.605415606, 0.329004538, 0.724726126, 0]}
+      - {id: v65_cane1_4, shape: cylinder, radius: 0.005307025, length: 0.06, position: [0.262712512, -0.396439529, 0.467107698], orientation: [0.615247415, 0.340675203, 0.710922657, 0]}
+      - {id: v65_cane1_5, shape: cylinder, radius: 0.005081194, length: 0.06, position: [0.31630326, -0.418794738, 0.452302813], orientation: [0.612145848, 0.266255629, 0.744570615, 0]}
+      - {id: v65_cane1_6, shape: cylinder, radius: 0.004855363, length: 0.06, position: [0.37133196, -0.4348931, 0.435101105], orientation: [0.581878274, 0.180997928, 0.792879199, 0]}
+      - {id: v65_cane1_7, shape: cylinder, radius: 0.004629532, length: 0.06, position: [0.426401564, -0.450685102, 0.417659812], orientation: [0.608875563, 0.259299745, 0.749689397, 0]}
+      - {id: v65_cane1_8, shape: cylinder, radius: 0.004403702, length: 0.06, position: [0.479645324, -0.471958361, 0.400299757], orientation: [0.583040566, 0.33732306, 0.73910544, 0]}
+      - {id: v65_cane1_9, shape: cylinder, radius: 0.004177871, length: 0.06, position: [0.532777041, -0.494046147, 0.383611542], orientation: [0.61800225, 0.277437095, 0.735596273, 0]}
+      - {id: v65_cane1_10, shape: cylinder, radius: 0.00395204, length: 0.06, position: [0.586549637, -0.51501562, 0.367371588], orientation: [0.589412693, 0.302053991, 0.749236988, 0]}
+      - {id: v65_cane1_11, shape: cylinder, radius: 0.003726209, length: 0.06, position: [0.640644587, -0.535524854, 0.351754045], orientation: [0.626338806, 0.261497628, 0.734383204, 0]}
+      - {id: v65_cane2_0, shape: cylinder, radius: 0.00444807, length: 0.06, position: [0.04477243, -0.176549658, 0.516624848], orientation: [0.596562142, -0.096377503, 0.796759052, 0]}
+      - {id: v65_cane2_1, shape: cylinder, radius: 0.004299801, length: 0.06, position: [0.101434269, -0.172527939, 0.497602478], orientation: [0.571903927, -0.016669733, 0.820151217, 0]}
+      - {id: v65_cane2_2, shape: cylinder, radius: 0.004151532, length: 0.06, position: [0.157953605, -0.172435559, 0.477503462], orientation: [0.581328054, 0.013750975, 0.813553074, 0]}
+      - {id: v65_cane2_3, shape: cylinder, radius: 0.004003263, length: 0.06, position: [0.214871194, -0.172523999, 0.458546818], orientation: [0.588314223, -0.011082238, 0.808556466, 0]}
+      - {id: v65_cane2_4, shape: cylinder, radius: 0.003854994, length: 0.06, position: [0.272311234, -0.17479477, 0.44171323], orientation: [0.611004563, 0.072611627, 0.788289906, 0]}
+      - {id: v65_cane2_5, shape: cylinder, radius: 0.003706725, length: 0.06, position: [0.330037041, -0.183318537, 0.428226394], orientation: [0.633950168, 0.154107931, 0.757864058, 0]}
+      - {id: v65_cane2_6, shape: cylinder, radius: 0.003558456, length: 0.06, position: [0.387037444, -0.196612287, 0.415197208], orientation: [0.617214789, 0.200684978, 0.760770297, 0]}
+      - {id: v65_cane2_7, shape: cylinder, radius: 0.003410187, length: 0.06, position: [0.442508567, -0.214129426, 0.40076544], orientation: [0.61523689, 0.273206293, 0.739487586, 0]}
+      - {id: v65_cane2_8, shape: cylinder, radius: 0.003261918, length: 0.06, position: [0.497703271, -0.23203525, 0.385692498], orientation: [0.608496399, 0.214206364, 0.764099317, 0]}
+      - {id: v65_cane2_9, shape: cylinder, radius: 0.003113649, length: 0.06, position: [0.553157574, -0.247070971, 0.368498839], orientation: [0.585808114, 0.205274638, 0.784022433, 0]}
+      - {id: v65_cane2_10, shape: cylinder, radius: 0.00296538, length: 0.06, position: [0.609154691, -0.25804245, 0.350310678], orientation: [0.594720811, 0.105270313, 0.797010237, 0]}
+      - {id: v65_cane2_11, shape: cylinder, radius: 0.002817111, length: 0.06, position: [0.66504924, -0.269118123, 0.331905667], orientation: [0.582715175, 0.20934429, 0.785250274, 0]}
+      - {id: v65_cane2_12, shape: cylinder, radius: 0.002668842, length: 0.06, position: [0.719982971, -0.284058343, 0.312961325], orientation: [0.587114968, 0.216338507, 0.780060039, 0]}
+      - {id: v65_cane3_0, shape: cylinder, radius: 0.006743931, length: 0.06, position: [0.044983192, -0.081671615, 0.527049791], orientation: [0.79469255, -0.073600043, 0.602533638, 0]}
+      - {id: v65_cane3_1, shape: cylinder, radius: 0.006519133, length: 0.06, position: [0.101405595, -0.071807429, 0.544571743], orientation: [0.812709222, -0.130321774, 0.567908405, 0]}
+      - {id: v65_cane3_2, shape: cylinder, radius: 0.006294335, length: 0.06, position: [0.156197191, -0.055861876, 0.562784397], orientation: [0.801902713, -0.199332775, 0.563221522, 0]}
+      - {id: v65_cane3_3, shape: cylinder, radius: 0.006069538, length: 0.06, position: [0.209191199, -0.034929671, 0.581407992], orientation: [0.81691204, -0.231389169, 0.528312191, 0]}
+      - {id: v65_cane3_4, shape: cylinder, radius: 0.00584474, length: 0.06, position: [0.261468505, -0.011835812, 0.59956409], orientation: [0.797029706, -0.245753756, 0.551678112, 0]}
+      - {id: v65_cane3_5, shape: cylinder, radius: 0.005619942, length: 0.06, position: [0.314912665, 0.011599695, 0.613261279], orientation: [0.770084501, -0.25285373, 0.585691772, 0]}
+      - {id: v65_cane3_6, shape: cylinder, radius: 0.005395145, length: 0.06, position: [0.369226393, 0.03476102, 0.623901776], orientation: [0.764402695, -0.250265143, 0.594185053, 0]}
+      - {id: v65_cane3_7, shape: cylinder, radius: 0.005170347, length: 0.06, position: [0.424006754, 0.057706829, 0.632227307], orientation: [0.744612223, -0.256679652, 0.61617221, 0]}
+      - {id: v65_cane3_8, shape: cylinder, radius: 0.004945549, length: 0.06, position: [0.477796345, 0.083245842, 0.639008965], orientation: [0.74738228, -0.313793112, 0.585622413, 0]}
+      - {id: v65_cane3_9, shape: cylinder, radius: 0.004720751, length: 0.06, position: [0.52858249, 0.114327101, 0.645554218], orientation: [0.741961781, -0.382091866, 0.550906999, 0]}
+      - {id: v65_cane3_10, shape: cylinder, radius: 0.004495954, length: 0.06, position: [0.576470038, 0.150038648, 0.650692602], orientation: [0.731527472, -0.426087756, 0.5322751, 0]}
+      - {id: v65_cane3_11, shape: cylinder, radius: 0.004271156, length: 0.06, position: [0.623775369, 0.186816222, 0.652790773], orientation: [0.706991569, -0.426122007, 0.564431533, 0]}
+      - {id: v65_cane3_12, shape: cylinder, radius: 0.004046358, length: 0.06, position: [0.671557489, 0.223104495, 0.65276191], orientation: [0.706881792, -0.429406836, 0.562074641, 0]}
+      - {id: v65_cane4_0, shape: cylinder, radius: 0.006744925, length: 0.06, position: [0.041891139, -0.087816336, 0.521160397], orientation: [0.613574403, 0.372222951, 0.696402561, 0]}
+      - {id: v65_cane4_1, shape: cylinder, radius: 0.006407679, length: 0.06, position: [0.094507648, -0.112886885, 0.507196993], orientation: [0.625142422, 0.303060546, 0.719271338, 0]}
+      - {id: v65_cane4_2, shape: cylinder, radius: 0.006070433, length: 0.06, position: [0.147515861, -0.138120489, 0.495149899], orientation: [0.639071242, 0.361624883, 0.678833847, 0]}
+      - {id: v65_cane4_3, shape: cylinder, radius: 0.005733186, length: 0.06, position: [0.200247401, -0.164100306, 0.483309811], orientation: [0.627895806, 0.321538837, 0.708773329, 0]}
+      - {id: v65_cane4_4, shape: cylinder, radius: 0.00539594, length: 0.06, position: [0.253184298, -0.189132705, 0.470268591], orientation: [0.623211999, 0.345490391, 0.701600452, 0]}
+      - {id: v65_cane4_5, shape: cylinder, radius: 0.005058694, length: 0.06, position: [0.305419539, -0.216027531, 0.458220002], orientation: [0.640934471, 0.363427708, 0.676108944, 0]}
+      - {id: v65_cane4_6, shape: cylinder, radius: 0.004721448, length: 0.06, position: [0.356405048, -0.246191279, 0.449165691], orientation: [0.662040642, 0.407521476, 0.628990012, 0]}
+      - {id: v65_cane4_7, shape: cylinder, radius: 0.004384201, length: 0.06, position: [0.406885931, -0.278089473, 0.443690815], orientation: [0.685896685, 0.381749622, 0.619526403, 0]}
+      - {id: v65_cane4_8, shape: cylinder, radius: 0.004046955, length: 0.06, position: [0.459546294, -0.306371702, 0.439907988], orientation: [0.683007038, 0.306775284, 0.662865229, 0]}
+      - {id: v65_cane5_0, shape: cylinder, radius: 0.006101488, length: 0.06, position: [0.044818783, 0.31488474, 0.519127722], orientation: [0.636378173, 0.187977475, 0.74812251, 0]}
+      - {id: v65_cane5_1, shape: cylinder, radius: 0.005898105, length: 0.06, position: [0.102322228, 0.302964467, 0.507094573], orientation: [0.628068739, 0.125856368, 0.767912648, 0]}
+      - {id: v65_cane5_2, shape: cylinder, radius: 0.005694722, length: 0.06, position: [0.159291546, 0.289406166, 0.49471809], orientation: [0.631866242, 0.232525852, 0.739375939, 0]}
+      - {id: v65_cane5_3, shape: cylinder, radius: 0.005491339, length: 0.06, position: [0.215625777, 0.274587792, 0.480742171], orientation: [0.606475935, 0.164965589, 0.777800292, 0]}
+      - {id: v65_cane5_4, shape: cylinder, radius: 0.005287957, length: 0.06, position: [0.273005256, 0.264470854, 0.466676261], orientation: [0.630678291, 0.108721011, 0.768390939, 0]}
+      - {id: v65_cane5_5, shape: cylinder, radius: 0.005084574, length: 0.06, position: [0.331389507, 0.258368637, 0.454450586], orientation: [0.631255616, 0.052491627, 0.77379647, 0]}
+      - {id: v65_cane5_6, shape: cylinder, radius: 0.004881191, length: 0.06, position: [0.389954844, 0.251623608, 0.443736986], orientation: [0.650350935, 0.121905741, 0.749788404, 0]}
+      - {id: v65_cane5_7, shape: cylinder, radius: 0.004677808, length: 0.06, position: [0.448591083, 0.24162389, 0.436047686], orientation: [0.66999154, 0.130420235, 0.730822754, 0]}
+      - {id: v65_cane5_8, shape: cylinder, radius: 0.004474425, length: 0.06, position: [0.507856056, 0.23478586, 0.430915504], orientation: [0.682330545, 0.038964566, 0.730004651, 0]}
+      - {id: v65_cane5_9, shape: cylinder, radius: 0.004271042, length: 0.06, position: [0.56735237, 0.231437588, 0.42435869], orientation: [0.652031276, 0.044810447, 0.756866724, 0]}
+      - {id: v65_cane5_10, shape: cylinder, radius: 0.004067659, length: 0.06, position: [0.626598719, 0.228592806, 0.415339934], orientation: [0.651569354, 0.027925241, 0.758074903, 0]}
+      - {id: v65_cane5_11, shape: cylinder, radius: 0.003864276, length: 0.06, position: [0.685533797, 0.222905016, 0.406289453], orientation: [0.65162568, 0.117554087, 0.749376414, 0]}
+      - {id: v65_cane5_12, shape: cylinder, radius: 0.003660893, length: 0.06, position: [0.743569032, 0.21128787, 0.396774379], orientation: [0.645600037, 0.181254393, 0.741854054, 0]}
+  - name: vine_66
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v66_trunk, shape: cylinder, radius: 0.03, length: 0.800783264, position: [-0.470148919, 0.023567322, 0.566426485], orientation: [0.708265165, 0.031130201, 0.705259786, 0]}
+      - {id: v66_cordonL1, shape: cylinder, radius: 0.018, length: 0.14758042, position: [-0.08372829, -0.066606171, 0.569085432], orientation: [0.713526897, 0.688657965, -0.128955705, 0]}
+      - {id: v66_cordonL2, shape: cylinder, radius: 0.018, length: 0.145717399, position: [-0.091284424, -0.211641118, 0.574082037], orientation: [0.724605034, 0.686799402, 0.057044944, 0]}
+      - {id: v66_cordonL3, shape: cylinder, radius: 0.018, length: 0.147142629, position: [-0.074524833, -0.356676066, 0.571512888], orientation: [0.676557415, 0.728449578, 0.107848395, 0]}
+      - {id: v66_cordonR1, shape: cylinder, radius: 0.018, length: 0.149193321, position: [-0.077658701, 0.080057789, 0.570989565], orientation: [0.722346791, -0.688011099, -0.069683859, 0]}
+      - {id: v66_cordonR2, shape: cylinder, radius: 0.018, length: 0.148343671, position: [-0.086703613, 0.228350761, 0.573055156], orientation: [0.701437598, -0.712578163, -0.014753233, 0]}
+      - {id: v66_cordonR3, shape: cylinder, radius: 0.018, length: 0.150440662, position: [-0.07717332, 0.376643732, 0.56570997], orientation: [0.67753193, -0.727437308, 0.108560796, 0]}
+      - {id: v66_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.090148919, 0, 0.567739405], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v66_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.229851081, 0, 0.597739405], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v66_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.479851081, 0, 0.597739405], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v66_cane0_0, shape: cylinder, radius: 0.006267215, length: 0.06, position: [-0.02100837, -0.236054956, 0.568538331], orientation: [0.70545569, -0.168402523, 0.688456868, 0]}
+      - {id: v66_cane0_1, shape: cylinder, radius: 0.006074378, length: 0.06, position: [0.038013994, -0.226268816, 0.568506243], orientation: [0.708376648, -0.062539906, 0.703058521, 0]}
+      - {id: v66_cane0_2, shape: cylinder, radius: 0.005881541, length: 0.06, position: [0.097186, -0.217320746, 0.57020187], orientation: [0.725577674, -0.144481689, 0.672801665, 0]}
+      - {id: v66_cane0_3, shape: cylinder, radius: 0.005688703, length: 0.06, position: [0.155066795, -0.202042135, 0.5731244], orientation: [0.722665817, -0.20730306, 0.659378161, 0]}
+      - {id: v66_cane0_4, shape: cylinder, radius: 0.005495866, length: 0.06, position: [0.211607156, -0.182451469, 0.576990618], orientation: [0.736336252, -0.239972242, 0.632631209, 0]}
+      - {id: v66_cane0_5, shape: cylinder, radius: 0.005303028, length: 0.06, position: [0.267409342, -0.161178252, 0.582741971], orientation: [0.744086566, -0.239022408, 0.62386174, 0]}
+      - {id: v66_cane0_6, shape: cylinder, radius: 0.005110191, length: 0.06, position: [0.322991238, -0.139715768, 0.589786105], orientation: [0.750824486, -0.23954294, 0.615533729, 0]}
+      - {id: v66_cane0_7, shape: cylinder, radius: 0.004917354, length: 0.06, position: [0.378972339, -0.120949418, 0.599794488], orientation: [0.776575159, -0.171158953, 0.606329643, 0]}
+      - {id: v66_cane0_8, shape: cylinder, radius: 0.004724516, length: 0.06, position: [0.435083423, -0.102691477, 0.610234619], orientation: [0.755601217, -0.226814378, 0.614509592, 0]}
+      - {id: v66_cane0_9, shape: cylinder, radius: 0.004531679, length: 0.06, position: [0.490256836, -0.080199292, 0.616699734], orientation: [0.732679144, -0.277732114, 0.621326117, 0]}
+      - {id: v66_cane0_10, shape: cylinder, radius: 0.004338841, length: 0.06, position: [0.545682966, -0.057793722, 0.621305162], orientation: [0.734805008, -0.231269042, 0.637633304, 0]}
+      - {id: v66_cane0_11, shape: cylinder, radius: 0.004146004, length: 0.06, position: [0.602935458, -0.041503229, 0.627403067], orientation: [0.749462045, -0.135524627, 0.648027561, 0]}
+      - {id: v66_cane0_12, shape: cylinder, radius: 0.003953167, length: 0.06, position: [0.661588147, -0.030352091, 0.632961549], orientation: [0.72866179, -0.115666459, 0.675035752, 0]}
+      - {id: v66_cane0_13, shape: cylinder, radius: 0.003760329, length: 0.06, position: [0.720449807, -0.019080966, 0.634866894], orientation: [0.70767772, -0.146352433, 0.691211407, 0]}
+      - {id: v66_cane1_0, shape: cylinder, radius: 0.004266588, length: 0.06, position: [-0.021973268, -0.222094767, 0.579545004], orientation: [0.798562873, -0.12843517, 0.588049101, 0]}
+      - {id: v66_cane1_1, shape: cylinder, radius: 0.004076962, length: 0.06, position: [0.033774539, -0.208531021, 0.597019606], orientation: [0.808418645, -0.152765983, 0.568438079, 0]}
+      - {id: v66_cane1_2, shape: cylinder, radius: 0.003887336, length: 0.06, position: [0.088080295, -0.190774057, 0.615078155], orientation: [0.804633533, -0.214321833, 0.553742747, 0]}
+      - {id: v66_cane1_3, shape: cylinder, radius: 0.00369771, length: 0.06, position: [0.14070114, -0.170134961, 0.635056375], orientation: [0.827970538, -0.207174509, 0.52109837, 0]}
+      - {id: v66_cane1_4, shape: cylinder, radius: 0.003508084, length: 0.06, position: [0.191260559, -0.146076545, 0.656276669], orientation: [0.817396077, -0.280695269, 0.503064429, 0]}
+      - {id: v66_cane1_5, shape: cylinder, radius: 0.003318458, length: 0.06, position: [0.242292488, -0.120971332, 0.675116621], orientation: [0.803655933, -0.235151642, 0.546663376, 0]}
+      - {id: v66_cane1_6, shape: cylinder, radius: 0.003128831, length: 0.06, position: [0.293917496, -0.0962298, 0.692925735], orientation: [0.806818264, -0.276862667, 0.52191125, 0]}
+      - {id: v66_cane1_7, shape: cylinder, radius: 0.002939205, length: 0.06, position: [0.345807541, -0.073558046, 0.712240003], orientation: [0.81911461, -0.188599622, 0.541739271, 0]}
+      - {id: v66_cane1_8, shape: cylinder, radius: 0.002749579, length: 0.06, position: [0.39857622, -0.052616946, 0.73145579], orientation: [0.80580046, -0.241416619, 0.540743594, 0]}
+      - {id: v66_cane1_9, shape: cylinder, radius: 0.002559953, length: 0.06, position: [0.451373567, -0.0286368, 0.746587414], orientation: [0.776453056, -0.264195595, 0.57212004, 0]}
+      - {id: v66_cane2_0, shape: cylinder, radius: 0.004805191, length: 0.06, position: [-0.021562364, -0.073873745, 0.545610987], orientation: [0.665029251, 0.210887323, 0.716423501, 0]}
+      - {id: v66_cane2_1, shape: cylinder, radius: 0.004564931, length: 0.06, position: [0.034456314, -0.094391156, 0.541144419], orientation: [0.69519299, 0.290150543, 0.657662048, 0]}
+      - {id: v66_cane2_2, shape: cylinder, radius: 0.004324672, length: 0.06, position: [0.090613969, -0.115108062, 0.539343159], orientation: [0.697628637, 0.20579881, 0.686266082, 0]}
+      - {id: v66_cane2_3, shape: cylinder, radius: 0.004084412, length: 0.06, position: [0.147525169, -0.133927009, 0.539741262], orientation: [0.721075127, 0.235867192, 0.651473198, 0]}
+      - {id: v66_cane2_4, shape: cylinder, radius: 0.003844153, length: 0.06, position: [0.203794528, -0.154504599, 0.542864087], orientation: [0.7294503, 0.237002941, 0.641663358, 0]}
+      - {id: v66_cane2_5, shape: cylinder, radius: 0.003603893, length: 0.06, position: [0.259531622, -0.1763695, 0.546585372], orientation: [0.727958564, 0.26310996, 0.633126747, 0]}
+      - {id: v66_cane2_6, shape: cylinder, radius: 0.003363634, length: 0.06, position: [0.313982798, -0.201087304, 0.551018426], orientation: [0.737536825, 0.298873557, 0.605569178, 0]}
+      - {id: v66_cane2_7, shape: cylinder, radius: 0.003123374, length: 0.06, position: [0.367541926, -0.227032084, 0.558352637], orientation: [0.76044479, 0.278761534, 0.58652854, 0]}
+      - {id: v66_cane2_8, shape: cylinder, radius: 0.002883115, length: 0.06, position: [0.422639858, -0.249274307, 0.565568337], orientation: [0.736196574, 0.215595891, 0.641508392, 0]}
+      - {id: v66_cane3_0, shape: cylinder, radius: 0.006911353, length: 0.06, position: [-0.021766878, 0.041060847, 0.546796998], orientation: [0.674379629, -0.230651113, 0.701435799, 0]}
+      - {id: v66_cane3_1, shape: cylinder, radius: 0.006634899, length: 0.06, position: [0.035994328, 0.05584329, 0.54140735], orientation: [0.674821945, -0.134594966, 0.725602879, 0]}
+      - {id: v66_cane3_2, shape: cylinder, radius: 0.006358445, length: 0.06, position: [0.093977301, 0.070155368, 0.536919452], orientation: [0.68543201, -0.215494736, 0.695517777, 0]}
+      - {id: v66_cane3_3, shape: cylinder, radius: 0.006081991, length: 0.06, position: [0.150719306, 0.089287107, 0.53344024], orientation: [0.687165256, -0.249074487, 0.682470374, 0]}
+      - {id: v66_cane3_4, shape: cylinder, radius: 0.005805536, length: 0.06, position: [0.207668809, 0.107917509, 0.531742681], orientation: [0.706761101, -0.197168978, 0.679421181, 0]}
+      - {id: v66_cane3_5, shape: cylinder, radius: 0.005529082, length: 0.06, position: [0.265386361, 0.124188156, 0.533080051], orientation: [0.723034063, -0.182323471, 0.666318164, 0]}
+      - {id: v66_cane3_6, shape: cylinder, radius: 0.005252628, length: 0.06, position: [0.322733418, 0.140948219, 0.538022888], orientation: [0.748065746, -0.197186291, 0.633652276, 0]}
+      - {id: v66_cane3_7, shape: cylinder, radius: 0.004976174, length: 0.06, position: [0.379633167, 0.158688058, 0.54492599], orientation: [0.745284736, -0.198790692, 0.636421969, 0]}
+      - {id: v66_cane3_8, shape: cylinder, radius: 0.00469972, length: 0.06, position: [0.436770786, 0.175895695, 0.551140685], orientation: [0.740357285, -0.18725862, 0.6456046, 0]}
+      - {id: v66_cane3_9, shape: cylinder, radius: 0.004423266, length: 0.06, position: [0.495114429, 0.18840562, 0.555584195], orientation: [0.725210027, -0.096331369, 0.68175559, 0]}
+      - {id: v66_cane3_10, shape: cylinder, radius: 0.004146812, length: 0.06, position: [0.553809376, 0.199517977, 0.56019993], orientation: [0.742293299, -0.155390686, 0.651808556, 0]}
+      - {id: v66_cane4_0, shape: cylinder, radius: 0.005746403, length: 0.06, position: [-0.023046469, 0.203623366, 0.568989309], orientation: [0.750787014, 0.272656869, 0.60164532, 0]}
+      - {id: v66_cane4_1, shape: cylinder, radius: 0.005459083, length: 0.06, position: [0.0328732, 0.183593661, 0.575900106], orientation: [0.742629659, 0.173870219, 0.646738229, 0]}
+      - {id: v66_cane4_2, shape: cylinder, radius: 0.005171763, length: 0.06, position: [0.09119335, 0.170797502, 0.581011378], orientation: [0.730540247, 0.115186168, 0.67308476, 0]}
+      - {id: v66_cane4_3, shape: cylinder, radius: 0.004884443, length: 0.06, position: [0.150410022, 0.163708382, 0.586628694], orientation: [0.748286624, 0.045442288, 0.661817291, 0]}
+      - {id: v66_cane4_4, shape: cylinder, radius: 0.004597123, length: 0.06, position: [0.209258582, 0.156303005, 0.594955156], orientation: [0.760816341, 0.117530468, 0.638235916, 0]}
+      - {id: v66_cane4_5, shape: cylinder, radius: 0.004309802, length: 0.06, position: [0.26769041, 0.148359348, 0.605604812], orientation: [0.773726542, 0.055543119, 0.631080185, 0]}
+      - {id: v66_cane4_6, shape: cylinder, radius: 0.004022482, length: 0.06, position: [0.326706416, 0.145238443, 0.615584405], orientation: [0.7534413, 0.011998132, 0.657405698, 0]}
+      - {id: v66_cane4_7, shape: cylinder, radius: 0.003735162, length: 0.06, position: [0.385693289, 0.148258053, 0.625185907], orientation: [0.769643577, -0.077135332, 0.633797211, 0]}
+      - {id: v66_cane4_8, shape: cylinder, radius: 0.003447842, length: 0.06, position: [0.444033578, 0.154202127, 0.637735591], orientation: [0.785372624, -0.050550765, 0.616955802, 0]}
+      - {id: v66_cane5_0, shape: cylinder, radius: 0.004961483, length: 0.06, position: [-0.020995371, 0.232981298, 0.560560878], orientation: [0.743016517, 0.142413037, 0.653945703, 0]}
+      - {id: v66_cane5_1, shape: cylinder, radius: 0.004808822, length: 0.06, position: [0.036165345, 0.217132213, 0.568719701], orientation: [0.764137972, 0.207208884, 0.610866301, 0]}
+      - {id: v66_cane5_2, shape: cylinder, radius: 0.004656161, length: 0.06, position: [0.092190167, 0.198133844, 0.578733598], orientation: [0.76353876, 0.207328447, 0.611574588, 0]}
+      - {id: v66_cane5_3, shape: cylinder, radius: 0.0045035, length: 0.06, position: [0.148416941, 0.180871647, 0.590343761], orientation: [0.781352207, 0.165610309, 0.601715842, 0]}
+      - {id: v66_cane5_4, shape: cylinder, radius: 0.004350839, length: 0.06, position: [0.203416313, 0.162095123, 0.604785116], orientation: [0.793837507, 0.231208624, 0.562462962, 0]}
+      - {id: v66_cane5_5, shape: cylinder, radius: 0.004198178, length: 0.06, position: [0.257405489, 0.141663244, 0.621051225], orientation: [0.800577186, 0.196095061, 0.566235725, 0]}
+      - {id: v66_cane5_6, shape: cylinder, radius: 0.004045517, length: 0.06, position: [0.31229224, 0.123083768, 0.636540602], orientation: [0.78564142, 0.194323644, 0.587372013, 0]}
+      - {id: v66_cane5_7, shape: cylinder, radius: 0.003892856, length: 0.06, position: [0.367699946, 0.106137962, 0.652000189], orientation: [0.800267052, 0.162147622, 0.577304767, 0]}
+      - {id: v66_cane5_8, shape: cylinder, radius: 0.003740195, length: 0.06, position: [0.424105536, 0.094295752, 0.668215221], orientation: [0.793613995, 0.085190992, 0.602427856, 0]}
+      - {id: v66_cane5_9, shape: cylinder, radius: 0.003587534, length: 0.06, position: [0.481496634, 0.084128998, 0.682222798], orientation: [0.776940443, 0.131074581, 0.615778371, 0]}
+      - {id: v66_cane5_10, shape: cylinder, radius: 0.003434873, length: 0.06, position: [0.539590535, 0.075105929, 0.693716454], orientation: [0.766762328, 0.063314727, 0.638801047, 0]}
+      - {id: v66_cane5_11, shape: cylinder, radius: 0.003282212, length: 0.06, position: [0.597947548, 0.070078549, 0.706498908], orientation: [0.790643054, 0.044574247, 0.610652681, 0]}
+      - {id: v66_cane5_12, shape: cylinder, radius: 0.003129551, length: 0.06, position: [0.655317915, 0.061705253, 0.721365364], orientation: [0.789086701, 0.132194109, 0.59988907, 0]}
+      - {id: v66_cane5_13, shape: cylinder, radius: 0.00297689, length: 0.06, position: [0.711949699, 0.049040226, 0.736600852], orientation: [0.794523114, 0.134383965, 0.592177314, 0]}
+      - {id: v66_cane6_0, shape: cylinder, radius: 0.005056684, length: 0.06, position: [-0.020611726, 0.248990543, 0.562098474], orientation: [0.727703509, 0.113156707, 0.676493283, 0]}
+      - {id: v66_cane6_1, shape: cylinder, radius: 0.004872804, length: 0.06, position: [0.037752585, 0.236411118, 0.56713454], orientation: [0.744568358, 0.170988403, 0.645275853, 0]}
+      - {id: v66_cane6_2, shape: cylinder, radius: 0.004688925, length: 0.06, position: [0.096160689, 0.224611631, 0.57316398], orientation: [0.738991625, 0.093838092, 0.667147503, 0]}
+      - {id: v66_cane6_3, shape: cylinder, radius: 0.004505046, length: 0.06, position: [0.155613046, 0.219032411, 0.578315656], orientation: [0.734678605, 0.032179292, 0.677651711, 0]}
+      - {id: v66_cane6_4, shape: cylinder, radius: 0.004321166, length: 0.06, position: [0.2153989, 0.21746741, 0.582959655], orientation: [0.733244387, 0.003330278, 0.679957041, 0]}
+      - {id: v66_cane6_5, shape: cylinder, radius: 0.004137287, length: 0.06, position: [0.275017945, 0.220683684, 0.587734552], orientation: [0.73616186, -0.076133365, 0.672509797, 0]}
+      - {id: v66_cane6_6, shape: cylinder, radius: 0.003953407, length: 0.06, position: [0.334126599, 0.229111116, 0.593372924], orientation: [0.742992993, -0.11360903, 0.659586538, 0]}
+      - {id: v66_cane6_7, shape: cylinder, radius: 0.003769528, length: 0.06, position: [0.392003715, 0.243210872, 0.599261744], orientation: [0.738991476, -0.203771259, 0.642159539, 0]}
+      - {id: v66_cane6_8, shape: cylinder, radius: 0.003585648, length: 0.06, position: [0.449530706, 0.259397373, 0.604201902], orientation: [0.732275611, -0.162766294, 0.661271172, 0]}
+      - {id: v66_cane6_9, shape: cylinder, radius: 0.003401769, length: 0.06, position: [0.506347517, 0.277460986, 0.609561105], orientation: [0.743701875, -0.244547491, 0.622176861, 0]}
+      - {id: v66_cane6_10, shape: cylinder, radius: 0.00321789, length: 0.06, position: [0.562244529, 0.29751727, 0.617732123], orientation: [0.763604056, -0.199581143, 0.614065317, 0]}
+      - {id: v66_cane6_11, shape: cylinder, radius: 0.00303401, length: 0.06, position: [0.617944784, 0.317535994, 0.627392243], orientation: [0.760204478, -0.238415383, 0.604356895, 0]}
+  - name: vine_67
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v67_trunk, shape: cylinder, radius: 0.03, length: 0.80007219, position: [-0.460562405, 0.004053094, 0.589334425], orientation: [0.707321951, 0.009486071, 0.706827894, 0]}
+      - {id: v67_cordonL1, shape: cylinder, radius: 0.018, length: 0.139037245, position: [-0.068263078, -0.070292702, 0.585623622], orientation: [0.686701848, 0.722450969, -0.08065463, 0]}
+      - {id: v67_cordonL2, shape: cylinder, radius: 0.018, length: 0.13904698, position: [-0.072397546, -0.208247797, 0.589600012], orientation: [0.746348468, 0.664667649, 0.034363943, 0]}
+      - {id: v67_cordonL3, shape: cylinder, radius: 0.018, length: 0.137961194, position: [-0.068267651, -0.346202891, 0.597851588], orientation: [0.708749551, 0.705436631, 0.005764897, 0]}
+      - {id: v67_cordonR1, shape: cylinder, radius: 0.018, length: 0.131287305, position: [-0.070518873, 0.063551784, 0.588081892], orientation: [0.699002809, -0.706841027, -0.108493478, 0]}
+      - {id: v67_cordonR2, shape: cylinder, radius: 0.018, length: 0.13047118, position: [-0.074179795, 0.193285661, 0.583699936], orientation: [0.691289175, -0.719198969, 0.069800575, 0]}
+      - {id: v67_cordonR3, shape: cylinder, radius: 0.018, length: 0.130461574, position: [-0.065538908, 0.323019539, 0.587282021], orientation: [0.74133523, -0.67069667, 0.024249839, 0]}
+      - {id: v67_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.080562405, 0, 0.589577921], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v67_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.239437595, 0, 0.619577921], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v67_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.489437595, 0, 0.619577921], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v67_cane0_0, shape: cylinder, radius: 0.005578616, length: 0.06, position: [-0.011103726, -0.294011265, 0.585897976], orientation: [0.709523029, -0.133177975, 0.691983164, 0]}
+      - {id: v67_cane0_1, shape: cylinder, radius: 0.005355471, length: 0.06, position: [0.046796214, -0.278875083, 0.587319076], orientation: [0.721291947, -0.218742029, 0.657183272, 0]}
+      - {id: v67_cane0_2, shape: cylinder, radius: 0.005132326, length: 0.06, position: [0.103403812, -0.259306957, 0.590683484], orientation: [0.731991387, -0.230000734, 0.641317606, 0]}
+      - {id: v67_cane0_3, shape: cylinder, radius: 0.004909182, length: 0.06, position: [0.160521043, -0.24152523, 0.594523351], orientation: [0.72676433, -0.176128019, 0.663922081, 0]}
+      - {id: v67_cane0_4, shape: cylinder, radius: 0.004686037, length: 0.06, position: [0.21728654, -0.222610085, 0.596566821], orientation: [0.711246403, -0.263268616, 0.651780784, 0]}
+      - {id: v67_cane0_5, shape: cylinder, radius: 0.004462892, length: 0.06, position: [0.272732125, -0.199749286, 0.595749454], orientation: [0.693185236, -0.279527692, 0.664348175, 0]}
+      - {id: v67_cane0_6, shape: cylinder, radius: 0.004239748, length: 0.06, position: [0.327917796, -0.17649622, 0.592224516], orientation: [0.678782196, -0.285491625, 0.676571698, 0]}
+      - {id: v67_cane0_7, shape: cylinder, radius: 0.004016603, length: 0.06, position: [0.381216349, -0.14946599, 0.589878893], orientation: [0.707220621, -0.362994491, 0.606691019, 0]}
+      - {id: v67_cane0_8, shape: cylinder, radius: 0.003793459, length: 0.06, position: [0.433515506, -0.120164565, 0.59117348], orientation: [0.722091028, -0.320790433, 0.612925808, 0]}
+      - {id: v67_cane0_9, shape: cylinder, radius: 0.003570314, length: 0.06, position: [0.487319125, -0.09409677, 0.595529961], orientation: [0.74242344, -0.273190944, 0.611697755, 0]}
+      - {id: v67_cane0_10, shape: cylinder, radius: 0.003347169, length: 0.06, position: [0.542923249, -0.072354832, 0.60067883], orientation: [0.731178443, -0.21819882, 0.646349255, 0]}
+      - {id: v67_cane1_0, shape: cylinder, radius: 0.004648091, length: 0.06, position: [-0.013475427, -0.020215883, 0.599818707], orientation: [0.785112098, -0.230128426, 0.575012957, 0]}
+      - {id: v67_cane1_1, shape: cylinder, radius: 0.004441509, length: 0.06, position: [0.041399434, -0.001869254, 0.615258121], orientation: [0.800576388, -0.156263076, 0.578497448, 0]}
+      - {id: v67_cane1_2, shape: cylinder, radius: 0.004234927, length: 0.06, position: [0.097469546, 0.011222061, 0.632015292], orientation: [0.798976611, -0.116509122, 0.589967796, 0]}
+      - {id: v67_cane1_3, shape: cylinder, radius: 0.004028346, length: 0.06, position: [0.153611804, 0.023203696, 0.649422352], orientation: [0.807312856, -0.132050224, 0.575159709, 0]}
+      - {id: v67_cane1_4, shape: cylinder, radius: 0.003821764, length: 0.06, position: [0.209032493, 0.038061769, 0.666822734], orientation: [0.798906951, -0.176527078, 0.574965977, 0]}
+      - {id: v67_cane1_5, shape: cylinder, radius: 0.003615182, length: 0.06, position: [0.265016221, 0.053467721, 0.681744095], orientation: [0.781304699, -0.148133191, 0.606316357, 0]}
+      - {id: v67_cane1_6, shape: cylinder, radius: 0.0034086, length: 0.06, position: [0.321005881, 0.068479526, 0.697030416], orientation: [0.802704795, -0.167508139, 0.572368793, 0]}
+      - {id: v67_cane1_7, shape: cylinder, radius: 0.003202018, length: 0.06, position: [0.37627316, 0.083388464, 0.714956991], orientation: [0.808975444, -0.140947076, 0.570694886, 0]}
+      - {id: v67_cane1_8, shape: cylinder, radius: 0.002995437, length: 0.06, position: [0.431717643, 0.093702555, 0.735096465], orientation: [0.825358483, -0.070125634, 0.560237244, 0]}
+      - {id: v67_cane1_9, shape: cylinder, radius: 0.002788855, length: 0.06, position: [0.48777097, 0.097684811, 0.755884637], orientation: [0.815630372, -0.010411761, 0.578479638, 0]}
+      - {id: v67_cane2_0, shape: cylinder, radius: 0.006047059, length: 0.06, position: [-0.013993749, 0.023641537, 0.577945614], orientation: [0.657465809, -0.337817517, 0.673511719, 0]}
+      - {id: v67_cane2_1, shape: cylinder, radius: 0.005778301, length: 0.06, position: [0.038658882, 0.050992152, 0.569091491], orientation: [0.648205202, -0.360595877, 0.670671775, 0]}
+      - {id: v67_cane2_2, shape: cylinder, radius: 0.005509543, length: 0.06, position: [0.090917696, 0.078238037, 0.557971571], orientation: [0.62809077, -0.350837765, 0.694560903, 0]}
+      - {id: v67_cane2_3, shape: cylinder, radius: 0.005240785, length: 0.06, position: [0.144458519, 0.100975542, 0.543860189], orientation: [0.608532907, -0.260627575, 0.749507151, 0]}
+      - {id: v67_cane2_4, shape: cylinder, radius: 0.004972026, length: 0.06, position: [0.198428517, 0.120737383, 0.526738163], orientation: [0.586788376, -0.291013881, 0.755639016, 0]}
+      - {id: v67_cane2_5, shape: cylinder, radius: 0.004703268, length: 0.06, position: [0.25146152, 0.140414354, 0.506787891], orientation: [0.568484705, -0.276499882, 0.774837374, 0]}
+      - {id: v67_cane2_6, shape: cylinder, radius: 0.00443451, length: 0.06, position: [0.304682059, 0.159069699, 0.486323062], orientation: [0.579434778, -0.265321422, 0.770623047, 0]}
+      - {id: v67_cane2_7, shape: cylinder, radius: 0.004165752, length: 0.06, position: [0.358318882, 0.178089197, 0.467336308], orientation: [0.589753704, -0.276819241, 0.758657813, 0]}
+      - {id: v67_cane2_8, shape: cylinder, radius: 0.003896994, length: 0.06, position: [0.413079188, 0.19576995, 0.450551712], orientation: [0.610284614, -0.21534878, 0.762350046, 0]}
+      - {id: v67_cane2_9, shape: cylinder, radius: 0.003628235, length: 0.06, position: [0.468631978, 0.212127659, 0.434875154], orientation: [0.605207995, -0.233315548, 0.761109149, 0]}
+      - {id: v67_cane3_0, shape: cylinder, radius: 0.005592755, length: 0.06, position: [-0.012461457, 0.034129262, 0.602375092], orientation: [0.79509151, -0.144391398, 0.589050605, 0]}
+      - {id: v67_cane3_1, shape: cylinder, radius: 0.00540633, length: 0.06, position: [0.044068905, 0.048390413, 0.616421609], orientation: [0.775846707, -0.158383708, 0.610718011, 0]}
+      - {id: v67_cane3_2, shape: cylinder, radius: 0.005219905, length: 0.06, position: [0.100591501, 0.06512864, 0.627340346], orientation: [0.761604122, -0.204947635, 0.61478096, 0]}
+      - {id: v67_cane3_3, shape: cylinder, radius: 0.00503348, length: 0.06, position: [0.156614366, 0.084593929, 0.636376449], orientation: [0.755354796, -0.222852253, 0.61625969, 0]}
+      - {id: v67_cane3_4, shape: cylinder, radius: 0.004847055, length: 0.06, position: [0.213459581, 0.101280229, 0.645139118], orientation: [0.758606363, -0.144702838, 0.635277478, 0]}
+      - {id: v67_cane3_5, shape: cylinder, radius: 0.00466063, length: 0.06, position: [0.270714374, 0.116878591, 0.653626665], orientation: [0.752313439, -0.19965109, 0.627824761, 0]}
+      - {id: v67_cane3_6, shape: cylinder, radius: 0.004474204, length: 0.06, position: [0.32685807, 0.13627946, 0.661942376], orientation: [0.75671637, -0.228814412, 0.612392277, 0]}
+      - {id: v67_cane3_7, shape: cylinder, radius: 0.004287779, length: 0.06, position: [0.383008548, 0.155370456, 0.670857478], orientation: [0.758923826, -0.191107012, 0.62250521, 0]}
+      - {id: v67_cane3_8, shape: cylinder, radius: 0.004101354, length: 0.06, position: [0.438987665, 0.175585769, 0.677380093], orientation: [0.729893746, -0.262896089, 0.630983967, 0]}
+      - {id: v67_cane3_9, shape: cylinder, radius: 0.003914929, length: 0.06, position: [0.494498424, 0.197903539, 0.681813673], orientation: [0.7356277, -0.244793164, 0.631607626, 0]}
+      - {id: v67_cane3_10, shape: cylinder, radius: 0.003728504, length: 0.06, position: [0.550924082, 0.217773131, 0.685967507], orientation: [0.726692818, -0.207905229, 0.654746489, 0]}
+      - {id: v67_cane3_11, shape: cylinder, radius: 0.003542078, length: 0.06, position: [0.607833065, 0.236288796, 0.690169991], orientation: [0.736178618, -0.213957822, 0.642077171, 0]}
+      - {id: v67_cane3_12, shape: cylinder, radius: 0.003355653, length: 0.06, position: [0.665644208, 0.251386877, 0.693579937], orientation: [0.717546846, -0.131174032, 0.684046706, 0]}
+      - {id: v67_cane4_0, shape: cylinder, radius: 0.006588535, length: 0.06, position: [-0.010574462, 0.068467114, 0.607593587], orientation: [0.697979306, -0.008646974, 0.716065722, 0]}
+      - {id: v67_cane4_1, shape: cylinder, radius: 0.00638581, length: 0.06, position: [0.049215163, 0.065847769, 0.605100538], orientation: [0.686494046, 0.072383951, 0.723523661, 0]}
+      - {id: v67_cane4_2, shape: cylinder, radius: 0.006183086, length: 0.06, position: [0.108790041, 0.059228443, 0.602808893], orientation: [0.70037978, 0.086568675, 0.708501255, 0]}
+      - {id: v67_cane4_3, shape: cylinder, radius: 0.005980362, length: 0.06, position: [0.16855397, 0.056057653, 0.602822071], orientation: [0.713924222, -0.010903741, 0.700138068, 0]}
+      - {id: v67_cane4_4, shape: cylinder, radius: 0.005777638, length: 0.06, position: [0.228410901, 0.053895118, 0.60444992], orientation: [0.719335125, 0.060926669, 0.691986213, 0]}
+      - {id: v67_cane4_5, shape: cylinder, radius: 0.005574914, length: 0.06, position: [0.288202473, 0.052486325, 0.607223253], orientation: [0.727172054, -0.027980734, 0.685884745, 0]}
+      - {id: v67_cane4_6, shape: cylinder, radius: 0.00537219, length: 0.06, position: [0.347802059, 0.057383076, 0.61138486], orientation: [0.735242085, -0.083327251, 0.672663099, 0]}
+      - {id: v67_cane4_7, shape: cylinder, radius: 0.005169466, length: 0.06, position: [0.406583627, 0.068320634, 0.613995349], orientation: [0.70917362, -0.1706591, 0.68406743, 0]}
+      - {id: v67_cane4_8, shape: cylinder, radius: 0.004966741, length: 0.06, position: [0.46448497, 0.084002836, 0.614169951], orientation: [0.707094624, -0.198478526, 0.678692469, 0]}
+      - {id: v67_cane4_9, shape: cylinder, radius: 0.004764017, length: 0.06, position: [0.522817513, 0.097545116, 0.615283353], orientation: [0.720120748, -0.118537867, 0.683648215, 0]}
+      - {id: v67_cane4_10, shape: cylinder, radius: 0.004561293, length: 0.06, position: [0.582125614, 0.10586392, 0.618282647], orientation: [0.728981716, -0.073095323, 0.680619373, 0]}
+      - {id: v67_cane4_11, shape: cylinder, radius: 0.004358569, length: 0.06, position: [0.641250956, 0.113734733, 0.624216413], orientation: [0.753313851, -0.103403196, 0.649481347, 0]}
+      - {id: v67_cane4_12, shape: cylinder, radius: 0.004155845, length: 0.06, position: [0.699546367, 0.124863488, 0.632829431], orientation: [0.75899179, -0.141746181, 0.635483661, 0]}
+      - {id: v67_cane4_13, shape: cylinder, radius: 0.003953121, length: 0.06, position: [0.757754418, 0.136092071, 0.641929168], orientation: [0.758678955, -0.10486501, 0.64296934, 0]}
+      - {id: v67_cane5_0, shape: cylinder, radius: 0.00634473, length: 0.06, position: [-0.011960676, 0.151564885, 0.592480437], orientation: [0.744765235, -0.18880186, 0.640061406, 0]}
+      - {id: v67_cane5_1, shape: cylinder, radius: 0.005921748, length: 0.06, position: [0.044585698, 0.170603465, 0.598349143], orientation: [0.736977964, -0.239758335, 0.631964731, 0]}
+      - {id: v67_cane5_2, shape: cylinder, radius: 0.005498766, length: 0.06, position: [0.100600687, 0.19177322, 0.601548903], orientation: [0.714277826, -0.246588416, 0.654981939, 0]}
+      - {id: v67_cane5_3, shape: cylinder, radius: 0.005075784, length: 0.06, position: [0.156686804, 0.212990724, 0.600855223], orientation: [0.69155322, -0.25665766, 0.675189595, 0]}
+      - {id: v67_cane5_4, shape: cylinder, radius: 0.004652802, length: 0.06, position: [0.211777537, 0.236256299, 0.596760297], orientation: [0.673428074, -0.312234008, 0.67007802, 0]}
+      - {id: v67_cane5_5, shape: cylinder, radius: 0.00422982, length: 0.06, position: [0.26639535, 0.259633783, 0.588912712], orientation: [0.644749211, -0.278181943, 0.711978414, 0]}
+      - {id: v67_cane5_6, shape: cylinder, radius: 0.003806838, length: 0.06, position: [0.322822273, 0.277220672, 0.579481723], orientation: [0.653540593, -0.174062991, 0.736604893, 0]}
+  - name: vine_68
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v68_trunk, shape: cylinder, radius: 0.03, length: 0.800441922, position: [-0.424243581, 0.070784536, 0.597071463], orientation: [0.695590678, -0.005574128, 0.718416688, 0]}
+      - {id: v68_cordonL1, shape: cylinder, radius: 0.018, length: 0.143359547, position: [-0.035202442, 0.003200635, 0.579539722], orientation: [0.68403281, 0.720839946, -0.111753689, 0]}
+      - {id: v68_cordonL2, shape: cylinder, radius: 0.018, length: 0.142173725, position: [-0.0470432, -0.138174292, 0.582411077], orientation: [0.743345775, 0.668855311, -0.008344639, 0]}
+      - {id: v68_cordonL3, shape: cylinder, radius: 0.018, length: 0.142119323, position: [-0.040828433, -0.27954922, 0.591431817], orientation: [0.714765656, 0.695865963, 0.069861426, 0]}
+      - {id: v68_cordonR1, shape: cylinder, radius: 0.018, length: 0.12436264, position: [-0.032432316, 0.135341144, 0.579347234], orientation: [0.679300973, -0.727430055, -0.096931439, 0]}
+      - {id: v68_cordonR2, shape: cylinder, radius: 0.018, length: 0.123153994, position: [-0.037089453, 0.258247235, 0.576219637], orientation: [0.71661196, -0.696323187, 0.04001647, 0]}
+      - {id: v68_cordonR3, shape: cylinder, radius: 0.018, length: 0.124284628, position: [-0.02438741, 0.381153326, 0.578931864], orientation: [0.713030939, -0.693453939, 0.103481949, 0]}
+      - {id: v68_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.044243581, 0, 0.584141437], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v68_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.275756419, 0, 0.614141437], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v68_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.525756419, 0, 0.614141437], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v68_cane0_0, shape: cylinder, radius: 0.004565512, length: 0.06, position: [0.024446894, -0.317284902, 0.603423074], orientation: [0.773486021, -0.139783089, 0.618207136, 0]}
+      - {id: v68_cane0_1, shape: cylinder, radius: 0.0043626, length: 0.06, position: [0.080553872, -0.301198394, 0.616815839], orientation: [0.790526485, -0.202381832, 0.578022033, 0]}
+      - {id: v68_cane0_2, shape: cylinder, radius: 0.004159688, length: 0.06, position: [0.134288476, -0.278765567, 0.630843073], orientation: [0.780291688, -0.274118328, 0.562142351, 0]}
+      - {id: v68_cane0_3, shape: cylinder, radius: 0.003956777, length: 0.06, position: [0.186563067, -0.253623569, 0.6460209], orientation: [0.802563806, -0.255607151, 0.539032765, 0]}
+      - {id: v68_cane0_4, shape: cylinder, radius: 0.003753865, length: 0.06, position: [0.23922523, -0.229403364, 0.661369472], orientation: [0.782113081, -0.253836737, 0.569092294, 0]}
+      - {id: v68_cane0_5, shape: cylinder, radius: 0.003550953, length: 0.06, position: [0.292421806, -0.20586371, 0.676010266], orientation: [0.795180704, -0.243716358, 0.555238674, 0]}
+      - {id: v68_cane0_6, shape: cylinder, radius: 0.003348042, length: 0.06, position: [0.344622039, -0.181311036, 0.692433169], orientation: [0.800876207, -0.268971261, 0.535025011, 0]}
+      - {id: v68_cane0_7, shape: cylinder, radius: 0.00314513, length: 0.06, position: [0.396905749, -0.156817291, 0.708660771], orientation: [0.793131345, -0.243107769, 0.558427508, 0]}
+      - {id: v68_cane0_8, shape: cylinder, radius: 0.002942219, length: 0.06, position: [0.451388728, -0.137632526, 0.724348396], orientation: [0.795237759, -0.159612258, 0.584910962, 0]}
+      - {id: v68_cane0_9, shape: cylinder, radius: 0.002739307, length: 0.06, position: [0.507289396, -0.123786645, 0.741103358], orientation: [0.804267534, -0.12910504, 0.580073808, 0]}
+      - {id: v68_cane1_0, shape: cylinder, radius: 0.004738914, length: 0.06, position: [0.025666503, 0.105467121, 0.596962995], orientation: [0.729705181, 0.028813792, 0.683154532, 0]}
+      - {id: v68_cane1_1, shape: cylinder, radius: 0.004501969, length: 0.06, position: [0.085543482, 0.105611637, 0.599001907], orientation: [0.708175267, -0.033090929, 0.70526079, 0]}
+      - {id: v68_cane1_2, shape: cylinder, radius: 0.004265023, length: 0.06, position: [0.145189662, 0.111346907, 0.598461848], orientation: [0.699633344, -0.103130672, 0.707019978, 0]}
+      - {id: v68_cane1_3, shape: cylinder, radius: 0.004028077, length: 0.06, position: [0.20356286, 0.124087892, 0.595401748], orientation: [0.677872778, -0.206817719, 0.70548914, 0]}
+      - {id: v68_cane1_4, shape: cylinder, radius: 0.003791132, length: 0.06, position: [0.260485441, 0.142171858, 0.589875531], orientation: [0.669615479, -0.240740144, 0.702608919, 0]}
+      - {id: v68_cane1_5, shape: cylinder, radius: 0.003554186, length: 0.06, position: [0.317779638, 0.158950334, 0.584611622], orientation: [0.681089786, -0.173894748, 0.711250533, 0]}
+      - {id: v68_cane1_6, shape: cylinder, radius: 0.00331724, length: 0.06, position: [0.376161032, 0.171282234, 0.578801422], orientation: [0.662782031, -0.131406298, 0.737192216, 0]}
+      - {id: v68_cane1_7, shape: cylinder, radius: 0.003080294, length: 0.06, position: [0.434563354, 0.181452917, 0.569724587], orientation: [0.639874517, -0.128802825, 0.757608365, 0]}
+      - {id: v68_cane1_8, shape: cylinder, radius: 0.002843349, length: 0.06, position: [0.492176339, 0.195138549, 0.561154135], orientation: [0.669118632, -0.217713584, 0.710549823, 0]}
+      - {id: v68_cane2_0, shape: cylinder, radius: 0.005456869, length: 0.06, position: [0.023782949, 0.145963615, 0.573432805], orientation: [0.782825698, 0.176459639, 0.596695838, 0]}
+      - {id: v68_cane2_1, shape: cylinder, radius: 0.005145048, length: 0.06, position: [0.078656758, 0.125801637, 0.586385431], orientation: [0.776570036, 0.254833195, 0.576193562, 0]}
+      - {id: v68_cane2_2, shape: cylinder, radius: 0.004833227, length: 0.06, position: [0.131487071, 0.099614992, 0.597043799], orientation: [0.758009536, 0.3147035, 0.571299615, 0]}
+      - {id: v68_cane2_3, shape: cylinder, radius: 0.004521406, length: 0.06, position: [0.18201935, 0.068949262, 0.606988364], orientation: [0.768872083, 0.354476714, 0.532148456, 0]}
+      - {id: v68_cane2_4, shape: cylinder, radius: 0.004209584, length: 0.06, position: [0.230982067, 0.035543847, 0.616090292], orientation: [0.748688538, 0.379610017, 0.543471902, 0]}
+      - {id: v68_cane2_5, shape: cylinder, radius: 0.003897763, length: 0.06, position: [0.280926303, 0.003209612, 0.623550031], orientation: [0.75086247, 0.339202256, 0.566698668, 0]}
+      - {id: v68_cane2_6, shape: cylinder, radius: 0.003585942, length: 0.06, position: [0.332464543, -0.026400563, 0.631656104], orientation: [0.755848382, 0.315947864, 0.573472032, 0]}
+      - {id: v68_cane2_7, shape: cylinder, radius: 0.003274121, length: 0.06, position: [0.383201343, -0.057135556, 0.64032634], orientation: [0.757097854, 0.361170224, 0.544388565, 0]}
+      - {id: v68_cane3_0, shape: cylinder, radius: 0.004864376, length: 0.06, position: [0.023980833, 0.223637671, 0.580253488], orientation: [0.752465529, -0.207311371, 0.62515408, 0]}
+      - {id: v68_cane3_1, shape: cylinder, radius: 0.004648181, length: 0.06, position: [0.079731194, 0.244138149, 0.588492457], orientation: [0.755719377, -0.245699634, 0.60705841, 0]}
+      - {id: v68_cane3_2, shape: cylinder, radius: 0.004431987, length: 0.06, position: [0.135815703, 0.263434156, 0.596990145], orientation: [0.755325331, -0.17994914, 0.630160259, 0]}
+      - {id: v68_cane3_3, shape: cylinder, radius: 0.004215792, length: 0.06, position: [0.192435499, 0.281207991, 0.605698746], orientation: [0.758041556, -0.211479758, 0.616967836, 0]}
+      - {id: v68_cane3_4, shape: cylinder, radius: 0.003999598, length: 0.06, position: [0.248079475, 0.300678442, 0.616667438], orientation: [0.77986186, -0.210546347, 0.58947919, 0]}
+      - {id: v68_cane3_5, shape: cylinder, radius: 0.003783403, length: 0.06, position: [0.303882415, 0.319266333, 0.628383587], orientation: [0.766214483, -0.190026572, 0.613844661, 0]}
+      - {id: v68_cane3_6, shape: cylinder, radius: 0.003567209, length: 0.06, position: [0.360989638, 0.334921078, 0.637812448], orientation: [0.755025196, -0.152725109, 0.637661348, 0]}
+      - {id: v68_cane3_7, shape: cylinder, radius: 0.003351015, length: 0.06, position: [0.418465307, 0.350700074, 0.644061743], orientation: [0.730815894, -0.202064536, 0.651980101, 0]}
+      - {id: v68_cane3_8, shape: cylinder, radius: 0.00313482, length: 0.06, position: [0.474768131, 0.371018863, 0.646899547], orientation: [0.716383189, -0.266581504, 0.644770833, 0]}
+      - {id: v68_cane3_9, shape: cylinder, radius: 0.002918626, length: 0.06, position: [0.531304907, 0.390745921, 0.646749312], orientation: [0.695910337, -0.198028084, 0.690285217, 0]}
+      - {id: v68_cane4_0, shape: cylinder, radius: 0.005417621, length: 0.06, position: [0.024994234, 0.429310782, 0.565535355], orientation: [0.671233942, -0.149699496, 0.725971801, 0]}
+      - {id: v68_cane4_1, shape: cylinder, radius: 0.005200917, length: 0.06, position: [0.083892472, 0.439078521, 0.560062439], orientation: [0.67692667, -0.092051743, 0.730271703, 0]}
+      - {id: v68_cane4_2, shape: cylinder, radius: 0.004984212, length: 0.06, position: [0.142878974, 0.448921834, 0.555908414], orientation: [0.687412934, -0.148008461, 0.711025284, 0]}
+      - {id: v68_cane4_3, shape: cylinder, radius: 0.004767507, length: 0.06, position: [0.201733399, 0.460324671, 0.554332503], orientation: [0.707953583, -0.124731848, 0.695157313, 0]}
+      - {id: v68_cane4_4, shape: cylinder, radius: 0.004550802, length: 0.06, position: [0.259948889, 0.474201066, 0.552543369], orientation: [0.684823201, -0.208767594, 0.698164218, 0]}
+      - {id: v68_cane4_5, shape: cylinder, radius: 0.004334097, length: 0.06, position: [0.317665858, 0.489361853, 0.546948984], orientation: [0.661647514, -0.165814696, 0.73125102, 0]}
+      - {id: v68_cane4_6, shape: cylinder, radius: 0.004117392, length: 0.06, position: [0.375469796, 0.504244503, 0.54143786], orientation: [0.685835625, -0.201700347, 0.69924707, 0]}
+      - {id: v68_cane4_7, shape: cylinder, radius: 0.003900687, length: 0.06, position: [0.432157445, 0.52353694, 0.539632368], orientation: [0.706779996, -0.259214099, 0.658232549, 0]}
+      - {id: v68_cane4_8, shape: cylinder, radius: 0.003683983, length: 0.06, position: [0.486804384, 0.548049958, 0.541191825], orientation: [0.725570799, -0.310573351, 0.614077527, 0]}
+      - {id: v68_cane4_9, shape: cylinder, radius: 0.003467278, length: 0.06, position: [0.540693059, 0.574223515, 0.544358039], orientation: [0.725477259, -0.290681749, 0.623848433, 0]}
+      - {id: v68_cane4_10, shape: cylinder, radius: 0.003250573, length: 0.06, position: [0.594215793, 0.601172834, 0.545327494], orientation: [0.699885944, -0.340444493, 0.627899047, 0]}
+  - name: vine_69
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v69_trunk, shape: cylinder, radius: 0.03, length: 0.800060389, position: [-0.414870542, 0.005024837, 0.556454055], orientation: [0.707010996, 0.008686863, 0.707149199, 0]}
+      - {id: v69_cordonL1, shape: cylinder, radius: 0.018, length: 0.141461465, position: [-0.021280986, -0.070206794, 0.560485321], orientation: [0.727504876, 0.683269118, -0.062289393, 0]}
+      - {id: v69_cordonL2, shape: cylinder, radius: 0.018, length: 0.141379177, position: [-0.026593614, -0.210842581, 0.557469079], orientation: [0.670361998, 0.74194381, 0.011583377, 0]}
+      - {id: v69_cordonL3, shape: cylinder, radius: 0.018, length: 0.141262694, position: [-0.021027295, -0.351478368, 0.555233923], orientation: [0.731323347, 0.680657965, 0.043253869, 0]}
+      - {id: v69_cordonR1, shape: cylinder, radius: 0.018, length: 0.128349034, position: [-0.027014062, 0.063125629, 0.556615288], orientation: [0.708590535, -0.692871573, -0.133523173, 0]}
+      - {id: v69_cordonR2, shape: cylinder, radius: 0.018, length: 0.126255746, position: [-0.036327485, 0.189154686, 0.559392489], orientation: [0.721014046, -0.692222667, 0.031088979, 0]}
+      - {id: v69_cordonR3, shape: cylinder, radius: 0.018, length: 0.126620685, position: [-0.027435772, 0.315183744, 0.562690958], orientation: [0.711509658, -0.699447678, 0.067282623, 0]}
+      - {id: v69_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.034870542, 0, 0.556345685], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v69_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.285129458, 0, 0.586345685], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v69_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.535129458, 0, 0.586345685], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v69_cane0_0, shape: cylinder, radius: 0.004233076, length: 0.06, position: [0.033645898, -0.37264567, 0.584022174], orientation: [0.794749459, -0.103675015, 0.598017381, 0]}
+      - {id: v69_cane0_1, shape: cylinder, radius: 0.004112131, length: 0.06, position: [0.090863022, -0.360956454, 0.597466779], orientation: [0.769707762, -0.146061398, 0.621462814, 0]}
+      - {id: v69_cane0_2, shape: cylinder, radius: 0.003991186, length: 0.06, position: [0.147978792, -0.34616921, 0.608297051], orientation: [0.766847118, -0.174779931, 0.61757386, 0]}
+      - {id: v69_cane0_3, shape: cylinder, radius: 0.003870241, length: 0.06, position: [0.205124898, -0.333563533, 0.620908289], orientation: [0.788753948, -0.096437079, 0.607097273, 0]}
+      - {id: v69_cane0_4, shape: cylinder, radius: 0.003749296, length: 0.06, position: [0.262608346, -0.325131555, 0.63587406], orientation: [0.792020665, -0.081396658, 0.605043676, 0]}
+      - {id: v69_cane0_5, shape: cylinder, radius: 0.003628351, length: 0.06, position: [0.320754284, -0.319989654, 0.649376909], orientation: [0.773143423, -0.027460002, 0.633636485, 0]}
+      - {id: v69_cane0_6, shape: cylinder, radius: 0.003507406, length: 0.06, position: [0.379126344, -0.314541318, 0.66178545], orientation: [0.780421848, -0.089150608, 0.618865016, 0]}
+      - {id: v69_cane0_7, shape: cylinder, radius: 0.003386461, length: 0.06, position: [0.436915585, -0.307784563, 0.67628356], orientation: [0.795347031, -0.054111607, 0.603734241, 0]}
+      - {id: v69_cane0_8, shape: cylinder, radius: 0.003265516, length: 0.06, position: [0.494549264, -0.299152851, 0.689951278], orientation: [0.771503984, -0.130685468, 0.62265794, 0]}
+      - {id: v69_cane0_9, shape: cylinder, radius: 0.003144571, length: 0.06, position: [0.551761557, -0.284085197, 0.699230808], orientation: [0.747957515, -0.200951531, 0.632596268, 0]}
+      - {id: v69_cane0_10, shape: cylinder, radius: 0.003023626, length: 0.06, position: [0.609039383, -0.268098457, 0.706907328], orientation: [0.753990418, -0.154037047, 0.638569525, 0]}
+      - {id: v69_cane0_11, shape: cylinder, radius: 0.002902681, length: 0.06, position: [0.667173678, -0.257479901, 0.716617596], orientation: [0.770283231, -0.07897545, 0.632792717, 0]}
+      - {id: v69_cane0_12, shape: cylinder, radius: 0.002781736, length: 0.06, position: [0.726213499, -0.254119011, 0.725715111], orientation: [0.74718739, 0.006449011, 0.664582135, 0]}
+      - {id: v69_cane0_13, shape: cylinder, radius: 0.002660791, length: 0.06, position: [0.785672612, -0.25760127, 0.732340948], orientation: [0.743062322, 0.071621224, 0.665378678, 0]}
+      - {id: v69_cane0_14, shape: cylinder, radius: 0.002539846, length: 0.06, position: [0.844966394, -0.26226557, 0.739938794], orientation: [0.757950622, 0.032349476, 0.651509298, 0]}
+      - {id: v69_cane1_0, shape: cylinder, radius: 0.006490307, length: 0.06, position: [0.034082492, -0.145341333, 0.547274353], orientation: [0.770071444, 0.119681646, 0.626630892, 0]}
+      - {id: v69_cane1_1, shape: cylinder, radius: 0.006273964, length: 0.06, position: [0.091683623, -0.157492999, 0.558807889], orientation: [0.774090155, 0.142572983, 0.61681227, 0]}
+      - {id: v69_cane1_2, shape: cylinder, radius: 0.00605762, length: 0.06, position: [0.148134491, -0.173124228, 0.571531146], orientation: [0.782840162, 0.191809458, 0.591920951, 0]}
+      - {id: v69_cane1_3, shape: cylinder, radius: 0.005841276, length: 0.06, position: [0.203840364, -0.189650785, 0.586358064], orientation: [0.796414825, 0.157313071, 0.583931523, 0]}
+      - {id: v69_cane1_4, shape: cylinder, radius: 0.005624933, length: 0.06, position: [0.258475024, -0.209014224, 0.601129585], orientation: [0.782250247, 0.252396883, 0.569543998, 0]}
+      - {id: v69_cane1_5, shape: cylinder, radius: 0.005408589, length: 0.06, position: [0.311068273, -0.235418824, 0.612229403], orientation: [0.757021478, 0.320518192, 0.569373841, 0]}
+      - {id: v69_cane1_6, shape: cylinder, radius: 0.005192246, length: 0.06, position: [0.362754795, -0.264187783, 0.622194334], orientation: [0.770065365, 0.307562829, 0.558931516, 0]}
+      - {id: v69_cane1_7, shape: cylinder, radius: 0.004975902, length: 0.06, position: [0.412823881, -0.295162099, 0.633359538], orientation: [0.770120815, 0.36279389, 0.524685166, 0]}
+      - {id: v69_cane1_8, shape: cylinder, radius: 0.004759559, length: 0.06, position: [0.461835005, -0.327574957, 0.645402756], orientation: [0.779508966, 0.334594189, 0.529539896, 0]}
+      - {id: v69_cane1_9, shape: cylinder, radius: 0.004543215, length: 0.06, position: [0.511969845, -0.357718198, 0.658671627], orientation: [0.783271104, 0.308409405, 0.539787011, 0]}
+      - {id: v69_cane1_10, shape: cylinder, radius: 0.004326871, length: 0.06, position: [0.561462786, -0.388603678, 0.672504433], orientation: [0.785514573, 0.347784539, 0.511871829, 0]}
+      - {id: v69_cane1_11, shape: cylinder, radius: 0.004110528, length: 0.06, position: [0.609344502, -0.420939465, 0.688548229], orientation: [0.806451146, 0.329517759, 0.490973112, 0]}
+      - {id: v69_cane1_12, shape: cylinder, radius: 0.003894184, length: 0.06, position: [0.656514414, -0.452955762, 0.707240503], orientation: [0.813126341, 0.32942601, 0.479900049, 0]}
+      - {id: v69_cane2_0, shape: cylinder, radius: 0.005527465, length: 0.06, position: [0.034027392, 0.106710837, 0.574574242], orientation: [0.747999361, -0.16092728, 0.64389391, 0]}
+      - {id: v69_cane2_1, shape: cylinder, radius: 0.005306366, length: 0.06, position: [0.091926953, 0.121202424, 0.58060709], orientation: [0.735557216, -0.16470906, 0.657135076, 0]}
+      - {id: v69_cane2_2, shape: cylinder, radius: 0.005085268, length: 0.06, position: [0.149907019, 0.135633854, 0.58606178], orientation: [0.74153023, -0.160979141, 0.651320685, 0]}
+      - {id: v69_cane2_3, shape: cylinder, radius: 0.004864169, length: 0.06, position: [0.207680756, 0.150882735, 0.591385587], orientation: [0.734072909, -0.183601821, 0.653779271, 0]}
+      - {id: v69_cane2_4, shape: cylinder, radius: 0.004643071, length: 0.06, position: [0.265643646, 0.164952817, 0.597384783], orientation: [0.749081817, -0.133128643, 0.64896317, 0]}
+      - {id: v69_cane2_5, shape: cylinder, radius: 0.004421972, length: 0.06, position: [0.323139919, 0.179412118, 0.606116365], orientation: [0.764462421, -0.184788813, 0.617616629, 0]}
+      - {id: v69_cane2_6, shape: cylinder, radius: 0.004200873, length: 0.06, position: [0.379098483, 0.198579713, 0.615900294], orientation: [0.760698819, -0.234252768, 0.605361832, 0]}
+      - {id: v69_cane2_7, shape: cylinder, radius: 0.003979775, length: 0.06, position: [0.434090235, 0.21982964, 0.626932971], orientation: [0.777955816, -0.226194914, 0.586191614, 0]}
+      - {id: v69_cane2_8, shape: cylinder, radius: 0.003758676, length: 0.06, position: [0.487972849, 0.242674485, 0.640005178], orientation: [0.782722722, -0.261622371, 0.56471132, 0]}
+      - {id: v69_cane2_9, shape: cylinder, radius: 0.003537578, length: 0.06, position: [0.540903555, 0.268541814, 0.651016466], orientation: [0.755557148, -0.2995728, 0.582571484, 0]}
+      - {id: v69_cane2_10, shape: cylinder, radius: 0.003316479, length: 0.06, position: [0.595222922, 0.292777211, 0.658014688], orientation: [0.738762769, -0.240373383, 0.629642921, 0]}
+      - {id: v69_cane3_0, shape: cylinder, radius: 0.006002519, length: 0.06, position: [0.033360396, 0.119303975, 0.545171755], orientation: [0.771019728, -0.181995027, 0.610251087, 0]}
+      - {id: v69_cane3_1, shape: cylinder, radius: 0.005831018, length: 0.06, position: [0.088953129, 0.137701221, 0.558035377], orientation: [0.787351426, -0.211213201, 0.579194886, 0]}
+      - {id: v69_cane3_2, shape: cylinder, radius: 0.005659518, length: 0.06, position: [0.144872319, 0.15442152, 0.571476974], orientation: [0.777241505, -0.144578777, 0.61236641, 0]}
+      - {id: v69_cane3_3, shape: cylinder, radius: 0.005488017, length: 0.06, position: [0.202264558, 0.167162642, 0.583429952], orientation: [0.771434995, -0.129601872, 0.622969826, 0]}
+      - {id: v69_cane3_4, shape: cylinder, radius: 0.005316517, length: 0.06, position: [0.26035871, 0.176106894, 0.595071062], orientation: [0.773890521, -0.063434612, 0.630134518, 0]}
+      - {id: v69_cane3_5, shape: cylinder, radius: 0.005145016, length: 0.06, position: [0.318133532, 0.184998801, 0.608182188], orientation: [0.78715452, -0.125905392, 0.603767831, 0]}
+      - {id: v69_cane3_6, shape: cylinder, radius: 0.004973515, length: 0.06, position: [0.375885846, 0.195259444, 0.620516156], orientation: [0.765476251, -0.093933314, 0.636571002, 0]}
+      - {id: v69_cane3_7, shape: cylinder, radius: 0.004802015, length: 0.06, position: [0.434116562, 0.203059505, 0.632543737], orientation: [0.7839042, -0.074112748, 0.616442622, 0]}
+      - {id: v69_cane3_8, shape: cylinder, radius: 0.004630514, length: 0.06, position: [0.491787398, 0.21180096, 0.646486063], orientation: [0.78604472, -0.111435933, 0.608042541, 0]}
+      - {id: v69_cane3_9, shape: cylinder, radius: 0.004459014, length: 0.06, position: [0.547961857, 0.225572571, 0.662005709], orientation: [0.800496384, -0.1773065, 0.572510213, 0]}
+      - {id: v69_cane3_10, shape: cylinder, radius: 0.004287513, length: 0.06, position: [0.603257638, 0.24116327, 0.679240091], orientation: [0.804018186, -0.146653133, 0.576235729, 0]}
+      - {id: v69_cane3_11, shape: cylinder, radius: 0.004116013, length: 0.06, position: [0.659375307, 0.255551546, 0.694699265], orientation: [0.781797709, -0.155913494, 0.603724543, 0]}
+      - {id: v69_cane3_12, shape: cylinder, radius: 0.003944512, length: 0.06, position: [0.714664599, 0.274077222, 0.708221184], orientation: [0.783682111, -0.238449304, 0.573571511, 0]}
+      - {id: v69_cane3_13, shape: cylinder, radius: 0.003773012, length: 0.06, position: [0.768532179, 0.296803559, 0.721699019], orientation: [0.781327682, -0.245612465, 0.573760901, 0]}
+      - {id: v69_cane3_14, shape: cylinder, radius: 0.003601511, length: 0.06, position: [0.821721002, 0.320694402, 0.735783744], orientation: [0.790109144, -0.26107393, 0.554588084, 0]}
+      - {id: v69_cane4_0, shape: cylinder, radius: 0.006538181, length: 0.06, position: [0.031534023, 0.116386692, 0.571888925], orientation: [0.706286446, 0.336043558, 0.623084411, 0]}
+      - {id: v69_cane4_1, shape: cylinder, radius: 0.006276653, length: 0.06, position: [0.084380953, 0.087976447, 0.571967409], orientation: [0.70884943, 0.333161126, 0.621720314, 0]}
+      - {id: v69_cane4_2, shape: cylinder, radius: 0.006015126, length: 0.06, position: [0.136506187, 0.058372756, 0.570638624], orientation: [0.689482467, 0.373082421, 0.620824802, 0]}
+      - {id: v69_cane4_3, shape: cylinder, radius: 0.005753599, length: 0.06, position: [0.187161276, 0.02663926, 0.565888328], orientation: [0.667414652, 0.407030026, 0.623605837, 0]}
+      - {id: v69_cane4_4, shape: cylinder, radius: 0.005492072, length: 0.06, position: [0.237911151, -0.004089929, 0.557390338], orientation: [0.642592035, 0.374258215, 0.668585271, 0]}
+      - {id: v69_cane4_5, shape: cylinder, radius: 0.005230545, length: 0.06, position: [0.289795527, -0.03293455, 0.548902418], orientation: [0.66754036, 0.359900848, 0.651813813, 0]}
+      - {id: v69_cane4_6, shape: cylinder, radius: 0.004969017, length: 0.06, position: [0.341370491, -0.062832754, 0.542227876], orientation: [0.665693257, 0.387648599, 0.637637085, 0]}
+      - {id: v69_cane4_7, shape: cylinder, radius: 0.00470749, length: 0.06, position: [0.390634113, -0.096342016, 0.535842716], orientation: [0.671143166, 0.447643147, 0.590916631, 0]}
+      - {id: v69_cane4_8, shape: cylinder, radius: 0.004445963, length: 0.06, position: [0.436284986, -0.134335879, 0.52800864], orientation: [0.647301258, 0.514132169, 0.56273368, 0]}
+      - {id: v69_cane4_9, shape: cylinder, radius: 0.004184436, length: 0.06, position: [0.478472163, -0.17546768, 0.516926672], orientation: [0.629524908, 0.560314002, 0.538281162, 0]}
+      - {id: v69_cane4_10, shape: cylinder, radius: 0.003922908, length: 0.06, position: [0.517696393, -0.219291786, 0.50526541], orientation: [0.639799994, 0.590294085, 0.492147193, 0]}
+      - {id: v69_cane5_0, shape: cylinder, radius: 0.004076415, length: 0.06, position: [0.033372168, 0.307879773, 0.557231632], orientation: [0.695713118, 0.241268759, 0.676588976, 0]}
+      - {id: v69_cane5_1, shape: cylinder, radius: 0.003843477, length: 0.06, position: [0.088850776, 0.285241859, 0.555739441], orientation: [0.700794835, 0.298867399, 0.647738278, 0]}
+      - {id: v69_cane5_2, shape: cylinder, radius: 0.003610539, length: 0.06, position: [0.144649018, 0.263512977, 0.554709626], orientation: [0.701229651, 0.217765032, 0.678863291, 0]}
+      - {id: v69_cane5_3, shape: cylinder, radius: 0.003377601, length: 0.06, position: [0.202090238, 0.2466401, 0.551652546], orientation: [0.67625856, 0.190032835, 0.711731608, 0]}
+      - {id: v69_cane5_4, shape: cylinder, radius: 0.003144663, length: 0.06, position: [0.259412364, 0.230260811, 0.545112546], orientation: [0.658539573, 0.219389722, 0.719856778, 0]}
+      - {id: v69_cane5_5, shape: cylinder, radius: 0.002911725, length: 0.06, position: [0.315222182, 0.210044538, 0.536923202], orientation: [0.655619216, 0.293556163, 0.695692621, 0]}
+      - {id: v69_cane5_6, shape: cylinder, radius: 0.002678787, length: 0.06, position: [0.368811459, 0.184346074, 0.529231401], orientation: [0.664805807, 0.354760256, 0.657402769, 0]}
+      - {id: v69_cane5_7, shape: cylinder, radius: 0.002445849, length: 0.06, position: [0.419233381, 0.152535841, 0.524154836], orientation: [0.688058012, 0.427760248, 0.586171768, 0]}
+      - {id: v69_cane6_0, shape: cylinder, radius: 0.004233014, length: 0.06, position: [0.034817732, 0.377673061, 0.56558043], orientation: [0.702521893, -0.101919666, 0.704326182, 0]}
+      - {id: v69_cane6_1, shape: cylinder, radius: 0.004063694, length: 0.06, position: [0.094301785, 0.385205877, 0.563875498], orientation: [0.691409755, -0.078023378, 0.718237359, 0]}
+      - {id: v69_cane6_2, shape: cylinder, radius: 0.003894373, length: 0.06, position: [0.15312007, 0.395977142, 0.561596326], orientation: [0.695676905, -0.1805076, 0.695306156, 0]}
+      - {id: v69_cane6_3, shape: cylinder, radius: 0.003725052, length: 0.06, position: [0.210138374, 0.41424599, 0.559629802], orientation: [0.695167777, -0.257356324, 0.671200033, 0]}
+      - {id: v69_cane6_4, shape: cylinder, radius: 0.003555732, length: 0.06, position: [0.266353078, 0.435163026, 0.558546353], orientation: [0.706175816, -0.240324634, 0.666002844, 0]}
+      - {id: v69_cane6_5, shape: cylinder, radius: 0.003386411, length: 0.06, position: [0.322271007, 0.456757122, 0.560062363], orientation: [0.725660079, -0.262092638, 0.636179926, 0]}
+      - {id: v69_cane6_6, shape: cylinder, radius: 0.003217091, length: 0.06, position: [0.378449318, 0.477298072, 0.564019862], orientation: [0.734422064, -0.207181959, 0.646297043, 0]}
+      - {id: v69_cane6_7, shape: cylinder, radius: 0.00304777, length: 0.06, position: [0.435695218, 0.494666027, 0.568529638], orientation: [0.73197484, -0.1875842, 0.655000001, 0]}
+      - {id: v69_cane6_8, shape: cylinder, radius: 0.00287845, length: 0.06, position: [0.492374628, 0.513636955, 0.573061987], orientation: [0.734678147, -0.243474255, 0.633220584, 0]}
+      - {id: v69_cane6_9, shape: cylinder, radius: 0.002709129, length: 0.06, position: [0.546916471, 0.53815054, 0.576435104], orientation: [0.718656136, -0.319602822, 0.6175657, 0]}
+      - {id: v69_cane6_10, shape: cylinder, radius: 0.002539808, length: 0.06, position: [0.601200232, 0.563476231, 0.57881534], orientation: [0.723328385, -0.266006883, 0.637209844, 0]}
+  - name: vine_70
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v70_trunk, shape: cylinder, radius: 0.03, length: 0.800226625, position: [-0.493039083, -0.071549593, 0.515893715], orientation: [0.71482215, 0.006444886, 0.699276596, 0]}
+      - {id: v70_cordonL1, shape: cylinder, radius: 0.018, length: 0.120403407, position: [-0.105459082, -0.134118729, 0.526356813], orientation: [0.716928658, 0.682137255, -0.143882122, 0]}
+      - {id: v70_cordonL2, shape: cylinder, radius: 0.018, length: 0.11886782, position: [-0.109930417, -0.251883796, 0.526607106], orientation: [0.698525772, 0.709152692, 0.095729853, 0]}
+      - {id: v70_cordonL3, shape: cylinder, radius: 0.018, length: 0.117845932, position: [-0.099931417, -0.369648862, 0.525921234], orientation: [0.711580118, 0.702179401, 0.02445044, 0]}
+      - {id: v70_cordonR1, shape: cylinder, radius: 0.018, length: 0.117311563, position: [-0.09764335, -0.016764893, 0.525311681], orientation: [0.710947469, -0.701074926, -0.055205474, 0]}
+      - {id: v70_cordonR2, shape: cylinder, radius: 0.018, length: 0.117155539, position: [-0.105772908, 0.100177713, 0.526135491], orientation: [0.708221866, -0.704710286, -0.042487666, 0]}
+      - {id: v70_cordonR3, shape: cylinder, radius: 0.018, length: 0.118681888, position: [-0.099317275, 0.217120318, 0.52463647], orientation: [0.697001793, -0.706845383, 0.12065697, 0]}
+      - {id: v70_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.113039083, 0, 0.524672766], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v70_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.206960917, 0, 0.554672766], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v70_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.456960917, 0, 0.554672766], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v70_cane0_0, shape: cylinder, radius: 0.006380872, length: 0.06, position: [-0.043651321, -0.235464246, 0.531995851], orientation: [0.690246955, 0.141539999, 0.709595357, 0]}
+      - {id: v70_cane0_1, shape: cylinder, radius: 0.006016251, length: 0.06, position: [0.014901816, -0.247741544, 0.527714723], orientation: [0.672463383, 0.15900357, 0.722849129, 0]}
+      - {id: v70_cane0_2, shape: cylinder, radius: 0.00565163, length: 0.06, position: [0.07264193, -0.263214385, 0.523643896], orientation: [0.69278127, 0.217899378, 0.68744016, 0]}
+      - {id: v70_cane0_3, shape: cylinder, radius: 0.005287008, length: 0.06, position: [0.129363565, -0.282652053, 0.52239333], orientation: [0.706548897, 0.244858519, 0.663952529, 0]}
+      - {id: v70_cane0_4, shape: cylinder, radius: 0.004922387, length: 0.06, position: [0.18611212, -0.302043643, 0.523206957], orientation: [0.717181356, 0.209415178, 0.664677505, 0]}
+      - {id: v70_cane0_5, shape: cylinder, radius: 0.004557766, length: 0.06, position: [0.242421901, -0.322555337, 0.524104839], orientation: [0.707541944, 0.27089969, 0.652685035, 0]}
+      - {id: v70_cane0_6, shape: cylinder, radius: 0.004193145, length: 0.06, position: [0.298478124, -0.34369151, 0.52226119], orientation: [0.684585222, 0.234589716, 0.690152692, 0]}
+      - {id: v70_cane0_7, shape: cylinder, radius: 0.003828523, length: 0.06, position: [0.355834055, -0.360140187, 0.51689773], orientation: [0.664794754, 0.170801543, 0.727237765, 0]}
+      - {id: v70_cane1_0, shape: cylinder, radius: 0.004548377, length: 0.06, position: [-0.043543352, -0.154760458, 0.533947155], orientation: [0.766449924, -0.034200804, 0.641392875, 0]}
+      - {id: v70_cane1_1, shape: cylinder, radius: 0.004320958, length: 0.06, position: [0.015688322, -0.151187165, 0.542624881], orientation: [0.746447111, -0.044667167, 0.66394394, 0]}
+      - {id: v70_cane1_2, shape: cylinder, radius: 0.004093539, length: 0.06, position: [0.075192476, -0.145709303, 0.547383086], orientation: [0.722578805, -0.080207192, 0.686619747, 0]}
+      - {id: v70_cane1_3, shape: cylinder, radius: 0.00386612, length: 0.06, position: [0.134280818, -0.136978375, 0.552278215], orientation: [0.747974161, -0.117062133, 0.65332313, 0]}
+      - {id: v70_cane1_4, shape: cylinder, radius: 0.003638701, length: 0.06, position: [0.19205991, -0.122344911, 0.557296984], orientation: [0.724003325, -0.215926649, 0.655129657, 0]}
+      - {id: v70_cane1_5, shape: cylinder, radius: 0.003411283, length: 0.06, position: [0.248349217, -0.10177029, 0.558360418], orientation: [0.702526209, -0.265582618, 0.660244499, 0]}
+      - {id: v70_cane1_6, shape: cylinder, radius: 0.003183864, length: 0.06, position: [0.303384973, -0.078010886, 0.559385234], orientation: [0.723558701, -0.289418547, 0.626657571, 0]}
+      - {id: v70_cane1_7, shape: cylinder, radius: 0.002956445, length: 0.06, position: [0.356736949, -0.051012044, 0.56362804], orientation: [0.739713625, -0.325219647, 0.589114534, 0]}
+      - {id: v70_cane1_8, shape: cylinder, radius: 0.002729026, length: 0.06, position: [0.408928083, -0.021699879, 0.567029084], orientation: [0.713798167, -0.347390447, 0.608121743, 0]}
+      - {id: v70_cane2_0, shape: cylinder, radius: 0.006784931, length: 0.06, position: [-0.043354545, -0.041078525, 0.522378283], orientation: [0.736469627, -0.079561763, 0.671775569, 0]}
+      - {id: v70_cane2_1, shape: cylinder, radius: 0.006513534, length: 0.06, position: [0.016241287, -0.038091038, 0.527165527], orientation: [0.733075639, 0.012008801, 0.680041099, 0]}
+      - {id: v70_cane2_2, shape: cylinder, radius: 0.006242137, length: 0.06, position: [0.075815769, -0.04278913, 0.531054915], orientation: [0.726239104, 0.095695994, 0.680748882, 0]}
+      - {id: v70_cane2_3, shape: cylinder, radius: 0.005970739, length: 0.06, position: [0.13479822, -0.05240821, 0.535969424], orientation: [0.744637663, 0.121965147, 0.656231098, 0]}
+      - {id: v70_cane2_4, shape: cylinder, radius: 0.005699342, length: 0.06, position: [0.193720209, -0.062614255, 0.540263709], orientation: [0.719087038, 0.110252166, 0.686118278, 0]}
+      - {id: v70_cane2_5, shape: cylinder, radius: 0.005427945, length: 0.06, position: [0.252705905, -0.072792115, 0.543982152], orientation: [0.73816521, 0.122398204, 0.663423547, 0]}
+      - {id: v70_cane2_6, shape: cylinder, radius: 0.005156548, length: 0.06, position: [0.311989623, -0.079173588, 0.548916591], orientation: [0.733043504, 0.021837432, 0.679831117, 0]}
+      - {id: v70_cane2_7, shape: cylinder, radius: 0.00488515, length: 0.06, position: [0.371843285, -0.081612946, 0.551955097], orientation: [0.716441894, 0.034403595, 0.696797966, 0]}
+      - {id: v70_cane2_8, shape: cylinder, radius: 0.004613753, length: 0.06, position: [0.431643969, -0.086108936, 0.552841032], orientation: [0.708150125, 0.071008945, 0.702482121, 0]}
+      - {id: v70_cane2_9, shape: cylinder, radius: 0.004342356, length: 0.06, position: [0.491358295, -0.091588579, 0.554316932], orientation: [0.72327155, 0.056745481, 0.688228316, 0]}
+      - {id: v70_cane2_10, shape: cylinder, radius: 0.004070959, length: 0.06, position: [0.550919152, -0.098204873, 0.556701706], orientation: [0.71876595, 0.096316711, 0.688548183, 0]}
+      - {id: v70_cane3_0, shape: cylinder, radius: 0.005215029, length: 0.06, position: [-0.044713592, -0.022314123, 0.517470516], orientation: [0.775719497, 0.166982504, 0.608585331, 0]}
+      - {id: v70_cane3_1, shape: cylinder, radius: 0.005054567, length: 0.06, position: [0.011429412, -0.038353542, 0.531179827], orientation: [0.791674034, 0.174051505, 0.585626414, 0]}
+      - {id: v70_cane3_2, shape: cylinder, radius: 0.004894104, length: 0.06, position: [0.066647722, -0.056973915, 0.54526658], orientation: [0.779763712, 0.221281771, 0.585664521, 0]}
+      - {id: v70_cane3_3, shape: cylinder, radius: 0.004733642, length: 0.06, position: [0.121679576, -0.077667153, 0.557189148], orientation: [0.768555804, 0.224238524, 0.599198682, 0]}
+      - {id: v70_cane3_4, shape: cylinder, radius: 0.004573179, length: 0.06, position: [0.177463406, -0.097613146, 0.566522611], orientation: [0.751584785, 0.213007749, 0.624298013, 0]}
+      - {id: v70_cane3_5, shape: cylinder, radius: 0.004412717, length: 0.06, position: [0.232540474, -0.119464633, 0.575427445], orientation: [0.763894104, 0.26718111, 0.587435147, 0]}
+      - {id: v70_cane3_6, shape: cylinder, radius: 0.004252254, length: 0.06, position: [0.285926939, -0.145634628, 0.582862865], orientation: [0.735111871, 0.315691421, 0.599957885, 0]}
+      - {id: v70_cane3_7, shape: cylinder, radius: 0.004091792, length: 0.06, position: [0.338508835, -0.174213813, 0.587015023], orientation: [0.727195412, 0.335881147, 0.5986407, 0]}
+      - {id: v70_cane3_8, shape: cylinder, radius: 0.00393133, length: 0.06, position: [0.391861142, -0.201439608, 0.589346716], orientation: [0.714176719, 0.29336161, 0.635523863, 0]}
+      - {id: v70_cane3_9, shape: cylinder, radius: 0.003770867, length: 0.06, position: [0.446946734, -0.225104231, 0.588884197], orientation: [0.694437156, 0.2662564, 0.668479294, 0]}
+      - {id: v70_cane3_10, shape: cylinder, radius: 0.003610405, length: 0.06, position: [0.503349031, -0.245397189, 0.587256936], orientation: [0.700454154, 0.218883186, 0.679304151, 0]}
+      - {id: v70_cane3_11, shape: cylinder, radius: 0.003449942, length: 0.06, position: [0.559219501, -0.266953518, 0.585772788], orientation: [0.696152411, 0.295846879, 0.654099721, 0]}
+      - {id: v70_cane3_12, shape: cylinder, radius: 0.00328948, length: 0.06, position: [0.613552948, -0.292345901, 0.584199605], orientation: [0.699394095, 0.310628676, 0.643706241, 0]}
+      - {id: v70_cane3_13, shape: cylinder, radius: 0.003129017, length: 0.06, position: [0.669123125, -0.314450848, 0.585026408], orientation: [0.724312056, 0.208699985, 0.657127356, 0]}
+      - {id: v70_cane4_0, shape: cylinder, radius: 0.004555178, length: 0.06, position: [-0.043800243, 0.014508681, 0.51457305], orientation: [0.782250196, 0.000173713, 0.622964365, 0]}
+      - {id: v70_cane4_1, shape: cylinder, radius: 0.004389535, length: 0.06, position: [0.014175203, 0.011803013, 0.529469101], orientation: [0.797716836, 0.056359064, 0.600392793, 0]}
+      - {id: v70_cane4_2, shape: cylinder, radius: 0.004223893, length: 0.06, position: [0.072011483, 0.006344921, 0.544402135], orientation: [0.782644078, 0.058787436, 0.619687247, 0]}
+      - {id: v70_cane4_3, shape: cylinder, radius: 0.00405825, length: 0.06, position: [0.130470519, 0.002941705, 0.557287134], orientation: [0.776027203, 0.013801851, 0.630548404, 0]}
+      - {id: v70_cane4_4, shape: cylinder, radius: 0.003892607, length: 0.06, position: [0.188704707, 0.004298508, 0.571309884], orientation: [0.794666148, -0.04193457, 0.605596569, 0]}
+      - {id: v70_cane4_5, shape: cylinder, radius: 0.003726964, length: 0.06, position: [0.245939283, 0.010140782, 0.588197162], orientation: [0.806201185, -0.079443267, 0.586283563, 0]}
+      - {id: v70_cane4_6, shape: cylinder, radius: 0.003561321, length: 0.06, position: [0.302285271, 0.020559967, 0.605769286], orientation: [0.801815677, -0.136697043, 0.581726343, 0]}
+      - {id: v70_cane4_7, shape: cylinder, radius: 0.003395678, length: 0.06, position: [0.358303593, 0.029685587, 0.62472182], orientation: [0.820345776, -0.051792592, 0.569517634, 0]}
+      - {id: v70_cane4_8, shape: cylinder, radius: 0.003230036, length: 0.06, position: [0.414544259, 0.034300622, 0.645100275], orientation: [0.816500902, -0.042167023, 0.57580224, 0]}
+      - {id: v70_cane4_9, shape: cylinder, radius: 0.003064393, length: 0.06, position: [0.471364064, 0.036022794, 0.664116236], orientation: [0.806386352, 0.007101487, 0.591346447, 0]}
+      - {id: v70_cane4_10, shape: cylinder, radius: 0.00289875, length: 0.06, position: [0.528669869, 0.035293602, 0.681876612], orientation: [0.803584055, 0.007997495, 0.595137553, 0]}
+      - {id: v70_cane4_11, shape: cylinder, radius: 0.002733107, length: 0.06, position: [0.586398593, 0.036241497, 0.698053845], orientation: [0.789856443, -0.028137897, 0.612645949, 0]}
+      - {id: v70_cane5_0, shape: cylinder, radius: 0.00669879, length: 0.06, position: [-0.045478275, 0.023408177, 0.504989347], orientation: [0.584665079, 0.20225792, 0.785657991, 0]}
+      - {id: v70_cane5_1, shape: cylinder, radius: 0.006455197, length: 0.06, position: [0.010778651, 0.012422328, 0.487663813], orientation: [0.607789301, 0.106688839, 0.78689876, 0]}
+      - {id: v70_cane5_2, shape: cylinder, radius: 0.006211605, length: 0.06, position: [0.067408684, 0.00106767, 0.471829211], orientation: [0.605542842, 0.205435452, 0.768839477, 0]}
+      - {id: v70_cane5_3, shape: cylinder, radius: 0.005968013, length: 0.06, position: [0.122605468, -0.015827715, 0.455596981], orientation: [0.602312798, 0.260977005, 0.754393993, 0]}
+      - {id: v70_cane5_4, shape: cylinder, radius: 0.00572442, length: 0.06, position: [0.176533793, -0.034900144, 0.43756567], orientation: [0.580256353, 0.276919032, 0.765910187, 0]}
+      - {id: v70_cane5_5, shape: cylinder, radius: 0.005480828, length: 0.06, position: [0.228978983, -0.056113089, 0.417692978], orientation: [0.57627341, 0.334676308, 0.745587504, 0]}
+      - {id: v70_cane5_6, shape: cylinder, radius: 0.005237236, length: 0.06, position: [0.281146202, -0.077503251, 0.397259749], orientation: [0.572149571, 0.286004988, 0.768665086, 0]}
+      - {id: v70_cane5_7, shape: cylinder, radius: 0.004993643, length: 0.06, position: [0.333081222, -0.099590573, 0.377062689], orientation: [0.579678538, 0.352754831, 0.734531702, 0]}
+      - {id: v70_cane5_8, shape: cylinder, radius: 0.004750051, length: 0.06, position: [0.384782437, -0.123892705, 0.358786885], orientation: [0.59947982, 0.334541916, 0.727121484, 0]}
+      - {id: v70_cane5_9, shape: cylinder, radius: 0.004506459, length: 0.06, position: [0.438239565, -0.144441629, 0.34129396], orientation: [0.590825865, 0.240224673, 0.770205754, 0]}
+      - {id: v70_cane5_10, shape: cylinder, radius: 0.004262866, length: 0.06, position: [0.493335824, -0.157587071, 0.321936694], orientation: [0.572977914, 0.134664438, 0.808431691, 0]}
+      - {id: v70_cane5_11, shape: cylinder, radius: 0.004019274, length: 0.06, position: [0.547707976, -0.170571341, 0.300511162], orientation: [0.560895819, 0.248254198, 0.789788411, 0]}
+      - {id: v70_cane6_0, shape: cylinder, radius: 0.005129292, length: 0.06, position: [-0.043942741, 0.261640019, 0.542970611], orientation: [0.750459459, -0.138743321, 0.646189516, 0]}
+      - {id: v70_cane6_1, shape: cylinder, radius: 0.004836189, length: 0.06, position: [0.013088089, 0.277475496, 0.552027976], orientation: [0.766659438, -0.208441156, 0.607277195, 0]}
+      - {id: v70_cane6_2, shape: cylinder, radius: 0.004543087, length: 0.06, position: [0.069199721, 0.29555801, 0.563115938], orientation: [0.772678893, -0.183222117, 0.607780374, 0]}
+      - {id: v70_cane6_3, shape: cylinder, radius: 0.004249984, length: 0.06, position: [0.125891664, 0.310817815, 0.575351502], orientation: [0.779033621, -0.144741141, 0.610046407, 0]}
+      - {id: v70_cane6_4, shape: cylinder, radius: 0.003956882, length: 0.06, position: [0.182141492, 0.327507104, 0.587447222], orientation: [0.771169212, -0.214475125, 0.599415104, 0]}
+      - {id: v70_cane6_5, shape: cylinder, radius: 0.00366378, length: 0.06, position: [0.237112756, 0.349214583, 0.597526194], orientation: [0.757153163, -0.259385702, 0.599531605, 0]}
+      - {id: v70_cane6_6, shape: cylinder, radius: 0.003370677, length: 0.06, position: [0.293154702, 0.368784077, 0.605023397], orientation: [0.742746575, -0.174707676, 0.646378181, 0]}
+      - {id: v70_cane6_7, shape: cylinder, radius: 0.003077575, length: 0.06, position: [0.351678987, 0.380182157, 0.610062263], orientation: [0.729594839, -0.082517678, 0.678883056, 0]}
+  - name: vine_71
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v71_trunk, shape: cylinder, radius: 0.03, length: 0.800247291, position: [-0.402211024, 0.107589789, 0.522576596], orientation: [0.710913617, -0.015748422, 0.703102991, 0]}
+      - {id: v71_cordonL1, shape: cylinder, radius: 0.018, length: 0.160910334, position: [-0.006007057, 0.036195988, 0.528307044], orientation: [0.713278505, 0.70009991, -0.033074014, 0]}
+      - {id: v71_cordonL2, shape: cylinder, radius: 0.018, length: 0.16101486, position: [-0.014146106, -0.124510382, 0.53215693], orientation: [0.717739225, 0.695297156, -0.037580171, 0]}
+      - {id: v71_cordonL3, shape: cylinder, radius: 0.018, length: 0.162607146, position: [-0.006782929, -0.285216751, 0.530521711], orientation: [0.689160719, 0.717039286, 0.104461316, 0]}
+      - {id: v71_cordonR1, shape: cylinder, radius: 0.018, length: 0.154601983, position: [-0.013141774, 0.19307029, 0.526203284], orientation: [0.703929212, -0.703132639, -0.100439813, 0]}
+      - {id: v71_cordonR2, shape: cylinder, radius: 0.018, length: 0.153272697, position: [-0.020951516, 0.346112526, 0.522698036], orientation: [0.694012382, -0.719364975, 0.029340178, 0]}
+      - {id: v71_cordonR3, shape: cylinder, radius: 0.018, length: 0.153166138, position: [-0.014805374, 0.499154762, 0.520463513], orientation: [0.709768058, -0.70388562, 0.027826941, 0]}
+      - {id: v71_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.022211024, 0, 0.526896468], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v71_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.297788976, 0, 0.556896468], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v71_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.547788976, 0, 0.556896468], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v71_cane0_0, shape: cylinder, radius: 0.005349902, length: 0.06, position: [0.046732604, -0.048423128, 0.539698103], orientation: [0.630426859, 0.130584755, 0.765185988, 0]}
+      - {id: v71_cane0_1, shape: cylinder, radius: 0.005044193, length: 0.06, position: [0.104561287, -0.054141482, 0.525479219], orientation: [0.604632599, 0.021470478, 0.796215071, 0]}
+      - {id: v71_cane0_2, shape: cylinder, radius: 0.004738484, length: 0.06, position: [0.161827238, -0.053970062, 0.507738226], orientation: [0.582010485, -0.027213843, 0.812725785, 0]}
+      - {id: v71_cane0_3, shape: cylinder, radius: 0.004432776, length: 0.06, position: [0.218331779, -0.051391687, 0.487746875], orientation: [0.572777971, -0.047372949, 0.818340515, 0]}
+      - {id: v71_cane0_4, shape: cylinder, radius: 0.004127067, length: 0.06, position: [0.275255633, -0.049569831, 0.469034302], orientation: [0.600040982, -0.005383092, 0.79995115, 0]}
+      - {id: v71_cane0_5, shape: cylinder, radius: 0.003821358, length: 0.06, position: [0.333010584, -0.051165664, 0.452993951], orientation: [0.610419226, 0.048863608, 0.790569868, 0]}
+      - {id: v71_cane0_6, shape: cylinder, radius: 0.00351565, length: 0.06, position: [0.391255365, -0.055001768, 0.439193894], orientation: [0.630386732, 0.054106131, 0.774393372, 0]}
+      - {id: v71_cane0_7, shape: cylinder, radius: 0.003209941, length: 0.06, position: [0.449397328, -0.061862714, 0.426374764], orientation: [0.623666895, 0.128660533, 0.771029229, 0]}
+      - {id: v71_cane1_0, shape: cylinder, radius: 0.004624329, length: 0.06, position: [0.047242193, -0.006946711, 0.540809095], orientation: [0.727241595, -0.124485898, 0.674998462, 0]}
+      - {id: v71_cane1_1, shape: cylinder, radius: 0.004456171, length: 0.06, position: [0.105636995, 0.005273227, 0.546580101], orientation: [0.753195259, -0.150205821, 0.640417921, 0]}
+      - {id: v71_cane1_2, shape: cylinder, radius: 0.004288014, length: 0.06, position: [0.162851631, 0.021776768, 0.553117088], orientation: [0.735966492, -0.220016405, 0.640270336, 0]}
+      - {id: v71_cane1_3, shape: cylinder, radius: 0.004119857, length: 0.06, position: [0.220368492, 0.037656666, 0.558223473], orientation: [0.737197225, -0.139366064, 0.661148509, 0]}
+      - {id: v71_cane1_4, shape: cylinder, radius: 0.003951699, length: 0.06, position: [0.278928634, 0.050185706, 0.561041611], orientation: [0.709583826, -0.149491914, 0.688580396, 0]}
+      - {id: v71_cane1_5, shape: cylinder, radius: 0.003783542, length: 0.06, position: [0.33807674, 0.059245058, 0.562926564], orientation: [0.726571866, -0.061813791, 0.684304303, 0]}
+      - {id: v71_cane1_6, shape: cylinder, radius: 0.003615384, length: 0.06, position: [0.397522845, 0.066535253, 0.565969603], orientation: [0.723056464, -0.105926839, 0.682619114, 0]}
+      - {id: v71_cane1_7, shape: cylinder, radius: 0.003447227, length: 0.06, position: [0.456088338, 0.078865241, 0.568755037], orientation: [0.723611254, -0.178146376, 0.666821282, 0]}
+      - {id: v71_cane1_8, shape: cylinder, radius: 0.00327907, length: 0.06, position: [0.513875385, 0.094770476, 0.571487608], orientation: [0.722446952, -0.188496216, 0.665236483, 0]}
+      - {id: v71_cane1_9, shape: cylinder, radius: 0.003110912, length: 0.06, position: [0.570481713, 0.11428641, 0.573100628], orientation: [0.71060121, -0.266094489, 0.651336812, 0]}
+      - {id: v71_cane1_10, shape: cylinder, radius: 0.002942755, length: 0.06, position: [0.626296363, 0.136048046, 0.575638601], orientation: [0.733038514, -0.236831843, 0.637624666, 0]}
+      - {id: v71_cane1_11, shape: cylinder, radius: 0.002774597, length: 0.06, position: [0.682606193, 0.156484364, 0.578689254], orientation: [0.716588274, -0.233046575, 0.657412001, 0]}
+      - {id: v71_cane2_0, shape: cylinder, radius: 0.00548578, length: 0.06, position: [0.047215047, 0.100413104, 0.524073838], orientation: [0.634718965, -0.009887189, 0.772679804, 0]}
+      - {id: v71_cane2_1, shape: cylinder, radius: 0.005329044, length: 0.06, position: [0.106328078, 0.101107561, 0.513935081], orientation: [0.654333665, -0.00809784, 0.756162601, 0]}
+      - {id: v71_cane2_2, shape: cylinder, radius: 0.005172307, length: 0.06, position: [0.165471714, 0.104459971, 0.504818403], orientation: [0.647999094, -0.078047657, 0.757631663, 0]}
+      - {id: v71_cane2_3, shape: cylinder, radius: 0.00501557, length: 0.06, position: [0.224528604, 0.111277115, 0.496927284], orientation: [0.669760054, -0.09412962, 0.736587459, 0]}
+      - {id: v71_cane2_4, shape: cylinder, radius: 0.004858834, length: 0.06, position: [0.283209626, 0.121295064, 0.489914203], orientation: [0.659194042, -0.157649403, 0.735261777, 0]}
+      - {id: v71_cane2_5, shape: cylinder, radius: 0.004702097, length: 0.06, position: [0.341239694, 0.134553778, 0.48243506], orientation: [0.663935864, -0.176307734, 0.726708161, 0]}
+      - {id: v71_cane2_6, shape: cylinder, radius: 0.004545361, length: 0.06, position: [0.397756602, 0.152313589, 0.473908318], orientation: [0.645814833, -0.277076052, 0.711443647, 0]}
+      - {id: v71_cane2_7, shape: cylinder, radius: 0.004388624, length: 0.06, position: [0.451850336, 0.17587785, 0.463292651], orientation: [0.637177699, -0.335538816, 0.693843126, 0]}
+      - {id: v71_cane2_8, shape: cylinder, radius: 0.004231888, length: 0.06, position: [0.505129759, 0.201593595, 0.453390753], orientation: [0.65496026, -0.327955622, 0.680787902, 0]}
+      - {id: v71_cane2_9, shape: cylinder, radius: 0.004075151, length: 0.06, position: [0.559811792, 0.22481386, 0.445491844], orientation: [0.662856376, -0.259794621, 0.702230859, 0]}
+      - {id: v71_cane2_10, shape: cylinder, radius: 0.003918414, length: 0.06, position: [0.616319824, 0.242181327, 0.436046885], orientation: [0.634984591, -0.184652139, 0.750132093, 0]}
+      - {id: v71_cane2_11, shape: cylinder, radius: 0.003761678, length: 0.06, position: [0.67366111, 0.256721924, 0.426187357], orientation: [0.65762383, -0.190218208, 0.728936164, 0]}
+      - {id: v71_cane2_12, shape: cylinder, radius: 0.003604941, length: 0.06, position: [0.730671497, 0.273966941, 0.419458205], orientation: [0.674817286, -0.240546465, 0.69768118, 0]}
+      - {id: v71_cane2_13, shape: cylinder, radius: 0.003448205, length: 0.06, position: [0.788152077, 0.290103486, 0.414645567], orientation: [0.68147707, -0.156450629, 0.714921118, 0]}
+      - {id: v71_cane2_14, shape: cylinder, radius: 0.003291468, length: 0.06, position: [0.847060044, 0.300624973, 0.410982362], orientation: [0.688865435, -0.099788128, 0.717987982, 0]}
+      - {id: v71_cane3_0, shape: cylinder, radius: 0.005201271, length: 0.06, position: [0.04663295, 0.220072848, 0.525565202], orientation: [0.696955525, 0.196169414, 0.689761232, 0]}
+      - {id: v71_cane3_1, shape: cylinder, radius: 0.005027896, length: 0.06, position: [0.104504064, 0.204309329, 0.524192349], orientation: [0.700979391, 0.179754157, 0.690156748, 0]}
+      - {id: v71_cane3_2, shape: cylinder, radius: 0.00485452, length: 0.06, position: [0.162710345, 0.189921005, 0.522276487], orientation: [0.690432372, 0.164826346, 0.704368806, 0]}
+      - {id: v71_cane3_3, shape: cylinder, radius: 0.004681144, length: 0.06, position: [0.220847213, 0.17525544, 0.520723494], orientation: [0.705280036, 0.185209618, 0.684308021, 0]}
+      - {id: v71_cane3_4, shape: cylinder, radius: 0.004507768, length: 0.06, position: [0.279145963, 0.161350959, 0.519053475], orientation: [0.689018443, 0.146754692, 0.709729981, 0]}
+      - {id: v71_cane3_5, shape: cylinder, radius: 0.004334393, length: 0.06, position: [0.337330471, 0.147097376, 0.516521769], orientation: [0.695024084, 0.196314115, 0.691666315, 0]}
+      - {id: v71_cane3_6, shape: cylinder, radius: 0.004161017, length: 0.06, position: [0.39542566, 0.132741232, 0.513000428], orientation: [0.676943508, 0.151897512, 0.720190692, 0]}
+      - {id: v71_cane3_7, shape: cylinder, radius: 0.003987641, length: 0.06, position: [0.453758262, 0.119496665, 0.508435057], orientation: [0.682391359, 0.172799288, 0.710269272, 0]}
+      - {id: v71_cane3_8, shape: cylinder, radius: 0.003814266, length: 0.06, position: [0.510889809, 0.102070194, 0.503923379], orientation: [0.677604168, 0.254609478, 0.689946813, 0]}
+      - {id: v71_cane3_9, shape: cylinder, radius: 0.00364089, length: 0.06, position: [0.567289578, 0.082680458, 0.49764637], orientation: [0.660481472, 0.228072749, 0.715364974, 0]}
+      - {id: v71_cane3_10, shape: cylinder, radius: 0.003467514, length: 0.06, position: [0.624615958, 0.067107358, 0.489623577], orientation: [0.655782736, 0.166082211, 0.736454821, 0]}
+      - {id: v71_cane3_11, shape: cylinder, radius: 0.003294138, length: 0.06, position: [0.682453168, 0.054932788, 0.479485534], orientation: [0.633231099, 0.148438137, 0.759594954, 0]}
+      - {id: v71_cane3_12, shape: cylinder, radius: 0.003120763, length: 0.06, position: [0.74012019, 0.044415014, 0.466735811], orientation: [0.621709733, 0.130769373, 0.77225409, 0]}
+      - {id: v71_cane4_0, shape: cylinder, radius: 0.005434842, length: 0.06, position: [0.044376807, 0.387904241, 0.540420678], orientation: [0.703690888, 0.329040676, 0.629723246, 0]}
+      - {id: v71_cane4_1, shape: cylinder, radius: 0.00527956, length: 0.06, position: [0.099030132, 0.363413936, 0.540004573], orientation: [0.705608997, 0.250321094, 0.662914243, 0]}
+      - {id: v71_cane4_2, shape: cylinder, radius: 0.005124279, length: 0.06, position: [0.154715815, 0.341159504, 0.538761126], orientation: [0.693824057, 0.280011024, 0.663477207, 0]}
+      - {id: v71_cane4_3, shape: cylinder, radius: 0.004968998, length: 0.06, position: [0.209590512, 0.317127929, 0.535631128], orientation: [0.682965267, 0.301988793, 0.665102408, 0]}
+      - {id: v71_cane4_4, shape: cylinder, radius: 0.004813717, length: 0.06, position: [0.263508409, 0.291292111, 0.530812846], orientation: [0.673241215, 0.333237339, 0.660075104, 0]}
+      - {id: v71_cane4_5, shape: cylinder, radius: 0.004658436, length: 0.06, position: [0.317909502, 0.267379288, 0.523384453], orientation: [0.650338162, 0.267857496, 0.710853457, 0]}
+      - {id: v71_cane4_6, shape: cylinder, radius: 0.004503154, length: 0.06, position: [0.372343201, 0.244329087, 0.513412349], orientation: [0.640982477, 0.327578479, 0.694142495, 0]}
+      - {id: v71_cane4_7, shape: cylinder, radius: 0.004347873, length: 0.06, position: [0.425689571, 0.219642546, 0.501458388], orientation: [0.624426766, 0.322648382, 0.711329203, 0]}
+      - {id: v71_cane4_8, shape: cylinder, radius: 0.004192592, length: 0.06, position: [0.480231116, 0.198204574, 0.48896522], orientation: [0.63393355, 0.245813205, 0.733283112, 0]}
+      - {id: v71_cane4_9, shape: cylinder, radius: 0.004037311, length: 0.06, position: [0.535791309, 0.179965946, 0.47563354], orientation: [0.613134227, 0.24162393, 0.752119868, 0]}
+      - {id: v71_cane4_10, shape: cylinder, radius: 0.00388203, length: 0.06, position: [0.590960082, 0.160611672, 0.46233812], orientation: [0.634410037, 0.274937855, 0.722449363, 0]}
+      - {id: v71_cane4_11, shape: cylinder, radius: 0.003726749, length: 0.06, position: [0.644473385, 0.136478213, 0.450446891], orientation: [0.631930972, 0.360483954, 0.686086413, 0]}
+      - {id: v71_cane4_12, shape: cylinder, radius: 0.003571467, length: 0.06, position: [0.697945948, 0.112541004, 0.43803941], orientation: [0.627592148, 0.272712963, 0.729215836, 0]}
+      - {id: v71_cane4_13, shape: cylinder, radius: 0.003416186, length: 0.06, position: [0.752601147, 0.091187374, 0.425547876], orientation: [0.630821571, 0.292858273, 0.718538919, 0]}
+      - {id: v71_cane4_14, shape: cylinder, radius: 0.003260905, length: 0.06, position: [0.807571148, 0.070755607, 0.413001904], orientation: [0.626868894, 0.248517886, 0.738426875, 0]}
+  - name: vine_72
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v72_trunk, shape: cylinder, radius: 0.03, length: 0.800791695, position: [-0.457388525, -0.117925732, 0.526876649], orientation: [0.703946651, -0.030934088, 0.709578886, 0]}
+      - {id: v72_cordonL1, shape: cylinder, radius: 0.018, length: 0.128653291, position: [-0.064325489, -0.164389978, 0.520796026], orientation: [0.693175109, 0.716559482, -0.077786742, 0]}
+      - {id: v72_cordonL2, shape: cylinder, radius: 0.018, length: 0.12895099, position: [-0.075478796, -0.292194466, 0.525757177], orientation: [0.746951396, 0.663436075, -0.043774269, 0]}
+      - {id: v72_cordonL3, shape: cylinder, radius: 0.018, length: 0.129375818, position: [-0.069784506, -0.419998953, 0.531552375], orientation: [0.697887793, 0.707745956, 0.109764705, 0]}
+      - {id: v72_cordonR1, shape: cylinder, radius: 0.018, length: 0.162140206, position: [-0.066695607, -0.019973914, 0.525112635], orientation: [0.71494299, -0.694557655, -0.080288137, 0]}
+      - {id: v72_cordonR2, shape: cylinder, radius: 0.018, length: 0.161142503, position: [-0.073247864, 0.141053727, 0.525630163], orientation: [0.701426508, -0.712324947, 0.024372581, 0]}
+      - {id: v72_cordonR3, shape: cylinder, radius: 0.018, length: 0.161706414, position: [-0.063531599, 0.302081367, 0.521830085], orientation: [0.696041014, -0.71533316, 0.061849635, 0]}
+      - {id: v72_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.077388525, 0, 0.523305829], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v72_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.242611475, 0, 0.553305829], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v72_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.492611475, 0, 0.553305829], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v72_cane0_0, shape: cylinder, radius: 0.005840057, length: 0.06, position: [-0.00854761, -0.464449605, 0.53925306], orientation: [0.742815134, 0.171686895, 0.647108404, 0]}
+      - {id: v72_cane0_1, shape: cylinder, radius: 0.005660363, length: 0.06, position: [0.049925806, -0.47546828, 0.545612156], orientation: [0.744453238, 0.075374734, 0.663406381, 0]}
+      - {id: v72_cane0_2, shape: cylinder, radius: 0.005480669, length: 0.06, position: [0.109327591, -0.482163707, 0.550510964], orientation: [0.726248003, 0.07638916, 0.683175332, 0]}
+      - {id: v72_cane0_3, shape: cylinder, radius: 0.005300975, length: 0.06, position: [0.168467268, -0.491406117, 0.553708718], orientation: [0.72516188, 0.135918196, 0.675030734, 0]}
+      - {id: v72_cane0_4, shape: cylinder, radius: 0.005121281, length: 0.06, position: [0.227526748, -0.50155673, 0.556039531], orientation: [0.716231189, 0.098591336, 0.690863686, 0]}
+      - {id: v72_cane0_5, shape: cylinder, radius: 0.004941587, length: 0.06, position: [0.286683993, -0.510688272, 0.559588174], orientation: [0.739024323, 0.11038633, 0.664573478, 0]}
+      - {id: v72_cane0_6, shape: cylinder, radius: 0.004761893, length: 0.06, position: [0.344715717, -0.523490893, 0.567003812], orientation: [0.759892757, 0.173443988, 0.626482387, 0]}
+      - {id: v72_cane0_7, shape: cylinder, radius: 0.004582199, length: 0.06, position: [0.401080278, -0.540737252, 0.577966549], orientation: [0.777994406, 0.200053475, 0.595569736, 0]}
+      - {id: v72_cane0_8, shape: cylinder, radius: 0.004402505, length: 0.06, position: [0.456261972, -0.561220286, 0.589391405], orientation: [0.764943763, 0.242819701, 0.596573241, 0]}
+      - {id: v72_cane0_9, shape: cylinder, radius: 0.004222811, length: 0.06, position: [0.511457953, -0.582324057, 0.59970792], orientation: [0.766030652, 0.216683372, 0.605182085, 0]}
+      - {id: v72_cane0_10, shape: cylinder, radius: 0.004043117, length: 0.06, position: [0.566565171, -0.603062276, 0.611158069], orientation: [0.777195503, 0.231152754, 0.585265371, 0]}
+      - {id: v72_cane0_11, shape: cylinder, radius: 0.003863423, length: 0.06, position: [0.619348733, -0.627747951, 0.624935485], orientation: [0.790942954, 0.293038876, 0.537156831, 0]}
+      - {id: v72_cane0_12, shape: cylinder, radius: 0.003683728, length: 0.06, position: [0.67013297, -0.656428317, 0.638953234], orientation: [0.779768164, 0.315772142, 0.540601114, 0]}
+      - {id: v72_cane0_13, shape: cylinder, radius: 0.003504034, length: 0.06, position: [0.721842679, -0.683856846, 0.651915771], orientation: [0.779746042, 0.270489453, 0.564651721, 0]}
+      - {id: v72_cane1_0, shape: cylinder, radius: 0.006058735, length: 0.06, position: [-0.008737199, -0.284647948, 0.533792744], orientation: [0.802224679, 0.046001755, 0.595247346, 0]}
+      - {id: v72_cane1_1, shape: cylinder, radius: 0.005755798, length: 0.06, position: [0.048063035, -0.292083461, 0.551371941], orientation: [0.805867343, 0.107984872, 0.582165864, 0]}
+      - {id: v72_cane1_2, shape: cylinder, radius: 0.005452861, length: 0.06, position: [0.103888068, -0.301040351, 0.571295254], orientation: [0.826216105, 0.075355598, 0.558290679, 0]}
+      - {id: v72_cane1_3, shape: cylinder, radius: 0.005149924, length: 0.06, position: [0.15809171, -0.31217562, 0.594150117], orientation: [0.835632294, 0.147586213, 0.529090709, 0]}
+      - {id: v72_cane1_4, shape: cylinder, radius: 0.004846988, length: 0.06, position: [0.210436651, -0.327641238, 0.619023941], orientation: [0.846334685, 0.158840831, 0.508416357, 0]}
+      - {id: v72_cane1_5, shape: cylinder, radius: 0.004544051, length: 0.06, position: [0.26151313, -0.346011007, 0.64448333], orientation: [0.841451572, 0.204088167, 0.500307178, 0]}
+      - {id: v72_cane1_6, shape: cylinder, radius: 0.004241114, length: 0.06, position: [0.310183375, -0.369763072, 0.6700448], orientation: [0.847339218, 0.264519136, 0.460484393, 0]}
+      - {id: v72_cane1_7, shape: cylinder, radius: 0.003938177, length: 0.06, position: [0.356281684, -0.395466799, 0.698456723], orientation: [0.869222812, 0.234989254, 0.435007763, 0]}
+      - {id: v72_cane1_8, shape: cylinder, radius: 0.003635241, length: 0.06, position: [0.402064556, -0.421819408, 0.726745595], orientation: [0.846128184, 0.277679113, 0.454930111, 0]}
+      - {id: v72_cane2_0, shape: cylinder, radius: 0.005990992, length: 0.06, position: [-0.008097568, -0.199208377, 0.505611846], orientation: [0.648565824, -0.113086451, 0.752710985, 0]}
+      - {id: v72_cane2_1, shape: cylinder, radius: 0.005819821, length: 0.06, position: [0.050839121, -0.191290431, 0.497890523], orientation: [0.671322321, -0.087322834, 0.73600344, 0]}
+      - {id: v72_cane2_2, shape: cylinder, radius: 0.005648649, length: 0.06, position: [0.109534817, -0.18084777, 0.492078036], orientation: [0.672645192, -0.171595039, 0.719794129, 0]}
+      - {id: v72_cane2_3, shape: cylinder, radius: 0.005477478, length: 0.06, position: [0.16839659, -0.171069564, 0.487459553], orientation: [0.685983766, -0.069312894, 0.724307942, 0]}
+      - {id: v72_cane2_4, shape: cylinder, radius: 0.005306307, length: 0.06, position: [0.22741093, -0.161418686, 0.484694462], orientation: [0.695227607, -0.162968863, 0.700071228, 0]}
+      - {id: v72_cane2_5, shape: cylinder, radius: 0.005135136, length: 0.06, position: [0.28645929, -0.152044694, 0.482085323], orientation: [0.687875666, -0.062413523, 0.723140111, 0]}
+      - {id: v72_cane2_6, shape: cylinder, radius: 0.004963965, length: 0.06, position: [0.346135128, -0.151001195, 0.477678895], orientation: [0.673339885, 0.037931942, 0.738359376, 0]}
+      - {id: v72_cane2_7, shape: cylinder, radius: 0.004792793, length: 0.06, position: [0.405877621, -0.151891329, 0.472684207], orientation: [0.680711826, -0.01572696, 0.732382463, 0]}
+      - {id: v72_cane2_8, shape: cylinder, radius: 0.004621622, length: 0.06, position: [0.465494678, -0.150063282, 0.466457366], orientation: [0.657913931, -0.030037245, 0.752493869, 0]}
+      - {id: v72_cane2_9, shape: cylinder, radius: 0.004450451, length: 0.06, position: [0.524329182, -0.14492248, 0.456444736], orientation: [0.632670604, -0.104190235, 0.767380154, 0]}
+      - {id: v72_cane2_10, shape: cylinder, radius: 0.00427928, length: 0.06, position: [0.582797899, -0.140609997, 0.444207429], orientation: [0.62910475, -0.009468411, 0.777262866, 0]}
+      - {id: v72_cane2_11, shape: cylinder, radius: 0.004108109, length: 0.06, position: [0.641111867, -0.141891358, 0.430354239], orientation: [0.611016126, 0.04470036, 0.790355092, 0]}
+      - {id: v72_cane2_12, shape: cylinder, radius: 0.003936937, length: 0.06, position: [0.699590389, -0.14484011, 0.417478616], orientation: [0.641923343, 0.034012196, 0.766014094, 0]}
+      - {id: v72_cane2_13, shape: cylinder, radius: 0.003765766, length: 0.06, position: [0.75820732, -0.149689467, 0.405888144], orientation: [0.62829921, 0.093887421, 0.772285734, 0]}
+      - {id: v72_cane2_14, shape: cylinder, radius: 0.003594595, length: 0.06, position: [0.81603672, -0.155256198, 0.391130272], orientation: [0.599396005, 0.056372509, 0.798465133, 0]}
+      - {id: v72_cane3_0, shape: cylinder, radius: 0.004214236, length: 0.06, position: [-0.007503884, -0.069874884, 0.507966971], orientation: [0.677689561, 0.02376844, 0.734963891, 0]}
+      - {id: v72_cane3_1, shape: cylinder, radius: 0.004093829, length: 0.06, position: [0.052079434, -0.07208687, 0.50146847], orientation: [0.657592964, 0.031567866, 0.75271174, 0]}
+      - {id: v72_cane3_2, shape: cylinder, radius: 0.003973422, length: 0.06, position: [0.111526322, -0.071730406, 0.493881825], orientation: [0.664174233, -0.040200087, 0.746496177, 0]}
+      - {id: v72_cane3_3, shape: cylinder, radius: 0.003853015, length: 0.06, position: [0.170414717, -0.064841425, 0.485564343], orientation: [0.648265294, -0.13592661, 0.749183599, 0]}
+      - {id: v72_cane3_4, shape: cylinder, radius: 0.003732609, length: 0.06, position: [0.228448734, -0.05459469, 0.474411537], orientation: [0.627592229, -0.131713561, 0.767319706, 0]}
+      - {id: v72_cane3_5, shape: cylinder, radius: 0.003612202, length: 0.06, position: [0.286177398, -0.047310148, 0.460097295], orientation: [0.606265029, -0.063910372, 0.792690469, 0]}
+      - {id: v72_cane3_6, shape: cylinder, radius: 0.003491795, length: 0.06, position: [0.344343129, -0.046254753, 0.445979277], orientation: [0.630192368, 0.033571821, 0.775712906, 0]}
+      - {id: v72_cane3_7, shape: cylinder, radius: 0.003371388, length: 0.06, position: [0.403274327, -0.049824199, 0.435502914], orientation: [0.654409294, 0.058578105, 0.753868079, 0]}
+      - {id: v72_cane3_8, shape: cylinder, radius: 0.003250982, length: 0.06, position: [0.46174798, -0.057253775, 0.42487209], orientation: [0.628146543, 0.136102338, 0.766099259, 0]}
+      - {id: v72_cane3_9, shape: cylinder, radius: 0.003130575, length: 0.06, position: [0.519258347, -0.069944963, 0.413777212], orientation: [0.648473047, 0.194345139, 0.736011328, 0]}
+      - {id: v72_cane3_10, shape: cylinder, radius: 0.003010168, length: 0.06, position: [0.577327261, -0.082707959, 0.406418062], orientation: [0.67589215, 0.128258653, 0.725754449, 0]}
+      - {id: v72_cane3_11, shape: cylinder, radius: 0.002889762, length: 0.06, position: [0.635757753, -0.095546906, 0.402962508], orientation: [0.696833721, 0.182674049, 0.693579813, 0]}
+      - {id: v72_cane3_12, shape: cylinder, radius: 0.002769355, length: 0.06, position: [0.692795026, -0.113821818, 0.402921687], orientation: [0.716758274, 0.247347577, 0.651979105, 0]}
+      - {id: v72_cane3_13, shape: cylinder, radius: 0.002648948, length: 0.06, position: [0.749867031, -0.132012518, 0.403858273], orientation: [0.708425961, 0.177703711, 0.683047618, 0]}
+      - {id: v72_cane3_14, shape: cylinder, radius: 0.002528541, length: 0.06, position: [0.807544712, -0.148362324, 0.405427622], orientation: [0.724077667, 0.20247391, 0.659329847, 0]}
+      - {id: v72_cane4_0, shape: cylinder, radius: 0.006324943, length: 0.06, position: [-0.00808523, 0.125700037, 0.504297143], orientation: [0.64593674, 0.105304738, 0.75609301, 0]}
+      - {id: v72_cane4_1, shape: cylinder, radius: 0.005963517, length: 0.06, position: [0.050645528, 0.120765925, 0.493560844], orientation: [0.635474165, 0.022369128, 0.771798036, 0]}
+      - {id: v72_cane4_2, shape: cylinder, radius: 0.005602092, length: 0.06, position: [0.109641659, 0.12069542, 0.482782322], orientation: [0.645391783, -0.020204662, 0.763584454, 0]}
+      - {id: v72_cane4_3, shape: cylinder, radius: 0.005240667, length: 0.06, position: [0.169050859, 0.120981344, 0.474725203], orientation: [0.670212006, 0.012346135, 0.742067005, 0]}
+      - {id: v72_cane4_4, shape: cylinder, radius: 0.004879241, length: 0.06, position: [0.228700142, 0.117497513, 0.470090655], orientation: [0.688166689, 0.072350672, 0.721936278, 0]}
+      - {id: v72_cane4_5, shape: cylinder, radius: 0.004517816, length: 0.06, position: [0.288359089, 0.112238431, 0.466554404], orientation: [0.68373175, 0.055375563, 0.727629329, 0]}
+      - {id: v72_cane4_6, shape: cylinder, radius: 0.004156391, length: 0.06, position: [0.34803711, 0.106759872, 0.464734331], orientation: [0.708644014, 0.075421925, 0.701523481, 0]}
+      - {id: v72_cane4_7, shape: cylinder, radius: 0.003794966, length: 0.06, position: [0.407713686, 0.10054669, 0.464983036], orientation: [0.708497521, 0.070721124, 0.702160797, 0]}
+      - {id: v72_cane5_0, shape: cylinder, radius: 0.00535252, length: 0.06, position: [-0.008839977, 0.187328483, 0.543280272], orientation: [0.743714439, -0.193850733, 0.639773965, 0]}
+      - {id: v72_cane5_1, shape: cylinder, radius: 0.005187827, length: 0.06, position: [0.048856068, 0.201220792, 0.551256871], orientation: [0.761467103, -0.114737599, 0.637967973, 0]}
+      - {id: v72_cane5_2, shape: cylinder, radius: 0.005023134, length: 0.06, position: [0.107068393, 0.211331639, 0.561662086], orientation: [0.77044669, -0.105322287, 0.628744077, 0]}
+      - {id: v72_cane5_3, shape: cylinder, radius: 0.004858441, length: 0.06, position: [0.165207141, 0.221905495, 0.571984656], orientation: [0.760562125, -0.125020317, 0.637114726, 0]}
+      - {id: v72_cane5_4, shape: cylinder, radius: 0.004693748, length: 0.06, position: [0.22375662, 0.231039856, 0.581100098], orientation: [0.757277541, -0.075472509, 0.648717679, 0]}
+      - {id: v72_cane5_5, shape: cylinder, radius: 0.004529055, length: 0.06, position: [0.282157815, 0.239528584, 0.59164902], orientation: [0.776109588, -0.108651103, 0.621167325, 0]}
+      - {id: v72_cane5_6, shape: cylinder, radius: 0.004364362, length: 0.06, position: [0.340265354, 0.24647437, 0.604487428], orientation: [0.782066102, -0.040198566, 0.62189765, 0]}
+      - {id: v72_cane5_7, shape: cylinder, radius: 0.004199669, length: 0.06, position: [0.398215174, 0.25481779, 0.616726939], orientation: [0.769652169, -0.139828191, 0.622963575, 0]}
+      - {id: v72_cane5_8, shape: cylinder, radius: 0.004034977, length: 0.06, position: [0.455738923, 0.265294865, 0.629814814], orientation: [0.791054225, -0.084695649, 0.605854652, 0]}
+      - {id: v72_cane5_9, shape: cylinder, radius: 0.003870284, length: 0.06, position: [0.51281582, 0.271540552, 0.647002573], orientation: [0.812831994, -0.045637879, 0.580707614, 0]}
+      - {id: v72_cane5_10, shape: cylinder, radius: 0.003705591, length: 0.06, position: [0.569277025, 0.280736805, 0.664360839], orientation: [0.792848399, -0.146528582, 0.591541031, 0]}
+      - {id: v72_cane5_11, shape: cylinder, radius: 0.003540898, length: 0.06, position: [0.625786117, 0.291597202, 0.681025612], orientation: [0.80569078, -0.080467181, 0.586845295, 0]}
+      - {id: v72_cane5_12, shape: cylinder, radius: 0.003376205, length: 0.06, position: [0.681957907, 0.300438625, 0.700097335], orientation: [0.817755721, -0.100916913, 0.566649237, 0]}
+      - {id: v72_cane5_13, shape: cylinder, radius: 0.003211512, length: 0.06, position: [0.73837853, 0.307196147, 0.719039009], orientation: [0.804344553, -0.037421756, 0.592983518, 0]}
+      - {id: v72_cane6_0, shape: cylinder, radius: 0.006928757, length: 0.06, position: [-0.007593589, 0.194519603, 0.531164928], orientation: [0.726388321, 0.070762537, 0.68363197, 0]}
+      - {id: v72_cane6_1, shape: cylinder, radius: 0.006651607, length: 0.06, position: [0.052112562, 0.192413064, 0.534912281], orientation: [0.731311084, -0.022277921, 0.681680125, 0]}
+      - {id: v72_cane6_2, shape: cylinder, radius: 0.006374457, length: 0.06, position: [0.112016518, 0.193045076, 0.537563385], orientation: [0.713701028, 0.008068569, 0.700403984, 0]}
+      - {id: v72_cane6_3, shape: cylinder, radius: 0.006097307, length: 0.06, position: [0.171788423, 0.196315817, 0.538478005], orientation: [0.711248554, -0.084739566, 0.697814231, 0]}
+      - {id: v72_cane6_4, shape: cylinder, radius: 0.005820156, length: 0.06, position: [0.231325614, 0.202947927, 0.541146573], orientation: [0.73389484, -0.068489742, 0.67580139, 0]}
+      - {id: v72_cane6_5, shape: cylinder, radius: 0.005543006, length: 0.06, position: [0.29043916, 0.211805267, 0.545495077], orientation: [0.730666432, -0.133245567, 0.669605992, 0]}
+      - {id: v72_cane6_6, shape: cylinder, radius: 0.005265856, length: 0.06, position: [0.348645349, 0.225864139, 0.5471909], orientation: [0.703128912, -0.194781461, 0.68386396, 0]}
+      - {id: v72_cane6_7, shape: cylinder, radius: 0.004988705, length: 0.06, position: [0.405626516, 0.244354866, 0.548624542], orientation: [0.727670101, -0.235302111, 0.644305161, 0]}
+      - {id: v72_cane6_8, shape: cylinder, radius: 0.004711555, length: 0.06, position: [0.462792053, 0.262175466, 0.550322379], orientation: [0.706253144, -0.178105667, 0.685189659, 0]}
+      - {id: v72_cane6_9, shape: cylinder, radius: 0.004434405, length: 0.06, position: [0.520049816, 0.279877457, 0.549650445], orientation: [0.700005423, -0.2417774, 0.671964357, 0]}
+      - {id: v72_cane6_10, shape: cylinder, radius: 0.004157254, length: 0.06, position: [0.576043701, 0.301150609, 0.54678305], orientation: [0.679854759, -0.272568581, 0.680811189, 0]}
+      - {id: v72_cane7_0, shape: cylinder, radius: 0.004861166, length: 0.06, position: [-0.008689544, 0.2369651, 0.536274661], orientation: [0.7762527, -0.133214401, 0.616186392, 0]}
+      - {id: v72_cane7_1, shape: cylinder, radius: 0.004684396, length: 0.06, position: [0.049282443, 0.245903815, 0.548396593], orientation: [0.774250571, -0.058857614, 0.630136362, 0]}
+      - {id: v72_cane7_2, shape: cylinder, radius: 0.004507627, length: 0.06, position: [0.107357378, 0.253937265, 0.560873439], orientation: [0.780053513, -0.113223375, 0.615383607, 0]}
+      - {id: v72_cane7_3, shape: cylinder, radius: 0.004330857, length: 0.06, position: [0.16451039, 0.267140578, 0.573191177], orientation: [0.77253618, -0.170522659, 0.611645219, 0]}
+      - {id: v72_cane7_4, shape: cylinder, radius: 0.004154087, length: 0.06, position: [0.222032715, 0.278774585, 0.584926664], orientation: [0.773808307, -0.080336689, 0.628304639, 0]}
+      - {id: v72_cane7_5, shape: cylinder, radius: 0.003977318, length: 0.06, position: [0.279905787, 0.289512569, 0.596058403], orientation: [0.765995881, -0.152482805, 0.624499243, 0]}
+      - {id: v72_cane7_6, shape: cylinder, radius: 0.003800548, length: 0.06, position: [0.337959515, 0.302024383, 0.604122564], orientation: [0.740035806, -0.123952172, 0.661046795, 0]}
+      - {id: v72_cane7_7, shape: cylinder, radius: 0.003623778, length: 0.06, position: [0.396853491, 0.312060874, 0.609574011], orientation: [0.737024059, -0.102501119, 0.668048694, 0]}
+      - {id: v72_cane7_8, shape: cylinder, radius: 0.003447009, length: 0.06, position: [0.455888795, 0.320774308, 0.615725978], orientation: [0.747882551, -0.093167179, 0.657260653, 0]}
+      - {id: v72_cane7_9, shape: cylinder, radius: 0.003270239, length: 0.06, position: [0.515114993, 0.328708273, 0.620650692], orientation: [0.723014705, -0.086519204, 0.685393437, 0]}
+      - {id: v72_cane7_10, shape: cylinder, radius: 0.003093469, length: 0.06, position: [0.574831039, 0.332840528, 0.621082072], orientation: [0.696016812, -0.009074855, 0.717968136, 0]}
+      - {id: v72_cane7_11, shape: cylinder, radius: 0.0029167, length: 0.06, position: [0.634649665, 0.335877296, 0.61848232], orientation: [0.687190948, -0.064460332, 0.723611406, 0]}
+  - name: vine_73
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v73_trunk, shape: cylinder, radius: 0.03, length: 0.800270681, position: [-0.450185208, 0.064877968, 0.596994059], orientation: [0.698099375, -0.004269463, 0.715988153, 0]}
+      - {id: v73_cordonL1, shape: cylinder, radius: 0.018, length: 0.139890431, position: [-0.055386452, -0.002467273, 0.588580586], orientation: [0.715726942, 0.696445483, -0.051948371, 0]}
+      - {id: v73_cordonL2, shape: cylinder, radius: 0.018, length: 0.139669679, position: [-0.063128272, -0.141928183, 0.587447861], orientation: [0.692535577, 0.720905397, -0.026265625, 0]}
+      - {id: v73_cordonL3, shape: cylinder, radius: 0.018, length: 0.140082482, position: [-0.060365852, -0.281389094, 0.588513108], orientation: [0.726593976, 0.685088817, 0.05210094, 0]}
+      - {id: v73_cordonR1, shape: cylinder, radius: 0.018, length: 0.159289806, position: [-0.059045973, 0.146299592, 0.59111258], orientation: [0.725718161, -0.683708889, -0.076650546, 0]}
+      - {id: v73_cordonR2, shape: cylinder, radius: 0.018, length: 0.158333627, position: [-0.063407376, 0.30437241, 0.595981715], orientation: [0.709876389, -0.703187772, 0.040030872, 0]}
+      - {id: v73_cordonR3, shape: cylinder, radius: 0.018, length: 0.15938367, position: [-0.052332485, 0.462445228, 0.58880585], orientation: [0.671623989, -0.738341329, 0.061427192, 0]}
+      - {id: v73_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.070185208, 0, 0.586864822], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v73_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.249814792, 0, 0.616864822], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v73_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.499814792, 0, 0.616864822], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v73_cane0_0, shape: cylinder, radius: 0.004131486, length: 0.06, position: [-0.002893045, -0.208753296, 0.60282237], orientation: [0.732255581, -0.279151494, 0.621189349, 0]}
+      - {id: v73_cane0_1, shape: cylinder, radius: 0.00399377, length: 0.06, position: [0.05301243, -0.187860359, 0.607607761], orientation: [0.737264062, -0.195052743, 0.646835474, 0]}
+      - {id: v73_cane0_2, shape: cylinder, radius: 0.003856054, length: 0.06, position: [0.110588239, -0.171450351, 0.611008142], orientation: [0.71632026, -0.181056942, 0.673872146, 0]}
+      - {id: v73_cane0_3, shape: cylinder, radius: 0.003718337, length: 0.06, position: [0.168781247, -0.157177451, 0.613650102], orientation: [0.72864117, -0.148477613, 0.66860784, 0]}
+      - {id: v73_cane0_4, shape: cylinder, radius: 0.003580621, length: 0.06, position: [0.2277764, -0.146939159, 0.615345433], orientation: [0.705221632, -0.088555567, 0.703434688, 0]}
+      - {id: v73_cane0_5, shape: cylinder, radius: 0.003442905, length: 0.06, position: [0.287398108, -0.141881415, 0.612570768], orientation: [0.675587183, -0.032333989, 0.736570751, 0]}
+      - {id: v73_cane0_6, shape: cylinder, radius: 0.003305189, length: 0.06, position: [0.346958761, -0.136586243, 0.608606563], orientation: [0.691022339, -0.096101742, 0.716416487, 0]}
+      - {id: v73_cane0_7, shape: cylinder, radius: 0.003167473, length: 0.06, position: [0.40569273, -0.125871454, 0.603801808], orientation: [0.665138243, -0.168643687, 0.727427264, 0]}
+      - {id: v73_cane0_8, shape: cylinder, radius: 0.003029756, length: 0.06, position: [0.463369306, -0.111731423, 0.595397488], orientation: [0.646157192, -0.191123484, 0.738886119, 0]}
+      - {id: v73_cane0_9, shape: cylinder, radius: 0.00289204, length: 0.06, position: [0.520756743, -0.100211946, 0.582895414], orientation: [0.611647749, -0.111985153, 0.783164323, 0]}
+      - {id: v73_cane0_10, shape: cylinder, radius: 0.002754324, length: 0.06, position: [0.578549855, -0.090871309, 0.569991826], orientation: [0.640958068, -0.136017989, 0.755428264, 0]}
+      - {id: v73_cane0_11, shape: cylinder, radius: 0.002616608, length: 0.06, position: [0.63713121, -0.084392698, 0.559498231], orientation: [0.643645476, -0.032308178, 0.764641539, 0]}
+      - {id: v73_cane0_12, shape: cylinder, radius: 0.002478892, length: 0.06, position: [0.696112247, -0.082834545, 0.548653278], orientation: [0.636373548, -0.008130766, 0.771338187, 0]}
+      - {id: v73_cane1_0, shape: cylinder, radius: 0.004010043, length: 0.06, position: [-0.001209763, -0.132387584, 0.600122495], orientation: [0.679399983, -0.182113383, 0.710809664, 0]}
+      - {id: v73_cane1_1, shape: cylinder, radius: 0.003780897, length: 0.06, position: [0.057527152, -0.122055668, 0.59540986], orientation: [0.678138445, -0.071476229, 0.731450202, 0]}
+      - {id: v73_cane1_2, shape: cylinder, radius: 0.003551752, length: 0.06, position: [0.116959431, -0.115464456, 0.590536631], orientation: [0.677427312, -0.090611568, 0.72998752, 0]}
+      - {id: v73_cane1_3, shape: cylinder, radius: 0.003322607, length: 0.06, position: [0.176357707, -0.112526336, 0.584105883], orientation: [0.658720811, 0.018845734, 0.752151402, 0]}
+      - {id: v73_cane1_4, shape: cylinder, radius: 0.003093461, length: 0.06, position: [0.235688722, -0.115332043, 0.575738081], orientation: [0.653164239, 0.052586638, 0.755388061, 0]}
+      - {id: v73_cane1_5, shape: cylinder, radius: 0.002864316, length: 0.06, position: [0.295138445, -0.115501046, 0.568963429], orientation: [0.678576164, -0.046466407, 0.73305884, 0]}
+      - {id: v73_cane1_6, shape: cylinder, radius: 0.002635171, length: 0.06, position: [0.354810133, -0.114547298, 0.563499645], orientation: [0.66968001, 0.023347275, 0.742282688, 0]}
+      - {id: v73_cane1_7, shape: cylinder, radius: 0.002406026, length: 0.06, position: [0.414091593, -0.120698759, 0.558134568], orientation: [0.679787274, 0.127818139, 0.722185424, 0]}
+      - {id: v73_cane2_0, shape: cylinder, radius: 0.004887038, length: 0.06, position: [-0.001625113, -0.095682019, 0.609083211], orientation: [0.786130919, -0.123971795, 0.60549911, 0]}
+      - {id: v73_cane2_1, shape: cylinder, radius: 0.004607779, length: 0.06, position: [0.055774184, -0.086974139, 0.623916934], orientation: [0.793238235, -0.060099571, 0.605938235, 0]}
+      - {id: v73_cane2_2, shape: cylinder, radius: 0.00432852, length: 0.06, position: [0.113755853, -0.081702403, 0.63837145], orientation: [0.782100829, -0.05138593, 0.621029613, 0]}
+      - {id: v73_cane2_3, shape: cylinder, radius: 0.00404926, length: 0.06, position: [0.171999395, -0.078822657, 0.652346141], orientation: [0.78818133, -0.009904823, 0.615363377, 0]}
+      - {id: v73_cane2_4, shape: cylinder, radius: 0.003770001, length: 0.06, position: [0.2295262, -0.073983245, 0.668156453], orientation: [0.801420855, -0.09090114, 0.591152768, 0]}
+      - {id: v73_cane2_5, shape: cylinder, radius: 0.003490742, length: 0.06, position: [0.286684518, -0.066969651, 0.684906077], orientation: [0.798050764, -0.055188428, 0.600057676, 0]}
+      - {id: v73_cane2_6, shape: cylinder, radius: 0.003211482, length: 0.06, position: [0.344033236, -0.059535764, 0.700745493], orientation: [0.791899763, -0.100839721, 0.602267479, 0]}
+      - {id: v73_cane2_7, shape: cylinder, radius: 0.002932223, length: 0.06, position: [0.400931638, -0.051073148, 0.717679569], orientation: [0.809400625, -0.075597467, 0.582370716, 0]}
+      - {id: v73_cane3_0, shape: cylinder, radius: 0.006619073, length: 0.06, position: [-0.000927089, -0.073210514, 0.607717599], orientation: [0.757504178, 0.108567746, 0.643739439, 0]}
+      - {id: v73_cane3_1, shape: cylinder, radius: 0.00628812, length: 0.06, position: [0.057097348, -0.085588753, 0.616280204], orientation: [0.754252941, 0.164485212, 0.635647006, 0]}
+      - {id: v73_cane3_2, shape: cylinder, radius: 0.005957166, length: 0.06, position: [0.115426141, -0.097608419, 0.622677129], orientation: [0.733292515, 0.104002581, 0.671911863, 0]}
+      - {id: v73_cane3_3, shape: cylinder, radius: 0.005626212, length: 0.06, position: [0.174028285, -0.109664103, 0.62580621], orientation: [0.717240157, 0.173810327, 0.674801103, 0]}
+      - {id: v73_cane3_4, shape: cylinder, radius: 0.005295259, length: 0.06, position: [0.231201759, -0.12750964, 0.627692463], orientation: [0.719029973, 0.240270745, 0.65212412, 0]}
+      - {id: v73_cane3_5, shape: cylinder, radius: 0.004964305, length: 0.06, position: [0.287456761, -0.148253914, 0.627494588], orientation: [0.692602329, 0.249748, 0.676703739, 0]}
+      - {id: v73_cane3_6, shape: cylinder, radius: 0.004633351, length: 0.06, position: [0.344586827, -0.166005434, 0.624245478], orientation: [0.682751918, 0.179981349, 0.708135956, 0]}
+      - {id: v73_cane3_7, shape: cylinder, radius: 0.004302398, length: 0.06, position: [0.402627366, -0.180931701, 0.62254577], orientation: [0.71100024, 0.177058318, 0.680535827, 0]}
+      - {id: v73_cane3_8, shape: cylinder, radius: 0.003971444, length: 0.06, position: [0.461287002, -0.193160357, 0.622307206], orientation: [0.70035891, 0.111260702, 0.705066276, 0]}
+      - {id: v73_cane4_0, shape: cylinder, radius: 0.004813671, length: 0.06, position: [-0.002707052, 0.087418783, 0.595353804], orientation: [0.645990222, -0.283016983, 0.708941479, 0]}
+      - {id: v73_cane4_1, shape: cylinder, radius: 0.004638628, length: 0.06, position: [0.051622919, 0.111560706, 0.588053373], orientation: [0.67898658, -0.323333601, 0.659115017, 0]}
+      - {id: v73_cane4_2, shape: cylinder, radius: 0.004463586, length: 0.06, position: [0.106516753, 0.134607276, 0.581696658], orientation: [0.658051651, -0.250087247, 0.710228409, 0]}
+      - {id: v73_cane4_3, shape: cylinder, radius: 0.004288543, length: 0.06, position: [0.163563187, 0.150948281, 0.573564631], orientation: [0.656836539, -0.164089158, 0.735962302, 0]}
+      - {id: v73_cane4_4, shape: cylinder, radius: 0.004113501, length: 0.06, position: [0.221566475, 0.16346624, 0.564712673], orientation: [0.648870666, -0.155428356, 0.744854942, 0]}
+      - {id: v73_cane4_5, shape: cylinder, radius: 0.003938458, length: 0.06, position: [0.278732725, 0.178059532, 0.554175438], orientation: [0.635095481, -0.224168854, 0.739190134, 0]}
+      - {id: v73_cane4_6, shape: cylinder, radius: 0.003763415, length: 0.06, position: [0.334125662, 0.198194173, 0.543438363], orientation: [0.646299066, -0.298946316, 0.702088753, 0]}
+      - {id: v73_cane4_7, shape: cylinder, radius: 0.003588373, length: 0.06, position: [0.388333486, 0.221873696, 0.533415068], orientation: [0.644393194, -0.312619687, 0.697872727, 0]}
+      - {id: v73_cane4_8, shape: cylinder, radius: 0.00341333, length: 0.06, position: [0.441991819, 0.247395494, 0.52552005], orientation: [0.673181844, -0.332619342, 0.660447257, 0]}
+      - {id: v73_cane4_9, shape: cylinder, radius: 0.003238288, length: 0.06, position: [0.494808574, 0.275103384, 0.519112806], orientation: [0.663354205, -0.358609108, 0.656780561, 0]}
+      - {id: v73_cane4_10, shape: cylinder, radius: 0.003063245, length: 0.06, position: [0.546874117, 0.303320002, 0.509728946], orientation: [0.635266495, -0.365818295, 0.680156934, 0]}
+      - {id: v73_cane4_11, shape: cylinder, radius: 0.002888203, length: 0.06, position: [0.599239282, 0.32982551, 0.497377193], orientation: [0.62495915, -0.335008079, 0.705121016, 0]}
+      - {id: v73_cane5_0, shape: cylinder, radius: 0.005209755, length: 0.06, position: [-0.000402847, 0.333996232, 0.570406797], orientation: [0.670113121, -0.047623182, 0.740729665, 0]}
+      - {id: v73_cane5_1, shape: cylinder, radius: 0.00497821, length: 0.06, position: [0.059115598, 0.336441517, 0.563414945], orientation: [0.659103593, -0.013414924, 0.751932506, 0]}
+      - {id: v73_cane5_2, shape: cylinder, radius: 0.004746665, length: 0.06, position: [0.118278479, 0.33775654, 0.553696558], orientation: [0.635302542, -0.020581112, 0.771989053, 0]}
+      - {id: v73_cane5_3, shape: cylinder, radius: 0.004515121, length: 0.06, position: [0.177456026, 0.340554319, 0.544620759], orientation: [0.667178663, -0.050293003, 0.743197985, 0]}
+      - {id: v73_cane5_4, shape: cylinder, radius: 0.004283576, length: 0.06, position: [0.23673828, 0.346726486, 0.538073586], orientation: [0.667647424, -0.103819801, 0.73720307, 0]}
+      - {id: v73_cane5_5, shape: cylinder, radius: 0.004052032, length: 0.06, position: [0.295587859, 0.357103517, 0.533482603], orientation: [0.691180535, -0.149939847, 0.706956512, 0]}
+      - {id: v73_cane5_6, shape: cylinder, radius: 0.003820487, length: 0.06, position: [0.35458553, 0.367620631, 0.531346271], orientation: [0.697613032, -0.102706984, 0.709074984, 0]}
+      - {id: v73_cane5_7, shape: cylinder, radius: 0.003588942, length: 0.06, position: [0.414127556, 0.374784238, 0.530374906], orientation: [0.705086256, -0.067713295, 0.705881209, 0]}
+      - {id: v73_cane5_8, shape: cylinder, radius: 0.003357398, length: 0.06, position: [0.473974854, 0.37748298, 0.531141819], orientation: [0.718077472, 0.00385012, 0.695952528, 0]}
+      - {id: v73_cane5_9, shape: cylinder, radius: 0.003125853, length: 0.06, position: [0.533558586, 0.373429102, 0.535044868], orientation: [0.74122572, 0.087422691, 0.665538658, 0]}
+  - name: vine_74
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v74_trunk, shape: cylinder, radius: 0.03, length: 0.80057688, position: [-0.498011828, 0.010006179, 0.568296607], orientation: [0.699611827, 0.022554958, 0.714167043, 0]}
+      - {id: v74_cordonL1, shape: cylinder, radius: 0.018, length: 0.120037415, position: [-0.10440397, -0.062178077, 0.555980485], orientation: [0.683896933, 0.725411687, -0.077864431, 0]}
+      - {id: v74_cordonL2, shape: cylinder, radius: 0.018, length: 0.120313566, position: [-0.115943431, -0.18128084, 0.558885688], orientation: [0.745893966, 0.663590477, -0.05735739, 0]}
+      - {id: v74_cordonL3, shape: cylinder, radius: 0.018, length: 0.123925651, position: [-0.105474704, -0.300383602, 0.558654602], orientation: [0.665897998, 0.721643859, 0.189235293, 0]}
+      - {id: v74_cordonR1, shape: cylinder, radius: 0.018, length: 0.156513056, position: [-0.103517989, 0.075434154, 0.559336142], orientation: [0.704754706, -0.707692703, -0.049918361, 0]}
+      - {id: v74_cordonR2, shape: cylinder, radius: 0.018, length: 0.15682309, position: [-0.115339967, 0.231555853, 0.554945402], orientation: [0.689431787, -0.7219913, -0.058415524, 0]}
+      - {id: v74_cordonR3, shape: cylinder, radius: 0.018, length: 0.156779186, position: [-0.114490179, 0.387677552, 0.550780887], orientation: [0.705781688, -0.705463392, 0.064758099, 0]}
+      - {id: v74_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.118011828, 0, 0.559855892], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v74_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.201988172, 0, 0.589855892], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v74_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.451988172, 0, 0.589855892], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v74_cane0_0, shape: cylinder, radius: 0.006971187, length: 0.06, position: [-0.048655494, -0.363670851, 0.560825685], orientation: [0.648624795, 0.101407798, 0.754322433, 0]}
+      - {id: v74_cane0_1, shape: cylinder, radius: 0.006692339, length: 0.06, position: [0.009931445, -0.370825914, 0.550129079], orientation: [0.633252791, 0.084445642, 0.769324272, 0]}
+      - {id: v74_cane0_2, shape: cylinder, radius: 0.006413492, length: 0.06, position: [0.068815025, -0.374413683, 0.539655621], orientation: [0.651485443, 0.009702004, 0.758599096, 0]}
+      - {id: v74_cane0_3, shape: cylinder, radius: 0.006134644, length: 0.06, position: [0.128346537, -0.374565778, 0.532434327], orientation: [0.67469386, -0.005611134, 0.738076358, 0]}
+      - {id: v74_cane0_4, shape: cylinder, radius: 0.005855797, length: 0.06, position: [0.188171551, -0.376077151, 0.529315815], orientation: [0.702006416, 0.041275037, 0.710973532, 0]}
+      - {id: v74_cane0_5, shape: cylinder, radius: 0.005576949, length: 0.06, position: [0.248011359, -0.375297217, 0.529099576], orientation: [0.709635829, -0.059148984, 0.702081468, 0]}
+      - {id: v74_cane0_6, shape: cylinder, radius: 0.005298102, length: 0.06, position: [0.307246036, -0.366912118, 0.531475076], orientation: [0.73212612, -0.133552698, 0.667948367, 0]}
+      - {id: v74_cane0_7, shape: cylinder, radius: 0.005019254, length: 0.06, position: [0.365678182, -0.354359924, 0.536640395], orientation: [0.741673773, -0.150235605, 0.653719571, 0]}
+      - {id: v74_cane0_8, shape: cylinder, radius: 0.004740407, length: 0.06, position: [0.422870552, -0.338105713, 0.543974453], orientation: [0.756408834, -0.210835342, 0.619188287, 0]}
+      - {id: v74_cane0_9, shape: cylinder, radius: 0.004461559, length: 0.06, position: [0.479866432, -0.322454668, 0.553606866], orientation: [0.767063155, -0.132157344, 0.627812514, 0]}
+      - {id: v74_cane0_10, shape: cylinder, radius: 0.004182712, length: 0.06, position: [0.538394181, -0.313902556, 0.562879875], orientation: [0.752438878, -0.054705009, 0.656386393, 0]}
+      - {id: v74_cane1_0, shape: cylinder, radius: 0.006874675, length: 0.06, position: [-0.050563562, -0.314758965, 0.579842635], orientation: [0.768269268, -0.234933216, 0.595456729, 0]}
+      - {id: v74_cane1_1, shape: cylinder, radius: 0.006599688, length: 0.06, position: [0.005272915, -0.294808086, 0.588559965], orientation: [0.745017568, -0.204052473, 0.635068037, 0]}
+      - {id: v74_cane1_2, shape: cylinder, radius: 0.006324701, length: 0.06, position: [0.062909821, -0.280366535, 0.59588913], orientation: [0.753061462, -0.117745812, 0.647328633, 0]}
+      - {id: v74_cane1_3, shape: cylinder, radius: 0.006049714, length: 0.06, position: [0.121576516, -0.272779065, 0.605341148], orientation: [0.768395781, -0.049177798, 0.638082649, 0]}
+      - {id: v74_cane1_4, shape: cylinder, radius: 0.005774727, length: 0.06, position: [0.180365724, -0.268787797, 0.616628819], orientation: [0.773107862, -0.037165716, 0.633184762, 0]}
+      - {id: v74_cane1_5, shape: cylinder, radius: 0.00549974, length: 0.06, position: [0.238986571, -0.269904197, 0.628523043], orientation: [0.774945998, 0.061087831, 0.629068341, 0]}
+      - {id: v74_cane1_6, shape: cylinder, radius: 0.005224753, length: 0.06, position: [0.297235507, -0.273077087, 0.642232123], orientation: [0.792428781, 0.00699334, 0.609924356, 0]}
+      - {id: v74_cane1_7, shape: cylinder, radius: 0.004949766, length: 0.06, position: [0.35491698, -0.272574337, 0.658662876], orientation: [0.8036806, -0.017321427, 0.59480876, 0]}
+      - {id: v74_cane1_8, shape: cylinder, radius: 0.004674779, length: 0.06, position: [0.41260521, -0.268706452, 0.674449234], orientation: [0.78562297, -0.064336013, 0.615351466, 0]}
+      - {id: v74_cane1_9, shape: cylinder, radius: 0.004399792, length: 0.06, position: [0.470278109, -0.259339337, 0.687652856], orientation: [0.776438611, -0.135973054, 0.615349016, 0]}
+      - {id: v74_cane1_10, shape: cylinder, radius: 0.004124805, length: 0.06, position: [0.526489363, -0.243964921, 0.701543413], orientation: [0.792876014, -0.190024077, 0.578997821, 0]}
+      - {id: v74_cane2_0, shape: cylinder, radius: 0.005050036, length: 0.06, position: [-0.049683253, -0.223884958, 0.548881533], orientation: [0.693092621, -0.23573931, 0.681211859, 0]}
+      - {id: v74_cane2_1, shape: cylinder, radius: 0.004848035, length: 0.06, position: [0.006018686, -0.201847775, 0.548720194], orientation: [0.71898097, -0.28359193, 0.634540765, 0]}
+      - {id: v74_cane2_2, shape: cylinder, radius: 0.004646033, length: 0.06, position: [0.060314836, -0.176379018, 0.54971851], orientation: [0.706898138, -0.312042249, 0.634763466, 0]}
+      - {id: v74_cane2_3, shape: cylinder, radius: 0.004444032, length: 0.06, position: [0.11275257, -0.147478412, 0.551591301], orientation: [0.72904609, -0.358131914, 0.583295234, 0]}
+      - {id: v74_cane2_4, shape: cylinder, radius: 0.00424203, length: 0.06, position: [0.164229915, -0.116788783, 0.552997218], orientation: [0.701372764, -0.357012934, 0.616942469, 0]}
+      - {id: v74_cane2_5, shape: cylinder, radius: 0.004040029, length: 0.06, position: [0.217220707, -0.088756116, 0.553001709], orientation: [0.712847171, -0.304149314, 0.631935207, 0]}
+      - {id: v74_cane2_6, shape: cylinder, radius: 0.003838027, length: 0.06, position: [0.269357781, -0.059388235, 0.552100812], orientation: [0.690531651, -0.394844601, 0.606022921, 0]}
+      - {id: v74_cane2_7, shape: cylinder, radius: 0.003636026, length: 0.06, position: [0.321574321, -0.030366073, 0.548517135], orientation: [0.680762868, -0.310019859, 0.663663774, 0]}
+      - {id: v74_cane2_8, shape: cylinder, radius: 0.003434024, length: 0.06, position: [0.376397661, -0.007167995, 0.541755681], orientation: [0.651053778, -0.269692961, 0.709503125, 0]}
+      - {id: v74_cane2_9, shape: cylinder, radius: 0.003232023, length: 0.06, position: [0.432124434, 0.01322202, 0.532916199], orientation: [0.654831494, -0.250826302, 0.712938903, 0]}
+      - {id: v74_cane2_10, shape: cylinder, radius: 0.003030022, length: 0.06, position: [0.489107666, 0.02893423, 0.523514257], orientation: [0.643814166, -0.151629491, 0.750007878, 0]}
+      - {id: v74_cane3_0, shape: cylinder, radius: 0.004928241, length: 0.06, position: [-0.04851303, 0.054899068, 0.561369614], orientation: [0.65121036, -0.077070969, 0.754973597, 0]}
+      - {id: v74_cane3_1, shape: cylinder, radius: 0.004681829, length: 0.06, position: [0.010754533, 0.058526388, 0.553147888], orientation: [0.662492489, -0.015495914, 0.748908258, 0]}
+      - {id: v74_cane3_2, shape: cylinder, radius: 0.004435417, length: 0.06, position: [0.069954587, 0.058556023, 0.54369759], orientation: [0.635294215, 0.01538187, 0.772116998, 0]}
+      - {id: v74_cane3_3, shape: cylinder, radius: 0.004189005, length: 0.06, position: [0.128242566, 0.05353679, 0.531011295], orientation: [0.620453879, 0.119077147, 0.775150061, 0]}
+      - {id: v74_cane3_4, shape: cylinder, radius: 0.003942593, length: 0.06, position: [0.185800636, 0.049095699, 0.515378051], orientation: [0.595384675, 0.000228934, 0.803440748, 0]}
+      - {id: v74_cane3_5, shape: cylinder, radius: 0.003696181, length: 0.06, position: [0.242284114, 0.045933889, 0.495774603], orientation: [0.564617534, 0.093090491, 0.820086094, 0]}
+      - {id: v74_cane3_6, shape: cylinder, radius: 0.003449769, length: 0.06, position: [0.298272136, 0.039505845, 0.475222091], orientation: [0.581949456, 0.093777141, 0.8077999, 0]}
+      - {id: v74_cane3_7, shape: cylinder, radius: 0.003203357, length: 0.06, position: [0.354810247, 0.032470522, 0.45642374], orientation: [0.589939809, 0.106251203, 0.800425951, 0]}
+      - {id: v74_cane3_8, shape: cylinder, radius: 0.002956945, length: 0.06, position: [0.412029502, 0.025304525, 0.439960907], orientation: [0.614483912, 0.092356329, 0.783504837, 0]}
+      - {id: v74_cane4_0, shape: cylinder, radius: 0.005442839, length: 0.06, position: [-0.049811259, 0.247468147, 0.582442965], orientation: [0.76501015, -0.193112889, 0.614383336, 0]}
+      - {id: v74_cane4_1, shape: cylinder, radius: 0.005244917, length: 0.06, position: [0.006280155, 0.265559771, 0.593636193], orientation: [0.775443912, -0.198329945, 0.599459734, 0]}
+      - {id: v74_cane4_2, shape: cylinder, radius: 0.005046996, length: 0.06, position: [0.062611538, 0.281320309, 0.606676079], orientation: [0.78486825, -0.138726307, 0.603934468, 0]}
+      - {id: v74_cane4_3, shape: cylinder, radius: 0.004849074, length: 0.06, position: [0.118874654, 0.297235266, 0.619791962], orientation: [0.776260189, -0.201436864, 0.597363632, 0]}
+      - {id: v74_cane4_4, shape: cylinder, radius: 0.004651153, length: 0.06, position: [0.173802436, 0.318792275, 0.630079316], orientation: [0.754238704, -0.269034273, 0.598952867, 0]}
+      - {id: v74_cane4_5, shape: cylinder, radius: 0.004453232, length: 0.06, position: [0.228753327, 0.340034263, 0.640723937], orientation: [0.780086104, -0.193718449, 0.594927587, 0]}
+      - {id: v74_cane4_6, shape: cylinder, radius: 0.00425531, length: 0.06, position: [0.284306612, 0.358219242, 0.65424683], orientation: [0.785396221, -0.193489487, 0.587974995, 0]}
+      - {id: v74_cane4_7, shape: cylinder, radius: 0.004057389, length: 0.06, position: [0.340072122, 0.374079705, 0.66946085], orientation: [0.797947223, -0.140830287, 0.586043565, 0]}
+      - {id: v74_cane4_8, shape: cylinder, radius: 0.003859467, length: 0.06, position: [0.395836075, 0.390856653, 0.683292995], orientation: [0.770594565, -0.217028089, 0.5992352, 0]}
+      - {id: v74_cane4_9, shape: cylinder, radius: 0.003661546, length: 0.06, position: [0.451620748, 0.41051456, 0.693278495], orientation: [0.756709335, -0.211958694, 0.618437138, 0]}
+      - {id: v74_cane4_10, shape: cylinder, radius: 0.003463625, length: 0.06, position: [0.507195688, 0.431453054, 0.70162541], orientation: [0.752666079, -0.250554369, 0.608864748, 0]}
+      - {id: v74_cane4_11, shape: cylinder, radius: 0.003265703, length: 0.06, position: [0.563037074, 0.451371947, 0.710362381], orientation: [0.760992752, -0.188435142, 0.620791615, 0]}
+      - {id: v74_cane5_0, shape: cylinder, radius: 0.005467154, length: 0.06, position: [-0.050931957, 0.378082131, 0.564339442], orientation: [0.719903649, 0.297815435, 0.626932774, 0]}
+      - {id: v74_cane5_1, shape: cylinder, radius: 0.00531095, length: 0.06, position: [0.004295628, 0.354844328, 0.565137634], orientation: [0.703592169, 0.245736534, 0.666762038, 0]}
+      - {id: v74_cane5_2, shape: cylinder, radius: 0.005154745, length: 0.06, position: [0.061434582, 0.336860063, 0.566101206], orientation: [0.721815487, 0.175722796, 0.669405633, 0]}
+      - {id: v74_cane5_3, shape: cylinder, radius: 0.004998541, length: 0.06, position: [0.118737608, 0.319550963, 0.569454485], orientation: [0.731348328, 0.221024051, 0.645196088, 0]}
+      - {id: v74_cane5_4, shape: cylinder, radius: 0.004842337, length: 0.06, position: [0.175490862, 0.30054741, 0.573668784], orientation: [0.731688417, 0.211948558, 0.64785019, 0]}
+      - {id: v74_cane5_5, shape: cylinder, radius: 0.004686132, length: 0.06, position: [0.231853605, 0.280540219, 0.578211935], orientation: [0.735085884, 0.242655853, 0.633061513, 0]}
+      - {id: v74_cane5_6, shape: cylinder, radius: 0.004529928, length: 0.06, position: [0.288157714, 0.26034625, 0.582712522], orientation: [0.731203476, 0.216346417, 0.646943355, 0]}
+      - {id: v74_cane5_7, shape: cylinder, radius: 0.004373723, length: 0.06, position: [0.345209352, 0.242063976, 0.585699582], orientation: [0.717722651, 0.204133604, 0.665735434, 0]}
+      - {id: v74_cane5_8, shape: cylinder, radius: 0.004217519, length: 0.06, position: [0.401769988, 0.222306826, 0.585272133], orientation: [0.691194654, 0.264432767, 0.672551308, 0]}
+      - {id: v74_cane5_9, shape: cylinder, radius: 0.004061314, length: 0.06, position: [0.456387465, 0.197907375, 0.581636062], orientation: [0.679447399, 0.329507486, 0.655573068, 0]}
+      - {id: v74_cane5_10, shape: cylinder, radius: 0.00390511, length: 0.06, position: [0.509810408, 0.171546113, 0.574850148], orientation: [0.652113991, 0.330419789, 0.682326979, 0]}
+      - {id: v74_cane5_11, shape: cylinder, radius: 0.003748906, length: 0.06, position: [0.563865602, 0.146738228, 0.567137217], orientation: [0.667980912, 0.296405752, 0.682601737, 0]}
+      - {id: v74_cane5_12, shape: cylinder, radius: 0.003592701, length: 0.06, position: [0.618849401, 0.123788438, 0.560132824], orientation: [0.661106355, 0.279082346, 0.696456339, 0]}
+      - {id: v74_cane5_13, shape: cylinder, radius: 0.003436497, length: 0.06, position: [0.673530086, 0.100283467, 0.552693886], orientation: [0.662537618, 0.312807005, 0.680584809, 0]}
+      - {id: v74_cane5_14, shape: cylinder, radius: 0.003280292, length: 0.06, position: [0.725665937, 0.072191174, 0.543953615], orientation: [0.644494156, 0.404904335, 0.648598306, 0]}
+  - name: vine_75
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v75_trunk, shape: cylinder, radius: 0.03, length: 0.800081673, position: [-0.493379465, -0.153941395, 0.586531686], orientation: [0.708720357, -0.009550945, 0.705424862, 0]}
+      - {id: v75_cordonL1, shape: cylinder, radius: 0.018, length: 0.120362844, position: [-0.097715762, -0.208550545, 0.588485973], orientation: [0.707849348, 0.70452741, -0.05089625, 0]}
+      - {id: v75_cordonL2, shape: cylinder, radius: 0.018, length: 0.120613525, position: [-0.107810728, -0.32860027, 0.589483766], orientation: [0.712196696, 0.698771542, -0.067038778, 0]}
+      - {id: v75_cordonL3, shape: cylinder, radius: 0.018, length: 0.120683306, position: [-0.108011182, -0.448649995, 0.593045307], orientation: [0.722697381, 0.688220324, 0.063728183, 0]}
+      - {id: v75_cordonR1, shape: cylinder, radius: 0.018, length: 0.161589732, position: [-0.099408875, -0.067958986, 0.587678411], orientation: [0.704120037, -0.708100818, -0.052992499, 0]}
+      - {id: v75_cordonR2, shape: cylinder, radius: 0.018, length: 0.161190754, position: [-0.107486031, 0.093174409, 0.586342439], orientation: [0.704228133, -0.709744543, -0.018039412, 0]}
+      - {id: v75_cordonR3, shape: cylinder, radius: 0.018, length: 0.163229357, position: [-0.096969093, 0.254307803, 0.589164889], orientation: [0.72201337, -0.683615736, 0.106612475, 0]}
+      - {id: v75_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.113379465, 0, 0.588359508], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v75_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.206620535, 0, 0.618359508], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v75_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.456620535, 0, 0.618359508], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v75_cane0_0, shape: cylinder, radius: 0.005493984, length: 0.06, position: [-0.044137128, -0.485481163, 0.581818993], orientation: [0.731604908, 0.144822507, 0.666168672, 0]}
+      - {id: v75_cane0_1, shape: cylinder, radius: 0.005219285, length: 0.06, position: [0.014617777, -0.495607396, 0.58778113], orientation: [0.75108136, 0.083636344, 0.654890641, 0]}
+      - {id: v75_cane0_2, shape: cylinder, radius: 0.004944586, length: 0.06, position: [0.073405374, -0.502302048, 0.59749484], orientation: [0.773157136, 0.063065887, 0.631071103, 0]}
+      - {id: v75_cane0_3, shape: cylinder, radius: 0.004669886, length: 0.06, position: [0.131826515, -0.504565585, 0.610436872], orientation: [0.786084334, -0.014036947, 0.617959857, 0]}
+      - {id: v75_cane0_4, shape: cylinder, radius: 0.004395187, length: 0.06, position: [0.189753451, -0.502578145, 0.625873665], orientation: [0.799594463, -0.027626221, 0.599904565, 0]}
+      - {id: v75_cane0_5, shape: cylinder, radius: 0.004120488, length: 0.06, position: [0.247227224, -0.503628691, 0.642665019], orientation: [0.800315305, 0.049479073, 0.597534296, 0]}
+      - {id: v75_cane0_6, shape: cylinder, radius: 0.003845789, length: 0.06, position: [0.305108656, -0.507979237, 0.657738593], orientation: [0.781486824, 0.04211236, 0.62249891, 0]}
+      - {id: v75_cane0_7, shape: cylinder, radius: 0.00357109, length: 0.06, position: [0.363427153, -0.509271792, 0.67152171], orientation: [0.786763601, -0.014448662, 0.617085303, 0]}
+      - {id: v75_cane0_8, shape: cylinder, radius: 0.00329639, length: 0.06, position: [0.42155061, -0.508102919, 0.686351998], orientation: [0.792574603, -0.010236926, 0.609689022, 0]}
+      - {id: v75_cane1_0, shape: cylinder, radius: 0.005928499, length: 0.06, position: [-0.044587379, -0.462270885, 0.607541878], orientation: [0.753003264, 0.163921151, 0.637272265, 0]}
+      - {id: v75_cane1_1, shape: cylinder, radius: 0.00566501, length: 0.06, position: [0.012204068, -0.480149976, 0.614082615], orientation: [0.736205386, 0.237096455, 0.633866627, 0]}
+      - {id: v75_cane1_2, shape: cylinder, radius: 0.005401522, length: 0.06, position: [0.069113249, -0.497139799, 0.621266712], orientation: [0.760089841, 0.142893674, 0.633912321, 0]}
+      - {id: v75_cane1_3, shape: cylinder, radius: 0.005138033, length: 0.06, position: [0.126290253, -0.512648045, 0.630416298], orientation: [0.758126993, 0.197669712, 0.621425898, 0]}
+      - {id: v75_cane1_4, shape: cylinder, radius: 0.004874544, length: 0.06, position: [0.181852094, -0.533477811, 0.638756265], orientation: [0.751161046, 0.26266541, 0.605610407, 0]}
+      - {id: v75_cane1_5, shape: cylinder, radius: 0.004611055, length: 0.06, position: [0.237106045, -0.554788418, 0.647954264], orientation: [0.767500531, 0.205697257, 0.607150371, 0]}
+      - {id: v75_cane1_6, shape: cylinder, radius: 0.004347566, length: 0.06, position: [0.293007519, -0.573729616, 0.658736053], orientation: [0.768530682, 0.205344921, 0.60596539, 0]}
+      - {id: v75_cane1_7, shape: cylinder, radius: 0.004084077, length: 0.06, position: [0.348612625, -0.593446807, 0.669627272], orientation: [0.768687782, 0.222204627, 0.599786794, 0]}
+      - {id: v75_cane1_8, shape: cylinder, radius: 0.003820588, length: 0.06, position: [0.404037433, -0.614154489, 0.679538881], orientation: [0.757834143, 0.230026653, 0.610553151, 0]}
+      - {id: v75_cane1_9, shape: cylinder, radius: 0.0035571, length: 0.06, position: [0.459397094, -0.634720717, 0.690015366], orientation: [0.77478738, 0.217412434, 0.593663498, 0]}
+      - {id: v75_cane2_0, shape: cylinder, radius: 0.005772886, length: 0.06, position: [-0.044619503, -0.350253298, 0.596067978], orientation: [0.66098178, 0.192906244, 0.72518292, 0]}
+      - {id: v75_cane2_1, shape: cylinder, radius: 0.005595259, length: 0.06, position: [0.012489328, -0.367462704, 0.590052891], orientation: [0.680332012, 0.234173766, 0.694486141, 0]}
+      - {id: v75_cane2_2, shape: cylinder, radius: 0.005417632, length: 0.06, position: [0.069112866, -0.387043616, 0.587502287], orientation: [0.703305253, 0.237496619, 0.670042593, 0]}
+      - {id: v75_cane2_3, shape: cylinder, radius: 0.005240004, length: 0.06, position: [0.125012887, -0.408684319, 0.588538771], orientation: [0.722936003, 0.267860173, 0.636878687, 0]}
+      - {id: v75_cane2_4, shape: cylinder, radius: 0.005062377, length: 0.06, position: [0.179468021, -0.433404798, 0.592813699], orientation: [0.740683692, 0.294811711, 0.603716592, 0]}
+      - {id: v75_cane2_5, shape: cylinder, radius: 0.00488475, length: 0.06, position: [0.234438364, -0.456236713, 0.599395462], orientation: [0.749055212, 0.216498972, 0.626134558, 0]}
+      - {id: v75_cane2_6, shape: cylinder, radius: 0.004707123, length: 0.06, position: [0.290011175, -0.477762537, 0.605947427], orientation: [0.740348374, 0.265542643, 0.617552743, 0]}
+      - {id: v75_cane2_7, shape: cylinder, radius: 0.004529495, length: 0.06, position: [0.344016663, -0.503375476, 0.610550591], orientation: [0.727051358, 0.316742759, 0.609155437, 0]}
+      - {id: v75_cane2_8, shape: cylinder, radius: 0.004351868, length: 0.06, position: [0.397091942, -0.531250658, 0.612134271], orientation: [0.705543045, 0.332081957, 0.626043597, 0]}
+      - {id: v75_cane2_9, shape: cylinder, radius: 0.004174241, length: 0.06, position: [0.449066493, -0.561130589, 0.612904096], orientation: [0.717662481, 0.367443935, 0.591561931, 0]}
+      - {id: v75_cane2_10, shape: cylinder, radius: 0.003996614, length: 0.06, position: [0.498786112, -0.59458144, 0.612665086], orientation: [0.693525091, 0.423652237, 0.582702094, 0]}
+      - {id: v75_cane2_11, shape: cylinder, radius: 0.003818986, length: 0.06, position: [0.548118872, -0.628595522, 0.610029375], orientation: [0.689270945, 0.396198205, 0.606574436, 0]}
+      - {id: v75_cane2_12, shape: cylinder, radius: 0.003641359, length: 0.06, position: [0.599876367, -0.658674979, 0.607494863], orientation: [0.694740021, 0.32852054, 0.639851981, 0]}
+      - {id: v75_cane2_13, shape: cylinder, radius: 0.003463732, length: 0.06, position: [0.653862076, -0.684706238, 0.605132019], orientation: [0.691343308, 0.297418025, 0.658473195, 0]}
+      - {id: v75_cane3_0, shape: cylinder, radius: 0.005867391, length: 0.06, position: [-0.043467659, -0.234468729, 0.573921582], orientation: [0.729843976, 0.027412306, 0.683063933, 0]}
+      - {id: v75_cane3_1, shape: cylinder, radius: 0.005606618, length: 0.06, position: [0.016348491, -0.237550351, 0.577362203], orientation: [0.72434208, 0.043285713, 0.68808059, 0]}
+      - {id: v75_cane3_2, shape: cylinder, radius: 0.005345845, length: 0.06, position: [0.076043412, -0.239422345, 0.582381049], orientation: [0.747646969, -0.000205666, 0.664096354, 0]}
+      - {id: v75_cane3_3, shape: cylinder, radius: 0.005085072, length: 0.06, position: [0.135523184, -0.235600637, 0.587923781], orientation: [0.730344356, -0.087001916, 0.677515895, 0]}
+      - {id: v75_cane3_4, shape: cylinder, radius: 0.004824299, length: 0.06, position: [0.195207741, -0.232311809, 0.589991175], orientation: [0.707851454, 0.01232963, 0.706253707, 0]}
+      - {id: v75_cane3_5, shape: cylinder, radius: 0.004563526, length: 0.06, position: [0.255068532, -0.234745137, 0.592154249], orientation: [0.731435273, 0.043514331, 0.680521083, 0]}
+      - {id: v75_cane3_6, shape: cylinder, radius: 0.004302753, length: 0.06, position: [0.314534222, -0.241507375, 0.594780459], orientation: [0.713282979, 0.113385657, 0.691643756, 0]}
+      - {id: v75_cane3_7, shape: cylinder, radius: 0.004041981, length: 0.06, position: [0.372992536, -0.254548735, 0.594911209], orientation: [0.702429043, 0.194297125, 0.68472043, 0]}
+      - {id: v75_cane3_8, shape: cylinder, radius: 0.003781208, length: 0.06, position: [0.431344699, -0.267956528, 0.596206602], orientation: [0.726762213, 0.119686001, 0.67638151, 0]}
+      - {id: v75_cane3_9, shape: cylinder, radius: 0.003520435, length: 0.06, position: [0.489711109, -0.281257955, 0.598929413], orientation: [0.719164013, 0.187310814, 0.669117166, 0]}
+      - {id: v75_cane4_0, shape: cylinder, radius: 0.004044429, length: 0.06, position: [-0.045968266, -0.12848939, 0.600649653], orientation: [0.62751246, 0.276021471, 0.728038639, 0]}
+      - {id: v75_cane4_1, shape: cylinder, radius: 0.003928874, length: 0.06, position: [0.009795432, -0.145956784, 0.587487703], orientation: [0.621982548, 0.189581393, 0.759734562, 0]}
+      - {id: v75_cane4_2, shape: cylinder, radius: 0.003813319, length: 0.06, position: [0.066996973, -0.159565883, 0.575695641], orientation: [0.645448171, 0.168723086, 0.744935688, 0]}
+      - {id: v75_cane4_3, shape: cylinder, radius: 0.003697763, length: 0.06, position: [0.12462577, -0.173062669, 0.565870328], orientation: [0.64779738, 0.17913692, 0.740451564, 0]}
+      - {id: v75_cane4_4, shape: cylinder, radius: 0.003582208, length: 0.06, position: [0.18198448, -0.186663895, 0.554789992], orientation: [0.629035994, 0.175892425, 0.757215671, 0]}
+      - {id: v75_cane4_5, shape: cylinder, radius: 0.003466653, length: 0.06, position: [0.239750012, -0.198691559, 0.544160666], orientation: [0.653573473, 0.137426629, 0.74428196, 0]}
+      - {id: v75_cane4_6, shape: cylinder, radius: 0.003351098, length: 0.06, position: [0.297256672, -0.212140073, 0.534043968], orientation: [0.635790911, 0.211269937, 0.742384624, 0]}
+      - {id: v75_cane4_7, shape: cylinder, radius: 0.003235543, length: 0.06, position: [0.354660475, -0.226179593, 0.524011094], orientation: [0.654641394, 0.152248974, 0.740449117, 0]}
+      - {id: v75_cane4_8, shape: cylinder, radius: 0.003119988, length: 0.06, position: [0.413445576, -0.235823337, 0.517625453], orientation: [0.681921759, 0.089541924, 0.725923521, 0]}
+      - {id: v75_cane4_9, shape: cylinder, radius: 0.003004433, length: 0.06, position: [0.473120469, -0.238993592, 0.514366648], orientation: [0.693303177, -0.0118606, 0.720548424, 0]}
+      - {id: v75_cane4_10, shape: cylinder, radius: 0.002888878, length: 0.06, position: [0.53309105, -0.238416832, 0.513617688], orientation: [0.711932615, -0.001951972, 0.702245072, 0]}
+      - {id: v75_cane4_11, shape: cylinder, radius: 0.002773323, length: 0.06, position: [0.592899503, -0.235742398, 0.51616583], orientation: [0.731861314, -0.059006044, 0.678894177, 0]}
+      - {id: v75_cane4_12, shape: cylinder, radius: 0.002657767, length: 0.06, position: [0.652514546, -0.230296801, 0.520198734], orientation: [0.729104989, -0.065252188, 0.681284131, 0]}
+      - {id: v75_cane4_13, shape: cylinder, radius: 0.002542212, length: 0.06, position: [0.712160475, -0.227195629, 0.525156753], orientation: [0.742320395, -0.005537387, 0.670022215, 0]}
+      - {id: v75_cane4_14, shape: cylinder, radius: 0.002426657, length: 0.06, position: [0.771292328, -0.222808649, 0.533216907], orientation: [0.763738391, -0.090352685, 0.639171387, 0]}
+      - {id: v75_cane5_0, shape: cylinder, radius: 0.004453085, length: 0.06, position: [-0.044563537, -0.09414758, 0.601434277], orientation: [0.740405682, 0.176210965, 0.648651772, 0]}
+      - {id: v75_cane5_1, shape: cylinder, radius: 0.004291155, length: 0.06, position: [0.01350477, -0.108596531, 0.605006028], orientation: [0.715072449, 0.154317589, 0.681804572, 0]}
+      - {id: v75_cane5_2, shape: cylinder, radius: 0.004129224, length: 0.06, position: [0.072082642, -0.121531505, 0.606070356], orientation: [0.711625044, 0.147879334, 0.686819845, 0]}
+      - {id: v75_cane5_3, shape: cylinder, radius: 0.003967294, length: 0.06, position: [0.129808236, -0.137500941, 0.605998555], orientation: [0.701707285, 0.229330148, 0.674547677, 0]}
+      - {id: v75_cane5_4, shape: cylinder, radius: 0.003805364, length: 0.06, position: [0.18729646, -0.154489588, 0.605864582], orientation: [0.710896608, 0.171925821, 0.681958594, 0]}
+      - {id: v75_cane5_5, shape: cylinder, radius: 0.003643433, length: 0.06, position: [0.245804363, -0.167681324, 0.606580935], orientation: [0.711733969, 0.137187188, 0.688922661, 0]}
+      - {id: v75_cane5_6, shape: cylinder, radius: 0.003481503, length: 0.06, position: [0.30422231, -0.181131449, 0.608188384], orientation: [0.721266635, 0.175424688, 0.670075085, 0]}
+      - {id: v75_cane5_7, shape: cylinder, radius: 0.003319573, length: 0.06, position: [0.361137101, -0.199688411, 0.608750209], orientation: [0.699384152, 0.261308071, 0.665266789, 0]}
+      - {id: v75_cane5_8, shape: cylinder, radius: 0.003157642, length: 0.06, position: [0.417914094, -0.21876212, 0.606944168], orientation: [0.693369405, 0.194903927, 0.693722803, 0]}
+      - {id: v75_cane5_9, shape: cylinder, radius: 0.002995712, length: 0.06, position: [0.47538981, -0.235843384, 0.604983513], orientation: [0.697539453, 0.214392618, 0.683721082, 0]}
+      - {id: v75_cane5_10, shape: cylinder, radius: 0.002833781, length: 0.06, position: [0.532534746, -0.254093116, 0.604219023], orientation: [0.707599609, 0.218506195, 0.671980533, 0]}
+      - {id: v75_cane5_11, shape: cylinder, radius: 0.002671851, length: 0.06, position: [0.58943593, -0.273071957, 0.60329918], orientation: [0.69568102, 0.23243285, 0.679707944, 0]}
+      - {id: v75_cane6_0, shape: cylinder, radius: 0.004856139, length: 0.06, position: [-0.04340673, 0.003317264, 0.602363228], orientation: [0.72181373, 0.004913764, 0.692069935, 0]}
+      - {id: v75_cane6_1, shape: cylinder, radius: 0.004706719, length: 0.06, position: [0.016534583, 0.001742063, 0.603456063], orientation: [0.705123289, 0.032202203, 0.708353136, 0]}
+      - {id: v75_cane6_2, shape: cylinder, radius: 0.004557299, length: 0.06, position: [0.076438305, -0.00131847, 0.602286288], orientation: [0.695201344, 0.040711025, 0.717661274, 0]}
+      - {id: v75_cane6_3, shape: cylinder, radius: 0.00440788, length: 0.06, position: [0.136203683, -0.001844803, 0.598320785], orientation: [0.671269968, -0.029094303, 0.740641716, 0]}
+      - {id: v75_cane6_4, shape: cylinder, radius: 0.00425846, length: 0.06, position: [0.195964316, -0.000831745, 0.593320836], orientation: [0.682688908, 0.003875598, 0.730698867, 0]}
+      - {id: v75_cane6_5, shape: cylinder, radius: 0.00410904, length: 0.06, position: [0.255735231, -0.001944377, 0.588346349], orientation: [0.671585984, 0.023672382, 0.740548368, 0]}
+      - {id: v75_cane6_6, shape: cylinder, radius: 0.003959621, length: 0.06, position: [0.315404985, -0.003743618, 0.582325509], orientation: [0.669794701, 0.02103525, 0.742248326, 0]}
+      - {id: v75_cane6_7, shape: cylinder, radius: 0.003810201, length: 0.06, position: [0.374416197, -0.009224503, 0.574054135], orientation: [0.6430543, 0.120143486, 0.756337696, 0]}
+      - {id: v75_cane6_8, shape: cylinder, radius: 0.003660781, length: 0.06, position: [0.432391995, -0.019030797, 0.562218555], orientation: [0.62387619, 0.138135505, 0.769218488, 0]}
+      - {id: v75_cane6_9, shape: cylinder, radius: 0.003511362, length: 0.06, position: [0.489665828, -0.030569567, 0.548619312], orientation: [0.619777735, 0.171244276, 0.765866148, 0]}
+      - {id: v75_cane6_10, shape: cylinder, radius: 0.003361942, length: 0.06, position: [0.546672305, -0.043605042, 0.535202616], orientation: [0.626309796, 0.177427392, 0.759114985, 0]}
+      - {id: v75_cane6_11, shape: cylinder, radius: 0.003212523, length: 0.06, position: [0.602959654, -0.059372282, 0.521917332], orientation: [0.621542145, 0.244010532, 0.74440864, 0]}
+      - {id: v75_cane6_12, shape: cylinder, radius: 0.003063103, length: 0.06, position: [0.657673196, -0.080057601, 0.50882492], orientation: [0.62887081, 0.307046358, 0.714313683, 0]}
+      - {id: v75_cane6_13, shape: cylinder, radius: 0.002913683, length: 0.06, position: [0.711280598, -0.103128166, 0.494962897], orientation: [0.611136466, 0.313214686, 0.726917313, 0]}
+  - name: vine_76
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v76_trunk, shape: cylinder, radius: 0.03, length: 0.801188032, position: [-0.471977899, 0.046093558, 0.515077822], orientation: [0.714131723, -0.035457975, 0.699112734, 0]}
+      - {id: v76_cordonL1, shape: cylinder, radius: 0.018, length: 0.152899463, position: [-0.076467482, -0.009907019, 0.525209398], orientation: [0.716900657, 0.695971172, -0.040958219, 0]}
+      - {id: v76_cordonL2, shape: cylinder, radius: 0.018, length: 0.152908671, position: [-0.085996959, -0.162483005, 0.527258096], orientation: [0.706719512, 0.705954959, -0.046638254, 0]}
+      - {id: v76_cordonL3, shape: cylinder, radius: 0.018, length: 0.153735568, position: [-0.081994661, -0.315058991, 0.524521625], orientation: [0.694798336, 0.714205291, 0.084652667, 0]}
+      - {id: v76_cordonR1, shape: cylinder, radius: 0.018, length: 0.118185424, position: [-0.07758546, 0.125025051, 0.527700408], orientation: [0.734248005, -0.675798872, -0.064620055, 0]}
+      - {id: v76_cordonR2, shape: cylinder, radius: 0.018, length: 0.117853705, position: [-0.084141095, 0.242313205, 0.526636365], orientation: [0.672116994, -0.740348223, -0.011968898, 0]}
+      - {id: v76_cordonR3, shape: cylinder, radius: 0.018, length: 0.11824138, position: [-0.07798395, 0.359601359, 0.518573163], orientation: [0.692753778, -0.715938574, 0.086741929, 0]}
+      - {id: v76_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.091977899, 0, 0.523076978], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v76_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.228022101, 0, 0.553076978], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v76_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.478022101, 0, 0.553076978], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v76_cane0_0, shape: cylinder, radius: 0.004202571, length: 0.06, position: [-0.024319938, -0.060773547, 0.520839534], orientation: [0.617490334, 0.247831655, 0.746515344, 0]}
+      - {id: v76_cane0_1, shape: cylinder, radius: 0.00401579, length: 0.06, position: [0.031373792, -0.075210457, 0.504423013], orientation: [0.587449582, 0.149087719, 0.795409228, 0]}
+      - {id: v76_cane0_2, shape: cylinder, radius: 0.003829009, length: 0.06, position: [0.086612474, -0.087695238, 0.484749516], orientation: [0.571849086, 0.210716708, 0.792834845, 0]}
+      - {id: v76_cane0_3, shape: cylinder, radius: 0.003642228, length: 0.06, position: [0.141237227, -0.099845812, 0.463242326], orientation: [0.560834605, 0.146231018, 0.814911673, 0]}
+      - {id: v76_cane0_4, shape: cylinder, radius: 0.003455447, length: 0.06, position: [0.196050819, -0.109108571, 0.440675998], orientation: [0.556200563, 0.130111148, 0.820799624, 0]}
+      - {id: v76_cane0_5, shape: cylinder, radius: 0.003268666, length: 0.06, position: [0.251066786, -0.11747273, 0.41825002], orientation: [0.562916189, 0.119084795, 0.817890075, 0]}
+      - {id: v76_cane0_6, shape: cylinder, radius: 0.003081885, length: 0.06, position: [0.3056997, -0.124093751, 0.394465012], orientation: [0.535451748, 0.080895427, 0.840682672, 0]}
+      - {id: v76_cane0_7, shape: cylinder, radius: 0.002895104, length: 0.06, position: [0.359706251, -0.12574472, 0.368620786], orientation: [0.531558386, -0.029722897, 0.846499989, 0]}
+      - {id: v76_cane0_8, shape: cylinder, radius: 0.002708323, length: 0.06, position: [0.413471472, -0.123551719, 0.342084875], orientation: [0.5245765, -0.039556776, 0.850443859, 0]}
+      - {id: v76_cane0_9, shape: cylinder, radius: 0.002521543, length: 0.06, position: [0.465747912, -0.125523321, 0.313137998], orientation: [0.492312445, 0.108895456, 0.863579895, 0]}
+      - {id: v76_cane1_0, shape: cylinder, radius: 0.005304882, length: 0.06, position: [-0.022108666, 0.016952043, 0.523563464], orientation: [0.721734474, 0.05776041, 0.689755814, 0]}
+      - {id: v76_cane1_1, shape: cylinder, radius: 0.005039637, length: 0.06, position: [0.037703522, 0.016242551, 0.524360294], orientation: [0.701697834, -0.042557943, 0.711202482, 0]}
+      - {id: v76_cane1_2, shape: cylinder, radius: 0.004774393, length: 0.06, position: [0.097471175, 0.019925558, 0.521274292], orientation: [0.675416002, -0.046668485, 0.735958747, 0]}
+      - {id: v76_cane1_3, shape: cylinder, radius: 0.004509149, length: 0.06, position: [0.156864657, 0.024521105, 0.51435903], orientation: [0.654644072, -0.068849327, 0.752795397, 0]}
+      - {id: v76_cane1_4, shape: cylinder, radius: 0.004243905, length: 0.06, position: [0.216240928, 0.028831099, 0.507083347], orientation: [0.670954363, -0.03988561, 0.740425135, 0]}
+      - {id: v76_cane1_5, shape: cylinder, radius: 0.003978661, length: 0.06, position: [0.275834361, 0.032906213, 0.501505805], orientation: [0.675915092, -0.060891012, 0.734459715, 0]}
+      - {id: v76_cane1_6, shape: cylinder, radius: 0.003713417, length: 0.06, position: [0.335576255, 0.035501775, 0.497297251], orientation: [0.687747206, -0.00305666, 0.725943826, 0]}
+      - {id: v76_cane1_7, shape: cylinder, radius: 0.003448173, length: 0.06, position: [0.39524818, 0.031585096, 0.494891822], orientation: [0.697791728, 0.096562035, 0.709762268, 0]}
+      - {id: v76_cane1_8, shape: cylinder, radius: 0.003182929, length: 0.06, position: [0.45406634, 0.020316393, 0.493185052], orientation: [0.696161288, 0.172993726, 0.696729957, 0]}
+      - {id: v76_cane2_0, shape: cylinder, radius: 0.004656464, length: 0.06, position: [-0.025742984, 0.190600274, 0.527032005], orientation: [0.633406944, 0.349663583, 0.690312264, 0]}
+      - {id: v76_cane2_1, shape: cylinder, radius: 0.004487138, length: 0.06, position: [0.026204677, 0.16227583, 0.517528942], orientation: [0.663634893, 0.377609304, 0.645755327, 0]}
+      - {id: v76_cane2_2, shape: cylinder, radius: 0.004317813, length: 0.06, position: [0.077060431, 0.131298532, 0.510253074], orientation: [0.662060608, 0.401313109, 0.632948292, 0]}
+      - {id: v76_cane2_3, shape: cylinder, radius: 0.004148487, length: 0.06, position: [0.129353942, 0.103998961, 0.500734706], orientation: [0.634851394, 0.298178837, 0.712778429, 0]}
+      - {id: v76_cane2_4, shape: cylinder, radius: 0.003979161, length: 0.06, position: [0.184317943, 0.082110445, 0.490977769], orientation: [0.659050907, 0.2663062, 0.703372525, 0]}
+      - {id: v76_cane2_5, shape: cylinder, radius: 0.003809835, length: 0.06, position: [0.240978242, 0.064883908, 0.482240119], orientation: [0.648092887, 0.172196935, 0.741838139, 0]}
+      - {id: v76_cane2_6, shape: cylinder, radius: 0.003640509, length: 0.06, position: [0.299119021, 0.053527716, 0.472953236], orientation: [0.652069192, 0.119113521, 0.748744107, 0]}
+      - {id: v76_cane2_7, shape: cylinder, radius: 0.003471183, length: 0.06, position: [0.358164951, 0.046949908, 0.465126601], orientation: [0.666604715, 0.04794426, 0.743867933, 0]}
+      - {id: v76_cane2_8, shape: cylinder, radius: 0.003301857, length: 0.06, position: [0.417557917, 0.041433795, 0.458879541], orientation: [0.671952746, 0.089255322, 0.735195888, 0]}
+      - {id: v76_cane2_9, shape: cylinder, radius: 0.003132531, length: 0.06, position: [0.476597441, 0.033812214, 0.451550065], orientation: [0.652933057, 0.102691982, 0.750421735, 0]}
+      - {id: v76_cane2_10, shape: cylinder, radius: 0.002963205, length: 0.06, position: [0.535707592, 0.028574898, 0.443161499], orientation: [0.658687323, 0.030724143, 0.751789224, 0]}
+      - {id: v76_cane2_11, shape: cylinder, radius: 0.002793879, length: 0.06, position: [0.595178008, 0.025404446, 0.435939616], orientation: [0.66765732, 0.048832343, 0.742865469, 0]}
+      - {id: v76_cane3_0, shape: cylinder, radius: 0.004608853, length: 0.06, position: [-0.027089821, 0.28382245, 0.512367115], orientation: [0.610584685, -0.407024098, 0.679350959, 0]}
+      - {id: v76_cane3_1, shape: cylinder, radius: 0.004477171, length: 0.06, position: [0.021129578, 0.315760398, 0.49662762], orientation: [0.604037599, -0.469799309, 0.643760194, 0]}
+      - {id: v76_cane3_2, shape: cylinder, radius: 0.00434549, length: 0.06, position: [0.06960928, 0.347721883, 0.481847889], orientation: [0.623546091, -0.399192588, 0.672187139, 0]}
+      - {id: v76_cane3_3, shape: cylinder, radius: 0.004213808, length: 0.06, position: [0.120631276, 0.377058613, 0.470365732], orientation: [0.64793595, -0.370454082, 0.665539464, 0]}
+      - {id: v76_cane3_4, shape: cylinder, radius: 0.004082127, length: 0.06, position: [0.170988345, 0.407606579, 0.459241283], orientation: [0.628308465, -0.428296385, 0.649454139, 0]}
+      - {id: v76_cane3_5, shape: cylinder, radius: 0.003950445, length: 0.06, position: [0.220389315, 0.439954083, 0.448849232], orientation: [0.657288076, -0.410813526, 0.631826425, 0]}
+      - {id: v76_cane3_6, shape: cylinder, radius: 0.003818764, length: 0.06, position: [0.268777583, 0.474591254, 0.441730296], orientation: [0.670315931, -0.458385859, 0.583574294, 0]}
+      - {id: v76_cane3_7, shape: cylinder, radius: 0.003687082, length: 0.06, position: [0.31581654, 0.511142431, 0.434643383], orientation: [0.657693962, -0.459062961, 0.597243543, 0]}
+      - {id: v76_cane3_8, shape: cylinder, radius: 0.003555401, length: 0.06, position: [0.364263546, 0.544848562, 0.424434778], orientation: [0.630313597, -0.412248627, 0.657841804, 0]}
+      - {id: v76_cane3_9, shape: cylinder, radius: 0.003423719, length: 0.06, position: [0.412987467, 0.577665048, 0.412383156], orientation: [0.633911984, -0.452894939, 0.626930435, 0]}
+      - {id: v76_cane3_10, shape: cylinder, radius: 0.003292038, length: 0.06, position: [0.461684296, 0.6111132, 0.402109097], orientation: [0.653392134, -0.413799995, 0.633915045, 0]}
+      - {id: v76_cane3_11, shape: cylinder, radius: 0.003160356, length: 0.06, position: [0.511643375, 0.643648312, 0.3958493], orientation: [0.684652295, -0.397104052, 0.611195228, 0]}
+      - {id: v76_cane3_12, shape: cylinder, radius: 0.003028675, length: 0.06, position: [0.562609143, 0.675134913, 0.392927371], orientation: [0.694659928, -0.364060848, 0.620408964, 0]}
+      - {id: v76_cane3_13, shape: cylinder, radius: 0.002896993, length: 0.06, position: [0.613483372, 0.706836877, 0.390864931], orientation: [0.695034954, -0.396336315, 0.599869934, 0]}
+      - {id: v76_cane3_14, shape: cylinder, radius: 0.002765312, length: 0.06, position: [0.663493469, 0.739690579, 0.386889599], orientation: [0.671320247, -0.405311931, 0.620525072, 0]}
+      - {id: v76_cane4_0, shape: cylinder, radius: 0.006172911, length: 0.06, position: [-0.023134691, 0.445202524, 0.508356339], orientation: [0.749878322, -0.163460184, 0.64106417, 0]}
+      - {id: v76_cane4_1, shape: cylinder, radius: 0.005864266, length: 0.06, position: [0.034846836, 0.459043658, 0.51507567], orientation: [0.741398247, -0.145819504, 0.655030772, 0]}
+      - {id: v76_cane4_2, shape: cylinder, radius: 0.00555562, length: 0.06, position: [0.093354081, 0.470630203, 0.521440771], orientation: [0.745931401, -0.113949822, 0.656202547, 0]}
+      - {id: v76_cane4_3, shape: cylinder, radius: 0.005246975, length: 0.06, position: [0.152298408, 0.479884572, 0.527660415], orientation: [0.739761497, -0.093598729, 0.666327401, 0]}
+      - {id: v76_cane4_4, shape: cylinder, radius: 0.004938329, length: 0.06, position: [0.211798111, 0.486114711, 0.530972342], orientation: [0.71270731, -0.04854014, 0.699780069, 0]}
+      - {id: v76_cane4_5, shape: cylinder, radius: 0.004629683, length: 0.06, position: [0.271208351, 0.493646638, 0.532348902], orientation: [0.717628706, -0.126719015, 0.684800213, 0]}
+      - {id: v76_cane4_6, shape: cylinder, radius: 0.004321038, length: 0.06, position: [0.329358832, 0.507953404, 0.533357738], orientation: [0.708394653, -0.208229843, 0.674401474, 0]}
+      - {id: v76_cane4_7, shape: cylinder, radius: 0.004012392, length: 0.06, position: [0.385530931, 0.528703772, 0.53215243], orientation: [0.691439473, -0.286837174, 0.663050443, 0]}
+      - {id: v76_cane4_8, shape: cylinder, radius: 0.003703747, length: 0.06, position: [0.440277788, 0.552774651, 0.527693536], orientation: [0.669026573, -0.303202879, 0.678580474, 0]}
+      - {id: v76_cane5_0, shape: cylinder, radius: 0.006389518, length: 0.06, position: [-0.022941199, 0.445950105, 0.525775689], orientation: [0.77385011, -0.100322354, 0.625373035, 0]}
+      - {id: v76_cane5_1, shape: cylinder, radius: 0.006024402, length: 0.06, position: [0.034442738, 0.458225989, 0.537903343], orientation: [0.77671331, -0.163462639, 0.608273293, 0]}
+      - {id: v76_cane5_2, shape: cylinder, radius: 0.005659287, length: 0.06, position: [0.090861716, 0.474141502, 0.550667367], orientation: [0.780672897, -0.177148396, 0.599306494, 0]}
+      - {id: v76_cane5_3, shape: cylinder, radius: 0.005294172, length: 0.06, position: [0.146583631, 0.493095982, 0.561914213], orientation: [0.76026131, -0.23362104, 0.606155054, 0]}
+      - {id: v76_cane5_4, shape: cylinder, radius: 0.004929056, length: 0.06, position: [0.201796879, 0.513716364, 0.572997455], orientation: [0.778924534, -0.213191372, 0.589767759, 0]}
+      - {id: v76_cane5_5, shape: cylinder, radius: 0.004563941, length: 0.06, position: [0.258001584, 0.530408823, 0.585264263], orientation: [0.773125723, -0.145057467, 0.617442263, 0]}
+      - {id: v76_cane5_6, shape: cylinder, radius: 0.004198826, length: 0.06, position: [0.314576339, 0.547303872, 0.595176007], orientation: [0.753307605, -0.22492339, 0.618010616, 0]}
+      - {id: v76_cane5_7, shape: cylinder, radius: 0.003833711, length: 0.06, position: [0.370652678, 0.567322542, 0.602524075], orientation: [0.744980172, -0.220419277, 0.629618841, 0]}
+  - name: vine_77
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v77_trunk, shape: cylinder, radius: 0.03, length: 0.801711179, position: [-0.463532744, 0.116863791, 0.538687638], orientation: [0.698421469, -0.043358815, 0.714372077, 0]}
+      - {id: v77_cordonL1, shape: cylinder, radius: 0.018, length: 0.126288929, position: [-0.075874811, 0.079377876, 0.533385811], orientation: [0.731788208, 0.668319506, -0.133547952, 0]}
+      - {id: v77_cordonL2, shape: cylinder, radius: 0.018, length: 0.124319073, position: [-0.088842299, -0.044149957, 0.53089692], orientation: [0.666260538, 0.745680818, -0.007550748, 0]}
+      - {id: v77_cordonL3, shape: cylinder, radius: 0.018, length: 0.127825697, position: [-0.073138086, -0.167677789, 0.525770681], orientation: [0.71725494, 0.673663642, 0.178108531, 0]}
+      - {id: v77_cordonR1, shape: cylinder, radius: 0.018, length: 0.119951943, position: [-0.076129826, 0.199629572, 0.533097235], orientation: [0.73142628, -0.666633747, -0.143579398, 0]}
+      - {id: v77_cordonR2, shape: cylinder, radius: 0.018, length: 0.118660457, position: [-0.080287212, 0.316605134, 0.531999624], orientation: [0.674822057, -0.730415289, 0.105397801, 0]}
+      - {id: v77_cordonR3, shape: cylinder, radius: 0.018, length: 0.117935788, position: [-0.064976668, 0.433580695, 0.523675142], orientation: [0.688697659, -0.720096871, 0.084593324, 0]}
+      - {id: v77_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.083532744, 0, 0.528900788], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v77_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.236467256, 0, 0.558900788], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v77_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.486467256, 0, 0.558900788], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v77_cane0_0, shape: cylinder, radius: 0.005587098, length: 0.06, position: [-0.015163639, -0.228157514, 0.538251657], orientation: [0.806553232, -0.076268317, 0.586220971, 0]}
+      - {id: v77_cane0_1, shape: cylinder, radius: 0.005400861, length: 0.06, position: [0.040897938, -0.225050788, 0.558806616], orientation: [0.83189815, 0.011702993, 0.554804928, 0]}
+      - {id: v77_cane0_2, shape: cylinder, radius: 0.005214624, length: 0.06, position: [0.096830343, -0.226462666, 0.580420527], orientation: [0.817421141, 0.016876972, 0.575793232, 0]}
+      - {id: v77_cane0_3, shape: cylinder, radius: 0.005028388, length: 0.06, position: [0.152949894, -0.227438485, 0.601588395], orientation: [0.827417962, 0.002982841, 0.561578684, 0]}
+      - {id: v77_cane0_4, shape: cylinder, radius: 0.004842151, length: 0.06, position: [0.209385711, -0.229457304, 0.62166806], orientation: [0.806250953, 0.038671501, 0.590308322, 0]}
+      - {id: v77_cane0_5, shape: cylinder, radius: 0.004655915, length: 0.06, position: [0.266744429, -0.233474951, 0.638782565], orientation: [0.79699507, 0.044895948, 0.602314878, 0]}
+      - {id: v77_cane0_6, shape: cylinder, radius: 0.004469678, length: 0.06, position: [0.32463791, -0.233560507, 0.653927892], orientation: [0.785634121, -0.043730186, 0.617143986, 0]}
+      - {id: v77_cane0_7, shape: cylinder, radius: 0.004283441, length: 0.06, position: [0.382688124, -0.233680924, 0.668484555], orientation: [0.790816086, 0.045981459, 0.610324195, 0]}
+      - {id: v77_cane0_8, shape: cylinder, radius: 0.004097205, length: 0.06, position: [0.44049044, -0.241807947, 0.681729115], orientation: [0.77159095, 0.128419734, 0.623021491, 0]}
+      - {id: v77_cane0_9, shape: cylinder, radius: 0.003910968, length: 0.06, position: [0.497661379, -0.256351966, 0.692307506], orientation: [0.762203336, 0.188024396, 0.619429497, 0]}
+      - {id: v77_cane0_10, shape: cylinder, radius: 0.003724732, length: 0.06, position: [0.554462321, -0.27350772, 0.701172529], orientation: [0.752858847, 0.189433129, 0.630332171, 0]}
+      - {id: v77_cane0_11, shape: cylinder, radius: 0.003538495, length: 0.06, position: [0.612209188, -0.287378392, 0.709028626], orientation: [0.751091543, 0.117910341, 0.64958344, 0]}
+      - {id: v77_cane0_12, shape: cylinder, radius: 0.003352259, length: 0.06, position: [0.671351674, -0.293806774, 0.71544967], orientation: [0.736803167, 0.025214649, 0.67563697, 0]}
+      - {id: v77_cane1_0, shape: cylinder, radius: 0.005457756, length: 0.06, position: [-0.015121258, -0.019817238, 0.529872169], orientation: [0.765119715, 0.177671854, 0.618889759, 0]}
+      - {id: v77_cane1_1, shape: cylinder, radius: 0.005215189, length: 0.06, position: [0.040270583, -0.040358882, 0.539317132], orientation: [0.756312015, 0.272930339, 0.59455964, 0]}
+      - {id: v77_cane1_2, shape: cylinder, radius: 0.004972623, length: 0.06, position: [0.094167299, -0.065562909, 0.546982445], orientation: [0.745484645, 0.286587563, 0.60176425, 0]}
+      - {id: v77_cane1_3, shape: cylinder, radius: 0.004730056, length: 0.06, position: [0.149150012, -0.088901538, 0.551597336], orientation: [0.721919311, 0.24286721, 0.647956809, 0]}
+      - {id: v77_cane1_4, shape: cylinder, radius: 0.004487489, length: 0.06, position: [0.204138043, -0.112657904, 0.552999054], orientation: [0.708656816, 0.311305688, 0.633162133, 0]}
+      - {id: v77_cane1_5, shape: cylinder, radius: 0.004244922, length: 0.06, position: [0.256457886, -0.141778158, 0.551505688], orientation: [0.687688942, 0.384954096, 0.615543876, 0]}
+      - {id: v77_cane1_6, shape: cylinder, radius: 0.004002355, length: 0.06, position: [0.308740598, -0.170817381, 0.547842562], orientation: [0.682665228, 0.321179923, 0.656362433, 0]}
+      - {id: v77_cane1_7, shape: cylinder, radius: 0.003759788, length: 0.06, position: [0.361636459, -0.198400555, 0.541898852], orientation: [0.659474296, 0.364625599, 0.65737495, 0]}
+      - {id: v77_cane1_8, shape: cylinder, radius: 0.003517221, length: 0.06, position: [0.412554174, -0.228781962, 0.532978305], orientation: [0.645304478, 0.412046687, 0.643272616, 0]}
+      - {id: v77_cane1_9, shape: cylinder, radius: 0.003274654, length: 0.06, position: [0.463397392, -0.259428053, 0.524584584], orientation: [0.666098187, 0.367622397, 0.648973789, 0]}
+      - {id: v77_cane2_0, shape: cylinder, radius: 0.006433383, length: 0.06, position: [-0.014386944, 0.206217308, 0.518768623], orientation: [0.673318224, -0.161731139, 0.721446885, 0]}
+      - {id: v77_cane2_1, shape: cylinder, radius: 0.006235433, length: 0.06, position: [0.044014696, 0.219372878, 0.515472169], orientation: [0.701214419, -0.157388349, 0.695361235, 0]}
+      - {id: v77_cane2_2, shape: cylinder, radius: 0.006037483, length: 0.06, position: [0.101822368, 0.235179358, 0.515633136], orientation: [0.714829437, -0.214146684, 0.665702692, 0]}
+      - {id: v77_cane2_3, shape: cylinder, radius: 0.005839533, length: 0.06, position: [0.159139435, 0.252812199, 0.515201013], orientation: [0.694130261, -0.202847123, 0.690678091, 0]}
+      - {id: v77_cane2_4, shape: cylinder, radius: 0.005641582, length: 0.06, position: [0.216690692, 0.269377436, 0.511769605], orientation: [0.678964688, -0.199251846, 0.706615634, 0]}
+      - {id: v77_cane2_5, shape: cylinder, radius: 0.005443632, length: 0.06, position: [0.273860071, 0.287209722, 0.50944643], orientation: [0.707309953, -0.228923378, 0.668809926, 0]}
+      - {id: v77_cane2_6, shape: cylinder, radius: 0.005245682, length: 0.06, position: [0.330051703, 0.308174264, 0.509853208], orientation: [0.711682705, -0.263445002, 0.651233029, 0]}
+      - {id: v77_cane2_7, shape: cylinder, radius: 0.005047731, length: 0.06, position: [0.38690585, 0.326905488, 0.509643497], orientation: [0.700008951, -0.178137462, 0.69155948, 0]}
+      - {id: v77_cane2_8, shape: cylinder, radius: 0.004849781, length: 0.06, position: [0.444353234, 0.344036501, 0.509542244], orientation: [0.712951559, -0.225568023, 0.663942122, 0]}
+      - {id: v77_cane2_9, shape: cylinder, radius: 0.004651831, length: 0.06, position: [0.501596131, 0.361942421, 0.510056642], orientation: [0.707300055, -0.194560878, 0.679612166, 0]}
+      - {id: v77_cane2_10, shape: cylinder, radius: 0.004453881, length: 0.06, position: [0.5590862, 0.379100654, 0.509943079], orientation: [0.705573469, -0.210265321, 0.676723411, 0]}
+      - {id: v77_cane2_11, shape: cylinder, radius: 0.00425593, length: 0.06, position: [0.616901559, 0.394998575, 0.509217634], orientation: [0.700053805, -0.166569643, 0.694391262, 0]}
+      - {id: v77_cane2_12, shape: cylinder, radius: 0.00405798, length: 0.06, position: [0.6744515, 0.411657654, 0.509634096], orientation: [0.718933732, -0.224003424, 0.657994494, 0]}
+      - {id: v77_cane2_13, shape: cylinder, radius: 0.00386003, length: 0.06, position: [0.732024035, 0.428233968, 0.510213095], orientation: [0.70198595, -0.164146123, 0.693016433, 0]}
+      - {id: v77_cane3_0, shape: cylinder, radius: 0.004518213, length: 0.06, position: [-0.017360753, 0.283823625, 0.537732779], orientation: [0.603593525, -0.336779975, 0.722671506, 0]}
+      - {id: v77_cane3_1, shape: cylinder, radius: 0.004379191, length: 0.06, position: [0.034015366, 0.31118402, 0.523691947], orientation: [0.633767296, -0.398771558, 0.662812386, 0]}
+      - {id: v77_cane3_2, shape: cylinder, radius: 0.004240169, length: 0.06, position: [0.085367303, 0.338616632, 0.509681983], orientation: [0.604019552, -0.338535121, 0.721494527, 0]}
+      - {id: v77_cane3_3, shape: cylinder, radius: 0.004101148, length: 0.06, position: [0.137912009, 0.362753614, 0.493675991], orientation: [0.606954564, -0.325891291, 0.724845517, 0]}
+      - {id: v77_cane3_4, shape: cylinder, radius: 0.003962126, length: 0.06, position: [0.190130128, 0.388436874, 0.479267699], orientation: [0.625674006, -0.368008114, 0.687824154, 0]}
+      - {id: v77_cane3_5, shape: cylinder, radius: 0.003823104, length: 0.06, position: [0.242435492, 0.415636386, 0.468345555], orientation: [0.653066844, -0.341576198, 0.675891558, 0]}
+      - {id: v77_cane3_6, shape: cylinder, radius: 0.003684082, length: 0.06, position: [0.296976083, 0.439131396, 0.460678085], orientation: [0.667617061, -0.252407301, 0.700412746, 0]}
+      - {id: v77_cane3_7, shape: cylinder, radius: 0.00354506, length: 0.06, position: [0.352312393, 0.460877927, 0.452902389], orientation: [0.65168437, -0.297583874, 0.697675655, 0]}
+      - {id: v77_cane3_8, shape: cylinder, radius: 0.003406038, length: 0.06, position: [0.40696721, 0.48393807, 0.443900961], orientation: [0.652137785, -0.291970454, 0.699621014, 0]}
+      - {id: v77_cane3_9, shape: cylinder, radius: 0.003267016, length: 0.06, position: [0.461704776, 0.506831828, 0.434975103], orientation: [0.652649987, -0.292894597, 0.698756574, 0]}
+      - {id: v77_cane3_10, shape: cylinder, radius: 0.003127994, length: 0.06, position: [0.517351094, 0.525704384, 0.423807206], orientation: [0.622829326, -0.198103959, 0.75686092, 0]}
+      - {id: v77_cane3_11, shape: cylinder, radius: 0.002988972, length: 0.06, position: [0.572741343, 0.542842781, 0.40868817], orientation: [0.600083083, -0.270387545, 0.752855145, 0]}
+      - {id: v77_cane3_12, shape: cylinder, radius: 0.00284995, length: 0.06, position: [0.628461153, 0.55852101, 0.393514606], orientation: [0.622099318, -0.159217064, 0.766578349, 0]}
+      - {id: v77_cane3_13, shape: cylinder, radius: 0.002710928, length: 0.06, position: [0.686059448, 0.56924224, 0.380649312], orientation: [0.631324686, -0.126144811, 0.765190583, 0]}
+      - {id: v77_cane4_0, shape: cylinder, radius: 0.004269022, length: 0.06, position: [-0.0146739, 0.29421264, 0.508996929], orientation: [0.636941969, -0.155137488, 0.755140575, 0]}
+      - {id: v77_cane4_1, shape: cylinder, radius: 0.004137668, length: 0.06, position: [0.042168351, 0.30787043, 0.495776108], orientation: [0.61152098, -0.210648968, 0.762672343, 0]}
+      - {id: v77_cane4_2, shape: cylinder, radius: 0.004006313, length: 0.06, position: [0.09927465, 0.320648749, 0.48307925], orientation: [0.643760663, -0.130725174, 0.753978208, 0]}
+      - {id: v77_cane4_3, shape: cylinder, radius: 0.003874958, length: 0.06, position: [0.15691951, 0.332856401, 0.472007249], orientation: [0.63327629, -0.188393494, 0.750645744, 0]}
+      - {id: v77_cane4_4, shape: cylinder, radius: 0.003743604, length: 0.06, position: [0.214046175, 0.347322577, 0.460743565], orientation: [0.641274571, -0.189930811, 0.743433394, 0]}
+      - {id: v77_cane4_5, shape: cylinder, radius: 0.003612249, length: 0.06, position: [0.270472512, 0.36536172, 0.45213182], orientation: [0.667261451, -0.268042732, 0.694921039, 0]}
+      - {id: v77_cane4_6, shape: cylinder, radius: 0.003480895, length: 0.06, position: [0.3248441, 0.389442021, 0.444734663], orientation: [0.656868481, -0.338703692, 0.67364947, 0]}
+      - {id: v77_cane4_7, shape: cylinder, radius: 0.00334954, length: 0.06, position: [0.377874511, 0.416706524, 0.438355087], orientation: [0.679851113, -0.341140268, 0.649173153, 0]}
+      - {id: v77_cane4_8, shape: cylinder, radius: 0.003218186, length: 0.06, position: [0.430293067, 0.44546717, 0.43347229], orientation: [0.675590486, -0.366227054, 0.639886896, 0]}
+      - {id: v77_cane4_9, shape: cylinder, radius: 0.003086831, length: 0.06, position: [0.483856161, 0.471920801, 0.429407541], orientation: [0.689805541, -0.280476629, 0.667458745, 0]}
+      - {id: v77_cane4_10, shape: cylinder, radius: 0.002955477, length: 0.06, position: [0.538346816, 0.496874958, 0.428316916], orientation: [0.711330602, -0.312693255, 0.629469382, 0]}
+      - {id: v77_cane4_11, shape: cylinder, radius: 0.002824122, length: 0.06, position: [0.591299961, 0.524853759, 0.430981777], orientation: [0.733773211, -0.33237119, 0.592542207, 0]}
+      - {id: v77_cane4_12, shape: cylinder, radius: 0.002692768, length: 0.06, position: [0.642492586, 0.555821284, 0.434995726], orientation: [0.726963566, -0.374489675, 0.575570549, 0]}
+      - {id: v77_cane4_13, shape: cylinder, radius: 0.002561413, length: 0.06, position: [0.693862361, 0.586633906, 0.43744599], orientation: [0.715794463, -0.337112622, 0.611549971, 0]}
+      - {id: v77_cane5_0, shape: cylinder, radius: 0.004825432, length: 0.06, position: [-0.013687178, 0.382315832, 0.532014664], orientation: [0.676787368, -0.041967627, 0.734981344, 0]}
+      - {id: v77_cane5_1, shape: cylinder, radius: 0.004664584, length: 0.06, position: [0.046105238, 0.385160677, 0.528124164], orientation: [0.690736697, -0.027522682, 0.722582395, 0]}
+      - {id: v77_cane5_2, shape: cylinder, radius: 0.004503736, length: 0.06, position: [0.105874161, 0.388534506, 0.524372766], orientation: [0.678497988, -0.0548558, 0.732551242, 0]}
+      - {id: v77_cane5_3, shape: cylinder, radius: 0.004342888, length: 0.06, position: [0.16565704, 0.391604435, 0.520709852], orientation: [0.691803379, -0.020158809, 0.72180448, 0]}
+      - {id: v77_cane5_4, shape: cylinder, radius: 0.004182041, length: 0.06, position: [0.22551499, 0.391643281, 0.517075007], orientation: [0.678842646, 0.019589963, 0.734022408, 0]}
+      - {id: v77_cane5_5, shape: cylinder, radius: 0.004021193, length: 0.06, position: [0.285275285, 0.393622145, 0.514030663], orientation: [0.698880244, -0.066219616, 0.712166671, 0]}
+      - {id: v77_cane5_6, shape: cylinder, radius: 0.003860345, length: 0.06, position: [0.345104914, 0.396473929, 0.514752553], orientation: [0.723600649, -0.00172766, 0.690216717, 0]}
+      - {id: v77_cane5_7, shape: cylinder, radius: 0.003699498, length: 0.06, position: [0.404979159, 0.398659643, 0.517202979], orientation: [0.719195757, -0.048913582, 0.693083635, 0]}
+      - {id: v77_cane5_8, shape: cylinder, radius: 0.00353865, length: 0.06, position: [0.464824189, 0.400105281, 0.520059084], orientation: [0.728257656, 0.015220544, 0.685134382, 0]}
+      - {id: v77_cane5_9, shape: cylinder, radius: 0.003377802, length: 0.06, position: [0.524616239, 0.39654647, 0.522444438], orientation: [0.713720315, 0.067574132, 0.697163574, 0]}
+      - {id: v77_cane5_10, shape: cylinder, radius: 0.003216954, length: 0.06, position: [0.584389755, 0.391928801, 0.524385849], orientation: [0.723159841, 0.039731362, 0.689536992, 0]}
+      - {id: v77_cane5_11, shape: cylinder, radius: 0.003056107, length: 0.06, position: [0.644262794, 0.389860195, 0.527382223], orientation: [0.725933478, 0.007913446, 0.687719393, 0]}
+      - {id: v77_cane5_12, shape: cylinder, radius: 0.002895259, length: 0.06, position: [0.704033284, 0.388230841, 0.532057969], orientation: [0.742259857, 0.028846059, 0.669491008, 0]}
+  - name: vine_78
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v78_trunk, shape: cylinder, radius: 0.03, length: 0.8005346, position: [-0.495412886, -0.061753456, 0.583407907], orientation: [0.696840786, 0.016112102, 0.717044852, 0]}
+      - {id: v78_cordonL1, shape: cylinder, radius: 0.018, length: 0.137577781, position: [-0.102241554, -0.139186044, 0.572661705], orientation: [0.711164937, 0.699552176, -0.069793882, 0]}
+      - {id: v78_cordonL2, shape: cylinder, radius: 0.018, length: 0.137101873, position: [-0.112856204, -0.276075105, 0.573946997], orientation: [0.709647223, 0.703481778, -0.038912816, 0]}
+      - {id: v78_cordonL3, shape: cylinder, radius: 0.018, length: 0.138179693, position: [-0.107271576, -0.412964166, 0.575412463], orientation: [0.712063483, 0.695626008, 0.09523683, 0]}
+      - {id: v78_cordonR1, shape: cylinder, radius: 0.018, length: 0.120714744, position: [-0.107675166, -0.01164293, 0.571949147], orientation: [0.707571031, -0.691905383, -0.143562448, 0]}
+      - {id: v78_cordonR2, shape: cylinder, radius: 0.018, length: 0.119286067, position: [-0.112305503, 0.106554237, 0.569498152], orientation: [0.691945204, -0.716004333, 0.092464209, 0]}
+      - {id: v78_cordonR3, shape: cylinder, radius: 0.018, length: 0.119313586, position: [-0.10129117, 0.224751405, 0.57437394], orientation: [0.749714788, -0.660679904, 0.037812711, 0]}
+      - {id: v78_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.115412886, 0, 0.571869866], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v78_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.204587114, 0, 0.601869866], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v78_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.454587114, 0, 0.601869866], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v78_cane0_0, shape: cylinder, radius: 0.006581634, length: 0.06, position: [-0.047892356, -0.300173589, 0.584999441], orientation: [0.807563111, 0.158891313, 0.567974799, 0]}
+      - {id: v78_cane0_1, shape: cylinder, radius: 0.00620554, length: 0.06, position: [0.006710013, -0.317997196, 0.602132929], orientation: [0.795864285, 0.212027791, 0.567136893, 0]}
+      - {id: v78_cane0_2, shape: cylinder, radius: 0.005829447, length: 0.06, position: [0.060096615, -0.339744188, 0.618679895], orientation: [0.801487871, 0.241681178, 0.546998539, 0]}
+      - {id: v78_cane0_3, shape: cylinder, radius: 0.005453354, length: 0.06, position: [0.112351224, -0.362083298, 0.637794279], orientation: [0.822307884, 0.217210561, 0.525955622, 0]}
+      - {id: v78_cane0_4, shape: cylinder, radius: 0.00507726, length: 0.06, position: [0.163479093, -0.385748541, 0.658285673], orientation: [0.815679455, 0.264573005, 0.514459086, 0]}
+      - {id: v78_cane0_5, shape: cylinder, radius: 0.004701167, length: 0.06, position: [0.216067097, -0.407463795, 0.676681223], orientation: [0.800786814, 0.182463212, 0.570480197, 0]}
+      - {id: v78_cane0_6, shape: cylinder, radius: 0.004325074, length: 0.06, position: [0.270202003, -0.426699172, 0.693885384], orientation: [0.803415527, 0.217167179, 0.554402298, 0]}
+      - {id: v78_cane0_7, shape: cylinder, radius: 0.00394898, length: 0.06, position: [0.324188052, -0.447690231, 0.709404223], orientation: [0.783052236, 0.223963991, 0.580232132, 0]}
+      - {id: v78_cane1_0, shape: cylinder, radius: 0.005559293, length: 0.06, position: [-0.045497352, -0.242028871, 0.580313829], orientation: [0.704384292, 0.052948888, 0.707841215, 0]}
+      - {id: v78_cane1_1, shape: cylinder, radius: 0.005281329, length: 0.06, position: [0.014386853, -0.243005719, 0.579545875], orientation: [0.700744985, -0.029990303, 0.712781206, 0]}
+      - {id: v78_cane1_2, shape: cylinder, radius: 0.005003364, length: 0.06, position: [0.074312254, -0.241967257, 0.577413225], orientation: [0.688049628, 0.005388938, 0.725643624, 0]}
+      - {id: v78_cane1_3, shape: cylinder, radius: 0.004725399, length: 0.06, position: [0.13399766, -0.239376342, 0.572938617], orientation: [0.672317577, -0.069743494, 0.736970095, 0]}
+      - {id: v78_cane1_4, shape: cylinder, radius: 0.004447435, length: 0.06, position: [0.193475693, -0.234059276, 0.567108443], orientation: [0.671430937, -0.062147865, 0.738456593, 0]}
+      - {id: v78_cane1_5, shape: cylinder, radius: 0.00416947, length: 0.06, position: [0.252832227, -0.226757095, 0.563533563], orientation: [0.699713634, -0.114296775, 0.705221297, 0]}
+      - {id: v78_cane1_6, shape: cylinder, radius: 0.003891505, length: 0.06, position: [0.312411101, -0.221203861, 0.561847555], orientation: [0.694478718, -0.018112706, 0.719285228, 0]}
+      - {id: v78_cane1_7, shape: cylinder, radius: 0.003613541, length: 0.06, position: [0.371917787, -0.215781426, 0.558357223], orientation: [0.677884291, -0.114761525, 0.726156099, 0]}
+      - {id: v78_cane1_8, shape: cylinder, radius: 0.003335576, length: 0.06, position: [0.430829905, -0.206997849, 0.551451814], orientation: [0.652213716, -0.105177029, 0.750703045, 0]}
+      - {id: v78_cane2_0, shape: cylinder, radius: 0.004635631, length: 0.06, position: [-0.049890472, -0.22717742, 0.591260865], orientation: [0.772630975, 0.316123083, 0.550552062, 0]}
+      - {id: v78_cane2_1, shape: cylinder, radius: 0.004492996, length: 0.06, position: [0.002092148, -0.255553958, 0.600480026], orientation: [0.746119327, 0.306513715, 0.591062849, 0]}
+      - {id: v78_cane2_2, shape: cylinder, radius: 0.004350361, length: 0.06, position: [0.054162878, -0.284668871, 0.606555887], orientation: [0.737950072, 0.34765598, 0.578415949, 0]}
+      - {id: v78_cane2_3, shape: cylinder, radius: 0.004207726, length: 0.06, position: [0.106228573, -0.313682031, 0.613053686], orientation: [0.750817109, 0.302337156, 0.587252852, 0]}
+      - {id: v78_cane2_4, shape: cylinder, radius: 0.004065091, length: 0.06, position: [0.160248901, -0.339043838, 0.61839117], orientation: [0.724728735, 0.270027753, 0.63391898, 0]}
+      - {id: v78_cane2_5, shape: cylinder, radius: 0.003922457, length: 0.06, position: [0.216398118, -0.359091986, 0.623640893], orientation: [0.749842413, 0.184624036, 0.63533481, 0]}
+      - {id: v78_cane2_6, shape: cylinder, radius: 0.003779822, length: 0.06, position: [0.273525416, -0.374866906, 0.63280845], orientation: [0.76845883, 0.161981865, 0.619058076, 0]}
+      - {id: v78_cane2_7, shape: cylinder, radius: 0.003637187, length: 0.06, position: [0.330754083, -0.386706521, 0.645858604], orientation: [0.791816641, 0.09200429, 0.603789382, 0]}
+      - {id: v78_cane2_8, shape: cylinder, radius: 0.003494552, length: 0.06, position: [0.38789446, -0.394540924, 0.662326935], orientation: [0.80467297, 0.071734541, 0.589368787, 0]}
+      - {id: v78_cane2_9, shape: cylinder, radius: 0.003351917, length: 0.06, position: [0.444697868, -0.400604143, 0.680642872], orientation: [0.811028379, 0.053427, 0.582562034, 0]}
+      - {id: v78_cane2_10, shape: cylinder, radius: 0.003209283, length: 0.06, position: [0.500938926, -0.406814559, 0.700547612], orientation: [0.820962019, 0.073299508, 0.566258374, 0]}
+      - {id: v78_cane2_11, shape: cylinder, radius: 0.003066648, length: 0.06, position: [0.556820645, -0.41645687, 0.71994329], orientation: [0.805780774, 0.124759825, 0.578923424, 0]}
+      - {id: v78_cane2_12, shape: cylinder, radius: 0.002924013, length: 0.06, position: [0.612714827, -0.430107418, 0.736853956], orientation: [0.79533753, 0.159655562, 0.584763469, 0]}
+      - {id: v78_cane2_13, shape: cylinder, radius: 0.002781378, length: 0.06, position: [0.668033115, -0.445412627, 0.754264623], orientation: [0.810935257, 0.1579741, 0.563407661, 0]}
+      - {id: v78_cane3_0, shape: cylinder, radius: 0.006271532, length: 0.06, position: [-0.045942993, 0.045665246, 0.563594573], orientation: [0.692900414, -0.131968649, 0.708853505, 0]}
+      - {id: v78_cane3_1, shape: cylinder, radius: 0.00585343, length: 0.06, position: [0.012843052, 0.057436205, 0.56343487], orientation: [0.719185158, -0.145639158, 0.679383503, 0]}
+      - {id: v78_cane3_2, shape: cylinder, radius: 0.005435328, length: 0.06, position: [0.071244227, 0.071073269, 0.564501867], orientation: [0.707499829, -0.173205522, 0.685159718, 0]}
+      - {id: v78_cane3_3, shape: cylinder, radius: 0.005017226, length: 0.06, position: [0.129513449, 0.085330795, 0.56375795], orientation: [0.697886362, -0.16490156, 0.696966356, 0]}
+      - {id: v78_cane3_4, shape: cylinder, radius: 0.004599124, length: 0.06, position: [0.187436826, 0.100763714, 0.561825932], orientation: [0.69336449, -0.20498999, 0.690814583, 0]}
+      - {id: v78_cane3_5, shape: cylinder, radius: 0.004181021, length: 0.06, position: [0.24493741, 0.117822475, 0.560755417], orientation: [0.708098698, -0.200791064, 0.676963206, 0]}
+      - {id: v78_cane3_6, shape: cylinder, radius: 0.003762919, length: 0.06, position: [0.302093157, 0.135754284, 0.563159614], orientation: [0.73393882, -0.213483187, 0.644793561, 0]}
+      - {id: v78_cane4_0, shape: cylinder, radius: 0.006507595, length: 0.06, position: [-0.04628754, 0.249440479, 0.556702409], orientation: [0.635589824, 0.112844344, 0.763735379, 0]}
+      - {id: v78_cane4_1, shape: cylinder, radius: 0.006270956, length: 0.06, position: [0.012511422, 0.244103107, 0.546650497], orientation: [0.654594306, 0.026326962, 0.755521797, 0]}
+      - {id: v78_cane4_2, shape: cylinder, radius: 0.006034316, length: 0.06, position: [0.071772594, 0.238657907, 0.540097834], orientation: [0.679922971, 0.108129682, 0.725267347, 0]}
+      - {id: v78_cane4_3, shape: cylinder, radius: 0.005797676, length: 0.06, position: [0.130883827, 0.230531709, 0.534020949], orientation: [0.660623445, 0.093724767, 0.744843831, 0]}
+      - {id: v78_cane4_4, shape: cylinder, radius: 0.005561036, length: 0.06, position: [0.189573305, 0.221636068, 0.525461124], orientation: [0.648778018, 0.133086981, 0.749249583, 0]}
+      - {id: v78_cane4_5, shape: cylinder, radius: 0.005324396, length: 0.06, position: [0.247172397, 0.20854183, 0.515337914], orientation: [0.640598873, 0.205890779, 0.739758117, 0]}
+      - {id: v78_cane4_6, shape: cylinder, radius: 0.005087756, length: 0.06, position: [0.303968483, 0.192046587, 0.505279391], orientation: [0.649608372, 0.220174684, 0.727689543, 0]}
+      - {id: v78_cane4_7, shape: cylinder, radius: 0.004851117, length: 0.06, position: [0.359194615, 0.171303148, 0.49508055], orientation: [0.638770911, 0.31732294, 0.700912174, 0]}
+      - {id: v78_cane4_8, shape: cylinder, radius: 0.004614477, length: 0.06, position: [0.414135023, 0.149242563, 0.485861942], orientation: [0.662063629, 0.249190165, 0.706806913, 0]}
+      - {id: v78_cane4_9, shape: cylinder, radius: 0.004377837, length: 0.06, position: [0.469641047, 0.127255949, 0.48092196], orientation: [0.692342919, 0.290988484, 0.660293105, 0]}
+      - {id: v78_cane4_10, shape: cylinder, radius: 0.004141197, length: 0.06, position: [0.523874424, 0.101753597, 0.47842787], orientation: [0.692165523, 0.323008551, 0.645424175, 0]}
+      - {id: v78_cane4_11, shape: cylinder, radius: 0.003904557, length: 0.06, position: [0.576879303, 0.07397033, 0.474513532], orientation: [0.675031797, 0.354767116, 0.646894401, 0]}
+      - {id: v78_cane5_0, shape: cylinder, radius: 0.005944768, length: 0.06, position: [-0.046239284, 0.263807771, 0.564245848], orientation: [0.664015799, -0.151295963, 0.732251699, 0]}
+      - {id: v78_cane5_1, shape: cylinder, radius: 0.005774918, length: 0.06, position: [0.012642153, 0.272404567, 0.557407748], orientation: [0.667169155, -0.064177162, 0.742136518, 0]}
+      - {id: v78_cane5_2, shape: cylinder, radius: 0.005605067, length: 0.06, position: [0.071819334, 0.280342391, 0.552461263], orientation: [0.687345555, -0.130182042, 0.714568908, 0]}
+      - {id: v78_cane5_3, shape: cylinder, radius: 0.005435217, length: 0.06, position: [0.130201904, 0.292947098, 0.547392176], orientation: [0.665636009, -0.181177699, 0.723949822, 0]}
+      - {id: v78_cane5_4, shape: cylinder, radius: 0.005265366, length: 0.06, position: [0.188367443, 0.305871132, 0.540519969], orientation: [0.665125498, -0.142532756, 0.733002377, 0]}
+      - {id: v78_cane5_5, shape: cylinder, radius: 0.005095516, length: 0.06, position: [0.246416326, 0.319050455, 0.533237304], orientation: [0.66047734, -0.189034808, 0.726660529, 0]}
+      - {id: v78_cane5_6, shape: cylinder, radius: 0.004925665, length: 0.06, position: [0.303165526, 0.336275112, 0.524521333], orientation: [0.646918459, -0.250764861, 0.720148243, 0]}
+      - {id: v78_cane5_7, shape: cylinder, radius: 0.004755815, length: 0.06, position: [0.358618394, 0.356806304, 0.51442135], orientation: [0.642777924, -0.27997558, 0.713056951, 0]}
+      - {id: v78_cane5_8, shape: cylinder, radius: 0.004585964, length: 0.06, position: [0.412833457, 0.379912154, 0.503309621], orientation: [0.633751576, -0.323684206, 0.702557808, 0]}
+      - {id: v78_cane5_9, shape: cylinder, radius: 0.004416114, length: 0.06, position: [0.467086815, 0.40153429, 0.490000084], orientation: [0.613623106, -0.252978658, 0.747976258, 0]}
+      - {id: v78_cane5_10, shape: cylinder, radius: 0.004246263, length: 0.06, position: [0.523157708, 0.418428591, 0.477258836], orientation: [0.641180592, -0.197039856, 0.741662149, 0]}
+      - {id: v78_cane5_11, shape: cylinder, radius: 0.004076412, length: 0.06, position: [0.580956392, 0.430919972, 0.467525178], orientation: [0.653192021, -0.125310102, 0.746751339, 0]}
+      - {id: v78_cane5_12, shape: cylinder, radius: 0.003906562, length: 0.06, position: [0.63933758, 0.442567651, 0.460489827], orientation: [0.675340161, -0.166251664, 0.718523522, 0]}
+      - {id: v78_cane5_13, shape: cylinder, radius: 0.003736711, length: 0.06, position: [0.697745295, 0.453770213, 0.453166162], orientation: [0.649503339, -0.114599766, 0.751673005, 0]}
+      - {id: v78_cane5_14, shape: cylinder, radius: 0.003566861, length: 0.06, position: [0.756804616, 0.459924505, 0.445144771], orientation: [0.666675009, -0.042207384, 0.744152517, 0]}
+      - {id: v78_cane6_0, shape: cylinder, radius: 0.00512825, length: 0.06, position: [-0.046625441, 0.317863571, 0.582249098], orientation: [0.653298783, 0.183954013, 0.734412433, 0]}
+      - {id: v78_cane6_1, shape: cylinder, radius: 0.004835207, length: 0.06, position: [0.011332394, 0.306166409, 0.572475675], orientation: [0.640554697, 0.116735947, 0.758987746, 0]}
+      - {id: v78_cane6_2, shape: cylinder, radius: 0.004542164, length: 0.06, position: [0.069797613, 0.297180615, 0.562449971], orientation: [0.650072776, 0.115352427, 0.751065379, 0]}
+      - {id: v78_cane6_3, shape: cylinder, radius: 0.004249121, length: 0.06, position: [0.128419818, 0.287101687, 0.55484386], orientation: [0.671294919, 0.138530268, 0.728129451, 0]}
+      - {id: v78_cane6_4, shape: cylinder, radius: 0.003956078, length: 0.06, position: [0.187257745, 0.278210673, 0.547620326], orientation: [0.654958699, 0.084263177, 0.750951942, 0]}
+      - {id: v78_cane6_5, shape: cylinder, radius: 0.003663035, length: 0.06, position: [0.245813263, 0.270991441, 0.536946237], orientation: [0.626998892, 0.103878396, 0.772063254, 0]}
+      - {id: v78_cane6_6, shape: cylinder, radius: 0.003369993, length: 0.06, position: [0.303682597, 0.265760557, 0.522323797], orientation: [0.602631775, 0.036589118, 0.797180143, 0]}
+      - {id: v78_cane6_7, shape: cylinder, radius: 0.00307695, length: 0.06, position: [0.361147134, 0.259616899, 0.506596942], orientation: [0.612144347, 0.131250948, 0.779777203, 0]}
+  - name: vine_79
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v79_trunk, shape: cylinder, radius: 0.03, length: 0.801592016, position: [-0.450213617, -0.107420139, 0.549289629], orientation: [0.712111356, 0.043090902, 0.700742885, 0]}
+      - {id: v79_cordonL1, shape: cylinder, radius: 0.018, length: 0.162753604, position: [-0.059670106, -0.212802061, 0.552414251], orientation: [0.695856975, 0.713309926, -0.083498625, 0]}
+      - {id: v79_cordonL2, shape: cylinder, radius: 0.018, length: 0.162264348, position: [-0.063403685, -0.374371368, 0.554695008], orientation: [0.727933012, 0.683934233, 0.048450966, 0]}
+      - {id: v79_cordonL3, shape: cylinder, radius: 0.018, length: 0.1624593, position: [-0.049192234, -0.535940674, 0.559745742], orientation: [0.707982077, 0.702363648, 0.073801664, 0]}
+      - {id: v79_cordonR1, shape: cylinder, radius: 0.018, length: 0.152956518, position: [-0.058017199, -0.055941141, 0.555638608], orientation: [0.710131129, -0.700394384, -0.071843494, 0]}
+      - {id: v79_cordonR2, shape: cylinder, radius: 0.018, length: 0.152548951, position: [-0.068401595, 0.096211393, 0.551442756], orientation: [0.684249494, -0.728828727, -0.024724814, 0]}
+      - {id: v79_cordonR3, shape: cylinder, radius: 0.018, length: 0.152685101, position: [-0.064755846, 0.248363927, 0.54793909], orientation: [0.713321296, -0.698501499, 0.057169785, 0]}
+      - {id: v79_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.070213617, 0, 0.554983003], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v79_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.249786383, 0, 0.584983003], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v79_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.499786383, 0, 0.584983003], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v79_cane0_0, shape: cylinder, radius: 0.004014224, length: 0.06, position: [-0.000989402, -0.46130936, 0.556661513], orientation: [0.741640633, -0.136574379, 0.656746991, 0]}
+      - {id: v79_cane0_1, shape: cylinder, radius: 0.003899531, length: 0.06, position: [0.057476868, -0.449250617, 0.562684151], orientation: [0.741853401, -0.134379568, 0.656959407, 0]}
+      - {id: v79_cane0_2, shape: cylinder, radius: 0.003784839, length: 0.06, position: [0.115662866, -0.437082347, 0.570600926], orientation: [0.762626895, -0.135209717, 0.632549249, 0]}
+      - {id: v79_cane0_3, shape: cylinder, radius: 0.003670147, length: 0.06, position: [0.172671029, -0.422635347, 0.58214296], orientation: [0.781516118, -0.176155999, 0.598499474, 0]}
+      - {id: v79_cane0_4, shape: cylinder, radius: 0.003555455, length: 0.06, position: [0.229641541, -0.409967584, 0.595497133], orientation: [0.782177802, -0.093918078, 0.615936101, 0]}
+      - {id: v79_cane0_5, shape: cylinder, radius: 0.003440763, length: 0.06, position: [0.286851542, -0.39799497, 0.608660587], orientation: [0.779479814, -0.161752656, 0.605183689, 0]}
+      - {id: v79_cane0_6, shape: cylinder, radius: 0.003326071, length: 0.06, position: [0.342928338, -0.380642977, 0.620849141], orientation: [0.77172132, -0.211367701, 0.599808218, 0]}
+      - {id: v79_cane0_7, shape: cylinder, radius: 0.003211379, length: 0.06, position: [0.398938474, -0.36406657, 0.63410389], orientation: [0.790796231, -0.143091837, 0.595118515, 0]}
+      - {id: v79_cane0_8, shape: cylinder, radius: 0.003096687, length: 0.06, position: [0.454156719, -0.347688655, 0.650573885], orientation: [0.805693023, -0.198349435, 0.558136413, 0]}
+      - {id: v79_cane0_9, shape: cylinder, radius: 0.002981995, length: 0.06, position: [0.506991828, -0.326606895, 0.669496367], orientation: [0.816231243, -0.234680943, 0.527912316, 0]}
+      - {id: v79_cane0_10, shape: cylinder, radius: 0.002867303, length: 0.06, position: [0.557785301, -0.301239434, 0.688718299], orientation: [0.80878433, -0.285906998, 0.513931023, 0]}
+      - {id: v79_cane0_11, shape: cylinder, radius: 0.00275261, length: 0.06, position: [0.607992333, -0.274627632, 0.707931617], orientation: [0.8161433, -0.260117222, 0.515993358, 0]}
+      - {id: v79_cane0_12, shape: cylinder, radius: 0.002637918, length: 0.06, position: [0.656776705, -0.246239357, 0.72799706], orientation: [0.817517065, -0.319069779, 0.479437509, 0]}
+      - {id: v79_cane0_13, shape: cylinder, radius: 0.002523226, length: 0.06, position: [0.704584832, -0.216093516, 0.748088465], orientation: [0.816408356, -0.295912823, 0.495896155, 0]}
+      - {id: v79_cane0_14, shape: cylinder, radius: 0.002408534, length: 0.06, position: [0.754490862, -0.18970909, 0.76820537], orientation: [0.817776957, -0.242309014, 0.522041369, 0]}
+      - {id: v79_cane1_0, shape: cylinder, radius: 0.005240004, length: 0.06, position: [-0.001704053, -0.248234835, 0.540721585], orientation: [0.598655835, 0.107865013, 0.793710482, 0]}
+      - {id: v79_cane1_1, shape: cylinder, radius: 0.005090289, length: 0.06, position: [0.055118338, -0.255081262, 0.522761764], orientation: [0.585047736, 0.084665058, 0.806567403, 0]}
+      - {id: v79_cane1_2, shape: cylinder, radius: 0.004940575, length: 0.06, position: [0.111578784, -0.262877001, 0.504109333], orientation: [0.588935724, 0.136510451, 0.796567392, 0]}
+      - {id: v79_cane1_3, shape: cylinder, radius: 0.00479086, length: 0.06, position: [0.168128135, -0.272894232, 0.486773306], orientation: [0.603507193, 0.143424914, 0.784352193, 0]}
+      - {id: v79_cane1_4, shape: cylinder, radius: 0.004641146, length: 0.06, position: [0.225552202, -0.282517735, 0.472455753], orientation: [0.630200912, 0.117159056, 0.767541899, 0]}
+      - {id: v79_cane1_5, shape: cylinder, radius: 0.004491432, length: 0.06, position: [0.282520058, -0.294908098, 0.458822978], orientation: [0.612889789, 0.216470094, 0.759938685, 0]}
+      - {id: v79_cane1_6, shape: cylinder, radius: 0.004341717, length: 0.06, position: [0.337873749, -0.311865527, 0.443124232], orientation: [0.602262682, 0.248980233, 0.758477755, 0]}
+      - {id: v79_cane1_7, shape: cylinder, radius: 0.004192003, length: 0.06, position: [0.392883972, -0.330525648, 0.42819772], orientation: [0.623301261, 0.258383106, 0.738060775, 0]}
+      - {id: v79_cane1_8, shape: cylinder, radius: 0.004042288, length: 0.06, position: [0.448539863, -0.348885892, 0.415397288], orientation: [0.630995253, 0.229722096, 0.740994432, 0]}
+      - {id: v79_cane1_9, shape: cylinder, radius: 0.003892574, length: 0.06, position: [0.502751474, -0.369763846, 0.401076808], orientation: [0.60263614, 0.336873832, 0.723426364, 0]}
+      - {id: v79_cane1_10, shape: cylinder, radius: 0.00374286, length: 0.06, position: [0.554418604, -0.395122617, 0.384171501], orientation: [0.595881341, 0.368586551, 0.713490982, 0]}
+      - {id: v79_cane1_11, shape: cylinder, radius: 0.003593145, length: 0.06, position: [0.605034818, -0.421454339, 0.365646113], orientation: [0.57980079, 0.378109479, 0.721709267, 0]}
+      - {id: v79_cane1_12, shape: cylinder, radius: 0.003443431, length: 0.06, position: [0.655554623, -0.448210039, 0.34749956], orientation: [0.601155959, 0.377107076, 0.704557851, 0]}
+      - {id: v79_cane1_13, shape: cylinder, radius: 0.003293716, length: 0.06, position: [0.706630799, -0.474547214, 0.330282624], orientation: [0.593011455, 0.35792352, 0.721268444, 0]}
+      - {id: v79_cane1_14, shape: cylinder, radius: 0.003144002, length: 0.06, position: [0.758238841, -0.499211106, 0.312186073], orientation: [0.588836335, 0.337635612, 0.734352752, 0]}
+      - {id: v79_cane2_0, shape: cylinder, radius: 0.004664352, length: 0.06, position: [-0.001930706, -0.151447514, 0.573488225], orientation: [0.780906937, -0.160656587, 0.603633843, 0]}
+      - {id: v79_cane2_1, shape: cylinder, radius: 0.004397818, length: 0.06, position: [0.054002085, -0.134591499, 0.587038656], orientation: [0.784872529, -0.198090443, 0.587141627, 0]}
+      - {id: v79_cane2_2, shape: cylinder, radius: 0.004131283, length: 0.06, position: [0.107791151, -0.112352815, 0.601076257], orientation: [0.786088495, -0.273721064, 0.554203624, 0]}
+      - {id: v79_cane2_3, shape: cylinder, radius: 0.003864749, length: 0.06, position: [0.160305567, -0.086736171, 0.614701558], orientation: [0.780482687, -0.271338614, 0.563224762, 0]}
+      - {id: v79_cane2_4, shape: cylinder, radius: 0.003598215, length: 0.06, position: [0.214258717, -0.064799596, 0.628617174], orientation: [0.789160132, -0.194934449, 0.582431839, 0]}
+      - {id: v79_cane2_5, shape: cylinder, radius: 0.00333168, length: 0.06, position: [0.268727622, -0.043336418, 0.641201444], orientation: [0.766135835, -0.266121394, 0.584991697, 0]}
+      - {id: v79_cane2_6, shape: cylinder, radius: 0.003065146, length: 0.06, position: [0.322620832, -0.018806687, 0.650854718], orientation: [0.757577576, -0.27052505, 0.594047484, 0]}
+      - {id: v79_cane2_7, shape: cylinder, radius: 0.002798611, length: 0.06, position: [0.377449363, 0.003690616, 0.659942314], orientation: [0.759957988, -0.223711497, 0.610259799, 0]}
+      - {id: v79_cane3_0, shape: cylinder, radius: 0.005149802, length: 0.06, position: [-0.000243441, 0.043833367, 0.54841926], orientation: [0.699874752, 0.028335603, 0.713703317, 0]}
+      - {id: v79_cane3_1, shape: cylinder, radius: 0.004892312, length: 0.06, position: [0.059665039, 0.041277578, 0.549162349], orientation: [0.72288322, 0.031492098, 0.690252198, 0]}
+      - {id: v79_cane3_2, shape: cylinder, radius: 0.004634822, length: 0.06, position: [0.119059781, 0.035049718, 0.553462086], orientation: [0.741014257, 0.109353557, 0.662525223, 0]}
+      - {id: v79_cane3_3, shape: cylinder, radius: 0.004377332, length: 0.06, position: [0.177924227, 0.024283167, 0.556960281], orientation: [0.713583304, 0.137909581, 0.686862297, 0]}
+      - {id: v79_cane3_4, shape: cylinder, radius: 0.004119841, length: 0.06, position: [0.236765184, 0.01257388, 0.557428268], orientation: [0.706115182, 0.137009968, 0.694715495, 0]}
+      - {id: v79_cane3_5, shape: cylinder, radius: 0.003862351, length: 0.06, position: [0.295914028, 0.002714686, 0.5566185], orientation: [0.698502122, 0.096742846, 0.709038509, 0]}
+      - {id: v79_cane3_6, shape: cylinder, radius: 0.003604861, length: 0.06, position: [0.355524355, -0.002241435, 0.553545478], orientation: [0.678879775, 0.022134886, 0.733915729, 0]}
+      - {id: v79_cane3_7, shape: cylinder, radius: 0.003347371, length: 0.06, position: [0.415037026, -0.000290111, 0.547374439], orientation: [0.660508596, -0.071988447, 0.74735939, 0]}
+      - {id: v79_cane3_8, shape: cylinder, radius: 0.003089881, length: 0.06, position: [0.473947321, 0.008751346, 0.541633021], orientation: [0.68413309, -0.150763009, 0.713605234, 0]}
+      - {id: v79_cane4_0, shape: cylinder, radius: 0.00554079, length: 0.06, position: [-0.001049247, 0.097400543, 0.573881351], orientation: [0.771520908, -0.08849603, 0.630019, 0]}
+      - {id: v79_cane4_1, shape: cylinder, radius: 0.005356097, length: 0.06, position: [0.05760846, 0.101241315, 0.585080325], orientation: [0.769028644, 0.005544246, 0.639190274, 0]}
+      - {id: v79_cane4_2, shape: cylinder, radius: 0.005171404, length: 0.06, position: [0.116897945, 0.10123495, 0.594047071], orientation: [0.747021224, -0.00556558, 0.664776891, 0]}
+      - {id: v79_cane4_3, shape: cylinder, radius: 0.004986711, length: 0.06, position: [0.176260612, 0.10567991, 0.600396329], orientation: [0.740121792, -0.094477766, 0.665803037, 0]}
+      - {id: v79_cane4_4, shape: cylinder, radius: 0.004802018, length: 0.06, position: [0.235690481, 0.109880044, 0.606123276], orientation: [0.740046516, -0.000104296, 0.672555681, 0]}
+      - {id: v79_cane4_5, shape: cylinder, radius: 0.004617325, length: 0.06, position: [0.29502757, 0.113776025, 0.613002868], orientation: [0.75298806, -0.086131296, 0.652372885, 0]}
+      - {id: v79_cane4_6, shape: cylinder, radius: 0.004432632, length: 0.06, position: [0.354397645, 0.118634941, 0.619318618], orientation: [0.733669872, -0.021980035, 0.679150497, 0]}
+      - {id: v79_cane4_7, shape: cylinder, radius: 0.004247939, length: 0.06, position: [0.414133365, 0.121698719, 0.623898995], orientation: [0.733531277, -0.047628344, 0.677984813, 0]}
+      - {id: v79_cane4_8, shape: cylinder, radius: 0.004063246, length: 0.06, position: [0.473704796, 0.123633683, 0.630180506], orientation: [0.752744128, 0.00357025, 0.658303525, 0]}
+      - {id: v79_cane4_9, shape: cylinder, radius: 0.003878553, length: 0.06, position: [0.53326311, 0.123266617, 0.637395292], orientation: [0.744058273, 0.004610234, 0.668098819, 0]}
+      - {id: v79_cane4_10, shape: cylinder, radius: 0.00369386, length: 0.06, position: [0.592991086, 0.124853384, 0.642248017], orientation: [0.726123987, -0.041145045, 0.686331582, 0]}
+      - {id: v79_cane4_11, shape: cylinder, radius: 0.003509167, length: 0.06, position: [0.652505627, 0.130457348, 0.646808039], orientation: [0.740772779, -0.085752335, 0.666259879, 0]}
+      - {id: v79_cane4_12, shape: cylinder, radius: 0.003324474, length: 0.06, position: [0.712088136, 0.134461952, 0.651067247], orientation: [0.722663466, -0.004456307, 0.691185689, 0]}
+      - {id: v79_cane5_0, shape: cylinder, radius: 0.005426268, length: 0.06, position: [-0.001226989, 0.094897666, 0.537579826], orientation: [0.610206214, -0.028861296, 0.791716744, 0]}
+      - {id: v79_cane5_1, shape: cylinder, radius: 0.005271232, length: 0.06, position: [0.056661966, 0.09975291, 0.522833861], orientation: [0.617966256, -0.102447976, 0.779501199, 0]}
+      - {id: v79_cane5_2, shape: cylinder, radius: 0.005116196, length: 0.06, position: [0.115074337, 0.104861953, 0.510508485], orientation: [0.642413237, -0.033998879, 0.765603886, 0]}
+      - {id: v79_cane5_3, shape: cylinder, radius: 0.00496116, length: 0.06, position: [0.173980967, 0.105646243, 0.499306626], orientation: [0.632935695, 0.01385582, 0.774080372, 0]}
+      - {id: v79_cane5_4, shape: cylinder, radius: 0.004806123, length: 0.06, position: [0.232382623, 0.10765872, 0.486113901], orientation: [0.61604679, -0.068681684, 0.784709614, 0]}
+      - {id: v79_cane5_5, shape: cylinder, radius: 0.004651087, length: 0.06, position: [0.290641325, 0.111275083, 0.472322433], orientation: [0.625002838, -0.0287384, 0.7800933, 0]}
+      - {id: v79_cane5_6, shape: cylinder, radius: 0.004496051, length: 0.06, position: [0.349159438, 0.116985257, 0.461055866], orientation: [0.649303732, -0.118908909, 0.751175968, 0]}
+      - {id: v79_cane5_7, shape: cylinder, radius: 0.004341015, length: 0.06, position: [0.407678115, 0.12763946, 0.453535397], orientation: [0.67309993, -0.149104217, 0.724364837, 0]}
+      - {id: v79_cane5_8, shape: cylinder, radius: 0.004185979, length: 0.06, position: [0.466600389, 0.137131529, 0.447933213], orientation: [0.673473647, -0.08588179, 0.734205397, 0]}
+      - {id: v79_cane5_9, shape: cylinder, radius: 0.004030942, length: 0.06, position: [0.525958418, 0.142983174, 0.441564439], orientation: [0.663541272, -0.059812839, 0.745744866, 0]}
+      - {id: v79_cane5_10, shape: cylinder, radius: 0.003875906, length: 0.06, position: [0.585470462, 0.147052584, 0.435190069], orientation: [0.67340439, -0.041780564, 0.738092753, 0]}
+      - {id: v79_cane5_11, shape: cylinder, radius: 0.00372087, length: 0.06, position: [0.644705916, 0.153465993, 0.428859293], orientation: [0.664088546, -0.118591022, 0.73818871, 0]}
+      - {id: v79_cane5_12, shape: cylinder, radius: 0.003565834, length: 0.06, position: [0.703183715, 0.165108118, 0.422596902], orientation: [0.67425012, -0.170975829, 0.718438614, 0]}
+      - {id: v79_cane5_13, shape: cylinder, radius: 0.003410797, length: 0.06, position: [0.760212026, 0.182334233, 0.416447251], orientation: [0.66550176, -0.258183308, 0.700320489, 0]}
+      - {id: v79_cane5_14, shape: cylinder, radius: 0.003255761, length: 0.06, position: [0.817068503, 0.198874065, 0.407882945], orientation: [0.643714977, -0.161317403, 0.748069331, 0]}
+      - {id: v79_cane6_0, shape: cylinder, radius: 0.005697222, length: 0.06, position: [-0.001013323, 0.209032248, 0.54095126], orientation: [0.691018611, 0.162729695, 0.704281425, 0]}
+      - {id: v79_cane6_1, shape: cylinder, radius: 0.005412361, length: 0.06, position: [0.057604493, 0.197137414, 0.536754068], orientation: [0.672710985, 0.127540611, 0.728830106, 0]}
+      - {id: v79_cane6_2, shape: cylinder, radius: 0.0051275, length: 0.06, position: [0.115626323, 0.183466817, 0.530880464], orientation: [0.67049723, 0.211850717, 0.711022319, 0]}
+      - {id: v79_cane6_3, shape: cylinder, radius: 0.004842638, length: 0.06, position: [0.173752955, 0.170206677, 0.525407147], orientation: [0.677651473, 0.116515679, 0.726094056, 0]}
+      - {id: v79_cane6_4, shape: cylinder, radius: 0.004557777, length: 0.06, position: [0.232581679, 0.159125453, 0.522015903], orientation: [0.695893492, 0.151934218, 0.701889052, 0]}
+      - {id: v79_cane6_5, shape: cylinder, radius: 0.004272916, length: 0.06, position: [0.291172246, 0.146718419, 0.518689771], orientation: [0.678451697, 0.148947789, 0.719387135, 0]}
+      - {id: v79_cane6_6, shape: cylinder, radius: 0.003988055, length: 0.06, position: [0.34945829, 0.134313178, 0.511986697], orientation: [0.654205925, 0.161570121, 0.738857025, 0]}
+      - {id: v79_cane6_7, shape: cylinder, radius: 0.003703194, length: 0.06, position: [0.407539858, 0.122266874, 0.502993277], orientation: [0.649710919, 0.146329086, 0.745964826, 0]}
+      - {id: v79_cane6_8, shape: cylinder, radius: 0.003418333, length: 0.06, position: [0.466140447, 0.112750385, 0.494581256], orientation: [0.661570386, 0.096038976, 0.743707698, 0]}
+      - {id: v79_cane7_0, shape: cylinder, radius: 0.006980794, length: 0.06, position: [-0.000927206, 0.222038511, 0.548567043], orientation: [0.779701083, 0.012953049, 0.626017923, 0]}
+      - {id: v79_cane7_1, shape: cylinder, radius: 0.006766, length: 0.06, position: [0.057838422, 0.219090285, 0.560091792], orientation: [0.764294035, 0.051076684, 0.642841972, 0]}
+      - {id: v79_cane7_2, shape: cylinder, radius: 0.006551207, length: 0.06, position: [0.116360074, 0.211694548, 0.570708219], orientation: [0.769931873, 0.109392372, 0.628679743, 0]}
+      - {id: v79_cane7_3, shape: cylinder, radius: 0.006336413, length: 0.06, position: [0.174023632, 0.198800947, 0.58067635], orientation: [0.757192459, 0.172569965, 0.629983482, 0]}
+      - {id: v79_cane7_4, shape: cylinder, radius: 0.006121619, length: 0.06, position: [0.232251545, 0.187607565, 0.588568724], orientation: [0.747127268, 0.074803443, 0.660458394, 0]}
+      - {id: v79_cane7_5, shape: cylinder, radius: 0.005906826, length: 0.06, position: [0.291825318, 0.184104394, 0.593459737], orientation: [0.723407027, 0.00345379, 0.690413169, 0]}
+      - {id: v79_cane7_6, shape: cylinder, radius: 0.005692032, length: 0.06, position: [0.351505959, 0.187603269, 0.596804304], orientation: [0.72967462, -0.083342747, 0.678696498, 0]}
+      - {id: v79_cane7_7, shape: cylinder, radius: 0.005477238, length: 0.06, position: [0.410532583, 0.197607682, 0.59934641], orientation: [0.714103199, -0.148335871, 0.684144057, 0]}
+      - {id: v79_cane7_8, shape: cylinder, radius: 0.005262445, length: 0.06, position: [0.468749639, 0.211997637, 0.599886077], orientation: [0.706435466, -0.189550881, 0.681923307, 0]}
+      - {id: v79_cane7_9, shape: cylinder, radius: 0.005047651, length: 0.06, position: [0.527442948, 0.22346183, 0.598913521], orientation: [0.696232489, -0.082105361, 0.713105203, 0]}
+      - {id: v79_cane7_10, shape: cylinder, radius: 0.004832857, length: 0.06, position: [0.586487194, 0.233181236, 0.595856593], orientation: [0.681404077, -0.153837772, 0.715557421, 0]}
+      - {id: v79_cane7_11, shape: cylinder, radius: 0.004618064, length: 0.06, position: [0.643969735, 0.248908405, 0.589955166], orientation: [0.661310337, -0.237851724, 0.711403679, 0]}
+      - {id: v79_cane7_12, shape: cylinder, radius: 0.00440327, length: 0.06, position: [0.701136995, 0.265418018, 0.582662589], orientation: [0.664172933, -0.177463419, 0.726210059, 0]}
+      - {id: v79_cane7_13, shape: cylinder, radius: 0.004188476, length: 0.06, position: [0.758257854, 0.281517522, 0.574197721], orientation: [0.646369238, -0.232775112, 0.726651605, 0]}
 queries:
   - id: "vine0_cane2_0"
     scene: 0
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.756209046, -0.096255489, -0.149077687, -0.629808386], branch: 4}
-        - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.764774233, -0.052033919, -0.095899168, -0.634993066], branch: 4}
         - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.349935175, -0.554718931, -0.686747152, -0.313385752], branch: 5}
         - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.665654638, -0.29724914, -0.388561682, -0.563530541], branch: 7}
         - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.304417104, -0.573970411, -0.708100632, -0.27655323], branch: 5}
+        - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.381247832, -0.539669119, -0.669870412, -0.33864578], branch: 5}
+        - {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.147092347, 0.630058859, 0.756597726, -0.094602095], branch: 4}
       region: {position: [0.074828877, -0.2330355, 0.544303912], orientation: [0.770646154, 0.016268733, -0.013445573, -0.636913692], free_axis: [0.981232689, 0.188152555, 0.042202213]}
     allowed_contacts:
       - [cutter_disc, v0_cane2_0]
@@ -5629,7 +6498,7 @@ queries:
       - [cutter_disc, v0_cane2_2]
   - id: "vine0_cane3_1"
     scene: 0
-    start: [1.482921141, -2.092749983, 2.503225618, -2.176982646, -4.614269091, -1.307657254]
+    start: [1.272319069, -1.625496717, 0.835943125, -4.21618143, 1.37412986, -2.02213254]
     goal:
       poses:
         - {position: [0.09725583, -0.15047048, 0.519392783], orientation: [0.640823197, -0.271769708, -0.117851449, -0.70823576], branch: 4}
@@ -5647,7 +6516,7 @@ queries:
       - [cutter_disc, v0_cane2_2]
   - id: "vine0_cane4_2"
     scene: 0
-    start: [1.259768084, -2.251389181, 2.653464606, -2.403619547, -4.815614932, -1.353677332]
+    start: [1.296998626, -2.051176101, 2.58741377, -2.703079613, 1.484810304, -1.370428519]
     goal:
       poses:
         - {position: [0.099255479, 0.070523969, 0.539928715], orientation: [0.341863157, 0.626129087, 0.586334924, -0.383801127], branch: 2}
@@ -5663,24 +6532,9 @@ queries:
       - [cutter_disc, v0_cane3_1]
       - [cutter_disc, v0_cane3_2]
       - [cutter_disc, v0_cane3_3]
-  - id: "vine1_cane0_0"
+  - id: "vine1_cane1_0"
     scene: 1
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.102967567, -0.398563967, 0.578170197], orientation: [0.39893791, -0.551941239, -0.619370238, -0.390627598], branch: 4}
-        - {position: [0.102967567, -0.398563967, 0.578170197], orientation: [0.551881292, -0.42540286, -0.488055313, -0.525605801], branch: 3}
-        - {position: [0.102967567, -0.398563967, 0.578170197], orientation: [0.003297715, 0.67566759, 0.736722521, 0.02650206], branch: 0}
-        - {position: [0.102967567, -0.398563967, 0.578170197], orientation: [0.488704522, -0.485932782, -0.551306483, -0.470210998], branch: 3}
-        - {position: [0.102967567, -0.398563967, 0.578170197], orientation: [0.380959738, -0.562947413, -0.630587525, -0.374592127], branch: 4}
-      region: {position: [0.102967567, -0.398563967, 0.578170197], orientation: [0.736582997, 0.016030349, -0.014711811, -0.6759971], free_axis: [0.995384269, 0.085541896, 0.043505648]}
-    allowed_contacts:
-      - [cutter_disc, v1_cane0_1]
-      - [cutter_disc, v1_cane0_2]
-      - [cutter_disc, v1_cane0_3]
-  - id: "vine1_cane1_1"
-    scene: 1
-    start: [-1.203542116, -2.178978288, -0.875930325, -0.003101527, -1.854881411, -1.590979381]
     goal:
       poses:
         - {position: [0.010729412, -0.305749832, 0.566534977], orientation: [0.160018309, -0.751502468, -0.533597004, -0.35342951], branch: 5}
@@ -5692,10 +6546,7 @@ queries:
     allowed_contacts:
       - [cutter_disc, v1_cane1_0]
       - [cutter_disc, v1_cane1_1]
-      - [cutter_disc, v1_cane0_1]
-      - [cutter_disc, v1_cane0_2]
-      - [cutter_disc, v1_cane0_3]
-  - id: "vine1_cane1_2"
+  - id: "vine1_cane1_1"
     scene: 1
     start: [-1.482145831, -2.571923309, 0.585149856, -0.128615619, -1.954686414, -1.243291829]
     goal:
@@ -5710,7 +6561,7 @@ queries:
       - [cutter_disc, v1_cane1_0]
       - [cutter_disc, v1_cane1_1]
       - [cutter_disc, v1_cane1_2]
-  - id: "vine1_cane6_3"
+  - id: "vine1_cane6_2"
     scene: 1
     start: [-1.372357992, -1.805077257, -1.625347342, -0.068216205, -2.08031424, -1.96825863]
     goal:
@@ -5727,7 +6578,7 @@ queries:
       - [cutter_disc, v1_cane1_0]
       - [cutter_disc, v1_cane1_1]
       - [cutter_disc, v1_cane1_2]
-  - id: "vine1_cane6_4"
+  - id: "vine1_cane6_3"
     scene: 1
     start: [-1.986816635, -0.326274822, -1.360577051, 2.049089215, -1.870905568, -1.685476221]
     goal:
@@ -5757,24 +6608,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v2_cane1_0]
       - [cutter_disc, v2_cane1_1]
-  - id: "vine2_cane1_1"
+  - id: "vine2_cane2_1"
     scene: 2
     start: [1.347965918, -1.537187623, 1.954948354, -2.176618979, -4.511512242, -1.375939404]
-    goal:
-      poses:
-        - {position: [0.030138038, -0.451353854, 0.603041754], orientation: [0.390081696, 0.597917554, 0.648881282, -0.263218446], branch: 3}
-        - {position: [0.030138038, -0.451353854, 0.603041754], orientation: [0.117195208, 0.653019468, 0.747981238, -0.018839485], branch: 1}
-        - {position: [0.030138038, -0.451353854, 0.603041754], orientation: [0.684873477, -0.201652188, -0.322736688, -0.621390173], branch: 4}
-        - {position: [0.030138038, -0.451353854, 0.603041754], orientation: [0.428475545, 0.580968872, 0.624194966, -0.298771687], branch: 2}
-        - {position: [0.030138038, -0.451353854, 0.603041754], orientation: [0.489482911, 0.547726758, 0.577595991, -0.356068463], branch: 2}
-      region: {position: [0.030138038, -0.451353854, 0.603041754], orientation: [0.756004278, 0.047389762, -0.040843355, -0.651570074], free_axis: [0.981308414, 0.146421297, 0.124878342]}
-    allowed_contacts:
-      - [cutter_disc, v2_cane1_0]
-      - [cutter_disc, v2_cane1_1]
-      - [cutter_disc, v2_cane1_2]
-  - id: "vine2_cane2_2"
-    scene: 2
-    start: [1.507288672, -1.24191806, 1.587086078, -2.667486789, -4.476140173, -1.503735957]
     goal:
       poses:
         - {position: [-0.02598424, -0.3580019, 0.599177599], orientation: [0.782785432, -0.244136371, -0.187902655, -0.54068197], branch: 3}
@@ -5788,10 +6624,9 @@ queries:
       - [cutter_disc, v2_cane2_1]
       - [cutter_disc, v2_cane1_0]
       - [cutter_disc, v2_cane1_1]
-      - [cutter_disc, v2_cane1_2]
-  - id: "vine2_cane2_3"
+  - id: "vine2_cane2_2"
     scene: 2
-    start: [1.05852586, -1.433395245, 1.737271953, -5.172071161, -1.473815011, -3.883665683]
+    start: [-1.268038372, -2.526847998, 0.305867732, -0.224723712, -1.452426296, -1.434852105]
     goal:
       poses:
         - {position: [0.0483284, -0.331919416, 0.586253115], orientation: [0.716035009, 0.221937025, 0.380830686, -0.541300111], branch: 5}
@@ -5805,42 +6640,6 @@ queries:
       - [cutter_disc, v2_cane2_2]
       - [cutter_disc, v2_cane2_3]
       - [cutter_disc, v2_cane2_0]
-  - id: "vine2_cane3_4"
-    scene: 2
-    start: [-1.167368029, -1.905673409, -1.3851443, -6.272128578, -1.664016687, -1.488235525]
-    goal:
-      poses:
-        - {position: [0.050785455, -0.099596276, 0.629189659], orientation: [0.638708237, -0.096286435, -0.317638665, -0.694180372], branch: 4}
-        - {position: [0.050785455, -0.099596276, 0.629189659], orientation: [0.022738511, 0.671202899, 0.71296949, 0.201603905], branch: 2}
-        - {position: [0.050785455, -0.099596276, 0.629189659], orientation: [0.659422505, -0.047338589, -0.272037669, -0.69922566], branch: 2}
-        - {position: [0.050785455, -0.099596276, 0.629189659], orientation: [0.525960073, -0.284500514, -0.481880209, -0.64048179], branch: 3}
-        - {position: [0.050785455, -0.099596276, 0.629189659], orientation: [0.701062266, 0.096357653, -0.131735466, -0.69417049], branch: 3}
-      region: {position: [0.050785455, -0.099596276, 0.629189659], orientation: [0.704348884, 0.114975309, -0.11285027, -0.691330706], free_axis: [0.947926032, 0.017685068, 0.317999175]}
-    allowed_contacts:
-      - [cutter_disc, v2_cane3_1]
-      - [cutter_disc, v2_cane3_2]
-      - [cutter_disc, v2_cane3_3]
-      - [cutter_disc, v2_cane2_1]
-      - [cutter_disc, v2_cane2_2]
-      - [cutter_disc, v2_cane2_3]
-  - id: "vine2_cane6_5"
-    scene: 2
-    start: [-0.4132338, -2.971359048, 2.37115742, -3.627956536, -1.86303467, -2.71427714]
-    goal:
-      poses:
-        - {position: [0.041303641, 0.099581657, 0.609559854], orientation: [0.801247637, 0.102916406, 0.215397002, -0.548647947], branch: 4}
-        - {position: [0.041303641, 0.099581657, 0.609559854], orientation: [0.472218794, 0.433119249, 0.682204554, -0.352156319], branch: 5}
-        - {position: [0.041303641, 0.099581657, 0.609559854], orientation: [0.623507888, 0.334834504, 0.547386113, -0.44664551], branch: 3}
-        - {position: [0.041303641, 0.099581657, 0.609559854], orientation: [0.733527261, 0.222027233, 0.387725936, -0.512162342], branch: 4}
-        - {position: [0.041303641, 0.099581657, 0.609559854], orientation: [0.365734003, 0.480589963, 0.744736385, -0.283971202], branch: 5}
-      region: {position: [0.041303641, 0.099581657, 0.609559854], orientation: [0.829455403, -0.029662379, 0.019934351, -0.55742847], free_axis: [0.923541512, 0.376787287, -0.071431191]}
-    allowed_contacts:
-      - [cutter_disc, v2_cane6_1]
-      - [cutter_disc, v2_cane6_2]
-      - [cutter_disc, v2_cane6_3]
-      - [cutter_disc, v2_cane3_1]
-      - [cutter_disc, v2_cane3_2]
-      - [cutter_disc, v2_cane3_3]
   - id: "vine3_cane0_0"
     scene: 3
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
@@ -5877,11 +6676,11 @@ queries:
     start: [-1.213395595, -1.514116037, -1.918246655, 0.021881727, -2.282023284, -1.485791415]
     goal:
       poses:
-        - {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.778124157, -0.17701235, -0.286503231, -0.530193665], branch: 3}
         - {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.725628346, -0.255428434, -0.401278966, -0.497187097], branch: 7}
         - {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.668099932, -0.317150856, -0.491125022, -0.460276036], branch: 0}
         - {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.738297945, -0.23911972, -0.377461852, -0.505233069], branch: 3}
         - {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.70081228, -0.284183481, -0.443196857, -0.48132987], branch: 3}
+        - {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.711805567, -0.271909433, -0.425316517, -0.488368667], branch: 3}
       region: {position: [0.025636161, -0.125656985, 0.597990436], orientation: [0.829155366, 0.011747022, -0.007917323, -0.558838709], free_axis: [0.926542218, 0.375122611, 0.028329225]}
     allowed_contacts:
       - [cutter_disc, v3_cane3_0]
@@ -6021,23 +6820,6 @@ queries:
     start: [-0.804317129, -2.870133423, 1.831213735, -2.003529489, 1.094249334, 1.679699925]
     goal:
       poses:
-        - {position: [0.043955997, -0.308697033, 0.581704559], orientation: [0.156806587, -0.531772736, -0.818865048, -0.148625316], branch: 1}
-        - {position: [0.043955997, -0.308697033, 0.581704559], orientation: [0.057865192, 0.552098766, 0.831733065, 0.00766028], branch: 0}
-        - {position: [0.043955997, -0.308697033, 0.581704559], orientation: [0.070364368, 0.552151533, 0.830768998, -0.000641797], branch: 0}
-        - {position: [0.043955997, -0.308697033, 0.581704559], orientation: [0.177117071, -0.527913173, -0.814713334, -0.161800523], branch: 1}
-        - {position: [0.043955997, -0.308697033, 0.581704559], orientation: [0.255781748, -0.509602575, -0.79353889, -0.212548684], branch: 1}
-      region: {position: [0.043955997, -0.308697033, 0.581704559], orientation: [0.833475142, 0.031984641, -0.021153271, -0.551224736], free_axis: [0.917511071, 0.390256545, 0.076637218]}
-    allowed_contacts:
-      - [cutter_disc, v5_cane3_0]
-      - [cutter_disc, v5_cane3_1]
-      - [cutter_disc, v5_cane1_1]
-      - [cutter_disc, v5_cane1_2]
-      - [cutter_disc, v5_cane1_3]
-  - id: "vine5_cane3_2"
-    scene: 5
-    start: [-1.130748721, -2.286772144, 0.900994998, -3.205236799, 1.642436672, 1.617580919]
-    goal:
-      poses:
         - {position: [0.12896071, -0.283079289, 0.586916938], orientation: [0.789449388, -0.122889936, -0.165335208, -0.57821449], branch: 4}
         - {position: [0.12896071, -0.283079289, 0.586916938], orientation: [0.783703508, -0.141482982, -0.190721992, -0.573948167], branch: 4}
         - {position: [0.12896071, -0.283079289, 0.586916938], orientation: [0.122615717, 0.583989439, 0.797202266, -0.091598404], branch: 0}
@@ -6048,39 +6830,12 @@ queries:
       - [cutter_disc, v5_cane3_1]
       - [cutter_disc, v5_cane3_2]
       - [cutter_disc, v5_cane3_3]
-      - [cutter_disc, v5_cane3_0]
-  - id: "vine6_cane0_0"
+      - [cutter_disc, v5_cane1_1]
+      - [cutter_disc, v5_cane1_2]
+      - [cutter_disc, v5_cane1_3]
+  - id: "vine6_cane2_0"
     scene: 6
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.011940091, -0.298899473, 0.566546883], orientation: [0.628432404, 0.142290999, 0.090398596, -0.759377429], branch: 3}
-        - {position: [0.011940091, -0.298899473, 0.566546883], orientation: [0.467027329, -0.498837314, -0.430098438, -0.589967916], branch: 4}
-        - {position: [0.011940091, -0.298899473, 0.566546883], orientation: [0.176355357, -0.73243623, -0.609916371, -0.245841366], branch: 2}
-        - {position: [0.011940091, -0.298899473, 0.566546883], orientation: [0.142856124, -0.744744915, -0.618620498, -0.205562204], branch: 2}
-        - {position: [0.011940091, -0.298899473, 0.566546883], orientation: [0.191210405, -0.726208491, -0.605423631, -0.263670316], branch: 2}
-      region: {position: [0.011940091, -0.298899473, 0.566546883], orientation: [0.634697925, 0.013190669, -0.016054157, -0.772480947], free_axis: [0.980160579, -0.193801615, 0.041547242]}
-    allowed_contacts:
-      - [cutter_disc, v6_cane0_0]
-      - [cutter_disc, v6_cane0_1]
-  - id: "vine6_cane0_1"
-    scene: 6
-    start: [-1.385910403, -2.593724882, 0.609052829, -0.203198834, -1.83236646, -1.288792681]
-    goal:
-      poses:
-        - {position: [0.080856229, -0.306548844, 0.56958813], orientation: [0.666922521, 0.130918952, 0.089564848, -0.728047194], branch: 2}
-        - {position: [0.080856229, -0.306548844, 0.56958813], orientation: [0.481027058, -0.493282461, -0.470553377, -0.551239424], branch: 4}
-        - {position: [0.080856229, -0.306548844, 0.56958813], orientation: [0.573989299, -0.357673046, -0.351203355, -0.647504812], branch: 7}
-        - {position: [0.080856229, -0.306548844, 0.56958813], orientation: [0.665093249, 0.144778946, 0.102266719, -0.725418187], branch: 5}
-        - {position: [0.080856229, -0.306548844, 0.56958813], orientation: [0.486909926, -0.48630719, -0.464463384, -0.557402732], branch: 4}
-      region: {position: [0.080856229, -0.306548844, 0.56958813], orientation: [0.672710914, 0.014877792, -0.016356569, -0.739574973], free_axis: [0.994553612, -0.094384978, 0.044210723]}
-    allowed_contacts:
-      - [cutter_disc, v6_cane0_0]
-      - [cutter_disc, v6_cane0_1]
-      - [cutter_disc, v6_cane0_2]
-  - id: "vine6_cane2_2"
-    scene: 6
-    start: [-0.64004019, -3.022343681, 2.367175972, 2.094989734, -1.27952954, -2.569895133]
     goal:
       poses:
         - {position: [0.087706829, -0.154521901, 0.590501767], orientation: [0.798965411, -0.003922687, -0.129535381, -0.587247367], branch: 2}
@@ -6093,12 +6848,9 @@ queries:
       - [cutter_disc, v6_cane2_1]
       - [cutter_disc, v6_cane2_2]
       - [cutter_disc, v6_cane2_3]
-      - [cutter_disc, v6_cane0_0]
-      - [cutter_disc, v6_cane0_1]
-      - [cutter_disc, v6_cane0_2]
-  - id: "vine6_cane4_3"
+  - id: "vine6_cane4_1"
     scene: 6
-    start: [-0.350758793, -3.000858979, 2.477970022, 2.341473093, -1.650100825, -2.477832747]
+    start: [-0.47053563, -3.121370901, 2.456214315, -3.697312218, -1.714717906, -2.352434271]
     goal:
       poses:
         - {position: [0.007173367, 0.014437791, 0.595647341], orientation: [0.253350188, 0.630442613, 0.655652017, -0.329357294], branch: 5}
@@ -6113,9 +6865,9 @@ queries:
       - [cutter_disc, v6_cane2_1]
       - [cutter_disc, v6_cane2_2]
       - [cutter_disc, v6_cane2_3]
-  - id: "vine6_cane4_4"
+  - id: "vine6_cane4_2"
     scene: 6
-    start: [2.213778212, -2.91749208, 2.348676708, 2.83285743, -1.934849703, -5.279727076]
+    start: [2.213778212, -2.91749208, 2.348676708, -3.450327877, -1.934849703, -5.279727076]
     goal:
       poses:
         - {position: [0.091358973, 0.01851383, 0.585272339], orientation: [0.50538969, 0.418667647, 0.538366306, -0.528640126], branch: 5}
@@ -6134,44 +6886,13 @@ queries:
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.009329495, -0.090822043, 0.522615996], orientation: [0.662681833, -0.430694725, -0.339484151, -0.510005248], branch: 0}
-        - {position: [0.009329495, -0.090822043, 0.522615996], orientation: [0.696023467, -0.371939012, -0.264476907, -0.554314595], branch: 4}
-        - {position: [0.009329495, -0.090822043, 0.522615996], orientation: [0.648972459, -0.450210456, -0.365008834, -0.492862906], branch: 0}
-        - {position: [0.009329495, -0.090822043, 0.522615996], orientation: [0.682284703, -0.398551864, -0.298134675, -0.535499496], branch: 4}
-        - {position: [0.009329495, -0.090822043, 0.522615996], orientation: [0.641973615, -0.459424935, -0.377182421, -0.484285069], branch: 0}
-      region: {position: [0.009329495, -0.090822043, 0.522615996], orientation: [0.740759836, -0.084244406, 0.075309802, -0.662197991], free_axis: [0.968370491, 0.108793402, -0.224549743]}
-    allowed_contacts:
-      - [cutter_disc, v7_cane1_0]
-      - [cutter_disc, v7_cane1_1]
-  - id: "vine7_cane1_1"
-    scene: 7
-    start: [1.097771083, -1.995791028, 2.478651368, -2.958155547, -4.375944833, -1.036703391]
-    goal:
-      poses:
         - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.313217043, -0.65202127, -0.679234114, -0.124114326], branch: 5}
         - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.720630593, -0.327020368, -0.200388235, -0.57757578], branch: 3}
         - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.743093697, -0.232731611, -0.08529745, -0.621588369], branch: 3}
-        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.649355218, -0.458841278, -0.371216511, -0.47958397], branch: 0}
         - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.298336452, -0.654571827, -0.685900327, -0.109871862], branch: 5}
+        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.726741592, -0.308145974, -0.17694789, -0.587862367], branch: 3}
       region: {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.743680535, -0.090504109, 0.080019744, -0.65752955], free_axis: [0.963499624, 0.118927794, -0.23984298]}
     allowed_contacts:
-      - [cutter_disc, v7_cane1_0]
-      - [cutter_disc, v7_cane1_1]
-      - [cutter_disc, v7_cane1_2]
-  - id: "vine7_cane2_2"
-    scene: 7
-    start: [-0.980752388, -3.049901818, 1.777680217, -5.367513132, -4.194815615, 1.642991663]
-    goal:
-      poses:
-        - {position: [-0.00466301, -0.090873803, 0.544854951], orientation: [0.367422488, -0.607660763, -0.660812327, -0.243055922], branch: 2}
-        - {position: [-0.00466301, -0.090873803, 0.544854951], orientation: [0.030346198, -0.652003101, -0.755480856, 0.056742755], branch: 5}
-        - {position: [-0.00466301, -0.090873803, 0.544854951], orientation: [0.286836884, -0.632106373, -0.699569023, -0.169615203], branch: 2}
-        - {position: [-0.00466301, -0.090873803, 0.544854951], orientation: [0.057188815, -0.653608372, -0.753924171, 0.033524316], branch: 5}
-        - {position: [-0.00466301, -0.090873803, 0.544854951], orientation: [0.327046901, -0.621168965, -0.681698277, -0.206099251], branch: 2}
-      region: {position: [-0.00466301, -0.090873803, 0.544854951], orientation: [0.754974439, -0.047489235, 0.041058654, -0.652742336], free_axis: [0.981707868, 0.143344432, -0.125307761]}
-    allowed_contacts:
-      - [cutter_disc, v7_cane2_0]
-      - [cutter_disc, v7_cane2_1]
       - [cutter_disc, v7_cane1_0]
       - [cutter_disc, v7_cane1_1]
       - [cutter_disc, v7_cane1_2]
@@ -6317,38 +7038,8 @@ queries:
       - [cutter_disc, v9_cane1_1]
       - [cutter_disc, v9_cane1_2]
       - [cutter_disc, v9_cane1_3]
-  - id: "vine10_cane0_0"
-    scene: 10
-    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.044647544, -0.080740317, 0.538969691], orientation: [0.608261518, -0.343263042, -0.26962586, -0.66294065], branch: 7}
-        - {position: [0.044647544, -0.080740317, 0.538969691], orientation: [0.558168463, -0.443450412, -0.362116205, -0.600559368], branch: 4}
-        - {position: [0.044647544, -0.080740317, 0.538969691], orientation: [0.565461276, -0.431068826, -0.350619058, -0.609507579], branch: 3}
-        - {position: [0.044647544, -0.080740317, 0.538969691], orientation: [0.587119084, -0.390410441, -0.313003769, -0.636317145], branch: 0}
-        - {position: [0.044647544, -0.080740317, 0.538969691], orientation: [0.590307783, -0.383844207, -0.306947715, -0.640299497], branch: 0}
-      region: {position: [0.044647544, -0.080740317, 0.538969691], orientation: [0.66496349, -0.019998733, 0.02244404, -0.746270643], free_axis: [0.991587758, -0.114639643, -0.060095512]}
-    allowed_contacts:
-      - [cutter_disc, v10_cane0_0]
-      - [cutter_disc, v10_cane0_1]
-  - id: "vine10_cane2_1"
-    scene: 10
-    start: [1.2239031, -1.909457852, 2.287728045, -3.160989644, -4.515694031, -1.433561945]
-    goal:
-      poses:
-        - {position: [0.064322557, -0.025342704, 0.569543624], orientation: [0.689610451, 0.23508985, 0.107346019, -0.676496135], branch: 4}
-        - {position: [0.064322557, -0.025342704, 0.569543624], orientation: [0.3740713, 0.663582672, 0.5891998, -0.269392458], branch: 2}
-        - {position: [0.064322557, -0.025342704, 0.569543624], orientation: [0.697625487, 0.148490595, 0.020110223, -0.700617443], branch: 2}
-        - {position: [0.064322557, -0.025342704, 0.569543624], orientation: [0.347343552, 0.674967807, 0.60534139, -0.239442516], branch: 2}
-        - {position: [0.064322557, -0.025342704, 0.569543624], orientation: [0.697713584, 0.111265127, -0.016777837, -0.707484509], branch: 3}
-      region: {position: [0.064322557, -0.025342704, 0.569543624], orientation: [0.694940208, 0.062704399, -0.064372735, -0.713430037], free_axis: [0.983509528, -0.025828517, 0.179002501]}
-    allowed_contacts:
-      - [cutter_disc, v10_cane2_0]
-      - [cutter_disc, v10_cane2_1]
-      - [cutter_disc, v10_cane0_0]
-      - [cutter_disc, v10_cane0_1]
   - id: "vine11_cane6_0"
-    scene: 11
+    scene: 10
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -6363,22 +7054,8 @@ queries:
       - [cutter_disc, v11_cane6_2]
       - [cutter_disc, v11_cane6_3]
   - id: "vine12_cane0_0"
-    scene: 12
+    scene: 11
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.057680477, -0.290714144, 0.601805577], orientation: [0.187136045, -0.486693897, -0.815868371, -0.249935895], branch: 2}
-        - {position: [0.057680477, -0.290714144, 0.601805577], orientation: [0.275239011, 0.545091887, 0.790509067, -0.047050354], branch: 5}
-        - {position: [0.057680477, -0.290714144, 0.601805577], orientation: [0.825027755, 0.222430191, 0.141387064, -0.499863693], branch: 3}
-        - {position: [0.057680477, -0.290714144, 0.601805577], orientation: [0.712442339, -0.163624665, -0.439416673, -0.522078414], branch: 7}
-        - {position: [0.057680477, -0.290714144, 0.601805577], orientation: [0.285795127, -0.452362483, -0.786754246, -0.307745163], branch: 2}
-      region: {position: [0.057680477, -0.290714144, 0.601805577], orientation: [0.834786564, 0.09542551, -0.061583212, -0.538732655], free_axis: [0.887700344, 0.401322198, 0.225673641]}
-    allowed_contacts:
-      - [cutter_disc, v12_cane0_0]
-      - [cutter_disc, v12_cane0_1]
-  - id: "vine12_cane0_1"
-    scene: 12
-    start: [-1.117844222, -2.629429127, 0.625404282, -0.420853441, -1.742705098, -1.723391712]
     goal:
       poses:
         - {position: [0.091649976, -0.27695683, 0.608025589], orientation: [0.610934739, -0.30168292, -0.556708097, -0.475207591], branch: 3}
@@ -6391,60 +7068,9 @@ queries:
       - [cutter_disc, v12_cane0_0]
       - [cutter_disc, v12_cane0_1]
       - [cutter_disc, v12_cane0_2]
-  - id: "vine12_cane1_2"
+  - id: "vine13_cane6_0"
     scene: 12
-    start: [-0.983876527, -1.775433144, -1.528329218, -0.040245965, -1.741127219, -1.770042867]
-    goal:
-      poses:
-        - {position: [0.129299103, -0.134133752, 0.610480233], orientation: [0.67897622, 0.14298224, 0.089818244, -0.714478869], branch: 1}
-        - {position: [0.129299103, -0.134133752, 0.610480233], orientation: [0.053652272, 0.728589044, 0.68278654, -0.009054299], branch: 2}
-        - {position: [0.129299103, -0.134133752, 0.610480233], orientation: [0.31187818, -0.625422997, -0.60976063, -0.373858328], branch: 2}
-        - {position: [0.129299103, -0.134133752, 0.610480233], orientation: [0.218154641, -0.673885411, -0.649218436, -0.277132509], branch: 2}
-        - {position: [0.129299103, -0.134133752, 0.610480233], orientation: [0.602106177, -0.30426675, -0.326411054, -0.662076823], branch: 0}
-      region: {position: [0.129299103, -0.134133752, 0.610480233], orientation: [0.684470862, 0.022549221, -0.023993008, -0.728296305], free_axis: [0.995913151, -0.06184795, 0.065816608]}
-    allowed_contacts:
-      - [cutter_disc, v12_cane1_1]
-      - [cutter_disc, v12_cane1_2]
-      - [cutter_disc, v12_cane1_3]
-      - [cutter_disc, v12_cane0_0]
-      - [cutter_disc, v12_cane0_1]
-      - [cutter_disc, v12_cane0_2]
-  - id: "vine12_cane4_3"
-    scene: 12
-    start: [-0.26302858, -2.120605621, 0.499981709, 0.131678653, -1.498922552, -0.201090962]
-    goal:
-      poses:
-        - {position: [0.118795051, 0.21867576, 0.591231129], orientation: [0.514186416, -0.270924655, -0.159985616, -0.797882675], branch: 3}
-        - {position: [0.118795051, 0.21867576, 0.591231129], orientation: [0.517782656, -0.252216052, -0.147933054, -0.803992534], branch: 4}
-        - {position: [0.118795051, 0.21867576, 0.591231129], orientation: [0.299477326, 0.688032024, 0.447544857, -0.486445132], branch: 2}
-        - {position: [0.118795051, 0.21867576, 0.591231129], orientation: [0.220125184, 0.759907762, 0.491454953, -0.364083954], branch: 2}
-        - {position: [0.118795051, 0.21867576, 0.591231129], orientation: [0.232186851, 0.750691013, 0.485872754, -0.382726973], branch: 2}
-      region: {position: [0.118795051, 0.21867576, 0.591231129], orientation: [0.538411164, -0.006276588, 0.009822722, -0.842601648], free_axis: [0.907208962, -0.420033865, -0.023312052]}
-    allowed_contacts:
-      - [cutter_disc, v12_cane4_1]
-      - [cutter_disc, v12_cane4_2]
-      - [cutter_disc, v12_cane4_3]
-      - [cutter_disc, v12_cane1_1]
-      - [cutter_disc, v12_cane1_2]
-      - [cutter_disc, v12_cane1_3]
-  - id: "vine13_cane3_0"
-    scene: 13
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.032996077, -0.329274747, 0.524283275], orientation: [0.29742142, 0.659467915, 0.638619314, -0.262312676], branch: 4}
-        - {position: [0.032996077, -0.329274747, 0.524283275], orientation: [0.132802978, 0.703513683, 0.691850777, -0.093671601], branch: 4}
-        - {position: [0.032996077, -0.329274747, 0.524283275], orientation: [0.603736258, -0.330320851, -0.363038096, -0.628167181], branch: 4}
-        - {position: [0.032996077, -0.329274747, 0.524283275], orientation: [0.060719269, 0.709423555, 0.701859886, -0.02059348], branch: 6}
-        - {position: [0.032996077, -0.329274747, 0.524283275], orientation: [0.649735066, -0.236388526, -0.27228381, -0.669198279], branch: 4}
-      region: {position: [0.032996077, -0.329274747, 0.524283275], orientation: [0.704188285, 0.020171775, -0.020322089, -0.709435671], free_axis: [0.998332712, -0.007411743, 0.057243885]}
-    allowed_contacts:
-      - [cutter_disc, v13_cane3_0]
-      - [cutter_disc, v13_cane3_1]
-      - [cutter_disc, v13_cane3_2]
-  - id: "vine13_cane6_1"
-    scene: 13
-    start: [1.297863829, -1.788085207, 1.141168383, -1.020076019, -1.485738477, 1.312679335]
     goal:
       poses:
         - {position: [-0.042128826, 0.268281571, 0.522134307], orientation: [0.452598623, 0.193418661, 0.189462243, -0.849616247], branch: 3}
@@ -6456,12 +7082,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v13_cane6_0]
       - [cutter_disc, v13_cane6_1]
-      - [cutter_disc, v13_cane3_0]
-      - [cutter_disc, v13_cane3_1]
-      - [cutter_disc, v13_cane3_2]
-  - id: "vine13_cane6_2"
-    scene: 13
-    start: [1.65685996, -1.67775369, -1.763752785, -0.0555631, -2.13336546, 1.22103589]
+  - id: "vine13_cane6_1"
+    scene: 12
+    start: [2.954547127, -3.091409019, 2.531878059, -3.576715925, -0.747963829, -0.545394655]
     goal:
       poses:
         - {position: [0.003322018, 0.238878755, 0.514436952], orientation: [0.424410916, 0.266072593, 0.217377052, -0.837751733], branch: 3}
@@ -6474,24 +7097,9 @@ queries:
       - [cutter_disc, v13_cane6_0]
       - [cutter_disc, v13_cane6_1]
       - [cutter_disc, v13_cane6_2]
-  - id: "vine14_cane0_0"
-    scene: 14
+  - id: "vine14_cane1_0"
+    scene: 13
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.120973467, -0.243983071, 0.615152374], orientation: [0.433651007, -0.325715588, -0.362708268, -0.757825093], branch: 4}
-        - {position: [0.120973467, -0.243983071, 0.615152374], orientation: [0.490614083, -0.187552533, -0.280906223, -0.803251868], branch: 3}
-        - {position: [0.120973467, -0.243983071, 0.615152374], orientation: [0.512724223, -0.118567656, -0.238168754, -0.816291141], branch: 4}
-        - {position: [0.120973467, -0.243983071, 0.615152374], orientation: [0.546899081, 0.028445836, -0.143219689, -0.824366636], branch: 3}
-        - {position: [0.120973467, -0.243983071, 0.615152374], orientation: [0.456177575, -0.276076469, -0.33393488, -0.777284568], branch: 4}
-      region: {position: [0.120973467, -0.243983071, 0.615152374], orientation: [0.554178043, 0.075422282, -0.111790791, -0.821401848], free_axis: [0.893542704, -0.360779032, 0.267245069]}
-    allowed_contacts:
-      - [cutter_disc, v14_cane0_0]
-      - [cutter_disc, v14_cane0_1]
-      - [cutter_disc, v14_cane0_2]
-  - id: "vine14_cane1_1"
-    scene: 14
-    start: [1.532534579, -1.593522592, 1.906598936, -2.895505812, 1.423132995, -1.981938505]
     goal:
       poses:
         - {position: [0.068616346, -0.179479091, 0.578650751], orientation: [0.354107982, -0.512724028, -0.607454495, -0.49266687], branch: 2}
@@ -6503,114 +7111,42 @@ queries:
     allowed_contacts:
       - [cutter_disc, v14_cane1_0]
       - [cutter_disc, v14_cane1_1]
-      - [cutter_disc, v14_cane0_0]
-      - [cutter_disc, v14_cane0_1]
-      - [cutter_disc, v14_cane0_2]
-  - id: "vine14_cane1_2"
-    scene: 14
-    start: [1.529529912, -1.656601476, 2.00643315, -3.091083298, 1.692033366, -1.7778236]
+  - id: "vine14_cane1_1"
+    scene: 13
+    start: [-1.155123765, -3.052461146, 1.489311232, -1.277373515, -2.045342052, -1.676415648]
     goal:
       poses:
         - {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.585759926, -0.189642161, -0.332008038, -0.714627051], branch: 4}
-        - {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.616577776, -0.115739184, -0.270510397, -0.730246816], branch: 4}
         - {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.503795622, -0.334277723, -0.446692287, -0.659480383], branch: 0}
         - {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.519030674, -0.311132665, -0.428895311, -0.670710397], branch: 0}
         - {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.455567973, -0.399848229, -0.495784076, -0.621914275], branch: 4}
+        - {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.437887714, -0.421428089, -0.511466888, -0.607498426], branch: 4}
       region: {position: [0.108919027, -0.182952363, 0.589110786], orientation: [0.6666877, 0.085504432, -0.09418885, -0.734401092], free_axis: [0.963125221, -0.093311944, 0.252354295]}
     allowed_contacts:
       - [cutter_disc, v14_cane1_0]
       - [cutter_disc, v14_cane1_1]
       - [cutter_disc, v14_cane1_2]
-  - id: "vine14_cane2_3"
-    scene: 14
-    start: [1.564537582, -1.578437974, 1.806472448, -3.179701115, 1.531310715, -1.838268343]
+  - id: "vine14_cane2_2"
+    scene: 13
+    start: [-0.967412984, -2.986708013, 1.408062278, 1.052758787, -4.203982731, 1.01082525]
     goal:
       poses:
-        - {position: [0.06636372, -0.155949991, 0.57829039], orientation: [0.526178364, -0.394085421, -0.503913313, -0.560271705], branch: 0}
-        - {position: [0.06636372, -0.155949991, 0.57829039], orientation: [0.676003446, -0.157058884, -0.271682975, -0.666738486], branch: 4}
-        - {position: [0.06636372, -0.155949991, 0.57829039], orientation: [0.654647284, -0.204739261, -0.319733062, -0.653673877], branch: 3}
-        - {position: [0.06636372, -0.155949991, 0.57829039], orientation: [0.660834502, -0.191788884, -0.306741029, -0.65759009], branch: 4}
-        - {position: [0.06636372, -0.155949991, 0.57829039], orientation: [0.684302281, -0.135773934, -0.250045367, -0.671396411], branch: 3}
-      region: {position: [0.06636372, -0.155949991, 0.57829039], orientation: [0.726733909, 0.054792327, -0.051479345, -0.68279243], free_axis: [0.986775478, 0.061584596, 0.149938298]}
-    allowed_contacts:
-      - [cutter_disc, v14_cane2_0]
-      - [cutter_disc, v14_cane2_1]
-      - [cutter_disc, v14_cane1_0]
-      - [cutter_disc, v14_cane1_1]
-      - [cutter_disc, v14_cane1_2]
-  - id: "vine14_cane2_4"
-    scene: 14
-    start: [1.546021693, -1.940312914, 2.346096515, -2.70070404, 1.741016137, -1.605705964]
-    goal:
-      poses:
-        - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.262465797, 0.710209912, 0.635169569, -0.152555581], branch: 2}
-        - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.562534104, -0.303948409, -0.394821551, -0.659762601], branch: 4}
         - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.460242954, -0.443512278, -0.510397001, -0.575298343], branch: 7}
         - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.429454175, -0.476553153, -0.536561075, -0.548241203], branch: 4}
         - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.344223566, 0.683770682, 0.594843519, -0.245212111], branch: 2}
+        - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.460196915, 0.617980482, 0.510438512, -0.381800273], branch: 0}
+        - {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.502684465, -0.39206414, -0.468654461, -0.611520265], branch: 7}
       region: {position: [0.145171988, -0.156397446, 0.590675142], orientation: [0.684151394, 0.06173506, -0.065311148, -0.723781809], free_axis: [0.982288691, -0.055342649, 0.179014296]}
     allowed_contacts:
       - [cutter_disc, v14_cane2_1]
       - [cutter_disc, v14_cane2_2]
       - [cutter_disc, v14_cane2_3]
-      - [cutter_disc, v14_cane2_0]
-  - id: "vine14_cane3_5"
-    scene: 14
-    start: [1.719005933, -1.712909653, 2.074902955, -2.973878112, 1.485926963, -1.829089209]
-    goal:
-      poses:
-        - {position: [0.127896489, -0.123656781, 0.587394724], orientation: [0.572619554, 0.135149418, -0.002755387, -0.808599956], branch: 3}
-        - {position: [0.127896489, -0.123656781, 0.587394724], orientation: [0.356662179, 0.718683563, 0.44798754, -0.394453026], branch: 2}
-        - {position: [0.127896489, -0.123656781, 0.587394724], orientation: [0.304058666, 0.75845912, 0.485230949, -0.311189679], branch: 2}
-        - {position: [0.127896489, -0.123656781, 0.587394724], orientation: [0.484303615, -0.313495825, -0.305533557, -0.757508826], branch: 6}
-        - {position: [0.127896489, -0.123656781, 0.587394724], orientation: [0.489511092, -0.300358831, -0.297118894, -0.7628131], branch: 7}
-      region: {position: [0.127896489, -0.123656781, 0.587394724], orientation: [0.568857481, 0.045581635, -0.065588971, -0.818548452], free_axis: [0.925295515, -0.344198507, 0.15923441]}
-    allowed_contacts:
-      - [cutter_disc, v14_cane3_1]
-      - [cutter_disc, v14_cane3_2]
-      - [cutter_disc, v14_cane3_3]
-      - [cutter_disc, v14_cane2_1]
-      - [cutter_disc, v14_cane2_2]
-      - [cutter_disc, v14_cane2_3]
-  - id: "vine14_cane4_6"
-    scene: 14
-    start: [0.960597835, -2.670388322, 1.596541773, -1.596032039, -1.272886149, -4.683298475]
-    goal:
-      poses:
-        - {position: [0.109313673, -0.061085821, 0.565473367], orientation: [0.574134866, -0.489582311, -0.486961602, -0.439939444], branch: 4}
-        - {position: [0.109313673, -0.061085821, 0.565473367], orientation: [0.624547256, -0.437831704, -0.420360763, -0.49146816], branch: 4}
-        - {position: [0.109313673, -0.061085821, 0.565473367], orientation: [0.742462359, -0.195474273, -0.124547548, -0.628512023], branch: 5}
-        - {position: [0.109313673, -0.061085821, 0.565473367], orientation: [0.639648204, 0.268479369, 0.397004561, -0.60096288], branch: 2}
-        - {position: [0.109313673, -0.061085821, 0.565473367], orientation: [0.701270606, 0.154501838, 0.273828382, -0.639817737], branch: 2}
-      region: {position: [0.109313673, -0.061085821, 0.565473367], orientation: [0.751545189, -0.050469373, 0.044071253, -0.656270064], free_axis: [0.981984721, 0.133524892, -0.133705316]}
-    allowed_contacts:
-      - [cutter_disc, v14_cane4_0]
-      - [cutter_disc, v14_cane4_1]
-      - [cutter_disc, v14_cane4_2]
-      - [cutter_disc, v14_cane3_1]
-      - [cutter_disc, v14_cane3_2]
-      - [cutter_disc, v14_cane3_3]
-  - id: "vine14_cane5_7"
-    scene: 14
-    start: [1.889515616, -2.854439464, 2.376671429, -3.237124201, -1.652165071, -4.924426517]
-    goal:
-      poses:
-        - {position: [0.108469265, 0.042615704, 0.618967649], orientation: [0.533774864, 0.395632764, 0.153840828, -0.731363187], branch: 4}
-        - {position: [0.108469265, 0.042615704, 0.618967649], orientation: [0.476450684, -0.265326361, -0.285617492, -0.788047788], branch: 3}
-        - {position: [0.108469265, 0.042615704, 0.618967649], orientation: [0.194052978, 0.823193733, 0.520505569, -0.117343391], branch: 6}
-        - {position: [0.108469265, 0.042615704, 0.618967649], orientation: [0.429889104, -0.377024698, -0.351820927, -0.741127365], branch: 4}
-        - {position: [0.108469265, 0.042615704, 0.618967649], orientation: [0.517652161, -0.129205905, -0.201541177, -0.821415381], branch: 4}
-      region: {position: [0.108469265, 0.042615704, 0.618967649], orientation: [0.5493152, 0.054736494, -0.082676582, -0.829711583], free_axis: [0.902495515, -0.382834788, 0.197330613]}
-    allowed_contacts:
-      - [cutter_disc, v14_cane5_0]
-      - [cutter_disc, v14_cane5_1]
-      - [cutter_disc, v14_cane5_2]
-      - [cutter_disc, v14_cane4_0]
-      - [cutter_disc, v14_cane4_1]
-      - [cutter_disc, v14_cane4_2]
-  - id: "vine14_cane6_8"
-    scene: 14
-    start: [3.549118367, -2.026924423, 2.127528525, -2.454836344, -4.267789672, -4.045168308]
+      - [cutter_disc, v14_cane1_0]
+      - [cutter_disc, v14_cane1_1]
+      - [cutter_disc, v14_cane1_2]
+  - id: "vine14_cane6_3"
+    scene: 13
+    start: [1.166380977, -2.221643098, 1.144183614, 1.389872747, -5.097062562, -1.503555736]
     goal:
       poses:
         - {position: [0.047093205, 0.217386714, 0.57794577], orientation: [0.663348001, -0.398672006, -0.548646428, -0.316254895], branch: 1}
@@ -6622,34 +7158,34 @@ queries:
     allowed_contacts:
       - [cutter_disc, v14_cane6_0]
       - [cutter_disc, v14_cane6_1]
-      - [cutter_disc, v14_cane5_0]
-      - [cutter_disc, v14_cane5_1]
-      - [cutter_disc, v14_cane5_2]
-  - id: "vine14_cane6_9"
-    scene: 14
-    start: [2.687868157, -2.813780172, 2.500093582, -1.917694083, -5.253943797, -1.906899478]
+      - [cutter_disc, v14_cane2_1]
+      - [cutter_disc, v14_cane2_2]
+      - [cutter_disc, v14_cane2_3]
+  - id: "vine14_cane6_4"
+    scene: 13
+    start: [0.9404673, -2.900772601, 2.195591428, 3.94743234, -3.579500963, -1.296501876]
     goal:
       poses:
         - {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.857944134, -0.039211245, 0.038126823, -0.510823538], branch: 3}
         - {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.700708057, -0.344505447, -0.496517885, -0.379202064], branch: 5}
         - {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.849431748, 0.013702198, 0.126441672, -0.512143006], branch: 1}
-        - {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.80377368, 0.121217101, 0.30243952, -0.497779693], branch: 1}
         - {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.525017027, -0.440283785, -0.67961674, -0.261970222], branch: 1}
+        - {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.858497832, -0.04854473, 0.022433559, -0.510021193], branch: 3}
       region: {position: [0.11672158, 0.255620109, 0.567693535], orientation: [0.858360618, -0.045723028, 0.027181621, -0.510281896], free_axis: [0.873526115, 0.475043583, -0.106234272]}
     allowed_contacts:
       - [cutter_disc, v14_cane6_0]
       - [cutter_disc, v14_cane6_1]
       - [cutter_disc, v14_cane6_2]
-  - id: "vine14_cane7_10"
-    scene: 14
-    start: [1.790040516, -1.714705264, -1.542046746, -3.976175723, -4.963923541, -1.409332255]
+  - id: "vine14_cane7_5"
+    scene: 13
+    start: [0.752833705, -0.959004139, -1.87278645, 4.989427192, -3.524949421, -2.407495555]
     goal:
       poses:
         - {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.327539066, 0.609584852, 0.712554848, -0.115715413], branch: 5}
         - {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.546144052, 0.536250742, 0.562799188, -0.312119992], branch: 0}
-        - {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.773810768, 0.049636002, -0.127409365, -0.618482025], branch: 2}
         - {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.760304454, -0.002715073, -0.19223264, -0.620464646], branch: 6}
         - {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.752677062, -0.025654019, -0.220212381, -0.619940013], branch: 3}
+        - {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.446976064, 0.579998192, 0.644382379, -0.220421972], branch: 2}
       region: {position: [0.061664815, 0.239635221, 0.591128879], orientation: [0.780831955, 0.092813841, -0.072922623, -0.613489478], free_axis: [0.94452792, 0.230032503, 0.234418549]}
     allowed_contacts:
       - [cutter_disc, v14_cane7_0]
@@ -6657,122 +7193,24 @@ queries:
       - [cutter_disc, v14_cane6_0]
       - [cutter_disc, v14_cane6_1]
       - [cutter_disc, v14_cane6_2]
-  - id: "vine14_cane7_11"
-    scene: 14
-    start: [1.834528424, -2.39172999, 0.570924182, -4.252148026, -4.738422232, -1.334301805]
+  - id: "vine14_cane7_6"
+    scene: 13
+    start: [1.493849093, -0.864481892, -2.290575776, 4.417003744, -1.899440743, -4.494246307]
     goal:
       poses:
-        - {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.195239904, -0.532468236, -0.762265917, -0.311944914], branch: 6}
         - {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.69522699, 0.428110768, 0.368547665, -0.444469596], branch: 3}
         - {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.517454423, 0.558747714, 0.592797494, -0.261979089], branch: 5}
         - {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.737621676, 0.366003592, 0.274011334, -0.496863585], branch: 3}
         - {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.7456844, 0.350580882, 0.251242361, -0.507863265], branch: 3}
+        - {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.345409109, 0.607664745, 0.70700813, -0.107590006], branch: 5}
       region: {position: [0.10872301, 0.251527059, 0.604220987], orientation: [0.782497966, 0.106664304, -0.082854582, -0.607827918], free_axis: [0.933572966, 0.238335897, 0.267651858]}
     allowed_contacts:
       - [cutter_disc, v14_cane7_0]
       - [cutter_disc, v14_cane7_1]
       - [cutter_disc, v14_cane7_2]
-  - id: "vine15_cane3_0"
-    scene: 15
+  - id: "vine17_cane2_0"
+    scene: 14
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.073009653, -0.154235112, 0.56501393], orientation: [0.761548327, -0.050695627, 0.087600258, -0.64015646], branch: 6}
-        - {position: [0.073009653, -0.154235112, 0.56501393], orientation: [0.759649499, -0.206888687, -0.102773043, -0.607920563], branch: 4}
-        - {position: [0.073009653, -0.154235112, 0.56501393], orientation: [0.719737761, -0.332858275, -0.263831794, -0.549159092], branch: 3}
-        - {position: [0.073009653, -0.154235112, 0.56501393], orientation: [0.743913887, -0.271941879, -0.184991321, -0.581737015], branch: 4}
-        - {position: [0.073009653, -0.154235112, 0.56501393], orientation: [0.765743125, -0.094121762, 0.035596728, -0.635225498], branch: 3}
-      region: {position: [0.073009653, -0.154235112, 0.56501393], orientation: [0.764142337, -0.073013409, 0.060960227, -0.637996381], free_axis: [0.966138263, 0.17525932, -0.189370083]}
-    allowed_contacts:
-      - [cutter_disc, v15_cane3_0]
-      - [cutter_disc, v15_cane3_1]
-      - [cutter_disc, v15_cane3_2]
-  - id: "vine15_cane5_1"
-    scene: 15
-    start: [1.271544695, -2.216265038, 2.522388729, -2.341685162, -4.674038059, -1.059629931]
-    goal:
-      poses:
-        - {position: [0.102771552, -0.156704314, 0.577932986], orientation: [0.591030181, 0.271294529, 0.298531074, -0.698542627], branch: 0}
-        - {position: [0.102771552, -0.156704314, 0.577932986], orientation: [0.585751816, 0.283395622, 0.308759269, -0.693721446], branch: 3}
-        - {position: [0.102771552, -0.156704314, 0.577932986], orientation: [0.166727896, 0.703473834, 0.640811427, -0.258238433], branch: 0}
-        - {position: [0.102771552, -0.156704314, 0.577932986], orientation: [0.568912883, 0.319067671, 0.338785489, -0.678054824], branch: 1}
-        - {position: [0.102771552, -0.156704314, 0.577932986], orientation: [0.206978598, 0.685706125, 0.62896529, -0.302274103], branch: 2}
-      region: {position: [0.102771552, -0.156704314, 0.577932986], orientation: [0.661157677, -0.031937806, 0.036166319, -0.748693863], free_axis: [0.987699244, -0.123125047, -0.096386853]}
-    allowed_contacts:
-      - [cutter_disc, v15_cane5_1]
-      - [cutter_disc, v15_cane5_2]
-      - [cutter_disc, v15_cane5_3]
-      - [cutter_disc, v15_cane3_0]
-      - [cutter_disc, v15_cane3_1]
-      - [cutter_disc, v15_cane3_2]
-  - id: "vine16_cane0_0"
-    scene: 16
-    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.100875805, -0.3090193, 0.535063578], orientation: [0.621538678, 0.090378212, 0.020591349, -0.777880098], branch: 3}
-        - {position: [0.100875805, -0.3090193, 0.535063578], orientation: [0.558059914, 0.402330128, 0.274414769, -0.671860205], branch: 2}
-        - {position: [0.100875805, -0.3090193, 0.535063578], orientation: [0.212677625, -0.711304514, -0.584382204, -0.327584425], branch: 2}
-        - {position: [0.100875805, -0.3090193, 0.535063578], orientation: [0.244457031, -0.69223613, -0.571817359, -0.36616227], branch: 2}
-        - {position: [0.100875805, -0.3090193, 0.535063578], orientation: [0.289118011, -0.660954099, -0.55058615, -0.420006366], branch: 2}
-      region: {position: [0.100875805, -0.3090193, 0.535063578], orientation: [0.62108232, 0.024980499, -0.031481484, -0.782714279], free_axis: [0.970687154, -0.226531335, 0.080311907]}
-    allowed_contacts:
-      - [cutter_disc, v16_cane0_0]
-      - [cutter_disc, v16_cane0_1]
-      - [cutter_disc, v16_cane0_2]
-  - id: "vine16_cane5_1"
-    scene: 16
-    start: [-1.266376786, -2.951000197, 1.022114128, -0.634083831, -2.070468017, -1.359156906]
-    goal:
-      poses:
-        - {position: [0.125606038, -0.002987786, 0.572238694], orientation: [0.203755499, 0.80714712, 0.539096287, -0.127954745], branch: 6}
-        - {position: [0.125606038, -0.002987786, 0.572238694], orientation: [0.10748964, -0.755314484, -0.566204104, -0.31202391], branch: 5}
-        - {position: [0.125606038, -0.002987786, 0.572238694], orientation: [0.48944506, 0.563211513, 0.304277248, -0.592158493], branch: 0}
-        - {position: [0.125606038, -0.002987786, 0.572238694], orientation: [0.456725799, 0.619358883, 0.35148635, -0.533154259], branch: 2}
-        - {position: [0.125606038, -0.002987786, 0.572238694], orientation: [0.234886867, 0.798298337, 0.5262787, -0.174867536], branch: 2}
-      region: {position: [0.125606038, -0.002987786, 0.572238694], orientation: [0.570935223, 0.055019563, -0.078575323, -0.815372147], free_axis: [0.922402997, -0.33571778, 0.190961472]}
-    allowed_contacts:
-      - [cutter_disc, v16_cane5_1]
-      - [cutter_disc, v16_cane5_2]
-      - [cutter_disc, v16_cane5_3]
-      - [cutter_disc, v16_cane0_0]
-      - [cutter_disc, v16_cane0_1]
-      - [cutter_disc, v16_cane0_2]
-  - id: "vine17_cane0_0"
-    scene: 17
-    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.084957338, -0.248647342, 0.552100708], orientation: [0.81898691, 0.059700804, 0.173036009, -0.543833425], branch: 3}
-        - {position: [0.084957338, -0.248647342, 0.552100708], orientation: [0.793508428, 0.122137504, 0.266505899, -0.533292987], branch: 4}
-        - {position: [0.084957338, -0.248647342, 0.552100708], orientation: [0.836932564, -0.044245777, 0.014996754, -0.545308437], branch: 4}
-        - {position: [0.084957338, -0.248647342, 0.552100708], orientation: [0.799804158, 0.109025346, 0.246970299, -0.536127274], branch: 1}
-        - {position: [0.084957338, -0.248647342, 0.552100708], orientation: [0.837066487, -0.054558843, -0.000846461, -0.544373321], branch: 4}
-      region: {position: [0.084957338, -0.248647342, 0.552100708], orientation: [0.83670168, -0.037903729, 0.024724849, -0.545785936], free_axis: [0.911445691, 0.40136204, -0.090417177]}
-    allowed_contacts:
-      - [cutter_disc, v17_cane0_0]
-      - [cutter_disc, v17_cane0_1]
-      - [cutter_disc, v17_cane0_2]
-  - id: "vine17_cane2_1"
-    scene: 17
-    start: [0.494924477, -2.834271056, 2.408078094, -1.181399263, 0.976736299, -0.096332038]
-    goal:
-      poses:
-        - {position: [0.028513101, -0.065230572, 0.574934689], orientation: [0.044655887, -0.598888771, -0.797474364, 0.058075213], branch: 1}
-        - {position: [0.028513101, -0.065230572, 0.574934689], orientation: [0.681460419, -0.388240547, -0.41661878, -0.459684422], branch: 3}
-        - {position: [0.028513101, -0.065230572, 0.574934689], orientation: [0.753112191, -0.28433554, -0.266047999, -0.530277089], branch: 5}
-        - {position: [0.028513101, -0.065230572, 0.574934689], orientation: [0.691283233, -0.377072559, -0.400108737, -0.468888874], branch: 3}
-        - {position: [0.028513101, -0.065230572, 0.574934689], orientation: [0.700886188, -0.36546187, -0.383037936, -0.477993841], branch: 3}
-      region: {position: [0.028513101, -0.065230572, 0.574934689], orientation: [0.797511609, -0.058578469, 0.043985712, -0.598839756], free_axis: [0.950010083, 0.275919019, -0.146114805]}
-    allowed_contacts:
-      - [cutter_disc, v17_cane2_0]
-      - [cutter_disc, v17_cane2_1]
-      - [cutter_disc, v17_cane0_0]
-      - [cutter_disc, v17_cane0_1]
-      - [cutter_disc, v17_cane0_2]
-  - id: "vine17_cane2_2"
-    scene: 17
-    start: [0.621395339, -0.991361968, -0.957823039, -2.901066419, 1.620955451, -2.806198991]
     goal:
       poses:
         - {position: [0.082682691, -0.05668471, 0.565844359], orientation: [0.117357601, 0.626159115, 0.741123224, -0.211868645], branch: 2}
@@ -6785,9 +7223,9 @@ queries:
       - [cutter_disc, v17_cane2_0]
       - [cutter_disc, v17_cane2_1]
       - [cutter_disc, v17_cane2_2]
-  - id: "vine17_cane3_3"
-    scene: 17
-    start: [1.119305918, -0.00776759, -2.239017049, -2.941179357, 4.593245394, -4.122048143]
+  - id: "vine17_cane3_1"
+    scene: 14
+    start: [1.59011292, -2.345860136, 1.296521992, -1.001126616, -1.671226703, 1.397764372]
     goal:
       poses:
         - {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.554424707, -0.319440314, -0.585604461, -0.497632942], branch: 5}
@@ -6802,31 +7240,31 @@ queries:
       - [cutter_disc, v17_cane2_0]
       - [cutter_disc, v17_cane2_1]
       - [cutter_disc, v17_cane2_2]
-  - id: "vine17_cane3_4"
-    scene: 17
-    start: [-0.03802481, -0.592533395, -2.465243709, -1.019100866, 3.894105768, -2.628296913]
+  - id: "vine17_cane3_2"
+    scene: 14
+    start: [1.56660845, -2.582867799, 2.542965206, -2.352387891, -4.323697429, -1.530760915]
     goal:
       poses:
         - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.773048224, -0.039432015, -0.184230774, -0.605723188], branch: 6}
-        - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.792210421, 0.149049451, 0.062826617, -0.588421385], branch: 2}
         - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.788542293, 0.026942949, -0.098719739, -0.606407076], branch: 6}
         - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.575355268, -0.338861979, -0.5481887, -0.503614956], branch: 4}
         - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.756622305, -0.085819795, -0.243037493, -0.600908003], branch: 3}
+        - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.721012089, -0.159029558, -0.334194708, -0.585802923], branch: 7}
       region: {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.793168369, 0.064762793, -0.049279542, -0.603540591], free_axis: [0.951035652, 0.26308907, 0.162220006]}
     allowed_contacts:
       - [cutter_disc, v17_cane3_0]
       - [cutter_disc, v17_cane3_1]
       - [cutter_disc, v17_cane3_2]
-  - id: "vine17_cane5_5"
-    scene: 17
-    start: [0.739541231, -0.480157178, -2.427562985, -1.906796508, 4.200207241, -3.679486707]
+  - id: "vine17_cane5_3"
+    scene: 14
+    start: [1.867855487, -2.102825982, 2.207124465, -3.075747908, -4.711330749, -1.735963632]
     goal:
       poses:
         - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.431535414, 0.638616975, 0.575426501, -0.273550521], branch: 5}
         - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.39722756, 0.653489173, 0.59962383, -0.235824997], branch: 5}
         - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.482313034, 0.610947613, 0.533584678, -0.330763574], branch: 5}
-        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.16738681, 0.694733215, 0.699514208, 0.002699652], branch: 2}
         - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.310269846, 0.679870852, 0.648899911, -0.142958569], branch: 5}
+        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.607239435, 0.500493061, 0.385485071, -0.48183838], branch: 5}
       region: {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.714498384, 0.085651108, -0.082647031, -0.689438479], free_axis: [0.971047737, 0.034676943, 0.236355243]}
     allowed_contacts:
       - [cutter_disc, v17_cane5_1]
@@ -6836,7 +7274,7 @@ queries:
       - [cutter_disc, v17_cane3_1]
       - [cutter_disc, v17_cane3_2]
   - id: "vine18_cane0_0"
-    scene: 18
+    scene: 15
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -6850,7 +7288,7 @@ queries:
       - [cutter_disc, v18_cane0_0]
       - [cutter_disc, v18_cane0_1]
   - id: "vine18_cane0_1"
-    scene: 18
+    scene: 15
     start: [1.113902132, -0.891333827, -0.757803837, -3.209517224, 1.46209443, -1.660458167]
     goal:
       poses:
@@ -6866,7 +7304,7 @@ queries:
       - [cutter_disc, v18_cane0_3]
       - [cutter_disc, v18_cane0_0]
   - id: "vine18_cane2_2"
-    scene: 18
+    scene: 15
     start: [1.427108576, -1.578090828, 1.867548603, -3.193482947, 1.39563588, -1.588580232]
     goal:
       poses:
@@ -6883,7 +7321,7 @@ queries:
       - [cutter_disc, v18_cane0_2]
       - [cutter_disc, v18_cane0_3]
   - id: "vine18_cane2_3"
-    scene: 18
+    scene: 15
     start: [3.928548497, -2.51261644, 2.501836778, -1.619398223, 1.743829543, -4.385376194]
     goal:
       poses:
@@ -6898,7 +7336,7 @@ queries:
       - [cutter_disc, v18_cane2_1]
       - [cutter_disc, v18_cane2_2]
   - id: "vine18_cane4_4"
-    scene: 18
+    scene: 15
     start: [3.827969924, -2.160124688, 2.416744424, -2.236695022, 1.921337391, -4.250336503]
     goal:
       poses:
@@ -6915,7 +7353,7 @@ queries:
       - [cutter_disc, v18_cane2_1]
       - [cutter_disc, v18_cane2_2]
   - id: "vine18_cane4_5"
-    scene: 18
+    scene: 15
     start: [4.493609154, -0.998727241, 0.779919901, -3.005303223, 1.93146548, -4.856410559]
     goal:
       poses:
@@ -6931,7 +7369,7 @@ queries:
       - [cutter_disc, v18_cane4_3]
       - [cutter_disc, v18_cane4_0]
   - id: "vine19_cane6_0"
-    scene: 19
+    scene: 16
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -6945,7 +7383,7 @@ queries:
       - [cutter_disc, v19_cane6_0]
       - [cutter_disc, v19_cane6_1]
   - id: "vine19_cane6_1"
-    scene: 19
+    scene: 16
     start: [2.584946819, -2.437330077, 1.265170436, 0.083014725, -0.829880966, 2.609356916]
     goal:
       poses:
@@ -6960,7 +7398,7 @@ queries:
       - [cutter_disc, v19_cane6_1]
       - [cutter_disc, v19_cane6_2]
   - id: "vine20_cane4_0"
-    scene: 20
+    scene: 17
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -6974,7 +7412,7 @@ queries:
       - [cutter_disc, v20_cane4_0]
       - [cutter_disc, v20_cane4_1]
   - id: "vine20_cane4_1"
-    scene: 20
+    scene: 17
     start: [0.974242675, -2.590884987, 2.58470775, -4.398381448, -1.693822739, 2.010821382]
     goal:
       poses:
@@ -6989,56 +7427,9 @@ queries:
       - [cutter_disc, v20_cane4_2]
       - [cutter_disc, v20_cane4_3]
       - [cutter_disc, v20_cane4_0]
-  - id: "vine20_cane5_2"
-    scene: 20
-    start: [0.994930827, -3.032715637, 2.37695266, -3.214153912, -1.37380471, 2.093238018]
-    goal:
-      poses:
-        - {position: [0.10553022, 0.244401601, 0.565338201], orientation: [0.577871432, -0.376856155, -0.630245493, -0.356138547], branch: 1}
-        - {position: [0.10553022, 0.244401601, 0.565338201], orientation: [0.71354976, -0.279158215, -0.471159753, -0.436950704], branch: 5}
-        - {position: [0.10553022, 0.244401601, 0.565338201], orientation: [0.475947617, -0.426366268, -0.710365145, -0.295071232], branch: 7}
-        - {position: [0.10553022, 0.244401601, 0.565338201], orientation: [0.103543071, -0.513692383, -0.848777713, -0.070536248], branch: 7}
-        - {position: [0.10553022, 0.244401601, 0.565338201], orientation: [0.057418996, -0.516758779, -0.853139984, -0.042609747], branch: 7}
-      region: {position: [0.10553022, 0.244401601, 0.565338201], orientation: [0.855063024, 0.00571234, -0.003463768, -0.518481047], free_axis: [0.886628371, 0.462289547, 0.013360617]}
-    allowed_contacts:
-      - [cutter_disc, v20_cane5_0]
-      - [cutter_disc, v20_cane5_1]
-      - [cutter_disc, v20_cane5_2]
-      - [cutter_disc, v20_cane4_1]
-      - [cutter_disc, v20_cane4_2]
-      - [cutter_disc, v20_cane4_3]
-  - id: "vine21_cane0_0"
-    scene: 21
+  - id: "vine21_cane1_0"
+    scene: 18
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [-0.02768065, -0.088149234, 0.569303806], orientation: [0.379591091, -0.443953054, -0.364745924, -0.725104613], branch: 4}
-        - {position: [-0.02768065, -0.088149234, 0.569303806], orientation: [0.398269926, -0.405157408, -0.344252889, -0.747474741], branch: 4}
-        - {position: [-0.02768065, -0.088149234, 0.569303806], orientation: [0.029805769, -0.818795789, -0.52558596, -0.229007576], branch: 5}
-        - {position: [-0.02768065, -0.088149234, 0.569303806], orientation: [0.135110632, -0.755847894, -0.50879672, -0.389313466], branch: 5}
-        - {position: [-0.02768065, -0.088149234, 0.569303806], orientation: [0.141313777, -0.751037397, -0.507108866, -0.398514546], branch: 5}
-      region: {position: [-0.02768065, -0.088149234, 0.569303806], orientation: [0.519972218, 0.050363765, -0.082206311, -0.848725224], free_axis: [0.874346636, -0.445742029, 0.191916657]}
-    allowed_contacts:
-      - [cutter_disc, v21_cane0_0]
-      - [cutter_disc, v21_cane0_1]
-  - id: "vine21_cane0_1"
-    scene: 21
-    start: [0.841925006, -1.948125734, 2.266570385, -2.98511588, -4.396722943, -1.627255373]
-    goal:
-      poses:
-        - {position: [0.028050604, -0.113981812, 0.579441706], orientation: [0.376210609, 0.691984814, 0.400267964, -0.468410239], branch: 0}
-        - {position: [0.028050604, -0.113981812, 0.579441706], orientation: [0.005415843, 0.826292694, 0.549290027, 0.124464929], branch: 5}
-        - {position: [0.028050604, -0.113981812, 0.579441706], orientation: [0.481970654, -0.279465296, -0.263539664, -0.787496211], branch: 7}
-        - {position: [0.028050604, -0.113981812, 0.579441706], orientation: [0.42372183, -0.422756995, -0.349583576, -0.72078267], branch: 4}
-        - {position: [0.028050604, -0.113981812, 0.579441706], orientation: [0.081051139, 0.835561101, 0.543304315, 0.009422411], branch: 1}
-      region: {position: [0.028050604, -0.113981812, 0.579441706], orientation: [0.545905356, 0.039978328, -0.061124524, -0.834657336], free_axis: [0.906400508, -0.396502269, 0.145684831]}
-    allowed_contacts:
-      - [cutter_disc, v21_cane0_0]
-      - [cutter_disc, v21_cane0_1]
-      - [cutter_disc, v21_cane0_2]
-  - id: "vine21_cane1_2"
-    scene: 21
-    start: [1.085342976, -1.891346891, 2.191663274, -3.028974024, -4.586738992, -1.675435607]
     goal:
       poses:
         - {position: [0.067386938, -0.022825714, 0.584436229], orientation: [0.543896586, 0.594407118, 0.467604972, -0.363596305], branch: 5}
@@ -7051,12 +7442,9 @@ queries:
       - [cutter_disc, v21_cane1_1]
       - [cutter_disc, v21_cane1_2]
       - [cutter_disc, v21_cane1_3]
-      - [cutter_disc, v21_cane0_0]
-      - [cutter_disc, v21_cane0_1]
-      - [cutter_disc, v21_cane0_2]
-  - id: "vine21_cane3_3"
-    scene: 21
-    start: [3.41505171, -2.46030552, 2.36408252, -1.954921706, -4.117333684, -3.421852963]
+  - id: "vine21_cane3_1"
+    scene: 18
+    start: [1.424968204, -2.781680023, 2.475097894, -3.955765592, -1.784559961, 1.858376993]
     goal:
       poses:
         - {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.52183473, -0.311134617, -0.144470545, -0.781032666], branch: 3}
@@ -7071,9 +7459,9 @@ queries:
       - [cutter_disc, v21_cane1_1]
       - [cutter_disc, v21_cane1_2]
       - [cutter_disc, v21_cane1_3]
-  - id: "vine21_cane3_4"
-    scene: 21
-    start: [1.624404521, -2.756052813, 0.586078838, -0.455623421, -2.043051032, -4.570344004]
+  - id: "vine21_cane3_2"
+    scene: 18
+    start: [1.624404521, -2.756052813, 0.586078838, -0.455623421, -2.043051032, 1.712841304]
     goal:
       poses:
         - {position: [0.05306873, 0.38078213, 0.523985351], orientation: [0.441183601, 0.502862727, 0.394706232, -0.629835771], branch: 4}
@@ -7087,16 +7475,16 @@ queries:
       - [cutter_disc, v21_cane3_2]
       - [cutter_disc, v21_cane3_3]
       - [cutter_disc, v21_cane3_0]
-  - id: "vine21_cane4_5"
-    scene: 21
-    start: [4.333205544, -1.102900037, 1.228072807, -3.082412518, -4.628912882, -4.751275452]
+  - id: "vine21_cane4_3"
+    scene: 18
+    start: [4.333205544, -1.102900037, 1.228072807, -3.082412518, -4.628912882, 1.531909855]
     goal:
       poses:
-        - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.524976525, 0.492592337, 0.192964072, -0.666721309], branch: 3}
-        - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.52092758, 0.506101355, 0.203641699, -0.656525653], branch: 3}
         - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.497428563, -0.157206804, -0.255734842, -0.813910644], branch: 1}
         - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.554060303, 0.121307449, -0.076502715, -0.820029888], branch: 6}
         - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.049467096, -0.772064706, -0.557125203, -0.301795634], branch: 0}
+        - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.552184149, 0.356043134, 0.089040164, -0.748597223], branch: 7}
+        - {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.515849966, -0.093282559, -0.216181169, -0.823688581], branch: 1}
       region: {position: [-0.03246493, 0.495317167, 0.545546809], orientation: [0.548556966, 0.072529004, -0.109182143, -0.825774823], free_axis: [0.890131319, -0.37432903, 0.25989231]}
     allowed_contacts:
       - [cutter_disc, v21_cane4_0]
@@ -7104,8 +7492,8 @@ queries:
       - [cutter_disc, v21_cane3_1]
       - [cutter_disc, v21_cane3_2]
       - [cutter_disc, v21_cane3_3]
-  - id: "vine21_cane4_6"
-    scene: 21
+  - id: "vine21_cane4_4"
+    scene: 18
     start: [2.179249553, -2.584408134, 1.19278021, -3.193843073, -5.322583502, -0.681723099]
     goal:
       poses:
@@ -7120,7 +7508,7 @@ queries:
       - [cutter_disc, v21_cane4_1]
       - [cutter_disc, v21_cane4_2]
   - id: "vine22_cane0_0"
-    scene: 22
+    scene: 19
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7134,7 +7522,7 @@ queries:
       - [cutter_disc, v22_cane0_0]
       - [cutter_disc, v22_cane0_1]
   - id: "vine22_cane0_1"
-    scene: 22
+    scene: 19
     start: [-0.733767837, -2.849861398, 2.179753749, -4.280587084, -0.808594578, -2.486314257]
     goal:
       poses:
@@ -7149,7 +7537,7 @@ queries:
       - [cutter_disc, v22_cane0_1]
       - [cutter_disc, v22_cane0_2]
   - id: "vine22_cane4_2"
-    scene: 22
+    scene: 19
     start: [-0.767778217, -3.024532715, 2.206689365, -4.093747536, -1.054640134, -2.374276159]
     goal:
       poses:
@@ -7157,7 +7545,7 @@ queries:
         - {position: [0.008977896, -0.039716367, 0.583843041], orientation: [0.460386891, -0.409334885, -0.42830276, -0.66109425], branch: 3}
         - {position: [0.008977896, -0.039716367, 0.583843041], orientation: [0.570877289, 0.456539324, 0.263625614, -0.629422356], branch: 5}
         - {position: [0.008977896, -0.039716367, 0.583843041], orientation: [0.573733658, 0.449610179, 0.257350021, -0.634390529], branch: 5}
-        - {position: [0.008977896, -0.039716367, 0.583843041], orientation: [0.483030127, -0.372722349, -0.402593144, -0.682406555], branch: 3}
+        - {position: [0.008977896, -0.039716367, 0.583843041], orientation: [0.580509795, 0.43221919, 0.241676896, -0.646364625], branch: 2}
       region: {position: [0.008977896, -0.039716367, 0.583843041], orientation: [0.624428317, 0.059670888, -0.074085227, -0.775267722], free_axis: [0.959356776, -0.209201313, 0.189392154]}
     allowed_contacts:
       - [cutter_disc, v22_cane4_0]
@@ -7166,7 +7554,7 @@ queries:
       - [cutter_disc, v22_cane0_1]
       - [cutter_disc, v22_cane0_2]
   - id: "vine22_cane6_3"
-    scene: 22
+    scene: 19
     start: [-1.189068959, -3.138721293, 2.201779743, -2.512935309, -2.093504786, -1.92603058]
     goal:
       poses:
@@ -7182,7 +7570,7 @@ queries:
       - [cutter_disc, v22_cane4_0]
       - [cutter_disc, v22_cane4_1]
   - id: "vine22_cane6_4"
-    scene: 22
+    scene: 19
     start: [-2.028906185, -1.946261994, 2.189630995, -2.605372151, -4.459385331, -4.494997221]
     goal:
       poses:
@@ -7197,7 +7585,7 @@ queries:
       - [cutter_disc, v22_cane6_1]
       - [cutter_disc, v22_cane6_2]
   - id: "vine23_cane5_0"
-    scene: 23
+    scene: 20
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7211,26 +7599,8 @@ queries:
       - [cutter_disc, v23_cane5_1]
       - [cutter_disc, v23_cane5_2]
       - [cutter_disc, v23_cane5_3]
-  - id: "vine23_cane6_1"
-    scene: 23
-    start: [1.454246199, -3.083159122, 1.749062832, -1.557533391, -1.519999123, 1.397322935]
-    goal:
-      poses:
-        - {position: [0.107972128, 0.115385399, 0.508087695], orientation: [0.569020531, -0.480873839, -0.363710672, -0.559187386], branch: 5}
-        - {position: [0.107972128, 0.115385399, 0.508087695], orientation: [0.172077398, 0.679540529, 0.653038427, -0.286626676], branch: 2}
-        - {position: [0.107972128, 0.115385399, 0.508087695], orientation: [0.3498419, 0.570654263, 0.577650814, -0.46720862], branch: 2}
-        - {position: [0.107972128, 0.115385399, 0.508087695], orientation: [0.675324463, -0.106810626, -0.00258607, -0.729740826], branch: 5}
-        - {position: [0.107972128, 0.115385399, 0.508087695], orientation: [0.003881958, 0.729534521, 0.675318257, -0.108210743], branch: 2}
-      region: {position: [0.107972128, 0.115385399, 0.508087695], orientation: [0.673327809, -0.047533401, 0.051956518, -0.735982852], free_axis: [0.986176102, -0.087860364, -0.140489335]}
-    allowed_contacts:
-      - [cutter_disc, v23_cane6_0]
-      - [cutter_disc, v23_cane6_1]
-      - [cutter_disc, v23_cane6_2]
-      - [cutter_disc, v23_cane5_1]
-      - [cutter_disc, v23_cane5_2]
-      - [cutter_disc, v23_cane5_3]
   - id: "vine24_cane0_0"
-    scene: 24
+    scene: 21
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7244,7 +7614,7 @@ queries:
       - [cutter_disc, v24_cane0_0]
       - [cutter_disc, v24_cane0_1]
   - id: "vine24_cane0_1"
-    scene: 24
+    scene: 21
     start: [-1.313275968, -2.968922615, 1.091994556, -0.67316561, -1.68053818, -1.385411169]
     goal:
       poses:
@@ -7259,7 +7629,7 @@ queries:
       - [cutter_disc, v24_cane0_1]
       - [cutter_disc, v24_cane0_2]
   - id: "vine24_cane2_2"
-    scene: 24
+    scene: 21
     start: [-1.065669255, -1.044069191, -2.532832111, -1.161368385, -1.643896937, -1.885762753]
     goal:
       poses:
@@ -7276,7 +7646,7 @@ queries:
       - [cutter_disc, v24_cane0_1]
       - [cutter_disc, v24_cane0_2]
   - id: "vine24_cane2_3"
-    scene: 24
+    scene: 21
     start: [-0.977349851, -0.439783905, -2.543664744, -0.955126585, -2.299237438, -2.235078226]
     goal:
       poses:
@@ -7291,15 +7661,15 @@ queries:
       - [cutter_disc, v24_cane2_1]
       - [cutter_disc, v24_cane2_2]
   - id: "vine24_cane3_4"
-    scene: 24
+    scene: 21
     start: [-0.802291993, -0.406368353, -2.498664755, -1.285453236, -2.445576515, -2.57874007]
     goal:
       poses:
         - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.169095541, 0.779774707, 0.576478418, -0.176155439], branch: 1}
         - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.182319743, 0.775513488, 0.572433559, -0.19405711], branch: 1}
-        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.136607879, 0.788402093, 0.585029021, -0.13229313], branch: 1}
         - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.444025707, -0.500132081, -0.40467498, -0.623656343], branch: 3}
         - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.430326076, -0.52059019, -0.419213711, -0.606683761], branch: 3}
+        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.158331994, 0.78291959, 0.57952709, -0.161605219], branch: 1}
       region: {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.600277356, 0.018209116, -0.024243851, -0.799216967], free_axis: [0.958620777, -0.278158664, 0.060613235]}
     allowed_contacts:
       - [cutter_disc, v24_cane3_0]
@@ -7308,40 +7678,23 @@ queries:
       - [cutter_disc, v24_cane2_0]
       - [cutter_disc, v24_cane2_1]
       - [cutter_disc, v24_cane2_2]
-  - id: "vine24_cane5_5"
-    scene: 24
-    start: [-0.549357459, -0.452566588, -2.405155276, -0.851772721, -2.81567578, -2.176035282]
-    goal:
-      poses:
-        - {position: [-0.002207381, 0.121341338, 0.565874354], orientation: [0.512160047, 0.567975509, 0.454062629, -0.457080995], branch: 5}
-        - {position: [-0.002207381, 0.121341338, 0.565874354], orientation: [0.591588971, 0.466775592, 0.344243046, -0.560035501], branch: 7}
-        - {position: [-0.002207381, 0.121341338, 0.565874354], orientation: [0.565920903, 0.504996874, 0.384986125, -0.525830175], branch: 7}
-        - {position: [-0.002207381, 0.121341338, 0.565874354], orientation: [0.556996412, 0.516854131, 0.397788615, -0.514179952], branch: 5}
-        - {position: [-0.002207381, 0.121341338, 0.565874354], orientation: [0.53966516, 0.538148644, 0.421001544, -0.49184881], branch: 7}
-      region: {position: [-0.002207381, 0.121341338, 0.565874354], orientation: [0.681732331, 0.057223402, -0.061006675, -0.726804442], free_axis: [0.983990154, -0.06303843, 0.166701931]}
-    allowed_contacts:
-      - [cutter_disc, v24_cane5_0]
-      - [cutter_disc, v24_cane5_1]
-      - [cutter_disc, v24_cane3_0]
-      - [cutter_disc, v24_cane3_1]
-      - [cutter_disc, v24_cane3_2]
   - id: "vine25_cane0_0"
-    scene: 25
+    scene: 22
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.211158572, -0.800610944, -0.558925809, -0.045123327], branch: 2}
         - {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.37174545, -0.748593188, -0.467751348, -0.28744084], branch: 2}
         - {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.250210651, 0.593777617, 0.542568551, -0.538926841], branch: 0}
         - {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.597162344, -0.26566443, -0.019573903, -0.756595274], branch: 3}
         - {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.593785393, -0.324211097, -0.06636949, -0.733417454], branch: 3}
+        - {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.175761235, 0.660231544, 0.5710464, -0.455091536], branch: 2}
       region: {position: [0.03791008, -0.184317103, 0.527070186], orientation: [0.585885919, -0.08609061, 0.117148165, -0.797246765], free_axis: [0.914020593, -0.286027995, -0.287670542]}
     allowed_contacts:
       - [cutter_disc, v25_cane0_0]
       - [cutter_disc, v25_cane0_1]
   - id: "vine25_cane0_1"
-    scene: 25
-    start: [-1.262789598, -2.973802269, 1.390739853, -0.925895649, -1.905985385, -0.980029891]
+    scene: 22
+    start: [0.697869578, -2.662401582, 1.773996687, -1.667386094, -1.246215866, 1.017748321]
     goal:
       poses:
         - {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.474194317, 0.256745974, 0.309760709, -0.78311529], branch: 0}
@@ -7355,15 +7708,15 @@ queries:
       - [cutter_disc, v25_cane0_1]
       - [cutter_disc, v25_cane0_2]
   - id: "vine25_cane3_2"
-    scene: 25
+    scene: 22
     start: [-1.241552746, -3.035777753, 1.425059621, -0.927364096, -2.048875825, -0.980134358]
     goal:
       poses:
-        - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.571676792, -0.081545846, -0.157302928, -0.801119036], branch: 2}
         - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.099675945, -0.760233064, -0.584485476, -0.26549411], branch: 7}
         - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.555970032, -0.150373207, -0.206048268, -0.791093757], branch: 4}
         - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.165786209, -0.724931326, -0.569274537, -0.350593791], branch: 5}
         - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.007621732, 0.795701504, 0.592874755, 0.123695397], branch: 2}
+        - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.491347199, -0.333466973, -0.33186819, -0.732967402], branch: 0}
       region: {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.589433879, 0.047100182, -0.064236031, -0.803879971], free_axis: [0.941617121, -0.296882869, 0.158801004]}
     allowed_contacts:
       - [cutter_disc, v25_cane3_0]
@@ -7372,7 +7725,7 @@ queries:
       - [cutter_disc, v25_cane0_1]
       - [cutter_disc, v25_cane0_2]
   - id: "vine25_cane3_3"
-    scene: 25
+    scene: 22
     start: [-2.106823037, -0.787390549, -1.474423559, 0.116042408, -1.581769928, -1.850151529]
     goal:
       poses:
@@ -7380,7 +7733,7 @@ queries:
         - {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.536231472, -0.209796826, -0.232801718, -0.783737495], branch: 1}
         - {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.509064683, -0.290293329, -0.287391684, -0.757620586], branch: 6}
         - {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.582154367, 0.046053311, -0.053264667, -0.810023618], branch: 4}
-        - {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.579933856, 0.017679023, -0.073604036, -0.811139088], branch: 4}
+        - {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.152115843, -0.743676007, -0.56444805, -0.324353458], branch: 5}
       region: {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.581803904, 0.040901697, -0.056965325, -0.81030008], free_axis: [0.938211544, -0.316518337, 0.139911549]}
     allowed_contacts:
       - [cutter_disc, v25_cane3_1]
@@ -7388,7 +7741,7 @@ queries:
       - [cutter_disc, v25_cane3_3]
       - [cutter_disc, v25_cane3_0]
   - id: "vine25_cane5_4"
-    scene: 25
+    scene: 22
     start: [-3.993609691, -0.832232812, -1.463549658, -2.075741047, 0.872179587, -0.70752359]
     goal:
       poses:
@@ -7405,7 +7758,7 @@ queries:
       - [cutter_disc, v25_cane3_2]
       - [cutter_disc, v25_cane3_3]
   - id: "vine25_cane5_5"
-    scene: 25
+    scene: 22
     start: [-2.125702558, -0.717138293, -1.179744822, 0.107248205, -1.288488253, -1.912893456]
     goal:
       poses:
@@ -7421,7 +7774,7 @@ queries:
       - [cutter_disc, v25_cane5_3]
       - [cutter_disc, v25_cane5_0]
   - id: "vine26_cane1_0"
-    scene: 26
+    scene: 23
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7435,23 +7788,23 @@ queries:
       - [cutter_disc, v26_cane1_0]
       - [cutter_disc, v26_cane1_1]
   - id: "vine26_cane1_1"
-    scene: 26
+    scene: 23
     start: [0.012490057, -2.801221857, 2.620705021, -1.770648071, -4.136618201, -0.481049129]
     goal:
       poses:
         - {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.093972512, -0.857551965, -0.501253931, -0.067218239], branch: 5}
         - {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.447789607, -0.490045894, -0.24407131, -0.706943198], branch: 4}
-        - {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.41625631, -0.569177043, -0.294647282, -0.644942755], branch: 3}
         - {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.463838908, -0.439138967, -0.211990103, -0.739642232], branch: 2}
         - {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.211117299, -0.816594721, -0.464236817, -0.270345567], branch: 2}
+        - {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.487995996, -0.33642147, -0.148142649, -0.791665496], branch: 4}
       region: {position: [0.033871793, -0.034037257, 0.524704946], orientation: [0.508383097, -0.023892214, 0.040409943, -0.859850467], free_axis: [0.87233592, -0.479827327, -0.093785812]}
     allowed_contacts:
       - [cutter_disc, v26_cane1_0]
       - [cutter_disc, v26_cane1_1]
       - [cutter_disc, v26_cane1_2]
   - id: "vine26_cane2_2"
-    scene: 26
-    start: [0.687564977, -2.153928839, 2.470420399, -3.023992964, -4.402624175, -1.327874004]
+    scene: 23
+    start: [0.425713047, -2.616039138, 2.668493006, -2.299748077, -4.352259345, -1.019597195]
     goal:
       poses:
         - {position: [-0.014039074, 0.032036413, 0.537345228], orientation: [0.617236445, 0.26256005, 0.371271386, -0.642058369], branch: 7}
@@ -7467,7 +7820,7 @@ queries:
       - [cutter_disc, v26_cane1_1]
       - [cutter_disc, v26_cane1_2]
   - id: "vine26_cane2_3"
-    scene: 26
+    scene: 23
     start: [-0.934023187, -2.890878334, 2.558961477, -3.469211407, -2.149750527, -1.793271284]
     goal:
       poses:
@@ -7482,7 +7835,7 @@ queries:
       - [cutter_disc, v26_cane2_1]
       - [cutter_disc, v26_cane2_2]
   - id: "vine26_cane3_4"
-    scene: 26
+    scene: 23
     start: [-2.159720944, -2.076853064, 2.288528934, -2.834919714, -4.120143135, -4.631193861]
     goal:
       poses:
@@ -7500,7 +7853,7 @@ queries:
       - [cutter_disc, v26_cane2_1]
       - [cutter_disc, v26_cane2_2]
   - id: "vine26_cane4_5"
-    scene: 26
+    scene: 23
     start: [-4.686544177, -2.975366275, 1.342073125, -1.351397788, -1.782109509, -4.507415242]
     goal:
       poses:
@@ -7517,24 +7870,9 @@ queries:
       - [cutter_disc, v26_cane3_1]
       - [cutter_disc, v26_cane3_2]
       - [cutter_disc, v26_cane3_3]
-  - id: "vine27_cane2_0"
-    scene: 27
+  - id: "vine27_cane4_0"
+    scene: 24
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.088209327, -0.315264087, 0.565717603], orientation: [0.597272974, -0.022480235, 0.096874198, -0.795848618], branch: 3}
-        - {position: [0.088209327, -0.315264087, 0.565717603], orientation: [0.594644376, -0.00243413, 0.11188245, -0.796162332], branch: 3}
-        - {position: [0.088209327, -0.315264087, 0.565717603], orientation: [0.604353564, -0.111168984, 0.02960382, -0.788366565], branch: 3}
-        - {position: [0.088209327, -0.315264087, 0.565717603], orientation: [0.604761674, -0.174818867, -0.019568705, -0.776735957], branch: 3}
-        - {position: [0.088209327, -0.315264087, 0.565717603], orientation: [0.355300679, 0.545122271, 0.489776525, -0.5802776], branch: 3}
-      region: {position: [0.088209327, -0.315264087, 0.565717603], orientation: [0.60071903, -0.054832585, 0.072500093, -0.794275627], free_axis: [0.946322233, -0.267760768, -0.181048067]}
-    allowed_contacts:
-      - [cutter_disc, v27_cane2_0]
-      - [cutter_disc, v27_cane2_1]
-      - [cutter_disc, v27_cane2_2]
-  - id: "vine27_cane4_1"
-    scene: 27
-    start: [0.026695592, -1.049411519, -1.933532826, 0.075902326, -0.324407106, 1.165509604]
     goal:
       poses:
         - {position: [0.047753283, 0.0914164, 0.566529138], orientation: [0.529456059, -0.540898657, -0.433001776, -0.489504226], branch: 3}
@@ -7546,12 +7884,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v27_cane4_0]
       - [cutter_disc, v27_cane4_1]
-      - [cutter_disc, v27_cane2_0]
-      - [cutter_disc, v27_cane2_1]
-      - [cutter_disc, v27_cane2_2]
-  - id: "vine27_cane4_2"
-    scene: 27
-    start: [-0.400220532, -0.711141599, -2.257582079, -0.295738428, -2.81020095, -1.537515472]
+  - id: "vine27_cane4_1"
+    scene: 24
+    start: [-2.096030557, -1.909450093, 2.107726721, -2.82513908, -4.237559795, 1.657501308]
     goal:
       poses:
         - {position: [0.108466979, 0.084253543, 0.560887754], orientation: [0.622515068, 0.192034251, 0.216659347, -0.727087728], branch: 3}
@@ -7564,9 +7899,9 @@ queries:
       - [cutter_disc, v27_cane4_0]
       - [cutter_disc, v27_cane4_1]
       - [cutter_disc, v27_cane4_2]
-  - id: "vine27_cane5_3"
-    scene: 27
-    start: [1.545282412, -1.03256131, -2.407788801, -0.684616648, -1.566160316, 1.440249]
+  - id: "vine27_cane5_2"
+    scene: 24
+    start: [-0.303737224, -2.946219531, 2.149598532, -2.053062377, -2.958076493, -1.207370586]
     goal:
       poses:
         - {position: [0.047664118, 0.293395831, 0.59399347], orientation: [0.498488269, -0.402764518, -0.689133907, -0.338207993], branch: 7}
@@ -7581,9 +7916,9 @@ queries:
       - [cutter_disc, v27_cane4_0]
       - [cutter_disc, v27_cane4_1]
       - [cutter_disc, v27_cane4_2]
-  - id: "vine27_cane5_4"
-    scene: 27
-    start: [1.798726087, -1.30656254, -2.194372405, -1.007513149, -1.58722742, 1.81506992]
+  - id: "vine27_cane5_3"
+    scene: 24
+    start: [-1.993087726, -1.88812321, 2.222973147, -2.022193516, -4.671573572, -3.824850954]
     goal:
       poses:
         - {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.83176028, 0.028956955, -0.07247063, -0.549621997], branch: 3}
@@ -7596,43 +7931,9 @@ queries:
       - [cutter_disc, v27_cane5_0]
       - [cutter_disc, v27_cane5_1]
       - [cutter_disc, v27_cane5_2]
-  - id: "vine28_cane0_0"
-    scene: 28
+  - id: "vine28_cane4_0"
+    scene: 25
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.147791542, -0.513386506, 0.534710918], orientation: [0.596315216, -0.352870545, -0.091535505, -0.715200526], branch: 6}
-        - {position: [0.147791542, -0.513386506, 0.534710918], orientation: [0.500890589, 0.224385768, 0.336272514, -0.765297616], branch: 2}
-        - {position: [0.147791542, -0.513386506, 0.534710918], orientation: [0.571585958, -0.47095404, -0.193028698, -0.643608349], branch: 6}
-        - {position: [0.147791542, -0.513386506, 0.534710918], orientation: [0.593303162, -0.374152191, -0.109370668, -0.704300754], branch: 7}
-        - {position: [0.147791542, -0.513386506, 0.534710918], orientation: [0.576847311, -0.007024474, 0.176685498, -0.797483587], branch: 6}
-      region: {position: [0.147791542, -0.513386506, 0.534710918], orientation: [0.591761659, -0.08766169, 0.117425399, -0.792682056], free_axis: [0.91757028, -0.272058829, -0.289911668]}
-    allowed_contacts:
-      - [cutter_disc, v28_cane0_1]
-      - [cutter_disc, v28_cane0_2]
-      - [cutter_disc, v28_cane0_3]
-  - id: "vine28_cane1_1"
-    scene: 28
-    start: [-0.813533991, -3.115264347, 1.933958568, -4.200700342, -1.032408785, -2.548402828]
-    goal:
-      poses:
-        - {position: [0.128316616, -0.420771566, 0.560972397], orientation: [0.055665491, 0.563296032, 0.809726748, -0.1547305], branch: 7}
-        - {position: [0.128316616, -0.420771566, 0.560972397], orientation: [0.010739216, 0.571000268, 0.811566832, -0.123298989], branch: 0}
-        - {position: [0.128316616, -0.420771566, 0.560972397], orientation: [0.100965402, 0.553737349, 0.805333496, -0.186061538], branch: 0}
-        - {position: [0.128316616, -0.420771566, 0.560972397], orientation: [0.006884423, -0.573542783, -0.811608685, 0.110872106], branch: 7}
-        - {position: [0.128316616, -0.420771566, 0.560972397], orientation: [0.717817868, -0.369588804, -0.378805441, -0.452380441], branch: 4}
-      region: {position: [0.128316616, -0.420771566, 0.560972397], orientation: [0.809780017, -0.07674856, 0.054885126, -0.579097234], free_axis: [0.929458026, 0.317512106, -0.187866549]}
-    allowed_contacts:
-      - [cutter_disc, v28_cane1_0]
-      - [cutter_disc, v28_cane1_1]
-      - [cutter_disc, v28_cane1_2]
-      - [cutter_disc, v28_cane1_3]
-      - [cutter_disc, v28_cane0_1]
-      - [cutter_disc, v28_cane0_2]
-      - [cutter_disc, v28_cane0_3]
-  - id: "vine28_cane4_2"
-    scene: 28
-    start: [-0.884711422, -2.456680785, 1.015658269, -2.962108843, 1.272074528, -4.43931017]
     goal:
       poses:
         - {position: [0.06303366, 0.102067407, 0.574805652], orientation: [0.599117154, 0.463370141, 0.328411296, -0.564351636], branch: 4}
@@ -7644,13 +7945,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v28_cane4_0]
       - [cutter_disc, v28_cane4_1]
-      - [cutter_disc, v28_cane1_0]
-      - [cutter_disc, v28_cane1_1]
-      - [cutter_disc, v28_cane1_2]
-      - [cutter_disc, v28_cane1_3]
-  - id: "vine28_cane4_3"
-    scene: 28
-    start: [-2.172423673, -1.833138008, 1.996699698, -2.903988621, 2.001259194, -4.338502615]
+  - id: "vine28_cane4_1"
+    scene: 25
+    start: [-2.172423673, -1.833138008, 1.996699698, -2.903988621, -4.281926113, 1.944682692]
     goal:
       poses:
         - {position: [0.143858307, 0.099425082, 0.590590698], orientation: [0.381677426, 0.682400561, 0.530037503, -0.328195159], branch: 2}
@@ -7665,21 +7962,21 @@ queries:
       - [cutter_disc, v28_cane4_3]
       - [cutter_disc, v28_cane4_0]
   - id: "vine29_cane1_0"
-    scene: 29
+    scene: 26
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
         - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.616269394, -0.377709151, -0.270594455, -0.63586671], branch: 7}
         - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.574689921, -0.459115097, -0.35034386, -0.579831012], branch: 3}
         - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.661001887, -0.226908136, -0.126829927, -0.703920004], branch: 4}
-        - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.656019849, 0.076216549, 0.150490141, -0.735650537], branch: 3}
-        - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.662942921, 0.037954155, 0.116258371, -0.738613672], branch: 6}
+        - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.652882956, -0.265883803, -0.163563964, -0.690142361], branch: 4}
+        - {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.602955407, -0.407002047, -0.299088787, -0.617527334], branch: 4}
       region: {position: [-0.009645307, -0.40399946, 0.55589923], orientation: [0.671553864, -0.040920458, 0.044997027, -0.738455274], free_axis: [0.988142387, -0.09398135, -0.121417167]}
     allowed_contacts:
       - [cutter_disc, v29_cane1_0]
       - [cutter_disc, v29_cane1_1]
   - id: "vine29_cane1_1"
-    scene: 29
+    scene: 26
     start: [1.256374735, -1.42686582, 1.990453343, -2.660309731, -4.708735518, -1.320224809]
     goal:
       poses:
@@ -7694,15 +7991,15 @@ queries:
       - [cutter_disc, v29_cane1_1]
       - [cutter_disc, v29_cane1_2]
   - id: "vine29_cane2_2"
-    scene: 29
+    scene: 26
     start: [1.375631685, -1.468623711, 2.057704071, -2.573652461, -4.813058657, -1.486316167]
     goal:
       poses:
         - {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.652469793, 0.156043867, 0.06925655, -0.738333943], branch: 3}
         - {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.655654426, 0.048453157, -0.025111227, -0.753086311], branch: 4}
-        - {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.488840089, 0.558272876, 0.437662732, -0.507757911], branch: 1}
         - {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.324909523, 0.690428724, 0.570041316, -0.304622516], branch: 0}
         - {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.257769969, 0.720668224, 0.60338043, -0.223883924], branch: 2}
+        - {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.519650624, 0.519491133, 0.400595218, -0.547371595], branch: 6}
       region: {position: [0.01135314, -0.40192933, 0.578834016], orientation: [0.655015973, 0.033281549, -0.038306341, -0.753909171], free_axis: [0.985095309, -0.138973399, 0.101358896]}
     allowed_contacts:
       - [cutter_disc, v29_cane2_0]
@@ -7711,7 +8008,7 @@ queries:
       - [cutter_disc, v29_cane1_1]
       - [cutter_disc, v29_cane1_2]
   - id: "vine29_cane2_3"
-    scene: 29
+    scene: 26
     start: [1.376479919, -1.832026454, 2.191064444, -1.883911365, -4.613278095, -1.51230679]
     goal:
       poses:
@@ -7726,7 +8023,7 @@ queries:
       - [cutter_disc, v29_cane2_1]
       - [cutter_disc, v29_cane2_2]
   - id: "vine29_cane3_4"
-    scene: 29
+    scene: 26
     start: [1.56434227, -2.045369574, 1.921439222, -3.045778824, -1.790375627, -4.560479279]
     goal:
       poses:
@@ -7743,7 +8040,7 @@ queries:
       - [cutter_disc, v29_cane2_1]
       - [cutter_disc, v29_cane2_2]
   - id: "vine29_cane3_5"
-    scene: 29
+    scene: 26
     start: [1.305412968, -1.705216438, 2.240739808, -2.420224611, -4.542638115, -1.06425261]
     goal:
       poses:
@@ -7758,7 +8055,7 @@ queries:
       - [cutter_disc, v29_cane3_1]
       - [cutter_disc, v29_cane3_2]
   - id: "vine29_cane4_6"
-    scene: 29
+    scene: 26
     start: [1.50960991, -1.518660517, 2.079116729, -2.794070905, -4.554747245, -1.270600626]
     goal:
       poses:
@@ -7775,7 +8072,7 @@ queries:
       - [cutter_disc, v29_cane3_1]
       - [cutter_disc, v29_cane3_2]
   - id: "vine29_cane4_7"
-    scene: 29
+    scene: 26
     start: [1.961479189, -1.275865027, -0.88189962, -3.091605964, -4.31097417, -0.799117043]
     goal:
       poses:
@@ -7791,25 +8088,8 @@ queries:
       - [cutter_disc, v29_cane4_3]
       - [cutter_disc, v29_cane4_0]
   - id: "vine29_cane5_8"
-    scene: 29
+    scene: 26
     start: [1.974996333, -1.204119986, -0.813649065, -3.115870998, -4.496113415, -0.649933875]
-    goal:
-      poses:
-        - {position: [-0.008970475, 0.166748353, 0.582056492], orientation: [0.070741917, 0.783725073, 0.593931645, -0.167379187], branch: 1}
-        - {position: [-0.008970475, 0.166748353, 0.582056492], orientation: [0.029199507, 0.793480365, 0.597416611, -0.112381906], branch: 5}
-        - {position: [-0.008970475, 0.166748353, 0.582056492], orientation: [0.127305925, 0.764089319, 0.584424862, -0.241678081], branch: 1}
-        - {position: [-0.008970475, 0.166748353, 0.582056492], orientation: [0.084379291, 0.779669387, 0.592148084, -0.185354871], branch: 1}
-        - {position: [-0.008970475, 0.166748353, 0.582056492], orientation: [0.170150653, 0.74413804, 0.5734178, -0.297488419], branch: 1}
-      region: {position: [-0.008970475, 0.166748353, 0.582056492], orientation: [0.597087998, -0.026304664, 0.035286556, -0.800967444], free_axis: [0.954639693, -0.284481563, -0.087939163]}
-    allowed_contacts:
-      - [cutter_disc, v29_cane5_0]
-      - [cutter_disc, v29_cane5_1]
-      - [cutter_disc, v29_cane4_1]
-      - [cutter_disc, v29_cane4_2]
-      - [cutter_disc, v29_cane4_3]
-  - id: "vine29_cane5_9"
-    scene: 29
-    start: [2.003408238, -1.263676606, -0.889353675, -2.776871193, -4.416342133, -0.896936946]
     goal:
       poses:
         - {position: [0.070253254, 0.143033813, 0.570625524], orientation: [0.552553918, 0.182008445, 0.229880226, -0.780200087], branch: 4}
@@ -7822,42 +8102,12 @@ queries:
       - [cutter_disc, v29_cane5_0]
       - [cutter_disc, v29_cane5_1]
       - [cutter_disc, v29_cane5_2]
-  - id: "vine29_cane6_10"
-    scene: 29
-    start: [1.499773082, -1.333519184, -0.858594675, -2.961563661, -4.473523884, -1.442579698]
-    goal:
-      poses:
-        - {position: [0.055959367, 0.243639406, 0.557302613], orientation: [0.283572225, 0.437835456, 0.807904432, -0.274184857], branch: 5}
-        - {position: [0.055959367, 0.243639406, 0.557302613], orientation: [0.795232143, -0.292398273, -0.317377719, -0.425887864], branch: 6}
-        - {position: [0.055959367, 0.243639406, 0.557302613], orientation: [0.715774832, -0.371603156, -0.469882078, -0.358870892], branch: 4}
-        - {position: [0.055959367, 0.243639406, 0.557302613], orientation: [0.1260489, -0.515181396, -0.846896955, 0.038279909], branch: 1}
-        - {position: [0.055959367, 0.243639406, 0.557302613], orientation: [0.856175566, -0.108234719, 0.009283171, -0.505136089], branch: 5}
-      region: {position: [0.055959367, 0.243639406, 0.557302613], orientation: [0.854758618, -0.084020976, 0.050104715, -0.509723158], free_axis: [0.862960831, 0.466245555, -0.194714373]}
-    allowed_contacts:
-      - [cutter_disc, v29_cane6_0]
-      - [cutter_disc, v29_cane6_1]
-      - [cutter_disc, v29_cane6_2]
-      - [cutter_disc, v29_cane5_0]
-      - [cutter_disc, v29_cane5_1]
-      - [cutter_disc, v29_cane5_2]
-  - id: "vine30_cane3_0"
-    scene: 30
+      - [cutter_disc, v29_cane4_1]
+      - [cutter_disc, v29_cane4_2]
+      - [cutter_disc, v29_cane4_3]
+  - id: "vine30_cane4_0"
+    scene: 27
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.090428108, 0.115040425, 0.519944513], orientation: [0.308347287, 0.448625848, 0.785963566, -0.293117848], branch: 5}
-        - {position: [0.090428108, 0.115040425, 0.519944513], orientation: [0.809892029, -0.252812904, -0.238519762, -0.472513343], branch: 7}
-        - {position: [0.090428108, 0.115040425, 0.519944513], orientation: [0.844232853, -0.114836108, -0.009363005, -0.523446169], branch: 2}
-        - {position: [0.090428108, 0.115040425, 0.519944513], orientation: [0.050639371, 0.517203712, 0.842764754, -0.140298056], branch: 2}
-        - {position: [0.090428108, 0.115040425, 0.519944513], orientation: [0.353100639, 0.431000005, 0.76690072, -0.318468554], branch: 5}
-      region: {position: [0.090428108, 0.115040425, 0.519944513], orientation: [0.842848862, -0.078250746, 0.049219629, -0.530150964], free_axis: [0.885971328, 0.425633552, -0.184094772]}
-    allowed_contacts:
-      - [cutter_disc, v30_cane3_0]
-      - [cutter_disc, v30_cane3_1]
-      - [cutter_disc, v30_cane3_2]
-  - id: "vine30_cane4_1"
-    scene: 30
-    start: [1.51698485, -2.530207908, 1.210409712, -0.547252291, -1.614958971, 1.04046012]
     goal:
       poses:
         - {position: [0.035649944, 0.144084796, 0.541128841], orientation: [0.806229418, 0.013615168, -0.001053846, -0.591445384], branch: 4}
@@ -7869,44 +8119,23 @@ queries:
     allowed_contacts:
       - [cutter_disc, v30_cane4_0]
       - [cutter_disc, v30_cane4_1]
-      - [cutter_disc, v30_cane3_0]
-      - [cutter_disc, v30_cane3_1]
-      - [cutter_disc, v30_cane3_2]
-  - id: "vine30_cane4_2"
-    scene: 30
+  - id: "vine30_cane4_1"
+    scene: 27
     start: [2.065964752, -2.544773459, 1.186508224, -0.680066131, -1.636456456, 1.751103326]
     goal:
       poses:
-        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.802981351, -0.070430379, -0.188488396, -0.561010371], branch: 5}
         - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.700908527, 0.347063406, 0.434780592, -0.446363155], branch: 7}
         - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.486757429, 0.489105295, 0.665863448, -0.283670733], branch: 5}
         - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.689100153, 0.358809231, 0.453263616, -0.436977127], branch: 7}
         - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.456430834, 0.501325409, 0.687006419, -0.261468752], branch: 5}
+        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.517704817, 0.475141726, 0.64209707, -0.306485586], branch: 5}
       region: {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.824338304, 0.040647515, -0.027808014, -0.563951109], free_axis: [0.927512349, 0.360613851, 0.098379327]}
     allowed_contacts:
       - [cutter_disc, v30_cane4_0]
       - [cutter_disc, v30_cane4_1]
       - [cutter_disc, v30_cane4_2]
-  - id: "vine30_cane5_3"
-    scene: 30
-    start: [4.34531903, -0.276693873, -1.391255336, -2.089200896, -4.025884181, 1.259563453]
-    goal:
-      poses:
-        - {position: [0.093859891, 0.222902456, 0.499211622], orientation: [0.59685459, 0.292000687, 0.421012586, -0.617453317], branch: 7}
-        - {position: [0.093859891, 0.222902456, 0.499211622], orientation: [0.012242049, 0.670809858, 0.730299344, -0.128557906], branch: 2}
-        - {position: [0.093859891, 0.222902456, 0.499211622], orientation: [0.110183918, 0.647475437, 0.722043284, -0.217459329], branch: 2}
-        - {position: [0.093859891, 0.222902456, 0.499211622], orientation: [0.714974143, -0.25238528, -0.149328411, -0.634676824], branch: 3}
-        - {position: [0.093859891, 0.222902456, 0.499211622], orientation: [0.049711634, 0.663326804, 0.728708277, -0.162820611], branch: 2}
-      region: {position: [0.093859891, 0.222902456, 0.499211622], orientation: [0.728039156, -0.062838453, 0.05870253, -0.68012082], free_axis: [0.982931623, 0.066973999, -0.171347334]}
-    allowed_contacts:
-      - [cutter_disc, v30_cane5_0]
-      - [cutter_disc, v30_cane5_1]
-      - [cutter_disc, v30_cane5_2]
-      - [cutter_disc, v30_cane4_0]
-      - [cutter_disc, v30_cane4_1]
-      - [cutter_disc, v30_cane4_2]
   - id: "vine31_cane2_0"
-    scene: 31
+    scene: 28
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7920,7 +8149,7 @@ queries:
       - [cutter_disc, v31_cane2_0]
       - [cutter_disc, v31_cane2_1]
   - id: "vine31_cane2_1"
-    scene: 31
+    scene: 28
     start: [-0.449538048, -3.021225848, 2.048168003, -2.038642833, -2.400922896, -1.653000442]
     goal:
       poses:
@@ -7936,7 +8165,7 @@ queries:
       - [cutter_disc, v31_cane2_3]
       - [cutter_disc, v31_cane2_0]
   - id: "vine32_cane1_0"
-    scene: 32
+    scene: 29
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7950,7 +8179,7 @@ queries:
       - [cutter_disc, v32_cane1_0]
       - [cutter_disc, v32_cane1_1]
   - id: "vine32_cane1_1"
-    scene: 32
+    scene: 29
     start: [0.957624168, -1.949268182, 0.940652372, -0.371395648, -1.587890591, 1.053327784]
     goal:
       poses:
@@ -7966,15 +8195,15 @@ queries:
       - [cutter_disc, v32_cane1_3]
       - [cutter_disc, v32_cane1_0]
   - id: "vine32_cane3_2"
-    scene: 32
+    scene: 29
     start: [1.268886291, -1.965153735, 0.925770991, -0.461921167, -1.389169294, 1.412442524]
     goal:
       poses:
         - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.703313277, -0.237976371, -0.289044083, -0.604293968], branch: 2}
-        - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.759787227, -0.016308684, -0.0303219, -0.649259563], branch: 4}
         - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.744667776, -0.121984748, -0.153837418, -0.637905694], branch: 4}
         - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.228024075, -0.616629819, -0.72539718, -0.203891195], branch: 7}
-        - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.760173031, -0.005992905, -0.018248581, -0.649436708], branch: 6}
+        - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.160674861, 0.63675764, 0.743222468, -0.127842329], branch: 6}
+        - {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.57517552, -0.417502009, -0.497362211, -0.497489724], branch: 6}
       region: {position: [0.040619152, 0.343337471, 0.593927347], orientation: [0.760377272, 0.005547745, -0.004738346, -0.649440663], free_axis: [0.987587265, 0.156392095, 0.014591308]}
     allowed_contacts:
       - [cutter_disc, v32_cane3_0]
@@ -7983,7 +8212,7 @@ queries:
       - [cutter_disc, v32_cane1_2]
       - [cutter_disc, v32_cane1_3]
   - id: "vine32_cane3_3"
-    scene: 32
+    scene: 29
     start: [1.792616864, -2.859982816, 2.099185195, 1.564699455, -1.536335037, 1.514041806]
     goal:
       poses:
@@ -7997,26 +8226,8 @@ queries:
       - [cutter_disc, v32_cane3_0]
       - [cutter_disc, v32_cane3_1]
       - [cutter_disc, v32_cane3_2]
-  - id: "vine32_cane6_4"
-    scene: 32
-    start: [1.339272105, -1.417911745, -1.025672518, 1.88275871, -1.976584673, 1.245241429]
-    goal:
-      poses:
-        - {position: [0.088691904, 0.472370267, 0.615702906], orientation: [0.752198828, 0.28322439, 0.262417492, -0.533964351], branch: 3}
-        - {position: [0.088691904, 0.472370267, 0.615702906], orientation: [0.732458192, -0.150822303, -0.31332254, -0.585308991], branch: 4}
-        - {position: [0.088691904, 0.472370267, 0.615702906], orientation: [0.747000616, -0.121812512, -0.276868376, -0.592026768], branch: 3}
-        - {position: [0.088691904, 0.472370267, 0.615702906], orientation: [0.796240717, 0.110848242, 0.025821275, -0.594177288], branch: 6}
-        - {position: [0.088691904, 0.472370267, 0.615702906], orientation: [0.769773153, -0.065463197, -0.20522015, -0.600873158], branch: 3}
-      region: {position: [0.088691904, 0.472370267, 0.615702906], orientation: [0.79543748, 0.058314618, -0.044104785, -0.601608999], free_axis: [0.951940786, 0.269332035, 0.145838937]}
-    allowed_contacts:
-      - [cutter_disc, v32_cane6_0]
-      - [cutter_disc, v32_cane6_1]
-      - [cutter_disc, v32_cane6_2]
-      - [cutter_disc, v32_cane3_0]
-      - [cutter_disc, v32_cane3_1]
-      - [cutter_disc, v32_cane3_2]
   - id: "vine33_cane2_0"
-    scene: 33
+    scene: 30
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8030,7 +8241,7 @@ queries:
       - [cutter_disc, v33_cane2_0]
       - [cutter_disc, v33_cane2_1]
   - id: "vine33_cane2_1"
-    scene: 33
+    scene: 30
     start: [-1.065697826, -1.692307702, -0.334907945, 0.916501406, -1.564060945, -0.984481942]
     goal:
       poses:
@@ -8045,7 +8256,7 @@ queries:
       - [cutter_disc, v33_cane2_1]
       - [cutter_disc, v33_cane2_2]
   - id: "vine33_cane5_2"
-    scene: 33
+    scene: 30
     start: [0.330441779, -1.909662003, 0.920393367, 2.297943621, 0.791701913, -2.529976202]
     goal:
       poses:
@@ -8062,7 +8273,7 @@ queries:
       - [cutter_disc, v33_cane2_1]
       - [cutter_disc, v33_cane2_2]
   - id: "vine33_cane5_3"
-    scene: 33
+    scene: 30
     start: [1.964921138, -1.259778432, -0.850164633, 3.200943561, 1.85170424, -1.616362876]
     goal:
       poses:
@@ -8076,23 +8287,8 @@ queries:
       - [cutter_disc, v33_cane5_0]
       - [cutter_disc, v33_cane5_1]
       - [cutter_disc, v33_cane5_2]
-  - id: "vine34_cane2_0"
-    scene: 34
-    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.074857836, -0.091797291, 0.59937475], orientation: [0.010965526, 0.711192369, 0.702292179, -0.029510448], branch: 0}
-        - {position: [0.074857836, -0.091797291, 0.59937475], orientation: [0.632085072, 0.293717581, 0.306272768, -0.648379083], branch: 7}
-        - {position: [0.074857836, -0.091797291, 0.59937475], orientation: [0.625275635, 0.307747294, 0.319945195, -0.641838808], branch: 7}
-        - {position: [0.074857836, -0.091797291, 0.59937475], orientation: [0.63578697, 0.285758392, 0.298512103, -0.651926065], branch: 4}
-        - {position: [0.074857836, -0.091797291, 0.59937475], orientation: [0.53837902, -0.471098291, -0.451090433, -0.533602711], branch: 4}
-      region: {position: [0.074857836, -0.091797291, 0.59937475], orientation: [0.702317502, -0.009079925, 0.009201827, -0.711746449], free_axis: [0.999576872, -0.013330905, -0.025852717]}
-    allowed_contacts:
-      - [cutter_disc, v34_cane2_1]
-      - [cutter_disc, v34_cane2_2]
-      - [cutter_disc, v34_cane2_3]
   - id: "vine35_cane0_0"
-    scene: 35
+    scene: 31
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8106,7 +8302,7 @@ queries:
       - [cutter_disc, v35_cane0_0]
       - [cutter_disc, v35_cane0_1]
   - id: "vine35_cane0_1"
-    scene: 35
+    scene: 31
     start: [0.56533124, -2.381088153, 1.718112864, -1.343912634, -0.644361131, 0.254389443]
     goal:
       poses:
@@ -8120,66 +8316,34 @@ queries:
       - [cutter_disc, v35_cane0_0]
       - [cutter_disc, v35_cane0_1]
       - [cutter_disc, v35_cane0_2]
-  - id: "vine35_cane4_2"
-    scene: 35
+  - id: "vine35_cane6_2"
+    scene: 31
     start: [1.135062598, -2.09299947, 2.545252068, -2.100398517, 1.345886515, -0.823484702]
     goal:
       poses:
-        - {position: [0.091899179, 0.11589887, 0.552228631], orientation: [0.454404373, 0.470378465, 0.655405175, -0.377762918], branch: 5}
-        - {position: [0.091899179, 0.11589887, 0.552228631], orientation: [0.647716698, -0.385574059, -0.465298138, -0.463997163], branch: 3}
-        - {position: [0.091899179, 0.11589887, 0.552228631], orientation: [0.639169339, -0.393927786, -0.476971523, -0.456926276], branch: 4}
-        - {position: [0.091899179, 0.11589887, 0.552228631], orientation: [0.682848219, -0.347237998, -0.41201649, -0.493342168], branch: 0}
-        - {position: [0.091899179, 0.11589887, 0.552228631], orientation: [0.758381673, -0.226566539, -0.246772194, -0.55913176], branch: 7}
-      region: {position: [0.091899179, 0.11589887, 0.552228631], orientation: [0.797259198, -0.02701481, 0.020421789, -0.602686421], free_axis: [0.959891204, 0.272078556, -0.067691481]}
-    allowed_contacts:
-      - [cutter_disc, v35_cane4_1]
-      - [cutter_disc, v35_cane4_2]
-      - [cutter_disc, v35_cane4_3]
-      - [cutter_disc, v35_cane0_0]
-      - [cutter_disc, v35_cane0_1]
-      - [cutter_disc, v35_cane0_2]
-  - id: "vine35_cane6_3"
-    scene: 35
-    start: [1.88920966, -2.30546386, 2.37155608, -2.970446595, 1.513845469, -1.51486634]
-    goal:
-      poses:
-        - {position: [0.012619781, 0.180774179, 0.558413312], orientation: [0.343582555, 0.618700523, 0.689917316, -0.152232678], branch: 5}
-        - {position: [0.012619781, 0.180774179, 0.558413312], orientation: [0.096833206, 0.63429175, 0.764629456, 0.060324961], branch: 2}
-        - {position: [0.012619781, 0.180774179, 0.558413312], orientation: [0.435094849, 0.591924555, 0.63618185, -0.235776263], branch: 2}
-        - {position: [0.012619781, 0.180774179, 0.558413312], orientation: [0.446068582, 0.587744164, 0.628536152, -0.246012038], branch: 5}
-        - {position: [0.012619781, 0.180774179, 0.558413312], orientation: [0.460657106, 0.581825321, 0.617923867, -0.259700638], branch: 2}
-      region: {position: [0.012619781, 0.180774179, 0.558413312], orientation: [0.767665378, 0.083537576, -0.068736762, -0.63165386], free_axis: [0.958313393, 0.188069749, 0.215093491]}
-    allowed_contacts:
-      - [cutter_disc, v35_cane6_0]
-      - [cutter_disc, v35_cane6_1]
-      - [cutter_disc, v35_cane4_1]
-      - [cutter_disc, v35_cane4_2]
-      - [cutter_disc, v35_cane4_3]
-  - id: "vine35_cane6_4"
-    scene: 35
-    start: [2.0166148, -2.861278961, 1.345415707, -1.165238816, 4.583493619, -4.4067405]
-    goal:
-      poses:
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.562515505, 0.531794295, 0.509628754, -0.375565798], branch: 5}
         - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.434364482, 0.602288714, 0.622473017, -0.247190504], branch: 5}
         - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.477957313, 0.582975961, 0.589662587, -0.289816957], branch: 5}
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.509496816, 0.566249853, 0.56263501, -0.321272382], branch: 5}
         - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.32942826, 0.634024743, 0.683829059, -0.147876519], branch: 5}
+        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.030756875, 0.640608575, 0.758418865, 0.116083992], branch: 7}
+        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.419079092, 0.608128994, 0.632864816, -0.232452075], branch: 5}
       region: {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.755769684, 0.082397088, -0.070408414, -0.645806132], free_axis: [0.964558496, 0.15229032, 0.215486814]}
     allowed_contacts:
       - [cutter_disc, v35_cane6_0]
       - [cutter_disc, v35_cane6_1]
       - [cutter_disc, v35_cane6_2]
-  - id: "vine35_cane7_5"
-    scene: 35
-    start: [4.260998228, -0.571950946, -0.962279469, -2.638127149, 2.102647829, -5.088838246]
+      - [cutter_disc, v35_cane0_0]
+      - [cutter_disc, v35_cane0_1]
+      - [cutter_disc, v35_cane0_2]
+  - id: "vine35_cane7_3"
+    scene: 31
+    start: [4.260998228, -0.571950946, -0.962279469, -2.638127149, 2.102647829, 1.194347061]
     goal:
       poses:
         - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.690460938, -0.197147753, -0.280755274, -0.636846082], branch: 7}
         - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.692440531, 0.298991774, 0.275836805, -0.595855761], branch: 7}
-        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.323791371, 0.623127253, 0.671356075, -0.236965389], branch: 5}
         - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.434292754, 0.573165008, 0.605763679, -0.340473262], branch: 5}
         - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.674281428, 0.334861269, 0.317654509, -0.576461707], branch: 7}
+        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.712853215, -0.139252198, -0.217715698, -0.651957816], branch: 5}
       region: {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.744814961, 0.031843131, -0.028469382, -0.665902533], free_axis: [0.99013523, 0.111119662, 0.085350147]}
     allowed_contacts:
       - [cutter_disc, v35_cane7_0]
@@ -8187,9 +8351,9 @@ queries:
       - [cutter_disc, v35_cane6_0]
       - [cutter_disc, v35_cane6_1]
       - [cutter_disc, v35_cane6_2]
-  - id: "vine35_cane7_6"
-    scene: 35
-    start: [4.407867341, -0.437936746, -1.084998703, -2.427697503, 1.927745109, -4.947170433]
+  - id: "vine35_cane7_4"
+    scene: 31
+    start: [4.448887616, -0.239622975, -1.292570279, -2.043384706, 1.947956551, 1.494607105]
     goal:
       poses:
         - {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.480411476, 0.514278416, 0.595203384, -0.38788588], branch: 5}
@@ -8203,7 +8367,7 @@ queries:
       - [cutter_disc, v35_cane7_1]
       - [cutter_disc, v35_cane7_2]
   - id: "vine37_cane0_0"
-    scene: 36
+    scene: 32
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -8217,7 +8381,7 @@ queries:
       - [cutter_disc, v37_cane0_0]
       - [cutter_disc, v37_cane0_1]
   - id: "vine37_cane0_1"
-    scene: 36
+    scene: 32
     start: [-1.147238293, -2.846834231, 0.914140188, -0.442725948, -1.565190964, -1.246384557]
     goal:
       poses:
@@ -8232,7 +8396,7 @@ queries:
       - [cutter_disc, v37_cane0_1]
       - [cutter_disc, v37_cane0_2]
   - id: "vine37_cane2_2"
-    scene: 36
+    scene: 32
     start: [-1.055340108, -3.075055284, 1.140032666, -0.732205487, -1.774657795, -1.202525753]
     goal:
       poses:
@@ -8250,15 +8414,15 @@ queries:
       - [cutter_disc, v37_cane0_1]
       - [cutter_disc, v37_cane0_2]
   - id: "vine37_cane4_3"
-    scene: 36
+    scene: 32
     start: [-0.57472563, -2.982963165, 2.628237755, 1.888428288, -1.950742694, -2.297832732]
     goal:
       poses:
         - {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.320387113, 0.577222496, 0.723265715, -0.202615383], branch: 6}
         - {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.671832654, 0.363156407, 0.417614753, -0.492296889], branch: 5}
-        - {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.708761213, -0.227343765, -0.351310035, -0.567938038], branch: 4}
         - {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.696793494, 0.331439955, 0.374486347, -0.514185141], branch: 4}
         - {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.69952344, -0.241826653, -0.369361821, -0.561924081], branch: 3}
+        - {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.024487036, 0.611032628, 0.790671602, 0.029629888], branch: 2}
       region: {position: [0.112189774, -0.020343314, 0.537771832], orientation: [0.79070183, 0.030399825, -0.023490694, -0.610994807], free_axis: [0.964801198, 0.251522394, 0.076779778]}
     allowed_contacts:
       - [cutter_disc, v37_cane4_1]
@@ -8268,15 +8432,15 @@ queries:
       - [cutter_disc, v37_cane2_2]
       - [cutter_disc, v37_cane2_3]
   - id: "vine37_cane5_4"
-    scene: 36
+    scene: 32
     start: [-2.511106746, -2.381231266, 2.34267695, 4.135883029, -3.800134775, -3.781916452]
     goal:
       poses:
-        - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.705335439, 0.195399594, 0.331720464, -0.595216307], branch: 2}
         - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.279253677, 0.553100113, 0.727704563, -0.294183137], branch: 2}
-        - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.638516955, -0.419266344, -0.447026447, -0.465488116], branch: 3}
         - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.65662432, 0.270584586, 0.419977439, -0.565019853], branch: 5}
         - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.286627291, 0.550084919, 0.724831941, -0.299783313], branch: 2}
+        - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.241048478, 0.567644603, 0.741236924, -0.265034069], branch: 2}
+        - {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.652292002, 0.276352675, 0.426675159, -0.562221177], branch: 4}
       region: {position: [0.033882069, -0.002438355, 0.525364751], orientation: [0.778549376, -0.046585784, 0.037382019, -0.624734518], free_axis: [0.969290397, 0.215073094, -0.119246342]}
     allowed_contacts:
       - [cutter_disc, v37_cane5_0]
@@ -8285,8 +8449,8 @@ queries:
       - [cutter_disc, v37_cane4_2]
       - [cutter_disc, v37_cane4_3]
   - id: "vine37_cane5_5"
-    scene: 36
-    start: [-4.018068914, -2.626105012, 1.603989713, 4.98995233, -1.992562307, -4.455837238]
+    scene: 32
+    start: [-2.037074193, -2.281537547, 2.392778738, 3.676962937, -4.072122335, -4.425353983]
     goal:
       poses:
         - {position: [0.106663302, 0.01913398, 0.514542937], orientation: [0.740277055, 0.148713109, 0.324065052, -0.56996152], branch: 0}
@@ -8300,7 +8464,7 @@ queries:
       - [cutter_disc, v37_cane5_1]
       - [cutter_disc, v37_cane5_2]
   - id: "vine37_cane6_6"
-    scene: 36
+    scene: 32
     start: [-3.474890279, -2.998077467, 2.495059707, 5.511874596, -4.566657943, -2.494061463]
     goal:
       poses:
@@ -8317,78 +8481,60 @@ queries:
       - [cutter_disc, v37_cane5_1]
       - [cutter_disc, v37_cane5_2]
   - id: "vine37_cane6_7"
-    scene: 36
+    scene: 32
     start: [-3.946726911, -2.225474472, 1.266385262, 2.471400236, -4.941809503, -1.228553661]
     goal:
       poses:
         - {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.590492054, -0.208765828, -0.506457719, -0.592652125], branch: 4}
         - {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.002170388, -0.585130056, -0.777930316, -0.22900334], branch: 5}
         - {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.608360587, 0.542888151, 0.484848104, -0.316373462], branch: 5}
-        - {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.696447869, -0.057438193, -0.346613117, -0.625716043], branch: 2}
         - {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.375008319, 0.622818812, 0.681578351, -0.083165133], branch: 5}
+        - {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.235981687, -0.489194549, -0.741277904, -0.394345541], branch: 6}
       region: {position: [0.104263237, 0.250049205, 0.550346839], orientation: [0.76983785, 0.140717495, -0.111937362, -0.612387376], free_axis: [0.911374872, 0.210360575, 0.353757362]}
     allowed_contacts:
       - [cutter_disc, v37_cane6_1]
       - [cutter_disc, v37_cane6_2]
       - [cutter_disc, v37_cane6_3]
       - [cutter_disc, v37_cane6_0]
-  - id: "vine38_cane2_0"
-    scene: 37
+  - id: "vine38_cane3_0"
+    scene: 33
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.015280956, -0.204826097, 0.570241198], orientation: [0.626874114, -0.189519292, -0.118471503, -0.746375097], branch: 3}
-        - {position: [0.015280956, -0.204826097, 0.570241198], orientation: [0.63654652, -0.098842037, -0.042604935, -0.763690775], branch: 4}
-        - {position: [0.015280956, -0.204826097, 0.570241198], orientation: [0.632146842, 0.056428622, 0.086005944, -0.767990337], branch: 3}
-        - {position: [0.015280956, -0.204826097, 0.570241198], orientation: [0.634891993, -0.122807798, -0.062600392, -0.760204967], branch: 2}
-        - {position: [0.015280956, -0.204826097, 0.570241198], orientation: [0.005828031, 0.768119673, 0.637944109, -0.054639871], branch: 6}
-      region: {position: [0.015280956, -0.204826097, 0.570241198], orientation: [0.63754111, -0.019386765, 0.023409083, -0.769816537], free_axis: [0.980671727, -0.185986696, -0.060761118]}
-    allowed_contacts:
-      - [cutter_disc, v38_cane2_0]
-      - [cutter_disc, v38_cane2_1]
-      - [cutter_disc, v38_cane2_2]
-  - id: "vine38_cane3_1"
-    scene: 37
-    start: [1.171153802, -1.947215471, 1.071123813, -0.79720087, -1.610673684, 1.353744873]
-    goal:
-      poses:
-        - {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.768707693, -0.051790357, 0.115700405, -0.626912799], branch: 3}
         - {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.705286184, -0.38858071, -0.326909009, -0.494678614], branch: 3}
         - {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.739724955, -0.325723498, -0.238966717, -0.538150631], branch: 0}
         - {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.722941092, -0.359449472, -0.285752127, -0.516234419], branch: 0}
         - {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.631169341, -0.474726123, -0.453787796, -0.412719041], branch: 0}
+        - {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.716517097, -0.370656387, -0.301498508, -0.508247717], branch: 3}
       region: {position: [-0.031609936, -0.144449883, 0.575889661], orientation: [0.774127921, -0.088096263, 0.07088063, -0.622849057], free_axis: [0.951841053, 0.208596202, -0.224691421]}
     allowed_contacts:
       - [cutter_disc, v38_cane3_0]
       - [cutter_disc, v38_cane3_1]
-      - [cutter_disc, v38_cane2_0]
-      - [cutter_disc, v38_cane2_1]
-      - [cutter_disc, v38_cane2_2]
-  - id: "vine38_cane3_2"
-    scene: 37
+  - id: "vine38_cane3_1"
+    scene: 33
     start: [-1.326872054, -3.137818643, 1.793005934, 0.591261055, -4.535848391, 1.716379997]
     goal:
       poses:
         - {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.744330267, -0.148178579, -0.028096762, -0.650558326], branch: 3}
         - {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.657791727, -0.416721526, -0.349466761, -0.521081756], branch: 0}
         - {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.744813437, -0.13088638, -0.008361727, -0.654256664], branch: 2}
-        - {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.744237102, -0.096612548, 0.030464892, -0.660188641], branch: 3}
         - {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.739214556, -0.203174241, -0.091535863, -0.635533834], branch: 3}
+        - {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.743240135, -0.166488873, -0.04910271, -0.646114914], branch: 2}
       region: {position: [0.024543577, -0.136759809, 0.564691668], orientation: [0.742309481, -0.068892089, 0.061592268, -0.663654207], free_axis: [0.97678718, 0.109633948, -0.184030437]}
     allowed_contacts:
       - [cutter_disc, v38_cane3_0]
       - [cutter_disc, v38_cane3_1]
       - [cutter_disc, v38_cane3_2]
-  - id: "vine38_cane4_3"
-    scene: 37
+  - id: "vine38_cane4_2"
+    scene: 33
     start: [-1.161318969, -3.008546738, 1.613838297, 0.945457338, -4.36556648, 1.61136317]
     goal:
       poses:
         - {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.72270838, -0.325535785, -0.469665869, -0.388758307], branch: 3}
         - {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.675273457, -0.360695102, -0.535629713, -0.356378468], branch: 3}
         - {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.669170282, -0.364703977, -0.543235276, -0.352274861], branch: 3}
-        - {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.857705073, -0.110498689, -0.085061388, -0.494870295], branch: 2}
         - {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.768258175, -0.282669235, -0.390733678, -0.420956853], branch: 0}
+        - {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.759750153, -0.2915828, -0.407029651, -0.414832544], branch: 4}
       region: {position: [-0.033319879, -0.076462904, 0.57153109], orientation: [0.86149967, -0.045511264, 0.026678655, -0.505010191], free_axis: [0.867703868, 0.485786863, -0.105361863]}
     allowed_contacts:
       - [cutter_disc, v38_cane4_0]
@@ -8396,8 +8542,8 @@ queries:
       - [cutter_disc, v38_cane3_0]
       - [cutter_disc, v38_cane3_1]
       - [cutter_disc, v38_cane3_2]
-  - id: "vine38_cane4_4"
-    scene: 37
+  - id: "vine38_cane4_3"
+    scene: 33
     start: [-0.934401567, -3.003824721, 1.849659894, 0.581318617, -4.549492724, 1.591594609]
     goal:
       poses:
@@ -8412,8 +8558,8 @@ queries:
       - [cutter_disc, v38_cane4_2]
       - [cutter_disc, v38_cane4_3]
       - [cutter_disc, v38_cane4_0]
-  - id: "vine38_cane5_5"
-    scene: 37
+  - id: "vine38_cane5_4"
+    scene: 33
     start: [1.657559572, -1.919787938, 1.111669093, -0.089104415, -1.862678951, 1.286800026]
     goal:
       poses:
@@ -8429,8 +8575,8 @@ queries:
       - [cutter_disc, v38_cane4_1]
       - [cutter_disc, v38_cane4_2]
       - [cutter_disc, v38_cane4_3]
-  - id: "vine38_cane5_6"
-    scene: 37
+  - id: "vine38_cane5_5"
+    scene: 33
     start: [2.429349025, -2.261035018, 0.692093258, -0.203290846, -1.721109112, 2.724018174]
     goal:
       poses:
@@ -8444,16 +8590,16 @@ queries:
       - [cutter_disc, v38_cane5_0]
       - [cutter_disc, v38_cane5_1]
       - [cutter_disc, v38_cane5_2]
-  - id: "vine38_cane6_7"
-    scene: 37
+  - id: "vine38_cane6_6"
+    scene: 33
     start: [4.170474708, -0.199407236, -1.442983001, 2.334270286, -1.733060905, 4.90277904]
     goal:
       poses:
         - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.196405226, -0.702430419, -0.613424833, -0.302863777], branch: 2}
-        - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.085887798, 0.764430905, 0.638348122, -0.027934805], branch: 1}
         - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.53187678, 0.490709747, 0.363279685, -0.586803976], branch: 3}
         - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.238537799, -0.679697854, -0.59830156, -0.350921343], branch: 2}
         - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.555562824, -0.321180847, -0.325906409, -0.694246228], branch: 4}
+        - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.516676982, 0.514147208, 0.384590607, -0.566381152], branch: 6}
       region: {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.643057408, 0.030823693, -0.03663617, -0.764319869], free_axis: [0.980744582, -0.170269923, 0.095646314]}
     allowed_contacts:
       - [cutter_disc, v38_cane6_0]
@@ -8461,9 +8607,9 @@ queries:
       - [cutter_disc, v38_cane5_0]
       - [cutter_disc, v38_cane5_1]
       - [cutter_disc, v38_cane5_2]
-  - id: "vine38_cane6_8"
-    scene: 37
-    start: [2.067026796, -1.554011915, -0.693336413, 3.638432856, -4.691758052, 5.386040262]
+  - id: "vine38_cane6_7"
+    scene: 33
+    start: [4.518673741, -0.972550089, 0.373208052, 0.77574276, -1.575410887, 4.810518975]
     goal:
       poses:
         - {position: [0.025615811, 0.324457709, 0.586323581], orientation: [0.450407604, 0.612183615, 0.470059125, -0.448785729], branch: 3}
@@ -8477,7 +8623,7 @@ queries:
       - [cutter_disc, v38_cane6_1]
       - [cutter_disc, v38_cane6_2]
   - id: "vine39_cane0_0"
-    scene: 38
+    scene: 34
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8491,7 +8637,7 @@ queries:
       - [cutter_disc, v39_cane0_0]
       - [cutter_disc, v39_cane0_1]
   - id: "vine39_cane0_1"
-    scene: 38
+    scene: 34
     start: [-1.219658245, -3.088613341, 0.881478767, -1.044020578, -1.61334623, -1.725043116]
     goal:
       poses:
@@ -8506,27 +8652,9 @@ queries:
       - [cutter_disc, v39_cane0_2]
       - [cutter_disc, v39_cane0_3]
       - [cutter_disc, v39_cane0_0]
-  - id: "vine39_cane1_2"
-    scene: 38
+  - id: "vine39_cane2_2"
+    scene: 34
     start: [-0.989635542, -2.223434779, 0.472722631, 1.12036329, -1.448371402, -1.36879925]
-    goal:
-      poses:
-        - {position: [0.091373544, -0.114405614, 0.567626849], orientation: [0.608206983, -0.437799535, -0.434615134, -0.499525292], branch: 4}
-        - {position: [0.091373544, -0.114405614, 0.567626849], orientation: [0.455713108, -0.564036998, -0.592563594, -0.350793693], branch: 5}
-        - {position: [0.091373544, -0.114405614, 0.567626849], orientation: [0.441926065, -0.571977066, -0.602915751, -0.337692442], branch: 5}
-        - {position: [0.091373544, -0.114405614, 0.567626849], orientation: [0.70305589, -0.286452381, -0.254004854, -0.599282057], branch: 4}
-        - {position: [0.091373544, -0.114405614, 0.567626849], orientation: [0.044334495, 0.655894658, 0.746217463, -0.104862516], branch: 1}
-      region: {position: [0.091373544, -0.114405614, 0.567626849], orientation: [0.746818196, -0.036811378, 0.03268993, -0.663203493], free_axis: [0.98817815, 0.1176121, -0.098342964]}
-    allowed_contacts:
-      - [cutter_disc, v39_cane1_0]
-      - [cutter_disc, v39_cane1_1]
-      - [cutter_disc, v39_cane1_2]
-      - [cutter_disc, v39_cane0_1]
-      - [cutter_disc, v39_cane0_2]
-      - [cutter_disc, v39_cane0_3]
-  - id: "vine39_cane2_3"
-    scene: 38
-    start: [0.130600022, -1.08557441, -1.026489222, 3.581839349, 1.365831474, -3.129255076]
     goal:
       poses:
         - {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.011372661, 0.751358917, 0.658650966, -0.038850293], branch: 1}
@@ -8539,12 +8667,12 @@ queries:
       - [cutter_disc, v39_cane2_0]
       - [cutter_disc, v39_cane2_1]
       - [cutter_disc, v39_cane2_2]
-      - [cutter_disc, v39_cane1_0]
-      - [cutter_disc, v39_cane1_1]
-      - [cutter_disc, v39_cane1_2]
-  - id: "vine39_cane4_4"
-    scene: 38
-    start: [0.077695536, -1.117747593, -0.944677539, 3.595549172, 1.557618164, -2.93143875]
+      - [cutter_disc, v39_cane0_1]
+      - [cutter_disc, v39_cane0_2]
+      - [cutter_disc, v39_cane0_3]
+  - id: "vine39_cane4_3"
+    scene: 34
+    start: [-3.277075146, -2.164355229, 1.299975223, -0.676768388, -2.561003167, -3.146910511]
     goal:
       poses:
         - {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.712013356, 0.337563812, 0.330473879, -0.519494629], branch: 4}
@@ -8559,9 +8687,9 @@ queries:
       - [cutter_disc, v39_cane2_0]
       - [cutter_disc, v39_cane2_1]
       - [cutter_disc, v39_cane2_2]
-  - id: "vine39_cane4_5"
-    scene: 38
-    start: [1.551624291, -0.302376771, -2.568210737, 0.775733634, 1.820512825, -1.421856893]
+  - id: "vine39_cane4_4"
+    scene: 34
+    start: [-2.384336137, -2.442554525, 2.320372407, -2.161776311, -3.962973692, -3.879638308]
     goal:
       poses:
         - {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.767320131, 0.251354272, 0.25311325, -0.532892606], branch: 3}
@@ -8575,9 +8703,9 @@ queries:
       - [cutter_disc, v39_cane4_2]
       - [cutter_disc, v39_cane4_3]
       - [cutter_disc, v39_cane4_0]
-  - id: "vine39_cane5_6"
-    scene: 38
-    start: [2.008762983, -0.142661024, -1.79742732, 2.525370108, 4.752197478, 1.404891015]
+  - id: "vine39_cane5_5"
+    scene: 34
+    start: [-4.2365911, -2.191872859, 2.437850202, -2.609231594, -4.746368621, -1.767783114]
     goal:
       poses:
         - {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.218579832, 0.771592064, 0.523796646, -0.287237912], branch: 5}
@@ -8592,9 +8720,9 @@ queries:
       - [cutter_disc, v39_cane4_1]
       - [cutter_disc, v39_cane4_2]
       - [cutter_disc, v39_cane4_3]
-  - id: "vine39_cane5_7"
-    scene: 38
-    start: [4.101825562, -0.393291466, -1.192621734, 1.895687833, 4.487917925, -1.461537703]
+  - id: "vine39_cane5_6"
+    scene: 34
+    start: [-4.422499205, -2.914572071, 2.428563174, -4.19895024, -1.637583826, 0.919021916]
     goal:
       poses:
         - {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.535714009, 0.176482055, 0.087433968, -0.821108937], branch: 4}
@@ -8608,7 +8736,7 @@ queries:
       - [cutter_disc, v39_cane5_1]
       - [cutter_disc, v39_cane5_2]
   - id: "vine40_cane0_0"
-    scene: 39
+    scene: 35
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8622,7 +8750,7 @@ queries:
       - [cutter_disc, v40_cane0_0]
       - [cutter_disc, v40_cane0_1]
   - id: "vine40_cane0_1"
-    scene: 39
+    scene: 35
     start: [-1.421150037, -2.844130683, 1.150296385, -0.91059457, -1.828246661, -1.390732838]
     goal:
       poses:
@@ -8637,60 +8765,8 @@ queries:
       - [cutter_disc, v40_cane0_2]
       - [cutter_disc, v40_cane0_3]
       - [cutter_disc, v40_cane0_0]
-  - id: "vine40_cane4_2"
-    scene: 39
-    start: [-1.232515684, -2.83882527, 1.104187826, -0.865139227, -1.947837177, -1.396977442]
-    goal:
-      poses:
-        - {position: [-0.025121116, 0.142503595, 0.604272484], orientation: [0.647128312, -0.087471012, -0.039274846, -0.75632748], branch: 5}
-        - {position: [-0.025121116, 0.142503595, 0.604272484], orientation: [0.138947704, 0.733679442, 0.633254373, -0.203462309], branch: 5}
-        - {position: [-0.025121116, 0.142503595, 0.604272484], orientation: [0.22566729, 0.698252891, 0.607776143, -0.303521556], branch: 5}
-        - {position: [-0.025121116, 0.142503595, 0.604272484], orientation: [0.642510797, -0.142655971, -0.08658777, -0.747884823], branch: 0}
-        - {position: [-0.025121116, 0.142503595, 0.604272484], orientation: [0.24652241, 0.687354158, 0.599620102, -0.327454876], branch: 5}
-      region: {position: [-0.025121116, 0.142503595, 0.604272484], orientation: [0.647995142, -0.01744391, 0.020490528, -0.761168933], free_axis: [0.985752671, -0.159364868, -0.053800645]}
-    allowed_contacts:
-      - [cutter_disc, v40_cane4_0]
-      - [cutter_disc, v40_cane4_1]
-      - [cutter_disc, v40_cane0_1]
-      - [cutter_disc, v40_cane0_2]
-      - [cutter_disc, v40_cane0_3]
-  - id: "vine40_cane5_3"
-    scene: 39
-    start: [-2.835930433, -2.95909419, 2.314412606, -0.726014019, -4.983292942, -3.625900516]
-    goal:
-      poses:
-        - {position: [0.030021494, 0.184819056, 0.609048006], orientation: [0.670163902, -0.131372604, -0.150247841, -0.714875632], branch: 4}
-        - {position: [0.030021494, 0.184819056, 0.609048006], orientation: [0.604488547, 0.369587708, 0.326017892, -0.625868082], branch: 4}
-        - {position: [0.030021494, 0.184819056, 0.609048006], orientation: [0.679420565, 0.1340791, 0.100407991, -0.71437296], branch: 4}
-        - {position: [0.030021494, 0.184819056, 0.609048006], orientation: [0.213467787, 0.699090812, 0.652782945, -0.198942122], branch: 5}
-        - {position: [0.030021494, 0.184819056, 0.609048006], orientation: [0.67563233, -0.102702422, -0.123349193, -0.719554128], branch: 4}
-      region: {position: [0.030021494, 0.184819056, 0.609048006], orientation: [0.686655534, 0.013303686, -0.014080013, -0.726724805], free_axis: [0.997644587, -0.056611861, 0.038734688]}
-    allowed_contacts:
-      - [cutter_disc, v40_cane5_0]
-      - [cutter_disc, v40_cane5_1]
-      - [cutter_disc, v40_cane5_2]
-      - [cutter_disc, v40_cane4_0]
-      - [cutter_disc, v40_cane4_1]
-  - id: "vine40_cane6_4"
-    scene: 39
-    start: [-2.844384655, -2.729621978, 2.357983213, -1.089295539, -5.099732446, -3.524910181]
-    goal:
-      poses:
-        - {position: [0.0634622, 0.373224528, 0.587994676], orientation: [0.539947947, 0.364542522, 0.438533693, -0.619074442], branch: 3}
-        - {position: [0.0634622, 0.373224528, 0.587994676], orientation: [0.307596924, -0.684598734, -0.623890789, -0.217873789], branch: 2}
-        - {position: [0.0634622, 0.373224528, 0.587994676], orientation: [0.436864386, 0.48539502, 0.541299449, -0.529656577], branch: 2}
-        - {position: [0.0634622, 0.373224528, 0.587994676], orientation: [0.487229624, 0.431822769, 0.496450278, -0.574172023], branch: 5}
-        - {position: [0.0634622, 0.373224528, 0.587994676], orientation: [0.579437988, 0.303622899, 0.384846986, -0.651120227], branch: 0}
-      region: {position: [0.0634622, 0.373224528, 0.587994676], orientation: [0.693514234, -0.052063314, 0.053792121, -0.716542969], free_axis: [0.988264304, -0.03228883, -0.149302031]}
-    allowed_contacts:
-      - [cutter_disc, v40_cane6_1]
-      - [cutter_disc, v40_cane6_2]
-      - [cutter_disc, v40_cane6_3]
-      - [cutter_disc, v40_cane5_0]
-      - [cutter_disc, v40_cane5_1]
-      - [cutter_disc, v40_cane5_2]
   - id: "vine41_cane3_0"
-    scene: 40
+    scene: 36
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -8704,7 +8780,7 @@ queries:
       - [cutter_disc, v41_cane3_0]
       - [cutter_disc, v41_cane3_1]
   - id: "vine41_cane3_1"
-    scene: 40
+    scene: 36
     start: [1.274886155, -2.019300767, 2.525980831, -2.895826673, -4.545303309, -1.143587196]
     goal:
       poses:
@@ -8720,7 +8796,7 @@ queries:
       - [cutter_disc, v41_cane3_3]
       - [cutter_disc, v41_cane3_0]
   - id: "vine41_cane5_2"
-    scene: 40
+    scene: 36
     start: [3.186792499, -2.555165652, 2.25382232, -1.04785831, -3.692650564, -3.034229803]
     goal:
       poses:
@@ -8737,7 +8813,7 @@ queries:
       - [cutter_disc, v41_cane3_2]
       - [cutter_disc, v41_cane3_3]
   - id: "vine41_cane5_3"
-    scene: 40
+    scene: 36
     start: [3.208228738, -2.247644689, 1.337414758, -0.666909903, -0.987952204, -3.298959361]
     goal:
       poses:
@@ -8753,25 +8829,8 @@ queries:
       - [cutter_disc, v41_cane5_3]
       - [cutter_disc, v41_cane5_0]
   - id: "vine41_cane6_4"
-    scene: 40
+    scene: 36
     start: [2.959748692, -0.777766023, -1.436558852, 1.159649937, -0.615797074, -3.861169068]
-    goal:
-      poses:
-        - {position: [0.04804627, 0.28673057, 0.522470998], orientation: [0.528633643, 0.241200397, 0.38021552, -0.719586685], branch: 7}
-        - {position: [0.04804627, 0.28673057, 0.522470998], orientation: [0.648501659, -0.157914494, 0.058847001, -0.742324485], branch: 4}
-        - {position: [0.04804627, 0.28673057, 0.522470998], orientation: [0.647713074, -0.148597192, 0.066971222, -0.744245594], branch: 4}
-        - {position: [0.04804627, 0.28673057, 0.522470998], orientation: [0.6449471, -0.32217383, -0.089780896, -0.68715839], branch: 2}
-        - {position: [0.04804627, 0.28673057, 0.522470998], orientation: [0.623499818, -0.423909617, -0.187790702, -0.629510338], branch: 3}
-      region: {position: [0.04804627, 0.28673057, 0.522470998], orientation: [0.641384834, -0.095790832, 0.1124405, -0.752865689], free_axis: [0.944211731, -0.151965259, -0.292182763]}
-    allowed_contacts:
-      - [cutter_disc, v41_cane6_0]
-      - [cutter_disc, v41_cane6_1]
-      - [cutter_disc, v41_cane5_1]
-      - [cutter_disc, v41_cane5_2]
-      - [cutter_disc, v41_cane5_3]
-  - id: "vine41_cane6_5"
-    scene: 40
-    start: [4.391902555, -0.04599521, -1.246308813, 1.966432459, -1.880509526, -1.703810252]
     goal:
       poses:
         - {position: [0.106829508, 0.276159946, 0.503709626], orientation: [0.61877801, -0.42303798, -0.173393032, -0.638817265], branch: 3}
@@ -8784,8 +8843,11 @@ queries:
       - [cutter_disc, v41_cane6_0]
       - [cutter_disc, v41_cane6_1]
       - [cutter_disc, v41_cane6_2]
+      - [cutter_disc, v41_cane5_1]
+      - [cutter_disc, v41_cane5_2]
+      - [cutter_disc, v41_cane5_3]
   - id: "vine42_cane0_0"
-    scene: 41
+    scene: 37
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8799,26 +8861,8 @@ queries:
       - [cutter_disc, v42_cane0_1]
       - [cutter_disc, v42_cane0_2]
       - [cutter_disc, v42_cane0_3]
-  - id: "vine42_cane4_1"
-    scene: 41
-    start: [1.294689006, -1.342974175, 1.670643204, 0.857986854, -1.391221945, 1.444229791]
-    goal:
-      poses:
-        - {position: [0.064552244, 0.48510754, 0.626657675], orientation: [0.605287795, 0.46890424, 0.404319621, -0.500281064], branch: 5}
-        - {position: [0.064552244, 0.48510754, 0.626657675], orientation: [0.727667119, 0.094652672, -0.018661023, -0.679112068], branch: 7}
-        - {position: [0.064552244, 0.48510754, 0.626657675], orientation: [0.105117942, -0.653192797, -0.720276259, -0.208546157], branch: 7}
-        - {position: [0.064552244, 0.48510754, 0.626657675], orientation: [0.717087313, -0.005830664, -0.12503382, -0.685651758], branch: 3}
-        - {position: [0.064552244, 0.48510754, 0.626657675], orientation: [0.46769208, -0.446371601, -0.557773958, -0.520485084], branch: 2}
-      region: {position: [0.064552244, 0.48510754, 0.626657675], orientation: [0.725742872, 0.059582191, -0.056079886, -0.683082932], free_axis: [0.984802414, 0.059695341, 0.163097126]}
-    allowed_contacts:
-      - [cutter_disc, v42_cane4_1]
-      - [cutter_disc, v42_cane4_2]
-      - [cutter_disc, v42_cane4_3]
-      - [cutter_disc, v42_cane0_1]
-      - [cutter_disc, v42_cane0_2]
-      - [cutter_disc, v42_cane0_3]
   - id: "vine43_cane0_0"
-    scene: 42
+    scene: 38
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8832,7 +8876,7 @@ queries:
       - [cutter_disc, v43_cane0_0]
       - [cutter_disc, v43_cane0_1]
   - id: "vine43_cane0_1"
-    scene: 42
+    scene: 38
     start: [-0.903284851, -2.868189491, 1.497545552, -1.051828533, -1.921408495, -1.271133116]
     goal:
       poses:
@@ -8848,7 +8892,7 @@ queries:
       - [cutter_disc, v43_cane0_3]
       - [cutter_disc, v43_cane0_0]
   - id: "vine43_cane1_2"
-    scene: 42
+    scene: 38
     start: [1.633916004, -0.573420744, -1.190292076, -2.542814895, -4.744220388, -1.725214481]
     goal:
       poses:
@@ -8865,25 +8909,8 @@ queries:
       - [cutter_disc, v43_cane0_1]
       - [cutter_disc, v43_cane0_2]
       - [cutter_disc, v43_cane0_3]
-  - id: "vine43_cane3_3"
-    scene: 42
-    start: [0.14746925, -0.5553342, -2.464811286, -1.687792656, -1.921318813, -3.418419629]
-    goal:
-      poses:
-        - {position: [0.015657209, 0.293563104, 0.545528267], orientation: [0.121710158, -0.567392255, -0.785246105, -0.215965786], branch: 2}
-        - {position: [0.015657209, 0.293563104, 0.545528267], orientation: [0.284562791, -0.509091205, -0.741922386, -0.330758728], branch: 2}
-        - {position: [0.015657209, 0.293563104, 0.545528267], orientation: [0.646329702, -0.242517392, -0.462258288, -0.556561323], branch: 4}
-        - {position: [0.015657209, 0.293563104, 0.545528267], orientation: [0.624343231, -0.267905068, -0.491548917, -0.544795435], branch: 4}
-        - {position: [0.015657209, 0.293563104, 0.545528267], orientation: [0.254803061, -0.521854403, -0.752662081, -0.31023084], branch: 2}
-      region: {position: [0.015657209, 0.293563104, 0.545528267], orientation: [0.792268588, 0.08046748, -0.061117043, -0.601747602], free_axis: [0.943655577, 0.262849616, 0.201057782]}
-    allowed_contacts:
-      - [cutter_disc, v43_cane3_0]
-      - [cutter_disc, v43_cane3_1]
-      - [cutter_disc, v43_cane1_1]
-      - [cutter_disc, v43_cane1_2]
-      - [cutter_disc, v43_cane1_3]
   - id: "vine44_cane5_0"
-    scene: 43
+    scene: 39
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8897,7 +8924,7 @@ queries:
       - [cutter_disc, v44_cane5_0]
       - [cutter_disc, v44_cane5_1]
   - id: "vine44_cane5_1"
-    scene: 43
+    scene: 39
     start: [1.631345835, -3.123804621, 1.756440632, -1.702780355, -1.99144951, 1.576849416]
     goal:
       poses:
@@ -8912,7 +8939,7 @@ queries:
       - [cutter_disc, v44_cane5_1]
       - [cutter_disc, v44_cane5_2]
   - id: "vine44_cane6_2"
-    scene: 43
+    scene: 39
     start: [1.568286637, -2.85858623, 1.463344781, -1.168233463, -1.863564545, 1.764277219]
     goal:
       poses:
@@ -8929,7 +8956,7 @@ queries:
       - [cutter_disc, v44_cane5_1]
       - [cutter_disc, v44_cane5_2]
   - id: "vine44_cane6_3"
-    scene: 43
+    scene: 39
     start: [1.854965666, -1.514949321, -2.09515995, -0.2523, -1.677037236, 1.336897986]
     goal:
       poses:
@@ -8944,21 +8971,21 @@ queries:
       - [cutter_disc, v44_cane6_1]
       - [cutter_disc, v44_cane6_2]
   - id: "vine45_cane1_0"
-    scene: 44
+    scene: 40
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.609268459, -0.402387724, -0.585583118, -0.352091573], branch: 2}
         - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.593931048, -0.411352833, -0.601133557, -0.341574595], branch: 2}
         - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.166530946, -0.531332801, -0.8284824, -0.059747904], branch: 2}
         - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.417302449, -0.485987256, -0.734829442, -0.222936637], branch: 2}
-        - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.627954, -0.390747707, -0.565499263, -0.364966555], branch: 0}
+        - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.052164816, 0.528824247, 0.84344204, -0.078925739], branch: 5}
+        - {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.20387398, -0.52808243, -0.820092095, -0.083745472], branch: 2}
       region: {position: [0.041657457, -0.113716016, 0.594165999], orientation: [0.844796732, -0.032983138, 0.020835649, -0.533663255], free_axis: [0.900299497, 0.428231286, -0.077966535]}
     allowed_contacts:
       - [cutter_disc, v45_cane1_0]
       - [cutter_disc, v45_cane1_1]
   - id: "vine45_cane1_1"
-    scene: 44
+    scene: 40
     start: [-0.842004447, -3.11171506, 1.773543784, -1.739764691, -1.850277309, -1.475021902]
     goal:
       poses:
@@ -8973,7 +9000,7 @@ queries:
       - [cutter_disc, v45_cane1_1]
       - [cutter_disc, v45_cane1_2]
   - id: "vine45_cane4_2"
-    scene: 44
+    scene: 40
     start: [-0.585304415, -3.022768185, 1.691131581, 0.709576938, -4.284207952, 1.454526345]
     goal:
       poses:
@@ -8990,7 +9017,7 @@ queries:
       - [cutter_disc, v45_cane1_1]
       - [cutter_disc, v45_cane1_2]
   - id: "vine45_cane7_3"
-    scene: 44
+    scene: 40
     start: [1.871971324, -2.420407461, 0.663674988, 1.945327084, -4.735410099, -1.382534066]
     goal:
       poses:
@@ -9006,39 +9033,9 @@ queries:
       - [cutter_disc, v45_cane7_3]
       - [cutter_disc, v45_cane4_0]
       - [cutter_disc, v45_cane4_1]
-  - id: "vine46_cane3_0"
-    scene: 45
+  - id: "vine46_cane4_0"
+    scene: 41
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.045803231, 0.206495535, 0.58117315], orientation: [0.07837247, -0.587342073, -0.804992797, -0.029557438], branch: 1}
-        - {position: [0.045803231, 0.206495535, 0.58117315], orientation: [0.137637955, -0.583552624, -0.797001531, -0.072874471], branch: 1}
-        - {position: [0.045803231, 0.206495535, 0.58117315], orientation: [0.202131718, 0.56192981, 0.783133715, -0.173433681], branch: 5}
-        - {position: [0.045803231, 0.206495535, 0.58117315], orientation: [0.068579344, -0.587658028, -0.805886171, -0.022414179], branch: 1}
-        - {position: [0.045803231, 0.206495535, 0.58117315], orientation: [0.151315857, -0.582213918, -0.794518192, -0.082893348], branch: 6}
-      region: {position: [0.045803231, 0.206495535, 0.58117315], orientation: [0.808693149, -0.01799256, 0.013078146, -0.587810021], free_axis: [0.950245255, 0.308311293, -0.044475849]}
-    allowed_contacts:
-      - [cutter_disc, v46_cane3_0]
-      - [cutter_disc, v46_cane3_1]
-  - id: "vine46_cane4_1"
-    scene: 45
-    start: [-3.125176869, -2.08307498, 1.055610248, -0.396751497, -1.255352995, 2.828647947]
-    goal:
-      poses:
-        - {position: [0.047776678, 0.184708718, 0.559044129], orientation: [0.529541292, -0.286177569, -0.06519817, -0.795887943], branch: 0}
-        - {position: [0.047776678, 0.184708718, 0.559044129], orientation: [0.109781653, -0.845674262, -0.522123328, 0.013048419], branch: 1}
-        - {position: [0.047776678, 0.184708718, 0.559044129], orientation: [0.101233546, -0.845348047, -0.523847831, 0.026868149], branch: 1}
-        - {position: [0.047776678, 0.184708718, 0.559044129], orientation: [0.531109602, -0.10728206, 0.050866218, -0.838943251], branch: 3}
-        - {position: [0.047776678, 0.184708718, 0.559044129], orientation: [0.531868881, -0.251425084, -0.042193305, -0.807539872], branch: 1}
-      region: {position: [0.047776678, 0.184708718, 0.559044129], orientation: [0.526730356, -0.053021819, 0.084970074, -0.844111311], free_axis: [0.880227567, -0.430670437, -0.199304805]}
-    allowed_contacts:
-      - [cutter_disc, v46_cane4_0]
-      - [cutter_disc, v46_cane4_1]
-      - [cutter_disc, v46_cane3_0]
-      - [cutter_disc, v46_cane3_1]
-  - id: "vine46_cane4_2"
-    scene: 45
-    start: [-3.346646259, -3.077449326, 2.305907188, -0.456306042, 1.073515226, 2.862146603]
     goal:
       poses:
         - {position: [0.097074136, 0.165990197, 0.55086592], orientation: [0.090669453, 0.778925052, 0.562949101, -0.261042379], branch: 2}
@@ -9052,7 +9049,7 @@ queries:
       - [cutter_disc, v46_cane4_1]
       - [cutter_disc, v46_cane4_2]
   - id: "vine47_cane0_0"
-    scene: 46
+    scene: 42
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -9066,7 +9063,7 @@ queries:
       - [cutter_disc, v47_cane0_0]
       - [cutter_disc, v47_cane0_1]
   - id: "vine47_cane0_1"
-    scene: 46
+    scene: 42
     start: [-1.216980826, -2.905210549, 0.724111022, -0.525871302, -1.530066761, -1.271448906]
     goal:
       poses:
@@ -9081,15 +9078,15 @@ queries:
       - [cutter_disc, v47_cane0_1]
       - [cutter_disc, v47_cane0_2]
   - id: "vine47_cane1_2"
-    scene: 46
+    scene: 42
     start: [-1.178856097, -2.89418157, 0.702663511, -0.466366046, -1.647438589, -1.29515437]
     goal:
       poses:
         - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.658419996, 0.0143935, 0.05519949, -0.750485811], branch: 5}
         - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.65651442, 0.036432378, 0.074516379, -0.74973916], branch: 2}
-        - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.328151422, -0.674166831, -0.573481053, -0.330053343], branch: 2}
         - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.05825583, 0.741884113, 0.658156617, -0.114210719], branch: 6}
         - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.158731797, 0.715511165, 0.641379834, -0.226891821], branch: 6}
+        - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.271523368, 0.663021408, 0.602361134, -0.351907285], branch: 1}
       region: {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.660293886, -0.021117615, 0.023997058, -0.75032671], free_axis: [0.989858757, -0.126872251, -0.063898931]}
     allowed_contacts:
       - [cutter_disc, v47_cane1_0]
@@ -9098,8 +9095,8 @@ queries:
       - [cutter_disc, v47_cane0_1]
       - [cutter_disc, v47_cane0_2]
   - id: "vine47_cane1_3"
-    scene: 46
-    start: [-1.344097291, -2.931857628, 1.109563991, -0.69371242, -1.824945376, -1.313496972]
+    scene: 42
+    start: [-0.961694538, -3.026412792, 2.512920498, 1.927808956, -1.514912229, -2.307907918]
     goal:
       poses:
         - {position: [0.107709174, -0.282416027, 0.52338949], orientation: [0.045850342, -0.728816471, -0.681617416, 0.046065124], branch: 0}
@@ -9114,7 +9111,7 @@ queries:
       - [cutter_disc, v47_cane1_3]
       - [cutter_disc, v47_cane1_0]
   - id: "vine47_cane4_4"
-    scene: 46
+    scene: 42
     start: [0.330164682, -2.388684953, 1.509570606, 1.336528229, 0.465953521, -2.117748228]
     goal:
       poses:
@@ -9132,7 +9129,7 @@ queries:
       - [cutter_disc, v47_cane1_2]
       - [cutter_disc, v47_cane1_3]
   - id: "vine47_cane5_5"
-    scene: 46
+    scene: 42
     start: [0.930012072, -2.116381705, 1.160466907, 2.06872438, 1.30431198, -2.256869087]
     goal:
       poses:
@@ -9149,7 +9146,7 @@ queries:
       - [cutter_disc, v47_cane4_2]
       - [cutter_disc, v47_cane4_3]
   - id: "vine47_cane5_6"
-    scene: 46
+    scene: 42
     start: [-0.542343319, -2.739762723, 2.663795844, 2.038498994, 4.023091914, -2.398481507]
     goal:
       poses:
@@ -9164,7 +9161,7 @@ queries:
       - [cutter_disc, v47_cane5_1]
       - [cutter_disc, v47_cane5_2]
   - id: "vine48_cane0_0"
-    scene: 47
+    scene: 43
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9178,23 +9175,23 @@ queries:
       - [cutter_disc, v48_cane0_0]
       - [cutter_disc, v48_cane0_1]
   - id: "vine48_cane0_1"
-    scene: 47
+    scene: 43
     start: [-1.301333684, -2.994295507, 1.125408691, -0.932434591, -1.70631728, -1.210414794]
     goal:
       poses:
         - {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.532457474, -0.588701064, -0.544498754, -0.271000373], branch: 5}
-        - {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.757996585, -0.157750939, 0.073695538, -0.628589521], branch: 4}
         - {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.744662487, -0.340904375, -0.159585822, -0.551175428], branch: 6}
         - {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.689413081, -0.456531368, -0.323572957, -0.459988321], branch: 0}
         - {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.761555046, -0.213926111, 0.004875155, -0.611756295], branch: 4}
+        - {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.722631665, -0.399374641, -0.240402435, -0.510401843], branch: 7}
       region: {position: [0.0696266, -0.287251304, 0.548434181], orientation: [0.753809813, -0.128701672, 0.108446396, -0.635174011], free_axis: [0.92968634, 0.15997971, -0.331797832]}
     allowed_contacts:
       - [cutter_disc, v48_cane0_0]
       - [cutter_disc, v48_cane0_1]
       - [cutter_disc, v48_cane0_2]
   - id: "vine48_cane5_2"
-    scene: 47
-    start: [1.166344026, -2.002538022, 2.435304866, -2.270307146, 1.341412126, -0.949318167]
+    scene: 43
+    start: [1.375666914, -1.364163132, 1.542175488, 0.620954998, -1.567849184, -4.219623752]
     goal:
       poses:
         - {position: [0.00868754, 0.04952041, 0.586689892], orientation: [0.529977195, 0.424053703, 0.69124555, -0.247956084], branch: 2}
@@ -9210,8 +9207,8 @@ queries:
       - [cutter_disc, v48_cane0_1]
       - [cutter_disc, v48_cane0_2]
   - id: "vine48_cane5_3"
-    scene: 47
-    start: [2.443541447, -2.961674196, 2.410064578, -3.598257783, 4.443307146, 1.357128303]
+    scene: 43
+    start: [2.537087838, -2.713925971, 1.522428704, -1.459348889, -1.896269513, -4.423649733]
     goal:
       poses:
         - {position: [0.060986324, 0.077677937, 0.589612435], orientation: [0.544812138, 0.411765714, 0.657603517, -0.318098011], branch: 0}
@@ -9224,24 +9221,9 @@ queries:
       - [cutter_disc, v48_cane5_0]
       - [cutter_disc, v48_cane5_1]
       - [cutter_disc, v48_cane5_2]
-  - id: "vine49_cane1_0"
-    scene: 48
+  - id: "vine49_cane2_0"
+    scene: 44
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.055653957, -0.37059404, 0.626503227], orientation: [0.614820421, 0.46788247, 0.538787466, -0.335842091], branch: 2}
-        - {position: [0.055653957, -0.37059404, 0.626503227], orientation: [0.741121067, -0.118397713, -0.345015431, -0.563636317], branch: 1}
-        - {position: [0.055653957, -0.37059404, 0.626503227], orientation: [0.781562845, -0.039673709, -0.239698985, -0.574569328], branch: 1}
-        - {position: [0.055653957, -0.37059404, 0.626503227], orientation: [0.789731452, -0.018838031, -0.21123522, -0.57562926], branch: 3}
-        - {position: [0.055653957, -0.37059404, 0.626503227], orientation: [0.721065053, -0.149158382, -0.385176938, -0.556287419], branch: 4}
-      region: {position: [0.055653957, -0.37059404, 0.626503227], orientation: [0.815181101, 0.088006955, -0.061447994, -0.569173692], free_axis: [0.917143573, 0.336592168, 0.213432376]}
-    allowed_contacts:
-      - [cutter_disc, v49_cane1_0]
-      - [cutter_disc, v49_cane1_1]
-      - [cutter_disc, v49_cane1_2]
-  - id: "vine49_cane2_1"
-    scene: 48
-    start: [-1.0232455, -2.326333108, 1.188579296, 1.118997063, -1.379040533, -1.352097219]
     goal:
       poses:
         - {position: [0.015109414, -0.011977359, 0.608013957], orientation: [0.248243188, -0.536415291, -0.74340466, -0.313023109], branch: 2}
@@ -9253,26 +9235,23 @@ queries:
     allowed_contacts:
       - [cutter_disc, v49_cane2_0]
       - [cutter_disc, v49_cane2_1]
-      - [cutter_disc, v49_cane1_0]
-      - [cutter_disc, v49_cane1_1]
-      - [cutter_disc, v49_cane1_2]
-  - id: "vine49_cane2_2"
-    scene: 48
-    start: [-0.648250078, -2.347378274, 1.069628136, -0.547722368, -2.002794162, -0.986707254]
+  - id: "vine49_cane2_1"
+    scene: 44
+    start: [-0.824778095, -2.601057312, 1.35905383, -1.01711709, -2.062587709, -1.324896612]
     goal:
       poses:
         - {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.578823791, -0.314713929, -0.477061509, -0.581661825], branch: 5}
         - {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.464309094, -0.431060729, -0.589102478, -0.501559552], branch: 5}
         - {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.301093595, -0.543419977, -0.686998771, -0.376921828], branch: 2}
-        - {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.660987772, -0.194805737, -0.354569922, -0.63200163], branch: 5}
         - {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.594744029, -0.29471039, -0.457060394, -0.592048243], branch: 3}
+        - {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.6165659, -0.265147039, -0.427166426, -0.605864988], branch: 2}
       region: {position: [0.059917849, -0.005697766, 0.616848685], orientation: [0.747411721, 0.071906135, -0.063248591, -0.65742288], free_axis: [0.973635209, 0.125249329, 0.190649117]}
     allowed_contacts:
       - [cutter_disc, v49_cane2_0]
       - [cutter_disc, v49_cane2_1]
       - [cutter_disc, v49_cane2_2]
-  - id: "vine49_cane3_3"
-    scene: 48
+  - id: "vine49_cane3_2"
+    scene: 44
     start: [-0.743219631, -2.698335671, 1.457963165, -1.152134859, -2.238933623, -1.275684899]
     goal:
       poses:
@@ -9288,8 +9267,8 @@ queries:
       - [cutter_disc, v49_cane2_0]
       - [cutter_disc, v49_cane2_1]
       - [cutter_disc, v49_cane2_2]
-  - id: "vine49_cane3_4"
-    scene: 48
+  - id: "vine49_cane3_3"
+    scene: 44
     start: [-0.525114793, -2.98381094, 2.03894302, -2.101720624, -2.188092263, -1.546037814]
     goal:
       poses:
@@ -9297,7 +9276,7 @@ queries:
         - {position: [0.092676338, 0.049191491, 0.579512678], orientation: [0.783077213, -0.108616811, -0.16950563, -0.588438874], branch: 4}
         - {position: [0.092676338, 0.049191491, 0.579512678], orientation: [0.446347708, -0.486479236, -0.665368923, -0.348419105], branch: 5}
         - {position: [0.092676338, 0.049191491, 0.579512678], orientation: [0.612297672, -0.371741593, -0.516752978, -0.468898825], branch: 2}
-        - {position: [0.092676338, 0.049191491, 0.579512678], orientation: [0.238531622, 0.576435829, 0.764882177, -0.160560443], branch: 1}
+        - {position: [0.092676338, 0.049191491, 0.579512678], orientation: [0.719977527, 0.278889176, 0.351531564, -0.529413589], branch: 2}
       region: {position: [0.092676338, 0.049191491, 0.579512678], orientation: [0.801164669, 0.011770329, -0.008789404, -0.598263637], free_axis: [0.958408469, 0.28388416, 0.029376705]}
     allowed_contacts:
       - [cutter_disc, v49_cane3_1]
@@ -9305,7 +9284,7 @@ queries:
       - [cutter_disc, v49_cane3_3]
       - [cutter_disc, v49_cane3_0]
   - id: "vine50_cane2_0"
-    scene: 49
+    scene: 45
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9320,7 +9299,7 @@ queries:
       - [cutter_disc, v50_cane2_2]
       - [cutter_disc, v50_cane2_3]
   - id: "vine50_cane7_1"
-    scene: 49
+    scene: 45
     start: [1.987084744, -0.742933444, -1.277699631, 1.127967785, -1.549386186, 1.988986747]
     goal:
       poses:
@@ -9337,7 +9316,7 @@ queries:
       - [cutter_disc, v50_cane2_2]
       - [cutter_disc, v50_cane2_3]
   - id: "vine50_cane7_2"
-    scene: 49
+    scene: 45
     start: [1.898765334, -2.35900158, 0.553763178, 0.269908131, -1.311915568, 2.152980354]
     goal:
       poses:
@@ -9353,37 +9332,23 @@ queries:
       - [cutter_disc, v50_cane7_3]
       - [cutter_disc, v50_cane7_0]
   - id: "vine51_cane2_0"
-    scene: 50
+    scene: 46
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.074728198, 0.068740019, 0.540132197], orientation: [0.461043384, -0.426686432, -0.389048708, -0.673809165], branch: 5}
-        - {position: [0.074728198, 0.068740019, 0.540132197], orientation: [0.442025733, -0.458238454, -0.410527892, -0.652761534], branch: 2}
-        - {position: [0.074728198, 0.068740019, 0.540132197], orientation: [0.603142124, 0.092961151, -0.011810028, -0.792110046], branch: 5}
-        - {position: [0.074728198, 0.068740019, 0.540132197], orientation: [0.48791562, -0.376951248, -0.354765058, -0.702842698], branch: 3}
-        - {position: [0.074728198, 0.068740019, 0.540132197], orientation: [0.196541892, 0.782360411, 0.57034304, -0.154894443], branch: 1}
-      region: {position: [0.074728198, 0.068740019, 0.540132197], orientation: [0.600982936, 0.039488233, -0.05233937, -0.796568127], free_axis: [0.953314124, -0.272160203, 0.130847257]}
-    allowed_contacts:
-      - [cutter_disc, v51_cane2_0]
-      - [cutter_disc, v51_cane2_1]
-  - id: "vine51_cane2_1"
-    scene: 50
-    start: [-0.463012324, -2.705378493, 2.377445804, -3.67222566, -2.814804805, -2.537673819]
     goal:
       poses:
         - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.652816169, 0.204111433, 0.07642552, -0.725485157], branch: 4}
         - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.585346611, -0.233129681, -0.298963468, -0.716687339], branch: 5}
-        - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.651704479, 0.020673838, -0.085387836, -0.753367628], branch: 6}
-        - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.157019182, 0.751024696, 0.638243517, -0.062865691], branch: 1}
         - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.656168255, 0.075005333, -0.038118655, -0.749909588], branch: 5}
+        - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.534485438, -0.336928873, -0.382537746, -0.674143252], branch: 4}
+        - {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.655065947, 0.178937295, 0.053836934, -0.732100836], branch: 3}
       region: {position: [0.112941643, 0.063379759, 0.546202176], orientation: [0.654633895, 0.05124369, -0.05885808, -0.751907091], free_axis: [0.978415526, -0.13598038, 0.155603327]}
     allowed_contacts:
       - [cutter_disc, v51_cane2_0]
       - [cutter_disc, v51_cane2_1]
       - [cutter_disc, v51_cane2_2]
-  - id: "vine51_cane4_2"
-    scene: 50
-    start: [-2.786435994, -2.22363039, 2.487660098, -2.170125251, -4.422812335, -3.651441696]
+  - id: "vine51_cane4_1"
+    scene: 46
+    start: [1.568178548, -2.412522586, 2.520986354, -2.748565356, 1.527721228, -1.772748486]
     goal:
       poses:
         - {position: [0.059122321, 0.306570238, 0.51605057], orientation: [0.574803092, -0.456277206, -0.192107946, -0.651542059], branch: 2}
@@ -9398,9 +9363,9 @@ queries:
       - [cutter_disc, v51_cane2_0]
       - [cutter_disc, v51_cane2_1]
       - [cutter_disc, v51_cane2_2]
-  - id: "vine51_cane4_3"
-    scene: 50
-    start: [-2.208651212, -2.439236005, 2.183598491, -0.268232903, -4.882621662, -4.294192728]
+  - id: "vine51_cane4_2"
+    scene: 46
+    start: [2.750948866, -3.089325625, 2.236458055, -0.707782267, 0.383019878, -2.852422146]
     goal:
       poses:
         - {position: [0.102473703, 0.291594917, 0.501354666], orientation: [0.563049117, -0.442468049, -0.13055161, -0.685677763], branch: 4}
@@ -9414,7 +9379,7 @@ queries:
       - [cutter_disc, v51_cane4_1]
       - [cutter_disc, v51_cane4_2]
   - id: "vine52_cane0_0"
-    scene: 51
+    scene: 47
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9428,7 +9393,7 @@ queries:
       - [cutter_disc, v52_cane0_0]
       - [cutter_disc, v52_cane0_1]
   - id: "vine52_cane0_1"
-    scene: 51
+    scene: 47
     start: [1.497553039, -1.030479514, 1.235089791, -2.910967425, -4.26578903, -1.566433268]
     goal:
       poses:
@@ -9444,7 +9409,7 @@ queries:
       - [cutter_disc, v52_cane0_3]
       - [cutter_disc, v52_cane0_0]
   - id: "vine52_cane1_2"
-    scene: 51
+    scene: 47
     start: [1.587419889, -0.936096375, 0.948450975, -2.981734328, -4.481774132, -1.679832783]
     goal:
       poses:
@@ -9461,30 +9426,30 @@ queries:
       - [cutter_disc, v52_cane0_2]
       - [cutter_disc, v52_cane0_3]
   - id: "vine52_cane1_3"
-    scene: 51
+    scene: 47
     start: [1.072187772, -1.663850516, 0.957202403, -5.383488128, -5.171619625, -1.452573577]
     goal:
       poses:
-        - {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.490078425, -0.372243234, -0.488696615, -0.618412265], branch: 3}
         - {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.315151243, 0.702691724, 0.616182553, -0.164994232], branch: 6}
         - {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.417192124, -0.454791976, -0.55222457, -0.560502465], branch: 4}
         - {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.274510497, 0.711915809, 0.635330805, -0.119057284], branch: 6}
         - {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.442257764, -0.428412954, -0.532362015, -0.580914018], branch: 2}
+        - {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.203734473, 0.720644454, 0.661432921, -0.040869625], branch: 6}
       region: {position: [0.045240443, -0.482103288, 0.622434099], orientation: [0.686589951, 0.083460237, -0.087152075, -0.716961048], free_axis: [0.969969036, -0.041997511, 0.239575205]}
     allowed_contacts:
       - [cutter_disc, v52_cane1_0]
       - [cutter_disc, v52_cane1_1]
       - [cutter_disc, v52_cane1_2]
   - id: "vine52_cane2_4"
-    scene: 51
+    scene: 47
     start: [1.474507852, -0.604563635, 0.147122829, -2.707755744, -4.665203551, -1.813906774]
     goal:
       poses:
         - {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.358016145, 0.581958751, 0.678694382, -0.26929981], branch: 1}
         - {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.631202427, -0.33672114, -0.436331434, -0.545726351], branch: 4}
         - {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.283418545, 0.60741032, 0.713074717, -0.205550673], branch: 6}
-        - {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.651880728, -0.309498006, -0.404787772, -0.561613177], branch: 0}
         - {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.503139758, 0.505359053, 0.579354821, -0.394728519], branch: 3}
+        - {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.27471068, 0.60986931, 0.71647447, -0.198135814], branch: 1}
       region: {position: [-0.011026681, -0.428421304, 0.58928356], orientation: [0.767158717, 0.019635518, -0.016405109, -0.640946817], free_axis: [0.98277163, 0.177603248, 0.051156722]}
     allowed_contacts:
       - [cutter_disc, v52_cane2_0]
@@ -9493,7 +9458,7 @@ queries:
       - [cutter_disc, v52_cane1_1]
       - [cutter_disc, v52_cane1_2]
   - id: "vine52_cane2_5"
-    scene: 51
+    scene: 47
     start: [1.440868582, -1.115134559, 1.328800058, -2.931465269, -4.409223243, -1.49256831]
     goal:
       poses:
@@ -9501,14 +9466,14 @@ queries:
         - {position: [0.042302258, -0.423928336, 0.59469483], orientation: [0.291969152, 0.645377777, 0.675617686, -0.204407145], branch: 1}
         - {position: [0.042302258, -0.423928336, 0.59469483], orientation: [0.086301449, 0.676884296, 0.730929069, -0.011063694], branch: 6}
         - {position: [0.042302258, -0.423928336, 0.59469483], orientation: [0.429763794, 0.586696997, 0.597501737, -0.337759366], branch: 1}
-        - {position: [0.042302258, -0.423928336, 0.59469483], orientation: [0.114408848, 0.675954939, 0.727059736, -0.037143999], branch: 6}
+        - {position: [0.042302258, -0.423928336, 0.59469483], orientation: [0.320252075, 0.636165723, 0.662679299, -0.231490667], branch: 1}
       region: {position: [0.042302258, -0.423928336, 0.59469483], orientation: [0.735215581, 0.037097108, -0.034107097, -0.675957514], free_axis: [0.991418443, 0.083410488, 0.10065864]}
     allowed_contacts:
       - [cutter_disc, v52_cane2_0]
       - [cutter_disc, v52_cane2_1]
       - [cutter_disc, v52_cane2_2]
   - id: "vine52_cane6_6"
-    scene: 51
+    scene: 47
     start: [1.197678891, -1.94986113, 1.417928113, -1.885956298, -1.153630576, 1.353794494]
     goal:
       poses:
@@ -9525,7 +9490,7 @@ queries:
       - [cutter_disc, v52_cane2_1]
       - [cutter_disc, v52_cane2_2]
   - id: "vine52_cane6_7"
-    scene: 51
+    scene: 47
     start: [2.191305749, -2.657311377, 1.230830756, -0.932246173, -1.828227813, 1.63273113]
     goal:
       poses:
@@ -9539,26 +9504,8 @@ queries:
       - [cutter_disc, v52_cane6_0]
       - [cutter_disc, v52_cane6_1]
       - [cutter_disc, v52_cane6_2]
-  - id: "vine52_cane7_8"
-    scene: 51
-    start: [2.772059435, -1.11799131, -1.063479419, 0.892124101, -1.478276575, 2.37666975]
-    goal:
-      poses:
-        - {position: [0.033208364, 0.24227319, 0.596242202], orientation: [0.108987251, 0.777553268, 0.591388302, -0.183827557], branch: 1}
-        - {position: [0.033208364, 0.24227319, 0.596242202], orientation: [0.026959252, -0.798977653, -0.600742493, 0.004045383], branch: 1}
-        - {position: [0.033208364, 0.24227319, 0.596242202], orientation: [0.587265853, -0.210605289, -0.129372187, -0.770731515], branch: 2}
-        - {position: [0.033208364, 0.24227319, 0.596242202], orientation: [0.566253296, -0.306153109, -0.202424182, -0.738005372], branch: 4}
-        - {position: [0.033208364, 0.24227319, 0.596242202], orientation: [0.325832097, 0.649102051, 0.505422386, -0.465884303], branch: 2}
-      region: {position: [0.033208364, 0.24227319, 0.596242202], orientation: [0.601041804, -0.014415303, 0.019159696, -0.798857844], free_axis: [0.959741534, -0.276763311, -0.047940146]}
-    allowed_contacts:
-      - [cutter_disc, v52_cane7_0]
-      - [cutter_disc, v52_cane7_1]
-      - [cutter_disc, v52_cane7_2]
-      - [cutter_disc, v52_cane6_0]
-      - [cutter_disc, v52_cane6_1]
-      - [cutter_disc, v52_cane6_2]
   - id: "vine53_cane1_0"
-    scene: 52
+    scene: 48
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9572,7 +9519,7 @@ queries:
       - [cutter_disc, v53_cane1_0]
       - [cutter_disc, v53_cane1_1]
   - id: "vine53_cane1_1"
-    scene: 52
+    scene: 48
     start: [1.252707207, -1.101289435, 1.233052901, 0.621375217, -1.596252415, 1.584785465]
     goal:
       poses:
@@ -9588,7 +9535,7 @@ queries:
       - [cutter_disc, v53_cane1_3]
       - [cutter_disc, v53_cane1_0]
   - id: "vine53_cane2_2"
-    scene: 52
+    scene: 48
     start: [1.345085255, -1.022156573, 1.03065903, 0.596701576, -1.29888738, 1.412454008]
     goal:
       poses:
@@ -9605,7 +9552,7 @@ queries:
       - [cutter_disc, v53_cane1_2]
       - [cutter_disc, v53_cane1_3]
   - id: "vine53_cane2_3"
-    scene: 52
+    scene: 48
     start: [-0.432320437, -2.650700155, 2.670206102, 1.686164961, -1.582200726, 3.379190004]
     goal:
       poses:
@@ -9621,7 +9568,7 @@ queries:
       - [cutter_disc, v53_cane2_3]
       - [cutter_disc, v53_cane2_0]
   - id: "vine53_cane3_4"
-    scene: 52
+    scene: 48
     start: [-0.193332208, -2.864944113, 2.621611259, 1.912478461, -1.516611841, 3.151627637]
     goal:
       poses:
@@ -9639,7 +9586,7 @@ queries:
       - [cutter_disc, v53_cane2_2]
       - [cutter_disc, v53_cane2_3]
   - id: "vine53_cane7_5"
-    scene: 52
+    scene: 48
     start: [0.976018945, -2.198857263, 1.181429389, -0.528610003, -1.574881161, 1.106245534]
     goal:
       poses:
@@ -9656,7 +9603,7 @@ queries:
       - [cutter_disc, v53_cane3_2]
       - [cutter_disc, v53_cane3_3]
   - id: "vine53_cane7_6"
-    scene: 52
+    scene: 48
     start: [3.548500773, -2.511350202, 2.490145459, -1.798901174, 0.957515884, 3.027412809]
     goal:
       poses:
@@ -9671,41 +9618,23 @@ queries:
       - [cutter_disc, v53_cane7_2]
       - [cutter_disc, v53_cane7_3]
       - [cutter_disc, v53_cane7_0]
-  - id: "vine54_cane0_0"
-    scene: 53
+  - id: "vine54_cane1_0"
+    scene: 49
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.074548538, -0.11193614, 0.545728507], orientation: [0.499704345, 0.409472981, 0.108759846, -0.755512238], branch: 3}
-        - {position: [0.074548538, -0.11193614, 0.545728507], orientation: [0.02780956, -0.81107051, -0.510646419, -0.283956847], branch: 5}
-        - {position: [0.074548538, -0.11193614, 0.545728507], orientation: [0.49279128, 0.451344433, 0.136710978, -0.731269489], branch: 5}
-        - {position: [0.074548538, -0.11193614, 0.545728507], orientation: [0.483521248, -0.042410744, -0.166554313, -0.858293768], branch: 4}
-        - {position: [0.074548538, -0.11193614, 0.545728507], orientation: [0.003884631, 0.827106617, 0.511388352, 0.233155543], branch: 5}
-      region: {position: [0.074548538, -0.11193614, 0.545728507], orientation: [0.500176053, 0.062191427, -0.106569474, -0.857087562], free_axis: [0.844133933, -0.476933726, 0.244892067]}
-    allowed_contacts:
-      - [cutter_disc, v54_cane0_0]
-      - [cutter_disc, v54_cane0_1]
-      - [cutter_disc, v54_cane0_2]
-  - id: "vine54_cane1_1"
-    scene: 53
-    start: [1.577110432, -2.394844842, 2.602371186, -2.113241171, -4.626084478, -2.136432259]
-    goal:
-      poses:
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.395595139, -0.39525701, -0.359296006, -0.747116298], branch: 3}
         - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.530348826, 0.308821078, 0.065721052, -0.78679121], branch: 5}
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.406445438, -0.372120284, -0.346974408, -0.75890537], branch: 4}
         - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.440782305, 0.635934527, 0.302159052, -0.55677477], branch: 0}
         - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.437390267, 0.642095095, 0.307048674, -0.549658763], branch: 0}
+        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.534299252, 0.193356772, -0.010650966, -0.822814697], branch: 3}
+        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.53333504, 0.157500526, -0.033806335, -0.830424259], branch: 3}
       region: {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.525765001, 0.059683994, -0.095709443, -0.84311843], free_axis: [0.875139681, -0.428821733, 0.2241483]}
     allowed_contacts:
       - [cutter_disc, v54_cane1_0]
       - [cutter_disc, v54_cane1_1]
-      - [cutter_disc, v54_cane0_0]
-      - [cutter_disc, v54_cane0_1]
-      - [cutter_disc, v54_cane0_2]
-  - id: "vine54_cane1_2"
-    scene: 53
-    start: [0.671660819, -2.401328967, 2.498675283, -2.659683129, -4.219602751, -1.529444473]
+  - id: "vine54_cane1_1"
+    scene: 49
+    start: [1.558251715, -2.598024339, 1.41427634, 1.174248204, -4.267360256, -1.348808469]
     goal:
       poses:
         - {position: [0.102110864, -0.030927898, 0.575746277], orientation: [0.460446275, 0.624007665, 0.330492244, -0.537939158], branch: 0}
@@ -9719,59 +9648,41 @@ queries:
       - [cutter_disc, v54_cane1_2]
       - [cutter_disc, v54_cane1_3]
       - [cutter_disc, v54_cane1_0]
-  - id: "vine54_cane2_3"
-    scene: 53
-    start: [2.442996619, -2.573691467, 2.5027268, -1.674406381, -4.536659098, -2.821190641]
-    goal:
-      poses:
-        - {position: [0.112660377, 0.110752401, 0.517060851], orientation: [0.469186308, 0.45535774, 0.598190493, -0.463337535], branch: 2}
-        - {position: [0.112660377, 0.110752401, 0.517060851], orientation: [0.723167793, 0.119257319, 0.234512261, -0.638600059], branch: 4}
-        - {position: [0.112660377, 0.110752401, 0.517060851], orientation: [0.183591713, 0.605001616, 0.737740971, -0.236654574], branch: 2}
-        - {position: [0.112660377, 0.110752401, 0.517060851], orientation: [0.050731025, -0.648384553, -0.758547309, 0.040370954], branch: 2}
-        - {position: [0.112660377, 0.110752401, 0.517060851], orientation: [0.137705924, 0.618455141, 0.747666193, -0.198860708], branch: 2}
-      region: {position: [0.112660377, 0.110752401, 0.517060851], orientation: [0.759118362, -0.048412643, 0.041315485, -0.647833743], free_axis: [0.979564597, 0.155935314, -0.127032983]}
-    allowed_contacts:
-      - [cutter_disc, v54_cane2_1]
-      - [cutter_disc, v54_cane2_2]
-      - [cutter_disc, v54_cane2_3]
-      - [cutter_disc, v54_cane1_1]
-      - [cutter_disc, v54_cane1_2]
-      - [cutter_disc, v54_cane1_3]
-  - id: "vine54_cane3_4"
-    scene: 53
-    start: [3.988504228, -2.156397934, 2.490854177, -2.165997484, -4.242690048, -3.927182987]
+  - id: "vine54_cane3_2"
+    scene: 49
+    start: [1.235726167, -2.54815742, 1.298304741, 1.24707175, -4.671666748, -1.350042774]
     goal:
       poses:
         - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.530394488, -0.5506377, -0.540259801, -0.35156672], branch: 4}
-        - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.564477945, -0.526553813, -0.504542977, -0.386706758], branch: 5}
         - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.75656025, -0.158896093, -0.028557902, -0.633682149], branch: 2}
         - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.755661532, -0.095251903, 0.046632764, -0.646318892], branch: 2}
         - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.756907331, -0.12046182, 0.01703696, -0.642098111], branch: 5}
+        - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.757020886, -0.144051355, -0.010878568, -0.637220717], branch: 4}
       region: {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.754133587, -0.077830757, 0.066943996, -0.648647368], free_axis: [0.967912928, 0.146397931, -0.20423567]}
     allowed_contacts:
       - [cutter_disc, v54_cane3_1]
       - [cutter_disc, v54_cane3_2]
       - [cutter_disc, v54_cane3_3]
-      - [cutter_disc, v54_cane2_1]
-      - [cutter_disc, v54_cane2_2]
-      - [cutter_disc, v54_cane2_3]
+      - [cutter_disc, v54_cane1_1]
+      - [cutter_disc, v54_cane1_2]
+      - [cutter_disc, v54_cane1_3]
   - id: "vine55_cane0_0"
-    scene: 54
+    scene: 50
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
-        - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.565912912, -0.1872475, -0.006975353, -0.802889964], branch: 6}
         - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.562361589, -0.266807796, -0.063682987, -0.780068921], branch: 6}
         - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.518031561, -0.486569003, -0.22792407, -0.665540777], branch: 3}
         - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.564992402, -0.223996421, -0.033010072, -0.793422664], branch: 6}
-        - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.565776174, -0.19757051, -0.014261838, -0.800412278], branch: 6}
+        - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.535567817, -0.428092789, -0.182956806, -0.704578232], branch: 4}
+        - {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.563153027, -0.25649018, -0.056256091, -0.78352199], branch: 6}
       region: {position: [-0.027147874, -0.433625917, 0.574180384], orientation: [0.559777633, -0.056759903, 0.083397128, -0.822479321], free_axis: [0.91134383, -0.359387841, -0.200730674]}
     allowed_contacts:
       - [cutter_disc, v55_cane0_0]
       - [cutter_disc, v55_cane0_1]
   - id: "vine55_cane0_1"
-    scene: 54
-    start: [1.15135365, -1.185140586, 1.429877746, 0.991681811, -1.393333568, 1.677408988]
+    scene: 50
+    start: [1.155275664, -1.151347366, 1.347916051, 0.947616623, -1.402242671, 1.689706978]
     goal:
       poses:
         - {position: [0.025637769, -0.451419823, 0.564275111], orientation: [0.406899197, -0.676021062, -0.422831618, -0.445692709], branch: 4}
@@ -9785,15 +9696,15 @@ queries:
       - [cutter_disc, v55_cane0_1]
       - [cutter_disc, v55_cane0_2]
   - id: "vine55_cane1_2"
-    scene: 54
+    scene: 50
     start: [1.292311265, -1.186389952, 1.505599418, 1.062831321, -1.391708494, 1.561619449]
     goal:
       poses:
-        - {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.545508556, -0.327136108, -0.261704902, -0.725887682], branch: 7}
         - {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.503819852, -0.424891212, -0.335014324, -0.673348659], branch: 3}
         - {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.426209838, 0.578357624, 0.429434762, -0.547205097], branch: 4}
         - {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.519229449, -0.392282342, -0.31059591, -0.692853176], branch: 6}
         - {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.460961422, -0.501073084, -0.391897446, -0.618754171], branch: 4}
+        - {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.400448902, 0.609275903, 0.453552331, -0.512556175], branch: 4}
       region: {position: [-0.022759128, -0.375781262, 0.576152067], orientation: [0.604966942, 0.006965798, -0.009167345, -0.796167342], free_axis: [0.963182128, -0.267861919, 0.023025637]}
     allowed_contacts:
       - [cutter_disc, v55_cane1_0]
@@ -9802,7 +9713,7 @@ queries:
       - [cutter_disc, v55_cane0_1]
       - [cutter_disc, v55_cane0_2]
   - id: "vine55_cane3_3"
-    scene: 54
+    scene: 50
     start: [1.249582347, -1.076772475, 0.93080731, 0.669609762, -1.625580295, 1.575824594]
     goal:
       poses:
@@ -9810,7 +9721,7 @@ queries:
         - {position: [-0.047631283, -0.257186671, 0.576250002], orientation: [0.657409364, 0.040339565, 0.205968573, -0.723714443], branch: 3}
         - {position: [-0.047631283, -0.257186671, 0.576250002], orientation: [0.166455213, 0.638875897, 0.668507881, -0.342384964], branch: 0}
         - {position: [-0.047631283, -0.257186671, 0.576250002], orientation: [0.674441298, -0.030837947, 0.140495764, -0.724181535], branch: 2}
-        - {position: [-0.047631283, -0.257186671, 0.576250002], orientation: [0.010742679, -0.705361549, -0.688835771, 0.166898055], branch: 6}
+        - {position: [-0.047631283, -0.257186671, 0.576250002], orientation: [0.670590239, -0.012135701, 0.157857074, -0.724736228], branch: 4}
       region: {position: [-0.047631283, -0.257186671, 0.576250002], orientation: [0.683071098, -0.085001675, 0.089576779, -0.719836503], free_axis: [0.968170668, -0.05077975, -0.245085646]}
     allowed_contacts:
       - [cutter_disc, v55_cane3_0]
@@ -9818,8 +9729,8 @@ queries:
       - [cutter_disc, v55_cane1_0]
       - [cutter_disc, v55_cane1_1]
   - id: "vine55_cane3_4"
-    scene: 54
-    start: [1.131217922, -1.939145408, 1.145067335, -1.085222391, -1.706266922, 1.133827885]
+    scene: 50
+    start: [1.088118998, -0.047416392, -1.410574549, 2.09320252, -1.772414681, 2.023313502]
     goal:
       poses:
         - {position: [0.035239968, -0.255953749, 0.558664278], orientation: [0.047289075, 0.667923057, 0.721997821, -0.174246032], branch: 6}
@@ -9833,7 +9744,7 @@ queries:
       - [cutter_disc, v55_cane3_1]
       - [cutter_disc, v55_cane3_2]
   - id: "vine57_cane0_0"
-    scene: 55
+    scene: 51
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9848,15 +9759,15 @@ queries:
       - [cutter_disc, v57_cane0_2]
       - [cutter_disc, v57_cane0_3]
   - id: "vine57_cane2_1"
-    scene: 55
+    scene: 51
     start: [1.337362429, -1.143916367, 1.411876773, 0.991567648, -1.200729226, 1.168968248]
     goal:
       poses:
         - {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.149922351, 0.877962891, 0.454646501, 0.001004942], branch: 5}
         - {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.447296063, -0.039242295, -0.170605931, -0.877086022], branch: 4}
-        - {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.140394261, 0.877750401, 0.457678494, 0.019341164], branch: 5}
         - {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.462951661, 0.054605923, -0.121884831, -0.876263682], branch: 5}
         - {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.471100702, 0.419694804, 0.085113341, -0.771152462], branch: 2}
+        - {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.09756397, -0.759763157, -0.468680514, -0.439977037], branch: 7}
       region: {position: [0.003602544, -0.236360046, 0.60443406], orientation: [0.464017379, 0.062397141, -0.117762577, -0.875743367], free_axis: [0.798024186, -0.541639696, 0.264166308]}
     allowed_contacts:
       - [cutter_disc, v57_cane2_0]
@@ -9865,8 +9776,8 @@ queries:
       - [cutter_disc, v57_cane0_2]
       - [cutter_disc, v57_cane0_3]
   - id: "vine57_cane2_2"
-    scene: 55
-    start: [0.077805478, -2.811702204, 2.299473431, 2.84672786, -1.068961379, 2.384655691]
+    scene: 51
+    start: [0.965246259, -0.820478314, -0.646401588, 0.822002526, -1.414816469, 1.352594448]
     goal:
       poses:
         - {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.449810907, 0.105718625, -0.057096537, -0.885004918], branch: 4}
@@ -9880,8 +9791,8 @@ queries:
       - [cutter_disc, v57_cane2_1]
       - [cutter_disc, v57_cane2_2]
   - id: "vine57_cane3_3"
-    scene: 55
-    start: [1.387950042, -1.961586075, 2.269525308, 4.059593725, 1.612996481, 4.215088836]
+    scene: 51
+    start: [1.264347747, -0.027908655, -1.509378041, 2.37108263, -1.491994554, 1.189221151]
     goal:
       poses:
         - {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.717427485, -0.173248419, -0.403712152, -0.540647101], branch: 3}
@@ -9897,8 +9808,8 @@ queries:
       - [cutter_disc, v57_cane2_1]
       - [cutter_disc, v57_cane2_2]
   - id: "vine57_cane3_4"
-    scene: 55
-    start: [1.370149796, -2.219167659, 2.46331282, 4.070548362, 2.000600454, 5.142003217]
+    scene: 51
+    start: [0.947828644, -0.745465861, -0.892422462, 3.419657505, 1.549419515, 3.707776675]
     goal:
       poses:
         - {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.623168079, -0.26194509, -0.48576375, -0.554147899], branch: 4}
@@ -9913,15 +9824,15 @@ queries:
       - [cutter_disc, v57_cane3_3]
       - [cutter_disc, v57_cane3_0]
   - id: "vine57_cane6_5"
-    scene: 55
-    start: [1.716133989, -1.764371031, 2.067908001, 3.247194453, 1.758433499, 4.560805055]
+    scene: 51
+    start: [1.711233599, -1.74319665, 2.027273543, 3.209656499, 1.754122129, 4.552080704]
     goal:
       poses:
         - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.657409097, -0.453962739, -0.409557218, -0.440447495], branch: 3}
-        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.698340009, -0.402949357, -0.335029949, -0.487553054], branch: 4}
         - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.648253933, -0.463528288, -0.423899367, -0.430369249], branch: 3}
         - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.750078879, 0.005483064, 0.193146346, -0.632491977], branch: 7}
         - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.341250829, 0.483936411, 0.695321298, -0.407285791], branch: 5}
+        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.644431061, 0.213747012, 0.429688774, -0.595305283], branch: 5}
       region: {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.770914736, -0.092311993, 0.074928662, -0.625743287], free_axis: [0.950955813, 0.199847671, -0.236101567]}
     allowed_contacts:
       - [cutter_disc, v57_cane6_0]
@@ -9930,8 +9841,8 @@ queries:
       - [cutter_disc, v57_cane3_2]
       - [cutter_disc, v57_cane3_3]
   - id: "vine57_cane6_6"
-    scene: 55
-    start: [0.935026679, -2.438699492, 2.410066048, 3.761667438, 2.200031183, 5.356504458]
+    scene: 51
+    start: [4.133505865, -0.034618207, -2.29686244, 3.841098819, 4.328094589, 5.449057029]
     goal:
       poses:
         - {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.579161042, 0.307188179, 0.475666952, -0.586471534], branch: 3}
@@ -9945,21 +9856,21 @@ queries:
       - [cutter_disc, v57_cane6_1]
       - [cutter_disc, v57_cane6_2]
   - id: "vine58_cane0_0"
-    scene: 56
+    scene: 52
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
-        - {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.739811908, 0.087667892, -0.090595596, -0.660897208], branch: 0}
         - {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.614449709, -0.227315505, -0.421877679, -0.62673634], branch: 4}
         - {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.727861649, 0.024495668, -0.1604576, -0.66623625], branch: 2}
         - {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.477863564, -0.38795799, -0.571992688, -0.542180208], branch: 0}
         - {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.365765405, -0.480165621, -0.649418886, -0.462505952], branch: 2}
+        - {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.679414933, -0.11280582, -0.306471157, -0.657073532], branch: 4}
       region: {position: [0.044444104, -0.105583481, 0.576060881], orientation: [0.740629251, 0.093864065, -0.083651262, -0.660045693], free_axis: [0.961994599, 0.111058442, 0.249464254]}
     allowed_contacts:
       - [cutter_disc, v58_cane0_0]
       - [cutter_disc, v58_cane0_1]
   - id: "vine58_cane0_1"
-    scene: 56
+    scene: 52
     start: [-1.056501462, -3.015324815, 1.637818752, -1.417738776, -2.027937629, -1.677831491]
     goal:
       poses:
@@ -9974,7 +9885,7 @@ queries:
       - [cutter_disc, v58_cane0_1]
       - [cutter_disc, v58_cane0_2]
   - id: "vine58_cane2_2"
-    scene: 56
+    scene: 52
     start: [-0.851357459, -2.737049364, 1.247891569, -0.81321748, -2.142203171, -1.362273962]
     goal:
       poses:
@@ -9991,7 +9902,7 @@ queries:
       - [cutter_disc, v58_cane0_1]
       - [cutter_disc, v58_cane0_2]
   - id: "vine58_cane2_3"
-    scene: 56
+    scene: 52
     start: [0.0177046, -3.058877461, 2.315792446, -0.963532645, -3.737492632, -0.346936271]
     goal:
       poses:
@@ -10006,25 +9917,8 @@ queries:
       - [cutter_disc, v58_cane2_1]
       - [cutter_disc, v58_cane2_2]
   - id: "vine58_cane3_4"
-    scene: 56
+    scene: 52
     start: [-0.260970292, -2.92140634, 2.321191371, -3.387708983, -2.720609058, -2.5527376]
-    goal:
-      poses:
-        - {position: [0.047339966, 0.150472164, 0.586923878], orientation: [0.390757824, 0.689654332, 0.569451597, -0.217738616], branch: 2}
-        - {position: [0.047339966, 0.150472164, 0.586923878], orientation: [0.287153776, 0.716802195, 0.628099918, -0.096061522], branch: 5}
-        - {position: [0.047339966, 0.150472164, 0.586923878], orientation: [0.270459894, 0.719089835, 0.635466949, -0.077090929], branch: 5}
-        - {position: [0.047339966, 0.150472164, 0.586923878], orientation: [0.277526904, 0.71818579, 0.632412536, -0.085102133], branch: 5}
-        - {position: [0.047339966, 0.150472164, 0.586923878], orientation: [0.370510864, 0.69687811, 0.582828017, -0.193375548], branch: 2}
-      region: {position: [0.047339966, 0.150472164, 0.586923878], orientation: [0.682368827, 0.101477795, -0.106487473, -0.716055486], free_axis: [0.955615656, -0.046066405, 0.290992446]}
-    allowed_contacts:
-      - [cutter_disc, v58_cane3_0]
-      - [cutter_disc, v58_cane3_1]
-      - [cutter_disc, v58_cane2_0]
-      - [cutter_disc, v58_cane2_1]
-      - [cutter_disc, v58_cane2_2]
-  - id: "vine58_cane3_5"
-    scene: 56
-    start: [1.909236597, -2.682517245, 1.2024303, -1.01234065, -1.695907686, -4.245766659]
     goal:
       poses:
         - {position: [0.131298543, 0.141690904, 0.612808428], orientation: [0.676804137, 0.152021861, -0.040057942, -0.719180697], branch: 4}
@@ -10037,17 +9931,19 @@ queries:
       - [cutter_disc, v58_cane3_1]
       - [cutter_disc, v58_cane3_2]
       - [cutter_disc, v58_cane3_3]
-      - [cutter_disc, v58_cane3_0]
-  - id: "vine58_cane5_6"
-    scene: 56
-    start: [1.001327999, -2.861541466, 2.284229378, 1.933646499, -1.963346048, -4.318247806]
+      - [cutter_disc, v58_cane2_0]
+      - [cutter_disc, v58_cane2_1]
+      - [cutter_disc, v58_cane2_2]
+  - id: "vine58_cane5_5"
+    scene: 52
+    start: [1.001327999, -2.861541466, 2.284229378, -4.349538808, -1.963346048, -4.318247806]
     goal:
       poses:
-        - {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.796942159, -0.162935001, -0.02717351, -0.581030964], branch: 4}
         - {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.750651693, -0.33244238, -0.269030187, -0.5036138], branch: 5}
         - {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.694254004, 0.1638483, 0.392258311, -0.580774078], branch: 1}
         - {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.779189244, -0.264364032, -0.169467775, -0.542454103], branch: 4}
         - {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.689088897, 0.17139473, 0.401262629, -0.578591947], branch: 1}
+        - {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.649743518, -0.456405624, -0.462264606, -0.394764109], branch: 7}
       region: {position: [0.040021931, 0.354696749, 0.540208974], orientation: [0.794419861, -0.091822991, 0.068936847, -0.59641708], free_axis: [0.934951173, 0.27171041, -0.228122241]}
     allowed_contacts:
       - [cutter_disc, v58_cane5_0]
@@ -10055,9 +9951,9 @@ queries:
       - [cutter_disc, v58_cane3_1]
       - [cutter_disc, v58_cane3_2]
       - [cutter_disc, v58_cane3_3]
-  - id: "vine58_cane5_7"
-    scene: 56
-    start: [-1.914830393, -1.962028699, 2.299200433, 4.704866809, -4.673150882, -4.050979861]
+  - id: "vine58_cane5_6"
+    scene: 52
+    start: [1.851552708, -2.032896636, -1.036246653, -3.890448876, -4.859599866, -1.748363555]
     goal:
       poses:
         - {position: [0.126481313, 0.381009266, 0.51390684], orientation: [0.818353665, -0.246760422, -0.106007745, -0.508103268], branch: 4}
@@ -10072,22 +9968,22 @@ queries:
       - [cutter_disc, v58_cane5_3]
       - [cutter_disc, v58_cane5_0]
   - id: "vine59_cane3_0"
-    scene: 57
+    scene: 53
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
         - {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.767734968, -0.220069911, -0.177047963, -0.575157606], branch: 2}
         - {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.096828919, 0.594806708, 0.781912478, -0.159505542], branch: 2}
-        - {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.11384531, -0.615810365, -0.779616706, -0.003825263], branch: 5}
         - {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.702849543, 0.199609895, 0.356041404, -0.582574397], branch: 3}
         - {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.77848144, -0.178128337, -0.121365601, -0.589497526], branch: 4}
+        - {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.279457187, 0.540028034, 0.736659109, -0.295984392], branch: 6}
       region: {position: [0.095552565, -0.038228182, 0.57775746], orientation: [0.78679822, -0.053053873, 0.041370561, -0.61353266], free_axis: [0.961063072, 0.241525924, -0.134249766]}
     allowed_contacts:
       - [cutter_disc, v59_cane3_0]
       - [cutter_disc, v59_cane3_1]
       - [cutter_disc, v59_cane3_2]
   - id: "vine59_cane5_1"
-    scene: 57
+    scene: 53
     start: [1.437050149, -2.302197612, 1.164350376, -0.808196609, -1.560157995, 1.16891116]
     goal:
       poses:
@@ -10104,7 +10000,7 @@ queries:
       - [cutter_disc, v59_cane3_1]
       - [cutter_disc, v59_cane3_2]
   - id: "vine59_cane5_2"
-    scene: 57
+    scene: 53
     start: [3.322340828, -1.987962873, 2.248721518, 1.079076665, -1.413260531, -0.443942588]
     goal:
       poses:
@@ -10119,7 +10015,7 @@ queries:
       - [cutter_disc, v59_cane5_1]
       - [cutter_disc, v59_cane5_2]
   - id: "vine60_cane1_0"
-    scene: 58
+    scene: 54
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10134,7 +10030,7 @@ queries:
       - [cutter_disc, v60_cane1_1]
       - [cutter_disc, v60_cane1_2]
   - id: "vine60_cane3_1"
-    scene: 58
+    scene: 54
     start: [-1.367455569, -2.971127135, 1.154480912, -0.928973394, -1.973951405, -1.399922918]
     goal:
       poses:
@@ -10151,7 +10047,7 @@ queries:
       - [cutter_disc, v60_cane1_1]
       - [cutter_disc, v60_cane1_2]
   - id: "vine60_cane3_2"
-    scene: 58
+    scene: 54
     start: [-1.339645487, -3.095508634, 2.53664279, -3.683415635, -1.867807697, -1.97667006]
     goal:
       poses:
@@ -10165,42 +10061,9 @@ queries:
       - [cutter_disc, v60_cane3_0]
       - [cutter_disc, v60_cane3_1]
       - [cutter_disc, v60_cane3_2]
-  - id: "vine61_cane0_0"
-    scene: 59
+  - id: "vine61_cane4_0"
+    scene: 55
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.045399809, -0.454936023, 0.523061692], orientation: [0.194230126, 0.66343186, 0.556920099, -0.460405071], branch: 0}
-        - {position: [0.045399809, -0.454936023, 0.523061692], orientation: [0.44861811, -0.669600565, -0.382919222, -0.45138647], branch: 2}
-        - {position: [0.045399809, -0.454936023, 0.523061692], orientation: [0.582053573, -0.339236078, -0.095388556, -0.732825726], branch: 6}
-        - {position: [0.045399809, -0.454936023, 0.523061692], orientation: [0.573133307, -0.393885598, -0.13929663, -0.704960139], branch: 0}
-        - {position: [0.045399809, -0.454936023, 0.523061692], orientation: [0.576686774, -0.374699967, -0.12376471, -0.715342293], branch: 4}
-      region: {position: [0.045399809, -0.454936023, 0.523061692], orientation: [0.580526877, -0.075291963, 0.104277916, -0.804018521], free_axis: [0.917806144, -0.304229323, -0.255100768]}
-    allowed_contacts:
-      - [cutter_disc, v61_cane0_0]
-      - [cutter_disc, v61_cane0_1]
-      - [cutter_disc, v61_cane0_2]
-  - id: "vine61_cane1_1"
-    scene: 59
-    start: [-1.440027977, -2.995145609, 0.69832834, -0.637713759, -1.962882942, -1.227846374]
-    goal:
-      poses:
-        - {position: [0.045315358, -0.354913962, 0.527570782], orientation: [0.32644775, 0.491422508, 0.792009753, -0.157023363], branch: 0}
-        - {position: [0.045315358, -0.354913962, 0.527570782], orientation: [0.285351103, 0.498836725, 0.807726643, -0.131583963], branch: 0}
-        - {position: [0.045315358, -0.354913962, 0.527570782], orientation: [0.427040156, 0.466720529, 0.742619881, -0.219828036], branch: 5}
-        - {position: [0.045315358, -0.354913962, 0.527570782], orientation: [0.481131328, 0.449063269, 0.708773749, -0.253957867], branch: 5}
-        - {position: [0.045315358, -0.354913962, 0.527570782], orientation: [0.364850424, 0.483141246, 0.775068868, -0.180905926], branch: 5}
-      region: {position: [0.045315358, -0.354913962, 0.527570782], orientation: [0.856447224, 0.030923524, -0.018593964, -0.514971993], free_axis: [0.880942685, 0.467695165, 0.072119474]}
-    allowed_contacts:
-      - [cutter_disc, v61_cane1_0]
-      - [cutter_disc, v61_cane1_1]
-      - [cutter_disc, v61_cane1_2]
-      - [cutter_disc, v61_cane0_0]
-      - [cutter_disc, v61_cane0_1]
-      - [cutter_disc, v61_cane0_2]
-  - id: "vine61_cane4_2"
-    scene: 59
-    start: [-1.224938826, -2.578720691, 1.560969696, -2.965556361, -4.563640605, 1.513386842]
     goal:
       poses:
         - {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.726026393, -0.203996168, -0.301251075, -0.583540084], branch: 4}
@@ -10212,12 +10075,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v61_cane4_0]
       - [cutter_disc, v61_cane4_1]
-      - [cutter_disc, v61_cane1_0]
-      - [cutter_disc, v61_cane1_1]
-      - [cutter_disc, v61_cane1_2]
-  - id: "vine61_cane4_3"
-    scene: 59
-    start: [-1.19600974, -2.391732561, 1.226846154, -3.22938401, -4.702164505, 1.717637659]
+  - id: "vine61_cane4_1"
+    scene: 55
+    start: [-0.845637297, -2.314432413, 1.245251504, 0.637530908, -1.144204929, -1.322543864]
     goal:
       poses:
         - {position: [0.041413633, -0.297598131, 0.549882639], orientation: [0.786828823, 0.072265345, 0.019183681, -0.612625587], branch: 2}
@@ -10230,9 +10090,9 @@ queries:
       - [cutter_disc, v61_cane4_0]
       - [cutter_disc, v61_cane4_1]
       - [cutter_disc, v61_cane4_2]
-  - id: "vine61_cane7_4"
-    scene: 59
-    start: [1.519952987, -1.552828996, 2.120810659, -2.830884127, -4.452918202, -1.4060754]
+  - id: "vine61_cane7_2"
+    scene: 55
+    start: [-0.909231067, -3.140604523, 2.451264901, 2.187022487, -1.440075695, -1.979889199]
     goal:
       poses:
         - {position: [0.003761903, 0.101752026, 0.513855813], orientation: [0.300139099, 0.634259164, 0.542731714, -0.461599524], branch: 5}
@@ -10247,9 +10107,9 @@ queries:
       - [cutter_disc, v61_cane4_0]
       - [cutter_disc, v61_cane4_1]
       - [cutter_disc, v61_cane4_2]
-  - id: "vine61_cane7_5"
-    scene: 59
-    start: [2.187644815, -3.057245596, 2.644994031, -4.043907106, -1.681722607, 0.718411757]
+  - id: "vine61_cane7_3"
+    scene: 55
+    start: [2.187644815, -3.057245596, 2.644994031, 2.239278201, -1.681722607, 0.718411757]
     goal:
       poses:
         - {position: [0.053788484, 0.094402749, 0.50482815], orientation: [0.07368638, 0.717677729, 0.656086783, -0.221492951], branch: 2}
@@ -10263,7 +10123,7 @@ queries:
       - [cutter_disc, v61_cane7_1]
       - [cutter_disc, v61_cane7_2]
   - id: "vine62_cane0_0"
-    scene: 60
+    scene: 56
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10277,41 +10137,24 @@ queries:
       - [cutter_disc, v62_cane0_0]
       - [cutter_disc, v62_cane0_1]
   - id: "vine62_cane1_1"
-    scene: 60
+    scene: 56
     start: [1.330927984, -1.422349084, 1.933207972, -2.6295759, -4.487367807, -0.939537703]
     goal:
       poses:
-        - {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.56246426, -0.133206863, 0.019526816, -0.815787099], branch: 3}
         - {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.547937219, -0.342260573, -0.128499587, -0.752403057], branch: 4}
         - {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.469442487, -0.581812278, -0.310436936, -0.587151712], branch: 4}
         - {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.523316947, -0.448403592, -0.207091076, -0.694396773], branch: 0}
         - {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.554829063, -0.295124843, -0.094403657, -0.772110087], branch: 6}
+        - {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.502563369, -0.509058079, -0.253332588, -0.651239228], branch: 4}
       region: {position: [0.001966875, -0.338976238, 0.562421909], orientation: [0.557704515, -0.051094887, 0.075584482, -0.825010286], free_axis: [0.912499962, -0.36650532, -0.181707648]}
     allowed_contacts:
       - [cutter_disc, v62_cane1_0]
       - [cutter_disc, v62_cane1_1]
       - [cutter_disc, v62_cane0_0]
       - [cutter_disc, v62_cane0_1]
-  - id: "vine62_cane3_2"
-    scene: 60
+  - id: "vine62_cane4_2"
+    scene: 56
     start: [1.154883728, -1.502355458, 2.03245029, -2.84249717, -4.825277742, -1.422880916]
-    goal:
-      poses:
-        - {position: [0.069060301, -0.146208789, 0.625591661], orientation: [0.705096003, -0.156861515, -0.400315565, -0.56389852], branch: 4}
-        - {position: [0.069060301, -0.146208789, 0.625591661], orientation: [0.767607914, -0.048442603, -0.261134094, -0.583301285], branch: 3}
-        - {position: [0.069060301, -0.146208789, 0.625591661], orientation: [0.800437114, 0.049646308, -0.129280129, -0.583200068], branch: 3}
-        - {position: [0.069060301, -0.146208789, 0.625591661], orientation: [0.19274906, 0.585301981, 0.78756633, 0.002943905], branch: 5}
-        - {position: [0.069060301, -0.146208789, 0.625591661], orientation: [0.736626107, -0.108268997, -0.338813966, -0.57520857], branch: 3}
-      region: {position: [0.069060301, -0.146208789, 0.625591661], orientation: [0.808002556, 0.094296337, -0.06741509, -0.577663636], free_axis: [0.920793396, 0.314825849, 0.230269855]}
-    allowed_contacts:
-      - [cutter_disc, v62_cane3_1]
-      - [cutter_disc, v62_cane3_2]
-      - [cutter_disc, v62_cane3_3]
-      - [cutter_disc, v62_cane1_0]
-      - [cutter_disc, v62_cane1_1]
-  - id: "vine62_cane4_3"
-    scene: 60
-    start: [1.72844765, -1.917469186, 2.17004479, -2.678674704, -4.43151355, -1.635513057]
     goal:
       poses:
         - {position: [0.003822545, 0.020862922, 0.602206925], orientation: [0.581169112, -0.237474555, -0.351528507, -0.694460948], branch: 4}
@@ -10323,11 +10166,10 @@ queries:
     allowed_contacts:
       - [cutter_disc, v62_cane4_0]
       - [cutter_disc, v62_cane4_1]
-      - [cutter_disc, v62_cane3_1]
-      - [cutter_disc, v62_cane3_2]
-      - [cutter_disc, v62_cane3_3]
-  - id: "vine62_cane4_4"
-    scene: 60
+      - [cutter_disc, v62_cane1_0]
+      - [cutter_disc, v62_cane1_1]
+  - id: "vine62_cane4_3"
+    scene: 56
     start: [0.826856794, -2.664214693, 2.423613174, -2.002038321, -4.099159451, -1.224207063]
     goal:
       poses:
@@ -10341,39 +10183,9 @@ queries:
       - [cutter_disc, v62_cane4_0]
       - [cutter_disc, v62_cane4_1]
       - [cutter_disc, v62_cane4_2]
-  - id: "vine63_cane0_0"
-    scene: 61
-    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.095271072, -0.262705643, 0.539063355], orientation: [0.10657391, -0.783879349, -0.584521123, -0.180305919], branch: 2}
-        - {position: [0.095271072, -0.262705643, 0.539063355], orientation: [0.584948215, 0.177127765, 0.104204261, -0.784603602], branch: 5}
-        - {position: [0.095271072, -0.262705643, 0.539063355], orientation: [0.56449493, 0.285649349, 0.185387205, -0.751918551], branch: 3}
-        - {position: [0.095271072, -0.262705643, 0.539063355], orientation: [0.573634704, 0.244864198, 0.154810103, -0.76617138], branch: 3}
-        - {position: [0.095271072, -0.262705643, 0.539063355], orientation: [0.217287096, -0.73439917, -0.553000235, -0.328077608], branch: 2}
-      region: {position: [0.095271072, -0.262705643, 0.539063355], orientation: [0.593897131, 0.012983764, -0.017582363, -0.804244043], free_axis: [0.954819889, -0.293954116, 0.043703062]}
-    allowed_contacts:
-      - [cutter_disc, v63_cane0_1]
-      - [cutter_disc, v63_cane0_2]
-      - [cutter_disc, v63_cane0_3]
-  - id: "vine64_cane1_0"
-    scene: 62
+  - id: "vine64_cane2_0"
+    scene: 57
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.093707389, -0.396619706, 0.528232474], orientation: [0.176195765, 0.817983344, 0.467871929, -0.284524444], branch: 7}
-        - {position: [0.093707389, -0.396619706, 0.528232474], orientation: [0.197874145, 0.803788854, 0.45912407, -0.322450599], branch: 0}
-        - {position: [0.093707389, -0.396619706, 0.528232474], orientation: [0.431712075, -0.417628281, -0.252138402, -0.758707803], branch: 7}
-        - {position: [0.093707389, -0.396619706, 0.528232474], orientation: [0.242861984, 0.767452968, 0.436997879, -0.401331351], branch: 7}
-        - {position: [0.093707389, -0.396619706, 0.528232474], orientation: [0.197111115, -0.786967505, -0.459452171, -0.361570266], branch: 2}
-      region: {position: [0.093707389, -0.396619706, 0.528232474], orientation: [0.499858225, 0.005501207, -0.009531203, -0.866037325], free_axis: [0.865686894, -0.500101821, 0.022008402]}
-    allowed_contacts:
-      - [cutter_disc, v64_cane1_0]
-      - [cutter_disc, v64_cane1_1]
-      - [cutter_disc, v64_cane1_2]
-  - id: "vine64_cane2_1"
-    scene: 62
-    start: [-1.378534407, -2.666466278, 0.432350049, -0.036601149, -2.098533818, -1.061200779]
     goal:
       poses:
         - {position: [0.055724792, -0.161324503, 0.50068179], orientation: [0.186231231, -0.826620327, -0.500344594, -0.177966432], branch: 5}
@@ -10385,12 +10197,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v64_cane2_0]
       - [cutter_disc, v64_cane2_1]
-      - [cutter_disc, v64_cane1_0]
-      - [cutter_disc, v64_cane1_1]
-      - [cutter_disc, v64_cane1_2]
-  - id: "vine64_cane2_2"
-    scene: 62
-    start: [-0.210124427, -2.24201839, 1.298610008, 2.307331042, -5.006344225, -2.894464868]
+  - id: "vine64_cane2_1"
+    scene: 57
+    start: [0.962463817, -2.672327464, 2.721830304, -1.777787355, 1.46551805, -1.393661071]
     goal:
       poses:
         - {position: [0.096218957, -0.187587215, 0.493483805], orientation: [0.478909707, -0.212973021, -0.033102877, -0.85099482], branch: 4}
@@ -10403,9 +10212,9 @@ queries:
       - [cutter_disc, v64_cane2_0]
       - [cutter_disc, v64_cane2_1]
       - [cutter_disc, v64_cane2_2]
-  - id: "vine64_cane3_3"
-    scene: 62
-    start: [-0.348158223, -2.346990746, 1.293850112, 2.405152744, -4.994830917, -2.906333463]
+  - id: "vine64_cane3_2"
+    scene: 57
+    start: [1.289661856, -2.394126176, 2.70668904, -2.021363739, 1.376853973, -1.838822476]
     goal:
       poses:
         - {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.353153613, 0.637000824, 0.5960115, -0.338057344], branch: 2}
@@ -10421,9 +10230,9 @@ queries:
       - [cutter_disc, v64_cane2_0]
       - [cutter_disc, v64_cane2_1]
       - [cutter_disc, v64_cane2_2]
-  - id: "vine64_cane4_4"
-    scene: 62
-    start: [0.328891287, -0.896277642, -1.4065484, 4.10641519, -4.273279968, -2.732146618]
+  - id: "vine64_cane4_3"
+    scene: 57
+    start: [1.468488296, -2.805852228, 1.506996436, -1.320324306, -1.493526989, -4.702660122]
     goal:
       poses:
         - {position: [0.050966976, 0.089445798, 0.510651187], orientation: [0.569443419, -0.085703368, 0.072870451, -0.814296643], branch: 3}
@@ -10438,9 +10247,9 @@ queries:
       - [cutter_disc, v64_cane3_1]
       - [cutter_disc, v64_cane3_2]
       - [cutter_disc, v64_cane3_3]
-  - id: "vine64_cane4_5"
-    scene: 62
-    start: [-2.277647019, -0.036622382, -1.752067133, 2.430824856, -1.980077337, -1.543367885]
+  - id: "vine64_cane4_4"
+    scene: 57
+    start: [2.369364822, -2.690517945, 2.693409771, 1.770947029, -1.490494543, -5.876614807]
     goal:
       poses:
         - {position: [0.092800526, 0.076669356, 0.498560488], orientation: [0.543501157, 0.127826908, 0.263356556, -0.786708395], branch: 4}
@@ -10453,3 +10262,1001 @@ queries:
       - [cutter_disc, v64_cane4_0]
       - [cutter_disc, v64_cane4_1]
       - [cutter_disc, v64_cane4_2]
+  - id: "vine65_cane0_0"
+    scene: 58
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.22935381, -0.653698119, -0.599899521, -0.400245129], branch: 2}
+        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.115611323, 0.766492837, 0.631756779, 0.002474775], branch: 0}
+        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.23582654, -0.649332444, -0.597384674, -0.407289542], branch: 2}
+        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.189460174, -0.678572971, -0.613667213, -0.356449318], branch: 2}
+        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.134306583, 0.766228752, 0.628048046, -0.020270517], branch: 2}
+      region: {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.638477356, 0.058053064, -0.06949296, -0.764295254], free_axis: [0.967901868, -0.175034788, 0.180357414]}
+    allowed_contacts:
+      - [cutter_disc, v65_cane0_0]
+      - [cutter_disc, v65_cane0_1]
+      - [cutter_disc, v65_cane0_2]
+  - id: "vine65_cane2_1"
+    scene: 58
+    start: [-1.256515452, -2.799937798, 0.73473056, -0.388382412, -2.071646567, -1.413781483]
+    goal:
+      poses:
+        - {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.738992675, -0.282003133, -0.106700492, -0.602477438], branch: 4}
+        - {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.744383548, -0.242053308, -0.058209134, -0.619608769], branch: 3}
+        - {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.085383042, 0.610345722, 0.741757983, -0.264542869], branch: 1}
+        - {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.138592886, 0.58970413, 0.733680572, -0.307821165], branch: 0}
+        - {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.737634054, -0.289342088, -0.115720229, -0.598987468], branch: 4}
+      region: {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.740378105, -0.109011678, 0.096620038, -0.656217406], free_axis: [0.950632574, 0.114990339, -0.288227221]}
+    allowed_contacts:
+      - [cutter_disc, v65_cane2_0]
+      - [cutter_disc, v65_cane2_1]
+      - [cutter_disc, v65_cane0_0]
+      - [cutter_disc, v65_cane0_1]
+      - [cutter_disc, v65_cane0_2]
+  - id: "vine65_cane2_2"
+    scene: 58
+    start: [-1.092933855, -1.024184952, -2.58489397, -0.78779738, -1.969582412, -1.801940989]
+    goal:
+      poses:
+        - {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.713815952, -0.241774553, 0.000522407, -0.657275878], branch: 4}
+        - {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.176420755, 0.576839657, 0.691671311, -0.397142952], branch: 0}
+        - {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.711450976, -0.188005824, 0.05806027, -0.674626062], branch: 2}
+        - {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.712172047, -0.286269923, -0.048419639, -0.6391526], branch: 4}
+        - {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.157635302, 0.587377427, 0.696192931, -0.381384677], branch: 0}
+      region: {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.703149544, -0.125464012, 0.122939844, -0.689003117], free_axis: [0.938095403, 0.019066972, -0.345851797]}
+    allowed_contacts:
+      - [cutter_disc, v65_cane2_0]
+      - [cutter_disc, v65_cane2_1]
+      - [cutter_disc, v65_cane2_2]
+  - id: "vine66_cane1_0"
+    scene: 59
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.747777215, -0.002787167, -0.253629859, -0.61359055], branch: 3}
+        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.783606323, 0.121283044, -0.097262527, -0.601491109], branch: 5}
+        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.312830652, 0.611387212, 0.725007484, -0.052026988], branch: 5}
+        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.784968016, 0.130228083, -0.085580858, -0.599618026], branch: 5}
+        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.068288606, -0.562974436, -0.786661004, -0.244051051], branch: 2}
+      region: {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.783935384, 0.123345826, -0.094573687, -0.601071492], free_axis: [0.919071882, 0.246997738, 0.30708141]}
+    allowed_contacts:
+      - [cutter_disc, v66_cane1_0]
+      - [cutter_disc, v66_cane1_1]
+      - [cutter_disc, v66_cane1_2]
+  - id: "vine66_cane2_1"
+    scene: 59
+    start: [-1.149044684, -2.42303677, 0.64158002, -0.173155321, -1.919140862, -1.54588482]
+    goal:
+      poses:
+        - {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.504716193, 0.348171389, 0.324060683, -0.720432455], branch: 4}
+        - {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.565647775, -0.354975967, -0.19949024, -0.717104108], branch: 4}
+        - {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.050494328, -0.799626536, -0.597665529, 0.029045495], branch: 5}
+        - {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.203069327, -0.780021435, -0.564372758, -0.17836143], branch: 2}
+        - {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.527010799, 0.294690394, 0.286379782, -0.743911157], branch: 7}
+      region: {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.598004354, -0.034642303, 0.046309332, -0.799403621], free_axis: [0.952885168, -0.280492477, -0.115472191]}
+    allowed_contacts:
+      - [cutter_disc, v66_cane2_0]
+      - [cutter_disc, v66_cane2_1]
+      - [cutter_disc, v66_cane1_0]
+      - [cutter_disc, v66_cane1_1]
+      - [cutter_disc, v66_cane1_2]
+  - id: "vine66_cane2_2"
+    scene: 59
+    start: [-1.139637693, -2.638231218, 1.313896165, -0.731662444, -1.834942649, -0.887264443]
+    goal:
+      poses:
+        - {position: [0.053342161, -0.102723306, 0.540454307], orientation: [0.455773925, -0.486778246, -0.300931065, -0.681731298], branch: 0}
+        - {position: [0.053342161, -0.102723306, 0.540454307], orientation: [0.477924034, 0.378405338, 0.264344462, -0.747341972], branch: 3}
+        - {position: [0.053342161, -0.102723306, 0.540454307], orientation: [0.52075231, 0.223185279, 0.164640238, -0.807402598], branch: 2}
+        - {position: [0.053342161, -0.102723306, 0.540454307], orientation: [0.516708409, 0.242238343, 0.176923137, -0.801892267], branch: 2}
+        - {position: [0.053342161, -0.102723306, 0.540454307], orientation: [0.50256995, -0.355857905, -0.213805571, -0.758337507], branch: 3}
+      region: {position: [0.053342161, -0.102723306, 0.540454307], orientation: [0.545979334, -0.009124064, 0.01399798, -0.837632004], free_axis: [0.914404091, -0.403421247, -0.033413412]}
+    allowed_contacts:
+      - [cutter_disc, v66_cane2_0]
+      - [cutter_disc, v66_cane2_1]
+      - [cutter_disc, v66_cane2_2]
+  - id: "vine66_cane5_3"
+    scene: 59
+    start: [-1.285621794, -3.008602652, 1.737831166, 0.818479309, -4.051366501, 1.316509154]
+    goal:
+      poses:
+        - {position: [0.039930929, 0.215854908, 0.569396581], orientation: [0.408274281, 0.671754553, 0.418301249, -0.45506263], branch: 5}
+        - {position: [0.039930929, 0.215854908, 0.569396581], orientation: [0.264287174, 0.777193963, 0.521359869, -0.233035879], branch: 5}
+        - {position: [0.039930929, 0.215854908, 0.569396581], orientation: [0.339343676, 0.733560083, 0.475930345, -0.346735895], branch: 5}
+        - {position: [0.039930929, 0.215854908, 0.569396581], orientation: [0.322785464, 0.745043988, 0.487312392, -0.321318585], branch: 5}
+        - {position: [0.039930929, 0.215854908, 0.569396581], orientation: [0.42772568, 0.6493284, 0.398389967, -0.486527291], branch: 2}
+      region: {position: [0.039930929, 0.215854908, 0.569396581], orientation: [0.580499484, 0.049055714, -0.068441011, -0.809894878], free_axis: [0.933572273, -0.316672353, 0.167813681]}
+    allowed_contacts:
+      - [cutter_disc, v66_cane5_0]
+      - [cutter_disc, v66_cane5_1]
+      - [cutter_disc, v66_cane5_2]
+      - [cutter_disc, v66_cane2_0]
+      - [cutter_disc, v66_cane2_1]
+      - [cutter_disc, v66_cane2_2]
+  - id: "vine66_cane6_4"
+    scene: 59
+    start: [1.595312457, -2.999475916, 1.386230101, -1.358280941, -1.890263477, 1.795529079]
+    goal:
+      poses:
+        - {position: [0.056756669, 0.231375321, 0.5692856], orientation: [0.450443293, 0.596929315, 0.412053741, -0.520565027], branch: 5}
+        - {position: [0.056756669, 0.231375321, 0.5692856], orientation: [0.543246254, 0.438319629, 0.278515624, -0.659688152], branch: 0}
+        - {position: [0.056756669, 0.231375321, 0.5692856], orientation: [0.523900149, 0.48046089, 0.313394448, -0.629658548], branch: 0}
+        - {position: [0.056756669, 0.231375321, 0.5692856], orientation: [0.466428405, 0.575817575, 0.393867984, -0.54382596], branch: 5}
+        - {position: [0.056756669, 0.231375321, 0.5692856], orientation: [0.402261481, 0.650689479, 0.459209262, -0.451570322], branch: 2}
+      region: {position: [0.056756669, 0.231375321, 0.5692856], orientation: [0.608953573, 0.033214658, -0.043162379, -0.7913339], free_axis: [0.960903965, -0.254625109, 0.108764078]}
+    allowed_contacts:
+      - [cutter_disc, v66_cane6_0]
+      - [cutter_disc, v66_cane6_1]
+      - [cutter_disc, v66_cane6_2]
+      - [cutter_disc, v66_cane5_0]
+      - [cutter_disc, v66_cane5_1]
+      - [cutter_disc, v66_cane5_2]
+  - id: "vine67_cane1_0"
+    scene: 60
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.012017762, -0.010013143, 0.606391828], orientation: [0.156081843, -0.510618463, -0.810132748, -0.242058204], branch: 2}
+        - {position: [0.012017762, -0.010013143, 0.606391828], orientation: [0.606342314, -0.267382927, -0.559486916, -0.497825028], branch: 4}
+        - {position: [0.012017762, -0.010013143, 0.606391828], orientation: [0.505552155, 0.518878337, 0.651992048, -0.22380496], branch: 2}
+        - {position: [0.012017762, -0.010013143, 0.606391828], orientation: [0.683771269, -0.189262102, -0.461663798, -0.532450228], branch: 5}
+        - {position: [0.012017762, -0.010013143, 0.606391828], orientation: [0.182771338, -0.502339528, -0.804531696, -0.25880183], branch: 2}
+      region: {position: [0.012017762, -0.010013143, 0.606391828], orientation: [0.822411026, 0.097062915, -0.065701717, -0.556688584], free_axis: [0.902899258, 0.361353223, 0.232802014]}
+    allowed_contacts:
+      - [cutter_disc, v67_cane1_0]
+      - [cutter_disc, v67_cane1_1]
+  - id: "vine67_cane1_1"
+    scene: 60
+    start: [-0.674356577, -2.472688141, 1.212720141, -0.776149744, -2.034686217, -1.240652799]
+    goal:
+      poses:
+        - {position: [0.070936077, 0.005982129, 0.624226796], orientation: [0.558826046, -0.290785404, -0.52990708, -0.567763846], branch: 4}
+        - {position: [0.070936077, 0.005982129, 0.624226796], orientation: [0.419349756, 0.611204513, 0.64593641, -0.182595124], branch: 2}
+        - {position: [0.070936077, 0.005982129, 0.624226796], orientation: [0.048857771, -0.599441186, -0.76857074, -0.218133447], branch: 5}
+        - {position: [0.070936077, 0.005982129, 0.624226796], orientation: [0.614893866, -0.225064885, -0.46367402, -0.596873298], branch: 2}
+        - {position: [0.070936077, 0.005982129, 0.624226796], orientation: [0.35697233, 0.625626173, 0.682391983, -0.124514371], branch: 2}
+      region: {position: [0.070936077, 0.005982129, 0.624226796], orientation: [0.764994555, 0.107955327, -0.08872088, -0.628695144], free_axis: [0.94274094, 0.186176127, 0.276727248]}
+    allowed_contacts:
+      - [cutter_disc, v67_cane1_1]
+      - [cutter_disc, v67_cane1_2]
+      - [cutter_disc, v67_cane1_3]
+      - [cutter_disc, v67_cane1_0]
+  - id: "vine68_cane0_0"
+    scene: 61
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.045878173, -0.312439066, 0.607827908], orientation: [0.734958883, -0.086199787, -0.260683152, -0.620039782], branch: 4}
+        - {position: [0.045878173, -0.312439066, 0.607827908], orientation: [0.293542017, -0.520643944, -0.72246339, -0.34757678], branch: 2}
+        - {position: [0.045878173, -0.312439066, 0.607827908], orientation: [0.369503044, -0.480263953, -0.686722481, -0.401529912], branch: 2}
+        - {position: [0.045878173, -0.312439066, 0.607827908], orientation: [0.775300697, 0.19122377, 0.083839699, -0.596081542], branch: 6}
+        - {position: [0.045878173, -0.312439066, 0.607827908], orientation: [0.458716608, -0.421742611, -0.630634077, -0.462615288], branch: 5}
+      region: {position: [0.045878173, -0.312439066, 0.607827908], orientation: [0.777379422, 0.077153912, -0.061656306, -0.621230238], free_axis: [0.956349156, 0.216240531, 0.19656125]}
+    allowed_contacts:
+      - [cutter_disc, v68_cane0_0]
+      - [cutter_disc, v68_cane0_1]
+  - id: "vine68_cane0_1"
+    scene: 61
+    start: [-1.211371294, -2.812986869, 0.82778888, -0.730385156, -1.777040402, -1.694748868]
+    goal:
+      poses:
+        - {position: [0.113057193, -0.289118609, 0.625574151], orientation: [0.651812183, -0.230938195, -0.537618016, -0.482467924], branch: 4}
+        - {position: [0.113057193, -0.289118609, 0.625574151], orientation: [0.721877723, -0.15970555, -0.439072665, -0.510491806], branch: 7}
+        - {position: [0.113057193, -0.289118609, 0.625574151], orientation: [0.527948197, -0.324816486, -0.659668822, -0.424972938], branch: 3}
+        - {position: [0.113057193, -0.289118609, 0.625574151], orientation: [0.696289607, -0.187903613, -0.47861575, -0.50079934], branch: 4}
+        - {position: [0.113057193, -0.289118609, 0.625574151], orientation: [0.83847607, 0.0638506, -0.104163971, -0.531065766], branch: 4}
+      region: {position: [0.113057193, -0.289118609, 0.625574151], orientation: [0.842925814, 0.092870613, -0.058037272, -0.526766358], free_axis: [0.877270009, 0.427784506, 0.217710238]}
+    allowed_contacts:
+      - [cutter_disc, v68_cane0_1]
+      - [cutter_disc, v68_cane0_2]
+      - [cutter_disc, v68_cane0_3]
+      - [cutter_disc, v68_cane0_0]
+  - id: "vine68_cane3_2"
+    scene: 61
+    start: [-0.954116246, -1.908758537, -1.155880502, 0.005822626, -1.751370011, -1.776106691]
+    goal:
+      poses:
+        - {position: [0.034727332, 0.227201387, 0.581765935], orientation: [0.036132412, -0.576571086, -0.809128611, -0.107569149], branch: 1}
+        - {position: [0.034727332, 0.227201387, 0.581765935], orientation: [0.397987963, 0.546006368, 0.705407855, -0.21420174], branch: 2}
+        - {position: [0.034727332, 0.227201387, 0.581765935], orientation: [0.567745049, -0.356916745, -0.577633292, -0.46542], branch: 4}
+        - {position: [0.034727332, 0.227201387, 0.581765935], orientation: [0.512787949, 0.501317697, 0.626931559, -0.304443601], branch: 0}
+        - {position: [0.034727332, 0.227201387, 0.581765935], orientation: [0.742643811, 0.306730925, 0.323225666, -0.499921473], branch: 3}
+      region: {position: [0.034727332, 0.227201387, 0.581765935], orientation: [0.809003283, 0.053796388, -0.038837465, -0.584047334], free_axis: [0.94081379, 0.311989321, 0.132408744]}
+    allowed_contacts:
+      - [cutter_disc, v68_cane3_0]
+      - [cutter_disc, v68_cane3_1]
+      - [cutter_disc, v68_cane0_1]
+      - [cutter_disc, v68_cane0_2]
+      - [cutter_disc, v68_cane0_3]
+  - id: "vine68_cane3_3"
+    scene: 61
+    start: [1.86563985, -1.505669624, -1.942152436, -0.342261908, -1.631214933, -4.591383487]
+    goal:
+      poses:
+        - {position: [0.116112748, 0.257807762, 0.594071131], orientation: [0.79115257, 0.162569862, 0.099988769, -0.581077358], branch: 3}
+        - {position: [0.116112748, 0.257807762, 0.594071131], orientation: [0.245742451, -0.540577883, -0.758637457, -0.268058593], branch: 7}
+        - {position: [0.116112748, 0.257807762, 0.594071131], orientation: [0.780734853, 0.208127245, 0.162398379, -0.566359344], branch: 3}
+        - {position: [0.116112748, 0.257807762, 0.594071131], orientation: [0.793729074, 0.030453805, -0.076904492, -0.602621293], branch: 3}
+        - {position: [0.116112748, 0.257807762, 0.594071131], orientation: [0.794886119, 0.135930944, 0.063845137, -0.587879779], branch: 4}
+      region: {position: [0.116112748, 0.257807762, 0.594071131], orientation: [0.796308672, 0.05643482, -0.042575143, -0.600745343], free_axis: [0.951952012, 0.271840287, 0.14103271]}
+    allowed_contacts:
+      - [cutter_disc, v68_cane3_1]
+      - [cutter_disc, v68_cane3_2]
+      - [cutter_disc, v68_cane3_3]
+      - [cutter_disc, v68_cane3_0]
+  - id: "vine68_cane4_4"
+    scene: 61
+    start: [1.586476046, -1.447729815, -2.067010308, -0.663419688, -1.560947478, -4.415132203]
+    goal:
+      poses:
+        - {position: [0.117348617, 0.443607383, 0.557342943], orientation: [0.215089511, -0.615193405, -0.745304926, -0.140691663], branch: 4}
+        - {position: [0.117348617, 0.443607383, 0.557342943], orientation: [0.734252096, 0.169741927, 0.25023347, -0.607819667], branch: 7}
+        - {position: [0.117348617, 0.443607383, 0.557342943], orientation: [0.744935512, 0.14174492, 0.216365462, -0.614951581], branch: 4}
+        - {position: [0.117348617, 0.443607383, 0.557342943], orientation: [0.774425357, 0.001055709, 0.044814033, -0.631075237], branch: 1}
+        - {position: [0.117348617, 0.443607383, 0.557342943], orientation: [0.620576175, -0.406372954, -0.465433284, -0.482823044], branch: 1}
+      region: {position: [0.117348617, 0.443607383, 0.557342943], orientation: [0.7755272, -0.021314748, 0.017334729, -0.630716062], free_axis: [0.977535952, 0.203485861, -0.054926917]}
+    allowed_contacts:
+      - [cutter_disc, v68_cane4_1]
+      - [cutter_disc, v68_cane4_2]
+      - [cutter_disc, v68_cane4_3]
+      - [cutter_disc, v68_cane3_1]
+      - [cutter_disc, v68_cane3_2]
+      - [cutter_disc, v68_cane3_3]
+  - id: "vine69_cane0_0"
+    scene: 62
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.042793593, -0.371059784, 0.58655562], orientation: [0.452005176, 0.603947013, 0.614887781, -0.229896376], branch: 2}
+        - {position: [0.042793593, -0.371059784, 0.58655562], orientation: [0.021408948, -0.617696739, -0.762848163, -0.189881745], branch: 0}
+        - {position: [0.042793593, -0.371059784, 0.58655562], orientation: [0.723775439, 0.361035659, 0.241960279, -0.535964169], branch: 6}
+        - {position: [0.042793593, -0.371059784, 0.58655562], orientation: [0.032733308, -0.614809294, -0.76244619, -0.199032334], branch: 0}
+        - {position: [0.042793593, -0.371059784, 0.58655562], orientation: [0.408391035, 0.618402351, 0.644680095, -0.187570974], branch: 7}
+      region: {position: [0.042793593, -0.371059784, 0.58655562], orientation: [0.758342705, 0.101610213, -0.085510261, -0.638184693], free_axis: [0.950547981, 0.164791324, 0.263253406]}
+    allowed_contacts:
+      - [cutter_disc, v69_cane0_0]
+      - [cutter_disc, v69_cane0_1]
+  - id: "vine69_cane0_1"
+    scene: 62
+    start: [1.161584808, -1.998547494, 2.200202667, -4.047727531, -1.289689003, 2.145327957]
+    goal:
+      poses:
+        - {position: [0.103732368, -0.357931793, 0.599954046], orientation: [0.537092479, -0.363483127, -0.569171556, -0.505425983], branch: 5}
+        - {position: [0.103732368, -0.357931793, 0.599954046], orientation: [0.702876242, -0.162643547, -0.344077871, -0.600934676], branch: 0}
+        - {position: [0.103732368, -0.357931793, 0.599954046], orientation: [0.741327831, 0.30773362, 0.250714259, -0.541179662], branch: 6}
+        - {position: [0.103732368, -0.357931793, 0.599954046], orientation: [0.526385188, -0.372845093, -0.579088271, -0.498559871], branch: 3}
+        - {position: [0.103732368, -0.357931793, 0.599954046], orientation: [0.446235031, -0.434772528, -0.642883262, -0.445587541], branch: 4}
+      region: {position: [0.103732368, -0.357931793, 0.599954046], orientation: [0.780448704, 0.072779974, -0.057657719, -0.618286732], free_axis: [0.956689503, 0.224849184, 0.184900078]}
+    allowed_contacts:
+      - [cutter_disc, v69_cane0_0]
+      - [cutter_disc, v69_cane0_1]
+      - [cutter_disc, v69_cane0_2]
+  - id: "vine69_cane5_2"
+    scene: 62
+    start: [1.43660687, -1.943818481, 2.16356725, -4.124591766, -1.434732773, 1.956402124]
+    goal:
+      poses:
+        - {position: [0.0548037, 0.30023738, 0.556503914], orientation: [0.246340587, 0.726527255, 0.521020609, -0.374181758], branch: 2}
+        - {position: [0.0548037, 0.30023738, 0.556503914], orientation: [0.2660668, 0.711700852, 0.511228537, -0.401666203], branch: 2}
+        - {position: [0.0548037, 0.30023738, 0.556503914], orientation: [0.541156136, -0.306973007, -0.198232682, -0.757377986], branch: 2}
+        - {position: [0.0548037, 0.30023738, 0.556503914], orientation: [0.111942677, 0.795810437, 0.565345024, -0.185848294], branch: 5}
+        - {position: [0.0548037, 0.30023738, 0.556503914], orientation: [0.276151684, 0.703596245, 0.505852159, -0.415699609], branch: 2}
+      region: {position: [0.0548037, 0.30023738, 0.556503914], orientation: [0.576173135, -0.009211477, 0.013064398, -0.817171334], free_axis: [0.941423653, -0.335707681, -0.031966514]}
+    allowed_contacts:
+      - [cutter_disc, v69_cane5_0]
+      - [cutter_disc, v69_cane5_1]
+      - [cutter_disc, v69_cane0_0]
+      - [cutter_disc, v69_cane0_1]
+      - [cutter_disc, v69_cane0_2]
+  - id: "vine69_cane5_3"
+    scene: 62
+    start: [2.19277578, -2.813112311, 2.312393148, -4.677141765, -0.961768296, 0.767537952]
+    goal:
+      poses:
+        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.293646811, 0.697213436, 0.452025244, -0.472586663], branch: 2}
+        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.288513911, 0.702515545, 0.455318563, -0.46466831], branch: 2}
+        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.299426221, 0.691088364, 0.448217814, -0.481499328], branch: 2}
+        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.268716887, 0.721801428, 0.46727562, -0.434105319], branch: 2}
+        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.508412035, -0.295336976, -0.179087893, -0.788809736], branch: 5}
+      region: {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.538979812, -0.004790076, 0.007485523, -0.8422718], free_axis: [0.90786328, -0.418889459, -0.017773198]}
+    allowed_contacts:
+      - [cutter_disc, v69_cane5_0]
+      - [cutter_disc, v69_cane5_1]
+      - [cutter_disc, v69_cane5_2]
+  - id: "vine69_cane6_4"
+    scene: 62
+    start: [1.409899675, -2.882261653, 1.034778795, -0.915785162, -1.830217432, 1.653376803]
+    goal:
+      poses:
+        - {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.418808191, 0.540141486, 0.629444593, -0.369657109], branch: 5}
+        - {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.733133764, -0.168178159, -0.184704307, -0.632546686], branch: 3}
+        - {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.440123473, 0.527162237, 0.614729311, -0.387942237], branch: 5}
+        - {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.74424201, 0.106766895, 0.133058738, -0.645755398], branch: 1}
+        - {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.660721449, -0.325586205, -0.367488725, -0.567796466], branch: 4}
+      region: {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.756031019, -0.004886425, 0.004230228, -0.654503878], free_axis: [0.989609126, 0.143201593, -0.012925979]}
+    allowed_contacts:
+      - [cutter_disc, v69_cane6_0]
+      - [cutter_disc, v69_cane6_1]
+      - [cutter_disc, v69_cane5_0]
+      - [cutter_disc, v69_cane5_1]
+      - [cutter_disc, v69_cane5_2]
+  - id: "vine69_cane6_5"
+    scene: 62
+    start: [3.867473534, -2.260617036, 2.078675787, -0.645647136, 0.780125136, 2.244270704]
+    goal:
+      poses:
+        - {position: [0.127467515, 0.389317513, 0.56244664], orientation: [0.723597723, -0.265470717, -0.319345118, -0.551316905], branch: 2}
+        - {position: [0.127467515, 0.389317513, 0.56244664], orientation: [0.682037852, 0.292193795, 0.40049886, -0.537631675], branch: 3}
+        - {position: [0.127467515, 0.389317513, 0.56244664], orientation: [0.649527596, 0.332322327, 0.451319034, -0.513796558], branch: 3}
+        - {position: [0.127467515, 0.389317513, 0.56244664], orientation: [0.789846285, 0.011803409, 0.04144652, -0.611788943], branch: 1}
+        - {position: [0.127467515, 0.389317513, 0.56244664], orientation: [0.556114152, 0.420619354, 0.562416233, -0.444414661], branch: 4}
+      region: {position: [0.127467515, 0.389317513, 0.56244664], orientation: [0.790872116, -0.012683824, 0.009811447, -0.611771323], free_axis: [0.967416869, 0.251149937, -0.032067289]}
+    allowed_contacts:
+      - [cutter_disc, v69_cane6_1]
+      - [cutter_disc, v69_cane6_2]
+      - [cutter_disc, v69_cane6_3]
+      - [cutter_disc, v69_cane6_0]
+  - id: "vine70_cane1_0"
+    scene: 63
+    start: [1.5708, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.207805046, 0.683814772, 0.695003789, -0.078639391], branch: 5}
+        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.551129738, -0.349051093, -0.471666425, -0.59325385], branch: 0}
+        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.567138596, -0.328289839, -0.452290854, -0.604989734], branch: 0}
+        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.157352209, -0.635399613, -0.708133805, -0.264677405], branch: 5}
+        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.125815543, -0.646504956, -0.714411403, -0.236258627], branch: 5}
+      region: {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.722886795, 0.063704097, -0.060397723, -0.685367481], free_axis: [0.98319104, 0.052426407, 0.174890971]}
+    allowed_contacts:
+      - [cutter_disc, v70_cane1_0]
+      - [cutter_disc, v70_cane1_1]
+  - id: "vine70_cane1_1"
+    scene: 63
+    start: [-1.290065157, -3.064027252, 1.637027477, 1.03802062, -4.56836535, 1.322215661]
+    goal:
+      poses:
+        - {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.345663626, -0.575102978, -0.662172692, -0.333617367], branch: 5}
+        - {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.740114986, -0.060400997, -0.100924848, -0.662114569], branch: 3}
+        - {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.277583676, -0.605633421, -0.693471931, -0.27432124], branch: 5}
+        - {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.732697967, -0.100146325, -0.145291797, -0.657278249], branch: 4}
+        - {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.408499887, -0.539884042, -0.625366979, -0.388032479], branch: 5}
+      region: {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.746819688, 0.016527839, -0.014709531, -0.664658419], free_axis: [0.992273753, 0.115912034, 0.044240258]}
+    allowed_contacts:
+      - [cutter_disc, v70_cane1_1]
+      - [cutter_disc, v70_cane1_2]
+      - [cutter_disc, v70_cane1_3]
+      - [cutter_disc, v70_cane1_0]
+  - id: "vine70_cane4_2"
+    scene: 63
+    start: [1.370550072, -2.324936275, 2.589866282, 4.123539567, -4.565036382, -1.286255499]
+    goal:
+      poses:
+        - {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.654502821, 0.367999904, 0.163301817, -0.639948939], branch: 3}
+        - {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.673065984, 0.154335299, -0.044984518, -0.721899709], branch: 4}
+        - {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.643085756, 0.407069138, 0.20367164, -0.615835441], branch: 2}
+        - {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.411756352, 0.685768428, 0.534320253, -0.273276851], branch: 5}
+        - {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.573287465, 0.545961637, 0.355503739, -0.496874697], branch: 2}
+      region: {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.666843552, 0.092681973, -0.101789504, -0.732371918], free_axis: [0.957886878, -0.089917148, 0.272704301]}
+    allowed_contacts:
+      - [cutter_disc, v70_cane4_0]
+      - [cutter_disc, v70_cane4_1]
+      - [cutter_disc, v70_cane4_2]
+      - [cutter_disc, v70_cane1_1]
+      - [cutter_disc, v70_cane1_2]
+      - [cutter_disc, v70_cane1_3]
+  - id: "vine70_cane6_3"
+    scene: 63
+    start: [2.68308431, -2.871369888, 2.59372956, 4.791372902, -4.456106649, -2.778749377]
+    goal:
+      poses:
+        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.396975212, 0.552862253, 0.708670629, -0.185849266], branch: 5}
+        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.765503757, 0.293528091, 0.271675131, -0.504021706], branch: 7}
+        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.772757149, 0.279409618, 0.250299355, -0.511983287], branch: 7}
+        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.023233399, -0.569843337, -0.811950484, -0.124399324], branch: 7}
+        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.250606124, 0.578543305, 0.772657718, -0.074055821], branch: 5}
+      region: {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.810667571, 0.071706287, -0.051200285, -0.578839208], free_axis: [0.931149585, 0.319606758, 0.175533387]}
+    allowed_contacts:
+      - [cutter_disc, v70_cane6_0]
+      - [cutter_disc, v70_cane6_1]
+      - [cutter_disc, v70_cane6_2]
+      - [cutter_disc, v70_cane4_0]
+      - [cutter_disc, v70_cane4_1]
+      - [cutter_disc, v70_cane4_2]
+  - id: "vine71_cane1_0"
+    scene: 64
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.06480948, -0.003706883, 0.541842631], orientation: [0.631130691, -0.333570162, -0.438412333, -0.546076573], branch: 4}
+        - {position: [0.06480948, -0.003706883, 0.541842631], orientation: [0.353232357, 0.584582957, 0.682464816, -0.260252653], branch: 6}
+        - {position: [0.06480948, -0.003706883, 0.541842631], orientation: [0.666705013, -0.285058444, -0.38214624, -0.572896466], branch: 3}
+        - {position: [0.06480948, -0.003706883, 0.541842631], orientation: [0.650924909, -0.307692153, -0.40844594, -0.561065251], branch: 4}
+        - {position: [0.06480948, -0.003706883, 0.541842631], orientation: [0.511684789, 0.50161439, 0.573332364, -0.397305526], branch: 0}
+      region: {position: [0.06480948, -0.003706883, 0.541842631], orientation: [0.768238008, 0.022205509, -0.018484752, -0.639511995], free_axis: [0.981773916, 0.181062646, 0.057760674]}
+    allowed_contacts:
+      - [cutter_disc, v71_cane1_0]
+      - [cutter_disc, v71_cane1_1]
+  - id: "vine71_cane1_1"
+    scene: 64
+    start: [1.550224214, -2.178641644, 2.467954512, -2.921966715, -4.506851681, -1.523173889]
+    goal:
+      poses:
+        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.805067302, 0.134254747, 0.11743654, -0.565730467], branch: 5}
+        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.473458613, -0.441222838, -0.661635582, -0.378678895], branch: 5}
+        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.813475582, 0.041573223, -0.013497402, -0.579954278], branch: 3}
+        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.762342399, -0.154340783, -0.284180874, -0.560583821], branch: 3}
+        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.014745094, 0.580017361, 0.813453923, 0.040683641], branch: 1}
+      region: {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.813227084, 0.033927153, -0.024215962, -0.58045176], free_axis: [0.942435027, 0.323849404, 0.083293355]}
+    allowed_contacts:
+      - [cutter_disc, v71_cane1_1]
+      - [cutter_disc, v71_cane1_2]
+      - [cutter_disc, v71_cane1_3]
+      - [cutter_disc, v71_cane1_0]
+  - id: "vine72_cane3_0"
+    scene: 65
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.093546712, -0.072698639, 0.496016756], orientation: [0.724137405, -0.126330031, -0.048217015, -0.676269814], branch: 3}
+        - {position: [0.093546712, -0.072698639, 0.496016756], orientation: [0.612604478, -0.434770324, -0.389121594, -0.533174365], branch: 0}
+        - {position: [0.093546712, -0.072698639, 0.496016756], orientation: [0.721840105, -0.151421341, -0.075144693, -0.671097397], branch: 4}
+        - {position: [0.093546712, -0.072698639, 0.496016756], orientation: [0.646427531, 0.238288825, 0.329895906, -0.645382502], branch: 0}
+        - {position: [0.093546712, -0.072698639, 0.496016756], orientation: [0.712192738, -0.210994426, -0.139575662, -0.654814088], branch: 5}
+      region: {position: [0.093546712, -0.072698639, 0.496016756], orientation: [0.724606332, -0.042808341, 0.040565067, -0.686634972], free_axis: [0.991607051, 0.053399723, -0.117745177]}
+    allowed_contacts:
+      - [cutter_disc, v72_cane3_1]
+      - [cutter_disc, v72_cane3_2]
+      - [cutter_disc, v72_cane3_3]
+  - id: "vine72_cane7_1"
+    scene: 65
+    start: [1.172670704, -2.807509348, 2.767301421, -1.86841033, -4.675869336, -1.106074368]
+    goal:
+      poses:
+        - {position: [0.007647885, 0.240497117, 0.539777995], orientation: [0.468611414, 0.570747537, 0.619525125, -0.266156366], branch: 5}
+        - {position: [0.007647885, 0.240497117, 0.539777995], orientation: [0.69338368, -0.159723431, -0.350181539, -0.609163679], branch: 4}
+        - {position: [0.007647885, 0.240497117, 0.539777995], orientation: [0.729909078, 0.334755252, 0.265783326, -0.533414363], branch: 7}
+        - {position: [0.007647885, 0.240497117, 0.539777995], orientation: [0.439242209, 0.582526738, 0.640682699, -0.239279253], branch: 5}
+        - {position: [0.007647885, 0.240497117, 0.539777995], orientation: [0.315737331, 0.616267112, 0.709730918, -0.129641075], branch: 5}
+      region: {position: [0.007647885, 0.240497117, 0.539777995], orientation: [0.774089687, 0.080250355, -0.064754881, -0.624621359], free_axis: [0.9566327, 0.206816077, 0.205136508]}
+    allowed_contacts:
+      - [cutter_disc, v72_cane7_0]
+      - [cutter_disc, v72_cane7_1]
+      - [cutter_disc, v72_cane3_1]
+      - [cutter_disc, v72_cane3_2]
+      - [cutter_disc, v72_cane3_3]
+  - id: "vine72_cane7_2"
+    scene: 65
+    start: [3.247145865, -2.736381443, 2.539298672, -1.678159062, -5.453610351, -2.998931289]
+    goal:
+      poses:
+        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.551420048, 0.536701515, 0.533156846, -0.351612276], branch: 5}
+        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.338770501, 0.623957171, 0.688153209, -0.149523099], branch: 1}
+        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.41255654, 0.603674476, 0.646619976, -0.217386372], branch: 5}
+        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.698567987, -0.129625663, -0.316738156, -0.62839231], branch: 5}
+        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.529892774, 0.550193507, 0.554557427, -0.330101216], branch: 5}
+      region: {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.76383417, 0.083862235, -0.069840191, -0.636118569], free_axis: [0.960064289, 0.176640584, 0.216966966]}
+    allowed_contacts:
+      - [cutter_disc, v72_cane7_1]
+      - [cutter_disc, v72_cane7_2]
+      - [cutter_disc, v72_cane7_3]
+      - [cutter_disc, v72_cane7_0]
+  - id: "vine73_cane0_0"
+    scene: 66
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.019920873, -0.198501125, 0.604637888], orientation: [0.201751608, 0.536444322, 0.814681857, -0.088415212], branch: 6}
+        - {position: [0.019920873, -0.198501125, 0.604637888], orientation: [0.120554943, 0.542543224, 0.830588192, -0.035165479], branch: 5}
+        - {position: [0.019920873, -0.198501125, 0.604637888], orientation: [0.691669005, -0.271443035, -0.475399018, -0.471071586], branch: 0}
+        - {position: [0.019920873, -0.198501125, 0.604637888], orientation: [0.485330294, -0.417225311, -0.68473699, -0.348586862], branch: 5}
+        - {position: [0.019920873, -0.198501125, 0.604637888], orientation: [0.125293695, -0.529456488, -0.829886576, -0.123553988], branch: 2}
+      region: {position: [0.019920873, -0.198501125, 0.604637888], orientation: [0.839060857, 0.030412425, -0.019675318, -0.542830402], free_axis: [0.909738736, 0.408820479, 0.072396472]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane0_0]
+      - [cutter_disc, v73_cane0_1]
+  - id: "vine73_cane0_1"
+    scene: 66
+    start: [0.562399274, -2.014671167, 0.928722311, -0.478632207, -1.126644675, 0.154813838]
+    goal:
+      poses:
+        - {position: [0.063909971, -0.184574214, 0.608603127], orientation: [0.012088567, -0.593461002, -0.802283768, -0.06323497], branch: 6}
+        - {position: [0.063909971, -0.184574214, 0.608603127], orientation: [0.388484133, -0.493754374, -0.702058015, -0.335262943], branch: 5}
+        - {position: [0.063909971, -0.184574214, 0.608603127], orientation: [0.763963541, -0.130003576, -0.245285722, -0.582489221], branch: 3}
+        - {position: [0.063909971, -0.184574214, 0.608603127], orientation: [0.715710024, -0.220254571, -0.362718264, -0.554691398], branch: 4}
+        - {position: [0.063909971, -0.184574214, 0.608603127], orientation: [0.235960267, -0.552100818, -0.766895123, -0.226670046], branch: 5}
+      region: {position: [0.063909971, -0.184574214, 0.608603127], orientation: [0.801953438, 0.034998255, -0.026001171, -0.595793374], free_axis: [0.953777098, 0.287610754, 0.087116593]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane0_0]
+      - [cutter_disc, v73_cane0_1]
+      - [cutter_disc, v73_cane0_2]
+  - id: "vine73_cane1_2"
+    scene: 66
+    start: [1.359272799, -1.760541342, 0.746491872, -0.431445456, -1.540689119, 1.060359376]
+    goal:
+      poses:
+        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.686671573, -0.344360796, -0.390140974, -0.507629602], branch: 0}
+        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.691988971, -0.337324277, -0.380629863, -0.512332414], branch: 4}
+        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.675371565, -0.358569326, -0.409391107, -0.497694895], branch: 4}
+        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.745029472, -0.248763397, -0.262028463, -0.560703971], branch: 3}
+        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.732645911, -0.273440844, -0.294886078, -0.549092228], branch: 4}
+      region: {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.789412605, -0.030370695, 0.023570498, -0.612657973], free_axis: [0.965848148, 0.247455659, -0.076831325]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane1_0]
+      - [cutter_disc, v73_cane1_1]
+      - [cutter_disc, v73_cane0_0]
+      - [cutter_disc, v73_cane0_1]
+      - [cutter_disc, v73_cane0_2]
+  - id: "vine73_cane1_3"
+    scene: 66
+    start: [-1.022136699, -2.955705546, 1.586342105, 0.869089845, -4.413585304, 1.497798459]
+    goal:
+      poses:
+        - {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.747526113, -0.09952565, -0.050867093, -0.654760944], branch: 5}
+        - {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.492887921, -0.533169395, -0.564308646, -0.392871029], branch: 5}
+        - {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.749158194, -0.065435213, -0.012031248, -0.659041335], branch: 4}
+        - {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.539078298, -0.497839137, -0.5203627, -0.436776192], branch: 7}
+        - {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.687329347, -0.313047072, -0.298263509, -0.583625547], branch: 7}
+      region: {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.748759783, -0.030820344, 0.027231217, -0.661564324], free_axis: [0.989026968, 0.122765502, -0.082184473]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane1_1]
+      - [cutter_disc, v73_cane1_2]
+      - [cutter_disc, v73_cane1_3]
+      - [cutter_disc, v73_cane1_0]
+  - id: "vine73_cane4_4"
+    scene: 66
+    start: [1.319796448, -2.715092013, 2.484294676, -1.467713174, -4.75019276, -1.189564359]
+    goal:
+      poses:
+        - {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.743169605, 0.152306278, 0.361282634, -0.542196084], branch: 0}
+        - {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.207726663, 0.511263797, 0.799797373, -0.236184516], branch: 2}
+        - {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.157040508, 0.525099278, 0.811273371, -0.203579332], branch: 5}
+        - {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.302924837, 0.478948634, 0.768806053, -0.296280277], branch: 2}
+        - {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.311275579, 0.475695156, 0.765463074, -0.301476226], branch: 2}
+      region: {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.825021017, -0.068699536, 0.046545956, -0.558976001], free_axis: [0.915938526, 0.365652408, -0.165393267]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane4_0]
+      - [cutter_disc, v73_cane4_1]
+      - [cutter_disc, v73_cane1_1]
+      - [cutter_disc, v73_cane1_2]
+      - [cutter_disc, v73_cane1_3]
+  - id: "vine73_cane4_5"
+    scene: 66
+    start: [2.308639216, -2.992954615, 1.718565858, 0.499671466, -4.571218635, -1.938999313]
+    goal:
+      poses:
+        - {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.725269507, -0.312899296, -0.439912853, -0.427264385], branch: 3}
+        - {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.79502276, -0.22702358, -0.295766777, -0.478457018], branch: 3}
+        - {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.689164693, -0.34493329, -0.494561627, -0.401848042], branch: 2}
+        - {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.108001088, -0.52914495, -0.841353042, -0.021597363], branch: 2}
+        - {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.847293724, -0.071027936, -0.040404478, -0.524800778], branch: 3}
+      region: {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.84800558, -0.033103271, 0.020632801, -0.528549901], free_axis: [0.895060504, 0.439078352, -0.077954447]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane4_0]
+      - [cutter_disc, v73_cane4_1]
+      - [cutter_disc, v73_cane4_2]
+  - id: "vine73_cane5_6"
+    scene: 66
+    start: [0.287352503, -2.725985787, 2.213352798, 2.558849508, -2.829664777, -2.564640335]
+    goal:
+      poses:
+        - {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.147525387, 0.660735795, 0.697909797, -0.233637295], branch: 1}
+        - {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.5106098, 0.419344275, 0.498115907, -0.561523423], branch: 5}
+        - {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.7132974, -0.098726863, -0.006974483, -0.693838009], branch: 1}
+        - {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.302549687, 0.590188398, 0.645991882, -0.377936279], branch: 5}
+        - {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.400892273, 0.523000965, 0.590023059, -0.466506342], branch: 5}
+      region: {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.711843025, -0.04688695, 0.04605792, -0.699256598], free_axis: [0.991202833, 0.017683649, -0.131164906]}
+    allowed_contacts:
+      - [cutter_disc, v73_cane5_0]
+      - [cutter_disc, v73_cane5_1]
+      - [cutter_disc, v73_cane5_2]
+      - [cutter_disc, v73_cane4_0]
+      - [cutter_disc, v73_cane4_1]
+      - [cutter_disc, v73_cane4_2]
+  - id: "vine74_cane2_0"
+    scene: 67
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.023323879, -0.194113657, 0.549362511], orientation: [0.838951466, 0.015261996, -0.007591953, -0.543939216], branch: 2}
+        - {position: [0.023323879, -0.194113657, 0.549362511], orientation: [0.835448345, -0.029784145, -0.076962744, -0.54333756], branch: 3}
+        - {position: [0.023323879, -0.194113657, 0.549362511], orientation: [0.809078334, -0.124430684, -0.222012276, -0.529735598], branch: 3}
+        - {position: [0.023323879, -0.194113657, 0.549362511], orientation: [0.002910304, -0.543705556, -0.838980769, -0.022069616], branch: 4}
+        - {position: [0.023323879, -0.194113657, 0.549362511], orientation: [0.014720349, 0.544049262, 0.83885667, 0.010639529], branch: 4}
+      region: {position: [0.023323879, -0.194113657, 0.549362511], orientation: [0.83893522, 0.014210299, -0.009213993, -0.543967707], free_axis: [0.912445469, 0.407794402, 0.03386727]}
+    allowed_contacts:
+      - [cutter_disc, v74_cane2_0]
+      - [cutter_disc, v74_cane2_1]
+      - [cutter_disc, v74_cane2_2]
+  - id: "vine74_cane3_1"
+    scene: 67
+    start: [-0.733519954, -2.833191704, 2.557745195, -4.426756162, -1.538259373, -1.987879385]
+    goal:
+      poses:
+        - {position: [-0.023383065, 0.057464444, 0.557488789], orientation: [0.706862962, 0.103332757, 0.224798057, -0.662671056], branch: 5}
+        - {position: [-0.023383065, 0.057464444, 0.557488789], orientation: [0.235061983, 0.596220764, 0.703516366, -0.307134151], branch: 5}
+        - {position: [-0.023383065, 0.057464444, 0.557488789], orientation: [0.736108822, -0.020008447, 0.091286451, -0.670380674], branch: 2}
+        - {position: [-0.023383065, 0.057464444, 0.557488789], orientation: [0.24464473, 0.591972094, 0.700241651, -0.315245344], branch: 5}
+        - {position: [-0.023383065, 0.057464444, 0.557488789], orientation: [0.630955319, 0.261414115, 0.389980511, -0.617635206], branch: 7}
+      region: {position: [-0.023383065, 0.057464444, 0.557488789], orientation: [0.739989676, -0.056511432, 0.051036196, -0.66829413], free_axis: [0.983293256, 0.100378827, -0.151850133]}
+    allowed_contacts:
+      - [cutter_disc, v74_cane3_0]
+      - [cutter_disc, v74_cane3_1]
+      - [cutter_disc, v74_cane2_0]
+      - [cutter_disc, v74_cane2_1]
+      - [cutter_disc, v74_cane2_2]
+  - id: "vine74_cane3_2"
+    scene: 67
+    start: [-3.122426666, -2.575268994, 2.553645467, -4.529923679, -1.666953681, 0.08198589]
+    goal:
+      poses:
+        - {position: [0.047342911, 0.059006486, 0.54814142], orientation: [0.587898536, 0.26488729, 0.380267404, -0.663028458], branch: 4}
+        - {position: [0.047342911, 0.059006486, 0.54814142], orientation: [0.6032475, -0.47425471, -0.355415871, -0.533717606], branch: 3}
+        - {position: [0.047342911, 0.059006486, 0.54814142], orientation: [0.621982183, 0.199388371, 0.321506067, -0.685577341], branch: 3}
+        - {position: [0.047342911, 0.059006486, 0.54814142], orientation: [0.641923958, 0.15350973, 0.279573995, -0.69728529], branch: 3}
+        - {position: [0.047342911, 0.059006486, 0.54814142], orientation: [0.53462743, 0.34724627, 0.45210784, -0.623852579], branch: 3}
+      region: {position: [0.047342911, 0.059006486, 0.54814142], orientation: [0.696738083, -0.067802499, 0.069166692, -0.710756522], free_axis: [0.981042924, -0.019544026, -0.192802521]}
+    allowed_contacts:
+      - [cutter_disc, v74_cane3_1]
+      - [cutter_disc, v74_cane3_2]
+      - [cutter_disc, v74_cane3_3]
+      - [cutter_disc, v74_cane3_0]
+  - id: "vine75_cane4_0"
+    scene: 68
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.026944434, -0.1357019, 0.596226207], orientation: [0.012754726, 0.794827144, 0.571515883, -0.203609241], branch: 6}
+        - {position: [-0.026944434, -0.1357019, 0.596226207], orientation: [0.544607832, -0.41995764, -0.173768229, -0.70487055], branch: 0}
+        - {position: [-0.026944434, -0.1357019, 0.596226207], orientation: [0.508325209, -0.530855247, -0.261531203, -0.625619388], branch: 4}
+        - {position: [-0.026944434, -0.1357019, 0.596226207], orientation: [0.015296099, -0.803858217, -0.571453513, 0.164374206], branch: 6}
+        - {position: [-0.026944434, -0.1357019, 0.596226207], orientation: [0.549812032, -0.397542322, -0.156524175, -0.717751359], branch: 0}
+      region: {position: [-0.026944434, -0.1357019, 0.596226207], orientation: [0.564856121, -0.060696432, 0.087924119, -0.818243763], free_axis: [0.913706635, -0.346413824, -0.212456225]}
+    allowed_contacts:
+      - [cutter_disc, v75_cane4_0]
+      - [cutter_disc, v75_cane4_1]
+  - id: "vine75_cane4_1"
+    scene: 68
+    start: [0.521909426, -2.208587713, 1.141369323, -0.909552547, -1.505517912, 0.85935942]
+    goal:
+      poses:
+        - {position: [0.05079304, -0.155895798, 0.578506176], orientation: [0.15309665, 0.712802188, 0.606349246, -0.317513854], branch: 2}
+        - {position: [0.05079304, -0.155895798, 0.578506176], orientation: [0.532477404, -0.51675438, -0.327972265, -0.584693867], branch: 4}
+        - {position: [0.05079304, -0.155895798, 0.578506176], orientation: [0.588777936, -0.384713242, -0.210804495, -0.67889449], branch: 0}
+        - {position: [0.05079304, -0.155895798, 0.578506176], orientation: [0.612728845, -0.284510771, -0.125145338, -0.726605552], branch: 6}
+        - {position: [0.05079304, -0.155895798, 0.578506176], orientation: [0.188726768, 0.692753557, 0.596221603, -0.359158066], branch: 6}
+      region: {position: [0.05079304, -0.155895798, 0.578506176], orientation: [0.621950456, -0.052234443, 0.065388244, -0.778571493], free_axis: [0.961634754, -0.217804015, -0.166793317]}
+    allowed_contacts:
+      - [cutter_disc, v75_cane4_1]
+      - [cutter_disc, v75_cane4_2]
+      - [cutter_disc, v75_cane4_3]
+      - [cutter_disc, v75_cane4_0]
+  - id: "vine75_cane5_2"
+    scene: 68
+    start: [0.814429095, -2.419472245, 1.393727802, -1.236474548, -1.349138277, 1.055597701]
+    goal:
+      poses:
+        - {position: [-0.026503513, -0.099053716, 0.603246824], orientation: [0.477852931, -0.426018244, -0.375751216, -0.670056756], branch: 3}
+        - {position: [-0.026503513, -0.099053716, 0.603246824], orientation: [0.577719863, -0.170455201, -0.189135294, -0.775507978], branch: 5}
+        - {position: [-0.026503513, -0.099053716, 0.603246824], orientation: [0.600217189, -0.046853411, -0.096289804, -0.792636334], branch: 2}
+        - {position: [-0.026503513, -0.099053716, 0.603246824], orientation: [0.509691406, -0.364069241, -0.331280954, -0.705635308], branch: 3}
+        - {position: [-0.026503513, -0.099053716, 0.603246824], orientation: [0.449590698, 0.590392918, 0.409146189, -0.530946139], branch: 5}
+      region: {position: [-0.026503513, -0.099053716, 0.603246824], orientation: [0.606681792, 0.029310667, -0.038335403, -0.793478724], free_axis: [0.960530916, -0.2609352, 0.096401149]}
+    allowed_contacts:
+      - [cutter_disc, v75_cane5_0]
+      - [cutter_disc, v75_cane5_1]
+      - [cutter_disc, v75_cane4_1]
+      - [cutter_disc, v75_cane4_2]
+      - [cutter_disc, v75_cane4_3]
+  - id: "vine75_cane5_3"
+    scene: 68
+    start: [-0.463601983, -2.50649406, 2.44253017, 1.767400056, -1.739968731, 3.341900308]
+    goal:
+      poses:
+        - {position: [0.029339182, -0.112180444, 0.605373961], orientation: [0.609281271, -0.152139, -0.135750052, -0.766291055], branch: 3}
+        - {position: [0.029339182, -0.112180444, 0.605373961], orientation: [0.621852419, -0.049894167, -0.054325982, -0.779653018], branch: 4}
+        - {position: [0.029339182, -0.112180444, 0.605373961], orientation: [0.593707721, -0.223944704, -0.192776778, -0.748463109], branch: 5}
+        - {position: [0.029339182, -0.112180444, 0.605373961], orientation: [0.623147547, -0.027665768, -0.036590681, -0.780757876], branch: 0}
+        - {position: [0.029339182, -0.112180444, 0.605373961], orientation: [0.532278421, -0.392528457, -0.326084998, -0.675477362], branch: 3}
+      region: {position: [0.029339182, -0.112180444, 0.605373961], orientation: [0.624158153, 0.00707175, -0.008851224, -0.781215877], free_axis: [0.97507933, -0.220696512, 0.022657214]}
+    allowed_contacts:
+      - [cutter_disc, v75_cane5_0]
+      - [cutter_disc, v75_cane5_1]
+      - [cutter_disc, v75_cane5_2]
+  - id: "vine75_cane6_4"
+    scene: 68
+    start: [0.229590177, -3.012011991, 2.372755894, -0.950127078, -4.622508721, 5.829164214]
+    goal:
+      poses:
+        - {position: [-0.016263446, 0.003124544, 0.603505101], orientation: [0.577549905, -0.381661522, -0.403595447, -0.598231815], branch: 3}
+        - {position: [-0.016263446, 0.003124544, 0.603505101], orientation: [0.593106385, -0.357628471, -0.380365606, -0.612901867], branch: 3}
+        - {position: [-0.016263446, 0.003124544, 0.603505101], orientation: [0.474848454, 0.543892853, 0.520549829, -0.455771199], branch: 4}
+        - {position: [-0.016263446, 0.003124544, 0.603505101], orientation: [0.639131975, -0.27137913, -0.296586406, -0.655667744], branch: 7}
+        - {position: [-0.016263446, 0.003124544, 0.603505101], orientation: [0.681084809, 0.210444921, 0.180490059, -0.677687065], branch: 2}
+      region: {position: [-0.016263446, 0.003124544, 0.603505101], orientation: [0.704436438, 0.014810318, -0.014915846, -0.709455761], free_axis: [0.999091162, -0.007093644, 0.042030121]}
+    allowed_contacts:
+      - [cutter_disc, v75_cane6_0]
+      - [cutter_disc, v75_cane6_1]
+      - [cutter_disc, v75_cane5_0]
+      - [cutter_disc, v75_cane5_1]
+      - [cutter_disc, v75_cane5_2]
+  - id: "vine75_cane6_5"
+    scene: 68
+    start: [-2.008041434, -1.993556229, 1.754858498, -3.050503241, -4.280743075, 1.551092527]
+    goal:
+      poses:
+        - {position: [0.064418796, -0.000636635, 0.602688492], orientation: [0.432452749, 0.549041438, 0.533556239, -0.476293879], branch: 3}
+        - {position: [0.064418796, -0.000636635, 0.602688492], orientation: [0.623197398, -0.327372069, -0.288656618, -0.648945212], branch: 3}
+        - {position: [0.064418796, -0.000636635, 0.602688492], orientation: [0.57745165, 0.372835345, 0.371816127, -0.623936026], branch: 3}
+        - {position: [0.064418796, -0.000636635, 0.602688492], orientation: [0.675477486, 0.107469146, 0.124208722, -0.718855161], branch: 3}
+        - {position: [0.064418796, -0.000636635, 0.602688492], orientation: [0.677978682, 0.092075373, 0.109738542, -0.720988547], branch: 3}
+      region: {position: [0.064418796, -0.000636635, 0.602688492], orientation: [0.686695233, -0.011467637, 0.012136603, -0.72675364], free_axis: [0.997838164, -0.056604719, -0.033390184]}
+    allowed_contacts:
+      - [cutter_disc, v75_cane6_1]
+      - [cutter_disc, v75_cane6_2]
+      - [cutter_disc, v75_cane6_3]
+      - [cutter_disc, v75_cane6_0]
+  - id: "vine76_cane0_0"
+    scene: 69
+    start: [1.5708, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.015259896, -0.063781342, 0.518506437], orientation: [0.588971619, -0.189709536, 0.00887583, -0.785521447], branch: 4}
+        - {position: [-0.015259896, -0.063781342, 0.518506437], orientation: [0.583160908, -0.309789843, -0.083004242, -0.746367138], branch: 5}
+        - {position: [-0.015259896, -0.063781342, 0.518506437], orientation: [0.586114651, -0.278400589, -0.058617106, -0.758634802], branch: 2}
+        - {position: [-0.015259896, -0.063781342, 0.518506437], orientation: [0.5561872, -0.447978691, -0.193964295, -0.672568765], branch: 0}
+        - {position: [-0.015259896, -0.063781342, 0.518506437], orientation: [0.588885608, -0.219301147, -0.013419747, -0.777779312], branch: 4}
+      region: {position: [-0.015259896, -0.063781342, 0.518506437], orientation: [0.581004806, -0.069968807, 0.096952384, -0.805070194], free_axis: [0.921932018, -0.306067302, -0.237411375]}
+    allowed_contacts:
+      - [cutter_disc, v76_cane0_0]
+      - [cutter_disc, v76_cane0_1]
+  - id: "vine76_cane0_1"
+    scene: 69
+    start: [-0.136376388, -2.86228844, 2.680633097, -1.694068804, -4.385815194, -0.188933539]
+    goal:
+      poses:
+        - {position: [0.073593704, -0.084235157, 0.48971685], orientation: [0.157687585, -0.783324898, -0.595513617, 0.083067809], branch: 5}
+        - {position: [0.073593704, -0.084235157, 0.48971685], orientation: [0.49324037, 0.216090103, 0.369074221, -0.757498003], branch: 2}
+        - {position: [0.073593704, -0.084235157, 0.48971685], orientation: [0.614190353, -0.336912388, -0.047666062, -0.712031038], branch: 5}
+        - {position: [0.073593704, -0.084235157, 0.48971685], orientation: [0.555958932, -0.570432564, -0.265351669, -0.543235536], branch: 0}
+        - {position: [0.073593704, -0.084235157, 0.48971685], orientation: [0.080587671, -0.766375015, -0.610743375, 0.182119447], branch: 5}
+      region: {position: [0.073593704, -0.084235157, 0.48971685], orientation: [0.600080702, -0.10711468, 0.139301808, -0.780400283], free_axis: [0.906763763, -0.240996314, -0.345977246]}
+    allowed_contacts:
+      - [cutter_disc, v76_cane0_1]
+      - [cutter_disc, v76_cane0_2]
+      - [cutter_disc, v76_cane0_3]
+      - [cutter_disc, v76_cane0_0]
+  - id: "vine76_cane2_2"
+    scene: 69
+    start: [-1.198360709, -3.02384631, 1.808970826, 0.940786365, -4.020285195, 1.754827697]
+    goal:
+      poses:
+        - {position: [-0.022169741, 0.18879032, 0.526224636], orientation: [0.514301052, -0.368283347, -0.118385329, -0.765406244], branch: 0}
+        - {position: [-0.022169741, 0.18879032, 0.526224636], orientation: [0.482217263, -0.507708331, -0.214446194, -0.680963723], branch: 2}
+        - {position: [-0.022169741, 0.18879032, 0.526224636], orientation: [0.52606206, -0.120380214, 0.042182556, -0.840825752], branch: 4}
+        - {position: [-0.022169741, 0.18879032, 0.526224636], orientation: [0.526553894, -0.131014532, 0.035519787, -0.839234493], branch: 4}
+        - {position: [-0.022169741, 0.18879032, 0.526224636], orientation: [0.254068882, 0.636062489, 0.462568548, -0.562942139], branch: 7}
+      region: {position: [-0.022169741, 0.18879032, 0.526224636], orientation: [0.520926657, -0.051977667, 0.084593596, -0.847807563], free_axis: [0.874497164, -0.442958683, -0.197591286]}
+    allowed_contacts:
+      - [cutter_disc, v76_cane2_0]
+      - [cutter_disc, v76_cane2_1]
+      - [cutter_disc, v76_cane0_1]
+      - [cutter_disc, v76_cane0_2]
+      - [cutter_disc, v76_cane0_3]
+  - id: "vine76_cane2_3"
+    scene: 69
+    start: [-2.904250259, -3.085591515, 2.234131043, -0.043965037, -5.168454478, 2.354116233]
+    goal:
+      poses:
+        - {position: [0.033871338, 0.157792705, 0.516462903], orientation: [0.489421408, 0.053789443, 0.099357815, -0.864697292], branch: 3}
+        - {position: [0.033871338, 0.157792705, 0.516462903], orientation: [0.497319967, -0.197151462, -0.04558662, -0.843638555], branch: 2}
+        - {position: [0.033871338, 0.157792705, 0.516462903], orientation: [0.481490335, 0.112735951, 0.132560729, -0.859002512], branch: 4}
+        - {position: [0.033871338, 0.157792705, 0.516462903], orientation: [0.487824011, 0.067174118, 0.106925319, -0.863760585], branch: 3}
+        - {position: [0.033871338, 0.157792705, 0.516462903], orientation: [0.496219746, -0.021795959, 0.056313883, -0.866094479], branch: 5}
+      region: {position: [0.033871338, 0.157792705, 0.516462903], orientation: [0.496713322, -0.029704367, 0.051779975, -0.865859319], free_axis: [0.857091534, -0.501189421, -0.119177457]}
+    allowed_contacts:
+      - [cutter_disc, v76_cane2_0]
+      - [cutter_disc, v76_cane2_1]
+      - [cutter_disc, v76_cane2_2]
+  - id: "vine76_cane3_4"
+    scene: 69
+    start: [-2.23962183, -2.055411875, 2.52807135, -2.35717811, -4.555012645, 1.665656744]
+    goal:
+      poses:
+        - {position: [-0.011500431, 0.293162626, 0.507587097], orientation: [0.847567072, -0.240242966, -0.173645442, -0.440182503], branch: 2}
+        - {position: [-0.011500431, 0.293162626, 0.507587097], orientation: [0.118861274, -0.495094004, -0.856968306, 0.079744884], branch: 7}
+        - {position: [-0.011500431, 0.293162626, 0.507587097], orientation: [0.835281893, -0.266862464, -0.225448089, -0.424572425], branch: 5}
+        - {position: [-0.011500431, 0.293162626, 0.507587097], orientation: [0.82735381, -0.28078281, -0.252998723, -0.415497693], branch: 3}
+        - {position: [-0.011500431, 0.293162626, 0.507587097], orientation: [0.321503402, 0.390482205, 0.803217432, -0.314644191], branch: 2}
+      region: {position: [-0.011500431, 0.293162626, 0.507587097], orientation: [0.862859021, -0.111579008, 0.063221753, -0.48890433], free_axis: [0.829602583, 0.497045361, -0.254372684]}
+    allowed_contacts:
+      - [cutter_disc, v76_cane3_0]
+      - [cutter_disc, v76_cane3_1]
+      - [cutter_disc, v76_cane2_0]
+      - [cutter_disc, v76_cane2_1]
+      - [cutter_disc, v76_cane2_2]
+  - id: "vine76_cane3_5"
+    scene: 69
+    start: [-4.342209983, -2.864846408, 1.068896075, -0.707873685, -1.592091473, 1.264463479]
+    goal:
+      poses:
+        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.845627433, -0.228486199, -0.183927218, -0.445958607], branch: 3}
+        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.789094246, -0.316009368, -0.355310074, -0.388874146], branch: 5}
+        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.683688171, -0.39843625, -0.530552036, -0.303864405], branch: 1}
+        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.247990158, -0.500837994, -0.829105457, -0.015694772], branch: 5}
+        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.835845503, -0.249587577, -0.224225941, -0.434500936], branch: 4}
+      region: {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.863626902, -0.097244413, 0.055349362, -0.491557266], free_axis: [0.838279326, 0.497829956, -0.222380545]}
+    allowed_contacts:
+      - [cutter_disc, v76_cane3_1]
+      - [cutter_disc, v76_cane3_2]
+      - [cutter_disc, v76_cane3_3]
+      - [cutter_disc, v76_cane3_0]
+  - id: "vine77_cane3_0"
+    scene: 70
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.002994648, 0.290518529, 0.53326437], orientation: [0.311727519, -0.543009721, -0.77852692, -0.043153571], branch: 7}
+        - {position: [-0.002994648, 0.290518529, 0.53326437], orientation: [0.305903296, 0.425288568, 0.780833776, -0.340369538], branch: 5}
+        - {position: [-0.002994648, 0.290518529, 0.53326437], orientation: [0.245782265, 0.449885635, 0.801791301, -0.307123271], branch: 5}
+        - {position: [-0.002994648, 0.290518529, 0.53326437], orientation: [0.355771983, 0.402380566, 0.759410632, -0.367167085], branch: 5}
+        - {position: [-0.002994648, 0.290518529, 0.53326437], orientation: [0.183958219, 0.471984714, 0.818191656, -0.27194157], branch: 1}
+      region: {position: [-0.002994648, 0.290518529, 0.53326437], orientation: [0.835380444, -0.115506985, 0.073605198, -0.53233441], free_axis: [0.872399683, 0.406556424, -0.271349713]}
+    allowed_contacts:
+      - [cutter_disc, v77_cane3_0]
+      - [cutter_disc, v77_cane3_1]
+  - id: "vine77_cane3_1"
+    scene: 70
+    start: [-1.79048753, -0.420064699, -0.894922434, -2.626480964, -4.438493437, 0.914679493]
+    goal:
+      poses:
+        - {position: [0.059383629, 0.326424736, 0.5177407], orientation: [0.83915204, -0.150182275, 0.017483894, -0.522459044], branch: 1}
+        - {position: [0.059383629, 0.326424736, 0.5177407], orientation: [0.174103318, 0.474521113, 0.821078478, -0.26523175], branch: 1}
+        - {position: [0.059383629, 0.326424736, 0.5177407], orientation: [0.255021405, -0.543598519, -0.799653622, -0.004337975], branch: 5}
+        - {position: [0.059383629, 0.326424736, 0.5177407], orientation: [0.259633245, 0.44393906, 0.798168159, -0.313745564], branch: 5}
+        - {position: [0.059383629, 0.326424736, 0.5177407], orientation: [0.386107121, 0.38694086, 0.745253731, -0.381831034], branch: 5}
+      region: {position: [0.059383629, 0.326424736, 0.5177407], orientation: [0.836138744, -0.11515645, 0.07316989, -0.531278797], free_axis: [0.871593602, 0.408963664, -0.270320762]}
+    allowed_contacts:
+      - [cutter_disc, v77_cane3_1]
+      - [cutter_disc, v77_cane3_2]
+      - [cutter_disc, v77_cane3_3]
+      - [cutter_disc, v77_cane3_0]
+  - id: "vine77_cane4_2"
+    scene: 70
+    start: [-1.893048177, -0.402290674, -0.804246842, -2.733817233, -4.343558276, 0.844254332]
+    goal:
+      poses:
+        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.7221976, -0.336974661, -0.277928413, -0.536315673], branch: 4}
+        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.755954743, -0.251878468, -0.165366271, -0.581157173], branch: 2}
+        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.285352643, -0.622694481, -0.719296494, -0.115922416], branch: 7}
+        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.759887801, -0.237129638, -0.146233058, -0.587329514], branch: 3}
+        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.306007266, -0.619086838, -0.710755324, -0.133857798], branch: 7}
+      region: {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.771511216, -0.073416143, 0.059866696, -0.629123591], free_axis: [0.961961449, 0.197627154, -0.188609856]}
+    allowed_contacts:
+      - [cutter_disc, v77_cane4_0]
+      - [cutter_disc, v77_cane4_1]
+      - [cutter_disc, v77_cane3_1]
+      - [cutter_disc, v77_cane3_2]
+      - [cutter_disc, v77_cane3_3]
+  - id: "vine77_cane4_3"
+    scene: 70
+    start: [-4.048995532, -0.775507675, -2.482453592, -1.881674927, -1.189565955, 1.245854802]
+    goal:
+      poses:
+        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.7490744, -0.343135858, -0.260199551, -0.503429756], branch: 3}
+        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.723123949, -0.386319183, -0.32543512, -0.471106385], branch: 5}
+        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.742514224, -0.355296565, -0.278368264, -0.494922304], branch: 5}
+        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.61375965, -0.495437443, -0.5021109, -0.354577885], branch: 5}
+        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.124967335, -0.60584869, -0.783070513, 0.064273643], branch: 7}
+      region: {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.789235103, -0.101109492, 0.076968928, -0.600799973], free_axis: [0.932780278, 0.257632527, -0.252084181]}
+    allowed_contacts:
+      - [cutter_disc, v77_cane4_0]
+      - [cutter_disc, v77_cane4_1]
+      - [cutter_disc, v77_cane4_2]
+  - id: "vine77_cane5_4"
+    scene: 70
+    start: [-4.333154965, -0.690184952, -2.34583143, -2.540801794, -1.322117813, 1.694075557]
+    goal:
+      poses:
+        - {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.695213658, 0.14467119, 0.212323172, -0.671317426], branch: 3}
+        - {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.484576378, 0.471595031, 0.541838439, -0.499194318], branch: 5}
+        - {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.231345764, 0.630347842, 0.689117042, -0.272504015], branch: 5}
+        - {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.309583858, 0.594554009, 0.657693694, -0.343660254], branch: 5}
+        - {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.662004249, -0.335221314, -0.300255781, -0.599352577], branch: 5}
+      region: {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.726341244, -0.030530294, 0.028836737, -0.686050101], free_axis: [0.994852179, 0.05680632, -0.083917716]}
+    allowed_contacts:
+      - [cutter_disc, v77_cane5_0]
+      - [cutter_disc, v77_cane5_1]
+      - [cutter_disc, v77_cane4_0]
+      - [cutter_disc, v77_cane4_1]
+      - [cutter_disc, v77_cane4_2]
+  - id: "vine77_cane5_5"
+    scene: 70
+    start: [-4.467390458, -1.779649273, -1.900229827, -0.513178909, -1.590770578, 1.366074396]
+    goal:
+      poses:
+        - {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.160093196, 0.66842497, 0.702410916, -0.184924668], branch: 1}
+        - {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.285867036, 0.623325368, 0.661279792, -0.304063414], branch: 5}
+        - {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.69320858, -0.219188497, -0.19614482, -0.657985924], branch: 3}
+        - {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.265252753, 0.632442073, 0.669814828, -0.284615702], branch: 5}
+        - {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.660578052, 0.247339492, 0.287484891, -0.647929201], branch: 1}
+      region: {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.720249226, -0.01648997, 0.015873835, -0.693337692], free_axis: [0.998228353, 0.038021852, -0.045765632]}
+    allowed_contacts:
+      - [cutter_disc, v77_cane5_0]
+      - [cutter_disc, v77_cane5_1]
+      - [cutter_disc, v77_cane5_2]
+  - id: "vine78_cane2_0"
+    scene: 71
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.046014633, -0.229402899, 0.592144314], orientation: [0.459303292, -0.177886792, -0.211645932, -0.844158027], branch: 4}
+        - {position: [-0.046014633, -0.229402899, 0.592144314], orientation: [0.471127413, -0.127135731, -0.183827298, -0.853277793], branch: 3}
+        - {position: [-0.046014633, -0.229402899, 0.592144314], orientation: [0.468781108, -0.13784409, -0.189730829, -0.851613464], branch: 4}
+        - {position: [-0.046014633, -0.229402899, 0.592144314], orientation: [0.231839208, 0.835423099, 0.449448658, -0.215208577], branch: 6}
+        - {position: [-0.046014633, -0.229402899, 0.592144314], orientation: [0.473472516, -0.116055657, -0.177700002, -0.854855292], branch: 3}
+      region: {position: [-0.046014633, -0.229402899, 0.592144314], orientation: [0.498643134, 0.04881102, -0.084312153, -0.861315256], free_axis: [0.850747153, -0.488492971, 0.193917246]}
+    allowed_contacts:
+      - [cutter_disc, v78_cane2_0]
+      - [cutter_disc, v78_cane2_1]
+  - id: "vine78_cane2_1"
+    scene: 71
+    start: [0.238295141, -2.208331061, 1.227928141, -0.931575773, -1.01370503, 0.92039062]
+    goal:
+      poses:
+        - {position: [0.018977295, -0.264310267, 0.602650729], orientation: [0.209965642, 0.818707971, 0.476674546, -0.241687951], branch: 0}
+        - {position: [0.018977295, -0.264310267, 0.602650729], orientation: [0.18065474, 0.831864696, 0.48853665, -0.19156444], branch: 0}
+        - {position: [0.018977295, -0.264310267, 0.602650729], orientation: [0.187331624, 0.829161823, 0.486015489, -0.202944521], branch: 4}
+        - {position: [0.018977295, -0.264310267, 0.602650729], orientation: [0.154911348, 0.840728894, 0.497299374, -0.147887569], branch: 0}
+        - {position: [0.018977295, -0.264310267, 0.602650729], orientation: [0.287304669, 0.766258741, 0.434465442, -0.376222473], branch: 7}
+      region: {position: [0.018977295, -0.264310267, 0.602650729], orientation: [0.518603552, 0.029496852, -0.048523698, -0.853127038], free_axis: [0.882006831, -0.457391614, 0.113388101]}
+    allowed_contacts:
+      - [cutter_disc, v78_cane2_0]
+      - [cutter_disc, v78_cane2_1]
+      - [cutter_disc, v78_cane2_2]
+  - id: "vine79_cane0_0"
+    scene: 72
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.007419911, -0.459560594, 0.5575253], orientation: [0.599913215, -0.348072431, -0.491317864, -0.526836288], branch: 3}
+        - {position: [0.007419911, -0.459560594, 0.5575253], orientation: [0.531428593, -0.41320391, -0.564688197, -0.477465621], branch: 2}
+        - {position: [0.007419911, -0.459560594, 0.5575253], orientation: [0.670796135, -0.259293324, -0.38900084, -0.575741142], branch: 3}
+        - {position: [0.007419911, -0.459560594, 0.5575253], orientation: [0.692947116, -0.224248716, -0.34801351, -0.590274008], branch: 1}
+        - {position: [0.007419911, -0.459560594, 0.5575253], orientation: [0.448350804, -0.47518426, -0.632669476, -0.415825456], branch: 2}
+      region: {position: [0.007419911, -0.459560594, 0.5575253], orientation: [0.774783759, 0.038860589, -0.031610685, -0.630238642], free_axis: [0.974140509, 0.202578218, 0.100061657]}
+    allowed_contacts:
+      - [cutter_disc, v79_cane0_0]
+      - [cutter_disc, v79_cane0_1]
+  - id: "vine79_cane0_1"
+    scene: 72
+    start: [-1.326646115, -3.063811836, 0.817964717, -0.916540817, -1.607814783, -1.671817178]
+    goal:
+      poses:
+        - {position: [0.076870939, -0.445283603, 0.564687614], orientation: [0.44430779, -0.478157799, -0.634255885, -0.414337036], branch: 4}
+        - {position: [0.076870939, -0.445283603, 0.564687614], orientation: [0.606745346, -0.3401292, -0.481196451, -0.533499941], branch: 3}
+        - {position: [0.076870939, -0.445283603, 0.564687614], orientation: [0.637175761, -0.304183675, -0.440110202, -0.554781355], branch: 3}
+        - {position: [0.076870939, -0.445283603, 0.564687614], orientation: [0.723786576, -0.163019678, -0.275359641, -0.611338405], branch: 4}
+        - {position: [0.076870939, -0.445283603, 0.564687614], orientation: [0.652042064, -0.284779055, -0.417769179, -0.564987566], branch: 4}
+      region: {position: [0.076870939, -0.445283603, 0.564687614], orientation: [0.773740238, 0.039054335, -0.031874499, -0.631494116], free_axis: [0.974735141, 0.19937988, 0.100692938]}
+    allowed_contacts:
+      - [cutter_disc, v79_cane0_0]
+      - [cutter_disc, v79_cane0_1]
+      - [cutter_disc, v79_cane0_2]
+  - id: "vine79_cane2_2"
+    scene: 72
+    start: [-1.20802097, -2.145060726, -1.171117348, -0.138321254, -1.693149928, -1.716210369]
+    goal:
+      poses:
+        - {position: [0.023718924, -0.144620889, 0.5794637], orientation: [0.324313305, -0.486675011, -0.721303489, -0.37106548], branch: 2}
+        - {position: [0.023718924, -0.144620889, 0.5794637], orientation: [0.712186419, -0.134119482, -0.343872575, -0.59712153], branch: 3}
+        - {position: [0.023718924, -0.144620889, 0.5794637], orientation: [0.016385876, 0.598786877, 0.790689159, 0.126477005], branch: 5}
+        - {position: [0.023718924, -0.144620889, 0.5794637], orientation: [0.773736911, 0.012495914, -0.163673566, -0.611870909], branch: 3}
+        - {position: [0.023718924, -0.144620889, 0.5794637], orientation: [0.782990029, 0.05360329, -0.11128548, -0.609646491], branch: 3}
+      region: {position: [0.023718924, -0.144620889, 0.5794637], orientation: [0.787987037, 0.087602805, -0.067337005, -0.605696215], free_axis: [0.942763711, 0.250915687, 0.219631288]}
+    allowed_contacts:
+      - [cutter_disc, v79_cane2_0]
+      - [cutter_disc, v79_cane2_1]
+      - [cutter_disc, v79_cane0_0]
+      - [cutter_disc, v79_cane0_1]
+      - [cutter_disc, v79_cane0_2]

@@ -197,8 +197,12 @@ TEST(CliCheck, ValidAndInvalidConfigurationsNameTheBodies) {
   EXPECT_NE(r.out.find("shoulder - wrist1 (self)"), std::string::npos) << r.out;
   r = run("check --task vine --query 5 --config 0 0.5 0 0 0 0");
   EXPECT_EQ(r.code, 1);
-  // Bodies are checked grown by 5 mm: the upper arm passing 2 cm from the base now touches it.
-  EXPECT_EQ(r.out, "invalid: joint 2 outside limits; base - upper_arm (self); upper_arm - wall\n");
+  // Moving bodies are checked grown by 5 mm, the base (which never moves) as it is: the upper
+  // arm passing 9.8 mm from it is clear.
+  EXPECT_EQ(r.out, "invalid: joint 2 outside limits; upper_arm - wall\n");
+  // The exact checker gives the same answer.
+  r = run("check --task vine --query 5 --checker fcl --config 0 0.5 0 0 0 0");
+  EXPECT_EQ(r.out, "invalid: joint 2 outside limits; upper_arm - wall\n");
 }
 
 TEST(CliTask, SummaryAndAStartInCollision) {

@@ -94,6 +94,40 @@ TEST_F(CapsuleAgainstBox, PaddingGrowsTheBodiesButNotTheReportedDistance) {
   EXPECT_DOUBLE_EQ(clear_by_3mm.padding(), 0.005);
 }
 
+// Padding grows a body in every direction: a cylinder's flat end too (a disc 3 mm from a box
+// face is within the padding), but not a body that never moves (the base), with either checker.
+TEST(Padding, GrowsCylinderEndsAndLeavesStaticBodiesAlone) {
+  const kinematics::UrModel model = kinematics::urModel("ur5");
+  const Configuration q = config(0.3, -1.2, 1.4, -0.5, 1.1, 0.2);
+  RobotGeometry geometry;
+  geometry.robot = "probe";
+  Body disc{"disc", 6, Shape::cylinder(0.045, 0.003), Pose::Identity()};
+  Body base{"base", 0, Shape::cylinder(0.075, 0.07), Pose::Identity()};
+  base.X_LS.translation() << 0, 0, 0.035;
+  geometry.bodies = {base, disc};
+  const Pose X_WF = kinematics::flangePose(model, q);
+  for (auto checker : {CollisionWorld::Checker::kFcl, CollisionWorld::Checker::kSpheres}) {
+    for (double gap : {0.003, 0.006}) {
+      Scene scene;
+      // A box beyond the disc's face (along the flange's z), and a pedestal 1 mm below the base.
+      SceneObject face{"face", Shape::box(0.2, 0.2, 0.2), X_WF};
+      face.X_WS.translation() = X_WF * Eigen::Vector3d(0, 0, 0.0015 + gap + 0.1);
+      SceneObject pedestal{"pedestal", Shape::box(0.3, 0.3, 0.6), Pose::Identity()};
+      pedestal.X_WS.translation() << 0, 0, -0.301;
+      scene.objects = {face, pedestal};
+      CollisionWorld world(model, geometry, scene, goalsets::jointLimitProfile("full"));
+      world.setChecker(checker);
+      EXPECT_EQ(world.isValid(q), gap > 0.005) << "gap " << gap;
+      if (gap < 0.005) {
+        const ValidityReport r = world.check(q);
+        ASSERT_EQ(r.contacts.size(), 1u) << r.describe();
+        EXPECT_EQ(r.contacts[0].body, "disc");
+        EXPECT_EQ(r.contacts[0].other, "face");
+      }
+    }
+  }
+}
+
 TEST_F(CapsuleAgainstBox, InsideTheBoxAndAllowedContacts) {
   const Pose X_WF = kinematics::flangePose(model_, q_);
   SceneObject box;

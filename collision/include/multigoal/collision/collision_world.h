@@ -2,8 +2,11 @@
 /// \file
 /// \brief One collision world for both planner families: configuration and motion validity for
 /// sampling planners, signed distances with joint-space gradients for trajectory optimisers.
-/// FCL answers every geometric query; a dynamic AABB tree holds the scene.
+/// Validity and motion checks go to FCL (exact primitives, a dynamic AABB tree over the scene)
+/// or to the SIMD sphere checker (sphere_checker.h: conservative, one to two orders of
+/// magnitude faster); signed distances always come from FCL.
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 
 #include "multigoal/collision/robot_geometry.h"
 #include "multigoal/collision/scene.h"
+#include "multigoal/collision/sphere_checker.h"
 #include "multigoal/goalsets/joint_limits.h"
 #include "multigoal/kinematics/ur_model.h"
 
@@ -70,6 +74,23 @@ class CollisionWorld {
   CollisionWorld(CollisionWorld&&) noexcept;
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
 
+  /// \brief Who answers isValid, check and isMotionValid: FCL's exact shapes (the default) or
+  /// the sphere checker first (sphere_checker.h): its "free" holds for the padded bodies, its
+  /// certain contacts are contacts, and what it cannot decide near contact goes to FCL, so the
+  /// answers are FCL's (up to FCL growing a padded box as a box, which only adds contacts).
+  enum class Checker { kFcl, kSpheres };
+  void setChecker(Checker checker, const SphereCheckerOptions& options = {});
+  Checker checker() const { return checker_; }
+  /// \brief The sphere checker, built for the current padding and allowed contacts (nullptr
+  /// under FCL).
+  const SphereChecker* sphereChecker() const { return spheres_.get(); }
+  /// \brief Sphere-checker verdicts taken so far, and how many of them FCL had to decide.
+  struct SphereCounts {
+    std::uint64_t checks = 0;
+    std::uint64_t uncertain = 0;
+  };
+  SphereCounts sphereCounts() const { return sphere_counts_; }
+
   /// \brief Robot body / scene object pairs that may touch (the cutter and the cane it cuts).
   /// Throws InvalidArgument for an unknown name.
   void setAllowedContacts(const std::vector<std::pair<std::string, std::string>>& pairs);
@@ -88,6 +109,11 @@ class CollisionWorld {
   /// configurations are checked so that no point of any body moves more than
   /// motionResolution() metres between two checks (a is assumed valid).
   bool isMotionValid(const Configuration& a, const Configuration& b) const;
+
+  /// \brief Validity of many configurations at once (the sphere checker's batches; one by one
+  /// under FCL): valid[i] for qs[i]. Returns how many are valid.
+  std::size_t areValid(const std::vector<Configuration>& qs,
+                       std::vector<unsigned char>& valid) const;
 
   /// \brief How many checks isMotionValid makes from a to b (at least 1).
   int motionSteps(const Configuration& a, const Configuration& b) const;
@@ -128,7 +154,10 @@ class CollisionWorld {
  private:
   struct Fcl;
   void build();
+  void buildSpheres();
   void computeSweepRadii();
+  ValidityReport checkFcl(const Configuration& q, bool all_contacts) const;
+  bool decide(const Configuration& q, SphereChecker::Verdict verdict) const;
 
   kinematics::UrModel model_;
   RobotGeometry geometry_;
@@ -141,6 +170,12 @@ class CollisionWorld {
   std::vector<char> allowed_contact_;  ///< body * objects + object
   std::vector<std::pair<std::string, std::string>> allowed_contact_names_;
   std::unique_ptr<Fcl> fcl_;
+  Checker checker_ = Checker::kFcl;
+  SphereCheckerOptions sphere_options_;
+  std::unique_ptr<SphereChecker> spheres_;
+  std::vector<Contact> static_contacts_;              // static bodies against the scene (FCL, once)
+  mutable std::vector<Configuration> motion_states_;  // isMotionValid's batch
+  mutable SphereCounts sphere_counts_;
 };
 
 }  // namespace multigoal::collision
