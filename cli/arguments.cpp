@@ -74,6 +74,13 @@ std::string jsonNumber(double value) {
   return std::string(buffer, r.ptr);
 }
 
+collision::CollisionWorld::Checker parseChecker(const std::string& text,
+                                                const std::string& option) {
+  if (text == "spheres") return collision::CollisionWorld::Checker::kSpheres;
+  if (text == "fcl") return collision::CollisionWorld::Checker::kFcl;
+  throw UsageError(option + ": '" + text + "' is not one of spheres, fcl");
+}
+
 double parseSeconds(const std::string& text, const std::string& option) {
   const auto t = parseDouble(text);
   if (!t || !std::isfinite(*t) || !(*t > 0.0)) {

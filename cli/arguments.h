@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "multigoal/collision/collision_world.h"
 #include "multigoal/kinematics/types.h"
 
 namespace multigoal::cli {
@@ -50,6 +51,9 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option);
 
 /// \brief A positive, finite number of seconds; UsageError otherwise.
 double parseSeconds(const std::string& text, const std::string& option);
+
+/// \brief --checker: "spheres" (the SIMD sphere checker, the default for planning) or "fcl".
+collision::CollisionWorld::Checker parseChecker(const std::string& text, const std::string& option);
 
 /// \brief A double for JSON: the shortest text that reads back to it, or null when not finite.
 std::string jsonNumber(double value);

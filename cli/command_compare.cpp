@@ -62,6 +62,7 @@ Command addCompareCommand(CLI::App& app) {
     std::string out;
     bool no_report = false;
     bool colliding = false;
+    std::string checker = "spheres";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -93,6 +94,9 @@ Command addCompareCommand(CLI::App& app) {
   cmd->add_flag("--with-colliding-goals", opt->colliding,
                 "Select among all goal configurations, not only the collision-free ones");
   cmd->add_option("--out", opt->out, "Directory: runs.csv, summary, plots")->required();
+  cmd->add_option("--checker", opt->checker,
+                  "Collision checker: spheres (SIMD, conservative) | fcl (exact)")
+      ->capture_default_str();
 
   return [opt](std::ostream& out) {
     comparison::SweepSpec spec;
@@ -113,6 +117,7 @@ Command addCompareCommand(CLI::App& app) {
     }
     spec.planners = splitList(opt->planners, "--planners");
     spec.collision_free_goals = !opt->colliding;
+    spec.checker = parseChecker(opt->checker, "--checker");
     spec.goal_counts = splitList(opt->goals, "--goals");
     spec.selections = splitList(opt->select, "--select");
     spec.seeds.clear();

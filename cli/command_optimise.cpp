@@ -30,6 +30,7 @@ Command addOptimiseCommand(CLI::App& app) {
     std::string time = "inf";
     bool constraints = false;
     bool exact = false;
+    std::string checker = "spheres";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -50,6 +51,9 @@ Command addOptimiseCommand(CLI::App& app) {
                 "Clearance and segment-length constraints (default: the penalty form only)");
   cmd->add_flag("--exact-distances", opt->exact,
                 "FCL's exact body distances instead of the scene's distance field");
+  cmd->add_option("--checker", opt->checker,
+                  "Checker of the result: spheres (SIMD, conservative) | fcl (exact)")
+      ->capture_default_str();
 
   return [opt](std::ostream& out) {
     const tasks::Task task = tasks::task(opt->task);
@@ -73,8 +77,10 @@ Command addOptimiseCommand(CLI::App& app) {
     double budget = std::numeric_limits<double>::infinity();
     if (opt->time != "inf") budget = parseSeconds(opt->time, "--time");
 
+    const auto checker = parseChecker(opt->checker, "--checker");
     const tasks::TaskContext context = tasks::loadContext(task);
-    const collision::CollisionWorld world = tasks::collisionWorld(task, context, q);
+    collision::CollisionWorld world = tasks::collisionWorld(task, context, q);
+    world.setChecker(checker);
     const auto& query = task.queries[q];
     const auto report = world.check(query.start);
     if (!report.valid) {

@@ -40,6 +40,7 @@ Command addPlanCommand(CLI::App& app) {
     std::string iterations;
     std::string seed = "1";
     std::string out;
+    std::string checker = "spheres";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one query of a task to its goal set");
@@ -55,6 +56,9 @@ Command addPlanCommand(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Seed of the goal selection and the planner")
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
+  cmd->add_option("--checker", opt->checker,
+                  "Collision checker: spheres (SIMD, conservative) | fcl (exact)")
+      ->capture_default_str();
 
   return [opt](std::ostream& out) {
     const tasks::Task task = tasks::task(opt->task);
@@ -83,10 +87,12 @@ Command addPlanCommand(CLI::App& app) {
       budget.seconds = parseSeconds(opt->time, "--time");
     }
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
+    const auto checker = parseChecker(opt->checker, "--checker");
 
     const tasks::TaskContext context = tasks::loadContext(task);
     auto world =
         std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, q));
+    world->setChecker(checker);
     const auto& start = task.queries[q].start;
     const auto report = world->check(start);
     if (!report.valid) {

@@ -10,12 +10,19 @@
 
 namespace multigoal::cli {
 Command addTaskCommand(CLI::App& app) {
-  auto path = std::make_shared<std::string>();
+  struct Options {
+    std::string task;
+    std::string checker = "spheres";
+  };
+  auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "task", "Summarise a task: queries, goal-set sizes, collision-free goal configurations");
-  cmd->add_option("--task", *path, "Task name (cubicle, vine) or file")->required();
-  return [path](std::ostream& out) {
-    const tasks::Task task = tasks::task(*path);
+  cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
+  cmd->add_option("--checker", opt->checker, "spheres (SIMD, conservative) | fcl (exact)")
+      ->capture_default_str();
+  return [opt](std::ostream& out) {
+    const auto checker = parseChecker(opt->checker, "--checker");
+    const tasks::Task task = tasks::task(opt->task);
     const tasks::TaskContext context = tasks::loadContext(task);
     tasks::validateStarts(task, context);
     out << "task " << task.name << ": robot " << task.robot << ", tool " << task.tool
@@ -25,7 +32,8 @@ Command addTaskCommand(CLI::App& app) {
     out << "query,id,scene,goal_poses,goal_configurations,collision_free\n";
     std::size_t total = 0, free_total = 0;
     for (std::size_t k = 0; k < task.queries.size(); ++k) {
-      const auto world = tasks::collisionWorld(task, context, k);
+      auto world = tasks::collisionWorld(task, context, k);
+      world.setChecker(checker);
       const auto goals = tasks::goalSet(task, context, k);
       std::size_t free = 0;
       for (const auto& g : goals) free += world.isValid(g.q) ? 1u : 0u;
@@ -47,6 +55,7 @@ Command addCheckCommand(CLI::App& app) {
     std::string task;
     std::string query = "0";
     std::vector<std::string> config;
+    std::string checker = "spheres";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
@@ -57,12 +66,16 @@ Command addCheckCommand(CLI::App& app) {
   cmd->add_option("--config", opt->config, "Configuration Q1..Q6 (rad)")
       ->required()
       ->expected(0, 32);
+  cmd->add_option("--checker", opt->checker, "spheres (SIMD, conservative) | fcl (exact)")
+      ->capture_default_str();
   return [opt](std::ostream& out) {
     const auto q = parseConfiguration(opt->config, "--config");
+    const auto checker = parseChecker(opt->checker, "--checker");
     const tasks::Task task = tasks::task(opt->task);
     const std::size_t k = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const tasks::TaskContext context = tasks::loadContext(task);
-    const auto world = tasks::collisionWorld(task, context, k);
+    auto world = tasks::collisionWorld(task, context, k);
+    world.setChecker(checker);
     const auto report = world.check(q, true);
     out << (report.valid ? "valid" : "invalid: " + report.describe()) << '\n';
     return report.valid ? static_cast<int>(kExitOk) : static_cast<int>(kExitUnreachable);

@@ -181,6 +181,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   const auto& query = task.queries.at(key.query);
   auto world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(task, loaded.context, key.query));
+  world->setChecker(spec.checker);
   const goalsets::GoalSet computed = tasks::goalSet(task, loaded.context, key.query);
   std::vector<goalsets::GoalConfiguration> pool;
   for (const auto& g : computed) {
@@ -289,7 +290,8 @@ namespace {
 std::string sweepDescription(const SweepSpec& spec) {
   return "budget: " + std::string(spec.by_iterations ? "iterations" : "s") +
          "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
-         "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\n";
+         "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\nchecker: " +
+         (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") + "\n";
 }
 
 // Rows grouped by run, in file order; a run is complete with one row per checkpoint.

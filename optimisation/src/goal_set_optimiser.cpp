@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 
+#include "multigoal/collision/path_referee.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
@@ -19,16 +20,7 @@ std::optional<GoalMode> parseGoalMode(const std::string& text) {
 
 std::string recheck(const collision::CollisionWorld& world,
                     const std::vector<Configuration>& path) {
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const auto report = world.check(path[i], false);
-    if (!report.valid) return "waypoint " + std::to_string(i) + ": " + report.describe();
-  }
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    if (!world.isMotionValid(path[i - 1], path[i])) {
-      return "segment " + std::to_string(i) + " is in collision";
-    }
-  }
-  return "";
+  return collision::pathProblem(world, path);
 }
 
 namespace {

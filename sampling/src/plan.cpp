@@ -6,11 +6,41 @@
 #include <algorithm>
 #include <chrono>
 
+#include "multigoal/collision/path_referee.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/sampling/rrt_connect_star.h"
 
 namespace multigoal::sampling {
 namespace ob = ompl::base;
+
+namespace {
+
+// The exact referee over the result's path and the checkpoints' (each distinct path once).
+void refereePaths(const Problem& problem, PlanResult& result) {
+  const collision::PathReferee referee(*problem.world);
+  std::vector<Configuration> checked;
+  std::string why;
+  auto rejected = [&](const std::vector<Configuration>& path) {
+    if (path != checked) {
+      checked = path;
+      why = referee.reject(path);
+      if (!why.empty()) ++result.referee_rejections;
+    }
+    return !why.empty();
+  };
+  for (auto& snap : result.snapshots) {
+    if (!snap.path.empty() && rejected(snap.path)) snap.path.clear();
+  }
+  if (result.status == PlanResult::Status::kSolved && rejected(result.path)) {
+    result.status = PlanResult::Status::kNoPath;
+    result.reason = "path rejected by the exact re-check (" + why + ")";
+    result.path.clear();
+    result.goal_index = -1;
+    result.length = 0.0;
+  }
+}
+
+}  // namespace
 
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints) {
@@ -114,6 +144,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
       }
     }
   }
+  refereePaths(problem, result);
   return result;
 }
 

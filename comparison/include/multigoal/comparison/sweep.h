@@ -34,6 +34,8 @@ struct SweepSpec {
   /// \brief Select the N goals among the collision-free goal configurations (as a user
   /// checks IK solutions before planning), ranks counted among them; false: among all.
   bool collision_free_goals = true;
+  /// \brief Who checks validity and motions for every planner (FCL referees every path).
+  collision::CollisionWorld::Checker checker = collision::CollisionWorld::Checker::kSpheres;
   int jobs = 2;
   int shard = 0;  ///< This machine's slice: runs with index % shards == shard.
   int shards = 1;

@@ -22,6 +22,10 @@ struct PlanResult {
   enum class Status { kSolved, kNoPath };
   Status status = Status::kNoPath;
   std::string reason;  ///< OMPL's status: "Exact solution", "Timeout", "Invalid goal", ...
+  /// \brief Paths (the result's and the checkpoints') that the exact referee
+  /// (collision::PathReferee) rejected: always 0 unless a checker is wrong. A rejected path is
+  /// not reported: the result is kNoPath with the referee's reason, a checkpoint has no path.
+  int referee_rejections = 0;
   std::string planner;
   std::vector<Configuration> path;  ///< Start first, a goal configuration last.
   double length = 0.0;              ///< Joint-space path length (rad).
@@ -50,7 +54,8 @@ struct PlanResult {
 /// \brief Runs `planner_name` on the problem. Throws InvalidArgument for an unknown planner.
 /// With `checkpoints` (in the budget's unit, each at most the budget) the run is one solve()
 /// per checkpoint, each continuing the last (OMPL's planners and RRTConnect* keep their trees),
-/// and the best path at each is kept in `snapshots`.
+/// and the best path at each is kept in `snapshots`. Every path is re-checked by the exact
+/// referee before it is reported (outside the planning time).
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints = {});
 
