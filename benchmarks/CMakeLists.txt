@@ -19,3 +19,8 @@ target_link_libraries(bench_planners PRIVATE multigoal::sampling multigoal::task
 add_executable(bench_optimiser bench_optimiser.cpp)
 target_link_libraries(bench_optimiser PRIVATE multigoal::optimisation multigoal::tasks
                       multigoal_warnings)
+
+# Not a Google Benchmark: RRTConnect*+S's anytime behaviour on goal sets, with its counters.
+add_executable(bench_convergence bench_convergence.cpp)
+target_link_libraries(bench_convergence PRIVATE multigoal::sampling multigoal::tasks
+                      multigoal_warnings)

@@ -81,6 +81,10 @@ void RRTConnectStar::clear() {
   goals_.clear();
   goal_index_.clear();
   goal_rank_.clear();
+  goal_bound_.clear();
+  goal_shortcut_cost_.clear();
+  root_nn_.clear();
+  focus_ = -1;
   progress_.clear();
   iterations_ = 0;
   first_solution_time_ = -1.0;
@@ -88,6 +92,7 @@ void RRTConnectStar::clear() {
   last_shortcut_cost_ = std::numeric_limits<double>::infinity();
   start_extends_ = true;
   rng_ = Random(options_.seed);
+  stats_ = Statistics{};
 }
 
 double RRTConnectStar::bestCost() const { return best_cost_; }
@@ -96,6 +101,18 @@ int RRTConnectStar::bestGoal() const {
   if (best_connection_ < 0) return -1;
   const Motion* m = connections_[static_cast<std::size_t>(best_connection_)].goal_side;
   return goal_index_[static_cast<std::size_t>(m->root)];
+}
+
+RRTConnectStar::Statistics RRTConnectStar::statistics() const {
+  Statistics s = stats_;
+  s.start_vertices = start_tree_ ? start_tree_->motions.size() : 0;
+  s.goal_vertices = goal_tree_ ? goal_tree_->motions.size() : 0;
+  s.goal_root_vertices.assign(goals_.size(), 0);
+  if (goal_tree_) {
+    for (const auto& m : goal_tree_->motions)
+      ++s.goal_root_vertices[static_cast<std::size_t>(m->root)];
+  }
+  return s;
 }
 
 int RRTConnectStar::rankOf(int goal_index) const {
@@ -110,6 +127,7 @@ bool RRTConnectStar::motionValid(const Configuration& a, const Configuration& b)
   ob::State* s2 = si_->allocState();
   fromConfiguration(a, s1);
   fromConfiguration(b, s2);
+  ++stats_.motion_checks;
   const bool valid = si_->checkMotion(s1, s2);
   si_->freeState(s1);
   si_->freeState(s2);
@@ -122,7 +140,60 @@ double RRTConnectStar::heuristic(const Configuration& q) const {
   return (q - start_).norm() + to_goal;
 }
 
+namespace {
+
+// A uniform point of the prolate hyperspheroid {x : |x - f1| + |x - f2| <= c}: a uniform point
+// of the unit ball, scaled to the semi-axes c/2 and sqrt(c^2 - d^2)/2 and turned onto the focal
+// axis by a Householder reflection (a spheroid's orientation about its axis does not matter).
+Configuration spheroidPoint(const Configuration& f1, const Configuration& f2, double c,
+                            Random& rng) {
+  const int n = kinematics::kNumJoints;
+  Eigen::Matrix<double, kinematics::kNumJoints, 1> ball;
+  for (int i = 0; i < n; ++i) ball[i] = rng.normal();
+  ball *= std::pow(rng.uniform(), 1.0 / n) / ball.norm();
+  const double d = (f2 - f1).norm();
+  const Configuration axis = d > 0.0 ? Configuration((f2 - f1) / d) : Configuration::UnitX();
+  Configuration v = Configuration::UnitX() - axis;
+  Configuration x;
+  x[0] = 0.5 * c * ball[0];
+  const double minor = 0.5 * std::sqrt(std::max(0.0, c * c - d * d));
+  for (int i = 1; i < n; ++i) x[i] = minor * ball[i];
+  if (v.norm() > 1e-12) {
+    v.normalize();
+    x = x - 2.0 * v * v.dot(x);
+  }
+  return Configuration(0.5 * (f1 + f2) + x);
+}
+
+}  // namespace
+
+bool RRTConnectStar::sampleEllipsoid(std::size_t goal, Configuration& q) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    q = spheroidPoint(start_, goals_[goal], best_cost_, rng_);
+    if ((q.array() >= lower_.array()).all() && (q.array() < upper_.array()).all()) return true;
+  }
+  ++stats_.informed_rejected;
+  return false;
+}
+
+// The goal to work on: the i-th nearest goal that can still beat the best path (they are a
+// prefix of goals_, nearest first) with probability proportional to 1 / (i + 1).
+int RRTConnectStar::pickGoal() {
+  std::size_t n = 0;
+  while (n < goals_.size() && goal_bound_[n] < best_cost_) ++n;
+  if (n == 0) return -1;
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) total += 1.0 / static_cast<double>(i + 1);
+  double pick = rng_.uniform() * total;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    pick -= 1.0 / static_cast<double>(i + 1);
+    if (pick < 0.0) return static_cast<int>(i);
+  }
+  return static_cast<int>(n - 1);
+}
+
 bool RRTConnectStar::sample(Configuration& q) {
+  ++stats_.samples;
   auto uniform = [&] {
     for (int i = 0; i < kinematics::kNumJoints; ++i) q[i] = rng_.uniform(lower_[i], upper_[i]);
   };
@@ -130,6 +201,7 @@ bool RRTConnectStar::sample(Configuration& q) {
     uniform();
     return true;
   }
+  if (focus_ >= 0) return sampleEllipsoid(static_cast<std::size_t>(focus_), q);
   // Union of the prolate hyperspheroids {x : |x - start| + |x - g| <= c_best}.
   const double c = best_cost_;
   const int n = kinematics::kNumJoints;
@@ -151,25 +223,7 @@ bool RRTConnectStar::sample(Configuration& q) {
     std::size_t g = 0;
     while (g + 1 < goals_.size() && pick >= weight[g]) pick -= weight[g++];
     if (weight[g] <= 0.0) continue;
-    // A uniform point in the unit ball, mapped into the spheroid with foci start and goal g.
-    Eigen::Matrix<double, kinematics::kNumJoints, 1> ball;
-    for (int i = 0; i < n; ++i) ball[i] = rng_.normal();
-    ball *= std::pow(rng_.uniform(), 1.0 / n) / ball.norm();
-    const Configuration f1 = start_, f2 = goals_[g];
-    const double d = (f2 - f1).norm();
-    const Configuration axis = d > 0.0 ? Configuration((f2 - f1) / d) : Configuration::UnitX();
-    // Rotation taking e1 to the focal axis: a Householder reflection (orientation does not
-    // matter for a spheroid).
-    Configuration v = Configuration::UnitX() - axis;
-    Configuration x;
-    x[0] = 0.5 * c * ball[0];
-    const double minor = 0.5 * std::sqrt(c * c - d * d);
-    for (int i = 1; i < n; ++i) x[i] = minor * ball[i];
-    if (v.norm() > 1e-12) {
-      v.normalize();
-      x = x - 2.0 * v * v.dot(x);
-    }
-    q = 0.5 * (f1 + f2) + x;
+    q = spheroidPoint(start_, goals_[g], c, rng_);
     if ((q.array() < lower_.array()).any() || (q.array() >= upper_.array()).any()) continue;
     int containing = 0;
     for (std::size_t h = 0; h < goals_.size(); ++h) {
@@ -177,6 +231,7 @@ bool RRTConnectStar::sample(Configuration& q) {
     }
     if (containing > 0 && rng_.uniform() * containing < 1.0) return true;
   }
+  ++stats_.informed_rejected;
   return false;
 }
 
@@ -228,7 +283,10 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
       break;
     }
   }
-  if (parent == nullptr) return nullptr;
+  if (parent == nullptr) {
+    ++stats_.no_parent;
+    return nullptr;
+  }
   if (prune && std::isfinite(best_cost_)) {
     // Its cost so far plus an admissible estimate of the rest cannot beat the best path.
     double rest = (q - start_).norm();
@@ -236,14 +294,17 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
       rest = kInf;
       for (const auto& g : goals_) rest = std::min(rest, (q - g).norm());
     }
-    if (cost + rest >= best_cost_) return nullptr;
+    if (cost + rest >= best_cost_) {
+      ++stats_.pruned;
+      return nullptr;
+    }
   }
   auto m = std::make_unique<Motion>();
   m->q = q;
   m->parent = parent;
   m->cost = cost;
   m->root = parent->root;
-  Motion* added = tree.add(std::move(m));
+  Motion* added = addVertex(tree, std::move(m));
   parent->children.push_back(added);
   rewire(tree, added, neighbours, known);
   return added;
@@ -270,26 +331,44 @@ void RRTConnectStar::rewire(Tree& tree, Motion* m, const std::vector<Motion*>& n
     n->root = m->root;
     m->children.push_back(n);
     updateCosts(n);
+    ++stats_.rewires;
   }
+}
+
+RRTConnectStar::Motion* RRTConnectStar::addVertex(Tree& tree, std::unique_ptr<Motion> m) {
+  Motion* raw = tree.add(std::move(m));
+  if (!tree.is_start && options_.allocate_goals) {
+    // Indexed under the goal it was grown for (its root may change with rewiring later).
+    root_nn_[static_cast<std::size_t>(focus_ >= 0 ? focus_ : raw->root)]->add(raw);
+  }
+  return raw;
 }
 
 RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration& target,
                                                  Motion** added, bool lazy) {
+  if (!tree.is_start) ++stats_.goal_extensions;
   Motion probe;
   probe.q = target;
-  Motion* nearest = tree.nn.nearest(&probe);
+  // The goal side grows from the focus goal's own vertices.
+  Motion* nearest = !tree.is_start && focus_ >= 0
+                        ? root_nn_[static_cast<std::size_t>(focus_)]->nearest(&probe)
+                        : tree.nn.nearest(&probe);
   const double d = (target - nearest->q).norm();
   const bool reach = d <= range_;
   const Configuration q =
       reach ? target : Configuration(nearest->q + (target - nearest->q) * (range_ / d));
   if (options_.informed && std::isfinite(best_cost_) && heuristic(q) >= best_cost_) {
+    ++stats_.heuristic_rejected;
     return Extension::kTrapped;
   }
   ob::State* s = si_->allocState();
   fromConfiguration(q, s);
   const bool valid = si_->isValid(s);
   si_->freeState(s);
-  if (!valid) return Extension::kTrapped;
+  if (!valid) {
+    ++stats_.state_invalid;
+    return Extension::kTrapped;
+  }
   if (lazy) {
     if (!motionValid(nearest->q, q)) return Extension::kTrapped;
     auto lazy_motion = std::make_unique<Motion>();
@@ -297,7 +376,7 @@ RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration
     lazy_motion->parent = nearest;
     lazy_motion->cost = nearest->cost + (q - nearest->q).norm();
     lazy_motion->root = nearest->root;
-    Motion* m = tree.add(std::move(lazy_motion));
+    Motion* m = addVertex(tree, std::move(lazy_motion));
     nearest->children.push_back(m);
     *added = m;
     return reach ? Extension::kReached : Extension::kAdvanced;
@@ -321,9 +400,17 @@ void RRTConnectStar::refreshBest() {
 }
 
 std::vector<Configuration> RRTConnectStar::bestPath() const {
+  if (best_connection_ < 0) return {};
+  return pathOf(connections_[static_cast<std::size_t>(best_connection_)]);
+}
+
+RRTConnectStar::Motion* RRTConnectStar::rootOf(Motion* m) const {
+  while (m->parent != nullptr) m = m->parent;
+  return m;
+}
+
+std::vector<Configuration> RRTConnectStar::pathOf(const Connection& c) const {
   std::vector<Configuration> path;
-  if (best_connection_ < 0) return path;
-  const Connection& c = connections_[static_cast<std::size_t>(best_connection_)];
   for (const Motion* m = c.start_side; m != nullptr; m = m->parent) path.push_back(m->q);
   std::reverse(path.begin(), path.end());
   const Motion* m = c.goal_side;
@@ -354,7 +441,9 @@ std::vector<Configuration> RRTConnectStar::shortcutPath(std::vector<Configuratio
     const Configuration b = locate(s2, i2);
     if (i1 == i2) continue;  // same segment: already straight
     if ((b - a).norm() >= s2 - s1 - 1e-9) continue;
+    ++stats_.shortcuts_tried;
     if (!motionValid(a, b)) continue;
+    ++stats_.shortcuts_accepted;
     std::vector<Configuration> shorter(path.begin(), path.begin() + static_cast<long>(i1) + 1);
     if ((a - shorter.back()).norm() > 1e-12) shorter.push_back(a);
     shorter.push_back(b);
@@ -377,6 +466,15 @@ void RRTConnectStar::insertPath(const std::vector<Configuration>& path, Motion* 
     previous = m;
   }
   connections_.push_back({previous, goal_root});
+}
+
+// Short-cuts the path of a connection and inserts it into the start tree (a new connection).
+void RRTConnectStar::shortcutAndInsert(const Connection& c) {
+  Motion* goal_root = rootOf(c.goal_side);
+  const double raw = c.start_side->cost + c.goal_side->cost;
+  double& last = goal_shortcut_cost_[static_cast<std::size_t>(goal_root->root)];
+  last = std::min(last, raw);
+  insertPath(shortcutPath(pathOf(c)), goal_root);
 }
 
 ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -418,7 +516,8 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
     auto root = std::make_unique<Motion>();
     root->q = start_;
     start_tree_->add(std::move(root));
-    for (std::size_t i = 0; i < goal->getStateCount(); ++i) {
+    // Roots nearest first: they are activated in this order.
+    for (const auto& [distance, i] : by_distance) {
       const ob::State* s = goal->getState(static_cast<unsigned>(i));
       if (!si_->isValid(s)) continue;  // goal configurations in collision are no roots
       auto g = std::make_unique<Motion>();
@@ -428,7 +527,19 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
       goal_index_.push_back(static_cast<int>(i));
       const int tag_rank = tagged != nullptr ? tagged->goalSet()[i].rank : 0;
       goal_rank_.push_back(tag_rank > 0 ? tag_rank : local_rank[i]);
-      goal_tree_->add(std::move(g));
+      goal_bound_.push_back(distance);
+      goal_shortcut_cost_.push_back(kInf);
+      goal_tree_->motions.push_back(std::move(g));
+    }
+    for (const auto& g : goal_tree_->motions) goal_tree_->nn.add(g.get());
+    root_nn_.clear();
+    if (options_.allocate_goals) {
+      for (std::size_t g = 0; g < goals_.size(); ++g) {
+        root_nn_.push_back(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>());
+        root_nn_.back()->setDistanceFunction(
+            [](const Motion* x, const Motion* y) { return (x->q - y->q).norm(); });
+        root_nn_.back()->add(goal_tree_->motions[g].get());
+      }
     }
   }
   // No valid goal configuration: nothing to grow, now or in a later call.
@@ -441,13 +552,16 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
   Tree* b = start_extends_ ? goal_tree_.get() : start_tree_.get();
   while (!ptc && (options_.max_iterations == 0 || iterations_ < options_.max_iterations)) {
     ++iterations_;
+    focus_ = options_.allocate_goals ? pickGoal() : -1;
     Configuration target;
+    int fresh = -1;  // a connection made in this iteration
     if (sample(target)) {
       Motion* added = nullptr;
       const bool lazy = options_.lazy_until_solution && connections_.empty();
       if (extend(*a, target, &added, lazy) != Extension::kTrapped) {
         // Greedy connect of the other tree towards the new vertex.
         Motion* other = nullptr;
+        ++stats_.connect_attempts;
         Extension e = Extension::kAdvanced;
         while (e == Extension::kAdvanced && !ptc) {
           Motion* step = nullptr;
@@ -456,6 +570,8 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
         }
         if (e == Extension::kReached && other != nullptr) {
           connections_.push_back(a->is_start ? Connection{added, other} : Connection{other, added});
+          ++stats_.connections;
+          fresh = static_cast<int>(connections_.size()) - 1;
           if (first_solution_time_ < 0.0) first_solution_time_ = elapsed();
         }
       }
@@ -467,11 +583,24 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
     if (options_.shortcut && best_connection_ >= 0 &&
         (!std::isfinite(last_shortcut_cost) ||
          (last_shortcut_cost - best_cost_) / last_shortcut_cost > options_.improvement_threshold)) {
-      Motion* goal_root = connections_[static_cast<std::size_t>(best_connection_)].goal_side;
-      while (goal_root->parent != nullptr) goal_root = goal_root->parent;
-      insertPath(shortcutPath(bestPath()), goal_root);
+      ++stats_.best_shortcuts;
+      shortcutAndInsert(connections_[static_cast<std::size_t>(best_connection_)]);
       refreshBest();
       last_shortcut_cost = best_cost_;
+    } else if (options_.shortcut && options_.shortcut_each_goal && fresh >= 0 &&
+               fresh != best_connection_) {
+      // A new connection to a goal that could still win: short-cut it when it is the cheapest
+      // path to its goal so far.
+      const Connection c = connections_[static_cast<std::size_t>(fresh)];
+      const auto g = static_cast<std::size_t>(c.goal_side->root);
+      const double raw = c.start_side->cost + c.goal_side->cost;
+      const double keep = 1.0 - options_.improvement_threshold;
+      if (goal_bound_[g] < best_cost_ * keep && raw < goal_shortcut_cost_[g] * keep) {
+        ++stats_.goal_shortcuts;
+        shortcutAndInsert(c);
+        refreshBest();
+        if (best_cost_ < before) last_shortcut_cost = best_cost_;
+      }
     }
     if (best_cost_ < before) {
       progress_.push_back({elapsed(), iterations_, best_cost_, rankOf(bestGoal())});

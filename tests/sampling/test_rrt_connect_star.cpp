@@ -22,9 +22,11 @@ struct Query {
   goalsets::GoalSet all;
 };
 
+// Query k with the planners' default checker (the sphere checker, FCL deciding near contact).
 Query load(const tasks::Task& task, const tasks::TaskContext& context, std::size_t k) {
   Query q;
   q.world = std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, k));
+  q.world->setChecker(collision::CollisionWorld::Checker::kSpheres);
   q.start = task.queries[k].start;
   q.all = tasks::goalSet(task, context, k);
   return q;
@@ -174,6 +176,59 @@ TEST_F(Planning, ThirtyTwoGoalsGiveShorterPathsThanOneOnAverage) {
   ASSERT_GE(both, 3);
   EXPECT_GE(solved_many, solved_one) << "more goals never solve fewer of these queries";
   EXPECT_LE(many / both, one / both) << "32 goals: no longer on average than 1";
+}
+
+// The goal set must pay during planning, not only in the end: with the closest N
+// collision-free goal configurations at the same iteration budget, 32 goals give paths no
+// longer on average than the closest goal alone, and all goals no longer than 32 (paired over
+// queries and seeds where both solved, within 2%), and never solve fewer queries. Ten queries
+// spread over each task, two seeds, 20,000 iterations.
+TEST_F(Planning, MoreClosestGoalsNeverMakePathsLongerAtTheSameBudget) {
+  for (const bool vine : {false, true}) {
+    const tasks::Task& task = vine ? *vine_ : *cubicle_;
+    const tasks::TaskContext& context = vine ? *vine_context_ : *cubicle_context_;
+    const std::size_t budget = 20000;
+    // lengths[n][i]: N = 1, 32, all for run i (query, seed); 0 when unsolved.
+    std::vector<double> lengths[3];
+    for (std::size_t i = 0; i < 10; ++i) {
+      const std::size_t k = i * task.queries.size() / 10;
+      const Query q = load(task, context, k);
+      std::vector<goalsets::GoalConfiguration> pool;
+      for (const auto& g : q.all) {
+        if (q.world->isValid(g.q)) pool.push_back(g);
+      }
+      const goalsets::GoalSet free(pool, q.all.flangePoses());
+      for (std::uint64_t seed : {1u, 2u}) {
+        const std::size_t counts[3] = {1, 32, free.size()};
+        for (int n = 0; n < 3; ++n) {
+          const Problem problem = makeProblem(q.world, q.start, free.closest(q.start, counts[n]));
+          const PlanResult r = plan(problem, "RRTConnect*+S", Budget{0.0, budget}, seed);
+          lengths[n].push_back(r.status == PlanResult::Status::kSolved ? r.length : 0.0);
+        }
+      }
+    }
+    auto compare = [&](int more, int fewer, const char* what) {
+      double sum_more = 0.0, sum_fewer = 0.0;
+      int pairs = 0, solved_more = 0, solved_fewer = 0;
+      for (std::size_t i = 0; i < lengths[0].size(); ++i) {
+        solved_more += lengths[more][i] > 0.0 ? 1 : 0;
+        solved_fewer += lengths[fewer][i] > 0.0 ? 1 : 0;
+        if (lengths[more][i] > 0.0 && lengths[fewer][i] > 0.0) {
+          sum_more += lengths[more][i];
+          sum_fewer += lengths[fewer][i];
+          ++pairs;
+        }
+      }
+      std::printf("%s, %s: solved %d vs %d; over %d pairs mean %.3f vs %.3f rad\n",
+                  task.name.c_str(), what, solved_more, solved_fewer, pairs, sum_more / pairs,
+                  sum_fewer / pairs);
+      EXPECT_GE(solved_more, solved_fewer) << task.name << " " << what;
+      ASSERT_GE(pairs, 6) << task.name << " " << what;
+      EXPECT_LE(sum_more, 1.02 * sum_fewer) << task.name << " " << what;
+    };
+    compare(1, 0, "32 closest vs the closest");
+    compare(2, 1, "all vs 32 closest");
+  }
 }
 
 TEST_F(Planning, EveryPlannerOfTheFactoryRunsOnTheSameGoalSet) {

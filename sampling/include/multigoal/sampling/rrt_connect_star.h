@@ -23,6 +23,7 @@
 /// a run is bit-identical for a seed.
 
 #include <ompl/base/Planner.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -51,6 +52,20 @@ class RRTConnectStar : public ompl::base::Planner {
     /// parent, rewire) starts with the first path. The trees' early vertices are rewired by
     /// later insertions, so the path still converges.
     bool lazy_until_solution = true;
+    /// \brief Short-cut a new connection to a goal whenever it is the cheapest so far to that
+    /// goal (by `improvement_threshold`) and the goal's lower bound |start - g| could beat the
+    /// best path, not only the best path: a raw tree path to another goal is typically 1.5-3
+    /// times its short-cut length, so without this the first goal short-cut keeps the lead.
+    bool shortcut_each_goal = true;
+    /// \brief Spread the goal side's effort over the goals: each iteration picks one goal
+    /// (with probability proportional to 1 / its rank among the goals that can still beat the
+    /// best path), samples from its informed ellipsoid once a path exists, and extends and
+    /// connects from the vertices grown from that goal's root. Without it the goal tree grows
+    /// from wherever one root first got out of its narrow place (a bin, the canes) and the
+    /// other roots never do (measured on cubicle query 15: 1,293 vertices from one root, 10
+    /// from the closest goal's, after 20,000 iterations; the path ended at rank 18, 11.7 rad
+    /// against 4.9 rad with the closest goal alone).
+    bool allocate_goals = true;
     std::uint64_t seed = 1;
     std::uint64_t max_iterations = 0;  ///< 0: stop only on the termination condition.
   };
@@ -62,6 +77,31 @@ class RRTConnectStar : public ompl::base::Planner {
     std::uint64_t iteration;
     double cost;
     int rank;
+  };
+
+  /// \brief What the planner did with its iterations, counted (not timed), for explaining
+  /// its anytime behaviour. Reset by clear(); summed over solve() calls.
+  struct Statistics {
+    std::uint64_t samples = 0;             ///< Samples drawn (uniform or informed).
+    std::uint64_t informed_rejected = 0;   ///< Informed draws that found no sample (100 tries).
+    std::uint64_t heuristic_rejected = 0;  ///< Extensions whose new state cannot beat the best.
+    std::uint64_t state_invalid = 0;       ///< Extensions to a state in collision.
+    std::uint64_t no_parent = 0;           ///< RRT* insertions without a valid parent motion.
+    std::uint64_t pruned = 0;            ///< RRT* insertions whose cost-to-come + bound cannot win.
+    std::uint64_t start_vertices = 0;    ///< Vertices of the start tree (its root included).
+    std::uint64_t goal_vertices = 0;     ///< Vertices of the goal tree (its roots included).
+    std::uint64_t goal_extensions = 0;   ///< Extensions of the goal tree tried.
+    std::uint64_t connect_attempts = 0;  ///< Greedy connections begun.
+    std::uint64_t connections = 0;       ///< Greedy connections that reached the other tree.
+    std::uint64_t shortcuts_tried = 0;   ///< Short-cut motions checked.
+    std::uint64_t shortcuts_accepted = 0;
+    std::uint64_t rewires = 0;         ///< Vertices given a cheaper parent.
+    std::uint64_t motion_checks = 0;   ///< Motions handed to the motion validator.
+    std::uint64_t best_shortcuts = 0;  ///< Short-cuts of the best path.
+    std::uint64_t goal_shortcuts = 0;  ///< Short-cuts of a connection to another goal.
+    /// \brief Vertices of the goal tree by the goal they descend from (index in the valid
+    /// goals, nearest first as ranked).
+    std::vector<std::uint64_t> goal_root_vertices;
   };
 
   RRTConnectStar(const ompl::base::SpaceInformationPtr& si, Options options);
@@ -81,6 +121,8 @@ class RRTConnectStar : public ompl::base::Planner {
   /// continues from its trees when solve() is called again.
   void setMaxIterations(std::uint64_t iterations) { options_.max_iterations = iterations; }
   double timeToFirstSolution() const { return first_solution_time_; }
+  /// \brief The counters of the run so far (goal_root_vertices recounted on each call).
+  Statistics statistics() const;
 
  private:
   struct Motion;
@@ -103,6 +145,12 @@ class RRTConnectStar : public ompl::base::Planner {
   bool sample(kinematics::Configuration& q);
   void refreshBest();
   std::vector<kinematics::Configuration> bestPath() const;
+  std::vector<kinematics::Configuration> pathOf(const Connection& c) const;
+  Motion* rootOf(Motion* m) const;
+  void shortcutAndInsert(const Connection& c);
+  Motion* addVertex(Tree& tree, std::unique_ptr<Motion> m);
+  int pickGoal();
+  bool sampleEllipsoid(std::size_t goal, kinematics::Configuration& q);
   std::vector<kinematics::Configuration> shortcutPath(std::vector<kinematics::Configuration> path);
   void insertPath(const std::vector<kinematics::Configuration>& path, Motion* goal_root);
   int rankOf(int goal_index) const;
@@ -117,6 +165,11 @@ class RRTConnectStar : public ompl::base::Planner {
   std::vector<kinematics::Configuration> goals_;  // valid goal configurations
   std::vector<int> goal_index_;                   // their indices in the goal states
   std::vector<int> goal_rank_;                    // their ranks
+  // Per goal root, the goal-tree vertices grown from it (by the root they were added under).
+  std::vector<std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>> root_nn_;
+  int focus_ = -1;                          // the goal this iteration works on, or -1
+  std::vector<double> goal_bound_;          // |start - g|: no path to g is shorter
+  std::vector<double> goal_shortcut_cost_;  // raw cost of the last path to g short-cut
   kinematics::Configuration start_;
   Eigen::Matrix<double, kinematics::kNumJoints, 1> lower_, upper_;
   std::vector<Progress> progress_;
@@ -126,6 +179,7 @@ class RRTConnectStar : public ompl::base::Planner {
   double last_shortcut_cost_ = std::numeric_limits<double>::infinity();
   bool start_extends_ = true;  // the start tree extends next
   double range_ = 0.0;
+  mutable Statistics stats_;
 };
 
 }  // namespace multigoal::sampling
