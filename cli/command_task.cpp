@@ -6,9 +6,16 @@
 #include "commands.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
+#include "multigoal/sampling/plan.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::cli {
+namespace {
+// The vine generator keeps cuts that RRTConnect* reaches within this many iterations (a few
+// seconds): 55 of the 303 cuts generated without the check were not reached in 200,000.
+constexpr std::uint64_t kReachIterations = 200000;
+}  // namespace
+
 Command addTaskCommand(CLI::App& app) {
   struct Options {
     std::string task;
@@ -97,16 +104,27 @@ Command addGenerateCommand(CLI::App& app) {
   return [opt](std::ostream& out) {
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
     tasks::Task task;
+    auto dropped = std::make_shared<int>(0);
     if (opt->kind == "cubicle") {
       task = tasks::generateCubicleTask(seed);
     } else if (opt->kind == "vine") {
-      task = tasks::generateVineTask(seed);
+      const auto reach = sampling::reachabilityWithin(kReachIterations);
+      auto counted = [test = reach.test, dropped](const collision::CollisionWorld& world,
+                                                  const kinematics::Configuration& start,
+                                                  const goalsets::GoalSet& goals) {
+        const bool ok = test(world, start, goals);
+        *dropped += ok ? 0 : 1;
+        return ok;
+      };
+      task = tasks::generateVineTask(seed, 303, {counted, reach.description});
     } else {
       throw UsageError("--kind: '" + opt->kind + "' is not one of cubicle, vine");
     }
     tasks::writeTask(task, opt->out);
     out << "wrote " << opt->out << ": " << task.queries.size() << " queries, " << task.scenes.size()
-        << " scene(s)\n";
+        << " scene(s)";
+    if (opt->kind == "vine") out << "; " << *dropped << " cuts dropped as unreachable";
+    out << "\n";
     return static_cast<int>(kExitOk);
   };
 }

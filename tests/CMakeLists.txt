@@ -43,7 +43,7 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300
 multigoal_add_test(test_scene collision/test_scene.cpp LIBS multigoal::collision)
 multigoal_add_test(test_collision_world collision/test_collision_world.cpp LIBS multigoal::collision)
 multigoal_add_test(test_sphere_checker collision/test_sphere_checker.cpp LIBS multigoal::tasks)
-multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks)
+multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigoal::sampling)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)

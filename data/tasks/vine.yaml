@@ -4,7 +4,7 @@ name: vine
 robot: ur5
 tool: cutter
 profile: vine
-generator: "vine seed 1"
+generator: "vine seed 1; cuts kept when RRTConnect* reaches them within 200000 iterations"
 scenes:
   - name: vine_0
     objects:
@@ -614,82 +614,6 @@ scenes:
       - {id: v6_cane6_5, shape: cylinder, radius: 0.00450792, length: 0.06, position: [0.219001109, -0.031665475, 0.525214905], orientation: [0.669860968, 0.454934232, 0.586788827, 0]}
       - {id: v6_cane6_6, shape: cylinder, radius: 0.004147286, length: 0.06, position: [0.26703696, -0.066778425, 0.517788811], orientation: [0.65384865, 0.428957301, 0.623279694, 0]}
       - {id: v6_cane6_7, shape: cylinder, radius: 0.003786653, length: 0.06, position: [0.315334994, -0.10095443, 0.507924549], orientation: [0.638809498, 0.452602752, 0.622152051, 0]}
-  - name: vine_7
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v7_trunk, shape: cylinder, radius: 0.03, length: 0.80052927, position: [-0.468658832, 0.051050979, 0.547849018], orientation: [0.697338461, 0.017103589, 0.716537884, 0]}
-      - {id: v7_cordonL1, shape: cylinder, radius: 0.018, length: 0.119033977, position: [-0.079224652, -0.01700961, 0.539493522], orientation: [0.722543782, 0.680322609, -0.122847995, 0]}
-      - {id: v7_cordonL2, shape: cylinder, radius: 0.018, length: 0.11770612, position: [-0.087778093, -0.134034977, 0.536128978], orientation: [0.670147177, 0.741789668, 0.025511758, 0]}
-      - {id: v7_cordonL3, shape: cylinder, radius: 0.018, length: 0.118225344, position: [-0.077417877, -0.251060344, 0.529195375], orientation: [0.701449826, 0.705574408, 0.100662291, 0]}
-      - {id: v7_cordonR1, shape: cylinder, radius: 0.018, length: 0.147617414, position: [-0.074828563, 0.114982742, 0.533641913], orientation: [0.691488091, -0.719854777, -0.060442704, 0]}
-      - {id: v7_cordonR2, shape: cylinder, radius: 0.018, length: 0.147007692, position: [-0.082870202, 0.261942079, 0.530194537], orientation: [0.706034356, -0.707947896, -0.01803511, 0]}
-      - {id: v7_cordonR3, shape: cylinder, radius: 0.018, length: 0.14892207, position: [-0.073122974, 0.408901416, 0.533162314], orientation: [0.72209722, -0.683301621, 0.108048596, 0]}
-      - {id: v7_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.088658832, 0, 0.5368665], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v7_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.231341168, 0, 0.5668665], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v7_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.481341168, 0, 0.5668665], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v7_cane0_0, shape: cylinder, radius: 0.006279934, length: 0.06, position: [-0.019480743, -0.241781913, 0.538106508], orientation: [0.713557124, -0.162389804, 0.681517265, 0]}
-      - {id: v7_cane0_1, shape: cylinder, radius: 0.006000826, length: 0.06, position: [0.038799891, -0.227579757, 0.539351962], orientation: [0.715257859, -0.168929562, 0.678136416, 0]}
-      - {id: v7_cane0_2, shape: cylinder, radius: 0.005721718, length: 0.06, position: [0.097643588, -0.216735581, 0.541642445], orientation: [0.725658955, -0.082556779, 0.683083786, 0]}
-      - {id: v7_cane0_3, shape: cylinder, radius: 0.00544261, length: 0.06, position: [0.156709871, -0.207140734, 0.545245356], orientation: [0.730388655, -0.136921702, 0.669167288, 0]}
-      - {id: v7_cane0_4, shape: cylinder, radius: 0.005163501, length: 0.06, position: [0.215777449, -0.197221287, 0.547419743], orientation: [0.709064309, -0.092118655, 0.699100822, 0]}
-      - {id: v7_cane0_5, shape: cylinder, radius: 0.004884393, length: 0.06, position: [0.275515233, -0.192844985, 0.547851999], orientation: [0.71023382, -0.010729302, 0.703884084, 0]}
-      - {id: v7_cane0_6, shape: cylinder, radius: 0.004605285, length: 0.06, position: [0.335404906, -0.19488522, 0.54842026], orientation: [0.710660918, 0.058571136, 0.701092349, 0]}
-      - {id: v7_cane0_7, shape: cylinder, radius: 0.004326177, length: 0.06, position: [0.395183192, -0.197159495, 0.551349326], orientation: [0.737413598, -0.005044148, 0.67542264, 0]}
-      - {id: v7_cane0_8, shape: cylinder, radius: 0.004047069, length: 0.06, position: [0.454987709, -0.197249816, 0.556135077], orientation: [0.732109083, 0.007136877, 0.681150024, 0]}
-      - {id: v7_cane0_9, shape: cylinder, radius: 0.003767961, length: 0.06, position: [0.514535528, -0.200717283, 0.561798165], orientation: [0.747262394, 0.070344951, 0.660795356, 0]}
-      - {id: v7_cane1_0, shape: cylinder, radius: 0.004766798, length: 0.06, position: [-0.019607718, -0.094073048, 0.529326076], orientation: [0.622675781, -0.08735959, 0.777588049, 0]}
-      - {id: v7_cane1_1, shape: cylinder, radius: 0.004630603, length: 0.06, position: [0.038348386, -0.087241412, 0.515394294], orientation: [0.616505077, -0.096453215, 0.781420672, 0]}
-      - {id: v7_cane1_2, shape: cylinder, radius: 0.004494409, length: 0.06, position: [0.096258395, -0.077797687, 0.503281416], orientation: [0.646560278, -0.151465426, 0.747675084, 0]}
-      - {id: v7_cane1_3, shape: cylinder, radius: 0.004358215, length: 0.06, position: [0.154225184, -0.065251248, 0.494274843], orientation: [0.657153142, -0.169177894, 0.734526098, 0]}
-      - {id: v7_cane1_4, shape: cylinder, radius: 0.004222021, length: 0.06, position: [0.21190568, -0.05026847, 0.487707663], orientation: [0.677271544, -0.204551919, 0.706726091, 0]}
-      - {id: v7_cane1_5, shape: cylinder, radius: 0.004085827, length: 0.06, position: [0.269827069, -0.03583443, 0.482110478], orientation: [0.669340594, -0.152433794, 0.727149989, 0]}
-      - {id: v7_cane1_6, shape: cylinder, radius: 0.003949632, length: 0.06, position: [0.327624019, -0.021235259, 0.475750982], orientation: [0.667826002, -0.211566189, 0.713616268, 0]}
-      - {id: v7_cane1_7, shape: cylinder, radius: 0.003813438, length: 0.06, position: [0.385068563, -0.005497627, 0.468643775], orientation: [0.659965897, -0.183349549, 0.728579411, 0]}
-      - {id: v7_cane1_8, shape: cylinder, radius: 0.003677244, length: 0.06, position: [0.442239665, 0.011559941, 0.46338337], orientation: [0.690486497, -0.236483051, 0.683596493, 0]}
-      - {id: v7_cane1_9, shape: cylinder, radius: 0.00354105, length: 0.06, position: [0.497143009, 0.035081023, 0.459747168], orientation: [0.680165449, -0.336285352, 0.65137326, 0]}
-      - {id: v7_cane1_10, shape: cylinder, radius: 0.003404855, length: 0.06, position: [0.550929778, 0.060847695, 0.453645103], orientation: [0.660055966, -0.304087648, 0.686918353, 0]}
-      - {id: v7_cane1_11, shape: cylinder, radius: 0.003268661, length: 0.06, position: [0.604874924, 0.086121126, 0.446642515], orientation: [0.66904134, -0.329589472, 0.666148981, 0]}
-      - {id: v7_cane1_12, shape: cylinder, radius: 0.003132467, length: 0.06, position: [0.65850709, 0.112590842, 0.442241522], orientation: [0.692122678, -0.318806136, 0.647556057, 0]}
-      - {id: v7_cane1_13, shape: cylinder, radius: 0.002996273, length: 0.06, position: [0.714001089, 0.134609602, 0.4387917], orientation: [0.6807857, -0.214937486, 0.700237608, 0]}
-      - {id: v7_cane1_14, shape: cylinder, radius: 0.002860079, length: 0.06, position: [0.770750003, 0.153702983, 0.435409691], orientation: [0.692938679, -0.248069062, 0.676976903, 0]}
-      - {id: v7_cane2_0, shape: cylinder, radius: 0.005082541, length: 0.06, position: [-0.019207596, -0.092997536, 0.54671146], orientation: [0.661321495, -0.108377267, 0.742231937, 0]}
-      - {id: v7_cane2_1, shape: cylinder, radius: 0.004897721, length: 0.06, position: [0.039597377, -0.086099027, 0.537330165], orientation: [0.637415858, -0.067935142, 0.767519277, 0]}
-      - {id: v7_cane2_2, shape: cylinder, radius: 0.004712902, length: 0.06, position: [0.097990715, -0.080533203, 0.524787507], orientation: [0.620206996, -0.079748868, 0.780373885, 0]}
-      - {id: v7_cane2_3, shape: cylinder, radius: 0.004528082, length: 0.06, position: [0.156102476, -0.075644187, 0.510717235], orientation: [0.61712134, -0.051890595, 0.785155156, 0]}
-      - {id: v7_cane2_4, shape: cylinder, radius: 0.004343262, length: 0.06, position: [0.214364175, -0.073868909, 0.496643003], orientation: [0.620153785, 0.003926178, 0.784470438, 0]}
-      - {id: v7_cane2_5, shape: cylinder, radius: 0.004158443, length: 0.06, position: [0.272442301, -0.072729087, 0.48173121], orientation: [0.605705697, -0.035383304, 0.794901648, 0]}
-      - {id: v7_cane2_6, shape: cylinder, radius: 0.003973623, length: 0.06, position: [0.330546028, -0.069833506, 0.467119428], orientation: [0.62417219, -0.04298143, 0.78010363, 0]}
-      - {id: v7_cane2_7, shape: cylinder, radius: 0.003788803, length: 0.06, position: [0.388906728, -0.063356446, 0.455313687], orientation: [0.643153732, -0.126133427, 0.755277191, 0]}
-      - {id: v7_cane2_8, shape: cylinder, radius: 0.003603984, length: 0.06, position: [0.447196412, -0.054319093, 0.444367817], orientation: [0.635548664, -0.109353345, 0.764277268, 0]}
-      - {id: v7_cane2_9, shape: cylinder, radius: 0.003419164, length: 0.06, position: [0.505798921, -0.047226576, 0.433738757], orientation: [0.647245621, -0.075256198, 0.758557586, 0]}
-      - {id: v7_cane2_10, shape: cylinder, radius: 0.003234344, length: 0.06, position: [0.564793095, -0.040175852, 0.425619324], orientation: [0.667644535, -0.103053063, 0.737313259, 0]}
-      - {id: v7_cane2_11, shape: cylinder, radius: 0.003049525, length: 0.06, position: [0.624089293, -0.034820742, 0.418784784], orientation: [0.663582538, -0.03081609, 0.747468115, 0]}
-      - {id: v7_cane3_0, shape: cylinder, radius: 0.005432132, length: 0.06, position: [-0.018704002, -0.062856238, 0.529096522], orientation: [0.712193908, -0.037152743, 0.700998938, 0]}
-      - {id: v7_cane3_1, shape: cylinder, radius: 0.00525106, length: 0.06, position: [0.041180715, -0.05925439, 0.529910103], orientation: [0.711575382, -0.047178208, 0.701024031, 0]}
-      - {id: v7_cane3_2, shape: cylinder, radius: 0.005069989, length: 0.06, position: [0.100651595, -0.052101673, 0.531252692], orientation: [0.718357118, -0.119217988, 0.685383193, 0]}
-      - {id: v7_cane3_3, shape: cylinder, radius: 0.004888918, length: 0.06, position: [0.160114369, -0.04481571, 0.531940412], orientation: [0.703864374, -0.050850169, 0.708511964, 0]}
-      - {id: v7_cane3_4, shape: cylinder, radius: 0.004707847, length: 0.06, position: [0.219933929, -0.044604587, 0.533206429], orientation: [0.725034636, 0.044512228, 0.687272463, 0]}
-      - {id: v7_cane3_5, shape: cylinder, radius: 0.004526776, length: 0.06, position: [0.279516009, -0.049513551, 0.537910178], orientation: [0.743451808, 0.066639356, 0.665461198, 0]}
-      - {id: v7_cane3_6, shape: cylinder, radius: 0.004345705, length: 0.06, position: [0.338887841, -0.054250554, 0.54501515], orientation: [0.752127399, 0.039098306, 0.657856898, 0]}
-      - {id: v7_cane3_7, shape: cylinder, radius: 0.004164634, length: 0.06, position: [0.3984555, -0.05562863, 0.55160806], orientation: [0.737689779, -0.008728563, 0.675083404, 0]}
-      - {id: v7_cane3_8, shape: cylinder, radius: 0.003983563, length: 0.06, position: [0.45798607, -0.051645687, 0.55707272], orientation: [0.739521095, -0.081057078, 0.668235214, 0]}
-      - {id: v7_cane3_9, shape: cylinder, radius: 0.003802492, length: 0.06, position: [0.517584417, -0.046523766, 0.560778627], orientation: [0.717546976, -0.035428943, 0.695608458, 0]}
-      - {id: v7_cane3_10, shape: cylinder, radius: 0.003621421, length: 0.06, position: [0.577330785, -0.045956456, 0.565007784], orientation: [0.745394047, 0.021420574, 0.666279876, 0]}
-      - {id: v7_cane3_11, shape: cylinder, radius: 0.00344035, length: 0.06, position: [0.636493279, -0.051768836, 0.57211132], orientation: [0.750186631, 0.107848126, 0.652371674, 0]}
-      - {id: v7_cane3_12, shape: cylinder, radius: 0.003259279, length: 0.06, position: [0.694889437, -0.063038619, 0.579875379], orientation: [0.752742322, 0.14204529, 0.642808006, 0]}
-      - {id: v7_cane4_0, shape: cylinder, radius: 0.005573049, length: 0.06, position: [-0.020089814, 0.132827959, 0.5475532], orientation: [0.710822293, 0.214525856, 0.669858436, 0]}
-      - {id: v7_cane4_1, shape: cylinder, radius: 0.005387281, length: 0.06, position: [0.037642732, 0.116953639, 0.549934222], orientation: [0.731037185, 0.153319481, 0.664889292, 0]}
-      - {id: v7_cane4_2, shape: cylinder, radius: 0.005201512, length: 0.06, position: [0.096573264, 0.107198957, 0.554177708], orientation: [0.732331485, 0.068952097, 0.677448304, 0]}
-      - {id: v7_cane4_3, shape: cylinder, radius: 0.005015744, length: 0.06, position: [0.156329809, 0.104510514, 0.557071012], orientation: [0.715480485, -0.007950467, 0.698587479, 0]}
-      - {id: v7_cane4_4, shape: cylinder, radius: 0.004829976, length: 0.06, position: [0.216047401, 0.107982858, 0.560323403], orientation: [0.736406262, -0.07086306, 0.672818136, 0]}
-      - {id: v7_cane4_5, shape: cylinder, radius: 0.004644207, length: 0.06, position: [0.275515517, 0.113671732, 0.565858705], orientation: [0.74159346, -0.05748509, 0.66838208, 0]}
-      - {id: v7_cane4_6, shape: cylinder, radius: 0.004458439, length: 0.06, position: [0.335127283, 0.118050036, 0.570946217], orientation: [0.731321407, -0.04148813, 0.680769958, 0]}
-      - {id: v7_cane4_7, shape: cylinder, radius: 0.004272671, length: 0.06, position: [0.394589933, 0.123293104, 0.576594358], orientation: [0.747866756, -0.0762747, 0.659452413, 0]}
-      - {id: v7_cane4_8, shape: cylinder, radius: 0.004086903, length: 0.06, position: [0.453867719, 0.126203131, 0.584445562], orientation: [0.756008409, 0.011299956, 0.654464358, 0]}
-      - {id: v7_cane4_9, shape: cylinder, radius: 0.003901134, length: 0.06, position: [0.512937366, 0.122404674, 0.593823092], orientation: [0.764685202, 0.071617386, 0.64041197, 0]}
-      - {id: v7_cane4_10, shape: cylinder, radius: 0.003715366, length: 0.06, position: [0.571958201, 0.117176757, 0.603128621], orientation: [0.755214337, 0.042858289, 0.65407528, 0]}
-      - {id: v7_cane4_11, shape: cylinder, radius: 0.003529598, length: 0.06, position: [0.631429334, 0.117402817, 0.609648423], orientation: [0.7336993, -0.04925025, 0.677687059, 0]}
-      - {id: v7_cane4_12, shape: cylinder, radius: 0.003343829, length: 0.06, position: [0.691088546, 0.121954679, 0.614120173], orientation: [0.732266687, -0.054255485, 0.678853328, 0]}
   - name: vine_8
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -850,108 +774,6 @@ scenes:
       - {id: v9_cane4_7, shape: cylinder, radius: 0.004250959, length: 0.06, position: [0.3790016, 0.531130441, 0.459285142], orientation: [0.567835311, -0.241375694, 0.786956691, 0]}
       - {id: v9_cane4_8, shape: cylinder, radius: 0.003976704, length: 0.06, position: [0.432248197, 0.549394163, 0.43861165], orientation: [0.577065733, -0.289973411, 0.763485796, 0]}
       - {id: v9_cane4_9, shape: cylinder, radius: 0.003702448, length: 0.06, position: [0.484346926, 0.57254602, 0.420258448], orientation: [0.600922979, -0.363658183, 0.711789504, 0]}
-  - name: vine_11
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v11_trunk, shape: cylinder, radius: 0.03, length: 0.801144794, position: [-0.447402232, 0.053003507, 0.543814573], orientation: [0.704025762, 0.037447498, 0.709186443, 0]}
-      - {id: v11_cordonL1, shape: cylinder, radius: 0.018, length: 0.150070542, position: [-0.051327188, -0.04303355, 0.541921552], orientation: [0.714559957, 0.698616051, -0.036601651, 0]}
-      - {id: v11_cordonL2, shape: cylinder, radius: 0.018, length: 0.150037481, position: [-0.058466374, -0.192864897, 0.541248494], orientation: [0.696358957, 0.717034011, -0.030764086, 0]}
-      - {id: v11_cordonL3, shape: cylinder, radius: 0.018, length: 0.151335629, position: [-0.051052977, -0.342696243, 0.539545288], orientation: [0.709718477, 0.697501891, 0.098948451, 0]}
-      - {id: v11_cordonR1, shape: cylinder, radius: 0.018, length: 0.124302399, position: [-0.058450772, 0.093039566, 0.539646926], orientation: [0.703202212, -0.699664083, -0.126399445, 0]}
-      - {id: v11_cordonR2, shape: cylinder, radius: 0.018, length: 0.12296122, position: [-0.06364749, 0.215354452, 0.54128381], orientation: [0.720332501, -0.690475294, 0.066067815, 0]}
-      - {id: v11_cordonR3, shape: cylinder, radius: 0.018, length: 0.122566958, position: [-0.05411516, 0.337669338, 0.544978447], orientation: [0.714985444, -0.697876718, 0.041998826, 0]}
-      - {id: v11_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.067402232, 0, 0.540331415], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v11_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.252597768, 0, 0.570331415], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v11_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.502597768, 0, 0.570331415], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v11_cane0_0, shape: cylinder, radius: 0.006616139, length: 0.06, position: [0.000982577, -0.227767841, 0.557244324], orientation: [0.735197177, 0.213135031, 0.643473829, 0]}
-      - {id: v11_cane0_1, shape: cylinder, radius: 0.006375553, length: 0.06, position: [0.057392088, -0.247415482, 0.562779777], orientation: [0.742793824, 0.229894749, 0.628812961, 0]}
-      - {id: v11_cane0_2, shape: cylinder, radius: 0.006134966, length: 0.06, position: [0.114036484, -0.266595971, 0.566926289], orientation: [0.719281491, 0.207026628, 0.663154667, 0]}
-      - {id: v11_cane0_3, shape: cylinder, radius: 0.005894379, length: 0.06, position: [0.170204542, -0.287348983, 0.569157068], orientation: [0.720981126, 0.273201468, 0.636825858, 0]}
-      - {id: v11_cane0_4, shape: cylinder, radius: 0.005653792, length: 0.06, position: [0.226331786, -0.308286765, 0.570636304], orientation: [0.710521043, 0.213913348, 0.670373722, 0]}
-      - {id: v11_cane0_5, shape: cylinder, radius: 0.005413205, length: 0.06, position: [0.282923753, -0.328034246, 0.569406633], orientation: [0.688959608, 0.257104692, 0.677666464, 0]}
-      - {id: v11_cane0_6, shape: cylinder, radius: 0.005172618, length: 0.06, position: [0.337579522, -0.352036141, 0.564523691], orientation: [0.666297451, 0.334530531, 0.666436066, 0]}
-      - {id: v11_cane0_7, shape: cylinder, radius: 0.004932031, length: 0.06, position: [0.392065072, -0.375744634, 0.556921859], orientation: [0.655248428, 0.262869327, 0.708201394, 0]}
-      - {id: v11_cane0_8, shape: cylinder, radius: 0.004691444, length: 0.06, position: [0.447641629, -0.396437406, 0.547829784], orientation: [0.647390853, 0.266662429, 0.713986157, 0]}
-      - {id: v11_cane0_9, shape: cylinder, radius: 0.004450857, length: 0.06, position: [0.502972044, -0.417008154, 0.537135261], orientation: [0.634541581, 0.268242436, 0.724846865, 0]}
-      - {id: v11_cane0_10, shape: cylinder, radius: 0.004210271, length: 0.06, position: [0.559668818, -0.432743963, 0.526531263], orientation: [0.648555073, 0.141934754, 0.747817386, 0]}
-      - {id: v11_cane0_11, shape: cylinder, radius: 0.003969684, length: 0.06, position: [0.617773131, -0.443901043, 0.516571439], orientation: [0.642945764, 0.146044703, 0.751858823, 0]}
-      - {id: v11_cane1_0, shape: cylinder, radius: 0.005900636, length: 0.06, position: [0.001010656, -0.109606504, 0.536195311], orientation: [0.691625065, 0.229903529, 0.684689081, 0]}
-      - {id: v11_cane1_1, shape: cylinder, radius: 0.005732046, length: 0.06, position: [0.057837178, -0.128662419, 0.533439723], orientation: [0.689730605, 0.229932596, 0.686587718, 0]}
-      - {id: v11_cane1_2, shape: cylinder, radius: 0.005563457, length: 0.06, position: [0.114842522, -0.147261523, 0.532029186], orientation: [0.707645916, 0.21393963, 0.673399653, 0]}
-      - {id: v11_cane1_3, shape: cylinder, radius: 0.005394867, length: 0.06, position: [0.171657066, -0.166445271, 0.533282795], orientation: [0.7212009, 0.233410179, 0.652218483, 0]}
-      - {id: v11_cane1_4, shape: cylinder, radius: 0.005226278, length: 0.06, position: [0.227478098, -0.188093916, 0.536720301], orientation: [0.73291271, 0.26261672, 0.627591761, 0]}
-      - {id: v11_cane1_5, shape: cylinder, radius: 0.005057688, length: 0.06, position: [0.283045432, -0.210259312, 0.541188092], orientation: [0.733008958, 0.241399681, 0.635943442, 0]}
-      - {id: v11_cane1_6, shape: cylinder, radius: 0.004889098, length: 0.06, position: [0.338722775, -0.231576945, 0.547639204], orientation: [0.755126749, 0.236179882, 0.611557566, 0]}
-      - {id: v11_cane1_7, shape: cylinder, radius: 0.004720509, length: 0.06, position: [0.39562583, -0.248818731, 0.554060288], orientation: [0.732667495, 0.148795127, 0.664122242, 0]}
-      - {id: v11_cane1_8, shape: cylinder, radius: 0.004551919, length: 0.06, position: [0.453371725, -0.264232083, 0.558742203], orientation: [0.73568353, 0.200999268, 0.646814532, 0]}
-      - {id: v11_cane1_9, shape: cylinder, radius: 0.00438333, length: 0.06, position: [0.509770825, -0.283506794, 0.565250377], orientation: [0.753152916, 0.230196728, 0.616254941, 0]}
-      - {id: v11_cane1_10, shape: cylinder, radius: 0.00421474, length: 0.06, position: [0.566050803, -0.302904235, 0.57255809], orientation: [0.744685103, 0.20131643, 0.636329939, 0]}
-      - {id: v11_cane1_11, shape: cylinder, radius: 0.00404615, length: 0.06, position: [0.623637732, -0.31712049, 0.580598488], orientation: [0.761216608, 0.11431732, 0.638342248, 0]}
-      - {id: v11_cane1_12, shape: cylinder, radius: 0.003877561, length: 0.06, position: [0.682380938, -0.323604257, 0.590155541], orientation: [0.761467988, 0.027634169, 0.647613199, 0]}
-      - {id: v11_cane1_13, shape: cylinder, radius: 0.003708971, length: 0.06, position: [0.741175318, -0.325374878, 0.601782298], orientation: [0.783546927, 0.010807028, 0.621238619, 0]}
-      - {id: v11_cane1_14, shape: cylinder, radius: 0.003540382, length: 0.06, position: [0.799561664, -0.326126277, 0.61558026], orientation: [0.784869568, 0.005167113, 0.619639461, 0]}
-      - {id: v11_cane2_0, shape: cylinder, radius: 0.006060192, length: 0.06, position: [0.001105783, 0.029647603, 0.539084211], orientation: [0.676256073, -0.221447865, 0.702594169, 0]}
-      - {id: v11_cane2_1, shape: cylinder, radius: 0.005839821, length: 0.06, position: [0.057877648, 0.04771845, 0.532209837], orientation: [0.654297196, -0.231432003, 0.719954448, 0]}
-      - {id: v11_cane2_2, shape: cylinder, radius: 0.00561945, length: 0.06, position: [0.115066346, 0.064185055, 0.524917406], orientation: [0.67108469, -0.183312338, 0.718360581, 0]}
-      - {id: v11_cane2_3, shape: cylinder, radius: 0.00539908, length: 0.06, position: [0.173528782, 0.076328457, 0.519736153], orientation: [0.680654918, -0.116611124, 0.723263941, 0]}
-      - {id: v11_cane2_4, shape: cylinder, radius: 0.005178709, length: 0.06, position: [0.232667205, 0.085807793, 0.51629248], orientation: [0.692325308, -0.113554995, 0.712594507, 0]}
-      - {id: v11_cane2_5, shape: cylinder, radius: 0.004958339, length: 0.06, position: [0.291467405, 0.09712713, 0.513100354], orientation: [0.683727699, -0.160939249, 0.711768917, 0]}
-      - {id: v11_cane2_6, shape: cylinder, radius: 0.004737968, length: 0.06, position: [0.350033697, 0.109836877, 0.510617369], orientation: [0.700809075, -0.145247099, 0.698405269, 0]}
-      - {id: v11_cane2_7, shape: cylinder, radius: 0.004517597, length: 0.06, position: [0.409128745, 0.119010085, 0.50747008], orientation: [0.675582586, -0.075632987, 0.733394724, 0]}
-      - {id: v11_cane2_8, shape: cylinder, radius: 0.004297227, length: 0.06, position: [0.468457943, 0.124875537, 0.500862535], orientation: [0.658378619, -0.070872901, 0.749342796, 0]}
-      - {id: v11_cane2_9, shape: cylinder, radius: 0.004076856, length: 0.06, position: [0.527880851, 0.127257768, 0.493632358], orientation: [0.667858257, 0.010417404, 0.744215578, 0]}
-      - {id: v11_cane2_10, shape: cylinder, radius: 0.003856486, length: 0.06, position: [0.587369294, 0.122805521, 0.488493779], orientation: [0.684340828, 0.098265026, 0.722510633, 0]}
-      - {id: v11_cane2_11, shape: cylinder, radius: 0.003636115, length: 0.06, position: [0.646670455, 0.114347339, 0.485100742], orientation: [0.689294568, 0.106954185, 0.716542951, 0]}
-      - {id: v11_cane3_0, shape: cylinder, radius: 0.005841501, length: 0.06, position: [0.001928303, 0.140716816, 0.557383618], orientation: [0.6827198, -0.145624494, 0.716021774, 0]}
-      - {id: v11_cane3_1, shape: cylinder, radius: 0.005607841, length: 0.06, position: [0.060223422, 0.154493948, 0.555185039], orientation: [0.705160042, -0.184636302, 0.684586555, 0]}
-      - {id: v11_cane3_2, shape: cylinder, radius: 0.005374181, length: 0.06, position: [0.117676504, 0.171708243, 0.555002167], orientation: [0.706895639, -0.221683051, 0.671680862, 0]}
-      - {id: v11_cane3_3, shape: cylinder, radius: 0.005140521, length: 0.06, position: [0.175542568, 0.186728939, 0.557306605], orientation: [0.733965849, -0.127578338, 0.66709662, 0]}
-      - {id: v11_cane3_4, shape: cylinder, radius: 0.004906861, length: 0.06, position: [0.2345877, 0.196743622, 0.560341255], orientation: [0.715452051, -0.102415302, 0.691114656, 0]}
-      - {id: v11_cane3_5, shape: cylinder, radius: 0.004673201, length: 0.06, position: [0.293957084, 0.205128566, 0.55967756], orientation: [0.690700203, -0.096244123, 0.716707959, 0]}
-      - {id: v11_cane3_6, shape: cylinder, radius: 0.004439541, length: 0.06, position: [0.353554525, 0.209207205, 0.555802818], orientation: [0.677018607, -0.002217799, 0.735962559, 0]}
-      - {id: v11_cane3_7, shape: cylinder, radius: 0.004205881, length: 0.06, position: [0.41321204, 0.205615843, 0.552481531], orientation: [0.697345697, 0.087987258, 0.711313729, 0]}
-      - {id: v11_cane3_8, shape: cylinder, radius: 0.003972221, length: 0.06, position: [0.472531048, 0.196802316, 0.551461959], orientation: [0.704780906, 0.121363366, 0.698966958, 0]}
-      - {id: v11_cane3_9, shape: cylinder, radius: 0.00373856, length: 0.06, position: [0.531770907, 0.18732539, 0.551503494], orientation: [0.70991275, 0.102004325, 0.696863692, 0]}
-      - {id: v11_cane3_10, shape: cylinder, radius: 0.0035049, length: 0.06, position: [0.59046791, 0.175506677, 0.550220798], orientation: [0.688945296, 0.180804465, 0.701900366, 0]}
-      - {id: v11_cane4_0, shape: cylinder, radius: 0.00685967, length: 0.06, position: [0.001921703, 0.193130683, 0.519585703], orientation: [0.63401154, -0.061715532, 0.77085703, 0]}
-      - {id: v11_cane4_1, shape: cylinder, radius: 0.006631014, length: 0.06, position: [0.060559993, 0.200012193, 0.509219168], orientation: [0.652114845, -0.115874501, 0.749212473, 0]}
-      - {id: v11_cane4_2, shape: cylinder, radius: 0.006402358, length: 0.06, position: [0.119318594, 0.207156362, 0.499613616], orientation: [0.643936098, -0.067562595, 0.762090282, 0]}
-      - {id: v11_cane4_3, shape: cylinder, radius: 0.006173703, length: 0.06, position: [0.177852241, 0.209511448, 0.48716197], orientation: [0.614669726, 0.006921699, 0.788754219, 0]}
-      - {id: v11_cane4_4, shape: cylinder, radius: 0.005945047, length: 0.06, position: [0.236236189, 0.213185008, 0.474693617], orientation: [0.643719852, -0.101722148, 0.758470406, 0]}
-      - {id: v11_cane4_5, shape: cylinder, radius: 0.005716391, length: 0.06, position: [0.295117453, 0.217443361, 0.464604604], orientation: [0.646122687, -0.008499912, 0.763186232, 0]}
-      - {id: v11_cane4_6, shape: cylinder, radius: 0.005487736, length: 0.06, position: [0.354551264, 0.217001674, 0.456727984], orientation: [0.671750311, 0.019134267, 0.740530485, 0]}
-      - {id: v11_cane4_7, shape: cylinder, radius: 0.00525908, length: 0.06, position: [0.414050867, 0.212552002, 0.451120042], orientation: [0.674748704, 0.090860117, 0.732433359, 0]}
-      - {id: v11_cane4_8, shape: cylinder, radius: 0.005030424, length: 0.06, position: [0.472827987, 0.202792289, 0.444593322], orientation: [0.660254134, 0.153507757, 0.735186947, 0]}
-      - {id: v11_cane4_9, shape: cylinder, radius: 0.004801769, length: 0.06, position: [0.530008819, 0.18704971, 0.436332744], orientation: [0.652984057, 0.246594366, 0.716102674, 0]}
-      - {id: v11_cane4_10, shape: cylinder, radius: 0.004573113, length: 0.06, position: [0.586559113, 0.16927424, 0.427199222], orientation: [0.649142863, 0.208329559, 0.731582079, 0]}
-      - {id: v11_cane4_11, shape: cylinder, radius: 0.004344457, length: 0.06, position: [0.642494767, 0.149751265, 0.418383829], orientation: [0.657031448, 0.289403603, 0.696100015, 0]}
-      - {id: v11_cane4_12, shape: cylinder, radius: 0.004115802, length: 0.06, position: [0.698777716, 0.131227854, 0.410095019], orientation: [0.65586801, 0.180792858, 0.732905926, 0]}
-      - {id: v11_cane5_0, shape: cylinder, radius: 0.006739082, length: 0.06, position: [-5.405e-06, 0.248519413, 0.559055199], orientation: [0.799776975, 0.185471953, 0.570926391, 0]}
-      - {id: v11_cane5_1, shape: cylinder, radius: 0.006494025, length: 0.06, position: [0.054509235, 0.228347445, 0.573563297], orientation: [0.775988682, 0.242095376, 0.582435743, 0]}
-      - {id: v11_cane5_2, shape: cylinder, radius: 0.006248967, length: 0.06, position: [0.107136989, 0.203097872, 0.587032056], orientation: [0.788873168, 0.295311037, 0.538953167, 0]}
-      - {id: v11_cane5_3, shape: cylinder, radius: 0.00600391, length: 0.06, position: [0.158157452, 0.175911446, 0.603016821], orientation: [0.802553347, 0.274304689, 0.529778314, 0]}
-      - {id: v11_cane5_4, shape: cylinder, radius: 0.005758852, length: 0.06, position: [0.210457385, 0.152386214, 0.620374138], orientation: [0.803241401, 0.214061493, 0.555860531, 0]}
-      - {id: v11_cane5_5, shape: cylinder, radius: 0.005513795, length: 0.06, position: [0.265086446, 0.134030002, 0.636852429], orientation: [0.793373449, 0.168891208, 0.584837012, 0]}
-      - {id: v11_cane5_6, shape: cylinder, radius: 0.005268737, length: 0.06, position: [0.320860437, 0.117594648, 0.651632068], orientation: [0.78542084, 0.178157703, 0.59276803, 0]}
-      - {id: v11_cane5_7, shape: cylinder, radius: 0.00502368, length: 0.06, position: [0.37656238, 0.101641473, 0.667121384], orientation: [0.800792963, 0.157290932, 0.577918846, 0]}
-      - {id: v11_cane5_8, shape: cylinder, radius: 0.004778622, length: 0.06, position: [0.432200202, 0.087446686, 0.684496786], orientation: [0.805183615, 0.137387701, 0.576891641, 0]}
-      - {id: v11_cane5_9, shape: cylinder, radius: 0.004533564, length: 0.06, position: [0.488528321, 0.075137761, 0.701010567], orientation: [0.79177587, 0.119385328, 0.59903098, 0]}
-      - {id: v11_cane5_10, shape: cylinder, radius: 0.004288507, length: 0.06, position: [0.546151669, 0.06640556, 0.714950379], orientation: [0.778088152, 0.065558454, 0.624724673, 0]}
-      - {id: v11_cane5_11, shape: cylinder, radius: 0.004043449, length: 0.06, position: [0.60447834, 0.059688108, 0.72729652], orientation: [0.774821172, 0.078659795, 0.627267716, 0]}
-      - {id: v11_cane6_0, shape: cylinder, radius: 0.005299521, length: 0.06, position: [-0.000643064, 0.396516503, 0.530593431], orientation: [0.809913362, -0.202027082, 0.550659064, 0]}
-      - {id: v11_cane6_1, shape: cylinder, radius: 0.005136459, length: 0.06, position: [0.053191488, 0.413395933, 0.550770079], orientation: [0.824813811, -0.142698142, 0.547100921, 0]}
-      - {id: v11_cane6_2, shape: cylinder, radius: 0.004973397, length: 0.06, position: [0.107692885, 0.428637104, 0.570584389], orientation: [0.806176582, -0.169094608, 0.566997647, 0]}
-      - {id: v11_cane6_3, shape: cylinder, radius: 0.004810334, length: 0.06, position: [0.162424275, 0.442930961, 0.590397554], orientation: [0.824802239, -0.123557904, 0.551756025, 0]}
-      - {id: v11_cane6_4, shape: cylinder, radius: 0.004647272, length: 0.06, position: [0.218100953, 0.452259574, 0.610420893], orientation: [0.808346203, -0.066266215, 0.584965987, 0]}
-      - {id: v11_cane6_5, shape: cylinder, radius: 0.00448421, length: 0.06, position: [0.274164945, 0.459547602, 0.630420608], orientation: [0.824563523, -0.082347929, 0.55974442, 0]}
-      - {id: v11_cane6_6, shape: cylinder, radius: 0.004321148, length: 0.06, position: [0.329213496, 0.468721879, 0.652424044], orientation: [0.828745393, -0.102568921, 0.550146062, 0]}
-      - {id: v11_cane6_7, shape: cylinder, radius: 0.004158086, length: 0.06, position: [0.384184491, 0.474886242, 0.675306737], orientation: [0.833402231, -0.02128127, 0.552257032, 0]}
-      - {id: v11_cane6_8, shape: cylinder, radius: 0.003995024, length: 0.06, position: [0.439924047, 0.475696712, 0.697418329], orientation: [0.820955092, 0.005150136, 0.570969537, 0]}
-      - {id: v11_cane6_9, shape: cylinder, radius: 0.003831961, length: 0.06, position: [0.496099225, 0.477052638, 0.718371316], orientation: [0.82173547, -0.032646512, 0.568933232, 0]}
-      - {id: v11_cane6_10, shape: cylinder, radius: 0.003668899, length: 0.06, position: [0.552255369, 0.481700878, 0.738928873], orientation: [0.81693131, -0.061992828, 0.573393515, 0]}
-      - {id: v11_cane6_11, shape: cylinder, radius: 0.003505837, length: 0.06, position: [0.608477481, 0.491166714, 0.757226226], orientation: [0.798485518, -0.134154019, 0.586876117, 0]}
-      - {id: v11_cane6_12, shape: cylinder, radius: 0.003342775, length: 0.06, position: [0.665344155, 0.501429604, 0.773144386], orientation: [0.792290067, -0.080687776, 0.604785857, 0]}
-      - {id: v11_cane6_13, shape: cylinder, radius: 0.003179713, length: 0.06, position: [0.722660758, 0.512276277, 0.786706309], orientation: [0.773504034, -0.151065494, 0.615524757, 0]}
   - name: vine_12
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -3981,113 +3803,6 @@ scenes:
       - {id: v49_cane5_6, shape: cylinder, radius: 0.004699483, length: 0.06, position: [0.336326174, 0.259259691, 0.501389423], orientation: [0.609908181, -0.076207045, 0.788799402, 0]}
       - {id: v49_cane5_7, shape: cylinder, radius: 0.004363806, length: 0.06, position: [0.393360796, 0.266735727, 0.484514032], orientation: [0.58885949, -0.132665434, 0.797273093, 0]}
       - {id: v49_cane5_8, shape: cylinder, radius: 0.004028129, length: 0.06, position: [0.449327364, 0.274166444, 0.4643757], orientation: [0.563565104, -0.081133452, 0.822077695, 0]}
-  - name: vine_50
-    objects:
-      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
-      - {id: v50_trunk, shape: cylinder, radius: 0.03, length: 0.800485309, position: [-0.401527438, 0.022436759, 0.526665343], orientation: [0.718698986, 0.007603247, 0.69527977, 0]}
-      - {id: v50_cordonL1, shape: cylinder, radius: 0.018, length: 0.134053696, position: [-0.012820371, -0.047859006, 0.53548954], orientation: [0.683468737, 0.719498685, -0.123256352, 0]}
-      - {id: v50_cordonL2, shape: cylinder, radius: 0.018, length: 0.131944484, position: [-0.021535735, -0.179702118, 0.530879866], orientation: [0.706016623, 0.707654518, 0.027669679, 0]}
-      - {id: v50_cordonL3, shape: cylinder, radius: 0.018, length: 0.134465921, position: [-0.007641261, -0.31154523, 0.537499146], orientation: [0.742117304, 0.660606222, 0.113407787, 0]}
-      - {id: v50_cordonR1, shape: cylinder, radius: 0.018, length: 0.130302479, position: [-0.010854674, 0.082541146, 0.539451711], orientation: [0.704691922, -0.702204486, -0.10157832, 0]}
-      - {id: v50_cordonR2, shape: cylinder, radius: 0.018, length: 0.129398648, position: [-0.023249962, 0.211498338, 0.543377858], orientation: [0.730598791, -0.682035347, -0.032452928, 0]}
-      - {id: v50_cordonR3, shape: cylinder, radius: 0.018, length: 0.132031198, position: [-0.012241043, 0.34045553, 0.546196188], orientation: [0.698745146, -0.698908311, 0.152585692, 0]}
-      - {id: v50_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.021527438, 0, 0.53989595], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v50_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.298472562, 0, 0.56989595], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v50_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.548472562, 0, 0.56989595], orientation: [0.707106781, -0.707106781, 0, 0]}
-      - {id: v50_cane0_0, shape: cylinder, radius: 0.005895083, length: 0.06, position: [0.045702753, -0.077288629, 0.547105835], orientation: [0.761468917, 0.25484793, 0.59600136, 0]}
-      - {id: v50_cane0_1, shape: cylinder, radius: 0.005558221, length: 0.06, position: [0.099483329, -0.101645947, 0.557678364], orientation: [0.772252493, 0.274387624, 0.573007433, 0]}
-      - {id: v50_cane0_2, shape: cylinder, radius: 0.005221359, length: 0.06, position: [0.152284263, -0.12775296, 0.56907598], orientation: [0.77044555, 0.289728924, 0.56786513, 0]}
-      - {id: v50_cane0_3, shape: cylinder, radius: 0.004884497, length: 0.06, position: [0.203692975, -0.156932682, 0.578916475], orientation: [0.755262804, 0.348366606, 0.555174571, 0]}
-      - {id: v50_cane0_4, shape: cylinder, radius: 0.004547635, length: 0.06, position: [0.252859159, -0.190626287, 0.584859501], orientation: [0.727068454, 0.410486433, 0.550338397, 0]}
-      - {id: v50_cane0_5, shape: cylinder, radius: 0.004210774, length: 0.06, position: [0.300567511, -0.226583193, 0.590112603], orientation: [0.747611636, 0.40238811, 0.528356556, 0]}
-      - {id: v50_cane0_6, shape: cylinder, radius: 0.003873912, length: 0.06, position: [0.347079271, -0.263839254, 0.59692797], orientation: [0.744759224, 0.429809145, 0.510487803, 0]}
-      - {id: v50_cane0_7, shape: cylinder, radius: 0.00353705, length: 0.06, position: [0.394021759, -0.300318946, 0.604603467], orientation: [0.757138454, 0.380234986, 0.531189906, 0]}
-      - {id: v50_cane1_0, shape: cylinder, radius: 0.004241137, length: 0.06, position: [0.0470937, -0.006669293, 0.524596091], orientation: [0.597943714, -0.077673999, 0.79776567, 0]}
-      - {id: v50_cane1_1, shape: cylinder, radius: 0.004119961, length: 0.06, position: [0.104073179, 0.003263702, 0.509359891], orientation: [0.623319063, -0.191082303, 0.758261762, 0]}
-      - {id: v50_cane1_2, shape: cylinder, radius: 0.003998786, length: 0.06, position: [0.161233686, 0.015031161, 0.495665762], orientation: [0.619062074, -0.124412523, 0.775424834, 0]}
-      - {id: v50_cane1_3, shape: cylinder, radius: 0.003877611, length: 0.06, position: [0.219334531, 0.021240606, 0.482409855], orientation: [0.629150513, -0.042075266, 0.776143868, 0]}
-      - {id: v50_cane1_4, shape: cylinder, radius: 0.003756435, length: 0.06, position: [0.277494598, 0.027944936, 0.469768551], orientation: [0.627280823, -0.135931405, 0.76683859, 0]}
-      - {id: v50_cane1_5, shape: cylinder, radius: 0.00363526, length: 0.06, position: [0.335911567, 0.034567394, 0.458458244], orientation: [0.646539749, -0.038833089, 0.761891294, 0]}
-      - {id: v50_cane1_6, shape: cylinder, radius: 0.003514085, length: 0.06, position: [0.394534655, 0.041360073, 0.448329882], orientation: [0.642791046, -0.13706504, 0.753679538, 0]}
-      - {id: v50_cane1_7, shape: cylinder, radius: 0.003392909, length: 0.06, position: [0.452370942, 0.054610388, 0.44013222], orientation: [0.670963461, -0.197826569, 0.714613659, 0]}
-      - {id: v50_cane1_8, shape: cylinder, radius: 0.003271734, length: 0.06, position: [0.510006548, 0.069481125, 0.43278436], orientation: [0.653715312, -0.176087679, 0.735968356, 0]}
-      - {id: v50_cane1_9, shape: cylinder, radius: 0.003150559, length: 0.06, position: [0.566764256, 0.086205998, 0.423355296], orientation: [0.644596943, -0.253858911, 0.721145224, 0]}
-      - {id: v50_cane1_10, shape: cylinder, radius: 0.003029383, length: 0.06, position: [0.622854564, 0.103451423, 0.411240851], orientation: [0.618536469, -0.200128984, 0.759842765, 0]}
-      - {id: v50_cane1_11, shape: cylinder, radius: 0.002908208, length: 0.06, position: [0.678751417, 0.120719062, 0.398194521], orientation: [0.632434815, -0.259326178, 0.729915158, 0]}
-      - {id: v50_cane1_12, shape: cylinder, radius: 0.002787033, length: 0.06, position: [0.73444897, 0.139088867, 0.385617057], orientation: [0.624821431, -0.227515415, 0.746883469, 0]}
-      - {id: v50_cane1_13, shape: cylinder, radius: 0.002665857, length: 0.06, position: [0.78963551, 0.158604237, 0.372700251], orientation: [0.627947504, -0.291584352, 0.721568083, 0]}
-      - {id: v50_cane1_14, shape: cylinder, radius: 0.002544682, length: 0.06, position: [0.842274455, 0.184053723, 0.359803755], orientation: [0.625092267, -0.385636569, 0.678633992, 0]}
-      - {id: v50_cane2_0, shape: cylinder, radius: 0.005036321, length: 0.06, position: [0.047676505, -0.002617069, 0.53117685], orientation: [0.622942912, -0.038006385, 0.781343486, 0]}
-      - {id: v50_cane2_1, shape: cylinder, radius: 0.004784505, length: 0.06, position: [0.106404274, -0.000123274, 0.519245738], orientation: [0.642720981, -0.027830791, 0.765594662, 0]}
-      - {id: v50_cane2_2, shape: cylinder, radius: 0.004532689, length: 0.06, position: [0.164981175, 0.003018992, 0.506845199], orientation: [0.616631245, -0.055922691, 0.78526337, 0]}
-      - {id: v50_cane2_3, shape: cylinder, radius: 0.004280873, length: 0.06, position: [0.223259434, 0.006403174, 0.493014022], orientation: [0.623896049, -0.035133009, 0.780717229, 0]}
-      - {id: v50_cane2_4, shape: cylinder, radius: 0.004029057, length: 0.06, position: [0.282049438, 0.007383707, 0.481288498], orientation: [0.644459715, 0.008653944, 0.764589291, 0]}
-      - {id: v50_cane2_5, shape: cylinder, radius: 0.003777241, length: 0.06, position: [0.341274225, 0.005921565, 0.471847577], orientation: [0.653699462, 0.028747048, 0.756208054, 0]}
-      - {id: v50_cane2_6, shape: cylinder, radius: 0.003525425, length: 0.06, position: [0.400761971, 0.003529611, 0.464536555], orientation: [0.671436265, 0.031386388, 0.74039735, 0]}
-      - {id: v50_cane2_7, shape: cylinder, radius: 0.003273609, length: 0.06, position: [0.460255691, 0.002512673, 0.457128507], orientation: [0.652461399, -0.006322187, 0.757795587, 0]}
-      - {id: v50_cane2_8, shape: cylinder, radius: 0.003021793, length: 0.06, position: [0.519805057, 0.004132049, 0.450412781], orientation: [0.679974524, -0.033625702, 0.732464305, 0]}
-      - {id: v50_cane3_0, shape: cylinder, radius: 0.005940772, length: 0.06, position: [0.046107394, 0.052196853, 0.514349284], orientation: [0.626859907, -0.259230241, 0.734742362, 0]}
-      - {id: v50_cane3_1, shape: cylinder, radius: 0.005724743, length: 0.06, position: [0.102132805, 0.068982365, 0.501257344], orientation: [0.623576506, -0.188040256, 0.758810387, 0]}
-      - {id: v50_cane3_2, shape: cylinder, radius: 0.005508715, length: 0.06, position: [0.158197722, 0.084518843, 0.486722862], orientation: [0.607380418, -0.233270308, 0.759390539, 0]}
-      - {id: v50_cane3_3, shape: cylinder, radius: 0.005292687, length: 0.06, position: [0.212580202, 0.105033788, 0.472350534], orientation: [0.625739737, -0.319992365, 0.711375195, 0]}
-      - {id: v50_cane3_4, shape: cylinder, radius: 0.005076659, length: 0.06, position: [0.267288545, 0.126572515, 0.460816935], orientation: [0.645153575, -0.246060556, 0.723347128, 0]}
-      - {id: v50_cane3_5, shape: cylinder, radius: 0.004860631, length: 0.06, position: [0.322554441, 0.148220736, 0.45269118], orientation: [0.669587643, -0.301763067, 0.678668874, 0]}
-      - {id: v50_cane3_6, shape: cylinder, radius: 0.004644603, length: 0.06, position: [0.376334898, 0.174028068, 0.446474701], orientation: [0.66936119, -0.340720958, 0.660200596, 0]}
-      - {id: v50_cane3_7, shape: cylinder, radius: 0.004428575, length: 0.06, position: [0.430756992, 0.198400184, 0.440722369], orientation: [0.675339473, -0.263773334, 0.68872362, 0]}
-      - {id: v50_cane3_8, shape: cylinder, radius: 0.004212547, length: 0.06, position: [0.487480059, 0.21616115, 0.433656853], orientation: [0.652807786, -0.180573143, 0.735686981, 0]}
-      - {id: v50_cane3_9, shape: cylinder, radius: 0.003996519, length: 0.06, position: [0.545159598, 0.229358627, 0.423807056], orientation: [0.640061487, -0.15948218, 0.751589467, 0]}
-      - {id: v50_cane3_10, shape: cylinder, radius: 0.003780491, length: 0.06, position: [0.601785133, 0.244810159, 0.411884176], orientation: [0.625784809, -0.248403479, 0.739384261, 0]}
-      - {id: v50_cane3_11, shape: cylinder, radius: 0.003564463, length: 0.06, position: [0.65858013, 0.25911322, 0.399696712], orientation: [0.636607394, -0.130280032, 0.760104032, 0]}
-      - {id: v50_cane4_0, shape: cylinder, radius: 0.006012116, length: 0.06, position: [0.046345237, 0.053055981, 0.552723412], orientation: [0.746180626, 0.235859234, 0.622563166, 0]}
-      - {id: v50_cane4_1, shape: cylinder, radius: 0.005827128, length: 0.06, position: [0.102444638, 0.032811984, 0.559207008], orientation: [0.742478552, 0.217388598, 0.633614865, 0]}
-      - {id: v50_cane4_2, shape: cylinder, radius: 0.00564214, length: 0.06, position: [0.159957776, 0.016664043, 0.563010477], orientation: [0.715623334, 0.150534458, 0.682072299, 0]}
-      - {id: v50_cane4_3, shape: cylinder, radius: 0.005457152, length: 0.06, position: [0.218868077, 0.005643533, 0.562449333], orientation: [0.691759238, 0.109791369, 0.713733152, 0]}
-      - {id: v50_cane4_4, shape: cylinder, radius: 0.005272163, length: 0.06, position: [0.278323591, -0.001812109, 0.559868199], orientation: [0.691700988, 0.069844501, 0.718798643, 0]}
-      - {id: v50_cane4_5, shape: cylinder, radius: 0.005087175, length: 0.06, position: [0.338039342, -0.00439004, 0.55596063], orientation: [0.67559129, -0.007913053, 0.737233879, 0]}
-      - {id: v50_cane4_6, shape: cylinder, radius: 0.004902187, length: 0.06, position: [0.397743735, -0.000839615, 0.552779449], orientation: [0.700397545, -0.076853168, 0.709603318, 0]}
-      - {id: v50_cane4_7, shape: cylinder, radius: 0.004717199, length: 0.06, position: [0.457504853, 0.004232053, 0.551822558], orientation: [0.702492056, -0.043701587, 0.710348564, 0]}
-      - {id: v50_cane4_8, shape: cylinder, radius: 0.004532211, length: 0.06, position: [0.517136206, 0.010371605, 0.551359363], orientation: [0.706247129, -0.101417559, 0.700663594, 0]}
-      - {id: v50_cane4_9, shape: cylinder, radius: 0.004347222, length: 0.06, position: [0.576111306, 0.02112932, 0.550462794], orientation: [0.697332176, -0.154401857, 0.699919926, 0]}
-      - {id: v50_cane4_10, shape: cylinder, radius: 0.004162234, length: 0.06, position: [0.635005755, 0.031424211, 0.546714787], orientation: [0.67175967, -0.095141363, 0.734633968, 0]}
-      - {id: v50_cane4_11, shape: cylinder, radius: 0.003977246, length: 0.06, position: [0.69398266, 0.041231081, 0.542408586], orientation: [0.690629373, -0.14412318, 0.708702743, 0]}
-      - {id: v50_cane4_12, shape: cylinder, radius: 0.003792258, length: 0.06, position: [0.751666808, 0.057109665, 0.54109503], orientation: [0.707911341, -0.2332317, 0.666681713, 0]}
-      - {id: v50_cane4_13, shape: cylinder, radius: 0.00360727, length: 0.06, position: [0.807415281, 0.079161855, 0.541176705], orientation: [0.7072643, -0.286214277, 0.646419831, 0]}
-      - {id: v50_cane5_0, shape: cylinder, radius: 0.006980081, length: 0.06, position: [0.045904059, 0.122998701, 0.522373312], orientation: [0.67619935, -0.292603415, 0.676119576, 0]}
-      - {id: v50_cane5_1, shape: cylinder, radius: 0.006747412, length: 0.06, position: [0.101520045, 0.144716736, 0.516861818], orientation: [0.671488051, -0.244396024, 0.699552986, 0]}
-      - {id: v50_cane5_2, shape: cylinder, radius: 0.006514742, length: 0.06, position: [0.156785746, 0.167447407, 0.513136434], orientation: [0.697863933, -0.307703973, 0.646764405, 0]}
-      - {id: v50_cane5_3, shape: cylinder, radius: 0.006282073, length: 0.06, position: [0.211269707, 0.192536125, 0.511986551], orientation: [0.702724131, -0.289458969, 0.64991715, 0]}
-      - {id: v50_cane5_4, shape: cylinder, radius: 0.006049404, length: 0.06, position: [0.266955811, 0.214652937, 0.510274335], orientation: [0.691116389, -0.239038933, 0.682069296, 0]}
-      - {id: v50_cane5_5, shape: cylinder, radius: 0.005816734, length: 0.06, position: [0.322727131, 0.236225665, 0.506026913], orientation: [0.671987921, -0.289204228, 0.681757397, 0]}
-      - {id: v50_cane5_6, shape: cylinder, radius: 0.005584065, length: 0.06, position: [0.37670722, 0.261777883, 0.500843339], orientation: [0.679734754, -0.340616016, 0.649570161, 0]}
-      - {id: v50_cane5_7, shape: cylinder, radius: 0.005351396, length: 0.06, position: [0.431190544, 0.285550231, 0.494222217], orientation: [0.653917917, -0.251831714, 0.713422838, 0]}
-      - {id: v50_cane5_8, shape: cylinder, radius: 0.005118726, length: 0.06, position: [0.486453724, 0.306810601, 0.484707599], orientation: [0.643284067, -0.294834338, 0.706582141, 0]}
-      - {id: v50_cane5_9, shape: cylinder, radius: 0.004886057, length: 0.06, position: [0.54049238, 0.330935715, 0.474942936], orientation: [0.650723618, -0.3264412, 0.685561752, 0]}
-      - {id: v50_cane5_10, shape: cylinder, radius: 0.004653387, length: 0.06, position: [0.594529019, 0.354247641, 0.463663825], orientation: [0.623356708, -0.282517359, 0.729116148, 0]}
-      - {id: v50_cane5_11, shape: cylinder, radius: 0.004420718, length: 0.06, position: [0.649207378, 0.376035316, 0.452196372], orientation: [0.648307178, -0.288472557, 0.704614353, 0]}
-      - {id: v50_cane5_12, shape: cylinder, radius: 0.004188049, length: 0.06, position: [0.703352567, 0.400109252, 0.44294806], orientation: [0.652349036, -0.32837242, 0.683090249, 0]}
-      - {id: v50_cane6_0, shape: cylinder, radius: 0.00620945, length: 0.06, position: [0.048003605, 0.332555992, 0.522027858], orientation: [0.716589816, -0.121437152, 0.686842088, 0]}
-      - {id: v50_cane6_1, shape: cylinder, radius: 0.005854625, length: 0.06, position: [0.106942464, 0.343708093, 0.522910156], orientation: [0.707957631, -0.139623771, 0.692315821, 0]}
-      - {id: v50_cane6_2, shape: cylinder, radius: 0.005499799, length: 0.06, position: [0.165663875, 0.356000668, 0.523474071], orientation: [0.712877679, -0.148733146, 0.685334857, 0]}
-      - {id: v50_cane6_3, shape: cylinder, radius: 0.005144973, length: 0.06, position: [0.224156395, 0.369299365, 0.523281199], orientation: [0.698992758, -0.165404309, 0.695737407, 0]}
-      - {id: v50_cane6_4, shape: cylinder, radius: 0.004790147, length: 0.06, position: [0.28157527, 0.386338685, 0.523266019], orientation: [0.714951838, -0.235501521, 0.658318238, 0]}
-      - {id: v50_cane6_5, shape: cylinder, radius: 0.004435322, length: 0.06, position: [0.338659949, 0.404522192, 0.525571305], orientation: [0.726130361, -0.185484889, 0.662064993, 0]}
-      - {id: v50_cane6_6, shape: cylinder, radius: 0.004080496, length: 0.06, position: [0.397219785, 0.416683842, 0.527809039], orientation: [0.714164024, -0.095227364, 0.693470616, 0]}
-      - {id: v50_cane6_7, shape: cylinder, radius: 0.00372567, length: 0.06, position: [0.456830105, 0.42287778, 0.529756014], orientation: [0.722785818, -0.048734137, 0.689351613, 0]}
-      - {id: v50_cane7_0, shape: cylinder, radius: 0.004230327, length: 0.06, position: [0.046787825, 0.377096391, 0.551902328], orientation: [0.772720881, 0.172961531, 0.61072641, 0]}
-      - {id: v50_cane7_1, shape: cylinder, radius: 0.004109461, length: 0.06, position: [0.103217322, 0.35944927, 0.561837957], orientation: [0.753986902, 0.212825593, 0.621457173, 0]}
-      - {id: v50_cane7_2, shape: cylinder, radius: 0.003988594, length: 0.06, position: [0.160474011, 0.344162626, 0.570271827], orientation: [0.75635194, 0.124690217, 0.642171389, 0]}
-      - {id: v50_cane7_3, shape: cylinder, radius: 0.003867728, length: 0.06, position: [0.21808847, 0.32971017, 0.57806186], orientation: [0.746837082, 0.196247057, 0.635390797, 0]}
-      - {id: v50_cane7_4, shape: cylinder, radius: 0.003746861, length: 0.06, position: [0.275543047, 0.313537472, 0.5838865], orientation: [0.734378445, 0.167461864, 0.65775742, 0]}
-      - {id: v50_cane7_5, shape: cylinder, radius: 0.003625995, length: 0.06, position: [0.332904679, 0.296441158, 0.586691659], orientation: [0.712348891, 0.227357958, 0.663978476, 0]}
-      - {id: v50_cane7_6, shape: cylinder, radius: 0.003505128, length: 0.06, position: [0.3895236, 0.276701545, 0.588575929], orientation: [0.723853276, 0.230758574, 0.650220667, 0]}
-      - {id: v50_cane7_7, shape: cylinder, radius: 0.003384262, length: 0.06, position: [0.4469055, 0.259556118, 0.590002689], orientation: [0.706976501, 0.167928881, 0.687011003, 0]}
-      - {id: v50_cane7_8, shape: cylinder, radius: 0.003263395, length: 0.06, position: [0.504238019, 0.242328378, 0.588203552], orientation: [0.685710298, 0.245595303, 0.685189269, 0]}
-      - {id: v50_cane7_9, shape: cylinder, radius: 0.003142529, length: 0.06, position: [0.560645223, 0.222422198, 0.583632985], orientation: [0.673517088, 0.242551297, 0.698243225, 0]}
-      - {id: v50_cane7_10, shape: cylinder, radius: 0.003021662, length: 0.06, position: [0.617344695, 0.204106886, 0.576819085], orientation: [0.657882767, 0.21568091, 0.72157606, 0]}
-      - {id: v50_cane7_11, shape: cylinder, radius: 0.002900796, length: 0.06, position: [0.673916478, 0.185549277, 0.569605955], orientation: [0.668559216, 0.250390266, 0.700238024, 0]}
-      - {id: v50_cane7_12, shape: cylinder, radius: 0.002779929, length: 0.06, position: [0.729273497, 0.164033865, 0.561437784], orientation: [0.645672053, 0.296109271, 0.703865683, 0]}
-      - {id: v50_cane7_13, shape: cylinder, radius: 0.002659063, length: 0.06, position: [0.784083631, 0.142161571, 0.550684985], orientation: [0.635526773, 0.272763898, 0.722291891, 0]}
-      - {id: v50_cane7_14, shape: cylinder, radius: 0.002538196, length: 0.06, position: [0.837848263, 0.118976608, 0.537922226], orientation: [0.619187425, 0.344107902, 0.705830492, 0]}
   - name: vine_51
     objects:
       - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
@@ -6480,6 +6195,1750 @@ scenes:
       - {id: v79_cane7_11, shape: cylinder, radius: 0.004618064, length: 0.06, position: [0.643969735, 0.248908405, 0.589955166], orientation: [0.661310337, -0.237851724, 0.711403679, 0]}
       - {id: v79_cane7_12, shape: cylinder, radius: 0.00440327, length: 0.06, position: [0.701136995, 0.265418018, 0.582662589], orientation: [0.664172933, -0.177463419, 0.726210059, 0]}
       - {id: v79_cane7_13, shape: cylinder, radius: 0.004188476, length: 0.06, position: [0.758257854, 0.281517522, 0.574197721], orientation: [0.646369238, -0.232775112, 0.726651605, 0]}
+  - name: vine_80
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v80_trunk, shape: cylinder, radius: 0.03, length: 0.800702571, position: [-0.417656695, 0.135538371, 0.582354438], orientation: [0.696222593, -0.020576573, 0.717530979, 0]}
+      - {id: v80_cordonL1, shape: cylinder, radius: 0.018, length: 0.138513337, position: [-0.027995975, 0.078630618, 0.57386122], orientation: [0.725932414, 0.680036003, -0.102825898, 0]}
+      - {id: v80_cordonL2, shape: cylinder, radius: 0.018, length: 0.137112647, position: [-0.040955383, -0.058126419, 0.573416785], orientation: [0.685204458, 0.727816655, -0.027888481, 0]}
+      - {id: v80_cordonL3, shape: cylinder, radius: 0.018, length: 0.138368991, position: [-0.034435805, -0.194883455, 0.57446417], orientation: [0.733339944, 0.673869144, 0.090071654, 0]}
+      - {id: v80_cordonR1, shape: cylinder, radius: 0.018, length: 0.158986493, position: [-0.029372714, 0.225544258, 0.573885499], orientation: [0.723641182, -0.682622221, -0.101834884, 0]}
+      - {id: v80_cordonR2, shape: cylinder, radius: 0.018, length: 0.157636932, position: [-0.042691975, 0.382614503, 0.571164696], orientation: [0.677407545, -0.735454692, -0.015013814, 0]}
+      - {id: v80_cordonR3, shape: cylinder, radius: 0.018, length: 0.159041629, position: [-0.032041647, 0.539684748, 0.56705864], orientation: [0.717592049, -0.688137922, 0.107367835, 0]}
+      - {id: v80_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.037656695, 0, 0.570124425], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v80_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.282343305, 0, 0.600124425], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v80_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.532343305, 0, 0.600124425], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v80_cane0_0, shape: cylinder, radius: 0.004446772, length: 0.06, position: [0.029243486, -0.260912944, 0.56997145], orientation: [0.815166453, 0.181688409, 0.549993614, 0]}
+      - {id: v80_cane0_1, shape: cylinder, radius: 0.004319721, length: 0.06, position: [0.082458419, -0.280968617, 0.588939618], orientation: [0.807242092, 0.230606054, 0.543305672, 0]}
+      - {id: v80_cane0_2, shape: cylinder, radius: 0.004192671, length: 0.06, position: [0.134899914, -0.304288669, 0.606389797], orientation: [0.799497669, 0.253299823, 0.544649132, 0]}
+      - {id: v80_cane0_3, shape: cylinder, radius: 0.00406562, length: 0.06, position: [0.187168305, -0.326255508, 0.625707843], orientation: [0.826299524, 0.197992818, 0.527283549, 0]}
+      - {id: v80_cane0_4, shape: cylinder, radius: 0.003938569, length: 0.06, position: [0.239761604, -0.344234775, 0.648235785], orientation: [0.832282887, 0.16346975, 0.529700705, 0]}
+      - {id: v80_cane0_5, shape: cylinder, radius: 0.003811519, length: 0.06, position: [0.29200965, -0.361847263, 0.671849718], orientation: [0.837180234, 0.188117669, 0.513557201, 0]}
+      - {id: v80_cane0_6, shape: cylinder, radius: 0.003684468, length: 0.06, position: [0.345339346, -0.376533458, 0.694602073], orientation: [0.823611056, 0.105974208, 0.557166308, 0]}
+      - {id: v80_cane0_7, shape: cylinder, radius: 0.003557417, length: 0.06, position: [0.400745195, -0.382593644, 0.716367589], orientation: [0.827298871, 0.016585989, 0.561517126, 0]}
+      - {id: v80_cane0_8, shape: cylinder, radius: 0.003430367, length: 0.06, position: [0.455754153, -0.381553763, 0.740087792], orientation: [0.84315675, -0.036829361, 0.536404972, 0]}
+      - {id: v80_cane0_9, shape: cylinder, radius: 0.003303316, length: 0.06, position: [0.509684576, -0.37670601, 0.765902115], orientation: [0.848130532, -0.058650129, 0.526530876, 0]}
+      - {id: v80_cane0_10, shape: cylinder, radius: 0.003176266, length: 0.06, position: [0.563685887, -0.367358236, 0.789982846], orientation: [0.825845101, -0.128417866, 0.549079886, 0]}
+      - {id: v80_cane0_11, shape: cylinder, radius: 0.003049215, length: 0.06, position: [0.617987911, -0.351724898, 0.80984498], orientation: [0.805614942, -0.191781892, 0.560539268, 0]}
+      - {id: v80_cane0_12, shape: cylinder, radius: 0.002922164, length: 0.06, position: [0.672289218, -0.332354256, 0.826387352], orientation: [0.791638026, -0.212649814, 0.572790792, 0]}
+      - {id: v80_cane0_13, shape: cylinder, radius: 0.002795114, length: 0.06, position: [0.727360199, -0.312563628, 0.839436413], orientation: [0.768630982, -0.210116603, 0.604199824, 0]}
+      - {id: v80_cane0_14, shape: cylinder, radius: 0.002668063, length: 0.06, position: [0.783921826, -0.295559187, 0.849676742], orientation: [0.761497572, -0.160086159, 0.62808747, 0]}
+      - {id: v80_cane1_0, shape: cylinder, radius: 0.005033236, length: 0.06, position: [0.03145819, -0.247784021, 0.562174291], orientation: [0.658150883, 0.152449485, 0.737290017, 0]}
+      - {id: v80_cane1_1, shape: cylinder, radius: 0.004745623, length: 0.06, position: [0.088899136, -0.26317069, 0.555017406], orientation: [0.668996252, 0.233349178, 0.705685607, 0]}
+      - {id: v80_cane1_2, shape: cylinder, radius: 0.004458009, length: 0.06, position: [0.145496515, -0.282209173, 0.549189916], orientation: [0.674773434, 0.238892512, 0.698291616, 0]}
+      - {id: v80_cane1_3, shape: cylinder, radius: 0.004170396, length: 0.06, position: [0.202074356, -0.300922014, 0.542385703], orientation: [0.656717033, 0.229447947, 0.718384562, 0]}
+      - {id: v80_cane1_4, shape: cylinder, radius: 0.003882782, length: 0.06, position: [0.258707141, -0.319677424, 0.536459009], orientation: [0.685524989, 0.23618072, 0.688675655, 0]}
+      - {id: v80_cane1_5, shape: cylinder, radius: 0.003595169, length: 0.06, position: [0.316520087, -0.334873625, 0.533958491], orientation: [0.698842036, 0.130733737, 0.703227203, 0]}
+      - {id: v80_cane1_6, shape: cylinder, radius: 0.003307555, length: 0.06, position: [0.37510521, -0.347516756, 0.534673821], orientation: [0.723562001, 0.164956994, 0.67025907, 0]}
+      - {id: v80_cane1_7, shape: cylinder, radius: 0.003019942, length: 0.06, position: [0.433312435, -0.361002469, 0.539647466], orientation: [0.747898466, 0.140935271, 0.64867953, 0]}
+      - {id: v80_cane2_0, shape: cylinder, radius: 0.00601909, length: 0.06, position: [0.030835962, -0.116500985, 0.585153656], orientation: [0.794786838, 0.106390478, 0.597490542, 0]}
+      - {id: v80_cane2_1, shape: cylinder, radius: 0.005800214, length: 0.06, position: [0.08755721, -0.126427909, 0.601976182], orientation: [0.805412505, 0.100434227, 0.58414353, 0]}
+      - {id: v80_cane2_2, shape: cylinder, radius: 0.005581338, length: 0.06, position: [0.144273658, -0.133393687, 0.620061604], orientation: [0.807919797, 0.04357528, 0.587679161, 0]}
+      - {id: v80_cane2_3, shape: cylinder, radius: 0.005362462, length: 0.06, position: [0.201205818, -0.133423837, 0.638530838], orientation: [0.809373942, -0.042876147, 0.585726436, 0]}
+      - {id: v80_cane2_4, shape: cylinder, radius: 0.005143586, length: 0.06, position: [0.257113326, -0.126879431, 0.659054779], orientation: [0.828842268, -0.089728291, 0.552240282, 0]}
+      - {id: v80_cane2_5, shape: cylinder, radius: 0.00492471, length: 0.06, position: [0.311635065, -0.121207467, 0.683172089], orientation: [0.84556233, -0.023844638, 0.53334396, 0]}
+      - {id: v80_cane2_6, shape: cylinder, radius: 0.004705834, length: 0.06, position: [0.366340129, -0.116683417, 0.707236856], orientation: [0.828313824, -0.066688134, 0.556281315, 0]}
+      - {id: v80_cane2_7, shape: cylinder, radius: 0.004486958, length: 0.06, position: [0.421162062, -0.113284512, 0.731110968], orientation: [0.843681273, -0.001670906, 0.536841799, 0]}
+      - {id: v80_cane2_8, shape: cylinder, radius: 0.004268082, length: 0.06, position: [0.475920469, -0.109187247, 0.754912825], orientation: [0.827586562, -0.080810942, 0.555490841, 0]}
+      - {id: v80_cane2_9, shape: cylinder, radius: 0.004049206, length: 0.06, position: [0.531732059, -0.101012239, 0.775270816], orientation: [0.808950144, -0.085755689, 0.581588881, 0]}
+      - {id: v80_cane2_10, shape: cylinder, radius: 0.00383033, length: 0.06, position: [0.58882253, -0.095034728, 0.792515852], orientation: [0.795623615, -0.038024391, 0.604596733, 0]}
+      - {id: v80_cane2_11, shape: cylinder, radius: 0.003611454, length: 0.06, position: [0.646131813, -0.088453546, 0.808744952], orientation: [0.798415967, -0.099488573, 0.593829914, 0]}
+      - {id: v80_cane3_0, shape: cylinder, radius: 0.005934679, length: 0.06, position: [0.030684447, -0.072593499, 0.576670984], orientation: [0.651860884, -0.223609417, 0.72462143, 0]}
+      - {id: v80_cane3_1, shape: cylinder, radius: 0.005736857, length: 0.06, position: [0.087883769, -0.058814878, 0.56569521], orientation: [0.626217077, -0.133949461, 0.768055801, 0]}
+      - {id: v80_cane3_2, shape: cylinder, radius: 0.005539034, length: 0.06, position: [0.145340471, -0.049499091, 0.551237763], orientation: [0.605718346, -0.117846322, 0.786903761, 0]}
+      - {id: v80_cane3_3, shape: cylinder, radius: 0.005341211, length: 0.06, position: [0.202303058, -0.037744536, 0.536954285], orientation: [0.628527906, -0.198125761, 0.752129547, 0]}
+      - {id: v80_cane3_4, shape: cylinder, radius: 0.005143389, length: 0.06, position: [0.258723906, -0.022960424, 0.522953564], orientation: [0.609596028, -0.199926343, 0.767086788, 0]}
+      - {id: v80_cane3_5, shape: cylinder, radius: 0.004945566, length: 0.06, position: [0.315021124, -0.007984598, 0.508635577], orientation: [0.624307263, -0.20458323, 0.753913883, 0]}
+      - {id: v80_cane3_6, shape: cylinder, radius: 0.004747743, length: 0.06, position: [0.372611523, 0.003124277, 0.496853162], orientation: [0.643324851, -0.089263015, 0.760371784, 0]}
+      - {id: v80_cane3_7, shape: cylinder, radius: 0.004549921, length: 0.06, position: [0.431282197, 0.009600348, 0.486107392], orientation: [0.637994494, -0.079169032, 0.765960371, 0]}
+      - {id: v80_cane3_8, shape: cylinder, radius: 0.004352098, length: 0.06, position: [0.490094922, 0.014462931, 0.475346488], orientation: [0.643128776, -0.047476715, 0.764284854, 0]}
+      - {id: v80_cane3_9, shape: cylinder, radius: 0.004154275, length: 0.06, position: [0.549044179, 0.018232836, 0.464823374], orientation: [0.641092929, -0.050379764, 0.765807897, 0]}
+      - {id: v80_cane3_10, shape: cylinder, radius: 0.003956453, length: 0.06, position: [0.60776014, 0.018680222, 0.453025388], orientation: [0.62639185, 0.039658381, 0.778498852, 0]}
+      - {id: v80_cane3_11, shape: cylinder, radius: 0.00375863, length: 0.06, position: [0.666079458, 0.012864386, 0.440503302], orientation: [0.631610503, 0.114135063, 0.766838549, 0]}
+      - {id: v80_cane3_12, shape: cylinder, radius: 0.003560808, length: 0.06, position: [0.723997886, 0.004523244, 0.427290867], orientation: [0.617139301, 0.108452234, 0.77934408, 0]}
+      - {id: v80_cane4_0, shape: cylinder, radius: 0.005018639, length: 0.06, position: [0.030446635, 0.244026133, 0.558068702], orientation: [0.713478384, 0.244896413, 0.656486361, 0]}
+      - {id: v80_cane4_1, shape: cylinder, radius: 0.004684063, length: 0.06, position: [0.085683381, 0.220754118, 0.559098253], orientation: [0.712816796, 0.299008975, 0.634417723, 0]}
+      - {id: v80_cane4_2, shape: cylinder, radius: 0.004349487, length: 0.06, position: [0.14130264, 0.198938102, 0.562241308], orientation: [0.737750952, 0.203946387, 0.643528868, 0]}
+      - {id: v80_cane4_3, shape: cylinder, radius: 0.004014911, length: 0.06, position: [0.197843009, 0.179848153, 0.568317637], orientation: [0.746321426, 0.224707711, 0.626506802, 0]}
+      - {id: v80_cane4_4, shape: cylinder, radius: 0.003680335, length: 0.06, position: [0.2535443, 0.158312745, 0.573743136], orientation: [0.730362461, 0.261814247, 0.630891413, 0]}
+      - {id: v80_cane4_5, shape: cylinder, radius: 0.003345759, length: 0.06, position: [0.309224191, 0.136912792, 0.579698905], orientation: [0.752219037, 0.219944677, 0.621120648, 0]}
+      - {id: v80_cane4_6, shape: cylinder, radius: 0.003011183, length: 0.06, position: [0.36465664, 0.115046498, 0.586242262], orientation: [0.737036272, 0.269988976, 0.619583317, 0]}
+      - {id: v80_cane5_0, shape: cylinder, radius: 0.006824328, length: 0.06, position: [0.030813217, 0.441552799, 0.586546977], orientation: [0.770501132, -0.164560342, 0.615831064, 0]}
+      - {id: v80_cane5_1, shape: cylinder, radius: 0.00657617, length: 0.06, position: [0.08662943, 0.459695173, 0.59858595], orientation: [0.77908764, -0.225364859, 0.585006948, 0]}
+      - {id: v80_cane5_2, shape: cylinder, radius: 0.006328013, length: 0.06, position: [0.142474983, 0.477167944, 0.611301932], orientation: [0.777788845, -0.148669999, 0.610689564, 0]}
+      - {id: v80_cane5_3, shape: cylinder, radius: 0.006079856, length: 0.06, position: [0.198609302, 0.493888222, 0.623971916], orientation: [0.778595476, -0.209399412, 0.591558087, 0]}
+      - {id: v80_cane5_4, shape: cylinder, radius: 0.005831698, length: 0.06, position: [0.253909654, 0.514516041, 0.634468349], orientation: [0.754141651, -0.239689125, 0.611407797, 0]}
+      - {id: v80_cane5_5, shape: cylinder, radius: 0.005583541, length: 0.06, position: [0.307378675, 0.540334814, 0.641749741], orientation: [0.743388799, -0.335696907, 0.578515929, 0]}
+      - {id: v80_cane5_6, shape: cylinder, radius: 0.005335384, length: 0.06, position: [0.358848901, 0.570774362, 0.646329779], orientation: [0.723676074, -0.356198704, 0.591113714, 0]}
+      - {id: v80_cane5_7, shape: cylinder, radius: 0.005087226, length: 0.06, position: [0.410580372, 0.601086409, 0.648223446], orientation: [0.712638801, -0.347200168, 0.609588371, 0]}
+      - {id: v80_cane5_8, shape: cylinder, radius: 0.004839069, length: 0.06, position: [0.461875819, 0.631982327, 0.651105916], orientation: [0.734974218, -0.363963311, 0.5721395, 0]}
+      - {id: v80_cane5_9, shape: cylinder, radius: 0.004590911, length: 0.06, position: [0.511882977, 0.664743802, 0.65613429], orientation: [0.737305317, -0.377755218, 0.560073088, 0]}
+      - {id: v80_cane5_10, shape: cylinder, radius: 0.004342754, length: 0.06, position: [0.562651155, 0.696387804, 0.659957984], orientation: [0.721185902, -0.34509702, 0.600665416, 0]}
+      - {id: v80_cane5_11, shape: cylinder, radius: 0.004094597, length: 0.06, position: [0.615531795, 0.7245651, 0.662411651], orientation: [0.721654592, -0.30588386, 0.621007016, 0]}
+  - name: vine_81
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v81_trunk, shape: cylinder, radius: 0.03, length: 0.80126971, position: [-0.481591902, -0.004408977, 0.555985589], orientation: [0.701372079, 0.038428378, 0.711758714, 0]}
+      - {id: v81_cordonL1, shape: cylinder, radius: 0.018, length: 0.124725952, position: [-0.093809655, -0.08699139, 0.554047952], orientation: [0.732362466, 0.667648822, -0.133754509, 0]}
+      - {id: v81_cordonL2, shape: cylinder, radius: 0.018, length: 0.122239641, position: [-0.104923514, -0.208963627, 0.554695531], orientation: [0.684253895, 0.729124426, 0.013197693, 0]}
+      - {id: v81_cordonL3, shape: cylinder, radius: 0.018, length: 0.124897427, position: [-0.090652815, -0.330935863, 0.548130956], orientation: [0.691780496, 0.705844747, 0.152390746, 0]}
+      - {id: v81_cordonR1, shape: cylinder, radius: 0.018, length: 0.14225667, position: [-0.091913277, 0.044272014, 0.553230064], orientation: [0.725344946, -0.681079412, -0.100027709, 0]}
+      - {id: v81_cordonR2, shape: cylinder, radius: 0.018, length: 0.14135659, position: [-0.104086156, 0.184826586, 0.549659836], orientation: [0.669665187, -0.742405533, -0.019559192, 0]}
+      - {id: v81_cordonR3, shape: cylinder, radius: 0.018, length: 0.143574163, position: [-0.091725437, 0.325381158, 0.545908761], orientation: [0.724310674, -0.675793178, 0.136666115, 0]}
+      - {id: v81_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.101591902, 0, 0.549513567], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v81_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.218408098, 0, 0.579513567], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v81_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.468408098, 0, 0.579513567], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v81_cane0_0, shape: cylinder, radius: 0.00614861, length: 0.06, position: [-0.033649089, -0.208120489, 0.552032388], orientation: [0.697295193, -0.260207612, 0.667885777, 0]}
+      - {id: v81_cane0_1, shape: cylinder, radius: 0.005943657, length: 0.06, position: [0.021799288, -0.185346013, 0.549749701], orientation: [0.689735182, -0.287259649, 0.66464071, 0]}
+      - {id: v81_cane0_2, shape: cylinder, radius: 0.005738703, length: 0.06, position: [0.07726636, -0.162595288, 0.54790008], orientation: [0.702451688, -0.257733961, 0.663426583, 0]}
+      - {id: v81_cane0_3, shape: cylinder, radius: 0.005533749, length: 0.06, position: [0.132690782, -0.139678882, 0.546801068], orientation: [0.698745122, -0.287507483, 0.655053206, 0]}
+      - {id: v81_cane0_4, shape: cylinder, radius: 0.005328796, length: 0.06, position: [0.187054895, -0.114375275, 0.54697015], orientation: [0.717337644, -0.307849911, 0.625024109, 0]}
+      - {id: v81_cane0_5, shape: cylinder, radius: 0.005123842, length: 0.06, position: [0.24168382, -0.089720117, 0.5467985], orientation: [0.694669618, -0.27363651, 0.665249714, 0]}
+      - {id: v81_cane0_6, shape: cylinder, radius: 0.004918888, length: 0.06, position: [0.298360866, -0.070445444, 0.54584471], orientation: [0.708193207, -0.185200292, 0.681295261, 0]}
+      - {id: v81_cane0_7, shape: cylinder, radius: 0.004713934, length: 0.06, position: [0.357013131, -0.058459954, 0.545046261], orientation: [0.696530606, -0.098488962, 0.710735562, 0]}
+      - {id: v81_cane0_8, shape: cylinder, radius: 0.004508981, length: 0.06, position: [0.416685315, -0.053402083, 0.543176952], orientation: [0.695478232, -0.022570457, 0.718192595, 0]}
+      - {id: v81_cane0_9, shape: cylinder, radius: 0.004304027, length: 0.06, position: [0.476612752, -0.053796799, 0.541349854], orientation: [0.697035437, 0.031957994, 0.716324149, 0]}
+      - {id: v81_cane0_10, shape: cylinder, radius: 0.004099073, length: 0.06, position: [0.536479237, -0.0573956, 0.539887618], orientation: [0.699836408, 0.053875689, 0.712268497, 0]}
+      - {id: v81_cane0_11, shape: cylinder, radius: 0.00389412, length: 0.06, position: [0.596333788, -0.05839051, 0.538003035], orientation: [0.691967688, -0.030525045, 0.721282844, 0]}
+      - {id: v81_cane0_12, shape: cylinder, radius: 0.003689166, length: 0.06, position: [0.656278266, -0.057010753, 0.537039798], orientation: [0.71072271, -0.002636194, 0.703467327, 0]}
+      - {id: v81_cane1_0, shape: cylinder, radius: 0.005159396, length: 0.06, position: [-0.03218201, -0.155163146, 0.557299703], orientation: [0.695561802, -0.139952516, 0.704703535, 0]}
+      - {id: v81_cane1_1, shape: cylinder, radius: 0.00493009, length: 0.06, position: [0.026038812, -0.141617208, 0.553078439], orientation: [0.66771204, -0.192328438, 0.719145607, 0]}
+      - {id: v81_cane1_2, shape: cylinder, radius: 0.004700783, length: 0.06, position: [0.084307722, -0.12966469, 0.546062133], orientation: [0.661227803, -0.107056317, 0.742507063, 0]}
+      - {id: v81_cane1_3, shape: cylinder, radius: 0.004471477, length: 0.06, position: [0.143203444, -0.121813739, 0.537775169], orientation: [0.651660746, -0.092165386, 0.752890306, 0]}
+      - {id: v81_cane1_4, shape: cylinder, radius: 0.00424217, length: 0.06, position: [0.201903658, -0.118427816, 0.526647269], orientation: [0.624398328, 0.005811206, 0.781084476, 0]}
+      - {id: v81_cane1_5, shape: cylinder, radius: 0.004012864, length: 0.06, position: [0.260240048, -0.116735339, 0.512894151], orientation: [0.617177523, -0.05158395, 0.7851312, 0]}
+      - {id: v81_cane1_6, shape: cylinder, radius: 0.003783557, length: 0.06, position: [0.318855937, -0.112915079, 0.500888219], orientation: [0.647296711, -0.049180755, 0.760649868, 0]}
+      - {id: v81_cane1_7, shape: cylinder, radius: 0.003554251, length: 0.06, position: [0.377691982, -0.106442563, 0.491440721], orientation: [0.650806173, -0.116840831, 0.75019967, 0]}
+      - {id: v81_cane1_8, shape: cylinder, radius: 0.003324944, length: 0.06, position: [0.436237652, -0.096370802, 0.48311311], orientation: [0.661557107, -0.138796693, 0.736938038, 0]}
+      - {id: v81_cane1_9, shape: cylinder, radius: 0.003095638, length: 0.06, position: [0.494607932, -0.085362202, 0.474697103], orientation: [0.649673309, -0.141078198, 0.747008389, 0]}
+      - {id: v81_cane2_0, shape: cylinder, radius: 0.006856467, length: 0.06, position: [-0.031893526, -0.063908768, 0.553947456], orientation: [0.66211295, -0.052458974, 0.747565715, 0]}
+      - {id: v81_cane2_1, shape: cylinder, radius: 0.006513643, length: 0.06, position: [0.027758247, -0.061592233, 0.54859577], orientation: [0.687322096, -0.005638031, 0.726330881, 0]}
+      - {id: v81_cane2_2, shape: cylinder, radius: 0.00617082, length: 0.06, position: [0.087646716, -0.060714859, 0.545076197], orientation: [0.684783753, -0.015695108, 0.728577295, 0]}
+      - {id: v81_cane2_3, shape: cylinder, radius: 0.005827997, length: 0.06, position: [0.147462616, -0.06073356, 0.540624281], orientation: [0.67592353, 0.016361952, 0.736790111, 0]}
+      - {id: v81_cane2_4, shape: cylinder, radius: 0.005485173, length: 0.06, position: [0.207242762, -0.06078262, 0.535659013], orientation: [0.678507859, -0.015094544, 0.734438044, 0]}
+      - {id: v81_cane2_5, shape: cylinder, radius: 0.00514235, length: 0.06, position: [0.267044069, -0.060291985, 0.530861519], orientation: [0.677988825, 0.003045075, 0.735065902, 0]}
+      - {id: v81_cane2_6, shape: cylinder, radius: 0.004799527, length: 0.06, position: [0.326889396, -0.060620561, 0.526610113], orientation: [0.685182014, 0.004979308, 0.728354868, 0]}
+      - {id: v81_cane2_7, shape: cylinder, radius: 0.004456703, length: 0.06, position: [0.386766465, -0.058892296, 0.525263849], orientation: [0.712802829, -0.045196432, 0.699906715, 0]}
+      - {id: v81_cane2_8, shape: cylinder, radius: 0.00411388, length: 0.06, position: [0.446662591, -0.055988336, 0.524603729], orientation: [0.693476842, -0.023336299, 0.720100887, 0]}
+      - {id: v81_cane3_0, shape: cylinder, radius: 0.006729182, length: 0.06, position: [-0.032488102, -0.030666475, 0.551431466], orientation: [0.677300924, -0.168411557, 0.716171073, 0]}
+      - {id: v81_cane3_1, shape: cylinder, radius: 0.006460015, length: 0.06, position: [0.02592134, -0.019164905, 0.54454141], orientation: [0.653015461, -0.118875486, 0.747956835, 0]}
+      - {id: v81_cane3_2, shape: cylinder, radius: 0.006190847, length: 0.06, position: [0.084762865, -0.01064322, 0.53656333], orientation: [0.663779192, -0.097021053, 0.741609129, 0]}
+      - {id: v81_cane3_3, shape: cylinder, radius: 0.00592168, length: 0.06, position: [0.143585549, -0.000487816, 0.531355739], orientation: [0.687461995, -0.152526498, 0.710022304, 0]}
+      - {id: v81_cane3_4, shape: cylinder, radius: 0.005652513, length: 0.06, position: [0.202774976, 0.008186555, 0.529319244], orientation: [0.702463113, -0.056539184, 0.709470856, 0]}
+      - {id: v81_cane3_5, shape: cylinder, radius: 0.005383346, length: 0.06, position: [0.262391679, 0.014478748, 0.530265129], orientation: [0.722710397, -0.090151174, 0.685246268, 0]}
+      - {id: v81_cane3_6, shape: cylinder, radius: 0.005114178, length: 0.06, position: [0.321714487, 0.023038782, 0.532904762], orientation: [0.722276655, -0.107319033, 0.683226945, 0]}
+      - {id: v81_cane3_7, shape: cylinder, radius: 0.004845011, length: 0.06, position: [0.381298855, 0.028379426, 0.535198476], orientation: [0.718710652, -0.015996284, 0.695125253, 0]}
+      - {id: v81_cane3_8, shape: cylinder, radius: 0.004575844, length: 0.06, position: [0.44093362, 0.025822707, 0.53932105], orientation: [0.743077761, 0.072816975, 0.665231636, 0]}
+      - {id: v81_cane3_9, shape: cylinder, radius: 0.004306676, length: 0.06, position: [0.499695611, 0.016050607, 0.545682072], orientation: [0.74421266, 0.14614056, 0.651759506, 0]}
+      - {id: v81_cane3_10, shape: cylinder, radius: 0.004037509, length: 0.06, position: [0.558346783, 0.005625439, 0.552332358], orientation: [0.746314683, 0.08708545, 0.659871593, 0]}
+      - {id: v81_cane4_0, shape: cylinder, radius: 0.006919122, length: 0.06, position: [-0.033881852, 0.011349448, 0.556158246], orientation: [0.67278226, -0.275943387, 0.686454134, 0]}
+      - {id: v81_cane4_1, shape: cylinder, radius: 0.006688485, length: 0.06, position: [0.022162605, 0.03183524, 0.550186123], orientation: [0.669200018, -0.232785491, 0.705678575, 0]}
+      - {id: v81_cane4_2, shape: cylinder, radius: 0.006457847, length: 0.06, position: [0.07877149, 0.050071396, 0.542415451], orientation: [0.650123158, -0.227888942, 0.724849301, 0]}
+      - {id: v81_cane4_3, shape: cylinder, radius: 0.00622721, length: 0.06, position: [0.13575861, 0.067147299, 0.534848513], orientation: [0.671732282, -0.203120349, 0.712402881, 0]}
+      - {id: v81_cane4_4, shape: cylinder, radius: 0.005996572, length: 0.06, position: [0.192729629, 0.085346981, 0.530825966], orientation: [0.694070081, -0.240444814, 0.678566883, 0]}
+      - {id: v81_cane4_5, shape: cylinder, radius: 0.005765935, length: 0.06, position: [0.249595936, 0.10411091, 0.527491653], orientation: [0.680216766, -0.214411924, 0.700951266, 0]}
+      - {id: v81_cane4_6, shape: cylinder, radius: 0.005535298, length: 0.06, position: [0.305717893, 0.124817456, 0.525057749], orientation: [0.704797903, -0.282722909, 0.650636359, 0]}
+      - {id: v81_cane4_7, shape: cylinder, radius: 0.00530466, length: 0.06, position: [0.360596739, 0.14904652, 0.525591885], orientation: [0.715655071, -0.28582936, 0.637290668, 0]}
+      - {id: v81_cane4_8, shape: cylinder, radius: 0.005074023, length: 0.06, position: [0.414057893, 0.17611777, 0.52627335], orientation: [0.706537737, -0.349071602, 0.615591945, 0]}
+      - {id: v81_cane4_9, shape: cylinder, radius: 0.004843385, length: 0.06, position: [0.465947998, 0.206218914, 0.526927452], orientation: [0.715336373, -0.356550418, 0.600970609, 0]}
+      - {id: v81_cane4_10, shape: cylinder, radius: 0.004612748, length: 0.06, position: [0.518654686, 0.234770288, 0.52805511], orientation: [0.712101237, -0.310072118, 0.629894523, 0]}
+      - {id: v81_cane4_11, shape: cylinder, radius: 0.004382111, length: 0.06, position: [0.572212296, 0.261755768, 0.527319958], orientation: [0.693295956, -0.330241751, 0.640531892, 0]}
+      - {id: v81_cane4_12, shape: cylinder, radius: 0.004151473, length: 0.06, position: [0.625682609, 0.288888887, 0.527128243], orientation: [0.718432655, -0.31076452, 0.622318193, 0]}
+      - {id: v81_cane5_0, shape: cylinder, radius: 0.004413222, length: 0.06, position: [-0.034324737, 0.025396508, 0.563602271], orientation: [0.664311956, 0.301169571, 0.684095399, 0]}
+      - {id: v81_cane5_1, shape: cylinder, radius: 0.004236693, length: 0.06, position: [0.01892786, -0.00154787, 0.558836149], orientation: [0.69228193, 0.359683546, 0.625598494, 0]}
+      - {id: v81_cane5_2, shape: cylinder, radius: 0.004060164, length: 0.06, position: [0.07243996, -0.028380929, 0.556674249], orientation: [0.69621409, 0.284704427, 0.658960795, 0]}
+      - {id: v81_cane5_3, shape: cylinder, radius: 0.003883635, length: 0.06, position: [0.128025337, -0.050836395, 0.554688783], orientation: [0.694402497, 0.253516553, 0.673449723, 0]}
+      - {id: v81_cane5_4, shape: cylinder, radius: 0.003707107, length: 0.06, position: [0.185017178, -0.069128631, 0.55185244], orientation: [0.685953928, 0.187808634, 0.702990132, 0]}
+      - {id: v81_cane5_5, shape: cylinder, radius: 0.003530578, length: 0.06, position: [0.242329678, -0.086001346, 0.546765318], orientation: [0.666844692, 0.228514762, 0.709294834, 0]}
+      - {id: v81_cane5_6, shape: cylinder, radius: 0.003354049, length: 0.06, position: [0.297684407, -0.107680247, 0.539549817], orientation: [0.659590643, 0.316758807, 0.681618692, 0]}
+      - {id: v81_cane5_7, shape: cylinder, radius: 0.00317752, length: 0.06, position: [0.350648475, -0.134210036, 0.530290836], orientation: [0.640799372, 0.363970406, 0.675945048, 0]}
+      - {id: v81_cane5_8, shape: cylinder, radius: 0.003000991, length: 0.06, position: [0.402459844, -0.162053154, 0.518494758], orientation: [0.626717533, 0.368299826, 0.686717098, 0]}
+      - {id: v81_cane5_9, shape: cylinder, radius: 0.002824462, length: 0.06, position: [0.455577259, -0.187397572, 0.507280438], orientation: [0.64832075, 0.29551269, 0.701678313, 0]}
+      - {id: v81_cane5_10, shape: cylinder, radius: 0.002647933, length: 0.06, position: [0.510795582, -0.208865931, 0.497937726], orientation: [0.651128509, 0.2552783, 0.714747966, 0]}
+  - name: vine_83
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v83_trunk, shape: cylinder, radius: 0.03, length: 0.800079491, position: [-0.490147703, 0.058505338, 0.571388398], orientation: [0.705372955, 0.00936927, 0.708774443, 0]}
+      - {id: v83_cordonL1, shape: cylinder, radius: 0.018, length: 0.155055471, position: [-0.099188172, -0.023781071, 0.569390601], orientation: [0.706931612, 0.702456717, -0.082475788, 0]}
+      - {id: v83_cordonL2, shape: cylinder, radius: 0.018, length: 0.154309762, position: [-0.108897445, -0.177778709, 0.56449316], orientation: [0.684478755, 0.729005308, -0.006332064, 0]}
+      - {id: v83_cordonL3, shape: cylinder, radius: 0.018, length: 0.155260943, position: [-0.103390371, -0.331776348, 0.567349725], orientation: [0.741413785, 0.66889999, 0.053650749, 0]}
+      - {id: v83_cordonR1, shape: cylinder, radius: 0.018, length: 0.120025927, position: [-0.103505569, 0.111554336, 0.573897313], orientation: [0.732958275, -0.663111715, -0.151838796, 0]}
+      - {id: v83_cordonR2, shape: cylinder, radius: 0.018, length: 0.117606506, position: [-0.110125188, 0.228227512, 0.575322406], orientation: [0.688566466, -0.720383582, 0.083208879, 0]}
+      - {id: v83_cordonR3, shape: cylinder, radius: 0.018, length: 0.1170854, position: [-0.101127071, 0.344900687, 0.56792222], orientation: [0.680285282, -0.732398092, 0.028371995, 0]}
+      - {id: v83_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.110147703, 0, 0.569429008], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v83_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.209852297, 0, 0.599429008], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v83_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.459852297, 0, 0.599429008], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v83_cane0_0, shape: cylinder, radius: 0.005516248, length: 0.06, position: [-0.041308771, -0.191126454, 0.54563215], orientation: [0.627408452, -0.139537813, 0.766086048, 0]}
+      - {id: v83_cane0_1, shape: cylinder, radius: 0.005358641, length: 0.06, position: [0.015631626, -0.178523292, 0.531748612], orientation: [0.612344949, -0.200059614, 0.764859343, 0]}
+      - {id: v83_cane0_2, shape: cylinder, radius: 0.005201034, length: 0.06, position: [0.071464147, -0.163945227, 0.515372563], orientation: [0.593379729, -0.203010381, 0.778901331, 0]}
+      - {id: v83_cane0_3, shape: cylinder, radius: 0.005043427, length: 0.06, position: [0.126961567, -0.15225633, 0.496052145], orientation: [0.570870859, -0.130244367, 0.810643489, 0]}
+      - {id: v83_cane0_4, shape: cylinder, radius: 0.00488582, length: 0.06, position: [0.183177348, -0.147396656, 0.476094086], orientation: [0.584356175, -0.011366102, 0.811417693, 0]}
+      - {id: v83_cane0_5, shape: cylinder, radius: 0.004728213, length: 0.06, position: [0.240325238, -0.148321369, 0.457942584], orientation: [0.596659734, 0.036961996, 0.801642672, 0]}
+      - {id: v83_cane0_6, shape: cylinder, radius: 0.004570606, length: 0.06, position: [0.297029, -0.153539149, 0.439275975], orientation: [0.576963605, 0.112501485, 0.808984805, 0]}
+      - {id: v83_cane0_7, shape: cylinder, radius: 0.004412998, length: 0.06, position: [0.352940304, -0.15793761, 0.418249181], orientation: [0.562731235, 0.014924389, 0.826505184, 0]}
+      - {id: v83_cane0_8, shape: cylinder, radius: 0.004255391, length: 0.06, position: [0.408147734, -0.160013722, 0.394913811], orientation: [0.542596275, 0.048292717, 0.838604255, 0]}
+      - {id: v83_cane0_9, shape: cylinder, radius: 0.004097784, length: 0.06, position: [0.462441001, -0.15947382, 0.369656427], orientation: [0.533509967, -0.065981535, 0.843216195, 0]}
+      - {id: v83_cane0_10, shape: cylinder, radius: 0.003940177, length: 0.06, position: [0.516606986, -0.151192806, 0.345620838], orientation: [0.561047202, -0.183255692, 0.807244318, 0]}
+      - {id: v83_cane0_11, shape: cylinder, radius: 0.00378257, length: 0.06, position: [0.570302248, -0.13740992, 0.322732012], orientation: [0.551131204, -0.230253128, 0.80202113, 0]}
+      - {id: v83_cane0_12, shape: cylinder, radius: 0.003624963, length: 0.06, position: [0.624048422, -0.121437095, 0.301526645], orientation: [0.585518242, -0.237932922, 0.774955684, 0]}
+      - {id: v83_cane0_13, shape: cylinder, radius: 0.003467356, length: 0.06, position: [0.678785809, -0.109072372, 0.28082606], orientation: [0.558711591, -0.119497524, 0.820708048, 0]}
+      - {id: v83_cane0_14, shape: cylinder, radius: 0.003309749, length: 0.06, position: [0.733833128, -0.099070423, 0.259266146], orientation: [0.573157441, -0.174357845, 0.800680891, 0]}
+      - {id: v83_cane1_0, shape: cylinder, radius: 0.004006639, length: 0.06, position: [-0.04075553, -0.015952919, 0.582441692], orientation: [0.740763199, 0.118097871, 0.661303846, 0]}
+      - {id: v83_cane1_1, shape: cylinder, radius: 0.003883358, length: 0.06, position: [0.017803388, -0.027967234, 0.587244556], orientation: [0.728915375, 0.154690153, 0.666898293, 0]}
+      - {id: v83_cane1_2, shape: cylinder, radius: 0.003760077, length: 0.06, position: [0.075741014, -0.042495235, 0.592584521], orientation: [0.746780956, 0.173246676, 0.642108864, 0]}
+      - {id: v83_cane1_3, shape: cylinder, radius: 0.003636796, length: 0.06, position: [0.133685138, -0.057048247, 0.597722524], orientation: [0.726602766, 0.155756197, 0.669169954, 0]}
+      - {id: v83_cane1_4, shape: cylinder, radius: 0.003513514, length: 0.06, position: [0.192030715, -0.070829929, 0.59908881], orientation: [0.703434336, 0.16564705, 0.691188245, 0]}
+      - {id: v83_cane1_5, shape: cylinder, radius: 0.003390233, length: 0.06, position: [0.250257958, -0.084934749, 0.596495424], orientation: [0.679674201, 0.174434325, 0.712471506, 0]}
+      - {id: v83_cane1_6, shape: cylinder, radius: 0.003266952, length: 0.06, position: [0.308746517, -0.097791937, 0.593394011], orientation: [0.697389969, 0.137266028, 0.703423961, 0]}
+      - {id: v83_cane1_7, shape: cylinder, radius: 0.003143671, length: 0.06, position: [0.366764001, -0.112581186, 0.591506525], orientation: [0.694398396, 0.217108118, 0.686057529, 0]}
+      - {id: v83_cane1_8, shape: cylinder, radius: 0.00302039, length: 0.06, position: [0.422834737, -0.133175709, 0.58710741], orientation: [0.666702547, 0.288708256, 0.687135545, 0]}
+      - {id: v83_cane1_9, shape: cylinder, radius: 0.002897108, length: 0.06, position: [0.478547576, -0.154558662, 0.58121007], orientation: [0.676179498, 0.24239128, 0.695721032, 0]}
+      - {id: v83_cane1_10, shape: cylinder, radius: 0.002773827, length: 0.06, position: [0.535344931, -0.172598345, 0.574600809], orientation: [0.657743818, 0.207924977, 0.723975327, 0]}
+      - {id: v83_cane1_11, shape: cylinder, radius: 0.002650546, length: 0.06, position: [0.592012681, -0.190633706, 0.566820305], orientation: [0.661587489, 0.247628611, 0.707800866, 0]}
+      - {id: v83_cane1_12, shape: cylinder, radius: 0.002527265, length: 0.06, position: [0.648067106, -0.210611308, 0.559162399], orientation: [0.659295249, 0.25653458, 0.706767136, 0]}
+      - {id: v83_cane1_13, shape: cylinder, radius: 0.002403984, length: 0.06, position: [0.702679125, -0.233339825, 0.549648258], orientation: [0.637777991, 0.328761111, 0.696530951, 0]}
+      - {id: v83_cane2_0, shape: cylinder, radius: 0.004167851, length: 0.06, position: [-0.04062816, 0.060092751, 0.558531409], orientation: [0.719511075, -0.12140444, 0.683787083, 0]}
+      - {id: v83_cane2_1, shape: cylinder, radius: 0.003959458, length: 0.06, position: [0.018627418, 0.069084948, 0.560896062], orientation: [0.722298205, -0.086554445, 0.686144031, 0]}
+      - {id: v83_cane2_2, shape: cylinder, radius: 0.003751066, length: 0.06, position: [0.07779362, 0.078615882, 0.562876253], orientation: [0.715044389, -0.134720002, 0.68597525, 0]}
+      - {id: v83_cane2_3, shape: cylinder, radius: 0.003542673, length: 0.06, position: [0.136102576, 0.092314182, 0.56537387], orientation: [0.728243415, -0.181222665, 0.660923501, 0]}
+      - {id: v83_cane2_4, shape: cylinder, radius: 0.003334281, length: 0.06, position: [0.193826472, 0.107853128, 0.570338701], orientation: [0.743242025, -0.170884072, 0.646830678, 0]}
+      - {id: v83_cane2_5, shape: cylinder, radius: 0.003125888, length: 0.06, position: [0.250141953, 0.126755276, 0.577737953], orientation: [0.7555873, -0.248849561, 0.605938717, 0]}
+      - {id: v83_cane2_6, shape: cylinder, radius: 0.002917496, length: 0.06, position: [0.304712068, 0.14948384, 0.587872512], orientation: [0.773302749, -0.246710413, 0.5840692, 0]}
+      - {id: v83_cane2_7, shape: cylinder, radius: 0.002709103, length: 0.06, position: [0.358285196, 0.174539076, 0.597490405], orientation: [0.749867377, -0.302460724, 0.588401587, 0]}
+      - {id: v83_cane2_8, shape: cylinder, radius: 0.002500711, length: 0.06, position: [0.410056657, 0.204176676, 0.602980594], orientation: [0.727462757, -0.367241564, 0.579596042, 0]}
+      - {id: v83_cane3_0, shape: cylinder, radius: 0.005544989, length: 0.06, position: [-0.043431685, 0.073662813, 0.561138525], orientation: [0.775435535, 0.262633745, 0.574215332, 0]}
+      - {id: v83_cane3_1, shape: cylinder, radius: 0.005386561, length: 0.06, position: [0.010728993, 0.050988293, 0.57333861], orientation: [0.775908809, 0.224579382, 0.58951643, 0]}
+      - {id: v83_cane3_2, shape: cylinder, radius: 0.005228132, length: 0.06, position: [0.066302867, 0.031715424, 0.585028063], orientation: [0.769928401, 0.190876662, 0.608914081, 0]}
+      - {id: v83_cane3_3, shape: cylinder, radius: 0.005069704, length: 0.06, position: [0.123832467, 0.017960212, 0.593947782], orientation: [0.745568402, 0.110375087, 0.657225302, 0]}
+      - {id: v83_cane3_4, shape: cylinder, radius: 0.004911276, length: 0.06, position: [0.182978035, 0.012424007, 0.601155723], orientation: [0.751172488, 0.013283115, 0.659972312, 0]}
+      - {id: v83_cane3_5, shape: cylinder, radius: 0.004752848, length: 0.06, position: [0.242395472, 0.00934577, 0.608673171], orientation: [0.749019814, 0.055173498, 0.66024632, 0]}
+      - {id: v83_cane3_6, shape: cylinder, radius: 0.004594419, length: 0.06, position: [0.301342449, 0.003224709, 0.617787546], orientation: [0.76868431, 0.078955206, 0.634736565, 0]}
+      - {id: v83_cane3_7, shape: cylinder, radius: 0.004435991, length: 0.06, position: [0.359200609, -0.006612573, 0.629918353], orientation: [0.781859678, 0.132073677, 0.609304512, 0]}
+      - {id: v83_cane3_8, shape: cylinder, radius: 0.004277563, length: 0.06, position: [0.416791283, -0.0187432, 0.641429623], orientation: [0.761938284, 0.12981896, 0.63450539, 0]}
+      - {id: v83_cane3_9, shape: cylinder, radius: 0.004119135, length: 0.06, position: [0.475209537, -0.029920335, 0.649003139], orientation: [0.738698392, 0.118277683, 0.663577483, 0]}
+      - {id: v83_cane3_10, shape: cylinder, radius: 0.003960706, length: 0.06, position: [0.533372788, -0.043593145, 0.653238798], orientation: [0.724512943, 0.1939353, 0.661415221, 0]}
+      - {id: v83_cane3_11, shape: cylinder, radius: 0.003802278, length: 0.06, position: [0.590432124, -0.061945467, 0.655249404], orientation: [0.713155723, 0.231875596, 0.661545632, 0]}
+      - {id: v83_cane3_12, shape: cylinder, radius: 0.00364385, length: 0.06, position: [0.646582665, -0.082807657, 0.658012307], orientation: [0.733114791, 0.248719232, 0.632994033, 0]}
+      - {id: v83_cane3_13, shape: cylinder, radius: 0.003485422, length: 0.06, position: [0.702702397, -0.103425002, 0.66286888], orientation: [0.737214751, 0.218772984, 0.639259566, 0]}
+      - {id: v83_cane3_14, shape: cylinder, radius: 0.003326993, length: 0.06, position: [0.760144852, -0.119813639, 0.667548881], orientation: [0.731104937, 0.15300304, 0.664887691, 0]}
+      - {id: v83_cane4_0, shape: cylinder, radius: 0.0060264, length: 0.06, position: [-0.041327904, 0.087027203, 0.57141578], orientation: [0.641019605, 0.166164552, 0.749321831, 0]}
+      - {id: v83_cane4_1, shape: cylinder, radius: 0.00562464, length: 0.06, position: [0.016401051, 0.073237328, 0.562985406], orientation: [0.669766838, 0.184118566, 0.719383581, 0]}
+      - {id: v83_cane4_2, shape: cylinder, radius: 0.00522288, length: 0.06, position: [0.072811835, 0.054102081, 0.557467405], orientation: [0.677824243, 0.288576699, 0.676223176, 0]}
+      - {id: v83_cane4_3, shape: cylinder, radius: 0.00482112, length: 0.06, position: [0.126621303, 0.028359978, 0.551608681], orientation: [0.665514007, 0.350752587, 0.658835131, 0]}
+      - {id: v83_cane4_4, shape: cylinder, radius: 0.00441936, length: 0.06, position: [0.178166329, -0.001127309, 0.543344887], orientation: [0.647581051, 0.39844283, 0.649524513, 0]}
+      - {id: v83_cane4_5, shape: cylinder, radius: 0.0040176, length: 0.06, position: [0.226581409, -0.034684673, 0.532502704], orientation: [0.632404714, 0.476380648, 0.610840205, 0]}
+      - {id: v83_cane4_6, shape: cylinder, radius: 0.00361584, length: 0.06, position: [0.272914082, -0.071373588, 0.522326], orientation: [0.656088819, 0.472827078, 0.58820236, 0]}
+      - {id: v83_cane5_0, shape: cylinder, radius: 0.00578545, length: 0.06, position: [-0.041245377, 0.363945493, 0.567944485], orientation: [0.651212708, -0.169582487, 0.739705204, 0]}
+      - {id: v83_cane5_1, shape: cylinder, radius: 0.005454853, length: 0.06, position: [0.016020639, 0.378467172, 0.557630674], orientation: [0.635629726, -0.207028881, 0.743716272, 0]}
+      - {id: v83_cane5_2, shape: cylinder, radius: 0.005124256, length: 0.06, position: [0.072957113, 0.393273279, 0.545885429], orientation: [0.632630049, -0.182057012, 0.752751264, 0]}
+      - {id: v83_cane5_3, shape: cylinder, radius: 0.004793659, length: 0.06, position: [0.130578012, 0.404181897, 0.533556596], orientation: [0.627932059, -0.106119049, 0.770999402, 0]}
+      - {id: v83_cane5_4, shape: cylinder, radius: 0.004463061, length: 0.06, position: [0.188264313, 0.413338616, 0.519917721], orientation: [0.615131485, -0.139769212, 0.77593674, 0]}
+      - {id: v83_cane5_5, shape: cylinder, radius: 0.004132464, length: 0.06, position: [0.245769287, 0.423648942, 0.506283088], orientation: [0.627988352, -0.136725983, 0.766117899, 0]}
+      - {id: v83_cane5_6, shape: cylinder, radius: 0.003801867, length: 0.06, position: [0.303532489, 0.430447038, 0.492053055], orientation: [0.607011867, -0.045203855, 0.793406078, 0]}
+      - {id: v83_cane5_7, shape: cylinder, radius: 0.00347127, length: 0.06, position: [0.36099659, 0.433265119, 0.47507712], orientation: [0.590427256, -0.033075583, 0.806412835, 0]}
+  - name: vine_84
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v84_trunk, shape: cylinder, radius: 0.03, length: 0.800251197, position: [-0.456636923, 0.025043353, 0.580566801], orientation: [0.709808119, -0.016804368, 0.704194609, 0]}
+      - {id: v84_cordonL1, shape: cylinder, radius: 0.018, length: 0.1439859, position: [-0.068995568, -0.036318288, 0.585196616], orientation: [0.714759841, 0.688983186, -0.120085549, 0]}
+      - {id: v84_cordonL2, shape: cylinder, radius: 0.018, length: 0.141914168, position: [-0.081862917, -0.178132164, 0.584145196], orientation: [0.693938519, 0.720015728, -0.005165575, 0]}
+      - {id: v84_cordonL3, shape: cylinder, radius: 0.018, length: 0.145171733, position: [-0.066934524, -0.319946041, 0.579911379], orientation: [0.699193208, 0.698569259, 0.152085001, 0]}
+      - {id: v84_cordonR1, shape: cylinder, radius: 0.018, length: 0.134218437, position: [-0.064104346, 0.101170126, 0.579783795], orientation: [0.68654575, -0.722556409, -0.081038071, 0]}
+      - {id: v84_cordonR2, shape: cylinder, radius: 0.018, length: 0.133777844, position: [-0.077076838, 0.234333078, 0.57921332], orientation: [0.724213342, -0.687230938, -0.056821413, 0]}
+      - {id: v84_cordonR3, shape: cylinder, radius: 0.018, length: 0.135040428, position: [-0.072029961, 0.367496029, 0.578675356], orientation: [0.686848046, -0.71784213, 0.113764838, 0]}
+      - {id: v84_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.076636923, 0, 0.583629815], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v84_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.243363077, 0, 0.613629815], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v84_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.493363077, 0, 0.613629815], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v84_cane0_0, shape: cylinder, radius: 0.006112956, length: 0.06, position: [-0.008569629, -0.285214998, 0.583259899], orientation: [0.766889878, 0.199507189, 0.609980981, 0]}
+      - {id: v84_cane0_1, shape: cylinder, radius: 0.005807309, length: 0.06, position: [0.048347008, -0.299622441, 0.594902364], orientation: [0.778409285, 0.111925697, 0.617698651, 0]}
+      - {id: v84_cane0_2, shape: cylinder, radius: 0.005501661, length: 0.06, position: [0.10586846, -0.308280142, 0.609390485], orientation: [0.797212429, 0.071713643, 0.599424305, 0]}
+      - {id: v84_cane0_3, shape: cylinder, radius: 0.005196013, length: 0.06, position: [0.163803998, -0.313648278, 0.623839707], orientation: [0.777992748, 0.041514429, 0.62690018, 0]}
+      - {id: v84_cane0_4, shape: cylinder, radius: 0.004890365, length: 0.06, position: [0.222186638, -0.313393781, 0.637031025], orientation: [0.783953171, -0.04660934, 0.619067844, 0]}
+      - {id: v84_cane0_5, shape: cylinder, radius: 0.004584717, length: 0.06, position: [0.280180397, -0.31183193, 0.652021578], orientation: [0.797031982, 0.013184793, 0.603793161, 0]}
+      - {id: v84_cane0_6, shape: cylinder, radius: 0.004279069, length: 0.06, position: [0.338270747, -0.316021851, 0.665948165], orientation: [0.77256055, 0.076787903, 0.630280743, 0]}
+      - {id: v84_cane0_7, shape: cylinder, radius: 0.003973422, length: 0.06, position: [0.396162331, -0.3268453, 0.676752461], orientation: [0.763689594, 0.158529744, 0.625816686, 0]}
+      - {id: v84_cane0_8, shape: cylinder, radius: 0.003667774, length: 0.06, position: [0.452785239, -0.344367983, 0.685449623], orientation: [0.749487099, 0.228125608, 0.621472281, 0]}
+      - {id: v84_cane1_0, shape: cylinder, radius: 0.005078491, length: 0.06, position: [-0.00733327, -0.133502966, 0.581593791], orientation: [0.719707058, 0.146703427, 0.678601397, 0]}
+      - {id: v84_cane1_1, shape: cylinder, radius: 0.004875352, length: 0.06, position: [0.051739198, -0.143555157, 0.582685872], orientation: [0.707264523, 0.087595263, 0.701501222, 0]}
+      - {id: v84_cane1_2, shape: cylinder, radius: 0.004672212, length: 0.06, position: [0.11108663, -0.152261046, 0.583166455], orientation: [0.712591476, 0.116679944, 0.691808628, 0]}
+      - {id: v84_cane1_3, shape: cylinder, radius: 0.004469072, length: 0.06, position: [0.170640346, -0.157780587, 0.582532938], orientation: [0.694013521, 0.012747906, 0.719849098, 0]}
+      - {id: v84_cane1_4, shape: cylinder, radius: 0.004265933, length: 0.06, position: [0.230606247, -0.158645234, 0.580768558], orientation: [0.699241663, 0.007956574, 0.714841094, 0]}
+      - {id: v84_cane1_5, shape: cylinder, radius: 0.004062793, length: 0.06, position: [0.290406159, -0.161679431, 0.578073934], orientation: [0.682752294, 0.065919039, 0.727670245, 0]}
+      - {id: v84_cane1_6, shape: cylinder, radius: 0.003859653, length: 0.06, position: [0.350146693, -0.165558231, 0.574393325], orientation: [0.687390594, 0.028572248, 0.725725705, 0]}
+      - {id: v84_cane1_7, shape: cylinder, radius: 0.003656514, length: 0.06, position: [0.409805527, -0.170482984, 0.571245041], orientation: [0.689218954, 0.090593735, 0.71886717, 0]}
+      - {id: v84_cane1_8, shape: cylinder, radius: 0.003453374, length: 0.06, position: [0.468818267, -0.180321986, 0.567455342], orientation: [0.679570153, 0.149424534, 0.718231659, 0]}
+      - {id: v84_cane1_9, shape: cylinder, radius: 0.003250234, length: 0.06, position: [0.527038928, -0.193802264, 0.562306003], orientation: [0.672578689, 0.183066814, 0.717024719, 0]}
+      - {id: v84_cane1_10, shape: cylinder, radius: 0.003047095, length: 0.06, position: [0.585629132, -0.205404596, 0.557767042], orientation: [0.68701423, 0.10224733, 0.719414298, 0]}
+      - {id: v84_cane2_0, shape: cylinder, radius: 0.006471491, length: 0.06, position: [-0.011584037, -0.072790933, 0.57965717], orientation: [0.678683176, -0.401095799, 0.615232725, 0]}
+      - {id: v84_cane2_1, shape: cylinder, radius: 0.006101691, length: 0.06, position: [0.037162519, -0.038431211, 0.573599506], orientation: [0.662139028, -0.453749207, 0.596392123, 0]}
+      - {id: v84_cane2_2, shape: cylinder, radius: 0.005731892, length: 0.06, position: [0.08435749, -0.002051254, 0.566611721], orientation: [0.667164763, -0.458488778, 0.587093877, 0]}
+      - {id: v84_cane2_3, shape: cylinder, radius: 0.005362092, length: 0.06, position: [0.130358335, 0.036014424, 0.561039909], orientation: [0.679726159, -0.483342314, 0.551681571, 0]}
+      - {id: v84_cane2_4, shape: cylinder, radius: 0.004992293, length: 0.06, position: [0.173884643, 0.076906754, 0.555714144], orientation: [0.670231, -0.526681725, 0.522873567, 0]}
+      - {id: v84_cane2_5, shape: cylinder, radius: 0.004622493, length: 0.06, position: [0.214367221, 0.120907699, 0.5518473], orientation: [0.697382974, -0.545397108, 0.464972024, 0]}
+      - {id: v84_cane2_6, shape: cylinder, radius: 0.004252694, length: 0.06, position: [0.25426029, 0.165675281, 0.550210643], orientation: [0.697409038, -0.524478035, 0.488409075, 0]}
+      - {id: v84_cane2_7, shape: cylinder, radius: 0.003882894, length: 0.06, position: [0.296501881, 0.208189994, 0.550626824], orientation: [0.721496344, -0.475127588, 0.503683234, 0]}
+      - {id: v84_cane3_0, shape: cylinder, radius: 0.004288596, length: 0.06, position: [-0.008100969, -0.008768423, 0.575692824], orientation: [0.5881205, -0.012512963, 0.808676513, 0]}
+      - {id: v84_cane3_1, shape: cylinder, radius: 0.004166065, length: 0.06, position: [0.048573593, -0.007855144, 0.556053845], orientation: [0.571662454, -0.013753216, 0.820373627, 0]}
+      - {id: v84_cane3_2, shape: cylinder, radius: 0.004043533, length: 0.06, position: [0.104336495, -0.011091799, 0.534564593], orientation: [0.561291233, 0.110114753, 0.820260259, 0]}
+      - {id: v84_cane3_3, shape: cylinder, radius: 0.003921002, length: 0.06, position: [0.159757478, -0.021694621, 0.514533774], orientation: [0.592541273, 0.193922795, 0.781849595, 0]}
+      - {id: v84_cane3_4, shape: cylinder, radius: 0.003798471, length: 0.06, position: [0.216395992, -0.032063532, 0.498111617], orientation: [0.612529368, 0.094539002, 0.784773949, 0]}
+      - {id: v84_cane3_5, shape: cylinder, radius: 0.003675939, length: 0.06, position: [0.273380285, -0.038258677, 0.48059322], orientation: [0.576918098, 0.078597835, 0.813011616, 0]}
+      - {id: v84_cane3_6, shape: cylinder, radius: 0.003553408, length: 0.06, position: [0.329687066, -0.047296994, 0.462386571], orientation: [0.603093157, 0.174590103, 0.778329583, 0]}
+      - {id: v84_cane3_7, shape: cylinder, radius: 0.003430877, length: 0.06, position: [0.385859508, -0.060912783, 0.446317961], orientation: [0.607016046, 0.200383041, 0.769011155, 0]}
+      - {id: v84_cane3_8, shape: cylinder, radius: 0.003308346, length: 0.06, position: [0.442380654, -0.072126783, 0.429960033], orientation: [0.599082114, 0.108940458, 0.793241828, 0]}
+      - {id: v84_cane3_9, shape: cylinder, radius: 0.003185814, length: 0.06, position: [0.498043221, -0.083528251, 0.411156313], orientation: [0.572455491, 0.217938679, 0.790441297, 0]}
+      - {id: v84_cane3_10, shape: cylinder, radius: 0.003063283, length: 0.06, position: [0.551932668, -0.100929846, 0.391509974], orientation: [0.58724419, 0.281427019, 0.758909148, 0]}
+      - {id: v84_cane3_11, shape: cylinder, radius: 0.002940752, length: 0.06, position: [0.60474906, -0.120455552, 0.370902216], orientation: [0.55828454, 0.286882484, 0.778470817, 0]}
+      - {id: v84_cane3_12, shape: cylinder, radius: 0.00281822, length: 0.06, position: [0.656735665, -0.141260171, 0.349437464], orientation: [0.574954345, 0.324515488, 0.751077359, 0]}
+      - {id: v84_cane3_13, shape: cylinder, radius: 0.002695689, length: 0.06, position: [0.709460823, -0.162288509, 0.33009267], orientation: [0.589079174, 0.278215082, 0.758671269, 0]}
+      - {id: v84_cane3_14, shape: cylinder, radius: 0.002573158, length: 0.06, position: [0.76434995, -0.178502228, 0.312479185], orientation: [0.599522837, 0.177370969, 0.780456218, 0]}
+      - {id: v84_cane4_0, shape: cylinder, radius: 0.00511908, length: 0.06, position: [-0.007312472, -0.012276874, 0.582801179], orientation: [0.70842516, 0.148912858, 0.68989764, 0]}
+      - {id: v84_cane4_1, shape: cylinder, radius: 0.004863126, length: 0.06, position: [0.05178348, -0.022083534, 0.584165301], orientation: [0.721712661, 0.080296101, 0.687519725, 0]}
+      - {id: v84_cane4_2, shape: cylinder, radius: 0.004607172, length: 0.06, position: [0.110408335, -0.033226114, 0.588371017], orientation: [0.741097901, 0.172391454, 0.648887577, 0]}
+      - {id: v84_cane4_3, shape: cylinder, radius: 0.004351218, length: 0.06, position: [0.168636341, -0.046891578, 0.592387881], orientation: [0.719528763, 0.138978176, 0.680414158, 0]}
+      - {id: v84_cane4_4, shape: cylinder, radius: 0.004095264, length: 0.06, position: [0.227597022, -0.057621914, 0.594964524], orientation: [0.724722294, 0.108786697, 0.680399185, 0]}
+      - {id: v84_cane4_5, shape: cylinder, radius: 0.00383931, length: 0.06, position: [0.286625804, -0.066814219, 0.600113213], orientation: [0.748724964, 0.099322094, 0.655397627, 0]}
+      - {id: v84_cane4_6, shape: cylinder, radius: 0.003583356, length: 0.06, position: [0.344750865, -0.078410989, 0.608888478], orientation: [0.765287761, 0.155385444, 0.624651909, 0]}
+      - {id: v84_cane4_7, shape: cylinder, radius: 0.003327402, length: 0.06, position: [0.401811011, -0.09425693, 0.6183661], orientation: [0.756501818, 0.191915516, 0.625198716, 0]}
+      - {id: v84_cane4_8, shape: cylinder, radius: 0.003071448, length: 0.06, position: [0.458345876, -0.113088997, 0.624882592], orientation: [0.732334083, 0.230336592, 0.640805623, 0]}
+      - {id: v84_cane5_0, shape: cylinder, radius: 0.006987606, length: 0.06, position: [-0.008299869, 0.15864989, 0.571016707], orientation: [0.750839012, -0.201466883, 0.629008643, 0]}
+      - {id: v84_cane5_1, shape: cylinder, radius: 0.00678796, length: 0.06, position: [0.047639834, 0.179294861, 0.576905299], orientation: [0.731015712, -0.263761303, 0.62932186, 0]}
+      - {id: v84_cane5_2, shape: cylinder, radius: 0.006588314, length: 0.06, position: [0.103217396, 0.201645928, 0.580039522], orientation: [0.719620089, -0.249720839, 0.647909276, 0]}
+      - {id: v84_cane5_3, shape: cylinder, radius: 0.006388668, length: 0.06, position: [0.16032657, 0.219582935, 0.581175793], orientation: [0.707873427, -0.168456651, 0.68595741, 0]}
+      - {id: v84_cane5_4, shape: cylinder, radius: 0.006189022, length: 0.06, position: [0.218240497, 0.235064542, 0.579693481], orientation: [0.688629081, -0.20153198, 0.696544937, 0]}
+      - {id: v84_cane5_5, shape: cylinder, radius: 0.005989376, length: 0.06, position: [0.276061667, 0.249945195, 0.574453024], orientation: [0.662154843, -0.164961593, 0.730984703, 0]}
+      - {id: v84_cane5_6, shape: cylinder, radius: 0.00578973, length: 0.06, position: [0.333690336, 0.264031098, 0.565656879], orientation: [0.644165, -0.194880082, 0.739643972, 0]}
+      - {id: v84_cane5_7, shape: cylinder, radius: 0.005590085, length: 0.06, position: [0.390602907, 0.28083179, 0.557123844], orientation: [0.665457887, -0.232135809, 0.709421431, 0]}
+      - {id: v84_cane5_8, shape: cylinder, radius: 0.005390439, length: 0.06, position: [0.448321641, 0.295034722, 0.550275631], orientation: [0.66560417, -0.123555295, 0.736006235, 0]}
+      - {id: v84_cane5_9, shape: cylinder, radius: 0.005190793, length: 0.06, position: [0.507001955, 0.30623789, 0.545132765], orientation: [0.68648136, -0.152197215, 0.711041033, 0]}
+      - {id: v84_cane5_10, shape: cylinder, radius: 0.004991147, length: 0.06, position: [0.566130425, 0.315584813, 0.543302655], orientation: [0.705862253, -0.072679195, 0.704610683, 0]}
+      - {id: v84_cane5_11, shape: cylinder, radius: 0.004791501, length: 0.06, position: [0.625323514, 0.324824553, 0.542477838], orientation: [0.698578213, -0.147004545, 0.70027005, 0]}
+      - {id: v84_cane5_12, shape: cylinder, radius: 0.004591855, length: 0.06, position: [0.684504229, 0.33418224, 0.541661106], orientation: [0.705957702, -0.075453904, 0.704223283, 0]}
+      - {id: v84_cane5_13, shape: cylinder, radius: 0.004392209, length: 0.06, position: [0.744037806, 0.341507361, 0.542335285], orientation: [0.71614248, -0.096095542, 0.691307164, 0]}
+      - {id: v84_cane5_14, shape: cylinder, radius: 0.004192563, length: 0.06, position: [0.803126912, 0.351676307, 0.54335785], orientation: [0.710058228, -0.141769124, 0.689723734, 0]}
+      - {id: v84_cane6_0, shape: cylinder, radius: 0.006728576, length: 0.06, position: [-0.008476209, 0.17733409, 0.570329702], orientation: [0.690769416, 0.247348855, 0.679452837, 0]}
+      - {id: v84_cane6_1, shape: cylinder, radius: 0.006429528, length: 0.06, position: [0.047420472, 0.155650223, 0.569103921], orientation: [0.708807405, 0.268813149, 0.652174481, 0]}
+      - {id: v84_cane6_2, shape: cylinder, radius: 0.00613048, length: 0.06, position: [0.102727959, 0.132393993, 0.569308818], orientation: [0.707818489, 0.278414729, 0.649213544, 0]}
+      - {id: v84_cane6_3, shape: cylinder, radius: 0.005831432, length: 0.06, position: [0.158942904, 0.111738035, 0.56812375], orientation: [0.692272959, 0.212631243, 0.68959851, 0]}
+      - {id: v84_cane6_4, shape: cylinder, radius: 0.005532385, length: 0.06, position: [0.217062587, 0.098463191, 0.563500289], orientation: [0.666108456, 0.111165899, 0.737524011, 0]}
+      - {id: v84_cane6_5, shape: cylinder, radius: 0.005233337, length: 0.06, position: [0.276273774, 0.091435275, 0.557097127], orientation: [0.67050738, 0.064254913, 0.739115119, 0]}
+      - {id: v84_cane6_6, shape: cylinder, radius: 0.004934289, length: 0.06, position: [0.33549293, 0.087123811, 0.548808889], orientation: [0.642092331, 0.044813395, 0.765316404, 0]}
+      - {id: v84_cane6_7, shape: cylinder, radius: 0.004635241, length: 0.06, position: [0.394617908, 0.084435349, 0.539018097], orientation: [0.651565473, 0.024607441, 0.758193187, 0]}
+      - {id: v84_cane6_8, shape: cylinder, radius: 0.004336193, length: 0.06, position: [0.453797538, 0.080200997, 0.530398123], orientation: [0.657112018, 0.082998284, 0.749209637, 0]}
+      - {id: v84_cane6_9, shape: cylinder, radius: 0.004037146, length: 0.06, position: [0.512491016, 0.070546233, 0.523260547], orientation: [0.670256821, 0.158705695, 0.724960893, 0]}
+      - {id: v84_cane7_0, shape: cylinder, radius: 0.005295785, length: 0.06, position: [-0.00668303, 0.269153466, 0.59041938], orientation: [0.687320806, -0.003751365, 0.726344296, 0]}
+      - {id: v84_cane7_1, shape: cylinder, radius: 0.005132837, length: 0.06, position: [0.053069519, 0.269716845, 0.585318242], orientation: [0.665260206, -0.010238496, 0.746541379, 0]}
+      - {id: v84_cane7_2, shape: cylinder, radius: 0.00496989, length: 0.06, position: [0.112497711, 0.272977348, 0.578136506], orientation: [0.661614134, -0.07184014, 0.746395158, 0]}
+      - {id: v84_cane7_3, shape: cylinder, radius: 0.004806943, length: 0.06, position: [0.171716629, 0.280110407, 0.571922705], orientation: [0.677276452, -0.105354115, 0.728146357, 0]}
+      - {id: v84_cane7_4, shape: cylinder, radius: 0.004643996, length: 0.06, position: [0.230250677, 0.292268961, 0.569052343], orientation: [0.702465118, -0.186897118, 0.686740289, 0]}
+      - {id: v84_cane7_5, shape: cylinder, radius: 0.004481048, length: 0.06, position: [0.28846769, 0.306390156, 0.566624152], orientation: [0.682695326, -0.15243189, 0.714626903, 0]}
+      - {id: v84_cane7_6, shape: cylinder, radius: 0.004318101, length: 0.06, position: [0.347125497, 0.318628995, 0.563843482], orientation: [0.698271143, -0.143090719, 0.701386097, 0]}
+      - {id: v84_cane7_7, shape: cylinder, radius: 0.004155154, length: 0.06, position: [0.406062327, 0.329691494, 0.564116614], orientation: [0.719005989, -0.117466137, 0.685005178, 0]}
+      - {id: v84_cane7_8, shape: cylinder, radius: 0.003992207, length: 0.06, position: [0.464883843, 0.340982587, 0.567262182], orientation: [0.731748949, -0.141750846, 0.666670964, 0]}
+      - {id: v84_cane7_9, shape: cylinder, radius: 0.00382926, length: 0.06, position: [0.522998502, 0.355451998, 0.569399907], orientation: [0.70722855, -0.194323058, 0.679754608, 0]}
+      - {id: v84_cane7_10, shape: cylinder, radius: 0.003666312, length: 0.06, position: [0.579973, 0.374008169, 0.570959793], orientation: [0.725138516, -0.236973623, 0.646542833, 0]}
+      - {id: v84_cane7_11, shape: cylinder, radius: 0.003503365, length: 0.06, position: [0.634887083, 0.397692583, 0.574444769], orientation: [0.729559502, -0.305528934, 0.611878259, 0]}
+      - {id: v84_cane7_12, shape: cylinder, radius: 0.003340418, length: 0.06, position: [0.688539071, 0.424407831, 0.576019716], orientation: [0.702845678, -0.316360465, 0.637121659, 0]}
+      - {id: v84_cane7_13, shape: cylinder, radius: 0.003177471, length: 0.06, position: [0.742684813, 0.450109386, 0.577431081], orientation: [0.727688605, -0.283097297, 0.624760126, 0]}
+  - name: vine_85
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v85_trunk, shape: cylinder, radius: 0.03, length: 0.801397495, position: [-0.488794378, 0.022210079, 0.539238881], orientation: [0.7019151, -0.040737667, 0.711094673, 0]}
+      - {id: v85_cordonL1, shape: cylinder, radius: 0.018, length: 0.119777692, position: [-0.093229465, -0.014465452, 0.52938693], orientation: [0.683148478, 0.728265307, -0.054201475, 0]}
+      - {id: v85_cordonL2, shape: cylinder, radius: 0.018, length: 0.120911964, position: [-0.106641283, -0.133647451, 0.530219895], orientation: [0.734768476, 0.670750301, -0.10104118, 0]}
+      - {id: v85_cordonL3, shape: cylinder, radius: 0.018, length: 0.123345061, position: [-0.099962424, -0.25282945, 0.537747306], orientation: [0.722446751, 0.668733473, 0.175687889, 0]}
+      - {id: v85_cordonR1, shape: cylinder, radius: 0.018, length: 0.13545313, position: [-0.094499235, 0.11260447, 0.53434457], orientation: [0.712142451, -0.699539469, -0.059141029, 0]}
+      - {id: v85_cordonR2, shape: cylinder, radius: 0.018, length: 0.135440008, position: [-0.104577257, 0.247562316, 0.531642575], orientation: [0.687679198, -0.724494818, -0.046952955, 0]}
+      - {id: v85_cordonR3, shape: cylinder, radius: 0.018, length: 0.137947281, position: [-0.095275448, 0.382520162, 0.53208993], orientation: [0.727906419, -0.672015747, 0.136187668, 0]}
+      - {id: v85_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.108794378, 0, 0.533376504], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v85_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.211205622, 0, 0.563376504], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v85_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.461205622, 0, 0.563376504], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v85_cane0_0, shape: cylinder, radius: 0.006655426, length: 0.06, position: [-0.040562272, -0.313379969, 0.5339662], orientation: [0.621969521, -0.202051469, 0.756524368, 0]}
+      - {id: v85_cane0_1, shape: cylinder, radius: 0.006322655, length: 0.06, position: [0.016089561, -0.29909577, 0.520333171], orientation: [0.621238094, -0.180929239, 0.762448582, 0]}
+      - {id: v85_cane0_2, shape: cylinder, radius: 0.005989884, length: 0.06, position: [0.073306365, -0.285588893, 0.508490187], orientation: [0.645507685, -0.174613685, 0.743525312, 0]}
+      - {id: v85_cane0_3, shape: cylinder, radius: 0.005657112, length: 0.06, position: [0.130294172, -0.27052613, 0.497458207], orientation: [0.63202333, -0.218870996, 0.743398949, 0]}
+      - {id: v85_cane0_4, shape: cylinder, radius: 0.005324341, length: 0.06, position: [0.187330919, -0.255637613, 0.486475941], orientation: [0.646149162, -0.169945852, 0.744049506, 0]}
+      - {id: v85_cane0_5, shape: cylinder, radius: 0.00499157, length: 0.06, position: [0.244152091, -0.240372835, 0.475036856], orientation: [0.625971124, -0.231005229, 0.744846787, 0]}
+      - {id: v85_cane0_6, shape: cylinder, radius: 0.004658799, length: 0.06, position: [0.300720564, -0.223881869, 0.463926538], orientation: [0.650375419, -0.200264065, 0.73273878, 0]}
+      - {id: v85_cane0_7, shape: cylinder, radius: 0.004326027, length: 0.06, position: [0.358245734, -0.21109605, 0.453122226], orientation: [0.630031704, -0.131501583, 0.765354419, 0]}
+      - {id: v85_cane0_8, shape: cylinder, radius: 0.003993256, length: 0.06, position: [0.41502387, -0.19675878, 0.440867571], orientation: [0.631518641, -0.247188783, 0.734902655, 0]}
+      - {id: v85_cane1_0, shape: cylinder, radius: 0.004216608, length: 0.06, position: [-0.039189647, 0.008366704, 0.543985338], orientation: [0.690091963, -0.112051345, 0.71499481, 0]}
+      - {id: v85_cane1_1, shape: cylinder, radius: 0.004076054, length: 0.06, position: [0.01993211, 0.018160544, 0.541083032], orientation: [0.689493528, -0.124591349, 0.713495389, 0]}
+      - {id: v85_cane1_2, shape: cylinder, radius: 0.003935501, length: 0.06, position: [0.07808796, 0.031713936, 0.536561949], orientation: [0.670259114, -0.208851977, 0.712133114, 0]}
+      - {id: v85_cane1_3, shape: cylinder, radius: 0.003794947, length: 0.06, position: [0.135207806, 0.048995984, 0.530366468], orientation: [0.66895045, -0.221315632, 0.709594734, 0]}
+      - {id: v85_cane1_4, shape: cylinder, radius: 0.003654393, length: 0.06, position: [0.191039935, 0.069630877, 0.523500122], orientation: [0.661865698, -0.295929643, 0.688737573, 0]}
+      - {id: v85_cane1_5, shape: cylinder, radius: 0.00351384, length: 0.06, position: [0.245274308, 0.094607488, 0.518235533], orientation: [0.68861502, -0.320078962, 0.650660289, 0]}
+      - {id: v85_cane1_6, shape: cylinder, radius: 0.003373286, length: 0.06, position: [0.29853923, 0.121777845, 0.513600529], orientation: [0.669745696, -0.347039329, 0.656509259, 0]}
+      - {id: v85_cane1_7, shape: cylinder, radius: 0.003232733, length: 0.06, position: [0.350648564, 0.151137044, 0.50979985], orientation: [0.698638707, -0.367703491, 0.613757362, 0]}
+      - {id: v85_cane1_8, shape: cylinder, radius: 0.003092179, length: 0.06, position: [0.400943558, 0.183710276, 0.510496674], orientation: [0.723545219, -0.395269441, 0.565901392, 0]}
+      - {id: v85_cane1_9, shape: cylinder, radius: 0.002951625, length: 0.06, position: [0.4521059, 0.214244641, 0.515625717], orientation: [0.74964416, -0.297355431, 0.591281136, 0]}
+      - {id: v85_cane1_10, shape: cylinder, radius: 0.002811072, length: 0.06, position: [0.505803527, 0.240203014, 0.522008072], orientation: [0.737838885, -0.284247413, 0.612206818, 0]}
+      - {id: v85_cane1_11, shape: cylinder, radius: 0.002670518, length: 0.06, position: [0.561248684, 0.262576708, 0.525597646], orientation: [0.717927581, -0.227273746, 0.657971605, 0]}
+      - {id: v85_cane1_12, shape: cylinder, radius: 0.002529965, length: 0.06, position: [0.618257235, 0.281190174, 0.525885149], orientation: [0.699551074, -0.210218178, 0.682961648, 0]}
+      - {id: v85_cane2_0, shape: cylinder, radius: 0.00508909, length: 0.06, position: [-0.039657235, 0.10485726, 0.555048531], orientation: [0.742503679, 0.144686494, 0.654029132, 0]}
+      - {id: v85_cane2_1, shape: cylinder, radius: 0.004919454, length: 0.06, position: [0.018842317, 0.092297652, 0.558813073], orientation: [0.7151438, 0.142484, 0.684300852, 0]}
+      - {id: v85_cane2_2, shape: cylinder, radius: 0.004749817, length: 0.06, position: [0.076813221, 0.077228609, 0.558333729], orientation: [0.693238978, 0.215299719, 0.687797754, 0]}
+      - {id: v85_cane2_3, shape: cylinder, radius: 0.004580181, length: 0.06, position: [0.133329077, 0.057511226, 0.554854343], orientation: [0.679286357, 0.264054899, 0.684722612, 0]}
+      - {id: v85_cane2_4, shape: cylinder, radius: 0.004410545, length: 0.06, position: [0.188998, 0.035405667, 0.551751132], orientation: [0.697746266, 0.270953941, 0.663124506, 0]}
+      - {id: v85_cane2_5, shape: cylinder, radius: 0.004240908, length: 0.06, position: [0.243859677, 0.011224788, 0.550077008], orientation: [0.696597506, 0.307146585, 0.648392544, 0]}
+      - {id: v85_cane2_6, shape: cylinder, radius: 0.004071272, length: 0.06, position: [0.296151436, -0.017897229, 0.548751301], orientation: [0.701895145, 0.386680851, 0.598181515, 0]}
+      - {id: v85_cane2_7, shape: cylinder, radius: 0.003901636, length: 0.06, position: [0.347412802, -0.049017499, 0.548831601], orientation: [0.713219141, 0.346684129, 0.609203227, 0]}
+      - {id: v85_cane2_8, shape: cylinder, radius: 0.003731999, length: 0.06, position: [0.398694501, -0.080078745, 0.548309332], orientation: [0.694704235, 0.389267333, 0.604861116, 0]}
+      - {id: v85_cane2_9, shape: cylinder, radius: 0.003562363, length: 0.06, position: [0.447153803, -0.114988008, 0.544028848], orientation: [0.667865721, 0.466254484, 0.580139755, 0]}
+      - {id: v85_cane2_10, shape: cylinder, radius: 0.003392727, length: 0.06, position: [0.494149738, -0.151738231, 0.537692296], orientation: [0.669586578, 0.449692896, 0.591126141, 0]}
+      - {id: v85_cane2_11, shape: cylinder, radius: 0.00322309, length: 0.06, position: [0.542302025, -0.187185186, 0.533050281], orientation: [0.688684906, 0.420619453, 0.590586468, 0]}
+      - {id: v85_cane2_12, shape: cylinder, radius: 0.003053454, length: 0.06, position: [0.590030827, -0.223346293, 0.529711436], orientation: [0.685613361, 0.45654133, 0.567013521, 0]}
+      - {id: v85_cane3_0, shape: cylinder, radius: 0.005097731, length: 0.06, position: [-0.040055675, 0.16106941, 0.544356231], orientation: [0.721707548, 0.19666048, 0.663673768, 0]}
+      - {id: v85_cane3_1, shape: cylinder, radius: 0.004940878, length: 0.06, position: [0.017026237, 0.142737952, 0.546170855], orientation: [0.713709995, 0.229214865, 0.661875055, 0]}
+      - {id: v85_cane3_2, shape: cylinder, radius: 0.004784025, length: 0.06, position: [0.072730495, 0.120815985, 0.54892658], orientation: [0.732493545, 0.275460699, 0.622554905, 0]}
+      - {id: v85_cane3_3, shape: cylinder, radius: 0.004627171, length: 0.06, position: [0.128475033, 0.098995245, 0.551025326], orientation: [0.705997385, 0.229329182, 0.670056579, 0]}
+      - {id: v85_cane3_4, shape: cylinder, radius: 0.004470318, length: 0.06, position: [0.186192692, 0.083224304, 0.552611833], orientation: [0.726642601, 0.138917287, 0.672824284, 0]}
+      - {id: v85_cane3_5, shape: cylinder, radius: 0.004313465, length: 0.06, position: [0.244322179, 0.06937641, 0.557474411], orientation: [0.743662217, 0.174615596, 0.645349441, 0]}
+      - {id: v85_cane3_6, shape: cylinder, radius: 0.004156612, length: 0.06, position: [0.301536097, 0.052431672, 0.563588633], orientation: [0.740857753, 0.205919785, 0.639317474, 0]}
+      - {id: v85_cane3_7, shape: cylinder, radius: 0.003999758, length: 0.06, position: [0.359508733, 0.03847626, 0.568391655], orientation: [0.728821077, 0.109811489, 0.67584116, 0]}
+      - {id: v85_cane3_8, shape: cylinder, radius: 0.003842905, length: 0.06, position: [0.418219085, 0.026613239, 0.570488005], orientation: [0.709759822, 0.165808343, 0.684652166, 0]}
+      - {id: v85_cane3_9, shape: cylinder, radius: 0.003686052, length: 0.06, position: [0.477170448, 0.016107349, 0.570090426], orientation: [0.699724711, 0.082052355, 0.709684958, 0]}
+      - {id: v85_cane3_10, shape: cylinder, radius: 0.003529198, length: 0.06, position: [0.53676972, 0.009241768, 0.569385787], orientation: [0.706145421, 0.080737324, 0.703448739, 0]}
+      - {id: v85_cane3_11, shape: cylinder, radius: 0.003372345, length: 0.06, position: [0.596026789, 0.000243192, 0.56811356], orientation: [0.69293207, 0.13416029, 0.708411012, 0]}
+      - {id: v85_cane3_12, shape: cylinder, radius: 0.003215492, length: 0.06, position: [0.654227127, -0.013695376, 0.565004594], orientation: [0.684126481, 0.203683826, 0.700345527, 0]}
+      - {id: v85_cane3_13, shape: cylinder, radius: 0.003058639, length: 0.06, position: [0.712492422, -0.02740936, 0.562881004], orientation: [0.704682762, 0.126611463, 0.698134473, 0]}
+      - {id: v85_cane4_0, shape: cylinder, radius: 0.004305637, length: 0.06, position: [-0.039014356, 0.424513033, 0.529804226], orientation: [0.72433458, -0.076178965, 0.685227102, 0]}
+      - {id: v85_cane4_1, shape: cylinder, radius: 0.004133412, length: 0.06, position: [0.020567217, 0.431188955, 0.530546939], orientation: [0.69836807, -0.080310515, 0.711218855, 0]}
+      - {id: v85_cane4_2, shape: cylinder, radius: 0.003961186, length: 0.06, position: [0.080272984, 0.436710685, 0.528767315], orientation: [0.694709747, -0.051737497, 0.717427069, 0]}
+      - {id: v85_cane4_3, shape: cylinder, radius: 0.003788961, length: 0.06, position: [0.140073115, 0.439274638, 0.525261244], orientation: [0.677453957, -0.010022817, 0.735496893, 0]}
+      - {id: v85_cane4_4, shape: cylinder, radius: 0.003616735, length: 0.06, position: [0.199952371, 0.440293174, 0.522006746], orientation: [0.697720926, -0.014598401, 0.716220913, 0]}
+      - {id: v85_cane4_5, shape: cylinder, radius: 0.00344451, length: 0.06, position: [0.259731941, 0.44436705, 0.52077506], orientation: [0.701895585, -0.082223523, 0.707518113, 0]}
+      - {id: v85_cane4_6, shape: cylinder, radius: 0.003272284, length: 0.06, position: [0.319246743, 0.451904489, 0.519883558], orientation: [0.701772201, -0.096771644, 0.705798148, 0]}
+      - {id: v85_cane4_7, shape: cylinder, radius: 0.003100059, length: 0.06, position: [0.378377223, 0.461808767, 0.518455062], orientation: [0.695490846, -0.139699404, 0.704823779, 0]}
+      - {id: v85_cane4_8, shape: cylinder, radius: 0.002927833, length: 0.06, position: [0.436683766, 0.475701914, 0.51719642], orientation: [0.703786267, -0.190956831, 0.684266307, 0]}
+      - {id: v85_cane4_9, shape: cylinder, radius: 0.002755608, length: 0.06, position: [0.494721825, 0.49070137, 0.518513529], orientation: [0.725697392, -0.159292466, 0.669319957, 0]}
+      - {id: v85_cane4_10, shape: cylinder, radius: 0.002583382, length: 0.06, position: [0.552860848, 0.505331924, 0.52032933], orientation: [0.709666575, -0.180710844, 0.680967652, 0]}
+  - name: vine_86
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v86_trunk, shape: cylinder, radius: 0.03, length: 0.801500376, position: [-0.411066196, 0.026915066, 0.524916663], orientation: [0.715944477, 0.038932571, 0.697070844, 0]}
+      - {id: v86_cordonL1, shape: cylinder, radius: 0.018, length: 0.136871355, position: [-0.017381158, -0.063566003, 0.535666759], orientation: [0.710559875, 0.700634372, -0.064931809, 0]}
+      - {id: v86_cordonL2, shape: cylinder, radius: 0.018, length: 0.137152543, position: [-0.031024243, -0.199846806, 0.538763589], orientation: [0.719509663, 0.690500809, -0.074259535, 0]}
+      - {id: v86_cordonL3, shape: cylinder, radius: 0.018, length: 0.138657911, position: [-0.026982039, -0.336127608, 0.535350398], orientation: [0.676669811, 0.726245128, 0.121185726, 0]}
+      - {id: v86_cordonR1, shape: cylinder, radius: 0.018, length: 0.137720602, position: [-0.022713757, 0.072405823, 0.5372268], orientation: [0.718465535, -0.685529401, -0.117714547, 0]}
+      - {id: v86_cordonR2, shape: cylinder, radius: 0.018, length: 0.136037983, position: [-0.030713123, 0.208068672, 0.535968076], orientation: [0.688733806, -0.723967974, 0.038937352, 0]}
+      - {id: v86_cordonR3, shape: cylinder, radius: 0.018, length: 0.137482513, position: [-0.016452881, 0.343731522, 0.535891413], orientation: [0.724443691, -0.681049755, 0.106548439, 0]}
+      - {id: v86_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.031066196, 0, 0.534996728], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v86_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.288933804, 0, 0.564996728], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v86_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.538933804, 0, 0.564996728], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v86_cane0_0, shape: cylinder, radius: 0.004243473, length: 0.06, position: [0.037172902, -0.388805592, 0.510664369], orientation: [0.600013234, -0.157154344, 0.784402085, 0]}
+      - {id: v86_cane0_1, shape: cylinder, radius: 0.004000989, length: 0.06, position: [0.093567292, -0.374398616, 0.496721913], orientation: [0.638443306, -0.228401776, 0.734998486, 0]}
+      - {id: v86_cane0_2, shape: cylinder, radius: 0.003758505, length: 0.06, position: [0.150376782, -0.359463618, 0.484800887], orientation: [0.627460258, -0.164305303, 0.761115886, 0]}
+      - {id: v86_cane0_3, shape: cylinder, radius: 0.003516021, length: 0.06, position: [0.208183457, -0.350172525, 0.472060123], orientation: [0.627652409, -0.082460431, 0.774114158, 0]}
+      - {id: v86_cane0_4, shape: cylinder, radius: 0.003273537, length: 0.06, position: [0.265579571, -0.340250575, 0.458224929], orientation: [0.612752724, -0.185408168, 0.768217359, 0]}
+      - {id: v86_cane0_5, shape: cylinder, radius: 0.003031052, length: 0.06, position: [0.322764829, -0.328237679, 0.44480472], orientation: [0.633138172, -0.136787775, 0.76185639, 0]}
+      - {id: v86_cane0_6, shape: cylinder, radius: 0.002788568, length: 0.06, position: [0.381257918, -0.321771649, 0.433846699], orientation: [0.645369952, -0.032789883, 0.763166069, 0]}
+      - {id: v86_cane0_7, shape: cylinder, radius: 0.002546084, length: 0.06, position: [0.440515851, -0.319484997, 0.424775849], orientation: [0.657508013, -0.025778036, 0.753006445, 0]}
+      - {id: v86_cane1_0, shape: cylinder, radius: 0.004948423, length: 0.06, position: [0.036200272, -0.378874801, 0.543176508], orientation: [0.709106291, -0.294042195, 0.640864616, 0]}
+      - {id: v86_cane1_1, shape: cylinder, radius: 0.004807039, length: 0.06, position: [0.088760367, -0.350232843, 0.543267689], orientation: [0.706178418, -0.380723614, 0.596960276, 0]}
+      - {id: v86_cane1_2, shape: cylinder, radius: 0.004665656, length: 0.06, position: [0.141068237, -0.321280374, 0.545608518], orientation: [0.735068607, -0.290697146, 0.612510662, 0]}
+      - {id: v86_cane1_3, shape: cylinder, radius: 0.004524272, length: 0.06, position: [0.195580121, -0.296553651, 0.549488203], orientation: [0.724110179, -0.274032476, 0.63290651, 0]}
+      - {id: v86_cane1_4, shape: cylinder, radius: 0.004382889, length: 0.06, position: [0.249951609, -0.271580531, 0.553601853], orientation: [0.73771626, -0.295220505, 0.607140489, 0]}
+      - {id: v86_cane1_5, shape: cylinder, radius: 0.004241505, length: 0.06, position: [0.303685557, -0.245230375, 0.557705043], orientation: [0.723989791, -0.305778211, 0.61833524, 0]}
+      - {id: v86_cane1_6, shape: cylinder, radius: 0.004100122, length: 0.06, position: [0.358116002, -0.220129769, 0.559619697], orientation: [0.712565563, -0.276414046, 0.64486091, 0]}
+      - {id: v86_cane1_7, shape: cylinder, radius: 0.003958738, length: 0.06, position: [0.41457596, -0.200599896, 0.562516502], orientation: [0.735207732, -0.174827798, 0.654908262, 0]}
+      - {id: v86_cane1_8, shape: cylinder, radius: 0.003817355, length: 0.06, position: [0.471098807, -0.181543242, 0.567724176], orientation: [0.73909685, -0.255820535, 0.623130564, 0]}
+      - {id: v86_cane1_9, shape: cylinder, radius: 0.003675971, length: 0.06, position: [0.526946765, -0.161361879, 0.575583354], orientation: [0.764671266, -0.192605503, 0.614964207, 0]}
+      - {id: v86_cane1_10, shape: cylinder, radius: 0.003534588, length: 0.06, position: [0.582947202, -0.142052208, 0.584941398], orientation: [0.755807683, -0.230942295, 0.612715596, 0]}
+      - {id: v86_cane1_11, shape: cylinder, radius: 0.003393204, length: 0.06, position: [0.639281708, -0.124151353, 0.59467426], orientation: [0.768745153, -0.161041162, 0.618948006, 0]}
+      - {id: v86_cane1_12, shape: cylinder, radius: 0.003251821, length: 0.06, position: [0.696164069, -0.109564546, 0.606911805], orientation: [0.782936767, -0.152392695, 0.603147151, 0]}
+      - {id: v86_cane1_13, shape: cylinder, radius: 0.003110437, length: 0.06, position: [0.752892136, -0.09780214, 0.622209382], orientation: [0.801230072, -0.095760574, 0.590643957, 0]}
+      - {id: v86_cane1_14, shape: cylinder, radius: 0.002969054, length: 0.06, position: [0.810250786, -0.09157284, 0.63837185], orientation: [0.792088915, -0.034207549, 0.609446466, 0]}
+      - {id: v86_cane2_0, shape: cylinder, radius: 0.004038721, length: 0.06, position: [0.038592155, -0.334820455, 0.528906365], orientation: [0.663180086, 0.06808294, 0.745356885, 0]}
+      - {id: v86_cane2_1, shape: cylinder, radius: 0.003877172, length: 0.06, position: [0.097453558, -0.342933318, 0.521054457], orientation: [0.655230522, 0.137452595, 0.742818785, 0]}
+      - {id: v86_cane2_2, shape: cylinder, radius: 0.003715624, length: 0.06, position: [0.156116932, -0.351231508, 0.511944597], orientation: [0.647180009, 0.074538823, 0.758684387, 0]}
+      - {id: v86_cane2_3, shape: cylinder, radius: 0.003554075, length: 0.06, position: [0.215075869, -0.353550611, 0.501643653], orientation: [0.639902828, -0.01498402, 0.768309735, 0]}
+      - {id: v86_cane2_4, shape: cylinder, radius: 0.003392526, length: 0.06, position: [0.273813734, -0.352556089, 0.489512156], orientation: [0.623163509, -0.011212223, 0.782011207, 0]}
+      - {id: v86_cane2_5, shape: cylinder, radius: 0.003230977, length: 0.06, position: [0.331940162, -0.352134786, 0.474717002], orientation: [0.604219612, -5.7395e-05, 0.796817832, 0]}
+      - {id: v86_cane2_6, shape: cylinder, radius: 0.003069428, length: 0.06, position: [0.389704065, -0.356084761, 0.459514423], orientation: [0.617691133, 0.10663516, 0.779157627, 0]}
+      - {id: v86_cane2_7, shape: cylinder, radius: 0.002907879, length: 0.06, position: [0.447107114, -0.36794166, 0.4475323], orientation: [0.647113294, 0.203592481, 0.734707075, 0]}
+      - {id: v86_cane2_8, shape: cylinder, radius: 0.00274633, length: 0.06, position: [0.505040546, -0.380961471, 0.439647816], orientation: [0.670698386, 0.12710548, 0.730758422, 0]}
+      - {id: v86_cane2_9, shape: cylinder, radius: 0.002584782, length: 0.06, position: [0.563747754, -0.391472291, 0.433118188], orientation: [0.664331648, 0.135370479, 0.735077067, 0]}
+      - {id: v86_cane2_10, shape: cylinder, radius: 0.002423233, length: 0.06, position: [0.621394353, -0.405655213, 0.425209388], orientation: [0.653337683, 0.224158415, 0.723120237, 0]}
+      - {id: v86_cane3_0, shape: cylinder, radius: 0.004219975, length: 0.06, position: [0.038681987, 0.037947714, 0.531371206], orientation: [0.662348694, -0.031027845, 0.748552924, 0]}
+      - {id: v86_cane3_1, shape: cylinder, radius: 0.004099405, length: 0.06, position: [0.098357216, 0.038501223, 0.525716149], orientation: [0.683405634, 0.016573014, 0.72985072, 0]}
+      - {id: v86_cane3_2, shape: cylinder, radius: 0.003978834, length: 0.06, position: [0.158282351, 0.037841758, 0.524076725], orientation: [0.711078759, -0.000471117, 0.703112207, 0]}
+      - {id: v86_cane3_3, shape: cylinder, radius: 0.003858263, length: 0.06, position: [0.218177834, 0.035408848, 0.524056133], orientation: [0.702868261, 0.058166655, 0.708937831, 0]}
+      - {id: v86_cane3_4, shape: cylinder, radius: 0.003737692, length: 0.06, position: [0.277949779, 0.03025903, 0.524185871], orientation: [0.712838346, 0.063053301, 0.698488206, 0]}
+      - {id: v86_cane3_5, shape: cylinder, radius: 0.003617122, length: 0.06, position: [0.337765173, 0.029335224, 0.525308491], orientation: [0.714543089, -0.041355153, 0.698368044, 0]}
+      - {id: v86_cane3_6, shape: cylinder, radius: 0.003496551, length: 0.06, position: [0.39767284, 0.030057558, 0.526883877], orientation: [0.718111837, 0.024384967, 0.695500369, 0]}
+      - {id: v86_cane3_7, shape: cylinder, radius: 0.00337598, length: 0.06, position: [0.457551214, 0.030986657, 0.526650399], orientation: [0.693126318, -0.047604761, 0.719242444, 0]}
+      - {id: v86_cane3_8, shape: cylinder, radius: 0.003255409, length: 0.06, position: [0.517346293, 0.035592608, 0.525196573], orientation: [0.703807833, -0.062189898, 0.707663021, 0]}
+      - {id: v86_cane3_9, shape: cylinder, radius: 0.003134839, length: 0.06, position: [0.577001821, 0.041735976, 0.523795973], orientation: [0.693765963, -0.084494981, 0.715226808, 0]}
+      - {id: v86_cane3_10, shape: cylinder, radius: 0.003014268, length: 0.06, position: [0.636535945, 0.048870807, 0.523737014], orientation: [0.719517994, -0.083797903, 0.68939957, 0]}
+      - {id: v86_cane3_11, shape: cylinder, radius: 0.002893697, length: 0.06, position: [0.696172199, 0.055084451, 0.525692227], orientation: [0.717551905, -0.060297581, 0.693890096, 0]}
+      - {id: v86_cane3_12, shape: cylinder, radius: 0.002773127, length: 0.06, position: [0.755949988, 0.05964485, 0.525202215], orientation: [0.690617401, -0.047406853, 0.721664877, 0]}
+      - {id: v86_cane3_13, shape: cylinder, radius: 0.002652556, length: 0.06, position: [0.815252543, 0.067566725, 0.524281308], orientation: [0.712530109, -0.139350264, 0.687664415, 0]}
+      - {id: v86_cane3_14, shape: cylinder, radius: 0.002531985, length: 0.06, position: [0.873921879, 0.079690903, 0.527026489], orientation: [0.733521545, -0.140116365, 0.665066574, 0]}
+      - {id: v86_cane4_0, shape: cylinder, radius: 0.004027893, length: 0.06, position: [0.0374475, 0.113535114, 0.539014021], orientation: [0.778822976, -0.145277778, 0.61018779, 0]}
+      - {id: v86_cane4_1, shape: cylinder, radius: 0.00389363, length: 0.06, position: [0.09443588, 0.125385634, 0.553381062], orientation: [0.795540979, -0.106044813, 0.596547608, 0]}
+      - {id: v86_cane4_2, shape: cylinder, radius: 0.003759367, length: 0.06, position: [0.152142482, 0.132838321, 0.567661213], orientation: [0.777892714, -0.051226162, 0.626305681, 0]}
+      - {id: v86_cane4_3, shape: cylinder, radius: 0.003625104, length: 0.06, position: [0.210316914, 0.134434311, 0.581823106], orientation: [0.794301246, 0.016679595, 0.607295086, 0]}
+      - {id: v86_cane4_4, shape: cylinder, radius: 0.003490841, length: 0.06, position: [0.268100098, 0.136053192, 0.597576668], orientation: [0.794760906, -0.050618965, 0.604808087, 0]}
+      - {id: v86_cane4_5, shape: cylinder, radius: 0.003356577, length: 0.06, position: [0.325033252, 0.140133448, 0.615869363], orientation: [0.820507982, -0.033850127, 0.570631948, 0]}
+      - {id: v86_cane4_6, shape: cylinder, radius: 0.003222314, length: 0.06, position: [0.380284575, 0.144869815, 0.638631594], orientation: [0.840319684, -0.060887705, 0.538660854, 0]}
+      - {id: v86_cane4_7, shape: cylinder, radius: 0.003088051, length: 0.06, position: [0.43509091, 0.149536711, 0.662535232], orientation: [0.832019704, -0.031990185, 0.553822932, 0]}
+      - {id: v86_cane4_8, shape: cylinder, radius: 0.002953788, length: 0.06, position: [0.489148753, 0.155540896, 0.68760098], orientation: [0.851766211, -0.086236441, 0.516776158, 0]}
+      - {id: v86_cane4_9, shape: cylinder, radius: 0.002819525, length: 0.06, position: [0.542842998, 0.16393732, 0.712949742], orientation: [0.834849504, -0.079639646, 0.544686912, 0]}
+      - {id: v86_cane4_10, shape: cylinder, radius: 0.002685262, length: 0.06, position: [0.596645058, 0.173977133, 0.737424283], orientation: [0.843169804, -0.119599985, 0.524176045, 0]}
+      - {id: v86_cane4_11, shape: cylinder, radius: 0.002550999, length: 0.06, position: [0.650101638, 0.185628433, 0.762036731], orientation: [0.836224941, -0.11162695, 0.536905272, 0]}
+      - {id: v86_cane4_12, shape: cylinder, radius: 0.002416736, length: 0.06, position: [0.7035888, 0.198923989, 0.785652967], orientation: [0.833265737, -0.153909321, 0.531018015, 0]}
+      - {id: v86_cane5_0, shape: cylinder, radius: 0.004595807, length: 0.06, position: [0.038195277, 0.31129395, 0.548032834], orientation: [0.775409076, -0.056271078, 0.628947002, 0]}
+      - {id: v86_cane5_1, shape: cylinder, radius: 0.004333189, length: 0.06, position: [0.096569342, 0.313825367, 0.56135059], orientation: [0.787847297, 0.001831343, 0.615867911, 0]}
+      - {id: v86_cane5_2, shape: cylinder, radius: 0.004070572, length: 0.06, position: [0.154931438, 0.311097643, 0.574715767], orientation: [0.775918547, 0.056731785, 0.62827694, 0]}
+      - {id: v86_cane5_3, shape: cylinder, radius: 0.003807954, length: 0.06, position: [0.21325037, 0.307369903, 0.588172749], orientation: [0.788817754, 0.022958101, 0.614198239, 0]}
+      - {id: v86_cane5_4, shape: cylinder, radius: 0.003545337, length: 0.06, position: [0.271429562, 0.301219365, 0.600700796], orientation: [0.765876841, 0.110199449, 0.633473555, 0]}
+      - {id: v86_cane5_5, shape: cylinder, radius: 0.003282719, length: 0.06, position: [0.329467689, 0.290967614, 0.611914516], orientation: [0.774808359, 0.111593152, 0.622269215, 0]}
+      - {id: v86_cane5_6, shape: cylinder, radius: 0.003020102, length: 0.06, position: [0.387037461, 0.282247143, 0.626131142], orientation: [0.797882048, 0.073792707, 0.598279929, 0]}
+      - {id: v86_cane5_7, shape: cylinder, radius: 0.002757484, length: 0.06, position: [0.445004953, 0.278690893, 0.640651086], orientation: [0.778063825, 0.000505046, 0.628185028, 0]}
+      - {id: v86_cane6_0, shape: cylinder, radius: 0.006577129, length: 0.06, position: [0.037823171, 0.348880993, 0.544124544], orientation: [0.61887395, 0.108153334, 0.778008927, 0]}
+      - {id: v86_cane6_1, shape: cylinder, radius: 0.006201293, length: 0.06, position: [0.095928931, 0.344639965, 0.530296628], orientation: [0.621715186, 0.006032549, 0.783220171, 0]}
+      - {id: v86_cane6_2, shape: cylinder, radius: 0.005825457, length: 0.06, position: [0.153722794, 0.340682524, 0.51515791], orientation: [0.600964436, 0.103511647, 0.79254469, 0]}
+      - {id: v86_cane6_3, shape: cylinder, radius: 0.005449621, length: 0.06, position: [0.211396049, 0.33592595, 0.499589558], orientation: [0.615929561, 0.027713253, 0.78731363, 0]}
+      - {id: v86_cane6_4, shape: cylinder, radius: 0.005073785, length: 0.06, position: [0.269603293, 0.33453697, 0.485113633], orientation: [0.615926412, 0.009871721, 0.787741839, 0]}
+      - {id: v86_cane6_5, shape: cylinder, radius: 0.004697949, length: 0.06, position: [0.327857546, 0.333331779, 0.470805092], orientation: [0.618190089, 0.022656877, 0.78570203, 0]}
+      - {id: v86_cane6_6, shape: cylinder, radius: 0.004322113, length: 0.06, position: [0.386467544, 0.329290564, 0.459104469], orientation: [0.65025428, 0.082040721, 0.755273918, 0]}
+      - {id: v86_cane6_7, shape: cylinder, radius: 0.003946277, length: 0.06, position: [0.444568646, 0.319286209, 0.448659482], orientation: [0.63489074, 0.17860068, 0.75167516, 0]}
+  - name: vine_88
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v88_trunk, shape: cylinder, radius: 0.03, length: 0.801007548, position: [-0.48907346, -0.013577356, 0.540345155], orientation: [0.697072183, 0.029747617, 0.716383592, 0]}
+      - {id: v88_cordonL1, shape: cylinder, radius: 0.018, length: 0.134134394, position: [-0.094756857, -0.096868431, 0.524662496], orientation: [0.683539079, 0.727277025, -0.061987553, 0]}
+      - {id: v88_cordonL2, shape: cylinder, radius: 0.018, length: 0.134815986, position: [-0.104459862, -0.230230819, 0.529282909], orientation: [0.752914752, 0.656925571, -0.039600121, 0]}
+      - {id: v88_cordonL3, shape: cylinder, radius: 0.018, length: 0.134036053, position: [-0.103358426, -0.363593207, 0.533962536], orientation: [0.68384458, 0.727485479, 0.055870106, 0]}
+      - {id: v88_cordonR1, shape: cylinder, radius: 0.018, length: 0.165054181, position: [-0.094173042, 0.052136502, 0.531800365], orientation: [0.71875652, -0.693931751, -0.042985922, 0]}
+      - {id: v88_cordonR2, shape: cylinder, radius: 0.018, length: 0.164877313, position: [-0.100516747, 0.21678398, 0.530372389], orientation: [0.688992313, -0.724685897, -0.01095186, 0]}
+      - {id: v88_cordonR3, shape: cylinder, radius: 0.018, length: 0.164693702, position: [-0.099880755, 0.381431458, 0.526723326], orientation: [0.709338511, -0.704684236, 0.016093621, 0]}
+      - {id: v88_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.10907346, 0, 0.529058661], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v88_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.21092654, 0, 0.559058661], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v88_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.46092654, 0, 0.559058661], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v88_cane0_0, shape: cylinder, radius: 0.006929009, length: 0.06, position: [-0.041292252, -0.228079985, 0.501048018], orientation: [0.58999158, 0.189770578, 0.784791095, 0]}
+      - {id: v88_cane0_1, shape: cylinder, radius: 0.006467075, length: 0.06, position: [0.013983858, -0.244561104, 0.484954337], orientation: [0.619420635, 0.262700763, 0.739801585, 0]}
+      - {id: v88_cane0_2, shape: cylinder, radius: 0.006005141, length: 0.06, position: [0.068236312, -0.266385213, 0.471764684], orientation: [0.629674931, 0.319232795, 0.708237181, 0]}
+      - {id: v88_cane0_3, shape: cylinder, radius: 0.005543207, length: 0.06, position: [0.122101892, -0.289112725, 0.458386444], orientation: [0.616878289, 0.288191334, 0.732398069, 0]}
+      - {id: v88_cane0_4, shape: cylinder, radius: 0.005081273, length: 0.06, position: [0.176829086, -0.309124989, 0.444158828], orientation: [0.618331813, 0.251901556, 0.744453743, 0]}
+      - {id: v88_cane0_5, shape: cylinder, radius: 0.004619339, length: 0.06, position: [0.232825372, -0.326605696, 0.431754926], orientation: [0.6410414, 0.211509554, 0.737786983, 0]}
+      - {id: v88_cane0_6, shape: cylinder, radius: 0.004157405, length: 0.06, position: [0.289102622, -0.343152974, 0.419282198], orientation: [0.617403537, 0.227082566, 0.753157607, 0]}
+      - {id: v88_cane1_0, shape: cylinder, radius: 0.005199436, length: 0.06, position: [-0.04178872, 0.101295914, 0.529091931], orientation: [0.666927031, -0.3004761, 0.681852219, 0]}
+      - {id: v88_cane1_1, shape: cylinder, radius: 0.00505088, length: 0.06, position: [0.011892431, 0.126835412, 0.521245803], orientation: [0.651490237, -0.345765214, 0.67528282, 0]}
+      - {id: v88_cane1_2, shape: cylinder, radius: 0.004902325, length: 0.06, position: [0.063639999, 0.156064709, 0.513486732], orientation: [0.668013939, -0.392046158, 0.632500741, 0]}
+      - {id: v88_cane1_3, shape: cylinder, radius: 0.00475377, length: 0.06, position: [0.115261731, 0.185670585, 0.506155199], orientation: [0.656936196, -0.352452737, 0.666492237, 0]}
+      - {id: v88_cane1_4, shape: cylinder, radius: 0.004605215, length: 0.06, position: [0.165700741, 0.216579172, 0.496917456], orientation: [0.643795348, -0.440519123, 0.625675996, 0]}
+      - {id: v88_cane1_5, shape: cylinder, radius: 0.004456659, length: 0.06, position: [0.213322681, 0.251364926, 0.485939615], orientation: [0.634478938, -0.466774214, 0.616083038, 0]}
+      - {id: v88_cane1_6, shape: cylinder, radius: 0.004308104, length: 0.06, position: [0.261274711, 0.285711004, 0.475089488], orientation: [0.645446388, -0.428038998, 0.632599064, 0]}
+      - {id: v88_cane1_7, shape: cylinder, radius: 0.004159549, length: 0.06, position: [0.311480131, 0.317256825, 0.466202604], orientation: [0.659760733, -0.378148373, 0.649399402, 0]}
+      - {id: v88_cane1_8, shape: cylinder, radius: 0.004010993, length: 0.06, position: [0.361882905, 0.348589259, 0.457591065], orientation: [0.648991617, -0.420220823, 0.634211589, 0]}
+      - {id: v88_cane1_9, shape: cylinder, radius: 0.003862438, length: 0.06, position: [0.410308689, 0.382282194, 0.44681503], orientation: [0.631830121, -0.457130977, 0.625956842, 0]}
+      - {id: v88_cane1_10, shape: cylinder, radius: 0.003713883, length: 0.06, position: [0.456463641, 0.418313208, 0.433884292], orientation: [0.620707975, -0.502148841, 0.602136322, 0]}
+      - {id: v88_cane1_11, shape: cylinder, radius: 0.003565327, length: 0.06, position: [0.500514505, 0.456915075, 0.420976852], orientation: [0.632137332, -0.52469081, 0.57017712, 0]}
+      - {id: v88_cane1_12, shape: cylinder, radius: 0.003416772, length: 0.06, position: [0.546027591, 0.494070975, 0.409326626], orientation: [0.637363296, -0.451215757, 0.624637791, 0]}
+      - {id: v88_cane1_13, shape: cylinder, radius: 0.003268217, length: 0.06, position: [0.596065712, 0.525387609, 0.39940962], orientation: [0.65458734, -0.358020255, 0.665835499, 0]}
+      - {id: v88_cane1_14, shape: cylinder, radius: 0.003119661, length: 0.06, position: [0.649032265, 0.551779376, 0.389744831], orientation: [0.640652484, -0.320778062, 0.697614384, 0]}
+      - {id: v88_cane2_0, shape: cylinder, radius: 0.005364007, length: 0.06, position: [-0.039640683, 0.121762292, 0.552501809], orientation: [0.766040732, -0.055796311, 0.640365809, 0]}
+      - {id: v88_cane2_1, shape: cylinder, radius: 0.00519896, length: 0.06, position: [0.019142992, 0.12386146, 0.563900278], orientation: [0.776631242, 0.00998686, 0.629876318, 0]}
+      - {id: v88_cane2_2, shape: cylinder, radius: 0.005033914, length: 0.06, position: [0.077945724, 0.119730174, 0.574465772], orientation: [0.756925007, 0.08071957, 0.648497405, 0]}
+      - {id: v88_cane2_3, shape: cylinder, radius: 0.004868867, length: 0.06, position: [0.136813236, 0.113331235, 0.584061912], orientation: [0.766159382, 0.059452816, 0.63989465, 0]}
+      - {id: v88_cane2_4, shape: cylinder, radius: 0.004703821, length: 0.06, position: [0.195668893, 0.107020959, 0.593808603], orientation: [0.758580686, 0.078595371, 0.646821545, 0]}
+      - {id: v88_cane2_5, shape: cylinder, radius: 0.004538775, length: 0.06, position: [0.254526938, 0.101852136, 0.603996056], orientation: [0.770938535, 0.034407566, 0.635979476, 0]}
+      - {id: v88_cane2_6, shape: cylinder, radius: 0.004373728, length: 0.06, position: [0.31290894, 0.095858161, 0.616115094], orientation: [0.779511219, 0.094127535, 0.619275598, 0]}
+      - {id: v88_cane2_7, shape: cylinder, radius: 0.004208682, length: 0.06, position: [0.370513392, 0.083917358, 0.627358069], orientation: [0.76141, 0.165009525, 0.626918391, 0]}
+      - {id: v88_cane2_8, shape: cylinder, radius: 0.004043636, length: 0.06, position: [0.427028718, 0.065843224, 0.635605892], orientation: [0.746805542, 0.235129042, 0.622089877, 0]}
+      - {id: v88_cane2_9, shape: cylinder, radius: 0.003878589, length: 0.06, position: [0.481916383, 0.042321587, 0.640362139], orientation: [0.722185755, 0.299689663, 0.623405038, 0]}
+      - {id: v88_cane2_10, shape: cylinder, radius: 0.003713543, length: 0.06, position: [0.537493822, 0.020169841, 0.64188259], orientation: [0.709780659, 0.215227277, 0.670737382, 0]}
+      - {id: v88_cane2_11, shape: cylinder, radius: 0.003548497, length: 0.06, position: [0.595536438, 0.005434283, 0.641954814], orientation: [0.705276656, 0.131619953, 0.696606795, 0]}
+      - {id: v88_cane2_12, shape: cylinder, radius: 0.00338345, length: 0.06, position: [0.654375403, -0.005921255, 0.643911527], orientation: [0.731571404, 0.131812825, 0.668901083, 0]}
+      - {id: v88_cane2_13, shape: cylinder, radius: 0.003218404, length: 0.06, position: [0.713034972, -0.017801923, 0.648131169], orientation: [0.731526246, 0.138861228, 0.667522966, 0]}
+      - {id: v88_cane3_0, shape: cylinder, radius: 0.006855191, length: 0.06, position: [-0.041007651, 0.169287817, 0.53957574], orientation: [0.660258367, 0.249299208, 0.708455216, 0]}
+      - {id: v88_cane3_1, shape: cylinder, radius: 0.006605912, length: 0.06, position: [0.015639522, 0.15151961, 0.531169262], orientation: [0.651115141, 0.202014811, 0.731600362, 0]}
+      - {id: v88_cane3_2, shape: cylinder, radius: 0.006356632, length: 0.06, position: [0.073434036, 0.138931287, 0.521652798], orientation: [0.646097007, 0.121143558, 0.753580053, 0]}
+      - {id: v88_cane3_3, shape: cylinder, radius: 0.006107352, length: 0.06, position: [0.132530369, 0.133379939, 0.514196473], orientation: [0.67696866, 0.02105263, 0.735710691, 0]}
+      - {id: v88_cane3_4, shape: cylinder, radius: 0.005858073, length: 0.06, position: [0.192280169, 0.131799658, 0.508962463], orientation: [0.67415128, 0.017927801, 0.73837568, 0]}
+      - {id: v88_cane3_5, shape: cylinder, radius: 0.005608793, length: 0.06, position: [0.251775444, 0.126381593, 0.505886122], orientation: [0.703027517, 0.111254567, 0.702406386, 0]}
+      - {id: v88_cane3_6, shape: cylinder, radius: 0.005359513, length: 0.06, position: [0.31038005, 0.114015883, 0.50677493], orientation: [0.721502447, 0.177241458, 0.669342726, 0]}
+      - {id: v88_cane3_7, shape: cylinder, radius: 0.005110233, length: 0.06, position: [0.367401848, 0.095959566, 0.510378032], orientation: [0.734497057, 0.235614925, 0.636395852, 0]}
+      - {id: v88_cane3_8, shape: cylinder, radius: 0.004860954, length: 0.06, position: [0.424715205, 0.079599999, 0.515522059], orientation: [0.739085817, 0.134762417, 0.659993368, 0]}
+      - {id: v88_cane3_9, shape: cylinder, radius: 0.004611674, length: 0.06, position: [0.482561448, 0.06580856, 0.523006025], orientation: [0.76058196, 0.171258752, 0.626247173, 0]}
+      - {id: v88_cane3_10, shape: cylinder, radius: 0.004362394, length: 0.06, position: [0.540870611, 0.054694288, 0.52999966], orientation: [0.733536421, 0.074954095, 0.675504406, 0]}
+      - {id: v88_cane3_11, shape: cylinder, radius: 0.004113115, length: 0.06, position: [0.600595282, 0.051952056, 0.532472209], orientation: [0.709319009, -0.013079718, 0.704766248, 0]}
+      - {id: v88_cane4_0, shape: cylinder, radius: 0.004635463, length: 0.06, position: [-0.039804056, 0.265851169, 0.548787053], orientation: [0.729051893, -0.144088189, 0.669120266, 0]}
+      - {id: v88_cane4_1, shape: cylinder, radius: 0.00440369, length: 0.06, position: [0.018966729, 0.276099656, 0.55443312], orientation: [0.750056306, -0.087673888, 0.655537052, 0]}
+      - {id: v88_cane4_2, shape: cylinder, radius: 0.004171916, length: 0.06, position: [0.077835949, 0.283396132, 0.563316723], orientation: [0.76516376, -0.072987737, 0.639685244, 0]}
+      - {id: v88_cane4_3, shape: cylinder, radius: 0.003940143, length: 0.06, position: [0.136367794, 0.285816991, 0.575416328], orientation: [0.784974205, 0.019745761, 0.619213697, 0]}
+      - {id: v88_cane4_4, shape: cylinder, radius: 0.00370837, length: 0.06, position: [0.194580627, 0.279982166, 0.588053821], orientation: [0.770999599, 0.106027506, 0.62794728, 0]}
+      - {id: v88_cane4_5, shape: cylinder, radius: 0.003476597, length: 0.06, position: [0.25274948, 0.269556779, 0.59836217], orientation: [0.759845671, 0.12108946, 0.63872678, 0]}
+      - {id: v88_cane4_6, shape: cylinder, radius: 0.003244824, length: 0.06, position: [0.311376321, 0.260972145, 0.607471687], orientation: [0.757931282, 0.067378037, 0.648845415, 0]}
+      - {id: v88_cane4_7, shape: cylinder, radius: 0.003013051, length: 0.06, position: [0.370039023, 0.251295297, 0.614430342], orientation: [0.735878905, 0.149770398, 0.660341628, 0]}
+      - {id: v88_cane4_8, shape: cylinder, radius: 0.002781278, length: 0.06, position: [0.428695336, 0.239687132, 0.619105674], orientation: [0.732396362, 0.113676894, 0.671321929, 0]}
+  - name: vine_91
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v91_trunk, shape: cylinder, radius: 0.03, length: 0.800246208, position: [-0.464947044, 0.149720503, 0.550207489], orientation: [0.700384631, 0.011448295, 0.713673809, 0]}
+      - {id: v91_cordonL1, shape: cylinder, radius: 0.018, length: 0.123847265, position: [-0.071757211, 0.081900087, 0.546845838], orientation: [0.730747328, 0.67848791, -0.075249583, 0]}
+      - {id: v91_cordonL2, shape: cylinder, radius: 0.018, length: 0.123585636, position: [-0.081747065, -0.04090766, 0.54490693], orientation: [0.671004919, 0.74046079, -0.038343412, 0]}
+      - {id: v91_cordonL3, shape: cylinder, radius: 0.018, length: 0.123984325, position: [-0.078250487, -0.163715407, 0.544051641], orientation: [0.736677709, 0.67228196, 0.073095278, 0]}
+      - {id: v91_cordonR1, shape: cylinder, radius: 0.018, length: 0.166826445, position: [-0.070602219, 0.226424166, 0.53853532], orientation: [0.689506416, -0.722609059, -0.049163502, 0]}
+      - {id: v91_cordonR2, shape: cylinder, radius: 0.018, length: 0.166303015, position: [-0.078515725, 0.392664577, 0.534111192], orientation: [0.705730441, -0.7082191, -0.019241936, 0]}
+      - {id: v91_cordonR3, shape: cylinder, radius: 0.018, length: 0.16652429, position: [-0.07594701, 0.558904988, 0.534349818], orientation: [0.709489211, -0.703530972, 0.040856214, 0]}
+      - {id: v91_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.084947044, 0, 0.542636064], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v91_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.235052956, 0, 0.572636064], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v91_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.485052956, 0, 0.572636064], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v91_cane0_0, shape: cylinder, radius: 0.005178114, length: 0.06, position: [-0.016043094, -0.249088129, 0.555573082], orientation: [0.63416878, 0.144204459, 0.75962822, 0]}
+      - {id: v91_cane0_1, shape: cylinder, radius: 0.004919209, length: 0.06, position: [0.041317693, -0.263016118, 0.545349194], orientation: [0.653782706, 0.215183408, 0.725440745, 0]}
+      - {id: v91_cane0_2, shape: cylinder, radius: 0.004660303, length: 0.06, position: [0.098000355, -0.28119314, 0.538077483], orientation: [0.671842987, 0.241525454, 0.700208866, 0]}
+      - {id: v91_cane0_3, shape: cylinder, radius: 0.004401397, length: 0.06, position: [0.154149645, -0.301580102, 0.532544951], orientation: [0.675587245, 0.262757352, 0.688868963, 0]}
+      - {id: v91_cane0_4, shape: cylinder, radius: 0.004142491, length: 0.06, position: [0.211088097, -0.319676579, 0.528288578], orientation: [0.687489878, 0.180500723, 0.703403979, 0]}
+      - {id: v91_cane0_5, shape: cylinder, radius: 0.003883586, length: 0.06, position: [0.269764937, -0.331604645, 0.526361702], orientation: [0.703735079, 0.106160245, 0.702486257, 0]}
+      - {id: v91_cane0_6, shape: cylinder, radius: 0.00362468, length: 0.06, position: [0.329249349, -0.338793576, 0.527890209], orientation: [0.728170348, 0.061945442, 0.682591171, 0]}
+      - {id: v91_cane0_7, shape: cylinder, radius: 0.003365774, length: 0.06, position: [0.388819993, -0.345239, 0.530739133], orientation: [0.719200962, 0.086647411, 0.689378127, 0]}
+      - {id: v91_cane0_8, shape: cylinder, radius: 0.003106869, length: 0.06, position: [0.447910082, -0.355159129, 0.530857288], orientation: [0.696217792, 0.147968896, 0.702414402, 0]}
+      - {id: v91_cane1_0, shape: cylinder, radius: 0.004937343, length: 0.06, position: [-0.017435784, -0.081494108, 0.52959661], orientation: [0.599476742, 0.235803973, 0.764868696, 0]}
+      - {id: v91_cane1_1, shape: cylinder, radius: 0.004655209, length: 0.06, position: [0.035716318, -0.102629204, 0.512079595], orientation: [0.590489116, 0.357149024, 0.723717609, 0]}
+      - {id: v91_cane1_2, shape: cylinder, radius: 0.004373075, length: 0.06, position: [0.087777637, -0.127400412, 0.495575892], orientation: [0.613401074, 0.329247642, 0.717868451, 0]}
+      - {id: v91_cane1_3, shape: cylinder, radius: 0.004090941, length: 0.06, position: [0.142513763, -0.147529077, 0.482316508], orientation: [0.634625396, 0.210386928, 0.743631594, 0]}
+      - {id: v91_cane1_4, shape: cylinder, radius: 0.003808807, length: 0.06, position: [0.199819024, -0.160055362, 0.470219306], orientation: [0.628991705, 0.11964313, 0.768150348, 0]}
+      - {id: v91_cane1_5, shape: cylinder, radius: 0.003526673, length: 0.06, position: [0.256882403, -0.172618425, 0.457094436], orientation: [0.620984392, 0.215995494, 0.753474838, 0]}
+      - {id: v91_cane1_6, shape: cylinder, radius: 0.00324454, length: 0.06, position: [0.313598273, -0.188202291, 0.445452878], orientation: [0.648345901, 0.19372573, 0.736286584, 0]}
+      - {id: v91_cane1_7, shape: cylinder, radius: 0.002962406, length: 0.06, position: [0.370481854, -0.205189887, 0.437056325], orientation: [0.663102593, 0.237557971, 0.709831784, 0]}
+      - {id: v91_cane2_0, shape: cylinder, radius: 0.004243159, length: 0.06, position: [-0.017468735, -0.042267417, 0.521101436], orientation: [0.664204918, -0.288818842, 0.689503809, 0]}
+      - {id: v91_cane2_1, shape: cylinder, radius: 0.004121926, length: 0.06, position: [0.037269207, -0.019366079, 0.512360769], orientation: [0.642770599, -0.29536831, 0.706826371, 0]}
+      - {id: v91_cane2_2, shape: cylinder, radius: 0.004000693, length: 0.06, position: [0.092221025, 0.002733114, 0.502850859], orientation: [0.654482584, -0.272682315, 0.705192813, 0]}
+      - {id: v91_cane2_3, shape: cylinder, radius: 0.00387946, length: 0.06, position: [0.148679572, 0.020360024, 0.493589411], orientation: [0.645983815, -0.178512217, 0.742184815, 0]}
+      - {id: v91_cane2_4, shape: cylinder, radius: 0.003758227, length: 0.06, position: [0.205838995, 0.034683455, 0.482381483], orientation: [0.629210705, -0.196131188, 0.752081409, 0]}
+      - {id: v91_cane2_5, shape: cylinder, radius: 0.003636994, length: 0.06, position: [0.26254088, 0.050660099, 0.471123034], orientation: [0.645331755, -0.221389319, 0.731118113, 0]}
+      - {id: v91_cane2_6, shape: cylinder, radius: 0.003515761, length: 0.06, position: [0.319699825, 0.065231542, 0.460481787], orientation: [0.637332575, -0.156884857, 0.754449687, 0]}
+      - {id: v91_cane2_7, shape: cylinder, radius: 0.003394527, length: 0.06, position: [0.376543534, 0.07986192, 0.448383188], orientation: [0.626229885, -0.229710845, 0.745029569, 0]}
+      - {id: v91_cane2_8, shape: cylinder, radius: 0.003273294, length: 0.06, position: [0.432179469, 0.097897832, 0.435024605], orientation: [0.620639252, -0.252556915, 0.74230851, 0]}
+      - {id: v91_cane2_9, shape: cylinder, radius: 0.003152061, length: 0.06, position: [0.487697585, 0.117427834, 0.423617132], orientation: [0.651676579, -0.258952541, 0.712924412, 0]}
+      - {id: v91_cane2_10, shape: cylinder, radius: 0.003030828, length: 0.06, position: [0.542241301, 0.140231275, 0.413798758], orientation: [0.641621444, -0.329328221, 0.692722777, 0]}
+      - {id: v91_cane2_11, shape: cylinder, radius: 0.002909595, length: 0.06, position: [0.597251773, 0.161582541, 0.403864792], orientation: [0.650196756, -0.222317901, 0.726511479, 0]}
+      - {id: v91_cane2_12, shape: cylinder, radius: 0.002788362, length: 0.06, position: [0.652926387, 0.181497612, 0.394075219], orientation: [0.643494071, -0.291172031, 0.707908348, 0]}
+      - {id: v91_cane2_13, shape: cylinder, radius: 0.002667129, length: 0.06, position: [0.706756274, 0.206210674, 0.384870787], orientation: [0.657653541, -0.34139083, 0.671523731, 0]}
+      - {id: v91_cane2_14, shape: cylinder, radius: 0.002545896, length: 0.06, position: [0.758509351, 0.235162673, 0.376076816], orientation: [0.648787824, -0.397689999, 0.648781184, 0]}
+      - {id: v91_cane3_0, shape: cylinder, radius: 0.004682674, length: 0.06, position: [-0.017584703, -0.020446143, 0.561384838], orientation: [0.770700927, -0.236405854, 0.591719827, 0]}
+      - {id: v91_cane3_1, shape: cylinder, radius: 0.004415092, length: 0.06, position: [0.036863238, 0.002503845, 0.571707187], orientation: [0.760302067, -0.263450008, 0.593746462, 0]}
+      - {id: v91_cane3_2, shape: cylinder, radius: 0.004147511, length: 0.06, position: [0.089136402, 0.029284829, 0.583293183], orientation: [0.784245314, -0.313738748, 0.535282435, 0]}
+      - {id: v91_cane3_3, shape: cylinder, radius: 0.00387993, length: 0.06, position: [0.14044263, 0.055635684, 0.599335343], orientation: [0.807668632, -0.239123783, 0.538972353, 0]}
+      - {id: v91_cane3_4, shape: cylinder, radius: 0.003612348, length: 0.06, position: [0.193070782, 0.075468931, 0.619844424], orientation: [0.830354977, -0.165497106, 0.532091459, 0]}
+      - {id: v91_cane3_5, shape: cylinder, radius: 0.003344767, length: 0.06, position: [0.246521166, 0.089827078, 0.642910836], orientation: [0.833637106, -0.122212762, 0.538621589, 0]}
+      - {id: v91_cane3_6, shape: cylinder, radius: 0.003077186, length: 0.06, position: [0.300398001, 0.099550849, 0.667312868], orientation: [0.843652597, -0.071334763, 0.532129352, 0]}
+      - {id: v91_cane3_7, shape: cylinder, radius: 0.002809604, length: 0.06, position: [0.354932048, 0.106868789, 0.69118039], orientation: [0.828276725, -0.074593329, 0.555331884, 0]}
+      - {id: v91_cane4_0, shape: cylinder, radius: 0.004607715, length: 0.06, position: [-0.015306414, 0.045641941, 0.556904371], orientation: [0.732866172, 0.092321157, 0.674080097, 0]}
+      - {id: v91_cane4_1, shape: cylinder, radius: 0.004454124, length: 0.06, position: [0.044160206, 0.04012517, 0.562008628], orientation: [0.740255446, 0.032809098, 0.671524711, 0]}
+      - {id: v91_cane4_2, shape: cylinder, radius: 0.004300534, length: 0.06, position: [0.103363648, 0.034395162, 0.569212657], orientation: [0.756365669, 0.09415158, 0.647337975, 0]}
+      - {id: v91_cane4_3, shape: cylinder, radius: 0.004146943, length: 0.06, position: [0.162339846, 0.027979001, 0.577933476], orientation: [0.757138006, 0.047181624, 0.651548873, 0]}
+      - {id: v91_cane4_4, shape: cylinder, radius: 0.003993353, length: 0.06, position: [0.221706111, 0.02715097, 0.585816734], orientation: [0.747080766, -0.029344195, 0.664085271, 0]}
+      - {id: v91_cane4_5, shape: cylinder, radius: 0.003839762, length: 0.06, position: [0.281310154, 0.026404252, 0.59165607], orientation: [0.734297347, 0.046803636, 0.677212541, 0]}
+      - {id: v91_cane4_6, shape: cylinder, radius: 0.003686172, length: 0.06, position: [0.340914227, 0.023667219, 0.597673317], orientation: [0.749062653, 0.015018008, 0.662328922, 0]}
+      - {id: v91_cane4_7, shape: cylinder, radius: 0.003532581, length: 0.06, position: [0.400209454, 0.025348032, 0.606089455], orientation: [0.76103489, -0.051591574, 0.646656173, 0]}
+      - {id: v91_cane4_8, shape: cylinder, radius: 0.003378991, length: 0.06, position: [0.459631703, 0.027919679, 0.613343456], orientation: [0.736020325, -0.004888157, 0.67694179, 0]}
+      - {id: v91_cane4_9, shape: cylinder, radius: 0.0032254, length: 0.06, position: [0.51918194, 0.02394258, 0.61756769], orientation: [0.727102461, 0.096111294, 0.679768071, 0]}
+      - {id: v91_cane4_10, shape: cylinder, radius: 0.00307181, length: 0.06, position: [0.578643254, 0.017651331, 0.621975436], orientation: [0.738095143, 0.04738061, 0.673030934, 0]}
+      - {id: v91_cane4_11, shape: cylinder, radius: 0.002918219, length: 0.06, position: [0.637931621, 0.011648594, 0.628602654], orientation: [0.752109827, 0.086522233, 0.653333537, 0]}
+      - {id: v91_cane4_12, shape: cylinder, radius: 0.002764629, length: 0.06, position: [0.696917737, 0.004955139, 0.63720872], orientation: [0.760108698, 0.061153552, 0.646911903, 0]}
+      - {id: v91_cane5_0, shape: cylinder, radius: 0.005075792, length: 0.06, position: [-0.018205518, 0.25422566, 0.532735906], orientation: [0.721297753, 0.312930231, 0.617903085, 0]}
+      - {id: v91_cane5_1, shape: cylinder, radius: 0.004891218, length: 0.06, position: [0.035110186, 0.226764691, 0.534271351], orientation: [0.710858841, 0.326319288, 0.623053313, 0]}
+      - {id: v91_cane5_2, shape: cylinder, radius: 0.004706643, length: 0.06, position: [0.087528337, 0.197615879, 0.534925109], orientation: [0.711038455, 0.357008235, 0.605780022, 0]}
+      - {id: v91_cane5_3, shape: cylinder, radius: 0.004522069, length: 0.06, position: [0.137617407, 0.16472979, 0.535942193], orientation: [0.715105391, 0.411484663, 0.565070484, 0]}
+      - {id: v91_cane5_4, shape: cylinder, radius: 0.004337495, length: 0.06, position: [0.185336063, 0.128422071, 0.537663542], orientation: [0.719245039, 0.432222296, 0.543939758, 0]}
+      - {id: v91_cane5_5, shape: cylinder, radius: 0.004152921, length: 0.06, position: [0.233292247, 0.092449409, 0.539483615], orientation: [0.716254929, 0.403027772, 0.569690698, 0]}
+      - {id: v91_cane5_6, shape: cylinder, radius: 0.003968346, length: 0.06, position: [0.284646962, 0.061985115, 0.54252866], orientation: [0.733300496, 0.298741914, 0.610756622, 0]}
+      - {id: v91_cane5_7, shape: cylinder, radius: 0.003783772, length: 0.06, position: [0.338650211, 0.036087563, 0.545909743], orientation: [0.720153992, 0.295156717, 0.627901855, 0]}
+      - {id: v91_cane5_8, shape: cylinder, radius: 0.003599198, length: 0.06, position: [0.392440936, 0.009803161, 0.549513484], orientation: [0.73582646, 0.306478603, 0.603846244, 0]}
+      - {id: v91_cane5_9, shape: cylinder, radius: 0.003414624, length: 0.06, position: [0.44475835, -0.01861822, 0.556466273], orientation: [0.757917691, 0.327442704, 0.564218086, 0]}
+      - {id: v91_cane5_10, shape: cylinder, radius: 0.003230049, length: 0.06, position: [0.496628513, -0.047950138, 0.563020579], orientation: [0.731299674, 0.329127292, 0.597391004, 0]}
+      - {id: v91_cane5_11, shape: cylinder, radius: 0.003045475, length: 0.06, position: [0.550499652, -0.073835228, 0.567116544], orientation: [0.730388162, 0.261131676, 0.631144501, 0]}
+      - {id: v91_cane6_0, shape: cylinder, radius: 0.006337748, length: 0.06, position: [-0.015804004, 0.314299453, 0.533906121], orientation: [0.648671458, 0.136169101, 0.748787897, 0]}
+      - {id: v91_cane6_1, shape: cylinder, radius: 0.00615667, length: 0.06, position: [0.042609119, 0.303804825, 0.525118322], orientation: [0.657846507, 0.131613471, 0.741563125, 0]}
+      - {id: v91_cane6_2, shape: cylinder, radius: 0.005975591, length: 0.06, position: [0.101687185, 0.29566401, 0.51940904], orientation: [0.687083167, 0.071459745, 0.723056171, 0]}
+      - {id: v91_cane6_3, shape: cylinder, radius: 0.005794512, length: 0.06, position: [0.161337868, 0.291962687, 0.514760377], orientation: [0.671147529, 0.018758804, 0.741086434, 0]}
+      - {id: v91_cane6_4, shape: cylinder, radius: 0.005613434, length: 0.06, position: [0.221039193, 0.2936586, 0.510220319], orientation: [0.688399134, -0.059348037, 0.722900022, 0]}
+      - {id: v91_cane6_5, shape: cylinder, radius: 0.005432355, length: 0.06, position: [0.280846938, 0.297820567, 0.509005817], orientation: [0.711241823, -0.040086194, 0.70180351, 0]}
+      - {id: v91_cane6_6, shape: cylinder, radius: 0.005251277, length: 0.06, position: [0.340547734, 0.29677274, 0.512046321], orientation: [0.738112552, 0.062286921, 0.671796249, 0]}
+      - {id: v91_cane6_7, shape: cylinder, radius: 0.005070198, length: 0.06, position: [0.400259389, 0.292851169, 0.515758051], orientation: [0.719063287, 0.026958357, 0.694421512, 0]}
+      - {id: v91_cane6_8, shape: cylinder, radius: 0.00488912, length: 0.06, position: [0.45974132, 0.287156243, 0.519594869], orientation: [0.739523474, 0.102134228, 0.665337231, 0]}
+      - {id: v91_cane6_9, shape: cylinder, radius: 0.004708041, length: 0.06, position: [0.518498651, 0.27682614, 0.525825089], orientation: [0.746285489, 0.12949164, 0.652908786, 0]}
+      - {id: v91_cane6_10, shape: cylinder, radius: 0.004526963, length: 0.06, position: [0.576448481, 0.263691766, 0.533895847], orientation: [0.759980653, 0.160883706, 0.629718858, 0]}
+      - {id: v91_cane6_11, shape: cylinder, radius: 0.004345884, length: 0.06, position: [0.633933331, 0.248178501, 0.540873486], orientation: [0.733977789, 0.185681237, 0.653298618, 0]}
+      - {id: v91_cane6_12, shape: cylinder, radius: 0.004164806, length: 0.06, position: [0.691532036, 0.232489066, 0.546731646], orientation: [0.747604582, 0.167474462, 0.642681642, 0]}
+      - {id: v91_cane6_13, shape: cylinder, radius: 0.003983727, length: 0.06, position: [0.749984409, 0.220821327, 0.552535042], orientation: [0.733355746, 0.094439369, 0.673253708, 0]}
+      - {id: v91_cane6_14, shape: cylinder, radius: 0.003802649, length: 0.06, position: [0.809335829, 0.212688352, 0.555484804], orientation: [0.71508884, 0.092704462, 0.692859173, 0]}
+      - {id: v91_cane7_0, shape: cylinder, radius: 0.004974887, length: 0.06, position: [-0.01688932, 0.440390296, 0.548429779], orientation: [0.807617749, -0.111743818, 0.579022357, 0]}
+      - {id: v91_cane7_1, shape: cylinder, radius: 0.004753781, length: 0.06, position: [0.039966635, 0.449997138, 0.56485075], orientation: [0.788312388, -0.088629515, 0.608858266, 0]}
+      - {id: v91_cane7_2, shape: cylinder, radius: 0.004532675, length: 0.06, position: [0.097205161, 0.458912877, 0.580433712], orientation: [0.798924042, -0.098542417, 0.593304111, 0]}
+      - {id: v91_cane7_3, shape: cylinder, radius: 0.004311569, length: 0.06, position: [0.154115604, 0.46882445, 0.596638483], orientation: [0.794858403, -0.108780361, 0.596964783, 0]}
+      - {id: v91_cane7_4, shape: cylinder, radius: 0.004090463, length: 0.06, position: [0.211267454, 0.47736836, 0.612676493], orientation: [0.797182722, -0.070163975, 0.599647167, 0]}
+      - {id: v91_cane7_5, shape: cylinder, radius: 0.003869357, length: 0.06, position: [0.267620169, 0.487693114, 0.63006673], orientation: [0.808910994, -0.143582822, 0.570128913, 0]}
+      - {id: v91_cane7_6, shape: cylinder, radius: 0.003648251, length: 0.06, position: [0.32296548, 0.497694607, 0.650504411], orientation: [0.828426832, -0.061014243, 0.556764085, 0]}
+      - {id: v91_cane7_7, shape: cylinder, radius: 0.003427145, length: 0.06, position: [0.377762174, 0.502997756, 0.674300149], orientation: [0.842795719, -0.044898162, 0.536357652, 0]}
+      - {id: v91_cane7_8, shape: cylinder, radius: 0.003206039, length: 0.06, position: [0.431638261, 0.506530758, 0.70043308], orientation: [0.851612714, -0.02471005, 0.523588768, 0]}
+      - {id: v91_cane7_9, shape: cylinder, radius: 0.002984932, length: 0.06, position: [0.485484571, 0.512152315, 0.726071657], orientation: [0.837893429, -0.086704597, 0.538903437, 0]}
+  - name: vine_92
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v92_trunk, shape: cylinder, radius: 0.03, length: 0.800389575, position: [-0.476750265, 0.156920983, 0.564044324], orientation: [0.699080982, 0.015402267, 0.714876598, 0]}
+      - {id: v92_cordonL1, shape: cylinder, radius: 0.018, length: 0.132429727, position: [-0.082837831, 0.082373939, 0.554157291], orientation: [0.702531999, 0.708637711, -0.06543229, 0]}
+      - {id: v92_cordonL2, shape: cylinder, radius: 0.018, length: 0.132557248, position: [-0.093004338, -0.049483869, 0.558743677], orientation: [0.735555484, 0.676171616, -0.041833906, 0]}
+      - {id: v92_cordonL3, shape: cylinder, radius: 0.018, length: 0.135480839, position: [-0.084258614, -0.181341676, 0.555370899], orientation: [0.65950657, 0.737868298, 0.143532086, 0]}
+      - {id: v92_cordonR1, shape: cylinder, radius: 0.018, length: 0.121250994, position: [-0.084439356, 0.208392503, 0.55265304], orientation: [0.693217548, -0.714899344, -0.091478734, 0]}
+      - {id: v92_cordonR2, shape: cylinder, radius: 0.018, length: 0.120247402, position: [-0.093842893, 0.328571826, 0.549221144], orientation: [0.700764913, -0.713102085, -0.02034585, 0]}
+      - {id: v92_cordonR3, shape: cylinder, radius: 0.018, length: 0.122659375, position: [-0.083460705, 0.448751148, 0.550205332], orientation: [0.718871836, -0.681471251, 0.1371868, 0]}
+      - {id: v92_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.096750265, 0, 0.555011303], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v92_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.223249735, 0, 0.585011303], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v92_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.473249735, 0, 0.585011303], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v92_cane0_0, shape: cylinder, radius: 0.005496356, length: 0.06, position: [-0.02732981, 0.053608751, 0.552270777], orientation: [0.766324012, -0.057665352, 0.639861091, 0]}
+      - {id: v92_cane0_1, shape: cylinder, radius: 0.005296488, length: 0.06, position: [0.031404548, 0.059111108, 0.563212703], orientation: [0.771435636, -0.061593756, 0.633319247, 0]}
+      - {id: v92_cane0_2, shape: cylinder, radius: 0.005096621, length: 0.06, position: [0.08970769, 0.068027348, 0.573698186], orientation: [0.761344276, -0.132776174, 0.634606477, 0]}
+      - {id: v92_cane0_3, shape: cylinder, radius: 0.004896754, length: 0.06, position: [0.146353074, 0.083280641, 0.585598589], orientation: [0.786571645, -0.194684323, 0.586006026, 0]}
+      - {id: v92_cane0_4, shape: cylinder, radius: 0.004696886, length: 0.06, position: [0.202587592, 0.099290678, 0.598781326], orientation: [0.77525307, -0.1466628, 0.614388071, 0]}
+      - {id: v92_cane0_5, shape: cylinder, radius: 0.004497019, length: 0.06, position: [0.260611577, 0.110084511, 0.608987354], orientation: [0.754375995, -0.087749908, 0.65055116, 0]}
+      - {id: v92_cane0_6, shape: cylinder, radius: 0.004297151, length: 0.06, position: [0.31888862, 0.121640014, 0.616484314], orientation: [0.745564351, -0.169529694, 0.644510264, 0]}
+      - {id: v92_cane0_7, shape: cylinder, radius: 0.004097284, length: 0.06, position: [0.376848532, 0.136330222, 0.620850943], orientation: [0.718965195, -0.164738854, 0.675240815, 0]}
+      - {id: v92_cane0_8, shape: cylinder, radius: 0.003897416, length: 0.06, position: [0.435719756, 0.146168359, 0.624677571], orientation: [0.739504001, -0.061564855, 0.670330964, 0]}
+      - {id: v92_cane0_9, shape: cylinder, radius: 0.003697549, length: 0.06, position: [0.4950045, 0.151542585, 0.631993664], orientation: [0.758332859, -0.058078683, 0.649275089, 0]}
+      - {id: v92_cane0_10, shape: cylinder, radius: 0.003497681, length: 0.06, position: [0.554167879, 0.157032314, 0.640301409], orientation: [0.750595555, -0.063219811, 0.657730619, 0]}
+      - {id: v92_cane0_11, shape: cylinder, radius: 0.003297814, length: 0.06, position: [0.613509394, 0.160713691, 0.648107242], orientation: [0.752797135, -0.018469488, 0.657993428, 0]}
+      - {id: v92_cane1_0, shape: cylinder, radius: 0.005506549, length: 0.06, position: [-0.026974494, 0.132340685, 0.560564352], orientation: [0.744666172, -0.036774342, 0.666423244, 0]}
+      - {id: v92_cane1_1, shape: cylinder, radius: 0.005286287, length: 0.06, position: [0.032452504, 0.136588583, 0.567580293], orientation: [0.749936423, -0.05788983, 0.658972024, 0]}
+      - {id: v92_cane1_2, shape: cylinder, radius: 0.005066025, length: 0.06, position: [0.091883956, 0.141949458, 0.573678804], orientation: [0.734327727, -0.062552737, 0.675906758, 0]}
+      - {id: v92_cane1_3, shape: cylinder, radius: 0.004845763, length: 0.06, position: [0.150608729, 0.151124145, 0.580617167], orientation: [0.759211544, -0.140905714, 0.635408067, 0]}
+      - {id: v92_cane1_4, shape: cylinder, radius: 0.004625501, length: 0.06, position: [0.209100444, 0.161918748, 0.58799698], orientation: [0.739320439, -0.098648442, 0.666088412, 0]}
+      - {id: v92_cane1_5, shape: cylinder, radius: 0.004405239, length: 0.06, position: [0.267532319, 0.17430326, 0.592032347], orientation: [0.721568712, -0.184979914, 0.667173909, 0]}
+      - {id: v92_cane1_6, shape: cylinder, radius: 0.004184977, length: 0.06, position: [0.324531763, 0.19225839, 0.596531954], orientation: [0.744534786, -0.22265776, 0.629357985, 0]}
+      - {id: v92_cane1_7, shape: cylinder, radius: 0.003964715, length: 0.06, position: [0.381466641, 0.209270613, 0.604205055], orientation: [0.757332797, -0.15549386, 0.634246556, 0]}
+      - {id: v92_cane1_8, shape: cylinder, radius: 0.003744453, length: 0.06, position: [0.439294307, 0.222856661, 0.612624208], orientation: [0.752838798, -0.14435167, 0.642180924, 0]}
+      - {id: v92_cane1_9, shape: cylinder, radius: 0.003524191, length: 0.06, position: [0.497650032, 0.233141876, 0.621580873], orientation: [0.763224406, -0.08221266, 0.640881881, 0]}
+      - {id: v92_cane1_10, shape: cylinder, radius: 0.003303929, length: 0.06, position: [0.556138394, 0.242773025, 0.630585817], orientation: [0.753373015, -0.129779607, 0.644659874, 0]}
+      - {id: v92_cane2_0, shape: cylinder, radius: 0.005261927, length: 0.06, position: [-0.02770454, 0.155187869, 0.551184368], orientation: [0.689298802, -0.177876722, 0.702301242, 0]}
+      - {id: v92_cane2_1, shape: cylinder, radius: 0.005086529, length: 0.06, position: [0.029790734, 0.172063983, 0.549645412], orientation: [0.706553538, -0.224552504, 0.67108738, 0]}
+      - {id: v92_cane2_2, shape: cylinder, radius: 0.004911132, length: 0.06, position: [0.086227847, 0.192361408, 0.5503283], orientation: [0.715656034, -0.251003334, 0.651792734, 0]}
+      - {id: v92_cane2_3, shape: cylinder, radius: 0.004735734, length: 0.06, position: [0.143395093, 0.210055766, 0.5519002], orientation: [0.716962186, -0.160781029, 0.67831754, 0]}
+      - {id: v92_cane2_4, shape: cylinder, radius: 0.004560337, length: 0.06, position: [0.202262595, 0.220452144, 0.555296367], orientation: [0.736592157, -0.078739685, 0.671738086, 0]}
+      - {id: v92_cane2_5, shape: cylinder, radius: 0.004384939, length: 0.06, position: [0.261574269, 0.225714925, 0.562237794], orientation: [0.75704851, -0.039249778, 0.652178663, 0]}
+      - {id: v92_cane2_6, shape: cylinder, radius: 0.004209541, length: 0.06, position: [0.32103576, 0.226358138, 0.569526281], orientation: [0.740508159, 0.025649633, 0.671557714, 0]}
+      - {id: v92_cane2_7, shape: cylinder, radius: 0.004034144, length: 0.06, position: [0.380050064, 0.21990593, 0.576954961], orientation: [0.758590146, 0.116720535, 0.64102832, 0]}
+      - {id: v92_cane2_8, shape: cylinder, radius: 0.003858746, length: 0.06, position: [0.438398416, 0.210373527, 0.587068719], orientation: [0.770132205, 0.091322401, 0.631313397, 0]}
+      - {id: v92_cane2_9, shape: cylinder, radius: 0.003683349, length: 0.06, position: [0.496471237, 0.200052163, 0.597898563], orientation: [0.766416205, 0.132685626, 0.628490831, 0]}
+      - {id: v92_cane2_10, shape: cylinder, radius: 0.003507951, length: 0.06, position: [0.553599246, 0.1855491, 0.608856905], orientation: [0.771521371, 0.181492451, 0.609766566, 0]}
+      - {id: v92_cane2_11, shape: cylinder, radius: 0.003332554, length: 0.06, position: [0.610176597, 0.168370476, 0.618954886], orientation: [0.757003601, 0.193242269, 0.624181843, 0]}
+      - {id: v92_cane2_12, shape: cylinder, radius: 0.003157156, length: 0.06, position: [0.667069195, 0.150844595, 0.626305659], orientation: [0.741254638, 0.196710983, 0.641752562, 0]}
+      - {id: v92_cane3_0, shape: cylinder, radius: 0.005694313, length: 0.06, position: [-0.028549856, 0.162762549, 0.566848007], orientation: [0.643255356, 0.228790745, 0.730669106, 0]}
+      - {id: v92_cane3_1, shape: cylinder, radius: 0.005368924, length: 0.06, position: [0.0270833, 0.142525043, 0.55751305], orientation: [0.656231613, 0.289716147, 0.69672421, 0]}
+      - {id: v92_cane3_2, shape: cylinder, radius: 0.005043534, length: 0.06, position: [0.081833202, 0.120595938, 0.54678915], orientation: [0.625002722, 0.280581494, 0.72845427, 0]}
+      - {id: v92_cane3_3, shape: cylinder, radius: 0.004718145, length: 0.06, position: [0.135908515, 0.098234444, 0.5336069], orientation: [0.624233476, 0.316111478, 0.714427114, 0]}
+      - {id: v92_cane3_4, shape: cylinder, radius: 0.004392756, length: 0.06, position: [0.190015332, 0.075822065, 0.520641227], orientation: [0.627883753, 0.280644762, 0.725948008, 0]}
+      - {id: v92_cane3_5, shape: cylinder, radius: 0.004067366, length: 0.06, position: [0.244841226, 0.054035999, 0.509906575], orientation: [0.65333845, 0.286052047, 0.700944432, 0]}
+      - {id: v92_cane3_6, shape: cylinder, radius: 0.003741977, length: 0.06, position: [0.300734452, 0.035344534, 0.499467102], orientation: [0.631789252, 0.19727404, 0.749616765, 0]}
+      - {id: v92_cane3_7, shape: cylinder, radius: 0.003416588, length: 0.06, position: [0.357097622, 0.017992412, 0.488784123], orientation: [0.650225105, 0.253091464, 0.716346301, 0]}
+      - {id: v92_cane4_0, shape: cylinder, radius: 0.004040095, length: 0.06, position: [-0.029137122, 0.201158926, 0.536748951], orientation: [0.662641615, 0.280259834, 0.694521789, 0]}
+      - {id: v92_cane4_1, shape: cylinder, radius: 0.003915784, length: 0.06, position: [0.025384946, 0.177130026, 0.529955193], orientation: [0.669086542, 0.320989631, 0.670290128, 0]}
+      - {id: v92_cane4_2, shape: cylinder, radius: 0.003791474, length: 0.06, position: [0.079171197, 0.150948815, 0.525892833], orientation: [0.696144519, 0.31830125, 0.643480476, 0]}
+      - {id: v92_cane4_3, shape: cylinder, radius: 0.003667163, length: 0.06, position: [0.133118946, 0.12472918, 0.524587185], orientation: [0.70258239, 0.306597855, 0.642164886, 0]}
+      - {id: v92_cane4_4, shape: cylinder, radius: 0.003542852, length: 0.06, position: [0.187337074, 0.099068619, 0.525097743], orientation: [0.717556466, 0.295817506, 0.630559055, 0]}
+      - {id: v92_cane4_5, shape: cylinder, radius: 0.003418542, length: 0.06, position: [0.240051499, 0.070654215, 0.526718111], orientation: [0.715624799, 0.365146135, 0.595440549, 0]}
+      - {id: v92_cane4_6, shape: cylinder, radius: 0.003294231, length: 0.06, position: [0.290647167, 0.038436763, 0.527329164], orientation: [0.70573746, 0.390584205, 0.591082579, 0]}
+      - {id: v92_cane4_7, shape: cylinder, radius: 0.003169921, length: 0.06, position: [0.341052143, 0.005982794, 0.528877637], orientation: [0.726458888, 0.365126757, 0.582185482, 0]}
+      - {id: v92_cane4_8, shape: cylinder, radius: 0.00304561, length: 0.06, position: [0.393050379, -0.023665022, 0.532175348], orientation: [0.726098711, 0.315219793, 0.611078673, 0]}
+      - {id: v92_cane4_9, shape: cylinder, radius: 0.002921299, length: 0.06, position: [0.446511042, -0.05064438, 0.535864481], orientation: [0.730935167, 0.302044969, 0.611966191, 0]}
+      - {id: v92_cane4_10, shape: cylinder, radius: 0.002796989, length: 0.06, position: [0.501485255, -0.074231713, 0.539123267], orientation: [0.721142759, 0.238991394, 0.65025859, 0]}
+      - {id: v92_cane4_11, shape: cylinder, radius: 0.002672678, length: 0.06, position: [0.558777622, -0.091143445, 0.542917428], orientation: [0.73701366, 0.1485933, 0.659341259, 0]}
+      - {id: v92_cane4_12, shape: cylinder, radius: 0.002548367, length: 0.06, position: [0.617544245, -0.101998397, 0.547721069], orientation: [0.732715187, 0.097446561, 0.673522547, 0]}
+      - {id: v92_cane4_13, shape: cylinder, radius: 0.002424057, length: 0.06, position: [0.676805253, -0.11048486, 0.551710436], orientation: [0.727748523, 0.096242691, 0.679057753, 0]}
+      - {id: v92_cane5_0, shape: cylinder, radius: 0.006196581, length: 0.06, position: [-0.028498355, 0.314352765, 0.551602863], orientation: [0.606435015, -0.171363054, 0.776447858, 0]}
+      - {id: v92_cane5_1, shape: cylinder, radius: 0.005886752, length: 0.06, position: [0.027443717, 0.328461123, 0.535226578], orientation: [0.599415134, -0.218911284, 0.76992165, 0]}
+      - {id: v92_cane5_2, shape: cylinder, radius: 0.005576923, length: 0.06, position: [0.0838756, 0.342053097, 0.52036513], orientation: [0.626905646, -0.15203909, 0.764116108, 0]}
+      - {id: v92_cane5_3, shape: cylinder, radius: 0.005267094, length: 0.06, position: [0.141768703, 0.352265995, 0.508468496], orientation: [0.639305938, -0.117159567, 0.759974706, 0]}
+      - {id: v92_cane5_4, shape: cylinder, radius: 0.004957265, length: 0.06, position: [0.200475209, 0.359827793, 0.498858007], orientation: [0.656592036, -0.077870511, 0.750215357, 0]}
+      - {id: v92_cane5_5, shape: cylinder, radius: 0.004647436, length: 0.06, position: [0.258990123, 0.368015196, 0.488798595], orientation: [0.633427204, -0.134707749, 0.761986745, 0]}
+      - {id: v92_cane5_6, shape: cylinder, radius: 0.004337607, length: 0.06, position: [0.317176458, 0.375602417, 0.476570012], orientation: [0.62845864, -0.065439687, 0.775085405, 0]}
+      - {id: v92_cane5_7, shape: cylinder, radius: 0.004027778, length: 0.06, position: [0.375840498, 0.379781366, 0.464744476], orientation: [0.638707655, -0.044657376, 0.768152491, 0]}
+      - {id: v92_cane5_8, shape: cylinder, radius: 0.003717949, length: 0.06, position: [0.434305207, 0.385490782, 0.452784212], orientation: [0.626669612, -0.106330237, 0.771996812, 0]}
+      - {id: v92_cane6_0, shape: cylinder, radius: 0.005768119, length: 0.06, position: [-0.02983422, 0.507563962, 0.543220505], orientation: [0.716223592, 0.307765749, 0.626341768, 0]}
+      - {id: v92_cane6_1, shape: cylinder, radius: 0.005383578, length: 0.06, position: [0.023782289, 0.480691797, 0.544926707], orientation: [0.71795575, 0.316788776, 0.619826114, 0]}
+      - {id: v92_cane6_2, shape: cylinder, radius: 0.004999037, length: 0.06, position: [0.077832103, 0.454761011, 0.544802039], orientation: [0.694594667, 0.294761031, 0.656242472, 0]}
+      - {id: v92_cane6_3, shape: cylinder, radius: 0.004614495, length: 0.06, position: [0.132859122, 0.430968995, 0.542516567], orientation: [0.692421142, 0.276990615, 0.666205044, 0]}
+      - {id: v92_cane6_4, shape: cylinder, radius: 0.004229954, length: 0.06, position: [0.188234825, 0.407939696, 0.541548766], orientation: [0.710227388, 0.270374681, 0.649980453, 0]}
+      - {id: v92_cane6_5, shape: cylinder, radius: 0.003845413, length: 0.06, position: [0.243088524, 0.383722095, 0.542990051], orientation: [0.720831799, 0.29354862, 0.627877954, 0]}
+      - {id: v92_cane6_6, shape: cylinder, radius: 0.003460872, length: 0.06, position: [0.296576728, 0.356683488, 0.545106968], orientation: [0.71811104, 0.332879257, 0.611152955, 0]}
+      - {id: v92_cane7_0, shape: cylinder, radius: 0.005669899, length: 0.06, position: [-0.02847176, 0.553818218, 0.56161404], orientation: [0.665762876, -0.23580873, 0.707922337, 0]}
+      - {id: v92_cane7_1, shape: cylinder, radius: 0.005507902, length: 0.06, position: [0.029344432, 0.568135305, 0.556327158], orientation: [0.684576575, -0.119234891, 0.719123045, 0]}
+      - {id: v92_cane7_2, shape: cylinder, radius: 0.005345905, length: 0.06, position: [0.088503718, 0.576476607, 0.551174574], orientation: [0.667441768, -0.085994454, 0.739679958, 0]}
+      - {id: v92_cane7_3, shape: cylinder, radius: 0.005183908, length: 0.06, position: [0.147642514, 0.583234719, 0.543690187], orientation: [0.655577383, -0.084259934, 0.750412259, 0]}
+      - {id: v92_cane7_4, shape: cylinder, radius: 0.00502191, length: 0.06, position: [0.206495927, 0.590784503, 0.534845946], orientation: [0.650241709, -0.1085609, 0.751931015, 0]}
+      - {id: v92_cane7_5, shape: cylinder, radius: 0.004859913, length: 0.06, position: [0.265201906, 0.599229341, 0.525776564], orientation: [0.652709241, -0.107485042, 0.749945073, 0]}
+      - {id: v92_cane7_6, shape: cylinder, radius: 0.004697916, length: 0.06, position: [0.323527754, 0.608458054, 0.515309095], orientation: [0.632070274, -0.132351424, 0.763524898, 0]}
+      - {id: v92_cane7_7, shape: cylinder, radius: 0.004535919, length: 0.06, position: [0.381808614, 0.618370877, 0.505265996], orientation: [0.658104987, -0.123929044, 0.742656999, 0]}
+      - {id: v92_cane7_8, shape: cylinder, radius: 0.004373922, length: 0.06, position: [0.439814827, 0.629999197, 0.495593734], orientation: [0.636940704, -0.176228338, 0.750499908, 0]}
+      - {id: v92_cane7_9, shape: cylinder, radius: 0.004211925, length: 0.06, position: [0.497201236, 0.64330017, 0.4841986], orientation: [0.635914811, -0.172092045, 0.752327509, 0]}
+      - {id: v92_cane7_10, shape: cylinder, radius: 0.004049928, length: 0.06, position: [0.55483424, 0.653253554, 0.471271891], orientation: [0.61657701, -0.091560121, 0.781952387, 0]}
+      - {id: v92_cane7_11, shape: cylinder, radius: 0.003887931, length: 0.06, position: [0.612060483, 0.662600016, 0.456100771], orientation: [0.605789389, -0.163952175, 0.778549228, 0]}
+      - {id: v92_cane7_12, shape: cylinder, radius: 0.003725934, length: 0.06, position: [0.669409135, 0.671751447, 0.441346008], orientation: [0.622178837, -0.085511374, 0.778191043, 0]}
+      - {id: v92_cane7_13, shape: cylinder, radius: 0.003563936, length: 0.06, position: [0.727577837, 0.68028547, 0.429715261], orientation: [0.647338947, -0.137532826, 0.749691276, 0]}
+      - {id: v92_cane7_14, shape: cylinder, radius: 0.003401939, length: 0.06, position: [0.785371074, 0.691581033, 0.41835438], orientation: [0.625782915, -0.15856782, 0.763709362, 0]}
+  - name: vine_93
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v93_trunk, shape: cylinder, radius: 0.03, length: 0.800528477, position: [-0.474573806, 0.021242662, 0.59473655], orientation: [0.696555188, 0.01509874, 0.717344337, 0]}
+      - {id: v93_cordonL1, shape: cylinder, radius: 0.018, length: 0.167583447, position: [-0.086665885, -0.070067509, 0.580897994], orientation: [0.698693681, 0.707927971, -0.103272109, 0]}
+      - {id: v93_cordonL2, shape: cylinder, radius: 0.018, length: 0.166136242, position: [-0.095050638, -0.235849367, 0.582873529], orientation: [0.723754944, 0.689367939, 0.030832229, 0]}
+      - {id: v93_cordonL3, shape: cylinder, radius: 0.018, length: 0.167669591, position: [-0.07895461, -0.401631224, 0.584859555], orientation: [0.698742804, 0.707514511, 0.105743608, 0]}
+      - {id: v93_cordonR1, shape: cylinder, radius: 0.018, length: 0.159890017, position: [-0.079548118, 0.092582382, 0.580650986], orientation: [0.697179255, -0.715506671, -0.044623869, 0]}
+      - {id: v93_cordonR2, shape: cylinder, radius: 0.018, length: 0.159561832, position: [-0.083732215, 0.252100306, 0.576725454], orientation: [0.699548288, -0.71455026, 0.007079435, 0]}
+      - {id: v93_cordonR3, shape: cylinder, radius: 0.018, length: 0.159551592, position: [-0.083674135, 0.411618229, 0.576495125], orientation: [0.713574996, -0.700549336, -0.006430584, 0]}
+      - {id: v93_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.094573806, 0, 0.582880027], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v93_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.225426194, 0, 0.612880027], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v93_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.475426194, 0, 0.612880027], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v93_cane0_0, shape: cylinder, radius: 0.005467291, length: 0.06, position: [-0.027188525, -0.304767313, 0.596181454], orientation: [0.806055856, -0.172179646, 0.566240344, 0]}
+      - {id: v93_cane0_1, shape: cylinder, radius: 0.005268481, length: 0.06, position: [0.028263119, -0.291286854, 0.614423687], orientation: [0.808895033, -0.106179301, 0.578286072, 0]}
+      - {id: v93_cane0_2, shape: cylinder, radius: 0.00506967, length: 0.06, position: [0.083656574, -0.278814375, 0.63366531], orientation: [0.816322571, -0.14943448, 0.557930817, 0]}
+      - {id: v93_cane0_3, shape: cylinder, radius: 0.00487086, length: 0.06, position: [0.137562934, -0.262599404, 0.654344421], orientation: [0.823571071, -0.180024264, 0.537886564, 0]}
+      - {id: v93_cane0_4, shape: cylinder, radius: 0.004672049, length: 0.06, position: [0.191777759, -0.249162388, 0.675794794], orientation: [0.8241583, -0.091836109, 0.558864228, 0]}
+      - {id: v93_cane0_5, shape: cylinder, radius: 0.004473238, length: 0.06, position: [0.246564761, -0.239079768, 0.698042143], orientation: [0.831596209, -0.111058919, 0.544163267, 0]}
+      - {id: v93_cane0_6, shape: cylinder, radius: 0.004274428, length: 0.06, position: [0.300871077, -0.231079249, 0.722047897], orientation: [0.841750347, -0.048691173, 0.53766674, 0]}
+      - {id: v93_cane0_7, shape: cylinder, radius: 0.004075617, length: 0.06, position: [0.355138697, -0.227294666, 0.747333223], orientation: [0.844321291, -0.026163695, 0.535198112, 0]}
+      - {id: v93_cane0_8, shape: cylinder, radius: 0.003876807, length: 0.06, position: [0.408783454, -0.227021887, 0.774068182], orientation: [0.855981433, 0.020496054, 0.516600134, 0]}
+      - {id: v93_cane0_9, shape: cylinder, radius: 0.003677996, length: 0.06, position: [0.462641279, -0.227927991, 0.800410993], orientation: [0.840441932, -0.002906213, 0.54189382, 0]}
+      - {id: v93_cane0_10, shape: cylinder, radius: 0.003479185, length: 0.06, position: [0.51723545, -0.229161687, 0.825222633], orientation: [0.840942734, 0.027355129, 0.540432248, 0]}
+      - {id: v93_cane0_11, shape: cylinder, radius: 0.003280375, length: 0.06, position: [0.571341939, -0.233650574, 0.850694069], orientation: [0.846958833, 0.061172621, 0.52812749, 0]}
+      - {id: v93_cane1_0, shape: cylinder, radius: 0.006537875, length: 0.06, position: [-0.024756934, -0.275503469, 0.572324956], orientation: [0.671190424, -0.036257464, 0.740397738, 0]}
+      - {id: v93_cane1_1, shape: cylinder, radius: 0.00627636, length: 0.06, position: [0.03495365, -0.276135865, 0.567945021], orientation: [0.690293051, 0.05052289, 0.721763771, 0]}
+      - {id: v93_cane1_2, shape: cylinder, radius: 0.006014845, length: 0.06, position: [0.094721531, -0.280968834, 0.566380505], orientation: [0.705280252, 0.064759907, 0.705964532, 0]}
+      - {id: v93_cane1_3, shape: cylinder, radius: 0.00575333, length: 0.06, position: [0.154325141, -0.287532221, 0.564982543], orientation: [0.692300801, 0.092034975, 0.715715841, 0]}
+      - {id: v93_cane1_4, shape: cylinder, radius: 0.005491815, length: 0.06, position: [0.214011271, -0.291975836, 0.562252278], orientation: [0.689358533, 0.015005801, 0.724264896, 0]}
+      - {id: v93_cane1_5, shape: cylinder, radius: 0.0052303, length: 0.06, position: [0.273596097, -0.297241272, 0.561539578], orientation: [0.716174896, 0.108092144, 0.689499534, 0]}
+      - {id: v93_cane1_6, shape: cylinder, radius: 0.004968785, length: 0.06, position: [0.333114113, -0.304093409, 0.563626457], orientation: [0.722409047, 0.050925993, 0.689588075, 0]}
+      - {id: v93_cane1_7, shape: cylinder, radius: 0.00470727, length: 0.06, position: [0.392463568, -0.311933472, 0.565576206], orientation: [0.714577491, 0.131375992, 0.687109422, 0]}
+      - {id: v93_cane1_8, shape: cylinder, radius: 0.004445755, length: 0.06, position: [0.450273847, -0.327221731, 0.567947768], orientation: [0.727258587, 0.221277534, 0.649716247, 0]}
+      - {id: v93_cane1_9, shape: cylinder, radius: 0.00418424, length: 0.06, position: [0.507445289, -0.345203731, 0.569870178], orientation: [0.709320167, 0.195643687, 0.677191589, 0]}
+      - {id: v93_cane1_10, shape: cylinder, radius: 0.003922725, length: 0.06, position: [0.563876143, -0.365110991, 0.568169845], orientation: [0.684489607, 0.281981855, 0.672279861, 0]}
+      - {id: v93_cane2_0, shape: cylinder, radius: 0.00643883, length: 0.06, position: [-0.027123442, -0.159998182, 0.596721957], orientation: [0.710887914, 0.283647933, 0.643569906, 0]}
+      - {id: v93_cane2_1, shape: cylinder, radius: 0.006254863, length: 0.06, position: [0.028271805, -0.182815841, 0.59499831], orientation: [0.682576688, 0.261732399, 0.682338051, 0]}
+      - {id: v93_cane2_2, shape: cylinder, radius: 0.006070896, length: 0.06, position: [0.083542284, -0.205250528, 0.588945736], orientation: [0.65818905, 0.296660982, 0.691938897, 0]}
+      - {id: v93_cane2_3, shape: cylinder, radius: 0.00588693, length: 0.06, position: [0.139210274, -0.226213695, 0.581593341], orientation: [0.666518768, 0.231241969, 0.708717069, 0]}
+      - {id: v93_cane2_4, shape: cylinder, radius: 0.005702963, length: 0.06, position: [0.195853599, -0.244342773, 0.573756284], orientation: [0.652023851, 0.227022662, 0.723412475, 0]}
+      - {id: v93_cane2_5, shape: cylinder, radius: 0.005518997, length: 0.06, position: [0.253647497, -0.258163022, 0.566861648], orientation: [0.678199308, 0.121370358, 0.72478613, 0]}
+      - {id: v93_cane2_6, shape: cylinder, radius: 0.00533503, length: 0.06, position: [0.312119433, -0.270514734, 0.562163673], orientation: [0.679519037, 0.181817679, 0.710771559, 0]}
+      - {id: v93_cane2_7, shape: cylinder, radius: 0.005151064, length: 0.06, position: [0.370925571, -0.281043543, 0.559074006], orientation: [0.697681459, 0.074434504, 0.712530761, 0]}
+      - {id: v93_cane2_8, shape: cylinder, radius: 0.004967097, length: 0.06, position: [0.429894129, -0.291189724, 0.559443451], orientation: [0.720692727, 0.162581701, 0.673920755, 0]}
+      - {id: v93_cane2_9, shape: cylinder, radius: 0.004783131, length: 0.06, position: [0.487914017, -0.306289936, 0.559654186], orientation: [0.695783181, 0.19330554, 0.691750485, 0]}
+      - {id: v93_cane2_10, shape: cylinder, radius: 0.004599164, length: 0.06, position: [0.545075486, -0.323989477, 0.555991019], orientation: [0.674413068, 0.237975226, 0.698952649, 0]}
+      - {id: v93_cane2_11, shape: cylinder, radius: 0.004415197, length: 0.06, position: [0.602425975, -0.340406534, 0.550279355], orientation: [0.67079998, 0.168640466, 0.722210344, 0]}
+      - {id: v93_cane2_12, shape: cylinder, radius: 0.004231231, length: 0.06, position: [0.660496536, -0.354071941, 0.543884002], orientation: [0.665911538, 0.17214412, 0.72589822, 0]}
+      - {id: v93_cane2_13, shape: cylinder, radius: 0.004047264, length: 0.06, position: [0.71846911, -0.366505012, 0.535021574], orientation: [0.639417457, 0.144796012, 0.755102265, 0]}
+      - {id: v93_cane2_14, shape: cylinder, radius: 0.003863298, length: 0.06, position: [0.775509825, -0.381636138, 0.525046341], orientation: [0.651836965, 0.24484701, 0.717745437, 0]}
+      - {id: v93_cane3_0, shape: cylinder, radius: 0.006928015, length: 0.06, position: [-0.027225346, 0.122139455, 0.567516598], orientation: [0.639547909, 0.288154509, 0.712702919, 0]}
+      - {id: v93_cane3_1, shape: cylinder, radius: 0.006532128, length: 0.06, position: [0.028178081, 0.103300247, 0.554821804], orientation: [0.61595339, 0.210564953, 0.759120426, 0]}
+      - {id: v93_cane3_2, shape: cylinder, radius: 0.006136242, length: 0.06, position: [0.085117224, 0.091354698, 0.540630978], orientation: [0.61974805, 0.111971768, 0.77677196, 0]}
+      - {id: v93_cane3_3, shape: cylinder, radius: 0.005740355, length: 0.06, position: [0.143121082, 0.083986554, 0.527212857], orientation: [0.626320213, 0.085272855, 0.774888077, 0]}
+      - {id: v93_cane3_4, shape: cylinder, radius: 0.005344469, length: 0.06, position: [0.201153643, 0.074769906, 0.51546748], orientation: [0.641846332, 0.156116305, 0.750773591, 0]}
+      - {id: v93_cane3_5, shape: cylinder, radius: 0.004948582, length: 0.06, position: [0.258559284, 0.061798053, 0.503882702], orientation: [0.628453375, 0.184571975, 0.755631882, 0]}
+      - {id: v93_cane3_6, shape: cylinder, radius: 0.004552695, length: 0.06, position: [0.316015452, 0.050037637, 0.491409484], orientation: [0.630205836, 0.126961765, 0.765977359, 0]}
+      - {id: v93_cane3_7, shape: cylinder, radius: 0.004156809, length: 0.06, position: [0.373605318, 0.042175703, 0.476803725], orientation: [0.599509205, 0.085103278, 0.795830475, 0]}
+      - {id: v93_cane4_0, shape: cylinder, radius: 0.005924829, length: 0.06, position: [-0.025409551, 0.274453396, 0.586396866], orientation: [0.778801141, -0.062722516, 0.624127126, 0]}
+      - {id: v93_cane4_1, shape: cylinder, radius: 0.005628587, length: 0.06, position: [0.032947178, 0.27653962, 0.599650664], orientation: [0.783814652, 0.017960854, 0.620735047, 0]}
+      - {id: v93_cane4_2, shape: cylinder, radius: 0.005332346, length: 0.06, position: [0.091218657, 0.274916898, 0.613847849], orientation: [0.788830998, 0.016438731, 0.614390287, 0]}
+      - {id: v93_cane4_3, shape: cylinder, radius: 0.005036104, length: 0.06, position: [0.149548565, 0.272330786, 0.627595258], orientation: [0.77901806, 0.038682652, 0.625807091, 0]}
+      - {id: v93_cane4_4, shape: cylinder, radius: 0.004739863, length: 0.06, position: [0.207570983, 0.265302645, 0.640711936], orientation: [0.782139478, 0.111234886, 0.613094314, 0]}
+      - {id: v93_cane4_5, shape: cylinder, radius: 0.004443622, length: 0.06, position: [0.265996186, 0.259000852, 0.651831068], orientation: [0.757348474, 0.023805012, 0.6525769, 0]}
+      - {id: v93_cane4_6, shape: cylinder, radius: 0.00414738, length: 0.06, position: [0.3247601, 0.254100606, 0.662411185], orientation: [0.776375274, 0.081973338, 0.624917439, 0]}
+      - {id: v93_cane4_7, shape: cylinder, radius: 0.003851139, length: 0.06, position: [0.382844876, 0.245303177, 0.674550475], orientation: [0.774314499, 0.107168025, 0.623660221, 0]}
+      - {id: v93_cane4_8, shape: cylinder, radius: 0.003554897, length: 0.06, position: [0.441436984, 0.238626951, 0.684987356], orientation: [0.757881967, 0.037325952, 0.651323036, 0]}
+      - {id: v93_cane5_0, shape: cylinder, radius: 0.004971822, length: 0.06, position: [-0.027689046, 0.390710907, 0.587428685], orientation: [0.725755487, -0.303479492, 0.617397094, 0]}
+      - {id: v93_cane5_1, shape: cylinder, radius: 0.004723231, length: 0.06, position: [0.027699883, 0.413179888, 0.590402443], orientation: [0.723077874, -0.213298068, 0.657010138, 0]}
+      - {id: v93_cane5_2, shape: cylinder, radius: 0.00447464, length: 0.06, position: [0.084920257, 0.431078674, 0.592576041], orientation: [0.716508901, -0.201088907, 0.667965752, 0]}
+      - {id: v93_cane5_3, shape: cylinder, radius: 0.004226049, length: 0.06, position: [0.141803192, 0.449644762, 0.596243702], orientation: [0.7400964, -0.223420628, 0.634303194, 0]}
+      - {id: v93_cane5_4, shape: cylinder, radius: 0.003977457, length: 0.06, position: [0.196934961, 0.472027785, 0.603302176], orientation: [0.754916252, -0.275126649, 0.595320736, 0]}
+      - {id: v93_cane5_5, shape: cylinder, radius: 0.003728866, length: 0.06, position: [0.25184918, 0.495005886, 0.610368681], orientation: [0.740186833, -0.236792623, 0.629327185, 0]}
+      - {id: v93_cane5_6, shape: cylinder, radius: 0.003480275, length: 0.06, position: [0.307951829, 0.515838157, 0.614222077], orientation: [0.718572699, -0.239271157, 0.652995092, 0]}
+      - {id: v93_cane5_7, shape: cylinder, radius: 0.003231684, length: 0.06, position: [0.36367568, 0.537918002, 0.613983704], orientation: [0.692589624, -0.283087836, 0.663461295, 0]}
+      - {id: v93_cane5_8, shape: cylinder, radius: 0.002983093, length: 0.06, position: [0.418302368, 0.562606842, 0.611815647], orientation: [0.695834271, -0.30958086, 0.648054287, 0]}
+  - name: vine_94
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v94_trunk, shape: cylinder, radius: 0.03, length: 0.800085514, position: [-0.448437423, 0.041655827, 0.561981866], orientation: [0.702789832, 0.005761002, 0.711374207, 0]}
+      - {id: v94_cordonL1, shape: cylinder, radius: 0.018, length: 0.138198293, position: [-0.052768347, -0.030518784, 0.559078645], orientation: [0.717097809, 0.695601095, -0.043701812, 0]}
+      - {id: v94_cordonL2, shape: cylinder, radius: 0.018, length: 0.138955939, position: [-0.063805101, -0.168389277, 0.555554028], orientation: [0.67858921, 0.731067145, -0.071116199, 0]}
+      - {id: v94_cordonL3, shape: cylinder, radius: 0.018, length: 0.141293644, position: [-0.055577351, -0.306259769, 0.554049607], orientation: [0.726784292, 0.671294629, 0.145423911, 0]}
+      - {id: v94_cordonR1, shape: cylinder, radius: 0.018, length: 0.157400032, position: [-0.055186809, 0.116820914, 0.558050401], orientation: [0.711309155, -0.700289327, -0.060283861, 0]}
+      - {id: v94_cordonR2, shape: cylinder, radius: 0.018, length: 0.156889249, position: [-0.060192064, 0.273629817, 0.557183319], orientation: [0.698922862, -0.715020165, 0.015905844, 0]}
+      - {id: v94_cordonR3, shape: cylinder, radius: 0.018, length: 0.157161371, position: [-0.057692207, 0.43043872, 0.560583305], orientation: [0.730151102, -0.683253976, 0.006585758, 0]}
+      - {id: v94_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.068437423, 0, 0.557112184], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v94_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.251562577, 0, 0.587112184], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v94_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.501562577, 0, 0.587112184], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v94_cane0_0, shape: cylinder, radius: 0.004044978, length: 0.06, position: [0.000717983, -0.333836802, 0.565355954], orientation: [0.682917445, -0.165329478, 0.711540531, 0]}
+      - {id: v94_cane0_1, shape: cylinder, radius: 0.003920518, length: 0.06, position: [0.059155552, -0.320539062, 0.563365985], orientation: [0.707430287, -0.153686676, 0.689871578, 0]}
+      - {id: v94_cane0_2, shape: cylinder, radius: 0.003796057, length: 0.06, position: [0.117801493, -0.307874208, 0.56361827], orientation: [0.709751465, -0.144217109, 0.68953193, 0]}
+      - {id: v94_cane0_3, shape: cylinder, radius: 0.003671596, length: 0.06, position: [0.176399688, -0.295204986, 0.565497692], orientation: [0.726344654, -0.149784799, 0.670811418, 0]}
+      - {id: v94_cane0_4, shape: cylinder, radius: 0.003547135, length: 0.06, position: [0.234637382, -0.28100918, 0.567049873], orientation: [0.705898806, -0.18104773, 0.684783612, 0]}
+      - {id: v94_cane0_5, shape: cylinder, radius: 0.003422674, length: 0.06, position: [0.29164335, -0.262809016, 0.564728341], orientation: [0.680451821, -0.257967861, 0.685884759, 0]}
+      - {id: v94_cane0_6, shape: cylinder, radius: 0.003298213, length: 0.06, position: [0.347462121, -0.241225727, 0.560475369], orientation: [0.682716959, -0.269784964, 0.679053479, 0]}
+      - {id: v94_cane0_7, shape: cylinder, radius: 0.003173752, length: 0.06, position: [0.403044586, -0.218817001, 0.558627499], orientation: [0.709295229, -0.266873363, 0.652440715, 0]}
+      - {id: v94_cane0_8, shape: cylinder, radius: 0.003049291, length: 0.06, position: [0.45952127, -0.199087814, 0.561187076], orientation: [0.734547408, -0.18995068, 0.651428312, 0]}
+      - {id: v94_cane0_9, shape: cylinder, radius: 0.002924831, length: 0.06, position: [0.516248789, -0.180024823, 0.564415613], orientation: [0.717111608, -0.248481172, 0.651159004, 0]}
+      - {id: v94_cane0_10, shape: cylinder, radius: 0.00280037, length: 0.06, position: [0.572236739, -0.158537813, 0.564225816], orientation: [0.6946853, -0.25900663, 0.67106475, 0]}
+      - {id: v94_cane0_11, shape: cylinder, radius: 0.002675909, length: 0.06, position: [0.627423365, -0.135407964, 0.560504629], orientation: [0.67482779, -0.304624951, 0.672168947, 0]}
+      - {id: v94_cane0_12, shape: cylinder, radius: 0.002551448, length: 0.06, position: [0.68040233, -0.108143438, 0.554174607], orientation: [0.662651556, -0.375520715, 0.647979249, 0]}
+      - {id: v94_cane0_13, shape: cylinder, radius: 0.002426987, length: 0.06, position: [0.730661271, -0.07665278, 0.545450647], orientation: [0.644587916, -0.428188178, 0.633372957, 0]}
+      - {id: v94_cane1_0, shape: cylinder, radius: 0.004414787, length: 0.06, position: [0.001229891, -0.258639493, 0.564321575], orientation: [0.67232427, 0.084295489, 0.735441599, 0]}
+      - {id: v94_cane1_1, shape: cylinder, radius: 0.004278947, length: 0.06, position: [0.060671359, -0.26544532, 0.560063264], orientation: [0.69065783, 0.082177528, 0.718497471, 0]}
+      - {id: v94_cane1_2, shape: cylinder, radius: 0.004143108, length: 0.06, position: [0.120375125, -0.269868128, 0.556899604], orientation: [0.685758043, 0.02472725, 0.727409424, 0]}
+      - {id: v94_cane1_3, shape: cylinder, radius: 0.004007268, length: 0.06, position: [0.179811369, -0.274556579, 0.551130204], orientation: [0.658467342, 0.092918704, 0.746851306, 0]}
+      - {id: v94_cane1_4, shape: cylinder, radius: 0.003871429, length: 0.06, position: [0.238513329, -0.282241831, 0.541530796], orientation: [0.637519116, 0.104943701, 0.763253691, 0]}
+      - {id: v94_cane1_5, shape: cylinder, radius: 0.003735589, length: 0.06, position: [0.29722543, -0.287160759, 0.530630643], orientation: [0.64179449, 0.023494307, 0.766516699, 0]}
+      - {id: v94_cane1_6, shape: cylinder, radius: 0.003599749, length: 0.06, position: [0.356306794, -0.286722391, 0.520432321], orientation: [0.646628014, -0.034617525, 0.762019579, 0]}
+      - {id: v94_cane1_7, shape: cylinder, radius: 0.00346391, length: 0.06, position: [0.415226025, -0.280337584, 0.511930252], orientation: [0.663453896, -0.126653547, 0.737419696, 0]}
+      - {id: v94_cane1_8, shape: cylinder, radius: 0.00332807, length: 0.06, position: [0.473361201, -0.266929954, 0.507039632], orientation: [0.691605803, -0.201605742, 0.693567976, 0]}
+      - {id: v94_cane1_9, shape: cylinder, radius: 0.003192231, length: 0.06, position: [0.53116242, -0.251500529, 0.502926849], orientation: [0.673153058, -0.174886504, 0.71852604, 0]}
+      - {id: v94_cane1_10, shape: cylinder, radius: 0.003056391, length: 0.06, position: [0.58915417, -0.237065813, 0.497596498], orientation: [0.676776014, -0.181527134, 0.713457866, 0]}
+      - {id: v94_cane1_11, shape: cylinder, radius: 0.002920551, length: 0.06, position: [0.647918363, -0.226770369, 0.493123931], orientation: [0.683689581, -0.071286056, 0.726282903, 0]}
+      - {id: v94_cane1_12, shape: cylinder, radius: 0.002784712, length: 0.06, position: [0.706882045, -0.217374552, 0.488487021], orientation: [0.674749371, -0.159851066, 0.720528225, 0]}
+      - {id: v94_cane1_13, shape: cylinder, radius: 0.002648872, length: 0.06, position: [0.764664202, -0.202721778, 0.482003674], orientation: [0.660800651, -0.206345883, 0.721639714, 0]}
+      - {id: v94_cane2_0, shape: cylinder, radius: 0.004371282, length: 0.06, position: [-0.001015983, -0.100922099, 0.556379183], orientation: [0.638507705, 0.282812115, 0.71576897, 0]}
+      - {id: v94_cane2_1, shape: cylinder, radius: 0.004212326, length: 0.06, position: [0.054917974, -0.120426583, 0.547395341], orientation: [0.665264777, 0.217202271, 0.714315021, 0]}
+      - {id: v94_cane2_2, shape: cylinder, radius: 0.004053371, length: 0.06, position: [0.111506777, -0.139590144, 0.542683635], orientation: [0.692021924, 0.252731378, 0.676189698, 0]}
+      - {id: v94_cane2_3, shape: cylinder, radius: 0.003894415, length: 0.06, position: [0.168501323, -0.158051664, 0.540918568], orientation: [0.701204588, 0.189383171, 0.687347176, 0]}
+      - {id: v94_cane2_4, shape: cylinder, radius: 0.003735459, length: 0.06, position: [0.225842558, -0.175615037, 0.540176773], orientation: [0.704236373, 0.227092124, 0.672666558, 0]}
+      - {id: v94_cane2_5, shape: cylinder, radius: 0.003576504, length: 0.06, position: [0.28148578, -0.197821314, 0.539763968], orientation: [0.705103571, 0.29808115, 0.64341012, 0]}
+      - {id: v94_cane2_6, shape: cylinder, radius: 0.003417548, length: 0.06, position: [0.335967072, -0.222925721, 0.538732658], orientation: [0.696879086, 0.298801763, 0.651979329, 0]}
+      - {id: v94_cane2_7, shape: cylinder, radius: 0.003258592, length: 0.06, position: [0.390559863, -0.247587089, 0.535652069], orientation: [0.680453076, 0.298028042, 0.669449698, 0]}
+      - {id: v94_cane2_8, shape: cylinder, radius: 0.003099636, length: 0.06, position: [0.443592935, -0.275228378, 0.533523929], orientation: [0.708176959, 0.364166129, 0.604870586, 0]}
+      - {id: v94_cane2_9, shape: cylinder, radius: 0.002940681, length: 0.06, position: [0.494199243, -0.307317871, 0.535526698], orientation: [0.729290668, 0.379726253, 0.569159989, 0]}
+      - {id: v94_cane2_10, shape: cylinder, radius: 0.002781725, length: 0.06, position: [0.544206585, -0.340042144, 0.540661986], orientation: [0.744125831, 0.360790795, 0.562233715, 0]}
+      - {id: v94_cane2_11, shape: cylinder, radius: 0.002622769, length: 0.06, position: [0.593301631, -0.373723449, 0.547828077], orientation: [0.752138018, 0.389398377, 0.531655252, 0]}
+      - {id: v94_cane3_0, shape: cylinder, radius: 0.00527471, length: 0.06, position: [0.001242171, 0.151199191, 0.552030213], orientation: [0.756029837, -0.018122455, 0.654286223, 0]}
+      - {id: v94_cane3_1, shape: cylinder, radius: 0.005082902, length: 0.06, position: [0.060618057, 0.153926186, 0.560133168], orientation: [0.750645144, -0.042295364, 0.659350415, 0]}
+      - {id: v94_cane3_2, shape: cylinder, radius: 0.004891094, length: 0.06, position: [0.119906926, 0.155989131, 0.568866129], orientation: [0.762942473, -0.003451905, 0.646457166, 0]}
+      - {id: v94_cane3_3, shape: cylinder, radius: 0.004699287, length: 0.06, position: [0.179223121, 0.155195227, 0.577740733], orientation: [0.752215963, 0.021091477, 0.658578997, 0]}
+      - {id: v94_cane3_4, shape: cylinder, radius: 0.004507479, length: 0.06, position: [0.238696766, 0.156864291, 0.584530598], orientation: [0.739821295, -0.05904546, 0.670207494, 0]}
+      - {id: v94_cane3_5, shape: cylinder, radius: 0.004315671, length: 0.06, position: [0.298320977, 0.157745386, 0.589493432], orientation: [0.731695542, 0.03963149, 0.680478493, 0]}
+      - {id: v94_cane3_6, shape: cylinder, radius: 0.004123864, length: 0.06, position: [0.358043279, 0.157184454, 0.594391022], orientation: [0.739086008, -0.026585974, 0.67308622, 0]}
+      - {id: v94_cane3_7, shape: cylinder, radius: 0.003932056, length: 0.06, position: [0.417606846, 0.155655039, 0.600273432], orientation: [0.742827056, 0.060767266, 0.66671981, 0]}
+      - {id: v94_cane3_8, shape: cylinder, radius: 0.003740249, length: 0.06, position: [0.476751457, 0.148751433, 0.607421317], orientation: [0.753219345, 0.092828901, 0.651186158, 0]}
+      - {id: v94_cane3_9, shape: cylinder, radius: 0.003548441, length: 0.06, position: [0.53577198, 0.142310001, 0.615855522], orientation: [0.757120005, 0.049446171, 0.651401853, 0]}
+      - {id: v94_cane3_10, shape: cylinder, radius: 0.003356633, length: 0.06, position: [0.595067492, 0.137512779, 0.623589396], orientation: [0.745430878, 0.057036815, 0.664138244, 0]}
+      - {id: v94_cane3_11, shape: cylinder, radius: 0.003164826, length: 0.06, position: [0.654380609, 0.13022402, 0.627858346], orientation: [0.717970738, 0.109979852, 0.687329944, 0]}
+      - {id: v94_cane4_0, shape: cylinder, radius: 0.004384708, length: 0.06, position: [-0.001629598, 0.303807701, 0.533045728], orientation: [0.637063755, 0.319804052, 0.701338107, 0]}
+      - {id: v94_cane4_1, shape: cylinder, radius: 0.004249794, length: 0.06, position: [0.053015555, 0.282338999, 0.52110221], orientation: [0.628562748, 0.245124519, 0.738121157, 0]}
+      - {id: v94_cane4_2, shape: cylinder, radius: 0.00411488, length: 0.06, position: [0.108360969, 0.262392909, 0.509442733], orientation: [0.640768489, 0.278351224, 0.715497268, 0]}
+      - {id: v94_cane4_3, shape: cylinder, radius: 0.003979966, length: 0.06, position: [0.163956123, 0.243031261, 0.498067894], orientation: [0.632325159, 0.228261415, 0.74031184, 0]}
+      - {id: v94_cane4_4, shape: cylinder, radius: 0.003845052, length: 0.06, position: [0.218769663, 0.221849248, 0.486682306], orientation: [0.640628673, 0.325770784, 0.695318848, 0]}
+      - {id: v94_cane4_5, shape: cylinder, radius: 0.003710138, length: 0.06, position: [0.271855774, 0.196388296, 0.475162513], orientation: [0.630553996, 0.342002592, 0.696732291, 0]}
+      - {id: v94_cane4_6, shape: cylinder, radius: 0.003575223, length: 0.06, position: [0.32379549, 0.168611913, 0.463967301], orientation: [0.644837033, 0.383490095, 0.661150927, 0]}
+      - {id: v94_cane4_7, shape: cylinder, radius: 0.003440309, length: 0.06, position: [0.3743009, 0.137994676, 0.453464414], orientation: [0.639638247, 0.411167843, 0.649464332, 0]}
+      - {id: v94_cane4_8, shape: cylinder, radius: 0.003305395, length: 0.06, position: [0.424920271, 0.107131559, 0.444503563], orientation: [0.664466247, 0.378328619, 0.644478132, 0]}
+      - {id: v94_cane4_9, shape: cylinder, radius: 0.003170481, length: 0.06, position: [0.474181465, 0.073772262, 0.437742824], orientation: [0.66768677, 0.456204452, 0.58827874, 0]}
+      - {id: v94_cane4_10, shape: cylinder, radius: 0.003035567, length: 0.06, position: [0.521907921, 0.038264841, 0.430085506], orientation: [0.653125116, 0.439714654, 0.616505155, 0]}
+      - {id: v94_cane4_11, shape: cylinder, radius: 0.002900653, length: 0.06, position: [0.569080892, 0.001921796, 0.423418671], orientation: [0.679936515, 0.468468341, 0.564113242, 0]}
+      - {id: v94_cane4_12, shape: cylinder, radius: 0.002765739, length: 0.06, position: [0.616304544, -0.034792627, 0.419152033], orientation: [0.683063465, 0.429503736, 0.590720614, 0]}
+      - {id: v94_cane4_13, shape: cylinder, radius: 0.002630825, length: 0.06, position: [0.666485282, -0.067003929, 0.413666859], orientation: [0.664834369, 0.366221636, 0.65105835, 0]}
+  - name: vine_95
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v95_trunk, shape: cylinder, radius: 0.03, length: 0.800173034, position: [-0.44754581, -0.147708199, 0.538179676], orientation: [0.714378672, -0.001571068, 0.699757561, 0]}
+      - {id: v95_cordonL1, shape: cylinder, radius: 0.018, length: 0.157213809, position: [-0.0524378, -0.225264663, 0.54642264], orientation: [0.70697933, 0.705863315, -0.044013721, 0]}
+      - {id: v95_cordonL2, shape: cylinder, radius: 0.018, length: 0.157138963, position: [-0.057044282, -0.382173721, 0.550633267], orientation: [0.72593104, 0.687762939, 0.002502862, 0]}
+      - {id: v95_cordonL3, shape: cylinder, radius: 0.018, length: 0.158813691, position: [-0.048196526, -0.539082779, 0.546096019], orientation: [0.666887518, 0.740759947, 0.08084392, 0]}
+      - {id: v95_cordonR1, shape: cylinder, radius: 0.018, length: 0.133830619, position: [-0.060575506, -0.08118895, 0.545129663], orientation: [0.700090699, -0.70038086, -0.139067121, 0]}
+      - {id: v95_cordonR2, shape: cylinder, radius: 0.018, length: 0.131432347, position: [-0.070154381, 0.050053418, 0.544561675], orientation: [0.711148116, -0.702072134, 0.036919858, 0]}
+      - {id: v95_cordonR3, shape: cylinder, radius: 0.018, length: 0.133501153, position: [-0.054988723, 0.181295787, 0.548816747], orientation: [0.725417192, -0.677596577, 0.120966017, 0]}
+      - {id: v95_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.06754581, 0, 0.546450975], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v95_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.25245419, 0, 0.576450975], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v95_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.50245419, 0, 0.576450975], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v95_cane0_0, shape: cylinder, radius: 0.006482555, length: 0.06, position: [0.000538842, -0.555324598, 0.531018734], orientation: [0.661010082, 0.248244075, 0.708124672, 0]}
+      - {id: v95_cane0_1, shape: cylinder, radius: 0.006194442, length: 0.06, position: [0.055931855, -0.57651095, 0.522171315], orientation: [0.644677186, 0.29319173, 0.705995705, 0]}
+      - {id: v95_cane0_2, shape: cylinder, radius: 0.005906328, length: 0.06, position: [0.110411706, -0.599834275, 0.512849888], orientation: [0.655007035, 0.304894533, 0.691379135, 0]}
+      - {id: v95_cane0_3, shape: cylinder, radius: 0.005618214, length: 0.06, position: [0.164908423, -0.623145379, 0.503592497], orientation: [0.645504405, 0.292500466, 0.705526428, 0]}
+      - {id: v95_cane0_4, shape: cylinder, radius: 0.005330101, length: 0.06, position: [0.219793275, -0.644263489, 0.491912273], orientation: [0.623420929, 0.261714292, 0.736784891, 0]}
+      - {id: v95_cane0_5, shape: cylinder, radius: 0.005041987, length: 0.06, position: [0.275775997, -0.66255072, 0.480768746], orientation: [0.652396279, 0.217090458, 0.726120395, 0]}
+      - {id: v95_cane0_6, shape: cylinder, radius: 0.004753874, length: 0.06, position: [0.331205649, -0.682480605, 0.469985249], orientation: [0.628215041, 0.303297012, 0.716489208, 0]}
+      - {id: v95_cane0_7, shape: cylinder, radius: 0.00446576, length: 0.06, position: [0.384409668, -0.707435654, 0.458112552], orientation: [0.638331882, 0.353079263, 0.684008364, 0]}
+      - {id: v95_cane0_8, shape: cylinder, radius: 0.004177647, length: 0.06, position: [0.43594304, -0.736330044, 0.447890586], orientation: [0.649743265, 0.394296362, 0.649895429, 0]}
+      - {id: v95_cane0_9, shape: cylinder, radius: 0.003889533, length: 0.06, position: [0.486628469, -0.767072817, 0.43862433], orientation: [0.650688934, 0.393718312, 0.64929947, 0]}
+      - {id: v95_cane1_0, shape: cylinder, radius: 0.00499878, length: 0.06, position: [-0.001308513, -0.467281233, 0.573187573], orientation: [0.790737253, -0.26250865, 0.553013387, 0]}
+      - {id: v95_cane1_1, shape: cylinder, radius: 0.004855957, length: 0.06, position: [0.049934851, -0.439282177, 0.586453636], orientation: [0.771903905, -0.33563189, 0.539921842, 0]}
+      - {id: v95_cane1_2, shape: cylinder, radius: 0.004713135, length: 0.06, position: [0.097466973, -0.404967966, 0.598550119], orientation: [0.77831382, -0.401930337, 0.48236874, 0]}
+      - {id: v95_cane1_3, shape: cylinder, radius: 0.004570313, length: 0.06, position: [0.142943458, -0.367875304, 0.611023936], orientation: [0.775966851, -0.393551737, 0.49294267, 0]}
+      - {id: v95_cane1_4, shape: cylinder, radius: 0.004427491, length: 0.06, position: [0.188865099, -0.330843466, 0.621873947], orientation: [0.760729233, -0.409888547, 0.503271709, 0]}
+      - {id: v95_cane1_5, shape: cylinder, radius: 0.004284668, length: 0.06, position: [0.235016421, -0.293629266, 0.631094765], orientation: [0.758268639, -0.406745633, 0.509496478, 0]}
+      - {id: v95_cane1_6, shape: cylinder, radius: 0.004141846, length: 0.06, position: [0.282643458, -0.257900308, 0.637979474], orientation: [0.734693014, -0.390721273, 0.554583683, 0]}
+      - {id: v95_cane1_7, shape: cylinder, radius: 0.003999024, length: 0.06, position: [0.332072005, -0.224498547, 0.64413235], orientation: [0.750182721, -0.359426854, 0.555011912, 0]}
+      - {id: v95_cane1_8, shape: cylinder, radius: 0.003856201, length: 0.06, position: [0.38417531, -0.195742806, 0.650392467], orientation: [0.735908387, -0.284854133, 0.614245039, 0]}
+      - {id: v95_cane1_9, shape: cylinder, radius: 0.003713379, length: 0.06, position: [0.436592118, -0.167595663, 0.65709872], orientation: [0.755122336, -0.343642987, 0.558300775, 0]}
+      - {id: v95_cane1_10, shape: cylinder, radius: 0.003570557, length: 0.06, position: [0.488893321, -0.139189154, 0.663737025], orientation: [0.735138531, -0.291032669, 0.612267364, 0]}
+      - {id: v95_cane1_11, shape: cylinder, radius: 0.003427735, length: 0.06, position: [0.541831742, -0.111755057, 0.669962382], orientation: [0.75055133, -0.324142551, 0.575850942, 0]}
+      - {id: v95_cane1_12, shape: cylinder, radius: 0.003284912, length: 0.06, position: [0.595566504, -0.085993534, 0.675305364], orientation: [0.725067166, -0.256628752, 0.639076903, 0]}
+      - {id: v95_cane1_13, shape: cylinder, radius: 0.00314209, length: 0.06, position: [0.650191959, -0.061393559, 0.676947472], orientation: [0.708269774, -0.316159908, 0.631186851, 0]}
+      - {id: v95_cane1_14, shape: cylinder, radius: 0.002999268, length: 0.06, position: [0.702101989, -0.031615141, 0.675160877], orientation: [0.684527099, -0.397910423, 0.610810892, 0]}
+      - {id: v95_cane2_0, shape: cylinder, radius: 0.00636619, length: 0.06, position: [7.3239e-05, -0.197927262, 0.559249929], orientation: [0.74244661, -0.253716476, 0.620000792, 0]}
+      - {id: v95_cane2_1, shape: cylinder, radius: 0.006111542, length: 0.06, position: [0.055663613, -0.176052005, 0.564735318], orientation: [0.734980394, -0.239756989, 0.634287322, 0]}
+      - {id: v95_cane2_2, shape: cylinder, radius: 0.005856895, length: 0.06, position: [0.110778584, -0.15292468, 0.569515926], orientation: [0.734493442, -0.284874876, 0.615926691, 0]}
+      - {id: v95_cane2_3, shape: cylinder, radius: 0.005602247, length: 0.06, position: [0.165194366, -0.127891719, 0.572601906], orientation: [0.715508488, -0.290670613, 0.635262307, 0]}
+      - {id: v95_cane2_4, shape: cylinder, radius: 0.005347599, length: 0.06, position: [0.220397294, -0.104939771, 0.576509743], orientation: [0.743759519, -0.234693014, 0.625892137, 0]}
+      - {id: v95_cane2_5, shape: cylinder, radius: 0.005092952, length: 0.06, position: [0.276882576, -0.086926996, 0.584972788], orientation: [0.766728456, -0.163888229, 0.620699705, 0]}
+      - {id: v95_cane2_6, shape: cylinder, radius: 0.004838304, length: 0.06, position: [0.333619794, -0.069964886, 0.59436187], orientation: [0.75406377, -0.20826363, 0.622907771, 0]}
+      - {id: v95_cane2_7, shape: cylinder, radius: 0.004583657, length: 0.06, position: [0.390361804, -0.05207234, 0.602032242], orientation: [0.74781506, -0.188769986, 0.636504932, 0]}
+      - {id: v95_cane2_8, shape: cylinder, radius: 0.004329009, length: 0.06, position: [0.446859597, -0.033300816, 0.60923499], orientation: [0.74887812, -0.229267884, 0.621785975, 0]}
+      - {id: v95_cane2_9, shape: cylinder, radius: 0.004074362, length: 0.06, position: [0.504187903, -0.017268955, 0.61472923], orientation: [0.728527435, -0.131091804, 0.672356093, 0]}
+      - {id: v95_cane2_10, shape: cylinder, radius: 0.003819714, length: 0.06, position: [0.563036836, -0.007163324, 0.620181987], orientation: [0.748416365, -0.097436682, 0.656032802, 0]}
+      - {id: v95_cane3_0, shape: cylinder, radius: 0.004871057, length: 0.06, position: [0.001736348, -0.201816836, 0.569038428], orientation: [0.773255388, -0.061094831, 0.631144617, 0]}
+      - {id: v95_cane3_1, shape: cylinder, radius: 0.004731884, length: 0.06, position: [0.060215004, -0.19703394, 0.581529625], orientation: [0.78119314, -0.041568512, 0.622903955, 0]}
+      - {id: v95_cane3_2, shape: cylinder, radius: 0.004592711, length: 0.06, position: [0.118826802, -0.194079873, 0.593953031], orientation: [0.772524464, -0.021696937, 0.634614209, 0]}
+      - {id: v95_cane3_3, shape: cylinder, radius: 0.004453538, length: 0.06, position: [0.177378737, -0.189054034, 0.605667866], orientation: [0.773597566, -0.086611652, 0.627730219, 0]}
+      - {id: v95_cane3_4, shape: cylinder, radius: 0.004314365, length: 0.06, position: [0.235472161, -0.183762484, 0.619313782], orientation: [0.7930818, -0.026718472, 0.608528867, 0]}
+      - {id: v95_cane3_5, shape: cylinder, radius: 0.004175192, length: 0.06, position: [0.292431483, -0.176723084, 0.636140317], orientation: [0.807132899, -0.119104796, 0.578230517, 0]}
+      - {id: v95_cane3_6, shape: cylinder, radius: 0.004036019, length: 0.06, position: [0.348546693, -0.167339612, 0.655056951], orientation: [0.814747635, -0.073958866, 0.575079453, 0]}
+      - {id: v95_cane3_7, shape: cylinder, radius: 0.003896845, length: 0.06, position: [0.404600195, -0.160440084, 0.675303321], orientation: [0.820747098, -0.066688404, 0.567385987, 0]}
+      - {id: v95_cane3_8, shape: cylinder, radius: 0.003757672, length: 0.06, position: [0.46136063, -0.155987767, 0.693971034], orientation: [0.798437695, -0.02438634, 0.601583373, 0]}
+      - {id: v95_cane3_9, shape: cylinder, radius: 0.003618499, length: 0.06, position: [0.519210513, -0.150779748, 0.708618351], orientation: [0.778857628, -0.086446284, 0.621214807, 0]}
+      - {id: v95_cane3_10, shape: cylinder, radius: 0.003479326, length: 0.06, position: [0.577525269, -0.145871936, 0.721470393], orientation: [0.779475136, -0.018560585, 0.62615814, 0]}
+      - {id: v95_cane3_11, shape: cylinder, radius: 0.003340153, length: 0.06, position: [0.635846005, -0.146950423, 0.735212735], orientation: [0.788325785, 0.041153423, 0.613880162, 0]}
+      - {id: v95_cane3_12, shape: cylinder, radius: 0.00320098, length: 0.06, position: [0.693760703, -0.154507345, 0.748378882], orientation: [0.77329053, 0.120920121, 0.622414718, 0]}
+      - {id: v95_cane3_13, shape: cylinder, radius: 0.003061807, length: 0.06, position: [0.751311291, -0.163833031, 0.762264119], orientation: [0.795890926, 0.077801764, 0.600420285, 0]}
+      - {id: v95_cane3_14, shape: cylinder, radius: 0.002922634, length: 0.06, position: [0.808993314, -0.168243071, 0.777882769], orientation: [0.791750259, 0.014624496, 0.610669839, 0]}
+      - {id: v95_cane4_0, shape: cylinder, radius: 0.004387472, length: 0.06, position: [0.001760955, -0.004497809, 0.524498741], orientation: [0.662276871, 0.132081266, 0.737525515, 0]}
+      - {id: v95_cane4_1, shape: cylinder, radius: 0.004227928, length: 0.06, position: [0.060094659, -0.016781958, 0.517998297], orientation: [0.673088858, 0.174213906, 0.718749542, 0]}
+      - {id: v95_cane4_2, shape: cylinder, radius: 0.004068383, length: 0.06, position: [0.118485235, -0.028192881, 0.510864491], orientation: [0.654258836, 0.111455312, 0.74801276, 0]}
+      - {id: v95_cane4_3, shape: cylinder, radius: 0.003908839, length: 0.06, position: [0.177695283, -0.032631593, 0.503516641], orientation: [0.670433593, 0.001577933, 0.741967861, 0]}
+      - {id: v95_cane4_4, shape: cylinder, radius: 0.003749295, length: 0.06, position: [0.237323165, -0.030632389, 0.497517459], orientation: [0.671217133, -0.05121734, 0.739489246, 0]}
+      - {id: v95_cane4_5, shape: cylinder, radius: 0.00358975, length: 0.06, position: [0.297022337, -0.028642377, 0.492329966], orientation: [0.680447891, 0.001779836, 0.732794309, 0]}
+      - {id: v95_cane4_6, shape: cylinder, radius: 0.003430206, length: 0.06, position: [0.356798498, -0.028818047, 0.48720163], orientation: [0.67195119, 0.00255486, 0.740591028, 0]}
+      - {id: v95_cane4_7, shape: cylinder, radius: 0.003270661, length: 0.06, position: [0.416234903, -0.033010759, 0.481391085], orientation: [0.672041062, 0.10142506, 0.733535117, 0]}
+      - {id: v95_cane4_8, shape: cylinder, radius: 0.003111117, length: 0.06, position: [0.475754299, -0.037614006, 0.476687865], orientation: [0.685546357, 0.012484878, 0.727921919, 0]}
+      - {id: v95_cane4_9, shape: cylinder, radius: 0.002951572, length: 0.06, position: [0.535546139, -0.036200975, 0.472596583], orientation: [0.679586761, -0.047248512, 0.732072, 0]}
+      - {id: v95_cane4_10, shape: cylinder, radius: 0.002792028, length: 0.06, position: [0.595009809, -0.031358224, 0.46649252], orientation: [0.660626551, -0.073571154, 0.747100961, 0]}
+      - {id: v95_cane4_11, shape: cylinder, radius: 0.002632483, length: 0.06, position: [0.654301116, -0.026112984, 0.458964619], orientation: [0.661896932, -0.058646011, 0.747297194, 0]}
+      - {id: v95_cane5_0, shape: cylinder, radius: 0.004110936, length: 0.06, position: [0.001646202, 0.083141235, 0.548566356], orientation: [0.627674691, 0.072027424, 0.77513646, 0]}
+      - {id: v95_cane5_1, shape: cylinder, radius: 0.003973905, length: 0.06, position: [0.060150301, 0.076346859, 0.537291581], orientation: [0.646615466, 0.105209072, 0.755525969, 0]}
+      - {id: v95_cane5_2, shape: cylinder, radius: 0.003836874, length: 0.06, position: [0.118609497, 0.068995265, 0.526073167], orientation: [0.628422521, 0.086719923, 0.773023149, 0]}
+      - {id: v95_cane5_3, shape: cylinder, radius: 0.003699843, length: 0.06, position: [0.176390811, 0.059264711, 0.513576044], orientation: [0.629920437, 0.17094086, 0.757614325, 0]}
+      - {id: v95_cane5_4, shape: cylinder, radius: 0.003562811, length: 0.06, position: [0.232545218, 0.042813532, 0.500839585], orientation: [0.625240701, 0.266308919, 0.733589548, 0]}
+      - {id: v95_cane5_5, shape: cylinder, radius: 0.00342578, length: 0.06, position: [0.2869647, 0.020930134, 0.488380236], orientation: [0.633575763, 0.31285308, 0.707604906, 0]}
+      - {id: v95_cane5_6, shape: cylinder, radius: 0.003288749, length: 0.06, position: [0.338966635, -0.006002158, 0.475856596], orientation: [0.624383232, 0.401444811, 0.670065402, 0]}
+      - {id: v95_cane5_7, shape: cylinder, radius: 0.003151718, length: 0.06, position: [0.390199787, -0.034397835, 0.463018493], orientation: [0.629426073, 0.353664838, 0.691913291, 0]}
+      - {id: v95_cane5_8, shape: cylinder, radius: 0.003014687, length: 0.06, position: [0.444093219, -0.057066211, 0.450269492], orientation: [0.625571325, 0.248093854, 0.739668816, 0]}
+      - {id: v95_cane5_9, shape: cylinder, radius: 0.002877655, length: 0.06, position: [0.498040205, -0.078923203, 0.436198745], orientation: [0.61167643, 0.341819261, 0.713450445, 0]}
+      - {id: v95_cane5_10, shape: cylinder, radius: 0.002740624, length: 0.06, position: [0.551199853, -0.100977687, 0.419598531], orientation: [0.590916002, 0.268214016, 0.760841324, 0]}
+      - {id: v95_cane5_11, shape: cylinder, radius: 0.002603593, length: 0.06, position: [0.604635354, -0.122114935, 0.402507704], orientation: [0.604955501, 0.320346715, 0.728976559, 0]}
+      - {id: v95_cane5_12, shape: cylinder, radius: 0.002466562, length: 0.06, position: [0.65716985, -0.144116527, 0.383859438], orientation: [0.568528282, 0.304114518, 0.764388613, 0]}
+      - {id: v95_cane6_0, shape: cylinder, radius: 0.005410687, length: 0.06, position: [0.002226195, 0.220287928, 0.539621166], orientation: [0.744748761, 0.037949117, 0.666265073, 0]}
+      - {id: v95_cane6_1, shape: cylinder, radius: 0.005140153, length: 0.06, position: [0.061632321, 0.220999084, 0.546903419], orientation: [0.752808189, -0.053287365, 0.656079483, 0]}
+      - {id: v95_cane6_2, shape: cylinder, radius: 0.004869618, length: 0.06, position: [0.120780291, 0.222731418, 0.556243072], orientation: [0.767424724, 0.014650219, 0.640971656, 0]}
+      - {id: v95_cane6_3, shape: cylinder, radius: 0.004599084, length: 0.06, position: [0.179611191, 0.217504877, 0.566028127], orientation: [0.757722607, 0.100123809, 0.644850118, 0]}
+      - {id: v95_cane6_4, shape: cylinder, radius: 0.00432855, length: 0.06, position: [0.238348441, 0.211310937, 0.576111967], orientation: [0.770662344, 0.035510058, 0.636253555, 0]}
+      - {id: v95_cane6_5, shape: cylinder, radius: 0.004058015, length: 0.06, position: [0.297205772, 0.211257551, 0.587308817], orientation: [0.769866043, -0.034391054, 0.637278221, 0]}
+      - {id: v95_cane6_6, shape: cylinder, radius: 0.003787481, length: 0.06, position: [0.355687131, 0.216212778, 0.599585996], orientation: [0.782256934, -0.071729127, 0.61881259, 0]}
+      - {id: v95_cane6_7, shape: cylinder, radius: 0.003516946, length: 0.06, position: [0.413887831, 0.220097635, 0.613346509], orientation: [0.785758219, -0.010991956, 0.61843609, 0]}
+      - {id: v95_cane6_8, shape: cylinder, radius: 0.003246412, length: 0.06, position: [0.47187368, 0.220098541, 0.628673953], orientation: [0.798774954, 0.010793927, 0.601533094, 0]}
+      - {id: v95_cane7_0, shape: cylinder, radius: 0.006415948, length: 0.06, position: [-0.000694189, 0.2419805, 0.556535759], orientation: [0.627059634, -0.312155257, 0.713691327, 0]}
+      - {id: v95_cane7_1, shape: cylinder, radius: 0.006095151, length: 0.06, position: [0.054531729, 0.261811207, 0.544695591], orientation: [0.639890689, -0.210616947, 0.739040194, 0]}
+      - {id: v95_cane7_2, shape: cylinder, radius: 0.005774353, length: 0.06, position: [0.112024925, 0.274846584, 0.534009971], orientation: [0.642219774, -0.128436497, 0.755683683, 0]}
+      - {id: v95_cane7_3, shape: cylinder, radius: 0.005453556, length: 0.06, position: [0.170393808, 0.284846951, 0.524406698], orientation: [0.653834234, -0.12876095, 0.745601376, 0]}
+      - {id: v95_cane7_4, shape: cylinder, radius: 0.005132758, length: 0.06, position: [0.228670147, 0.293021014, 0.51314876], orientation: [0.620377708, -0.083894166, 0.779803352, 0]}
+      - {id: v95_cane7_5, shape: cylinder, radius: 0.004811961, length: 0.06, position: [0.286277861, 0.295762348, 0.497132602], orientation: [0.59008095, 0.010773387, 0.807272201, 0]}
+      - {id: v95_cane7_6, shape: cylinder, radius: 0.004491164, length: 0.06, position: [0.343998722, 0.293680223, 0.481096351], orientation: [0.620107752, 0.045709647, 0.783183889, 0]}
+      - {id: v95_cane7_7, shape: cylinder, radius: 0.004170366, length: 0.06, position: [0.40267077, 0.291810659, 0.468895771], orientation: [0.641968359, 0.004384167, 0.766718595, 0]}
+      - {id: v95_cane7_8, shape: cylinder, radius: 0.003849569, length: 0.06, position: [0.461360028, 0.294657361, 0.457236277], orientation: [0.627337008, -0.080115681, 0.774615876, 0]}
+  - name: vine_96
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v96_trunk, shape: cylinder, radius: 0.03, length: 0.800184365, position: [-0.426448274, 0.000658506, 0.591311393], orientation: [0.711109292, -0.012808986, 0.702964796, 0]}
+      - {id: v96_cordonL1, shape: cylinder, radius: 0.018, length: 0.157598932, position: [-0.031623957, -0.070650975, 0.59807118], orientation: [0.716987563, 0.695579494, -0.045803939, 0]}
+      - {id: v96_cordonL2, shape: cylinder, radius: 0.018, length: 0.158202084, position: [-0.04442863, -0.227847036, 0.595692806], orientation: [0.686257028, 0.72395681, -0.070269685, 0]}
+      - {id: v96_cordonL3, shape: cylinder, radius: 0.018, length: 0.158145285, position: [-0.043489577, -0.385043097, 0.589904768], orientation: [0.701756528, 0.708221252, 0.077203844, 0]}
+      - {id: v96_cordonR1, shape: cylinder, radius: 0.018, length: 0.121375596, position: [-0.035660755, 0.067930446, 0.596216823], orientation: [0.709219798, -0.696817069, -0.107019859, 0]}
+      - {id: v96_cordonR2, shape: cylinder, radius: 0.018, length: 0.120070945, position: [-0.046347177, 0.187897226, 0.598599563], orientation: [0.718901381, -0.694902319, -0.017075478, 0]}
+      - {id: v96_cordonR3, shape: cylinder, radius: 0.018, length: 0.122453584, position: [-0.037808559, 0.307864006, 0.593515423], orientation: [0.664822641, -0.736806934, 0.122989421, 0]}
+      - {id: v96_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.046448274, 0, 0.59585358], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v96_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.273551726, 0, 0.62585358], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v96_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.523551726, 0, 0.62585358], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v96_cane0_0, shape: cylinder, radius: 0.004591092, length: 0.06, position: [0.022440458, -0.312252349, 0.585975555], orientation: [0.721952954, -0.18442543, 0.666911683, 0]}
+      - {id: v96_cane0_1, shape: cylinder, radius: 0.004387043, length: 0.06, position: [0.080425247, -0.29729034, 0.589437952], orientation: [0.732455151, -0.158672274, 0.662066886, 0]}
+      - {id: v96_cane0_2, shape: cylinder, radius: 0.004182995, length: 0.06, position: [0.139142453, -0.28771994, 0.595607616], orientation: [0.75255378, -0.057519272, 0.65601398, 0]}
+      - {id: v96_cane0_3, shape: cylinder, radius: 0.003978946, length: 0.06, position: [0.198116877, -0.279371452, 0.601891683], orientation: [0.733755583, -0.130636316, 0.666736002, 0]}
+      - {id: v96_cane0_4, shape: cylinder, radius: 0.003774898, length: 0.06, position: [0.256583436, -0.266434844, 0.605083348], orientation: [0.71749367, -0.166907393, 0.676272693, 0]}
+      - {id: v96_cane0_5, shape: cylinder, radius: 0.003570849, length: 0.06, position: [0.315371352, -0.254942092, 0.606899588], orientation: [0.717964832, -0.09999219, 0.688859973, 0]}
+      - {id: v96_cane0_6, shape: cylinder, radius: 0.003366801, length: 0.06, position: [0.374238045, -0.244408781, 0.61083838], orientation: [0.741736499, -0.139893757, 0.655939557, 0]}
+      - {id: v96_cane0_7, shape: cylinder, radius: 0.003162752, length: 0.06, position: [0.432097182, -0.230880886, 0.618836637], orientation: [0.763630304, -0.159371123, 0.625675318, 0]}
+      - {id: v96_cane0_8, shape: cylinder, radius: 0.002958704, length: 0.06, position: [0.489960517, -0.217858813, 0.627679345], orientation: [0.751163911, -0.126914944, 0.647800413, 0]}
+      - {id: v96_cane0_9, shape: cylinder, radius: 0.002754655, length: 0.06, position: [0.548589695, -0.207577506, 0.635125563], orientation: [0.748235541, -0.101600604, 0.65560727, 0]}
+      - {id: v96_cane1_0, shape: cylinder, radius: 0.004537971, length: 0.06, position: [0.021986616, -0.304126584, 0.573686644], orientation: [0.617309301, -0.17190066, 0.767710486, 0]}
+      - {id: v96_cane1_1, shape: cylinder, radius: 0.004398341, length: 0.06, position: [0.079662708, -0.294278954, 0.560820539], orientation: [0.63599854, -0.091212936, 0.766280665, 0]}
+      - {id: v96_cane1_2, shape: cylinder, radius: 0.004258711, length: 0.06, position: [0.137844352, -0.284595513, 0.550193594], orientation: [0.646830817, -0.159824442, 0.745698358, 0]}
+      - {id: v96_cane1_3, shape: cylinder, radius: 0.004119081, length: 0.06, position: [0.195781316, -0.271547194, 0.541784166], orientation: [0.664419119, -0.171717839, 0.727365258, 0]}
+      - {id: v96_cane1_4, shape: cylinder, radius: 0.003979452, length: 0.06, position: [0.253871062, -0.257543952, 0.536737745], orientation: [0.68879621, -0.173193097, 0.703963019, 0]}
+      - {id: v96_cane1_5, shape: cylinder, radius: 0.003839822, length: 0.06, position: [0.312034073, -0.24301479, 0.53442391], orientation: [0.697850888, -0.17605188, 0.694269309, 0]}
+      - {id: v96_cane1_6, shape: cylinder, radius: 0.003700192, length: 0.06, position: [0.369674743, -0.226599929, 0.53225734], orientation: [0.690575584, -0.218257136, 0.689542736, 0]}
+      - {id: v96_cane1_7, shape: cylinder, radius: 0.003560562, length: 0.06, position: [0.42699223, -0.209481173, 0.527969112], orientation: [0.672037873, -0.200270789, 0.71292125, 0]}
+      - {id: v96_cane1_8, shape: cylinder, radius: 0.003420932, length: 0.06, position: [0.484398607, -0.193529182, 0.520995794], orientation: [0.657375948, -0.199698455, 0.726620527, 0]}
+      - {id: v96_cane1_9, shape: cylinder, radius: 0.003281302, length: 0.06, position: [0.540803322, -0.175301489, 0.512120911], orientation: [0.648029427, -0.266219273, 0.713572113, 0]}
+      - {id: v96_cane1_10, shape: cylinder, radius: 0.003141672, length: 0.06, position: [0.597301369, -0.158101722, 0.502183782], orientation: [0.643769404, -0.177307067, 0.744394491, 0]}
+      - {id: v96_cane1_11, shape: cylinder, radius: 0.003002042, length: 0.06, position: [0.654287239, -0.142630641, 0.491705467], orientation: [0.641032276, -0.224179779, 0.734044309, 0]}
+      - {id: v96_cane1_12, shape: cylinder, radius: 0.002862413, length: 0.06, position: [0.710814329, -0.125455884, 0.481233611], orientation: [0.643852995, -0.221385129, 0.732421972, 0]}
+      - {id: v96_cane1_13, shape: cylinder, radius: 0.002722783, length: 0.06, position: [0.767388186, -0.108680593, 0.47039225], orientation: [0.636210633, -0.215414055, 0.740832515, 0]}
+      - {id: v96_cane2_0, shape: cylinder, radius: 0.006777486, length: 0.06, position: [0.022801615, -0.075397837, 0.574512189], orientation: [0.639225445, 0.098857621, 0.762638841, 0]}
+      - {id: v96_cane2_1, shape: cylinder, radius: 0.006438612, length: 0.06, position: [0.081217892, -0.083999463, 0.56391162], orientation: [0.643983442, 0.12448786, 0.754843095, 0]}
+      - {id: v96_cane2_2, shape: cylinder, radius: 0.006099737, length: 0.06, position: [0.139609452, -0.093683504, 0.554089839], orientation: [0.649298833, 0.125108153, 0.750172631, 0]}
+      - {id: v96_cane2_3, shape: cylinder, radius: 0.005760863, length: 0.06, position: [0.198342236, -0.101769232, 0.545027957], orientation: [0.653742807, 0.081881658, 0.752273711, 0]}
+      - {id: v96_cane2_4, shape: cylinder, radius: 0.005421989, length: 0.06, position: [0.257407687, -0.10859947, 0.537031939], orientation: [0.662837367, 0.090984239, 0.743214971, 0]}
+      - {id: v96_cane2_5, shape: cylinder, radius: 0.005083114, length: 0.06, position: [0.316593831, -0.113249888, 0.528799818], orientation: [0.650726219, 0.026430815, 0.758852291, 0]}
+      - {id: v96_cane2_6, shape: cylinder, radius: 0.00474424, length: 0.06, position: [0.375547989, -0.112716879, 0.518079075], orientation: [0.630774393, -0.041350317, 0.774863741, 0]}
+      - {id: v96_cane2_7, shape: cylinder, radius: 0.004405366, length: 0.06, position: [0.434354335, -0.108576764, 0.507025288], orientation: [0.64644712, -0.066392418, 0.760064581, 0]}
+      - {id: v96_cane2_8, shape: cylinder, radius: 0.004066492, length: 0.06, position: [0.493621206, -0.105877835, 0.49852731], orientation: [0.663681525, -0.003108369, 0.748008804, 0]}
+      - {id: v96_cane3_0, shape: cylinder, radius: 0.006771572, length: 0.06, position: [0.023196326, -0.025293421, 0.589766917], orientation: [0.733160055, -0.091295934, 0.673900131, 0]}
+      - {id: v96_cane3_1, shape: cylinder, radius: 0.006563216, length: 0.06, position: [0.082612275, -0.020038461, 0.595501422], orientation: [0.747028397, -0.027640369, 0.664217272, 0]}
+      - {id: v96_cane3_2, shape: cylinder, radius: 0.00635486, length: 0.06, position: [0.142154632, -0.016527542, 0.601904272], orientation: [0.740717713, -0.051122262, 0.669868482, 0]}
+      - {id: v96_cane3_3, shape: cylinder, radius: 0.006146504, length: 0.06, position: [0.201772507, -0.011331347, 0.605607428], orientation: [0.716279657, -0.068040599, 0.69448825, 0]}
+      - {id: v96_cane3_4, shape: cylinder, radius: 0.005938148, length: 0.06, position: [0.261528058, -0.006095647, 0.606747918], orientation: [0.711302757, -0.05416197, 0.700795883, 0]}
+      - {id: v96_cane3_5, shape: cylinder, radius: 0.005729792, length: 0.06, position: [0.321399822, -0.004134535, 0.605658991], orientation: [0.689854765, 0.008466058, 0.723898287, 0]}
+      - {id: v96_cane3_6, shape: cylinder, radius: 0.005521436, length: 0.06, position: [0.381006895, -0.008955187, 0.6030946], orientation: [0.693801528, 0.10738497, 0.712115095, 0]}
+      - {id: v96_cane3_7, shape: cylinder, radius: 0.00531308, length: 0.06, position: [0.44036313, -0.016170861, 0.598870561], orientation: [0.669506377, 0.06834495, 0.739655446, 0]}
+      - {id: v96_cane3_8, shape: cylinder, radius: 0.005104724, length: 0.06, position: [0.498925194, -0.025813629, 0.591279949], orientation: [0.652112725, 0.176281504, 0.737342407, 0]}
+      - {id: v96_cane3_9, shape: cylinder, radius: 0.004896368, length: 0.06, position: [0.556884838, -0.038746971, 0.582771978], orientation: [0.657988969, 0.152890539, 0.737343203, 0]}
+      - {id: v96_cane3_10, shape: cylinder, radius: 0.004688011, length: 0.06, position: [0.615238183, -0.04759802, 0.572675075], orientation: [0.631481425, 0.074297025, 0.771823271, 0]}
+      - {id: v96_cane3_11, shape: cylinder, radius: 0.004479655, length: 0.06, position: [0.673482442, -0.056996826, 0.562650097], orientation: [0.658899278, 0.166534674, 0.733565228, 0]}
+      - {id: v96_cane3_12, shape: cylinder, radius: 0.004271299, length: 0.06, position: [0.730707134, -0.07212899, 0.553191421], orientation: [0.63891089, 0.2229938, 0.73625175, 0]}
+      - {id: v96_cane3_13, shape: cylinder, radius: 0.004062943, length: 0.06, position: [0.78627554, -0.090948226, 0.540843471], orientation: [0.621283929, 0.275527436, 0.733546803, 0]}
+      - {id: v96_cane4_0, shape: cylinder, radius: 0.006270987, length: 0.06, position: [0.022547717, 0.064751591, 0.598206247], orientation: [0.642803698, -0.146916731, 0.751810402, 0]}
+      - {id: v96_cane4_1, shape: cylinder, radius: 0.006042951, length: 0.06, position: [0.081097063, 0.07313543, 0.58861464], orientation: [0.65340897, -0.069316512, 0.753824873, 0]}
+      - {id: v96_cane4_2, shape: cylinder, radius: 0.005814915, length: 0.06, position: [0.140332511, 0.079449011, 0.581773238], orientation: [0.677519998, -0.088461337, 0.730165217, 0]}
+      - {id: v96_cane4_3, shape: cylinder, radius: 0.005586879, length: 0.06, position: [0.198852791, 0.089751403, 0.574479532], orientation: [0.647614765, -0.172590585, 0.742164137, 0]}
+      - {id: v96_cane4_4, shape: cylinder, radius: 0.005358843, length: 0.06, position: [0.256486211, 0.103066173, 0.564432004], orientation: [0.642756814, -0.171356609, 0.746659621, 0]}
+      - {id: v96_cane4_5, shape: cylinder, radius: 0.005130807, length: 0.06, position: [0.314142706, 0.116422958, 0.554584728], orientation: [0.650186451, -0.172984907, 0.739820114, 0]}
+      - {id: v96_cane4_6, shape: cylinder, radius: 0.004902771, length: 0.06, position: [0.371183686, 0.132936661, 0.546702551], orientation: [0.667748421, -0.24373842, 0.703351711, 0]}
+      - {id: v96_cane4_7, shape: cylinder, radius: 0.004674736, length: 0.06, position: [0.42626116, 0.155849559, 0.541544554], orientation: [0.684211539, -0.320260153, 0.655200736, 0]}
+      - {id: v96_cane4_8, shape: cylinder, radius: 0.0044467, length: 0.06, position: [0.479661306, 0.18291065, 0.537624209], orientation: [0.683019392, -0.339510849, 0.64669691, 0]}
+      - {id: v96_cane4_9, shape: cylinder, radius: 0.004218664, length: 0.06, position: [0.534563917, 0.206305129, 0.533733766], orientation: [0.684575623, -0.230822549, 0.691431246, 0]}
+      - {id: v96_cane4_10, shape: cylinder, radius: 0.003990628, length: 0.06, position: [0.592435978, 0.221181829, 0.530337084], orientation: [0.689017319, -0.130518495, 0.712895544, 0]}
+      - {id: v96_cane4_11, shape: cylinder, radius: 0.003762592, length: 0.06, position: [0.651633318, 0.230500748, 0.52781993], orientation: [0.69519966, -0.0940533, 0.712636941, 0]}
+      - {id: v96_cane5_0, shape: cylinder, radius: 0.005624474, length: 0.06, position: [0.019688703, 0.102448947, 0.594916299], orientation: [0.602183042, -0.337750036, 0.723395118, 0]}
+      - {id: v96_cane5_1, shape: cylinder, radius: 0.005419948, length: 0.06, position: [0.071183551, 0.128532173, 0.578653517], orientation: [0.60525136, -0.382209922, 0.698273848, 0]}
+      - {id: v96_cane5_2, shape: cylinder, radius: 0.005215421, length: 0.06, position: [0.12331309, 0.153942839, 0.563539524], orientation: [0.617876135, -0.311030013, 0.722142238, 0]}
+      - {id: v96_cane5_3, shape: cylinder, radius: 0.005010895, length: 0.06, position: [0.177803506, 0.174284983, 0.549095332], orientation: [0.61440422, -0.239024599, 0.751914021, 0]}
+      - {id: v96_cane5_4, shape: cylinder, radius: 0.004806369, length: 0.06, position: [0.232202586, 0.19510422, 0.535113647], orientation: [0.62408282, -0.320677874, 0.712521111, 0]}
+      - {id: v96_cane5_5, shape: cylinder, radius: 0.004601842, length: 0.06, position: [0.284525255, 0.22144251, 0.522390873], orientation: [0.631248283, -0.378364508, 0.677027255, 0]}
+      - {id: v96_cane5_6, shape: cylinder, radius: 0.004397316, length: 0.06, position: [0.336047718, 0.249715881, 0.5103147], orientation: [0.63265793, -0.367308924, 0.681783028, 0]}
+      - {id: v96_cane5_7, shape: cylinder, radius: 0.00419279, length: 0.06, position: [0.38894466, 0.274749671, 0.497468371], orientation: [0.620997957, -0.297664314, 0.725091369, 0]}
+      - {id: v96_cane5_8, shape: cylinder, radius: 0.003988263, length: 0.06, position: [0.444620449, 0.292936185, 0.485285399], orientation: [0.641336105, -0.184395728, 0.744772593, 0]}
+      - {id: v96_cane5_9, shape: cylinder, radius: 0.003783737, length: 0.06, position: [0.502358369, 0.302840978, 0.473143329], orientation: [0.621546598, -0.075328633, 0.779747026, 0]}
+      - {id: v96_cane5_10, shape: cylinder, radius: 0.003579211, length: 0.06, position: [0.560757241, 0.30835639, 0.460576369], orientation: [0.63579124, -0.070940382, 0.768594146, 0]}
+      - {id: v96_cane5_11, shape: cylinder, radius: 0.003374684, length: 0.06, position: [0.619823396, 0.312728287, 0.451310644], orientation: [0.664334813, -0.04178867, 0.746266013, 0]}
+      - {id: v96_cane6_0, shape: cylinder, radius: 0.006679627, length: 0.06, position: [0.022804836, 0.228894362, 0.606871061], orientation: [0.760735618, -0.102638361, 0.640895222, 0]}
+      - {id: v96_cane6_1, shape: cylinder, radius: 0.006297934, length: 0.06, position: [0.081622057, 0.237587677, 0.614739878], orientation: [0.743255175, -0.089885591, 0.662942173, 0]}
+      - {id: v96_cane6_2, shape: cylinder, radius: 0.005916241, length: 0.06, position: [0.141060762, 0.243929559, 0.619322203], orientation: [0.723839641, -0.053727525, 0.687873192, 0]}
+      - {id: v96_cane6_3, shape: cylinder, radius: 0.005534548, length: 0.06, position: [0.200831018, 0.247539197, 0.622908387], orientation: [0.732001306, -0.029058019, 0.680683274, 0]}
+      - {id: v96_cane6_4, shape: cylinder, radius: 0.005152855, length: 0.06, position: [0.260664304, 0.249085679, 0.626972542], orientation: [0.729321605, -0.006175869, 0.684143154, 0]}
+      - {id: v96_cane6_5, shape: cylinder, radius: 0.004771162, length: 0.06, position: [0.32055987, 0.250917516, 0.628598895], orientation: [0.703701559, -0.036985028, 0.709532398, 0]}
+      - {id: v96_cane6_6, shape: cylinder, radius: 0.004389469, length: 0.06, position: [0.380423007, 0.250118807, 0.628639867], orientation: [0.710976082, 0.055329909, 0.701036099, 0]}
+      - {id: v96_cane6_7, shape: cylinder, radius: 0.004007776, length: 0.06, position: [0.440318292, 0.248527689, 0.628916189], orientation: [0.706483099, -0.01814567, 0.707497255, 0]}
+      - {id: v96_cane7_0, shape: cylinder, radius: 0.006851261, length: 0.06, position: [0.018601395, 0.280303219, 0.596418111], orientation: [0.809308404, 0.280895788, 0.515865742, 0]}
+      - {id: v96_cane7_1, shape: cylinder, radius: 0.006508698, length: 0.06, position: [0.067557453, 0.252045238, 0.616431191], orientation: [0.823754357, 0.295761742, 0.483687658, 0]}
+      - {id: v96_cane7_2, shape: cylinder, radius: 0.006166135, length: 0.06, position: [0.11541018, 0.222295419, 0.637024939], orientation: [0.815265542, 0.309341279, 0.489540671, 0]}
+      - {id: v96_cane7_3, shape: cylinder, radius: 0.005823572, length: 0.06, position: [0.162685671, 0.19203616, 0.658169763], orientation: [0.829310451, 0.304018485, 0.468846389, 0]}
+      - {id: v96_cane7_4, shape: cylinder, radius: 0.005481009, length: 0.06, position: [0.211495469, 0.165860645, 0.680778789], orientation: [0.830097153, 0.221820872, 0.511599665, 0]}
+      - {id: v96_cane7_5, shape: cylinder, radius: 0.005138446, length: 0.06, position: [0.262727341, 0.144397566, 0.703453836], orientation: [0.829973586, 0.209145332, 0.517109347, 0]}
+      - {id: v96_cane7_6, shape: cylinder, radius: 0.004795883, length: 0.06, position: [0.315110931, 0.127394491, 0.726922579], orientation: [0.838027186, 0.131021397, 0.529663883, 0]}
+      - {id: v96_cane7_7, shape: cylinder, radius: 0.00445332, length: 0.06, position: [0.369839523, 0.117315348, 0.74898032], orientation: [0.815683431, 0.071334322, 0.574083578, 0]}
+      - {id: v96_cane7_8, shape: cylinder, radius: 0.004110757, length: 0.06, position: [0.425630054, 0.107948139, 0.768825292], orientation: [0.815726714, 0.120057271, 0.565841125, 0]}
+  - name: vine_97
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v97_trunk, shape: cylinder, radius: 0.03, length: 0.800880682, position: [-0.492403915, -0.06671283, 0.535362341], orientation: [0.718396388, 0.02372604, 0.695229246, 0]}
+      - {id: v97_cordonL1, shape: cylinder, radius: 0.018, length: 0.141292357, position: [-0.103677844, -0.150021234, 0.544846014], orientation: [0.689854795, 0.714648274, -0.115664196, 0]}
+      - {id: v97_cordonL2, shape: cylinder, radius: 0.018, length: 0.140155306, position: [-0.115185023, -0.289336499, 0.54909832], orientation: [0.744738777, 0.667352351, -0.002234642, 0]}
+      - {id: v97_cordonL3, shape: cylinder, radius: 0.018, length: 0.140653418, position: [-0.10637731, -0.428651763, 0.553303106], orientation: [0.689530491, 0.718232316, 0.093220396, 0]}
+      - {id: v97_cordonR1, shape: cylinder, radius: 0.018, length: 0.156324246, position: [-0.103887692, -0.003059522, 0.547018566], orientation: [0.701508959, -0.704924909, -0.104718924, 0]}
+      - {id: v97_cordonR2, shape: cylinder, radius: 0.018, length: 0.155213207, position: [-0.108560174, 0.15154864, 0.546471712], orientation: [0.710224175, -0.701258754, 0.061788197, 0]}
+      - {id: v97_cordonR3, shape: cylinder, radius: 0.018, length: 0.155172763, position: [-0.095182065, 0.306156801, 0.546381215], orientation: [0.703560422, -0.708085215, 0.060150312, 0]}
+      - {id: v97_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.112403915, 0, 0.548251211], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v97_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.207596085, 0, 0.578251211], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v97_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.457596085, 0, 0.578251211], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v97_cane0_0, shape: cylinder, radius: 0.006467063, length: 0.06, position: [-0.044906865, -0.402883758, 0.541776798], orientation: [0.602019768, 0.240996264, 0.761244376, 0]}
+      - {id: v97_cane0_1, shape: cylinder, radius: 0.00620838, length: 0.06, position: [0.010228493, -0.419627298, 0.525066291], orientation: [0.599219282, 0.223581724, 0.768731075, 0]}
+      - {id: v97_cane0_2, shape: cylinder, radius: 0.005949698, length: 0.06, position: [0.066558221, -0.433122624, 0.509752624], orientation: [0.62105432, 0.146440694, 0.76996536, 0]}
+      - {id: v97_cane0_3, shape: cylinder, radius: 0.005691015, length: 0.06, position: [0.123639658, -0.445765777, 0.496386367], orientation: [0.625716053, 0.191415234, 0.756200786, 0]}
+      - {id: v97_cane0_4, shape: cylinder, radius: 0.005432333, length: 0.06, position: [0.181428938, -0.456750478, 0.485267227], orientation: [0.650507823, 0.097319012, 0.753238728, 0]}
+      - {id: v97_cane0_5, shape: cylinder, radius: 0.00517365, length: 0.06, position: [0.240652622, -0.462492313, 0.478063237], orientation: [0.675849887, 0.047925531, 0.735479486, 0]}
+      - {id: v97_cane0_6, shape: cylinder, radius: 0.004914968, length: 0.06, position: [0.299667076, -0.469867261, 0.471175351], orientation: [0.654544749, 0.138302749, 0.743265444, 0]}
+      - {id: v97_cane0_7, shape: cylinder, radius: 0.004656285, length: 0.06, position: [0.357649755, -0.480601955, 0.460334352], orientation: [0.625210251, 0.141370415, 0.767545796, 0]}
+      - {id: v97_cane0_8, shape: cylinder, radius: 0.004397603, length: 0.06, position: [0.415387199, -0.492392061, 0.449302243], orientation: [0.652107086, 0.165794138, 0.739776082, 0]}
+      - {id: v97_cane0_9, shape: cylinder, radius: 0.00413892, length: 0.06, position: [0.4730816, -0.506707581, 0.441327844], orientation: [0.664717762, 0.196288525, 0.720847495, 0]}
+      - {id: v97_cane0_10, shape: cylinder, radius: 0.003880238, length: 0.06, position: [0.530319054, -0.523434945, 0.434796717], orientation: [0.67029708, 0.221264469, 0.708338802, 0]}
+      - {id: v97_cane1_0, shape: cylinder, radius: 0.004008411, length: 0.06, position: [-0.044060273, -0.338160264, 0.53297251], orientation: [0.653517176, 0.224510785, 0.722848676, 0]}
+      - {id: v97_cane1_1, shape: cylinder, radius: 0.003874797, length: 0.06, position: [0.011282286, -0.358507661, 0.522450053], orientation: [0.630508535, 0.305153102, 0.713681001, 0]}
+      - {id: v97_cane1_2, shape: cylinder, radius: 0.003741184, length: 0.06, position: [0.066589268, -0.377584867, 0.509829047], orientation: [0.626185986, 0.200502391, 0.753451991, 0]}
+      - {id: v97_cane1_3, shape: cylinder, radius: 0.00360757, length: 0.06, position: [0.124119801, -0.389709618, 0.498359164], orientation: [0.645543485, 0.118547246, 0.754466805, 0]}
+      - {id: v97_cane1_4, shape: cylinder, radius: 0.003473956, length: 0.06, position: [0.182942084, -0.398399198, 0.490706091], orientation: [0.675072137, 0.101172783, 0.730781552, 0]}
+      - {id: v97_cane1_5, shape: cylinder, radius: 0.003340343, length: 0.06, position: [0.241685811, -0.40911031, 0.485422963], orientation: [0.675444648, 0.163180811, 0.719129022, 0]}
+      - {id: v97_cane1_6, shape: cylinder, radius: 0.003206729, length: 0.06, position: [0.299966718, -0.422807743, 0.481875188], orientation: [0.696164462, 0.169602087, 0.697560158, 0]}
+      - {id: v97_cane1_7, shape: cylinder, radius: 0.003073115, length: 0.06, position: [0.35890899, -0.433059146, 0.479683201], orientation: [0.691969599, 0.076283381, 0.717885033, 0]}
+      - {id: v97_cane1_8, shape: cylinder, radius: 0.002939501, length: 0.06, position: [0.418601989, -0.438201058, 0.476731916], orientation: [0.687015273, 0.047906857, 0.72506203, 0]}
+      - {id: v97_cane1_9, shape: cylinder, radius: 0.002805888, length: 0.06, position: [0.478234877, -0.443353197, 0.472786513], orientation: [0.679892126, 0.077889177, 0.729163886, 0]}
+      - {id: v97_cane1_10, shape: cylinder, radius: 0.002672274, length: 0.06, position: [0.53782175, -0.447816347, 0.467725392], orientation: [0.673345882, 0.031825553, 0.738642306, 0]}
+      - {id: v97_cane1_11, shape: cylinder, radius: 0.00253866, length: 0.06, position: [0.597587459, -0.449044776, 0.462795836], orientation: [0.681502787, -0.001402476, 0.731814174, 0]}
+      - {id: v97_cane1_12, shape: cylinder, radius: 0.002405047, length: 0.06, position: [0.657379757, -0.449756072, 0.457961819], orientation: [0.674527247, 0.018992148, 0.738005617, 0]}
+      - {id: v97_cane2_0, shape: cylinder, radius: 0.0054993, length: 0.06, position: [-0.04353045, 0.042084859, 0.550412029], orientation: [0.711436924, 0.190589679, 0.676411914, 0]}
+      - {id: v97_cane2_1, shape: cylinder, radius: 0.005299325, length: 0.06, position: [0.014886828, 0.028755498, 0.550347658], orientation: [0.701986214, 0.123312218, 0.701433855, 0]}
+      - {id: v97_cane2_2, shape: cylinder, radius: 0.005099351, length: 0.06, position: [0.073015447, 0.014839277, 0.547301613], orientation: [0.675609312, 0.215173984, 0.705161126, 0]}
+      - {id: v97_cane2_3, shape: cylinder, radius: 0.004899376, length: 0.06, position: [0.129774949, -0.004034402, 0.542916962], orientation: [0.685911469, 0.246661238, 0.684604769, 0]}
+      - {id: v97_cane2_4, shape: cylinder, radius: 0.004699401, length: 0.06, position: [0.186994523, -0.021695056, 0.54108138], orientation: [0.706351489, 0.177187214, 0.685326393, 0]}
+      - {id: v97_cane2_5, shape: cylinder, radius: 0.004499427, length: 0.06, position: [0.245606084, -0.034146665, 0.542194523], orientation: [0.720846699, 0.114268918, 0.683610014, 0]}
+      - {id: v97_cane2_6, shape: cylinder, radius: 0.004299452, length: 0.06, position: [0.305013315, -0.040611382, 0.546059398], orientation: [0.738102031, 0.034378588, 0.673812663, 0]}
+      - {id: v97_cane2_7, shape: cylinder, radius: 0.004099478, length: 0.06, position: [0.364207685, -0.047240346, 0.552250954], orientation: [0.747260326, 0.113893145, 0.654698677, 0]}
+      - {id: v97_cane2_8, shape: cylinder, radius: 0.003899503, length: 0.06, position: [0.42223907, -0.061005425, 0.557375272], orientation: [0.725952685, 0.198787282, 0.658389183, 0]}
+      - {id: v97_cane2_9, shape: cylinder, radius: 0.003699529, length: 0.06, position: [0.478762127, -0.080440621, 0.5619101], orientation: [0.740657254, 0.242500519, 0.626594231, 0]}
+      - {id: v97_cane2_10, shape: cylinder, radius: 0.003499554, length: 0.06, position: [0.53473946, -0.101487469, 0.566591219], orientation: [0.727630054, 0.235244578, 0.644371393, 0]}
+      - {id: v97_cane2_11, shape: cylinder, radius: 0.00329958, length: 0.06, position: [0.590618111, -0.122834949, 0.571080027], orientation: [0.738490327, 0.249996935, 0.626205692, 0]}
+      - {id: v97_cane3_0, shape: cylinder, radius: 0.005233039, length: 0.06, position: [-0.043649852, 0.278492942, 0.575268093], orientation: [0.795309668, 0.066218623, 0.602575825, 0]}
+      - {id: v97_cane3_1, shape: cylinder, radius: 0.004971387, length: 0.06, position: [0.013327977, 0.273422281, 0.593207526], orientation: [0.816378029, 0.039009749, 0.576198883, 0]}
+      - {id: v97_cane3_2, shape: cylinder, radius: 0.004709735, length: 0.06, position: [0.069934762, 0.270808401, 0.612886626], orientation: [0.813333823, 0.014407324, 0.58161888, 0]}
+      - {id: v97_cane3_3, shape: cylinder, radius: 0.004448083, length: 0.06, position: [0.126103179, 0.273489669, 0.633371682], orientation: [0.824563939, -0.068406777, 0.56161804, 0]}
+      - {id: v97_cane3_4, shape: cylinder, radius: 0.004186431, length: 0.06, position: [0.181542811, 0.281473216, 0.654847352], orientation: [0.823421003, -0.093091315, 0.559742672, 0]}
+      - {id: v97_cane3_5, shape: cylinder, radius: 0.003924779, length: 0.06, position: [0.237010088, 0.287127003, 0.676723429], orientation: [0.828600708, -0.021212211, 0.55943803, 0]}
+      - {id: v97_cane3_6, shape: cylinder, radius: 0.003663127, length: 0.06, position: [0.292689632, 0.291773567, 0.698432735], orientation: [0.821731483, -0.072853826, 0.565198806, 0]}
+      - {id: v97_cane3_7, shape: cylinder, radius: 0.003401475, length: 0.06, position: [0.349041619, 0.299426795, 0.717437479], orientation: [0.800938888, -0.084510195, 0.592751992, 0]}
+      - {id: v97_cane3_8, shape: cylinder, radius: 0.003139823, length: 0.06, position: [0.406046678, 0.309869945, 0.732703014], orientation: [0.782893656, -0.135861366, 0.607140192, 0]}
+      - {id: v97_cane4_0, shape: cylinder, radius: 0.005983149, length: 0.06, position: [-0.043851649, 0.306882461, 0.527283694], orientation: [0.589229684, -0.023778007, 0.807615618, 0]}
+      - {id: v97_cane4_1, shape: cylinder, radius: 0.005641255, length: 0.06, position: [0.012804705, 0.30639781, 0.507703476], orientation: [0.571376774, 0.038657899, 0.81977689, 0]}
+      - {id: v97_cane4_2, shape: cylinder, radius: 0.00529936, length: 0.06, position: [0.068613104, 0.304608558, 0.485791504], orientation: [0.555273851, 0.013925824, 0.831550974, 0]}
+      - {id: v97_cane4_3, shape: cylinder, radius: 0.004957466, length: 0.06, position: [0.12414461, 0.304918237, 0.463108729], orientation: [0.560022057, -0.023024024, 0.828157708, 0]}
+      - {id: v97_cane4_4, shape: cylinder, radius: 0.004615572, length: 0.06, position: [0.179369659, 0.310512233, 0.440695818], orientation: [0.5593092, -0.143640249, 0.816419437, 0]}
+      - {id: v97_cane4_5, shape: cylinder, radius: 0.004273678, length: 0.06, position: [0.234917627, 0.317197981, 0.419262906], orientation: [0.574419717, -0.054123867, 0.81676961, 0]}
+      - {id: v97_cane4_6, shape: cylinder, radius: 0.003931784, length: 0.06, position: [0.291854464, 0.319549426, 0.400628998], orientation: [0.599563886, -0.013511363, 0.80021284, 0]}
+      - {id: v97_cane4_7, shape: cylinder, radius: 0.003589889, length: 0.06, position: [0.348683658, 0.318939729, 0.381594817], orientation: [0.568583154, 0.032119369, 0.821998506, 0]}
+  - name: vine_98
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v98_trunk, shape: cylinder, radius: 0.03, length: 0.800554618, position: [-0.464175372, -0.0058618, 0.538539304], orientation: [0.718220596, 0.013595336, 0.695682645, 0]}
+      - {id: v98_cordonL1, shape: cylinder, radius: 0.018, length: 0.161506422, position: [-0.076088345, -0.09346194, 0.554936776], orientation: [0.723193293, 0.683072925, -0.101994313, 0]}
+      - {id: v98_cordonL2, shape: cylinder, radius: 0.018, length: 0.160302232, position: [-0.081009387, -0.253028268, 0.555496697], orientation: [0.693045114, 0.71814176, 0.062935543, 0]}
+      - {id: v98_cordonL3, shape: cylinder, radius: 0.018, length: 0.159738214, position: [-0.070982124, -0.412594597, 0.554463719], orientation: [0.716443502, 0.697140776, 0.026522577, 0]}
+      - {id: v98_cordonR1, shape: cylinder, radius: 0.018, length: 0.129915585, position: [-0.077019535, 0.049890762, 0.54755249], orientation: [0.68685099, -0.712402234, -0.143940177, 0]}
+      - {id: v98_cordonR2, shape: cylinder, radius: 0.018, length: 0.128492651, position: [-0.082247623, 0.177029838, 0.549222729], orientation: [0.735898848, -0.672283794, 0.080544304, 0]}
+      - {id: v98_cordonR3, shape: cylinder, radius: 0.018, length: 0.127267772, position: [-0.074107229, 0.304168913, 0.557373767], orientation: [0.722564451, -0.691280048, 0.005701644, 0]}
+      - {id: v98_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.084175372, 0, 0.551220749], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v98_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.235824628, 0, 0.581220749], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v98_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.485824628, 0, 0.581220749], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v98_cane0_0, shape: cylinder, radius: 0.004276763, length: 0.06, position: [-0.018429882, -0.346712297, 0.539686264], orientation: [0.657785864, -0.376546407, 0.652327036, 0]}
+      - {id: v98_cane0_1, shape: cylinder, radius: 0.004105693, length: 0.06, position: [0.033403496, -0.317498061, 0.531984841], orientation: [0.662541094, -0.361059914, 0.656258362, 0]}
+      - {id: v98_cane0_2, shape: cylinder, radius: 0.003934622, length: 0.06, position: [0.08544149, -0.288642388, 0.52428948], orientation: [0.657862663, -0.367418408, 0.657434734, 0]}
+      - {id: v98_cane0_3, shape: cylinder, radius: 0.003763552, length: 0.06, position: [0.136142463, -0.257346556, 0.517936205], orientation: [0.679211895, -0.412075163, 0.607342788, 0]}
+      - {id: v98_cane0_4, shape: cylinder, radius: 0.003592481, length: 0.06, position: [0.187027184, -0.226149185, 0.512527091], orientation: [0.669715836, -0.358465215, 0.650371731, 0]}
+      - {id: v98_cane0_5, shape: cylinder, radius: 0.003421411, length: 0.06, position: [0.24080569, -0.20084608, 0.505316722], orientation: [0.656740354, -0.276591153, 0.701562143, 0]}
+      - {id: v98_cane0_6, shape: cylinder, radius: 0.00325034, length: 0.06, position: [0.294953535, -0.176344181, 0.497654086], orientation: [0.664064385, -0.341407283, 0.665176337, 0]}
+      - {id: v98_cane0_7, shape: cylinder, radius: 0.00307927, length: 0.06, position: [0.346348969, -0.146733929, 0.489199339], orientation: [0.646611196, -0.412593817, 0.641607593, 0]}
+      - {id: v98_cane0_8, shape: cylinder, radius: 0.002908199, length: 0.06, position: [0.395179464, -0.113645023, 0.478354638], orientation: [0.633363201, -0.449495617, 0.629924397, 0]}
+      - {id: v98_cane0_9, shape: cylinder, radius: 0.002737129, length: 0.06, position: [0.444955968, -0.082678875, 0.466130298], orientation: [0.6285794, -0.368145191, 0.685096384, 0]}
+      - {id: v98_cane0_10, shape: cylinder, radius: 0.002566058, length: 0.06, position: [0.495710764, -0.052476425, 0.456246694], orientation: [0.66344645, -0.409928611, 0.625937171, 0]}
+      - {id: v98_cane1_0, shape: cylinder, radius: 0.004424844, length: 0.06, position: [-0.015702779, -0.335824717, 0.542061686], orientation: [0.777794797, -0.150985449, 0.610113635, 0]}
+      - {id: v98_cane1_1, shape: cylinder, radius: 0.004171996, length: 0.06, position: [0.040566114, -0.318340753, 0.552651138], orientation: [0.755993464, -0.23011271, 0.612798518, 0]}
+      - {id: v98_cane1_2, shape: cylinder, radius: 0.003919148, length: 0.06, position: [0.096392202, -0.299494254, 0.56354764], orientation: [0.781077617, -0.179424687, 0.598100776, 0]}
+      - {id: v98_cane1_3, shape: cylinder, radius: 0.003666299, length: 0.06, position: [0.15197209, -0.28021432, 0.574928318], orientation: [0.761311845, -0.237993973, 0.6031278, 0]}
+      - {id: v98_cane1_4, shape: cylinder, radius: 0.003413451, length: 0.06, position: [0.208119323, -0.260933377, 0.583092452], orientation: [0.745971292, -0.18789117, 0.638923892, 0]}
+      - {id: v98_cane1_5, shape: cylinder, radius: 0.003160603, length: 0.06, position: [0.265139533, -0.243078006, 0.588186045], orientation: [0.726925066, -0.216567146, 0.651673707, 0]}
+      - {id: v98_cane1_6, shape: cylinder, radius: 0.002907755, length: 0.06, position: [0.322746972, -0.227313579, 0.592780286], orientation: [0.740371955, -0.142242526, 0.656975214, 0]}
+      - {id: v98_cane1_7, shape: cylinder, radius: 0.002654906, length: 0.06, position: [0.381187107, -0.214664667, 0.597676469], orientation: [0.730378277, -0.14444956, 0.667594111, 0]}
+      - {id: v98_cane2_0, shape: cylinder, radius: 0.005241688, length: 0.06, position: [-0.015909606, -0.128720324, 0.558171079], orientation: [0.768215193, -0.183817315, 0.613234549, 0]}
+      - {id: v98_cane2_1, shape: cylinder, radius: 0.004979604, length: 0.06, position: [0.041540707, -0.115123527, 0.568271365], orientation: [0.760383791, -0.112314364, 0.639688966, 0]}
+      - {id: v98_cane2_2, shape: cylinder, radius: 0.004717519, length: 0.06, position: [0.099100353, -0.101031384, 0.576760841], orientation: [0.750538314, -0.199146445, 0.630105494, 0]}
+      - {id: v98_cane2_3, shape: cylinder, radius: 0.004455435, length: 0.06, position: [0.15608158, -0.083429924, 0.583233855], orientation: [0.737953798, -0.19498595, 0.646068627, 0]}
+      - {id: v98_cane2_4, shape: cylinder, radius: 0.00419335, length: 0.06, position: [0.213800326, -0.069160304, 0.590456908], orientation: [0.758820407, -0.123792631, 0.639427067, 0]}
+      - {id: v98_cane2_5, shape: cylinder, radius: 0.003931266, length: 0.06, position: [0.271762315, -0.05662568, 0.599491543], orientation: [0.758135099, -0.151653749, 0.634217874, 0]}
+      - {id: v98_cane2_6, shape: cylinder, radius: 0.003669182, length: 0.06, position: [0.328280573, -0.038505602, 0.606894433], orientation: [0.74068392, -0.252506186, 0.622597748, 0]}
+      - {id: v98_cane2_7, shape: cylinder, radius: 0.003407097, length: 0.06, position: [0.384413872, -0.017934382, 0.61134826], orientation: [0.724995027, -0.214934442, 0.654358767, 0]}
+      - {id: v98_cane2_8, shape: cylinder, radius: 0.003145013, length: 0.06, position: [0.441678227, -0.000411582, 0.614824863], orientation: [0.72960646, -0.186703732, 0.657887627, 0]}
+      - {id: v98_cane3_0, shape: cylinder, radius: 0.00649541, length: 0.06, position: [-0.014479651, -0.029040228, 0.54135565], orientation: [0.738005076, -0.074855136, 0.670630462, 0]}
+      - {id: v98_cane3_1, shape: cylinder, radius: 0.006235594, length: 0.06, position: [0.044654599, -0.021332266, 0.547785939], orientation: [0.750013324, -0.097628338, 0.654177898, 0]}
+      - {id: v98_cane3_2, shape: cylinder, radius: 0.005975777, length: 0.06, position: [0.102508346, -0.008781655, 0.556639536], orientation: [0.764879058, -0.17774614, 0.619165839, 0]}
+      - {id: v98_cane3_3, shape: cylinder, radius: 0.005715961, length: 0.06, position: [0.159136462, 0.008659208, 0.565966517], orientation: [0.755254727, -0.204866988, 0.62259121, 0]}
+      - {id: v98_cane3_4, shape: cylinder, radius: 0.005456145, length: 0.06, position: [0.214720208, 0.028642769, 0.57622], orientation: [0.77490753, -0.230134004, 0.588690632, 0]}
+      - {id: v98_cane3_5, shape: cylinder, radius: 0.005196328, length: 0.06, position: [0.268984049, 0.050389929, 0.589646613], orientation: [0.789490473, -0.233213841, 0.567728894, 0]}
+      - {id: v98_cane3_6, shape: cylinder, radius: 0.004936512, length: 0.06, position: [0.323326791, 0.070674043, 0.604866784], orientation: [0.793961155, -0.193899221, 0.576219383, 0]}
+      - {id: v98_cane3_7, shape: cylinder, radius: 0.004676695, length: 0.06, position: [0.376891454, 0.092519316, 0.620373013], orientation: [0.792504148, -0.265158794, 0.549206691, 0]}
+      - {id: v98_cane3_8, shape: cylinder, radius: 0.004416879, length: 0.06, position: [0.427248456, 0.120279282, 0.637153498], orientation: [0.807224838, -0.312833101, 0.500523238, 0]}
+      - {id: v98_cane3_9, shape: cylinder, radius: 0.004157063, length: 0.06, position: [0.476809036, 0.147225232, 0.657198605], orientation: [0.82611934, -0.237946879, 0.510791659, 0]}
+      - {id: v98_cane3_10, shape: cylinder, radius: 0.003897246, length: 0.06, position: [0.525378593, 0.173442936, 0.68044963], orientation: [0.839668936, -0.286290481, 0.461512554, 0]}
+      - {id: v98_cane4_0, shape: cylinder, radius: 0.005307775, length: 0.06, position: [-0.014464331, 0.08757783, 0.566708909], orientation: [0.75338879, 0.019854467, 0.657275536, 0]}
+      - {id: v98_cane4_1, shape: cylinder, radius: 0.005042386, length: 0.06, position: [0.045177076, 0.087101426, 0.572763568], orientation: [0.73028509, -0.009610055, 0.683074911, 0]}
+      - {id: v98_cane4_2, shape: cylinder, radius: 0.004776998, length: 0.06, position: [0.104691029, 0.090212162, 0.578955058], orientation: [0.754900782, -0.059381986, 0.653145152, 0]}
+      - {id: v98_cane4_3, shape: cylinder, radius: 0.004511609, length: 0.06, position: [0.163878962, 0.096610847, 0.586282173], orientation: [0.743130808, -0.083184886, 0.663955478, 0]}
+      - {id: v98_cane4_4, shape: cylinder, radius: 0.00424622, length: 0.06, position: [0.222478642, 0.107962266, 0.590346616], orientation: [0.717981417, -0.177404393, 0.673075305, 0]}
+      - {id: v98_cane4_5, shape: cylinder, radius: 0.003980831, length: 0.06, position: [0.279998379, 0.124894815, 0.591502841], orientation: [0.709769751, -0.218149747, 0.669804141, 0]}
+      - {id: v98_cane4_6, shape: cylinder, radius: 0.003715443, length: 0.06, position: [0.337213865, 0.142907124, 0.59086555], orientation: [0.696853916, -0.208607664, 0.686205117, 0]}
+      - {id: v98_cane4_7, shape: cylinder, radius: 0.003450054, length: 0.06, position: [0.394644096, 0.159694592, 0.586999875], orientation: [0.670795585, -0.200391988, 0.714056255, 0]}
+      - {id: v98_cane4_8, shape: cylinder, radius: 0.003184665, length: 0.06, position: [0.452621448, 0.172472051, 0.57921007], orientation: [0.648230817, -0.121153752, 0.751743691, 0]}
+      - {id: v98_cane5_0, shape: cylinder, radius: 0.005493365, length: 0.06, position: [-0.014746156, 0.195727521, 0.54296869], orientation: [0.754721045, -0.089649019, 0.649891682, 0]}
+      - {id: v98_cane5_1, shape: cylinder, radius: 0.005324338, length: 0.06, position: [0.044328469, 0.200958597, 0.551592091], orientation: [0.757706731, -0.025768011, 0.652086282, 0]}
+      - {id: v98_cane5_2, shape: cylinder, radius: 0.005155312, length: 0.06, position: [0.1036322, 0.20413885, 0.560082628], orientation: [0.753252587, -0.044446745, 0.656227877, 0]}
+      - {id: v98_cane5_3, shape: cylinder, radius: 0.004986285, length: 0.06, position: [0.163112118, 0.20742839, 0.567131322], orientation: [0.741679695, -0.02878067, 0.670136481, 0]}
+      - {id: v98_cane5_4, shape: cylinder, radius: 0.004817259, length: 0.06, position: [0.222856325, 0.209930089, 0.571910557], orientation: [0.727712274, -0.027962898, 0.685312281, 0]}
+      - {id: v98_cane5_5, shape: cylinder, radius: 0.004648232, length: 0.06, position: [0.282166852, 0.215935629, 0.577352962], orientation: [0.749093847, -0.106453144, 0.653854828, 0]}
+      - {id: v98_cane5_6, shape: cylinder, radius: 0.004479205, length: 0.06, position: [0.341019881, 0.2249813, 0.584716124], orientation: [0.749384931, -0.094768088, 0.65531766, 0]}
+      - {id: v98_cane5_7, shape: cylinder, radius: 0.004310179, length: 0.06, position: [0.399487277, 0.235781781, 0.592423707], orientation: [0.752915632, -0.144757576, 0.641999451, 0]}
+      - {id: v98_cane5_8, shape: cylinder, radius: 0.004141152, length: 0.06, position: [0.4582384, 0.244960879, 0.599271882], orientation: [0.739766383, -0.059471102, 0.670230473, 0]}
+      - {id: v98_cane5_9, shape: cylinder, radius: 0.003972126, length: 0.06, position: [0.517940049, 0.249006497, 0.603030468], orientation: [0.717905843, -0.032639729, 0.695374611, 0]}
+      - {id: v98_cane5_10, shape: cylinder, radius: 0.003803099, length: 0.06, position: [0.57756877, 0.253539488, 0.60704601], orientation: [0.742655296, -0.070177369, 0.665986673, 0]}
+      - {id: v98_cane5_11, shape: cylinder, radius: 0.003634072, length: 0.06, position: [0.636744882, 0.258039469, 0.615415841], orientation: [0.766785695, -0.029841574, 0.641209154, 0]}
+      - {id: v98_cane5_12, shape: cylinder, radius: 0.003465046, length: 0.06, position: [0.69554265, 0.260822253, 0.626991462], orientation: [0.777796056, -0.030210543, 0.627790266, 0]}
+      - {id: v98_cane5_13, shape: cylinder, radius: 0.003296019, length: 0.06, position: [0.754195726, 0.260365489, 0.639186062], orientation: [0.773483445, 0.040221125, 0.632539027, 0]}
+      - {id: v98_cane6_0, shape: cylinder, radius: 0.00578077, length: 0.06, position: [-0.014413753, 0.339399602, 0.566158509], orientation: [0.675161216, 0.066359776, 0.734679326, 0]}
+      - {id: v98_cane6_1, shape: cylinder, radius: 0.00557056, length: 0.06, position: [0.044419342, 0.330732125, 0.559138976], orientation: [0.653578704, 0.152475006, 0.741340847, 0]}
+      - {id: v98_cane6_2, shape: cylinder, radius: 0.00536035, length: 0.06, position: [0.103235598, 0.321374435, 0.552810749], orientation: [0.683640571, 0.082363559, 0.725156406, 0]}
+      - {id: v98_cane6_3, shape: cylinder, radius: 0.00515014, length: 0.06, position: [0.162392674, 0.312162194, 0.549912702], orientation: [0.695941654, 0.139710387, 0.704376477, 0]}
+      - {id: v98_cane6_4, shape: cylinder, radius: 0.00493993, length: 0.06, position: [0.22033039, 0.297038882, 0.549048173], orientation: [0.70799462, 0.218680935, 0.671507458, 0]}
+      - {id: v98_cane6_5, shape: cylinder, radius: 0.004729721, length: 0.06, position: [0.277905777, 0.280458029, 0.547410224], orientation: [0.686618147, 0.176987209, 0.705146119, 0]}
+      - {id: v98_cane6_6, shape: cylinder, radius: 0.004519511, length: 0.06, position: [0.335933162, 0.265415773, 0.54521435], orientation: [0.701396902, 0.184177665, 0.688564429, 0]}
+      - {id: v98_cane6_7, shape: cylinder, radius: 0.004309301, length: 0.06, position: [0.394668757, 0.253915774, 0.544103249], orientation: [0.699659941, 0.089307672, 0.70887242, 0]}
+      - {id: v98_cane6_8, shape: cylinder, radius: 0.004099091, length: 0.06, position: [0.454322501, 0.250590322, 0.541009798], orientation: [0.6774352, -0.010422837, 0.73550861, 0]}
+      - {id: v98_cane6_9, shape: cylinder, radius: 0.003888881, length: 0.06, position: [0.513809729, 0.252690251, 0.533905554], orientation: [0.650136511, -0.042972559, 0.758601263, 0]}
+      - {id: v98_cane6_10, shape: cylinder, radius: 0.003678672, length: 0.06, position: [0.573222955, 0.252566289, 0.526539768], orientation: [0.67421022, 0.044502537, 0.737197466, 0]}
+      - {id: v98_cane6_11, shape: cylinder, radius: 0.003468462, length: 0.06, position: [0.632826672, 0.248434022, 0.52105923], orientation: [0.673868153, 0.057677528, 0.736596915, 0]}
+      - {id: v98_cane7_0, shape: cylinder, radius: 0.00558917, length: 0.06, position: [-0.017652688, 0.38248498, 0.533664491], orientation: [0.621061664, -0.328153849, 0.711756603, 0]}
+      - {id: v98_cane7_1, shape: cylinder, radius: 0.005417195, length: 0.06, position: [0.03350491, 0.410607754, 0.520444808], orientation: [0.62765784, -0.422059773, 0.654149206, 0]}
+      - {id: v98_cane7_2, shape: cylinder, radius: 0.005245221, length: 0.06, position: [0.08113954, 0.445047867, 0.508878704], orientation: [0.642866419, -0.480804007, 0.596280365, 0]}
+      - {id: v98_cane7_3, shape: cylinder, radius: 0.005073246, length: 0.06, position: [0.127403388, 0.482044066, 0.499391146], orientation: [0.654673046, -0.46971624, 0.592258269, 0]}
+      - {id: v98_cane7_4, shape: cylinder, radius: 0.004901272, length: 0.06, position: [0.171868748, 0.520956451, 0.489465618], orientation: [0.637163822, -0.535229999, 0.55457291, 0]}
+      - {id: v98_cane7_5, shape: cylinder, radius: 0.004729297, length: 0.06, position: [0.213986855, 0.561922915, 0.477340385], orientation: [0.626047163, -0.545877737, 0.55685047, 0]}
+      - {id: v98_cane7_6, shape: cylinder, radius: 0.004557323, length: 0.06, position: [0.255643743, 0.602416468, 0.462472081], orientation: [0.600216528, -0.55504527, 0.575903523, 0]}
+      - {id: v98_cane7_7, shape: cylinder, radius: 0.004385348, length: 0.06, position: [0.295418157, 0.64469133, 0.447682625], orientation: [0.627095839, -0.5923077, 0.505887732, 0]}
+      - {id: v98_cane7_8, shape: cylinder, radius: 0.004213374, length: 0.06, position: [0.334601644, 0.688577343, 0.436037833], orientation: [0.64239469, -0.560402891, 0.52275966, 0]}
+      - {id: v98_cane7_9, shape: cylinder, radius: 0.0040414, length: 0.06, position: [0.375130672, 0.731673418, 0.426046652], orientation: [0.648698228, -0.552287743, 0.523611361, 0]}
+      - {id: v98_cane7_10, shape: cylinder, radius: 0.003869425, length: 0.06, position: [0.415982203, 0.774712388, 0.417194206], orientation: [0.657000635, -0.546495797, 0.519319275, 0]}
+      - {id: v98_cane7_11, shape: cylinder, radius: 0.003697451, length: 0.06, position: [0.45463409, 0.819732266, 0.408814474], orientation: [0.654742672, -0.597613739, 0.462784887, 0]}
+      - {id: v98_cane7_12, shape: cylinder, radius: 0.003525476, length: 0.06, position: [0.489824879, 0.867745818, 0.40160308], orientation: [0.67165626, -0.608857042, 0.422103033, 0]}
+      - {id: v98_cane7_13, shape: cylinder, radius: 0.003353502, length: 0.06, position: [0.52619397, 0.914828535, 0.394557591], orientation: [0.656850866, -0.572077064, 0.491197285, 0]}
+  - name: vine_99
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v99_trunk, shape: cylinder, radius: 0.03, length: 0.800137722, position: [-0.431401886, -0.055302443, 0.553138548], orientation: [0.702311774, -0.009048109, 0.711811986, 0]}
+      - {id: v99_cordonL1, shape: cylinder, radius: 0.018, length: 0.161303285, position: [-0.043178304, -0.129981736, 0.545799015], orientation: [0.698585831, 0.707853007, -0.104508165, 0]}
+      - {id: v99_cordonL2, shape: cylinder, radius: 0.018, length: 0.159683698, position: [-0.05198033, -0.289509421, 0.545765179], orientation: [0.715463086, 0.698165292, 0.026034568, 0]}
+      - {id: v99_cordonL3, shape: cylinder, radius: 0.018, length: 0.160365526, position: [-0.041227958, -0.449037106, 0.545112332], orientation: [0.695767287, 0.714876543, 0.069709469, 0]}
+      - {id: v99_cordonR1, shape: cylinder, radius: 0.018, length: 0.127380552, position: [-0.038978261, 0.013015839, 0.548469216], orientation: [0.711192472, -0.698005013, -0.083631754, 0]}
+      - {id: v99_cordonR2, shape: cylinder, radius: 0.018, length: 0.126599604, position: [-0.04937735, 0.139483304, 0.548581055], orientation: [0.703599981, -0.709889339, -0.031689013, 0]}
+      - {id: v99_cordonR3, shape: cylinder, radius: 0.018, length: 0.129673511, position: [-0.038608084, 0.26595077, 0.543420664], orientation: [0.681934405, -0.715080517, 0.153705308, 0]}
+      - {id: v99_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.051401886, 0, 0.54773108], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v99_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.268598114, 0, 0.57773108], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v99_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.518598114, 0, 0.57773108], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v99_cane0_0, shape: cylinder, radius: 0.005728637, length: 0.06, position: [0.016176577, -0.296936087, 0.528712476], orientation: [0.632280193, -0.267869494, 0.726957833, 0]}
+      - {id: v99_cane0_1, shape: cylinder, radius: 0.005474031, length: 0.06, position: [0.071206047, -0.275334041, 0.518753269], orientation: [0.65896508, -0.289340875, 0.694295961, 0]}
+      - {id: v99_cane0_2, shape: cylinder, radius: 0.005219425, length: 0.06, position: [0.125668886, -0.25226725, 0.508876342], orientation: [0.633363701, -0.305955315, 0.710803607, 0]}
+      - {id: v99_cane0_3, shape: cylinder, radius: 0.004964819, length: 0.06, position: [0.179476048, -0.229236837, 0.495736342], orientation: [0.616320063, -0.308377472, 0.724605351, 0]}
+      - {id: v99_cane0_4, shape: cylinder, radius: 0.004710213, length: 0.06, position: [0.233521905, -0.206641955, 0.482856135], orientation: [0.636772692, -0.292917925, 0.71324584, 0]}
+      - {id: v99_cane0_5, shape: cylinder, radius: 0.004455607, length: 0.06, position: [0.287071815, -0.181687841, 0.472834241], orientation: [0.65382641, -0.350826705, 0.670396635, 0]}
+      - {id: v99_cane0_6, shape: cylinder, radius: 0.004201001, length: 0.06, position: [0.340818083, -0.15652356, 0.464400163], orientation: [0.657223747, -0.289132778, 0.696031021, 0]}
+      - {id: v99_cane0_7, shape: cylinder, radius: 0.003946394, length: 0.06, position: [0.394086362, -0.130866216, 0.454837101], orientation: [0.639275048, -0.371667041, 0.673194641, 0]}
+      - {id: v99_cane0_8, shape: cylinder, radius: 0.003691788, length: 0.06, position: [0.446079019, -0.103749323, 0.442310581], orientation: [0.618507949, -0.346561041, 0.705225753, 0]}
+      - {id: v99_cane0_9, shape: cylinder, radius: 0.003437182, length: 0.06, position: [0.499031904, -0.080773324, 0.42629529], orientation: [0.592052702, -0.284742483, 0.753919967, 0]}
+      - {id: v99_cane1_0, shape: cylinder, radius: 0.004968008, length: 0.06, position: [0.015589521, -0.149258896, 0.54093089], orientation: [0.708884008, 0.307844298, 0.634598575, 0]}
+      - {id: v99_cane1_1, shape: cylinder, radius: 0.004787353, length: 0.06, position: [0.067328209, -0.179210601, 0.539244806], orientation: [0.685114645, 0.410105342, 0.602022866, 0]}
+      - {id: v99_cane1_2, shape: cylinder, radius: 0.004606699, length: 0.06, position: [0.118783399, -0.209699433, 0.536463233], orientation: [0.69588675, 0.326458342, 0.639661303, 0]}
+      - {id: v99_cane1_3, shape: cylinder, radius: 0.004426044, length: 0.06, position: [0.17250088, -0.236336727, 0.536663784], orientation: [0.72047494, 0.300880495, 0.624809402, 0]}
+      - {id: v99_cane1_4, shape: cylinder, radius: 0.004245389, length: 0.06, position: [0.227611881, -0.25933286, 0.54105214], orientation: [0.744348801, 0.223674759, 0.629217343, 0]}
+      - {id: v99_cane1_5, shape: cylinder, radius: 0.004064734, length: 0.06, position: [0.283202337, -0.280613861, 0.548401056], orientation: [0.753940841, 0.249610182, 0.607674227, 0]}
+      - {id: v99_cane1_6, shape: cylinder, radius: 0.003884079, length: 0.06, position: [0.336573401, -0.305927985, 0.558293329], orientation: [0.772298141, 0.302617256, 0.558550247, 0]}
+      - {id: v99_cane1_7, shape: cylinder, radius: 0.003703424, length: 0.06, position: [0.388333158, -0.334466828, 0.568509858], orientation: [0.757516382, 0.319381408, 0.569354412, 0]}
+      - {id: v99_cane1_8, shape: cylinder, radius: 0.003522769, length: 0.06, position: [0.438785727, -0.366046319, 0.575157989], orientation: [0.73278313, 0.388093275, 0.558938721, 0]}
+      - {id: v99_cane1_9, shape: cylinder, radius: 0.003342115, length: 0.06, position: [0.486170047, -0.402439115, 0.579845766], orientation: [0.735634766, 0.43793253, 0.516775183, 0]}
+      - {id: v99_cane1_10, shape: cylinder, radius: 0.00316146, length: 0.06, position: [0.532632122, -0.440107891, 0.584370823], orientation: [0.730930299, 0.418171924, 0.539326561, 0]}
+      - {id: v99_cane1_11, shape: cylinder, radius: 0.002980805, length: 0.06, position: [0.581201185, -0.474937207, 0.589118699], orientation: [0.738154566, 0.372325917, 0.562584436, 0]}
+      - {id: v99_cane2_0, shape: cylinder, radius: 0.006853928, length: 0.06, position: [0.015085423, -0.027985239, 0.554449896], orientation: [0.628550082, 0.334133121, 0.702338844, 0]}
+      - {id: v99_cane2_1, shape: cylinder, radius: 0.006549309, length: 0.06, position: [0.069088528, -0.051340962, 0.542937096], orientation: [0.642685609, 0.278896314, 0.71356293, 0]}
+      - {id: v99_cane2_2, shape: cylinder, radius: 0.00624469, length: 0.06, position: [0.122572321, -0.075700178, 0.531349811], orientation: [0.62756178, 0.361309909, 0.689653074, 0]}
+      - {id: v99_cane2_3, shape: cylinder, radius: 0.005940071, length: 0.06, position: [0.173941421, -0.103743749, 0.51817531], orientation: [0.621764593, 0.387041267, 0.680887545, 0]}
+      - {id: v99_cane2_4, shape: cylinder, radius: 0.005635452, length: 0.06, position: [0.225784597, -0.131144262, 0.505642443], orientation: [0.636024901, 0.339651274, 0.692899226, 0]}
+      - {id: v99_cane2_5, shape: cylinder, radius: 0.005330833, length: 0.06, position: [0.279529134, -0.155786719, 0.495655831], orientation: [0.655002884, 0.297221498, 0.694716203, 0]}
+      - {id: v99_cane2_6, shape: cylinder, radius: 0.005026214, length: 0.06, position: [0.335209564, -0.176493033, 0.487759934], orientation: [0.662852129, 0.226934933, 0.713531773, 0]}
+      - {id: v99_cane2_7, shape: cylinder, radius: 0.004721595, length: 0.06, position: [0.392327364, -0.192104168, 0.478586007], orientation: [0.638536039, 0.171895188, 0.750149166, 0]}
+      - {id: v99_cane2_8, shape: cylinder, radius: 0.004416976, length: 0.06, position: [0.448924184, -0.207656115, 0.466447095], orientation: [0.624464988, 0.239305406, 0.743489342, 0]}
+      - {id: v99_cane2_9, shape: cylinder, radius: 0.004112357, length: 0.06, position: [0.50479994, -0.225423411, 0.453721545], orientation: [0.630833563, 0.232523684, 0.740257896, 0]}
+      - {id: v99_cane3_0, shape: cylinder, radius: 0.005795844, length: 0.06, position: [0.016412837, 0.057748227, 0.529799684], orientation: [0.675860887, -0.269706552, 0.685908476, 0]}
+      - {id: v99_cane3_1, shape: cylinder, radius: 0.005585086, length: 0.06, position: [0.072361167, 0.079022705, 0.525927262], orientation: [0.69186104, -0.249024758, 0.677727801, 0]}
+      - {id: v99_cane3_2, shape: cylinder, radius: 0.005374328, length: 0.06, position: [0.128076262, 0.101120469, 0.525625411], orientation: [0.718538414, -0.272783647, 0.63975904, 0]}
+      - {id: v99_cane3_3, shape: cylinder, radius: 0.00516357, length: 0.06, position: [0.183021571, 0.125123238, 0.525443963], orientation: [0.693309757, -0.294299365, 0.657806556, 0]}
+      - {id: v99_cane3_4, shape: cylinder, radius: 0.004952812, length: 0.06, position: [0.236386083, 0.151919279, 0.520798019], orientation: [0.664747461, -0.364890549, 0.651893933, 0]}
+      - {id: v99_cane3_5, shape: cylinder, radius: 0.004742054, length: 0.06, position: [0.289915744, 0.177422202, 0.512592455], orientation: [0.649115861, -0.281134174, 0.706832494, 0]}
+      - {id: v99_cane3_6, shape: cylinder, radius: 0.004531296, length: 0.06, position: [0.345480689, 0.197088473, 0.501709212], orientation: [0.63028662, -0.230502323, 0.741355148, 0]}
+      - {id: v99_cane3_7, shape: cylinder, radius: 0.004320538, length: 0.06, position: [0.402455948, 0.212148491, 0.490824366], orientation: [0.649095276, -0.162869427, 0.743067206, 0]}
+      - {id: v99_cane3_8, shape: cylinder, radius: 0.00410978, length: 0.06, position: [0.46047148, 0.221342894, 0.479289031], orientation: [0.621626687, -0.076448241, 0.779574197, 0]}
+      - {id: v99_cane3_9, shape: cylinder, radius: 0.003899022, length: 0.06, position: [0.518474099, 0.230414965, 0.467517655], orientation: [0.646057784, -0.160479337, 0.746227661, 0]}
+      - {id: v99_cane3_10, shape: cylinder, radius: 0.003688264, length: 0.06, position: [0.576782293, 0.240970166, 0.458327789], orientation: [0.655320456, -0.110237801, 0.747263492, 0]}
+      - {id: v99_cane3_11, shape: cylinder, radius: 0.003477507, length: 0.06, position: [0.635909999, 0.247158395, 0.450667238], orientation: [0.66549174, -0.046425914, 0.744959985, 0]}
+      - {id: v99_cane4_0, shape: cylinder, radius: 0.005056361, length: 0.06, position: [0.016634063, 0.253102482, 0.54317844], orientation: [0.728460688, -0.240616428, 0.641442719, 0]}
+      - {id: v99_cane4_1, shape: cylinder, radius: 0.004900781, length: 0.06, position: [0.071641565, 0.276633605, 0.546795946], orientation: [0.727761501, -0.298045135, 0.617683006, 0]}
+      - {id: v99_cane4_2, shape: cylinder, radius: 0.004745201, length: 0.06, position: [0.127179988, 0.298483351, 0.550996915], orientation: [0.735104982, -0.200320584, 0.647682275, 0]}
+      - {id: v99_cane4_3, shape: cylinder, radius: 0.00458962, length: 0.06, position: [0.185071551, 0.313245305, 0.555641889], orientation: [0.732828018, -0.134787292, 0.666929893, 0]}
+      - {id: v99_cane4_4, shape: cylinder, radius: 0.00443404, length: 0.06, position: [0.244307216, 0.320891968, 0.559405235], orientation: [0.725041741, -0.039540451, 0.687568925, 0]}
+      - {id: v99_cane4_5, shape: cylinder, radius: 0.00427846, length: 0.06, position: [0.304145127, 0.323680463, 0.562745462], orientation: [0.728000644, -0.024459381, 0.685139987, 0]}
+      - {id: v99_cane4_6, shape: cylinder, radius: 0.004122879, length: 0.06, position: [0.363889054, 0.328055572, 0.56443082], orientation: [0.705765088, -0.078088366, 0.704129141, 0]}
+      - {id: v99_cane4_7, shape: cylinder, radius: 0.003967299, length: 0.06, position: [0.423024844, 0.337482926, 0.56603335], orientation: [0.727051909, -0.140307079, 0.672093331, 0]}
+      - {id: v99_cane4_8, shape: cylinder, radius: 0.003811719, length: 0.06, position: [0.481923314, 0.348013911, 0.5701144], orientation: [0.73444742, -0.100083247, 0.671245359, 0]}
+      - {id: v99_cane4_9, shape: cylinder, radius: 0.003656138, length: 0.06, position: [0.540776328, 0.357594985, 0.576520805], orientation: [0.753233305, -0.114411663, 0.647726454, 0]}
+      - {id: v99_cane4_10, shape: cylinder, radius: 0.003500558, length: 0.06, position: [0.598691767, 0.369853473, 0.585984068], orientation: [0.768349289, -0.153744476, 0.621290597, 0]}
+      - {id: v99_cane4_11, shape: cylinder, radius: 0.003344977, length: 0.06, position: [0.655857581, 0.384033116, 0.597414244], orientation: [0.774688518, -0.15257478, 0.613660034, 0]}
+      - {id: v99_cane4_12, shape: cylinder, radius: 0.003189397, length: 0.06, position: [0.711772735, 0.401279418, 0.61024899], orientation: [0.78343484, -0.216023638, 0.582720893, 0]}
+      - {id: v99_cane4_13, shape: cylinder, radius: 0.003033817, length: 0.06, position: [0.76818693, 0.417346921, 0.621841195], orientation: [0.76120514, -0.129467418, 0.635456468, 0]}
+      - {id: v99_cane5_0, shape: cylinder, radius: 0.006348598, length: 0.06, position: [0.017772105, 0.259981902, 0.557257175], orientation: [0.619384065, 0.009803073, 0.78502693, 0]}
+      - {id: v99_cane5_1, shape: cylinder, radius: 0.005985821, length: 0.06, position: [0.076157171, 0.260660984, 0.54352079], orientation: [0.62243364, -0.027938545, 0.782173767, 0]}
+      - {id: v99_cane5_2, shape: cylinder, radius: 0.005623044, length: 0.06, position: [0.134758525, 0.259915927, 0.531020514], orientation: [0.635797472, 0.046882056, 0.77043082, 0]}
+      - {id: v99_cane5_3, shape: cylinder, radius: 0.005260267, length: 0.06, position: [0.193855037, 0.258035515, 0.521087795], orientation: [0.655908733, 0.002336773, 0.754836588, 0]}
+      - {id: v99_cane5_4, shape: cylinder, radius: 0.00489749, length: 0.06, position: [0.252664486, 0.253620537, 0.511042917], orientation: [0.634325697, 0.113585583, 0.764675896, 0]}
+      - {id: v99_cane5_5, shape: cylinder, radius: 0.004534713, length: 0.06, position: [0.311032895, 0.244626237, 0.500523791], orientation: [0.649855481, 0.11980319, 0.750556493, 0]}
+      - {id: v99_cane5_6, shape: cylinder, radius: 0.004171936, length: 0.06, position: [0.369845112, 0.237358698, 0.491364409], orientation: [0.65194439, 0.066372059, 0.755356381, 0]}
+      - {id: v99_cane5_7, shape: cylinder, radius: 0.003809159, length: 0.06, position: [0.428544735, 0.22856346, 0.483446009], orientation: [0.665578827, 0.155227905, 0.730006248, 0]}
+      - {id: v99_cane6_0, shape: cylinder, radius: 0.005547124, length: 0.06, position: [0.017374008, 0.302909345, 0.542223151], orientation: [0.739639719, -0.180229749, 0.648421409, 0]}
+      - {id: v99_cane6_1, shape: cylinder, radius: 0.005300585, length: 0.06, position: [0.074801188, 0.319143455, 0.54840504], orientation: [0.74563031, -0.184090461, 0.640426532, 0]}
+      - {id: v99_cane6_2, shape: cylinder, radius: 0.005054046, length: 0.06, position: [0.13161806, 0.337296545, 0.554652067], orientation: [0.740373255, -0.223249649, 0.634040249, 0]}
+      - {id: v99_cane6_3, shape: cylinder, radius: 0.004807507, length: 0.06, position: [0.188196505, 0.356561055, 0.559851823], orientation: [0.733832439, -0.212292458, 0.645307574, 0]}
+      - {id: v99_cane6_4, shape: cylinder, radius: 0.004560969, length: 0.06, position: [0.243936145, 0.3779539, 0.565017246], orientation: [0.739986714, -0.271302625, 0.615479121, 0]}
+      - {id: v99_cane6_5, shape: cylinder, radius: 0.00431443, length: 0.06, position: [0.299912816, 0.398348248, 0.570951455], orientation: [0.742511378, -0.187398415, 0.643085287, 0]}
+      - {id: v99_cane6_6, shape: cylinder, radius: 0.004067891, length: 0.06, position: [0.35615626, 0.417540887, 0.578613994], orientation: [0.759200788, -0.238055427, 0.605758844, 0]}
+      - {id: v99_cane6_7, shape: cylinder, radius: 0.003821352, length: 0.06, position: [0.411544077, 0.438482927, 0.588247573], orientation: [0.764312643, -0.220200622, 0.606084045, 0]}
+      - {id: v99_cane6_8, shape: cylinder, radius: 0.003574813, length: 0.06, position: [0.468349559, 0.45485802, 0.597651029], orientation: [0.756670634, -0.138258448, 0.639010292, 0]}
+      - {id: v99_cane6_9, shape: cylinder, radius: 0.003328274, length: 0.06, position: [0.52666562, 0.466547809, 0.605457692], orientation: [0.746699803, -0.12081656, 0.654096906, 0]}
+  - name: vine_100
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v100_trunk, shape: cylinder, radius: 0.03, length: 0.800160839, position: [-0.493848496, -0.099707653, 0.561174625], orientation: [0.709399853, -0.013368861, 0.704679447, 0]}
+      - {id: v100_cordonL1, shape: cylinder, radius: 0.018, length: 0.135522153, position: [-0.102947444, -0.159161641, 0.560023825], orientation: [0.687262979, 0.719809639, -0.097691771, 0]}
+      - {id: v100_cordonL2, shape: cylinder, radius: 0.018, length: 0.134356099, position: [-0.11630093, -0.293246857, 0.556553201], orientation: [0.708574772, 0.704219147, -0.044689878, 0]}
+      - {id: v100_cordonL3, shape: cylinder, radius: 0.018, length: 0.136162796, position: [-0.109084458, -0.427332073, 0.559795771], orientation: [0.722331839, 0.681640963, 0.116628948, 0]}
+      - {id: v100_cordonR1, shape: cylinder, radius: 0.018, length: 0.133785887, position: [-0.102347021, -0.025798167, 0.561777762], orientation: [0.696477809, -0.711758406, -0.091206541, 0]}
+      - {id: v100_cordonR2, shape: cylinder, radius: 0.018, length: 0.132956912, position: [-0.11455601, 0.106843566, 0.557105992], orientation: [0.692729535, -0.720071409, -0.040285951, 0]}
+      - {id: v100_cordonR3, shape: cylinder, radius: 0.018, length: 0.134282444, position: [-0.109660824, 0.239485299, 0.560382369], orientation: [0.737784702, -0.669424046, 0.086862999, 0]}
+      - {id: v100_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.113848496, 0, 0.563773668], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v100_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.206151504, 0, 0.593773668], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v100_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.456151504, 0, 0.593773668], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v100_cane0_0, shape: cylinder, radius: 0.006137427, length: 0.06, position: [-0.045773, -0.413523993, 0.553997574], orientation: [0.765954203, 0.200274211, 0.610904575, 0]}
+      - {id: v100_cane0_1, shape: cylinder, radius: 0.005914248, length: 0.06, position: [0.009919709, -0.432611841, 0.565491589], orientation: [0.777741006, 0.211805632, 0.591825398, 0]}
+      - {id: v100_cane0_2, shape: cylinder, radius: 0.005691068, length: 0.06, position: [0.065176256, -0.450722285, 0.580054245], orientation: [0.79864251, 0.171679824, 0.576798214, 0]}
+      - {id: v100_cane0_3, shape: cylinder, radius: 0.005467889, length: 0.06, position: [0.12171927, -0.463605581, 0.594873304], orientation: [0.780483475, 0.099439388, 0.617217427, 0]}
+      - {id: v100_cane0_4, shape: cylinder, radius: 0.00524471, length: 0.06, position: [0.179979949, -0.472348767, 0.606055802], orientation: [0.759750298, 0.089646512, 0.644005425, 0]}
+      - {id: v100_cane0_5, shape: cylinder, radius: 0.005021531, length: 0.06, position: [0.238677417, -0.476298053, 0.616943477], orientation: [0.777329233, -0.002942813, 0.629087119, 0]}
+      - {id: v100_cane0_6, shape: cylinder, radius: 0.004798352, length: 0.06, position: [0.297274644, -0.477499646, 0.629697886], orientation: [0.779956893, 0.028609392, 0.625178973, 0]}
+      - {id: v100_cane0_7, shape: cylinder, radius: 0.004575173, length: 0.06, position: [0.355450947, -0.481163096, 0.643830427], orientation: [0.791965652, 0.048920568, 0.608602648, 0]}
+      - {id: v100_cane0_8, shape: cylinder, radius: 0.004351993, length: 0.06, position: [0.413754615, -0.484165103, 0.657472523], orientation: [0.774699078, 0.014573444, 0.632162126, 0]}
+      - {id: v100_cane0_9, shape: cylinder, radius: 0.004128814, length: 0.06, position: [0.47280966, -0.482528343, 0.667261089], orientation: [0.750322676, -0.051403695, 0.659070211, 0]}
+      - {id: v100_cane0_10, shape: cylinder, radius: 0.003905635, length: 0.06, position: [0.531923029, -0.476476431, 0.67541865], orientation: [0.756951274, -0.082298353, 0.64826827, 0]}
+      - {id: v100_cane0_11, shape: cylinder, radius: 0.003682456, length: 0.06, position: [0.590595748, -0.469775925, 0.68586457], orientation: [0.775321501, -0.063688756, 0.628347286, 0]}
+      - {id: v100_cane1_0, shape: cylinder, radius: 0.005418151, length: 0.06, position: [-0.044933184, -0.367046232, 0.588615275], orientation: [0.768027739, 0.128072477, 0.627479747, 0]}
+      - {id: v100_cane1_1, shape: cylinder, radius: 0.005177345, length: 0.06, position: [0.011984449, -0.381508436, 0.600533323], orientation: [0.780235554, 0.182859527, 0.598159572, 0]}
+      - {id: v100_cane1_2, shape: cylinder, radius: 0.004936538, length: 0.06, position: [0.067974847, -0.399088109, 0.613002475], orientation: [0.773984289, 0.194217184, 0.602684001, 0]}
+      - {id: v100_cane1_3, shape: cylinder, radius: 0.004695731, length: 0.06, position: [0.12284384, -0.419715141, 0.625478268], orientation: [0.780306489, 0.247931834, 0.574152932, 0]}
+      - {id: v100_cane1_4, shape: cylinder, radius: 0.004454925, length: 0.06, position: [0.177313459, -0.441131159, 0.638542551], orientation: [0.7802947, 0.209498821, 0.589279582, 0]}
+      - {id: v100_cane1_5, shape: cylinder, radius: 0.004214118, length: 0.06, position: [0.232932534, -0.459617328, 0.6513185], orientation: [0.777221125, 0.186088611, 0.601080986, 0]}
+      - {id: v100_cane1_6, shape: cylinder, radius: 0.003973311, length: 0.06, position: [0.288759158, -0.478065334, 0.663212082], orientation: [0.77081365, 0.211250479, 0.601015434, 0]}
+      - {id: v100_cane1_7, shape: cylinder, radius: 0.003732504, length: 0.06, position: [0.345162157, -0.495865366, 0.673005472], orientation: [0.754366939, 0.177410277, 0.632025406, 0]}
+      - {id: v100_cane1_8, shape: cylinder, radius: 0.003491698, length: 0.06, position: [0.401280308, -0.514516548, 0.682655258], orientation: [0.769259572, 0.230118162, 0.59605817, 0]}
+      - {id: v100_cane1_9, shape: cylinder, radius: 0.003250891, length: 0.06, position: [0.457281855, -0.53317061, 0.693037928], orientation: [0.762419973, 0.175599329, 0.622800659, 0]}
+      - {id: v100_cane2_0, shape: cylinder, radius: 0.004064831, length: 0.06, position: [-0.046071648, -0.102361075, 0.572467721], orientation: [0.71522335, 0.263606398, 0.647276777, 0]}
+      - {id: v100_cane2_1, shape: cylinder, radius: 0.00386159, length: 0.06, position: [0.010333686, -0.122628536, 0.573622956], orientation: [0.712537359, 0.209467712, 0.669637058, 0]}
+      - {id: v100_cane2_2, shape: cylinder, radius: 0.003658348, length: 0.06, position: [0.067503642, -0.140741875, 0.575315629], orientation: [0.721458057, 0.211565188, 0.659346982, 0]}
+      - {id: v100_cane2_3, shape: cylinder, radius: 0.003455107, length: 0.06, position: [0.124904329, -0.157335413, 0.579989617], orientation: [0.746590967, 0.165985868, 0.644244224, 0]}
+      - {id: v100_cane2_4, shape: cylinder, radius: 0.003251865, length: 0.06, position: [0.181708506, -0.174927846, 0.587422745], orientation: [0.75265356, 0.224915796, 0.618809747, 0]}
+      - {id: v100_cane2_5, shape: cylinder, radius: 0.003048623, length: 0.06, position: [0.236893335, -0.197220724, 0.594684686], orientation: [0.744677761, 0.271613174, 0.60965672, 0]}
+      - {id: v100_cane2_6, shape: cylinder, radius: 0.002845382, length: 0.06, position: [0.292366102, -0.219456745, 0.598900852], orientation: [0.718139597, 0.234405767, 0.655232368, 0]}
+      - {id: v100_cane2_7, shape: cylinder, radius: 0.00264214, length: 0.06, position: [0.348354422, -0.240914109, 0.59903773], orientation: [0.697536246, 0.271364626, 0.663177521, 0]}
+      - {id: v100_cane2_8, shape: cylinder, radius: 0.002438899, length: 0.06, position: [0.402316906, -0.266695468, 0.595965418], orientation: [0.679880866, 0.353595267, 0.642442523, 0]}
+      - {id: v100_cane3_0, shape: cylinder, radius: 0.004525705, length: 0.06, position: [-0.043970799, 0.103098902, 0.576017986], orientation: [0.680524164, -0.038138051, 0.731732432, 0]}
+      - {id: v100_cane3_1, shape: cylinder, radius: 0.004299419, length: 0.06, position: [0.015792955, 0.107005402, 0.572662656], orientation: [0.69351618, -0.056457919, 0.71822546, 0]}
+      - {id: v100_cane3_2, shape: cylinder, radius: 0.004073134, length: 0.06, position: [0.075292597, 0.114074344, 0.572392546], orientation: [0.717309888, -0.109661409, 0.688070418, 0]}
+      - {id: v100_cane3_3, shape: cylinder, radius: 0.003846849, length: 0.06, position: [0.133620975, 0.127374264, 0.571908137], orientation: [0.690936349, -0.206971492, 0.692654144, 0]}
+      - {id: v100_cane3_4, shape: cylinder, radius: 0.003620564, length: 0.06, position: [0.190644409, 0.145807262, 0.569309017], orientation: [0.692306499, -0.237196242, 0.681505432, 0]}
+      - {id: v100_cane3_5, shape: cylinder, radius: 0.003394278, length: 0.06, position: [0.247114915, 0.165953307, 0.569044726], orientation: [0.718544961, -0.238753206, 0.653215161, 0]}
+      - {id: v100_cane3_6, shape: cylinder, radius: 0.003167993, length: 0.06, position: [0.304040832, 0.184505217, 0.572126644], orientation: [0.731476888, -0.188172173, 0.655387516, 0]}
+      - {id: v100_cane3_7, shape: cylinder, radius: 0.002941708, length: 0.06, position: [0.360474046, 0.203962617, 0.577230912], orientation: [0.741628408, -0.251671042, 0.621811058, 0]}
+      - {id: v100_cane3_8, shape: cylinder, radius: 0.002715423, length: 0.06, position: [0.414818555, 0.227991655, 0.585111281], orientation: [0.762447903, -0.280461895, 0.583107469, 0]}
+      - {id: v100_cane4_0, shape: cylinder, radius: 0.004899021, length: 0.06, position: [-0.045281804, 0.113232936, 0.565616313], orientation: [0.739519042, 0.196512594, 0.643812385, 0]}
+      - {id: v100_cane4_1, shape: cylinder, radius: 0.004619077, length: 0.06, position: [0.010998714, 0.093183444, 0.570320326], orientation: [0.72904856, 0.259013456, 0.633561541, 0]}
+      - {id: v100_cane4_2, shape: cylinder, radius: 0.004339133, length: 0.06, position: [0.066465104, 0.070669143, 0.574380547], orientation: [0.732228486, 0.254572129, 0.631691757, 0]}
+      - {id: v100_cane4_3, shape: cylinder, radius: 0.004059189, length: 0.06, position: [0.122555548, 0.050224837, 0.579899189], orientation: [0.745532566, 0.20701105, 0.633504237, 0]}
+      - {id: v100_cane4_4, shape: cylinder, radius: 0.003779245, length: 0.06, position: [0.179262521, 0.031350746, 0.584910888], orientation: [0.726436169, 0.220576419, 0.650873671, 0]}
+      - {id: v100_cane4_5, shape: cylinder, radius: 0.003499301, length: 0.06, position: [0.235792529, 0.01147937, 0.587896578], orientation: [0.722531661, 0.23660543, 0.649589001, 0]}
+      - {id: v100_cane4_6, shape: cylinder, radius: 0.003219357, length: 0.06, position: [0.292355408, -0.008405568, 0.588421556], orientation: [0.697637177, 0.230005975, 0.678527539, 0]}
+      - {id: v100_cane4_7, shape: cylinder, radius: 0.002939413, length: 0.06, position: [0.349279346, -0.027206456, 0.586090924], orientation: [0.688809477, 0.221958923, 0.690127336, 0]}
+      - {id: v100_cane5_0, shape: cylinder, radius: 0.006092832, length: 0.06, position: [-0.045953129, 0.131346685, 0.581382771], orientation: [0.795807493, -0.159320819, 0.584215123, 0]}
+      - {id: v100_cane5_1, shape: cylinder, radius: 0.00574467, length: 0.06, position: [0.010996408, 0.143566038, 0.595262191], orientation: [0.773313715, -0.099399731, 0.626183354, 0]}
+      - {id: v100_cane5_2, shape: cylinder, radius: 0.005396508, length: 0.06, position: [0.069858882, 0.148664066, 0.60449398], orientation: [0.74555285, -0.010864359, 0.666357947, 0]}
+      - {id: v100_cane5_3, shape: cylinder, radius: 0.005048346, length: 0.06, position: [0.129533409, 0.146830136, 0.609465618], orientation: [0.725955627, 0.053261434, 0.685676051, 0]}
+      - {id: v100_cane5_4, shape: cylinder, radius: 0.004700184, length: 0.06, position: [0.189276326, 0.146227334, 0.613192175], orientation: [0.731503733, -0.039123143, 0.680714087, 0]}
+      - {id: v100_cane5_5, shape: cylinder, radius: 0.004352023, length: 0.06, position: [0.248996371, 0.150363433, 0.617174997], orientation: [0.728891383, -0.055311764, 0.682391354, 0]}
+      - {id: v100_cane5_6, shape: cylinder, radius: 0.004003861, length: 0.06, position: [0.308515206, 0.154820734, 0.622952064], orientation: [0.751666023, -0.045195712, 0.657993569, 0]}
+      - {id: v100_cane5_7, shape: cylinder, radius: 0.003655699, length: 0.06, position: [0.367490392, 0.161350521, 0.631473244], orientation: [0.759616912, -0.098546645, 0.642861343, 0]}
+      - {id: v100_cane6_0, shape: cylinder, radius: 0.004760026, length: 0.06, position: [-0.044515564, 0.144924218, 0.55240845], orientation: [0.75399879, 0.105268892, 0.648385907, 0]}
+      - {id: v100_cane6_1, shape: cylinder, radius: 0.004613563, length: 0.06, position: [0.013952306, 0.134256949, 0.560555058], orientation: [0.753168392, 0.130668254, 0.644719459, 0]}
+      - {id: v100_cane6_2, shape: cylinder, radius: 0.004467101, length: 0.06, position: [0.072173568, 0.121232051, 0.566405102], orientation: [0.728174499, 0.162964284, 0.66573609, 0]}
+      - {id: v100_cane6_3, shape: cylinder, radius: 0.004320639, length: 0.06, position: [0.130794496, 0.110689626, 0.57221864], orientation: [0.752764373, 0.0757749, 0.653914339, 0]}
+      - {id: v100_cane6_4, shape: cylinder, radius: 0.004174176, length: 0.06, position: [0.190268548, 0.108221638, 0.577866685], orientation: [0.726278098, -0.021902794, 0.687051957, 0]}
+      - {id: v100_cane6_5, shape: cylinder, radius: 0.004027714, length: 0.06, position: [0.25008678, 0.108465955, 0.582114315], orientation: [0.737098342, 0.016056986, 0.675594706, 0]}
+      - {id: v100_cane6_6, shape: cylinder, radius: 0.003881252, length: 0.06, position: [0.309870913, 0.10548411, 0.585426884], orientation: [0.715468736, 0.05291893, 0.696637693, 0]}
+      - {id: v100_cane6_7, shape: cylinder, radius: 0.003734789, length: 0.06, position: [0.369757952, 0.103203261, 0.587188578], orientation: [0.719351141, 0.000211735, 0.694646595, 0]}
+      - {id: v100_cane6_8, shape: cylinder, radius: 0.003588327, length: 0.06, position: [0.429502789, 0.099484777, 0.587607403], orientation: [0.699653013, 0.08836154, 0.708997814, 0]}
+      - {id: v100_cane6_9, shape: cylinder, radius: 0.003441865, length: 0.06, position: [0.488858452, 0.090855289, 0.587252437], orientation: [0.710330604, 0.115442556, 0.694336697, 0]}
+      - {id: v100_cane6_10, shape: cylinder, radius: 0.003295402, length: 0.06, position: [0.548189009, 0.081982694, 0.587691215], orientation: [0.709044, 0.092905668, 0.699017269, 0]}
+      - {id: v100_cane6_11, shape: cylinder, radius: 0.00314894, length: 0.06, position: [0.607906303, 0.077009306, 0.587406403], orientation: [0.70179038, 0.024245966, 0.711970783, 0]}
+      - {id: v100_cane6_12, shape: cylinder, radius: 0.003002478, length: 0.06, position: [0.667857128, 0.077199532, 0.586469032], orientation: [0.701332603, -0.028782356, 0.712252874, 0]}
+      - {id: v100_cane6_13, shape: cylinder, radius: 0.002856015, length: 0.06, position: [0.727639108, 0.075556318, 0.584194461], orientation: [0.685728124, 0.069375733, 0.724543958, 0]}
+  - name: vine_101
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v101_trunk, shape: cylinder, radius: 0.03, length: 0.800724287, position: [-0.417378416, -0.01017732, 0.544306788], orientation: [0.719954592, 0.01495375, 0.693860052, 0]}
+      - {id: v101_cordonL1, shape: cylinder, radius: 0.018, length: 0.14829227, position: [-0.029991422, -0.091854743, 0.560112117], orientation: [0.712447926, 0.691495017, -0.11938423, 0]}
+      - {id: v101_cordonL2, shape: cylinder, radius: 0.018, length: 0.147314829, position: [-0.034520701, -0.23796836, 0.556464596], orientation: [0.683818398, 0.725226137, 0.080246178, 0]}
+      - {id: v101_cordonL3, shape: cylinder, radius: 0.018, length: 0.146580484, position: [-0.020599171, -0.384081977, 0.551405744], orientation: [0.705721069, 0.706238617, 0.056433929, 0]}
+      - {id: v101_cordonR1, shape: cylinder, radius: 0.018, length: 0.152513501, position: [-0.025682063, 0.056999202, 0.559955022], orientation: [0.711577227, -0.698429324, -0.076513589, 0]}
+      - {id: v101_cordonR2, shape: cylinder, radius: 0.018, length: 0.15175684, position: [-0.031135599, 0.208593474, 0.562973039], orientation: [0.716598507, -0.696993335, 0.026208229, 0]}
+      - {id: v101_cordonR3, shape: cylinder, radius: 0.018, length: 0.151761605, position: [-0.024733293, 0.360187747, 0.564754996], orientation: [0.705853257, -0.707581489, 0.033160451, 0]}
+      - {id: v101_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.037378416, 0, 0.558987758], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v101_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.282621584, 0, 0.588987758], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v101_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.532621584, 0, 0.588987758], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v101_cane0_0, shape: cylinder, radius: 0.004148337, length: 0.06, position: [0.029932536, -0.105224269, 0.545103714], orientation: [0.654151687, -0.296474862, 0.695836351, 0]}
+      - {id: v101_cane0_1, shape: cylinder, radius: 0.004010059, length: 0.06, position: [0.083859222, -0.079915875, 0.538615597], orientation: [0.681138964, -0.334538247, 0.651255613, 0]}
+      - {id: v101_cane0_2, shape: cylinder, radius: 0.003871781, length: 0.06, position: [0.137163876, -0.052546989, 0.536140455], orientation: [0.703418333, -0.324531029, 0.632362443, 0]}
+      - {id: v101_cane0_3, shape: cylinder, radius: 0.003733503, length: 0.06, position: [0.190729933, -0.02565184, 0.533977665], orientation: [0.684949737, -0.321149695, 0.653992913, 0]}
+      - {id: v101_cane0_4, shape: cylinder, radius: 0.003595225, length: 0.06, position: [0.244656141, 0.000510662, 0.532653125], orientation: [0.713279886, -0.302924992, 0.63203501, 0]}
+      - {id: v101_cane0_5, shape: cylinder, radius: 0.003456947, length: 0.06, position: [0.29869098, 0.026580403, 0.533062483], orientation: [0.705729721, -0.30950287, 0.637301761, 0]}
+      - {id: v101_cane0_6, shape: cylinder, radius: 0.00331867, length: 0.06, position: [0.352886435, 0.052196473, 0.534711852], orientation: [0.727622869, -0.286562083, 0.623255272, 0]}
+      - {id: v101_cane0_7, shape: cylinder, radius: 0.003180392, length: 0.06, position: [0.406689768, 0.078128497, 0.540033507], orientation: [0.74783635, -0.299117953, 0.592679714, 0]}
+      - {id: v101_cane0_8, shape: cylinder, radius: 0.003042114, length: 0.06, position: [0.458734905, 0.106833695, 0.547905249], orientation: [0.756264829, -0.336824717, 0.560903396, 0]}
+      - {id: v101_cane0_9, shape: cylinder, radius: 0.002903836, length: 0.06, position: [0.509365874, 0.138229985, 0.554747105], orientation: [0.736270636, -0.364733839, 0.569977874, 0]}
+      - {id: v101_cane0_10, shape: cylinder, radius: 0.002765558, length: 0.06, position: [0.5597868, 0.169865101, 0.561954636], orientation: [0.76028354, -0.340279794, 0.553334077, 0]}
+      - {id: v101_cane0_11, shape: cylinder, radius: 0.00262728, length: 0.06, position: [0.610410341, 0.200812333, 0.570858868], orientation: [0.755230301, -0.340396931, 0.56014027, 0]}
+      - {id: v101_cane0_12, shape: cylinder, radius: 0.002489002, length: 0.06, position: [0.660697025, 0.232871692, 0.576827402], orientation: [0.727394499, -0.38114745, 0.570634615, 0]}
+      - {id: v101_cane1_0, shape: cylinder, radius: 0.00489716, length: 0.06, position: [0.029660651, -0.098805847, 0.575238706], orientation: [0.736583785, 0.288322547, 0.611812419, 0]}
+      - {id: v101_cane1_1, shape: cylinder, radius: 0.004652302, length: 0.06, position: [0.082677468, -0.126364406, 0.580166612], orientation: [0.734558434, 0.33616877, 0.589418752, 0]}
+      - {id: v101_cane1_2, shape: cylinder, radius: 0.004407444, length: 0.06, position: [0.133810051, -0.157396455, 0.584609655], orientation: [0.731077707, 0.369680552, 0.573464625, 0]}
+      - {id: v101_cane1_3, shape: cylinder, radius: 0.004162586, length: 0.06, position: [0.1844763, -0.189381471, 0.587387373], orientation: [0.71541645, 0.367364192, 0.594325544, 0]}
+      - {id: v101_cane1_4, shape: cylinder, radius: 0.003917728, length: 0.06, position: [0.234602249, -0.222299478, 0.588296351], orientation: [0.709456781, 0.402864655, 0.578248342, 0]}
+      - {id: v101_cane1_5, shape: cylinder, radius: 0.00367287, length: 0.06, position: [0.285286546, -0.254077116, 0.591019475], orientation: [0.736244848, 0.331156464, 0.590151608, 0]}
+      - {id: v101_cane1_6, shape: cylinder, radius: 0.003428012, length: 0.06, position: [0.336357186, -0.284678901, 0.597994592], orientation: [0.757756874, 0.351323125, 0.549887791, 0]}
+      - {id: v101_cane1_7, shape: cylinder, radius: 0.003183154, length: 0.06, position: [0.386649979, -0.316243923, 0.606594734], orientation: [0.754413828, 0.344461065, 0.558754285, 0]}
+      - {id: v101_cane1_8, shape: cylinder, radius: 0.002938296, length: 0.06, position: [0.436361773, -0.348446066, 0.616013047], orientation: [0.766701807, 0.36107412, 0.530842556, 0]}
+      - {id: v101_cane2_0, shape: cylinder, radius: 0.005865361, length: 0.06, position: [0.032169484, -0.050356923, 0.549853004], orientation: [0.645730575, 0.037421651, 0.762647786, 0]}
+      - {id: v101_cane2_1, shape: cylinder, radius: 0.005572093, length: 0.06, position: [0.091069682, -0.052603346, 0.538722258], orientation: [0.630491545, 0.021056692, 0.775910451, 0]}
+      - {id: v101_cane2_2, shape: cylinder, radius: 0.005278825, length: 0.06, position: [0.150084494, -0.052880165, 0.528116395], orientation: [0.652469184, -0.013276356, 0.757698952, 0]}
+      - {id: v101_cane2_3, shape: cylinder, radius: 0.004985557, length: 0.06, position: [0.209242687, -0.055348983, 0.519068785], orientation: [0.650761448, 0.076540156, 0.75541455, 0]}
+      - {id: v101_cane2_4, shape: cylinder, radius: 0.004692289, length: 0.06, position: [0.26861055, -0.059121111, 0.511825161], orientation: [0.675116634, 0.019343943, 0.73745735, 0]}
+      - {id: v101_cane2_5, shape: cylinder, radius: 0.004399021, length: 0.06, position: [0.328364018, -0.057390112, 0.508285642], orientation: [0.696581324, -0.060164401, 0.71495084, 0]}
+      - {id: v101_cane2_6, shape: cylinder, radius: 0.004105753, length: 0.06, position: [0.388165592, -0.052972276, 0.508473326], orientation: [0.719654454, -0.04407838, 0.69293186, 0]}
+      - {id: v101_cane2_7, shape: cylinder, radius: 0.003812485, length: 0.06, position: [0.447873055, -0.049467853, 0.512735052], orientation: [0.743724564, -0.035881368, 0.667522509, 0]}
+      - {id: v101_cane2_8, shape: cylinder, radius: 0.003519217, length: 0.06, position: [0.50728559, -0.046387054, 0.520411347], orientation: [0.758163593, -0.032527012, 0.651252609, 0]}
+      - {id: v101_cane3_0, shape: cylinder, radius: 0.006643924, length: 0.06, position: [0.031158398, 0.072514385, 0.556063717], orientation: [0.782428968, -0.135282576, 0.607868024, 0]}
+      - {id: v101_cane3_1, shape: cylinder, radius: 0.006264271, length: 0.06, position: [0.087244682, 0.087849095, 0.57056192], orientation: [0.793373574, -0.188725079, 0.578741062, 0]}
+      - {id: v101_cane3_2, shape: cylinder, radius: 0.005884618, length: 0.06, position: [0.140616367, 0.10945928, 0.586918351], orientation: [0.801976031, -0.262402192, 0.536637248, 0]}
+      - {id: v101_cane3_3, shape: cylinder, radius: 0.005504965, length: 0.06, position: [0.192466277, 0.135454077, 0.602129866], orientation: [0.781255208, -0.285190217, 0.555253852, 0]}
+      - {id: v101_cane3_4, shape: cylinder, radius: 0.005125312, length: 0.06, position: [0.245322745, 0.159620562, 0.616727539], orientation: [0.795572027, -0.226212596, 0.562043603, 0]}
+      - {id: v101_cane3_5, shape: cylinder, radius: 0.00474566, length: 0.06, position: [0.298570131, 0.180908605, 0.634296229], orientation: [0.812327921, -0.215223802, 0.542035113, 0]}
+      - {id: v101_cane3_6, shape: cylinder, radius: 0.004366007, length: 0.06, position: [0.350969664, 0.203729125, 0.652429829], orientation: [0.801467412, -0.256416772, 0.540278101, 0]}
+      - {id: v101_cane3_7, shape: cylinder, radius: 0.003986354, length: 0.06, position: [0.402763788, 0.229997812, 0.667248373], orientation: [0.777576819, -0.298750886, 0.553283109, 0]}
+      - {id: v101_cane4_0, shape: cylinder, radius: 0.005034872, length: 0.06, position: [0.029235036, 0.122348501, 0.557187717], orientation: [0.676579319, 0.335327185, 0.655588365, 0]}
+      - {id: v101_cane4_1, shape: cylinder, radius: 0.004833477, length: 0.06, position: [0.081142992, 0.092772099, 0.552341857], orientation: [0.679320324, 0.391662946, 0.620583624, 0]}
+      - {id: v101_cane4_2, shape: cylinder, radius: 0.004632082, length: 0.06, position: [0.132146659, 0.061580332, 0.547356416], orientation: [0.67485792, 0.376076462, 0.634927778, 0]}
+      - {id: v101_cane4_3, shape: cylinder, radius: 0.004430687, length: 0.06, position: [0.184339208, 0.03274724, 0.54100427], orientation: [0.662342569, 0.342350579, 0.666407084, 0]}
+      - {id: v101_cane4_4, shape: cylinder, radius: 0.004229292, length: 0.06, position: [0.236104819, 0.003480428, 0.533386196], orientation: [0.659040542, 0.396070993, 0.639369481, 0]}
+      - {id: v101_cane4_5, shape: cylinder, radius: 0.004027898, length: 0.06, position: [0.284580431, -0.030456282, 0.524146495], orientation: [0.641615569, 0.4747157, 0.602473623, 0]}
+      - {id: v101_cane4_6, shape: cylinder, radius: 0.003826503, length: 0.06, position: [0.330001723, -0.068545005, 0.515194256], orientation: [0.662665437, 0.498331518, 0.559052965, 0]}
+      - {id: v101_cane4_7, shape: cylinder, radius: 0.003625108, length: 0.06, position: [0.375289322, -0.106766458, 0.50611939], orientation: [0.640020907, 0.479354859, 0.600493263, 0]}
+      - {id: v101_cane4_8, shape: cylinder, radius: 0.003423713, length: 0.06, position: [0.423136069, -0.140408916, 0.493382077], orientation: [0.614885914, 0.412939229, 0.671860481, 0]}
+      - {id: v101_cane4_9, shape: cylinder, radius: 0.003222318, length: 0.06, position: [0.471432629, -0.17345014, 0.480569129], orientation: [0.639035342, 0.464413349, 0.613150938, 0]}
+      - {id: v101_cane4_10, shape: cylinder, radius: 0.003020923, length: 0.06, position: [0.517600739, -0.210235489, 0.469933537], orientation: [0.643718854, 0.491383164, 0.586658864, 0]}
+  - name: vine_102
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v102_trunk, shape: cylinder, radius: 0.03, length: 0.801759201, position: [-0.455985348, -0.000160334, 0.582073031], orientation: [0.698795098, 0.044323646, 0.713947355, 0]}
+      - {id: v102_cordonL1, shape: cylinder, radius: 0.018, length: 0.138877159, position: [-0.066800195, -0.093582142, 0.572128386], orientation: [0.704169145, 0.701367131, -0.110589167, 0]}
+      - {id: v102_cordonL2, shape: cylinder, radius: 0.018, length: 0.13756976, position: [-0.080459769, -0.230759748, 0.575893521], orientation: [0.729077591, 0.683843138, -0.028362451, 0]}
+      - {id: v102_cordonL3, shape: cylinder, radius: 0.018, length: 0.142405359, position: [-0.064847634, -0.367937353, 0.575260292], orientation: [0.681960899, 0.706264564, 0.190051831, 0]}
+      - {id: v102_cordonR1, shape: cylinder, radius: 0.018, length: 0.139690349, position: [-0.068666021, 0.043611117, 0.576017392], orientation: [0.723683985, -0.6786361, -0.125437373, 0]}
+      - {id: v102_cordonR2, shape: cylinder, radius: 0.018, length: 0.137744532, position: [-0.075992057, 0.180820028, 0.576476597], orientation: [0.692300644, -0.719421179, 0.056151446, 0]}
+      - {id: v102_cordonR3, shape: cylinder, radius: 0.018, length: 0.138094539, position: [-0.063896898, 0.31802894, 0.56968308], orientation: [0.686638635, -0.723515069, 0.071086776, 0]}
+      - {id: v102_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.075985348, 0, 0.572704145], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v102_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.244014652, 0, 0.602704145], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v102_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.494014652, 0, 0.602704145], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v102_cane0_0, shape: cylinder, radius: 0.004579638, length: 0.06, position: [-0.006987629, -0.389257494, 0.570119966], orientation: [0.610235948, 0.019444248, 0.791981066, 0]}
+      - {id: v102_cane0_1, shape: cylinder, radius: 0.004376099, length: 0.06, position: [0.050710041, -0.387758122, 0.554012031], orientation: [0.59928834, -0.061498139, 0.798167566, 0]}
+      - {id: v102_cane0_2, shape: cylinder, radius: 0.004172559, length: 0.06, position: [0.10838791, -0.385574108, 0.537796834], orientation: [0.608769411, 0.000747232, 0.793346864, 0]}
+      - {id: v102_cane0_3, shape: cylinder, radius: 0.00396902, length: 0.06, position: [0.166583959, -0.38683326, 0.523340809], orientation: [0.623270459, 0.0329407, 0.781312258, 0]}
+      - {id: v102_cane0_4, shape: cylinder, radius: 0.00376548, length: 0.06, position: [0.22504216, -0.386706797, 0.510078135], orientation: [0.624891479, -0.036228187, 0.779870603, 0]}
+      - {id: v102_cane0_5, shape: cylinder, radius: 0.003561941, length: 0.06, position: [0.283945736, -0.384792142, 0.499061503], orientation: [0.652610226, -0.014207915, 0.757560577, 0]}
+      - {id: v102_cane0_6, shape: cylinder, radius: 0.003358401, length: 0.06, position: [0.343015808, -0.381541237, 0.489324648], orientation: [0.641731232, -0.069981803, 0.763730039, 0]}
+      - {id: v102_cane0_7, shape: cylinder, radius: 0.003154862, length: 0.06, position: [0.402141702, -0.380595932, 0.480332223], orientation: [0.662047791, 0.044036727, 0.748166752, 0]}
+      - {id: v102_cane0_8, shape: cylinder, radius: 0.002951322, length: 0.06, position: [0.461697657, -0.384933846, 0.474877187], orientation: [0.686130781, 0.062880354, 0.724755554, 0]}
+      - {id: v102_cane0_9, shape: cylinder, radius: 0.002747783, length: 0.06, position: [0.521341818, -0.390904961, 0.472859634], orientation: [0.703987701, 0.080078724, 0.705683154, 0]}
+      - {id: v102_cane1_0, shape: cylinder, radius: 0.00489738, length: 0.06, position: [-0.007042935, -0.273570366, 0.566294737], orientation: [0.610018427, -0.0508735, 0.79075243, 0]}
+      - {id: v102_cane1_1, shape: cylinder, radius: 0.004757455, length: 0.06, position: [0.051270878, -0.272617515, 0.552581038], orientation: [0.63191444, 0.023979407, 0.774667108, 0]}
+      - {id: v102_cane1_2, shape: cylinder, radius: 0.00461753, length: 0.06, position: [0.109686656, -0.27240764, 0.539112215], orientation: [0.613354518, -0.030407941, 0.789222144, 0]}
+      - {id: v102_cane1_3, shape: cylinder, radius: 0.004477605, length: 0.06, position: [0.16737975, -0.266144451, 0.52441884], orientation: [0.615553935, -0.139282084, 0.775689277, 0]}
+      - {id: v102_cane1_4, shape: cylinder, radius: 0.00433768, length: 0.06, position: [0.224415395, -0.255955485, 0.508862767], orientation: [0.601519305, -0.139780162, 0.78653419, 0]}
+      - {id: v102_cane1_5, shape: cylinder, radius: 0.004197755, length: 0.06, position: [0.280194099, -0.242611723, 0.49158239], orientation: [0.591750151, -0.23373982, 0.771490411, 0]}
+      - {id: v102_cane1_6, shape: cylinder, radius: 0.00405783, length: 0.06, position: [0.334336787, -0.224479429, 0.473227997], orientation: [0.586451376, -0.279459367, 0.760248147, 0]}
+      - {id: v102_cane1_7, shape: cylinder, radius: 0.003917904, length: 0.06, position: [0.387843374, -0.206132851, 0.453296623], orientation: [0.569109131, -0.249314157, 0.78355424, 0]}
+      - {id: v102_cane1_8, shape: cylinder, radius: 0.003777979, length: 0.06, position: [0.440236626, -0.185032711, 0.433549108], orientation: [0.589058189, -0.356131256, 0.725383332, 0]}
+      - {id: v102_cane1_9, shape: cylinder, radius: 0.003638054, length: 0.06, position: [0.491501369, -0.159616264, 0.415499898], orientation: [0.593456225, -0.360305308, 0.719715079, 0]}
+      - {id: v102_cane1_10, shape: cylinder, radius: 0.003498129, length: 0.06, position: [0.544563902, -0.13816767, 0.398086598], orientation: [0.597986655, -0.240224632, 0.764659458, 0]}
+      - {id: v102_cane1_11, shape: cylinder, radius: 0.003358204, length: 0.06, position: [0.600143191, -0.122752835, 0.381684573], orientation: [0.607490633, -0.186443697, 0.77213592, 0]}
+      - {id: v102_cane1_12, shape: cylinder, radius: 0.003218279, length: 0.06, position: [0.656448361, -0.107952133, 0.367280122], orientation: [0.625204731, -0.213394994, 0.750720734, 0]}
+      - {id: v102_cane1_13, shape: cylinder, radius: 0.003078353, length: 0.06, position: [0.713752429, -0.094131054, 0.356625847], orientation: [0.656922977, -0.147560308, 0.739376871, 0]}
+      - {id: v102_cane1_14, shape: cylinder, radius: 0.002938428, length: 0.06, position: [0.772157028, -0.082057588, 0.350375303], orientation: [0.681378361, -0.153055469, 0.715749644, 0]}
+      - {id: v102_cane2_0, shape: cylinder, radius: 0.004146597, length: 0.06, position: [-0.008413772, -0.266642754, 0.583998338], orientation: [0.758779353, 0.239765248, 0.605612515, 0]}
+      - {id: v102_cane2_1, shape: cylinder, radius: 0.004028123, length: 0.06, position: [0.047906115, -0.285754999, 0.591063397], orientation: [0.736209806, 0.185556479, 0.650817881, 0]}
+      - {id: v102_cane2_2, shape: cylinder, radius: 0.003909649, length: 0.06, position: [0.106023807, -0.298111503, 0.598070771], orientation: [0.758145552, 0.091451086, 0.645640783, 0]}
+      - {id: v102_cane2_3, shape: cylinder, radius: 0.003791175, length: 0.06, position: [0.16436894, -0.309033811, 0.606388899], orientation: [0.750899991, 0.15009352, 0.643133842, 0]}
+      - {id: v102_cane2_4, shape: cylinder, radius: 0.003672701, length: 0.06, position: [0.222600484, -0.322002513, 0.612582018], orientation: [0.734416676, 0.140846216, 0.663923556, 0]}
+      - {id: v102_cane2_5, shape: cylinder, radius: 0.003554226, length: 0.06, position: [0.281120854, -0.333330811, 0.619109483], orientation: [0.754601365, 0.113126159, 0.646358455, 0]}
+      - {id: v102_cane2_6, shape: cylinder, radius: 0.003435752, length: 0.06, position: [0.339145526, -0.346688914, 0.625515879], orientation: [0.733041651, 0.187260713, 0.653898588, 0]}
+      - {id: v102_cane2_7, shape: cylinder, radius: 0.003317278, length: 0.06, position: [0.397253959, -0.36019456, 0.631059591], orientation: [0.745013514, 0.117882693, 0.656550482, 0]}
+      - {id: v102_cane2_8, shape: cylinder, radius: 0.003198804, length: 0.06, position: [0.455501894, -0.373447666, 0.635398938], orientation: [0.719219929, 0.185007243, 0.669697703, 0]}
+      - {id: v102_cane2_9, shape: cylinder, radius: 0.00308033, length: 0.06, position: [0.513367018, -0.38903355, 0.638225636], orientation: [0.7278972, 0.174068309, 0.663223862, 0]}
+      - {id: v102_cane2_10, shape: cylinder, radius: 0.002961855, length: 0.06, position: [0.572006093, -0.401014099, 0.640573271], orientation: [0.713647612, 0.102252133, 0.693001867, 0]}
+      - {id: v102_cane2_11, shape: cylinder, radius: 0.002843381, length: 0.06, position: [0.631602214, -0.407321862, 0.642088346], orientation: [0.718302402, 0.044768588, 0.694289156, 0]}
+      - {id: v102_cane2_12, shape: cylinder, radius: 0.002724907, length: 0.06, position: [0.691365094, -0.409067221, 0.64613167], orientation: [0.742583594, -0.004131598, 0.669740649, 0]}
+      - {id: v102_cane2_13, shape: cylinder, radius: 0.002606433, length: 0.06, position: [0.750997036, -0.407517858, 0.652472391], orientation: [0.744478536, -0.030564565, 0.666946412, 0]}
+      - {id: v102_cane2_14, shape: cylinder, radius: 0.002487958, length: 0.06, position: [0.810634137, -0.408082337, 0.658077678], orientation: [0.734284109, 0.043801373, 0.677427699, 0]}
+      - {id: v102_cane3_0, shape: cylinder, radius: 0.006175703, length: 0.06, position: [-0.006409811, -0.10981954, 0.584511159], orientation: [0.758264758, 0.04942465, 0.650070581, 0]}
+      - {id: v102_cane3_1, shape: cylinder, radius: 0.005951132, length: 0.06, position: [0.052865019, -0.111536367, 0.593212555], orientation: [0.755021739, -0.011738998, 0.655594669, 0]}
+      - {id: v102_cane3_2, shape: cylinder, radius: 0.005726561, length: 0.06, position: [0.112252764, -0.107528483, 0.599968009], orientation: [0.736568442, -0.078655094, 0.671773999, 0]}
+      - {id: v102_cane3_3, shape: cylinder, radius: 0.00550199, length: 0.06, position: [0.171724597, -0.100551267, 0.603352078], orientation: [0.716845922, -0.081401135, 0.692463558, 0]}
+      - {id: v102_cane3_4, shape: cylinder, radius: 0.005277419, length: 0.06, position: [0.23113797, -0.092353692, 0.604101146], orientation: [0.706127749, -0.110849899, 0.699353918, 0]}
+      - {id: v102_cane3_5, shape: cylinder, radius: 0.005052848, length: 0.06, position: [0.290367482, -0.082908663, 0.602869463], orientation: [0.693437493, -0.114131357, 0.711420043, 0]}
+      - {id: v102_cane3_6, shape: cylinder, radius: 0.004828277, length: 0.06, position: [0.349408806, -0.072591357, 0.600247889], orientation: [0.689529936, -0.134602043, 0.711639486, 0]}
+      - {id: v102_cane3_7, shape: cylinder, radius: 0.004603706, length: 0.06, position: [0.408238166, -0.061057032, 0.599659946], orientation: [0.717460403, -0.138581305, 0.682675466, 0]}
+      - {id: v102_cane3_8, shape: cylinder, radius: 0.004379135, length: 0.06, position: [0.467339262, -0.051131862, 0.599350181], orientation: [0.692883695, -0.095243834, 0.714731276, 0]}
+      - {id: v102_cane3_9, shape: cylinder, radius: 0.004154564, length: 0.06, position: [0.526038646, -0.039438997, 0.598025119], orientation: [0.705569144, -0.182672657, 0.684691817, 0]}
+      - {id: v102_cane3_10, shape: cylinder, radius: 0.003929993, length: 0.06, position: [0.58283777, -0.020467193, 0.598237325], orientation: [0.711132163, -0.263394846, 0.651854433, 0]}
+      - {id: v102_cane3_11, shape: cylinder, radius: 0.003705422, length: 0.06, position: [0.639813838, -0.00229138, 0.599765462], orientation: [0.720943828, -0.160375422, 0.674180777, 0]}
+      - {id: v102_cane4_0, shape: cylinder, radius: 0.006062647, length: 0.06, position: [-0.006745391, -0.089349745, 0.56816733], orientation: [0.624314676, 0.03022224, 0.780588113, 0]}
+      - {id: v102_cane4_1, shape: cylinder, radius: 0.005889428, length: 0.06, position: [0.051800548, -0.087643302, 0.555800016], orientation: [0.635695911, -0.074420658, 0.768343851, 0]}
+      - {id: v102_cane4_2, shape: cylinder, radius: 0.00571621, length: 0.06, position: [0.110716212, -0.082534921, 0.545790446], orientation: [0.655030175, -0.05775424, 0.753392273, 0]}
+      - {id: v102_cane4_3, shape: cylinder, radius: 0.005542991, length: 0.06, position: [0.169459148, -0.074903207, 0.536790505], orientation: [0.648796156, -0.137738903, 0.748392639, 0]}
+      - {id: v102_cane4_4, shape: cylinder, radius: 0.005369773, length: 0.06, position: [0.227471795, -0.0630029, 0.52722698], orientation: [0.647820551, -0.168216285, 0.742988436, 0]}
+      - {id: v102_cane4_5, shape: cylinder, radius: 0.005196554, length: 0.06, position: [0.285109284, -0.05029871, 0.516494971], orientation: [0.633610066, -0.162185771, 0.756461539, 0]}
+      - {id: v102_cane4_6, shape: cylinder, radius: 0.005023336, length: 0.06, position: [0.342552054, -0.036599508, 0.506061971], orientation: [0.651655548, -0.192674644, 0.733635828, 0]}
+      - {id: v102_cane4_7, shape: cylinder, radius: 0.004850117, length: 0.06, position: [0.399290942, -0.019689412, 0.496537321], orientation: [0.645446261, -0.24212306, 0.724413934, 0]}
+      - {id: v102_cane4_8, shape: cylinder, radius: 0.004676899, length: 0.06, position: [0.455720692, -0.003612038, 0.48446731], orientation: [0.618249366, -0.180637172, 0.764943092, 0]}
+      - {id: v102_cane4_9, shape: cylinder, radius: 0.00450368, length: 0.06, position: [0.513502977, 0.005968505, 0.472209931], orientation: [0.643022605, -0.07464262, 0.762201029, 0]}
+      - {id: v102_cane4_10, shape: cylinder, radius: 0.004330462, length: 0.06, position: [0.571830314, 0.012700408, 0.460035707], orientation: [0.619369195, -0.103656257, 0.778226947, 0]}
+      - {id: v102_cane4_11, shape: cylinder, radius: 0.004157244, length: 0.06, position: [0.628840745, 0.023777258, 0.445387059], orientation: [0.610112831, -0.197361336, 0.767340105, 0]}
+      - {id: v102_cane4_12, shape: cylinder, radius: 0.003984025, length: 0.06, position: [0.684231802, 0.041820736, 0.431589516], orientation: [0.630716477, -0.285884316, 0.721433907, 0]}
+      - {id: v102_cane4_13, shape: cylinder, radius: 0.003810807, length: 0.06, position: [0.739051757, 0.063853473, 0.421338883], orientation: [0.656774587, -0.284573033, 0.698330388, 0]}
+      - {id: v102_cane4_14, shape: cylinder, radius: 0.003637588, length: 0.06, position: [0.792666972, 0.089195167, 0.412817465], orientation: [0.653164225, -0.360493145, 0.665898782, 0]}
+      - {id: v102_cane5_0, shape: cylinder, radius: 0.004971765, length: 0.06, position: [-0.006198808, -0.015498555, 0.565873056], orientation: [0.667038491, 0.033970092, 0.744248403, 0]}
+      - {id: v102_cane5_1, shape: cylinder, radius: 0.004750798, length: 0.06, position: [0.053225572, -0.015292264, 0.558193799], orientation: [0.653507481, -0.039934574, 0.755865862, 0]}
+      - {id: v102_cane5_2, shape: cylinder, radius: 0.00452983, length: 0.06, position: [0.11224297, -0.01353228, 0.547751504], orientation: [0.631577174, -0.005122928, 0.775296091, 0]}
+      - {id: v102_cane5_3, shape: cylinder, radius: 0.004308863, length: 0.06, position: [0.170647246, -0.015393878, 0.534381481], orientation: [0.615041912, 0.055707025, 0.786524109, 0]}
+      - {id: v102_cane5_4, shape: cylinder, radius: 0.004087896, length: 0.06, position: [0.228163394, -0.015800633, 0.517830409], orientation: [0.588109048, -0.046730964, 0.80743047, 0]}
+      - {id: v102_cane5_5, shape: cylinder, radius: 0.003866928, length: 0.06, position: [0.285129236, -0.00877502, 0.500817464], orientation: [0.608751715, -0.147203939, 0.779584729, 0]}
+      - {id: v102_cane5_6, shape: cylinder, radius: 0.003645961, length: 0.06, position: [0.34154264, 0.004810574, 0.48583929], orientation: [0.616267093, -0.222007507, 0.75559747, 0]}
+      - {id: v102_cane5_7, shape: cylinder, radius: 0.003424994, length: 0.06, position: [0.397726218, 0.017317012, 0.46947353], orientation: [0.589450763, -0.121510922, 0.798613106, 0]}
+      - {id: v102_cane5_8, shape: cylinder, radius: 0.003204026, length: 0.06, position: [0.453406149, 0.029367387, 0.450982862], orientation: [0.586830462, -0.220191153, 0.779195653, 0]}
+      - {id: v102_cane5_9, shape: cylinder, radius: 0.002983059, length: 0.06, position: [0.507876617, 0.046955777, 0.433138296], orientation: [0.598515307, -0.273885986, 0.752838558, 0]}
+      - {id: v102_cane6_0, shape: cylinder, radius: 0.004756819, length: 0.06, position: [-0.00831761, 0.039095461, 0.567535928], orientation: [0.720757624, -0.266805689, 0.639783691, 0]}
+      - {id: v102_cane6_1, shape: cylinder, radius: 0.004545405, length: 0.06, position: [0.045604825, 0.064979481, 0.570915962], orientation: [0.732695266, -0.326326805, 0.597217266, 0]}
+      - {id: v102_cane6_2, shape: cylinder, radius: 0.00433399, length: 0.06, position: [0.097238611, 0.094839246, 0.577027956], orientation: [0.751680919, -0.343981924, 0.562718609, 0]}
+      - {id: v102_cane6_3, shape: cylinder, radius: 0.004122576, length: 0.06, position: [0.146577492, 0.128182972, 0.583762245], orientation: [0.739739105, -0.401714766, 0.539825252, 0]}
+      - {id: v102_cane6_4, shape: cylinder, radius: 0.003911162, length: 0.06, position: [0.196497169, 0.160621719, 0.590153791], orientation: [0.74787153, -0.325566148, 0.578528182, 0]}
+      - {id: v102_cane6_5, shape: cylinder, radius: 0.003699748, length: 0.06, position: [0.249556507, 0.187719602, 0.596818127], orientation: [0.742805791, -0.280220943, 0.60804258, 0]}
+      - {id: v102_cane6_6, shape: cylinder, radius: 0.003488334, length: 0.06, position: [0.304099643, 0.211833525, 0.603345021], orientation: [0.746338473, -0.259599333, 0.612851589, 0]}
+      - {id: v102_cane6_7, shape: cylinder, radius: 0.00327692, length: 0.06, position: [0.359127366, 0.235035165, 0.609024765], orientation: [0.733240272, -0.263140259, 0.62698956, 0]}
+      - {id: v102_cane6_8, shape: cylinder, radius: 0.003065505, length: 0.06, position: [0.414703645, 0.256292728, 0.616049321], orientation: [0.761206038, -0.211963214, 0.612892293, 0]}
+      - {id: v102_cane6_9, shape: cylinder, radius: 0.002854091, length: 0.06, position: [0.470539741, 0.275018784, 0.627365515], orientation: [0.780492535, -0.193151434, 0.59457878, 0]}
+      - {id: v102_cane7_0, shape: cylinder, radius: 0.005475929, length: 0.06, position: [-0.008750797, 0.384623813, 0.574499215], orientation: [0.795782213, -0.203424861, 0.570393719, 0]}
+      - {id: v102_cane7_1, shape: cylinder, radius: 0.005276804, length: 0.06, position: [0.045292482, 0.406636979, 0.58797222], orientation: [0.768947822, -0.266603545, 0.581069529, 0]}
+      - {id: v102_cane7_2, shape: cylinder, radius: 0.005077679, length: 0.06, position: [0.098975543, 0.431877638, 0.596660942], orientation: [0.743996834, -0.289884882, 0.602026134, 0]}
+      - {id: v102_cane7_3, shape: cylinder, radius: 0.004878555, length: 0.06, position: [0.152606396, 0.457309617, 0.605168971], orientation: [0.766987086, -0.271442487, 0.58142049, 0]}
+      - {id: v102_cane7_4, shape: cylinder, radius: 0.00467943, length: 0.06, position: [0.207015436, 0.479744531, 0.616504005], orientation: [0.775014871, -0.213831196, 0.594666435, 0]}
+      - {id: v102_cane7_5, shape: cylinder, radius: 0.004480305, length: 0.06, position: [0.263203633, 0.497565779, 0.6274064], orientation: [0.762271948, -0.172246179, 0.623917247, 0]}
+      - {id: v102_cane7_6, shape: cylinder, radius: 0.004281181, length: 0.06, position: [0.320641724, 0.512730972, 0.635667833], orientation: [0.746077769, -0.162791059, 0.64565241, 0]}
+      - {id: v102_cane7_7, shape: cylinder, radius: 0.004082056, length: 0.06, position: [0.378876086, 0.52533142, 0.642443211], orientation: [0.745849133, -0.118727322, 0.65544862, 0]}
+      - {id: v102_cane7_8, shape: cylinder, radius: 0.003882931, length: 0.06, position: [0.436870471, 0.538647261, 0.649618264], orientation: [0.750528666, -0.1777121, 0.636494408, 0]}
+      - {id: v102_cane7_9, shape: cylinder, radius: 0.003683807, length: 0.06, position: [0.494385952, 0.554066095, 0.656951761], orientation: [0.747617329, -0.165328616, 0.643222184, 0]}
+      - {id: v102_cane7_10, shape: cylinder, radius: 0.003484682, length: 0.06, position: [0.550789678, 0.572140783, 0.665717911], orientation: [0.766270729, -0.231827018, 0.599237351, 0]}
+      - {id: v102_cane7_11, shape: cylinder, radius: 0.003285557, length: 0.06, position: [0.606141745, 0.59180283, 0.677731951], orientation: [0.782983509, -0.191649661, 0.591783096, 0]}
+  - name: vine_103
+    objects:
+      - {id: wall, shape: box, size: [3, 3, 0.02], position: [0, 0, -0.011], orientation: [1, 0, 0, 0]}
+      - {id: v103_trunk, shape: cylinder, radius: 0.03, length: 0.800686272, position: [-0.463820254, 0.121347409, 0.571260962], orientation: [0.699788898, 0.025657327, 0.713888787, 0]}
+      - {id: v103_cordonL1, shape: cylinder, radius: 0.018, length: 0.143898567, position: [-0.074490221, 0.035965233, 0.558436301], orientation: [0.684224896, 0.721174256, -0.108369668, 0]}
+      - {id: v103_cordonL2, shape: cylinder, radius: 0.018, length: 0.142016213, position: [-0.084678548, -0.106046933, 0.554090321], orientation: [0.708276969, 0.705918414, 0.004788309, 0]}
+      - {id: v103_cordonL3, shape: cylinder, radius: 0.018, length: 0.143346324, position: [-0.074594993, -0.2480591, 0.556052246], orientation: [0.715573697, 0.692236714, 0.093608849, 0]}
+      - {id: v103_cordonR1, shape: cylinder, radius: 0.018, length: 0.128685099, position: [-0.072826405, 0.170510647, 0.558369237], orientation: [0.68108648, -0.724956784, -0.102756353, 0]}
+      - {id: v103_cordonR2, shape: cylinder, radius: 0.018, length: 0.127578172, position: [-0.082717087, 0.297589309, 0.559290402], orientation: [0.737329646, -0.67546767, -0.009403199, 0]}
+      - {id: v103_cordonR3, shape: cylinder, radius: 0.018, length: 0.127856064, position: [-0.077995242, 0.424667971, 0.560603631], orientation: [0.68316252, -0.727440163, 0.06418551, 0]}
+      - {id: v103_wire0, shape: cylinder, radius: 0.002, length: 2.4, position: [-0.083820254, 0, 0.563017498], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v103_wire1, shape: cylinder, radius: 0.002, length: 2.4, position: [0.236179746, 0, 0.593017498], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v103_wire2, shape: cylinder, radius: 0.002, length: 2.4, position: [0.486179746, 0, 0.593017498], orientation: [0.707106781, -0.707106781, 0, 0]}
+      - {id: v103_cane0_0, shape: cylinder, radius: 0.006589391, length: 0.06, position: [-0.01559317, -0.09263495, 0.546584947], orientation: [0.575080769, 0.007589417, 0.818061434, 0]}
+      - {id: v103_cane0_1, shape: cylinder, radius: 0.006401122, length: 0.06, position: [0.040448025, -0.089529279, 0.525702589], orientation: [0.566782866, -0.099025047, 0.817894383, 0]}
+      - {id: v103_cane0_2, shape: cylinder, radius: 0.006212854, length: 0.06, position: [0.095678611, -0.080504005, 0.50419166], orientation: [0.565899016, -0.166629618, 0.807460757, 0]}
+      - {id: v103_cane0_3, shape: cylinder, radius: 0.006024586, length: 0.06, position: [0.149384336, -0.066159631, 0.481855507], orientation: [0.554516989, -0.261087334, 0.790154613, 0]}
+      - {id: v103_cane0_4, shape: cylinder, radius: 0.005836317, length: 0.06, position: [0.201569783, -0.04877137, 0.457908533], orientation: [0.541659191, -0.267745824, 0.796817102, 0]}
+      - {id: v103_cane0_5, shape: cylinder, radius: 0.005648049, length: 0.06, position: [0.253764962, -0.031216191, 0.434111421], orientation: [0.556764562, -0.26503005, 0.787256181, 0]}
+      - {id: v103_cane0_6, shape: cylinder, radius: 0.005459781, length: 0.06, position: [0.305488587, -0.012323819, 0.410349004], orientation: [0.542192713, -0.308586798, 0.781537747, 0]}
+      - {id: v103_cane0_7, shape: cylinder, radius: 0.005271513, length: 0.06, position: [0.355000867, 0.009715691, 0.384729588], orientation: [0.528239346, -0.378638318, 0.759997512, 0]}
+      - {id: v103_cane0_8, shape: cylinder, radius: 0.005083244, length: 0.06, position: [0.404124207, 0.0312627, 0.357978041], orientation: [0.524503642, -0.303344247, 0.795536421, 0]}
+      - {id: v103_cane0_9, shape: cylinder, radius: 0.004894976, length: 0.06, position: [0.452906975, 0.053614726, 0.331365952], orientation: [0.530434838, -0.402365344, 0.746150798, 0]}
+      - {id: v103_cane0_10, shape: cylinder, radius: 0.004706708, length: 0.06, position: [0.499615193, 0.0808417, 0.305409682], orientation: [0.534821822, -0.449410081, 0.715539096, 0]}
+      - {id: v103_cane0_11, shape: cylinder, radius: 0.004518439, length: 0.06, position: [0.546827951, 0.10875442, 0.281176999], orientation: [0.55685507, -0.403799291, 0.725850235, 0]}
+      - {id: v103_cane0_12, shape: cylinder, radius: 0.004330171, length: 0.06, position: [0.595144642, 0.134916704, 0.257120429], orientation: [0.537558932, -0.392850664, 0.746122477, 0]}
+      - {id: v103_cane0_13, shape: cylinder, radius: 0.004141903, length: 0.06, position: [0.644372532, 0.158143583, 0.231992527], orientation: [0.540584888, -0.325451691, 0.775789389, 0]}
+      - {id: v103_cane0_14, shape: cylinder, radius: 0.003953634, length: 0.06, position: [0.694632848, 0.178450672, 0.206296479], orientation: [0.528678076, -0.307402982, 0.79120345, 0]}
+      - {id: v103_cane1_0, shape: cylinder, radius: 0.004648622, length: 0.06, position: [-0.015773908, -0.034516932, 0.573154153], orientation: [0.81602589, 0.077295301, 0.572823868, 0]}
+      - {id: v103_cane1_1, shape: cylinder, radius: 0.004382986, length: 0.06, position: [0.041210404, -0.03962098, 0.590908878], orientation: [0.7937341, 0.027707628, 0.607633497, 0]}
+      - {id: v103_cane1_2, shape: cylinder, radius: 0.00411735, length: 0.06, position: [0.098535299, -0.04477821, 0.60762343], orientation: [0.805333497, 0.079422191, 0.587477722, 0]}
+      - {id: v103_cane1_3, shape: cylinder, radius: 0.003851715, length: 0.06, position: [0.155451773, -0.054528979, 0.623685611], orientation: [0.786855115, 0.125247289, 0.604294749, 0]}
+      - {id: v103_cane1_4, shape: cylinder, radius: 0.003586079, length: 0.06, position: [0.21273356, -0.066780557, 0.636590124], orientation: [0.771967783, 0.136847011, 0.620756504, 0]}
+      - {id: v103_cane1_5, shape: cylinder, radius: 0.003320444, length: 0.06, position: [0.269909428, -0.082177494, 0.645515081], orientation: [0.743515307, 0.20305452, 0.637145077, 0]}
+      - {id: v103_cane1_6, shape: cylinder, radius: 0.003054808, length: 0.06, position: [0.326427444, -0.101669453, 0.650043088], orientation: [0.722946598, 0.240532062, 0.64768244, 0]}
+      - {id: v103_cane1_7, shape: cylinder, radius: 0.002789173, length: 0.06, position: [0.382050596, -0.123960483, 0.652653765], orientation: [0.721705964, 0.273830815, 0.635733581, 0]}
+      - {id: v103_cane2_0, shape: cylinder, radius: 0.004291582, length: 0.06, position: [-0.014363334, -0.016091013, 0.561688489], orientation: [0.711223302, -0.132907348, 0.690287658, 0]}
+      - {id: v103_cane2_1, shape: cylinder, radius: 0.004077003, length: 0.06, position: [0.044911132, -0.007493022, 0.563571858], orientation: [0.724948893, -0.067277919, 0.685509142, 0]}
+      - {id: v103_cane2_2, shape: cylinder, radius: 0.003862424, length: 0.06, position: [0.104546018, -0.005939689, 0.568111724], orientation: [0.74169639, 0.030853828, 0.67002575, 0]}
+      - {id: v103_cane2_3, shape: cylinder, radius: 0.003647845, length: 0.06, position: [0.164142937, -0.009175662, 0.57423402], orientation: [0.742916368, 0.041793004, 0.6680783, 0]}
+      - {id: v103_cane2_4, shape: cylinder, radius: 0.003433266, length: 0.06, position: [0.223173917, -0.016676952, 0.580894118], orientation: [0.747714449, 0.125680064, 0.652018117, 0]}
+      - {id: v103_cane2_5, shape: cylinder, radius: 0.003218687, length: 0.06, position: [0.281056619, -0.029452914, 0.589851996], orientation: [0.768258471, 0.154843582, 0.621129927, 0]}
+      - {id: v103_cane2_6, shape: cylinder, radius: 0.003004108, length: 0.06, position: [0.337535073, -0.047084254, 0.599062273], orientation: [0.750522176, 0.233032131, 0.618395092, 0]}
+      - {id: v103_cane2_7, shape: cylinder, radius: 0.002789529, length: 0.06, position: [0.393435198, -0.066259847, 0.608995761], orientation: [0.776063523, 0.186450507, 0.602462959, 0]}
+      - {id: v103_cane2_8, shape: cylinder, radius: 0.002574949, length: 0.06, position: [0.449322391, -0.082782657, 0.623118186], orientation: [0.795675292, 0.164241275, 0.583031417, 0]}
+      - {id: v103_cane3_0, shape: cylinder, radius: 0.005831777, length: 0.06, position: [-0.014188568, 0.077872274, 0.559190483], orientation: [0.719295665, 0.105865421, 0.686590314, 0]}
+      - {id: v103_cane3_1, shape: cylinder, radius: 0.005498533, length: 0.06, position: [0.044147526, 0.065059029, 0.563077595], orientation: [0.739864141, 0.185717269, 0.646614374, 0]}
+      - {id: v103_cane3_2, shape: cylinder, radius: 0.005165289, length: 0.06, position: [0.102121605, 0.052258909, 0.570668225], orientation: [0.760993799, 0.09977714, 0.64104053, 0]}
+      - {id: v103_cane3_3, shape: cylinder, radius: 0.004832044, length: 0.06, position: [0.160671539, 0.045718185, 0.581637963], orientation: [0.776992534, 0.042577353, 0.628068286, 0]}
+      - {id: v103_cane3_4, shape: cylinder, radius: 0.0044988, length: 0.06, position: [0.218597258, 0.040300634, 0.596086271], orientation: [0.798177765, 0.071676042, 0.598142793, 0]}
+      - {id: v103_cane3_5, shape: cylinder, radius: 0.004165555, length: 0.06, position: [0.275849528, 0.031149298, 0.611307708], orientation: [0.78524064, 0.121379407, 0.60717722, 0]}
+      - {id: v103_cane3_6, shape: cylinder, radius: 0.003832311, length: 0.06, position: [0.333658453, 0.021740953, 0.624102448], orientation: [0.772426567, 0.07961108, 0.630094655, 0]}
+      - {id: v103_cane3_7, shape: cylinder, radius: 0.003499066, length: 0.06, position: [0.391721747, 0.018201313, 0.638086957], orientation: [0.797767099, -0.003133389, 0.602957575, 0]}
+      - {id: v103_cane4_0, shape: cylinder, radius: 0.004060909, length: 0.06, position: [-0.017533741, 0.217318892, 0.567861259], orientation: [0.727767, -0.328577354, 0.601990129, 0]}
+      - {id: v103_cane4_1, shape: cylinder, radius: 0.003880424, length: 0.06, position: [0.035754287, 0.244725872, 0.570250286], orientation: [0.714263469, -0.304726828, 0.630054963, 0]}
+      - {id: v103_cane4_2, shape: cylinder, radius: 0.003699939, length: 0.06, position: [0.090455241, 0.269094162, 0.573062471], orientation: [0.732596382, -0.257280717, 0.630165989, 0]}
+      - {id: v103_cane4_3, shape: cylinder, radius: 0.003519454, length: 0.06, position: [0.144393861, 0.294865932, 0.576791723], orientation: [0.724883951, -0.33253127, 0.603296123, 0]}
+      - {id: v103_cane4_4, shape: cylinder, radius: 0.003338969, length: 0.06, position: [0.194829859, 0.327059308, 0.577944325], orientation: [0.7026758, -0.420549126, 0.57392086, 0]}
+      - {id: v103_cane4_5, shape: cylinder, radius: 0.003158485, length: 0.06, position: [0.244688312, 0.360323702, 0.577143848], orientation: [0.702072249, -0.368760996, 0.60918789, 0]}
+      - {id: v103_cane4_6, shape: cylinder, radius: 0.002978, length: 0.06, position: [0.296701252, 0.38996595, 0.574156783], orientation: [0.676247098, -0.34771404, 0.64944962, 0]}
+      - {id: v103_cane4_7, shape: cylinder, radius: 0.002797515, length: 0.06, position: [0.348487541, 0.419896127, 0.569941879], orientation: [0.68734377, -0.383644531, 0.616745827, 0]}
+      - {id: v103_cane4_8, shape: cylinder, radius: 0.00261703, length: 0.06, position: [0.400301805, 0.449723909, 0.565466238], orientation: [0.673026398, -0.346842288, 0.653250254, 0]}
+      - {id: v103_cane4_9, shape: cylinder, radius: 0.002436545, length: 0.06, position: [0.452697641, 0.478139619, 0.558707075], orientation: [0.659077199, -0.364390027, 0.657903606, 0]}
+      - {id: v103_cane5_0, shape: cylinder, radius: 0.005020883, length: 0.06, position: [-0.01533286, 0.277167474, 0.572054198], orientation: [0.672518971, 0.22203615, 0.705987381, 0]}
+      - {id: v103_cane5_1, shape: cylinder, radius: 0.004686157, length: 0.06, position: [0.041781063, 0.259338224, 0.567831762], orientation: [0.690901074, 0.213967902, 0.690560238, 0]}
+      - {id: v103_cane5_2, shape: cylinder, radius: 0.004351432, length: 0.06, position: [0.099126015, 0.241808827, 0.565958375], orientation: [0.701022529, 0.205879196, 0.682774611, 0]}
+      - {id: v103_cane5_3, shape: cylinder, radius: 0.004016706, length: 0.06, position: [0.15539586, 0.221281216, 0.565182721], orientation: [0.704016934, 0.280960426, 0.652243356, 0]}
+      - {id: v103_cane5_4, shape: cylinder, radius: 0.003681981, length: 0.06, position: [0.208879567, 0.194330056, 0.565049693], orientation: [0.708620516, 0.354752783, 0.609924116, 0]}
+      - {id: v103_cane5_5, shape: cylinder, radius: 0.003347255, length: 0.06, position: [0.26181004, 0.166225309, 0.56641709], orientation: [0.721558661, 0.300775759, 0.623608083, 0]}
+      - {id: v103_cane5_6, shape: cylinder, radius: 0.00301253, length: 0.06, position: [0.316703419, 0.142193152, 0.5684477], orientation: [0.716377414, 0.256161895, 0.648987276, 0]}
+      - {id: v103_cane6_0, shape: cylinder, radius: 0.005759084, length: 0.06, position: [-0.017120422, 0.420865028, 0.572572541], orientation: [0.657979199, 0.33116404, 0.676308918, 0]}
+      - {id: v103_cane6_1, shape: cylinder, radius: 0.005549663, length: 0.06, position: [0.034666282, 0.391867278, 0.564415795], orientation: [0.656595478, 0.404201357, 0.636791678, 0]}
+      - {id: v103_cane6_2, shape: cylinder, radius: 0.005340242, length: 0.06, position: [0.085750086, 0.362145993, 0.554470012], orientation: [0.63491678, 0.362186014, 0.682423603, 0]}
+      - {id: v103_cane6_3, shape: cylinder, radius: 0.005130821, length: 0.06, position: [0.136350814, 0.332732802, 0.541529567], orientation: [0.617419315, 0.421531791, 0.664156863, 0]}
+      - {id: v103_cane6_4, shape: cylinder, radius: 0.004921399, length: 0.06, position: [0.18507691, 0.301555161, 0.525687548], orientation: [0.595617096, 0.435456751, 0.674994588, 0]}
+      - {id: v103_cane6_5, shape: cylinder, radius: 0.004711978, length: 0.06, position: [0.233079799, 0.269790081, 0.508777077], orientation: [0.602825926, 0.447977597, 0.660240089, 0]}
+      - {id: v103_cane6_6, shape: cylinder, radius: 0.004502557, length: 0.06, position: [0.282639011, 0.241093934, 0.491386812], orientation: [0.588865992, 0.353589101, 0.726781666, 0]}
+      - {id: v103_cane6_7, shape: cylinder, radius: 0.004293136, length: 0.06, position: [0.33255766, 0.213575977, 0.472882848], orientation: [0.587228611, 0.426437047, 0.6879782, 0]}
+      - {id: v103_cane6_8, shape: cylinder, radius: 0.004083714, length: 0.06, position: [0.382201392, 0.185769243, 0.454019133], orientation: [0.583752786, 0.364931059, 0.725298564, 0]}
+      - {id: v103_cane6_9, shape: cylinder, radius: 0.003874293, length: 0.06, position: [0.434383678, 0.162096596, 0.436446672], orientation: [0.60527542, 0.299887596, 0.737366324, 0]}
+      - {id: v103_cane6_10, shape: cylinder, radius: 0.003664872, length: 0.06, position: [0.488698424, 0.14355453, 0.419305728], orientation: [0.589880716, 0.216179048, 0.778015012, 0]}
+      - {id: v103_cane6_11, shape: cylinder, radius: 0.003455451, length: 0.06, position: [0.543367737, 0.128978397, 0.399420506], orientation: [0.5662335, 0.203830552, 0.798644307, 0]}
 queries:
   - id: "vine0_cane2_0"
     scene: 0
@@ -6566,23 +8025,6 @@ queries:
     start: [-1.372357992, -1.805077257, -1.625347342, -0.068216205, -2.08031424, -1.96825863]
     goal:
       poses:
-        - {position: [0.003013853, 0.121313021, 0.574735516], orientation: [0.633027899, -0.020977536, 0.120697321, -0.764374109], branch: 3}
-        - {position: [0.003013853, 0.121313021, 0.574735516], orientation: [0.617130839, 0.058269134, 0.185584729, -0.762438551], branch: 2}
-        - {position: [0.003013853, 0.121313021, 0.574735516], orientation: [0.293985161, 0.589959094, 0.573467426, -0.486473127], branch: 5}
-        - {position: [0.003013853, 0.121313021, 0.574735516], orientation: [0.478035487, 0.379422577, 0.43217385, -0.663887298], branch: 7}
-        - {position: [0.003013853, 0.121313021, 0.574735516], orientation: [0.164858356, 0.680169735, 0.62298787, -0.349395145], branch: 5}
-      region: {position: [0.003013853, 0.121313021, 0.574735516], orientation: [0.639283525, -0.06823693, 0.081294144, -0.761611159], free_axis: [0.962676408, -0.169415672, -0.211074545]}
-    allowed_contacts:
-      - [cutter_disc, v1_cane6_0]
-      - [cutter_disc, v1_cane6_1]
-      - [cutter_disc, v1_cane1_0]
-      - [cutter_disc, v1_cane1_1]
-      - [cutter_disc, v1_cane1_2]
-  - id: "vine1_cane6_3"
-    scene: 1
-    start: [-1.986816635, -0.326274822, -1.360577051, 2.049089215, -1.870905568, -1.685476221]
-    goal:
-      poses:
         - {position: [0.085376477, 0.09805929, 0.557902588], orientation: [0.06961016, 0.785017018, 0.564540824, -0.245349475], branch: 2}
         - {position: [0.085376477, 0.09805929, 0.557902588], orientation: [0.544412573, 0.093350266, 0.164823746, -0.81714981], branch: 2}
         - {position: [0.085376477, 0.09805929, 0.557902588], orientation: [0.459223838, 0.358441173, 0.335656644, -0.740248613], branch: 0}
@@ -6593,7 +8035,9 @@ queries:
       - [cutter_disc, v1_cane6_1]
       - [cutter_disc, v1_cane6_2]
       - [cutter_disc, v1_cane6_3]
-      - [cutter_disc, v1_cane6_0]
+      - [cutter_disc, v1_cane1_0]
+      - [cutter_disc, v1_cane1_1]
+      - [cutter_disc, v1_cane1_2]
   - id: "vine2_cane1_0"
     scene: 2
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
@@ -6750,74 +8194,9 @@ queries:
       - [cutter_disc, v4_cane1_0]
       - [cutter_disc, v4_cane1_1]
       - [cutter_disc, v4_cane1_2]
-  - id: "vine4_cane2_2"
-    scene: 4
-    start: [-0.345509958, -2.53680889, 1.662631248, 2.985811772, 0.41703692, -3.584004777]
-    goal:
-      poses:
-        - {position: [0.122958457, -0.132029032, 0.515687249], orientation: [0.541484428, 0.238070059, 0.294041925, -0.750770676], branch: 1}
-        - {position: [0.122958457, -0.132029032, 0.515687249], orientation: [0.578556212, -0.406034971, -0.211987615, -0.674884851], branch: 3}
-        - {position: [0.122958457, -0.132029032, 0.515687249], orientation: [0.612308261, -0.23458193, -0.068881291, -0.75186786], branch: 3}
-        - {position: [0.122958457, -0.132029032, 0.515687249], orientation: [0.538331531, 0.246028908, 0.299775253, -0.748200332], branch: 1}
-        - {position: [0.122958457, -0.132029032, 0.515687249], orientation: [0.61251458, -0.064054663, 0.067021854, -0.785003797], branch: 5}
-      region: {position: [0.122958457, -0.132029032, 0.515687249], orientation: [0.611858131, -0.056679468, 0.072771334, -0.785570747], free_axis: [0.953066417, -0.240667921, -0.183693649]}
-    allowed_contacts:
-      - [cutter_disc, v4_cane2_1]
-      - [cutter_disc, v4_cane2_2]
-      - [cutter_disc, v4_cane2_3]
-      - [cutter_disc, v4_cane1_0]
-      - [cutter_disc, v4_cane1_1]
-      - [cutter_disc, v4_cane1_2]
-  - id: "vine4_cane5_3"
-    scene: 4
-    start: [1.138271118, -1.023651648, -2.13543486, 2.349968016, 1.31000695, -1.566593493]
-    goal:
-      poses:
-        - {position: [0.044723368, 0.242435146, 0.541074872], orientation: [0.763986902, -0.186952817, -0.290682368, -0.54486367], branch: 4}
-        - {position: [0.044723368, 0.242435146, 0.541074872], orientation: [0.41440203, 0.50590658, 0.704587243, -0.275474693], branch: 5}
-        - {position: [0.044723368, 0.242435146, 0.541074872], orientation: [0.747574666, -0.21545846, -0.330612076, -0.534233494], branch: 4}
-        - {position: [0.044723368, 0.242435146, 0.541074872], orientation: [0.728455057, -0.244240154, -0.370844246, -0.52170348], branch: 6}
-        - {position: [0.044723368, 0.242435146, 0.541074872], orientation: [0.816239394, 0.049905366, 0.043880265, -0.573879106], branch: 4}
-      region: {position: [0.044723368, 0.242435146, 0.541074872], orientation: [0.817368926, 0.012715418, -0.008959073, -0.575904586], free_axis: [0.941225189, 0.336344452, 0.031105518]}
-    allowed_contacts:
-      - [cutter_disc, v4_cane5_0]
-      - [cutter_disc, v4_cane5_1]
-      - [cutter_disc, v4_cane2_1]
-      - [cutter_disc, v4_cane2_2]
-      - [cutter_disc, v4_cane2_3]
-  - id: "vine4_cane5_4"
-    scene: 4
-    start: [-1.793823082, -0.294228656, -1.169712049, 3.994075643, 2.067213625, 1.28456356]
-    goal:
-      poses:
-        - {position: [0.097683593, 0.25534729, 0.543398372], orientation: [0.412528259, 0.549185715, 0.657586664, -0.309508102], branch: 5}
-        - {position: [0.097683593, 0.25534729, 0.543398372], orientation: [0.261502912, 0.602885932, 0.730900822, -0.184197632], branch: 5}
-        - {position: [0.097683593, 0.25534729, 0.543398372], orientation: [0.728984911, -0.188565532, -0.266797274, -0.601534084], branch: 3}
-        - {position: [0.097683593, 0.25534729, 0.543398372], orientation: [0.715789003, -0.216335424, -0.300409534, -0.592114177], branch: 3}
-        - {position: [0.097683593, 0.25534729, 0.543398372], orientation: [0.543689359, 0.47023266, 0.55407731, -0.419858858], branch: 5}
-      region: {position: [0.097683593, 0.25534729, 0.543398372], orientation: [0.776137247, 0.017880998, -0.014517522, -0.630143225], free_axis: [0.977636081, 0.205199571, 0.046052453]}
-    allowed_contacts:
-      - [cutter_disc, v4_cane5_0]
-      - [cutter_disc, v4_cane5_1]
-      - [cutter_disc, v4_cane5_2]
-  - id: "vine5_cane1_0"
+  - id: "vine5_cane3_0"
     scene: 5
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.129354085, -0.435542743, 0.625522112], orientation: [0.538074112, 0.499754845, 0.59770765, -0.321662728], branch: 2}
-        - {position: [0.129354085, -0.435542743, 0.625522112], orientation: [0.438601844, 0.543688465, 0.674096882, -0.240051388], branch: 2}
-        - {position: [0.129354085, -0.435542743, 0.625522112], orientation: [0.623245279, 0.444612144, 0.508275031, -0.394387953], branch: 0}
-        - {position: [0.129354085, -0.435542743, 0.625522112], orientation: [0.114877042, 0.594231389, 0.795978297, 0.010529592], branch: 1}
-        - {position: [0.129354085, -0.435542743, 0.625522112], orientation: [0.529385371, 0.504348453, 0.605416645, -0.31441128], branch: 0}
-      region: {position: [0.129354085, -0.435542743, 0.625522112], orientation: [0.802932902, 0.061906516, -0.045573457, -0.591091701], free_axis: [0.943571361, 0.293556369, 0.153289741]}
-    allowed_contacts:
-      - [cutter_disc, v5_cane1_1]
-      - [cutter_disc, v5_cane1_2]
-      - [cutter_disc, v5_cane1_3]
-  - id: "vine5_cane3_1"
-    scene: 5
-    start: [-0.804317129, -2.870133423, 1.831213735, -2.003529489, 1.094249334, 1.679699925]
     goal:
       poses:
         - {position: [0.12896071, -0.283079289, 0.586916938], orientation: [0.789449388, -0.122889936, -0.165335208, -0.57821449], branch: 4}
@@ -6830,9 +8209,6 @@ queries:
       - [cutter_disc, v5_cane3_1]
       - [cutter_disc, v5_cane3_2]
       - [cutter_disc, v5_cane3_3]
-      - [cutter_disc, v5_cane1_1]
-      - [cutter_disc, v5_cane1_2]
-      - [cutter_disc, v5_cane1_3]
   - id: "vine6_cane2_0"
     scene: 6
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
@@ -6881,23 +8257,8 @@ queries:
       - [cutter_disc, v6_cane4_2]
       - [cutter_disc, v6_cane4_3]
       - [cutter_disc, v6_cane4_0]
-  - id: "vine7_cane1_0"
-    scene: 7
-    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.313217043, -0.65202127, -0.679234114, -0.124114326], branch: 5}
-        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.720630593, -0.327020368, -0.200388235, -0.57757578], branch: 3}
-        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.743093697, -0.232731611, -0.08529745, -0.621588369], branch: 3}
-        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.298336452, -0.654571827, -0.685900327, -0.109871862], branch: 5}
-        - {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.726741592, -0.308145974, -0.17694789, -0.587862367], branch: 3}
-      region: {position: [0.060733268, -0.084478376, 0.509822048], orientation: [0.743680535, -0.090504109, 0.080019744, -0.65752955], free_axis: [0.963499624, 0.118927794, -0.23984298]}
-    allowed_contacts:
-      - [cutter_disc, v7_cane1_0]
-      - [cutter_disc, v7_cane1_1]
-      - [cutter_disc, v7_cane1_2]
   - id: "vine8_cane0_0"
-    scene: 8
+    scene: 7
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -6911,7 +8272,7 @@ queries:
       - [cutter_disc, v8_cane0_0]
       - [cutter_disc, v8_cane0_1]
   - id: "vine8_cane0_1"
-    scene: 8
+    scene: 7
     start: [-1.415718148, -2.792963949, 1.025974759, -0.409102027, -1.714407044, -1.095092427]
     goal:
       poses:
@@ -6926,74 +8287,9 @@ queries:
       - [cutter_disc, v8_cane0_2]
       - [cutter_disc, v8_cane0_3]
       - [cutter_disc, v8_cane0_0]
-  - id: "vine8_cane1_2"
-    scene: 8
+  - id: "vine8_cane5_2"
+    scene: 7
     start: [-1.394810128, -2.918337312, 1.086907297, -0.511905682, -1.952598067, -1.063922807]
-    goal:
-      poses:
-        - {position: [-0.023925239, -0.118827776, 0.526866771], orientation: [0.221505573, -0.760789791, -0.550242696, -0.263376441], branch: 5}
-        - {position: [-0.023925239, -0.118827776, 0.526866771], orientation: [0.179186678, -0.778555264, -0.565441313, -0.204987702], branch: 5}
-        - {position: [-0.023925239, -0.118827776, 0.526866771], orientation: [0.562816447, -0.291618416, -0.187268232, -0.750417854], branch: 3}
-        - {position: [-0.023925239, -0.118827776, 0.526866771], orientation: [0.00546636, -0.804437878, -0.593128875, 0.03237217], branch: 5}
-        - {position: [-0.023925239, -0.118827776, 0.526866771], orientation: [0.164372929, -0.783638497, -0.569923928, -0.184604881], branch: 5}
-      region: {position: [-0.023925239, -0.118827776, 0.526866771], orientation: [0.592849476, -0.013997989, 0.019006382, -0.804967274], free_axis: [0.953916751, -0.296336513, -0.047196431]}
-    allowed_contacts:
-      - [cutter_disc, v8_cane1_0]
-      - [cutter_disc, v8_cane1_1]
-      - [cutter_disc, v8_cane0_1]
-      - [cutter_disc, v8_cane0_2]
-      - [cutter_disc, v8_cane0_3]
-  - id: "vine8_cane1_3"
-    scene: 8
-    start: [-1.392101863, -1.05819922, -2.555186582, -0.464446784, -1.908759247, -1.92135081]
-    goal:
-      poses:
-        - {position: [0.01615414, -0.132366486, 0.522561546], orientation: [0.049265041, 0.796799148, 0.580835298, -0.159105092], branch: 1}
-        - {position: [0.01615414, -0.132366486, 0.522561546], orientation: [0.582712006, -0.069553017, 0.01560149, -0.809546595], branch: 5}
-        - {position: [0.01615414, -0.132366486, 0.522561546], orientation: [0.574305754, -0.228145051, -0.099847829, -0.779841745], branch: 2}
-        - {position: [0.01615414, -0.132366486, 0.522561546], orientation: [0.042427654, 0.798615988, 0.581374735, -0.14971912], branch: 1}
-        - {position: [0.01615414, -0.132366486, 0.522561546], orientation: [0.582704383, -0.113161424, -0.015883647, -0.804610343], branch: 5}
-      region: {position: [0.01615414, -0.132366486, 0.522561546], orientation: [0.581311541, -0.030990062, 0.043284882, -0.811937761], free_axis: [0.941294779, -0.320406624, -0.106319022]}
-    allowed_contacts:
-      - [cutter_disc, v8_cane1_0]
-      - [cutter_disc, v8_cane1_1]
-      - [cutter_disc, v8_cane1_2]
-  - id: "vine8_cane2_4"
-    scene: 8
-    start: [0.594322705, -0.423078567, -2.683458249, 1.309960734, -4.673538369, -0.915947825]
-    goal:
-      poses:
-        - {position: [-0.025385924, -0.026512955, 0.52738691], orientation: [0.686833197, 0.226950599, 0.381630749, -0.575422937], branch: 5}
-        - {position: [-0.025385924, -0.026512955, 0.52738691], orientation: [0.448660065, 0.457114587, 0.645047297, -0.41673059], branch: 7}
-        - {position: [-0.025385924, -0.026512955, 0.52738691], orientation: [0.690667797, -0.363675767, -0.374646319, -0.500357939], branch: 4}
-        - {position: [-0.025385924, -0.026512955, 0.52738691], orientation: [0.700835112, -0.349597843, -0.355263304, -0.510293522], branch: 3}
-        - {position: [-0.025385924, -0.026512955, 0.52738691], orientation: [0.772566558, -0.191543372, -0.143257751, -0.588157519], branch: 4}
-      region: {position: [-0.025385924, -0.026512955, 0.52738691], orientation: [0.784745711, -0.050210185, 0.03944665, -0.616520128], free_axis: [0.963661805, 0.234763739, -0.127443762]}
-    allowed_contacts:
-      - [cutter_disc, v8_cane2_0]
-      - [cutter_disc, v8_cane2_1]
-      - [cutter_disc, v8_cane1_0]
-      - [cutter_disc, v8_cane1_1]
-      - [cutter_disc, v8_cane1_2]
-  - id: "vine8_cane2_5"
-    scene: 8
-    start: [-1.007040548, -0.937089284, -2.522140033, -0.245985567, -1.913756337, -1.632200341]
-    goal:
-      poses:
-        - {position: [0.052663155, -0.017655842, 0.517112657], orientation: [0.674067584, -0.301420754, -0.239840747, -0.630281554], branch: 5}
-        - {position: [0.052663155, -0.017655842, 0.517112657], orientation: [0.646768272, 0.231383935, 0.305910926, -0.659219829], branch: 3}
-        - {position: [0.052663155, -0.017655842, 0.517112657], orientation: [0.673041538, 0.167329322, 0.242705129, -0.678314239], branch: 3}
-        - {position: [0.052663155, -0.017655842, 0.517112657], orientation: [0.659047374, 0.203488824, 0.278473069, -0.668357395], branch: 0}
-        - {position: [0.052663155, -0.017655842, 0.517112657], orientation: [0.658591831, -0.338412504, -0.279548729, -0.611217053], branch: 2}
-      region: {position: [0.052663155, -0.017655842, 0.517112657], orientation: [0.71453963, -0.037264829, 0.036384189, -0.697653668], free_axis: [0.994290686, 0.023781383, -0.104021521]}
-    allowed_contacts:
-      - [cutter_disc, v8_cane2_1]
-      - [cutter_disc, v8_cane2_2]
-      - [cutter_disc, v8_cane2_3]
-      - [cutter_disc, v8_cane2_0]
-  - id: "vine8_cane5_6"
-    scene: 8
-    start: [1.053120452, -0.154586644, -2.67578311, 0.518235622, -4.406122682, -1.105827919]
     goal:
       poses:
         - {position: [-0.031903358, 0.436164988, 0.55492949], orientation: [0.545459202, 0.426598631, 0.355442012, -0.627812745], branch: 3}
@@ -7005,12 +8301,12 @@ queries:
     allowed_contacts:
       - [cutter_disc, v8_cane5_0]
       - [cutter_disc, v8_cane5_1]
-      - [cutter_disc, v8_cane2_1]
-      - [cutter_disc, v8_cane2_2]
-      - [cutter_disc, v8_cane2_3]
-  - id: "vine8_cane5_7"
-    scene: 8
-    start: [-1.743441639, -0.711799067, -1.007184122, -0.019826192, -1.586312276, -1.593458456]
+      - [cutter_disc, v8_cane0_1]
+      - [cutter_disc, v8_cane0_2]
+      - [cutter_disc, v8_cane0_3]
+  - id: "vine8_cane5_3"
+    scene: 7
+    start: [-1.750994262, -0.974875133, 1.07435993, 1.048658362, -1.564586352, -1.538068889]
     goal:
       poses:
         - {position: [0.03994136, 0.432664615, 0.553528714], orientation: [0.035270246, -0.715460829, -0.697583947, -0.015762257], branch: 7}
@@ -7024,7 +8320,7 @@ queries:
       - [cutter_disc, v8_cane5_1]
       - [cutter_disc, v8_cane5_2]
   - id: "vine9_cane1_0"
-    scene: 9
+    scene: 8
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7038,23 +8334,8 @@ queries:
       - [cutter_disc, v9_cane1_1]
       - [cutter_disc, v9_cane1_2]
       - [cutter_disc, v9_cane1_3]
-  - id: "vine11_cane6_0"
-    scene: 10
-    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.094348495, 0.424657432, 0.566207669], orientation: [0.79465831, 0.237192861, 0.069557771, -0.554454176], branch: 7}
-        - {position: [0.094348495, 0.424657432, 0.566207669], orientation: [0.08225015, 0.589349442, 0.793445036, 0.127855866], branch: 7}
-        - {position: [0.094348495, 0.424657432, 0.566207669], orientation: [0.770638159, 0.32954842, 0.206002282, -0.505052201], branch: 0}
-        - {position: [0.094348495, 0.424657432, 0.566207669], orientation: [0.118308306, 0.594561837, 0.788874678, 0.100876705], branch: 7}
-        - {position: [0.094348495, 0.424657432, 0.566207669], orientation: [0.662840322, 0.474976042, 0.443804935, -0.371588006], branch: 2}
-      region: {position: [0.094348495, 0.424657432, 0.566207669], orientation: [0.792530595, 0.121614526, -0.090638675, -0.590668938], free_axis: [0.91420045, 0.272640226, 0.299841364]}
-    allowed_contacts:
-      - [cutter_disc, v11_cane6_1]
-      - [cutter_disc, v11_cane6_2]
-      - [cutter_disc, v11_cane6_3]
   - id: "vine12_cane0_0"
-    scene: 11
+    scene: 9
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7069,7 +8350,7 @@ queries:
       - [cutter_disc, v12_cane0_1]
       - [cutter_disc, v12_cane0_2]
   - id: "vine13_cane6_0"
-    scene: 12
+    scene: 10
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7083,7 +8364,7 @@ queries:
       - [cutter_disc, v13_cane6_0]
       - [cutter_disc, v13_cane6_1]
   - id: "vine13_cane6_1"
-    scene: 12
+    scene: 10
     start: [2.954547127, -3.091409019, 2.531878059, -3.576715925, -0.747963829, -0.545394655]
     goal:
       poses:
@@ -7098,7 +8379,7 @@ queries:
       - [cutter_disc, v13_cane6_1]
       - [cutter_disc, v13_cane6_2]
   - id: "vine14_cane1_0"
-    scene: 13
+    scene: 11
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7112,7 +8393,7 @@ queries:
       - [cutter_disc, v14_cane1_0]
       - [cutter_disc, v14_cane1_1]
   - id: "vine14_cane1_1"
-    scene: 13
+    scene: 11
     start: [-1.155123765, -3.052461146, 1.489311232, -1.277373515, -2.045342052, -1.676415648]
     goal:
       poses:
@@ -7127,7 +8408,7 @@ queries:
       - [cutter_disc, v14_cane1_1]
       - [cutter_disc, v14_cane1_2]
   - id: "vine14_cane2_2"
-    scene: 13
+    scene: 11
     start: [-0.967412984, -2.986708013, 1.408062278, 1.052758787, -4.203982731, 1.01082525]
     goal:
       poses:
@@ -7145,7 +8426,7 @@ queries:
       - [cutter_disc, v14_cane1_1]
       - [cutter_disc, v14_cane1_2]
   - id: "vine14_cane6_3"
-    scene: 13
+    scene: 11
     start: [1.166380977, -2.221643098, 1.144183614, 1.389872747, -5.097062562, -1.503555736]
     goal:
       poses:
@@ -7162,7 +8443,7 @@ queries:
       - [cutter_disc, v14_cane2_2]
       - [cutter_disc, v14_cane2_3]
   - id: "vine14_cane6_4"
-    scene: 13
+    scene: 11
     start: [0.9404673, -2.900772601, 2.195591428, 3.94743234, -3.579500963, -1.296501876]
     goal:
       poses:
@@ -7177,7 +8458,7 @@ queries:
       - [cutter_disc, v14_cane6_1]
       - [cutter_disc, v14_cane6_2]
   - id: "vine14_cane7_5"
-    scene: 13
+    scene: 11
     start: [0.752833705, -0.959004139, -1.87278645, 4.989427192, -3.524949421, -2.407495555]
     goal:
       poses:
@@ -7194,7 +8475,7 @@ queries:
       - [cutter_disc, v14_cane6_1]
       - [cutter_disc, v14_cane6_2]
   - id: "vine14_cane7_6"
-    scene: 13
+    scene: 11
     start: [1.493849093, -0.864481892, -2.290575776, 4.417003744, -1.899440743, -4.494246307]
     goal:
       poses:
@@ -7209,7 +8490,7 @@ queries:
       - [cutter_disc, v14_cane7_1]
       - [cutter_disc, v14_cane7_2]
   - id: "vine17_cane2_0"
-    scene: 14
+    scene: 12
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7224,25 +8505,8 @@ queries:
       - [cutter_disc, v17_cane2_1]
       - [cutter_disc, v17_cane2_2]
   - id: "vine17_cane3_1"
-    scene: 14
+    scene: 12
     start: [1.59011292, -2.345860136, 1.296521992, -1.001126616, -1.671226703, 1.397764372]
-    goal:
-      poses:
-        - {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.554424707, -0.319440314, -0.585604461, -0.497632942], branch: 5}
-        - {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.679291664, -0.18999497, -0.43460577, -0.559984438], branch: 3}
-        - {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.700926803, -0.160683439, -0.398774319, -0.569088299], branch: 4}
-        - {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.173339804, -0.530208937, -0.787573903, -0.261838008], branch: 5}
-        - {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.561864165, -0.313053859, -0.578470398, -0.501675134], branch: 4}
-      region: {position: [0.025594432, 0.035408785, 0.562723628], orientation: [0.803581321, 0.093090484, -0.067649109, -0.583964743], free_axis: [0.925931342, 0.300638681, 0.228620938]}
-    allowed_contacts:
-      - [cutter_disc, v17_cane3_0]
-      - [cutter_disc, v17_cane3_1]
-      - [cutter_disc, v17_cane2_0]
-      - [cutter_disc, v17_cane2_1]
-      - [cutter_disc, v17_cane2_2]
-  - id: "vine17_cane3_2"
-    scene: 14
-    start: [1.56660845, -2.582867799, 2.542965206, -2.352387891, -4.323697429, -1.530760915]
     goal:
       poses:
         - {position: [0.092107783, 0.054344183, 0.574919665], orientation: [0.773048224, -0.039432015, -0.184230774, -0.605723188], branch: 6}
@@ -7255,26 +8519,11 @@ queries:
       - [cutter_disc, v17_cane3_0]
       - [cutter_disc, v17_cane3_1]
       - [cutter_disc, v17_cane3_2]
-  - id: "vine17_cane5_3"
-    scene: 14
-    start: [1.867855487, -2.102825982, 2.207124465, -3.075747908, -4.711330749, -1.735963632]
-    goal:
-      poses:
-        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.431535414, 0.638616975, 0.575426501, -0.273550521], branch: 5}
-        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.39722756, 0.653489173, 0.59962383, -0.235824997], branch: 5}
-        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.482313034, 0.610947613, 0.533584678, -0.330763574], branch: 5}
-        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.310269846, 0.679870852, 0.648899911, -0.142958569], branch: 5}
-        - {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.607239435, 0.500493061, 0.385485071, -0.48183838], branch: 5}
-      region: {position: [0.102438156, 0.087448276, 0.603676191], orientation: [0.714498384, 0.085651108, -0.082647031, -0.689438479], free_axis: [0.971047737, 0.034676943, 0.236355243]}
-    allowed_contacts:
-      - [cutter_disc, v17_cane5_1]
-      - [cutter_disc, v17_cane5_2]
-      - [cutter_disc, v17_cane5_3]
-      - [cutter_disc, v17_cane3_0]
-      - [cutter_disc, v17_cane3_1]
-      - [cutter_disc, v17_cane3_2]
+      - [cutter_disc, v17_cane2_0]
+      - [cutter_disc, v17_cane2_1]
+      - [cutter_disc, v17_cane2_2]
   - id: "vine18_cane0_0"
-    scene: 15
+    scene: 13
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7288,7 +8537,7 @@ queries:
       - [cutter_disc, v18_cane0_0]
       - [cutter_disc, v18_cane0_1]
   - id: "vine18_cane0_1"
-    scene: 15
+    scene: 13
     start: [1.113902132, -0.891333827, -0.757803837, -3.209517224, 1.46209443, -1.660458167]
     goal:
       poses:
@@ -7304,7 +8553,7 @@ queries:
       - [cutter_disc, v18_cane0_3]
       - [cutter_disc, v18_cane0_0]
   - id: "vine18_cane2_2"
-    scene: 15
+    scene: 13
     start: [1.427108576, -1.578090828, 1.867548603, -3.193482947, 1.39563588, -1.588580232]
     goal:
       poses:
@@ -7321,7 +8570,7 @@ queries:
       - [cutter_disc, v18_cane0_2]
       - [cutter_disc, v18_cane0_3]
   - id: "vine18_cane2_3"
-    scene: 15
+    scene: 13
     start: [3.928548497, -2.51261644, 2.501836778, -1.619398223, 1.743829543, -4.385376194]
     goal:
       poses:
@@ -7336,7 +8585,7 @@ queries:
       - [cutter_disc, v18_cane2_1]
       - [cutter_disc, v18_cane2_2]
   - id: "vine18_cane4_4"
-    scene: 15
+    scene: 13
     start: [3.827969924, -2.160124688, 2.416744424, -2.236695022, 1.921337391, -4.250336503]
     goal:
       poses:
@@ -7353,7 +8602,7 @@ queries:
       - [cutter_disc, v18_cane2_1]
       - [cutter_disc, v18_cane2_2]
   - id: "vine18_cane4_5"
-    scene: 15
+    scene: 13
     start: [4.493609154, -0.998727241, 0.779919901, -3.005303223, 1.93146548, -4.856410559]
     goal:
       poses:
@@ -7369,7 +8618,7 @@ queries:
       - [cutter_disc, v18_cane4_3]
       - [cutter_disc, v18_cane4_0]
   - id: "vine19_cane6_0"
-    scene: 16
+    scene: 14
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7383,7 +8632,7 @@ queries:
       - [cutter_disc, v19_cane6_0]
       - [cutter_disc, v19_cane6_1]
   - id: "vine19_cane6_1"
-    scene: 16
+    scene: 14
     start: [2.584946819, -2.437330077, 1.265170436, 0.083014725, -0.829880966, 2.609356916]
     goal:
       poses:
@@ -7398,7 +8647,7 @@ queries:
       - [cutter_disc, v19_cane6_1]
       - [cutter_disc, v19_cane6_2]
   - id: "vine20_cane4_0"
-    scene: 17
+    scene: 15
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7412,7 +8661,7 @@ queries:
       - [cutter_disc, v20_cane4_0]
       - [cutter_disc, v20_cane4_1]
   - id: "vine20_cane4_1"
-    scene: 17
+    scene: 15
     start: [0.974242675, -2.590884987, 2.58470775, -4.398381448, -1.693822739, 2.010821382]
     goal:
       poses:
@@ -7428,7 +8677,7 @@ queries:
       - [cutter_disc, v20_cane4_3]
       - [cutter_disc, v20_cane4_0]
   - id: "vine21_cane1_0"
-    scene: 18
+    scene: 16
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7443,25 +8692,8 @@ queries:
       - [cutter_disc, v21_cane1_2]
       - [cutter_disc, v21_cane1_3]
   - id: "vine21_cane3_1"
-    scene: 18
+    scene: 16
     start: [1.424968204, -2.781680023, 2.475097894, -3.955765592, -1.784559961, 1.858376993]
-    goal:
-      poses:
-        - {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.52183473, -0.311134617, -0.144470545, -0.781032666], branch: 3}
-        - {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.148208829, -0.828852482, -0.520785337, -0.140784727], branch: 7}
-        - {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.014963404, -0.837942281, -0.541257167, 0.068333812], branch: 7}
-        - {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.249846077, 0.699240736, 0.480375022, -0.466775287], branch: 2}
-        - {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.533442998, -0.233426248, -0.092853604, -0.807668845], branch: 1}
-      region: {position: [-0.010747575, 0.407945134, 0.530109728], orientation: [0.539854458, -0.026801994, 0.041717957, -0.840296632], free_axis: [0.905039517, -0.413633552, -0.099049269]}
-    allowed_contacts:
-      - [cutter_disc, v21_cane3_0]
-      - [cutter_disc, v21_cane3_1]
-      - [cutter_disc, v21_cane1_1]
-      - [cutter_disc, v21_cane1_2]
-      - [cutter_disc, v21_cane1_3]
-  - id: "vine21_cane3_2"
-    scene: 18
-    start: [1.624404521, -2.756052813, 0.586078838, -0.455623421, -2.043051032, 1.712841304]
     goal:
       poses:
         - {position: [0.05306873, 0.38078213, 0.523985351], orientation: [0.441183601, 0.502862727, 0.394706232, -0.629835771], branch: 4}
@@ -7474,9 +8706,11 @@ queries:
       - [cutter_disc, v21_cane3_1]
       - [cutter_disc, v21_cane3_2]
       - [cutter_disc, v21_cane3_3]
-      - [cutter_disc, v21_cane3_0]
-  - id: "vine21_cane4_3"
-    scene: 18
+      - [cutter_disc, v21_cane1_1]
+      - [cutter_disc, v21_cane1_2]
+      - [cutter_disc, v21_cane1_3]
+  - id: "vine21_cane4_2"
+    scene: 16
     start: [4.333205544, -1.102900037, 1.228072807, -3.082412518, -4.628912882, 1.531909855]
     goal:
       poses:
@@ -7492,23 +8726,8 @@ queries:
       - [cutter_disc, v21_cane3_1]
       - [cutter_disc, v21_cane3_2]
       - [cutter_disc, v21_cane3_3]
-  - id: "vine21_cane4_4"
-    scene: 18
-    start: [2.179249553, -2.584408134, 1.19278021, -3.193843073, -5.322583502, -0.681723099]
-    goal:
-      poses:
-        - {position: [0.026455947, 0.465705184, 0.56214385], orientation: [0.154442926, -0.721926085, -0.48619387, -0.467531424], branch: 2}
-        - {position: [0.026455947, 0.465705184, 0.56214385], orientation: [0.509780922, 0.195993059, -0.01898705, -0.837466193], branch: 6}
-        - {position: [0.026455947, 0.465705184, 0.56214385], orientation: [0.12405526, 0.859896344, 0.494820562, 0.01847108], branch: 7}
-        - {position: [0.026455947, 0.465705184, 0.56214385], orientation: [0.104622875, -0.765395987, -0.499290647, -0.392341544], branch: 7}
-        - {position: [0.026455947, 0.465705184, 0.56214385], orientation: [0.475063914, 0.513701825, 0.185879998, -0.689835733], branch: 4}
-      region: {position: [0.026455947, 0.465705184, 0.56214385], orientation: [0.500086715, 0.058715721, -0.100749063, -0.858088205], free_axis: [0.846405916, -0.479525807, 0.23162907]}
-    allowed_contacts:
-      - [cutter_disc, v21_cane4_0]
-      - [cutter_disc, v21_cane4_1]
-      - [cutter_disc, v21_cane4_2]
   - id: "vine22_cane0_0"
-    scene: 19
+    scene: 17
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7522,7 +8741,7 @@ queries:
       - [cutter_disc, v22_cane0_0]
       - [cutter_disc, v22_cane0_1]
   - id: "vine22_cane0_1"
-    scene: 19
+    scene: 17
     start: [-0.733767837, -2.849861398, 2.179753749, -4.280587084, -0.808594578, -2.486314257]
     goal:
       poses:
@@ -7537,7 +8756,7 @@ queries:
       - [cutter_disc, v22_cane0_1]
       - [cutter_disc, v22_cane0_2]
   - id: "vine22_cane4_2"
-    scene: 19
+    scene: 17
     start: [-0.767778217, -3.024532715, 2.206689365, -4.093747536, -1.054640134, -2.374276159]
     goal:
       poses:
@@ -7554,7 +8773,7 @@ queries:
       - [cutter_disc, v22_cane0_1]
       - [cutter_disc, v22_cane0_2]
   - id: "vine22_cane6_3"
-    scene: 19
+    scene: 17
     start: [-1.189068959, -3.138721293, 2.201779743, -2.512935309, -2.093504786, -1.92603058]
     goal:
       poses:
@@ -7570,7 +8789,7 @@ queries:
       - [cutter_disc, v22_cane4_0]
       - [cutter_disc, v22_cane4_1]
   - id: "vine22_cane6_4"
-    scene: 19
+    scene: 17
     start: [-2.028906185, -1.946261994, 2.189630995, -2.605372151, -4.459385331, -4.494997221]
     goal:
       poses:
@@ -7585,7 +8804,7 @@ queries:
       - [cutter_disc, v22_cane6_1]
       - [cutter_disc, v22_cane6_2]
   - id: "vine23_cane5_0"
-    scene: 20
+    scene: 18
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7600,7 +8819,7 @@ queries:
       - [cutter_disc, v23_cane5_2]
       - [cutter_disc, v23_cane5_3]
   - id: "vine24_cane0_0"
-    scene: 21
+    scene: 19
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7613,41 +8832,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v24_cane0_0]
       - [cutter_disc, v24_cane0_1]
-  - id: "vine24_cane0_1"
-    scene: 21
+  - id: "vine24_cane2_1"
+    scene: 19
     start: [-1.313275968, -2.968922615, 1.091994556, -0.67316561, -1.68053818, -1.385411169]
-    goal:
-      poses:
-        - {position: [0.041789541, -0.286502572, 0.511763816], orientation: [0.352993118, -0.587224096, -0.685654047, -0.245850052], branch: 5}
-        - {position: [0.041789541, -0.286502572, 0.511763816], orientation: [0.342882204, -0.590772464, -0.690765812, -0.237196717], branch: 5}
-        - {position: [0.041789541, -0.286502572, 0.511763816], orientation: [0.32799862, -0.595720476, -0.697955957, -0.224480515], branch: 5}
-        - {position: [0.041789541, -0.286502572, 0.511763816], orientation: [0.15044557, -0.632229797, -0.756367466, -0.074564539], branch: 5}
-        - {position: [0.041789541, -0.286502572, 0.511763816], orientation: [0.770765281, -0.029254587, 0.025426273, -0.635939113], branch: 3}
-      region: {position: [0.041789541, -0.286502572, 0.511763816], orientation: [0.770790236, -0.029888314, 0.024658158, -0.635909644], free_axis: [0.978831908, 0.189451226, -0.077435963]}
-    allowed_contacts:
-      - [cutter_disc, v24_cane0_0]
-      - [cutter_disc, v24_cane0_1]
-      - [cutter_disc, v24_cane0_2]
-  - id: "vine24_cane2_2"
-    scene: 21
-    start: [-1.065669255, -1.044069191, -2.532832111, -1.161368385, -1.643896937, -1.885762753]
-    goal:
-      poses:
-        - {position: [0.000373025, 0.046001356, 0.542784485], orientation: [0.332095212, 0.69488825, 0.468378156, -0.432972278], branch: 5}
-        - {position: [0.000373025, 0.046001356, 0.542784485], orientation: [0.192165972, 0.786461501, 0.541052276, -0.22762465], branch: 1}
-        - {position: [0.000373025, 0.046001356, 0.542784485], orientation: [0.172758279, -0.764755926, -0.547558128, -0.292374841], branch: 5}
-        - {position: [0.000373025, 0.046001356, 0.542784485], orientation: [0.491481865, -0.380820737, -0.296834807, -0.724782891], branch: 3}
-        - {position: [0.000373025, 0.046001356, 0.542784485], orientation: [0.509007209, -0.334962851, -0.265663298, -0.74708404], branch: 0}
-      region: {position: [0.000373025, 0.046001356, 0.542784485], orientation: [0.573707354, 0.016061643, -0.022917213, -0.818582126], free_axis: [0.938516995, -0.340669347, 0.055948607]}
-    allowed_contacts:
-      - [cutter_disc, v24_cane2_0]
-      - [cutter_disc, v24_cane2_1]
-      - [cutter_disc, v24_cane0_0]
-      - [cutter_disc, v24_cane0_1]
-      - [cutter_disc, v24_cane0_2]
-  - id: "vine24_cane2_3"
-    scene: 21
-    start: [-0.977349851, -0.439783905, -2.543664744, -0.955126585, -2.299237438, -2.235078226]
     goal:
       poses:
         - {position: [0.037213752, 0.028158865, 0.545513675], orientation: [0.425506812, -0.455240203, -0.317665822, -0.714694855], branch: 4}
@@ -7660,26 +8847,10 @@ queries:
       - [cutter_disc, v24_cane2_0]
       - [cutter_disc, v24_cane2_1]
       - [cutter_disc, v24_cane2_2]
-  - id: "vine24_cane3_4"
-    scene: 21
-    start: [-0.802291993, -0.406368353, -2.498664755, -1.285453236, -2.445576515, -2.57874007]
-    goal:
-      poses:
-        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.169095541, 0.779774707, 0.576478418, -0.176155439], branch: 1}
-        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.182319743, 0.775513488, 0.572433559, -0.19405711], branch: 1}
-        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.444025707, -0.500132081, -0.40467498, -0.623656343], branch: 3}
-        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.430326076, -0.52059019, -0.419213711, -0.606683761], branch: 3}
-        - {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.158331994, 0.78291959, 0.57952709, -0.161605219], branch: 1}
-      region: {position: [0.037618254, 0.091177452, 0.532689609], orientation: [0.600277356, 0.018209116, -0.024243851, -0.799216967], free_axis: [0.958620777, -0.278158664, 0.060613235]}
-    allowed_contacts:
-      - [cutter_disc, v24_cane3_0]
-      - [cutter_disc, v24_cane3_1]
-      - [cutter_disc, v24_cane3_2]
-      - [cutter_disc, v24_cane2_0]
-      - [cutter_disc, v24_cane2_1]
-      - [cutter_disc, v24_cane2_2]
+      - [cutter_disc, v24_cane0_0]
+      - [cutter_disc, v24_cane0_1]
   - id: "vine25_cane0_0"
-    scene: 22
+    scene: 20
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7692,24 +8863,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v25_cane0_0]
       - [cutter_disc, v25_cane0_1]
-  - id: "vine25_cane0_1"
-    scene: 22
+  - id: "vine25_cane3_1"
+    scene: 20
     start: [0.697869578, -2.662401582, 1.773996687, -1.667386094, -1.246215866, 1.017748321]
-    goal:
-      poses:
-        - {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.474194317, 0.256745974, 0.309760709, -0.78311529], branch: 0}
-        - {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.510476083, -0.537172754, -0.245410098, -0.625006788], branch: 0}
-        - {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.563976194, -0.138811643, 0.05237174, -0.812354221], branch: 5}
-        - {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.36105031, -0.749331347, -0.436411069, -0.343060614], branch: 2}
-        - {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.086570329, -0.819292, -0.559747734, 0.089155319], branch: 0}
-      region: {position: [0.077099121, -0.198897672, 0.516018041], orientation: [0.557373714, -0.06836104, 0.10072979, -0.821288513], free_axis: [0.90175727, -0.358376106, -0.241661731]}
-    allowed_contacts:
-      - [cutter_disc, v25_cane0_0]
-      - [cutter_disc, v25_cane0_1]
-      - [cutter_disc, v25_cane0_2]
-  - id: "vine25_cane3_2"
-    scene: 22
-    start: [-1.241552746, -3.035777753, 1.425059621, -0.927364096, -2.048875825, -0.980134358]
     goal:
       poses:
         - {position: [0.041766339, 0.29541224, 0.571819382], orientation: [0.099675945, -0.760233064, -0.584485476, -0.26549411], branch: 7}
@@ -7723,10 +8879,9 @@ queries:
       - [cutter_disc, v25_cane3_1]
       - [cutter_disc, v25_cane0_0]
       - [cutter_disc, v25_cane0_1]
-      - [cutter_disc, v25_cane0_2]
-  - id: "vine25_cane3_3"
-    scene: 22
-    start: [-2.106823037, -0.787390549, -1.474423559, 0.116042408, -1.581769928, -1.850151529]
+  - id: "vine25_cane3_2"
+    scene: 20
+    start: [2.100720806, -2.348104539, 0.758888625, 0.030820074, -1.322600666, 2.389258776]
     goal:
       poses:
         - {position: [0.115409317, 0.278964693, 0.587490808], orientation: [0.16126177, -0.738310821, -0.561903437, -0.336387129], branch: 1}
@@ -7740,26 +8895,9 @@ queries:
       - [cutter_disc, v25_cane3_2]
       - [cutter_disc, v25_cane3_3]
       - [cutter_disc, v25_cane3_0]
-  - id: "vine25_cane5_4"
-    scene: 22
-    start: [-3.993609691, -0.832232812, -1.463549658, -2.075741047, 0.872179587, -0.70752359]
-    goal:
-      poses:
-        - {position: [0.036062463, 0.402023344, 0.559667328], orientation: [0.634766527, -0.306828196, -0.148673296, -0.693414858], branch: 5}
-        - {position: [0.036062463, 0.402023344, 0.559667328], orientation: [0.167721538, -0.756209565, -0.630001411, -0.055810408], branch: 7}
-        - {position: [0.036062463, 0.402023344, 0.559667328], orientation: [0.617085681, -0.373479683, -0.210327258, -0.659909565], branch: 5}
-        - {position: [0.036062463, 0.402023344, 0.559667328], orientation: [0.605737741, -0.40616675, -0.241068624, -0.640309518], branch: 5}
-        - {position: [0.036062463, 0.402023344, 0.559667328], orientation: [0.611983127, -0.388853851, -0.224741951, -0.650968809], branch: 5}
-      region: {position: [0.036062463, 0.402023344, 0.559667328], orientation: [0.648188356, -0.059928651, 0.069886674, -0.755894347], free_axis: [0.971547401, -0.149935415, -0.183343991]}
-    allowed_contacts:
-      - [cutter_disc, v25_cane5_0]
-      - [cutter_disc, v25_cane5_1]
-      - [cutter_disc, v25_cane3_1]
-      - [cutter_disc, v25_cane3_2]
-      - [cutter_disc, v25_cane3_3]
-  - id: "vine25_cane5_5"
-    scene: 22
-    start: [-2.125702558, -0.717138293, -1.179744822, 0.107248205, -1.288488253, -1.912893456]
+  - id: "vine25_cane5_3"
+    scene: 20
+    start: [3.37069179, -1.991385356, 2.250705608, 1.746257497, -0.825104948, 5.494195783]
     goal:
       poses:
         - {position: [0.120433868, 0.385101221, 0.549995131], orientation: [0.33773298, 0.639497581, 0.476969363, -0.499479234], branch: 2}
@@ -7772,9 +8910,11 @@ queries:
       - [cutter_disc, v25_cane5_1]
       - [cutter_disc, v25_cane5_2]
       - [cutter_disc, v25_cane5_3]
-      - [cutter_disc, v25_cane5_0]
+      - [cutter_disc, v25_cane3_1]
+      - [cutter_disc, v25_cane3_2]
+      - [cutter_disc, v25_cane3_3]
   - id: "vine26_cane1_0"
-    scene: 23
+    scene: 21
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -7788,7 +8928,7 @@ queries:
       - [cutter_disc, v26_cane1_0]
       - [cutter_disc, v26_cane1_1]
   - id: "vine26_cane1_1"
-    scene: 23
+    scene: 21
     start: [0.012490057, -2.801221857, 2.620705021, -1.770648071, -4.136618201, -0.481049129]
     goal:
       poses:
@@ -7803,7 +8943,7 @@ queries:
       - [cutter_disc, v26_cane1_1]
       - [cutter_disc, v26_cane1_2]
   - id: "vine26_cane2_2"
-    scene: 23
+    scene: 21
     start: [0.425713047, -2.616039138, 2.668493006, -2.299748077, -4.352259345, -1.019597195]
     goal:
       poses:
@@ -7820,7 +8960,7 @@ queries:
       - [cutter_disc, v26_cane1_1]
       - [cutter_disc, v26_cane1_2]
   - id: "vine26_cane2_3"
-    scene: 23
+    scene: 21
     start: [-0.934023187, -2.890878334, 2.558961477, -3.469211407, -2.149750527, -1.793271284]
     goal:
       poses:
@@ -7834,27 +8974,9 @@ queries:
       - [cutter_disc, v26_cane2_0]
       - [cutter_disc, v26_cane2_1]
       - [cutter_disc, v26_cane2_2]
-  - id: "vine26_cane3_4"
-    scene: 23
+  - id: "vine26_cane4_4"
+    scene: 21
     start: [-2.159720944, -2.076853064, 2.288528934, -2.834919714, -4.120143135, -4.631193861]
-    goal:
-      poses:
-        - {position: [0.062574011, 0.217730878, 0.581047723], orientation: [0.613263617, 0.299109612, 0.137833345, -0.717943692], branch: 7}
-        - {position: [0.062574011, 0.217730878, 0.581047723], orientation: [0.448763738, 0.632342794, 0.440115215, -0.452827005], branch: 2}
-        - {position: [0.062574011, 0.217730878, 0.581047723], orientation: [0.42196094, 0.658006324, 0.465874726, -0.414653328], branch: 2}
-        - {position: [0.062574011, 0.217730878, 0.581047723], orientation: [0.456475981, 0.624236742, 0.432111067, -0.463937706], branch: 2}
-        - {position: [0.062574011, 0.217730878, 0.581047723], orientation: [0.561567669, 0.464208501, 0.282368638, -0.624035394], branch: 0}
-      region: {position: [0.062574011, 0.217730878, 0.581047723], orientation: [0.625084988, 0.053187275, -0.066023124, -0.775938669], free_axis: [0.963032048, -0.20981941, 0.168952924]}
-    allowed_contacts:
-      - [cutter_disc, v26_cane3_1]
-      - [cutter_disc, v26_cane3_2]
-      - [cutter_disc, v26_cane3_3]
-      - [cutter_disc, v26_cane2_0]
-      - [cutter_disc, v26_cane2_1]
-      - [cutter_disc, v26_cane2_2]
-  - id: "vine26_cane4_5"
-    scene: 23
-    start: [-4.686544177, -2.975366275, 1.342073125, -1.351397788, -1.782109509, -4.507415242]
     goal:
       poses:
         - {position: [0.054453881, 0.211126012, 0.546157658], orientation: [0.588459061, -0.033831665, 0.050490045, -0.806239485], branch: 4}
@@ -7867,11 +8989,11 @@ queries:
       - [cutter_disc, v26_cane4_1]
       - [cutter_disc, v26_cane4_2]
       - [cutter_disc, v26_cane4_3]
-      - [cutter_disc, v26_cane3_1]
-      - [cutter_disc, v26_cane3_2]
-      - [cutter_disc, v26_cane3_3]
+      - [cutter_disc, v26_cane2_0]
+      - [cutter_disc, v26_cane2_1]
+      - [cutter_disc, v26_cane2_2]
   - id: "vine27_cane4_0"
-    scene: 24
+    scene: 22
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7885,7 +9007,7 @@ queries:
       - [cutter_disc, v27_cane4_0]
       - [cutter_disc, v27_cane4_1]
   - id: "vine27_cane4_1"
-    scene: 24
+    scene: 22
     start: [-2.096030557, -1.909450093, 2.107726721, -2.82513908, -4.237559795, 1.657501308]
     goal:
       poses:
@@ -7900,7 +9022,7 @@ queries:
       - [cutter_disc, v27_cane4_1]
       - [cutter_disc, v27_cane4_2]
   - id: "vine27_cane5_2"
-    scene: 24
+    scene: 22
     start: [-0.303737224, -2.946219531, 2.149598532, -2.053062377, -2.958076493, -1.207370586]
     goal:
       poses:
@@ -7916,23 +9038,8 @@ queries:
       - [cutter_disc, v27_cane4_0]
       - [cutter_disc, v27_cane4_1]
       - [cutter_disc, v27_cane4_2]
-  - id: "vine27_cane5_3"
-    scene: 24
-    start: [-1.993087726, -1.88812321, 2.222973147, -2.022193516, -4.671573572, -3.824850954]
-    goal:
-      poses:
-        - {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.83176028, 0.028956955, -0.07247063, -0.549621997], branch: 3}
-        - {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.635076622, -0.295582893, -0.541991549, -0.464277501], branch: 5}
-        - {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.764299132, 0.289450001, 0.336041653, -0.468125562], branch: 7}
-        - {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.353746786, 0.526130781, 0.756267391, -0.161583558], branch: 5}
-        - {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.692480586, -0.240986049, -0.46642019, -0.494821755], branch: 7}
-      region: {position: [0.096490111, 0.315055524, 0.600334295], orientation: [0.834170967, 0.053537071, -0.035156137, -0.547774248], free_axis: [0.910110434, 0.394154311, 0.127833394]}
-    allowed_contacts:
-      - [cutter_disc, v27_cane5_0]
-      - [cutter_disc, v27_cane5_1]
-      - [cutter_disc, v27_cane5_2]
   - id: "vine28_cane4_0"
-    scene: 25
+    scene: 23
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7946,7 +9053,7 @@ queries:
       - [cutter_disc, v28_cane4_0]
       - [cutter_disc, v28_cane4_1]
   - id: "vine28_cane4_1"
-    scene: 25
+    scene: 23
     start: [-2.172423673, -1.833138008, 1.996699698, -2.903988621, -4.281926113, 1.944682692]
     goal:
       poses:
@@ -7962,7 +9069,7 @@ queries:
       - [cutter_disc, v28_cane4_3]
       - [cutter_disc, v28_cane4_0]
   - id: "vine29_cane1_0"
-    scene: 26
+    scene: 24
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -7976,7 +9083,7 @@ queries:
       - [cutter_disc, v29_cane1_0]
       - [cutter_disc, v29_cane1_1]
   - id: "vine29_cane1_1"
-    scene: 26
+    scene: 24
     start: [1.256374735, -1.42686582, 1.990453343, -2.660309731, -4.708735518, -1.320224809]
     goal:
       poses:
@@ -7991,7 +9098,7 @@ queries:
       - [cutter_disc, v29_cane1_1]
       - [cutter_disc, v29_cane1_2]
   - id: "vine29_cane2_2"
-    scene: 26
+    scene: 24
     start: [1.375631685, -1.468623711, 2.057704071, -2.573652461, -4.813058657, -1.486316167]
     goal:
       poses:
@@ -8008,7 +9115,7 @@ queries:
       - [cutter_disc, v29_cane1_1]
       - [cutter_disc, v29_cane1_2]
   - id: "vine29_cane2_3"
-    scene: 26
+    scene: 24
     start: [1.376479919, -1.832026454, 2.191064444, -1.883911365, -4.613278095, -1.51230679]
     goal:
       poses:
@@ -8023,7 +9130,7 @@ queries:
       - [cutter_disc, v29_cane2_1]
       - [cutter_disc, v29_cane2_2]
   - id: "vine29_cane3_4"
-    scene: 26
+    scene: 24
     start: [1.56434227, -2.045369574, 1.921439222, -3.045778824, -1.790375627, -4.560479279]
     goal:
       poses:
@@ -8040,7 +9147,7 @@ queries:
       - [cutter_disc, v29_cane2_1]
       - [cutter_disc, v29_cane2_2]
   - id: "vine29_cane3_5"
-    scene: 26
+    scene: 24
     start: [1.305412968, -1.705216438, 2.240739808, -2.420224611, -4.542638115, -1.06425261]
     goal:
       poses:
@@ -8055,25 +9162,8 @@ queries:
       - [cutter_disc, v29_cane3_1]
       - [cutter_disc, v29_cane3_2]
   - id: "vine29_cane4_6"
-    scene: 26
+    scene: 24
     start: [1.50960991, -1.518660517, 2.079116729, -2.794070905, -4.554747245, -1.270600626]
-    goal:
-      poses:
-        - {position: [0.00590855, 0.093221272, 0.578948995], orientation: [0.281749583, 0.770169925, 0.450544605, -0.352796], branch: 5}
-        - {position: [0.00590855, 0.093221272, 0.578948995], orientation: [0.183560785, 0.826077304, 0.498676956, -0.187677967], branch: 1}
-        - {position: [0.00590855, 0.093221272, 0.578948995], orientation: [0.229390435, 0.804906477, 0.479325877, -0.264106596], branch: 5}
-        - {position: [0.00590855, 0.093221272, 0.578948995], orientation: [0.096175229, 0.845952991, 0.522612279, -0.044612427], branch: 2}
-        - {position: [0.00590855, 0.093221272, 0.578948995], orientation: [0.215567327, 0.812140864, 0.485699491, -0.24094387], branch: 1}
-      region: {position: [0.00590855, 0.093221272, 0.578948995], orientation: [0.52909568, 0.030815386, -0.049305478, -0.846567861], free_axis: [0.892792061, -0.435253463, 0.116089442]}
-    allowed_contacts:
-      - [cutter_disc, v29_cane4_0]
-      - [cutter_disc, v29_cane4_1]
-      - [cutter_disc, v29_cane3_0]
-      - [cutter_disc, v29_cane3_1]
-      - [cutter_disc, v29_cane3_2]
-  - id: "vine29_cane4_7"
-    scene: 26
-    start: [1.961479189, -1.275865027, -0.88189962, -3.091605964, -4.31097417, -0.799117043]
     goal:
       poses:
         - {position: [0.066381266, 0.059547922, 0.589341916], orientation: [0.506846136, 0.253751894, 0.030484619, -0.823278604], branch: 2}
@@ -8086,9 +9176,11 @@ queries:
       - [cutter_disc, v29_cane4_1]
       - [cutter_disc, v29_cane4_2]
       - [cutter_disc, v29_cane4_3]
-      - [cutter_disc, v29_cane4_0]
-  - id: "vine29_cane5_8"
-    scene: 26
+      - [cutter_disc, v29_cane3_0]
+      - [cutter_disc, v29_cane3_1]
+      - [cutter_disc, v29_cane3_2]
+  - id: "vine29_cane5_7"
+    scene: 24
     start: [1.974996333, -1.204119986, -0.813649065, -3.115870998, -4.496113415, -0.649933875]
     goal:
       poses:
@@ -8106,7 +9198,7 @@ queries:
       - [cutter_disc, v29_cane4_2]
       - [cutter_disc, v29_cane4_3]
   - id: "vine30_cane4_0"
-    scene: 27
+    scene: 25
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -8119,23 +9211,8 @@ queries:
     allowed_contacts:
       - [cutter_disc, v30_cane4_0]
       - [cutter_disc, v30_cane4_1]
-  - id: "vine30_cane4_1"
-    scene: 27
-    start: [2.065964752, -2.544773459, 1.186508224, -0.680066131, -1.636456456, 1.751103326]
-    goal:
-      poses:
-        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.700908527, 0.347063406, 0.434780592, -0.446363155], branch: 7}
-        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.486757429, 0.489105295, 0.665863448, -0.283670733], branch: 5}
-        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.689100153, 0.358809231, 0.453263616, -0.436977127], branch: 7}
-        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.456430834, 0.501325409, 0.687006419, -0.261468752], branch: 5}
-        - {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.517704817, 0.475141726, 0.64209707, -0.306485586], branch: 5}
-      region: {position: [0.090838036, 0.164927747, 0.546306153], orientation: [0.824338304, 0.040647515, -0.027808014, -0.563951109], free_axis: [0.927512349, 0.360613851, 0.098379327]}
-    allowed_contacts:
-      - [cutter_disc, v30_cane4_0]
-      - [cutter_disc, v30_cane4_1]
-      - [cutter_disc, v30_cane4_2]
   - id: "vine31_cane2_0"
-    scene: 28
+    scene: 26
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8149,7 +9226,7 @@ queries:
       - [cutter_disc, v31_cane2_0]
       - [cutter_disc, v31_cane2_1]
   - id: "vine31_cane2_1"
-    scene: 28
+    scene: 26
     start: [-0.449538048, -3.021225848, 2.048168003, -2.038642833, -2.400922896, -1.653000442]
     goal:
       poses:
@@ -8165,7 +9242,7 @@ queries:
       - [cutter_disc, v31_cane2_3]
       - [cutter_disc, v31_cane2_0]
   - id: "vine32_cane1_0"
-    scene: 29
+    scene: 27
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8179,7 +9256,7 @@ queries:
       - [cutter_disc, v32_cane1_0]
       - [cutter_disc, v32_cane1_1]
   - id: "vine32_cane1_1"
-    scene: 29
+    scene: 27
     start: [0.957624168, -1.949268182, 0.940652372, -0.371395648, -1.587890591, 1.053327784]
     goal:
       poses:
@@ -8195,7 +9272,7 @@ queries:
       - [cutter_disc, v32_cane1_3]
       - [cutter_disc, v32_cane1_0]
   - id: "vine32_cane3_2"
-    scene: 29
+    scene: 27
     start: [1.268886291, -1.965153735, 0.925770991, -0.461921167, -1.389169294, 1.412442524]
     goal:
       poses:
@@ -8212,7 +9289,7 @@ queries:
       - [cutter_disc, v32_cane1_2]
       - [cutter_disc, v32_cane1_3]
   - id: "vine32_cane3_3"
-    scene: 29
+    scene: 27
     start: [1.792616864, -2.859982816, 2.099185195, 1.564699455, -1.536335037, 1.514041806]
     goal:
       poses:
@@ -8227,7 +9304,7 @@ queries:
       - [cutter_disc, v32_cane3_1]
       - [cutter_disc, v32_cane3_2]
   - id: "vine33_cane2_0"
-    scene: 30
+    scene: 28
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8241,7 +9318,7 @@ queries:
       - [cutter_disc, v33_cane2_0]
       - [cutter_disc, v33_cane2_1]
   - id: "vine33_cane2_1"
-    scene: 30
+    scene: 28
     start: [-1.065697826, -1.692307702, -0.334907945, 0.916501406, -1.564060945, -0.984481942]
     goal:
       poses:
@@ -8256,7 +9333,7 @@ queries:
       - [cutter_disc, v33_cane2_1]
       - [cutter_disc, v33_cane2_2]
   - id: "vine33_cane5_2"
-    scene: 30
+    scene: 28
     start: [0.330441779, -1.909662003, 0.920393367, 2.297943621, 0.791701913, -2.529976202]
     goal:
       poses:
@@ -8273,7 +9350,7 @@ queries:
       - [cutter_disc, v33_cane2_1]
       - [cutter_disc, v33_cane2_2]
   - id: "vine33_cane5_3"
-    scene: 30
+    scene: 28
     start: [1.964921138, -1.259778432, -0.850164633, 3.200943561, 1.85170424, -1.616362876]
     goal:
       poses:
@@ -8288,7 +9365,7 @@ queries:
       - [cutter_disc, v33_cane5_1]
       - [cutter_disc, v33_cane5_2]
   - id: "vine35_cane0_0"
-    scene: 31
+    scene: 29
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8301,73 +9378,8 @@ queries:
     allowed_contacts:
       - [cutter_disc, v35_cane0_0]
       - [cutter_disc, v35_cane0_1]
-  - id: "vine35_cane0_1"
-    scene: 31
-    start: [0.56533124, -2.381088153, 1.718112864, -1.343912634, -0.644361131, 0.254389443]
-    goal:
-      poses:
-        - {position: [0.060654484, -0.293670318, 0.50809721], orientation: [0.339709124, -0.578581075, -0.731523021, -0.121308369], branch: 5}
-        - {position: [0.060654484, -0.293670318, 0.50809721], orientation: [0.26554967, -0.587754099, -0.761584921, -0.063379014], branch: 5}
-        - {position: [0.060654484, -0.293670318, 0.50809721], orientation: [0.788245426, -0.008635682, 0.170872372, -0.591098304], branch: 3}
-        - {position: [0.060654484, -0.293670318, 0.50809721], orientation: [0.799996938, -0.059305233, 0.102630983, -0.588179114], branch: 4}
-        - {position: [0.060654484, -0.293670318, 0.50809721], orientation: [0.803409422, -0.082351144, 0.07114436, -0.58539736], branch: 3}
-      region: {position: [0.060654484, -0.293670318, 0.50809721], orientation: [0.804027774, -0.08771337, 0.063777412, -0.584617948], free_axis: [0.928909871, 0.301056439, -0.215618811]}
-    allowed_contacts:
-      - [cutter_disc, v35_cane0_0]
-      - [cutter_disc, v35_cane0_1]
-      - [cutter_disc, v35_cane0_2]
-  - id: "vine35_cane6_2"
-    scene: 31
-    start: [1.135062598, -2.09299947, 2.545252068, -2.100398517, 1.345886515, -0.823484702]
-    goal:
-      poses:
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.434364482, 0.602288714, 0.622473017, -0.247190504], branch: 5}
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.477957313, 0.582975961, 0.589662587, -0.289816957], branch: 5}
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.32942826, 0.634024743, 0.683829059, -0.147876519], branch: 5}
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.030756875, 0.640608575, 0.758418865, 0.116083992], branch: 7}
-        - {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.419079092, 0.608128994, 0.632864816, -0.232452075], branch: 5}
-      region: {position: [0.088008605, 0.193374503, 0.57527453], orientation: [0.755769684, 0.082397088, -0.070408414, -0.645806132], free_axis: [0.964558496, 0.15229032, 0.215486814]}
-    allowed_contacts:
-      - [cutter_disc, v35_cane6_0]
-      - [cutter_disc, v35_cane6_1]
-      - [cutter_disc, v35_cane6_2]
-      - [cutter_disc, v35_cane0_0]
-      - [cutter_disc, v35_cane0_1]
-      - [cutter_disc, v35_cane0_2]
-  - id: "vine35_cane7_3"
-    scene: 31
-    start: [4.260998228, -0.571950946, -0.962279469, -2.638127149, 2.102647829, 1.194347061]
-    goal:
-      poses:
-        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.690460938, -0.197147753, -0.280755274, -0.636846082], branch: 7}
-        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.692440531, 0.298991774, 0.275836805, -0.595855761], branch: 7}
-        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.434292754, 0.573165008, 0.605763679, -0.340473262], branch: 5}
-        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.674281428, 0.334861269, 0.317654509, -0.576461707], branch: 7}
-        - {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.712853215, -0.139252198, -0.217715698, -0.651957816], branch: 5}
-      region: {position: [0.027161691, 0.21145329, 0.552875477], orientation: [0.744814961, 0.031843131, -0.028469382, -0.665902533], free_axis: [0.99013523, 0.111119662, 0.085350147]}
-    allowed_contacts:
-      - [cutter_disc, v35_cane7_0]
-      - [cutter_disc, v35_cane7_1]
-      - [cutter_disc, v35_cane6_0]
-      - [cutter_disc, v35_cane6_1]
-      - [cutter_disc, v35_cane6_2]
-  - id: "vine35_cane7_4"
-    scene: 31
-    start: [4.448887616, -0.239622975, -1.292570279, -2.043384706, 1.947956551, 1.494607105]
-    goal:
-      poses:
-        - {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.480411476, 0.514278416, 0.595203384, -0.38788588], branch: 5}
-        - {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.535667087, 0.474398947, 0.546006435, -0.435756106], branch: 5}
-        - {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.76482201, 0.012360273, -0.010466549, -0.644038018], branch: 4}
-        - {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.691868876, -0.255376418, -0.32615903, -0.591371821], branch: 6}
-        - {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.752927748, -0.092591997, -0.13476669, -0.637467228], branch: 4}
-      region: {position: [0.07104258, 0.218697357, 0.554614293], orientation: [0.764822475, 0.012388987, -0.01043245, -0.644037466], free_axis: [0.984890164, 0.17012451, 0.032388529]}
-    allowed_contacts:
-      - [cutter_disc, v35_cane7_0]
-      - [cutter_disc, v35_cane7_1]
-      - [cutter_disc, v35_cane7_2]
   - id: "vine37_cane0_0"
-    scene: 32
+    scene: 30
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -8381,7 +9393,7 @@ queries:
       - [cutter_disc, v37_cane0_0]
       - [cutter_disc, v37_cane0_1]
   - id: "vine37_cane0_1"
-    scene: 32
+    scene: 30
     start: [-1.147238293, -2.846834231, 0.914140188, -0.442725948, -1.565190964, -1.246384557]
     goal:
       poses:
@@ -8396,7 +9408,7 @@ queries:
       - [cutter_disc, v37_cane0_1]
       - [cutter_disc, v37_cane0_2]
   - id: "vine37_cane2_2"
-    scene: 32
+    scene: 30
     start: [-1.055340108, -3.075055284, 1.140032666, -0.732205487, -1.774657795, -1.202525753]
     goal:
       poses:
@@ -8414,7 +9426,7 @@ queries:
       - [cutter_disc, v37_cane0_1]
       - [cutter_disc, v37_cane0_2]
   - id: "vine37_cane4_3"
-    scene: 32
+    scene: 30
     start: [-0.57472563, -2.982963165, 2.628237755, 1.888428288, -1.950742694, -2.297832732]
     goal:
       poses:
@@ -8432,7 +9444,7 @@ queries:
       - [cutter_disc, v37_cane2_2]
       - [cutter_disc, v37_cane2_3]
   - id: "vine37_cane5_4"
-    scene: 32
+    scene: 30
     start: [-2.511106746, -2.381231266, 2.34267695, 4.135883029, -3.800134775, -3.781916452]
     goal:
       poses:
@@ -8449,7 +9461,7 @@ queries:
       - [cutter_disc, v37_cane4_2]
       - [cutter_disc, v37_cane4_3]
   - id: "vine37_cane5_5"
-    scene: 32
+    scene: 30
     start: [-2.037074193, -2.281537547, 2.392778738, 3.676962937, -4.072122335, -4.425353983]
     goal:
       poses:
@@ -8464,7 +9476,7 @@ queries:
       - [cutter_disc, v37_cane5_1]
       - [cutter_disc, v37_cane5_2]
   - id: "vine37_cane6_6"
-    scene: 32
+    scene: 30
     start: [-3.474890279, -2.998077467, 2.495059707, 5.511874596, -4.566657943, -2.494061463]
     goal:
       poses:
@@ -8481,7 +9493,7 @@ queries:
       - [cutter_disc, v37_cane5_1]
       - [cutter_disc, v37_cane5_2]
   - id: "vine37_cane6_7"
-    scene: 32
+    scene: 30
     start: [-3.946726911, -2.225474472, 1.266385262, 2.471400236, -4.941809503, -1.228553661]
     goal:
       poses:
@@ -8497,7 +9509,7 @@ queries:
       - [cutter_disc, v37_cane6_3]
       - [cutter_disc, v37_cane6_0]
   - id: "vine38_cane3_0"
-    scene: 33
+    scene: 31
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8511,7 +9523,7 @@ queries:
       - [cutter_disc, v38_cane3_0]
       - [cutter_disc, v38_cane3_1]
   - id: "vine38_cane3_1"
-    scene: 33
+    scene: 31
     start: [-1.326872054, -3.137818643, 1.793005934, 0.591261055, -4.535848391, 1.716379997]
     goal:
       poses:
@@ -8526,7 +9538,7 @@ queries:
       - [cutter_disc, v38_cane3_1]
       - [cutter_disc, v38_cane3_2]
   - id: "vine38_cane4_2"
-    scene: 33
+    scene: 31
     start: [-1.161318969, -3.008546738, 1.613838297, 0.945457338, -4.36556648, 1.61136317]
     goal:
       poses:
@@ -8543,7 +9555,7 @@ queries:
       - [cutter_disc, v38_cane3_1]
       - [cutter_disc, v38_cane3_2]
   - id: "vine38_cane4_3"
-    scene: 33
+    scene: 31
     start: [-0.934401567, -3.003824721, 1.849659894, 0.581318617, -4.549492724, 1.591594609]
     goal:
       poses:
@@ -8558,41 +9570,9 @@ queries:
       - [cutter_disc, v38_cane4_2]
       - [cutter_disc, v38_cane4_3]
       - [cutter_disc, v38_cane4_0]
-  - id: "vine38_cane5_4"
-    scene: 33
+  - id: "vine38_cane6_4"
+    scene: 31
     start: [1.657559572, -1.919787938, 1.111669093, -0.089104415, -1.862678951, 1.286800026]
-    goal:
-      poses:
-        - {position: [-0.041819719, 0.171859701, 0.60480065], orientation: [0.552666957, 0.393876157, 0.222903736, -0.699810497], branch: 7}
-        - {position: [-0.041819719, 0.171859701, 0.60480065], orientation: [0.056141441, 0.802550246, 0.593274793, 0.028040355], branch: 5}
-        - {position: [-0.041819719, 0.171859701, 0.60480065], orientation: [0.372983958, 0.685867698, 0.464768554, -0.417682487], branch: 5}
-        - {position: [-0.041819719, 0.171859701, 0.60480065], orientation: [0.592243354, 0.014498493, -0.066141148, -0.802909056], branch: 3}
-        - {position: [-0.041819719, 0.171859701, 0.60480065], orientation: [0.114175301, 0.801420869, 0.584885324, -0.050968121], branch: 2}
-      region: {position: [-0.041819719, 0.171859701, 0.60480065], orientation: [0.593850861, 0.036776329, -0.04967893, -0.802197395], free_axis: [0.94911721, -0.289746317, 0.123383926]}
-    allowed_contacts:
-      - [cutter_disc, v38_cane5_0]
-      - [cutter_disc, v38_cane5_1]
-      - [cutter_disc, v38_cane4_1]
-      - [cutter_disc, v38_cane4_2]
-      - [cutter_disc, v38_cane4_3]
-  - id: "vine38_cane5_5"
-    scene: 33
-    start: [2.429349025, -2.261035018, 0.692093258, -0.203290846, -1.721109112, 2.724018174]
-    goal:
-      poses:
-        - {position: [0.014459279, 0.154677821, 0.609343205], orientation: [0.109336149, 0.795988344, 0.584968422, -0.110725373], branch: 5}
-        - {position: [0.014459279, 0.154677821, 0.609343205], orientation: [0.595085588, 0.032077363, -0.00394848, -0.803012201], branch: 5}
-        - {position: [0.014459279, 0.154677821, 0.609343205], orientation: [0.55347854, 0.329733177, 0.218641152, -0.732893979], branch: 7}
-        - {position: [0.014459279, 0.154677821, 0.609343205], orientation: [0.544728965, 0.357469555, 0.239609688, -0.719772929], branch: 7}
-        - {position: [0.014459279, 0.154677821, 0.609343205], orientation: [0.050481821, 0.803061073, 0.592953652, -0.030829614], branch: 5}
-      region: {position: [0.014459279, 0.154677821, 0.609343205], orientation: [0.59482956, 0.013247148, -0.017895309, -0.803543443], free_axis: [0.955468662, -0.291715104, 0.044518907]}
-    allowed_contacts:
-      - [cutter_disc, v38_cane5_0]
-      - [cutter_disc, v38_cane5_1]
-      - [cutter_disc, v38_cane5_2]
-  - id: "vine38_cane6_6"
-    scene: 33
-    start: [4.170474708, -0.199407236, -1.442983001, 2.334270286, -1.733060905, 4.90277904]
     goal:
       poses:
         - {position: [-0.041400916, 0.335322462, 0.578312609], orientation: [0.196405226, -0.702430419, -0.613424833, -0.302863777], branch: 2}
@@ -8604,12 +9584,12 @@ queries:
     allowed_contacts:
       - [cutter_disc, v38_cane6_0]
       - [cutter_disc, v38_cane6_1]
-      - [cutter_disc, v38_cane5_0]
-      - [cutter_disc, v38_cane5_1]
-      - [cutter_disc, v38_cane5_2]
-  - id: "vine38_cane6_7"
-    scene: 33
-    start: [4.518673741, -0.972550089, 0.373208052, 0.77574276, -1.575410887, 4.810518975]
+      - [cutter_disc, v38_cane4_1]
+      - [cutter_disc, v38_cane4_2]
+      - [cutter_disc, v38_cane4_3]
+  - id: "vine38_cane6_5"
+    scene: 31
+    start: [2.655668627, -2.456982423, 1.099073029, -0.026761193, -0.851685802, 2.720606917]
     goal:
       poses:
         - {position: [0.025615811, 0.324457709, 0.586323581], orientation: [0.450407604, 0.612183615, 0.470059125, -0.448785729], branch: 3}
@@ -8623,7 +9603,7 @@ queries:
       - [cutter_disc, v38_cane6_1]
       - [cutter_disc, v38_cane6_2]
   - id: "vine39_cane0_0"
-    scene: 34
+    scene: 32
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8637,7 +9617,7 @@ queries:
       - [cutter_disc, v39_cane0_0]
       - [cutter_disc, v39_cane0_1]
   - id: "vine39_cane0_1"
-    scene: 34
+    scene: 32
     start: [-1.219658245, -3.088613341, 0.881478767, -1.044020578, -1.61334623, -1.725043116]
     goal:
       poses:
@@ -8652,91 +9632,8 @@ queries:
       - [cutter_disc, v39_cane0_2]
       - [cutter_disc, v39_cane0_3]
       - [cutter_disc, v39_cane0_0]
-  - id: "vine39_cane2_2"
-    scene: 34
-    start: [-0.989635542, -2.223434779, 0.472722631, 1.12036329, -1.448371402, -1.36879925]
-    goal:
-      poses:
-        - {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.011372661, 0.751358917, 0.658650966, -0.038850293], branch: 1}
-        - {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.301614725, 0.656626945, 0.585644081, -0.367274588], branch: 6}
-        - {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.277792766, 0.670880704, 0.597311988, -0.340541699], branch: 6}
-        - {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.115540765, 0.735723664, 0.648537403, -0.157353928], branch: 0}
-        - {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.005991901, -0.752121884, -0.658721891, 0.019032604], branch: 1}
-      region: {position: [0.097681707, -0.075407459, 0.589268873], orientation: [0.658624278, -0.011228745, 0.012825442, -0.75227886], free_axis: [0.990650215, -0.132099136, -0.034087666]}
-    allowed_contacts:
-      - [cutter_disc, v39_cane2_0]
-      - [cutter_disc, v39_cane2_1]
-      - [cutter_disc, v39_cane2_2]
-      - [cutter_disc, v39_cane0_1]
-      - [cutter_disc, v39_cane0_2]
-      - [cutter_disc, v39_cane0_3]
-  - id: "vine39_cane4_3"
-    scene: 34
-    start: [-3.277075146, -2.164355229, 1.299975223, -0.676768388, -2.561003167, -3.146910511]
-    goal:
-      poses:
-        - {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.712013356, 0.337563812, 0.330473879, -0.519494629], branch: 4}
-        - {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.741449749, -0.118748334, -0.257736828, -0.608048378], branch: 5}
-        - {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.751115889, -0.094465493, -0.228037112, -0.612290999], branch: 2}
-        - {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.753939478, -0.086715206, -0.218520632, -0.613436606], branch: 2}
-        - {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.709236911, -0.183794129, -0.336391153, -0.591644923], branch: 0}
-      region: {position: [0.057640182, -0.027462734, 0.571640923], orientation: [0.783812909, 0.054081095, -0.042583182, -0.617170343], free_axis: [0.962886273, 0.232352007, 0.137341075]}
-    allowed_contacts:
-      - [cutter_disc, v39_cane4_0]
-      - [cutter_disc, v39_cane4_1]
-      - [cutter_disc, v39_cane2_0]
-      - [cutter_disc, v39_cane2_1]
-      - [cutter_disc, v39_cane2_2]
-  - id: "vine39_cane4_4"
-    scene: 34
-    start: [-2.384336137, -2.442554525, 2.320372407, -2.161776311, -3.962973692, -3.879638308]
-    goal:
-      poses:
-        - {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.767320131, 0.251354272, 0.25311325, -0.532892606], branch: 3}
-        - {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.794466972, 0.177109302, 0.147203026, -0.561948214], branch: 0}
-        - {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.788855305, 0.196582581, 0.174796475, -0.555435675], branch: 0}
-        - {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.695880075, -0.235381133, -0.410606163, -0.540138151], branch: 7}
-        - {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.732583554, -0.181621059, -0.34083403, -0.560506281], branch: 4}
-      region: {position: [0.126430184, -0.003279485, 0.584803194], orientation: [0.80726622, 0.046969426, -0.034172354, -0.587322205], free_axis: [0.945040642, 0.305693001, 0.115974027]}
-    allowed_contacts:
-      - [cutter_disc, v39_cane4_1]
-      - [cutter_disc, v39_cane4_2]
-      - [cutter_disc, v39_cane4_3]
-      - [cutter_disc, v39_cane4_0]
-  - id: "vine39_cane5_5"
-    scene: 34
-    start: [-4.2365911, -2.191872859, 2.437850202, -2.609231594, -4.746368621, -1.767783114]
-    goal:
-      poses:
-        - {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.218579832, 0.771592064, 0.523796646, -0.287237912], branch: 5}
-        - {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.39017241, 0.619521661, 0.412196021, -0.542266395], branch: 5}
-        - {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.410611703, 0.5911695, 0.391839378, -0.573043238], branch: 5}
-        - {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.567567399, 0.035987206, 0.002704997, -0.822535624], branch: 2}
-        - {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.46585798, 0.496271652, 0.324216611, -0.656943208], branch: 7}
-      region: {position: [0.035166359, 0.148183121, 0.591981144], orientation: [0.567375904, 0.010329783, -0.014988429, -0.823257691], free_axis: [0.933883499, -0.355719862, 0.036400418]}
-    allowed_contacts:
-      - [cutter_disc, v39_cane5_0]
-      - [cutter_disc, v39_cane5_1]
-      - [cutter_disc, v39_cane4_1]
-      - [cutter_disc, v39_cane4_2]
-      - [cutter_disc, v39_cane4_3]
-  - id: "vine39_cane5_6"
-    scene: 34
-    start: [-4.422499205, -2.914572071, 2.428563174, -4.19895024, -1.637583826, 0.919021916]
-    goal:
-      poses:
-        - {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.535714009, 0.176482055, 0.087433968, -0.821108937], branch: 4}
-        - {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.138901263, 0.821610707, 0.524729108, -0.174131122], branch: 2}
-        - {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.382341845, 0.62492892, 0.385290684, -0.561096825], branch: 2}
-        - {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.541566567, 0.098384356, 0.036603982, -0.834078126], branch: 2}
-        - {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.055570918, 0.83869765, 0.539950063, -0.044182051], branch: 6}
-      region: {position: [0.091192606, 0.124434121, 0.594542286], orientation: [0.542465476, 0.012348079, -0.019115584, -0.839769806], free_axis: [0.910620173, -0.410731604, 0.045502194]}
-    allowed_contacts:
-      - [cutter_disc, v39_cane5_0]
-      - [cutter_disc, v39_cane5_1]
-      - [cutter_disc, v39_cane5_2]
   - id: "vine40_cane0_0"
-    scene: 35
+    scene: 33
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8750,7 +9647,7 @@ queries:
       - [cutter_disc, v40_cane0_0]
       - [cutter_disc, v40_cane0_1]
   - id: "vine40_cane0_1"
-    scene: 35
+    scene: 33
     start: [-1.421150037, -2.844130683, 1.150296385, -0.91059457, -1.828246661, -1.390732838]
     goal:
       poses:
@@ -8766,7 +9663,7 @@ queries:
       - [cutter_disc, v40_cane0_3]
       - [cutter_disc, v40_cane0_0]
   - id: "vine41_cane3_0"
-    scene: 36
+    scene: 34
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -8780,7 +9677,7 @@ queries:
       - [cutter_disc, v41_cane3_0]
       - [cutter_disc, v41_cane3_1]
   - id: "vine41_cane3_1"
-    scene: 36
+    scene: 34
     start: [1.274886155, -2.019300767, 2.525980831, -2.895826673, -4.545303309, -1.143587196]
     goal:
       poses:
@@ -8796,7 +9693,7 @@ queries:
       - [cutter_disc, v41_cane3_3]
       - [cutter_disc, v41_cane3_0]
   - id: "vine41_cane5_2"
-    scene: 36
+    scene: 34
     start: [3.186792499, -2.555165652, 2.25382232, -1.04785831, -3.692650564, -3.034229803]
     goal:
       poses:
@@ -8812,25 +9709,9 @@ queries:
       - [cutter_disc, v41_cane3_1]
       - [cutter_disc, v41_cane3_2]
       - [cutter_disc, v41_cane3_3]
-  - id: "vine41_cane5_3"
-    scene: 36
+  - id: "vine41_cane6_3"
+    scene: 34
     start: [3.208228738, -2.247644689, 1.337414758, -0.666909903, -0.987952204, -3.298959361]
-    goal:
-      poses:
-        - {position: [0.131715423, 0.285765113, 0.567806078], orientation: [0.360038728, -0.52608388, -0.688782037, -0.345234951], branch: 7}
-        - {position: [0.131715423, 0.285765113, 0.567806078], orientation: [0.402128674, 0.568039614, 0.665087294, -0.270707254], branch: 5}
-        - {position: [0.131715423, 0.285765113, 0.567806078], orientation: [0.537237662, 0.495507324, 0.561626455, -0.387845217], branch: 5}
-        - {position: [0.131715423, 0.285765113, 0.567806078], orientation: [0.384947496, 0.574792335, 0.675177018, -0.256057009], branch: 5}
-        - {position: [0.131715423, 0.285765113, 0.567806078], orientation: [0.311801304, 0.59853502, 0.711918905, -0.194183547], branch: 5}
-      region: {position: [0.131715423, 0.285765113, 0.567806078], orientation: [0.776608484, 0.037661506, -0.030460514, -0.628118644], free_axis: [0.973310158, 0.20809716, 0.096762124]}
-    allowed_contacts:
-      - [cutter_disc, v41_cane5_1]
-      - [cutter_disc, v41_cane5_2]
-      - [cutter_disc, v41_cane5_3]
-      - [cutter_disc, v41_cane5_0]
-  - id: "vine41_cane6_4"
-    scene: 36
-    start: [2.959748692, -0.777766023, -1.436558852, 1.159649937, -0.615797074, -3.861169068]
     goal:
       poses:
         - {position: [0.106829508, 0.276159946, 0.503709626], orientation: [0.61877801, -0.42303798, -0.173393032, -0.638817265], branch: 3}
@@ -8843,11 +9724,10 @@ queries:
       - [cutter_disc, v41_cane6_0]
       - [cutter_disc, v41_cane6_1]
       - [cutter_disc, v41_cane6_2]
+      - [cutter_disc, v41_cane5_0]
       - [cutter_disc, v41_cane5_1]
-      - [cutter_disc, v41_cane5_2]
-      - [cutter_disc, v41_cane5_3]
   - id: "vine42_cane0_0"
-    scene: 37
+    scene: 35
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8861,39 +9741,9 @@ queries:
       - [cutter_disc, v42_cane0_1]
       - [cutter_disc, v42_cane0_2]
       - [cutter_disc, v42_cane0_3]
-  - id: "vine43_cane0_0"
-    scene: 38
+  - id: "vine43_cane1_0"
+    scene: 36
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.039460241, -0.088774327, 0.544661633], orientation: [0.621071516, -0.381363471, -0.467640575, -0.500144348], branch: 0}
-        - {position: [0.039460241, -0.088774327, 0.544661633], orientation: [0.341154368, -0.566826925, -0.698592321, -0.272561374], branch: 2}
-        - {position: [0.039460241, -0.088774327, 0.544661633], orientation: [0.24533275, -0.598009714, -0.737719036, -0.194850833], branch: 2}
-        - {position: [0.039460241, -0.088774327, 0.544661633], orientation: [0.322125942, -0.573994722, -0.707567956, -0.25712356], branch: 2}
-        - {position: [0.039460241, -0.088774327, 0.544661633], orientation: [0.281904384, -0.587521504, -0.724532575, -0.224501554], branch: 2}
-      region: {position: [0.039460241, -0.088774327, 0.544661633], orientation: [0.777440708, -0.002306064, 0.001865605, -0.628949241], free_axis: [0.977932881, 0.208835069, -0.005932397]}
-    allowed_contacts:
-      - [cutter_disc, v43_cane0_0]
-      - [cutter_disc, v43_cane0_1]
-  - id: "vine43_cane0_1"
-    scene: 38
-    start: [-0.903284851, -2.868189491, 1.497545552, -1.051828533, -1.921408495, -1.271133116]
-    goal:
-      poses:
-        - {position: [0.116437449, -0.072049621, 0.548121023], orientation: [0.124327646, -0.615742756, -0.761583546, -0.159354941], branch: 5}
-        - {position: [0.116437449, -0.072049621, 0.548121023], orientation: [0.766853562, 0.128323545, 0.08603764, -0.622949602], branch: 1}
-        - {position: [0.116437449, -0.072049621, 0.548121023], orientation: [0.370324774, -0.527805049, -0.676998097, -0.354901351], branch: 7}
-        - {position: [0.116437449, -0.072049621, 0.548121023], orientation: [0.420254436, -0.499580623, -0.64718859, -0.393639861], branch: 5}
-        - {position: [0.116437449, -0.072049621, 0.548121023], orientation: [0.542936366, -0.409222886, -0.548349308, -0.486898109], branch: 7}
-      region: {position: [0.116437449, -0.072049621, 0.548121023], orientation: [0.771137981, 0.034623002, -0.028514467, -0.635086125], free_axis: [0.977503553, 0.190933722, 0.089616508]}
-    allowed_contacts:
-      - [cutter_disc, v43_cane0_1]
-      - [cutter_disc, v43_cane0_2]
-      - [cutter_disc, v43_cane0_3]
-      - [cutter_disc, v43_cane0_0]
-  - id: "vine43_cane1_2"
-    scene: 38
-    start: [1.633916004, -0.573420744, -1.190292076, -2.542814895, -4.744220388, -1.725214481]
     goal:
       poses:
         - {position: [0.121192658, -0.042051659, 0.581234772], orientation: [0.525042403, 0.514803635, 0.409901979, -0.53971109], branch: 2}
@@ -8906,11 +9756,8 @@ queries:
       - [cutter_disc, v43_cane1_1]
       - [cutter_disc, v43_cane1_2]
       - [cutter_disc, v43_cane1_3]
-      - [cutter_disc, v43_cane0_1]
-      - [cutter_disc, v43_cane0_2]
-      - [cutter_disc, v43_cane0_3]
   - id: "vine44_cane5_0"
-    scene: 39
+    scene: 37
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8924,7 +9771,7 @@ queries:
       - [cutter_disc, v44_cane5_0]
       - [cutter_disc, v44_cane5_1]
   - id: "vine44_cane5_1"
-    scene: 39
+    scene: 37
     start: [1.631345835, -3.123804621, 1.756440632, -1.702780355, -1.99144951, 1.576849416]
     goal:
       poses:
@@ -8939,7 +9786,7 @@ queries:
       - [cutter_disc, v44_cane5_1]
       - [cutter_disc, v44_cane5_2]
   - id: "vine44_cane6_2"
-    scene: 39
+    scene: 37
     start: [1.568286637, -2.85858623, 1.463344781, -1.168233463, -1.863564545, 1.764277219]
     goal:
       poses:
@@ -8956,7 +9803,7 @@ queries:
       - [cutter_disc, v44_cane5_1]
       - [cutter_disc, v44_cane5_2]
   - id: "vine44_cane6_3"
-    scene: 39
+    scene: 37
     start: [1.854965666, -1.514949321, -2.09515995, -0.2523, -1.677037236, 1.336897986]
     goal:
       poses:
@@ -8971,7 +9818,7 @@ queries:
       - [cutter_disc, v44_cane6_1]
       - [cutter_disc, v44_cane6_2]
   - id: "vine45_cane1_0"
-    scene: 40
+    scene: 38
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -8985,7 +9832,7 @@ queries:
       - [cutter_disc, v45_cane1_0]
       - [cutter_disc, v45_cane1_1]
   - id: "vine45_cane1_1"
-    scene: 40
+    scene: 38
     start: [-0.842004447, -3.11171506, 1.773543784, -1.739764691, -1.850277309, -1.475021902]
     goal:
       poses:
@@ -9000,7 +9847,7 @@ queries:
       - [cutter_disc, v45_cane1_1]
       - [cutter_disc, v45_cane1_2]
   - id: "vine45_cane4_2"
-    scene: 40
+    scene: 38
     start: [-0.585304415, -3.022768185, 1.691131581, 0.709576938, -4.284207952, 1.454526345]
     goal:
       poses:
@@ -9017,7 +9864,7 @@ queries:
       - [cutter_disc, v45_cane1_1]
       - [cutter_disc, v45_cane1_2]
   - id: "vine45_cane7_3"
-    scene: 40
+    scene: 38
     start: [1.871971324, -2.420407461, 0.663674988, 1.945327084, -4.735410099, -1.382534066]
     goal:
       poses:
@@ -9034,7 +9881,7 @@ queries:
       - [cutter_disc, v45_cane4_0]
       - [cutter_disc, v45_cane4_1]
   - id: "vine46_cane4_0"
-    scene: 41
+    scene: 39
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9049,22 +9896,8 @@ queries:
       - [cutter_disc, v46_cane4_1]
       - [cutter_disc, v46_cane4_2]
   - id: "vine47_cane0_0"
-    scene: 42
+    scene: 40
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.030025312, -0.397104796, 0.527669912], orientation: [0.432672702, 0.392196972, 0.660685145, -0.471668323], branch: 2}
-        - {position: [0.030025312, -0.397104796, 0.527669912], orientation: [0.148026345, 0.542428658, 0.775756875, -0.286462254], branch: 0}
-        - {position: [0.030025312, -0.397104796, 0.527669912], orientation: [0.207865572, 0.518526174, 0.761907102, -0.327750024], branch: 0}
-        - {position: [0.030025312, -0.397104796, 0.527669912], orientation: [0.750275756, -0.353847004, -0.246570107, -0.501080602], branch: 7}
-        - {position: [0.030025312, -0.397104796, 0.527669912], orientation: [0.489879215, -0.571515723, -0.61945854, -0.222843554], branch: 2}
-      region: {position: [0.030025312, -0.397104796, 0.527669912], orientation: [0.784907854, -0.113742417, 0.08735095, -0.602786973], free_axis: [0.926393442, 0.247421056, -0.283862662]}
-    allowed_contacts:
-      - [cutter_disc, v47_cane0_0]
-      - [cutter_disc, v47_cane0_1]
-  - id: "vine47_cane0_1"
-    scene: 42
-    start: [-1.216980826, -2.905210549, 0.724111022, -0.525871302, -1.530066761, -1.271448906]
     goal:
       poses:
         - {position: [0.06984281, -0.388551795, 0.518180266], orientation: [0.4984924, -0.561519868, -0.588319499, -0.300134857], branch: 2}
@@ -9077,9 +9910,9 @@ queries:
       - [cutter_disc, v47_cane0_0]
       - [cutter_disc, v47_cane0_1]
       - [cutter_disc, v47_cane0_2]
-  - id: "vine47_cane1_2"
-    scene: 42
-    start: [-1.178856097, -2.89418157, 0.702663511, -0.466366046, -1.647438589, -1.29515437]
+  - id: "vine47_cane1_1"
+    scene: 40
+    start: [-1.193478524, -3.008551143, 0.855729848, -0.658157305, -1.675421003, -1.314824955]
     goal:
       poses:
         - {position: [0.01564959, -0.270250407, 0.532080089], orientation: [0.658419996, 0.0143935, 0.05519949, -0.750485811], branch: 5}
@@ -9094,8 +9927,8 @@ queries:
       - [cutter_disc, v47_cane0_0]
       - [cutter_disc, v47_cane0_1]
       - [cutter_disc, v47_cane0_2]
-  - id: "vine47_cane1_3"
-    scene: 42
+  - id: "vine47_cane1_2"
+    scene: 40
     start: [-0.961694538, -3.026412792, 2.512920498, 1.927808956, -1.514912229, -2.307907918]
     goal:
       poses:
@@ -9110,8 +9943,8 @@ queries:
       - [cutter_disc, v47_cane1_2]
       - [cutter_disc, v47_cane1_3]
       - [cutter_disc, v47_cane1_0]
-  - id: "vine47_cane4_4"
-    scene: 42
+  - id: "vine47_cane4_3"
+    scene: 40
     start: [0.330164682, -2.388684953, 1.509570606, 1.336528229, 0.465953521, -2.117748228]
     goal:
       poses:
@@ -9128,8 +9961,8 @@ queries:
       - [cutter_disc, v47_cane1_1]
       - [cutter_disc, v47_cane1_2]
       - [cutter_disc, v47_cane1_3]
-  - id: "vine47_cane5_5"
-    scene: 42
+  - id: "vine47_cane5_4"
+    scene: 40
     start: [0.930012072, -2.116381705, 1.160466907, 2.06872438, 1.30431198, -2.256869087]
     goal:
       poses:
@@ -9145,8 +9978,8 @@ queries:
       - [cutter_disc, v47_cane4_1]
       - [cutter_disc, v47_cane4_2]
       - [cutter_disc, v47_cane4_3]
-  - id: "vine47_cane5_6"
-    scene: 42
+  - id: "vine47_cane5_5"
+    scene: 40
     start: [-0.542343319, -2.739762723, 2.663795844, 2.038498994, 4.023091914, -2.398481507]
     goal:
       poses:
@@ -9161,7 +9994,7 @@ queries:
       - [cutter_disc, v47_cane5_1]
       - [cutter_disc, v47_cane5_2]
   - id: "vine48_cane0_0"
-    scene: 43
+    scene: 41
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9175,7 +10008,7 @@ queries:
       - [cutter_disc, v48_cane0_0]
       - [cutter_disc, v48_cane0_1]
   - id: "vine48_cane0_1"
-    scene: 43
+    scene: 41
     start: [-1.301333684, -2.994295507, 1.125408691, -0.932434591, -1.70631728, -1.210414794]
     goal:
       poses:
@@ -9190,7 +10023,7 @@ queries:
       - [cutter_disc, v48_cane0_1]
       - [cutter_disc, v48_cane0_2]
   - id: "vine48_cane5_2"
-    scene: 43
+    scene: 41
     start: [1.375666914, -1.364163132, 1.542175488, 0.620954998, -1.567849184, -4.219623752]
     goal:
       poses:
@@ -9207,7 +10040,7 @@ queries:
       - [cutter_disc, v48_cane0_1]
       - [cutter_disc, v48_cane0_2]
   - id: "vine48_cane5_3"
-    scene: 43
+    scene: 41
     start: [2.537087838, -2.713925971, 1.522428704, -1.459348889, -1.896269513, -4.423649733]
     goal:
       poses:
@@ -9222,7 +10055,7 @@ queries:
       - [cutter_disc, v48_cane5_1]
       - [cutter_disc, v48_cane5_2]
   - id: "vine49_cane2_0"
-    scene: 44
+    scene: 42
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9236,7 +10069,7 @@ queries:
       - [cutter_disc, v49_cane2_0]
       - [cutter_disc, v49_cane2_1]
   - id: "vine49_cane2_1"
-    scene: 44
+    scene: 42
     start: [-0.824778095, -2.601057312, 1.35905383, -1.01711709, -2.062587709, -1.324896612]
     goal:
       poses:
@@ -9251,7 +10084,7 @@ queries:
       - [cutter_disc, v49_cane2_1]
       - [cutter_disc, v49_cane2_2]
   - id: "vine49_cane3_2"
-    scene: 44
+    scene: 42
     start: [-0.743219631, -2.698335671, 1.457963165, -1.152134859, -2.238933623, -1.275684899]
     goal:
       poses:
@@ -9268,7 +10101,7 @@ queries:
       - [cutter_disc, v49_cane2_1]
       - [cutter_disc, v49_cane2_2]
   - id: "vine49_cane3_3"
-    scene: 44
+    scene: 42
     start: [-0.525114793, -2.98381094, 2.03894302, -2.101720624, -2.188092263, -1.546037814]
     goal:
       poses:
@@ -9283,56 +10116,8 @@ queries:
       - [cutter_disc, v49_cane3_2]
       - [cutter_disc, v49_cane3_3]
       - [cutter_disc, v49_cane3_0]
-  - id: "vine50_cane2_0"
-    scene: 45
-    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.137431406, 0.00105703, 0.513659327], orientation: [0.232255056, -0.680060719, -0.693210839, -0.055079393], branch: 5}
-        - {position: [0.137431406, 0.00105703, 0.513659327], orientation: [0.079697922, -0.676240044, -0.726726854, 0.090640632], branch: 1}
-        - {position: [0.137431406, 0.00105703, 0.513659327], orientation: [0.091219773, -0.677593208, -0.725370686, 0.079898472], branch: 1}
-        - {position: [0.137431406, 0.00105703, 0.513659327], orientation: [0.202874052, -0.681776279, -0.702371553, -0.026408826], branch: 5}
-        - {position: [0.137431406, 0.00105703, 0.513659327], orientation: [0.306667469, -0.669959173, -0.66365559, -0.129116334], branch: 7}
-      region: {position: [0.137431406, 0.00105703, 0.513659327], orientation: [0.726445313, -0.088288487, 0.082224603, -0.676551154], free_axis: [0.968435859, 0.068967357, -0.239531815]}
-    allowed_contacts:
-      - [cutter_disc, v50_cane2_1]
-      - [cutter_disc, v50_cane2_2]
-      - [cutter_disc, v50_cane2_3]
-  - id: "vine50_cane7_1"
-    scene: 45
-    start: [1.987084744, -0.742933444, -1.277699631, 1.127967785, -1.549386186, 1.988986747]
-    goal:
-      poses:
-        - {position: [0.066220044, 0.371593066, 0.555900499], orientation: [0.025226771, 0.785698403, 0.604741782, 0.127784998], branch: 2}
-        - {position: [0.066220044, 0.371593066, 0.555900499], orientation: [0.560952178, 0.441523621, 0.227336023, -0.662350269], branch: 7}
-        - {position: [0.066220044, 0.371593066, 0.555900499], orientation: [0.006222144, 0.781297696, 0.605235738, 0.15239717], branch: 2}
-        - {position: [0.066220044, 0.371593066, 0.555900499], orientation: [0.597458887, 0.28319035, 0.096911771, -0.743945033], branch: 6}
-        - {position: [0.066220044, 0.371593066, 0.555900499], orientation: [0.35906216, 0.722843026, 0.487261099, -0.333390081], branch: 5}
-      region: {position: [0.066220044, 0.371593066, 0.555900499], orientation: [0.600244028, 0.058842324, -0.077821075, -0.793844171], free_axis: [0.9438421, -0.267301973, 0.194195121]}
-    allowed_contacts:
-      - [cutter_disc, v50_cane7_0]
-      - [cutter_disc, v50_cane7_1]
-      - [cutter_disc, v50_cane2_1]
-      - [cutter_disc, v50_cane2_2]
-      - [cutter_disc, v50_cane2_3]
-  - id: "vine50_cane7_2"
-    scene: 45
-    start: [1.898765334, -2.35900158, 0.553763178, 0.269908131, -1.311915568, 2.152980354]
-    goal:
-      poses:
-        - {position: [0.150303846, 0.346137364, 0.5687628], orientation: [0.522819783, 0.528429405, 0.363799102, -0.561312793], branch: 2}
-        - {position: [0.150303846, 0.346137364, 0.5687628], orientation: [0.44674378, 0.622899369, 0.45399373, -0.454209273], branch: 2}
-        - {position: [0.150303846, 0.346137364, 0.5687628], orientation: [0.321967775, 0.715161064, 0.54956989, -0.287844299], branch: 2}
-        - {position: [0.150303846, 0.346137364, 0.5687628], orientation: [0.609884076, 0.328228941, 0.183661989, -0.697549604], branch: 0}
-        - {position: [0.150303846, 0.346137364, 0.5687628], orientation: [0.621417072, 0.277709225, 0.139753837, -0.719157336], branch: 0}
-      region: {position: [0.150303846, 0.346137364, 0.5687628], orientation: [0.634493633, 0.045966847, -0.055750717, -0.7695432], free_axis: [0.971415152, -0.188619375, 0.144136513]}
-    allowed_contacts:
-      - [cutter_disc, v50_cane7_1]
-      - [cutter_disc, v50_cane7_2]
-      - [cutter_disc, v50_cane7_3]
-      - [cutter_disc, v50_cane7_0]
   - id: "vine51_cane2_0"
-    scene: 46
+    scene: 43
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -9347,7 +10132,7 @@ queries:
       - [cutter_disc, v51_cane2_1]
       - [cutter_disc, v51_cane2_2]
   - id: "vine51_cane4_1"
-    scene: 46
+    scene: 43
     start: [1.568178548, -2.412522586, 2.520986354, -2.748565356, 1.527721228, -1.772748486]
     goal:
       poses:
@@ -9364,7 +10149,7 @@ queries:
       - [cutter_disc, v51_cane2_1]
       - [cutter_disc, v51_cane2_2]
   - id: "vine51_cane4_2"
-    scene: 46
+    scene: 43
     start: [2.750948866, -3.089325625, 2.236458055, -0.707782267, 0.383019878, -2.852422146]
     goal:
       poses:
@@ -9379,7 +10164,7 @@ queries:
       - [cutter_disc, v51_cane4_1]
       - [cutter_disc, v51_cane4_2]
   - id: "vine52_cane0_0"
-    scene: 47
+    scene: 44
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9393,7 +10178,7 @@ queries:
       - [cutter_disc, v52_cane0_0]
       - [cutter_disc, v52_cane0_1]
   - id: "vine52_cane0_1"
-    scene: 47
+    scene: 44
     start: [1.497553039, -1.030479514, 1.235089791, -2.910967425, -4.26578903, -1.566433268]
     goal:
       poses:
@@ -9409,7 +10194,7 @@ queries:
       - [cutter_disc, v52_cane0_3]
       - [cutter_disc, v52_cane0_0]
   - id: "vine52_cane1_2"
-    scene: 47
+    scene: 44
     start: [1.587419889, -0.936096375, 0.948450975, -2.981734328, -4.481774132, -1.679832783]
     goal:
       poses:
@@ -9426,7 +10211,7 @@ queries:
       - [cutter_disc, v52_cane0_2]
       - [cutter_disc, v52_cane0_3]
   - id: "vine52_cane1_3"
-    scene: 47
+    scene: 44
     start: [1.072187772, -1.663850516, 0.957202403, -5.383488128, -5.171619625, -1.452573577]
     goal:
       poses:
@@ -9441,7 +10226,7 @@ queries:
       - [cutter_disc, v52_cane1_1]
       - [cutter_disc, v52_cane1_2]
   - id: "vine52_cane2_4"
-    scene: 47
+    scene: 44
     start: [1.474507852, -0.604563635, 0.147122829, -2.707755744, -4.665203551, -1.813906774]
     goal:
       poses:
@@ -9458,7 +10243,7 @@ queries:
       - [cutter_disc, v52_cane1_1]
       - [cutter_disc, v52_cane1_2]
   - id: "vine52_cane2_5"
-    scene: 47
+    scene: 44
     start: [1.440868582, -1.115134559, 1.328800058, -2.931465269, -4.409223243, -1.49256831]
     goal:
       poses:
@@ -9473,7 +10258,7 @@ queries:
       - [cutter_disc, v52_cane2_1]
       - [cutter_disc, v52_cane2_2]
   - id: "vine52_cane6_6"
-    scene: 47
+    scene: 44
     start: [1.197678891, -1.94986113, 1.417928113, -1.885956298, -1.153630576, 1.353794494]
     goal:
       poses:
@@ -9490,7 +10275,7 @@ queries:
       - [cutter_disc, v52_cane2_1]
       - [cutter_disc, v52_cane2_2]
   - id: "vine52_cane6_7"
-    scene: 47
+    scene: 44
     start: [2.191305749, -2.657311377, 1.230830756, -0.932246173, -1.828227813, 1.63273113]
     goal:
       poses:
@@ -9505,7 +10290,7 @@ queries:
       - [cutter_disc, v52_cane6_1]
       - [cutter_disc, v52_cane6_2]
   - id: "vine53_cane1_0"
-    scene: 48
+    scene: 45
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9519,7 +10304,7 @@ queries:
       - [cutter_disc, v53_cane1_0]
       - [cutter_disc, v53_cane1_1]
   - id: "vine53_cane1_1"
-    scene: 48
+    scene: 45
     start: [1.252707207, -1.101289435, 1.233052901, 0.621375217, -1.596252415, 1.584785465]
     goal:
       poses:
@@ -9535,7 +10320,7 @@ queries:
       - [cutter_disc, v53_cane1_3]
       - [cutter_disc, v53_cane1_0]
   - id: "vine53_cane2_2"
-    scene: 48
+    scene: 45
     start: [1.345085255, -1.022156573, 1.03065903, 0.596701576, -1.29888738, 1.412454008]
     goal:
       poses:
@@ -9552,7 +10337,7 @@ queries:
       - [cutter_disc, v53_cane1_2]
       - [cutter_disc, v53_cane1_3]
   - id: "vine53_cane2_3"
-    scene: 48
+    scene: 45
     start: [-0.432320437, -2.650700155, 2.670206102, 1.686164961, -1.582200726, 3.379190004]
     goal:
       poses:
@@ -9567,27 +10352,9 @@ queries:
       - [cutter_disc, v53_cane2_2]
       - [cutter_disc, v53_cane2_3]
       - [cutter_disc, v53_cane2_0]
-  - id: "vine53_cane3_4"
-    scene: 48
+  - id: "vine53_cane7_4"
+    scene: 45
     start: [-0.193332208, -2.864944113, 2.621611259, 1.912478461, -1.516611841, 3.151627637]
-    goal:
-      poses:
-        - {position: [0.068039056, -0.068603763, 0.541411959], orientation: [0.290510822, -0.672294561, -0.592162748, -0.336105288], branch: 2}
-        - {position: [0.068039056, -0.068603763, 0.541411959], orientation: [0.013163106, 0.751571103, 0.659454313, -0.009360503], branch: 6}
-        - {position: [0.068039056, -0.068603763, 0.541411959], orientation: [0.27688374, -0.679809913, -0.598655704, -0.320632537], branch: 2}
-        - {position: [0.068039056, -0.068603763, 0.541411959], orientation: [0.005107149, -0.751542026, -0.659565899, -0.011459694], branch: 6}
-        - {position: [0.068039056, -0.068603763, 0.541411959], orientation: [0.641461738, -0.169496685, -0.153558122, -0.732268814], branch: 3}
-      region: {position: [0.068039056, -0.068603763, 0.541411959], orientation: [0.659579744, 0.002453793, -0.002796225, -0.751625386], free_axis: [0.991500037, -0.129893484, 0.007440372]}
-    allowed_contacts:
-      - [cutter_disc, v53_cane3_1]
-      - [cutter_disc, v53_cane3_2]
-      - [cutter_disc, v53_cane3_3]
-      - [cutter_disc, v53_cane2_1]
-      - [cutter_disc, v53_cane2_2]
-      - [cutter_disc, v53_cane2_3]
-  - id: "vine53_cane7_5"
-    scene: 48
-    start: [0.976018945, -2.198857263, 1.181429389, -0.528610003, -1.574881161, 1.106245534]
     goal:
       poses:
         - {position: [-0.003869484, 0.230908085, 0.564437023], orientation: [0.736908408, -0.047505379, -0.318594527, -0.594312009], branch: 4}
@@ -9599,42 +10366,12 @@ queries:
     allowed_contacts:
       - [cutter_disc, v53_cane7_0]
       - [cutter_disc, v53_cane7_1]
-      - [cutter_disc, v53_cane3_1]
-      - [cutter_disc, v53_cane3_2]
-      - [cutter_disc, v53_cane3_3]
-  - id: "vine53_cane7_6"
-    scene: 48
-    start: [3.548500773, -2.511350202, 2.490145459, -1.798901174, 0.957515884, 3.027412809]
-    goal:
-      poses:
-        - {position: [0.0655828, 0.25233459, 0.583589586], orientation: [0.248645769, 0.598175772, 0.758279754, -0.073299672], branch: 5}
-        - {position: [0.0655828, 0.25233459, 0.583589586], orientation: [0.758950005, -0.071680274, -0.246592363, -0.598371987], branch: 5}
-        - {position: [0.0655828, 0.25233459, 0.583589586], orientation: [0.786609933, 0.015503878, -0.134379006, -0.6024506], branch: 3}
-        - {position: [0.0655828, 0.25233459, 0.583589586], orientation: [0.272944636, 0.595503954, 0.749876076, -0.092531812], branch: 5}
-        - {position: [0.0655828, 0.25233459, 0.583589586], orientation: [0.40416557, 0.568919362, 0.688086547, -0.198790983], branch: 5}
-      region: {position: [0.0655828, 0.25233459, 0.583589586], orientation: [0.796024446, 0.074806294, -0.05619596, -0.597989226], free_axis: [0.943620461, 0.273625808, 0.186304435]}
-    allowed_contacts:
-      - [cutter_disc, v53_cane7_1]
-      - [cutter_disc, v53_cane7_2]
-      - [cutter_disc, v53_cane7_3]
-      - [cutter_disc, v53_cane7_0]
+      - [cutter_disc, v53_cane2_1]
+      - [cutter_disc, v53_cane2_2]
+      - [cutter_disc, v53_cane2_3]
   - id: "vine54_cane1_0"
-    scene: 49
+    scene: 46
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.530348826, 0.308821078, 0.065721052, -0.78679121], branch: 5}
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.440782305, 0.635934527, 0.302159052, -0.55677477], branch: 0}
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.437390267, 0.642095095, 0.307048674, -0.549658763], branch: 0}
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.534299252, 0.193356772, -0.010650966, -0.822814697], branch: 3}
-        - {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.53333504, 0.157500526, -0.033806335, -0.830424259], branch: 3}
-      region: {position: [0.018889329, 0.009437779, 0.550238019], orientation: [0.525765001, 0.059683994, -0.095709443, -0.84311843], free_axis: [0.875139681, -0.428821733, 0.2241483]}
-    allowed_contacts:
-      - [cutter_disc, v54_cane1_0]
-      - [cutter_disc, v54_cane1_1]
-  - id: "vine54_cane1_1"
-    scene: 49
-    start: [1.558251715, -2.598024339, 1.41427634, 1.174248204, -4.267360256, -1.348808469]
     goal:
       poses:
         - {position: [0.102110864, -0.030927898, 0.575746277], orientation: [0.460446275, 0.624007665, 0.330492244, -0.537939158], branch: 0}
@@ -9647,10 +10384,9 @@ queries:
       - [cutter_disc, v54_cane1_1]
       - [cutter_disc, v54_cane1_2]
       - [cutter_disc, v54_cane1_3]
-      - [cutter_disc, v54_cane1_0]
-  - id: "vine54_cane3_2"
-    scene: 49
-    start: [1.235726167, -2.54815742, 1.298304741, 1.24707175, -4.671666748, -1.350042774]
+  - id: "vine54_cane3_1"
+    scene: 46
+    start: [0.54250572, -2.774844151, 2.499717902, -4.354624618, -1.786002523, 2.225554347]
     goal:
       poses:
         - {position: [0.115453354, 0.120749557, 0.495905888], orientation: [0.530394488, -0.5506377, -0.540259801, -0.35156672], branch: 4}
@@ -9667,7 +10403,7 @@ queries:
       - [cutter_disc, v54_cane1_2]
       - [cutter_disc, v54_cane1_3]
   - id: "vine55_cane0_0"
-    scene: 50
+    scene: 47
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9681,7 +10417,7 @@ queries:
       - [cutter_disc, v55_cane0_0]
       - [cutter_disc, v55_cane0_1]
   - id: "vine55_cane0_1"
-    scene: 50
+    scene: 47
     start: [1.155275664, -1.151347366, 1.347916051, 0.947616623, -1.402242671, 1.689706978]
     goal:
       poses:
@@ -9696,7 +10432,7 @@ queries:
       - [cutter_disc, v55_cane0_1]
       - [cutter_disc, v55_cane0_2]
   - id: "vine55_cane1_2"
-    scene: 50
+    scene: 47
     start: [1.292311265, -1.186389952, 1.505599418, 1.062831321, -1.391708494, 1.561619449]
     goal:
       poses:
@@ -9713,7 +10449,7 @@ queries:
       - [cutter_disc, v55_cane0_1]
       - [cutter_disc, v55_cane0_2]
   - id: "vine55_cane3_3"
-    scene: 50
+    scene: 47
     start: [1.249582347, -1.076772475, 0.93080731, 0.669609762, -1.625580295, 1.575824594]
     goal:
       poses:
@@ -9729,7 +10465,7 @@ queries:
       - [cutter_disc, v55_cane1_0]
       - [cutter_disc, v55_cane1_1]
   - id: "vine55_cane3_4"
-    scene: 50
+    scene: 47
     start: [1.088118998, -0.047416392, -1.410574549, 2.09320252, -1.772414681, 2.023313502]
     goal:
       poses:
@@ -9744,7 +10480,7 @@ queries:
       - [cutter_disc, v55_cane3_1]
       - [cutter_disc, v55_cane3_2]
   - id: "vine57_cane0_0"
-    scene: 51
+    scene: 48
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9759,7 +10495,7 @@ queries:
       - [cutter_disc, v57_cane0_2]
       - [cutter_disc, v57_cane0_3]
   - id: "vine57_cane2_1"
-    scene: 51
+    scene: 48
     start: [1.337362429, -1.143916367, 1.411876773, 0.991567648, -1.200729226, 1.168968248]
     goal:
       poses:
@@ -9775,88 +10511,8 @@ queries:
       - [cutter_disc, v57_cane0_1]
       - [cutter_disc, v57_cane0_2]
       - [cutter_disc, v57_cane0_3]
-  - id: "vine57_cane2_2"
-    scene: 51
-    start: [0.965246259, -0.820478314, -0.646401588, 0.822002526, -1.414816469, 1.352594448]
-    goal:
-      poses:
-        - {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.449810907, 0.105718625, -0.057096537, -0.885004918], branch: 4}
-        - {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.412214883, -0.163487, -0.18886174, -0.876174717], branch: 3}
-        - {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.453417151, 0.219483734, 0.001659527, -0.863850116], branch: 3}
-        - {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.385376644, -0.271717381, -0.238903138, -0.848869718], branch: 7}
-        - {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.427536046, -0.083988542, -0.151005946, -0.887330862], branch: 4}
-      region: {position: [0.038453401, -0.261768423, 0.614007151], orientation: [0.444764659, 0.044052307, -0.088171793, -0.890207576], free_axis: [0.784097395, -0.588820267, 0.196168214]}
-    allowed_contacts:
-      - [cutter_disc, v57_cane2_0]
-      - [cutter_disc, v57_cane2_1]
-      - [cutter_disc, v57_cane2_2]
-  - id: "vine57_cane3_3"
-    scene: 51
-    start: [1.264347747, -0.027908655, -1.509378041, 2.37108263, -1.491994554, 1.189221151]
-    goal:
-      poses:
-        - {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.717427485, -0.173248419, -0.403712152, -0.540647101], branch: 3}
-        - {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.752684924, -0.120854759, -0.333393315, -0.554714728], branch: 3}
-        - {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.013613337, 0.557944214, 0.823104109, 0.104940728], branch: 5}
-        - {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.78808004, -0.051462299, -0.237940219, -0.565390073], branch: 2}
-        - {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.776347167, -0.077320053, -0.273807913, -0.562437474], branch: 4}
-      region: {position: [-0.004297744, -0.157874146, 0.572683737], orientation: [0.821487993, 0.077891417, -0.053321425, -0.562358631], free_axis: [0.915635164, 0.355371395, 0.187945254]}
-    allowed_contacts:
-      - [cutter_disc, v57_cane3_0]
-      - [cutter_disc, v57_cane3_1]
-      - [cutter_disc, v57_cane2_0]
-      - [cutter_disc, v57_cane2_1]
-      - [cutter_disc, v57_cane2_2]
-  - id: "vine57_cane3_4"
-    scene: 51
-    start: [0.947828644, -0.745465861, -0.892422462, 3.419657505, 1.549419515, 3.707776675]
-    goal:
-      poses:
-        - {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.623168079, -0.26194509, -0.48576375, -0.554147899], branch: 4}
-        - {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.757351865, -0.041951497, -0.225217735, -0.611502409], branch: 2}
-        - {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.609060465, -0.277642987, -0.503339076, -0.546451733], branch: 4}
-        - {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.733601239, -0.097658243, -0.293486111, -0.605109901], branch: 3}
-        - {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.789807117, 0.151123733, 0.022574179, -0.594017459], branch: 2}
-      region: {position: [0.082718309, -0.130459803, 0.590158052], orientation: [0.787446491, 0.084387428, -0.065060737, -0.607102863], free_axis: [0.945141422, 0.248609751, 0.211898287]}
-    allowed_contacts:
-      - [cutter_disc, v57_cane3_1]
-      - [cutter_disc, v57_cane3_2]
-      - [cutter_disc, v57_cane3_3]
-      - [cutter_disc, v57_cane3_0]
-  - id: "vine57_cane6_5"
-    scene: 51
-    start: [1.711233599, -1.74319665, 2.027273543, 3.209656499, 1.754122129, 4.552080704]
-    goal:
-      poses:
-        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.657409097, -0.453962739, -0.409557218, -0.440447495], branch: 3}
-        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.648253933, -0.463528288, -0.423899367, -0.430369249], branch: 3}
-        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.750078879, 0.005483064, 0.193146346, -0.632491977], branch: 7}
-        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.341250829, 0.483936411, 0.695321298, -0.407285791], branch: 5}
-        - {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.644431061, 0.213747012, 0.429688774, -0.595305283], branch: 5}
-      region: {position: [0.008428502, 0.024889598, 0.580401851], orientation: [0.770914736, -0.092311993, 0.074928662, -0.625743287], free_axis: [0.950955813, 0.199847671, -0.236101567]}
-    allowed_contacts:
-      - [cutter_disc, v57_cane6_0]
-      - [cutter_disc, v57_cane6_1]
-      - [cutter_disc, v57_cane3_1]
-      - [cutter_disc, v57_cane3_2]
-      - [cutter_disc, v57_cane3_3]
-  - id: "vine57_cane6_6"
-    scene: 51
-    start: [4.133505865, -0.034618207, -2.29686244, 3.841098819, 4.328094589, 5.449057029]
-    goal:
-      poses:
-        - {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.579161042, 0.307188179, 0.475666952, -0.586471534], branch: 3}
-        - {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.708923843, -0.337819361, -0.243132776, -0.569378184], branch: 5}
-        - {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.722962309, 0.040753732, 0.197514712, -0.660796921], branch: 0}
-        - {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.688150729, -0.380562133, -0.296875625, -0.54174339], branch: 2}
-        - {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.573310351, 0.314325644, 0.482702604, -0.582677293], branch: 2}
-      region: {position: [0.069146389, 0.033840183, 0.567170774], orientation: [0.74644311, -0.076217273, 0.067150916, -0.65765064], free_axis: [0.97156146, 0.123373125, -0.202107403]}
-    allowed_contacts:
-      - [cutter_disc, v57_cane6_0]
-      - [cutter_disc, v57_cane6_1]
-      - [cutter_disc, v57_cane6_2]
   - id: "vine58_cane0_0"
-    scene: 52
+    scene: 49
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9870,7 +10526,7 @@ queries:
       - [cutter_disc, v58_cane0_0]
       - [cutter_disc, v58_cane0_1]
   - id: "vine58_cane0_1"
-    scene: 52
+    scene: 49
     start: [-1.056501462, -3.015324815, 1.637818752, -1.417738776, -2.027937629, -1.677831491]
     goal:
       poses:
@@ -9885,7 +10541,7 @@ queries:
       - [cutter_disc, v58_cane0_1]
       - [cutter_disc, v58_cane0_2]
   - id: "vine58_cane2_2"
-    scene: 52
+    scene: 49
     start: [-0.851357459, -2.737049364, 1.247891569, -0.81321748, -2.142203171, -1.362273962]
     goal:
       poses:
@@ -9902,7 +10558,7 @@ queries:
       - [cutter_disc, v58_cane0_1]
       - [cutter_disc, v58_cane0_2]
   - id: "vine58_cane2_3"
-    scene: 52
+    scene: 49
     start: [0.0177046, -3.058877461, 2.315792446, -0.963532645, -3.737492632, -0.346936271]
     goal:
       poses:
@@ -9917,7 +10573,7 @@ queries:
       - [cutter_disc, v58_cane2_1]
       - [cutter_disc, v58_cane2_2]
   - id: "vine58_cane3_4"
-    scene: 52
+    scene: 49
     start: [-0.260970292, -2.92140634, 2.321191371, -3.387708983, -2.720609058, -2.5527376]
     goal:
       poses:
@@ -9935,7 +10591,7 @@ queries:
       - [cutter_disc, v58_cane2_1]
       - [cutter_disc, v58_cane2_2]
   - id: "vine58_cane5_5"
-    scene: 52
+    scene: 49
     start: [1.001327999, -2.861541466, 2.284229378, -4.349538808, -1.963346048, -4.318247806]
     goal:
       poses:
@@ -9952,7 +10608,7 @@ queries:
       - [cutter_disc, v58_cane3_2]
       - [cutter_disc, v58_cane3_3]
   - id: "vine58_cane5_6"
-    scene: 52
+    scene: 49
     start: [1.851552708, -2.032896636, -1.036246653, -3.890448876, -4.859599866, -1.748363555]
     goal:
       poses:
@@ -9968,7 +10624,7 @@ queries:
       - [cutter_disc, v58_cane5_3]
       - [cutter_disc, v58_cane5_0]
   - id: "vine59_cane3_0"
-    scene: 53
+    scene: 50
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -9983,7 +10639,7 @@ queries:
       - [cutter_disc, v59_cane3_1]
       - [cutter_disc, v59_cane3_2]
   - id: "vine59_cane5_1"
-    scene: 53
+    scene: 50
     start: [1.437050149, -2.302197612, 1.164350376, -0.808196609, -1.560157995, 1.16891116]
     goal:
       poses:
@@ -10000,7 +10656,7 @@ queries:
       - [cutter_disc, v59_cane3_1]
       - [cutter_disc, v59_cane3_2]
   - id: "vine59_cane5_2"
-    scene: 53
+    scene: 50
     start: [3.322340828, -1.987962873, 2.248721518, 1.079076665, -1.413260531, -0.443942588]
     goal:
       poses:
@@ -10014,24 +10670,9 @@ queries:
       - [cutter_disc, v59_cane5_0]
       - [cutter_disc, v59_cane5_1]
       - [cutter_disc, v59_cane5_2]
-  - id: "vine60_cane1_0"
-    scene: 54
+  - id: "vine60_cane3_0"
+    scene: 51
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.039890675, -0.275943836, 0.577685005], orientation: [0.406424957, -0.596628082, -0.468563873, -0.509216637], branch: 5}
-        - {position: [0.039890675, -0.275943836, 0.577685005], orientation: [0.354804466, -0.64695012, -0.508770223, -0.443533757], branch: 2}
-        - {position: [0.039890675, -0.275943836, 0.577685005], orientation: [0.255802932, -0.717138265, -0.565064783, -0.317772498], branch: 2}
-        - {position: [0.039890675, -0.275943836, 0.577685005], orientation: [0.591267369, -0.243005772, -0.18744665, -0.745798127], branch: 6}
-        - {position: [0.039890675, -0.275943836, 0.577685005], orientation: [0.603649774, -0.186444252, -0.142619421, -0.761908913], branch: 3}
-      region: {position: [0.039890675, -0.275943836, 0.577685005], orientation: [0.620261289, -0.002409145, 0.003046618, -0.78438565], free_axis: [0.973033429, -0.230533302, -0.007768046]}
-    allowed_contacts:
-      - [cutter_disc, v60_cane1_0]
-      - [cutter_disc, v60_cane1_1]
-      - [cutter_disc, v60_cane1_2]
-  - id: "vine60_cane3_1"
-    scene: 54
-    start: [-1.367455569, -2.971127135, 1.154480912, -0.928973394, -1.973951405, -1.399922918]
     goal:
       poses:
         - {position: [-0.030050765, -0.112294237, 0.56595524], orientation: [0.561088444, -0.35214283, -0.234987191, -0.711305986], branch: 3}
@@ -10043,12 +10684,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v60_cane3_0]
       - [cutter_disc, v60_cane3_1]
-      - [cutter_disc, v60_cane1_0]
-      - [cutter_disc, v60_cane1_1]
-      - [cutter_disc, v60_cane1_2]
-  - id: "vine60_cane3_2"
-    scene: 54
-    start: [-1.339645487, -3.095508634, 2.53664279, -3.683415635, -1.867807697, -1.97667006]
+  - id: "vine60_cane3_1"
+    scene: 51
+    start: [0.448014681, -2.634453876, 2.570424932, -1.75601599, -4.519196345, -0.72626353]
     goal:
       poses:
         - {position: [0.018619149, -0.125117743, 0.561529484], orientation: [0.530661119, -0.466252392, -0.305748344, -0.638377188], branch: 3}
@@ -10062,22 +10700,8 @@ queries:
       - [cutter_disc, v60_cane3_1]
       - [cutter_disc, v60_cane3_2]
   - id: "vine61_cane4_0"
-    scene: 55
+    scene: 52
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.726026393, -0.203996168, -0.301251075, -0.583540084], branch: 4}
-        - {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.139617522, 0.613607759, 0.773546044, -0.07495988], branch: 0}
-        - {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.746064983, -0.160891232, -0.247494597, -0.596864706], branch: 4}
-        - {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.682734331, -0.27525524, -0.38953866, -0.553505211], branch: 7}
-        - {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.451257297, 0.525551865, 0.643609654, -0.3254669], branch: 2}
-      region: {position: [0.01000452, -0.305355444, 0.546994087], orientation: [0.785858479, 0.021773568, -0.017116825, -0.617785867], free_axis: [0.970239134, 0.235733069, 0.055370951]}
-    allowed_contacts:
-      - [cutter_disc, v61_cane4_0]
-      - [cutter_disc, v61_cane4_1]
-  - id: "vine61_cane4_1"
-    scene: 55
-    start: [-0.845637297, -2.314432413, 1.245251504, 0.637530908, -1.144204929, -1.322543864]
     goal:
       poses:
         - {position: [0.041413633, -0.297598131, 0.549882639], orientation: [0.786828823, 0.072265345, 0.019183681, -0.612625587], branch: 2}
@@ -10090,9 +10714,9 @@ queries:
       - [cutter_disc, v61_cane4_0]
       - [cutter_disc, v61_cane4_1]
       - [cutter_disc, v61_cane4_2]
-  - id: "vine61_cane7_2"
-    scene: 55
-    start: [-0.909231067, -3.140604523, 2.451264901, 2.187022487, -1.440075695, -1.979889199]
+  - id: "vine61_cane7_1"
+    scene: 52
+    start: [-0.909231067, -3.140604523, 2.451264901, -4.09616282, -1.440075695, -1.979889199]
     goal:
       poses:
         - {position: [0.003761903, 0.101752026, 0.513855813], orientation: [0.300139099, 0.634259164, 0.542731714, -0.461599524], branch: 5}
@@ -10107,9 +10731,9 @@ queries:
       - [cutter_disc, v61_cane4_0]
       - [cutter_disc, v61_cane4_1]
       - [cutter_disc, v61_cane4_2]
-  - id: "vine61_cane7_3"
-    scene: 55
-    start: [2.187644815, -3.057245596, 2.644994031, 2.239278201, -1.681722607, 0.718411757]
+  - id: "vine61_cane7_2"
+    scene: 52
+    start: [2.187644815, -3.057245596, 2.644994031, -4.043907106, -1.681722607, 0.718411757]
     goal:
       poses:
         - {position: [0.053788484, 0.094402749, 0.50482815], orientation: [0.07368638, 0.717677729, 0.656086783, -0.221492951], branch: 2}
@@ -10123,7 +10747,7 @@ queries:
       - [cutter_disc, v61_cane7_1]
       - [cutter_disc, v61_cane7_2]
   - id: "vine62_cane0_0"
-    scene: 56
+    scene: 53
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10137,7 +10761,7 @@ queries:
       - [cutter_disc, v62_cane0_0]
       - [cutter_disc, v62_cane0_1]
   - id: "vine62_cane1_1"
-    scene: 56
+    scene: 53
     start: [1.330927984, -1.422349084, 1.933207972, -2.6295759, -4.487367807, -0.939537703]
     goal:
       poses:
@@ -10153,7 +10777,7 @@ queries:
       - [cutter_disc, v62_cane0_0]
       - [cutter_disc, v62_cane0_1]
   - id: "vine62_cane4_2"
-    scene: 56
+    scene: 53
     start: [1.154883728, -1.502355458, 2.03245029, -2.84249717, -4.825277742, -1.422880916]
     goal:
       poses:
@@ -10169,7 +10793,7 @@ queries:
       - [cutter_disc, v62_cane1_0]
       - [cutter_disc, v62_cane1_1]
   - id: "vine62_cane4_3"
-    scene: 56
+    scene: 53
     start: [0.826856794, -2.664214693, 2.423613174, -2.002038321, -4.099159451, -1.224207063]
     goal:
       poses:
@@ -10184,7 +10808,7 @@ queries:
       - [cutter_disc, v62_cane4_1]
       - [cutter_disc, v62_cane4_2]
   - id: "vine64_cane2_0"
-    scene: 57
+    scene: 54
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -10198,7 +10822,7 @@ queries:
       - [cutter_disc, v64_cane2_0]
       - [cutter_disc, v64_cane2_1]
   - id: "vine64_cane2_1"
-    scene: 57
+    scene: 54
     start: [0.962463817, -2.672327464, 2.721830304, -1.777787355, 1.46551805, -1.393661071]
     goal:
       poses:
@@ -10212,27 +10836,9 @@ queries:
       - [cutter_disc, v64_cane2_0]
       - [cutter_disc, v64_cane2_1]
       - [cutter_disc, v64_cane2_2]
-  - id: "vine64_cane3_2"
-    scene: 57
+  - id: "vine64_cane4_2"
+    scene: 54
     start: [1.289661856, -2.394126176, 2.70668904, -2.021363739, 1.376853973, -1.838822476]
-    goal:
-      poses:
-        - {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.353153613, 0.637000824, 0.5960115, -0.338057344], branch: 2}
-        - {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.288223323, 0.669145216, 0.62997976, -0.26888194], branch: 2}
-        - {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.361622637, 0.632111945, 0.590911373, -0.347112816], branch: 2}
-        - {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.152024204, -0.695357488, -0.675896311, -0.191130273], branch: 1}
-        - {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.18679703, -0.684535143, -0.667123716, -0.226857786], branch: 1}
-      region: {position: [0.133233982, 0.056992747, 0.551720947], orientation: [0.692575245, 0.01626584, -0.016932565, -0.720963411], free_axis: [0.998091978, -0.040105635, 0.046946156]}
-    allowed_contacts:
-      - [cutter_disc, v64_cane3_1]
-      - [cutter_disc, v64_cane3_2]
-      - [cutter_disc, v64_cane3_3]
-      - [cutter_disc, v64_cane2_0]
-      - [cutter_disc, v64_cane2_1]
-      - [cutter_disc, v64_cane2_2]
-  - id: "vine64_cane4_3"
-    scene: 57
-    start: [1.468488296, -2.805852228, 1.506996436, -1.320324306, -1.493526989, -4.702660122]
     goal:
       poses:
         - {position: [0.050966976, 0.089445798, 0.510651187], orientation: [0.569443419, -0.085703368, 0.072870451, -0.814296643], branch: 3}
@@ -10244,12 +10850,12 @@ queries:
     allowed_contacts:
       - [cutter_disc, v64_cane4_0]
       - [cutter_disc, v64_cane4_1]
-      - [cutter_disc, v64_cane3_1]
-      - [cutter_disc, v64_cane3_2]
-      - [cutter_disc, v64_cane3_3]
-  - id: "vine64_cane4_4"
-    scene: 57
-    start: [2.369364822, -2.690517945, 2.693409771, 1.770947029, -1.490494543, -5.876614807]
+      - [cutter_disc, v64_cane2_0]
+      - [cutter_disc, v64_cane2_1]
+      - [cutter_disc, v64_cane2_2]
+  - id: "vine64_cane4_3"
+    scene: 54
+    start: [3.984458663, -2.117970739, 2.521528906, -2.462603844, 1.944902264, -4.499381363]
     goal:
       poses:
         - {position: [0.092800526, 0.076669356, 0.498560488], orientation: [0.543501157, 0.127826908, 0.263356556, -0.786708395], branch: 4}
@@ -10262,24 +10868,9 @@ queries:
       - [cutter_disc, v64_cane4_0]
       - [cutter_disc, v64_cane4_1]
       - [cutter_disc, v64_cane4_2]
-  - id: "vine65_cane0_0"
-    scene: 58
+  - id: "vine65_cane2_0"
+    scene: 55
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.22935381, -0.653698119, -0.599899521, -0.400245129], branch: 2}
-        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.115611323, 0.766492837, 0.631756779, 0.002474775], branch: 0}
-        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.23582654, -0.649332444, -0.597384674, -0.407289542], branch: 2}
-        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.189460174, -0.678572971, -0.613667213, -0.356449318], branch: 2}
-        - {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.134306583, 0.766228752, 0.628048046, -0.020270517], branch: 2}
-      region: {position: [0.112895012, -0.33945939, 0.549613558], orientation: [0.638477356, 0.058053064, -0.06949296, -0.764295254], free_axis: [0.967901868, -0.175034788, 0.180357414]}
-    allowed_contacts:
-      - [cutter_disc, v65_cane0_0]
-      - [cutter_disc, v65_cane0_1]
-      - [cutter_disc, v65_cane0_2]
-  - id: "vine65_cane2_1"
-    scene: 58
-    start: [-1.256515452, -2.799937798, 0.73473056, -0.388382412, -2.071646567, -1.413781483]
     goal:
       poses:
         - {position: [0.058393629, -0.174902012, 0.512494966], orientation: [0.738992675, -0.282003133, -0.106700492, -0.602477438], branch: 4}
@@ -10291,12 +10882,9 @@ queries:
     allowed_contacts:
       - [cutter_disc, v65_cane2_0]
       - [cutter_disc, v65_cane2_1]
-      - [cutter_disc, v65_cane0_0]
-      - [cutter_disc, v65_cane0_1]
-      - [cutter_disc, v65_cane0_2]
-  - id: "vine65_cane2_2"
-    scene: 58
-    start: [-1.092933855, -1.024184952, -2.58489397, -0.78779738, -1.969582412, -1.801940989]
+  - id: "vine65_cane2_1"
+    scene: 55
+    start: [1.195366888, -1.925271287, 2.544433767, -2.801854344, -4.681829929, -1.002187582]
     goal:
       poses:
         - {position: [0.117059512, -0.172210353, 0.49184185], orientation: [0.713815952, -0.241774553, 0.000522407, -0.657275878], branch: 4}
@@ -10309,24 +10897,9 @@ queries:
       - [cutter_disc, v65_cane2_0]
       - [cutter_disc, v65_cane2_1]
       - [cutter_disc, v65_cane2_2]
-  - id: "vine66_cane1_0"
-    scene: 59
+  - id: "vine66_cane2_0"
+    scene: 56
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.747777215, -0.002787167, -0.253629859, -0.61359055], branch: 3}
-        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.783606323, 0.121283044, -0.097262527, -0.601491109], branch: 5}
-        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.312830652, 0.611387212, 0.725007484, -0.052026988], branch: 5}
-        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.784968016, 0.130228083, -0.085580858, -0.599618026], branch: 5}
-        - {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.068288606, -0.562974436, -0.786661004, -0.244051051], branch: 2}
-      region: {position: [0.055775879, -0.202618229, 0.60437072], orientation: [0.783935384, 0.123345826, -0.094573687, -0.601071492], free_axis: [0.919071882, 0.246997738, 0.30708141]}
-    allowed_contacts:
-      - [cutter_disc, v66_cane1_0]
-      - [cutter_disc, v66_cane1_1]
-      - [cutter_disc, v66_cane1_2]
-  - id: "vine66_cane2_1"
-    scene: 59
-    start: [-1.149044684, -2.42303677, 0.64158002, -0.173155321, -1.919140862, -1.54588482]
     goal:
       poses:
         - {position: [0.001395385, -0.080631616, 0.542828929], orientation: [0.504716193, 0.348171389, 0.324060683, -0.720432455], branch: 4}
@@ -10338,11 +10911,8 @@ queries:
     allowed_contacts:
       - [cutter_disc, v66_cane2_0]
       - [cutter_disc, v66_cane2_1]
-      - [cutter_disc, v66_cane1_0]
-      - [cutter_disc, v66_cane1_1]
-      - [cutter_disc, v66_cane1_2]
-  - id: "vine66_cane2_2"
-    scene: 59
+  - id: "vine66_cane2_1"
+    scene: 56
     start: [-1.139637693, -2.638231218, 1.313896165, -0.731662444, -1.834942649, -0.887264443]
     goal:
       poses:
@@ -10356,8 +10926,8 @@ queries:
       - [cutter_disc, v66_cane2_0]
       - [cutter_disc, v66_cane2_1]
       - [cutter_disc, v66_cane2_2]
-  - id: "vine66_cane5_3"
-    scene: 59
+  - id: "vine66_cane5_2"
+    scene: 56
     start: [-1.285621794, -3.008602652, 1.737831166, 0.818479309, -4.051366501, 1.316509154]
     goal:
       poses:
@@ -10374,8 +10944,8 @@ queries:
       - [cutter_disc, v66_cane2_0]
       - [cutter_disc, v66_cane2_1]
       - [cutter_disc, v66_cane2_2]
-  - id: "vine66_cane6_4"
-    scene: 59
+  - id: "vine66_cane6_3"
+    scene: 56
     start: [1.595312457, -2.999475916, 1.386230101, -1.358280941, -1.890263477, 1.795529079]
     goal:
       poses:
@@ -10393,7 +10963,7 @@ queries:
       - [cutter_disc, v66_cane5_1]
       - [cutter_disc, v66_cane5_2]
   - id: "vine67_cane1_0"
-    scene: 60
+    scene: 57
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10407,7 +10977,7 @@ queries:
       - [cutter_disc, v67_cane1_0]
       - [cutter_disc, v67_cane1_1]
   - id: "vine67_cane1_1"
-    scene: 60
+    scene: 57
     start: [-0.674356577, -2.472688141, 1.212720141, -0.776149744, -2.034686217, -1.240652799]
     goal:
       poses:
@@ -10423,7 +10993,7 @@ queries:
       - [cutter_disc, v67_cane1_3]
       - [cutter_disc, v67_cane1_0]
   - id: "vine68_cane0_0"
-    scene: 61
+    scene: 58
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10437,7 +11007,7 @@ queries:
       - [cutter_disc, v68_cane0_0]
       - [cutter_disc, v68_cane0_1]
   - id: "vine68_cane0_1"
-    scene: 61
+    scene: 58
     start: [-1.211371294, -2.812986869, 0.82778888, -0.730385156, -1.777040402, -1.694748868]
     goal:
       poses:
@@ -10453,7 +11023,7 @@ queries:
       - [cutter_disc, v68_cane0_3]
       - [cutter_disc, v68_cane0_0]
   - id: "vine68_cane3_2"
-    scene: 61
+    scene: 58
     start: [-0.954116246, -1.908758537, -1.155880502, 0.005822626, -1.751370011, -1.776106691]
     goal:
       poses:
@@ -10470,7 +11040,7 @@ queries:
       - [cutter_disc, v68_cane0_2]
       - [cutter_disc, v68_cane0_3]
   - id: "vine68_cane3_3"
-    scene: 61
+    scene: 58
     start: [1.86563985, -1.505669624, -1.942152436, -0.342261908, -1.631214933, -4.591383487]
     goal:
       poses:
@@ -10486,7 +11056,7 @@ queries:
       - [cutter_disc, v68_cane3_3]
       - [cutter_disc, v68_cane3_0]
   - id: "vine68_cane4_4"
-    scene: 61
+    scene: 58
     start: [1.586476046, -1.447729815, -2.067010308, -0.663419688, -1.560947478, -4.415132203]
     goal:
       poses:
@@ -10504,7 +11074,7 @@ queries:
       - [cutter_disc, v68_cane3_2]
       - [cutter_disc, v68_cane3_3]
   - id: "vine69_cane0_0"
-    scene: 62
+    scene: 59
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10518,7 +11088,7 @@ queries:
       - [cutter_disc, v69_cane0_0]
       - [cutter_disc, v69_cane0_1]
   - id: "vine69_cane0_1"
-    scene: 62
+    scene: 59
     start: [1.161584808, -1.998547494, 2.200202667, -4.047727531, -1.289689003, 2.145327957]
     goal:
       poses:
@@ -10533,7 +11103,7 @@ queries:
       - [cutter_disc, v69_cane0_1]
       - [cutter_disc, v69_cane0_2]
   - id: "vine69_cane5_2"
-    scene: 62
+    scene: 59
     start: [1.43660687, -1.943818481, 2.16356725, -4.124591766, -1.434732773, 1.956402124]
     goal:
       poses:
@@ -10549,24 +11119,9 @@ queries:
       - [cutter_disc, v69_cane0_0]
       - [cutter_disc, v69_cane0_1]
       - [cutter_disc, v69_cane0_2]
-  - id: "vine69_cane5_3"
-    scene: 62
+  - id: "vine69_cane6_3"
+    scene: 59
     start: [2.19277578, -2.813112311, 2.312393148, -4.677141765, -0.961768296, 0.767537952]
-    goal:
-      poses:
-        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.293646811, 0.697213436, 0.452025244, -0.472586663], branch: 2}
-        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.288513911, 0.702515545, 0.455318563, -0.46466831], branch: 2}
-        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.299426221, 0.691088364, 0.448217814, -0.481499328], branch: 2}
-        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.268716887, 0.721801428, 0.46727562, -0.434105319], branch: 2}
-        - {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.508412035, -0.295336976, -0.179087893, -0.788809736], branch: 5}
-      region: {position: [0.100279497, 0.27996863, 0.555515701], orientation: [0.538979812, -0.004790076, 0.007485523, -0.8422718], free_axis: [0.90786328, -0.418889459, -0.017773198]}
-    allowed_contacts:
-      - [cutter_disc, v69_cane5_0]
-      - [cutter_disc, v69_cane5_1]
-      - [cutter_disc, v69_cane5_2]
-  - id: "vine69_cane6_4"
-    scene: 62
-    start: [1.409899675, -2.882261653, 1.034778795, -0.915785162, -1.830217432, 1.653376803]
     goal:
       poses:
         - {position: [0.042528071, 0.378788787, 0.56547972], orientation: [0.418808191, 0.540141486, 0.629444593, -0.369657109], branch: 5}
@@ -10580,9 +11135,8 @@ queries:
       - [cutter_disc, v69_cane6_1]
       - [cutter_disc, v69_cane5_0]
       - [cutter_disc, v69_cane5_1]
-      - [cutter_disc, v69_cane5_2]
-  - id: "vine69_cane6_5"
-    scene: 62
+  - id: "vine69_cane6_4"
+    scene: 59
     start: [3.867473534, -2.260617036, 2.078675787, -0.645647136, 0.780125136, 2.244270704]
     goal:
       poses:
@@ -10598,22 +11152,8 @@ queries:
       - [cutter_disc, v69_cane6_3]
       - [cutter_disc, v69_cane6_0]
   - id: "vine70_cane1_0"
-    scene: 63
+    scene: 60
     start: [1.5708, -2.2, 2.4, -1.8, -1.5708, 0]
-    goal:
-      poses:
-        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.207805046, 0.683814772, 0.695003789, -0.078639391], branch: 5}
-        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.551129738, -0.349051093, -0.471666425, -0.59325385], branch: 0}
-        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.567138596, -0.328289839, -0.452290854, -0.604989734], branch: 0}
-        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.157352209, -0.635399613, -0.708133805, -0.264677405], branch: 5}
-        - {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.125815543, -0.646504956, -0.714411403, -0.236258627], branch: 5}
-      region: {position: [-0.043150615, -0.154739516, 0.534017015], orientation: [0.722886795, 0.063704097, -0.060397723, -0.685367481], free_axis: [0.98319104, 0.052426407, 0.174890971]}
-    allowed_contacts:
-      - [cutter_disc, v70_cane1_0]
-      - [cutter_disc, v70_cane1_1]
-  - id: "vine70_cane1_1"
-    scene: 63
-    start: [-1.290065157, -3.064027252, 1.637027477, 1.03802062, -4.56836535, 1.322215661]
     goal:
       poses:
         - {position: [0.056325954, -0.147913188, 0.546541928], orientation: [0.345663626, -0.575102978, -0.662172692, -0.333617367], branch: 5}
@@ -10626,10 +11166,9 @@ queries:
       - [cutter_disc, v70_cane1_1]
       - [cutter_disc, v70_cane1_2]
       - [cutter_disc, v70_cane1_3]
-      - [cutter_disc, v70_cane1_0]
-  - id: "vine70_cane4_2"
-    scene: 63
-    start: [1.370550072, -2.324936275, 2.589866282, 4.123539567, -4.565036382, -1.286255499]
+  - id: "vine70_cane4_1"
+    scene: 60
+    start: [1.370550072, -2.324936275, 2.589866282, -2.159645741, -4.565036382, -1.286255499]
     goal:
       poses:
         - {position: [0.037697058, 0.009595009, 0.536165623], orientation: [0.654502821, 0.367999904, 0.163301817, -0.639948939], branch: 3}
@@ -10645,26 +11184,8 @@ queries:
       - [cutter_disc, v70_cane1_1]
       - [cutter_disc, v70_cane1_2]
       - [cutter_disc, v70_cane1_3]
-  - id: "vine70_cane6_3"
-    scene: 63
-    start: [2.68308431, -2.871369888, 2.59372956, 4.791372902, -4.456106649, -2.778749377]
-    goal:
-      poses:
-        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.396975212, 0.552862253, 0.708670629, -0.185849266], branch: 5}
-        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.765503757, 0.293528091, 0.271675131, -0.504021706], branch: 7}
-        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.772757149, 0.279409618, 0.250299355, -0.511983287], branch: 7}
-        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.023233399, -0.569843337, -0.811950484, -0.124399324], branch: 7}
-        - {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.250606124, 0.578543305, 0.772657718, -0.074055821], branch: 5}
-      region: {position: [0.014333915, 0.277903111, 0.55226283], orientation: [0.810667571, 0.071706287, -0.051200285, -0.578839208], free_axis: [0.931149585, 0.319606758, 0.175533387]}
-    allowed_contacts:
-      - [cutter_disc, v70_cane6_0]
-      - [cutter_disc, v70_cane6_1]
-      - [cutter_disc, v70_cane6_2]
-      - [cutter_disc, v70_cane4_0]
-      - [cutter_disc, v70_cane4_1]
-      - [cutter_disc, v70_cane4_2]
   - id: "vine71_cane1_0"
-    scene: 64
+    scene: 61
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -10677,24 +11198,8 @@ queries:
     allowed_contacts:
       - [cutter_disc, v71_cane1_0]
       - [cutter_disc, v71_cane1_1]
-  - id: "vine71_cane1_1"
-    scene: 64
-    start: [1.550224214, -2.178641644, 2.467954512, -2.921966715, -4.506851681, -1.523173889]
-    goal:
-      poses:
-        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.805067302, 0.134254747, 0.11743654, -0.565730467], branch: 5}
-        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.473458613, -0.441222838, -0.661635582, -0.378678895], branch: 5}
-        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.813475582, 0.041573223, -0.013497402, -0.579954278], branch: 3}
-        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.762342399, -0.154340783, -0.284180874, -0.560583821], branch: 3}
-        - {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.014745094, 0.580017361, 0.813453923, 0.040683641], branch: 1}
-      region: {position: [0.143812612, 0.01523438, 0.5514344], orientation: [0.813227084, 0.033927153, -0.024215962, -0.58045176], free_axis: [0.942435027, 0.323849404, 0.083293355]}
-    allowed_contacts:
-      - [cutter_disc, v71_cane1_1]
-      - [cutter_disc, v71_cane1_2]
-      - [cutter_disc, v71_cane1_3]
-      - [cutter_disc, v71_cane1_0]
   - id: "vine72_cane3_0"
-    scene: 65
+    scene: 62
     start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
     goal:
       poses:
@@ -10709,7 +11214,7 @@ queries:
       - [cutter_disc, v72_cane3_2]
       - [cutter_disc, v72_cane3_3]
   - id: "vine72_cane7_1"
-    scene: 65
+    scene: 62
     start: [1.172670704, -2.807509348, 2.767301421, -1.86841033, -4.675869336, -1.106074368]
     goal:
       poses:
@@ -10725,24 +11230,8 @@ queries:
       - [cutter_disc, v72_cane3_1]
       - [cutter_disc, v72_cane3_2]
       - [cutter_disc, v72_cane3_3]
-  - id: "vine72_cane7_2"
-    scene: 65
-    start: [3.247145865, -2.736381443, 2.539298672, -1.678159062, -5.453610351, -2.998931289]
-    goal:
-      poses:
-        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.551420048, 0.536701515, 0.533156846, -0.351612276], branch: 5}
-        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.338770501, 0.623957171, 0.688153209, -0.149523099], branch: 1}
-        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.41255654, 0.603674476, 0.646619976, -0.217386372], branch: 5}
-        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.698567987, -0.129625663, -0.316738156, -0.62839231], branch: 5}
-        - {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.529892774, 0.550193507, 0.554557427, -0.330101216], branch: 5}
-      region: {position: [0.093384068, 0.251366339, 0.557715581], orientation: [0.76383417, 0.083862235, -0.069840191, -0.636118569], free_axis: [0.960064289, 0.176640584, 0.216966966]}
-    allowed_contacts:
-      - [cutter_disc, v72_cane7_1]
-      - [cutter_disc, v72_cane7_2]
-      - [cutter_disc, v72_cane7_3]
-      - [cutter_disc, v72_cane7_0]
   - id: "vine73_cane0_0"
-    scene: 66
+    scene: 63
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10756,7 +11245,7 @@ queries:
       - [cutter_disc, v73_cane0_0]
       - [cutter_disc, v73_cane0_1]
   - id: "vine73_cane0_1"
-    scene: 66
+    scene: 63
     start: [0.562399274, -2.014671167, 0.928722311, -0.478632207, -1.126644675, 0.154813838]
     goal:
       poses:
@@ -10771,25 +11260,8 @@ queries:
       - [cutter_disc, v73_cane0_1]
       - [cutter_disc, v73_cane0_2]
   - id: "vine73_cane1_2"
-    scene: 66
+    scene: 63
     start: [1.359272799, -1.760541342, 0.746491872, -0.431445456, -1.540689119, 1.060359376]
-    goal:
-      poses:
-        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.686671573, -0.344360796, -0.390140974, -0.507629602], branch: 0}
-        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.691988971, -0.337324277, -0.380629863, -0.512332414], branch: 4}
-        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.675371565, -0.358569326, -0.409391107, -0.497694895], branch: 4}
-        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.745029472, -0.248763397, -0.262028463, -0.560703971], branch: 3}
-        - {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.732645911, -0.273440844, -0.294886078, -0.549092228], branch: 4}
-      region: {position: [0.023838413, -0.125970103, 0.598129962], orientation: [0.789412605, -0.030370695, 0.023570498, -0.612657973], free_axis: [0.965848148, 0.247455659, -0.076831325]}
-    allowed_contacts:
-      - [cutter_disc, v73_cane1_0]
-      - [cutter_disc, v73_cane1_1]
-      - [cutter_disc, v73_cane0_0]
-      - [cutter_disc, v73_cane0_1]
-      - [cutter_disc, v73_cane0_2]
-  - id: "vine73_cane1_3"
-    scene: 66
-    start: [-1.022136699, -2.955705546, 1.586342105, 0.869089845, -4.413585304, 1.497798459]
     goal:
       poses:
         - {position: [0.102873534, -0.117212904, 0.591707117], orientation: [0.747526113, -0.09952565, -0.050867093, -0.654760944], branch: 5}
@@ -10802,10 +11274,12 @@ queries:
       - [cutter_disc, v73_cane1_1]
       - [cutter_disc, v73_cane1_2]
       - [cutter_disc, v73_cane1_3]
-      - [cutter_disc, v73_cane1_0]
-  - id: "vine73_cane4_4"
-    scene: 66
-    start: [1.319796448, -2.715092013, 2.484294676, -1.467713174, -4.75019276, -1.189564359]
+      - [cutter_disc, v73_cane0_0]
+      - [cutter_disc, v73_cane0_1]
+      - [cutter_disc, v73_cane0_2]
+  - id: "vine73_cane4_3"
+    scene: 63
+    start: [1.627915234, -0.451039248, -1.218704932, 1.632403338, -1.640198309, 1.650540198]
     goal:
       poses:
         - {position: [0.007374696, 0.091443524, 0.593533318], orientation: [0.743169605, 0.152306278, 0.361282634, -0.542196084], branch: 0}
@@ -10820,9 +11294,9 @@ queries:
       - [cutter_disc, v73_cane1_1]
       - [cutter_disc, v73_cane1_2]
       - [cutter_disc, v73_cane1_3]
-  - id: "vine73_cane4_5"
-    scene: 66
-    start: [2.308639216, -2.992954615, 1.718565858, 0.499671466, -4.571218635, -1.938999313]
+  - id: "vine73_cane4_4"
+    scene: 63
+    start: [2.147827577, -2.468790511, 1.114208892, -0.812293382, -1.81924856, 1.637901982]
     goal:
       poses:
         - {position: [0.071822788, 0.121469897, 0.586294084], orientation: [0.725269507, -0.312899296, -0.439912853, -0.427264385], branch: 3}
@@ -10835,9 +11309,9 @@ queries:
       - [cutter_disc, v73_cane4_0]
       - [cutter_disc, v73_cane4_1]
       - [cutter_disc, v73_cane4_2]
-  - id: "vine73_cane5_6"
-    scene: 66
-    start: [0.287352503, -2.725985787, 2.213352798, 2.558849508, -2.829664777, -2.564640335]
+  - id: "vine73_cane5_5"
+    scene: 63
+    start: [1.417734284, -2.220791291, 0.867299047, -0.090238882, -1.751770031, 0.981311069]
     goal:
       poses:
         - {position: [0.06318386, 0.336514097, 0.562876596], orientation: [0.147525387, 0.660735795, 0.697909797, -0.233637295], branch: 1}
@@ -10854,7 +11328,7 @@ queries:
       - [cutter_disc, v73_cane4_1]
       - [cutter_disc, v73_cane4_2]
   - id: "vine74_cane2_0"
-    scene: 67
+    scene: 64
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10869,7 +11343,7 @@ queries:
       - [cutter_disc, v74_cane2_1]
       - [cutter_disc, v74_cane2_2]
   - id: "vine74_cane3_1"
-    scene: 67
+    scene: 64
     start: [-0.733519954, -2.833191704, 2.557745195, -4.426756162, -1.538259373, -1.987879385]
     goal:
       poses:
@@ -10886,7 +11360,7 @@ queries:
       - [cutter_disc, v74_cane2_1]
       - [cutter_disc, v74_cane2_2]
   - id: "vine74_cane3_2"
-    scene: 67
+    scene: 64
     start: [-3.122426666, -2.575268994, 2.553645467, -4.529923679, -1.666953681, 0.08198589]
     goal:
       poses:
@@ -10902,7 +11376,7 @@ queries:
       - [cutter_disc, v74_cane3_3]
       - [cutter_disc, v74_cane3_0]
   - id: "vine75_cane4_0"
-    scene: 68
+    scene: 65
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -10916,7 +11390,7 @@ queries:
       - [cutter_disc, v75_cane4_0]
       - [cutter_disc, v75_cane4_1]
   - id: "vine75_cane4_1"
-    scene: 68
+    scene: 65
     start: [0.521909426, -2.208587713, 1.141369323, -0.909552547, -1.505517912, 0.85935942]
     goal:
       poses:
@@ -10932,7 +11406,7 @@ queries:
       - [cutter_disc, v75_cane4_3]
       - [cutter_disc, v75_cane4_0]
   - id: "vine75_cane5_2"
-    scene: 68
+    scene: 65
     start: [0.814429095, -2.419472245, 1.393727802, -1.236474548, -1.349138277, 1.055597701]
     goal:
       poses:
@@ -10949,7 +11423,7 @@ queries:
       - [cutter_disc, v75_cane4_2]
       - [cutter_disc, v75_cane4_3]
   - id: "vine75_cane5_3"
-    scene: 68
+    scene: 65
     start: [-0.463601983, -2.50649406, 2.44253017, 1.767400056, -1.739968731, 3.341900308]
     goal:
       poses:
@@ -10964,7 +11438,7 @@ queries:
       - [cutter_disc, v75_cane5_1]
       - [cutter_disc, v75_cane5_2]
   - id: "vine75_cane6_4"
-    scene: 68
+    scene: 65
     start: [0.229590177, -3.012011991, 2.372755894, -0.950127078, -4.622508721, 5.829164214]
     goal:
       poses:
@@ -10981,7 +11455,7 @@ queries:
       - [cutter_disc, v75_cane5_1]
       - [cutter_disc, v75_cane5_2]
   - id: "vine75_cane6_5"
-    scene: 68
+    scene: 65
     start: [-2.008041434, -1.993556229, 1.754858498, -3.050503241, -4.280743075, 1.551092527]
     goal:
       poses:
@@ -10997,7 +11471,7 @@ queries:
       - [cutter_disc, v75_cane6_3]
       - [cutter_disc, v75_cane6_0]
   - id: "vine76_cane0_0"
-    scene: 69
+    scene: 66
     start: [1.5708, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -11011,7 +11485,7 @@ queries:
       - [cutter_disc, v76_cane0_0]
       - [cutter_disc, v76_cane0_1]
   - id: "vine76_cane0_1"
-    scene: 69
+    scene: 66
     start: [-0.136376388, -2.86228844, 2.680633097, -1.694068804, -4.385815194, -0.188933539]
     goal:
       poses:
@@ -11027,7 +11501,7 @@ queries:
       - [cutter_disc, v76_cane0_3]
       - [cutter_disc, v76_cane0_0]
   - id: "vine76_cane2_2"
-    scene: 69
+    scene: 66
     start: [-1.198360709, -3.02384631, 1.808970826, 0.940786365, -4.020285195, 1.754827697]
     goal:
       poses:
@@ -11044,7 +11518,7 @@ queries:
       - [cutter_disc, v76_cane0_2]
       - [cutter_disc, v76_cane0_3]
   - id: "vine76_cane2_3"
-    scene: 69
+    scene: 66
     start: [-2.904250259, -3.085591515, 2.234131043, -0.043965037, -5.168454478, 2.354116233]
     goal:
       poses:
@@ -11059,7 +11533,7 @@ queries:
       - [cutter_disc, v76_cane2_1]
       - [cutter_disc, v76_cane2_2]
   - id: "vine76_cane3_4"
-    scene: 69
+    scene: 66
     start: [-2.23962183, -2.055411875, 2.52807135, -2.35717811, -4.555012645, 1.665656744]
     goal:
       poses:
@@ -11075,24 +11549,8 @@ queries:
       - [cutter_disc, v76_cane2_0]
       - [cutter_disc, v76_cane2_1]
       - [cutter_disc, v76_cane2_2]
-  - id: "vine76_cane3_5"
-    scene: 69
-    start: [-4.342209983, -2.864846408, 1.068896075, -0.707873685, -1.592091473, 1.264463479]
-    goal:
-      poses:
-        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.845627433, -0.228486199, -0.183927218, -0.445958607], branch: 3}
-        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.789094246, -0.316009368, -0.355310074, -0.388874146], branch: 5}
-        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.683688171, -0.39843625, -0.530552036, -0.303864405], branch: 1}
-        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.247990158, -0.500837994, -0.829105457, -0.015694772], branch: 5}
-        - {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.835845503, -0.249587577, -0.224225941, -0.434500936], branch: 4}
-      region: {position: [0.046736789, 0.334138569, 0.487915552], orientation: [0.863626902, -0.097244413, 0.055349362, -0.491557266], free_axis: [0.838279326, 0.497829956, -0.222380545]}
-    allowed_contacts:
-      - [cutter_disc, v76_cane3_1]
-      - [cutter_disc, v76_cane3_2]
-      - [cutter_disc, v76_cane3_3]
-      - [cutter_disc, v76_cane3_0]
   - id: "vine77_cane3_0"
-    scene: 70
+    scene: 67
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -11106,7 +11564,7 @@ queries:
       - [cutter_disc, v77_cane3_0]
       - [cutter_disc, v77_cane3_1]
   - id: "vine77_cane3_1"
-    scene: 70
+    scene: 67
     start: [-1.79048753, -0.420064699, -0.894922434, -2.626480964, -4.438493437, 0.914679493]
     goal:
       poses:
@@ -11121,41 +11579,9 @@ queries:
       - [cutter_disc, v77_cane3_2]
       - [cutter_disc, v77_cane3_3]
       - [cutter_disc, v77_cane3_0]
-  - id: "vine77_cane4_2"
-    scene: 70
+  - id: "vine77_cane5_2"
+    scene: 67
     start: [-1.893048177, -0.402290674, -0.804246842, -2.733817233, -4.343558276, 0.844254332]
-    goal:
-      poses:
-        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.7221976, -0.336974661, -0.277928413, -0.536315673], branch: 4}
-        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.755954743, -0.251878468, -0.165366271, -0.581157173], branch: 2}
-        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.285352643, -0.622694481, -0.719296494, -0.115922416], branch: 7}
-        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.759887801, -0.237129638, -0.146233058, -0.587329514], branch: 3}
-        - {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.306007266, -0.619086838, -0.710755324, -0.133857798], branch: 7}
-      region: {position: [0.000543347, 0.297338899, 0.506013314], orientation: [0.771511216, -0.073416143, 0.059866696, -0.629123591], free_axis: [0.961961449, 0.197627154, -0.188609856]}
-    allowed_contacts:
-      - [cutter_disc, v77_cane4_0]
-      - [cutter_disc, v77_cane4_1]
-      - [cutter_disc, v77_cane3_1]
-      - [cutter_disc, v77_cane3_2]
-      - [cutter_disc, v77_cane3_3]
-  - id: "vine77_cane4_3"
-    scene: 70
-    start: [-4.048995532, -0.775507675, -2.482453592, -1.881674927, -1.189565955, 1.245854802]
-    goal:
-      poses:
-        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.7490744, -0.343135858, -0.260199551, -0.503429756], branch: 3}
-        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.723123949, -0.386319183, -0.32543512, -0.471106385], branch: 5}
-        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.742514224, -0.355296565, -0.278368264, -0.494922304], branch: 5}
-        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.61375965, -0.495437443, -0.5021109, -0.354577885], branch: 5}
-        - {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.124967335, -0.60584869, -0.783070513, 0.064273643], branch: 7}
-      region: {position: [0.056384128, 0.311796807, 0.49193429], orientation: [0.789235103, -0.101109492, 0.076968928, -0.600799973], free_axis: [0.932780278, 0.257632527, -0.252084181]}
-    allowed_contacts:
-      - [cutter_disc, v77_cane4_0]
-      - [cutter_disc, v77_cane4_1]
-      - [cutter_disc, v77_cane4_2]
-  - id: "vine77_cane5_4"
-    scene: 70
-    start: [-4.333154965, -0.690184952, -2.34583143, -2.540801794, -1.322117813, 1.694075557]
     goal:
       poses:
         - {position: [0.005752397, 0.383425837, 0.530374898], orientation: [0.695213658, 0.14467119, 0.212323172, -0.671317426], branch: 3}
@@ -11167,12 +11593,12 @@ queries:
     allowed_contacts:
       - [cutter_disc, v77_cane5_0]
       - [cutter_disc, v77_cane5_1]
-      - [cutter_disc, v77_cane4_0]
-      - [cutter_disc, v77_cane4_1]
-      - [cutter_disc, v77_cane4_2]
-  - id: "vine77_cane5_5"
-    scene: 70
-    start: [-4.467390458, -1.779649273, -1.900229827, -0.513178909, -1.590770578, 1.366074396]
+      - [cutter_disc, v77_cane3_1]
+      - [cutter_disc, v77_cane3_2]
+      - [cutter_disc, v77_cane3_3]
+  - id: "vine77_cane5_3"
+    scene: 67
+    start: [-1.787152987, -0.455294915, -0.543509689, -2.762798803, -4.536812338, 1.344235195]
     goal:
       poses:
         - {position: [0.061526732, 0.385748072, 0.527417137], orientation: [0.160093196, 0.66842497, 0.702410916, -0.184924668], branch: 1}
@@ -11186,7 +11612,7 @@ queries:
       - [cutter_disc, v77_cane5_1]
       - [cutter_disc, v77_cane5_2]
   - id: "vine78_cane2_0"
-    scene: 71
+    scene: 68
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -11200,7 +11626,7 @@ queries:
       - [cutter_disc, v78_cane2_0]
       - [cutter_disc, v78_cane2_1]
   - id: "vine78_cane2_1"
-    scene: 71
+    scene: 68
     start: [0.238295141, -2.208331061, 1.227928141, -0.931575773, -1.01370503, 0.92039062]
     goal:
       poses:
@@ -11215,7 +11641,7 @@ queries:
       - [cutter_disc, v78_cane2_1]
       - [cutter_disc, v78_cane2_2]
   - id: "vine79_cane0_0"
-    scene: 72
+    scene: 69
     start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
     goal:
       poses:
@@ -11229,7 +11655,7 @@ queries:
       - [cutter_disc, v79_cane0_0]
       - [cutter_disc, v79_cane0_1]
   - id: "vine79_cane0_1"
-    scene: 72
+    scene: 69
     start: [-1.326646115, -3.063811836, 0.817964717, -0.916540817, -1.607814783, -1.671817178]
     goal:
       poses:
@@ -11244,7 +11670,7 @@ queries:
       - [cutter_disc, v79_cane0_1]
       - [cutter_disc, v79_cane0_2]
   - id: "vine79_cane2_2"
-    scene: 72
+    scene: 69
     start: [-1.20802097, -2.145060726, -1.171117348, -0.138321254, -1.693149928, -1.716210369]
     goal:
       poses:
@@ -11260,3 +11686,1020 @@ queries:
       - [cutter_disc, v79_cane0_0]
       - [cutter_disc, v79_cane0_1]
       - [cutter_disc, v79_cane0_2]
+  - id: "vine79_cane2_3"
+    scene: 69
+    start: [-0.802899279, -1.117707182, -2.382915518, -0.473627061, -1.752626348, -2.092883522]
+    goal:
+      poses:
+        - {position: [0.056792245, -0.133650152, 0.587741143], orientation: [0.806972186, 0.096891377, -0.065357771, -0.578909591], branch: 3}
+        - {position: [0.056792245, -0.133650152, 0.587741143], orientation: [0.502424619, -0.357402858, -0.634858448, -0.465604392], branch: 5}
+        - {position: [0.056792245, -0.133650152, 0.587741143], orientation: [0.092484352, 0.581843, 0.804314858, 0.077349701], branch: 5}
+        - {position: [0.056792245, -0.133650152, 0.587741143], orientation: [0.059835737, 0.57823321, 0.807400416, 0.100849435], branch: 2}
+        - {position: [0.056792245, -0.133650152, 0.587741143], orientation: [0.7897665, 0.014533193, -0.178170204, -0.586781935], branch: 3}
+      region: {position: [0.056792245, -0.133650152, 0.587741143], orientation: [0.806742345, 0.094897352, -0.068136157, -0.5792398], free_axis: [0.921662667, 0.310951493, 0.232049773]}
+    allowed_contacts:
+      - [cutter_disc, v79_cane2_0]
+      - [cutter_disc, v79_cane2_1]
+      - [cutter_disc, v79_cane2_2]
+  - id: "vine79_cane3_4"
+    scene: 69
+    start: [-0.282352, -0.688905818, -2.506769797, -1.169710147, -1.666549007, -2.5496382]
+    goal:
+      poses:
+        - {position: [0.065275143, 0.041021622, 0.549416], orientation: [0.572623056, -0.37697447, -0.386442397, -0.616972737], branch: 4}
+        - {position: [0.065275143, 0.041021622, 0.549416], orientation: [0.604427389, -0.321181777, -0.334518195, -0.647771083], branch: 7}
+        - {position: [0.065275143, 0.041021622, 0.549416], orientation: [0.628407817, -0.27031008, -0.286946869, -0.670594938], branch: 7}
+        - {position: [0.065275143, 0.041021622, 0.549416], orientation: [0.533734046, -0.433337641, -0.438591904, -0.578777676], branch: 2}
+        - {position: [0.065275143, 0.041021622, 0.549416], orientation: [0.624371738, -0.279575481, -0.295626155, -0.666785318], branch: 4}
+      region: {position: [0.065275143, 0.041021622, 0.549416], orientation: [0.690629189, 0.015588636, -0.016316069, -0.722856904], free_axis: [0.997943464, -0.045530219, 0.045120301]}
+    allowed_contacts:
+      - [cutter_disc, v79_cane3_0]
+      - [cutter_disc, v79_cane3_1]
+      - [cutter_disc, v79_cane3_2]
+      - [cutter_disc, v79_cane2_0]
+      - [cutter_disc, v79_cane2_1]
+      - [cutter_disc, v79_cane2_2]
+  - id: "vine80_cane0_0"
+    scene: 70
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.055262442, -0.269508213, 0.579517906], orientation: [0.03950405, -0.73564057, -0.591889461, -0.32701567], branch: 2}
+        - {position: [0.055262442, -0.269508213, 0.579517906], orientation: [0.028856637, -0.741400786, -0.592504007, -0.313737423], branch: 2}
+        - {position: [0.055262442, -0.269508213, 0.579517906], orientation: [0.099506549, -0.69856054, -0.584800949, -0.400149308], branch: 2}
+        - {position: [0.055262442, -0.269508213, 0.579517906], orientation: [0.171889131, -0.643009209, -0.567756841, -0.484402161], branch: 7}
+        - {position: [0.055262442, -0.269508213, 0.579517906], orientation: [0.162538654, -0.650880336, -0.570504066, -0.473773242], branch: 7}
+      region: {position: [0.055262442, -0.269508213, 0.579517906], orientation: [0.577591079, 0.097731869, -0.135211865, -0.799096226], free_axis: [0.896672687, -0.296212593, 0.328992693]}
+    allowed_contacts:
+      - [cutter_disc, v80_cane0_0]
+      - [cutter_disc, v80_cane0_1]
+  - id: "vine80_cane0_1"
+    scene: 70
+    start: [-1.415803228, -2.703320333, 0.862838374, -0.408241997, -2.13066855, -1.441009748]
+    goal:
+      poses:
+        - {position: [0.122802337, -0.298662452, 0.602522632], orientation: [0.099626996, -0.738314106, -0.536247931, -0.396742862], branch: 2}
+        - {position: [0.122802337, -0.298662452, 0.602522632], orientation: [0.280271999, -0.553752197, -0.467904893, -0.629182901], branch: 2}
+        - {position: [0.122802337, -0.298662452, 0.602522632], orientation: [0.219033631, -0.628669966, -0.499511412, -0.554334458], branch: 2}
+        - {position: [0.122802337, -0.298662452, 0.602522632], orientation: [0.51800744, 0.492314434, 0.170750328, -0.678335548], branch: 2}
+        - {position: [0.122802337, -0.298662452, 0.602522632], orientation: [0.528353921, 0.44539206, 0.135386543, -0.710027134], branch: 2}
+      region: {position: [0.122802337, -0.298662452, 0.602522632], orientation: [0.532387536, 0.075600849, -0.118536464, -0.834743751], free_axis: [0.870891423, -0.405025236, 0.278393045]}
+    allowed_contacts:
+      - [cutter_disc, v80_cane0_1]
+      - [cutter_disc, v80_cane0_2]
+      - [cutter_disc, v80_cane0_3]
+      - [cutter_disc, v80_cane0_0]
+  - id: "vine80_cane1_2"
+    scene: 70
+    start: [-1.297445571, -2.56383743, 0.57627409, -0.148517557, -2.234186236, -1.182374942]
+    goal:
+      poses:
+        - {position: [0.132807381, -0.277868094, 0.550393172], orientation: [0.343067357, -0.69920154, -0.470219595, -0.415109054], branch: 2}
+        - {position: [0.132807381, -0.277868094, 0.550393172], orientation: [0.557528689, -0.306091407, -0.167222727, -0.753330187], branch: 4}
+        - {position: [0.132807381, -0.277868094, 0.550393172], orientation: [0.411796129, -0.626420904, -0.411370427, -0.5184546], branch: 4}
+        - {position: [0.132807381, -0.277868094, 0.550393172], orientation: [0.582056458, -0.081570553, -0.003458242, -0.809039286], branch: 3}
+        - {position: [0.132807381, -0.277868094, 0.550393172], orientation: [0.417818638, -0.61870608, -0.4052521, -0.527637287], branch: 4}
+      region: {position: [0.132807381, -0.277868094, 0.550393172], orientation: [0.580928342, -0.026008377, 0.036385998, -0.812724975], free_axis: [0.942377263, -0.322396641, -0.089361626]}
+    allowed_contacts:
+      - [cutter_disc, v80_cane1_1]
+      - [cutter_disc, v80_cane1_2]
+      - [cutter_disc, v80_cane1_3]
+      - [cutter_disc, v80_cane0_1]
+      - [cutter_disc, v80_cane0_2]
+      - [cutter_disc, v80_cane0_3]
+  - id: "vine80_cane4_3"
+    scene: 70
+    start: [-1.204449326, -2.980184748, 1.139705588, -0.773076642, -2.156075777, -1.16045071]
+    goal:
+      poses:
+        - {position: [0.122583254, 0.204870627, 0.560495539], orientation: [0.58830621, -0.0050749, -0.058601728, -0.806496055], branch: 4}
+        - {position: [0.122583254, 0.204870627, 0.560495539], orientation: [0.551093135, -0.220982851, -0.214090438, -0.775646969], branch: 1}
+        - {position: [0.122583254, 0.204870627, 0.560495539], orientation: [0.588681402, 0.148871757, 0.054704348, -0.79265304], branch: 3}
+        - {position: [0.122583254, 0.204870627, 0.560495539], orientation: [0.415384683, 0.624046135, 0.420706458, -0.510909055], branch: 2}
+        - {position: [0.122583254, 0.204870627, 0.560495539], orientation: [0.589331882, 0.138739019, 0.047183597, -0.794489223], branch: 4}
+      region: {position: [0.122583254, 0.204870627, 0.560495539], orientation: [0.590135167, 0.026180526, -0.035760928, -0.806086981], free_axis: [0.94952807, -0.300923283, 0.088552935]}
+    allowed_contacts:
+      - [cutter_disc, v80_cane4_1]
+      - [cutter_disc, v80_cane4_2]
+      - [cutter_disc, v80_cane4_3]
+      - [cutter_disc, v80_cane1_1]
+      - [cutter_disc, v80_cane1_2]
+      - [cutter_disc, v80_cane1_3]
+  - id: "vine81_cane1_0"
+    scene: 71
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.063203609, -0.132707528, 0.548760627], orientation: [0.622391567, -0.436833782, -0.428272518, -0.488249561], branch: 7}
+        - {position: [0.063203609, -0.132707528, 0.548760627], orientation: [0.68582699, -0.34801902, -0.316906852, -0.555062293], branch: 0}
+        - {position: [0.063203609, -0.132707528, 0.548760627], orientation: [0.647654646, -0.405844138, -0.389014232, -0.514297504], branch: 0}
+        - {position: [0.063203609, -0.132707528, 0.548760627], orientation: [0.590939322, -0.469887753, -0.470722137, -0.456526983], branch: 7}
+        - {position: [0.063203609, -0.132707528, 0.548760627], orientation: [0.716225187, -0.285586725, -0.240437298, -0.589619886], branch: 3}
+      region: {position: [0.063203609, -0.132707528, 0.548760627], orientation: [0.754382253, -0.047546581, 0.041182878, -0.653414654], free_axis: [0.981932627, 0.141577226, -0.125555586]}
+    allowed_contacts:
+      - [cutter_disc, v81_cane1_1]
+      - [cutter_disc, v81_cane1_2]
+      - [cutter_disc, v81_cane1_3]
+  - id: "vine83_cane1_0"
+    scene: 72
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.027415283, -0.018335265, 0.583768722], orientation: [0.607642948, -0.17528959, -0.20805646, -0.746160919], branch: 2}
+        - {position: [-0.027415283, -0.018335265, 0.583768722], orientation: [0.434870462, 0.612657274, 0.472657512, -0.460579658], branch: 5}
+        - {position: [-0.027415283, -0.018335265, 0.583768722], orientation: [0.133407449, -0.730316021, -0.628267376, -0.23263935], branch: 5}
+        - {position: [-0.027415283, -0.018335265, 0.583768722], orientation: [0.541484832, -0.346219884, -0.345415141, -0.683823331], branch: 3}
+        - {position: [-0.027415283, -0.018335265, 0.583768722], orientation: [0.582552767, -0.252360858, -0.270462043, -0.723737905], branch: 2}
+      region: {position: [-0.027415283, -0.018335265, 0.583768722], orientation: [0.641184894, 0.031319564, -0.03740822, -0.765833952], free_axis: [0.979739104, -0.174965114, 0.097460233]}
+    allowed_contacts:
+      - [cutter_disc, v83_cane1_0]
+      - [cutter_disc, v83_cane1_1]
+  - id: "vine83_cane1_1"
+    scene: 72
+    start: [-0.998308771, -2.832885413, 2.507360995, -3.739595164, -1.997124239, -2.213655841]
+    goal:
+      poses:
+        - {position: [0.061281755, -0.038593998, 0.590845188], orientation: [0.467934816, 0.576681273, 0.389435091, -0.544808248], branch: 3}
+        - {position: [0.061281755, -0.038593998, 0.590845188], orientation: [0.38200306, 0.672745838, 0.474021459, -0.420464452], branch: 2}
+        - {position: [0.061281755, -0.038593998, 0.590845188], orientation: [0.296988451, -0.641350038, -0.531432537, -0.466955508], branch: 2}
+        - {position: [0.061281755, -0.038593998, 0.590845188], orientation: [0.558962059, -0.225090437, -0.241213802, -0.760730973], branch: 5}
+        - {position: [0.061281755, -0.038593998, 0.590845188], orientation: [0.352296918, -0.587542611, -0.496497295, -0.533076916], branch: 2}
+      region: {position: [0.061281755, -0.038593998, 0.590845188], orientation: [0.607057417, 0.035133449, -0.045869105, -0.792554704], free_axis: [0.959029343, -0.258754636, 0.115363592]}
+    allowed_contacts:
+      - [cutter_disc, v83_cane1_1]
+      - [cutter_disc, v83_cane1_2]
+      - [cutter_disc, v83_cane1_3]
+      - [cutter_disc, v83_cane1_0]
+  - id: "vine84_cane1_0"
+    scene: 73
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.091457125, -0.148950348, 0.582856405], orientation: [0.637240904, 0.134683651, 0.103821466, -0.751668443], branch: 4}
+        - {position: [0.091457125, -0.148950348, 0.582856405], orientation: [0.582232211, -0.319113919, -0.279034977, -0.693766128], branch: 4}
+        - {position: [0.091457125, -0.148950348, 0.582856405], orientation: [0.576638146, -0.332681521, -0.290419205, -0.687363179], branch: 4}
+        - {position: [0.091457125, -0.148950348, 0.582856405], orientation: [0.63318468, 0.161099147, 0.126222133, -0.746453079], branch: 6}
+        - {position: [0.091457125, -0.148950348, 0.582856405], orientation: [0.641083202, 0.102560208, 0.076597611, -0.756720911], branch: 2}
+      region: {position: [0.091457125, -0.148950348, 0.582856405], orientation: [0.645615603, 0.005027463, -0.005946396, -0.763622851], free_axis: [0.985953864, -0.166290268, 0.015573224]}
+    allowed_contacts:
+      - [cutter_disc, v84_cane1_1]
+      - [cutter_disc, v84_cane1_2]
+      - [cutter_disc, v84_cane1_3]
+  - id: "vine85_cane1_0"
+    scene: 74
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.035236674, 0.020833044, 0.540317768], orientation: [0.395713553, -0.566765551, -0.655221881, -0.304748882], branch: 5}
+        - {position: [0.035236674, 0.020833044, 0.540317768], orientation: [0.530536426, -0.485552678, -0.55175722, -0.422295711], branch: 2}
+        - {position: [0.035236674, 0.020833044, 0.540317768], orientation: [0.693920301, 0.242136492, 0.323078234, -0.596208848], branch: 4}
+        - {position: [0.035236674, 0.020833044, 0.540317768], orientation: [0.693512878, -0.30112013, -0.323951874, -0.568701801], branch: 5}
+        - {position: [0.035236674, 0.020833044, 0.540317768], orientation: [0.220931791, 0.6060704, 0.732867023, -0.216272377], branch: 1}
+      region: {position: [0.035236674, 0.020833044, 0.540317768], orientation: [0.765280519, -0.018836291, 0.015832104, -0.643226449], free_axis: [0.983900906, 0.171809858, -0.049197349]}
+    allowed_contacts:
+      - [cutter_disc, v85_cane1_0]
+      - [cutter_disc, v85_cane1_1]
+      - [cutter_disc, v85_cane1_2]
+  - id: "vine85_cane3_1"
+    scene: 74
+    start: [-0.686871637, -3.077635364, 2.132277799, -2.090541324, -2.275107606, -1.452833231]
+    goal:
+      poses:
+        - {position: [0.028672529, 0.138704709, 0.546402159], orientation: [0.382945427, 0.622374761, 0.435614348, -0.525587858], branch: 2}
+        - {position: [0.028672529, 0.138704709, 0.546402159], orientation: [0.495173584, 0.437896155, 0.302010234, -0.686906033], branch: 3}
+        - {position: [0.028672529, 0.138704709, 0.546402159], orientation: [0.567048127, 0.187009983, 0.12191588, -0.792855729], branch: 4}
+        - {position: [0.028672529, 0.138704709, 0.546402159], orientation: [0.579907157, 0.031214917, 0.010712099, -0.814013863], branch: 5}
+        - {position: [0.028672529, 0.138704709, 0.546402159], orientation: [0.533709082, 0.333741636, 0.227071962, -0.743107974], branch: 3}
+      region: {position: [0.028672529, 0.138704709, 0.546402159], orientation: [0.579955724, 0.005441598, -0.007643158, -0.814593966], free_axis: [0.944773685, -0.32718588, 0.018763913]}
+    allowed_contacts:
+      - [cutter_disc, v85_cane3_0]
+      - [cutter_disc, v85_cane3_1]
+      - [cutter_disc, v85_cane3_2]
+      - [cutter_disc, v85_cane1_0]
+      - [cutter_disc, v85_cane1_1]
+      - [cutter_disc, v85_cane1_2]
+  - id: "vine86_cane1_0"
+    scene: 75
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.126871767, -0.328018009, 0.544337001], orientation: [0.548200084, 0.436479505, 0.642774467, -0.309521074], branch: 5}
+        - {position: [0.126871767, -0.328018009, 0.544337001], orientation: [0.540985404, 0.439909948, 0.648858335, -0.304625821], branch: 5}
+        - {position: [0.126871767, -0.328018009, 0.544337001], orientation: [0.323150111, 0.510680299, 0.780548751, -0.159760089], branch: 0}
+        - {position: [0.126871767, -0.328018009, 0.544337001], orientation: [0.76187225, 0.273321508, 0.365010988, -0.460014137], branch: 6}
+        - {position: [0.126871767, -0.328018009, 0.544337001], orientation: [0.072467921, 0.535083418, 0.841683282, 0.001840924], branch: 0}
+      region: {position: [0.126871767, -0.328018009, 0.544337001], orientation: [0.84452183, 0.034111629, -0.021569067, -0.533998174], free_axis: [0.900474719, 0.427364693, 0.080651715]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane1_1]
+      - [cutter_disc, v86_cane1_2]
+      - [cutter_disc, v86_cane1_3]
+  - id: "vine86_cane2_1"
+    scene: 75
+    start: [1.104134462, -2.076006676, 2.300025109, -4.195102096, -0.91397837, 2.258537734]
+    goal:
+      poses:
+        - {position: [0.047835843, -0.335664799, 0.527780751], orientation: [0.582997077, 0.291324432, 0.339062175, -0.678440362], branch: 6}
+        - {position: [0.047835843, -0.335664799, 0.527780751], orientation: [0.649005872, 0.113437211, 0.183412453, -0.729577446], branch: 3}
+        - {position: [0.047835843, -0.335664799, 0.527780751], orientation: [0.605671377, -0.402552705, -0.296666367, -0.618952801], branch: 0}
+        - {position: [0.047835843, -0.335664799, 0.527780751], orientation: [0.601414172, -0.41126805, -0.305204429, -0.613196413], branch: 0}
+        - {position: [0.047835843, -0.335664799, 0.527780751], orientation: [0.575748792, 0.305506315, 0.351229382, -0.672173446], branch: 6}
+      region: {position: [0.047835843, -0.335664799, 0.527780751], orientation: [0.672952601, -0.040654311, 0.044537035, -0.737223492], free_axis: [0.988611687, -0.0903025, -0.120384346]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane2_0]
+      - [cutter_disc, v86_cane2_1]
+      - [cutter_disc, v86_cane1_1]
+      - [cutter_disc, v86_cane1_2]
+      - [cutter_disc, v86_cane1_3]
+  - id: "vine86_cane2_2"
+    scene: 75
+    start: [1.10486868, -2.100357213, 2.387968201, -4.128005532, -1.203240762, 1.712919796]
+    goal:
+      poses:
+        - {position: [0.102162774, -0.34380472, 0.520370664], orientation: [0.624005839, 0.062638937, 0.143365187, -0.765597478], branch: 4}
+        - {position: [0.102162774, -0.34380472, 0.520370664], orientation: [0.611655261, 0.119244469, 0.189247738, -0.758843786], branch: 2}
+        - {position: [0.102162774, -0.34380472, 0.520370664], orientation: [0.63379094, -0.001450294, 0.09080699, -0.768154302], branch: 4}
+        - {position: [0.102162774, -0.34380472, 0.520370664], orientation: [0.626149059, 0.050787457, 0.133694504, -0.766474898], branch: 4}
+        - {position: [0.102162774, -0.34380472, 0.520370664], orientation: [0.630863538, 0.021019651, 0.109307187, -0.767868029], branch: 4}
+      region: {position: [0.102162774, -0.34380472, 0.520370664], orientation: [0.637942193, -0.045312729, 0.054466718, -0.766818031], free_axis: [0.97343508, -0.180126271, -0.141345927]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane2_0]
+      - [cutter_disc, v86_cane2_1]
+      - [cutter_disc, v86_cane2_2]
+  - id: "vine86_cane3_3"
+    scene: 75
+    start: [-0.684070224, -3.095772203, 2.392099381, -4.343291528, -1.26220703, 3.664203163]
+    goal:
+      poses:
+        - {position: [0.053932726, 0.038579863, 0.529485816], orientation: [0.699755792, 0.085012747, 0.175764285, -0.687183804], branch: 2}
+        - {position: [0.053932726, 0.038579863, 0.529485816], orientation: [0.545562118, -0.513929608, -0.472136875, -0.464031362], branch: 0}
+        - {position: [0.053932726, 0.038579863, 0.529485816], orientation: [0.486428103, -0.564802127, -0.532859224, -0.40055874], branch: 5}
+        - {position: [0.053932726, 0.038579863, 0.529485816], orientation: [0.416848987, -0.60997359, -0.588887235, -0.327690352], branch: 2}
+        - {position: [0.053932726, 0.038579863, 0.529485816], orientation: [0.297694968, -0.66102079, -0.657213024, -0.206155919], branch: 2}
+      region: {position: [0.053932726, 0.038579863, 0.529485816], orientation: [0.720238671, -0.044313574, 0.042514809, -0.691002934], free_axis: [0.991606103, 0.041102506, -0.122588416]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane3_0]
+      - [cutter_disc, v86_cane3_1]
+      - [cutter_disc, v86_cane2_0]
+      - [cutter_disc, v86_cane2_1]
+      - [cutter_disc, v86_cane2_2]
+  - id: "vine86_cane3_4"
+    scene: 75
+    start: [-0.662811913, -2.71298752, 1.746845887, -5.357230727, -3.843025944, 1.663028916]
+    goal:
+      poses:
+        - {position: [0.143521219, 0.037831867, 0.523910415], orientation: [0.001778011, 0.706842784, 0.707341388, 0.006186868], branch: 5}
+        - {position: [0.143521219, 0.037831867, 0.523910415], orientation: [0.516144097, -0.477497778, -0.483663388, -0.521210966], branch: 7}
+        - {position: [0.143521219, 0.037831867, 0.523910415], orientation: [0.294332512, -0.639412449, -0.643197772, -0.301358125], branch: 5}
+        - {position: [0.143521219, 0.037831867, 0.523910415], orientation: [0.557443212, -0.428826508, -0.435421711, -0.561936674], branch: 2}
+        - {position: [0.143521219, 0.037831867, 0.523910415], orientation: [0.360968274, 0.611924527, 0.608306589, -0.353855016], branch: 0}
+      region: {position: [0.143521219, 0.037831867, 0.523910415], orientation: [0.707332415, 0.003984531, -0.003981862, -0.70685863], free_axis: [0.999936312, 0.000670002, 0.011266004]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane3_1]
+      - [cutter_disc, v86_cane3_2]
+      - [cutter_disc, v86_cane3_3]
+      - [cutter_disc, v86_cane3_0]
+  - id: "vine86_cane4_5"
+    scene: 75
+    start: [-0.360135676, -3.132750784, 2.376778396, -3.019528048, -2.700195448, 4.11413151]
+    goal:
+      poses:
+        - {position: [0.055031244, 0.117721574, 0.542957002], orientation: [0.304798078, 0.612013099, 0.721279282, -0.110879641], branch: 2}
+        - {position: [0.055031244, 0.117721574, 0.542957002], orientation: [0.660323528, -0.211425171, -0.4208545, -0.584939079], branch: 7}
+        - {position: [0.055031244, 0.117721574, 0.542957002], orientation: [0.63260468, -0.247724457, -0.461472632, -0.570514612], branch: 4}
+        - {position: [0.055031244, 0.117721574, 0.542957002], orientation: [0.770651656, 0.241452726, 0.138714441, -0.573197095], branch: 4}
+        - {position: [0.055031244, 0.117721574, 0.542957002], orientation: [0.755291988, -0.028850956, -0.206590619, -0.621306648], branch: 5}
+      region: {position: [0.055031244, 0.117721574, 0.542957002], orientation: [0.780212797, 0.084109819, -0.066435407, -0.616262823], free_axis: [0.950456541, 0.226291343, 0.213130457]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane4_0]
+      - [cutter_disc, v86_cane4_1]
+      - [cutter_disc, v86_cane3_1]
+      - [cutter_disc, v86_cane3_2]
+      - [cutter_disc, v86_cane3_3]
+  - id: "vine86_cane4_6"
+    scene: 75
+    start: [1.796725403, -2.551630888, 2.536306172, -2.655154902, -4.606813734, 4.524840288]
+    goal:
+      poses:
+        - {position: [0.11422905, 0.128904151, 0.558923299], orientation: [0.140485239, 0.642193775, 0.75141659, 0.056781689], branch: 2}
+        - {position: [0.11422905, 0.128904151, 0.558923299], orientation: [0.705482962, -0.07864224, -0.294375245, -0.63988468], branch: 4}
+        - {position: [0.11422905, 0.128904151, 0.558923299], orientation: [0.762027368, 0.124038717, -0.060640629, -0.632654251], branch: 3}
+        - {position: [0.11422905, 0.128904151, 0.558923299], orientation: [0.22224505, 0.644543508, 0.731416525, -0.014165875], branch: 1}
+        - {position: [0.11422905, 0.128904151, 0.558923299], orientation: [0.304282576, -0.500324479, -0.701266788, -0.406586302], branch: 7}
+      region: {position: [0.11422905, 0.128904151, 0.558923299], orientation: [0.759569383, 0.102783968, -0.086124019, -0.636453031], free_axis: [0.949156136, 0.168725989, 0.265770898]}
+    allowed_contacts:
+      - [cutter_disc, v86_cane4_0]
+      - [cutter_disc, v86_cane4_1]
+      - [cutter_disc, v86_cane4_2]
+  - id: "vine88_cane4_0"
+    scene: 76
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.012564879, 0.271716847, 0.550546886], orientation: [0.271741038, 0.601784742, 0.728837825, -0.181128013], branch: 5}
+        - {position: [-0.012564879, 0.271716847, 0.550546886], orientation: [0.776999823, 0.011191459, -0.036318624, -0.628352595], branch: 3}
+        - {position: [-0.012564879, 0.271716847, 0.550546886], orientation: [0.117740565, -0.613785508, -0.768885509, -0.134979934], branch: 3}
+        - {position: [-0.012564879, 0.271716847, 0.550546886], orientation: [0.376764024, 0.568292387, 0.680512041, -0.268320695], branch: 5}
+        - {position: [-0.012564879, 0.271716847, 0.550546886], orientation: [0.700993273, -0.235298143, -0.33712935, -0.582740952], branch: 3}
+      region: {position: [-0.012564879, 0.271716847, 0.550546886], orientation: [0.777595832, 0.024531617, -0.01981132, -0.627973274], free_axis: [0.975646794, 0.210095534, 0.063033326]}
+    allowed_contacts:
+      - [cutter_disc, v88_cane4_0]
+      - [cutter_disc, v88_cane4_1]
+  - id: "vine91_cane0_0"
+    scene: 77
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.055672178, -0.267274008, 0.543152859], orientation: [0.074030544, -0.800112872, -0.594841397, 0.022418384], branch: 0}
+        - {position: [0.055672178, -0.267274008, 0.543152859], orientation: [0.273378985, -0.759354591, -0.533461094, -0.253108269], branch: 2}
+        - {position: [0.055672178, -0.267274008, 0.543152859], orientation: [0.549356538, 0.20563087, 0.239842037, -0.773562626], branch: 4}
+        - {position: [0.055672178, -0.267274008, 0.543152859], orientation: [0.02432864, -0.795480329, -0.598936496, 0.088849517], branch: 0}
+        - {position: [0.055672178, -0.267274008, 0.543152859], orientation: [0.580642388, 0.079273364, 0.148900056, -0.796491635], branch: 4}
+      region: {position: [0.055672178, -0.267274008, 0.543152859], orientation: [0.596587759, -0.043523706, 0.058308276, -0.79924269], free_axis: [0.948561226, -0.281366382, -0.145136347]}
+    allowed_contacts:
+      - [cutter_disc, v91_cane0_0]
+      - [cutter_disc, v91_cane0_1]
+      - [cutter_disc, v91_cane0_2]
+  - id: "vine91_cane3_1"
+    scene: 77
+    start: [-1.262448577, -2.767779751, 0.929232886, -0.445304887, -1.871620421, -1.029254534]
+    goal:
+      poses:
+        - {position: [-0.017063632, -0.020237963, 0.561492219], orientation: [0.427003867, 0.531450864, 0.707011958, -0.188047251], branch: 2}
+        - {position: [-0.017063632, -0.020237963, 0.561492219], orientation: [0.360579539, 0.546416874, 0.743088559, -0.13867368], branch: 2}
+        - {position: [-0.017063632, -0.020237963, 0.561492219], orientation: [0.345809593, 0.549053125, 0.750075954, -0.127837612], branch: 2}
+        - {position: [-0.017063632, -0.020237963, 0.561492219], orientation: [0.411175844, 0.535501208, 0.716332769, -0.176182422], branch: 2}
+        - {position: [-0.017063632, -0.020237963, 0.561492219], orientation: [0.312002715, 0.5542096, 0.764756508, -0.103215835], branch: 2}
+      region: {position: [-0.017063632, -0.020237963, 0.561492219], orientation: [0.824254536, 0.078159908, -0.052940262, -0.558294562], free_axis: [0.912078038, 0.364396421, 0.187959838]}
+    allowed_contacts:
+      - [cutter_disc, v91_cane3_0]
+      - [cutter_disc, v91_cane3_1]
+      - [cutter_disc, v91_cane0_0]
+      - [cutter_disc, v91_cane0_1]
+      - [cutter_disc, v91_cane0_2]
+  - id: "vine91_cane5_2"
+    scene: 77
+    start: [-2.542595929, -2.336001968, 1.191622058, -0.44637402, -2.240254921, -2.866127207]
+    goal:
+      poses:
+        - {position: [0.045598716, 0.221271406, 0.534397342], orientation: [0.48607894, -0.284836253, -0.178214234, -0.806743615], branch: 2}
+        - {position: [0.045598716, 0.221271406, 0.534397342], orientation: [0.030905166, -0.853349885, -0.516795821, -0.061326369], branch: 5}
+        - {position: [0.045598716, 0.221271406, 0.534397342], orientation: [0.113380413, -0.832471329, -0.505151394, -0.197378917], branch: 6}
+        - {position: [0.045598716, 0.221271406, 0.534397342], orientation: [0.495274034, -0.239332233, -0.15078687, -0.821393349], branch: 2}
+        - {position: [0.045598716, 0.221271406, 0.534397342], orientation: [0.492041545, -0.256309544, -0.161022256, -0.816255088], branch: 2}
+      region: {position: [0.045598716, 0.221271406, 0.534397342], orientation: [0.517699073, 0.002754388, -0.004551884, -0.855546237], free_axis: [0.885805912, -0.463933901, 0.010640584]}
+    allowed_contacts:
+      - [cutter_disc, v91_cane5_0]
+      - [cutter_disc, v91_cane5_1]
+      - [cutter_disc, v91_cane5_2]
+      - [cutter_disc, v91_cane3_0]
+      - [cutter_disc, v91_cane3_1]
+  - id: "vine91_cane7_3"
+    scene: 77
+    start: [-2.80504915, -2.384837879, 1.48163684, -1.020598294, -1.270593141, -2.271139333]
+    goal:
+      poses:
+        - {position: [0.003209762, 0.444269158, 0.55497346], orientation: [0.715947844, 0.405460098, 0.278684364, -0.495334048], branch: 3}
+        - {position: [0.003209762, 0.444269158, 0.55497346], orientation: [0.766683911, 0.236907622, 0.049417317, -0.594666703], branch: 6}
+        - {position: [0.003209762, 0.444269158, 0.55497346], orientation: [0.729949112, 0.378127094, 0.239625927, -0.516501317], branch: 3}
+        - {position: [0.003209762, 0.444269158, 0.55497346], orientation: [0.757127298, 0.298603155, 0.130401477, -0.566206557], branch: 7}
+        - {position: [0.003209762, 0.444269158, 0.55497346], orientation: [0.767436502, 0.169522612, -0.035881829, -0.617264768], branch: 6}
+      region: {position: [0.003209762, 0.444269158, 0.55497346], orientation: [0.761987174, 0.118831199, -0.098090962, -0.628993526], free_axis: [0.935257466, 0.180492581, 0.304492858]}
+    allowed_contacts:
+      - [cutter_disc, v91_cane7_0]
+      - [cutter_disc, v91_cane7_1]
+      - [cutter_disc, v91_cane5_0]
+      - [cutter_disc, v91_cane5_1]
+      - [cutter_disc, v91_cane5_2]
+  - id: "vine91_cane7_4"
+    scene: 77
+    start: [-1.88620296, -1.030400606, 1.227199869, 1.077407217, -1.385394174, -1.011557475]
+    goal:
+      poses:
+        - {position: [0.063364337, 0.453403065, 0.570770558], orientation: [0.710837473, 0.365510203, 0.254121687, -0.544549857], branch: 3}
+        - {position: [0.063364337, 0.453403065, 0.570770558], orientation: [0.746526091, 0.064664973, -0.112100582, -0.652648984], branch: 6}
+        - {position: [0.063364337, 0.453403065, 0.570770558], orientation: [0.634760587, 0.479400297, 0.408591167, -0.447557382], branch: 4}
+        - {position: [0.063364337, 0.453403065, 0.570770558], orientation: [0.752314597, 0.107780799, -0.062373812, -0.646927782], branch: 6}
+        - {position: [0.063364337, 0.453403065, 0.570770558], orientation: [0.667123566, -0.155396989, -0.353290097, -0.637168762], branch: 2}
+      region: {position: [0.063364337, 0.453403065, 0.570770558], orientation: [0.750640093, 0.092540463, -0.080044961, -0.64928308], free_axis: [0.959941027, 0.139735489, 0.242872841]}
+    allowed_contacts:
+      - [cutter_disc, v91_cane7_0]
+      - [cutter_disc, v91_cane7_1]
+      - [cutter_disc, v91_cane7_2]
+  - id: "vine92_cane4_0"
+    scene: 78
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.012447547, 0.194424195, 0.534540227], orientation: [0.559734164, -0.062494381, 0.031398037, -0.825715618], branch: 5}
+        - {position: [-0.012447547, 0.194424195, 0.534540227], orientation: [0.557792434, -0.02583481, 0.056176252, -0.827674085], branch: 4}
+        - {position: [-0.012447547, 0.194424195, 0.534540227], orientation: [0.55687592, -0.202560325, -0.064632657, -0.802920384], branch: 3}
+        - {position: [-0.012447547, 0.194424195, 0.534540227], orientation: [0.520635516, 0.203553818, 0.20791063, -0.802669093], branch: 3}
+        - {position: [-0.012447547, 0.194424195, 0.534540227], orientation: [0.531084409, -0.365835372, -0.179548103, -0.742883779], branch: 5}
+      region: {position: [-0.012447547, 0.194424195, 0.534540227], orientation: [0.558327675, -0.034132645, 0.050580412, -0.827373429], free_axis: [0.92043808, -0.371423658, -0.121812179]}
+    allowed_contacts:
+      - [cutter_disc, v92_cane4_0]
+      - [cutter_disc, v92_cane4_1]
+  - id: "vine92_cane4_1"
+    scene: 78
+    start: [-1.94327772, -2.223258783, 2.523083726, -1.892182088, -4.590529232, 1.557191201]
+    goal:
+      poses:
+        - {position: [0.040053666, 0.170105445, 0.528243833], orientation: [0.533613496, -0.132578602, -0.022063423, -0.834980692], branch: 3}
+        - {position: [0.040053666, 0.170105445, 0.528243833], orientation: [0.533876847, -0.075386034, 0.014341206, -0.842072911], branch: 1}
+        - {position: [0.040053666, 0.170105445, 0.528243833], orientation: [0.52958146, -0.205783619, -0.069091492, -0.820013991], branch: 6}
+        - {position: [0.040053666, 0.170105445, 0.528243833], orientation: [0.529847715, 0.008181217, 0.067019079, -0.845401035], branch: 1}
+        - {position: [0.040053666, 0.170105445, 0.528243833], orientation: [0.528761035, 0.021106658, 0.075112751, -0.845177112], branch: 4}
+      region: {position: [0.040053666, 0.170105445, 0.528243833], orientation: [0.532226153, -0.027924435, 0.044333729, -0.84497933], free_axis: [0.896964208, -0.429539685, -0.104646399]}
+    allowed_contacts:
+      - [cutter_disc, v92_cane4_0]
+      - [cutter_disc, v92_cane4_1]
+      - [cutter_disc, v92_cane4_2]
+  - id: "vine92_cane6_2"
+    scene: 78
+    start: [-2.24196151, -2.226328344, 2.547980662, -1.983001217, -4.584937271, 1.783475213]
+    goal:
+      poses:
+        - {position: [0.06683618, 0.459699993, 0.545225119], orientation: [0.471040163, 0.390220839, 0.270890613, -0.743281331], branch: 3}
+        - {position: [0.06683618, 0.459699993, 0.545225119], orientation: [0.537747067, -0.152403993, -0.078029814, -0.825537681], branch: 3}
+        - {position: [0.06683618, 0.459699993, 0.545225119], orientation: [0.047572877, 0.832819961, 0.541292325, -0.105595234], branch: 7}
+        - {position: [0.06683618, 0.459699993, 0.545225119], orientation: [0.481477393, -0.417440515, -0.251873141, -0.728342541], branch: 2}
+        - {position: [0.06683618, 0.459699993, 0.545225119], orientation: [0.134591696, -0.820721033, -0.526446232, -0.176511831], branch: 7}
+      region: {position: [0.06683618, 0.459699993, 0.545225119], orientation: [0.543179237, -0.009529344, 0.014726724, -0.839433519], free_axis: [0.911645044, -0.409478881, -0.035076496]}
+    allowed_contacts:
+      - [cutter_disc, v92_cane6_1]
+      - [cutter_disc, v92_cane6_2]
+      - [cutter_disc, v92_cane6_3]
+      - [cutter_disc, v92_cane4_0]
+      - [cutter_disc, v92_cane4_1]
+      - [cutter_disc, v92_cane4_2]
+  - id: "vine93_cane5_0"
+    scene: 79
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.010632174, 0.399095155, 0.588445865], orientation: [0.230623779, -0.499550088, -0.816740215, -0.173775153], branch: 7}
+        - {position: [-0.010632174, 0.399095155, 0.588445865], orientation: [0.778891187, -0.180766695, -0.33701695, -0.497062869], branch: 1}
+        - {position: [-0.010632174, 0.399095155, 0.588445865], orientation: [0.822317987, 0.161070287, 0.209869088, -0.503790092], branch: 1}
+        - {position: [-0.010632174, 0.399095155, 0.588445865], orientation: [0.354006247, -0.466714834, -0.771318017, -0.248848062], branch: 7}
+        - {position: [-0.010632174, 0.399095155, 0.588445865], orientation: [0.602674787, -0.349369561, -0.597524064, -0.397100748], branch: 7}
+      region: {position: [-0.010632174, 0.399095155, 0.588445865], orientation: [0.848558922, 0.022690579, -0.014130161, -0.528425237], free_axis: [0.896158657, 0.440503812, 0.053442054]}
+    allowed_contacts:
+      - [cutter_disc, v93_cane5_0]
+      - [cutter_disc, v93_cane5_1]
+  - id: "vine94_cane0_0"
+    scene: 80
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.025018309, -0.328190518, 0.563674478], orientation: [0.748559985, -0.222834435, -0.22926913, -0.580894508], branch: 4}
+        - {position: [0.025018309, -0.328190518, 0.563674478], orientation: [0.412508285, 0.504903071, 0.665389585, -0.363547114], branch: 6}
+        - {position: [0.025018309, -0.328190518, 0.563674478], orientation: [0.144845598, 0.602022415, 0.769367362, -0.157043391], branch: 6}
+        - {position: [0.025018309, -0.328190518, 0.563674478], orientation: [0.382727306, -0.562454738, -0.68295402, -0.265966695], branch: 2}
+        - {position: [0.025018309, -0.328190518, 0.563674478], orientation: [0.316810907, -0.584972296, -0.715917058, -0.211898626], branch: 2}
+      region: {position: [0.025018309, -0.328190518, 0.563674478], orientation: [0.782603697, -0.026343898, 0.020924567, -0.6216105], free_axis: [0.971846883, 0.22581277, -0.067247526]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane0_0]
+      - [cutter_disc, v94_cane0_1]
+  - id: "vine94_cane0_1"
+    scene: 80
+    start: [0.580327376, -2.366426446, 1.736200621, -1.653156026, -0.549747307, 0.718748496]
+    goal:
+      poses:
+        - {position: [0.083195739, -0.315183491, 0.563388526], orientation: [0.444279818, 0.514533802, 0.641356416, -0.35571387], branch: 4}
+        - {position: [0.083195739, -0.315183491, 0.563388526], orientation: [0.680354521, -0.305664646, -0.381890475, -0.545753163], branch: 7}
+        - {position: [0.083195739, -0.315183491, 0.563388526], orientation: [0.729005246, -0.222320653, -0.277981943, -0.584680184], branch: 4}
+        - {position: [0.083195739, -0.315183491, 0.563388526], orientation: [0.426632173, 0.524038913, 0.653228596, -0.341556157], branch: 4}
+        - {position: [0.083195739, -0.315183491, 0.563388526], orientation: [0.447225252, -0.512219725, -0.639306017, -0.359038082], branch: 2}
+      region: {position: [0.083195739, -0.315183491, 0.563388526], orientation: [0.780206721, 0.000357031, -0.000286246, -0.625521593], free_axis: [0.976072097, 0.217445219, 0.000915222]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane0_0]
+      - [cutter_disc, v94_cane0_1]
+      - [cutter_disc, v94_cane0_2]
+  - id: "vine94_cane1_2"
+    scene: 80
+    start: [-1.127390335, -2.972944957, 1.010930282, -0.822106724, -1.781574705, -1.493780872]
+    goal:
+      poses:
+        - {position: [0.005391124, -0.259116449, 0.563917784], orientation: [0.624164532, -0.3261179, -0.231829103, -0.671059624], branch: 4}
+        - {position: [0.005391124, -0.259116449, 0.563917784], orientation: [0.656106726, 0.055422995, 0.113358108, -0.744044485], branch: 4}
+        - {position: [0.005391124, -0.259116449, 0.563917784], orientation: [0.635096121, -0.291742497, -0.199947529, -0.686702424], branch: 4}
+        - {position: [0.005391124, -0.259116449, 0.563917784], orientation: [0.065012478, 0.732033128, 0.662645814, -0.144226917], branch: 6}
+        - {position: [0.005391124, -0.259116449, 0.563917784], orientation: [0.654342581, -0.208152557, -0.123133602, -0.716481972], branch: 4}
+      region: {position: [0.005391124, -0.259116449, 0.563917784], orientation: [0.664861651, -0.031973889, 0.035848043, -0.745420401], free_axis: [0.988910473, -0.113347807, -0.095960151]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane1_0]
+      - [cutter_disc, v94_cane1_1]
+      - [cutter_disc, v94_cane0_0]
+      - [cutter_disc, v94_cane0_1]
+      - [cutter_disc, v94_cane0_2]
+  - id: "vine94_cane1_3"
+    scene: 80
+    start: [1.203653618, -1.982076063, 1.197363687, -1.103530328, -1.584687347, 1.300850997]
+    goal:
+      poses:
+        - {position: [0.091617869, -0.268890566, 0.558613872], orientation: [0.684500208, -0.166499089, -0.120426554, -0.699453332], branch: 4}
+        - {position: [0.091617869, -0.268890566, 0.558613872], orientation: [0.38451488, 0.57420444, 0.578957163, -0.432719507], branch: 2}
+        - {position: [0.091617869, -0.268890566, 0.558613872], orientation: [0.34855303, 0.599484429, 0.601293501, -0.396957593], branch: 2}
+        - {position: [0.091617869, -0.268890566, 0.558613872], orientation: [0.61138642, -0.378966422, -0.330529476, -0.611016662], branch: 0}
+        - {position: [0.091617869, -0.268890566, 0.558613872], orientation: [0.661545795, 0.179311217, 0.213073345, -0.696278966], branch: 4}
+      region: {position: [0.091617869, -0.268890566, 0.558613872], orientation: [0.694683779, -0.02067535, 0.021390121, -0.718699826], free_axis: [0.997653726, -0.033913821, -0.059471813]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane1_1]
+      - [cutter_disc, v94_cane1_2]
+      - [cutter_disc, v94_cane1_3]
+      - [cutter_disc, v94_cane1_0]
+  - id: "vine94_cane2_4"
+    scene: 80
+    start: [0.490814619, -2.649740195, 1.808908109, -1.708247806, -0.63176964, 1.010102522]
+    goal:
+      poses:
+        - {position: [0.00080894, -0.101643156, 0.556010592], orientation: [0.433260092, 0.394048776, 0.362915938, -0.724778088], branch: 7}
+        - {position: [0.00080894, -0.101643156, 0.556010592], orientation: [0.437504559, 0.385484812, 0.357787711, -0.729369025], branch: 7}
+        - {position: [0.00080894, -0.101643156, 0.556010592], orientation: [0.443706869, 0.372644955, 0.350066422, -0.736011856], branch: 2}
+        - {position: [0.00080894, -0.101643156, 0.556010592], orientation: [0.414832345, 0.429317979, 0.383844254, -0.704459926], branch: 2}
+        - {position: [0.00080894, -0.101643156, 0.556010592], orientation: [0.410805426, 0.436643693, 0.388150985, -0.699942855], branch: 5}
+      region: {position: [0.00080894, -0.101643156, 0.556010592], orientation: [0.559951637, -0.052136055, 0.076658004, -0.823322262], free_axis: [0.914048004, -0.361155429, -0.184615822]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane2_0]
+      - [cutter_disc, v94_cane2_1]
+      - [cutter_disc, v94_cane1_1]
+      - [cutter_disc, v94_cane1_2]
+      - [cutter_disc, v94_cane1_3]
+  - id: "vine94_cane2_5"
+    scene: 80
+    start: [1.968776855, -2.720409079, 2.300835891, -3.161644541, -2.22896059, 1.093338197]
+    goal:
+      poses:
+        - {position: [0.074646985, -0.126425597, 0.545011347], orientation: [0.571457036, -0.319704137, -0.170117123, -0.7364009], branch: 4}
+        - {position: [0.074646985, -0.126425597, 0.545011347], orientation: [0.586126687, -0.240851414, -0.109354862, -0.765824795], branch: 4}
+        - {position: [0.074646985, -0.126425597, 0.545011347], orientation: [0.591380305, -0.197081413, -0.075975747, -0.778238998], branch: 6}
+        - {position: [0.074646985, -0.126425597, 0.545011347], orientation: [0.080751743, 0.776621133, 0.590747099, -0.203363312], branch: 0}
+        - {position: [0.074646985, -0.126425597, 0.545011347], orientation: [0.492016095, -0.529659035, -0.336783524, -0.603289588], branch: 4}
+      region: {position: [0.074646985, -0.126425597, 0.545011347], orientation: [0.5944473, -0.034248118, 0.046210244, -0.802074864], free_axis: [0.950417247, -0.288994041, -0.114845553]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane2_0]
+      - [cutter_disc, v94_cane2_1]
+      - [cutter_disc, v94_cane2_2]
+  - id: "vine94_cane3_6"
+    scene: 80
+    start: [1.106719065, -1.911162454, 2.226208352, -5.45159009, -1.534101508, 1.771587467]
+    goal:
+      poses:
+        - {position: [0.109320182, 0.155932601, 0.567104256], orientation: [0.497393903, 0.576959168, 0.50520581, -0.405566904], branch: 5}
+        - {position: [0.109320182, 0.155932601, 0.567104256], orientation: [0.708498838, 0.090433435, -0.025748814, -0.699419895], branch: 4}
+        - {position: [0.109320182, 0.155932601, 0.567104256], orientation: [0.41192539, 0.633468844, 0.577019131, -0.309973577], branch: 5}
+        - {position: [0.109320182, 0.155932601, 0.567104256], orientation: [0.497017155, -0.414933266, -0.505576455, -0.570260274], branch: 4}
+        - {position: [0.109320182, 0.155932601, 0.567104256], orientation: [0.073429755, 0.703923837, 0.705153654, 0.043100197], branch: 3}
+      region: {position: [0.109320182, 0.155932601, 0.567104256], orientation: [0.70658336, 0.058393324, -0.058082352, -0.702820471], free_axis: [0.986419258, 0.00526721, 0.164162433]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane3_1]
+      - [cutter_disc, v94_cane3_2]
+      - [cutter_disc, v94_cane3_3]
+      - [cutter_disc, v94_cane2_0]
+      - [cutter_disc, v94_cane2_1]
+      - [cutter_disc, v94_cane2_2]
+  - id: "vine94_cane4_7"
+    scene: 80
+    start: [1.869296165, -1.384728017, -0.984911479, -5.57441707, -1.425841112, 1.874094875]
+    goal:
+      poses:
+        - {position: [0.01382875, 0.29675883, 0.529788321], orientation: [0.376935353, 0.472389723, 0.392662921, -0.693241315], branch: 7}
+        - {position: [0.01382875, 0.29675883, 0.529788321], orientation: [0.268411196, 0.628816211, 0.473518594, -0.555270874], branch: 5}
+        - {position: [0.01382875, 0.29675883, 0.529788321], orientation: [0.444436479, -0.615128691, -0.314230243, -0.570396584], branch: 3}
+        - {position: [0.01382875, 0.29675883, 0.529788321], orientation: [0.187637039, 0.710916415, 0.51093715, -0.445346406], branch: 2}
+        - {position: [0.01382875, 0.29675883, 0.529788321], orientation: [0.310114677, 0.576049968, 0.447317914, -0.609837687], branch: 2}
+      region: {position: [0.01382875, 0.29675883, 0.529788321], orientation: [0.538457893, -0.051153211, 0.079545753, -0.837328442], free_axis: [0.893594176, -0.407471141, -0.188299545]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane4_0]
+      - [cutter_disc, v94_cane4_1]
+      - [cutter_disc, v94_cane3_1]
+      - [cutter_disc, v94_cane3_2]
+      - [cutter_disc, v94_cane3_3]
+  - id: "vine94_cane4_8"
+    scene: 80
+    start: [4.297441646, -0.317955424, -0.939431104, -4.777789919, -1.605366626, 4.525663101]
+    goal:
+      poses:
+        - {position: [0.09746643, 0.266631231, 0.511567511], orientation: [0.558729403, -0.016667419, 0.097276724, -0.823456672], branch: 1}
+        - {position: [0.09746643, 0.266631231, 0.511567511], orientation: [0.084314782, 0.775971319, 0.560831815, -0.276092747], branch: 2}
+        - {position: [0.09746643, 0.266631231, 0.511567511], orientation: [0.492860849, 0.262935811, 0.280587759, -0.780527676], branch: 3}
+        - {position: [0.09746643, 0.266631231, 0.511567511], orientation: [0.567127929, -0.161490496, -0.00268688, -0.807638231], branch: 4}
+        - {position: [0.09746643, 0.266631231, 0.511567511], orientation: [0.564314812, -0.237386648, -0.05648097, -0.788673743], branch: 5}
+      region: {position: [0.09746643, 0.266631231, 0.511567511], orientation: [0.562272253, -0.050684516, 0.074102773, -0.822064336], free_axis: [0.916936206, -0.356717386, -0.178831488]}
+    allowed_contacts:
+      - [cutter_disc, v94_cane4_1]
+      - [cutter_disc, v94_cane4_2]
+      - [cutter_disc, v94_cane4_3]
+      - [cutter_disc, v94_cane4_0]
+  - id: "vine95_cane4_0"
+    scene: 81
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.024202272, -0.008516758, 0.52167825], orientation: [0.542532475, -0.487783813, -0.343779211, -0.591220196], branch: 4}
+        - {position: [0.024202272, -0.008516758, 0.52167825], orientation: [0.577973506, 0.245673221, 0.280129004, -0.726029639], branch: 7}
+        - {position: [0.024202272, -0.008516758, 0.52167825], orientation: [0.614612208, 0.12934539, 0.186487174, -0.7554761], branch: 2}
+        - {position: [0.024202272, -0.008516758, 0.52167825], orientation: [0.606505267, -0.340525469, -0.211369329, -0.686670789], branch: 3}
+        - {position: [0.024202272, -0.008516758, 0.52167825], orientation: [0.621642814, -0.283744124, -0.161511125, -0.712013792], branch: 7}
+      region: {position: [0.024202272, -0.008516758, 0.52167825], orientation: [0.6405472, -0.039472096, 0.047169019, -0.765451711], free_axis: [0.976892181, -0.174948736, -0.122778693]}
+    allowed_contacts:
+      - [cutter_disc, v95_cane4_0]
+      - [cutter_disc, v95_cane4_1]
+  - id: "vine95_cane4_1"
+    scene: 81
+    start: [0.91308341, -2.134460984, 2.417225205, -3.103239127, -4.289058373, -1.306437747]
+    goal:
+      poses:
+        - {position: [0.095426823, -0.024757135, 0.514254288], orientation: [0.551393671, 0.309070987, 0.350776848, -0.690938309], branch: 3}
+        - {position: [0.095426823, -0.024757135, 0.514254288], orientation: [0.620607934, 0.130085086, 0.204756367, -0.745653065], branch: 2}
+        - {position: [0.095426823, -0.024757135, 0.514254288], orientation: [0.5649641, 0.281227507, 0.328473657, -0.702731607], branch: 3}
+        - {position: [0.095426823, -0.024757135, 0.514254288], orientation: [0.005598918, -0.74978203, -0.65348912, 0.103670292], branch: 2}
+        - {position: [0.095426823, -0.024757135, 0.514254288], orientation: [0.578869797, -0.445066624, -0.303297107, -0.612238779], branch: 3}
+      region: {position: [0.095426823, -0.024757135, 0.514254288], orientation: [0.651225277, -0.047097707, 0.054635305, -0.755448495], free_axis: [0.978787915, -0.145841245, -0.143890752]}
+    allowed_contacts:
+      - [cutter_disc, v95_cane4_1]
+      - [cutter_disc, v95_cane4_2]
+      - [cutter_disc, v95_cane4_3]
+      - [cutter_disc, v95_cane4_0]
+  - id: "vine95_cane5_2"
+    scene: 81
+    start: [1.794601921, -2.740120862, 2.662004268, -4.146114617, -1.615767967, 1.175653771]
+    goal:
+      poses:
+        - {position: [0.007507103, 0.082596627, 0.54728916], orientation: [0.096931424, 0.691362908, 0.667378834, -0.259281932], branch: 1}
+        - {position: [0.007507103, 0.082596627, 0.54728916], orientation: [0.668306843, -0.059186192, 0.090311526, -0.736007327], branch: 3}
+        - {position: [0.007507103, 0.082596627, 0.54728916], orientation: [0.634774125, 0.095620223, 0.227710384, -0.732165667], branch: 2}
+        - {position: [0.007507103, 0.082596627, 0.54728916], orientation: [0.599690882, 0.190208259, 0.308481855, -0.713463811], branch: 3}
+        - {position: [0.007507103, 0.082596627, 0.54728916], orientation: [0.655296304, 0.017652234, 0.159301483, -0.738172195], branch: 4}
+      region: {position: [0.007507103, 0.082596627, 0.54728916], orientation: [0.669760368, -0.071827711, 0.078811537, -0.734881331], free_axis: [0.973067077, -0.090419583, -0.212048964]}
+    allowed_contacts:
+      - [cutter_disc, v95_cane5_0]
+      - [cutter_disc, v95_cane5_1]
+      - [cutter_disc, v95_cane4_1]
+      - [cutter_disc, v95_cane4_2]
+      - [cutter_disc, v95_cane4_3]
+  - id: "vine95_cane5_3"
+    scene: 81
+    start: [2.208964579, -3.107331707, 2.522748728, -3.650476606, -1.722606199, 0.827375234]
+    goal:
+      poses:
+        - {position: [0.093963967, 0.07176007, 0.531404492], orientation: [0.60417025, -0.45185534, -0.283692713, -0.591881326], branch: 5}
+        - {position: [0.093963967, 0.07176007, 0.531404492], orientation: [0.577128237, 0.229484919, 0.335300231, -0.708402022], branch: 3}
+        - {position: [0.093963967, 0.07176007, 0.531404492], orientation: [0.656270006, -0.022087615, 0.121708366, -0.744317735], branch: 3}
+        - {position: [0.093963967, 0.07176007, 0.531404492], orientation: [0.561280105, -0.526257538, -0.361203392, -0.526829913], branch: 2}
+        - {position: [0.093963967, 0.07176007, 0.531404492], orientation: [0.642704673, 0.044777277, 0.180094283, -0.743297887], branch: 4}
+      region: {position: [0.093963967, 0.07176007, 0.531404492], orientation: [0.662794799, -0.070436487, 0.078780087, -0.741306586], free_axis: [0.971570313, -0.108993506, -0.210170269]}
+    allowed_contacts:
+      - [cutter_disc, v95_cane5_1]
+      - [cutter_disc, v95_cane5_2]
+      - [cutter_disc, v95_cane5_3]
+      - [cutter_disc, v95_cane5_0]
+  - id: "vine95_cane6_4"
+    scene: 81
+    start: [3.730294124, -2.493274547, 2.539806341, -1.663968185, -4.341859484, 2.399246844]
+    goal:
+      poses:
+        - {position: [0.107021478, 0.223045893, 0.553755321], orientation: [0.595594814, 0.476827312, 0.366092717, -0.532802642], branch: 0}
+        - {position: [0.107021478, 0.223045893, 0.553755321], orientation: [0.125727665, 0.715011194, 0.687713322, -0.001390087], branch: 1}
+        - {position: [0.107021478, 0.223045893, 0.553755321], orientation: [0.046177699, 0.710470226, 0.697584891, 0.080467377], branch: 1}
+        - {position: [0.107021478, 0.223045893, 0.553755321], orientation: [0.094552041, -0.679933046, -0.692688221, -0.221210292], branch: 6}
+        - {position: [0.107021478, 0.223045893, 0.553755321], orientation: [0.341169625, 0.676217941, 0.610213362, -0.232319256], branch: 5}
+      region: {position: [0.107021478, 0.223045893, 0.553755321], orientation: [0.696188867, 0.062417247, -0.063860174, -0.712282969], free_axis: [0.983794993, -0.022485881, 0.177881414]}
+    allowed_contacts:
+      - [cutter_disc, v95_cane6_1]
+      - [cutter_disc, v95_cane6_2]
+      - [cutter_disc, v95_cane6_3]
+      - [cutter_disc, v95_cane5_1]
+      - [cutter_disc, v95_cane5_2]
+      - [cutter_disc, v95_cane5_3]
+  - id: "vine96_cane0_0"
+    scene: 82
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.049271022, -0.304832718, 0.587157827], orientation: [0.309051413, -0.547235674, -0.733235097, -0.259589355], branch: 2}
+        - {position: [0.049271022, -0.304832718, 0.587157827], orientation: [0.221418319, -0.573778646, -0.764277706, -0.193988611], branch: 2}
+        - {position: [0.049271022, -0.304832718, 0.587157827], orientation: [0.751912825, 0.22316757, 0.260333609, -0.563071711], branch: 4}
+        - {position: [0.049271022, -0.304832718, 0.587157827], orientation: [0.379413831, -0.519164863, -0.699422353, -0.311963717], branch: 5}
+        - {position: [0.049271022, -0.304832718, 0.587157827], orientation: [0.758842022, 0.20746945, 0.239385192, -0.569043007], branch: 2}
+      region: {position: [0.049271022, -0.304832718, 0.587157827], orientation: [0.795601241, 0.016887134, -0.012851031, -0.605448875], free_axis: [0.962957719, 0.266292968, 0.042432135]}
+    allowed_contacts:
+      - [cutter_disc, v96_cane0_0]
+      - [cutter_disc, v96_cane0_1]
+  - id: "vine96_cane0_1"
+    scene: 82
+    start: [0.776375822, -2.563946939, 2.164526625, -0.752451314, 0.992224439, -0.617486383]
+    goal:
+      poses:
+        - {position: [0.123168427, -0.289120542, 0.593461166], orientation: [0.704245266, 0.283672758, 0.217542985, -0.613386844], branch: 0}
+        - {position: [0.123168427, -0.289120542, 0.593461166], orientation: [0.081039613, 0.675620891, 0.732611034, 0.015813489], branch: 0}
+        - {position: [0.123168427, -0.289120542, 0.593461166], orientation: [0.732714362, 0.162254114, 0.080099998, -0.656039067], branch: 5}
+        - {position: [0.123168427, -0.289120542, 0.593461166], orientation: [0.736097079, 0.124451826, 0.038045178, -0.664247994], branch: 5}
+        - {position: [0.123168427, -0.289120542, 0.593461166], orientation: [0.023660083, 0.672330089, 0.736699766, 0.068453675], branch: 0}
+      region: {position: [0.123168427, -0.289120542, 0.593461166], orientation: [0.735710068, 0.049021623, -0.044911483, -0.674025619], free_axis: [0.9873716, 0.086572691, 0.132674384]}
+    allowed_contacts:
+      - [cutter_disc, v96_cane0_1]
+      - [cutter_disc, v96_cane0_2]
+      - [cutter_disc, v96_cane0_3]
+      - [cutter_disc, v96_cane0_0]
+  - id: "vine96_cane1_2"
+    scene: 82
+    start: [-0.065389637, -3.102601081, 2.051256118, -0.522192034, 0.839654441, 0.204132407]
+    goal:
+      poses:
+        - {position: [0.122512398, -0.287881589, 0.552787692], orientation: [0.767424804, -0.007741668, 0.120160494, -0.62973065], branch: 2}
+        - {position: [0.122512398, -0.287881589, 0.552787692], orientation: [0.671311429, -0.403198632, -0.390794499, -0.483788682], branch: 7}
+        - {position: [0.122512398, -0.287881589, 0.552787692], orientation: [0.464600758, -0.560477482, -0.62251547, -0.287203094], branch: 5}
+        - {position: [0.122512398, -0.287881589, 0.552787692], orientation: [0.667432095, 0.227394649, 0.39738366, -0.587292345], branch: 7}
+        - {position: [0.122512398, -0.287881589, 0.552787692], orientation: [0.732344863, -0.306050076, -0.258940873, -0.550412551], branch: 4}
+      region: {position: [0.122512398, -0.287881589, 0.552787692], orientation: [0.775067353, -0.063680149, 0.051477882, -0.626550448], free_axis: [0.964681357, 0.206758749, -0.163219788]}
+    allowed_contacts:
+      - [cutter_disc, v96_cane1_1]
+      - [cutter_disc, v96_cane1_2]
+      - [cutter_disc, v96_cane1_3]
+      - [cutter_disc, v96_cane0_1]
+      - [cutter_disc, v96_cane0_2]
+      - [cutter_disc, v96_cane0_3]
+  - id: "vine97_cane1_0"
+    scene: 83
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [-0.033399134, -0.341471525, 0.531326934], orientation: [0.59383097, -0.156475017, -0.025359913, -0.788820146], branch: 6}
+        - {position: [-0.033399134, -0.341471525, 0.531326934], orientation: [0.529487536, -0.470373458, -0.270039432, -0.65228097], branch: 4}
+        - {position: [-0.033399134, -0.341471525, 0.531326934], orientation: [0.096875703, 0.764155549, 0.586424287, -0.250575241], branch: 0}
+        - {position: [-0.033399134, -0.341471525, 0.531326934], orientation: [0.592975357, -0.067930756, 0.040725561, -0.801315835], branch: 6}
+        - {position: [-0.033399134, -0.341471525, 0.531326934], orientation: [0.582721568, -0.276863005, -0.117106447, -0.755028828], branch: 4}
+      region: {position: [-0.033399134, -0.341471525, 0.531326934], orientation: [0.591449919, -0.043357504, 0.058867132, -0.803020411], free_axis: [0.94478805, -0.293443308, -0.145830602]}
+    allowed_contacts:
+      - [cutter_disc, v97_cane1_0]
+      - [cutter_disc, v97_cane1_1]
+  - id: "vine97_cane1_1"
+    scene: 83
+    start: [1.070861664, -1.35781221, 1.793099347, 0.827537338, -1.48875274, 1.803269003]
+    goal:
+      poses:
+        - {position: [0.052862129, -0.373931915, 0.512968159], orientation: [0.549943612, -0.496572112, -0.268347231, -0.615603707], branch: 7}
+        - {position: [0.052862129, -0.373931915, 0.512968159], orientation: [0.611921736, -0.176262254, 4.203e-05, -0.7710275], branch: 6}
+        - {position: [0.052862129, -0.373931915, 0.512968159], orientation: [0.492633362, 0.315417611, 0.362988406, -0.725302363], branch: 3}
+        - {position: [0.052862129, -0.373931915, 0.512968159], orientation: [0.424517944, 0.43298301, 0.440718423, -0.661874233], branch: 7}
+        - {position: [0.052862129, -0.373931915, 0.512968159], orientation: [0.33211462, 0.551882859, 0.513953395, -0.566548407], branch: 1}
+      region: {position: [0.052862129, -0.373931915, 0.512968159], orientation: [0.605841568, -0.066144046, 0.086047705, -0.788147672], free_axis: [0.943602155, -0.251103574, -0.215782222]}
+    allowed_contacts:
+      - [cutter_disc, v97_cane1_1]
+      - [cutter_disc, v97_cane1_2]
+      - [cutter_disc, v97_cane1_3]
+      - [cutter_disc, v97_cane1_0]
+  - id: "vine97_cane3_2"
+    scene: 83
+    start: [1.284149578, -1.289291937, 1.752035368, 0.814290369, -1.369650721, 1.658211322]
+    goal:
+      poses:
+        - {position: [0.030038898, 0.272290921, 0.599121518], orientation: [0.592713098, 0.554228783, 0.341825221, -0.474001222], branch: 5}
+        - {position: [0.030038898, 0.272290921, 0.599121518], orientation: [0.522000409, -0.258843047, -0.442344742, -0.681796875], branch: 4}
+        - {position: [0.030038898, 0.272290921, 0.599121518], orientation: [0.427152123, 0.68895779, 0.534503846, -0.239131481], branch: 5}
+        - {position: [0.030038898, 0.272290921, 0.599121518], orientation: [0.578761212, -0.160894005, -0.364950349, -0.711308528], branch: 5}
+        - {position: [0.030038898, 0.272290921, 0.599121518], orientation: [0.621680034, -0.066077409, -0.285774794, -0.726278513], branch: 3}
+      region: {position: [0.030038898, 0.272290921, 0.599121518], orientation: [0.672997989, 0.115325966, -0.123397749, -0.720101815], free_axis: [0.940792217, -0.063693404, 0.332946173]}
+    allowed_contacts:
+      - [cutter_disc, v97_cane3_0]
+      - [cutter_disc, v97_cane3_1]
+      - [cutter_disc, v97_cane3_2]
+      - [cutter_disc, v97_cane1_1]
+      - [cutter_disc, v97_cane1_2]
+      - [cutter_disc, v97_cane1_3]
+  - id: "vine98_cane0_0"
+    scene: 84
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.051790047, -0.307382157, 0.529403638], orientation: [0.707488892, -0.34577559, -0.488545287, -0.375795438], branch: 0}
+        - {position: [0.051790047, -0.307382157, 0.529403638], orientation: [0.858692076, -0.045503793, 0.04318506, -0.508637763], branch: 4}
+        - {position: [0.051790047, -0.307382157, 0.529403638], orientation: [0.837806453, 0.044413745, 0.19312529, -0.508734104], branch: 4}
+        - {position: [0.051790047, -0.307382157, 0.529403638], orientation: [0.380757777, -0.484856283, -0.770869993, -0.160303945], branch: 5}
+        - {position: [0.051790047, -0.307382157, 0.529403638], orientation: [0.851366021, 0.000265385, 0.119970531, -0.51066907], branch: 4}
+      region: {position: [0.051790047, -0.307382157, 0.529403638], orientation: [0.859213885, -0.052642686, 0.031121209, -0.507948538], free_axis: [0.869596266, 0.478434061, -0.122078599]}
+    allowed_contacts:
+      - [cutter_disc, v98_cane0_0]
+      - [cutter_disc, v98_cane0_1]
+      - [cutter_disc, v98_cane0_2]
+  - id: "vine98_cane1_1"
+    scene: 84
+    start: [0.956689024, -2.3138288, 2.471632889, -1.662509574, 1.177044678, -0.490504805]
+    goal:
+      poses:
+        - {position: [0.067523719, -0.30821787, 0.556813216], orientation: [0.497337945, 0.501753166, 0.653160526, -0.272543677], branch: 5}
+        - {position: [0.067523719, -0.30821787, 0.556813216], orientation: [0.757919346, 0.29728577, 0.315471027, -0.487501247], branch: 6}
+        - {position: [0.067523719, -0.30821787, 0.556813216], orientation: [0.804852523, 0.196629086, 0.161790361, -0.536072101], branch: 5}
+        - {position: [0.067523719, -0.30821787, 0.556813216], orientation: [0.267489097, -0.505126884, -0.776152876, -0.266238853], branch: 5}
+        - {position: [0.067523719, -0.30821787, 0.556813216], orientation: [0.238493945, -0.514661547, -0.785547161, -0.24730505], branch: 5}
+      region: {position: [0.067523719, -0.30821787, 0.556813216], orientation: [0.819936816, 0.058950043, -0.04083286, -0.567944705], free_axis: [0.926543348, 0.347927409, 0.143052235]}
+    allowed_contacts:
+      - [cutter_disc, v98_cane1_0]
+      - [cutter_disc, v98_cane1_1]
+      - [cutter_disc, v98_cane1_2]
+      - [cutter_disc, v98_cane0_0]
+      - [cutter_disc, v98_cane0_1]
+      - [cutter_disc, v98_cane0_2]
+  - id: "vine98_cane2_2"
+    scene: 84
+    start: [1.562198123, -0.507374367, -0.61138901, -2.901698958, 1.696715486, -1.944757133]
+    goal:
+      poses:
+        - {position: [0.047659981, -0.114049126, 0.569254953], orientation: [0.759688533, 0.025874484, -0.090968979, -0.643372745], branch: 4}
+        - {position: [0.047659981, -0.114049126, 0.569254953], orientation: [0.758368359, 0.017041323, -0.101387645, -0.643667283], branch: 5}
+        - {position: [0.047659981, -0.114049126, 0.569254953], orientation: [0.102876615, 0.643699505, 0.758167807, 0.015777357], branch: 5}
+        - {position: [0.047659981, -0.114049126, 0.569254953], orientation: [0.72045434, -0.11780232, -0.257580214, -0.633024953], branch: 4}
+        - {position: [0.047659981, -0.114049126, 0.569254953], orientation: [0.752401237, -0.014928101, -0.138904283, -0.64371976], branch: 2}
+      region: {position: [0.047659981, -0.114049126, 0.569254953], orientation: [0.763451755, 0.060058729, -0.050432518, -0.641085741], free_axis: [0.972818243, 0.170804044, 0.15636702]}
+    allowed_contacts:
+      - [cutter_disc, v98_cane2_0]
+      - [cutter_disc, v98_cane2_1]
+      - [cutter_disc, v98_cane2_2]
+      - [cutter_disc, v98_cane1_0]
+      - [cutter_disc, v98_cane1_1]
+      - [cutter_disc, v98_cane1_2]
+  - id: "vine99_cane1_0"
+    scene: 85
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.016173461, -0.149542166, 0.540934156], orientation: [0.516814501, -0.188799221, -0.121148142, -0.826184455], branch: 4}
+        - {position: [0.016173461, -0.149542166, 0.540934156], orientation: [0.463007243, -0.41033951, -0.259612005, -0.741516949], branch: 7}
+        - {position: [0.016173461, -0.149542166, 0.540934156], orientation: [0.530169332, -0.03734101, -0.026354877, -0.846659051], branch: 4}
+        - {position: [0.016173461, -0.149542166, 0.540934156], orientation: [0.499236181, -0.283522542, -0.180381086, -0.798649402], branch: 3}
+        - {position: [0.016173461, -0.149542166, 0.540934156], orientation: [0.529871538, -0.046012121, -0.031784482, -0.84623211], branch: 4}
+      region: {position: [0.016173461, -0.149542166, 0.540934156], orientation: [0.530819698, 0.001335835, -0.00213273, -0.847481041], free_axis: [0.899713563, -0.436451799, 0.005033072]}
+    allowed_contacts:
+      - [cutter_disc, v99_cane1_0]
+      - [cutter_disc, v99_cane1_1]
+  - id: "vine99_cane1_1"
+    scene: 85
+    start: [0.865406549, -2.710367587, 2.612627686, -1.580049362, -4.679538261, -1.319104794]
+    goal:
+      poses:
+        - {position: [0.087113448, -0.192688547, 0.53777608], orientation: [0.461225711, 0.085011476, 0.079383041, -0.879626185], branch: 3}
+        - {position: [0.087113448, -0.192688547, 0.53777608], orientation: [0.424712706, 0.310837858, 0.196595885, -0.827253892], branch: 4}
+        - {position: [0.087113448, -0.192688547, 0.53777608], orientation: [0.467865084, -0.043678041, 0.011536346, -0.882644552], branch: 4}
+        - {position: [0.087113448, -0.192688547, 0.53777608], orientation: [0.122734044, -0.867611391, -0.451627256, -0.167987052], branch: 2}
+        - {position: [0.087113448, -0.192688547, 0.53777608], orientation: [0.202855743, -0.822566223, -0.421758665, -0.323038673], branch: 2}
+      region: {position: [0.087113448, -0.192688547, 0.53777608], orientation: [0.467223197, -0.01431884, 0.02707967, -0.883608594], free_axis: [0.824909365, -0.561938352, -0.061235846]}
+    allowed_contacts:
+      - [cutter_disc, v99_cane1_0]
+      - [cutter_disc, v99_cane1_1]
+      - [cutter_disc, v99_cane1_2]
+  - id: "vine100_cane2_0"
+    scene: 86
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.037087884, -0.130997459, 0.574055242], orientation: [0.233653154, -0.735170915, -0.544199075, -0.329814033], branch: 6}
+        - {position: [0.037087884, -0.130997459, 0.574055242], orientation: [0.034312832, -0.803550027, -0.591243654, -0.059673479], branch: 4}
+        - {position: [0.037087884, -0.130997459, 0.574055242], orientation: [0.499548422, -0.421772127, -0.318116021, -0.686557968], branch: 0}
+        - {position: [0.037087884, -0.130997459, 0.574055242], orientation: [0.541965328, -0.312925991, -0.238788637, -0.742516595], branch: 4}
+        - {position: [0.037087884, -0.130997459, 0.574055242], orientation: [0.161196528, -0.771697513, -0.56987903, -0.231811387], branch: 2}
+      region: {position: [0.037087884, -0.130997459, 0.574055242], orientation: [0.592205908, 0.004565876, -0.006212288, -0.805749789], free_axis: [0.954282842, -0.298507141, 0.015418977]}
+    allowed_contacts:
+      - [cutter_disc, v100_cane2_0]
+      - [cutter_disc, v100_cane2_1]
+      - [cutter_disc, v100_cane2_2]
+  - id: "vine101_cane0_0"
+    scene: 87
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.038226604, -0.101690417, 0.543790213], orientation: [0.719732343, -0.349888333, -0.419434007, -0.428530773], branch: 0}
+        - {position: [0.038226604, -0.101690417, 0.543790213], orientation: [0.542491909, -0.471020447, -0.632172492, -0.29017272], branch: 2}
+        - {position: [0.038226604, -0.101690417, 0.543790213], orientation: [0.766091226, -0.294187971, -0.327175434, -0.468523112], branch: 4}
+        - {position: [0.038226604, -0.101690417, 0.543790213], orientation: [0.769894147, -0.288645462, -0.318123457, -0.471957907], branch: 4}
+        - {position: [0.038226604, -0.101690417, 0.543790213], orientation: [0.801134095, -0.232975879, -0.228306138, -0.501779542], branch: 4}
+      region: {position: [0.038226604, -0.101690417, 0.543790213], orientation: [0.83207661, -0.060295679, 0.039850305, -0.549931723], free_axis: [0.910365045, 0.387879062, -0.144171141]}
+    allowed_contacts:
+      - [cutter_disc, v101_cane0_0]
+      - [cutter_disc, v101_cane0_1]
+  - id: "vine101_cane1_1"
+    scene: 87
+    start: [-0.836804509, -3.127264966, 1.778918273, -1.537191807, -1.856419018, -1.347987092]
+    goal:
+      poses:
+        - {position: [0.094562598, -0.133142965, 0.581253004], orientation: [0.49085436, -0.111638347, -0.110119899, -0.857013701], branch: 4}
+        - {position: [0.094562598, -0.133142965, 0.581253004], orientation: [0.261379846, 0.776245943, 0.429819696, -0.379970843], branch: 5}
+        - {position: [0.094562598, -0.133142965, 0.581253004], orientation: [0.195998623, -0.762002214, -0.463302207, -0.40778454], branch: 2}
+        - {position: [0.094562598, -0.133142965, 0.581253004], orientation: [0.503029795, 0.07004159, -0.005041825, -0.861411505], branch: 3}
+        - {position: [0.094562598, -0.133142965, 0.581253004], orientation: [0.501695072, 0.141702339, 0.036965523, -0.852558533], branch: 5}
+      region: {position: [0.094562598, -0.133142965, 0.581253004], orientation: [0.501887873, 0.019893969, -0.034248474, -0.864025367], free_axis: [0.865925031, -0.49387121, 0.079152185]}
+    allowed_contacts:
+      - [cutter_disc, v101_cane1_0]
+      - [cutter_disc, v101_cane1_1]
+      - [cutter_disc, v101_cane1_2]
+      - [cutter_disc, v101_cane0_0]
+      - [cutter_disc, v101_cane0_1]
+  - id: "vine102_cane0_0"
+    scene: 88
+    start: [0, -2.2, 2.4, -1.8, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.016891547, -0.389843762, 0.56381477], orientation: [0.416360546, -0.664337497, -0.561051082, -0.265558412], branch: 2}
+        - {position: [0.016891547, -0.389843762, 0.56381477], orientation: [0.31428729, 0.535636102, 0.623985513, -0.474299004], branch: 2}
+        - {position: [0.016891547, -0.389843762, 0.56381477], orientation: [0.329567211, 0.523786481, 0.616051844, -0.487353364], branch: 2}
+        - {position: [0.016891547, -0.389843762, 0.56381477], orientation: [0.075232221, 0.668050114, 0.694603868, -0.256075427], branch: 3}
+        - {position: [0.016891547, -0.389843762, 0.56381477], orientation: [0.62791583, 0.13916751, 0.306359481, -0.701782006], branch: 4}
+      region: {position: [0.016891547, -0.389843762, 0.56381477], orientation: [0.692568902, -0.089868297, 0.092101771, -0.709781141], free_axis: [0.966590633, -0.023731159, -0.255224177]}
+    allowed_contacts:
+      - [cutter_disc, v102_cane0_0]
+      - [cutter_disc, v102_cane0_1]
+  - id: "vine102_cane1_1"
+    scene: 88
+    start: [-1.327313975, -2.696006447, 0.426623122, -0.331744799, -1.665159547, -1.212585789]
+    goal:
+      poses:
+        - {position: [0.069050021, -0.273167859, 0.54892426], orientation: [0.684151605, -0.011270828, 0.129551717, -0.717653051], branch: 3}
+        - {position: [0.069050021, -0.273167859, 0.54892426], orientation: [0.696250218, -0.153766115, -0.009093939, -0.701076968], branch: 4}
+        - {position: [0.069050021, -0.273167859, 0.54892426], orientation: [0.659013954, 0.090144604, 0.224828099, -0.712058203], branch: 6}
+        - {position: [0.069050021, -0.273167859, 0.54892426], orientation: [0.695199722, -0.184044377, -0.039299026, -0.693743902], branch: 4}
+        - {position: [0.069050021, -0.273167859, 0.54892426], orientation: [0.693486574, -0.080769079, 0.062637358, -0.713182508], branch: 4}
+      region: {position: [0.069050021, -0.273167859, 0.54892426], orientation: [0.692508139, -0.070446109, 0.072660473, -0.714276053], free_axis: [0.979046664, -0.030305867, -0.20136828]}
+    allowed_contacts:
+      - [cutter_disc, v102_cane1_0]
+      - [cutter_disc, v102_cane1_1]
+      - [cutter_disc, v102_cane1_2]
+      - [cutter_disc, v102_cane0_0]
+      - [cutter_disc, v102_cane0_1]
+  - id: "vine102_cane5_2"
+    scene: 88
+    start: [-0.88246674, -0.763815873, -2.432568537, -1.773642132, -1.611880272, -2.312237003]
+    goal:
+      poses:
+        - {position: [0.020662524, -0.0167246, 0.562893908], orientation: [0.421413645, 0.520795776, 0.547495371, -0.501429076], branch: 4}
+        - {position: [0.020662524, -0.0167246, 0.562893908], orientation: [0.653349242, -0.309019475, -0.224667329, -0.653579622], branch: 5}
+        - {position: [0.020662524, -0.0167246, 0.562893908], orientation: [0.552232707, -0.495498987, -0.415186317, -0.526440987], branch: 2}
+        - {position: [0.020662524, -0.0167246, 0.562893908], orientation: [0.657692576, 0.144221041, 0.211615493, -0.708420532], branch: 2}
+        - {position: [0.020662524, -0.0167246, 0.562893908], orientation: [0.427103809, 0.515535013, 0.543068115, -0.506836274], branch: 4}
+      region: {position: [0.020662524, -0.0167246, 0.562893908], orientation: [0.68974699, -0.038093063, 0.039871423, -0.721947559], free_axis: [0.992884662, -0.045318718, -0.110119304]}
+    allowed_contacts:
+      - [cutter_disc, v102_cane5_0]
+      - [cutter_disc, v102_cane5_1]
+      - [cutter_disc, v102_cane1_0]
+      - [cutter_disc, v102_cane1_1]
+      - [cutter_disc, v102_cane1_2]
+  - id: "vine102_cane6_3"
+    scene: 88
+    start: [0.730525586, -0.298459717, -2.55497905, 0.62434855, -4.250264473, -0.891252798]
+    goal:
+      poses:
+        - {position: [0.002263561, 0.043508072, 0.567983186], orientation: [0.305080064, 0.524201257, 0.774098436, -0.181413362], branch: 5}
+        - {position: [0.002263561, 0.043508072, 0.567983186], orientation: [0.724963295, -0.251567117, -0.408326408, -0.494380169], branch: 0}
+        - {position: [0.002263561, 0.043508072, 0.567983186], orientation: [0.417616991, 0.491103661, 0.719651501, -0.257904944], branch: 2}
+        - {position: [0.002263561, 0.043508072, 0.567983186], orientation: [0.336569328, 0.516320466, 0.76093582, -0.202758334], branch: 5}
+        - {position: [0.002263561, 0.043508072, 0.567983186], orientation: [0.739113269, -0.23371151, -0.382117534, -0.503067287], branch: 5}
+      region: {position: [0.002263561, 0.043508072, 0.567983186], orientation: [0.831976769, 0.016222685, -0.010811548, -0.554467844], free_axis: [0.922257947, 0.384604469, 0.038983106]}
+    allowed_contacts:
+      - [cutter_disc, v102_cane6_0]
+      - [cutter_disc, v102_cane6_1]
+      - [cutter_disc, v102_cane5_0]
+      - [cutter_disc, v102_cane5_1]
+  - id: "vine102_cane6_4"
+    scene: 88
+    start: [1.098475372, -0.490922264, -2.497630096, 0.721956914, -4.036357798, -0.976481744]
+    goal:
+      poses:
+        - {position: [0.083335487, 0.086340463, 0.57489067], orientation: [0.296115099, 0.482108005, 0.81907295, -0.09490639], branch: 2}
+        - {position: [0.083335487, 0.086340463, 0.57489067], orientation: [0.73595805, -0.19662587, -0.465757874, -0.450303918], branch: 5}
+        - {position: [0.083335487, 0.086340463, 0.57489067], orientation: [0.845941791, 0.188071986, 0.207236904, -0.453943035], branch: 2}
+        - {position: [0.083335487, 0.086340463, 0.57489067], orientation: [0.843095927, -0.049582891, -0.218526671, -0.488852624], branch: 6}
+        - {position: [0.083335487, 0.086340463, 0.57489067], orientation: [0.739546924, 0.319916788, 0.460038038, -0.372945841], branch: 4}
+      region: {position: [0.083335487, 0.086340463, 0.57489067], orientation: [0.870372837, 0.056836639, -0.031871202, -0.488062442], free_axis: [0.845969681, 0.517129298, 0.130048407]}
+    allowed_contacts:
+      - [cutter_disc, v102_cane6_1]
+      - [cutter_disc, v102_cane6_2]
+      - [cutter_disc, v102_cane6_3]
+      - [cutter_disc, v102_cane6_0]
+  - id: "vine103_cane2_0"
+    scene: 89
+    start: [0, -2.6, 2.6, -1.6, -1.5708, 0]
+    goal:
+      poses:
+        - {position: [0.011793332, -0.011054833, 0.561999556], orientation: [0.740317786, 0.185256941, 0.215537417, -0.609223328], branch: 5}
+        - {position: [0.011793332, -0.011054833, 0.561999556], orientation: [0.737385326, -0.178861046, -0.225365666, -0.611131674], branch: 0}
+        - {position: [0.011793332, -0.011054833, 0.561999556], orientation: [0.731585975, -0.193920978, -0.243533906, -0.606521106], branch: 0}
+        - {position: [0.011793332, -0.011054833, 0.561999556], orientation: [0.403069906, -0.53883859, -0.657313817, -0.339302477], branch: 2}
+        - {position: [0.011793332, -0.011054833, 0.561999556], orientation: [0.723729305, 0.2267444, 0.265974991, -0.595029557], branch: 4}
+      region: {position: [0.011793332, -0.011054833, 0.561999556], orientation: [0.771046678, 0.004501976, -0.003717857, -0.636751859], free_axis: [0.981897336, 0.189053606, 0.011677172]}
+    allowed_contacts:
+      - [cutter_disc, v103_cane2_0]
+      - [cutter_disc, v103_cane2_1]
+  - id: "vine103_cane2_1"
+    scene: 89
+    start: [-0.840979594, -2.885609615, 1.747665482, -1.477360091, -2.0539981, -1.320201765]
+    goal:
+      poses:
+        - {position: [0.052772493, -0.006721484, 0.563976046], orientation: [0.727828551, 0.158840525, 0.137980626, -0.652684177], branch: 0}
+        - {position: [0.052772493, -0.006721484, 0.563976046], orientation: [0.340774706, -0.579787479, -0.65775805, -0.339224743], branch: 2}
+        - {position: [0.052772493, -0.006721484, 0.563976046], orientation: [0.729306344, 0.151631039, 0.129943485, -0.65439665], branch: 3}
+        - {position: [0.052772493, -0.006721484, 0.563976046], orientation: [0.385657531, -0.554813806, -0.632488198, -0.378693264], branch: 2}
+        - {position: [0.052772493, -0.006721484, 0.563976046], orientation: [0.408811953, -0.540411643, -0.61777491, -0.398976444], branch: 2}
+      region: {position: [0.052772493, -0.006721484, 0.563976046], orientation: [0.740593221, 0.018935192, -0.017167809, -0.671467353], free_axis: [0.993918188, 0.097546105, 0.051101796]}
+    allowed_contacts:
+      - [cutter_disc, v103_cane2_0]
+      - [cutter_disc, v103_cane2_1]
+      - [cutter_disc, v103_cane2_2]

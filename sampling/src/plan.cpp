@@ -149,3 +149,37 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
 }
 
 }  // namespace multigoal::sampling
+
+namespace multigoal::sampling {
+
+bool reachable(const collision::CollisionWorld& world, const Configuration& start,
+               const goalsets::GoalSet& goals, std::uint64_t iterations, std::uint64_t seed) {
+  if (goals.empty() || !world.isValid(start)) return false;
+  const Problem problem =
+      makeProblem(std::make_shared<collision::CollisionWorld>(world), start, goals);
+  RRTConnectStar::Options options;
+  options.shortcut = false;
+  options.seed = seed;
+  options.max_iterations = iterations;
+  options.stop_at_first_solution = true;
+  RRTConnectStar planner(problem.si, options);
+  planner.setProblemDefinition(problem.pdef);
+  planner.setup();
+  return planner.solve(ompl::base::plannerNonTerminatingCondition()) ==
+         ompl::base::PlannerStatus::EXACT_SOLUTION;
+}
+
+Reachability reachabilityWithin(std::uint64_t iterations) {
+  Reachability r;
+  r.test = [iterations](const collision::CollisionWorld& world, const Configuration& start,
+                        const goalsets::GoalSet& goals) {
+    collision::CollisionWorld spheres = world;
+    spheres.setChecker(collision::CollisionWorld::Checker::kSpheres);
+    return reachable(spheres, start, goals, iterations);
+  };
+  r.description = "cuts kept when RRTConnect* reaches them within " + std::to_string(iterations) +
+                  " iterations";
+  return r;
+}
+
+}  // namespace multigoal::sampling

@@ -550,7 +550,8 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
   double& last_shortcut_cost = last_shortcut_cost_;
   Tree* a = start_extends_ ? start_tree_.get() : goal_tree_.get();
   Tree* b = start_extends_ ? goal_tree_.get() : start_tree_.get();
-  while (!ptc && (options_.max_iterations == 0 || iterations_ < options_.max_iterations)) {
+  while (!ptc && (options_.max_iterations == 0 || iterations_ < options_.max_iterations) &&
+         !(options_.stop_at_first_solution && best_connection_ >= 0)) {
     ++iterations_;
     focus_ = options_.allocate_goals ? pickGoal() : -1;
     Configuration target;

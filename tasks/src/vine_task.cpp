@@ -209,13 +209,14 @@ bool homeConfiguration(const collision::CollisionWorld& world, Configuration& ho
 
 }  // namespace
 
-Task generateVineTask(std::uint64_t seed, int cuts) {
+Task generateVineTask(std::uint64_t seed, int cuts, const ReachabilityCheck& check) {
   Task t;
   t.name = "vine";
   t.robot = "ur5";
   t.tool = "cutter";
   t.profile = "vine";
   t.generator = "vine seed " + std::to_string(seed);
+  if (check.reachable) t.generator += "; " + check.description;
   const TaskContext context = loadContext(t);
   Random rng(seed);
   int total = 0;
@@ -254,6 +255,7 @@ Task generateVineTask(std::uint64_t seed, int cuts) {
         if (!world.isValid(q.start)) continue;
         const goalsets::GoalSet goals = goalsets::computeGoalConfigurations(
             context.model, context.limits, q.goal_poses, context.tool.X_FT);
+        if (check.reachable && !check.reachable(world, q.start, goals)) continue;
         const goalsets::GoalSet ranked = goals.closest(q.start, goals.size());
         bool advanced = false;
         for (const auto& g : ranked) {

@@ -14,15 +14,17 @@ namespace {
 
 TEST(OptimiserPlanner, RunsThroughOmplOnTheSameProblemAndReportsItsBestCost) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  const tasks::Task vine = tasks::task("vine");
-  const tasks::TaskContext context = tasks::loadContext(vine);
-  auto world = std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(vine, context, 0));
-  const auto& start = vine.queries[0].start;
-  const auto goals = tasks::goalSet(vine, context, 0).closest(start, 3);
+  const tasks::Task cubicle = tasks::task("cubicle");
+  const tasks::TaskContext context = tasks::loadContext(cubicle);
+  auto world =
+      std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(cubicle, context, 12));
+  const auto& start = cubicle.queries[12].start;
+  const auto goals = tasks::goalSet(cubicle, context, 12).closest(start, 3);
   const Problem problem = makeProblem(world, start, goals);
 
   optimisation::OptimiserOptions options;
   options.backend = optimisation::Backend::kCeres;
+  options.setTool(context.tool);
   auto planner = std::make_shared<OptimiserPlanner>(problem.si, world, options);
   planner->setProblemDefinition(problem.pdef);
   planner->setup();

@@ -3,6 +3,7 @@
 /// \brief One planning run, by any planner of the factory, with its anytime record.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,5 +59,20 @@ struct PlanResult {
 /// referee before it is reported (outside the planning time).
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints = {});
+
+/// \brief Whether RRTConnect* (seeded, no short-cutting) finds any path from `start` to one of
+/// the collision-free configurations of `goals` within `iterations`, with the world's checker.
+bool reachable(const collision::CollisionWorld& world, const Configuration& start,
+               const goalsets::GoalSet& goals, std::uint64_t iterations, std::uint64_t seed = 1);
+
+/// \brief reachable() with the sphere checker and `iterations`, as a task generator's check,
+/// and its description ("cuts kept when RRTConnect* reaches them within N iterations").
+struct Reachability {
+  std::function<bool(const collision::CollisionWorld&, const Configuration&,
+                     const goalsets::GoalSet&)>
+      test;
+  std::string description;
+};
+Reachability reachabilityWithin(std::uint64_t iterations);
 
 }  // namespace multigoal::sampling

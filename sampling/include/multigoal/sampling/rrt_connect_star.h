@@ -67,7 +67,8 @@ class RRTConnectStar : public ompl::base::Planner {
     /// against 4.9 rad with the closest goal alone).
     bool allocate_goals = true;
     std::uint64_t seed = 1;
-    std::uint64_t max_iterations = 0;  ///< 0: stop only on the termination condition.
+    std::uint64_t max_iterations = 0;     ///< 0: stop only on the termination condition.
+    bool stop_at_first_solution = false;  ///< Return as soon as a path exists.
   };
 
   /// \brief One point of the anytime record: after `iteration` iterations at `time` seconds,

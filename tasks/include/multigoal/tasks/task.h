@@ -5,6 +5,7 @@
 /// from the task goal with the analytic IK, never stored.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,8 +90,21 @@ Configuration quantise(const Configuration& q);
 /// \brief A pose as the loader rebuilds it from quantised position and quaternion.
 Pose quantise(const Pose& pose);
 
-/// \brief The generators of the paper's two tasks; the same seed gives the same file.
+/// \brief Whether a query's goal set can be reached from its start, given the query's world
+/// (its scene and allowed contacts), start and goal set; and what the check is, in words, for
+/// the task's `generator` line.
+struct ReachabilityCheck {
+  std::function<bool(const collision::CollisionWorld&, const Configuration&,
+                     const goalsets::GoalSet&)>
+      reachable;
+  std::string description;
+};
+
+/// \brief The generators of the paper's two tasks; the same seed gives the same file. The vine
+/// generator keeps a cut only when `check` (if given) says its goal set is reachable from its
+/// start: a cut whose goals sit in a pocket of the canes that the arm cannot enter is no
+/// planning benchmark.
 Task generateCubicleTask(std::uint64_t seed, int queries = 100);
-Task generateVineTask(std::uint64_t seed, int cuts = 303);
+Task generateVineTask(std::uint64_t seed, int cuts = 303, const ReachabilityCheck& check = {});
 
 }  // namespace multigoal::tasks
