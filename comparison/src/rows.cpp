@@ -31,7 +31,7 @@ bool isSamplingPlanner(const std::string& name) {
 const std::string& csvHeader() {
   static const std::string header =
       "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
-      "execution_time,goal_rank,iterations,time_to_first,elapsed";
+      "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all";
   return header;
 }
 
@@ -49,6 +49,7 @@ std::string formatRow(const Row& r) {
   s += "," + std::to_string(r.iterations) + ",";
   if (r.solved && r.time_to_first >= 0.0) s += formatNumber(r.time_to_first);
   s += "," + formatNumber(r.elapsed);
+  s += "," + formatNumber(r.lower_bound) + "," + formatNumber(r.lower_bound_all);
   return s;
 }
 
@@ -57,13 +58,13 @@ Row parseRow(const std::string& line, const std::string& where) {
   std::stringstream in(line);
   for (std::string field; std::getline(in, field, ',');) f.push_back(field);
   if (!line.empty() && line.back() == ',') f.emplace_back();
-  if (f.size() != 16) {
-    throw DataError(where + ": expected 16 fields, found " + std::to_string(f.size()));
+  if (f.size() != 18) {
+    throw DataError(where + ": expected 18 fields, found " + std::to_string(f.size()));
   }
-  static const char* names[] = {"task",       "query",      "planner",       "select",
-                                "goals",      "goal_count", "seed",          "budget",
-                                "checkpoint", "solved",     "path_length",   "execution_time",
-                                "goal_rank",  "iterations", "time_to_first", "elapsed"};
+  static const char* names[] = {
+      "task",      "query",      "planner",       "select",  "goals",       "goal_count",
+      "seed",      "budget",     "checkpoint",    "solved",  "path_length", "execution_time",
+      "goal_rank", "iterations", "time_to_first", "elapsed", "lower_bound", "lower_bound_all"};
   auto number = [&](int i) {
     const auto v = parseDouble(f[static_cast<std::size_t>(i)]);
     if (!v)
@@ -102,6 +103,8 @@ Row parseRow(const std::string& line, const std::string& where) {
   }
   r.iterations = static_cast<std::uint64_t>(integer(13));
   r.elapsed = number(15);
+  r.lower_bound = number(16);
+  r.lower_bound_all = number(17);
   return r;
 }
 

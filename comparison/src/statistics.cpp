@@ -73,7 +73,7 @@ std::vector<Summary> summarise(const std::vector<Row>& rows) {
     Summary s;
     std::tie(s.task, s.planner, s.select, s.goals, s.budget, s.checkpoint) = k;
     s.runs = g.size();
-    std::vector<double> lengths, times, ranks, firsts;
+    std::vector<double> lengths, times, ranks, firsts, gaps, gaps_all;
     double goal_sum = 0.0;
     for (const Row* r : g) {
       goal_sum += static_cast<double>(r->goal_count);
@@ -83,7 +83,11 @@ std::vector<Summary> summarise(const std::vector<Row>& rows) {
       times.push_back(r->execution_time);
       ranks.push_back(r->goal_rank);
       if (r->time_to_first >= 0.0) firsts.push_back(r->time_to_first);
+      if (r->lower_bound > 0.0) gaps.push_back(r->path_length / r->lower_bound);
+      if (r->lower_bound_all > 0.0) gaps_all.push_back(r->path_length / r->lower_bound_all);
     }
+    s.gap = meanInterval(gaps);
+    s.gap_all = meanInterval(gaps_all);
     s.goal_count = goal_sum / static_cast<double>(g.size());
     s.length = meanInterval(lengths);
     s.execution_time = meanInterval(times);
@@ -150,7 +154,8 @@ std::string formatSummaryCsv(const std::vector<Summary>& summaries) {
   s << "task,planner,select,goals,goal_count,budget,checkpoint,runs,solved,length_mean,"
        "length_ci95,execution_time_mean,execution_time_ci95,length_improvement_pct,"
        "length_improvement_ci95,time_improvement_pct,time_improvement_ci95,improvement_pairs,"
-       "median_rank,rank_p90,time_to_first_mean,time_to_first_ci95\n";
+       "median_rank,rank_p90,time_to_first_mean,time_to_first_ci95,gap_mean,gap_ci95,"
+       "gap_all_mean,gap_all_ci95\n";
   for (const Summary& m : summaries) {
     s << m.task << ',' << m.planner << ',' << m.select << ',' << m.goals << ','
       << field(m.goal_count) << ',' << m.budget << ',' << field(m.checkpoint) << ',' << m.runs
@@ -159,7 +164,9 @@ std::string formatSummaryCsv(const std::vector<Summary>& summaries) {
       << field(m.length_improvement.mean) << ',' << field(m.length_improvement.half_width) << ','
       << field(m.time_improvement.mean) << ',' << field(m.time_improvement.half_width) << ','
       << m.length_improvement.n << ',' << field(m.median_rank) << ',' << field(m.rank_90) << ','
-      << field(m.time_to_first.mean) << ',' << field(m.time_to_first.half_width) << '\n';
+      << field(m.time_to_first.mean) << ',' << field(m.time_to_first.half_width) << ','
+      << field(m.gap.mean) << ',' << field(m.gap.half_width) << ',' << field(m.gap_all.mean) << ','
+      << field(m.gap_all.half_width) << '\n';
   }
   return s.str();
 }
@@ -168,15 +175,15 @@ std::string formatSummaryTable(const std::vector<Summary>& summaries) {
   std::map<std::string, double> last;
   for (const Summary& m : summaries) last[m.task] = std::max(last[m.task], m.checkpoint);
   std::ostringstream s;
-  s << "| task | planner | select | N | budget | solved | length (rad) | shorter than N=1 (%) | "
-       "execution time (s) | faster than N=1 (%) | median goal rank |\n"
-       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  s << "| task | planner | select | N | budget | solved | length (rad) | length / bound | "
+       "shorter than N=1 (%) | execution time (s) | faster than N=1 (%) | median goal rank |\n"
+       "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Summary& m : summaries) {
     if (m.checkpoint != last[m.task]) continue;
     s << "| " << m.task << " | " << m.planner << " | " << m.select << " | " << m.goals << " | "
       << formatNumber(m.checkpoint) << (m.budget == "s" ? " s" : " it") << " | " << m.solved << "/"
-      << m.runs << " | " << withInterval(m.length, 2) << " | "
-      << (m.goals == "1" ? "-" : withInterval(m.length_improvement, 1)) << " | "
+      << m.runs << " | " << withInterval(m.length, 2) << " | " << withInterval(m.gap_all, 2)
+      << " | " << (m.goals == "1" ? "-" : withInterval(m.length_improvement, 1)) << " | "
       << withInterval(m.execution_time, 2) << " | "
       << (m.goals == "1" ? "-" : withInterval(m.time_improvement, 1)) << " | "
       << fixed(m.median_rank, 0) << " |\n";

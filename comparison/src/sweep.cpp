@@ -195,6 +195,10 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   const std::uint64_t seed = runSeed(key);
   const goalsets::GoalSet goals = goalsets::select(all, selection, n, seed, query.start);
   const double budget = spec.checkpoints.back();
+  auto nearest = [&](const goalsets::GoalSet& set) {
+    return set.empty() ? 0.0 : (set[set.nearest(query.start)].q - query.start).norm();
+  };
+  const double lower_bound = nearest(goals), lower_bound_all = nearest(all);
 
   std::vector<Snapshot> snapshots;  // one per checkpoint
   double first = -1.0;
@@ -263,6 +267,8 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
     Row row;
     row.key = key;
     row.goal_count = goals.size();
+    row.lower_bound = lower_bound;
+    row.lower_bound_all = lower_bound_all;
     row.budget = spec.by_iterations ? "iterations" : "s";
     row.checkpoint = spec.checkpoints[c];
     row.iterations = s.iterations;

@@ -302,10 +302,11 @@ TEST(CompareErrors, OneLineMessagesAndExitCodes) {
   fs::create_directories(scratch() / "bad");
   std::ofstream(scratch() / "bad" / "runs.csv")
       << "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
-         "execution_time,goal_rank,iterations,time_to_first,elapsed\ncubicle,0,P\n";
+         "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all\n"
+         "cubicle,0,P\n";
   r = run("report " + (scratch() / "bad").string());
   EXPECT_EQ(exitCode(r), 3);
-  EXPECT_NE(r.err.find("runs.csv:2: expected 16 fields, found 3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("runs.csv:2: expected 18 fields, found 3"), std::string::npos) << r.err;
 }
 
 }  // namespace

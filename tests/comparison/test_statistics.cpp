@@ -73,7 +73,7 @@ TEST(Rows, ReadBackExactly) {
   const Row failed = parseRow(formatRow(row(3, "1", false, 0, 0, 0)), "x:3");
   EXPECT_FALSE(failed.solved);
   try {
-    parseRow("t,1,P,random,4,4,1,iterations,10,1,abc,0.1,2,77,,0.3", "runs.csv:9");
+    parseRow("t,1,P,random,4,4,1,iterations,10,1,abc,0.1,2,77,,0.3,1.5,1.2", "runs.csv:9");
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_STREQ(e.what(), "runs.csv:9: path_length: 'abc' is not a number");

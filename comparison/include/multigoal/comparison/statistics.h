@@ -29,6 +29,9 @@ struct Summary {
   Interval execution_time;  ///< Over solved runs (s).
   /// \brief 100 (1 - x_N / x_1) over the (query, seed) pairs solved with both N and one goal.
   Interval length_improvement, time_improvement;
+  /// \brief path_length / lower_bound and / lower_bound_all over solved runs: how far from the
+  /// straight line to the nearest goal (of the selection, of the whole set) the paths are.
+  Interval gap, gap_all;
   double median_rank = 0.0;
   double rank_90 = 0.0;  ///< 90th percentile of the goal ranks used.
   Interval time_to_first;

@@ -68,6 +68,11 @@ struct Row {
   std::uint64_t iterations = 0;
   double time_to_first = -1.0;  ///< s; -1: none by this checkpoint
   double elapsed = 0.0;         ///< s of planning when the row was taken
+  /// \brief Lower bounds on any path (rad): the straight joint-space distance from the start
+  /// to the nearest goal configuration handed to the planner, and to the nearest of the whole
+  /// set selection draws from. path_length / lower_bound_all is the run's optimality gap.
+  double lower_bound = 0.0;
+  double lower_bound_all = 0.0;
 };
 
 /// \brief The CSV header and a row as a line (no newline); numbers in the shortest form that
