@@ -1,10 +1,15 @@
 #include "multigoal/core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "multigoal/core/errors.h"
 
 namespace multigoal {
 namespace {
@@ -36,6 +41,53 @@ TEST(AtomicFile, CommitReplacesTargetAbandonLeavesItAlone) {
   }
   EXPECT_EQ(slurp(target), "new\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+std::string refusal(const std::string& target) {
+  try {
+    AtomicFile f(target);
+    f.stream() << "x";
+    f.commit();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Only a regular file or a missing path is replaced: a device node, a directory or a pipe at
+// the target is refused with what it is, and so is every failure to write, with the reason.
+TEST(AtomicFile, RefusesWhatIsNotARegularFileAndSaysWhyWritesFail) {
+  const fs::path dir = fs::temp_directory_path() / "multigoal_atomic_refuse";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path full = dir / "full";
+  ASSERT_EQ(::mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)), 0);  // /dev/full's numbers
+  EXPECT_EQ(refusal(full.string()),
+            full.string() + ": a character device, not a regular file: not replaced");
+  struct stat st {};
+  ASSERT_EQ(::stat(full.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node is still there";
+  EXPECT_EQ(refusal(dir.string()),
+            dir.string() + ": a directory, not a regular file: not replaced");
+  const fs::path fifo = dir / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0666), 0);
+  EXPECT_EQ(refusal(fifo.string()), fifo.string() + ": a pipe, not a regular file: not replaced");
+  EXPECT_EQ(refusal(""), "output file: the path is empty");
+  const fs::path missing = dir / "no" / "such" / "out.csv";
+  EXPECT_EQ(refusal(missing.string()),
+            missing.string() + ": cannot be written (No such file or directory)");
+  // A link is written through: the file it names changes, the link stays a link.
+  const fs::path file = dir / "real.csv", link = dir / "link.csv";
+  std::ofstream(file) << "old\n";
+  fs::create_symlink(file, link);
+  EXPECT_EQ(refusal(link.string()), "");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(slurp(file), "x");
+  // A link to a device is refused like the device (generate-task --out /dev/full).
+  const fs::path to_full = dir / "to_full";
+  fs::create_symlink("/dev/full", to_full);
+  EXPECT_EQ(refusal(to_full.string()),
+            to_full.string() + ": a character device, not a regular file: not replaced");
 }
 
 }  // namespace

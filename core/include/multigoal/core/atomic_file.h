@@ -8,8 +8,11 @@
 
 namespace multigoal {
 
-/// \brief An output file written to "TARGET.tmp.PID" and renamed to TARGET by commit().
+/// \brief An output file written to "TARGET.tmp.PID.N" and renamed to TARGET by commit().
 /// Destroying it without commit() removes the temporary file and leaves TARGET untouched.
+/// Only a regular file or a missing path is replaced (a symbolic link is written through): a
+/// device, directory or pipe at TARGET is refused, as are an empty path and every failure to
+/// write, with DataError "TARGET: what (the system's reason)".
 class AtomicFile {
  public:
   explicit AtomicFile(std::string target);
@@ -18,7 +21,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  /// \brief Flushes, closes and renames onto the target. Throws std::runtime_error on failure.
+  /// \brief Flushes, closes and renames onto the target. Throws DataError on failure.
   void commit();
 
  private:
