@@ -56,6 +56,18 @@ void writeFile(const fs::path& path, const std::string& text, ReportFiles& files
   files.written.push_back(path.string());
 }
 
+// A gnuplot string literal holding `text` as data: single-quoted, where only '' stands for a
+// quote and nothing is interpreted, so no label (from a runs file, a task file or the command
+// line) can end the string and reach gnuplot's commands; control characters are dropped.
+std::string gnuplotString(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) continue;
+    q += c == '\'' ? std::string("''") : std::string(1, c);
+  }
+  return q + "'";
+}
+
 std::string shellQuote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -70,7 +82,7 @@ std::string terminal(const std::string& stem, int width, int height) {
     << " font ',11' } else { set terminal svg size " << width << "," << height
     << " font 'sans,11' }\n"
     << "set output '" << stem << ".'.fmt.'.tmp'\n"
-    << "set grid\nset key top right\nset style data yerrorlines\n"
+    << "set grid\nset key top right noenhanced\nset style data yerrorlines\n"
     << "set offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n";
   return s.str();
 }
@@ -151,8 +163,8 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
       std::string p;
       for (std::size_t i = 0; i < titles.size(); ++i) {
         if (!hasData(data, i, y)) continue;
-        p += (p.empty() ? "plot " : ", ") + std::string("'") + file + "' index " +
-             std::to_string(i) + " using " + columns + " title '" + titles[i] + "'";
+        p += (p.empty() ? "plot " : ", ") + gnuplotString(file) + " index " + std::to_string(i) +
+             " using " + columns + " title " + gnuplotString(titles[i]);
       }
       return p.empty() ? std::string(kNoData) : p + "\n";
     };
@@ -180,8 +192,10 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
       f.data = d.str();
       const std::string file = f.stem + ".dat";
       std::ostringstream g;
-      g << terminal(f.stem, 1400, 1000) << "set multiplot layout 2,2 title '" << task << ": "
-        << planner << ", " << formatNumber(last) << unit << " budget, means with 95% CI'\n"
+      g << terminal(f.stem, 1400, 1000) << "set multiplot layout 2,2 title "
+        << gnuplotString(task + ": " + planner + ", " + formatNumber(last) + unit +
+                         " budget, means with 95% CI")
+        << " noenhanced\n"
         << "set logscale x 2\nset xlabel 'goal configurations N'\n"
         << "set ylabel 'path length (rad)'\n"
         << blockPlot(file, f.data, selects, "1:2:3")
@@ -215,18 +229,21 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
       }
       r.data = rd.str();
       std::ostringstream rg;
-      rg << terminal(r.stem, 1000, 700) << "set title '" << task << ": " << planner
-         << ", rank of the goal the best path ends at (1 = closest to the start)'\n"
+      rg << terminal(r.stem, 1000, 700) << "set title "
+         << gnuplotString(task + ": " + planner +
+                          ", rank of the goal the best path ends at (1 = closest to the start)")
+         << " noenhanced\n"
          << "set logscale x 10\nset xlabel 'planning budget ("
          << (unit == " s" ? "s" : "iterations") << ")'\nset ylabel 'goal rank'\n";
       std::string curves;
       for (std::size_t i = 0; i < titles.size(); ++i) {
         if (!hasData(r.data, i, 2)) continue;
         std::ostringstream c;
-        c << (curves.empty() ? "plot " : ", ") << "'" << r.stem << ".dat' index " << i
-          << " using 1:2 with linespoints lw 2 title 'median, " << titles[i] << "', '" << r.stem
-          << ".dat' index " << i << " using 1:3 with lines dashtype 2 title '90th percentile, "
-          << titles[i] << "'";
+        c << (curves.empty() ? "plot " : ", ") << gnuplotString(r.stem + ".dat") << " index " << i
+          << " using 1:2 with linespoints lw 2 title " << gnuplotString("median, " + titles[i])
+          << ", " << gnuplotString(r.stem + ".dat") << " index " << i
+          << " using 1:3 with lines dashtype 2 title "
+          << gnuplotString("90th percentile, " + titles[i]);
         curves += c.str();
       }
       rg << (curves.empty() ? std::string(kNoData) : curves + "\n");
@@ -252,9 +269,10 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
     }
     b.data = bd.str();
     std::ostringstream bg;
-    bg << terminal(b.stem, 1400, 600) << "set multiplot layout 1,2 title '" << task
-       << ": both planner families, " << formatNumber(last) << unit
-       << " budget, means with 95% CI'\nset logscale x 2\nset xlabel 'goal configurations N'\n"
+    bg << terminal(b.stem, 1400, 600) << "set multiplot layout 1,2 title "
+       << gnuplotString(task + ": both planner families, " + formatNumber(last) + unit +
+                        " budget, means with 95% CI")
+       << " noenhanced\nset logscale x 2\nset xlabel 'goal configurations N'\n"
        << "set ylabel 'path length (rad)'\n"
        << blockPlot(b.stem + ".dat", b.data, titles, "1:2:3") << "set ylabel 'execution time (s)'\n"
        << blockPlot(b.stem + ".dat", b.data, titles, "1:4:5") << "unset multiplot\n";

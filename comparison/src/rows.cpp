@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -21,6 +23,16 @@ std::optional<double> goalsNumber(const std::string& goals) {
   const auto n = parseInteger(goals);
   if (!n) return std::nullopt;
   return static_cast<double>(*n);
+}
+
+std::string labelProblem(const std::string& label) {
+  if (label.empty()) return "empty";
+  for (char c : label) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && std::strchr("_+*.#=-", c) == nullptr) {
+      return "'" + label + "' holds a character other than letters, digits and _+*.#=-";
+    }
+  }
+  return "";
 }
 
 bool isSamplingPlanner(const std::string& name) {
@@ -80,6 +92,10 @@ Row parseRow(const std::string& line, const std::string& where) {
     }
     return *v;
   };
+  for (int i : {0, 2, 3, 4}) {
+    const std::string why = labelProblem(f[static_cast<std::size_t>(i)]);
+    if (!why.empty()) throw DataError(where + ": " + names[i] + ": " + why);
+  }
   Row r;
   r.key.task = f[0];
   r.key.query = static_cast<std::size_t>(integer(1));

@@ -151,8 +151,8 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
     throw InvalidArgument("--shard: " + std::to_string(spec.shard) + "/" +
                           std::to_string(spec.shards) + " is not I/N with 0 <= I < N");
   }
-  if (task.name.find_first_of(",/") != std::string::npos) {
-    throw InvalidArgument("task name '" + task.name + "' holds ',' or '/'");
+  if (const std::string why = labelProblem(task.name); !why.empty()) {
+    throw InvalidArgument("task name: " + why);
   }
 }
 

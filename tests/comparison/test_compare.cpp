@@ -307,6 +307,25 @@ TEST(CompareErrors, OneLineMessagesAndExitCodes) {
   r = run("report " + (scratch() / "bad").string());
   EXPECT_EQ(exitCode(r), 3);
   EXPECT_NE(r.err.find("runs.csv:2: expected 18 fields, found 3"), std::string::npos) << r.err;
+  // Data never becomes code: a label that would end a gnuplot string and call system() (a shard
+  // from another host, edited) is refused before anything is plotted.
+  const fs::path evil = scratch() / "evil";
+  fs::create_directories(evil);
+  {
+    std::ofstream out(evil / "runs.csv");
+    out << "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
+           "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all\n"
+        << "cubicle,0,X'; system(\"touch " << (evil / "PWNED").string()
+        << "\"); print ',closest,1,1,1,iterations,100,1,2,3,1,100,0.1,0.2,1.5,1.5\n";
+  }
+  r = run("report " + evil.string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_NE(r.err.find("runs.csv:2: planner: 'X'; system("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("holds a character other than letters, digits and _+*.#=-"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(evil / "PWNED"));
+  EXPECT_FALSE(fs::exists(evil / "plots"));
 }
 
 }  // namespace
