@@ -1,5 +1,6 @@
 #include "arguments.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -30,18 +31,38 @@ std::vector<double> parseNumbers(const std::vector<std::string>& words, std::siz
 }
 
 kinematics::Pose parsePose(const std::vector<std::string>& words, const std::string& option) {
-  const auto v = parseNumbers(words, 7, option, "X Y Z QW QX QY QZ");
-  if (std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]) < 1e-12) {
-    throw UsageError(option + ": the quaternion QW QX QY QZ is zero");
+  auto v = parseNumbers(words, 7, option, "X Y Z QW QX QY QZ");
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(std::abs(v[i]) <= 1000.0)) {
+      throw UsageError(option + ": value " + std::to_string(i + 1) + " '" + words[i] +
+                       "' is beyond 1000 m");
+    }
   }
+  // Scaled before the norm, so that components near the largest double do not overflow it.
+  const double scale = std::max({std::abs(v[3]), std::abs(v[4]), std::abs(v[5]), std::abs(v[6])});
+  if (!(scale > 0.0)) throw UsageError(option + ": the quaternion QW QX QY QZ is zero");
+  for (std::size_t i = 3; i < 7; ++i) v[i] /= scale;
   return kinematics::poseFromPositionQuaternion(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+}
+
+void checkAngle(double value, const std::string& option) {
+  if (!std::isfinite(value)) throw UsageError(option + ": not a finite angle");
+  if (!(std::abs(value) <= 100.0)) throw UsageError(option + ": beyond 100 rad");
 }
 
 kinematics::Configuration parseConfiguration(const std::vector<std::string>& words,
                                              const std::string& option) {
   const auto v = parseNumbers(words, kinematics::kNumJoints, option, "Q1 Q2 Q3 Q4 Q5 Q6, radians");
   kinematics::Configuration q;
-  for (int i = 0; i < kinematics::kNumJoints; ++i) q[i] = v[static_cast<std::size_t>(i)];
+  for (int i = 0; i < kinematics::kNumJoints; ++i) {
+    // Joints turn through a few turns at most: beyond 100 rad (16 turns) a value is a mistake
+    // (1e300 gave infinite distances and arbitrary ranks).
+    if (!(std::abs(v[static_cast<std::size_t>(i)]) <= 100.0)) {
+      throw UsageError(option + ": value " + std::to_string(i + 1) + " '" +
+                       words[static_cast<std::size_t>(i)] + "' is beyond 100 rad");
+    }
+    q[i] = v[static_cast<std::size_t>(i)];
+  }
   return q;
 }
 

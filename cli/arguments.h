@@ -36,7 +36,10 @@ std::vector<double> parseNumbers(const std::vector<std::string>& words, std::siz
 /// \brief --pose X Y Z QW QX QY QZ as a pose (the quaternion normalised; zero norm rejected).
 kinematics::Pose parsePose(const std::vector<std::string>& words, const std::string& option);
 
-/// \brief Six joint angles in radians.
+/// \brief An angle given as a number option: finite and within 100 rad, or UsageError.
+void checkAngle(double value, const std::string& option);
+
+/// \brief Six joint angles in radians, each within 100 rad.
 kinematics::Configuration parseConfiguration(const std::vector<std::string>& words,
                                              const std::string& option);
 

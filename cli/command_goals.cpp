@@ -40,6 +40,7 @@ Command addGoalsCommand(CLI::App& app) {
       ->capture_default_str();
 
   return [opt](std::ostream& out) {
+    checkAngle(opt->q6_hint, "--q6");
     const kinematics::Pose pose = parsePose(opt->pose, "--pose");
     std::optional<kinematics::Configuration> start;
     if (!opt->start.empty()) start = parseConfiguration(opt->start, "--start");

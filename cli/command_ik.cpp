@@ -26,6 +26,7 @@ Command addIkCommand(CLI::App& app) {
       ->capture_default_str();
 
   return [opt](std::ostream& out) {
+    checkAngle(opt->q6_hint, "--q6");
     const kinematics::Pose pose = parsePose(opt->pose, "--pose");
     const kinematics::UrModel model = kinematics::urModel(opt->robot);
     const kinematics::IkSolutions solutions =

@@ -68,30 +68,44 @@ const char* toString(Shape::Type type) {
   return "?";
 }
 
-Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
-  Pose pose = Pose::Identity();
-  if (node["position"]) {
-    pose.translation() = file.vector(node["position"], where + ".position", 3);
-  }
-  if (node["orientation"]) {
-    const Eigen::VectorXd q = file.vector(node["orientation"], where + ".orientation", 4);
-    if (q.norm() < 1e-12) file.fail(node["orientation"], where + ".orientation", "zero quaternion");
-    pose.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  }
-  return pose;
-}
-
 namespace {
+
+// Lengths and coordinates a scene, robot or tool may hold (m): beyond a kilometre a number is a
+// mistake, and FCL's tree and the checkers' arithmetic lose their meaning (1e155 crashed FCL).
+constexpr double kMaxExtent = 1000.0;
+
+Eigen::Vector3d point(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+  const Eigen::Vector3d p = file.vector(node, where, 3);
+  if (!(p.cwiseAbs().maxCoeff() <= kMaxExtent)) {
+    file.fail(node, where, "coordinates beyond 1000 m");
+  }
+  return p;
+}
 
 double positive(const YamlFile& file, const YAML::Node& node, const std::string& where,
                 const char* key) {
   const YAML::Node value = file.required(node, where, key);
   const double v = file.number(value, where + "." + key);
   if (!(v > 0.0)) file.fail(value, where + "." + key, "must be positive, got " + value.Scalar());
+  if (!(v <= kMaxExtent)) file.fail(value, where + "." + key, "beyond 1000 m: " + value.Scalar());
   return v;
 }
 
 }  // namespace
+
+Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+  Pose pose = Pose::Identity();
+  if (node["position"]) pose.translation() = point(file, node["position"], where + ".position");
+  if (node["orientation"]) {
+    Eigen::Vector4d q = file.vector(node["orientation"], where + ".orientation", 4);
+    // Scaled before the norm, so that components near the largest double do not overflow it.
+    const double scale = q.cwiseAbs().maxCoeff();
+    if (!(scale > 0.0)) file.fail(node["orientation"], where + ".orientation", "zero quaternion");
+    q /= scale;
+    pose.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  }
+  return pose;
+}
 
 PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node,
                             const std::string& where) {
@@ -102,6 +116,7 @@ PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node,
     const YAML::Node size = file.required(node, where, "size");
     const Eigen::VectorXd s = file.vector(size, where + ".size", 3);
     if (!(s.minCoeff() > 0.0)) file.fail(size, where + ".size", "box sizes must be positive");
+    if (!(s.maxCoeff() <= kMaxExtent)) file.fail(size, where + ".size", "box sizes beyond 1000 m");
     out.shape = Shape::box(s[0], s[1], s[2]);
   } else if (type == "sphere") {
     out.shape = Shape::sphere(positive(file, node, where, "radius"));
@@ -109,8 +124,8 @@ PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node,
     const double radius = positive(file, node, where, "radius");
     double length = 0.0;
     if (has_ends && type != "cone") {
-      const Eigen::Vector3d a = file.vector(file.required(node, where, "from"), where + ".from", 3);
-      const Eigen::Vector3d b = file.vector(file.required(node, where, "to"), where + ".to", 3);
+      const Eigen::Vector3d a = point(file, file.required(node, where, "from"), where + ".from");
+      const Eigen::Vector3d b = point(file, file.required(node, where, "to"), where + ".to");
       length = (b - a).norm();
       if (!(length > 0.0)) file.fail(node, where, "from and to are the same point");
       out.pose.translation() = 0.5 * (a + b);

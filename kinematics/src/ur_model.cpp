@@ -53,8 +53,13 @@ UrModel loadUrModel(const std::string& path) {
   model.name = file.text(file.required(root, "", "name"), "name");
 
   const YAML::Node dh = file.required(root, "", "dh");
+  // A UR arm's DH lengths are under a metre and a half; beyond 100 m a value is a mistake
+  // (1e308 made every configuration collision-free).
   auto length = [&](const char* key) {
-    return file.number(file.required(dh, "dh", key), std::string("dh.") + key);
+    const YAML::Node value = file.required(dh, "dh", key);
+    const double v = file.number(value, std::string("dh.") + key);
+    if (!(std::abs(v) <= 100.0)) file.fail(value, std::string("dh.") + key, "beyond 100 m");
+    return v;
   };
   model.dh = {length("d1"), length("a2"), length("a3"), length("d4"), length("d5"), length("d6")};
 

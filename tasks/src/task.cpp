@@ -89,10 +89,12 @@ Task loadTask(const std::string& path) {
       const YAML::Node region = goal["region"];
       q.has_region = true;
       q.region.nominal = collision::readPose(file, region, named + ".goal.region");
-      const Eigen::Vector3d axis =
-          file.vector(file.required(region, named + ".goal.region", "free_axis"),
-                      named + ".goal.region.free_axis", 3);
-      if (axis.norm() < 1e-12) file.fail(region, named + ".goal.region", "zero free_axis");
+      Eigen::Vector3d axis = file.vector(file.required(region, named + ".goal.region", "free_axis"),
+                                         named + ".goal.region.free_axis", 3);
+      // Scaled before the norm: components near the largest double must not overflow it.
+      const double scale = axis.cwiseAbs().maxCoeff();
+      if (!(scale > 0.0)) file.fail(region, named + ".goal.region", "zero free_axis");
+      axis /= scale;
       q.region.free_axis_W = axis.normalized();
     }
     if (node["allowed_contacts"]) {

@@ -149,6 +149,15 @@ const BadInput kBadInputs[] = {
     {"BadSelection", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select best", 2,
      "multigoal goals: error: --select: 'best' is not one of closest, random, all"},
     {"MissingPose", "ik", 2, "multigoal ik: error: --pose is required (see --help)"},
+    // Numbers that would overflow or mean nothing physically (issue 15's reproductions).
+    {"PositionBeyondAKilometre", "ik --pose 1e300 0.3 0.45 0 1 0 0", 2,
+     "multigoal ik: error: --pose: value 1 '1e300' is beyond 1000 m"},
+    {"StartBeyond100Rad", "goals --pose 0.4 0.3 0.45 0 1 0 0 --start 1e300 0 0 0 0 0", 2,
+     "multigoal goals: error: --start: value 1 '1e300' is beyond 100 rad"},
+    {"Q6NaN", "ik --pose 0.4 0.3 0.45 0 1 0 0 --q6 nan", 2,
+     "multigoal ik: error: --q6: not a finite angle"},
+    {"Q6Infinite", "goals --pose 0.4 0.3 0.45 0 1 0 0 --q6 inf", 2,
+     "multigoal goals: error: --q6: not a finite angle"},
     {"CheckWrongCount", "check --task cubicle --config 1 2 3", 2,
      "multigoal check: error: --config: expected 6 numbers (Q1 Q2 Q3 Q4 Q5 Q6, radians), got 3"},
     {"CheckQueryOutOfRange", "check --task vine --query 303 --config 0 -1 1 0 0 0", 2,
@@ -186,6 +195,14 @@ INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),
                          [](const ::testing::TestParamInfo<BadInput>& param_info) {
                            return std::string(param_info.param.name);
                          });
+
+// A quaternion whose norm overflows a double is the same rotation as its scaled copy.
+TEST(CliIk, AQuaternionNearTheLargestDoubleIsNormalisedNotDropped) {
+  const Result huge = run("ik --pose 0.45 0.25 0.35 1e308 1e308 1e308 1e308");
+  const Result unit = run("ik --pose 0.45 0.25 0.35 0.5 0.5 0.5 0.5");
+  ASSERT_EQ(huge.code, 0) << huge.err;
+  EXPECT_EQ(huge.out, unit.out);
+}
 
 TEST(CliCheck, ValidAndInvalidConfigurationsNameTheBodies) {
   Result r = run("check --task cubicle --config 0 -1.5708 1.5708 -1.5708 -1.5708 0");

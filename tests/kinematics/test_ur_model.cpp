@@ -73,6 +73,9 @@ TEST_F(MalformedRobotFile, NamesFileLineAndKey) {
   write(validWithReplaced("upper: [2*pi,", "upper: [-3*pi,"));
   EXPECT_EQ(error(),
             path_ + ":12: joint_position_limits: joint 1: lower limit is not below upper limit");
+  // A length that would overflow the geometry (1e308 made every configuration valid).
+  write(validWithReplaced("d4: 0.10915", "d4: 1e308"));
+  EXPECT_EQ(error(), path_ + ":8: dh.d4: beyond 100 m");
   write("name: x\ndh: [1, 2\n");
   EXPECT_EQ(error().rfind(path_ + ":", 0), 0u);
 }

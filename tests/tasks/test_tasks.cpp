@@ -126,6 +126,13 @@ TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
       {"radius", "size: [0.37, 0.83, 0.02], position: [0.585, 0, -0.2]",
        "size: [0.37, -0.83, 0.02], position: [0.585, 0, -0.2]",
        "scenes[0].object 'shelf_board_0'.size: box sizes must be positive"},
+      // Sizes and places beyond a kilometre (1e155 crashed FCL's tree).
+      {"huge", "size: [0.3, 0.3, 0.6], position: [0, 0, -0.301]",
+       "size: [1e200, 1e200, 1e200], position: [0, 0, -0.301]",
+       "scenes[0].object 'pedestal'.size: box sizes beyond 1000 m"},
+      {"far", "size: [0.3, 0.3, 0.6], position: [0, 0, -0.301]",
+       "size: [0.3, 0.3, 0.6], position: [0, 0, -1e160]",
+       "scenes[0].object 'pedestal'.position: coordinates beyond 1000 m"},
   };
   for (const auto& c : cases) {
     std::string text = good;
