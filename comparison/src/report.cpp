@@ -250,6 +250,52 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
       r.script = titles.empty() ? "" : rg.str();
       if (!r.script.empty()) out.push_back(r);
     }
+    // Convergence: mean length against the budget, one curve per N, per planner and
+    // selection (the picture the paper's claims come from), when there are several checkpoints.
+    for (const auto& planner : planners) {
+      Figure c;
+      c.stem = fileStem(task + "_" + planner + "_convergence");
+      std::ostringstream cd;
+      std::vector<std::string> titles;
+      for (const auto& select : selects) {
+        for (const Summary* n : at(planner, select, last)) {
+          cd << "# " << select << " N = " << n->goals << "\n# checkpoint length ci solved runs\n";
+          std::size_t points = 0;
+          for (const auto& s : all) {
+            if (s.task == task && s.planner == planner && s.select == select &&
+                s.goals == n->goals) {
+              cd << dat(s.checkpoint) << ' ' << dat(s.length.mean) << ' '
+                 << dat(s.length.half_width) << ' ' << s.solved << ' ' << s.runs << '\n';
+              ++points;
+            }
+          }
+          cd << "\n\n";
+          titles.push_back(select + ", N = " + n->goals);
+          if (points < 2) titles.back().clear();  // one checkpoint: no curve to draw
+        }
+      }
+      bool curves = false;
+      for (const auto& t : titles) curves = curves || !t.empty();
+      if (!curves) continue;
+      c.data = cd.str();
+      std::ostringstream cg;
+      cg << terminal(c.stem, 1000, 700) << "set title "
+         << gnuplotString(task + ": " + planner +
+                          ", mean path length over the runs solved by then, 95% CI")
+         << " noenhanced\nset logscale x 10\nset xlabel 'planning budget ("
+         << (unit == " s" ? "s" : "iterations") << ")'\nset ylabel 'path length (rad)'\n";
+      std::string plot;
+      for (std::size_t i = 0; i < titles.size(); ++i) {
+        if (titles[i].empty() || !hasData(c.data, i, 2)) continue;
+        plot += (plot.empty() ? "plot " : ", ") + gnuplotString(c.stem + ".dat") + " index " +
+                std::to_string(i) + " using 1:2:3 with yerrorlines lw 2 dashtype " +
+                (titles[i].rfind("random", 0) == 0 ? "2" : "1") + " title " +
+                gnuplotString(titles[i]);
+      }
+      cg << (plot.empty() ? std::string(kNoData) : plot + "\n");
+      c.script = cg.str();
+      out.push_back(c);
+    }
     // Both families on one chart.
     Figure b;
     b.stem = fileStem(task + "_families");
