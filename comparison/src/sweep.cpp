@@ -11,6 +11,7 @@
 #include <charconv>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <thread>
 
 #include "format.h"
+#include "multigoal/collision/path_referee.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
@@ -201,6 +203,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   const double lower_bound = nearest(goals), lower_bound_all = nearest(all);
 
   std::vector<Snapshot> snapshots;  // one per checkpoint
+  int rejections = 0;               // paths the exact referee refused
   double first = -1.0;
   if (goals.empty()) {
     // No collision-free goal configuration: the run fails without planning.
@@ -215,6 +218,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
     const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
     const sampling::PlanResult r = sampling::plan(problem, key.planner, b, seed, spec.checkpoints);
     first = r.time_to_first_solution;
+    rejections = r.referee_rejections;
     for (const auto& s : r.snapshots) snapshots.push_back({s.time, s.iterations, s.path});
   } else {
     const OptimiserName name = *parseOptimiserName(key.planner);
@@ -257,6 +261,25 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
       }
       snapshots.push_back(std::move(s));
     }
+    // The exact referee, as sampling::plan applies it to its paths: a rejected path is no path.
+    const collision::PathReferee referee(*world);
+    std::vector<kinematics::Configuration> checked;
+    bool rejected = false;
+    for (Snapshot& s : snapshots) {
+      if (s.path.empty()) continue;
+      if (s.path != checked) {
+        checked = s.path;
+        rejected = !referee.reject(s.path).empty();
+        rejections += rejected ? 1 : 0;
+      }
+      if (rejected) s.path.clear();
+    }
+  }
+  if (rejections > 0) {
+    // A checker let a path through that FCL's exact re-check refuses: a bug, shown at once.
+    std::fprintf(stderr,
+                 "\nmultigoal compare: %d path(s) of run %s rejected by the exact re-check\n",
+                 rejections, key.id().c_str());
   }
 
   std::vector<Row> rows;

@@ -106,6 +106,8 @@ TEST_F(Compare, RerunIsBitIdentical) {
                    b = scratch() / (std::string(task) + "_b");
     const Result r = run(sweep(task, queries(task), b));
     ASSERT_EQ(exitCode(r), 0) << r.err;
+    // FCL's exact re-check refused no path of either family.
+    EXPECT_EQ(r.err.find("rejected by the exact re-check"), std::string::npos) << r.err;
     const auto ra = deterministic(a / "runs.csv"), rb = deterministic(b / "runs.csv");
     EXPECT_EQ(ra.size(), 2u * 2 * 2 * 2 * 4)
         << "queries x planners x selections x N, 4 checkpoints";
