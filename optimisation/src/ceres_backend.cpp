@@ -118,7 +118,7 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = options.max_iterations;
   so.function_tolerance = options.tolerance;
-  so.max_solver_time_in_seconds = options.max_seconds;
+  if (std::isfinite(options.max_seconds)) so.max_solver_time_in_seconds = options.max_seconds;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;

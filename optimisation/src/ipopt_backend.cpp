@@ -205,7 +205,11 @@ SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("acceptable_tol", 10.0 * options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetNumericValue("max_cpu_time", options.max_seconds);
+  if (std::isfinite(options.max_seconds)) {
+    app->Options()->SetNumericValue("max_cpu_time", options.max_seconds);
+  } else {
+    app->Options()->SetNumericValue("max_cpu_time", 1e20);  // Ipopt's own default is 1e6 s
+  }
   SolveResult result;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.stop_reason = "Ipopt failed to initialise";

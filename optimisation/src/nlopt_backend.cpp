@@ -2,6 +2,7 @@
 // equalities, or the augmented Lagrangian (AUGLAG) around L-BFGS. NLopt writes inequalities
 // as c(x) <= 0, so they are negated.
 #include <chrono>
+#include <cmath>
 #include <nlopt.hpp>
 
 #include "multigoal/optimisation/backends.h"
@@ -83,7 +84,7 @@ SolveResult solveNlopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   }
   opt.set_ftol_rel(options.tolerance);
   opt.set_maxeval(options.max_iterations);
-  opt.set_maxtime(options.max_seconds);
+  if (std::isfinite(options.max_seconds)) opt.set_maxtime(options.max_seconds);
   std::vector<double> x(x0.data(), x0.data() + n);
   double f = 0.0;
   SolveResult result;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -25,7 +26,10 @@ const char* toString(Backend backend);
 struct SolverOptions {
   int max_iterations = 100;
   double tolerance = 1e-4;  ///< Relative tolerance on the cost (and Ipopt's tol).
-  double max_seconds = 10.0;
+  /// \brief A wall-clock limit only when asked for: an iteration budget means iterations only,
+  /// so that runs are the same on a slow machine (Ipopt's default CPU cap of 10 s stopped
+  /// starts early under sanitizers and broke an iteration sweep's bit-identity).
+  double max_seconds = std::numeric_limits<double>::infinity();
   /// \brief Clearance and segment-length inequalities (Ipopt, NLopt); the goal equalities are
   /// always kept. Off by default: the penalty form (CHOMP's) is as successful on the tasks and
   /// about 3 times faster with Ipopt (bench_optimiser --constraints 0|1).
