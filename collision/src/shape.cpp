@@ -98,10 +98,11 @@ Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& w
   if (node["position"]) pose.translation() = point(file, node["position"], where + ".position");
   if (node["orientation"]) {
     Eigen::Vector4d q = file.vector(node["orientation"], where + ".orientation", 4);
-    // Scaled before the norm, so that components near the largest double do not overflow it.
+    // Scaled by a power of two before the norm, so that components near the largest double do
+    // not overflow it; a power of two changes no bit of the normalised result.
     const double scale = q.cwiseAbs().maxCoeff();
     if (!(scale > 0.0)) file.fail(node["orientation"], where + ".orientation", "zero quaternion");
-    q /= scale;
+    q *= std::ldexp(1.0, -std::ilogb(scale));
     pose.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   }
   return pose;

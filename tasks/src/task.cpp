@@ -91,10 +91,10 @@ Task loadTask(const std::string& path) {
       q.region.nominal = collision::readPose(file, region, named + ".goal.region");
       Eigen::Vector3d axis = file.vector(file.required(region, named + ".goal.region", "free_axis"),
                                          named + ".goal.region.free_axis", 3);
-      // Scaled before the norm: components near the largest double must not overflow it.
+      // Scaled by a power of two before the norm (exact): large components must not overflow it.
       const double scale = axis.cwiseAbs().maxCoeff();
       if (!(scale > 0.0)) file.fail(region, named + ".goal.region", "zero free_axis");
-      axis /= scale;
+      axis *= std::ldexp(1.0, -std::ilogb(scale));
       q.region.free_axis_W = axis.normalized();
     }
     if (node["allowed_contacts"]) {
