@@ -61,6 +61,7 @@ add_subdirectory(tasks)
 add_subdirectory(trajectory)
 add_subdirectory(optimisation)
 add_subdirectory(sampling)
+add_subdirectory(planners)
 add_subdirectory(comparison)
 add_subdirectory(cli)
 

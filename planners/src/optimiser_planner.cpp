@@ -1,11 +1,15 @@
-#include "multigoal/sampling/optimiser_planner.h"
+#include "multigoal/planners/optimiser_planner.h"
 
 #include <ompl/geometric/PathGeometric.h>
 #include <limits>
 
 #include "multigoal/sampling/ompl_adapters.h"
 
-namespace multigoal::sampling {
+namespace multigoal::planners {
+
+using sampling::fromConfiguration;
+using sampling::GoalSetStates;
+using sampling::toConfiguration;
 namespace ob = ompl::base;
 
 OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
@@ -54,4 +58,4 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
-}  // namespace multigoal::sampling
+}  // namespace multigoal::planners

@@ -1,4 +1,4 @@
-#include "multigoal/sampling/optimiser_planner.h"
+#include "multigoal/planners/optimiser_planner.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,11 @@
 #include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/tasks/task.h"
 
-namespace multigoal::sampling {
+namespace multigoal::planners {
+
+using sampling::makeProblem;
+using sampling::Problem;
+using sampling::toConfiguration;
 namespace {
 
 TEST(OptimiserPlanner, RunsThroughOmplOnTheSameProblemAndReportsItsBestCost) {
@@ -52,4 +56,4 @@ TEST(OptimiserPlanner, RunsThroughOmplOnTheSameProblemAndReportsItsBestCost) {
 }
 
 }  // namespace
-}  // namespace multigoal::sampling
+}  // namespace multigoal::planners

@@ -4,12 +4,13 @@
 /// the sampling planners on the same ProblemDefinition and GoalSetStates. One optimisation per
 /// goal of the GoalSetStates (multi-start); the termination condition is checked between
 /// starts, and the progress property "best cost REAL" follows the best feasible length.
+/// It lives here, above both families, so that the sampling library does not link the solvers.
 
 #include <ompl/base/Planner.h>
 
 #include "multigoal/optimisation/goal_set_optimiser.h"
 
-namespace multigoal::sampling {
+namespace multigoal::planners {
 
 class OptimiserPlanner : public ompl::base::Planner {
  public:
@@ -29,4 +30,4 @@ class OptimiserPlanner : public ompl::base::Planner {
   double best_cost_;
 };
 
-}  // namespace multigoal::sampling
+}  // namespace multigoal::planners
