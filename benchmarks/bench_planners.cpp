@@ -3,10 +3,11 @@
 // and query; the best path length is read off at 0.5, 1, 2 and 5 s.
 //
 //   build/benchmarks/bench_planners [--queries N] [--time S] [--planners A,B,...] [--out FILE]
+//                                   [--checker spheres|fcl]
 //   build/benchmarks/bench_planners --summarise FILE...     (tables from one or more runs)
 //
 // Each run appends a CSV row: task,query,planner,solved,first_solution_s,len_0.5,len_1,len_2,
-// len_5 (empty where no path yet).
+// len_5 (empty where no path yet),iterations_per_s.
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -50,7 +51,7 @@ int summarise(const std::vector<std::string>& files) {
     std::ifstream in(f);
     for (std::string line; std::getline(in, line);) {
       const auto c = split(line, ',');
-      if (c.size() != 9 || c[0] == "task") continue;
+      if (c.size() != 10 || c[0] == "task") continue;
       if (std::find(order.begin(), order.end(), c[2]) == order.end()) order.push_back(c[2]);
       rows[{c[0], c[2]}].push_back(c);
     }
@@ -59,8 +60,8 @@ int summarise(const std::vector<std::string>& files) {
     std::printf("\n%s (32 closest goals)\n", task);
     std::printf(
         "| planner | solved | median first solution (s) | median length at 0.5 s | 1 s | 2 s | 5 s "
-        "|\n");
-    std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
+        "| iterations/s |\n");
+    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (const auto& planner : order) {
       const auto it = rows.find({task, planner});
       if (it == rows.end()) continue;
@@ -86,7 +87,9 @@ int summarise(const std::vector<std::string>& files) {
           std::printf(" %.2f |", m);
         }
       }
-      std::printf("\n");
+      std::vector<double> rate;
+      for (const auto& c : r) rate.push_back(std::stod(c[9]));
+      std::printf(" %.0f |\n", median(rate));
     }
   }
   return 0;
@@ -103,11 +106,13 @@ int main(int argc, char** argv) {
   double seconds = 5.0;
   std::vector<std::string> planners = sampling::plannerNames();
   std::string out = "bench_planners.csv";
+  bool fcl = false;  // --checker fcl: FCL for every check instead of the sphere checker
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
     if (args[i] == "--time") seconds = std::stod(args[i + 1]);
     if (args[i] == "--planners") planners = split(args[i + 1], ',');
     if (args[i] == "--out") out = args[i + 1];
+    if (args[i] == "--checker") fcl = args[i + 1] == "fcl";
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(1);
@@ -121,6 +126,7 @@ int main(int argc, char** argv) {
           static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries);
       auto world =
           std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, k));
+      if (!fcl) world->setChecker(collision::CollisionWorld::Checker::kSpheres);
       const auto& start = task.queries[k].start;
       const auto goals = tasks::goalSet(task, context, k).closest(start, 32);
       for (const auto& planner : planners) {
@@ -139,7 +145,7 @@ int main(int argc, char** argv) {
           csv << ',';
           if (best >= 0.0) csv << best;
         }
-        csv << '\n' << std::flush;
+        csv << ',' << static_cast<double>(r.iterations) / r.planning_time << '\n' << std::flush;
         std::fprintf(stderr, "%s %zu %s: %s %.3f\n", name, k, planner.c_str(),
                      solved ? "solved" : "no path", solved ? r.length : 0.0);
       }
