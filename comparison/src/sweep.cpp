@@ -463,12 +463,6 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   // one run's crash from taking the sweep with it. Children die with the parent.
   const int fd = ::open(runs_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error(runs_path + ": cannot open: " + std::strerror(errno));
-  // For the resumption test: the sweep kills itself after this many runs of this invocation,
-  // with the other workers' runs in flight.
-  long long kill_after = -1;
-  if (const char* v = std::getenv("MULTIGOAL_TEST_KILL_AFTER_RUNS")) {
-    kill_after = parseInteger(v).value_or(-1);
-  }
   const auto begin = std::chrono::steady_clock::now();
   std::map<pid_t, std::size_t> running;  // pid -> index into todo
   std::size_t next = 0;
@@ -514,9 +508,6 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
       running.erase(pid);
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
         ++progress.done;
-        if (kill_after >= 0 && progress.done >= static_cast<std::size_t>(kill_after)) {
-          std::raise(SIGKILL);
-        }
       } else if (failure.empty()) {
         failure = "run " + todo[i].id() +
                   (WIFSIGNALED(status) ? " was killed by signal " + std::to_string(WTERMSIG(status))
@@ -535,27 +526,54 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
 
 void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   if (inputs.empty()) throw InvalidArgument("merge: no inputs");
-  std::string description;
+  std::string description, first_input;
   std::vector<std::string> order;
   std::map<std::string, std::vector<Row>> runs;
+  std::map<std::string, std::string> source;  // run id -> the input it came from
   for (const auto& input : inputs) {
-    const fs::path in = fs::is_directory(input) ? fs::path(input) : fs::path(input).parent_path();
+    // A shard is a sweep directory or its runs.csv; anything else (a mistyped directory, whose
+    // parent may well be a sweep) is an error, not the parent.
+    const fs::path given(input);
+    fs::path in;
+    if (fs::is_directory(given)) {
+      in = given;
+    } else if (given.filename() == "runs.csv" && fs::is_regular_file(given)) {
+      in = given.parent_path().empty() ? fs::path(".") : given.parent_path();
+    } else {
+      throw DataError(input + ": not a sweep directory or its runs.csv");
+    }
     const std::string d_path = (in / "sweep.txt").string();
     std::ifstream d(d_path);
     if (!d) throw DataError(d_path + ": missing (not a sweep directory)");
     const std::string text((std::istreambuf_iterator<char>(d)), std::istreambuf_iterator<char>());
     if (description.empty()) {
       description = text;
+      first_input = input;
     } else if (text != description) {
-      throw DataError(d_path + ": other checkpoints than " + inputs.front() + "'s");
+      throw DataError(d_path + ": another sweep than " + first_input +
+                      "'s (its sweep.txt differs)");
     }
+    const std::string runs_path = (in / "runs.csv").string();
+    if (!fs::is_regular_file(runs_path)) throw DataError(runs_path + ": missing (no runs yet)");
     const std::size_t checkpoints =
         static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
-    const RunsFile f = readRunsFile((in / "runs.csv").string(), checkpoints);
+    const RunsFile f = readRunsFile(runs_path, checkpoints);
     for (const auto& id : f.order) {
-      if (runs.count(id)) continue;  // the same run from two shards: the first is kept
+      const std::vector<Row>& rows = f.runs.at(id);
+      if (const auto seen = runs.find(id); seen != runs.end()) {
+        // The same run in two shards (overlapping shards, or a rerun): it must agree to the bit.
+        std::string a, b;
+        for (const Row& row : seen->second) a += formatRow(row) + "\n";
+        for (const Row& row : rows) b += formatRow(row) + "\n";
+        if (a != b) {
+          throw DataError(runs_path + ": run " + id + " differs from the same run in " +
+                          source.at(id));
+        }
+        continue;
+      }
       order.push_back(id);
-      runs[id] = f.runs.at(id);
+      runs[id] = rows;
+      source[id] = runs_path;
     }
   }
   fs::create_directories(dir);

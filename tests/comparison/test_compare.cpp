@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -49,6 +51,30 @@ Result run(const std::string& args, const std::string& env = "") {
       env + " " + MULTIGOAL_EXE + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(command.c_str());
   return {status, slurp(out), slurp(err)};
+}
+
+// Runs `multigoal ARGS` and kills it with SIGKILL (its forked workers die with it) once RUNS
+// holds at least `rows` rows, other runs still in flight. Returns the wait status.
+int runKilledAfterRows(const std::string& args, const fs::path& runs, std::size_t rows) {
+  const std::string command =
+      std::string("exec ") + MULTIGOAL_EXE + " " + args + " >/dev/null 2>&1";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  for (;;) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return status;  // ended before the kill
+    std::ifstream in(runs);
+    const auto lines = static_cast<std::size_t>(
+        std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+    if (lines >= rows + 1) break;  // + the header
+    ::usleep(5000);
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return status;
 }
 
 int exitCode(const Result& r) { return WIFEXITED(r.status) ? WEXITSTATUS(r.status) : -1; }
@@ -125,10 +151,10 @@ TEST_F(Compare, RerunIsBitIdentical) {
 
 TEST_F(Compare, ResumesAfterBeingKilledInTheMiddle) {
   const fs::path c = scratch() / "cubicle_killed";
-  // The sweep kills itself (SIGKILL) once 5 runs are in, with another run in flight.
-  const Result killed =
-      run(sweep("cubicle", queries("cubicle"), c), "MULTIGOAL_TEST_KILL_AFTER_RUNS=5");
-  ASSERT_NE(exitCode(killed), 0);
+  // SIGKILL once 5 runs (of 4 checkpoints each) are in, with another run in flight.
+  const int killed =
+      runKilledAfterRows(sweep("cubicle", queries("cubicle"), c), c / "runs.csv", 5 * 4);
+  ASSERT_TRUE(WIFSIGNALED(killed) && WTERMSIG(killed) == SIGKILL) << "the sweep ended first";
   const auto partial = deterministic(c / "runs.csv");
   EXPECT_EQ(partial.size() % 4, 0u) << "whole runs only";
   EXPECT_GE(partial.size(), 5u * 4);
@@ -272,6 +298,41 @@ TEST_F(Compare, ShardsMergeIntoTheWholeSweep) {
   const Result r = run("merge " + s0.string() + " " + s1.string() + " --out " + m.string());
   ASSERT_EQ(exitCode(r), 0) << r.err;
   EXPECT_EQ(deterministic(m / "runs.csv"), deterministic(scratch() / "cubicle_a" / "runs.csv"));
+  // A shard given twice (or as its runs.csv) merges to the same result: its runs agree.
+  const fs::path m2 = scratch() / "merged2";
+  ASSERT_EQ(exitCode(run("merge " + s0.string() + " " + (s1 / "runs.csv").string() + " " +
+                         s0.string() + " --out " + m2.string())),
+            0);
+  EXPECT_EQ(slurp(m2 / "runs.csv"), slurp(m / "runs.csv"));
+
+  // The same run with other rows (another measured time here) is refused, naming the run.
+  const fs::path other = scratch() / "shard0_other";
+  fs::create_directories(other);
+  fs::copy_file(s0 / "sweep.txt", other / "sweep.txt");
+  std::string text = slurp(s0 / "runs.csv");
+  const std::size_t row2 = text.find('\n') + 1;
+  const std::size_t elapsed = [&] {  // the 16th field of the first row
+    std::size_t at = row2;
+    for (int i = 0; i < 15; ++i) at = text.find(',', at) + 1;
+    return at;
+  }();
+  text.insert(elapsed, "9");
+  std::ofstream(other / "runs.csv") << text;
+  const fs::path bad = scratch() / "merged_bad";
+  Result e = run("merge " + s0.string() + " " + other.string() + " --out " + bad.string());
+  EXPECT_EQ(exitCode(e), 3);
+  EXPECT_NE(e.err.find((other / "runs.csv").string() + ": run "), std::string::npos) << e.err;
+  EXPECT_NE(e.err.find(" differs from the same run in "), std::string::npos) << e.err;
+  // A mistyped shard is not its parent directory; a shard without runs is not empty.
+  e = run("merge " + (scratch() / "shard9").string() + " --out " + bad.string());
+  EXPECT_EQ(exitCode(e), 3);
+  EXPECT_NE(e.err.find("shard9: not a sweep directory or its runs.csv"), std::string::npos)
+      << e.err;
+  fs::remove(other / "runs.csv");
+  e = run("merge " + s0.string() + " " + other.string() + " --out " + bad.string());
+  EXPECT_EQ(exitCode(e), 3);
+  EXPECT_NE(e.err.find("runs.csv: missing (no runs yet)"), std::string::npos) << e.err;
+  EXPECT_FALSE(fs::exists(bad / "runs.csv"));
 }
 
 // The scratch directory goes when the tests are done.

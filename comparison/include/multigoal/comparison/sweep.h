@@ -118,8 +118,10 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
 /// \brief "[#####.....] 37/720 runs, 1.8 runs/s, about 6m20s left" for a terminal.
 std::string progressLine(const SweepProgress& progress);
 
-/// \brief Joins the runs files of shards into DIR/runs.csv; the same run twice must have the
-/// same rows. Throws DataError otherwise.
+/// \brief Joins the runs files of shards into DIR/runs.csv. Each input is a sweep directory
+/// (or its runs.csv) holding a runs.csv and the same sweep.txt; a run found in two inputs must
+/// have the same rows to the bit. Throws DataError naming the input otherwise, before anything
+/// is written.
 void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir);
 
 }  // namespace multigoal::comparison
