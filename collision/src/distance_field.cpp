@@ -135,7 +135,9 @@ double DistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d* gradie
   double v[2][2][2];
   for (int dk = 0; dk < 2; ++dk) {
     for (int dj = 0; dj < 2; ++dj) {
-      for (int di = 0; di < 2; ++di) v[dk][dj][di] = node(c[0] + di, c[1] + dj, c[2] + dk);
+      for (int di = 0; di < 2; ++di) {
+        v[dk][dj][di] = static_cast<double>(node(c[0] + di, c[1] + dj, c[2] + dk));
+      }
     }
   }
   // Interpolate along x, then y, then z, keeping the partial derivatives.

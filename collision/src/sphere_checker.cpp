@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "multigoal/collision/distance_field.h"
 #include "multigoal/collision/sphere_cover.h"
@@ -37,7 +38,7 @@ constexpr std::size_t kAlign = 64;  // bytes: the widest vector
 
 // A bounding ball of balls: centre of their box, radius reaching the farthest.
 Ball enclose(const std::vector<Ball>& balls, std::size_t first, std::size_t count) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (std::size_t i = first; i < first + count; ++i) {
     lo = lo.cwiseMin(balls[i].centre - Eigen::Vector3d::Constant(balls[i].radius));
     hi = hi.cwiseMax(balls[i].centre + Eigen::Vector3d::Constant(balls[i].radius));
@@ -54,7 +55,9 @@ void push3(std::vector<float>& v, const Eigen::Vector3d& p) {
 }
 
 // Grows a float value so that the rounded number is no smaller than the exact one.
-float up(double x) { return std::nextafter(static_cast<float>(x), INFINITY); }
+float up(double x) {
+  return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity());
+}
 
 float* aligned(std::vector<float>& buffer, std::size_t floats) {
   buffer.resize(floats + kAlign / sizeof(float));

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/collision/distance_field.h"
@@ -120,7 +121,7 @@ std::vector<tasks::TaskContext> Checker::contexts_;
 // by FCL's exact distances of the bodies as they are: negative means in contact. A static
 // body is not padded.
 double paddedClearance(const CollisionWorld& exact, double padding, const Configuration& q) {
-  double least = INFINITY;
+  double least = std::numeric_limits<double>::infinity();
   for (const auto& d : exact.bodyDistances(q)) {
     if (exact.geometry().bodies[static_cast<std::size_t>(d.body)].link == 0) continue;
     least = std::min(least, d.distance - padding);
