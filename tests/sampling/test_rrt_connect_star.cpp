@@ -178,13 +178,41 @@ TEST_F(Planning, ThirtyTwoGoalsGiveShorterPathsThanOneOnAverage) {
   EXPECT_LE(many / both, one / both) << "32 goals: no longer on average than 1";
 }
 
+double lengthOf(const std::vector<Configuration>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+// False when another goal of the set, one that would make the path shorter, is directly
+// connectable from one of its vertices: the straight motion from the vertex to that goal is
+// valid and the path's length up to the vertex plus that motion is shorter than the path, by
+// more than 1e-6 rad. (Straight motions to the goal the path already ends at are left out:
+// 30 of the 80 flat runs here could still be short-cut towards their own goal, by 0.6% at
+// most; that is the short-cutter's resolution, not a stall on a goal.)
+bool nonStall(const collision::CollisionWorld& world, const std::vector<Configuration>& path,
+              const goalsets::GoalSet& set) {
+  const double length = lengthOf(path);
+  double along = 0.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) along += (path[i] - path[i - 1]).norm();
+    for (std::size_t g = 0; g < set.size(); ++g) {
+      const double via = along + (set[g].q - path[i]).norm();
+      if (set[g].q == path.back()) continue;  // the goal it ends at: short-cutting's business
+      if (via < length - 1e-6 && world.isMotionValid(path[i], set[g].q)) return false;
+    }
+  }
+  return true;
+}
+
 // The goal set must pay during planning, not only in the end: with the closest N
 // collision-free goal configurations at the same iteration budget, 32 goals give paths no
 // longer on average than the closest goal alone, and all goals no longer than 32 (paired over
 // queries and seeds where both solved, within 2%), and solve at least 90% as many of the runs
 // (effort spread over more goals reaches a hard goal later: on the vine all 80 goals solved
 // 14 of 20 runs, 32 goals 15). Ten queries spread over each task, two seeds, 20,000
-// iterations.
+// iterations. And no run with its best path unchanged over the second half of the budget ends
+// while a better goal is directly connectable from that path (nonStall).
 TEST_F(Planning, MoreClosestGoalsNeverMakePathsLongerAtTheSameBudget) {
   for (const bool vine : {false, true}) {
     const tasks::Task& task = vine ? *vine_ : *cubicle_;
@@ -192,6 +220,7 @@ TEST_F(Planning, MoreClosestGoalsNeverMakePathsLongerAtTheSameBudget) {
     const std::size_t budget = 20000;
     // lengths[n][i]: N = 1, 32, all for run i (query, seed); 0 when unsolved.
     std::vector<double> lengths[3];
+    int stalls = 0;  // runs flat over the second half while a better goal was connectable
     for (std::size_t i = 0; i < 10; ++i) {
       const std::size_t k = i * task.queries.size() / 10;
       const Query q = load(task, context, k);
@@ -203,9 +232,16 @@ TEST_F(Planning, MoreClosestGoalsNeverMakePathsLongerAtTheSameBudget) {
       for (std::uint64_t seed : {1u, 2u}) {
         const std::size_t counts[3] = {1, 32, free.size()};
         for (int n = 0; n < 3; ++n) {
-          const Problem problem = makeProblem(q.world, q.start, free.closest(q.start, counts[n]));
-          const PlanResult r = plan(problem, "RRTConnect*+S", Budget{0.0, budget}, seed);
-          lengths[n].push_back(r.status == PlanResult::Status::kSolved ? r.length : 0.0);
+          const goalsets::GoalSet set = free.closest(q.start, counts[n]);
+          const Problem problem = makeProblem(q.world, q.start, set);
+          const std::vector<double> halves = {budget / 2.0, static_cast<double>(budget)};
+          const PlanResult r = plan(problem, "RRTConnect*+S", Budget{0.0, budget}, seed, halves);
+          const bool solved = r.status == PlanResult::Status::kSolved;
+          lengths[n].push_back(solved ? r.length : 0.0);
+          if (solved && !r.snapshots.front().path.empty() &&
+              lengthOf(r.snapshots.front().path) <= r.length) {
+            stalls += nonStall(*q.world, r.path, set) ? 0 : 1;
+          }
         }
       }
     }
@@ -230,6 +266,7 @@ TEST_F(Planning, MoreClosestGoalsNeverMakePathsLongerAtTheSameBudget) {
     };
     compare(1, 0, "32 closest vs the closest");
     compare(2, 1, "all vs 32 closest");
+    EXPECT_EQ(stalls, 0) << task.name;
   }
 }
 
