@@ -60,3 +60,4 @@ add_dependencies(test_compare multigoal)
 add_test(NAME comparison_sweeps COMMAND test_compare)
 set_tests_properties(comparison_sweeps PROPERTIES TIMEOUT 600
                      ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+add_subdirectory(cluster)
