@@ -11,6 +11,22 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(MULTIGOAL_WERROR "Treat compiler warnings as errors" OFF)
+# AddressSanitizer + UndefinedBehaviorSanitizer over every target (scripts/test-sanitizers):
+# any report aborts the process.
+option(MULTIGOAL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+set(MULTIGOAL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fsanitize-address-use-after-return=runtime -fno-omit-frame-pointer)
+if(MULTIGOAL_SANITIZE)
+  add_compile_options(${MULTIGOAL_SANITIZE_FLAGS})
+  add_link_options(${MULTIGOAL_SANITIZE_FLAGS})
+endif()
+# libFuzzer targets for the file readers (clang; scripts/fuzz): every library is built with the
+# fuzzer's coverage instrumentation and AddressSanitizer + UndefinedBehaviorSanitizer.
+option(MULTIGOAL_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(MULTIGOAL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(MULTIGOAL_BUILD_TESTS "Build the test suite" ON)
 option(MULTIGOAL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
@@ -47,6 +63,9 @@ function(multigoal_add_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(multigoal_${name} PUBLIC ${ARG_PUBLIC_DEPS}
                         PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:multigoal_warnings>)
+  # The headers use C++17 (std::optional, ...): consumers get it from the exported target, not
+  # from their compiler's default (clang 14's is C++14).
+  target_compile_features(multigoal_${name} PUBLIC cxx_std_17)
   install(TARGETS multigoal_${name} EXPORT multigoalTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -64,6 +83,9 @@ add_subdirectory(sampling)
 add_subdirectory(planners)
 add_subdirectory(comparison)
 add_subdirectory(cli)
+if(MULTIGOAL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/multigoal)
 install(EXPORT multigoalTargets NAMESPACE multigoal::

@@ -36,6 +36,8 @@ add_test(NAME consumer_find_package
                  -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+                 "-DCONSUMER_FLAGS=$<$<BOOL:${MULTIGOAL_SANITIZE}>:${MULTIGOAL_SANITIZE_FLAGS}>"
+                 -DCONSUMER_CXX=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "consumer: 8 IK solutions, 256 goals")
@@ -61,3 +63,19 @@ add_test(NAME comparison_sweeps COMMAND test_compare)
 set_tests_properties(comparison_sweeps PROPERTIES TIMEOUT 600
                      ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(cluster)
+
+# Under the sanitizers (scripts/test-sanitizers) comparison_sweeps is left out: instrumented, its
+# sweeps take over ten minutes. This one sweep runs both families through the forked workers,
+# the CSV and the report, from an empty directory each time; any sanitizer report fails it.
+if(MULTIGOAL_SANITIZE)
+  set(sanitized_sweep_dir ${CMAKE_CURRENT_BINARY_DIR}/sanitized_sweep)
+  add_test(NAME sanitized_sweep_clean
+           COMMAND ${CMAKE_COMMAND} -E remove_directory ${sanitized_sweep_dir})
+  add_test(NAME sanitized_sweep
+           COMMAND multigoal compare --task cubicle --query-list 3
+                   --planners RRTConnect*+S,optimiser-discrete --goals 1,3
+                   --select closest,random --iterations 200 --jobs 2 --out ${sanitized_sweep_dir})
+  set_tests_properties(sanitized_sweep_clean PROPERTIES FIXTURES_SETUP sanitized_sweep)
+  set_tests_properties(sanitized_sweep PROPERTIES FIXTURES_REQUIRED sanitized_sweep TIMEOUT 600
+                       ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endif()
