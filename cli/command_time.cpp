@@ -20,6 +20,14 @@ double positiveNumber(const std::string& text, const std::string& option) {
   return *v;
 }
 
+double nonNegativeNumber(const std::string& text, const std::string& option) {
+  const auto v = parseDouble(text);
+  if (!v || !std::isfinite(*v) || !(*v >= 0.0)) {
+    throw UsageError(option + ": '" + text + "' is not a number >= 0");
+  }
+  return *v;
+}
+
 }  // namespace
 
 Command addTimeCommand(CLI::App& app) {
@@ -42,7 +50,8 @@ Command addTimeCommand(CLI::App& app) {
   cmd->add_option("--acceleration-scale", opt->acceleration_scale,
                   "Scale of the acceleration limits")
       ->capture_default_str();
-  cmd->add_option("--deviation", opt->deviation, "Largest blend deviation at a waypoint (rad)")
+  cmd->add_option("--deviation", opt->deviation,
+                  "Largest blend deviation at a waypoint (rad); 0 stops at every waypoint")
       ->capture_default_str();
   cmd->add_option("--rate", opt->rate, "Sample the trajectory at this rate (Hz)");
   cmd->add_option("--out", opt->out, "Write the sampled trajectory CSV here (needs --rate)");
@@ -50,7 +59,7 @@ Command addTimeCommand(CLI::App& app) {
     const double vs = positiveNumber(opt->velocity_scale, "--velocity-scale");
     const double as = positiveNumber(opt->acceleration_scale, "--acceleration-scale");
     trajectory::TimeOptimalOptions options;
-    options.max_deviation = positiveNumber(opt->deviation, "--deviation");
+    options.max_deviation = nonNegativeNumber(opt->deviation, "--deviation");
     double rate = 0.0;
     if (!opt->rate.empty()) rate = positiveNumber(opt->rate, "--rate");
     if (!opt->out.empty() && opt->rate.empty()) throw UsageError("--out needs --rate");
@@ -62,6 +71,15 @@ Command addTimeCommand(CLI::App& app) {
     }
     const Eigen::VectorXd v = model.max_velocity * vs;
     const Eigen::VectorXd a = model.max_acceleration * as;
+    using Trajectory = trajectory::TimeOptimalTrajectory;
+    if (!(v.minCoeff() >= Trajectory::kMinLimit && v.maxCoeff() <= Trajectory::kMaxLimit)) {
+      throw UsageError("--velocity-scale: '" + opt->velocity_scale +
+                       "' puts a joint's velocity limit outside [1e-6, 1e6] rad/s");
+    }
+    if (!(a.minCoeff() >= Trajectory::kMinLimit && a.maxCoeff() <= Trajectory::kMaxLimit)) {
+      throw UsageError("--acceleration-scale: '" + opt->acceleration_scale +
+                       "' puts a joint's acceleration limit outside [1e-6, 1e6] rad/s^2");
+    }
     const trajectory::TimeOptimalTrajectory traj(distinct, v, a, options);
     out << std::setprecision(6) << std::fixed;
     out << "waypoints: " << path.size() << " (" << path.size() - distinct.size()

@@ -286,6 +286,31 @@ TEST(CliTime, BothParameterisationsAndTheSampledTrajectory) {
   EXPECT_NE(half.out.find("time_optimal_s: 5.952190\n"), std::string::npos) << half.out;
 }
 
+// Issue 15: a deviation of 1e-18 gave 2.399 s and 153 rad/s^2 against 1.4 on this path; the
+// time now converges to stopping at the waypoint (3.380617 s) as the deviation goes to 0.
+TEST(CliTime, VanishingDeviationGivesTheStopAtWaypointsTime) {
+  const std::string path = writeFile(
+      "corner.csv", "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n1,0.5,-0.5,0.2,0,1\n1.5,1,0,0,0,0\n");
+  for (const char* d : {"1e-18", "0"}) {
+    const Result r = run("time --path " + path + " --deviation " + d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("time_optimal_s: 3.380617\n"), std::string::npos) << d << r.out;
+  }
+  const Result blended = run("time --path " + path + " --deviation 0.1");
+  EXPECT_NE(blended.out.find("time_optimal_s: 3.232361\n"), std::string::npos) << blended.out;
+  const Result many = run("time --path " + path + " --rate 1e9");
+  EXPECT_EQ(many.code, 2);
+  EXPECT_EQ(many.out, "");
+  EXPECT_EQ(many.err,
+            "multigoal time: error: sampling 3.232361 s at 1000000000.000000 Hz gives more than "
+            "1000000 samples\n");
+  const Result slow = run("time --path " + path + " --velocity-scale 1e-300");
+  EXPECT_EQ(slow.code, 2);
+  EXPECT_EQ(slow.err,
+            "multigoal time: error: --velocity-scale: '1e-300' puts a joint's velocity limit "
+            "outside [1e-6, 1e6] rad/s\n");
+}
+
 TEST(CliTime, BadPathFiles) {
   struct Case {
     const char* name;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <utility>
+
 #include "multigoal/core/errors.h"
 #include "multigoal/core/random.h"
 
@@ -104,6 +107,102 @@ TEST(TimeOptimal, SampledTrajectoriesRespectLimitsAndStayNearThePath) {
     EXPECT_LE(worst_jump, 1.0 + 1e-6) << "continuity, trial " << trial;
     EXPECT_LE(traj.duration(), stopAtWaypointsDuration(w, vmax, amax)) << "trial " << trial;
   }
+}
+
+// Worst ratios of |qd| / vmax and |qdd| / amax over samples at `rate`.
+std::pair<double, double> worstRatios(const TimeOptimalTrajectory& traj,
+                                      const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
+                                      double rate) {
+  double worst_v = 0, worst_a = 0;
+  for (const auto& s : traj.sampleAtRate(rate)) {
+    worst_v = std::max(worst_v, (s.qd.cwiseAbs().cwiseQuotient(vmax)).maxCoeff());
+    worst_a = std::max(worst_a, (s.qdd.cwiseAbs().cwiseQuotient(amax)).maxCoeff());
+  }
+  return {worst_v, worst_a};
+}
+
+// Issue 15: a deviation of 1e-18 made blends shorter than one ulp of arc length; they vanished
+// and the corner was taken at full speed (2.399 s and 153 rad/s^2 against 1.4 on this path).
+TEST(TimeOptimal, VanishingDeviationConvergesToStoppingAtTheCorners) {
+  const Waypoints w = {vec({0, 0, 0, 0, 0, 0}), vec({1, 0.5, -0.5, 0.2, 0, 1}),
+                       vec({1.5, 1, 0, 0, 0, 0})};
+  const Eigen::VectorXd vmax = constant(M_PI), amax = constant(1.4);
+  const double stop = stopAtWaypointsDuration(w, vmax, amax);
+  EXPECT_NEAR(stop, 3.381, 1e-3);
+  double previous = 0.0;
+  for (double d : {0.0, 1e-300, 1e-18, 1e-16, 1e-12, 1e-9}) {
+    const TimeOptimalTrajectory traj(w, vmax, amax, {d, 0.05});
+    // Within 1e-3 s of the stop-and-go time: a blend of deviation d saves O(sqrt(d)) s.
+    EXPECT_NEAR(traj.duration(), stop, 1e-3) << "deviation " << d;
+    const auto [v, a] = worstRatios(traj, vmax, amax, 1000.0);
+    EXPECT_LE(v, 1.0 + 1e-6) << "deviation " << d;
+    EXPECT_LE(a, 1.0 + 1e-6) << "deviation " << d;  // no blend cells: exact
+    previous = traj.duration();
+  }
+  // Larger blends are faster, continuously.
+  const double blended = TimeOptimalTrajectory(w, vmax, amax, {0.1, 0.05}).duration();
+  EXPECT_LT(blended, previous - 0.1);
+}
+
+// A full reversal (a turn of pi) has a blend of radius 0 at any deviation: it is a stop.
+TEST(TimeOptimal, ReversalsStopAtTheTurn) {
+  Eigen::VectorXd a = constant(0.0), b = constant(0.0);
+  b[0] = 3.0;
+  const Eigen::VectorXd v = constant(1.0), acc = constant(2.0);
+  const TimeOptimalTrajectory traj({a, b, a}, v, acc, {0.1, 0.05});
+  EXPECT_NEAR(traj.duration(), 2.0 * restToRestDuration(3.0, 1.0, 2.0), 1e-9);
+  const auto [wv, wa] = worstRatios(traj, v, acc, 1000.0);
+  EXPECT_LE(wv, 1.0 + 1e-6);
+  EXPECT_LE(wa, 1.0 + 1e-6);
+}
+
+// Property: random paths of 2-12 waypoints, deviations from 0 to 1 rad (including the values
+// where blends stop being representable), random limits: the limits hold in dense samples and
+// the time never exceeds stopping at every waypoint.
+TEST(TimeOptimal, LimitsHoldForEveryDeviationDownToZero) {
+  Random rng(7);
+  const double deviations[] = {0.0,  1e-300, 1e-30, 1e-18, 1e-15, 1e-12, 1e-9,
+                               1e-7, 1e-6,   1e-5,  1e-3,  1e-2,  0.1,   1.0};
+  for (int trial = 0; trial < 40; ++trial) {
+    Waypoints w = randomPath(rng, 2 + trial % 11);
+    if (trial % 4 == 0 && w.size() > 2) w[2] = w[0];  // a reversal
+    Eigen::VectorXd vmax(6), amax(6);
+    for (int j = 0; j < 6; ++j) {
+      vmax[j] = rng.uniform(0.5, 3.5);
+      amax[j] = rng.uniform(0.5, 5.0);
+    }
+    const double deviation = deviations[trial % 14];
+    const TimeOptimalTrajectory traj(w, vmax, amax, {deviation, 0.05});
+    const auto [v, a] = worstRatios(traj, vmax, amax, 500.0);
+    EXPECT_LE(v, 1.0 + 1e-6) << "trial " << trial << ", deviation " << deviation;
+    EXPECT_LE(a, 1.0 + 1e-2) << "trial " << trial << ", deviation " << deviation;
+    EXPECT_LE(traj.duration(), stopAtWaypointsDuration(w, vmax, amax) + 1e-9)
+        << "trial " << trial << ", deviation " << deviation;
+  }
+}
+
+TEST(TimeOptimal, RefusesMoreSamplesThanItsLimit) {
+  const TimeOptimalTrajectory traj(singleJointMove(3.0), constant(1.0), constant(2.0));
+  EXPECT_EQ(traj.sampleAtRate(1000.0).size(), 3501u);
+  EXPECT_THROW(traj.sampleAtRate(1e9), InvalidArgument);
+  EXPECT_THROW(traj.sampleAtRate(std::numeric_limits<double>::infinity()), InvalidArgument);
+  // Limits so small that squared speeds underflow gave 0 s; they are refused, as is infinity.
+  for (double limit : {1e-320, 1e-200, 1e-7, 1e7, std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(TimeOptimalTrajectory(singleJointMove(3.0), constant(limit), constant(1.0)),
+                 InvalidArgument)
+        << limit;
+    EXPECT_THROW(TimeOptimalTrajectory(singleJointMove(3.0), constant(1.0), constant(limit)),
+                 InvalidArgument)
+        << limit;
+  }
+  // Memory is bounded: a random walk of 15,000 waypoints needs about 2.4 million cells (about
+  // 1 GB) and is refused before anything that size is allocated.
+  Random rng(3);
+  EXPECT_THROW(TimeOptimalTrajectory(randomPath(rng, 15000), constant(1.0), constant(1.0)),
+               InvalidArgument);
+  EXPECT_NEAR(
+      TimeOptimalTrajectory(singleJointMove(3.0), constant(1e-6), constant(1e-6)).duration(),
+      restToRestDuration(3.0, 1e-6, 1e-6), 1e-9 * 3e6);
 }
 
 TEST(TimeOptimal, BadInput) {

@@ -8,7 +8,9 @@
 namespace multigoal::trajectory {
 
 BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
-  if (!(max_deviation > 0.0)) throw InvalidArgument("maximum deviation must be positive");
+  if (!(max_deviation >= 0.0)) {
+    throw InvalidArgument("maximum deviation must be zero or positive");
+  }
   const Waypoints w = removeRepeatedWaypoints(input);
   if (w.size() < 2) {
     throw InvalidArgument("a path needs at least two distinct waypoints, got " +
@@ -22,6 +24,7 @@ BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
   const std::size_t n = w.size();
   std::vector<double> reach(n, 0.0);
   std::vector<Piece> blends(n);
+  std::vector<bool> sharp(n, false);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Eigen::VectorXd in = (w[i] - w[i - 1]).normalized();
     const Eigen::VectorXd out = (w[i + 1] - w[i]).normalized();
@@ -30,11 +33,17 @@ BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
     if (angle < 1e-9) continue;  // straight on: no blend
     const double half = 0.5 * angle;
     const double deviation_reach = max_deviation * std::sin(half) / (1.0 - std::cos(half));
-    reach[i] =
+    const double r =
         std::min({0.5 * (w[i] - w[i - 1]).norm(), 0.5 * (w[i + 1] - w[i]).norm(), deviation_reach});
+    const double radius = r / std::tan(half);
+    if (!(radius >= kMinBlendRadius)) {  // too small to follow in arc length: stop there
+      sharp[i] = true;
+      continue;
+    }
+    reach[i] = r;
     Piece& b = blends[i];
     b.circular = true;
-    b.radius = reach[i] / std::tan(half);
+    b.radius = radius;
     const Eigen::VectorXd bisector = (out - in).normalized();
     b.a = w[i] + bisector * (b.radius / std::cos(half));
     const Eigen::VectorXd arc_start = w[i] - reach[i] * in;
@@ -43,6 +52,7 @@ BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
     b.length = angle * b.radius;
   }
   double s = 0.0;
+  bool pending_sharp = false;  // a sharp corner whose line was too short to keep
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Eigen::VectorXd dir = (w[i + 1] - w[i]).normalized();
     Piece line;
@@ -50,13 +60,19 @@ BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
     line.x = dir;
     line.length = (w[i + 1] - w[i]).norm() - reach[i] - reach[i + 1];
     line.start = s;
+    line.sharp_start = sharp[i] || pending_sharp;
+    pending_sharp = false;
     if (line.length > 1e-12) {
       pieces_.push_back(line);
       s += line.length;
+    } else {
+      pending_sharp = line.sharp_start;
     }
     if (i + 2 < n && blends[i + 1].circular) {
       Piece b = blends[i + 1];
       b.start = s;
+      b.sharp_start = pending_sharp;
+      pending_sharp = false;
       pieces_.push_back(b);
       s += b.length;
     }
@@ -73,7 +89,12 @@ const BlendedPath::Piece& BlendedPath::pieceAt(double s) const {
 
 Eigen::VectorXd BlendedPath::position(double s) const {
   const Piece& p = pieceAt(s);
-  const double u = std::clamp(s - p.start, 0.0, p.length);
+  return positionInPiece(static_cast<std::size_t>(&p - pieces_.data()), s - p.start);
+}
+
+Eigen::VectorXd BlendedPath::positionInPiece(std::size_t piece, double u) const {
+  const Piece& p = pieces_.at(piece);
+  u = std::clamp(u, 0.0, p.length);
   if (!p.circular) return p.a + u * p.x;
   const double phi = u / p.radius;
   return p.a + p.radius * (std::cos(phi) * p.x + std::sin(phi) * p.y);
@@ -96,18 +117,32 @@ Eigen::VectorXd BlendedPath::curvature(double s) const {
 void BlendedPath::derivatives(double s, Eigen::Ref<Eigen::VectorXd> tangent,
                               Eigen::Ref<Eigen::VectorXd> curvature) const {
   const Piece& p = pieceAt(s);
+  derivativesInPiece(static_cast<std::size_t>(&p - pieces_.data()), s - p.start, tangent,
+                     curvature);
+}
+
+void BlendedPath::derivativesInPiece(std::size_t piece, double u,
+                                     Eigen::Ref<Eigen::VectorXd> tangent,
+                                     Eigen::Ref<Eigen::VectorXd> curvature) const {
+  const Piece& p = pieces_.at(piece);
   if (!p.circular) {
     tangent = p.x;
     curvature.setZero();
     return;
   }
-  const double phi = std::clamp(s - p.start, 0.0, p.length) / p.radius;
+  const double phi = std::clamp(u, 0.0, p.length) / p.radius;
   const double c = std::cos(phi), sn = std::sin(phi);
   tangent = -sn * p.x + c * p.y;
   curvature = -(c * p.x + sn * p.y) / p.radius;
 }
 
 bool BlendedPath::isCircular(double s) const { return pieceAt(s).circular; }
+
+std::vector<bool> BlendedPath::pieceStartsSharp() const {
+  std::vector<bool> out;
+  for (const auto& p : pieces_) out.push_back(p.sharp_start);
+  return out;
+}
 
 std::vector<double> BlendedPath::pieceRadii() const {
   std::vector<double> out;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "multigoal/core/errors.h"
 
@@ -28,9 +30,9 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
                           std::to_string(max_acceleration.size()) + " entries for a path of " +
                           std::to_string(m) + " joints");
   }
-  if (!max_velocity.allFinite() || !max_acceleration.allFinite() ||
-      !(max_velocity.minCoeff() > 0.0) || !(max_acceleration.minCoeff() > 0.0)) {
-    throw InvalidArgument("velocity and acceleration limits must be positive and finite");
+  if (!(max_velocity.minCoeff() >= kMinLimit) || !(max_acceleration.minCoeff() >= kMinLimit) ||
+      !(max_velocity.maxCoeff() <= kMaxLimit) || !(max_acceleration.maxCoeff() <= kMaxLimit)) {
+    throw InvalidArgument("velocity and acceleration limits must lie in [1e-6, 1e6]");
   }
   if (!(options.path_step > 0.0)) throw InvalidArgument("path_step must be positive");
   if (m > 16) throw InvalidArgument("at most 16 joints");
@@ -46,8 +48,11 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
   // same at its middle and end, where x is x + ds u and x + 2 ds u, i.e. with q'_j + ds q''_j
   // and q'_j + 2 ds q''_j in place of q'_j. Straight cells have B = 0.
   struct GridCell {
+    std::size_t piece;
+    double u0;  // where the cell starts in its piece's own arc length
     double s0, ds;
     bool straight;
+    bool rest;   // starts at a sharp corner: passed at rest
     double cap;  // velocity and acceleration limit curves, the lower of both ends
   };
   std::vector<GridCell> grid;
@@ -55,8 +60,9 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
   const auto width = static_cast<std::size_t>(3 * m);
   const auto bounds = path_.pieceBoundaries();
   const auto radii = path_.pieceRadii();
+  const auto sharp = path_.pieceStartsSharp();
   auto cellsOf = [&](std::size_t p) {
-    const double len = bounds[p + 1] - bounds[p];
+    const double len = path_.pieceLength(p);
     return radii[p] == 0.0
                ? 1
                : static_cast<int>(std::ceil(len / std::min(options.path_step, 0.01 * radii[p])));
@@ -65,25 +71,31 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
   for (std::size_t p = 0; p + 1 < bounds.size(); ++p) {
     total_cells += static_cast<std::size_t>(cellsOf(p));
   }
+  if (total_cells > kMaxCells) {
+    throw InvalidArgument("the path needs " + std::to_string(total_cells) +
+                          " phase-plane cells, more than the limit of " +
+                          std::to_string(kMaxCells) + " (about 460 bytes each)");
+  }
   grid.reserve(total_cells);
   A.assign(total_cells * width, kInf);
   B.assign(total_cells * width, 0.0);
   Eigen::VectorXd d1(m), d2(m), d1r(m), d2r(m), d1m(m), d2m(m);
   for (std::size_t p = 0; p + 1 < bounds.size(); ++p) {
-    const double len = bounds[p + 1] - bounds[p];
+    // In the piece's own arc length, so that its two ends are evaluated in it exactly.
+    const double len = path_.pieceLength(p);
     const bool straight = radii[p] == 0.0;
     const int count = cellsOf(p);
-    const double inset = 1e-9 * len;  // evaluate inside the piece at its two ends
-    path_.derivatives(bounds[p] + inset, d1, d2);
+    path_.derivativesInPiece(p, 0.0, d1, d2);
     double cap_start = capFrom(d1, d2, !straight);
     for (int c = 0; c < count; ++c) {
-      const double s0 = bounds[p] + len * c / count;
-      const double s1 = c + 1 == count ? bounds[p + 1] : bounds[p] + len * (c + 1) / count;
-      const double ds = s1 - s0;
-      path_.derivatives(c + 1 == count ? s1 - inset : s1, d1r, d2r);
-      if (!straight) path_.derivatives(0.5 * (s0 + s1), d1m, d2m);
+      const double u0 = len * c / count;
+      const double u1 = c + 1 == count ? len : len * (c + 1) / count;
+      const double ds = u1 - u0;
+      path_.derivativesInPiece(p, u1, d1r, d2r);
+      if (!straight) path_.derivativesInPiece(p, 0.5 * (u0 + u1), d1m, d2m);
       const double cap_end = capFrom(d1r, d2r, !straight);
-      grid.push_back({s0, ds, straight, std::min(cap_start, cap_end)});
+      grid.push_back(
+          {p, u0, bounds[p] + u0, ds, straight, c == 0 && sharp[p], std::min(cap_start, cap_end)});
       const std::size_t base = (grid.size() - 1) * width;
       for (Eigen::Index j = 0; j < m; ++j) {
         const int ends = straight ? 1 : 3;
@@ -126,8 +138,19 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
       if (!std::isfinite(A[c])) continue;
       const double slope = 1.0 - 2.0 * g.ds * B[c];
       if (slope > 0.0) bound = std::min(bound, (x_max[k + 1] + 2.0 * g.ds * A[c]) / slope);
+      if (g.straight) continue;
+      // The cell's own acceleration limit: some u satisfies every row while lo(x) <= hi(x),
+      // i.e. -A_c - B_c x <= A_d - B_d x for every pair, x <= (A_c + A_d) / (B_d - B_c)
+      // where B_d > B_c. The caps at the cell's ends use the exact q' there; the rows at its
+      // middle and end use q' shifted by the speed change across the cell, and can close
+      // first near a switching point.
+      for (std::size_t d = k * width; d < (k + 1) * width; ++d) {
+        if (std::isfinite(A[d]) && B[d] > B[c]) {
+          bound = std::min(bound, (A[c] + A[d]) / (B[d] - B[c]));
+        }
+      }
     }
-    x_max[k] = std::max(0.0, bound);
+    x_max[k] = g.rest ? 0.0 : std::max(0.0, bound);
   }
 
   // Forward from rest at the largest admissible acceleration below the backward curve.
@@ -137,6 +160,8 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
   for (std::size_t k = 0; k < n; ++k) {
     const GridCell& g = grid[k];
     Cell c{};
+    c.piece = g.piece;
+    c.u0 = g.u0;
     c.s0 = g.s0;
     c.ds = g.ds;
     c.t0 = t;
@@ -179,6 +204,45 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
     cells_.push_back(c);
   }
   duration_ = t;
+  // No joint is faster than its limit, so the path's length takes at least L / |vmax|.
+  if (!std::isfinite(duration_) ||
+      !(duration_ >= path_.length() / max_velocity_.norm() * (1.0 - 1e-9))) {
+    throw std::logic_error("time parameterisation gave " + std::to_string(duration_) +
+                           " s for a path of " + std::to_string(path_.length()) + " rad");
+  }
+  checkLimits();
+}
+
+void TimeOptimalTrajectory::checkLimits() const {
+  // A second route to the limits: the joint velocities and accelerations at both ends of every
+  // cell, from the path's derivatives and the cell's own profile (not from the constraint rows
+  // the passes used). Within a blend cell they hold to O(cell^2), checked by the tests.
+  const Eigen::Index m = path_.joints();
+  Eigen::VectorXd d1(m), d2(m);
+  constexpr double kRelative = 1e-6;
+  auto check = [&](const Cell& c, double u, double sdot, double sddot, const char* where,
+                   std::size_t k) {
+    path_.derivativesInPiece(c.piece, c.u0 + u, d1, d2);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double v = std::abs(d1[j] * sdot);
+      const double a = std::abs(d1[j] * sddot + d2[j] * sdot * sdot);
+      if (!(v <= max_velocity_[j] * (1.0 + kRelative)) ||
+          !(a <= max_acceleration_[j] * (1.0 + kRelative))) {
+        throw std::logic_error("time parameterisation breaks joint " + std::to_string(j + 1) +
+                               "'s limits at the " + where + " of cell " + std::to_string(k + 1) +
+                               " (velocity " + std::to_string(v) + ", acceleration " +
+                               std::to_string(a) + ")");
+      }
+    }
+  };
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const Cell& c = cells_[k];
+    const double first = c.t_accel > 0.0 ? c.accel : (c.t_cruise > 0.0 ? 0.0 : -c.decel);
+    const double last = c.t_decel > 0.0 ? -c.decel : (c.t_cruise > 0.0 ? 0.0 : c.accel);
+    check(c, 0.0, c.v0, first, "start", k);
+    check(c, c.ds, c.v1, last, "end", k);
+    if (c.t_cruise > 0.0) check(c, 0.5 * c.ds, c.peak, 0.0, "cruise", k);
+  }
 }
 
 double TimeOptimalTrajectory::speedCap(double s) const {
@@ -226,33 +290,32 @@ TrajectorySample TimeOptimalTrajectory::sample(double t) const {
   if (it != cells_.begin()) --it;
   const Cell& c = *it;
   double tau = t - c.t0;
-  double s = c.s0, sdot = 0.0, sddot = 0.0;
+  double ds = 0.0, sdot = 0.0, sddot = 0.0;  // ds: distance into the cell
   if (tau <= c.t_accel) {
     sdot = c.v0 + c.accel * tau;
-    s += c.v0 * tau + 0.5 * c.accel * tau * tau;
+    ds += c.v0 * tau + 0.5 * c.accel * tau * tau;
     sddot = c.accel;
   } else {
-    s += 0.5 * (c.v0 + c.peak) * c.t_accel;
+    ds += 0.5 * (c.v0 + c.peak) * c.t_accel;
     tau -= c.t_accel;
     if (tau <= c.t_cruise) {
       sdot = c.peak;
-      s += c.peak * tau;
+      ds += c.peak * tau;
     } else {
-      s += c.peak * c.t_cruise;
+      ds += c.peak * c.t_cruise;
       tau = std::min(tau - c.t_cruise, c.t_decel);
       sdot = std::max(0.0, c.peak - c.decel * tau);
-      s += c.peak * tau - 0.5 * c.decel * tau * tau;
+      ds += c.peak * tau - 0.5 * c.decel * tau * tau;
       sddot = -c.decel;
     }
   }
-  s = std::clamp(s, c.s0, c.s0 + c.ds);
-  // Evaluate the path inside this cell's piece (at a piece's end, pieceAt would pick the next).
-  const double s_eval = std::min(s, c.s0 + c.ds * (1.0 - 1e-12));
+  // In the cell's own piece: a global arc length at a piece's end may round into the next.
+  const double u = c.u0 + std::clamp(ds, 0.0, c.ds);
   TrajectorySample out;
   out.t = t;
-  out.q = path_.position(s);
+  out.q = path_.positionInPiece(c.piece, u);
   Eigen::VectorXd d1(path_.joints()), d2(path_.joints());
-  path_.derivatives(s_eval, d1, d2);
+  path_.derivativesInPiece(c.piece, u, d1, d2);
   out.qd = d1 * sdot;
   out.qdd = d1 * sddot + d2 * (sdot * sdot);
   return out;
@@ -262,7 +325,14 @@ std::vector<TrajectorySample> TimeOptimalTrajectory::sampleAtRate(double rate_hz
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
     throw InvalidArgument("sample rate must be positive");
   }
+  const double count = std::floor(duration_ * rate_hz) + 2.0;
+  if (!(count <= static_cast<double>(kMaxSamples))) {
+    throw InvalidArgument("sampling " + std::to_string(duration_) + " s at " +
+                          std::to_string(rate_hz) + " Hz gives more than " +
+                          std::to_string(kMaxSamples) + " samples");
+  }
   std::vector<TrajectorySample> out;
+  out.reserve(static_cast<std::size_t>(count));
   const double dt = 1.0 / rate_hz;
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;

@@ -25,7 +25,7 @@
 namespace multigoal::trajectory {
 
 struct TimeOptimalOptions {
-  double max_deviation = 0.1;  ///< Blend deviation from each interior waypoint (rad).
+  double max_deviation = 0.1;  ///< Blend deviation from each interior waypoint (rad), >= 0.
   double path_step = 0.05;     ///< Largest cell on a blend (rad); blends also use R / 100.
 };
 
@@ -40,7 +40,9 @@ struct TrajectorySample {
 class TimeOptimalTrajectory {
  public:
   /// \brief Throws InvalidArgument for fewer than two distinct waypoints, limits of the wrong
-  /// size or not positive, NaN waypoints, or bad options.
+  /// size or outside [kMinLimit, kMaxLimit], NaN waypoints, a path of more than kMaxCells cells, or
+  /// bad options. The trajectory is checked against its limits before the constructor returns
+  /// (std::logic_error, a defect, if it breaks one).
   TimeOptimalTrajectory(const Waypoints& waypoints, const Eigen::VectorXd& max_velocity,
                         const Eigen::VectorXd& max_acceleration,
                         const TimeOptimalOptions& options = {});
@@ -50,17 +52,34 @@ class TimeOptimalTrajectory {
 
   /// \brief The state at time t, clamped to [0, duration()].
   TrajectorySample sample(double t) const;
-  /// \brief Samples at 0, 1/rate, 2/rate, ... and a last one at duration().
+  /// \brief Samples at 0, 1/rate, 2/rate, ... and a last one at duration(). Throws
+  /// InvalidArgument for a rate that is not positive and finite or that gives more than
+  /// kMaxSamples samples (about 400 bytes each for six joints).
   std::vector<TrajectorySample> sampleAtRate(double rate_hz) const;
+
+  static constexpr std::size_t kMaxSamples = 1'000'000;
+  /// Memory is linear in the cells of the phase plane: one per straight segment and about
+  /// 100 per radian a blend turns, about 460 bytes each while constructing and 130 after
+  /// (about 70 KB per waypoint on a random walk of +-0.5 rad steps). More cells than this
+  /// (about 1 GB) are refused with InvalidArgument.
+  static constexpr std::size_t kMaxCells = 2'000'000;
+  /// The range accepted for every velocity (rad/s) and acceleration (rad/s^2) limit: wide
+  /// enough for any arm, narrow enough that no squared speed in the phase plane underflows.
+  static constexpr double kMinLimit = 1e-6;
+  static constexpr double kMaxLimit = 1e6;
 
  private:
   struct Cell {
+    std::size_t piece;  // of path_, and where the cell starts in its own arc length
+    double u0;
     double s0, ds, t0;
     double v0, peak, v1;
     double accel, decel;  // magnitudes used within the cell
     double t_accel, t_cruise, t_decel;
   };
   double speedCap(double s) const;
+  /// Throws std::logic_error when a cell's profile breaks a joint's limit at its ends.
+  void checkLimits() const;
   double capFrom(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2, bool circular) const;
 
   BlendedPath path_;
