@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <ostream>
@@ -15,6 +16,11 @@
 
 namespace multigoal::cli {
 namespace {
+
+// Beyond these a number is a typo, not a plan: a million shards or a thousand workers.
+constexpr long long kMaxShards = 1'000'000;
+constexpr long long kMaxJobs = 1024;
+constexpr std::uint64_t kMaxSeeds = 1'000'000;
 
 std::vector<std::string> splitList(const std::string& text, const std::string& option) {
   std::vector<std::string> out;
@@ -125,6 +131,10 @@ Command addCompareCommand(CLI::App& app) {
       const auto a = parseSeed(opt->seeds.substr(0, dash), "--seeds");
       const auto b = parseSeed(opt->seeds.substr(dash + 1), "--seeds");
       if (b < a) throw UsageError("--seeds: '" + opt->seeds + "' is an empty range");
+      if (b - a >= kMaxSeeds) {
+        throw UsageError("--seeds: '" + opt->seeds + "' has more than " +
+                         std::to_string(kMaxSeeds) + " seeds");
+      }
       for (auto s = a; s <= b; ++s) spec.seeds.push_back(s);
     } else {
       for (const auto& s : splitList(opt->seeds, "--seeds"))
@@ -158,14 +168,18 @@ Command addCompareCommand(CLI::App& app) {
     }
     if (!opt->checkpoints.empty()) spec.checkpoints = parseList(opt->checkpoints, "--checkpoints");
     const auto jobs = parseInteger(opt->jobs);
-    if (!jobs || *jobs < 1) throw UsageError("--jobs: '" + opt->jobs + "' is not a count >= 1");
+    if (!jobs || *jobs < 1 || *jobs > kMaxJobs) {
+      throw UsageError("--jobs: '" + opt->jobs + "' is not a count from 1 to " +
+                       std::to_string(kMaxJobs));
+    }
     spec.jobs = static_cast<int>(*jobs);
     const auto slash = opt->shard.find('/');
     const auto i = parseInteger(opt->shard.substr(0, slash));
     const auto n =
         slash == std::string::npos ? std::nullopt : parseInteger(opt->shard.substr(slash + 1));
-    if (!i || !n || *n < 1 || *i < 0 || *i >= *n) {
-      throw UsageError("--shard: '" + opt->shard + "' is not I/N with 0 <= I < N");
+    if (!i || !n || *n < 1 || *i < 0 || *i >= *n || *n > kMaxShards) {
+      throw UsageError("--shard: '" + opt->shard +
+                       "' is not I/N with 0 <= I < N <= " + std::to_string(kMaxShards));
     }
     spec.shard = static_cast<int>(*i);
     spec.shards = static_cast<int>(*n);

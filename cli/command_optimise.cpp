@@ -104,6 +104,12 @@ Command addOptimiseCommand(CLI::App& app) {
     if (solved) {
       trajectory::Waypoints w(result.path.begin(), result.path.end());
       trajectory::writePathCsv(w, (std::filesystem::path(opt->out) / "path.csv").string());
+    } else {
+      // A path from an earlier run in this directory must not stand beside a no_path summary.
+      const std::filesystem::path stale = std::filesystem::path(opt->out) / "path.csv";
+      if (std::filesystem::is_regular_file(std::filesystem::symlink_status(stale))) {
+        std::filesystem::remove(stale);
+      }
     }
     auto goalJson = [](const goalsets::GoalConfiguration& g) {
       return "{\"ik_index\": " + std::to_string(g.ik_index) +

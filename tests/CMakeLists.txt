@@ -16,6 +16,7 @@ endfunction()
 multigoal_add_test(test_number_parsing core/test_number_parsing.cpp LIBS multigoal::core)
 multigoal_add_test(test_yaml_reader core/test_yaml_reader.cpp LIBS multigoal::core)
 multigoal_add_test(test_atomic_file core/test_atomic_file.cpp LIBS multigoal::core)
+multigoal_add_test(test_directory_lock core/test_directory_lock.cpp LIBS multigoal::core)
 multigoal_add_test(test_random core/test_random.cpp LIBS multigoal::core)
 multigoal_add_test(test_ur_model kinematics/test_ur_model.cpp LIBS multigoal::kinematics)
 multigoal_add_test(test_forward_kinematics kinematics/test_forward_kinematics.cpp

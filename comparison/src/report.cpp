@@ -78,10 +78,11 @@ std::string shellQuote(const std::string& s) {
 std::string terminal(const std::string& stem, int width, int height) {
   std::ostringstream s;
   s << "if (!exists(\"fmt\")) fmt = 'png'\n"
+    << "if (!exists(\"tmp\")) tmp = '.tmp'\n"
     << "if (fmt eq 'png') { set terminal pngcairo size " << width << "," << height
     << " font ',11' } else { set terminal svg size " << width << "," << height
     << " font 'sans,11' }\n"
-    << "set output '" << stem << ".'.fmt.'.tmp'\n"
+    << "set output '" << stem << ".'.fmt.tmp\n"
     << "set grid\nset key top right noenhanced\nset style data yerrorlines\n"
     << "set offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\n";
   return s.str();
@@ -421,9 +422,14 @@ ReportFiles writeReport(const std::string& dir) {
     writeFile(plots / (f.stem + ".gp"), f.script, files);
     if (!have_gnuplot) continue;
     for (const char* fmt : {"png", "svg"}) {
+      // A temporary name of this process's own: two reports of one directory at once (a
+      // sweep's and a user's) never write into each other's file. Only a number joins the
+      // fixed text; the stem is in the script, a file name of fileStem's characters.
+      const std::string suffix = ".tmp." + std::to_string(static_cast<long>(::getpid()));
       const std::string command = "cd " + shellQuote(plots.string()) + " && gnuplot -e \"fmt='" +
-                                  fmt + "'\" " + shellQuote(f.stem + ".gp") + " 2>/dev/null";
-      const fs::path tmp = plots / (f.stem + "." + fmt + ".tmp");
+                                  fmt + "'; tmp='" + suffix + "'\" " + shellQuote(f.stem + ".gp") +
+                                  " 2>/dev/null";
+      const fs::path tmp = plots / (f.stem + "." + fmt + suffix);
       if (std::system(command.c_str()) != 0 || !fs::exists(tmp)) {
         fs::remove(tmp);
         throw std::runtime_error("gnuplot failed on " + (plots / (f.stem + ".gp")).string());

@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "format.h"
@@ -84,6 +86,16 @@ Row parseRow(const std::string& line, const std::string& where) {
                       "' is not a number");
     return *v;
   };
+  // Lengths, times and bounds: a NaN, an infinity or a negative value would pass into every
+  // mean and interval of the report as a figure.
+  auto measure = [&](int i) {
+    const double v = number(i);
+    if (!std::isfinite(v) || v < 0.0) {
+      throw DataError(where + ": " + names[i] + ": '" + f[static_cast<std::size_t>(i)] +
+                      "' is not a finite number >= 0");
+    }
+    return v;
+  };
   auto integer = [&](int i) {
     const auto v = parseInteger(f[static_cast<std::size_t>(i)]);
     if (!v || *v < 0) {
@@ -108,19 +120,20 @@ Row parseRow(const std::string& line, const std::string& where) {
   if (r.budget != "s" && r.budget != "iterations") {
     throw DataError(where + ": budget: '" + r.budget + "' is not s or iterations");
   }
-  r.checkpoint = number(8);
+  r.checkpoint = measure(8);
+  if (!(r.checkpoint > 0.0)) throw DataError(where + ": checkpoint: '" + f[8] + "' is not > 0");
   if (f[9] != "0" && f[9] != "1") throw DataError(where + ": solved: '" + f[9] + "' is not 0 or 1");
   r.solved = f[9] == "1";
   if (r.solved) {
-    r.path_length = number(10);
-    r.execution_time = number(11);
+    r.path_length = measure(10);
+    r.execution_time = measure(11);
     r.goal_rank = static_cast<int>(integer(12));
-    if (!f[14].empty()) r.time_to_first = number(14);
+    if (!f[14].empty()) r.time_to_first = measure(14);
   }
   r.iterations = static_cast<std::uint64_t>(integer(13));
-  r.elapsed = number(15);
-  r.lower_bound = number(16);
-  r.lower_bound_all = number(17);
+  r.elapsed = measure(15);
+  r.lower_bound = measure(16);
+  r.lower_bound_all = measure(17);
   return r;
 }
 
@@ -132,11 +145,20 @@ std::vector<Row> readRows(const std::string& path) {
     throw DataError(path + ":1: not a runs file (expected the header '" + csvHeader() + "')");
   }
   std::vector<Row> rows;
+  std::map<std::pair<std::string, double>, int> seen;  // run and checkpoint -> line
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    rows.push_back(parseRow(line, path + ":" + std::to_string(number)));
+    const std::string where = path + ":" + std::to_string(number);
+    rows.push_back(parseRow(line, where));
+    const Row& r = rows.back();
+    const auto [it, fresh] = seen.emplace(std::make_pair(r.key.id(), r.checkpoint), number);
+    if (!fresh) {
+      throw DataError(where + ": run " + r.key.id() + " at checkpoint " +
+                      formatNumber(r.checkpoint) + " is already on line " +
+                      std::to_string(it->second) + " (a run counted twice)");
+    }
   }
   return rows;
 }

@@ -24,6 +24,7 @@
 #include "format.h"
 #include "multigoal/collision/path_referee.h"
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/directory_lock.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
@@ -141,11 +142,16 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
     }
   }
   if (spec.queries.empty()) throw InvalidArgument("--queries: none given");
+  std::set<std::size_t> distinct;
   for (std::size_t q : spec.queries) {
     if (q >= task.queries.size()) {
       throw InvalidArgument("--queries: query " + std::to_string(q) +
                             " is out of range (the task has " +
                             std::to_string(task.queries.size()) + ")");
+    }
+    if (!distinct.insert(q).second) {
+      throw InvalidArgument("--query-list: query " + std::to_string(q) +
+                            " is given twice (each run would be written twice)");
     }
   }
   if (spec.jobs < 1) throw InvalidArgument("--jobs: must be at least 1");
@@ -353,8 +359,15 @@ RunsFile readRunsFile(const std::string& path, std::size_t checkpoints) {
     const std::string id = row.key.id();
     auto& rows = f.runs[id];
     if (rows.empty()) f.order.push_back(id);
+    for (const Row& earlier : rows) {
+      if (earlier.checkpoint == row.checkpoint) {
+        throw DataError(path + ":" + std::to_string(number) + ": run " + id + " at checkpoint " +
+                        formatNumber(row.checkpoint) + " is there twice (a run counted twice)");
+      }
+    }
     rows.push_back(std::move(row));
   }
+  if (number == 0) f.torn = true;  // empty, or a torn header: rewritten with the header
   for (auto it = f.order.begin(); it != f.order.end();) {
     if (f.runs[*it].size() != checkpoints) {
       f.torn = true;
@@ -408,6 +421,7 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   tasks::validateStarts(loaded.task, loaded.context);
   validate(spec, loaded.task);
   fs::create_directories(dir);
+  const DirectoryLock lock(dir);  // one sweep per directory: no row lost or counted twice
 
   // The sweep's budget and checkpoints are fixed for a directory.
   const std::string description_path = (fs::path(dir) / "sweep.txt").string();
@@ -424,6 +438,13 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
                       "); use another --out");
     }
   } else {
+    // Rows without their description cannot be told apart from another sweep's.
+    const fs::path orphan = fs::path(dir) / "runs.csv";
+    if (fs::exists(orphan) && fs::file_size(orphan) > 0) {
+      throw DataError(orphan.string() +
+                      ": no sweep.txt beside it, so its budget and checkpoints are unknown; "
+                      "use another --out, or restore sweep.txt");
+    }
     AtomicFile f(description_path);
     f.stream() << description;
     f.commit();
@@ -577,6 +598,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
     }
   }
   fs::create_directories(dir);
+  const DirectoryLock lock(dir);
   AtomicFile d((fs::path(dir) / "sweep.txt").string());
   d.stream() << description;
   d.commit();

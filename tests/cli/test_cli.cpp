@@ -353,8 +353,8 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
   const auto rows = lines(slurp((dir / "path.csv").string()));
   ASSERT_GE(rows.size(), 3u);
   EXPECT_EQ(rows[0], "q1,q2,q3,q4,q5,q6");
-  // One iteration cannot find a path: a status with its own exit code, not a crash.
-  std::filesystem::remove_all(dir);
+  // One iteration cannot find a path: a status with its own exit code, not a crash. Rerun into
+  // the same directory, the solved run's path.csv does not stay beside the no_path summary.
   r = run("plan --task cubicle --query 3 --goals 8 --iterations 1 --out " + dir.string());
   EXPECT_EQ(r.code, 5) << r.err;
   EXPECT_NE(slurp((dir / "summary.json").string()).find("\"status\": \"no_path\""),

@@ -2,7 +2,9 @@
 // run by the `multigoal` command as a user runs it. Bit-identical on rerun (every column but
 // the two measured in seconds), resumable after the sweep is killed in the middle, and its
 // summary statistics equal to values computed here from its CSV.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -355,7 +357,8 @@ TEST(CompareErrors, OneLineMessagesAndExitCodes) {
   EXPECT_EQ(exitCode(r), 2);
   r = run("compare --task cubicle --shard 2/2 --out " + d.string());
   EXPECT_EQ(exitCode(r), 2);
-  EXPECT_EQ(r.err, "multigoal compare: error: --shard: '2/2' is not I/N with 0 <= I < N\n");
+  EXPECT_EQ(r.err,
+            "multigoal compare: error: --shard: '2/2' is not I/N with 0 <= I < N <= 1000000\n");
   EXPECT_FALSE(fs::exists(d / "runs.csv"));
   r = run("report " + (scratch() / "nothing").string());
   EXPECT_EQ(exitCode(r), 3);
@@ -389,6 +392,94 @@ TEST(CompareErrors, OneLineMessagesAndExitCodes) {
       << r.err;
   EXPECT_FALSE(fs::exists(evil / "PWNED"));
   EXPECT_FALSE(fs::exists(evil / "plots"));
+}
+
+// Issue 15, items 7 and 8: nothing lost, nothing counted twice.
+TEST(CompareErrors, SweepDirectoriesNeitherLoseNorDuplicateRows) {
+  const std::string tiny =
+      "compare --task cubicle --queries 1 --planners 'RRTConnect*+S' --goals 1 --select closest "
+      "--iterations 100 --no-report";
+  const std::string header =
+      "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,"
+      "solved,path_length,execution_time,goal_rank,iterations,time_to_"
+      "first,elapsed,lower_bound,lower_bound_all";
+  // A 0-byte runs.csv (a disk that filled up) is started again with its header.
+  const fs::path empty = scratch() / "empty";
+  fs::create_directories(empty);
+  std::ofstream(empty / "runs.csv").close();
+  Result r = run(tiny + " --out " + empty.string());
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  const auto rows = csv(empty / "runs.csv");
+  ASSERT_EQ(rows.size(), 1u + 4u);  // the header and one run at four checkpoints
+  EXPECT_EQ(rows[0][0], "task");
+  // Rows without their sweep.txt could be another budget's: refused.
+  const fs::path orphan = scratch() / "orphan";
+  fs::create_directories(orphan);
+  fs::copy_file(empty / "runs.csv", orphan / "runs.csv");
+  r = run(tiny + " --out " + orphan.string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_EQ(r.err, "multigoal compare: error: " + (orphan / "runs.csv").string() +
+                       ": no sweep.txt beside it, so its budget and checkpoints are unknown; use "
+                       "another --out, or restore sweep.txt\n");
+  EXPECT_FALSE(fs::exists(orphan / "sweep.txt"));
+  // One writer per directory: a second sweep (here, a lock the test holds) is refused.
+  const fs::path busy = scratch() / "busy";
+  fs::create_directories(busy);
+  const int fd = ::open((busy / ".multigoal.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);
+  ASSERT_EQ(::write(fd, "4242\n", 5), 5);
+  r = run(tiny + " --out " + busy.string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_EQ(r.err, "multigoal compare: error: " + busy.string() +
+                       ": another multigoal process (pid 4242) is writing this directory; wait "
+                       "for it or use another directory\n");
+  r = run("merge " + empty.string() + " --out " + busy.string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_FALSE(fs::exists(busy / "runs.csv"));
+  ::close(fd);  // released: the sweep runs
+  r = run(tiny + " --out " + busy.string());
+  EXPECT_EQ(exitCode(r), 0) << r.err;
+  // Counts beyond their type, a query twice.
+  const std::pair<const char*, const char*> usage[] = {
+      {"--query-list 0,0",
+       "--query-list: query 0 is given twice (each run would be written "
+       "twice)"},
+      {"--shard 0/4294967297", "--shard: '0/4294967297' is not I/N with 0 <= I < N <= 1000000"},
+      {"--jobs 4294967297", "--jobs: '4294967297' is not a count from 1 to 1024"},
+      {"--seeds 0-9223372036854775807",
+       "--seeds: '0-9223372036854775807' has more than 1000000 seeds"},
+  };
+  for (const auto& [option, message] : usage) {
+    r = run(tiny + " " + option + " --out " + (scratch() / "usage").string());
+    EXPECT_EQ(exitCode(r), 2) << option;
+    EXPECT_EQ(r.err, std::string("multigoal compare: error: ") + message + "\n") << option;
+  }
+  EXPECT_FALSE(fs::exists(scratch() / "usage" / "runs.csv"));
+  // The report refuses figures that are not figures, and a run counted twice.
+  const std::string good =
+      "cubicle,0,RRTConnect*+S,closest,1,1,1,iterations,100,1,2,3,1,100,0.1,"
+      "0.2,1.5,1.5";
+  const std::pair<std::string, std::string> reports[] = {
+      {"cubicle,0,RRTConnect*+S,closest,1,1,1,iterations,100,1,nan,3,1,100,0.1,0.2,1.5,1.5",
+       "runs.csv:2: path_length: 'nan' is not a finite number >= 0"},
+      {"cubicle,0,RRTConnect*+S,closest,1,1,1,iterations,100,1,2,inf,1,100,0.1,0.2,1.5,1.5",
+       "runs.csv:2: execution_time: 'inf' is not a finite number >= 0"},
+      {"cubicle,0,RRTConnect*+S,closest,1,1,1,iterations,100,1,-2,3,1,100,0.1,0.2,1.5,1.5",
+       "runs.csv:2: path_length: '-2' is not a finite number >= 0"},
+      {good + "\n" + good,
+       "runs.csv:3: run cubicle/0/RRTConnect*+S/closest/1/1 at checkpoint "
+       "100 is already on line 2 (a run counted twice)"},
+  };
+  for (const auto& [content, message] : reports) {
+    const fs::path d = scratch() / "figures";
+    fs::create_directories(d);
+    std::ofstream(d / "runs.csv") << header << "\n" << content << "\n";
+    r = run("report " + d.string());
+    EXPECT_EQ(exitCode(r), 3) << message;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d / "summary.csv"));
+  }
 }
 
 }  // namespace
