@@ -1,4 +1,5 @@
 // The `multigoal` command: parses arguments, calls the library, reports. No algorithm here.
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -54,6 +55,15 @@ int main(int argc, char** argv) {
   } catch (const multigoal::DataError& e) {
     std::cerr << name << ": error: " << e.what() << '\n';
     return kExitData;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // An output directory that cannot be made or a file that cannot be moved: what and why.
+    const std::string path = e.path1().empty() ? "" : e.path1().string() + ": ";
+    std::cerr << name << ": error: " << path << e.code().message() << '\n';
+    return kExitData;
+  } catch (const multigoal::Interrupted& e) {
+    std::cerr << name << ": interrupted (signal " << e.signal()
+              << "); every file written is complete, run it again to finish\n";
+    return 128 + e.signal();
   } catch (const std::domain_error& e) {
     std::cerr << name << ": " << e.what() << '\n';
     return kExitUnreachable;

@@ -44,6 +44,8 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "consumer: 8 IK solutions, 256 goals")
 
 multigoal_add_test(test_scene collision/test_scene.cpp LIBS multigoal::collision)
+multigoal_add_test(test_robot_geometry collision/test_robot_geometry.cpp LIBS multigoal::collision)
+target_compile_definitions(test_robot_geometry PRIVATE MULTIGOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 multigoal_add_test(test_collision_world collision/test_collision_world.cpp LIBS multigoal::collision)
 multigoal_add_test(test_sphere_checker collision/test_sphere_checker.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigoal::sampling)

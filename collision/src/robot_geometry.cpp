@@ -60,7 +60,7 @@ int RobotGeometry::find(const std::string& name) const {
   return -1;
 }
 
-RobotGeometry loadRobotGeometry(const std::string& path) {
+RobotGeometry loadRobotGeometry(const std::string& path) try {
   const YamlFile file(path);
   RobotGeometry geometry;
   geometry.robot = file.text(file.required(file.root(), "", "robot"), "robot");
@@ -74,13 +74,16 @@ RobotGeometry loadRobotGeometry(const std::string& path) {
     }
   }
   return geometry;
+} catch (const YAML::Exception& e) {
+  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
+  throw yamlError(path, e);
 }
 
 RobotGeometry robotGeometry(const std::string& name_or_path) {
   return loadRobotGeometry(resolveDataFile("robots/collision", name_or_path));
 }
 
-Tool loadTool(const std::string& path) {
+Tool loadTool(const std::string& path) try {
   const YamlFile file(path);
   Tool t;
   t.name = file.text(file.required(file.root(), "", "name"), "name");
@@ -99,6 +102,9 @@ Tool loadTool(const std::string& path) {
     }
   }
   return t;
+} catch (const YAML::Exception& e) {
+  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
+  throw yamlError(path, e);
 }
 
 Tool tool(const std::string& name_or_path) {

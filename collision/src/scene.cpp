@@ -35,9 +35,12 @@ Scene readScene(const YamlFile& file, const YAML::Node& node, const std::string&
   return scene;
 }
 
-Scene loadSceneYaml(const std::string& path) {
+Scene loadSceneYaml(const std::string& path) try {
   const YamlFile file(path);
   return readScene(file, file.root(), "");
+} catch (const YAML::Exception& e) {
+  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
+  throw yamlError(path, e);
 }
 
 Scene loadScene(const std::string& path) {

@@ -4,10 +4,12 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Time.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -430,7 +432,21 @@ ReportFiles writeReport(const std::string& dir) {
                                   fmt + "'; tmp='" + suffix + "'\" " + shellQuote(f.stem + ".gp") +
                                   " 2>/dev/null";
       const fs::path tmp = plots / (f.stem + "." + fmt + suffix);
-      if (std::system(command.c_str()) != 0 || !fs::exists(tmp)) {
+      const int status = std::system(command.c_str());
+      // system() ignores SIGINT and SIGQUIT in the caller while gnuplot runs: an interrupt at
+      // the terminal ends gnuplot only, and shows here.
+      if (status != -1) {
+        // The shell died of the signal with gnuplot, or reported gnuplot's death (128 + N).
+        const int signal = WIFSIGNALED(status) ? WTERMSIG(status)
+                           : WIFEXITED(status) && WEXITSTATUS(status) > 128
+                               ? WEXITSTATUS(status) - 128
+                               : 0;
+        if (signal == SIGINT || signal == SIGTERM || signal == SIGHUP) {
+          fs::remove(tmp);
+          throw Interrupted(signal);
+        }
+      }
+      if (status != 0 || !fs::exists(tmp)) {
         fs::remove(tmp);
         throw std::runtime_error("gnuplot failed on " + (plots / (f.stem + ".gp")).string());
       }

@@ -1,22 +1,59 @@
 #include "multigoal/core/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 
 namespace multigoal {
 
+namespace {
+
+int lineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
+
+// yaml-cpp keeps every pair of a map but answers node[key] with the first: a repeated key
+// would be read as its first value without a word. Depth is bounded by yaml-cpp's parser.
+void checkUniqueKeys(const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> lines;
+    for (const auto& pair : node) {
+      if (pair.first.IsScalar()) {
+        const int line = lineOf(pair.first.Mark());
+        const auto [it, fresh] = lines.emplace(pair.first.Scalar(), line);
+        if (!fresh) {
+          throw DataError(path + ":" + std::to_string(line) + ": key '" + pair.first.Scalar() +
+                          "' is repeated (first on line " + std::to_string(it->second) + ")");
+        }
+      }
+      checkUniqueKeys(pair.second, path);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) checkUniqueKeys(item, path);
+  }
+}
+
+}  // namespace
+
+DataError yamlError(const std::string& path, const YAML::Exception& error) {
+  return DataError(path + ":" + std::to_string(lineOf(error.mark)) + ": " + error.msg);
+}
+
 YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   std::ifstream in(path_);
   if (!in) throw DataError(path_ + ": cannot open file");
   try {
     root_ = YAML::Load(in);
+  } catch (const YAML::DeepRecursion& e) {
+    throw DataError(path_ + ":" + std::to_string(lineOf(e.mark)) + ": nested " +
+                    std::to_string(e.depth()) + " levels deep, more than the YAML parser allows");
   } catch (const YAML::Exception& e) {
-    throw DataError(path_ + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw DataError(path_ + ":" + std::to_string(lineOf(e.mark)) + ": " + e.msg);
   }
   if (!root_.IsMap()) throw DataError(path_ + ":1: expected a map at the top level");
+  checkUniqueKeys(root_, path_);
 }
 
 void YamlFile::fail(const YAML::Node& node, const std::string& where,

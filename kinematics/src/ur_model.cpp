@@ -46,7 +46,7 @@ double UrModel::alpha(int i) {
   }
 }
 
-UrModel loadUrModel(const std::string& path) {
+UrModel loadUrModel(const std::string& path) try {
   const YamlFile file(path);
   const YAML::Node& root = file.root();
   UrModel model;
@@ -88,6 +88,9 @@ UrModel loadUrModel(const std::string& path) {
   model.max_velocity = positive("joint_velocity_limits");
   model.max_acceleration = positive("joint_acceleration_limits");
   return model;
+} catch (const YAML::Exception& e) {
+  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
+  throw yamlError(path, e);
 }
 
 UrModel urModel(const std::string& name_or_path) {

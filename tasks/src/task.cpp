@@ -1,6 +1,7 @@
 #include "multigoal/tasks/task.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
@@ -29,7 +30,7 @@ Pose quantise(const Pose& pose) {
                                                 quantise(quat.y()), quantise(quat.z()));
 }
 
-Task loadTask(const std::string& path) {
+Task loadTask(const std::string& path) try {
   const YamlFile file(path);
   const YAML::Node& root = file.root();
   Task t;
@@ -114,6 +115,9 @@ Task loadTask(const std::string& path) {
     t.queries.push_back(q);
   }
   return t;
+} catch (const YAML::Exception& e) {
+  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
+  throw yamlError(path, e);
 }
 
 Task task(const std::string& name_or_path) {
@@ -122,8 +126,20 @@ Task task(const std::string& name_or_path) {
 
 TaskContext loadContext(const Task& t) {
   TaskContext c{kinematics::urModel(t.robot), {}, collision::tool(t.tool), {}};
-  c.geometry = collision::withTool(collision::robotGeometry(c.model.name), c.tool);
-  c.limits = goalsets::intersect(goalsets::jointLimitProfile(t.profile), c.model);
+  // Each file is sound alone; these two checks are about the combination the task names, so
+  // the task and the file named are both in the message (a data error, not a misuse).
+  const std::string task_file = t.source.empty() ? t.name : t.source;
+  try {
+    c.geometry = collision::withTool(collision::robotGeometry(c.model.name), c.tool);
+  } catch (const InvalidArgument& e) {
+    throw DataError(task_file + ": tool " + resolveDataFile("tools", t.tool) + ": " + e.what());
+  }
+  try {
+    c.limits = goalsets::intersect(goalsets::jointLimitProfile(t.profile), c.model);
+  } catch (const InvalidArgument& e) {
+    throw DataError(task_file + ": profile " + resolveDataFile("profiles", t.profile) + ": " +
+                    e.what());
+  }
   return c;
 }
 
@@ -146,8 +162,15 @@ void validateStarts(const Task& t, const TaskContext& c) {
 }
 
 goalsets::GoalSet goalSet(const Task& t, const TaskContext& c, std::size_t k) {
-  return goalsets::computeGoalConfigurations(c.model, c.limits, t.queries.at(k).goal_poses,
-                                             c.tool.X_FT);
+  const Query& q = t.queries.at(k);
+  goalsets::GoalSet set =
+      goalsets::computeGoalConfigurations(c.model, c.limits, q.goal_poses, c.tool.X_FT);
+  if (set.empty()) {
+    throw std::domain_error((t.source.empty() ? t.name : t.source) + ": query '" + q.id +
+                            "': none of its " + std::to_string(q.goal_poses.size()) +
+                            " goal poses is reachable (no IK solution within the profile)");
+  }
+  return set;
 }
 
 }  // namespace multigoal::tasks

@@ -311,6 +311,64 @@ TEST(CliTime, VanishingDeviationGivesTheStopAtWaypointsTime) {
             "outside [1e-6, 1e6] rad/s\n");
 }
 
+// Issue 15, item 9: each failure in its exit class, naming what and where.
+TEST(CliErrors, ExitClassesNameTheFileAndTheReason) {
+  std::ifstream in(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tasks/cubicle.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string cubicle = text.str();
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = cubicle;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  // No goal pose of a query can be reached: exit 1, the class of an unreachable pose.
+  const std::string far = writeFile(
+      "far.yaml", replaced("- {position: [0.575, 0, 0.64]", "- {position: [5.575, 0, 0.64]"));
+  Result r = run("plan --task " + far + " --query 0 --iterations 10 --out " + far + ".d");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "multigoal plan: " + far +
+                       ": query '0:I->B': none of its 1 goal poses is reachable (no IK solution "
+                       "within the profile)\n");
+  EXPECT_EQ(r.out, "");
+  // A tool body named like a robot body, a profile that leaves a joint no range: both files.
+  std::ifstream gripper_in(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tools/gripper.yaml");
+  std::stringstream gripper;
+  gripper << gripper_in.rdbuf();
+  std::string clash = gripper.str();
+  clash.replace(clash.find("name: gripper_palm"), 18, "name: base");
+  const std::string tool = writeFile("clash_tool.yaml", clash);
+  const std::string with_tool =
+      writeFile("with_tool.yaml", replaced("tool: gripper", "tool: " + tool));
+  r = run("task --task " + with_tool);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "multigoal task: error: " + with_tool + ": tool " + tool +
+                       ": tool 'gripper' body 'base' has the name of a robot body\n");
+  const std::string profile = writeFile("empty_profile.yaml",
+                                        "name: none\nlower: [7, -2*pi, -pi, -2*pi, -2*pi, -2*pi]\n"
+                                        "upper: [8, 2*pi, pi, 2*pi, 2*pi, 2*pi]\n");
+  const std::string with_profile =
+      writeFile("with_profile.yaml", replaced("profile: cubicle", "profile: " + profile));
+  r = run("task --task " + with_profile);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "multigoal task: error: " + with_profile + ": profile " + profile +
+                       ": profile 'none' and robot 'ur5' leave joint 1 no range\n");
+  // An output directory that cannot be made: the path and the system's reason, exit 3.
+  r = run("plan --task cubicle --query 0 --iterations 10 --out " + tool + "/sub");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "multigoal plan: error: " + tool + "/sub: Not a directory\n");
+  r = run("plan --task cubicle --query 0 --iterations 10 --out ''");
+  EXPECT_EQ(r.code, 3) << r.err;
+  // A repeated key in a task file.
+  const std::string twice =
+      writeFile("twice.yaml", replaced("robot: ur5\n", "robot: ur5\nrobot: ur10\n"));
+  r = run("task --task " + twice);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err,
+            "multigoal task: error: " + twice + ":5: key 'robot' is repeated (first on line 4)\n");
+}
+
 TEST(CliTime, BadPathFiles) {
   struct Case {
     const char* name;
@@ -331,6 +389,12 @@ TEST(CliTime, BadPathFiles) {
     EXPECT_EQ(r.err, "multigoal time: error: " + path + c.message + "\n") << c.name;
     EXPECT_EQ(r.out, "");
   }
+  // A byte order mark (spreadsheets write one) is accepted, not an invisible bad number.
+  const std::string bom =
+      writeFile("bom.csv", "\xEF\xBB\xBFq1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n1,0,0,0,0,0\n");
+  const Result with_bom = run("time --path " + bom);
+  EXPECT_EQ(with_bom.code, 0) << with_bom.err;
+  EXPECT_NE(with_bom.out.find("waypoints: 2 "), std::string::npos) << with_bom.out;
   const std::string ok = writeFile("ok.csv", "0,0,0,0,0,0\n1,0,0,0,0,0\n");
   EXPECT_EQ(run("time --path " + ok + " --rate -5").err,
             "multigoal time: error: --rate: '-5' is not a positive number\n");

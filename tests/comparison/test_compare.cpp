@@ -482,4 +482,29 @@ TEST(CompareErrors, SweepDirectoriesNeitherLoseNorDuplicateRows) {
   }
 }
 
+// Issue 15, item 9: an interrupt while gnuplot draws (system() leaves the signal to gnuplot
+// and its shell) is reported as one, 128 + the signal, with no temporary plot left behind.
+TEST(CompareErrors, AnInterruptedReportSaysSo) {
+  const fs::path d = scratch() / "interrupted";
+  Result r = run(
+      "compare --task cubicle --queries 1 --planners 'RRTConnect*+S' --goals 1 --select closest "
+      "--iterations 100 --no-report --out " +
+      d.string());
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  // A gnuplot that is interrupted as Ctrl-C would: its shell and itself.
+  const fs::path bin = scratch() / "interrupting_bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\nkill -INT $PPID\nkill -INT $$\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  r = run("report " + d.string(), "PATH=" + bin.string() + ":$PATH");
+  EXPECT_EQ(exitCode(r), 128 + SIGINT);
+  EXPECT_EQ(r.err,
+            "multigoal report: interrupted (signal 2); every file written is complete, run it "
+            "again to finish\n");
+  EXPECT_EQ(r.out, "");
+  for (const auto& entry : fs::directory_iterator(d / "plots")) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+}
+
 }  // namespace

@@ -51,6 +51,27 @@ TEST(YamlFile, SyntaxErrorHasLine) {
   EXPECT_NE(message.find(":3:"), std::string::npos) << message;
 }
 
+// Issue 15: yaml-cpp answers the first of two equal keys; the second was ignored silently.
+TEST(YamlFile, RepeatedKeysAreRefusedWithBothLines) {
+  const std::string top = writeTemp("repeated.yaml", "name: a\nrobot: ur5\nrobot: ur10\n");
+  EXPECT_EQ(errorOf([&] { YamlFile file(top); }),
+            top + ":3: key 'robot' is repeated (first on line 2)");
+  const std::string nested = writeTemp("nested.yaml", "q:\n  - {id: a, start: [1], start: [2]}\n");
+  EXPECT_EQ(errorOf([&] { YamlFile file(nested); }),
+            nested + ":2: key 'start' is repeated (first on line 2)");
+  // The same key in two maps is not a repeat.
+  EXPECT_EQ(errorOf([&] { YamlFile file(writeTemp("two.yaml", "a: {x: 1}\nb: {x: 2}\n")); }), "");
+}
+
+TEST(YamlFile, DeepNestingSaysWhatItIs) {
+  const std::string path =
+      writeTemp("deep.yaml", "name: " + std::string(5000, '[') + std::string(5000, ']') + "\n");
+  const std::string message = errorOf([&] { YamlFile file(path); });
+  EXPECT_EQ(message.rfind(path + ":1: nested ", 0), 0u) << message;
+  EXPECT_NE(message.find("levels deep, more than the YAML parser allows"), std::string::npos)
+      << message;
+}
+
 TEST(YamlFile, MissingFileAndNonFiniteAngle) {
   EXPECT_EQ(errorOf([] { YamlFile file("/nonexistent/x.yaml"); }),
             "/nonexistent/x.yaml: cannot open file");

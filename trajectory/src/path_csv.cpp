@@ -40,6 +40,8 @@ Waypoints readPathCsv(const std::string& file, int joints) {
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    // A UTF-8 byte order mark (spreadsheets write one) is not part of the first cell.
+    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = splitCsv(line);
     const std::string where = file + ":" + std::to_string(line_number) + ": ";

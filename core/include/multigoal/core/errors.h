@@ -21,4 +21,16 @@ class InvalidArgument : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// \brief The command was stopped by a signal (SIGINT, SIGTERM) while a program it started was
+/// running; what had been written is complete (outputs are replaced whole), the rest is not.
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(int signal)
+      : std::runtime_error("interrupted by signal " + std::to_string(signal)), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 }  // namespace multigoal

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "multigoal/core/errors.h"
+
 namespace multigoal {
 
 /// \brief A YAML document with its file name, for error messages.
@@ -40,5 +42,9 @@ class YamlFile {
   std::string path_;
   YAML::Node root_;
 };
+
+/// \brief yaml-cpp's own exception (a subscript of a scalar, a conversion) as DataError
+/// "FILE:LINE: message", for the catch of a loader's function-try-block.
+DataError yamlError(const std::string& path, const YAML::Exception& error);
 
 }  // namespace multigoal

@@ -1,0 +1,53 @@
+// Loading robot and tool bodies: yaml-cpp's own errors become file:line errors. The first case
+// is the crash the tool fuzzer found (fuzz/corpus/tool/crash_scalar_tcp.yaml): a scalar where
+// a map was expected made yaml-cpp throw past every handler (exit 4, or abort in the fuzzer).
+#include "multigoal/collision/robot_geometry.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "multigoal/core/errors.h"
+
+namespace multigoal::collision {
+namespace {
+
+std::string write(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_geometry_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+std::string errorOf(const std::function<void()>& load) {
+  try {
+    load();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LoadTool, AScalarWhereAMapBelongsIsAFileLineError) {
+  const std::string tool =
+      write("scalar_tcp.yaml",
+            "name: t\nbodies:\n  - {name: palm, shape: box, size: [0.1, 0.1, 0.1]}\n"
+            "tool_centre_point: 15\n");
+  EXPECT_EQ(errorOf([&] { loadTool(tool); }),
+            tool + ":4: operator[] call on a scalar (key: \"position\")");
+  const std::string fuzzed =
+      std::string(MULTIGOAL_SOURCE_DIR) + "/fuzz/corpus/tool/crash_scalar_tcp.yaml";
+  EXPECT_EQ(errorOf([&] { loadTool(fuzzed); }).rfind(fuzzed + ":9: ", 0), 0u);
+}
+
+TEST(LoadRobotGeometry, AScalarWhereAMapBelongsIsAFileLineError) {
+  const std::string robot = write("scalar_body.yaml", "robot: ur5\nbodies:\n  - 7\n");
+  const std::string message = errorOf([&] { loadRobotGeometry(robot); });
+  EXPECT_EQ(message.rfind(robot + ":3: ", 0), 0u) << message;
+}
+
+}  // namespace
+}  // namespace multigoal::collision
