@@ -313,10 +313,8 @@ TEST(CliTime, VanishingDeviationGivesTheStopAtWaypointsTime) {
 
 // Issue 15, item 9: each failure in its exit class, naming what and where.
 TEST(CliErrors, ExitClassesNameTheFileAndTheReason) {
-  std::ifstream in(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tasks/cubicle.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string cubicle = text.str();
+  const std::string data = MULTIGOAL_TEST_DATA_DIR;
+  const std::string cubicle = slurp(data + "/tasks/cubicle.yaml");
   auto replaced = [&](const std::string& from, const std::string& to) {
     std::string s = cubicle;
     const auto at = s.find(from);
@@ -333,27 +331,27 @@ TEST(CliErrors, ExitClassesNameTheFileAndTheReason) {
                        "within the profile)\n");
   EXPECT_EQ(r.out, "");
   // A tool body named like a robot body, a profile that leaves a joint no range: both files.
-  std::ifstream gripper_in(std::string(MULTIGOAL_TEST_DATA_DIR) + "/tools/gripper.yaml");
-  std::stringstream gripper;
-  gripper << gripper_in.rdbuf();
-  std::string clash = gripper.str();
+  std::string clash = slurp(data + "/tools/gripper.yaml");
   clash.replace(clash.find("name: gripper_palm"), 18, "name: base");
   const std::string tool = writeFile("clash_tool.yaml", clash);
-  const std::string with_tool =
-      writeFile("with_tool.yaml", replaced("tool: gripper", "tool: " + tool));
-  r = run("task --task " + with_tool);
-  EXPECT_EQ(r.code, 3);
-  EXPECT_EQ(r.err, "multigoal task: error: " + with_tool + ": tool " + tool +
-                       ": tool 'gripper' body 'base' has the name of a robot body\n");
   const std::string profile = writeFile("empty_profile.yaml",
                                         "name: none\nlower: [7, -2*pi, -pi, -2*pi, -2*pi, -2*pi]\n"
                                         "upper: [8, 2*pi, pi, 2*pi, 2*pi, 2*pi]\n");
-  const std::string with_profile =
-      writeFile("with_profile.yaml", replaced("profile: cubicle", "profile: " + profile));
-  r = run("task --task " + with_profile);
-  EXPECT_EQ(r.code, 3);
-  EXPECT_EQ(r.err, "multigoal task: error: " + with_profile + ": profile " + profile +
-                       ": profile 'none' and robot 'ur5' leave joint 1 no range\n");
+  const std::pair<std::string, std::string> combinations[] = {
+      {"tool: gripper", ": tool " + tool +
+                            ": tool 'gripper' body 'base' has the name of a robot "
+                            "body\n"},
+      {"profile: cubicle",
+       ": profile " + profile + ": profile 'none' and robot 'ur5' leave joint 1 no range\n"},
+  };
+  for (const auto& [line, message] : combinations) {
+    const std::string key = line.substr(0, line.find(':'));
+    const std::string file = key == "tool" ? tool : profile;
+    const std::string task = writeFile("with_" + key + ".yaml", replaced(line, key + ": " + file));
+    r = run("task --task " + task);
+    EXPECT_EQ(r.code, 3) << key;
+    EXPECT_EQ(r.err, "multigoal task: error: " + task + message);
+  }
   // An output directory that cannot be made: the path and the system's reason, exit 3.
   r = run("plan --task cubicle --query 0 --iterations 10 --out " + tool + "/sub");
   EXPECT_EQ(r.code, 3);
