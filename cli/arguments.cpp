@@ -1,7 +1,6 @@
 #include "arguments.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -88,12 +87,7 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option) {
   return static_cast<std::uint64_t>(*seed);
 }
 
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value + 0.0);
-  return std::string(buffer, r.ptr);
-}
+std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }
 
 collision::CollisionWorld::Checker parseChecker(const std::string& text,
                                                 const std::string& option) {

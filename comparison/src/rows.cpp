@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -15,11 +14,7 @@
 
 namespace multigoal::comparison {
 
-std::string formatNumber(double value) {
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, r.ptr);
-}
+std::string formatNumber(double value) { return formatDouble(value); }
 
 std::optional<double> goalsNumber(const std::string& goals) {
   const auto n = parseInteger(goals);

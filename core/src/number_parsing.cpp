@@ -1,10 +1,17 @@
 #include "multigoal/core/number_parsing.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
 namespace multigoal {
+
+std::string formatDouble(double value) {
+  char buffer[32];  // the longest shortest form of a double is 24 characters
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value + 0.0);  // -0 + 0 = +0
+  return std::string(buffer, r.ptr);
+}
 
 std::optional<double> parseDouble(const std::string& text) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;

@@ -1,24 +1,17 @@
-#include <charconv>
 #include <sstream>
 
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/number_parsing.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::tasks {
 namespace {
 
-// Shortest text that reads back to the same double.
-std::string num(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0);
-  return std::string(buffer, result.ptr);
-}
-
 std::string list(std::initializer_list<double> values) {
   std::string out = "[";
   bool first = true;
   for (double v : values) {
-    out += (first ? "" : ", ") + num(v);
+    out += (first ? "" : ", ") + formatDouble(v);
     first = false;
   }
   return out + "]";
@@ -39,12 +32,12 @@ std::string shapeFields(const collision::Shape& s) {
     case T::kBox:
       return "shape: box, size: " + list({s.size.x(), s.size.y(), s.size.z()});
     case T::kSphere:
-      return "shape: sphere, radius: " + num(s.radius);
+      return "shape: sphere, radius: " + formatDouble(s.radius);
     case T::kCylinder:
     case T::kCapsule:
     case T::kCone:
-      return std::string("shape: ") + collision::toString(s.type) + ", radius: " + num(s.radius) +
-             ", length: " + num(s.length);
+      return std::string("shape: ") + collision::toString(s.type) +
+             ", radius: " + formatDouble(s.radius) + ", length: " + formatDouble(s.length);
   }
   return "";
 }

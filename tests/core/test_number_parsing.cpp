@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
 
 namespace multigoal {
 namespace {
@@ -34,6 +38,25 @@ TEST(ParseAngle, MultiplesOfPi) {
   }
   for (const char* bad : {"p", "pi/", "pi/0", "2**pi", "xpi", "pi2"}) {
     EXPECT_FALSE(parseAngle(bad)) << bad;
+  }
+}
+
+TEST(FormatDouble, ShortestTextThatReadsBackAndNoNegativeZero) {
+  EXPECT_EQ(formatDouble(0.1), "0.1");
+  EXPECT_EQ(formatDouble(-0.0), "0");  // one copy of this rule wrote "-0" (issue 13)
+  EXPECT_EQ(formatDouble(1e300), "1e+300");
+  EXPECT_EQ(formatDouble(-2.5), "-2.5");
+  EXPECT_EQ(formatDouble(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(formatDouble(std::nan("")), "nan");
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 10000; ++i) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const auto back = parseDouble(formatDouble(v));
+    ASSERT_TRUE(back.has_value()) << formatDouble(v);
+    EXPECT_EQ(*back, v + 0.0) << formatDouble(v);
   }
 }
 

@@ -1,6 +1,5 @@
 #include "multigoal/trajectory/path_csv.h"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -22,12 +21,6 @@ std::vector<std::string> splitCsv(const std::string& line) {
   }
   if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
-}
-
-std::string number(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v + 0.0);
-  return std::string(buffer, r.ptr);
 }
 
 }  // namespace
@@ -74,7 +67,7 @@ void writePathCsv(const Waypoints& path, const std::string& file) {
   for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? ",q" : "q") << j + 1;
   out.stream() << '\n';
   for (const auto& q : path) {
-    for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? "," : "") << number(q[j]);
+    for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? "," : "") << formatDouble(q[j]);
     out.stream() << '\n';
   }
   out.commit();
@@ -89,9 +82,9 @@ void writeTrajectoryCsv(const std::vector<TrajectorySample>& samples, const std:
   }
   out.stream() << '\n';
   for (const auto& s : samples) {
-    out.stream() << number(s.t);
+    out.stream() << formatDouble(s.t);
     for (const Eigen::VectorXd* v : {&s.q, &s.qd, &s.qdd}) {
-      for (Eigen::Index j = 0; j < n; ++j) out.stream() << ',' << number((*v)[j]);
+      for (Eigen::Index j = 0; j < n; ++j) out.stream() << ',' << formatDouble((*v)[j]);
     }
     out.stream() << '\n';
   }

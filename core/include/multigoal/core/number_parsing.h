@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// \brief Strict parsing of numbers from text (command lines, CSV, data files).
+/// \brief Strict parsing of numbers from text (command lines, CSV, data files), and the one way
+/// numbers are written back.
 
 #include <optional>
 #include <string>
@@ -18,5 +19,9 @@ std::optional<double> parseAngle(const std::string& text);
 
 /// \brief Parses the whole of `text` as a base-10 integer.
 std::optional<long long> parseInteger(const std::string& text);
+
+/// \brief The shortest text that parseDouble reads back to the same double (std::to_chars);
+/// -0 is written "0", infinities "inf" and "-inf", NaN "nan".
+std::string formatDouble(double value);
 
 }  // namespace multigoal
