@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/pose.h"
+#include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
 
@@ -85,6 +87,15 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option) {
   const auto seed = parseInteger(text);
   if (!seed || *seed < 0) throw UsageError(option + ": '" + text + "' is not an integer >= 0");
   return static_cast<std::uint64_t>(*seed);
+}
+
+void writeRunPath(const std::string& dir, const trajectory::Waypoints* path) {
+  const std::filesystem::path file = std::filesystem::path(dir) / "path.csv";
+  if (path) {
+    trajectory::writePathCsv(*path, file.string());
+  } else if (std::filesystem::is_regular_file(std::filesystem::symlink_status(file))) {
+    std::filesystem::remove(file);
+  }
 }
 
 std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }

@@ -10,6 +10,7 @@
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/kinematics/types.h"
+#include "multigoal/trajectory/path.h"
 
 namespace multigoal::cli {
 
@@ -57,6 +58,10 @@ double parseSeconds(const std::string& text, const std::string& option);
 
 /// \brief --checker: "spheres" (the SIMD sphere checker, the default for planning) or "fcl".
 collision::CollisionWorld::Checker parseChecker(const std::string& text, const std::string& option);
+
+/// \brief DIR/path.csv for a solved run; for a run without a path, removes the path.csv an
+/// earlier run left there, so that it never stands beside a no_path summary.
+void writeRunPath(const std::string& dir, const trajectory::Waypoints* path);
 
 /// \brief A double for JSON: the shortest text that reads back to it, or null when not finite.
 std::string jsonNumber(double value);

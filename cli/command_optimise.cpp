@@ -101,16 +101,8 @@ Command addOptimiseCommand(CLI::App& app) {
 
     std::filesystem::create_directories(opt->out);
     const bool solved = result.status == optimisation::OptimisationResult::Status::kSolved;
-    if (solved) {
-      trajectory::Waypoints w(result.path.begin(), result.path.end());
-      trajectory::writePathCsv(w, (std::filesystem::path(opt->out) / "path.csv").string());
-    } else {
-      // A path from an earlier run in this directory must not stand beside a no_path summary.
-      const std::filesystem::path stale = std::filesystem::path(opt->out) / "path.csv";
-      if (std::filesystem::is_regular_file(std::filesystem::symlink_status(stale))) {
-        std::filesystem::remove(stale);
-      }
-    }
+    const trajectory::Waypoints w(result.path.begin(), result.path.end());
+    writeRunPath(opt->out, solved ? &w : nullptr);
     auto goalJson = [](const goalsets::GoalConfiguration& g) {
       return "{\"ik_index\": " + std::to_string(g.ik_index) +
              ", \"equivalent_index\": " + std::to_string(g.equivalent_index) +

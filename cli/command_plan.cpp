@@ -106,17 +106,8 @@ Command addPlanCommand(CLI::App& app) {
 
     std::filesystem::create_directories(opt->out);
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;
-    if (solved) {
-      trajectory::Waypoints w;
-      for (const auto& c : result.path) w.push_back(c);
-      trajectory::writePathCsv(w, (std::filesystem::path(opt->out) / "path.csv").string());
-    } else {
-      // A path from an earlier run in this directory must not stand beside a no_path summary.
-      const std::filesystem::path stale = std::filesystem::path(opt->out) / "path.csv";
-      if (std::filesystem::is_regular_file(std::filesystem::symlink_status(stale))) {
-        std::filesystem::remove(stale);
-      }
-    }
+    const trajectory::Waypoints w(result.path.begin(), result.path.end());
+    writeRunPath(opt->out, solved ? &w : nullptr);
     std::ostringstream json;
     json << "{\n  \"status\": " << quoted(solved ? "solved" : "no_path") << ",\n"
          << "  \"reason\": " << quoted(result.reason) << ",\n"
