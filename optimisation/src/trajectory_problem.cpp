@@ -1,4 +1,5 @@
 #include "multigoal/optimisation/trajectory_problem.h"
+#include "multigoal/kinematics/path_length.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,9 +37,7 @@ TrajectoryProblem::TrajectoryProblem(const collision::CollisionWorld& world,
   initial_.push_back(start_);
   for (const auto& q : options_.via) initial_.push_back(q);
   initial_.push_back(end_);
-  double length = 0.0;
-  for (std::size_t i = 1; i < initial_.size(); ++i)
-    length += (initial_[i] - initial_[i - 1]).norm();
+  const double length = kinematics::pathLength(initial_);
   chooseSegments();
   free_waypoints_ = segments_ - 1;
   const double step = std::max(length / segments_, 1e-3);
@@ -108,8 +107,7 @@ int TrajectoryProblem::variableIndex(int t) const {
 }
 
 Configuration TrajectoryProblem::initialAt(double s) const {
-  double total = 0.0;
-  for (std::size_t i = 1; i < initial_.size(); ++i) total += (initial_[i] - initial_[i - 1]).norm();
+  const double total = kinematics::pathLength(initial_);
   double target = s * total;
   for (std::size_t i = 1; i < initial_.size(); ++i) {
     const double l = (initial_[i] - initial_[i - 1]).norm();

@@ -1,4 +1,5 @@
 #include "multigoal/sampling/plan.h"
+#include "multigoal/kinematics/path_length.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -135,9 +136,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
     if (result.goal_index >= 0) {
       result.status = PlanResult::Status::kSolved;
       result.goal = goals[static_cast<std::size_t>(result.goal_index)];
-      for (std::size_t i = 1; i < result.path.size(); ++i) {
-        result.length += (result.path[i] - result.path[i - 1]).norm();
-      }
+      result.length = kinematics::pathLength(result.path);
       if (result.time_to_first_solution < 0.0) result.time_to_first_solution = result.planning_time;
       if (result.progress.empty() || result.progress.back().cost > result.length + 1e-9) {
         result.progress.push_back({result.planning_time, result.length, result.goal.rank});

@@ -4,14 +4,11 @@
 #include <limits>
 
 #include "multigoal/core/errors.h"
+#include "multigoal/kinematics/path_length.h"
 
 namespace multigoal::trajectory {
 
-double pathLength(const Waypoints& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  return length;
-}
+double pathLength(const Waypoints& path) { return kinematics::pathLength(path); }
 
 Waypoints removeRepeatedWaypoints(const Waypoints& path, double tolerance) {
   Waypoints out;
