@@ -69,8 +69,7 @@ int main(int argc, char** argv) {
     for (const auto& backend_name : names) {
       const auto backend = optimisation::parseBackend(backend_name);
       if (!backend) continue;
-      if (*backend == optimisation::Backend::kCeres && mode == optimisation::GoalMode::kContinuous)
-        continue;
+      if (!optimisation::unsupportedMode(*backend, mode).empty()) continue;
       int solved = 0, feasible = 0, starts = 0;
       std::vector<double> per_start, per_query, lengths, first;
       for (int i = 0; i < queries; ++i) {

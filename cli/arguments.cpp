@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/pose.h"
@@ -99,6 +100,20 @@ void writeRunPath(const std::string& dir, const trajectory::Waypoints* path) {
 }
 
 std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }
+
+nlohmann::json goalJson(const goalsets::GoalConfiguration& goal) {
+  return {{"ik_index", goal.ik_index},
+          {"equivalent_index", goal.equivalent_index},
+          {"pose_index", goal.pose_index},
+          {"rank", goal.rank}};
+}
+
+void writeRunSummary(const std::string& dir, const nlohmann::json& summary) {
+  AtomicFile file((std::filesystem::path(dir) / "summary.json").string());
+  // Text that is not UTF-8 (a task's name from its file) is written with U+FFFD, not refused.
+  file.stream() << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  file.commit();
+}
 
 collision::CollisionWorld::Checker parseChecker(const std::string& text,
                                                 const std::string& option) {

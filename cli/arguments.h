@@ -4,11 +4,13 @@
 /// UsageError with one line that names the option and what was wrong.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "multigoal/collision/collision_world.h"
+#include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/types.h"
 #include "multigoal/trajectory/path.h"
 
@@ -63,7 +65,16 @@ collision::CollisionWorld::Checker parseChecker(const std::string& text, const s
 /// earlier run left there, so that it never stands beside a no_path summary.
 void writeRunPath(const std::string& dir, const trajectory::Waypoints* path);
 
-/// \brief A double for JSON: the shortest text that reads back to it, or null when not finite.
+/// \brief A double for text output: the shortest text that reads back to it, or "null" when
+/// not finite.
 std::string jsonNumber(double value);
+
+/// \brief A goal configuration's tags for summary.json: ik_index, equivalent_index,
+/// pose_index, rank.
+nlohmann::json goalJson(const goalsets::GoalConfiguration& goal);
+
+/// \brief Writes DIR/summary.json whole (AtomicFile), two-space indented; JSON numbers in the
+/// shortest form that reads back, strings escaped by nlohmann-json.
+void writeRunSummary(const std::string& dir, const nlohmann::json& summary);
 
 }  // namespace multigoal::cli

@@ -11,6 +11,7 @@
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/registry.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path_csv.h"
 
@@ -65,8 +66,8 @@ Command addOptimiseCommand(CLI::App& app) {
     }
     const auto mode = optimisation::parseGoalMode(opt->mode);
     if (!mode) throw UsageError("--mode: '" + opt->mode + "' is not one of discrete, continuous");
-    if (*backend == optimisation::Backend::kCeres && *mode == optimisation::GoalMode::kContinuous) {
-      throw UsageError("--backend ceres solves the discrete mode only (its end point is fixed)");
+    if (const std::string why = optimisation::unsupportedMode(*backend, *mode); !why.empty()) {
+      throw UsageError("--backend " + why);
     }
     const std::size_t count = parseGoalCount(opt->goals, "--goals");
     const auto selection = goalsets::parseSelection(opt->select);
@@ -103,40 +104,32 @@ Command addOptimiseCommand(CLI::App& app) {
     const bool solved = result.status == optimisation::OptimisationResult::Status::kSolved;
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
     writeRunPath(opt->out, solved ? &w : nullptr);
-    auto goalJson = [](const goalsets::GoalConfiguration& g) {
-      return "{\"ik_index\": " + std::to_string(g.ik_index) +
-             ", \"equivalent_index\": " + std::to_string(g.equivalent_index) +
-             ", \"pose_index\": " + std::to_string(g.pose_index) +
-             ", \"rank\": " + std::to_string(g.rank) + "}";
-    };
-    std::ostringstream json;
-    json << "{\n  \"status\": \"" << (solved ? "solved" : "no_path") << "\",\n  \"task\": \""
-         << task.name << "\",\n  \"query\": " << q << ",\n  \"planner\": \"optimiser-"
-         << result.backend << "-" << opt->mode << "\",\n  \"goals\": " << goals.size()
-         << ",\n  \"select\": \"" << opt->select << "\",\n  \"seed\": " << seed
-         << ",\n  \"path_length\": " << (solved ? jsonNumber(result.length) : "null")
-         << ",\n  \"cost\": " << (solved ? jsonNumber(result.cost) : "null")
-         << ",\n  \"planning_time\": " << jsonNumber(result.seconds)
-         << ",\n  \"iterations\": " << result.iterations << ",\n  \"starts\": " << result.starts
-         << ",\n  \"converged_starts\": " << result.converged_starts
-         << ",\n  \"feasible_starts\": " << result.feasible_starts << ",\n  \"stop_reason\": \""
-         << result.stop_reason << "\",\n  \"progress\": [";
-    bool first = true;
+    nlohmann::json progress = nlohmann::json::array();
     for (const auto& [t, len] : result.progress) {
-      if (!std::isfinite(len)) continue;
-      json << (first ? "" : ", ") << "{\"time\": " << jsonNumber(t)
-           << ", \"cost\": " << jsonNumber(len) << "}";
-      first = false;
+      if (std::isfinite(len)) progress.push_back({{"time", t}, {"cost", len}});
     }
-    json << "],\n  \"goal\": " << (solved ? goalJson(result.goal) : "null");
+    nlohmann::json summary = {{"status", solved ? "solved" : "no_path"},
+                              {"task", task.name},
+                              {"query", q},
+                              {"planner", planners::optimiserName(*mode, *backend)},
+                              {"goals", goals.size()},
+                              {"select", opt->select},
+                              {"seed", seed},
+                              {"path_length", solved ? nlohmann::json(result.length) : nullptr},
+                              {"cost", solved ? nlohmann::json(result.cost) : nullptr},
+                              {"planning_time", result.seconds},
+                              {"iterations", result.iterations},
+                              {"starts", result.starts},
+                              {"converged_starts", result.converged_starts},
+                              {"feasible_starts", result.feasible_starts},
+                              {"stop_reason", result.stop_reason},
+                              {"progress", progress},
+                              {"goal", solved ? goalJson(result.goal) : nullptr}};
     if (solved && *mode == optimisation::GoalMode::kContinuous) {
-      json << ",\n  \"nearest_goal\": " << goalJson(result.nearest_goal)
-           << ",\n  \"nearest_goal_distance\": " << jsonNumber(result.nearest_goal_distance);
+      summary["nearest_goal"] = goalJson(result.nearest_goal);
+      summary["nearest_goal_distance"] = result.nearest_goal_distance;
     }
-    json << "\n}\n";
-    AtomicFile summary((std::filesystem::path(opt->out) / "summary.json").string());
-    summary.stream() << json.str();
-    summary.commit();
+    writeRunSummary(opt->out, summary);
     out << (solved ? "solved" : "no feasible result") << ": " << result.backend << " " << opt->mode
         << ", " << goals.size() << " goals, " << result.feasible_starts << "/" << result.starts
         << " starts feasible, path length " << (solved ? jsonNumber(result.length) : "-")

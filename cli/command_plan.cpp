@@ -10,25 +10,13 @@
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
+#include "multigoal/planners/registry.h"
 #include "multigoal/sampling/plan.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
 Command addPlanCommand(CLI::App& app) {
   struct Options {
     std::string task;
@@ -63,11 +51,10 @@ Command addPlanCommand(CLI::App& app) {
   return [opt](std::ostream& out) {
     const tasks::Task task = tasks::task(opt->task);
     const std::size_t q = parseQueryIndex(opt->query, task.queries.size(), "--query");
-    const auto names = sampling::plannerNames();
-    if (std::find(names.begin(), names.end(), opt->planner) == names.end()) {
-      std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw UsageError("--planner: unknown planner '" + opt->planner + "' (known: " + known + ")");
+    const auto id = planners::parsePlanner(opt->planner);
+    if (!id || id->family != planners::Family::kSampling) {
+      throw UsageError("--planner: " +
+                       sampling::unknownPlanner(opt->planner, sampling::plannerNames()));
     }
     const std::size_t count = parseGoalCount(opt->goals, "--goals");
     const auto selection = goalsets::parseSelection(opt->select);
@@ -108,37 +95,27 @@ Command addPlanCommand(CLI::App& app) {
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
     writeRunPath(opt->out, solved ? &w : nullptr);
-    std::ostringstream json;
-    json << "{\n  \"status\": " << quoted(solved ? "solved" : "no_path") << ",\n"
-         << "  \"reason\": " << quoted(result.reason) << ",\n"
-         << "  \"task\": " << quoted(task.name) << ",\n  \"query\": " << q
-         << ",\n  \"query_id\": " << quoted(task.queries[q].id)
-         << ",\n  \"planner\": " << quoted(result.planner) << ",\n  \"goals\": " << goals.size()
-         << ",\n  \"select\": " << quoted(opt->select) << ",\n  \"seed\": " << seed
-         << ",\n  \"path_length\": " << (solved ? jsonNumber(result.length) : "null")
-         << ",\n  \"planning_time\": " << jsonNumber(result.planning_time)
-         << ",\n  \"time_to_first_solution\": "
-         << (result.time_to_first_solution >= 0 ? jsonNumber(result.time_to_first_solution)
-                                                : "null")
-         << ",\n  \"iterations\": " << result.iterations << ",\n  \"progress\": [";
-    for (std::size_t i = 0; i < result.progress.size(); ++i) {
-      const auto& p = result.progress[i];
-      json << (i ? ", " : "") << "{\"time\": " << jsonNumber(p.time)
-           << ", \"cost\": " << jsonNumber(p.cost) << ", \"goal_rank\": " << p.rank << "}";
+    nlohmann::json progress = nlohmann::json::array();
+    for (const auto& p : result.progress) {
+      progress.push_back({{"time", p.time}, {"cost", p.cost}, {"goal_rank", p.rank}});
     }
-    json << "],\n  \"goal\": ";
-    if (solved) {
-      json << "{\"ik_index\": " << result.goal.ik_index
-           << ", \"equivalent_index\": " << result.goal.equivalent_index
-           << ", \"pose_index\": " << result.goal.pose_index << ", \"rank\": " << result.goal.rank
-           << "}";
-    } else {
-      json << "null";
-    }
-    json << "\n}\n";
-    AtomicFile summary((std::filesystem::path(opt->out) / "summary.json").string());
-    summary.stream() << json.str();
-    summary.commit();
+    const bool first = result.time_to_first_solution >= 0;
+    writeRunSummary(opt->out, {{"status", solved ? "solved" : "no_path"},
+                               {"reason", result.reason},
+                               {"task", task.name},
+                               {"query", q},
+                               {"query_id", task.queries[q].id},
+                               {"planner", result.planner},
+                               {"goals", goals.size()},
+                               {"select", opt->select},
+                               {"seed", seed},
+                               {"path_length", solved ? nlohmann::json(result.length) : nullptr},
+                               {"planning_time", result.planning_time},
+                               {"time_to_first_solution",
+                                first ? nlohmann::json(result.time_to_first_solution) : nullptr},
+                               {"iterations", result.iterations},
+                               {"progress", progress},
+                               {"goal", solved ? goalJson(result.goal) : nullptr}});
     out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
         << goals.size() << " goals, path length " << (solved ? jsonNumber(result.length) : "-")
         << " rad, " << result.iterations << " iterations, " << std::setprecision(3)

@@ -1,4 +1,5 @@
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/kinematics/path_length.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +17,17 @@ std::optional<GoalMode> parseGoalMode(const std::string& text) {
   if (text == "discrete") return GoalMode::kDiscrete;
   if (text == "continuous") return GoalMode::kContinuous;
   return std::nullopt;
+}
+
+const char* toString(GoalMode mode) {
+  return mode == GoalMode::kContinuous ? "continuous" : "discrete";
+}
+
+std::string unsupportedMode(Backend backend, GoalMode mode) {
+  if (backend == Backend::kCeres && mode == GoalMode::kContinuous) {
+    return "ceres solves the discrete mode only (its end point is fixed)";
+  }
+  return "";
 }
 
 std::string recheck(const collision::CollisionWorld& world,
@@ -67,8 +79,8 @@ OptimisationResult optimiseToGoalSet(
   if (!start_report.valid) {
     throw InvalidArgument("start configuration is invalid: " + start_report.describe());
   }
-  if (options.backend == Backend::kCeres && options.mode == GoalMode::kContinuous) {
-    throw InvalidArgument("the Ceres backend solves the discrete mode only");
+  if (const std::string why = unsupportedMode(options.backend, options.mode); !why.empty()) {
+    throw InvalidArgument(why);
   }
   const auto begin = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
@@ -172,8 +184,7 @@ OptimisationResult optimiseToGoalSet(
     }
     if (failure.empty()) {
       ++best.feasible_starts;
-      double length = 0.0;
-      for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+      const double length = kinematics::pathLength(path);
       if (length < best_length) {
         best_length = length;
         best.status = OptimisationResult::Status::kSolved;

@@ -3,6 +3,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <limits>
 
+#include "multigoal/planners/registry.h"
 #include "multigoal/sampling/ompl_adapters.h"
 
 namespace multigoal::planners {
@@ -15,7 +16,7 @@ namespace ob = ompl::base;
 OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
                                    std::shared_ptr<const collision::CollisionWorld> world,
                                    optimisation::OptimiserOptions options)
-    : ob::Planner(si, std::string("GoalSetOptimiser-") + optimisation::toString(options.backend)),
+    : ob::Planner(si, optimiserName(options.mode, options.backend)),
       world_(std::move(world)),
       options_(options),
       best_cost_(std::numeric_limits<double>::infinity()) {

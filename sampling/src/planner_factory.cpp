@@ -27,15 +27,14 @@ std::vector<std::string> plannerNames() {
 ompl::base::PlannerPtr makePlanner(const std::string& name,
                                    const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,
                                    std::uint64_t max_iterations) {
+  ompl::base::PlannerPtr planner;
   if (name == "RRTConnect*+S" || name == "RRTConnect*") {
     RRTConnectStar::Options options;
     options.shortcut = name == "RRTConnect*+S";
     options.seed = seed;
     options.max_iterations = max_iterations;
-    options.range = kDefaultRange;
-    return std::make_shared<RRTConnectStar>(si, options);
+    planner = std::make_shared<RRTConnectStar>(si, options);
   }
-  ompl::base::PlannerPtr planner;
   if (name == "RRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, false);
   if (name == "MRRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, true);
   if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
@@ -46,15 +45,22 @@ ompl::base::PlannerPtr makePlanner(const std::string& name,
   if (name == "AIT*") planner = std::make_shared<og::AITstar>(si);
   if (name == "LBTRRT") planner = std::make_shared<og::LBTRRT>(si);
   if (planner) {
+    // One spelling everywhere (OMPL calls RRT* "RRTstar", BIT* "kBITstar"): logs, results and
+    // solution paths carry the name the planner was asked for by.
+    planner->setName(name);
     // The same extension range as RRTConnect*, where the planner has one.
     if (planner->params().hasParam("range")) {
       planner->params().setParam("range", std::to_string(kDefaultRange));
     }
     return planner;
   }
-  std::string known;
-  for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InvalidArgument("unknown planner '" + name + "' (known: " + known + ")");
+  throw InvalidArgument(unknownPlanner(name, plannerNames()));
+}
+
+std::string unknownPlanner(const std::string& name, const std::vector<std::string>& known) {
+  std::string list;
+  for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+  return "unknown planner '" + name + "' (known: " + list + ")";
 }
 
 }  // namespace multigoal::sampling

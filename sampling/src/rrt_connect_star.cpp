@@ -51,6 +51,36 @@ RRTConnectStar::RRTConnectStar(const ob::SpaceInformationPtr& si, Options option
   specs_.optimizingPaths = true;
   specs_.recognizedGoal = ob::GOAL_STATES;
   specs_.directed = false;
+  // Its settings as OMPL parameters: ompl::tools::Benchmark logs them, and the factory sets the
+  // range by name as for OMPL's planners.
+  params_.declareParam<double>(
+      "range", [this](double v) { options_.range = v; }, [this] { return options_.range; });
+  params_.declareParam<bool>(
+      "shortcut", [this](bool v) { options_.shortcut = v; }, [this] { return options_.shortcut; });
+  params_.declareParam<double>(
+      "improvement_threshold", [this](double v) { options_.improvement_threshold = v; },
+      [this] { return options_.improvement_threshold; });
+  params_.declareParam<int>(
+      "shortcut_iterations", [this](int v) { options_.shortcut_iterations = v; },
+      [this] { return options_.shortcut_iterations; });
+  params_.declareParam<bool>(
+      "informed", [this](bool v) { options_.informed = v; }, [this] { return options_.informed; });
+  params_.declareParam<bool>(
+      "allocate_goals", [this](bool v) { options_.allocate_goals = v; },
+      [this] { return options_.allocate_goals; });
+  params_.declareParam<bool>(
+      "shortcut_each_goal", [this](bool v) { options_.shortcut_each_goal = v; },
+      [this] { return options_.shortcut_each_goal; });
+  params_.declareParam<unsigned long>(
+      "seed",
+      [this](unsigned long v) {
+        options_.seed = v;
+        rng_ = Random(v);
+      },
+      [this] { return static_cast<unsigned long>(options_.seed); });
+  params_.declareParam<unsigned long>(
+      "max_iterations", [this](unsigned long v) { options_.max_iterations = v; },
+      [this] { return static_cast<unsigned long>(options_.max_iterations); });
   addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost()); });
   addPlannerProgressProperty("goal rank INTEGER", [this] {
     return std::to_string(best_connection_ < 0 ? 0 : rankOf(bestGoal()));

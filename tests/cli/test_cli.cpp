@@ -449,7 +449,8 @@ TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
       run("optimise --task cubicle --query 5 --goals 1 --backend ceres --out " + dir.string());
   EXPECT_TRUE(r.code == 0 || r.code == 5) << r.err;
   const std::string summary = slurp((dir / "summary.json").string());
-  EXPECT_NE(summary.find("\"planner\": \"optimiser-ceres-discrete\""), std::string::npos)
+  // The registry's one spelling, as in a sweep's runs.csv and the OMPL logs.
+  EXPECT_NE(summary.find("\"planner\": \"optimiser-discrete-ceres\""), std::string::npos)
       << summary;
   EXPECT_EQ(std::filesystem::exists(dir / "path.csv"), r.code == 0);
   std::filesystem::remove_all(dir);

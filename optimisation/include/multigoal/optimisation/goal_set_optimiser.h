@@ -20,6 +20,12 @@ namespace multigoal::optimisation {
 
 enum class GoalMode { kDiscrete, kContinuous };
 std::optional<GoalMode> parseGoalMode(const std::string& text);  ///< discrete, continuous
+const char* toString(GoalMode mode);                             ///< discrete, continuous
+
+/// \brief Whether `backend` solves `mode`: every backend solves the discrete mode; Ceres, whose
+/// end point is a fixed parameter block, not the continuous one. The one place the rule is
+/// kept; "" when it does, else why not ("ceres solves the discrete mode only ...").
+std::string unsupportedMode(Backend backend, GoalMode mode);
 
 struct OptimiserOptions {
   Backend backend = Backend::kIpopt;

@@ -14,11 +14,15 @@ namespace multigoal::sampling {
 /// "AIT*", "LBTRRT".
 std::vector<std::string> plannerNames();
 
+/// \brief "unknown planner 'NAME' (known: A, B, ...)": the one wording of the error, for the
+/// factory and for the registry above both families (planners::plannerId).
+std::string unknownPlanner(const std::string& name, const std::vector<std::string>& known);
+
 /// \brief A planner by name. `seed` seeds RRTConnect*'s own generator; OMPL's planners draw from
 /// OMPL's global generator (seed it once per process with ompl::RNG::setSeed). Planners that
 /// have a "range" parameter (RRTConnect, RRT*, InformedRRT*, LBTRRT) get RRTConnect*'s 0.5 rad,
 /// so that every planner extends by the same step (RRTConnect+S and MRRTConnect+S keep OMPL's
-/// default, 0.2 x the space's extent). Throws
+/// default, 0.2 x the space's extent). The planner's getName() is `name`. Throws
 /// InvalidArgument for an unknown name, listing the known ones.
 ompl::base::PlannerPtr makePlanner(const std::string& name,
                                    const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,

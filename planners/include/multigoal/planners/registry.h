@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// \brief Every planner of both families under one spelling, and the one place a planner is
+/// made from its name. The sweep, `plan`, `optimise`, the report and the OMPL logs all read
+/// names through here, so that a planner is spelt the same in a runs file, a summary.json and
+/// an OMPL benchmark log.
+///
+/// Spellings: the sampling factory's names (`RRTConnect*+S`, `RRTConnect`, `BIT*`, ...), and
+/// the goal-set optimiser as `optimiser-MODE` (Ipopt, the default backend) or
+/// `optimiser-MODE-BACKEND` for another backend (MODE discrete or continuous; BACKEND nlopt,
+/// nlopt-auglag or ceres). A backend that cannot solve a mode (optimisation::solvesMode) has
+/// no name.
+
+#include <ompl/base/Planner.h>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "multigoal/collision/collision_world.h"
+#include "multigoal/optimisation/goal_set_optimiser.h"
+
+namespace multigoal::planners {
+
+enum class Family {
+  kSampling,   ///< The sampling factory's planners (sampling::makePlanner).
+  kOptimiser,  ///< The goal-set optimiser (planners::OptimiserPlanner).
+};
+
+/// \brief A planner as the registry knows it. `name` is its one spelling; `mode` and
+/// `backend` are the optimiser's (ignored for the sampling family).
+struct PlannerId {
+  Family family = Family::kSampling;
+  std::string name;
+  optimisation::GoalMode mode = optimisation::GoalMode::kDiscrete;
+  optimisation::Backend backend = optimisation::Backend::kIpopt;
+};
+
+/// \brief The optimiser's spelling for a mode and backend: `optimiser-discrete`,
+/// `optimiser-continuous-nlopt`. Throws InvalidArgument when the backend cannot solve the mode.
+std::string optimiserName(optimisation::GoalMode mode, optimisation::Backend backend);
+
+/// \brief The planner spelt `name`, or nothing. Only the one spelling is accepted
+/// (`optimiser-discrete-ipopt` is not a second name of `optimiser-discrete`).
+std::optional<PlannerId> parsePlanner(const std::string& name);
+
+/// \brief parsePlanner() or InvalidArgument "unknown planner 'NAME' (known: ...)" listing
+/// `family`'s names (both families' when `family` is unset).
+PlannerId plannerId(const std::string& name, std::optional<Family> family = std::nullopt);
+
+/// \brief Every name, the sampling family's first; `family` limits it to one family.
+std::vector<std::string> plannerNames(std::optional<Family> family = std::nullopt);
+
+/// \brief What each run of a planner needs besides the OMPL problem: the world the optimiser
+/// computes its distances in (the sampling family checks through the SpaceInformation), the
+/// seed of RRTConnect*'s own generator, an iteration cap (0: none) and the optimiser's
+/// options other than mode and backend (tool, free axis, budget).
+struct PlannerSettings {
+  std::shared_ptr<const collision::CollisionWorld> world;
+  std::uint64_t seed = 1;
+  std::uint64_t max_iterations = 0;
+  optimisation::OptimiserOptions optimiser;
+};
+
+/// \brief The planner as an ompl::base::Planner on `si`, named `id.name`. The optimiser needs
+/// `settings.world`; InvalidArgument without it.
+ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceInformationPtr& si,
+                                   const PlannerSettings& settings);
+
+}  // namespace multigoal::planners

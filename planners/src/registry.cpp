@@ -1,0 +1,83 @@
+#include "multigoal/planners/registry.h"
+
+#include <algorithm>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/planners/optimiser_planner.h"
+#include "multigoal/sampling/planner_factory.h"
+
+namespace multigoal::planners {
+namespace {
+
+constexpr optimisation::GoalMode kModes[] = {optimisation::GoalMode::kDiscrete,
+                                             optimisation::GoalMode::kContinuous};
+constexpr optimisation::Backend kBackends[] = {
+    optimisation::Backend::kIpopt, optimisation::Backend::kNloptSlsqp,
+    optimisation::Backend::kNloptAuglag, optimisation::Backend::kCeres};
+
+// Every optimiser planner the registry knows, in the order names are listed.
+std::vector<PlannerId> optimiserPlanners() {
+  std::vector<PlannerId> out;
+  for (const auto backend : kBackends) {
+    for (const auto mode : kModes) {
+      if (!optimisation::unsupportedMode(backend, mode).empty()) continue;
+      out.push_back({Family::kOptimiser, optimiserName(mode, backend), mode, backend});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string optimiserName(optimisation::GoalMode mode, optimisation::Backend backend) {
+  if (const std::string why = optimisation::unsupportedMode(backend, mode); !why.empty()) {
+    throw InvalidArgument(why);
+  }
+  std::string name = std::string("optimiser-") + optimisation::toString(mode);
+  if (backend != optimisation::Backend::kIpopt) name += std::string("-") + toString(backend);
+  return name;
+}
+
+std::optional<PlannerId> parsePlanner(const std::string& name) {
+  const auto sampling_names = sampling::plannerNames();
+  if (std::find(sampling_names.begin(), sampling_names.end(), name) != sampling_names.end()) {
+    return PlannerId{Family::kSampling, name, {}, {}};
+  }
+  for (const PlannerId& id : optimiserPlanners()) {
+    if (id.name == name) return id;
+  }
+  return std::nullopt;
+}
+
+PlannerId plannerId(const std::string& name, std::optional<Family> family) {
+  const auto id = parsePlanner(name);
+  if (!id || (family && id->family != *family)) {
+    throw InvalidArgument(sampling::unknownPlanner(name, plannerNames(family)));
+  }
+  return *id;
+}
+
+std::vector<std::string> plannerNames(std::optional<Family> family) {
+  std::vector<std::string> names;
+  if (!family || *family == Family::kSampling) names = sampling::plannerNames();
+  if (!family || *family == Family::kOptimiser) {
+    for (const PlannerId& id : optimiserPlanners()) names.push_back(id.name);
+  }
+  return names;
+}
+
+ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceInformationPtr& si,
+                                   const PlannerSettings& settings) {
+  if (id.family == Family::kSampling) {
+    return sampling::makePlanner(id.name, si, settings.seed, settings.max_iterations);
+  }
+  if (!settings.world) {
+    throw InvalidArgument("planner " + id.name + ": the optimiser needs the collision world");
+  }
+  optimisation::OptimiserOptions options = settings.optimiser;
+  options.mode = id.mode;
+  options.backend = id.backend;
+  return std::make_shared<OptimiserPlanner>(si, settings.world, options);
+}
+
+}  // namespace multigoal::planners
