@@ -117,9 +117,9 @@ Command addCompareCommand(CLI::App& app) {
       if (!opt->queries.empty()) {
         const auto v = parseInteger(opt->queries);
         if (!v || *v < 1) throw UsageError("--queries: '" + opt->queries + "' is not a count >= 1");
-        n = std::min(task.queries.size(), static_cast<std::size_t>(*v));
+        n = static_cast<std::size_t>(*v);
       }
-      for (std::size_t i = 0; i < n; ++i) spec.queries.push_back(i * task.queries.size() / n);
+      spec.queries = comparison::spreadQueries(n, task.queries.size());
     }
     spec.planners = splitList(opt->planners, "--planners");
     spec.collision_free_goals = !opt->colliding;
@@ -149,22 +149,10 @@ Command addCompareCommand(CLI::App& app) {
         throw UsageError("--iterations: '" + opt->iterations + "' is not an integer >= 1");
       }
       spec.by_iterations = true;
-      const double i = static_cast<double>(*v);
-      spec.checkpoints.clear();
-      for (double f : {0.1, 0.25, 0.5}) {
-        const double c = std::ceil(f * i);
-        if (c >= 1.0 && c < i && (spec.checkpoints.empty() || c > spec.checkpoints.back())) {
-          spec.checkpoints.push_back(c);
-        }
-      }
-      spec.checkpoints.push_back(i);
+      spec.checkpoints = comparison::iterationCheckpoints(static_cast<std::uint64_t>(*v));
     } else {
-      const double budget = opt->time.empty() ? 1.0 : parseSeconds(opt->time, "--time");
-      spec.checkpoints.clear();
-      for (double c : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}) {
-        if (c < budget) spec.checkpoints.push_back(c);
-      }
-      spec.checkpoints.push_back(budget);
+      spec.checkpoints =
+          comparison::timeCheckpoints(opt->time.empty() ? 1.0 : parseSeconds(opt->time, "--time"));
     }
     if (!opt->checkpoints.empty()) spec.checkpoints = parseList(opt->checkpoints, "--checkpoints");
     const auto jobs = parseInteger(opt->jobs);

@@ -1,7 +1,8 @@
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED)
 multigoal_add_library(comparison
-  SOURCES src/rows.cpp src/sweep.cpp src/statistics.cpp src/report.cpp
-  PUBLIC_DEPS multigoal::tasks multigoal::sampling multigoal::optimisation multigoal::trajectory
+  SOURCES src/spec.cpp src/rows.cpp src/runs_file.cpp src/run.cpp src/worker_pool.cpp
+          src/progress.cpp src/sweep.cpp src/statistics.cpp src/report.cpp
+  PUBLIC_DEPS multigoal::tasks multigoal::planners multigoal::trajectory
   PRIVATE_DEPS Boost::boost)
 target_include_directories(multigoal_comparison SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -53,9 +53,12 @@ multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multi
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_optimiser_planner planners/test_optimiser_planner.cpp LIBS multigoal::planners multigoal::tasks)
+multigoal_add_test(test_registry planners/test_registry.cpp LIBS multigoal::planners multigoal::tasks)
 find_package(fcl REQUIRED)
 multigoal_add_test(test_distance_field collision/test_distance_field.cpp LIBS multigoal::collision fcl)
 multigoal_add_test(test_statistics comparison/test_statistics.cpp LIBS multigoal::comparison)
+multigoal_add_test(test_spec comparison/test_spec.cpp LIBS multigoal::comparison)
+multigoal_add_test(test_runs_file comparison/test_runs_file.cpp LIBS multigoal::comparison)
 # The comparison's sweeps are shared by its cases, so the binary runs as one ctest case (one
 # set of reference sweeps) rather than one process per case.
 add_executable(test_compare comparison/test_compare.cpp)

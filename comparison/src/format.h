@@ -16,7 +16,4 @@ std::optional<double> goalsNumber(const std::string& goals);
 /// they hold letters, digits and _+*.#=- only; "" when `label` does, else why not.
 std::string labelProblem(const std::string& label);
 
-/// \brief Whether `name` is one of the sampling planner factory's.
-bool isSamplingPlanner(const std::string& name);
-
 }  // namespace multigoal::comparison

@@ -354,7 +354,7 @@ std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& ta
   std::map<std::string, std::size_t> index;
   for (const Row& r : rows) {
     if (r.key.task != task || r.key.select != select || r.key.goals != goals ||
-        r.checkpoint != last || !isSamplingPlanner(r.key.planner)) {
+        r.checkpoint != last) {
       continue;
     }
     e.maxTime = r.budget == "s" ? last : 0.0;
@@ -401,12 +401,9 @@ ReportFiles writeReport(const std::string& dir) {
   files.table = formatSummaryTable(summaries);
   writeFile(root / "summary.md", files.table, files);
 
-  // OMPL benchmark logs of the sampling runs, one per task, selection and N.
+  // OMPL benchmark logs of every planner's runs (both families), one per task, selection and N.
   std::set<std::tuple<std::string, std::string, std::string>> experiments;
-  for (const Row& r : rows) {
-    if (isSamplingPlanner(r.key.planner))
-      experiments.insert({r.key.task, r.key.select, r.key.goals});
-  }
+  for (const Row& r : rows) experiments.insert({r.key.task, r.key.select, r.key.goals});
   if (!experiments.empty()) fs::create_directories(root / "ompl");
   for (const auto& [task, select, goals] : experiments) {
     const std::string log = omplBenchmarkLog(rows, task, select, goals);

@@ -7,10 +7,9 @@
 #include <sstream>
 
 #include "format.h"
-#include "multigoal/comparison/sweep.h"
+#include "multigoal/comparison/runs_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
-#include "multigoal/sampling/planner_factory.h"
 
 namespace multigoal::comparison {
 
@@ -30,11 +29,6 @@ std::string labelProblem(const std::string& label) {
     }
   }
   return "";
-}
-
-bool isSamplingPlanner(const std::string& name) {
-  const auto names = sampling::plannerNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 const std::string& csvHeader() {
@@ -130,32 +124,6 @@ Row parseRow(const std::string& line, const std::string& where) {
   r.lower_bound = measure(16);
   r.lower_bound_all = measure(17);
   return r;
-}
-
-std::vector<Row> readRows(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DataError(path + ": cannot be read");
-  std::string line;
-  if (!std::getline(in, line) || line != csvHeader()) {
-    throw DataError(path + ":1: not a runs file (expected the header '" + csvHeader() + "')");
-  }
-  std::vector<Row> rows;
-  std::map<std::pair<std::string, double>, int> seen;  // run and checkpoint -> line
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    const std::string where = path + ":" + std::to_string(number);
-    rows.push_back(parseRow(line, where));
-    const Row& r = rows.back();
-    const auto [it, fresh] = seen.emplace(std::make_pair(r.key.id(), r.checkpoint), number);
-    if (!fresh) {
-      throw DataError(where + ": run " + r.key.id() + " at checkpoint " +
-                      formatNumber(r.checkpoint) + " is already on line " +
-                      std::to_string(it->second) + " (a run counted twice)");
-    }
-  }
-  return rows;
 }
 
 }  // namespace multigoal::comparison

@@ -190,13 +190,15 @@ TEST_F(Compare, WritesPlotsAndALogOmplReads) {
   const std::string log = slurp(a / "ompl" / "cubicle_closest_3.log");
   EXPECT_EQ(log.rfind("OMPL version", 0), 0u) << log.substr(0, 200);
   EXPECT_NE(log.find("\nExperiment cubicle closest 3 goals\n"), std::string::npos);
-  EXPECT_NE(log.find("1 planners\nRRTConnect*+S\n"), std::string::npos);
+  // Both families' runs, each planner under the registry's one spelling (issue 13).
+  EXPECT_NE(log.find("2 planners\nRRTConnect*+S\n"), std::string::npos);
+  EXPECT_NE(log.find("\noptimiser-discrete\n"), std::string::npos);
   EXPECT_NE(log.find("2 runs\n"), std::string::npos);
   EXPECT_NE(log.find("solution length REAL\n"), std::string::npos);
 }
 
 // OMPL's own reader (ompl-demos' ompl_benchmark_statistics, from scripts/setup-deps) loads the
-// sampling runs' log into its database with the runs and lengths of runs.csv.
+// log of both families' runs into its database with the runs and lengths of runs.csv.
 TEST_F(Compare, OmplsBenchmarkStatisticsReadsTheLog) {
   const fs::path a = scratch() / "cubicle_a";
   const fs::path db = scratch() / "benchmark.db";
@@ -214,8 +216,7 @@ TEST_F(Compare, OmplsBenchmarkStatisticsReadsTheLog) {
   int runs = 0, solved = 0;
   double total = 0.0;
   for (const auto& r : csv(a / "runs.csv")) {
-    if (r.size() < 11 || r[2] != "RRTConnect*+S" || r[3] != "closest" || r[4] != "3" ||
-        r[8] != "1000")
+    if (r.size() < 11 || r[0] == "task" || r[3] != "closest" || r[4] != "3" || r[8] != "1000")
       continue;
     ++runs;
     if (r[9] == "1") {
@@ -230,7 +231,7 @@ TEST_F(Compare, OmplsBenchmarkStatisticsReadsTheLog) {
   EXPECT_EQ(db_runs, runs);
   EXPECT_EQ(db_solved, solved);
   EXPECT_NEAR(db_total, total, 1e-9 * std::max(1.0, total));
-  EXPECT_EQ(runs, 2);
+  EXPECT_EQ(runs, 4);  // 2 queries x (RRTConnect*+S, optimiser-discrete)
 }
 
 // summary.csv against the mean, the t interval and the paired improvement computed here.

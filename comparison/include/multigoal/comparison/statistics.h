@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "multigoal/comparison/sweep.h"
+#include "multigoal/comparison/runs_file.h"
 
 namespace multigoal::comparison {
 

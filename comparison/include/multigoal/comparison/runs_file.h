@@ -1,0 +1,67 @@
+#pragma once
+/// \file
+/// \brief The runs file (runs.csv): one tidy CSV row per run and checkpoint, read whole, read
+/// for resuming (complete runs only), and merged from shards.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "multigoal/comparison/spec.h"
+
+namespace multigoal::comparison {
+
+/// \brief One CSV row: a run at one checkpoint.
+struct Row {
+  RunKey key;
+  std::size_t goal_count = 0;  ///< Goal configurations handed to the planner.
+  std::string budget;          ///< "s" or "iterations".
+  double checkpoint = 0.0;
+  bool solved = false;
+  double path_length = 0.0;     ///< rad
+  double execution_time = 0.0;  ///< s, time-optimal parameterisation at the robot's limits
+  /// \brief Rank (1 = closest to the start) of the goal it ends at among the goals selection
+  /// draws from (the collision-free ones by default), or of the nearest one (continuous mode).
+  int goal_rank = 0;
+  std::uint64_t iterations = 0;
+  double time_to_first = -1.0;  ///< s; -1: none by this checkpoint
+  double elapsed = 0.0;         ///< s of planning when the row was taken
+  /// \brief Lower bounds on any path (rad): the straight joint-space distance from the start
+  /// to the nearest goal configuration handed to the planner, and to the nearest of the whole
+  /// set selection draws from. path_length / lower_bound_all is the run's optimality gap.
+  double lower_bound = 0.0;
+  double lower_bound_all = 0.0;
+};
+
+/// \brief The CSV header and a row as a line (no newline); numbers in the shortest form that
+/// reads back exactly, empty fields for what a failed run lacks.
+const std::string& csvHeader();
+std::string formatRow(const Row& row);
+/// \brief Parses one line; throws DataError naming `where` (FILE:LINE) and the field.
+Row parseRow(const std::string& line, const std::string& where);
+
+/// \brief Every row of a runs file, in file order; throws DataError on a missing file, a bad
+/// header or line, or a run at one checkpoint found twice (FILE:LINE and the earlier line).
+std::vector<Row> readRows(const std::string& path);
+
+/// \brief A runs file as a sweep resumes it: rows grouped by run in file order, complete runs
+/// only (one row per checkpoint).
+struct RunsFile {
+  std::vector<std::string> order;                ///< Run ids (RunKey::id) in file order.
+  std::map<std::string, std::vector<Row>> runs;  ///< Id -> its rows.
+  /// \brief Something was dropped: a partial last line (a torn write), an incomplete run, or
+  /// the file was empty; the file must be rewritten from `order` before appending.
+  bool torn = false;
+};
+/// \brief Reads `path` for a sweep of `checkpoints` checkpoints. Errors as readRows(), except
+/// that an empty file or a partial last line is a torn file, not an error.
+RunsFile readRunsFile(const std::string& path, std::size_t checkpoints);
+
+/// \brief Joins the runs files of shards into DIR/runs.csv. Each input is a sweep directory
+/// (or its runs.csv) holding a runs.csv and the same sweep.txt; a run found in two inputs must
+/// have the same rows to the bit. Throws DataError naming the input otherwise, before anything
+/// is written.
+void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir);
+
+}  // namespace multigoal::comparison

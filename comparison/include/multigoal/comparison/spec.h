@@ -1,0 +1,86 @@
+#pragma once
+/// \file
+/// \brief What a comparison sweep runs: the spec (task x planner x goal selection x number of
+/// goals x seed over the task's queries, recorded at checkpoints), its validation, the fixed
+/// run list, each run's seed, and the default experiment (checkpoints, query spreading) that
+/// `multigoal compare` and library users share.
+///
+/// Planners are spelt as planners::plannerNames() lists them (the registry of both families).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "multigoal/collision/collision_world.h"
+#include "multigoal/tasks/task.h"
+
+namespace multigoal::comparison {
+
+struct SweepSpec {
+  std::string task = "cubicle";      ///< Name (cubicle, vine) or task file.
+  std::vector<std::size_t> queries;  ///< Query indices.
+  std::vector<std::string> planners = {"RRTConnect*+S", "optimiser-discrete"};
+  std::vector<std::string> selections = {"random", "closest"};
+  std::vector<std::string> goal_counts = {"1", "5", "32"};  ///< N, or "all".
+  /// \brief Each run's random choices (the random-N subset, the planner's samples) take a seed
+  /// mixed from one of these and the query index (runSeed), so that queries draw independently.
+  std::vector<std::uint64_t> seeds = {1};
+  /// \brief Checkpoints, ascending: seconds of planning, or iterations with `by_iterations`
+  /// (sampling: planner iterations; optimiser: solver iterations summed over its starts).
+  /// The last is the run's budget.
+  std::vector<double> checkpoints = {0.1, 0.2, 0.5, 1.0};
+  bool by_iterations = false;
+  /// \brief Select the N goals among the collision-free goal configurations (as a user
+  /// checks IK solutions before planning), ranks counted among them; false: among all.
+  bool collision_free_goals = true;
+  /// \brief Who checks validity and motions for every planner (FCL referees every path).
+  collision::CollisionWorld::Checker checker = collision::CollisionWorld::Checker::kSpheres;
+  int jobs = 2;
+  int shard = 0;  ///< This machine's slice: runs with index % shards == shard.
+  int shards = 1;
+};
+
+/// \brief One run: what the runs file's key columns hold.
+struct RunKey {
+  std::string task;
+  std::size_t query = 0;
+  std::string planner;
+  std::string select;
+  std::string goals;  ///< As asked: a count or "all".
+  std::uint64_t seed = 1;
+  /// \brief task/query/planner/select/goals/seed
+  std::string id() const;
+};
+
+/// \brief Validates the spec (known planners, N >= 1 or "all", ascending positive
+/// checkpoints, queries in range and distinct, a shard within its count); throws
+/// InvalidArgument naming the spec's field.
+void validate(const SweepSpec& spec, const tasks::Task& task);
+
+/// \brief The runs of the spec in their fixed order (query, planner, selection, N, seed), this
+/// shard's only: run i belongs to shard i % shards.
+std::vector<RunKey> enumerateRuns(const SweepSpec& spec, const std::string& task_name);
+
+/// \brief The seed of a run's random choices (the random goal subset, the planner's samples):
+/// the sweep's seed mixed with the query index by SplitMix64's finaliser, so that queries draw
+/// independently (with the sweep's seed alone every query would draw its goals at the same
+/// places in its list).
+std::uint64_t runSeed(const RunKey& key);
+
+/// \brief What fixes a sweep directory's meaning (sweep.txt): budget unit, checkpoints, goal
+/// pool and checker. Runs of two sweeps with different descriptions never share a file.
+std::string sweepDescription(const SweepSpec& spec);
+
+/// \brief The default checkpoints of a time budget: 0.1, 0.2, 0.5, 1, 2, 5 and 10 s below it,
+/// then the budget. InvalidArgument unless the budget is positive and finite.
+std::vector<double> timeCheckpoints(double seconds);
+
+/// \brief The default checkpoints of an iteration budget: 1/10, 1/4 and 1/2 of it (rounded
+/// up, each distinct and below it), then the budget. InvalidArgument for 0.
+std::vector<double> iterationCheckpoints(std::uint64_t iterations);
+
+/// \brief `count` of a task's `total` queries spread evenly (i * total / count), all of them
+/// when `count` >= `total`. InvalidArgument for 0.
+std::vector<std::size_t> spreadQueries(std::size_t count, std::size_t total);
+
+}  // namespace multigoal::comparison

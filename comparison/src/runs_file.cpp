@@ -1,0 +1,151 @@
+#include "multigoal/comparison/runs_file.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "format.h"
+#include "multigoal/core/atomic_file.h"
+#include "multigoal/core/directory_lock.h"
+#include "multigoal/core/errors.h"
+
+namespace multigoal::comparison {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path + ": cannot be read");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The rows of a runs file's text: the header checked, blank lines skipped, a run at one
+// checkpoint refused the second time (a run counted twice would weigh twice in every figure).
+std::vector<Row> parseRuns(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != csvHeader()) {
+    throw DataError(path + ":1: not a runs file (expected the header '" + csvHeader() + "')");
+  }
+  std::vector<Row> rows;
+  std::map<std::pair<std::string, double>, int> seen;  // run and checkpoint -> line
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    rows.push_back(parseRow(line, where));
+    const Row& r = rows.back();
+    const auto [it, fresh] = seen.emplace(std::make_pair(r.key.id(), r.checkpoint), number);
+    if (!fresh) {
+      throw DataError(where + ": run " + r.key.id() + " at checkpoint " +
+                      formatNumber(r.checkpoint) + " is already on line " +
+                      std::to_string(it->second) + " (a run counted twice)");
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<Row> readRows(const std::string& path) { return parseRuns(slurp(path), path); }
+
+RunsFile readRunsFile(const std::string& path, std::size_t checkpoints) {
+  RunsFile f;
+  std::string text = slurp(path);
+  if (!text.empty() && text.back() != '\n') {
+    // A torn write: the partial last line goes (a torn header leaves nothing).
+    const auto last = text.rfind('\n');
+    text.erase(last == std::string::npos ? 0 : last + 1);
+    f.torn = true;
+  }
+  if (text.empty()) {
+    f.torn = true;  // empty, or a torn header: rewritten with the header
+    return f;
+  }
+  for (Row& row : parseRuns(text, path)) {
+    const std::string id = row.key.id();
+    auto& rows = f.runs[id];
+    if (rows.empty()) f.order.push_back(id);
+    rows.push_back(std::move(row));
+  }
+  for (auto it = f.order.begin(); it != f.order.end();) {
+    if (f.runs[*it].size() != checkpoints) {
+      f.torn = true;
+      f.runs.erase(*it);
+      it = f.order.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return f;
+}
+
+void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
+  if (inputs.empty()) throw InvalidArgument("merge: no inputs");
+  std::string description, first_input;
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<Row>> runs;
+  std::map<std::string, std::string> source;  // run id -> the input it came from
+  for (const auto& input : inputs) {
+    // A shard is a sweep directory or its runs.csv; anything else (a mistyped directory, whose
+    // parent may well be a sweep) is an error, not the parent.
+    const fs::path given(input);
+    fs::path in;
+    if (fs::is_directory(given)) {
+      in = given;
+    } else if (given.filename() == "runs.csv" && fs::is_regular_file(given)) {
+      in = given.parent_path().empty() ? fs::path(".") : given.parent_path();
+    } else {
+      throw DataError(input + ": not a sweep directory or its runs.csv");
+    }
+    const std::string d_path = (in / "sweep.txt").string();
+    std::ifstream d(d_path);
+    if (!d) throw DataError(d_path + ": missing (not a sweep directory)");
+    const std::string text((std::istreambuf_iterator<char>(d)), std::istreambuf_iterator<char>());
+    if (description.empty()) {
+      description = text;
+      first_input = input;
+    } else if (text != description) {
+      throw DataError(d_path + ": another sweep than " + first_input +
+                      "'s (its sweep.txt differs)");
+    }
+    const std::string runs_path = (in / "runs.csv").string();
+    if (!fs::is_regular_file(runs_path)) throw DataError(runs_path + ": missing (no runs yet)");
+    const std::size_t checkpoints =
+        static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
+    const RunsFile f = readRunsFile(runs_path, checkpoints);
+    for (const auto& id : f.order) {
+      const std::vector<Row>& rows = f.runs.at(id);
+      if (const auto seen = runs.find(id); seen != runs.end()) {
+        // The same run in two shards (overlapping shards, or a rerun): it must agree to the bit.
+        std::string a, b;
+        for (const Row& row : seen->second) a += formatRow(row) + "\n";
+        for (const Row& row : rows) b += formatRow(row) + "\n";
+        if (a != b) {
+          throw DataError(runs_path + ": run " + id + " differs from the same run in " +
+                          source.at(id));
+        }
+        continue;
+      }
+      order.push_back(id);
+      runs[id] = rows;
+      source[id] = runs_path;
+    }
+  }
+  fs::create_directories(dir);
+  const DirectoryLock lock(dir);
+  AtomicFile d((fs::path(dir) / "sweep.txt").string());
+  d.stream() << description;
+  d.commit();
+  AtomicFile out((fs::path(dir) / "runs.csv").string());
+  out.stream() << csvHeader() << '\n';
+  for (const auto& id : order) {
+    for (const Row& row : runs.at(id)) out.stream() << formatRow(row) << '\n';
+  }
+  out.commit();
+}
+
+}  // namespace multigoal::comparison

@@ -1,0 +1,154 @@
+#include "multigoal/comparison/spec.h"
+
+#include <cmath>
+#include <set>
+
+#include "format.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
+#include "multigoal/planners/registry.h"
+#include "multigoal/sampling/planner_factory.h"
+
+namespace multigoal::comparison {
+
+std::string RunKey::id() const {
+  return task + "/" + std::to_string(query) + "/" + planner + "/" + select + "/" + goals + "/" +
+         std::to_string(seed);
+}
+
+namespace {
+
+std::string joinNumbers(const std::vector<double>& values) {
+  std::string out;
+  for (double v : values) out += (out.empty() ? "" : ",") + formatNumber(v);
+  return out;
+}
+
+}  // namespace
+
+void validate(const SweepSpec& spec, const tasks::Task& task) {
+  if (spec.planners.empty()) throw InvalidArgument("--planners: none given");
+  for (const auto& p : spec.planners) {
+    if (!planners::parsePlanner(p)) {
+      throw InvalidArgument("--planners: " + sampling::unknownPlanner(p, planners::plannerNames()));
+    }
+    if (p.find(',') != std::string::npos) throw InvalidArgument("--planners: ',' in '" + p + "'");
+  }
+  if (spec.selections.empty()) throw InvalidArgument("--select: none given");
+  for (const auto& s : spec.selections) {
+    if (s != "random" && s != "closest") {
+      throw InvalidArgument("--select: '" + s + "' is not one of random, closest");
+    }
+  }
+  if (spec.goal_counts.empty()) throw InvalidArgument("--goals: none given");
+  for (const auto& n : spec.goal_counts) {
+    const auto v = parseInteger(n);
+    if (n != "all" && (!v || *v < 1)) {
+      throw InvalidArgument("--goals: '" + n + "' is not a count >= 1 or 'all'");
+    }
+  }
+  if (spec.seeds.empty()) throw InvalidArgument("--seeds: none given");
+  if (spec.checkpoints.empty()) throw InvalidArgument("--checkpoints: none given");
+  for (std::size_t i = 0; i < spec.checkpoints.size(); ++i) {
+    const double c = spec.checkpoints[i];
+    if (!(c > 0.0) || !std::isfinite(c) || (i > 0 && !(c > spec.checkpoints[i - 1]))) {
+      throw InvalidArgument("--checkpoints: must be positive and increasing, got " +
+                            joinNumbers(spec.checkpoints));
+    }
+    if (spec.by_iterations && c != std::floor(c)) {
+      throw InvalidArgument("--checkpoints: iteration checkpoints must be whole, got " +
+                            formatNumber(c));
+    }
+  }
+  if (spec.queries.empty()) throw InvalidArgument("--queries: none given");
+  std::set<std::size_t> distinct;
+  for (std::size_t q : spec.queries) {
+    if (q >= task.queries.size()) {
+      throw InvalidArgument("--queries: query " + std::to_string(q) +
+                            " is out of range (the task has " +
+                            std::to_string(task.queries.size()) + ")");
+    }
+    if (!distinct.insert(q).second) {
+      throw InvalidArgument("--query-list: query " + std::to_string(q) +
+                            " is given twice (each run would be written twice)");
+    }
+  }
+  if (spec.jobs < 1) throw InvalidArgument("--jobs: must be at least 1");
+  if (spec.shards < 1 || spec.shard < 0 || spec.shard >= spec.shards) {
+    throw InvalidArgument("--shard: " + std::to_string(spec.shard) + "/" +
+                          std::to_string(spec.shards) + " is not I/N with 0 <= I < N");
+  }
+  if (const std::string why = labelProblem(task.name); !why.empty()) {
+    throw InvalidArgument("task name: " + why);
+  }
+}
+
+std::vector<RunKey> enumerateRuns(const SweepSpec& spec, const std::string& task_name) {
+  std::vector<RunKey> runs;
+  std::size_t index = 0;
+  for (std::size_t q : spec.queries) {
+    for (const auto& planner : spec.planners) {
+      for (const auto& select : spec.selections) {
+        for (const auto& goals : spec.goal_counts) {
+          for (std::uint64_t seed : spec.seeds) {
+            if (index++ % static_cast<std::size_t>(spec.shards) ==
+                static_cast<std::size_t>(spec.shard)) {
+              runs.push_back({task_name, q, planner, select, goals, seed});
+            }
+          }
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+// SplitMix64's finaliser over the sweep's seed and the query index (see the header).
+std::uint64_t runSeed(const RunKey& key) {
+  std::uint64_t z = key.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(key.query) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::string sweepDescription(const SweepSpec& spec) {
+  return "budget: " + std::string(spec.by_iterations ? "iterations" : "s") +
+         "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
+         "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\nchecker: " +
+         (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") + "\n";
+}
+
+std::vector<double> timeCheckpoints(double seconds) {
+  if (!(seconds > 0.0) || !std::isfinite(seconds)) {
+    throw InvalidArgument("time budget: " + formatNumber(seconds) +
+                          " is not a positive number of seconds");
+  }
+  std::vector<double> out;
+  for (double c : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}) {
+    if (c < seconds) out.push_back(c);
+  }
+  out.push_back(seconds);
+  return out;
+}
+
+std::vector<double> iterationCheckpoints(std::uint64_t iterations) {
+  if (iterations == 0) throw InvalidArgument("iteration budget: 0 iterations");
+  const double i = static_cast<double>(iterations);
+  std::vector<double> out;
+  for (double f : {0.1, 0.25, 0.5}) {
+    const double c = std::ceil(f * i);
+    if (c >= 1.0 && c < i && (out.empty() || c > out.back())) out.push_back(c);
+  }
+  out.push_back(i);
+  return out;
+}
+
+std::vector<std::size_t> spreadQueries(std::size_t count, std::size_t total) {
+  if (count == 0) throw InvalidArgument("queries: a count of 0");
+  const std::size_t n = std::min(count, total);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(i * total / n);
+  return out;
+}
+
+}  // namespace multigoal::comparison

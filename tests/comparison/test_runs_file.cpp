@@ -1,0 +1,129 @@
+#include "multigoal/comparison/runs_file.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "multigoal/core/errors.h"
+
+namespace multigoal::comparison {
+namespace {
+namespace fs = std::filesystem;
+
+Row row(std::size_t query, double checkpoint, double length) {
+  Row r;
+  r.key = {"cubicle", query, "RRTConnect*+S", "closest", "5", 1};
+  r.goal_count = 5;
+  r.budget = "iterations";
+  r.checkpoint = checkpoint;
+  r.solved = length > 0.0;
+  r.path_length = length;
+  r.execution_time = length / 2.0;
+  r.goal_rank = 1;
+  r.iterations = static_cast<std::uint64_t>(checkpoint);
+  r.time_to_first = 0.01;
+  r.elapsed = checkpoint / 1000.0;
+  r.lower_bound = 1.0;
+  r.lower_bound_all = 1.0;
+  return r;
+}
+
+class RunsFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("multigoal_runs_file_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // DIR/NAME/runs.csv with the header, `rows` and `tail` (a torn line, say), and a sweep.txt.
+  std::string shard(const std::string& name, const std::vector<Row>& rows,
+                    const std::string& tail = "") {
+    fs::create_directories(dir_ / name);
+    std::ofstream((dir_ / name / "sweep.txt").string())
+        << "budget: iterations\ncheckpoints: 10,20\n";
+    std::ofstream out((dir_ / name / "runs.csv").string());
+    out << csvHeader() << '\n';
+    for (const Row& r : rows) out << formatRow(r) << '\n';
+    out << tail;
+    return (dir_ / name).string();
+  }
+  fs::path dir_;
+};
+
+// A row reads back to the same line, to the bit.
+TEST(Rows, FormatAndParseRoundTrip) {
+  Row r = row(3, 20, 4.123456789012345);
+  r.time_to_first = 1.0 / 3.0;
+  const std::string line = formatRow(r);
+  EXPECT_EQ(formatRow(parseRow(line, "x:2")), line);
+  Row failed = row(3, 20, 0.0);
+  EXPECT_EQ(formatRow(parseRow(formatRow(failed), "x:2")), formatRow(failed));
+}
+
+// Resuming keeps complete runs only and says the file must be rewritten.
+TEST_F(RunsFileTest, ResumeDropsIncompleteRunsAndATornLine) {
+  const std::string torn = formatRow(row(2, 10, 5.0)).substr(0, 20);
+  const std::string d = shard(
+      "a", {row(0, 10, 5.0), row(0, 20, 4.0), row(1, 10, 6.0), row(2, 10, 5.5), row(2, 20, 5.0)},
+      torn);
+  const RunsFile f = readRunsFile(d + "/runs.csv", 2);
+  EXPECT_TRUE(f.torn);
+  ASSERT_EQ(f.order.size(), 2u);  // query 1 has one checkpoint of two
+  EXPECT_EQ(f.order[0], "cubicle/0/RRTConnect*+S/closest/5/1");
+  EXPECT_EQ(f.order[1], "cubicle/2/RRTConnect*+S/closest/5/1");
+  EXPECT_EQ(f.runs.at(f.order[1]).back().path_length, 5.0);
+  const RunsFile whole =
+      readRunsFile(shard("b", {row(0, 10, 5.0), row(0, 20, 4.0)}) + "/runs.csv", 2);
+  EXPECT_FALSE(whole.torn);
+  std::ofstream((dir_ / "empty.csv").string());
+  EXPECT_TRUE(readRunsFile((dir_ / "empty.csv").string(), 2).torn);
+}
+
+// A run at one checkpoint twice is refused with both lines, by the report's reader and the
+// sweep's alike.
+TEST_F(RunsFileTest, ARunCountedTwiceIsAnError) {
+  const std::string d = shard("a", {row(0, 10, 5.0), row(0, 20, 4.0), row(0, 10, 5.0)});
+  const std::string expected = d +
+                               "/runs.csv:4: run cubicle/0/RRTConnect*+S/closest/5/1 at "
+                               "checkpoint 10 is already on line 2 (a run counted twice)";
+  for (int reader = 0; reader < 2; ++reader) {
+    try {
+      if (reader == 0) readRows(d + "/runs.csv");
+      if (reader == 1) readRunsFile(d + "/runs.csv", 2);
+      ADD_FAILURE() << "reader " << reader << " accepted a duplicate";
+    } catch (const DataError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
+}
+
+// Shards join in input order; the same run in two shards must agree to the bit, and when it
+// does not nothing is written.
+TEST_F(RunsFileTest, MergeJoinsShardsAndRefusesDisagreement) {
+  const std::string a = shard("a", {row(0, 10, 5.0), row(0, 20, 4.0)});
+  const std::string b =
+      shard("b", {row(1, 10, 6.0), row(1, 20, 6.0), row(0, 10, 5.0), row(0, 20, 4.0)});
+  mergeRuns({a, b + "/runs.csv"}, (dir_ / "merged").string());
+  const auto rows = readRows((dir_ / "merged" / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].key.query, 0u);
+  EXPECT_EQ(rows[2].key.query, 1u);
+  const std::string c = shard("c", {row(0, 10, 5.0), row(0, 20, 3.9)});
+  try {
+    mergeRuns({a, c}, (dir_ / "merged2").string());
+    ADD_FAILURE() << "disagreeing shards were merged";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()), c +
+                                         "/runs.csv: run cubicle/0/RRTConnect*+S/closest/5/1 "
+                                         "differs from the same run in " +
+                                         a + "/runs.csv");
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "merged2"));
+  EXPECT_THROW(mergeRuns({(dir_ / "nowhere").string()}, (dir_ / "m3").string()), DataError);
+}
+
+}  // namespace
+}  // namespace multigoal::comparison
