@@ -54,6 +54,7 @@ multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_optimiser_planner planners/test_optimiser_planner.cpp LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_registry planners/test_registry.cpp LIBS multigoal::planners multigoal::tasks)
+multigoal_add_test(test_plan planners/test_plan.cpp LIBS multigoal::planners multigoal::tasks)
 find_package(fcl REQUIRED)
 multigoal_add_test(test_distance_field collision/test_distance_field.cpp LIBS multigoal::collision fcl)
 multigoal_add_test(test_statistics comparison/test_statistics.cpp LIBS multigoal::comparison)

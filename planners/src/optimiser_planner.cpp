@@ -15,10 +15,12 @@ namespace ob = ompl::base;
 
 OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
                                    std::shared_ptr<const collision::CollisionWorld> world,
-                                   optimisation::OptimiserOptions options)
+                                   optimisation::OptimiserOptions options,
+                                   std::uint64_t max_iterations)
     : ob::Planner(si, optimiserName(options.mode, options.backend)),
       world_(std::move(world)),
       options_(options),
+      max_iterations_(max_iterations),
       best_cost_(std::numeric_limits<double>::infinity()) {
   specs_.recognizedGoal = ob::GOAL_STATES;
   specs_.optimizingPaths = true;
@@ -28,6 +30,7 @@ OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
 void OptimiserPlanner::clear() {
   ob::Planner::clear();
   result_ = {};
+  starts_.clear();
   best_cost_ = std::numeric_limits<double>::infinity();
 }
 
@@ -35,15 +38,22 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
   checkValidity();
   const auto* goal = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
   if (goal == nullptr) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  starts_.clear();
   const ob::State* start = pis_.nextStart();
   if (start == nullptr) return ob::PlannerStatus::INVALID_START;
   result_ = optimisation::optimiseToGoalSet(
       *world_, toConfiguration(start), goal->goalSet(), options_,
       [&](const optimisation::OptimisationResult& so_far) {
+        AfterStart after;
+        after.time = so_far.progress.empty() ? 0.0 : so_far.progress.back().first;
+        after.iterations = static_cast<std::uint64_t>(so_far.iterations);
         if (so_far.status == optimisation::OptimisationResult::Status::kSolved) {
           best_cost_ = so_far.length;
+          after.path = so_far.path;
         }
-        return !ptc();
+        starts_.push_back(std::move(after));
+        return !ptc() && (max_iterations_ == 0 ||
+                          static_cast<std::uint64_t>(so_far.iterations) < max_iterations_);
       });
   if (result_.status != optimisation::OptimisationResult::Status::kSolved) {
     return ob::PlannerStatus::TIMEOUT;

@@ -77,7 +77,7 @@ ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceI
   optimisation::OptimiserOptions options = settings.optimiser;
   options.mode = id.mode;
   options.backend = id.backend;
-  return std::make_shared<OptimiserPlanner>(si, settings.world, options);
+  return std::make_shared<OptimiserPlanner>(si, settings.world, options, settings.max_iterations);
 }
 
 }  // namespace multigoal::planners

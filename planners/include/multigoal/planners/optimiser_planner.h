@@ -14,19 +14,32 @@ namespace multigoal::planners {
 
 class OptimiserPlanner : public ompl::base::Planner {
  public:
-  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates.
+  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. With
+  /// `max_iterations` > 0 no start begins once the solver iterations summed over the starts
+  /// reach it (the iteration budget of a reproducible run).
   OptimiserPlanner(const ompl::base::SpaceInformationPtr& si,
                    std::shared_ptr<const collision::CollisionWorld> world,
-                   optimisation::OptimiserOptions options);
+                   optimisation::OptimiserOptions options, std::uint64_t max_iterations = 0);
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
 
   const optimisation::OptimisationResult& result() const { return result_; }
 
+  /// \brief The run after each start: seconds since solve() began, the solver iterations so
+  /// far, and the best feasible path then (empty: none yet).
+  struct AfterStart {
+    double time = 0.0;
+    std::uint64_t iterations = 0;
+    std::vector<optimisation::Configuration> path;
+  };
+  const std::vector<AfterStart>& starts() const { return starts_; }
+
  private:
   std::shared_ptr<const collision::CollisionWorld> world_;
   optimisation::OptimiserOptions options_;
+  std::uint64_t max_iterations_;
   optimisation::OptimisationResult result_;
+  std::vector<AfterStart> starts_;
   double best_cost_;
 };
 

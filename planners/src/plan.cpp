@@ -1,0 +1,134 @@
+#include "multigoal/planners/plan.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <algorithm>
+#include <chrono>
+
+#include "multigoal/collision/path_referee.h"
+#include "multigoal/kinematics/path_length.h"
+#include "multigoal/planners/optimiser_planner.h"
+
+namespace multigoal::planners {
+namespace {
+
+using sampling::PlanResult;
+
+// At each checkpoint the best result of the starts finished by then; at the last, the
+// optimiser's result when it returned (its last start may end just past the budget).
+std::vector<PlanResult::Snapshot> snapshotsAfterStarts(const OptimiserPlanner& planner,
+                                                       const sampling::Budget& budget,
+                                                       const std::vector<double>& checkpoints) {
+  const bool by_iterations = budget.iterations > 0;
+  const optimisation::OptimisationResult& r = planner.result();
+  std::vector<PlanResult::Snapshot> out;
+  for (std::size_t c = 0; c < checkpoints.size(); ++c) {
+    const double at = checkpoints[c];
+    PlanResult::Snapshot s{at, 0.0, 0, {}, {}};
+    if (c + 1 == checkpoints.size()) {
+      s.time = r.seconds;
+      s.iterations = static_cast<std::uint64_t>(r.iterations);
+      if (r.status == optimisation::OptimisationResult::Status::kSolved) s.path = r.path;
+    } else {
+      for (const auto& st : planner.starts()) {
+        const double when = by_iterations ? static_cast<double>(st.iterations) : st.time;
+        if (when > at) break;
+        s.time = st.time;
+        s.iterations = st.iterations;
+        s.path = st.path;
+      }
+      if (!by_iterations) s.time = std::max(s.time, std::min(at, r.seconds));
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// The exact referee over the checkpoints' paths (each distinct path once, as sampling::plan
+// applies it): a rejected path is no path.
+void refereeSnapshots(const collision::CollisionWorld& world, PlanResult& result) {
+  const collision::PathReferee referee(world);
+  std::vector<kinematics::Configuration> checked;
+  bool rejected = false;
+  for (auto& s : result.snapshots) {
+    if (s.path.empty()) continue;
+    if (s.path != checked) {
+      checked = s.path;
+      rejected = !referee.reject(s.path).empty();
+      result.referee_rejections += rejected ? 1 : 0;
+    }
+    if (rejected) s.path.clear();
+  }
+}
+
+PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
+                         const sampling::Budget& budget, std::uint64_t seed,
+                         std::vector<double> checkpoints,
+                         const optimisation::OptimiserOptions& optimiser) {
+  const bool by_iterations = budget.iterations > 0;
+  const double total = by_iterations ? static_cast<double>(budget.iterations) : budget.seconds;
+  checkpoints.erase(std::remove_if(checkpoints.begin(), checkpoints.end(),
+                                   [&](double c) { return !(c > 0.0 && c < total); }),
+                    checkpoints.end());
+  std::sort(checkpoints.begin(), checkpoints.end());
+  checkpoints.push_back(total);
+
+  PlannerSettings settings;
+  settings.world = problem.world;
+  settings.seed = seed;
+  settings.optimiser = optimiser;
+  if (by_iterations) {
+    settings.max_iterations = budget.iterations;
+  } else {
+    settings.optimiser.max_seconds = budget.seconds;
+  }
+  const ompl::base::PlannerPtr planner = makePlanner(id, problem.si, settings);
+  problem.pdef->clearSolutionPaths();
+  planner->setProblemDefinition(problem.pdef);
+  planner->setup();
+  // The optimiser polls the condition between starts; its own budget bounds each start.
+  const ompl::base::PlannerStatus status =
+      planner->solve(by_iterations ? ompl::base::plannerNonTerminatingCondition()
+                                   : ompl::base::timedPlannerTerminationCondition(budget.seconds));
+  const auto& ours = *planner->as<OptimiserPlanner>();
+  const optimisation::OptimisationResult& r = ours.result();
+
+  PlanResult result;
+  result.planner = id.name;
+  result.reason = status.asString();
+  result.planning_time = r.seconds;
+  result.iterations = static_cast<std::uint64_t>(r.iterations);
+  for (const auto& st : ours.starts()) {
+    if (!st.path.empty()) {
+      result.time_to_first_solution = st.time;
+      break;
+    }
+  }
+  for (const auto& [t, length] : r.progress) result.progress.push_back({t, length, 0});
+  result.snapshots = snapshotsAfterStarts(ours, budget, checkpoints);
+  refereeSnapshots(*problem.world, result);
+  const auto& last = result.snapshots.back();
+  if (!last.path.empty()) {
+    result.status = PlanResult::Status::kSolved;
+    result.path = last.path;
+    result.length = kinematics::pathLength(result.path);
+    result.goal = r.goal;
+    result.goal_index = static_cast<int>(problem.goal->goalSet().nearest(result.path.back()));
+  } else if (r.status == optimisation::OptimisationResult::Status::kSolved) {
+    result.reason = "path rejected by the exact re-check";
+  }
+  return result;
+}
+
+}  // namespace
+
+sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
+                          const sampling::Budget& budget, std::uint64_t seed,
+                          const std::vector<double>& checkpoints,
+                          const optimisation::OptimiserOptions& optimiser) {
+  if (id.family == Family::kSampling) {
+    return sampling::plan(problem, id.name, budget, seed, checkpoints);
+  }
+  return planOptimiser(problem, id, budget, seed, checkpoints, optimiser);
+}
+
+}  // namespace multigoal::planners
