@@ -43,6 +43,15 @@ std::vector<double> parseList(const std::string& text, const std::string& option
   return out;
 }
 
+// The option of compare that sets a SweepSpec field.
+std::string optionOf(const std::string& field, bool query_list) {
+  if (field == "queries") return query_list ? "--query-list" : "--queries";
+  if (field == "selections") return "--select";
+  if (field == "goal_counts") return "--goals";
+  if (field == "task") return "task name";
+  return "--" + field;  // planners, seeds, checkpoints, jobs, shard
+}
+
 void printReport(const comparison::ReportFiles& files, const std::string& dir, std::ostream& out) {
   out << files.table << "\nwrote " << dir << "/summary.csv, summary.md, ompl/*.log";
   out << (files.plotted ? ", plots/*.png and plots/*.svg\n"
@@ -171,7 +180,11 @@ Command addCompareCommand(CLI::App& app) {
     }
     spec.shard = static_cast<int>(*i);
     spec.shards = static_cast<int>(*n);
-    comparison::validate(spec, task);  // InvalidArgument: a usage error (exit 2)
+    try {
+      comparison::validate(spec, task);
+    } catch (const comparison::SpecError& e) {
+      throw UsageError(optionOf(e.field(), !opt->query_list.empty()) + ": " + e.problem());
+    }
 
     // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
     const bool tty = ::isatty(STDERR_FILENO) != 0;

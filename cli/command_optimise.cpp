@@ -83,10 +83,8 @@ Command addOptimiseCommand(CLI::App& app) {
     collision::CollisionWorld world = tasks::collisionWorld(task, context, q);
     world.setChecker(checker);
     const auto& query = task.queries[q];
-    const auto report = world.check(query.start);
-    if (!report.valid) {
-      throw UsageError("query " + opt->query +
-                       ": start configuration is invalid: " + report.describe());
+    if (const std::string why = collision::startProblem(world, query.start); !why.empty()) {
+      throw UsageError("query " + opt->query + ": " + why);
     }
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, query.start);

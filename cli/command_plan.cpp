@@ -81,10 +81,8 @@ Command addPlanCommand(CLI::App& app) {
         std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, q));
     world->setChecker(checker);
     const auto& start = task.queries[q].start;
-    const auto report = world->check(start);
-    if (!report.valid) {
-      throw UsageError("query " + opt->query +
-                       ": start configuration is invalid: " + report.describe());
+    if (const std::string why = collision::startProblem(*world, start); !why.empty()) {
+      throw UsageError("query " + opt->query + ": " + why);
     }
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, start);

@@ -407,14 +407,8 @@ ValidityReport CollisionWorld::checkFcl(const Configuration& q, bool all_contact
     return report;
   }
   Fcl& f = *fcl_;
-  f.frames = kinematics::forwardKinematics(model_, q);
+  placeBodies(q);
   const std::size_t n = geometry_.bodies.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Body& body = geometry_.bodies[i];
-    const Pose X_WS = f.frames[static_cast<std::size_t>(body.link)] * body.X_LS;
-    f.bodies[i]->setTransform(X_WS);
-    f.bodies[i]->computeAABB();
-  }
   // Self-collision, with a bounding-sphere test before FCL's narrow phase.
   for (const auto& [i, j] : self_pairs_) {
     const auto ui = static_cast<std::size_t>(i);
@@ -502,16 +496,23 @@ bool CollisionWorld::isMotionValid(const Configuration& a, const Configuration& 
   return true;
 }
 
-std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) const {
+void CollisionWorld::placeBodies(const Configuration& q) const {
   Fcl& f = *fcl_;
   f.frames = kinematics::forwardKinematics(model_, q);
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    const Body& body = geometry_.bodies[i];
+    f.bodies[i]->setTransform(f.frames[static_cast<std::size_t>(body.link)] * body.X_LS);
+    f.bodies[i]->computeAABB();
+  }
+}
+
+std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) const {
+  Fcl& f = *fcl_;
+  placeBodies(q);
   std::vector<BodyDistance> out;
   out.reserve(geometry_.bodies.size());
   for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
     const Body& body = geometry_.bodies[i];
-    const Pose X_WS = f.frames[static_cast<std::size_t>(body.link)] * body.X_LS;
-    f.bodies[i]->setTransform(X_WS);
-    f.bodies[i]->computeAABB();
     DistanceQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i), {}};
     query.best.body = static_cast<int>(i);
     if (!scene_.objects.empty()) {
@@ -534,12 +535,7 @@ std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) 
 std::vector<PairDistance> CollisionWorld::selfDistances(const Configuration& q,
                                                         double range) const {
   Fcl& f = *fcl_;
-  f.frames = kinematics::forwardKinematics(model_, q);
-  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
-    const Body& body = geometry_.bodies[i];
-    f.bodies[i]->setTransform(f.frames[static_cast<std::size_t>(body.link)] * body.X_LS);
-    f.bodies[i]->computeAABB();
-  }
+  placeBodies(q);
   std::vector<PairDistance> out;
   for (const auto& [i, j] : self_pairs_) {
     const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
@@ -563,6 +559,11 @@ std::vector<PairDistance> CollisionWorld::selfDistances(const Configuration& q,
     out.push_back(d);
   }
   return out;
+}
+
+std::string startProblem(const CollisionWorld& world, const Configuration& start) {
+  const ValidityReport report = world.check(start);
+  return report.valid ? "" : "start configuration is invalid: " + report.describe();
 }
 
 }  // namespace multigoal::collision

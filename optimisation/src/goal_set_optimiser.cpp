@@ -75,9 +75,8 @@ OptimisationResult optimiseToGoalSet(
     const goalsets::GoalSet& goals, const OptimiserOptions& options,
     const std::function<bool(const OptimisationResult&)>& after_start) {
   if (goals.empty()) throw InvalidArgument("the goal set is empty");
-  const auto start_report = world.check(start);
-  if (!start_report.valid) {
-    throw InvalidArgument("start configuration is invalid: " + start_report.describe());
+  if (const std::string why = collision::startProblem(world, start); !why.empty()) {
+    throw InvalidArgument(why);
   }
   if (const std::string why = unsupportedMode(options.backend, options.mode); !why.empty()) {
     throw InvalidArgument(why);

@@ -90,8 +90,9 @@ int GoalSetStates::indexOf(const ob::State* state) const {
 Problem makeProblem(std::shared_ptr<const collision::CollisionWorld> world,
                     const Configuration& start, const goalsets::GoalSet& goals) {
   if (goals.empty()) throw InvalidArgument("the goal set is empty");
-  const auto report = world->check(start);
-  if (!report.valid) throw InvalidArgument("start configuration is invalid: " + report.describe());
+  if (const std::string why = collision::startProblem(*world, start); !why.empty()) {
+    throw InvalidArgument(why);
+  }
   Problem p;
   p.world = world;
   p.si = std::make_shared<ob::SpaceInformation>(makeStateSpace(world->limits()));

@@ -153,10 +153,10 @@ collision::CollisionWorld collisionWorld(const Task& t, const TaskContext& c, st
 
 void validateStarts(const Task& t, const TaskContext& c) {
   for (std::size_t k = 0; k < t.queries.size(); ++k) {
-    const auto report = collisionWorld(t, c, k).check(t.queries[k].start);
-    if (!report.valid) {
+    const std::string why = collision::startProblem(collisionWorld(t, c, k), t.queries[k].start);
+    if (!why.empty()) {
       throw DataError((t.source.empty() ? t.name : t.source) + ": query '" + t.queries[k].id +
-                      "': start configuration is invalid: " + report.describe());
+                      "': " + why);
     }
   }
 }

@@ -157,6 +157,9 @@ class CollisionWorld {
   void buildSpheres();
   void computeSweepRadii();
   ValidityReport checkFcl(const Configuration& q, bool all_contacts) const;
+  /// \brief Forward kinematics at q into the FCL frames, and every body placed at its link's
+  /// frame (FCL objects and their AABBs): the one placement the checks and distances share.
+  void placeBodies(const Configuration& q) const;
   bool decide(const Configuration& q, SphereChecker::Verdict verdict) const;
 
   kinematics::UrModel model_;
@@ -177,5 +180,11 @@ class CollisionWorld {
   mutable std::vector<Configuration> motion_states_;  // isMotionValid's batch
   mutable SphereCounts sphere_counts_;
 };
+
+/// \brief The one rule for a planning start, kept here for the planners, the optimiser, the
+/// task loader and the commands: "" when `world` finds `start` valid, else "start
+/// configuration is invalid: WHY" (ValidityReport::describe), for the caller to raise with its
+/// own context (a query, a task file) and error type.
+std::string startProblem(const CollisionWorld& world, const Configuration& start);
 
 }  // namespace multigoal::collision
