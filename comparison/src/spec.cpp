@@ -11,6 +11,9 @@
 
 namespace multigoal::comparison {
 
+SpecError::SpecError(const std::string& field, const std::string& problem)
+    : InvalidArgument(field + ": " + problem), field_(field), problem_(problem) {}
+
 std::string RunKey::id() const {
   return task + "/" + std::to_string(query) + "/" + planner + "/" + select + "/" + goals + "/" +
          std::to_string(seed);
@@ -27,59 +30,57 @@ std::string joinNumbers(const std::vector<double>& values) {
 }  // namespace
 
 void validate(const SweepSpec& spec, const tasks::Task& task) {
-  if (spec.planners.empty()) throw InvalidArgument("--planners: none given");
+  if (spec.planners.empty()) throw SpecError("planners", "none given");
   for (const auto& p : spec.planners) {
     if (!planners::parsePlanner(p)) {
-      throw InvalidArgument("--planners: " + sampling::unknownPlanner(p, planners::plannerNames()));
+      throw SpecError("planners", sampling::unknownPlanner(p, planners::plannerNames()));
     }
-    if (p.find(',') != std::string::npos) throw InvalidArgument("--planners: ',' in '" + p + "'");
+    if (p.find(',') != std::string::npos) throw SpecError("planners", "',' in '" + p + "'");
   }
-  if (spec.selections.empty()) throw InvalidArgument("--select: none given");
+  if (spec.selections.empty()) throw SpecError("selections", "none given");
   for (const auto& s : spec.selections) {
     if (s != "random" && s != "closest") {
-      throw InvalidArgument("--select: '" + s + "' is not one of random, closest");
+      throw SpecError("selections", "'" + s + "' is not one of random, closest");
     }
   }
-  if (spec.goal_counts.empty()) throw InvalidArgument("--goals: none given");
+  if (spec.goal_counts.empty()) throw SpecError("goal_counts", "none given");
   for (const auto& n : spec.goal_counts) {
     const auto v = parseInteger(n);
     if (n != "all" && (!v || *v < 1)) {
-      throw InvalidArgument("--goals: '" + n + "' is not a count >= 1 or 'all'");
+      throw SpecError("goal_counts", "'" + n + "' is not a count >= 1 or 'all'");
     }
   }
-  if (spec.seeds.empty()) throw InvalidArgument("--seeds: none given");
-  if (spec.checkpoints.empty()) throw InvalidArgument("--checkpoints: none given");
+  if (spec.seeds.empty()) throw SpecError("seeds", "none given");
+  if (spec.checkpoints.empty()) throw SpecError("checkpoints", "none given");
   for (std::size_t i = 0; i < spec.checkpoints.size(); ++i) {
     const double c = spec.checkpoints[i];
     if (!(c > 0.0) || !std::isfinite(c) || (i > 0 && !(c > spec.checkpoints[i - 1]))) {
-      throw InvalidArgument("--checkpoints: must be positive and increasing, got " +
-                            joinNumbers(spec.checkpoints));
+      throw SpecError("checkpoints",
+                      "must be positive and increasing, got " + joinNumbers(spec.checkpoints));
     }
     if (spec.by_iterations && c != std::floor(c)) {
-      throw InvalidArgument("--checkpoints: iteration checkpoints must be whole, got " +
-                            formatNumber(c));
+      throw SpecError("checkpoints", "iteration checkpoints must be whole, got " + formatNumber(c));
     }
   }
-  if (spec.queries.empty()) throw InvalidArgument("--queries: none given");
+  if (spec.queries.empty()) throw SpecError("queries", "none given");
   std::set<std::size_t> distinct;
   for (std::size_t q : spec.queries) {
     if (q >= task.queries.size()) {
-      throw InvalidArgument("--queries: query " + std::to_string(q) +
-                            " is out of range (the task has " +
-                            std::to_string(task.queries.size()) + ")");
+      throw SpecError("queries", "query " + std::to_string(q) + " is out of range (the task has " +
+                                     std::to_string(task.queries.size()) + ")");
     }
     if (!distinct.insert(q).second) {
-      throw InvalidArgument("--query-list: query " + std::to_string(q) +
-                            " is given twice (each run would be written twice)");
+      throw SpecError("queries", "query " + std::to_string(q) +
+                                     " is given twice (each run would be written twice)");
     }
   }
-  if (spec.jobs < 1) throw InvalidArgument("--jobs: must be at least 1");
+  if (spec.jobs < 1) throw SpecError("jobs", "must be at least 1");
   if (spec.shards < 1 || spec.shard < 0 || spec.shard >= spec.shards) {
-    throw InvalidArgument("--shard: " + std::to_string(spec.shard) + "/" +
-                          std::to_string(spec.shards) + " is not I/N with 0 <= I < N");
+    throw SpecError("shard", std::to_string(spec.shard) + "/" + std::to_string(spec.shards) +
+                                 " is not I/N with 0 <= I < N");
   }
   if (const std::string why = labelProblem(task.name); !why.empty()) {
-    throw InvalidArgument("task name: " + why);
+    throw SpecError("task", why);
   }
 }
 

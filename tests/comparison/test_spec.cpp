@@ -79,7 +79,7 @@ TEST(SpreadQueries, EvenlyOverTheTask) {
   EXPECT_THROW(spreadQueries(0, 25), InvalidArgument);
 }
 
-// validate() names the spec's field and what is wrong with it.
+// validate() names the spec's field (not a command's option) and what is wrong with it.
 TEST(Validate, NamesTheFieldAndTheProblem) {
   const tasks::Task task = tasks::task("cubicle");
   auto message = [&](const SweepSpec& spec) {
@@ -93,23 +93,27 @@ TEST(Validate, NamesTheFieldAndTheProblem) {
   SweepSpec spec = threeByThree();
   EXPECT_EQ(message(spec), "");
   spec.planners = {"optimiser-discrete-ipopt"};
-  EXPECT_EQ(
-      message(spec).rfind("--planners: unknown planner 'optimiser-discrete-ipopt' (known: ", 0),
-      0u);
+  EXPECT_EQ(message(spec).rfind("planners: unknown planner 'optimiser-discrete-ipopt' (known: ", 0),
+            0u);
   spec = threeByThree();
   spec.queries = {3, 3};
-  EXPECT_EQ(message(spec),
-            "--query-list: query 3 is given twice (each run would be written twice)");
+  EXPECT_EQ(message(spec), "queries: query 3 is given twice (each run would be written twice)");
   spec = threeByThree();
   spec.checkpoints = {0.5, 0.2};
-  EXPECT_EQ(message(spec), "--checkpoints: must be positive and increasing, got 0.5,0.2");
+  EXPECT_EQ(message(spec), "checkpoints: must be positive and increasing, got 0.5,0.2");
   spec = threeByThree();
   spec.goal_counts = {"0"};
-  EXPECT_EQ(message(spec), "--goals: '0' is not a count >= 1 or 'all'");
+  EXPECT_EQ(message(spec), "goal_counts: '0' is not a count >= 1 or 'all'");
   spec = threeByThree();
   spec.shard = 2;
   spec.shards = 2;
-  EXPECT_EQ(message(spec), "--shard: 2/2 is not I/N with 0 <= I < N");
+  EXPECT_EQ(message(spec), "shard: 2/2 is not I/N with 0 <= I < N");
+  try {
+    validate(spec, task);
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.field(), "shard");
+    EXPECT_EQ(e.problem(), "2/2 is not I/N with 0 <= I < N");
+  }
 }
 
 }  // namespace

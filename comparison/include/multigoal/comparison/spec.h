@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "multigoal/collision/collision_world.h"
+#include "multigoal/core/errors.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::comparison {
@@ -52,9 +53,21 @@ struct RunKey {
   std::string id() const;
 };
 
+/// \brief A spec that cannot run: what() is "FIELD: PROBLEM", `field()` the SweepSpec member
+/// (planners, selections, goal_counts, seeds, checkpoints, queries, jobs, shard, task), so that
+/// a front end can name its own option for it (the CLI says --goals for goal_counts).
+class SpecError : public InvalidArgument {
+ public:
+  SpecError(const std::string& field, const std::string& problem);
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string field_, problem_;
+};
+
 /// \brief Validates the spec (known planners, N >= 1 or "all", ascending positive
-/// checkpoints, queries in range and distinct, a shard within its count); throws
-/// InvalidArgument naming the spec's field.
+/// checkpoints, queries in range and distinct, a shard within its count); throws SpecError.
 void validate(const SweepSpec& spec, const tasks::Task& task);
 
 /// \brief The runs of the spec in their fixed order (query, planner, selection, N, seed), this
