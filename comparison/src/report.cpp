@@ -123,15 +123,31 @@ struct Figure {
   std::string script;
 };
 
-std::vector<Figure> figures(const std::vector<Summary>& all) {
-  std::vector<Figure> out;
-  std::vector<std::string> tasks;
-  for (const auto& s : all) {
-    if (std::find(tasks.begin(), tasks.end(), s.task) == tasks.end()) tasks.push_back(s.task);
+// A plot of the blocks that have a value in the y column; gnuplot refuses a plot with no
+// points, so a panel without any says so instead.
+std::string blockPlot(const std::string& file, const std::string& data,
+                      const std::vector<std::string>& titles, const std::string& columns) {
+  const int y = std::stoi(columns.substr(columns.find(':') + 1));
+  std::string p;
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    if (!hasData(data, i, y)) continue;
+    p += (p.empty() ? "plot " : ", ") + gnuplotString(file) + " index " + std::to_string(i) +
+         " using " + columns + " title " + gnuplotString(titles[i]);
   }
-  for (const auto& task : tasks) {
-    double last = 0.0;
-    std::vector<std::string> planners, selects;
+  return p.empty() ? std::string(kNoData) : p + "\n";
+}
+
+// One task's summaries as the figures read them: its planners and selections in order of
+// appearance, the last checkpoint (the budget) and its unit.
+struct TaskView {
+  const std::vector<Summary>& all;
+  std::string task;
+  double last = 0.0;
+  std::vector<std::string> planners, selects;
+  std::string unit;  // " s" or " iterations"
+
+  TaskView(const std::vector<Summary>& summaries, const std::string& name)
+      : all(summaries), task(name) {
     for (const auto& s : all) {
       if (s.task != task) continue;
       last = std::max(last, s.checkpoint);
@@ -139,194 +155,206 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
         planners.push_back(s.planner);
       if (std::find(selects.begin(), selects.end(), s.select) == selects.end())
         selects.push_back(s.select);
+      if (unit.empty()) unit = s.budget == "s" ? " s" : " iterations";
     }
-    const std::string unit = [&] {
-      for (const auto& s : all) {
-        if (s.task == task) return s.budget == "s" ? std::string(" s") : std::string(" iterations");
+  }
+  // The groups of a planner and selection at a checkpoint, by N.
+  std::vector<const Summary*> at(const std::string& planner, const std::string& select,
+                                 double checkpoint) const {
+    std::vector<const Summary*> v;
+    for (const auto& s : all) {
+      if (s.task == task && s.planner == planner && s.select == select &&
+          s.checkpoint == checkpoint) {
+        v.push_back(&s);
       }
-      return std::string();
-    }();
-    auto at = [&](const std::string& planner, const std::string& select, double checkpoint) {
-      std::vector<const Summary*> v;
-      for (const auto& s : all) {
-        if (s.task == task && s.planner == planner && s.select == select &&
-            s.checkpoint == checkpoint) {
-          v.push_back(&s);
-        }
-      }
-      std::sort(v.begin(), v.end(),
-                [](const Summary* a, const Summary* b) { return goalsAxis(*a) < goalsAxis(*b); });
-      return v;
-    };
-    // A plot of the blocks that have a value in the y column; gnuplot refuses a plot with no
-    // points, so a panel without any says so instead.
-    auto blockPlot = [](const std::string& file, const std::string& data,
-                        const std::vector<std::string>& titles, const std::string& columns) {
-      const int y = std::stoi(columns.substr(columns.find(':') + 1));
-      std::string p;
-      for (std::size_t i = 0; i < titles.size(); ++i) {
-        if (!hasData(data, i, y)) continue;
-        p += (p.empty() ? "plot " : ", ") + gnuplotString(file) + " index " + std::to_string(i) +
-             " using " + columns + " title " + gnuplotString(titles[i]);
-      }
-      return p.empty() ? std::string(kNoData) : p + "\n";
-    };
-    // Per planner: length and execution time against N, beside the improvement over N = 1.
-    for (const auto& planner : planners) {
-      Figure f;
-      f.stem = fileStem(task + "_" + planner + "_goals");
-      std::ostringstream d;
-      d << "# N length ci execution_time ci length_improvement ci time_improvement ci solved "
-           "runs\n";
-      for (const auto& select : selects) {
-        d << "# " << select << "\n";
-        for (const Summary* s : at(planner, select, last)) {
-          const bool base = s->goals == "1";
-          d << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
-            << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width) << ' '
-            << (base ? "0" : dat(s->length_improvement.mean)) << ' '
-            << (base ? "0" : dat(s->length_improvement.half_width)) << ' '
-            << (base ? "0" : dat(s->time_improvement.mean)) << ' '
-            << (base ? "0" : dat(s->time_improvement.half_width)) << ' ' << s->solved << ' '
-            << s->runs << '\n';
-        }
-        d << "\n\n";
-      }
-      f.data = d.str();
-      const std::string file = f.stem + ".dat";
-      std::ostringstream g;
-      g << terminal(f.stem, 1400, 1000) << "set multiplot layout 2,2 title "
-        << gnuplotString(task + ": " + planner + ", " + formatNumber(last) + unit +
-                         " budget, means with 95% CI")
-        << " noenhanced\n"
-        << "set logscale x 2\nset xlabel 'goal configurations N'\n"
-        << "set ylabel 'path length (rad)'\n"
-        << blockPlot(file, f.data, selects, "1:2:3")
-        << "set ylabel 'path length: shorter than N = 1 (%)'\n"
-        << blockPlot(file, f.data, selects, "1:6:7") << "set ylabel 'execution time (s)'\n"
-        << blockPlot(file, f.data, selects, "1:4:5")
-        << "set ylabel 'execution time: faster than N = 1 (%)'\n"
-        << blockPlot(file, f.data, selects, "1:8:9") << "unset multiplot\n";
-      f.script = g.str();
-      out.push_back(f);
+    }
+    std::sort(v.begin(), v.end(),
+              [](const Summary* a, const Summary* b) { return goalsAxis(*a) < goalsAxis(*b); });
+    return v;
+  }
+  std::string budgetAxis() const { return unit == " s" ? "s" : "iterations"; }
+};
 
-      // The rank of the goal the best path ends at, over planning time, for the largest N.
-      Figure r;
-      r.stem = fileStem(task + "_" + planner + "_rank");
-      std::ostringstream rd;
-      rd << "# checkpoint median_rank rank_p90 N\n";
-      std::vector<std::string> titles;
-      for (const auto& select : selects) {
-        const auto final_groups = at(planner, select, last);
-        if (final_groups.empty()) continue;
-        const std::string goals = final_groups.back()->goals;
-        rd << "# " << select << " N = " << goals << "\n";
-        for (const auto& s : all) {
-          if (s.task == task && s.planner == planner && s.select == select && s.goals == goals) {
-            rd << dat(s.checkpoint) << ' ' << dat(s.median_rank) << ' ' << dat(s.rank_90) << ' '
-               << dat(s.goal_count) << '\n';
-          }
-        }
-        rd << "\n\n";
-        titles.push_back(select + ", N = " + goals);
-      }
-      r.data = rd.str();
-      std::ostringstream rg;
-      rg << terminal(r.stem, 1000, 700) << "set title "
-         << gnuplotString(task + ": " + planner +
-                          ", rank of the goal the best path ends at (1 = closest to the start)")
-         << " noenhanced\n"
-         << "set logscale x 10\nset xlabel 'planning budget ("
-         << (unit == " s" ? "s" : "iterations") << ")'\nset ylabel 'goal rank'\n";
-      std::string curves;
-      for (std::size_t i = 0; i < titles.size(); ++i) {
-        if (!hasData(r.data, i, 2)) continue;
-        std::ostringstream c;
-        c << (curves.empty() ? "plot " : ", ") << gnuplotString(r.stem + ".dat") << " index " << i
-          << " using 1:2 with linespoints lw 2 title " << gnuplotString("median, " + titles[i])
-          << ", " << gnuplotString(r.stem + ".dat") << " index " << i
-          << " using 1:3 with lines dashtype 2 title "
-          << gnuplotString("90th percentile, " + titles[i]);
-        curves += c.str();
-      }
-      rg << (curves.empty() ? std::string(kNoData) : curves + "\n");
-      r.script = titles.empty() ? "" : rg.str();
-      if (!r.script.empty()) out.push_back(r);
+// Per planner: length and execution time against N, beside the improvement over N = 1.
+Figure goalsFigure(const TaskView& v, const std::string& planner) {
+  Figure f;
+  f.stem = fileStem(v.task + "_" + planner + "_goals");
+  std::ostringstream d;
+  d << "# N length ci execution_time ci length_improvement ci time_improvement ci solved "
+       "runs\n";
+  for (const auto& select : v.selects) {
+    d << "# " << select << "\n";
+    for (const Summary* s : v.at(planner, select, v.last)) {
+      const bool base = s->goals == "1";
+      d << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
+        << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width) << ' '
+        << (base ? "0" : dat(s->length_improvement.mean)) << ' '
+        << (base ? "0" : dat(s->length_improvement.half_width)) << ' '
+        << (base ? "0" : dat(s->time_improvement.mean)) << ' '
+        << (base ? "0" : dat(s->time_improvement.half_width)) << ' ' << s->solved << ' ' << s->runs
+        << '\n';
     }
-    // Convergence: mean length against the budget, one curve per N, per planner and
-    // selection (the picture the paper's claims come from), when there are several checkpoints.
-    for (const auto& planner : planners) {
-      Figure c;
-      c.stem = fileStem(task + "_" + planner + "_convergence");
-      std::ostringstream cd;
-      std::vector<std::string> titles;
-      for (const auto& select : selects) {
-        for (const Summary* n : at(planner, select, last)) {
-          cd << "# " << select << " N = " << n->goals << "\n# checkpoint length ci solved runs\n";
-          std::size_t points = 0;
-          for (const auto& s : all) {
-            if (s.task == task && s.planner == planner && s.select == select &&
-                s.goals == n->goals) {
-              cd << dat(s.checkpoint) << ' ' << dat(s.length.mean) << ' '
-                 << dat(s.length.half_width) << ' ' << s.solved << ' ' << s.runs << '\n';
-              ++points;
-            }
-          }
-          cd << "\n\n";
-          titles.push_back(select + ", N = " + n->goals);
-          if (points < 2) titles.back().clear();  // one checkpoint: no curve to draw
-        }
-      }
-      bool curves = false;
-      for (const auto& t : titles) curves = curves || !t.empty();
-      if (!curves) continue;
-      c.data = cd.str();
-      std::ostringstream cg;
-      cg << terminal(c.stem, 1000, 700) << "set title "
-         << gnuplotString(task + ": " + planner +
-                          ", mean path length over the runs solved by then, 95% CI")
-         << " noenhanced\nset logscale x 10\nset xlabel 'planning budget ("
-         << (unit == " s" ? "s" : "iterations") << ")'\nset ylabel 'path length (rad)'\n";
-      std::string plot;
-      for (std::size_t i = 0; i < titles.size(); ++i) {
-        if (titles[i].empty() || !hasData(c.data, i, 2)) continue;
-        plot += (plot.empty() ? "plot " : ", ") + gnuplotString(c.stem + ".dat") + " index " +
-                std::to_string(i) + " using 1:2:3 with yerrorlines lw 2 dashtype " +
-                (titles[i].rfind("random", 0) == 0 ? "2" : "1") + " title " +
-                gnuplotString(titles[i]);
-      }
-      cg << (plot.empty() ? std::string(kNoData) : plot + "\n");
-      c.script = cg.str();
-      out.push_back(c);
-    }
-    // Both families on one chart.
-    Figure b;
-    b.stem = fileStem(task + "_families");
-    std::ostringstream bd;
-    std::vector<std::string> titles;
-    for (const auto& planner : planners) {
-      for (const auto& select : selects) {
-        bd << "# " << planner << ", " << select << "\n# N length ci execution_time ci\n";
-        for (const Summary* s : at(planner, select, last)) {
-          bd << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
-             << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width)
-             << '\n';
-        }
-        bd << "\n\n";
-        titles.push_back(planner + ", " + select);
+    d << "\n\n";
+  }
+  f.data = d.str();
+  const std::string file = f.stem + ".dat";
+  std::ostringstream g;
+  g << terminal(f.stem, 1400, 1000) << "set multiplot layout 2,2 title "
+    << gnuplotString(v.task + ": " + planner + ", " + formatNumber(v.last) + v.unit +
+                     " budget, means with 95% CI")
+    << " noenhanced\n"
+    << "set logscale x 2\nset xlabel 'goal configurations N'\n"
+    << "set ylabel 'path length (rad)'\n"
+    << blockPlot(file, f.data, v.selects, "1:2:3")
+    << "set ylabel 'path length: shorter than N = 1 (%)'\n"
+    << blockPlot(file, f.data, v.selects, "1:6:7") << "set ylabel 'execution time (s)'\n"
+    << blockPlot(file, f.data, v.selects, "1:4:5")
+    << "set ylabel 'execution time: faster than N = 1 (%)'\n"
+    << blockPlot(file, f.data, v.selects, "1:8:9") << "unset multiplot\n";
+  f.script = g.str();
+  return f;
+}
+
+// The rank of the goal the best path ends at, over planning time, for the largest N; an empty
+// script when no selection has a group at the budget.
+Figure rankFigure(const TaskView& v, const std::string& planner) {
+  Figure r;
+  r.stem = fileStem(v.task + "_" + planner + "_rank");
+  std::ostringstream rd;
+  rd << "# checkpoint median_rank rank_p90 N\n";
+  std::vector<std::string> titles;
+  for (const auto& select : v.selects) {
+    const auto final_groups = v.at(planner, select, v.last);
+    if (final_groups.empty()) continue;
+    const std::string goals = final_groups.back()->goals;
+    rd << "# " << select << " N = " << goals << "\n";
+    for (const auto& s : v.all) {
+      if (s.task == v.task && s.planner == planner && s.select == select && s.goals == goals) {
+        rd << dat(s.checkpoint) << ' ' << dat(s.median_rank) << ' ' << dat(s.rank_90) << ' '
+           << dat(s.goal_count) << '\n';
       }
     }
-    b.data = bd.str();
-    std::ostringstream bg;
-    bg << terminal(b.stem, 1400, 600) << "set multiplot layout 1,2 title "
-       << gnuplotString(task + ": both planner families, " + formatNumber(last) + unit +
-                        " budget, means with 95% CI")
-       << " noenhanced\nset logscale x 2\nset xlabel 'goal configurations N'\n"
-       << "set ylabel 'path length (rad)'\n"
-       << blockPlot(b.stem + ".dat", b.data, titles, "1:2:3") << "set ylabel 'execution time (s)'\n"
-       << blockPlot(b.stem + ".dat", b.data, titles, "1:4:5") << "unset multiplot\n";
-    b.script = bg.str();
-    out.push_back(b);
+    rd << "\n\n";
+    titles.push_back(select + ", N = " + goals);
+  }
+  r.data = rd.str();
+  std::ostringstream rg;
+  rg << terminal(r.stem, 1000, 700) << "set title "
+     << gnuplotString(v.task + ": " + planner +
+                      ", rank of the goal the best path ends at (1 = closest to the start)")
+     << " noenhanced\n"
+     << "set logscale x 10\nset xlabel 'planning budget (" << v.budgetAxis()
+     << ")'\nset ylabel 'goal rank'\n";
+  std::string curves;
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    if (!hasData(r.data, i, 2)) continue;
+    std::ostringstream c;
+    c << (curves.empty() ? "plot " : ", ") << gnuplotString(r.stem + ".dat") << " index " << i
+      << " using 1:2 with linespoints lw 2 title " << gnuplotString("median, " + titles[i]) << ", "
+      << gnuplotString(r.stem + ".dat") << " index " << i
+      << " using 1:3 with lines dashtype 2 title "
+      << gnuplotString("90th percentile, " + titles[i]);
+    curves += c.str();
+  }
+  rg << (curves.empty() ? std::string(kNoData) : curves + "\n");
+  r.script = titles.empty() ? "" : rg.str();
+  return r;
+}
+
+// Convergence: mean length against the budget, one curve per N, per planner and selection
+// (the picture the paper's claims come from); an empty script with fewer than two checkpoints.
+Figure convergenceFigure(const TaskView& v, const std::string& planner) {
+  Figure c;
+  c.stem = fileStem(v.task + "_" + planner + "_convergence");
+  std::ostringstream cd;
+  std::vector<std::string> titles;
+  for (const auto& select : v.selects) {
+    for (const Summary* n : v.at(planner, select, v.last)) {
+      cd << "# " << select << " N = " << n->goals << "\n# checkpoint length ci solved runs\n";
+      std::size_t points = 0;
+      for (const auto& s : v.all) {
+        if (s.task == v.task && s.planner == planner && s.select == select && s.goals == n->goals) {
+          cd << dat(s.checkpoint) << ' ' << dat(s.length.mean) << ' ' << dat(s.length.half_width)
+             << ' ' << s.solved << ' ' << s.runs << '\n';
+          ++points;
+        }
+      }
+      cd << "\n\n";
+      titles.push_back(select + ", N = " + n->goals);
+      if (points < 2) titles.back().clear();  // one checkpoint: no curve to draw
+    }
+  }
+  bool curves = false;
+  for (const auto& t : titles) curves = curves || !t.empty();
+  if (!curves) return c;
+  c.data = cd.str();
+  std::ostringstream cg;
+  cg << terminal(c.stem, 1000, 700) << "set title "
+     << gnuplotString(v.task + ": " + planner +
+                      ", mean path length over the runs solved by then, 95% CI")
+     << " noenhanced\nset logscale x 10\nset xlabel 'planning budget (" << v.budgetAxis()
+     << ")'\nset ylabel 'path length (rad)'\n";
+  std::string plot;
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    if (titles[i].empty() || !hasData(c.data, i, 2)) continue;
+    plot += (plot.empty() ? "plot " : ", ") + gnuplotString(c.stem + ".dat") + " index " +
+            std::to_string(i) + " using 1:2:3 with yerrorlines lw 2 dashtype " +
+            (titles[i].rfind("random", 0) == 0 ? "2" : "1") + " title " + gnuplotString(titles[i]);
+  }
+  cg << (plot.empty() ? std::string(kNoData) : plot + "\n");
+  c.script = cg.str();
+  return c;
+}
+
+// Both families on one chart.
+Figure familiesFigure(const TaskView& v) {
+  Figure b;
+  b.stem = fileStem(v.task + "_families");
+  std::ostringstream bd;
+  std::vector<std::string> titles;
+  for (const auto& planner : v.planners) {
+    for (const auto& select : v.selects) {
+      bd << "# " << planner << ", " << select << "\n# N length ci execution_time ci\n";
+      for (const Summary* s : v.at(planner, select, v.last)) {
+        bd << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
+           << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width)
+           << '\n';
+      }
+      bd << "\n\n";
+      titles.push_back(planner + ", " + select);
+    }
+  }
+  b.data = bd.str();
+  std::ostringstream bg;
+  bg << terminal(b.stem, 1400, 600) << "set multiplot layout 1,2 title "
+     << gnuplotString(v.task + ": both planner families, " + formatNumber(v.last) + v.unit +
+                      " budget, means with 95% CI")
+     << " noenhanced\nset logscale x 2\nset xlabel 'goal configurations N'\n"
+     << "set ylabel 'path length (rad)'\n"
+     << blockPlot(b.stem + ".dat", b.data, titles, "1:2:3") << "set ylabel 'execution time (s)'\n"
+     << blockPlot(b.stem + ".dat", b.data, titles, "1:4:5") << "unset multiplot\n";
+  b.script = bg.str();
+  return b;
+}
+
+std::vector<Figure> figures(const std::vector<Summary>& all) {
+  std::vector<std::string> tasks;
+  for (const auto& s : all) {
+    if (std::find(tasks.begin(), tasks.end(), s.task) == tasks.end()) tasks.push_back(s.task);
+  }
+  std::vector<Figure> out;
+  for (const auto& task : tasks) {
+    const TaskView view(all, task);
+    for (const auto& planner : view.planners) {
+      out.push_back(goalsFigure(view, planner));
+      if (Figure r = rankFigure(view, planner); !r.script.empty()) out.push_back(std::move(r));
+    }
+    for (const auto& planner : view.planners) {
+      if (Figure c = convergenceFigure(view, planner); !c.script.empty()) {
+        out.push_back(std::move(c));
+      }
+    }
+    out.push_back(familiesFigure(view));
   }
   return out;
 }
