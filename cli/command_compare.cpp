@@ -58,28 +58,124 @@ void printReport(const comparison::ReportFiles& files, const std::string& dir, s
                         : " (gnuplot is missing: plots/*.gp and .dat only)\n");
 }
 
+struct CompareOptions {
+  std::string task;
+  std::string queries;
+  std::string query_list;
+  std::string planners = "RRTConnect*+S,optimiser-discrete,optimiser-continuous";
+  std::string goals = "1,2,5,10,20,32,64,all";
+  std::string select = "random,closest";
+  std::string seeds = "1";
+  std::string checkpoints;
+  std::string time;
+  std::string iterations;
+  std::string jobs = "2";
+  std::string shard = "0/1";
+  std::string out;
+  bool no_report = false;
+  bool colliding = false;
+  std::string checker = "spheres";
+};
+
+std::vector<std::size_t> parseQueries(const CompareOptions& opt, const tasks::Task& task) {
+  std::vector<std::size_t> queries;
+  if (!opt.query_list.empty()) {
+    for (const auto& q : splitList(opt.query_list, "--query-list")) {
+      queries.push_back(parseQueryIndex(q, task.queries.size(), "--query-list"));
+    }
+    return queries;
+  }
+  std::size_t n = task.queries.size();
+  if (!opt.queries.empty()) {
+    const auto v = parseInteger(opt.queries);
+    if (!v || *v < 1) throw UsageError("--queries: '" + opt.queries + "' is not a count >= 1");
+    n = static_cast<std::size_t>(*v);
+  }
+  return comparison::spreadQueries(n, task.queries.size());
+}
+
+// --seeds: a list, or a range A-B.
+std::vector<std::uint64_t> parseSeeds(const std::string& text) {
+  std::vector<std::uint64_t> seeds;
+  if (const auto dash = text.find('-'); dash != std::string::npos && dash > 0) {
+    const auto a = parseSeed(text.substr(0, dash), "--seeds");
+    const auto b = parseSeed(text.substr(dash + 1), "--seeds");
+    if (b < a) throw UsageError("--seeds: '" + text + "' is an empty range");
+    if (b - a >= kMaxSeeds) {
+      throw UsageError("--seeds: '" + text + "' has more than " + std::to_string(kMaxSeeds) +
+                       " seeds");
+    }
+    for (auto s = a; s <= b; ++s) seeds.push_back(s);
+    return seeds;
+  }
+  for (const auto& s : splitList(text, "--seeds")) seeds.push_back(parseSeed(s, "--seeds"));
+  return seeds;
+}
+
+// --time or --iterations, and the checkpoints: the library's defaults unless --checkpoints.
+void parseBudget(const CompareOptions& opt, comparison::SweepSpec& spec) {
+  if (!opt.time.empty() && !opt.iterations.empty()) {
+    throw UsageError("--time and --iterations: give one budget");
+  }
+  if (!opt.iterations.empty()) {
+    const auto v = parseInteger(opt.iterations);
+    if (!v || *v < 1) {
+      throw UsageError("--iterations: '" + opt.iterations + "' is not an integer >= 1");
+    }
+    spec.by_iterations = true;
+    spec.checkpoints = comparison::iterationCheckpoints(static_cast<std::uint64_t>(*v));
+  } else {
+    spec.checkpoints =
+        comparison::timeCheckpoints(opt.time.empty() ? 1.0 : parseSeconds(opt.time, "--time"));
+  }
+  if (!opt.checkpoints.empty()) spec.checkpoints = parseList(opt.checkpoints, "--checkpoints");
+}
+
+// --jobs J and --shard I/N.
+void parseWorkers(const CompareOptions& opt, comparison::SweepSpec& spec) {
+  const auto jobs = parseInteger(opt.jobs);
+  if (!jobs || *jobs < 1 || *jobs > kMaxJobs) {
+    throw UsageError("--jobs: '" + opt.jobs + "' is not a count from 1 to " +
+                     std::to_string(kMaxJobs));
+  }
+  spec.jobs = static_cast<int>(*jobs);
+  const auto slash = opt.shard.find('/');
+  const auto i = parseInteger(opt.shard.substr(0, slash));
+  const auto n =
+      slash == std::string::npos ? std::nullopt : parseInteger(opt.shard.substr(slash + 1));
+  if (!i || !n || *n < 1 || *i < 0 || *i >= *n || *n > kMaxShards) {
+    throw UsageError("--shard: '" + opt.shard +
+                     "' is not I/N with 0 <= I < N <= " + std::to_string(kMaxShards));
+  }
+  spec.shard = static_cast<int>(*i);
+  spec.shards = static_cast<int>(*n);
+}
+
+// The sweep compare's options ask for, validated by the library (its errors named by option).
+comparison::SweepSpec sweepSpec(const CompareOptions& opt, const tasks::Task& task) {
+  comparison::SweepSpec spec;
+  spec.task = opt.task;
+  spec.queries = parseQueries(opt, task);
+  spec.planners = splitList(opt.planners, "--planners");
+  spec.collision_free_goals = !opt.colliding;
+  spec.checker = parseChecker(opt.checker, "--checker");
+  spec.goal_counts = splitList(opt.goals, "--goals");
+  spec.selections = splitList(opt.select, "--select");
+  spec.seeds = parseSeeds(opt.seeds);
+  parseBudget(opt, spec);
+  parseWorkers(opt, spec);
+  try {
+    comparison::validate(spec, task);
+  } catch (const comparison::SpecError& e) {
+    throw UsageError(optionOf(e.field(), !opt.query_list.empty()) + ": " + e.problem());
+  }
+  return spec;
+}
+
 }  // namespace
 
 Command addCompareCommand(CLI::App& app) {
-  struct Options {
-    std::string task;
-    std::string queries;
-    std::string query_list;
-    std::string planners = "RRTConnect*+S,optimiser-discrete,optimiser-continuous";
-    std::string goals = "1,2,5,10,20,32,64,all";
-    std::string select = "random,closest";
-    std::string seeds = "1";
-    std::string checkpoints;
-    std::string time;
-    std::string iterations;
-    std::string jobs = "2";
-    std::string shard = "0/1";
-    std::string out;
-    bool no_report = false;
-    bool colliding = false;
-    std::string checker = "spheres";
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "Run a comparison sweep (resumable, shardable), then write its summary and plots");
   cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
@@ -114,77 +210,8 @@ Command addCompareCommand(CLI::App& app) {
       ->capture_default_str();
 
   return [opt](std::ostream& out) {
-    comparison::SweepSpec spec;
-    spec.task = opt->task;
     const tasks::Task task = tasks::task(opt->task);
-    if (!opt->query_list.empty()) {
-      for (const auto& q : splitList(opt->query_list, "--query-list")) {
-        spec.queries.push_back(parseQueryIndex(q, task.queries.size(), "--query-list"));
-      }
-    } else {
-      std::size_t n = task.queries.size();
-      if (!opt->queries.empty()) {
-        const auto v = parseInteger(opt->queries);
-        if (!v || *v < 1) throw UsageError("--queries: '" + opt->queries + "' is not a count >= 1");
-        n = static_cast<std::size_t>(*v);
-      }
-      spec.queries = comparison::spreadQueries(n, task.queries.size());
-    }
-    spec.planners = splitList(opt->planners, "--planners");
-    spec.collision_free_goals = !opt->colliding;
-    spec.checker = parseChecker(opt->checker, "--checker");
-    spec.goal_counts = splitList(opt->goals, "--goals");
-    spec.selections = splitList(opt->select, "--select");
-    spec.seeds.clear();
-    if (const auto dash = opt->seeds.find('-'); dash != std::string::npos && dash > 0) {
-      const auto a = parseSeed(opt->seeds.substr(0, dash), "--seeds");
-      const auto b = parseSeed(opt->seeds.substr(dash + 1), "--seeds");
-      if (b < a) throw UsageError("--seeds: '" + opt->seeds + "' is an empty range");
-      if (b - a >= kMaxSeeds) {
-        throw UsageError("--seeds: '" + opt->seeds + "' has more than " +
-                         std::to_string(kMaxSeeds) + " seeds");
-      }
-      for (auto s = a; s <= b; ++s) spec.seeds.push_back(s);
-    } else {
-      for (const auto& s : splitList(opt->seeds, "--seeds"))
-        spec.seeds.push_back(parseSeed(s, "--seeds"));
-    }
-    if (!opt->time.empty() && !opt->iterations.empty()) {
-      throw UsageError("--time and --iterations: give one budget");
-    }
-    if (!opt->iterations.empty()) {
-      const auto v = parseInteger(opt->iterations);
-      if (!v || *v < 1) {
-        throw UsageError("--iterations: '" + opt->iterations + "' is not an integer >= 1");
-      }
-      spec.by_iterations = true;
-      spec.checkpoints = comparison::iterationCheckpoints(static_cast<std::uint64_t>(*v));
-    } else {
-      spec.checkpoints =
-          comparison::timeCheckpoints(opt->time.empty() ? 1.0 : parseSeconds(opt->time, "--time"));
-    }
-    if (!opt->checkpoints.empty()) spec.checkpoints = parseList(opt->checkpoints, "--checkpoints");
-    const auto jobs = parseInteger(opt->jobs);
-    if (!jobs || *jobs < 1 || *jobs > kMaxJobs) {
-      throw UsageError("--jobs: '" + opt->jobs + "' is not a count from 1 to " +
-                       std::to_string(kMaxJobs));
-    }
-    spec.jobs = static_cast<int>(*jobs);
-    const auto slash = opt->shard.find('/');
-    const auto i = parseInteger(opt->shard.substr(0, slash));
-    const auto n =
-        slash == std::string::npos ? std::nullopt : parseInteger(opt->shard.substr(slash + 1));
-    if (!i || !n || *n < 1 || *i < 0 || *i >= *n || *n > kMaxShards) {
-      throw UsageError("--shard: '" + opt->shard +
-                       "' is not I/N with 0 <= I < N <= " + std::to_string(kMaxShards));
-    }
-    spec.shard = static_cast<int>(*i);
-    spec.shards = static_cast<int>(*n);
-    try {
-      comparison::validate(spec, task);
-    } catch (const comparison::SpecError& e) {
-      throw UsageError(optionOf(e.field(), !opt->query_list.empty()) + ": " + e.problem());
-    }
+    const comparison::SweepSpec spec = sweepSpec(*opt, task);
 
     // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
     const bool tty = ::isatty(STDERR_FILENO) != 0;
