@@ -1,5 +1,4 @@
 #include "multigoal/optimisation/goal_set_optimiser.h"
-#include "multigoal/kinematics/path_length.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +8,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
+#include "multigoal/kinematics/path_length.h"
 #include "multigoal/kinematics/pose.h"
 
 namespace multigoal::optimisation {

@@ -1,11 +1,11 @@
 #include "multigoal/optimisation/trajectory_problem.h"
-#include "multigoal/kinematics/path_length.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/kinematics/path_length.h"
 
 namespace multigoal::optimisation {
 

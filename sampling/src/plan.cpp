@@ -1,5 +1,4 @@
 #include "multigoal/sampling/plan.h"
-#include "multigoal/kinematics/path_length.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -8,6 +7,7 @@
 #include <chrono>
 
 #include "multigoal/collision/path_referee.h"
+#include "multigoal/kinematics/path_length.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/sampling/rrt_connect_star.h"
 
@@ -43,6 +43,36 @@ void refereePaths(const Problem& problem, PlanResult& result) {
 
 }  // namespace
 
+namespace {
+
+// The solve() calls of a run: one per checkpoint inside the budget, ascending, the last at the
+// whole budget (in the budget's unit).
+std::vector<double> solveMarks(const Budget& budget, const std::vector<double>& checkpoints) {
+  const double total =
+      budget.iterations > 0 ? static_cast<double>(budget.iterations) : budget.seconds;
+  std::vector<double> marks;
+  for (double c : checkpoints) {
+    if (c > 0.0 && c < total) marks.push_back(c);
+  }
+  std::sort(marks.begin(), marks.end());
+  marks.push_back(total);
+  return marks;
+}
+
+// The problem's exact solution, when it ends at a goal of the set: its configurations and the
+// goal's index (-1 and no path otherwise: some planners end within a tolerance of a goal).
+int solutionPath(const Problem& problem, std::vector<Configuration>& path) {
+  path.clear();
+  if (!problem.pdef->hasExactSolution()) return -1;
+  auto* solution = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  const int g = problem.goal->indexOf(solution->getStates().back());
+  if (g < 0) return -1;
+  for (const ob::State* st : solution->getStates()) path.push_back(toConfiguration(st));
+  return g;
+}
+
+}  // namespace
+
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints) {
   PlanResult result;
@@ -53,20 +83,24 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
   ob::PlannerPtr planner = makePlanner(planner_name, problem.si, seed, budget.iterations);
   planner->setProblemDefinition(problem.pdef);
   planner->setup();
+  // A planner that declares max_iterations (RRTConnect*) counts its own iterations and keeps
+  // its own anytime record; OMPL's planners count one iteration per evaluation of their
+  // termination condition and report improvements through the intermediate-solution callback.
+  const bool own_iterations = planner->params().hasParam("max_iterations");
+  const auto& goals = problem.goal->goalSet();
 
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const auto& goals = problem.goal->goalSet();
-  auto rankOfState = [&](const ob::State* s) {
-    const int i = problem.goal->indexOf(s);
-    return i < 0 ? 0 : goals[static_cast<std::size_t>(i)].rank;
-  };
-  auto* ours = dynamic_cast<RRTConnectStar*>(planner.get());
-  if (ours == nullptr) {
+  if (!own_iterations) {
+    auto rankOfState = [&](const ob::State* s) {
+      const int i = problem.goal->indexOf(s);
+      return i < 0 ? 0 : goals[static_cast<std::size_t>(i)].rank;
+    };
     problem.pdef->setIntermediateSolutionCallback(
-        [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+        [&, rankOfState](const ob::Planner*, const std::vector<const ob::State*>& states,
+                         const ob::Cost cost) {
           if (!result.progress.empty() && cost.value() >= result.progress.back().cost) return;
           // OMPL hands the states goal-first for some planners: the goal end is the one in the set.
           const int rank = states.empty()
@@ -75,26 +109,21 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
           result.progress.push_back({elapsed(), cost.value(), rank});
         });
   }
-
-  // With an iteration budget RRTConnect* counts its own iterations (its termination condition
-  // is also polled inside the greedy connect); OMPL's planners count condition evaluations.
-  // One solve() per checkpoint, the last at the whole budget.
-  const bool by_iterations = budget.iterations > 0;
-  const double total = by_iterations ? static_cast<double>(budget.iterations) : budget.seconds;
-  std::vector<double> marks;
-  for (double c : checkpoints) {
-    if (c > 0.0 && c < total) marks.push_back(c);
-  }
-  std::sort(marks.begin(), marks.end());
-  marks.push_back(total);
   std::uint64_t evaluations = 0;
+  auto iterations = [&]() -> std::uint64_t {
+    if (!own_iterations) return evaluations;
+    return std::stoull(planner->getPlannerProgressProperties().at("iterations INTEGER")());
+  };
+
+  // One solve() per checkpoint, each continuing the last (the planners keep their trees).
   ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
-  for (double mark : marks) {
+  for (double mark : solveMarks(budget, checkpoints)) {
     ob::PlannerTerminationCondition ptc = ob::plannerNonTerminatingCondition();
-    if (!by_iterations) {
+    if (budget.iterations == 0) {
       ptc = ob::timedPlannerTerminationCondition(std::max(0.0, mark - elapsed()));
-    } else if (ours != nullptr) {
-      ours->setMaxIterations(static_cast<std::uint64_t>(mark));
+    } else if (own_iterations) {
+      planner->params().setParam("max_iterations",
+                                 std::to_string(static_cast<std::uint64_t>(mark)));
     } else {
       const auto limit = static_cast<std::uint64_t>(mark);
       ptc =
@@ -105,34 +134,25 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
       status = s;
     }
     if (checkpoints.empty()) break;
-    PlanResult::Snapshot snap{
-        mark, elapsed(), ours != nullptr ? ours->iterations() : evaluations, {}, {}};
-    if (problem.pdef->hasExactSolution()) {
-      auto* path = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-      const int g = problem.goal->indexOf(path->getStates().back());
-      if (g >= 0) {
-        for (const ob::State* st : path->getStates()) snap.path.push_back(toConfiguration(st));
-        snap.goal = goals[static_cast<std::size_t>(g)];
-      }
-    }
+    PlanResult::Snapshot snap{mark, elapsed(), iterations(), {}, {}};
+    const int g = solutionPath(problem, snap.path);
+    if (g >= 0) snap.goal = goals[static_cast<std::size_t>(g)];
     result.snapshots.push_back(std::move(snap));
   }
   result.planning_time = elapsed();
   result.reason = status.asString();
   problem.pdef->setIntermediateSolutionCallback(nullptr);
-  result.iterations = ours != nullptr ? ours->iterations() : evaluations;
+  result.iterations = iterations();
 
-  if (ours != nullptr) {
-    result.time_to_first_solution = ours->timeToFirstSolution();
-    for (const auto& p : ours->progress()) result.progress.push_back({p.time, p.cost, p.rank});
+  if (own_iterations) {
+    const auto& ours = *planner->as<RRTConnectStar>();
+    result.time_to_first_solution = ours.timeToFirstSolution();
+    for (const auto& p : ours.progress()) result.progress.push_back({p.time, p.cost, p.rank});
   } else if (!result.progress.empty()) {
     result.time_to_first_solution = result.progress.front().time;
   }
-  if (status == ob::PlannerStatus::EXACT_SOLUTION && problem.pdef->hasExactSolution()) {
-    auto* path = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-    for (const ob::State* s : path->getStates()) result.path.push_back(toConfiguration(s));
-    // Some planners end the path within a tolerance of a goal: it must end exactly at one.
-    result.goal_index = problem.goal->indexOf(path->getStates().back());
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+    result.goal_index = solutionPath(problem, result.path);
     if (result.goal_index >= 0) {
       result.status = PlanResult::Status::kSolved;
       result.goal = goals[static_cast<std::size_t>(result.goal_index)];
