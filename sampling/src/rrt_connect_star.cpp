@@ -507,13 +507,132 @@ void RRTConnectStar::shortcutAndInsert(const Connection& c) {
   insertPath(shortcutPath(pathOf(c)), goal_root);
 }
 
+bool RRTConnectStar::plantTrees() {
+  const ob::State* start_state = pis_.nextStart();
+  if (start_state == nullptr) return false;
+  start_ = toConfiguration(start_state);
+  const auto* goal = pdef_->getGoal()->as<ob::GoalStates>();
+  const auto* tagged = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
+  std::vector<std::pair<double, std::size_t>> by_distance;
+  for (std::size_t i = 0; i < goal->getStateCount(); ++i) {
+    by_distance.emplace_back(
+        (toConfiguration(goal->getState(static_cast<unsigned>(i))) - start_).norm(), i);
+  }
+  std::stable_sort(by_distance.begin(), by_distance.end());
+  std::vector<int> local_rank(goal->getStateCount());
+  for (std::size_t r = 0; r < by_distance.size(); ++r) {
+    local_rank[by_distance[r].second] = static_cast<int>(r + 1);
+  }
+  start_tree_ = std::make_unique<Tree>();
+  goal_tree_ = std::make_unique<Tree>();
+  goal_tree_->is_start = false;
+  auto root = std::make_unique<Motion>();
+  root->q = start_;
+  start_tree_->add(std::move(root));
+  // Roots nearest first: they are activated in this order.
+  for (const auto& [distance, i] : by_distance) {
+    const ob::State* s = goal->getState(static_cast<unsigned>(i));
+    if (!si_->isValid(s)) continue;  // goal configurations in collision are no roots
+    auto g = std::make_unique<Motion>();
+    g->q = toConfiguration(s);
+    g->root = static_cast<int>(goals_.size());
+    goals_.push_back(g->q);
+    goal_index_.push_back(static_cast<int>(i));
+    const int tag_rank = tagged != nullptr ? tagged->goalSet()[i].rank : 0;
+    goal_rank_.push_back(tag_rank > 0 ? tag_rank : local_rank[i]);
+    goal_bound_.push_back(distance);
+    goal_shortcut_cost_.push_back(kInf);
+    goal_tree_->motions.push_back(std::move(g));
+  }
+  for (const auto& g : goal_tree_->motions) goal_tree_->nn.add(g.get());
+  root_nn_.clear();
+  if (options_.allocate_goals) {
+    for (std::size_t g = 0; g < goals_.size(); ++g) {
+      root_nn_.push_back(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>());
+      root_nn_.back()->setDistanceFunction(
+          [](const Motion* x, const Motion* y) { return (x->q - y->q).norm(); });
+      root_nn_.back()->add(goal_tree_->motions[g].get());
+    }
+  }
+  return true;
+}
+
+int RRTConnectStar::extendAndConnect(Tree*& a, Tree*& b, const ob::PlannerTerminationCondition& ptc,
+                                     const std::function<double()>& elapsed) {
+  Configuration target;
+  if (!sample(target)) return -1;
+  int fresh = -1;
+  Motion* added = nullptr;
+  const bool lazy = options_.lazy_until_solution && connections_.empty();
+  if (extend(*a, target, &added, lazy) != Extension::kTrapped) {
+    // Greedy connect of the other tree towards the new vertex.
+    Motion* other = nullptr;
+    ++stats_.connect_attempts;
+    Extension e = Extension::kAdvanced;
+    while (e == Extension::kAdvanced && !ptc) {
+      Motion* step = nullptr;
+      e = extend(*b, added->q, &step, options_.lazy_connect);
+      if (step != nullptr) other = step;
+    }
+    if (e == Extension::kReached && other != nullptr) {
+      connections_.push_back(a->is_start ? Connection{added, other} : Connection{other, added});
+      ++stats_.connections;
+      fresh = static_cast<int>(connections_.size()) - 1;
+      if (first_solution_time_ < 0.0) first_solution_time_ = elapsed();
+    }
+  }
+  std::swap(a, b);
+  start_extends_ = !start_extends_;
+  return fresh;
+}
+
+void RRTConnectStar::shortcutAfter(int fresh, double before) {
+  // The cost at the last short-cut carries over between solve() calls, so that a run in
+  // slices is the same run.
+  double& last_shortcut_cost = last_shortcut_cost_;
+  if (options_.shortcut && best_connection_ >= 0 &&
+      (!std::isfinite(last_shortcut_cost) ||
+       (last_shortcut_cost - best_cost_) / last_shortcut_cost > options_.improvement_threshold)) {
+    ++stats_.best_shortcuts;
+    shortcutAndInsert(connections_[static_cast<std::size_t>(best_connection_)]);
+    refreshBest();
+    last_shortcut_cost = best_cost_;
+  } else if (options_.shortcut && options_.shortcut_each_goal && fresh >= 0 &&
+             fresh != best_connection_) {
+    // A new connection to a goal that could still win: short-cut it when it is the cheapest
+    // path to its goal so far.
+    const Connection c = connections_[static_cast<std::size_t>(fresh)];
+    const auto g = static_cast<std::size_t>(c.goal_side->root);
+    const double raw = c.start_side->cost + c.goal_side->cost;
+    const double keep = 1.0 - options_.improvement_threshold;
+    if (goal_bound_[g] < best_cost_ * keep && raw < goal_shortcut_cost_[g] * keep) {
+      ++stats_.goal_shortcuts;
+      shortcutAndInsert(c);
+      refreshBest();
+      if (best_cost_ < before) last_shortcut_cost = best_cost_;
+    }
+  }
+}
+
+void RRTConnectStar::publishBestPath() {
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  ob::State* s = si_->allocState();
+  for (const auto& q : bestPath()) {
+    fromConfiguration(q, s);
+    path->append(s);
+  }
+  si_->freeState(s);
+  pdef_->clearSolutionPaths();
+  pdef_->addSolutionPath(path, false, 0.0, getName());
+}
+
 ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   const auto start_time = std::chrono::steady_clock::now();
   // Times are since the first solve() call's start, summed over calls: a run in slices (the
   // comparison's checkpoints) keeps one clock.
   const double offset = solve_seconds_;
-  auto elapsed = [&] {
+  const std::function<double()> elapsed = [&] {
     return offset +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   };
@@ -524,130 +643,27 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
       total += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     }
   } add_to_clock{solve_seconds_, start_time};
-  if (!start_tree_) {
-    const ob::State* start_state = pis_.nextStart();
-    if (start_state == nullptr) return ob::PlannerStatus::INVALID_START;
-    start_ = toConfiguration(start_state);
-    const auto* goal = pdef_->getGoal()->as<ob::GoalStates>();
-    const auto* tagged = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
-    std::vector<std::pair<double, std::size_t>> by_distance;
-    for (std::size_t i = 0; i < goal->getStateCount(); ++i) {
-      by_distance.emplace_back(
-          (toConfiguration(goal->getState(static_cast<unsigned>(i))) - start_).norm(), i);
-    }
-    std::stable_sort(by_distance.begin(), by_distance.end());
-    std::vector<int> local_rank(goal->getStateCount());
-    for (std::size_t r = 0; r < by_distance.size(); ++r) {
-      local_rank[by_distance[r].second] = static_cast<int>(r + 1);
-    }
-    start_tree_ = std::make_unique<Tree>();
-    goal_tree_ = std::make_unique<Tree>();
-    goal_tree_->is_start = false;
-    auto root = std::make_unique<Motion>();
-    root->q = start_;
-    start_tree_->add(std::move(root));
-    // Roots nearest first: they are activated in this order.
-    for (const auto& [distance, i] : by_distance) {
-      const ob::State* s = goal->getState(static_cast<unsigned>(i));
-      if (!si_->isValid(s)) continue;  // goal configurations in collision are no roots
-      auto g = std::make_unique<Motion>();
-      g->q = toConfiguration(s);
-      g->root = static_cast<int>(goals_.size());
-      goals_.push_back(g->q);
-      goal_index_.push_back(static_cast<int>(i));
-      const int tag_rank = tagged != nullptr ? tagged->goalSet()[i].rank : 0;
-      goal_rank_.push_back(tag_rank > 0 ? tag_rank : local_rank[i]);
-      goal_bound_.push_back(distance);
-      goal_shortcut_cost_.push_back(kInf);
-      goal_tree_->motions.push_back(std::move(g));
-    }
-    for (const auto& g : goal_tree_->motions) goal_tree_->nn.add(g.get());
-    root_nn_.clear();
-    if (options_.allocate_goals) {
-      for (std::size_t g = 0; g < goals_.size(); ++g) {
-        root_nn_.push_back(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>());
-        root_nn_.back()->setDistanceFunction(
-            [](const Motion* x, const Motion* y) { return (x->q - y->q).norm(); });
-        root_nn_.back()->add(goal_tree_->motions[g].get());
-      }
-    }
-  }
+  if (!start_tree_ && !plantTrees()) return ob::PlannerStatus::INVALID_START;
   // No valid goal configuration: nothing to grow, now or in a later call.
   if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
 
-  // Which tree extends next and the cost at the last short-cut carry over between solve()
-  // calls, so that a run in slices is the same run.
-  double& last_shortcut_cost = last_shortcut_cost_;
+  // Which tree extends next carries over between solve() calls too.
   Tree* a = start_extends_ ? start_tree_.get() : goal_tree_.get();
   Tree* b = start_extends_ ? goal_tree_.get() : start_tree_.get();
   while (!ptc && (options_.max_iterations == 0 || iterations_ < options_.max_iterations) &&
          !(options_.stop_at_first_solution && best_connection_ >= 0)) {
     ++iterations_;
     focus_ = options_.allocate_goals ? pickGoal() : -1;
-    Configuration target;
-    int fresh = -1;  // a connection made in this iteration
-    if (sample(target)) {
-      Motion* added = nullptr;
-      const bool lazy = options_.lazy_until_solution && connections_.empty();
-      if (extend(*a, target, &added, lazy) != Extension::kTrapped) {
-        // Greedy connect of the other tree towards the new vertex.
-        Motion* other = nullptr;
-        ++stats_.connect_attempts;
-        Extension e = Extension::kAdvanced;
-        while (e == Extension::kAdvanced && !ptc) {
-          Motion* step = nullptr;
-          e = extend(*b, added->q, &step, options_.lazy_connect);
-          if (step != nullptr) other = step;
-        }
-        if (e == Extension::kReached && other != nullptr) {
-          connections_.push_back(a->is_start ? Connection{added, other} : Connection{other, added});
-          ++stats_.connections;
-          fresh = static_cast<int>(connections_.size()) - 1;
-          if (first_solution_time_ < 0.0) first_solution_time_ = elapsed();
-        }
-      }
-      std::swap(a, b);
-      start_extends_ = !start_extends_;
-    }
+    const int fresh = extendAndConnect(a, b, ptc, elapsed);
     const double before = best_cost_;
     refreshBest();
-    if (options_.shortcut && best_connection_ >= 0 &&
-        (!std::isfinite(last_shortcut_cost) ||
-         (last_shortcut_cost - best_cost_) / last_shortcut_cost > options_.improvement_threshold)) {
-      ++stats_.best_shortcuts;
-      shortcutAndInsert(connections_[static_cast<std::size_t>(best_connection_)]);
-      refreshBest();
-      last_shortcut_cost = best_cost_;
-    } else if (options_.shortcut && options_.shortcut_each_goal && fresh >= 0 &&
-               fresh != best_connection_) {
-      // A new connection to a goal that could still win: short-cut it when it is the cheapest
-      // path to its goal so far.
-      const Connection c = connections_[static_cast<std::size_t>(fresh)];
-      const auto g = static_cast<std::size_t>(c.goal_side->root);
-      const double raw = c.start_side->cost + c.goal_side->cost;
-      const double keep = 1.0 - options_.improvement_threshold;
-      if (goal_bound_[g] < best_cost_ * keep && raw < goal_shortcut_cost_[g] * keep) {
-        ++stats_.goal_shortcuts;
-        shortcutAndInsert(c);
-        refreshBest();
-        if (best_cost_ < before) last_shortcut_cost = best_cost_;
-      }
-    }
+    shortcutAfter(fresh, before);
     if (best_cost_ < before) {
       progress_.push_back({elapsed(), iterations_, best_cost_, rankOf(bestGoal())});
     }
   }
-
   if (best_connection_ < 0) return ob::PlannerStatus::TIMEOUT;
-  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-  ob::State* s = si_->allocState();
-  for (const auto& q : bestPath()) {
-    fromConfiguration(q, s);
-    path->append(s);
-  }
-  si_->freeState(s);
-  pdef_->clearSolutionPaths();
-  pdef_->addSolutionPath(path, false, 0.0, getName());
+  publishBestPath();
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

@@ -25,6 +25,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -155,6 +156,15 @@ class RRTConnectStar : public ompl::base::Planner {
   std::vector<kinematics::Configuration> shortcutPath(std::vector<kinematics::Configuration> path);
   void insertPath(const std::vector<kinematics::Configuration>& path, Motion* goal_root);
   int rankOf(int goal_index) const;
+  // The steps of solve(): the trees rooted at the start and every valid goal (once, at the
+  // first call; false without a start); one iteration's extend and greedy connect, returning
+  // the index of the connection it made or -1; the short-cut the iteration's outcome calls
+  // for; the best path handed to the ProblemDefinition.
+  bool plantTrees();
+  int extendAndConnect(Tree*& a, Tree*& b, const ompl::base::PlannerTerminationCondition& ptc,
+                       const std::function<double()>& elapsed);
+  void shortcutAfter(int fresh, double before);
+  void publishBestPath();
 
   Options options_;
   Random rng_;
