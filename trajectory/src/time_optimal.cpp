@@ -17,36 +17,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
-                                             const Eigen::VectorXd& max_velocity,
-                                             const Eigen::VectorXd& max_acceleration,
-                                             const TimeOptimalOptions& options)
-    : path_(waypoints, options.max_deviation),
-      max_velocity_(max_velocity),
-      max_acceleration_(max_acceleration) {
-  const Eigen::Index m = path_.joints();
-  if (max_velocity.size() != m || max_acceleration.size() != m) {
-    throw InvalidArgument("limits have " + std::to_string(max_velocity.size()) + " and " +
-                          std::to_string(max_acceleration.size()) + " entries for a path of " +
-                          std::to_string(m) + " joints");
-  }
-  if (!(max_velocity.minCoeff() >= kMinLimit) || !(max_acceleration.minCoeff() >= kMinLimit) ||
-      !(max_velocity.maxCoeff() <= kMaxLimit) || !(max_acceleration.maxCoeff() <= kMaxLimit)) {
-    throw InvalidArgument("velocity and acceleration limits must lie in [1e-6, 1e6]");
-  }
-  if (!(options.path_step > 0.0)) throw InvalidArgument("path_step must be positive");
-  if (m > 16) throw InvalidArgument("at most 16 joints");
-
-  // The grid. A straight piece is one cell: its bounds are constant, so its fastest profile
-  // (accelerate, cruise, decelerate) is known in closed form. A blend of radius R is cut into
-  // cells no longer than min(path_step, R / 100), so q' and q'' turn by at most 0.01 rad in
-  // a cell.
-  //
-  // Per cell, admissible path accelerations at x = sdot^2 (x at the cell's start) are
-  // lo(x) <= u <= hi(x), lo = max_c (-A_c - B_c x), hi = min_c (A_c - B_c x). Each joint j
-  // gives three constraints: -a_j <= q'_j u + q''_j x <= a_j at the cell's start, and the
-  // same at its middle and end, where x is x + ds u and x + 2 ds u, i.e. with q'_j + ds q''_j
-  // and q'_j + 2 ds q''_j in place of q'_j. Straight cells have B = 0.
+// The grid. A straight piece is one cell: its bounds are constant, so its fastest profile
+// (accelerate, cruise, decelerate) is known in closed form. A blend of radius R is cut into
+// cells no longer than min(path_step, R / 100), so q' and q'' turn by at most 0.01 rad in
+// a cell.
+//
+// Per cell, admissible path accelerations at x = sdot^2 (x at the cell's start) are
+// lo(x) <= u <= hi(x), lo = max_c (-A_c - B_c x), hi = min_c (A_c - B_c x). Each joint j
+// gives three constraints: -a_j <= q'_j u + q''_j x <= a_j at the cell's start, and the
+// same at its middle and end, where x is x + ds u and x + 2 ds u, i.e. with q'_j + ds q''_j
+// and q'_j + 2 ds q''_j in place of q'_j. Straight cells have B = 0.
+struct TimeOptimalTrajectory::PhaseGrid {
   struct GridCell {
     std::size_t piece;
     double u0;  // where the cell starts in its piece's own arc length
@@ -55,9 +36,30 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
     bool rest;   // starts at a sharp corner: passed at rest
     double cap;  // velocity and acceleration limit curves, the lower of both ends
   };
-  std::vector<GridCell> grid;
-  std::vector<double> A, B;
-  const auto width = static_cast<std::size_t>(3 * m);
+  std::vector<GridCell> cells;
+  std::vector<double> A, B;  // `width` rows per cell
+  std::size_t width = 0;
+  double hi(std::size_t k, double x) const {
+    double v = kHuge;
+    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::min(v, A[c] - B[c] * x);
+    return v;
+  }
+  double lo(std::size_t k, double x) const {
+    double v = -kHuge;
+    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::max(v, -A[c] - B[c] * x);
+    return v;
+  }
+};
+
+TimeOptimalTrajectory::PhaseGrid TimeOptimalTrajectory::buildGrid(
+    const TimeOptimalOptions& options) const {
+  const Eigen::Index m = path_.joints();
+  PhaseGrid phase;
+  std::vector<PhaseGrid::GridCell>& grid = phase.cells;
+  std::vector<double>& A = phase.A;
+  std::vector<double>& B = phase.B;
+  phase.width = static_cast<std::size_t>(3 * m);
+  const std::size_t width = phase.width;
   const auto bounds = path_.pieceBoundaries();
   const auto radii = path_.pieceRadii();
   const auto sharp = path_.pieceStartsSharp();
@@ -114,24 +116,21 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
       cap_start = cap_end;
     }
   }
-  const std::size_t n = grid.size();
-  auto hi = [&](std::size_t k, double x) {
-    double v = kHuge;
-    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::min(v, A[c] - B[c] * x);
-    return v;
-  };
-  auto lo = [&](std::size_t k, double x) {
-    double v = -kHuge;
-    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::max(v, -A[c] - B[c] * x);
-    return v;
-  };
+  return phase;
+}
 
+std::vector<double> TimeOptimalTrajectory::backwardPass(const PhaseGrid& phase) const {
+  const auto& grid = phase.cells;
+  const auto& A = phase.A;
+  const auto& B = phase.B;
+  const std::size_t width = phase.width;
+  const std::size_t n = grid.size();
   // Backward from rest at the end: x_max[k], the highest x at the start of cell k from which
   // the rest of the path can still be followed within the limits. With u = lo_k(x), the
   // condition x + 2 ds lo_k(x) <= x_max[k + 1] is one linear bound on x per constraint.
   std::vector<double> x_max(n + 1, 0.0);
   for (std::size_t k = n; k-- > 0;) {
-    const GridCell& g = grid[k];
+    const PhaseGrid::GridCell& g = grid[k];
     double bound = g.cap * g.cap;
     if (k > 0) bound = std::min(bound, grid[k - 1].cap * grid[k - 1].cap);
     for (std::size_t c = k * width; c < (k + 1) * width; ++c) {
@@ -153,12 +152,18 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
     x_max[k] = g.rest ? 0.0 : std::max(0.0, bound);
   }
 
+  return x_max;
+}
+
+void TimeOptimalTrajectory::forwardPass(const PhaseGrid& phase, const std::vector<double>& x_max) {
+  const auto& grid = phase.cells;
+  const std::size_t n = grid.size();
   // Forward from rest at the largest admissible acceleration below the backward curve.
   cells_.reserve(n);
   double x = 0.0;
   double t = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const GridCell& g = grid[k];
+    const PhaseGrid::GridCell& g = grid[k];
     Cell c{};
     c.piece = g.piece;
     c.u0 = g.u0;
@@ -168,7 +173,7 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
     c.v0 = std::sqrt(x);
     if (g.straight) {
       // Accelerate at A, cruise at the cap, decelerate at A to the highest admissible end.
-      const double a = std::min(hi(k, 0.0), kHuge);
+      const double a = std::min(phase.hi(k, 0.0), kHuge);
       const double x_end = std::min({x_max[k + 1], x + 2.0 * a * g.ds, g.cap * g.cap});
       c.v1 = std::sqrt(x_end);
       c.accel = c.decel = a;
@@ -181,8 +186,8 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
       c.t_cruise = c.peak > 0.0 ? std::max(0.0, cruise) / c.peak : 0.0;
       x = x_end;
     } else {
-      double u = std::min(hi(k, x), (x_max[k + 1] - x) / (2.0 * g.ds));
-      u = std::max(u, lo(k, x));  // below lo only by rounding
+      double u = std::min(phase.hi(k, x), (x_max[k + 1] - x) / (2.0 * g.ds));
+      u = std::max(u, phase.lo(k, x));  // below lo only by rounding
       const double x_end = std::min(std::max(0.0, x + 2.0 * g.ds * u), x_max[k + 1]);
       u = (x_end - x) / (2.0 * g.ds);
       c.v1 = std::sqrt(x_end);
@@ -204,6 +209,30 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
     cells_.push_back(c);
   }
   duration_ = t;
+}
+
+TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
+                                             const Eigen::VectorXd& max_velocity,
+                                             const Eigen::VectorXd& max_acceleration,
+                                             const TimeOptimalOptions& options)
+    : path_(waypoints, options.max_deviation),
+      max_velocity_(max_velocity),
+      max_acceleration_(max_acceleration) {
+  const Eigen::Index m = path_.joints();
+  if (max_velocity.size() != m || max_acceleration.size() != m) {
+    throw InvalidArgument("limits have " + std::to_string(max_velocity.size()) + " and " +
+                          std::to_string(max_acceleration.size()) + " entries for a path of " +
+                          std::to_string(m) + " joints");
+  }
+  if (!(max_velocity.minCoeff() >= kMinLimit) || !(max_acceleration.minCoeff() >= kMinLimit) ||
+      !(max_velocity.maxCoeff() <= kMaxLimit) || !(max_acceleration.maxCoeff() <= kMaxLimit)) {
+    throw InvalidArgument("velocity and acceleration limits must lie in [1e-6, 1e6]");
+  }
+  if (!(options.path_step > 0.0)) throw InvalidArgument("path_step must be positive");
+  if (m > 16) throw InvalidArgument("at most 16 joints");
+
+  const PhaseGrid grid = buildGrid(options);
+  forwardPass(grid, backwardPass(grid));
   // No joint is faster than its limit, so the path's length takes at least L / |vmax|.
   if (!std::isfinite(duration_) ||
       !(duration_ >= path_.length() / max_velocity_.norm() * (1.0 - 1e-9))) {

@@ -81,6 +81,13 @@ class TimeOptimalTrajectory {
   /// Throws std::logic_error when a cell's profile breaks a joint's limit at its ends.
   void checkLimits() const;
   double capFrom(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2, bool circular) const;
+  // The steps of the constructor: the phase-plane grid and its constraint rows; the backward
+  // pass (the highest admissible x = sdot^2 at each cell's start); the forward pass, which
+  // fills cells_ and duration_.
+  struct PhaseGrid;
+  PhaseGrid buildGrid(const TimeOptimalOptions& options) const;
+  std::vector<double> backwardPass(const PhaseGrid& grid) const;
+  void forwardPass(const PhaseGrid& grid, const std::vector<double>& x_max);
 
   BlendedPath path_;
   Eigen::VectorXd max_velocity_;
