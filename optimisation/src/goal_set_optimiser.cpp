@@ -70,6 +70,134 @@ std::optional<Configuration> backedOff(const kinematics::UrModel& model, const C
   return best;
 }
 
+namespace {
+
+// The goals in the order the starts try them: nearest to the start first (joint space), or
+// as given.
+std::vector<std::size_t> startOrder(const goalsets::GoalSet& goals, const Configuration& start,
+                                    bool nearest_first) {
+  std::vector<std::size_t> order(goals.size());
+  for (std::size_t g = 0; g < order.size(); ++g) order[g] = g;
+  if (nearest_first) {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return (goals[a].q - start).squaredNorm() < (goals[b].q - start).squaredNorm();
+    });
+  }
+  return order;
+}
+
+// What every start of one call shares.
+struct Starts {
+  const collision::CollisionWorld& world;
+  const Configuration& start;
+  const goalsets::GoalSet& goals;
+  const OptimiserOptions& options;
+  ProblemOptions problem;                  // the distance field built once
+  std::optional<Configuration> start_off;  // the approach's backed-off start
+};
+
+// One start's problem: towards `goal`, through the approach's offsets when there is one.
+TrajectoryProblem startProblem(const Starts& s, const goalsets::GoalConfiguration& goal) {
+  ProblemOptions po = s.problem;
+  if (s.options.approach_distance > 0.0) {
+    const auto goal_off = approachPoint(s.world.model(), goal.q, s.options.X_FT,
+                                        s.options.approach_axis_T, s.options.approach_distance);
+    if (s.start_off) po.via.push_back(*s.start_off);
+    if (goal_off) po.via.push_back(*goal_off);
+  }
+  if (s.options.mode == GoalMode::kDiscrete) return TrajectoryProblem(s.world, s.start, goal.q, po);
+  GoalPoseConstraint c;
+  c.X_FT = s.options.X_FT;
+  c.X_WT = s.goals.flangePoses()[static_cast<std::size_t>(goal.pose_index)] * s.options.X_FT;
+  c.free_axis_W = s.options.free_axis_W;
+  return TrajectoryProblem(s.world, s.start, c, goal.q, po);
+}
+
+// Why a path fails: the dense re-check, and in the continuous mode the end off the goal pose
+// (or region) by more than the solver's tolerance. "" when it passes.
+std::string pathFailure(const Starts& s, const goalsets::GoalConfiguration& goal,
+                        const std::vector<Configuration>& p) {
+  std::string why = recheck(s.world, p);
+  if (why.empty() && s.options.mode == GoalMode::kContinuous) {
+    const Pose target =
+        s.goals.flangePoses()[static_cast<std::size_t>(goal.pose_index)] * s.options.X_FT;
+    const Pose tcp = kinematics::flangePose(s.world.model(), p.back()) * s.options.X_FT;
+    const bool position = kinematics::translationError(tcp, target) < 1e-4;
+    const bool orientation =
+        s.options.free_axis_W
+            ? tcp.linear().col(1).cross(s.options.free_axis_W->normalized()).norm() < 1e-3
+            : kinematics::rotationError(tcp, target) < 1e-3;
+    if (!position || !orientation) why = "end point off the goal";
+  }
+  return why;
+}
+
+// One start solved: the solver's result, and the path it gives.
+struct StartOutcome {
+  SolveResult solve;
+  std::vector<Configuration> path;
+  double cost = 0.0;
+  std::string failure;  // "" when the path passed
+};
+
+// The solver's iterates are not all feasible (an interior-point method's need not be, and one
+// stopped at its limit may end in contact): the result is the cheapest iterate that passes the
+// re-check. Iterates are kept and re-checked afterwards, cheapest first, so that usually one
+// or two re-checks are made rather than one per iteration.
+StartOutcome solveStart(const Starts& s, const goalsets::GoalConfiguration& goal,
+                        double seconds_left) {
+  const TrajectoryProblem problem = startProblem(s, goal);
+  std::vector<std::pair<double, Eigen::VectorXd>> iterates;
+  SolverOptions solver = s.options.solver;
+  solver.max_seconds = std::min(solver.max_seconds, seconds_left);
+  solver.on_iterate = [&](const Eigen::VectorXd& x, double cost) {
+    iterates.emplace_back(cost, x);
+    return true;
+  };
+  StartOutcome out;
+  out.solve = solve(s.options.backend, problem, problem.initialGuess(), solver);
+  out.path = problem.path(out.solve.x);
+  out.failure = pathFailure(s, goal, out.path);
+  out.cost = out.solve.cost;
+  std::stable_sort(iterates.begin(), iterates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [c, x] : iterates) {
+    if (out.failure.empty() && !(c < out.solve.cost)) break;  // the final point is as cheap
+    std::vector<Configuration> candidate = problem.path(x);
+    if (pathFailure(s, goal, candidate).empty()) {
+      out.path = std::move(candidate);
+      out.cost = c;
+      out.failure.clear();
+      break;
+    }
+  }
+  return out;
+}
+
+// The start's outcome counted into the result, which keeps the shortest feasible path.
+void record(const StartOutcome& o, const goalsets::GoalConfiguration& goal,
+            OptimisationResult& best) {
+  best.iterations += o.solve.iterations;
+  best.converged_starts += o.solve.converged ? 1 : 0;
+  if (!o.failure.empty()) {
+    if (best.status != OptimisationResult::Status::kSolved) {
+      best.stop_reason = o.solve.stop_reason + "; re-check: " + o.failure;
+    }
+    return;
+  }
+  ++best.feasible_starts;
+  const double length = kinematics::pathLength(o.path);
+  if (best.status == OptimisationResult::Status::kSolved && !(length < best.length)) return;
+  best.status = OptimisationResult::Status::kSolved;
+  best.path = o.path;
+  best.length = length;
+  best.cost = o.cost;
+  best.goal = goal;
+  best.stop_reason = o.solve.stop_reason;
+}
+
+}  // namespace
+
 OptimisationResult optimiseToGoalSet(
     const collision::CollisionWorld& world, const Configuration& start,
     const goalsets::GoalSet& goals, const OptimiserOptions& options,
@@ -85,118 +213,32 @@ OptimisationResult optimiseToGoalSet(
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
-  ProblemOptions problem_options = options.problem;
-  if (options.use_distance_field && !problem_options.field) {
-    problem_options.field =
+  Starts starts{world, start, goals, options, options.problem, std::nullopt};
+  if (options.use_distance_field && !starts.problem.field) {
+    starts.problem.field =
         std::make_shared<collision::DistanceField>(collision::distanceField(world, options.field));
   }
-  std::optional<Configuration> start_off;
   if (options.approach_distance > 0.0) {
-    start_off = approachPoint(world.model(), start, options.X_FT, options.approach_axis_T,
-                              options.approach_distance);
+    starts.start_off = approachPoint(world.model(), start, options.X_FT, options.approach_axis_T,
+                                     options.approach_distance);
   }
   OptimisationResult best;
   best.backend = toString(options.backend);
-  double best_length = std::numeric_limits<double>::infinity();
-  std::vector<std::size_t> order(goals.size());
-  for (std::size_t g = 0; g < order.size(); ++g) order[g] = g;
-  if (options.nearest_first) {
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return (goals[a].q - start).squaredNorm() < (goals[b].q - start).squaredNorm();
-    });
-  }
-  for (const std::size_t g : order) {
-    const auto& goal = goals[g];
+  auto bestLength = [&] {
+    return best.status == OptimisationResult::Status::kSolved
+               ? best.length
+               : std::numeric_limits<double>::infinity();
+  };
+  for (const std::size_t g : startOrder(goals, start, options.nearest_first)) {
     const double left = options.max_seconds - elapsed();
     if (left <= 0.0) {
       if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
       break;
     }
     ++best.starts;
-    if (!world.isValid(goal.q)) {
-      best.progress.emplace_back(elapsed(), best_length);
-      if (after_start && !after_start(best)) break;
-      continue;  // an end point in collision cannot give a feasible result
-    }
-    ProblemOptions po = problem_options;
-    if (options.approach_distance > 0.0) {
-      const auto goal_off = approachPoint(world.model(), goal.q, options.X_FT,
-                                          options.approach_axis_T, options.approach_distance);
-      if (start_off) po.via.push_back(*start_off);
-      if (goal_off) po.via.push_back(*goal_off);
-    }
-    std::optional<TrajectoryProblem> problem;
-    if (options.mode == GoalMode::kDiscrete) {
-      problem.emplace(world, start, goal.q, po);
-    } else {
-      GoalPoseConstraint c;
-      c.X_FT = options.X_FT;
-      c.X_WT = goals.flangePoses()[static_cast<std::size_t>(goal.pose_index)] * options.X_FT;
-      c.free_axis_W = options.free_axis_W;
-      problem.emplace(world, start, c, goal.q, po);
-    }
-    const Pose target =
-        goals.flangePoses()[static_cast<std::size_t>(goal.pose_index)] * options.X_FT;
-    // Why a path fails: the dense re-check, and in the continuous mode the end off the goal
-    // pose (or region) by more than the solver's tolerance.
-    const auto failureOf = [&](const std::vector<Configuration>& p) {
-      std::string why = recheck(world, p);
-      if (why.empty() && options.mode == GoalMode::kContinuous) {
-        const Pose tcp = kinematics::flangePose(world.model(), p.back()) * options.X_FT;
-        const bool position = kinematics::translationError(tcp, target) < 1e-4;
-        const bool orientation =
-            options.free_axis_W
-                ? tcp.linear().col(1).cross(options.free_axis_W->normalized()).norm() < 1e-3
-                : kinematics::rotationError(tcp, target) < 1e-3;
-        if (!position || !orientation) why = "end point off the goal";
-      }
-      return why;
-    };
-    // The solver's iterates are not all feasible (an interior-point method's need not be, and
-    // one stopped at its limit may end in contact): the result is the cheapest iterate that
-    // passes the re-check. Iterates are kept and re-checked afterwards, cheapest first, so
-    // that usually one or two re-checks are made rather than one per iteration.
-    std::vector<std::pair<double, Eigen::VectorXd>> iterates;
-    SolverOptions solver = options.solver;
-    solver.max_seconds = std::min(solver.max_seconds, left);
-    solver.on_iterate = [&](const Eigen::VectorXd& x, double cost) {
-      iterates.emplace_back(cost, x);
-      return true;
-    };
-    const SolveResult r = solve(options.backend, *problem, problem->initialGuess(), solver);
-    best.iterations += r.iterations;
-    best.converged_starts += r.converged ? 1 : 0;
-    std::vector<Configuration> path = problem->path(r.x);
-    std::string failure = failureOf(path);
-    double cost = r.cost;
-    std::stable_sort(iterates.begin(), iterates.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [c, x] : iterates) {
-      if (failure.empty() && !(c < r.cost)) break;  // the final point is as cheap and feasible
-      std::vector<Configuration> candidate = problem->path(x);
-      if (failureOf(candidate).empty()) {
-        path = std::move(candidate);
-        cost = c;
-        failure.clear();
-        break;
-      }
-    }
-    if (failure.empty()) {
-      ++best.feasible_starts;
-      const double length = kinematics::pathLength(path);
-      if (length < best_length) {
-        best_length = length;
-        best.status = OptimisationResult::Status::kSolved;
-        best.path = path;
-        best.length = length;
-        best.cost = cost;
-        best.goal = goal;
-        best.stop_reason = r.stop_reason;
-      }
-    } else if (best.status != OptimisationResult::Status::kSolved) {
-      best.stop_reason = r.stop_reason + "; re-check: " + failure;
-    }
-    best.progress.emplace_back(elapsed(), best_length);
+    // An end point in collision cannot give a feasible result.
+    if (world.isValid(goals[g].q)) record(solveStart(starts, goals[g], left), goals[g], best);
+    best.progress.emplace_back(elapsed(), bestLength());
     if (after_start && !after_start(best)) break;
   }
   best.seconds = elapsed();
