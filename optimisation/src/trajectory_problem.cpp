@@ -386,7 +386,7 @@ void TrajectoryProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& v
     for (const auto& [distance, g] : clearances) {
       values[row] = distance - options_.margin;
       if (jacobian != nullptr) {
-        // In constraintPattern's order: waypoint t's entries, then waypoint t + 1's.
+        // Waypoint t's entries, then waypoint t + 1's (constraintPattern reads them here).
         for (int j = 0; j < 6 && ia >= 0; ++j) {
           jacobian->emplace_back(row, ia + j, (1.0 - cp.f) * g[j]);
         }
@@ -401,7 +401,7 @@ void TrajectoryProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& v
     const Configuration d = waypoint(x, t + 1) - waypoint(x, t);
     values[row] = segment_limit_ - d.squaredNorm();
     if (jacobian == nullptr) continue;
-    // In constraintPattern's order: waypoint t's entries, then waypoint t + 1's.
+    // Waypoint t's entries, then waypoint t + 1's.
     const int a = variableIndex(t), b = variableIndex(t + 1);
     for (int j = 0; j < 6 && a >= 0; ++j) jacobian->emplace_back(row, a + j, 2.0 * d[j]);
     for (int j = 0; j < 6 && b >= 0; ++j) jacobian->emplace_back(row, b + j, -2.0 * d[j]);
@@ -445,25 +445,14 @@ void TrajectoryProblem::constraints(const Eigen::VectorXd& x, Eigen::VectorXd& v
 }
 
 std::vector<std::pair<int, int>> TrajectoryProblem::constraintPattern() const {
+  // constraints()'s own triplets, whose positions do not depend on x: the one rule for which
+  // entries exist, evaluated once at the initial guess.
+  Eigen::VectorXd values;
+  std::vector<Eigen::Triplet<double>> jacobian;
+  constraints(initialGuess(), values, &jacobian);
   std::vector<std::pair<int, int>> pattern;
-  const int n = segments_;
-  int row = 0;
-  for (const CheckPoint& cp : checkPoints()) {
-    const int ia = variableIndex(cp.t), ib = variableIndex(cp.t + 1);
-    for (std::size_t k = 0; k < bodies_.size(); ++k, ++row) {
-      for (int j = 0; j < 6 && ia >= 0; ++j) pattern.emplace_back(row, ia + j);
-      for (int j = 0; j < 6 && ib >= 0 && cp.f > 0.0; ++j) pattern.emplace_back(row, ib + j);
-    }
-  }
-  for (int t = 0; t < n; ++t, ++row) {
-    for (int tt : {t, t + 1}) {
-      if (variableIndex(tt) < 0) continue;
-      for (int j = 0; j < 6; ++j) pattern.emplace_back(row, variableIndex(tt) + j);
-    }
-  }
-  for (int r = 0; r < equalityCount(); ++r, ++row) {
-    for (int j = 0; j < 6; ++j) pattern.emplace_back(row, variableIndex(n) + j);
-  }
+  pattern.reserve(jacobian.size());
+  for (const auto& t : jacobian) pattern.emplace_back(t.row(), t.col());
   return pattern;
 }
 

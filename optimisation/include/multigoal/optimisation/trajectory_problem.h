@@ -124,7 +124,8 @@ class TrajectoryProblem {
   /// inequalities then the equalities, rows in that order.
   void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& values,
                    std::vector<Eigen::Triplet<double>>* jacobian) const;
-  /// \brief The sparsity pattern of constraints(): the same triplets with zero values.
+  /// \brief The sparsity pattern of constraints(): the positions of its triplets (which do not
+  /// depend on x), from one evaluation at the initial guess.
   std::vector<std::pair<int, int>> constraintPattern() const;
 
   /// \brief Start, waypoints and end as a path.
