@@ -1,5 +1,7 @@
 #include "multigoal/sampling/rrt_connect_star.h"
 
+#include <unordered_map>
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -88,7 +90,12 @@ RRTConnectStar::RRTConnectStar(const ob::SpaceInformationPtr& si, Options option
   addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
 }
 
-RRTConnectStar::~RRTConnectStar() = default;
+RRTConnectStar::~RRTConnectStar() { freeExported(); }
+
+void RRTConnectStar::freeExported() {
+  for (const auto& [motion, state] : exported_) si_->freeState(state);
+  exported_.clear();
+}
 
 void RRTConnectStar::setup() {
   ob::Planner::setup();
@@ -103,6 +110,7 @@ void RRTConnectStar::setup() {
 
 void RRTConnectStar::clear() {
   ob::Planner::clear();
+  freeExported();
   start_tree_.reset();
   goal_tree_.reset();
   connections_.clear();
@@ -668,9 +676,40 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
 }
 
 void RRTConnectStar::getPlannerData(ob::PlannerData& data) const {
-  // The trees hold configurations, not OMPL states; only the base data (start and goal
-  // vertices known to the planner) is reported.
   ob::Planner::getPlannerData(data);
+  if (!start_tree_) return;
+  // One state per vertex, made once: vertices keep their configuration for the tree's life.
+  std::unordered_map<const Motion*, ob::State*> state;
+  for (const auto& [motion, s] : exported_) state.emplace(motion, s);
+  auto stateOf = [&](const Motion* m) {
+    auto [it, fresh] = state.emplace(m, nullptr);
+    if (fresh) {
+      it->second = si_->allocState();
+      fromConfiguration(m->q, it->second);
+      exported_.emplace_back(m, it->second);
+    }
+    return it->second;
+  };
+  for (const Tree* tree : {start_tree_.get(), goal_tree_.get()}) {
+    const int tag = tree->is_start ? 1 : 2;
+    for (const auto& m : tree->motions) {
+      const ob::PlannerDataVertex v(stateOf(m.get()), tag);
+      if (m->parent == nullptr) {
+        if (tree->is_start) {
+          data.addStartVertex(v);
+        } else {
+          data.addGoalVertex(v);
+        }
+      } else {
+        const ob::PlannerDataVertex p(stateOf(m->parent), tag);
+        if (tree->is_start) {
+          data.addEdge(p, v);
+        } else {
+          data.addEdge(v, p);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace multigoal::sampling

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -286,6 +288,50 @@ TEST_F(Planning, EveryPlannerOfTheFactoryRunsOnTheSameGoalSet) {
     EXPECT_GE(r.goal.rank, 1) << name;
   }
   EXPECT_THROW(makePlanner("RRT#", nullptr, 1), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace multigoal::sampling
+
+namespace multigoal::sampling {
+namespace {
+
+// The trees reach OMPL's PlannerData: one start vertex, a goal vertex per valid goal
+// configuration, every other vertex with one edge to its parent; exporting twice gives the
+// same graph on the same states.
+TEST_F(Planning, ExportsBothTreesAsPlannerData) {
+  const Query q = load(*cubicle_, *cubicle_context_, 12);
+  const goalsets::GoalSet goals = q.all.closest(q.start, 8);
+  std::size_t valid_goals = 0;
+  for (const auto& g : goals) valid_goals += q.world->isValid(g.q) ? 1u : 0u;
+  const Problem problem = makeProblem(q.world, q.start, goals);
+  RRTConnectStar::Options options;
+  options.max_iterations = 1500;
+  RRTConnectStar planner(problem.si, options);
+  planner.setProblemDefinition(problem.pdef);
+  planner.setup();
+  planner.solve(ompl::base::plannerNonTerminatingCondition());
+  ompl::base::PlannerData data(problem.si);
+  planner.getPlannerData(data);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.numGoalVertices(), valid_goals);
+  const auto stats = planner.statistics();  // the trees' sizes by the planner's own count
+  EXPECT_EQ(data.numVertices(), stats.start_vertices + stats.goal_vertices);
+  EXPECT_GT(stats.start_vertices, 10u);
+  EXPECT_EQ(data.numEdges(), data.numVertices() - 1 - valid_goals);
+  std::size_t start_tree = 0;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    const int tag = data.getVertex(i).getTag();
+    ASSERT_TRUE(tag == 1 || tag == 2);
+    start_tree += tag == 1 ? 1u : 0u;
+  }
+  EXPECT_EQ(start_tree, stats.start_vertices);
+  EXPECT_EQ(toConfiguration(data.getStartVertex(0).getState()), q.start);
+  ompl::base::PlannerData again(problem.si);
+  planner.getPlannerData(again);
+  EXPECT_EQ(again.numVertices(), data.numVertices());
+  EXPECT_EQ(again.numEdges(), data.numEdges());
+  EXPECT_EQ(again.getStartVertex(0).getState(), data.getStartVertex(0).getState());
 }
 
 }  // namespace

@@ -112,6 +112,10 @@ class RRTConnectStar : public ompl::base::Planner {
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   void setup() override;
+  /// \brief Both trees: the start root as the start vertex, every goal root as a goal vertex,
+  /// the start tree's edges from parent to child and the goal tree's from child to parent (as
+  /// OMPL's RRTConnect exports its trees), vertex tag 1 for the start tree and 2 for the goal
+  /// tree. The states belong to the planner and live until clear() or its destruction.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
   const std::vector<Progress>& progress() const { return progress_; }
@@ -191,6 +195,9 @@ class RRTConnectStar : public ompl::base::Planner {
   bool start_extends_ = true;  // the start tree extends next
   double range_ = 0.0;
   mutable Statistics stats_;
+  // The OMPL states getPlannerData exported, one per vertex, kept for the PlannerData's sake.
+  mutable std::vector<std::pair<const Motion*, ompl::base::State*>> exported_;
+  void freeExported();
 };
 
 }  // namespace multigoal::sampling
