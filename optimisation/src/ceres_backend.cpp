@@ -76,6 +76,27 @@ class ObstacleCost : public ceres::CostFunction {
   const TrajectoryProblem& problem_;
 };
 
+// on_iterate from Ceres' iteration callback, at each accepted step (and the initial point).
+class IterateCallback : public ceres::IterationCallback {
+ public:
+  IterateCallback(const std::function<bool(const Eigen::VectorXd&, double)>& on_iterate,
+                  const TrajectoryProblem& problem, std::function<Eigen::VectorXd()> state)
+      : on_iterate_(on_iterate), problem_(problem), state_(std::move(state)) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (!summary.step_is_successful) return ceres::SOLVER_CONTINUE;
+    const Eigen::VectorXd x = state_();
+    if (on_iterate_(x, problem_.cost(x, nullptr))) return ceres::SOLVER_CONTINUE;
+    stopped = true;
+    return ceres::SOLVER_ABORT;
+  }
+  bool stopped = false;
+
+ private:
+  const std::function<bool(const Eigen::VectorXd&, double)>& on_iterate_;
+  const TrajectoryProblem& problem_;
+  std::function<Eigen::VectorXd()> state_;
+};
+
 }  // namespace
 
 SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
@@ -121,6 +142,18 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   if (std::isfinite(options.max_seconds)) so.max_solver_time_in_seconds = options.max_seconds;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
+  // Iterates for on_iterate: the accepted steps, read from the parameter blocks Ceres updates
+  // before each callback.
+  auto interiorState = [&] {
+    Eigen::VectorXd x(problem.variables());
+    for (int t = 1; t < n; ++t) x.segment<6>(6 * (t - 1)) = q[static_cast<std::size_t>(t)];
+    return x;
+  };
+  IterateCallback callback(options.on_iterate, problem, interiorState);
+  if (options.on_iterate) {
+    so.update_state_every_iteration = true;
+    so.callbacks.push_back(&callback);
+  }
   ceres::Solver::Summary summary;
   ceres::Solve(so, &cp, &summary);
   SolveResult result;
@@ -128,10 +161,16 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   for (int t = 1; t < n; ++t) result.x.segment<6>(6 * (t - 1)) = q[static_cast<std::size_t>(t)];
   result.cost = problem.cost(result.x, nullptr);
   result.iterations = static_cast<int>(summary.iterations.size());
-  result.converged = summary.termination_type == ceres::CONVERGENCE;
-  result.stop_reason = summary.termination_type == ceres::CONVERGENCE      ? "converged"
-                       : summary.termination_type == ceres::NO_CONVERGENCE ? "iteration limit"
-                                                                           : summary.message;
+  result.reason = summary.termination_type == ceres::CONVERGENCE      ? StopReason::kConverged
+                  : summary.termination_type == ceres::NO_CONVERGENCE ? StopReason::kIterationLimit
+                  : callback.stopped                                  ? StopReason::kStoppedByCaller
+                                                                      : StopReason::kSolverFailure;
+  if (summary.termination_type == ceres::NO_CONVERGENCE &&
+      summary.total_time_in_seconds >= so.max_solver_time_in_seconds) {
+    result.reason = StopReason::kTimeLimit;
+  }
+  result.converged = result.reason == StopReason::kConverged;
+  result.message = summary.message;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return result;
 }
@@ -156,6 +195,29 @@ const char* toString(Backend backend) {
       return "ceres";
   }
   return "?";
+}
+
+const char* toString(StopReason reason) {
+  switch (reason) {
+    case StopReason::kConverged:
+      return "converged";
+    case StopReason::kIterationLimit:
+      return "iteration limit";
+    case StopReason::kTimeLimit:
+      return "time limit";
+    case StopReason::kInfeasible:
+      return "infeasible";
+    case StopReason::kStoppedByCaller:
+      return "stopped by the caller";
+    case StopReason::kSolverFailure:
+      return "solver failure";
+  }
+  return "?";
+}
+
+std::string SolveResult::describe() const {
+  if (reason == StopReason::kConverged || message.empty()) return toString(reason);
+  return std::string(toString(reason)) + " (" + message + ")";
 }
 
 SolveResult solve(Backend backend, const TrajectoryProblem& problem, const Eigen::VectorXd& x0,

@@ -181,7 +181,7 @@ void record(const StartOutcome& o, const goalsets::GoalConfiguration& goal,
   best.converged_starts += o.solve.converged ? 1 : 0;
   if (!o.failure.empty()) {
     if (best.status != OptimisationResult::Status::kSolved) {
-      best.stop_reason = o.solve.stop_reason + "; re-check: " + o.failure;
+      best.stop_reason = o.solve.describe() + "; re-check: " + o.failure;
     }
     return;
   }
@@ -193,7 +193,7 @@ void record(const StartOutcome& o, const goalsets::GoalConfiguration& goal,
   best.length = length;
   best.cost = o.cost;
   best.goal = goal;
-  best.stop_reason = o.solve.stop_reason;
+  best.stop_reason = o.solve.describe();
 }
 
 }  // namespace

@@ -167,22 +167,41 @@ class TrajectoryNlp : public Ipopt::TNLP {
   std::vector<double> jacobian_;
 };
 
-const char* describe(Ipopt::SolverReturn s) {
+// Ipopt's outcome in the backends' common terms, and in Ipopt's own words.
+StopReason reasonOf(Ipopt::SolverReturn s) {
   switch (s) {
     case Ipopt::SUCCESS:
-      return "converged";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return StopReason::kConverged;
     case Ipopt::MAXITER_EXCEEDED:
-      return "iteration limit";
+      return StopReason::kIterationLimit;
     case Ipopt::CPUTIME_EXCEEDED:
-      return "time limit";
+      return StopReason::kTimeLimit;
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return StopReason::kInfeasible;
+    case Ipopt::USER_REQUESTED_STOP:
+      return StopReason::kStoppedByCaller;
+    default:
+      return StopReason::kSolverFailure;
+  }
+}
+
+const char* messageOf(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS:
+      return "optimal solution found";
     case Ipopt::STOP_AT_ACCEPTABLE_POINT:
       return "acceptable point";
+    case Ipopt::MAXITER_EXCEEDED:
+      return "maximum iterations exceeded";
+    case Ipopt::CPUTIME_EXCEEDED:
+      return "maximum CPU time exceeded";
     case Ipopt::LOCAL_INFEASIBILITY:
-      return "locally infeasible";
+      return "converged to a locally infeasible point";
     case Ipopt::RESTORATION_FAILURE:
       return "restoration failed";
     case Ipopt::USER_REQUESTED_STOP:
-      return "stopped by the caller";
+      return "stopped by the user";
     case Ipopt::ERROR_IN_STEP_COMPUTATION:
       return "error in step computation";
     default:
@@ -212,19 +231,19 @@ SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   }
   SolveResult result;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    result.stop_reason = "Ipopt failed to initialise";
+    result.message = "Ipopt failed to initialise";
     return result;
   }
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  app->OptimizeTNLP(nlp);  // its outcome: nlp->status_, from finalize_solution
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   result.x = nlp->solution_.size() == x0.size() ? nlp->solution_ : x0;
   result.cost = nlp->final_cost_;
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); IsValid(stats)) {
     result.iterations = stats->IterationCount();
   }
-  result.converged =
-      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  result.stop_reason = describe(nlp->status_);
+  result.reason = reasonOf(nlp->status_);
+  result.message = messageOf(nlp->status_);
+  result.converged = result.reason == StopReason::kConverged;
   return result;
 }
 

@@ -3,6 +3,8 @@
 // as c(x) <= 0, so they are negated.
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <nlopt.hpp>
 
 #include "multigoal/optimisation/backends.h"
@@ -13,17 +15,27 @@ namespace {
 struct Context {
   const TrajectoryProblem* problem;
   bool use_constraints;
+  const std::function<bool(const Eigen::VectorXd&, double)>* on_iterate;
   int evaluations = 0;
+  double lowest = std::numeric_limits<double>::infinity();  // the lowest cost evaluated
+  bool stopped = false;
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   ++c->evaluations;
   const Eigen::Map<const Eigen::VectorXd> v(x, n);
-  if (grad == nullptr) return c->problem->cost(v, nullptr);
   Eigen::VectorXd g;
-  const double f = c->problem->cost(v, &g);
-  Eigen::Map<Eigen::VectorXd>(grad, n) = g;
+  const double f = c->problem->cost(v, grad != nullptr ? &g : nullptr);
+  if (grad != nullptr) Eigen::Map<Eigen::VectorXd>(grad, n) = g;
+  // NLopt has no iterates of its own: each point that lowers the cost is one.
+  if (*c->on_iterate && f < c->lowest) {
+    c->lowest = f;
+    if (!(*c->on_iterate)(v, f)) {
+      c->stopped = true;
+      throw nlopt::forced_stop();  // nlopt.hpp's wrapper turns this into a forced stop
+    }
+  }
   return f;
 }
 
@@ -70,7 +82,7 @@ SolveResult solveNlopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   const Eigen::VectorXd lo = problem.lowerBounds(), hi = problem.upperBounds();
   opt.set_lower_bounds(std::vector<double>(lo.data(), lo.data() + n));
   opt.set_upper_bounds(std::vector<double>(hi.data(), hi.data() + n));
-  Context context{&problem, options.use_constraints};
+  Context context{&problem, options.use_constraints, &options.on_iterate};
   opt.set_min_objective(objective, &context);
   if (options.use_constraints && problem.inequalityCount() > 0) {
     opt.add_inequality_mconstraint(
@@ -90,13 +102,22 @@ SolveResult solveNlopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   SolveResult result;
   try {
     const nlopt::result r = opt.optimize(x, f);
-    result.converged = r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED || r == nlopt::XTOL_REACHED;
-    result.stop_reason = r == nlopt::MAXEVAL_REACHED   ? "evaluation limit"
-                         : r == nlopt::MAXTIME_REACHED ? "time limit"
-                                                       : "converged";
+    result.reason = r == nlopt::MAXEVAL_REACHED   ? StopReason::kIterationLimit
+                    : r == nlopt::MAXTIME_REACHED ? StopReason::kTimeLimit
+                    : r > 0                       ? StopReason::kConverged
+                                                  : StopReason::kSolverFailure;
+    result.message = "NLopt result " + std::to_string(static_cast<int>(r));
+  } catch (const nlopt::forced_stop&) {
+    result.reason = context.stopped ? StopReason::kStoppedByCaller : StopReason::kSolverFailure;
+    result.message = "NLopt forced stop";
+  } catch (const nlopt::roundoff_limited& e) {
+    result.reason = StopReason::kSolverFailure;
+    result.message = std::string("NLopt: roundoff limited: ") + e.what();
   } catch (const std::exception& e) {
-    result.stop_reason = std::string("NLopt: ") + e.what();
+    result.reason = StopReason::kSolverFailure;
+    result.message = std::string("NLopt: ") + e.what();
   }
+  result.converged = result.reason == StopReason::kConverged;
   result.x = Eigen::Map<Eigen::VectorXd>(x.data(), n);
   result.cost = problem.cost(result.x, nullptr);
   result.iterations = context.evaluations;

@@ -25,6 +25,19 @@ class Optimiser : public ::testing::Test {
     return collision::CollisionWorld(cubicle_context_->model, cubicle_context_->geometry,
                                      collision::Scene{}, cubicle_context_->limits);
   }
+  // Cubicle query 1 to its closest goal in free space with smoothness only: a convex problem
+  // whose optimum is the straight line; the guess bent off it by 0.1 rad.
+  static TrajectoryProblem convexProblem(Eigen::VectorXd& x0) {
+    const auto& start = cubicle_->queries[1].start;
+    const auto goal = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 1)[0].q;
+    ProblemOptions options;
+    options.waypoints = 8;
+    options.self_weight = 0.0;
+    TrajectoryProblem p(emptyWorld(), start, goal, options);
+    x0 = p.initialGuess();
+    for (Eigen::Index i = 0; i < x0.size(); ++i) x0[i] += 0.1 * std::cos(static_cast<double>(i));
+    return p;
+  }
   static std::unique_ptr<tasks::Task> cubicle_, vine_;
   static std::unique_ptr<tasks::TaskContext> cubicle_context_, vine_context_;
 };
@@ -147,21 +160,14 @@ TEST_F(Optimiser, InFreeSpaceTheOptimumToOneGoalIsTheStraightLine) {
   so.tolerance = 1e-8;
   so.max_iterations = 500;
   const SolveResult r = solveIpopt(p, x0, so);
-  EXPECT_TRUE(r.converged) << r.stop_reason;
+  EXPECT_TRUE(r.converged) << r.describe();
   const Eigen::VectorXd line = p.initialGuess();
   EXPECT_LT((r.x - line).cwiseAbs().maxCoeff(), 1e-4);
 }
 
 TEST_F(Optimiser, EveryBackendReachesTheSameOptimum) {
-  const auto world = emptyWorld();
-  const auto& start = cubicle_->queries[1].start;
-  const auto goal = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 1)[0].q;
-  ProblemOptions options;
-  options.waypoints = 8;
-  options.self_weight = 0.0;  // a convex problem: smoothness only
-  const TrajectoryProblem p(world, start, goal, options);
-  Eigen::VectorXd x0 = p.initialGuess();
-  for (Eigen::Index i = 0; i < x0.size(); ++i) x0[i] += 0.1 * std::cos(static_cast<double>(i));
+  Eigen::VectorXd x0;
+  const TrajectoryProblem p = convexProblem(x0);
   SolverOptions so;
   so.max_iterations = 500;
   so.tolerance = 1e-8;
@@ -170,8 +176,41 @@ TEST_F(Optimiser, EveryBackendReachesTheSameOptimum) {
        {Backend::kIpopt, Backend::kNloptSlsqp, Backend::kNloptAuglag, Backend::kCeres}) {
     const SolveResult r = solve(b, p, x0, so);
     EXPECT_NEAR(r.cost, optimum, 1e-4 * std::max(1.0, optimum))
-        << toString(b) << ": " << r.stop_reason;
+        << toString(b) << ": " << r.describe();
     EXPECT_LT((r.x - p.initialGuess()).cwiseAbs().maxCoeff(), 1e-3) << toString(b);
+  }
+}
+
+// One contract for every backend: on_iterate sees iterates whose costs it can trust (the
+// problem's own cost at that x), returning false stops the solver with the same reason, and
+// a run to the tolerance says converged.
+TEST_F(Optimiser, EveryBackendReportsIteratesAndStopsWhenAsked) {
+  Eigen::VectorXd x0;
+  const TrajectoryProblem p = convexProblem(x0);
+  for (Backend b :
+       {Backend::kIpopt, Backend::kNloptSlsqp, Backend::kNloptAuglag, Backend::kCeres}) {
+    SolverOptions so;
+    so.max_iterations = 500;
+    so.tolerance = 1e-8;
+    int seen = 0;
+    double worst_error = 0.0;
+    so.on_iterate = [&](const Eigen::VectorXd& x, double cost) {
+      ++seen;
+      worst_error = std::max(worst_error, std::abs(cost - p.cost(x, nullptr)));
+      return true;
+    };
+    const SolveResult full = solve(b, p, x0, so);
+    EXPECT_EQ(full.reason, StopReason::kConverged) << toString(b) << ": " << full.describe();
+    EXPECT_TRUE(full.converged) << toString(b);
+    EXPECT_GE(seen, 2) << toString(b);
+    EXPECT_LT(worst_error, 1e-9 * std::max(1.0, p.cost(x0, nullptr))) << toString(b);
+    int calls = 0;
+    so.on_iterate = [&](const Eigen::VectorXd&, double) { return ++calls < 2; };
+    const SolveResult stopped = solve(b, p, x0, so);
+    EXPECT_EQ(stopped.reason, StopReason::kStoppedByCaller)
+        << toString(b) << ": " << stopped.describe();
+    EXPECT_EQ(calls, 2) << toString(b);
+    EXPECT_FALSE(stopped.converged) << toString(b);
   }
 }
 

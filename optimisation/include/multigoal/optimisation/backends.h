@@ -34,19 +34,37 @@ struct SolverOptions {
   /// always kept. Off by default: the penalty form (CHOMP's) is as successful on the tasks and
   /// about 3 times faster with Ipopt (bench_optimiser --constraints 0|1).
   bool use_constraints = false;
-  /// \brief Sees each accepted iterate (Ipopt: from its intermediate callback) with its cost,
-  /// so that a caller can keep the best one that passes its own test; returning false stops
-  /// the solver.
+  /// \brief Sees each iterate with its cost, on every backend: Ipopt's accepted iterates (its
+  /// intermediate callback), Ceres' (an iteration callback), and for NLopt, which reports no
+  /// iterates, each evaluated point that lowers the cost below every earlier one. A caller
+  /// keeps the best one that passes its own test; returning false stops the solver
+  /// (StopReason::kStoppedByCaller).
   std::function<bool(const Eigen::VectorXd& x, double cost)> on_iterate;
 };
 
+/// \brief How a solve ended, in the same words for every backend; the solver's own are in
+/// SolveResult::message.
+enum class StopReason {
+  kConverged,        ///< The tolerance met (Ipopt: also its acceptable level).
+  kIterationLimit,   ///< max_iterations reached (NLopt: its evaluation limit).
+  kTimeLimit,        ///< max_seconds reached.
+  kInfeasible,       ///< The solver found the constraints locally infeasible.
+  kStoppedByCaller,  ///< on_iterate returned false.
+  kSolverFailure,    ///< Anything else: a numerical failure or an error in the solver.
+};
+const char* toString(StopReason reason);  ///< "converged", "iteration limit", ...
+
 struct SolveResult {
-  bool converged = false;
+  bool converged = false;  ///< reason == kConverged
+  StopReason reason = StopReason::kSolverFailure;
+  std::string message;  ///< The solver's own words for how it ended.
   Eigen::VectorXd x;
   double cost = 0.0;
+  /// \brief Ipopt's and Ceres' iterations; NLopt, which has none, its objective evaluations.
   int iterations = 0;
   double seconds = 0.0;
-  std::string stop_reason;
+  /// \brief "converged", or the reason and the solver's message: "solver failure (...)".
+  std::string describe() const;
 };
 
 SolveResult solve(Backend backend, const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
