@@ -86,6 +86,7 @@ std::vector<std::size_t> parseQueries(const CompareOptions& opt, const tasks::Ta
     return queries;
   }
   std::size_t n = task.queries.size();
+  if (n == 0) return queries;  // a task without queries: the spec's check says so
   if (!opt.queries.empty()) {
     const auto v = parseInteger(opt.queries);
     if (!v || *v < 1) throw UsageError("--queries: '" + opt.queries + "' is not a count >= 1");

@@ -165,8 +165,9 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
                   : summary.termination_type == ceres::NO_CONVERGENCE ? StopReason::kIterationLimit
                   : callback.stopped                                  ? StopReason::kStoppedByCaller
                                                                       : StopReason::kSolverFailure;
+  // NO_CONVERGENCE is either limit: the iterations (iteration 0 included) tell which.
   if (summary.termination_type == ceres::NO_CONVERGENCE &&
-      summary.total_time_in_seconds >= so.max_solver_time_in_seconds) {
+      static_cast<int>(summary.iterations.size()) <= so.max_num_iterations) {
     result.reason = StopReason::kTimeLimit;
   }
   result.converged = result.reason == StopReason::kConverged;

@@ -103,16 +103,32 @@ PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
       break;
     }
   }
-  for (const auto& [t, length] : r.progress) result.progress.push_back({t, length, 0});
+  // The goal a path reaches is the one nearest its end (the continuous mode's end slides), as
+  // sampling::plan's ends exactly at one.
+  const goalsets::GoalSet& goals = problem.goal->goalSet();
+  auto goalOf = [&](const std::vector<kinematics::Configuration>& path) {
+    return goals[goals.nearest(path.back())];
+  };
+  // Each improvement of the best path, after the start that found it.
+  for (const auto& st : ours.starts()) {
+    if (st.path.empty()) continue;
+    const double length = kinematics::pathLength(st.path);
+    if (result.progress.empty() || length < result.progress.back().cost) {
+      result.progress.push_back({st.time, length, goalOf(st.path).rank});
+    }
+  }
   result.snapshots = snapshotsAfterStarts(ours, budget, checkpoints);
   refereeSnapshots(*problem.world, result);
+  for (auto& snap : result.snapshots) {
+    if (!snap.path.empty()) snap.goal = goalOf(snap.path);
+  }
   const auto& last = result.snapshots.back();
   if (!last.path.empty()) {
     result.status = PlanResult::Status::kSolved;
     result.path = last.path;
     result.length = kinematics::pathLength(result.path);
-    result.goal = r.goal;
-    result.goal_index = static_cast<int>(problem.goal->goalSet().nearest(result.path.back()));
+    result.goal_index = static_cast<int>(goals.nearest(result.path.back()));
+    result.goal = goals[static_cast<std::size_t>(result.goal_index)];
   } else if (r.status == optimisation::OptimisationResult::Status::kSolved) {
     result.reason = "path rejected by the exact re-check";
   }

@@ -211,6 +211,11 @@ TEST_F(Optimiser, EveryBackendReportsIteratesAndStopsWhenAsked) {
         << toString(b) << ": " << stopped.describe();
     EXPECT_EQ(calls, 2) << toString(b);
     EXPECT_FALSE(stopped.converged) << toString(b);
+    so.on_iterate = nullptr;
+    so.max_iterations = 2;
+    const SolveResult capped = solve(b, p, x0, so);
+    EXPECT_EQ(capped.reason, StopReason::kIterationLimit)
+        << toString(b) << ": " << capped.describe();
   }
 }
 

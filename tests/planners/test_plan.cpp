@@ -47,6 +47,15 @@ TEST_F(PlanRoad, OptimiserMatchesTheDirectCallAndKeepsItsCheckpoints) {
   EXPECT_EQ(r.iterations, static_cast<std::uint64_t>(direct.iterations));
   EXPECT_EQ(r.referee_rejections, 0);
   EXPECT_EQ(goals_[static_cast<std::size_t>(r.goal_index)].q, r.path.back());
+  EXPECT_EQ(r.goal.q, r.path.back());
+  // The anytime record: improvements only, finite, the last one the result.
+  ASSERT_FALSE(r.progress.empty());
+  for (std::size_t i = 1; i < r.progress.size(); ++i) {
+    EXPECT_LT(r.progress[i].cost, r.progress[i - 1].cost);
+  }
+  EXPECT_EQ(r.progress.back().cost, r.length);
+  EXPECT_EQ(r.progress.back().rank, r.goal.rank);
+  EXPECT_EQ(r.snapshots.back().goal.q, r.path.back());
   ASSERT_EQ(r.snapshots.size(), 3u);  // 20, 40 and the budget
   EXPECT_EQ(r.snapshots[2].path, r.path);
   for (std::size_t i = 0; i + 1 < r.snapshots.size(); ++i) {
