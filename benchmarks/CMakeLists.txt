@@ -17,7 +17,7 @@ target_link_libraries(bench_planners PRIVATE multigoal::sampling multigoal::task
                       multigoal_warnings)
 
 add_executable(bench_optimiser bench_optimiser.cpp)
-target_link_libraries(bench_optimiser PRIVATE multigoal::optimisation multigoal::tasks
+target_link_libraries(bench_optimiser PRIVATE multigoal::planners multigoal::tasks
                       multigoal_warnings)
 
 # Not a Google Benchmark: RRTConnect*+S's anytime behaviour on goal sets, with its counters.

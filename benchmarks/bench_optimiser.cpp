@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/tasks/task.h"
 
 namespace {
@@ -80,14 +81,12 @@ int main(int argc, char** argv) {
         const auto all = tasks::goalSet(task, context, k);
         const auto set =
             select == "random" ? all.random(goals, 1, q.start) : all.closest(q.start, goals);
-        optimisation::OptimiserOptions options;
+        optimisation::OptimiserOptions options = planners::taskOptions(context, q);
         options.backend = *backend;
         options.mode = mode;
         options.use_distance_field = !exact;
         options.solver.use_constraints = constraints;
         options.solver.max_iterations = iterations;
-        options.setTool(context.tool);
-        if (q.has_region) options.free_axis_W = q.region.free_axis_W;
         const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
         solved += r.status == optimisation::OptimisationResult::Status::kSolved ? 1 : 0;
         feasible += r.feasible_starts;

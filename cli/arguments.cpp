@@ -78,10 +78,9 @@ std::size_t parseQueryIndex(const std::string& text, std::size_t count, const st
 }
 
 std::size_t parseGoalCount(const std::string& text, const std::string& option) {
-  if (text == "all") return std::numeric_limits<std::size_t>::max();
-  const auto n = parseInteger(text);
-  if (!n || *n < 1) throw UsageError(option + ": '" + text + "' is not an integer >= 1 or 'all'");
-  return static_cast<std::size_t>(*n);
+  const auto n = goalsets::GoalCount::parse(text);
+  if (!n) throw UsageError(option + ": '" + text + "' is not an integer >= 1 or 'all'");
+  return n->of(std::numeric_limits<std::size_t>::max());
 }
 
 std::uint64_t parseSeed(const std::string& text, const std::string& option) {

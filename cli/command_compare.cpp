@@ -123,7 +123,7 @@ void parseBudget(const CompareOptions& opt, comparison::SweepSpec& spec) {
     if (!v || *v < 1) {
       throw UsageError("--iterations: '" + opt.iterations + "' is not an integer >= 1");
     }
-    spec.by_iterations = true;
+    spec.unit = comparison::BudgetUnit::kIterations;
     spec.checkpoints = comparison::iterationCheckpoints(static_cast<std::uint64_t>(*v));
   } else {
     spec.checkpoints =
@@ -157,15 +157,15 @@ comparison::SweepSpec sweepSpec(const CompareOptions& opt, const tasks::Task& ta
   comparison::SweepSpec spec;
   spec.task = opt.task;
   spec.queries = parseQueries(opt, task);
-  spec.planners = splitList(opt.planners, "--planners");
   spec.collision_free_goals = !opt.colliding;
   spec.checker = parseChecker(opt.checker, "--checker");
-  spec.goal_counts = splitList(opt.goals, "--goals");
-  spec.selections = splitList(opt.select, "--select");
   spec.seeds = parseSeeds(opt.seeds);
   parseBudget(opt, spec);
   parseWorkers(opt, spec);
   try {
+    spec.planners = comparison::parsePlanners(splitList(opt.planners, "--planners"));
+    spec.goal_counts = comparison::parseGoalCounts(splitList(opt.goals, "--goals"));
+    spec.selections = comparison::parseSelections(splitList(opt.select, "--select"));
     comparison::validate(spec, task);
   } catch (const comparison::SpecError& e) {
     throw UsageError(optionOf(e.field(), !opt.query_list.empty()) + ": " + e.problem());

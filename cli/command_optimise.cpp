@@ -11,6 +11,7 @@
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path_csv.h"
@@ -88,14 +89,12 @@ Command addOptimiseCommand(CLI::App& app) {
     }
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, query.start);
-    optimisation::OptimiserOptions options;
+    optimisation::OptimiserOptions options = planners::taskOptions(context, query);
     options.backend = *backend;
     options.mode = *mode;
-    options.setTool(context.tool);
     options.max_seconds = budget;
     options.solver.use_constraints = opt->constraints;
     options.use_distance_field = !opt->exact;
-    if (query.has_region) options.free_axis_W = query.region.free_axis_W;
     const auto result = optimisation::optimiseToGoalSet(world, query.start, goals, options);
 
     std::filesystem::create_directories(opt->out);

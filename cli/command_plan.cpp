@@ -10,6 +10,7 @@
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/sampling/plan.h"
 #include "multigoal/sampling/planner_factory.h"
@@ -34,13 +35,16 @@ Command addPlanCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan one query of a task to its goal set");
   cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
   cmd->add_option("--query", opt->query, "Query index")->capture_default_str();
-  cmd->add_option("--planner", opt->planner, "Planner name (see --help of the factory)")
+  cmd->add_option("--planner", opt->planner,
+                  "Planner of either family: RRTConnect*+S, BIT*, ..., optimiser-discrete, ...")
       ->capture_default_str();
   cmd->add_option("--goals", opt->goals, "Number of goal configurations N, or 'all'")
       ->capture_default_str();
   cmd->add_option("--select", opt->select, "closest | random")->capture_default_str();
   cmd->add_option("--time", opt->time, "Planning time budget (s)");
-  cmd->add_option("--iterations", opt->iterations, "Iteration budget (bit-identical runs)");
+  cmd->add_option("--iterations", opt->iterations,
+                  "Iteration budget (bit-identical runs; the optimiser's: solver iterations "
+                  "summed over its starts)");
   cmd->add_option("--seed", opt->seed, "Seed of the goal selection and the planner")
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
@@ -52,9 +56,9 @@ Command addPlanCommand(CLI::App& app) {
     const tasks::Task task = tasks::task(opt->task);
     const std::size_t q = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const auto id = planners::parsePlanner(opt->planner);
-    if (!id || id->family != planners::Family::kSampling) {
+    if (!id) {
       throw UsageError("--planner: " +
-                       sampling::unknownPlanner(opt->planner, sampling::plannerNames()));
+                       sampling::unknownPlanner(opt->planner, planners::plannerNames()));
     }
     const std::size_t count = parseGoalCount(opt->goals, "--goals");
     const auto selection = goalsets::parseSelection(opt->select);
@@ -87,7 +91,8 @@ Command addPlanCommand(CLI::App& app) {
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, start);
     const sampling::Problem problem = sampling::makeProblem(world, start, goals);
-    const sampling::PlanResult result = sampling::plan(problem, opt->planner, budget, seed);
+    const sampling::PlanResult result = planners::plan(
+        problem, *id, budget, seed, {}, planners::taskOptions(context, task.queries[q]));
 
     std::filesystem::create_directories(opt->out);
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;

@@ -2,4 +2,4 @@
 # as an OMPL planner).
 multigoal_add_library(planners
   SOURCES src/optimiser_planner.cpp src/registry.cpp src/plan.cpp
-  PUBLIC_DEPS multigoal::sampling multigoal::optimisation)
+  PUBLIC_DEPS multigoal::sampling multigoal::optimisation multigoal::tasks)

@@ -8,7 +8,7 @@ PathReferee::PathReferee(const CollisionWorld& world, double resolution) : exact
   exact_.setMotionResolution(resolution);
 }
 
-std::string pathProblem(const CollisionWorld& world, const std::vector<Configuration>& path) {
+std::string pathProblem(const CollisionWorld& world, const Path& path) {
   for (std::size_t i = 0; i < path.size(); ++i) {
     const ValidityReport report = world.check(path[i], false);
     if (!report.valid) return "waypoint " + std::to_string(i) + ": " + report.describe();
@@ -21,8 +21,6 @@ std::string pathProblem(const CollisionWorld& world, const std::vector<Configura
   return "";
 }
 
-std::string PathReferee::reject(const std::vector<Configuration>& path) const {
-  return pathProblem(exact_, path);
-}
+std::string PathReferee::reject(const Path& path) const { return pathProblem(exact_, path); }
 
 }  // namespace multigoal::collision

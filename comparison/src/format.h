@@ -9,9 +9,6 @@ namespace multigoal::comparison {
 /// write empty fields instead).
 std::string formatNumber(double value);
 
-/// \brief N of a goals label ("32"), or nothing for "all".
-std::optional<double> goalsNumber(const std::string& goals);
-
 /// \brief Labels (task, planner, selection, N) reach file names, plot titles and OMPL logs, so
 /// they hold letters, digits and _+*.#=- only; "" when `label` does, else why not.
 std::string labelProblem(const std::string& label);

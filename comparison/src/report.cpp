@@ -49,7 +49,10 @@ std::string fileStem(const std::string& text) {
 std::string dat(double v) { return std::isfinite(v) ? formatNumber(v) : "NaN"; }
 
 // The x of a group: N as asked, or for "all" the mean size of the goal sets.
-double goalsAxis(const Summary& s) { return goalsNumber(s.goals).value_or(s.goal_count); }
+double goalsAxis(const Summary& s) {
+  const auto n = s.goals.count();
+  return n ? static_cast<double>(*n) : s.goal_count;
+}
 
 void writeFile(const fs::path& path, const std::string& text, ReportFiles& files) {
   AtomicFile f(path.string());
@@ -143,7 +146,8 @@ struct TaskView {
   const std::vector<Summary>& all;
   std::string task;
   double last = 0.0;
-  std::vector<std::string> planners, selects;
+  std::vector<std::string> planners;
+  std::vector<goalsets::Selection> selects;
   std::string unit;  // " s" or " iterations"
 
   TaskView(const std::vector<Summary>& summaries, const std::string& name)
@@ -155,11 +159,11 @@ struct TaskView {
         planners.push_back(s.planner);
       if (std::find(selects.begin(), selects.end(), s.select) == selects.end())
         selects.push_back(s.select);
-      if (unit.empty()) unit = s.budget == "s" ? " s" : " iterations";
+      if (unit.empty()) unit = s.budget == BudgetUnit::kSeconds ? " s" : " iterations";
     }
   }
   // The groups of a planner and selection at a checkpoint, by N.
-  std::vector<const Summary*> at(const std::string& planner, const std::string& select,
+  std::vector<const Summary*> at(const std::string& planner, goalsets::Selection select,
                                  double checkpoint) const {
     std::vector<const Summary*> v;
     for (const auto& s : all) {
@@ -173,6 +177,11 @@ struct TaskView {
     return v;
   }
   std::string budgetAxis() const { return unit == " s" ? "s" : "iterations"; }
+  std::vector<std::string> selectNames() const {
+    std::vector<std::string> names;
+    for (const auto s : selects) names.emplace_back(goalsets::toString(s));
+    return names;
+  }
 };
 
 // Per planner: length and execution time against N, beside the improvement over N = 1.
@@ -182,10 +191,10 @@ Figure goalsFigure(const TaskView& v, const std::string& planner) {
   std::ostringstream d;
   d << "# N length ci execution_time ci length_improvement ci time_improvement ci solved "
        "runs\n";
-  for (const auto& select : v.selects) {
-    d << "# " << select << "\n";
+  for (const auto select : v.selects) {
+    d << "# " << goalsets::toString(select) << "\n";
     for (const Summary* s : v.at(planner, select, v.last)) {
-      const bool base = s->goals == "1";
+      const bool base = s->goals == GoalCount(1);
       d << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
         << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width) << ' '
         << (base ? "0" : dat(s->length_improvement.mean)) << ' '
@@ -205,12 +214,12 @@ Figure goalsFigure(const TaskView& v, const std::string& planner) {
     << " noenhanced\n"
     << "set logscale x 2\nset xlabel 'goal configurations N'\n"
     << "set ylabel 'path length (rad)'\n"
-    << blockPlot(file, f.data, v.selects, "1:2:3")
+    << blockPlot(file, f.data, v.selectNames(), "1:2:3")
     << "set ylabel 'path length: shorter than N = 1 (%)'\n"
-    << blockPlot(file, f.data, v.selects, "1:6:7") << "set ylabel 'execution time (s)'\n"
-    << blockPlot(file, f.data, v.selects, "1:4:5")
+    << blockPlot(file, f.data, v.selectNames(), "1:6:7") << "set ylabel 'execution time (s)'\n"
+    << blockPlot(file, f.data, v.selectNames(), "1:4:5")
     << "set ylabel 'execution time: faster than N = 1 (%)'\n"
-    << blockPlot(file, f.data, v.selects, "1:8:9") << "unset multiplot\n";
+    << blockPlot(file, f.data, v.selectNames(), "1:8:9") << "unset multiplot\n";
   f.script = g.str();
   return f;
 }
@@ -223,11 +232,12 @@ Figure rankFigure(const TaskView& v, const std::string& planner) {
   std::ostringstream rd;
   rd << "# checkpoint median_rank rank_p90 N\n";
   std::vector<std::string> titles;
-  for (const auto& select : v.selects) {
+  for (const auto select : v.selects) {
     const auto final_groups = v.at(planner, select, v.last);
     if (final_groups.empty()) continue;
-    const std::string goals = final_groups.back()->goals;
-    rd << "# " << select << " N = " << goals << "\n";
+    const GoalCount goals = final_groups.back()->goals;
+    const std::string title = std::string(goalsets::toString(select)) + ", N = " + goals.toString();
+    rd << "# " << goalsets::toString(select) << " N = " << goals.toString() << "\n";
     for (const auto& s : v.all) {
       if (s.task == v.task && s.planner == planner && s.select == select && s.goals == goals) {
         rd << dat(s.checkpoint) << ' ' << dat(s.median_rank) << ' ' << dat(s.rank_90) << ' '
@@ -235,7 +245,7 @@ Figure rankFigure(const TaskView& v, const std::string& planner) {
       }
     }
     rd << "\n\n";
-    titles.push_back(select + ", N = " + goals);
+    titles.push_back(title);
   }
   r.data = rd.str();
   std::ostringstream rg;
@@ -268,9 +278,12 @@ Figure convergenceFigure(const TaskView& v, const std::string& planner) {
   c.stem = fileStem(v.task + "_" + planner + "_convergence");
   std::ostringstream cd;
   std::vector<std::string> titles;
-  for (const auto& select : v.selects) {
+  for (const auto select : v.selects) {
     for (const Summary* n : v.at(planner, select, v.last)) {
-      cd << "# " << select << " N = " << n->goals << "\n# checkpoint length ci solved runs\n";
+      const std::string title =
+          std::string(goalsets::toString(select)) + ", N = " + n->goals.toString();
+      cd << "# " << goalsets::toString(select) << " N = " << n->goals.toString()
+         << "\n# checkpoint length ci solved runs\n";
       std::size_t points = 0;
       for (const auto& s : v.all) {
         if (s.task == v.task && s.planner == planner && s.select == select && s.goals == n->goals) {
@@ -280,7 +293,7 @@ Figure convergenceFigure(const TaskView& v, const std::string& planner) {
         }
       }
       cd << "\n\n";
-      titles.push_back(select + ", N = " + n->goals);
+      titles.push_back(title);
       if (points < 2) titles.back().clear();  // one checkpoint: no curve to draw
     }
   }
@@ -313,15 +326,16 @@ Figure familiesFigure(const TaskView& v) {
   std::ostringstream bd;
   std::vector<std::string> titles;
   for (const auto& planner : v.planners) {
-    for (const auto& select : v.selects) {
-      bd << "# " << planner << ", " << select << "\n# N length ci execution_time ci\n";
+    for (const auto select : v.selects) {
+      bd << "# " << planner << ", " << goalsets::toString(select)
+         << "\n# N length ci execution_time ci\n";
       for (const Summary* s : v.at(planner, select, v.last)) {
         bd << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
            << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width)
            << '\n';
       }
       bd << "\n\n";
-      titles.push_back(planner + ", " + select);
+      titles.push_back(planner + ", " + goalsets::toString(select));
     }
   }
   b.data = bd.str();
@@ -362,7 +376,7 @@ std::vector<Figure> figures(const std::vector<Summary>& all) {
 }  // namespace
 
 std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& task,
-                             const std::string& select, const std::string& goals) {
+                             goalsets::Selection select, GoalCount goals) {
   double last = 0.0;
   for (const Row& r : rows) {
     if (r.key.task == task) last = std::max(last, r.checkpoint);
@@ -371,7 +385,8 @@ std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& ta
   ompl::geometric::SimpleSetup setup(space);
   LogWriter writer(setup);
   auto& e = writer.experiment();
-  e.name = task + " " + select + " " + goals + " goals";
+  const std::string selection = goalsets::toString(select);
+  e.name = task + " " + selection + " " + goals.toString() + " goals";
   char host[256] = {};
   e.host = ::gethostname(host, sizeof host - 1) == 0 ? host : "UNKNOWN";
   e.startTime = ompl::time::now();
@@ -385,9 +400,10 @@ std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& ta
         r.checkpoint != last) {
       continue;
     }
-    e.maxTime = r.budget == "s" ? last : 0.0;
-    e.setupInfo = "multigoal comparison: task " + task + ", " + select + " selection of " + goals +
-                  " goal configurations, budget " + formatNumber(last) + " " + r.budget;
+    e.maxTime = r.budget == BudgetUnit::kSeconds ? last : 0.0;
+    e.setupInfo = "multigoal comparison: task " + task + ", " + selection + " selection of " +
+                  goals.toString() + " goal configurations, budget " + formatNumber(last) + " " +
+                  toString(r.budget);
     if (!index.count(r.key.planner)) {
       index[r.key.planner] = e.planners.size();
       e.planners.emplace_back();
@@ -430,13 +446,15 @@ ReportFiles writeReport(const std::string& dir) {
   writeFile(root / "summary.md", files.table, files);
 
   // OMPL benchmark logs of every planner's runs (both families), one per task, selection and N.
-  std::set<std::tuple<std::string, std::string, std::string>> experiments;
+  std::set<std::tuple<std::string, goalsets::Selection, GoalCount>> experiments;
   for (const Row& r : rows) experiments.insert({r.key.task, r.key.select, r.key.goals});
   if (!experiments.empty()) fs::create_directories(root / "ompl");
   for (const auto& [task, select, goals] : experiments) {
     const std::string log = omplBenchmarkLog(rows, task, select, goals);
     if (!log.empty()) {
-      writeFile(root / "ompl" / (fileStem(task + "_" + select + "_" + goals) + ".log"), log, files);
+      const std::string stem =
+          fileStem(task + "_" + goalsets::toString(select) + "_" + goals.toString());
+      writeFile(root / "ompl" / (stem + ".log"), log, files);
     }
   }
 

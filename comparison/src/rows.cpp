@@ -15,12 +15,6 @@ namespace multigoal::comparison {
 
 std::string formatNumber(double value) { return formatDouble(value); }
 
-std::optional<double> goalsNumber(const std::string& goals) {
-  const auto n = parseInteger(goals);
-  if (!n) return std::nullopt;
-  return static_cast<double>(*n);
-}
-
 std::string labelProblem(const std::string& label) {
   if (label.empty()) return "empty";
   for (char c : label) {
@@ -40,9 +34,10 @@ const std::string& csvHeader() {
 
 std::string formatRow(const Row& r) {
   std::string s = r.key.task + "," + std::to_string(r.key.query) + "," + r.key.planner + "," +
-                  r.key.select + "," + r.key.goals + "," + std::to_string(r.goal_count) + "," +
-                  std::to_string(r.key.seed) + "," + r.budget + "," + formatNumber(r.checkpoint) +
-                  "," + (r.solved ? "1" : "0") + ",";
+                  goalsets::toString(r.key.select) + "," + r.key.goals.toString() + "," +
+                  std::to_string(r.goal_count) + "," + std::to_string(r.key.seed) + "," +
+                  toString(r.budget) + "," + formatNumber(r.checkpoint) + "," +
+                  (r.solved ? "1" : "0") + ",";
   if (r.solved) {
     s += formatNumber(r.path_length) + "," + formatNumber(r.execution_time) + "," +
          std::to_string(r.goal_rank);
@@ -93,7 +88,7 @@ Row parseRow(const std::string& line, const std::string& where) {
     }
     return *v;
   };
-  for (int i : {0, 2, 3, 4}) {
+  for (int i : {0, 2}) {
     const std::string why = labelProblem(f[static_cast<std::size_t>(i)]);
     if (!why.empty()) throw DataError(where + ": " + names[i] + ": " + why);
   }
@@ -101,14 +96,19 @@ Row parseRow(const std::string& line, const std::string& where) {
   r.key.task = f[0];
   r.key.query = static_cast<std::size_t>(integer(1));
   r.key.planner = f[2];
-  r.key.select = f[3];
-  r.key.goals = f[4];
+  const auto select = goalsets::parseSelection(f[3]);
+  if (!select || *select == goalsets::Selection::kAll) {
+    throw DataError(where + ": select: '" + f[3] + "' is not random or closest");
+  }
+  r.key.select = *select;
+  const auto goals = GoalCount::parse(f[4]);
+  if (!goals) throw DataError(where + ": goals: '" + f[4] + "' is not a count >= 1 or all");
+  r.key.goals = *goals;
   r.goal_count = static_cast<std::size_t>(integer(5));
   r.key.seed = static_cast<std::uint64_t>(integer(6));
-  r.budget = f[7];
-  if (r.budget != "s" && r.budget != "iterations") {
-    throw DataError(where + ": budget: '" + r.budget + "' is not s or iterations");
-  }
+  const auto budget = parseBudgetUnit(f[7]);
+  if (!budget) throw DataError(where + ": budget: '" + f[7] + "' is not s or iterations");
+  r.budget = *budget;
   r.checkpoint = measure(8);
   if (!(r.checkpoint > 0.0)) throw DataError(where + ": checkpoint: '" + f[8] + "' is not > 0");
   if (f[9] != "0" && f[9] != "1") throw DataError(where + ": solved: '" + f[9] + "' is not 0 or 1");

@@ -14,8 +14,7 @@ namespace multigoal::comparison {
 namespace {
 
 // The time-optimal duration of a path at the robot's limits; 0 for a path that does not move.
-double executionTime(const std::vector<kinematics::Configuration>& path,
-                     const kinematics::UrModel& model) {
+double executionTime(const kinematics::Path& path, const kinematics::UrModel& model) {
   trajectory::Waypoints w;
   for (const auto& q : path) w.emplace_back(q);
   w = trajectory::removeRepeatedWaypoints(w);
@@ -40,10 +39,8 @@ RunGoals runGoals(const RunKey& key, const SweepSpec& spec, const LoadedTask& lo
   }
   RunGoals goals{goalsets::GoalSet(pool, computed.flangePoses()), {}, {}};
   goals.ranked = goals.pool.rankedFrom(start);
-  const std::size_t n =
-      key.goals == "all" ? goals.pool.size() : static_cast<std::size_t>(*goalsNumber(key.goals));
-  goals.selected =
-      goalsets::select(goals.pool, *goalsets::parseSelection(key.select), n, runSeed(key), start);
+  goals.selected = goalsets::select(goals.pool, key.select, key.goals.of(goals.pool.size()),
+                                    runSeed(key), start);
   return goals;
 }
 
@@ -59,17 +56,15 @@ sampling::PlanResult planRun(const RunKey& key, const SweepSpec& spec, const Loa
     return none;
   }
   sampling::Budget budget;
-  if (spec.by_iterations) {
+  if (spec.unit == BudgetUnit::kIterations) {
     budget.iterations = static_cast<std::uint64_t>(spec.checkpoints.back());
   } else {
     budget.seconds = spec.checkpoints.back();
   }
-  optimisation::OptimiserOptions options;  // the optimiser's: the task's tool and free axis
-  options.setTool(loaded.context.tool);
-  if (query.has_region) options.free_axis_W = query.region.free_axis_W;
   const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
-  sampling::PlanResult r = planners::plan(problem, planners::plannerId(key.planner), budget,
-                                          runSeed(key), spec.checkpoints, options);
+  sampling::PlanResult r =
+      planners::plan(problem, planners::plannerId(key.planner), budget, runSeed(key),
+                     spec.checkpoints, planners::taskOptions(loaded.context, query));
   if (r.referee_rejections > 0) {
     // A checker let a path through that FCL's exact re-check refuses: a bug, shown at once.
     std::fprintf(stderr,
@@ -94,7 +89,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
 
   // One row per checkpoint, from the best path then.
   std::vector<Row> rows;
-  const std::vector<kinematics::Configuration>* previous = nullptr;
+  const kinematics::Path* previous = nullptr;
   double previous_time = 0.0;
   for (std::size_t c = 0; c < spec.checkpoints.size() && c < run.snapshots.size(); ++c) {
     const auto& s = run.snapshots[c];
@@ -103,7 +98,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
     row.goal_count = goals.selected.size();
     row.lower_bound = nearest(goals.selected);
     row.lower_bound_all = nearest(goals.pool);
-    row.budget = spec.by_iterations ? "iterations" : "s";
+    row.budget = spec.unit;
     row.checkpoint = spec.checkpoints[c];
     row.iterations = s.iterations;
     row.elapsed = s.time;

@@ -14,9 +14,17 @@ namespace multigoal::comparison {
 SpecError::SpecError(const std::string& field, const std::string& problem)
     : InvalidArgument(field + ": " + problem), field_(field), problem_(problem) {}
 
+const char* toString(BudgetUnit unit) { return unit == BudgetUnit::kSeconds ? "s" : "iterations"; }
+
+std::optional<BudgetUnit> parseBudgetUnit(const std::string& text) {
+  if (text == "s") return BudgetUnit::kSeconds;
+  if (text == "iterations") return BudgetUnit::kIterations;
+  return std::nullopt;
+}
+
 std::string RunKey::id() const {
-  return task + "/" + std::to_string(query) + "/" + planner + "/" + select + "/" + goals + "/" +
-         std::to_string(seed);
+  return task + "/" + std::to_string(query) + "/" + planner + "/" + goalsets::toString(select) +
+         "/" + goals.toString() + "/" + std::to_string(seed);
 }
 
 namespace {
@@ -27,29 +35,56 @@ std::string joinNumbers(const std::vector<double>& values) {
   return out;
 }
 
+std::string notASelection(const std::string& name) {
+  return "'" + name + "' is not one of random, closest" +
+         (name == "all" ? " (all goals: a goal count of all)" : "");
+}
+
 }  // namespace
+
+std::vector<planners::PlannerId> parsePlanners(const std::vector<std::string>& names) {
+  std::vector<planners::PlannerId> out;
+  for (const auto& name : names) {
+    const auto id = planners::parsePlanner(name);
+    if (!id) throw SpecError("planners", sampling::unknownPlanner(name, planners::plannerNames()));
+    out.push_back(*id);
+  }
+  return out;
+}
+
+std::vector<goalsets::Selection> parseSelections(const std::vector<std::string>& names) {
+  std::vector<goalsets::Selection> out;
+  for (const auto& name : names) {
+    const auto s = goalsets::parseSelection(name);
+    if (!s || *s == goalsets::Selection::kAll) throw SpecError("selections", notASelection(name));
+    out.push_back(*s);
+  }
+  return out;
+}
+
+std::vector<GoalCount> parseGoalCounts(const std::vector<std::string>& texts) {
+  std::vector<GoalCount> out;
+  for (const auto& text : texts) {
+    const auto n = GoalCount::parse(text);
+    if (!n) throw SpecError("goal_counts", "'" + text + "' is not a count >= 1 or 'all'");
+    out.push_back(*n);
+  }
+  return out;
+}
 
 void validate(const SweepSpec& spec, const tasks::Task& task) {
   if (spec.planners.empty()) throw SpecError("planners", "none given");
   for (const auto& p : spec.planners) {
-    if (!planners::parsePlanner(p)) {
-      throw SpecError("planners", sampling::unknownPlanner(p, planners::plannerNames()));
+    // A PlannerId built by hand, not by the registry, names nothing the registry makes.
+    if (planners::parsePlanner(p.name) != p) {
+      throw SpecError("planners", sampling::unknownPlanner(p.name, planners::plannerNames()));
     }
-    if (p.find(',') != std::string::npos) throw SpecError("planners", "',' in '" + p + "'");
   }
   if (spec.selections.empty()) throw SpecError("selections", "none given");
-  for (const auto& s : spec.selections) {
-    if (s != "random" && s != "closest") {
-      throw SpecError("selections", "'" + s + "' is not one of random, closest");
-    }
+  for (const auto s : spec.selections) {
+    if (s == goalsets::Selection::kAll) throw SpecError("selections", notASelection("all"));
   }
   if (spec.goal_counts.empty()) throw SpecError("goal_counts", "none given");
-  for (const auto& n : spec.goal_counts) {
-    const auto v = parseInteger(n);
-    if (n != "all" && (!v || *v < 1)) {
-      throw SpecError("goal_counts", "'" + n + "' is not a count >= 1 or 'all'");
-    }
-  }
   if (spec.seeds.empty()) throw SpecError("seeds", "none given");
   if (spec.checkpoints.empty()) throw SpecError("checkpoints", "none given");
   for (std::size_t i = 0; i < spec.checkpoints.size(); ++i) {
@@ -58,7 +93,7 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
       throw SpecError("checkpoints",
                       "must be positive and increasing, got " + joinNumbers(spec.checkpoints));
     }
-    if (spec.by_iterations && c != std::floor(c)) {
+    if (spec.unit == BudgetUnit::kIterations && c != std::floor(c)) {
       throw SpecError("checkpoints", "iteration checkpoints must be whole, got " + formatNumber(c));
     }
   }
@@ -89,12 +124,12 @@ std::vector<RunKey> enumerateRuns(const SweepSpec& spec, const std::string& task
   std::size_t index = 0;
   for (std::size_t q : spec.queries) {
     for (const auto& planner : spec.planners) {
-      for (const auto& select : spec.selections) {
-        for (const auto& goals : spec.goal_counts) {
+      for (const auto select : spec.selections) {
+        for (const auto goals : spec.goal_counts) {
           for (std::uint64_t seed : spec.seeds) {
             if (index++ % static_cast<std::size_t>(spec.shards) ==
                 static_cast<std::size_t>(spec.shard)) {
-              runs.push_back({task_name, q, planner, select, goals, seed});
+              runs.push_back({task_name, q, planner.name, select, goals, seed});
             }
           }
         }
@@ -113,7 +148,7 @@ std::uint64_t runSeed(const RunKey& key) {
 }
 
 std::string sweepDescription(const SweepSpec& spec) {
-  return "budget: " + std::string(spec.by_iterations ? "iterations" : "s") +
+  return "budget: " + std::string(toString(spec.unit)) +
          "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
          "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\nchecker: " +
          (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") + "\n";

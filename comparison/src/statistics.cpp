@@ -52,7 +52,7 @@ double median(std::vector<double> v) {
 }
 
 using GroupKey =
-    std::tuple<std::string, std::string, std::string, std::string, std::string, double>;
+    std::tuple<std::string, std::string, goalsets::Selection, GoalCount, BudgetUnit, double>;
 
 }  // namespace
 
@@ -94,7 +94,7 @@ std::vector<Summary> summarise(const std::vector<Row>& rows) {
     s.time_to_first = meanInterval(firsts);
     s.median_rank = median(ranks);
     s.rank_90 = percentile(ranks, 0.9);
-    const GroupKey base{s.task, s.planner, s.select, "1", s.budget, s.checkpoint};
+    const GroupKey base{s.task, s.planner, s.select, GoalCount(1), s.budget, s.checkpoint};
     std::vector<double> dl, dt;
     if (const auto it = groups.find(base); it != groups.end()) {
       std::map<std::pair<std::size_t, std::uint64_t>, const Row*> one;
@@ -117,13 +117,10 @@ std::vector<Summary> summarise(const std::vector<Row>& rows) {
     out.push_back(s);
   }
   // A stable, readable order whatever order the runs finished in: task, planner, selection,
-  // N (numerically, "all" last), checkpoint.
-  auto n = [](const std::string& goals) {
-    return goalsNumber(goals).value_or(std::numeric_limits<double>::infinity());
-  };
+  // N (ascending, all last), checkpoint.
   std::stable_sort(out.begin(), out.end(), [&](const Summary& a, const Summary& b) {
-    return std::make_tuple(a.task, a.planner, a.select, n(a.goals), a.checkpoint) <
-           std::make_tuple(b.task, b.planner, b.select, n(b.goals), b.checkpoint);
+    return std::make_tuple(a.task, a.planner, a.select, a.goals, a.checkpoint) <
+           std::make_tuple(b.task, b.planner, b.select, b.goals, b.checkpoint);
   });
   return out;
 }
@@ -157,15 +154,16 @@ std::string formatSummaryCsv(const std::vector<Summary>& summaries) {
        "median_rank,rank_p90,time_to_first_mean,time_to_first_ci95,gap_mean,gap_ci95,"
        "gap_all_mean,gap_all_ci95\n";
   for (const Summary& m : summaries) {
-    s << m.task << ',' << m.planner << ',' << m.select << ',' << m.goals << ','
-      << field(m.goal_count) << ',' << m.budget << ',' << field(m.checkpoint) << ',' << m.runs
-      << ',' << m.solved << ',' << field(m.length.mean) << ',' << field(m.length.half_width) << ','
-      << field(m.execution_time.mean) << ',' << field(m.execution_time.half_width) << ','
-      << field(m.length_improvement.mean) << ',' << field(m.length_improvement.half_width) << ','
-      << field(m.time_improvement.mean) << ',' << field(m.time_improvement.half_width) << ','
-      << m.length_improvement.n << ',' << field(m.median_rank) << ',' << field(m.rank_90) << ','
-      << field(m.time_to_first.mean) << ',' << field(m.time_to_first.half_width) << ','
-      << field(m.gap.mean) << ',' << field(m.gap.half_width) << ',' << field(m.gap_all.mean) << ','
+    s << m.task << ',' << m.planner << ',' << goalsets::toString(m.select) << ','
+      << m.goals.toString() << ',' << field(m.goal_count) << ',' << toString(m.budget) << ','
+      << field(m.checkpoint) << ',' << m.runs << ',' << m.solved << ',' << field(m.length.mean)
+      << ',' << field(m.length.half_width) << ',' << field(m.execution_time.mean) << ','
+      << field(m.execution_time.half_width) << ',' << field(m.length_improvement.mean) << ','
+      << field(m.length_improvement.half_width) << ',' << field(m.time_improvement.mean) << ','
+      << field(m.time_improvement.half_width) << ',' << m.length_improvement.n << ','
+      << field(m.median_rank) << ',' << field(m.rank_90) << ',' << field(m.time_to_first.mean)
+      << ',' << field(m.time_to_first.half_width) << ',' << field(m.gap.mean) << ','
+      << field(m.gap.half_width) << ',' << field(m.gap_all.mean) << ','
       << field(m.gap_all.half_width) << '\n';
   }
   return s.str();
@@ -180,13 +178,15 @@ std::string formatSummaryTable(const std::vector<Summary>& summaries) {
        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Summary& m : summaries) {
     if (m.checkpoint != last[m.task]) continue;
-    s << "| " << m.task << " | " << m.planner << " | " << m.select << " | " << m.goals << " | "
-      << formatNumber(m.checkpoint) << (m.budget == "s" ? " s" : " it") << " | " << m.solved << "/"
-      << m.runs << " | " << withInterval(m.length, 2) << " | " << withInterval(m.gap_all, 2)
-      << " | " << (m.goals == "1" ? "-" : withInterval(m.length_improvement, 1)) << " | "
+    const bool one = m.goals == GoalCount(1);
+    s << "| " << m.task << " | " << m.planner << " | " << goalsets::toString(m.select) << " | "
+      << m.goals.toString() << " | " << formatNumber(m.checkpoint)
+      << (m.budget == BudgetUnit::kSeconds ? " s" : " it") << " | " << m.solved << "/" << m.runs
+      << " | " << withInterval(m.length, 2) << " | " << withInterval(m.gap_all, 2) << " | "
+      << (one ? "-" : withInterval(m.length_improvement, 1)) << " | "
       << withInterval(m.execution_time, 2) << " | "
-      << (m.goals == "1" ? "-" : withInterval(m.time_improvement, 1)) << " | "
-      << fixed(m.median_rank, 0) << " |\n";
+      << (one ? "-" : withInterval(m.time_improvement, 1)) << " | " << fixed(m.median_rank, 0)
+      << " |\n";
   }
   return s.str();
 }

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
 #include "multigoal/core/random.h"
 #include "multigoal/goalsets/equivalent_configurations.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
@@ -65,6 +66,21 @@ GoalSet GoalSet::random(std::size_t n, std::uint64_t seed,
   pool.resize(take);
   return GoalSet(std::move(pool), flange_poses_);
 }
+
+GoalCount::GoalCount(std::size_t n) : n_(n) {
+  if (n == 0) throw InvalidArgument("goal count: 0 goals (a run needs at least one)");
+}
+
+GoalCount GoalCount::all() { return GoalCount(); }
+
+std::optional<GoalCount> GoalCount::parse(const std::string& text) {
+  if (text == "all") return all();
+  const auto n = parseInteger(text);
+  if (!n || *n < 1) return std::nullopt;
+  return GoalCount(static_cast<std::size_t>(*n));
+}
+
+std::string GoalCount::toString() const { return isAll() ? "all" : std::to_string(n_); }
 
 std::optional<Selection> parseSelection(const std::string& text) {
   if (text == "closest") return Selection::kClosest;

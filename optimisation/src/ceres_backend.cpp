@@ -106,7 +106,7 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   }
   const auto begin = std::chrono::steady_clock::now();
   const int n = problem.segments();
-  std::vector<Configuration> q = problem.path(x0);  // q[0] start, q[n] end: held constant
+  Path q = problem.path(x0);  // q[0] start, q[n] end: held constant
   ceres::Problem cp;
   const ProblemOptions& po = problem.options();
   for (int t = 0; t < n; ++t) {

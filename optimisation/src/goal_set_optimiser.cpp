@@ -30,8 +30,7 @@ std::string unsupportedMode(Backend backend, GoalMode mode) {
   return "";
 }
 
-std::string recheck(const collision::CollisionWorld& world,
-                    const std::vector<Configuration>& path) {
+std::string recheck(const collision::CollisionWorld& world, const Path& path) {
   return collision::pathProblem(world, path);
 }
 
@@ -115,8 +114,7 @@ TrajectoryProblem startProblem(const Starts& s, const goalsets::GoalConfiguratio
 
 // Why a path fails: the dense re-check, and in the continuous mode the end off the goal pose
 // (or region) by more than the solver's tolerance. "" when it passes.
-std::string pathFailure(const Starts& s, const goalsets::GoalConfiguration& goal,
-                        const std::vector<Configuration>& p) {
+std::string pathFailure(const Starts& s, const goalsets::GoalConfiguration& goal, const Path& p) {
   std::string why = recheck(s.world, p);
   if (why.empty() && s.options.mode == GoalMode::kContinuous) {
     const Pose target =
@@ -135,7 +133,7 @@ std::string pathFailure(const Starts& s, const goalsets::GoalConfiguration& goal
 // One start solved: the solver's result, and the path it gives.
 struct StartOutcome {
   SolveResult solve;
-  std::vector<Configuration> path;
+  Path path;
   double cost = 0.0;
   std::string failure;  // "" when the path passed
 };
@@ -163,7 +161,7 @@ StartOutcome solveStart(const Starts& s, const goalsets::GoalConfiguration& goal
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [c, x] : iterates) {
     if (out.failure.empty() && !(c < out.solve.cost)) break;  // the final point is as cheap
-    std::vector<Configuration> candidate = problem.path(x);
+    Path candidate = problem.path(x);
     if (pathFailure(s, goal, candidate).empty()) {
       out.path = std::move(candidate);
       out.cost = c;

@@ -144,15 +144,15 @@ Eigen::VectorXd TrajectoryProblem::upperBounds() const {
   return b;
 }
 
-std::vector<Configuration> TrajectoryProblem::path(const Eigen::VectorXd& x) const {
-  std::vector<Configuration> out;
+Path TrajectoryProblem::path(const Eigen::VectorXd& x) const {
+  Path out;
   for (int t = 0; t <= segments_; ++t) out.push_back(waypoint(x, t));
   return out;
 }
 
 double TrajectoryProblem::smoothness(const Eigen::VectorXd& x, Eigen::VectorXd* gradient) const {
   const int n = segments_;
-  std::vector<Configuration> q(static_cast<std::size_t>(n + 1));
+  Path q(static_cast<std::size_t>(n + 1));
   for (int t = 0; t <= n; ++t) q[static_cast<std::size_t>(t)] = waypoint(x, t);
   double f = 0.0;
   auto add = [&](int t, const Configuration& g) {

@@ -43,34 +43,12 @@ std::vector<PlanResult::Snapshot> snapshotsAfterStarts(const OptimiserPlanner& p
   return out;
 }
 
-// The exact referee over the checkpoints' paths (each distinct path once, as sampling::plan
-// applies it): a rejected path is no path.
-void refereeSnapshots(const collision::CollisionWorld& world, PlanResult& result) {
-  const collision::PathReferee referee(world);
-  std::vector<kinematics::Configuration> checked;
-  bool rejected = false;
-  for (auto& s : result.snapshots) {
-    if (s.path.empty()) continue;
-    if (s.path != checked) {
-      checked = s.path;
-      rejected = !referee.reject(s.path).empty();
-      result.referee_rejections += rejected ? 1 : 0;
-    }
-    if (rejected) s.path.clear();
-  }
-}
-
 PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
                          const sampling::Budget& budget, std::uint64_t seed,
-                         std::vector<double> checkpoints,
+                         const std::vector<double>& checkpoints,
                          const optimisation::OptimiserOptions& optimiser) {
   const bool by_iterations = budget.iterations > 0;
-  const double total = by_iterations ? static_cast<double>(budget.iterations) : budget.seconds;
-  checkpoints.erase(std::remove_if(checkpoints.begin(), checkpoints.end(),
-                                   [&](double c) { return !(c > 0.0 && c < total); }),
-                    checkpoints.end());
-  std::sort(checkpoints.begin(), checkpoints.end());
-  checkpoints.push_back(total);
+  const std::vector<double> marks = sampling::budgetMarks(budget, checkpoints);
 
   PlannerSettings settings;
   settings.world = problem.world;
@@ -106,9 +84,7 @@ PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
   // The goal a path reaches is the one nearest its end (the continuous mode's end slides), as
   // sampling::plan's ends exactly at one.
   const goalsets::GoalSet& goals = problem.goal->goalSet();
-  auto goalOf = [&](const std::vector<kinematics::Configuration>& path) {
-    return goals[goals.nearest(path.back())];
-  };
+  auto goalOf = [&](const kinematics::Path& path) { return goals[goals.nearest(path.back())]; };
   // Each improvement of the best path, after the start that found it.
   for (const auto& st : ours.starts()) {
     if (st.path.empty()) continue;
@@ -117,8 +93,8 @@ PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
       result.progress.push_back({st.time, length, goalOf(st.path).rank});
     }
   }
-  result.snapshots = snapshotsAfterStarts(ours, budget, checkpoints);
-  refereeSnapshots(*problem.world, result);
+  result.snapshots = snapshotsAfterStarts(ours, budget, marks);
+  sampling::refereeResult(*problem.world, result);  // before the result: snapshots only
   for (auto& snap : result.snapshots) {
     if (!snap.path.empty()) snap.goal = goalOf(snap.path);
   }
@@ -136,6 +112,14 @@ PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
 }
 
 }  // namespace
+
+optimisation::OptimiserOptions taskOptions(const tasks::TaskContext& context,
+                                           const tasks::Query& query) {
+  optimisation::OptimiserOptions options;
+  options.setTool(context.tool);
+  if (query.has_region) options.free_axis_W = query.region.free_axis_W;
+  return options;
+}
 
 sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
                           const sampling::Budget& budget, std::uint64_t seed,

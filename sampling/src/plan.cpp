@@ -16,12 +16,37 @@ namespace ob = ompl::base;
 
 namespace {
 
-// The exact referee over the result's path and the checkpoints' (each distinct path once).
-void refereePaths(const Problem& problem, PlanResult& result) {
-  const collision::PathReferee referee(*problem.world);
-  std::vector<Configuration> checked;
+// The problem's exact solution, when it ends at a goal of the set: its configurations and the
+// goal's index (-1 and no path otherwise: some planners end within a tolerance of a goal).
+int solutionPath(const Problem& problem, Path& path) {
+  path.clear();
+  if (!problem.pdef->hasExactSolution()) return -1;
+  auto* solution = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  const int g = problem.goal->indexOf(solution->getStates().back());
+  if (g < 0) return -1;
+  for (const ob::State* st : solution->getStates()) path.push_back(toConfiguration(st));
+  return g;
+}
+
+}  // namespace
+
+std::vector<double> budgetMarks(const Budget& budget, const std::vector<double>& checkpoints) {
+  const double total =
+      budget.iterations > 0 ? static_cast<double>(budget.iterations) : budget.seconds;
+  std::vector<double> marks;
+  for (double c : checkpoints) {
+    if (c > 0.0 && c < total) marks.push_back(c);
+  }
+  std::sort(marks.begin(), marks.end());
+  marks.push_back(total);
+  return marks;
+}
+
+void refereeResult(const collision::CollisionWorld& world, PlanResult& result) {
+  const collision::PathReferee referee(world);
+  Path checked;
   std::string why;
-  auto rejected = [&](const std::vector<Configuration>& path) {
+  auto rejected = [&](const Path& path) {
     if (path != checked) {
       checked = path;
       why = referee.reject(path);
@@ -40,38 +65,6 @@ void refereePaths(const Problem& problem, PlanResult& result) {
     result.length = 0.0;
   }
 }
-
-}  // namespace
-
-namespace {
-
-// The solve() calls of a run: one per checkpoint inside the budget, ascending, the last at the
-// whole budget (in the budget's unit).
-std::vector<double> solveMarks(const Budget& budget, const std::vector<double>& checkpoints) {
-  const double total =
-      budget.iterations > 0 ? static_cast<double>(budget.iterations) : budget.seconds;
-  std::vector<double> marks;
-  for (double c : checkpoints) {
-    if (c > 0.0 && c < total) marks.push_back(c);
-  }
-  std::sort(marks.begin(), marks.end());
-  marks.push_back(total);
-  return marks;
-}
-
-// The problem's exact solution, when it ends at a goal of the set: its configurations and the
-// goal's index (-1 and no path otherwise: some planners end within a tolerance of a goal).
-int solutionPath(const Problem& problem, std::vector<Configuration>& path) {
-  path.clear();
-  if (!problem.pdef->hasExactSolution()) return -1;
-  auto* solution = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-  const int g = problem.goal->indexOf(solution->getStates().back());
-  if (g < 0) return -1;
-  for (const ob::State* st : solution->getStates()) path.push_back(toConfiguration(st));
-  return g;
-}
-
-}  // namespace
 
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints) {
@@ -117,7 +110,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
 
   // One solve() per checkpoint, each continuing the last (the planners keep their trees).
   ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
-  for (double mark : solveMarks(budget, checkpoints)) {
+  for (double mark : budgetMarks(budget, checkpoints)) {
     ob::PlannerTerminationCondition ptc = ob::plannerNonTerminatingCondition();
     if (budget.iterations == 0) {
       ptc = ob::timedPlannerTerminationCondition(std::max(0.0, mark - elapsed()));
@@ -163,7 +156,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
       }
     }
   }
-  refereePaths(problem, result);
+  refereeResult(*problem.world, result);
   return result;
 }
 

@@ -437,7 +437,7 @@ void RRTConnectStar::refreshBest() {
   }
 }
 
-std::vector<Configuration> RRTConnectStar::bestPath() const {
+Path RRTConnectStar::bestPath() const {
   if (best_connection_ < 0) return {};
   return pathOf(connections_[static_cast<std::size_t>(best_connection_)]);
 }
@@ -447,8 +447,8 @@ RRTConnectStar::Motion* RRTConnectStar::rootOf(Motion* m) const {
   return m;
 }
 
-std::vector<Configuration> RRTConnectStar::pathOf(const Connection& c) const {
-  std::vector<Configuration> path;
+Path RRTConnectStar::pathOf(const Connection& c) const {
+  Path path;
   for (const Motion* m = c.start_side; m != nullptr; m = m->parent) path.push_back(m->q);
   std::reverse(path.begin(), path.end());
   const Motion* m = c.goal_side;
@@ -459,7 +459,7 @@ std::vector<Configuration> RRTConnectStar::pathOf(const Connection& c) const {
 
 // Random short-cuts between two points anywhere on the path (by arc length): a valid straight
 // motion replaces what lies between them when it is shorter.
-std::vector<Configuration> RRTConnectStar::shortcutPath(std::vector<Configuration> path) {
+Path RRTConnectStar::shortcutPath(Path path) {
   for (int it = 0; it < options_.shortcut_iterations && path.size() > 2; ++it) {
     std::vector<double> at(path.size(), 0.0);
     for (std::size_t i = 1; i < path.size(); ++i)
@@ -482,7 +482,7 @@ std::vector<Configuration> RRTConnectStar::shortcutPath(std::vector<Configuratio
     ++stats_.shortcuts_tried;
     if (!motionValid(a, b)) continue;
     ++stats_.shortcuts_accepted;
-    std::vector<Configuration> shorter(path.begin(), path.begin() + static_cast<long>(i1) + 1);
+    Path shorter(path.begin(), path.begin() + static_cast<long>(i1) + 1);
     if ((a - shorter.back()).norm() > 1e-12) shorter.push_back(a);
     shorter.push_back(b);
     for (std::size_t i = i2 + 1; i < path.size(); ++i) {
@@ -496,7 +496,7 @@ std::vector<Configuration> RRTConnectStar::shortcutPath(std::vector<Configuratio
 // InsertPath (Paulin et al., Fig. 4): each vertex of the short-cut path enters the start tree
 // by RRT* insertion with the previous path vertex among its candidate parents, so the whole
 // path is always recoverable from the tree.
-void RRTConnectStar::insertPath(const std::vector<Configuration>& path, Motion* goal_root) {
+void RRTConnectStar::insertPath(const Path& path, Motion* goal_root) {
   Motion* previous = start_tree_->motions.front().get();
   for (std::size_t i = 1; i < path.size(); ++i) {
     Motion* m = insert(*start_tree_, path[i], previous, false);

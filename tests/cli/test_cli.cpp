@@ -167,7 +167,9 @@ const BadInput kBadInputs[] = {
     {"PlanUnknownPlanner", "plan --task cubicle --planner RRT# --iterations 10 --out /tmp/x", 2,
      "multigoal plan: error: --planner: unknown planner 'RRT#' (known: RRTConnect*+S, "
      "RRTConnect*, RRTConnect+S, MRRTConnect+S, RRTConnect, RRT*, InformedRRT*, BIT*, ABIT*, "
-     "AIT*, LBTRRT)"},
+     "AIT*, LBTRRT, optimiser-discrete, optimiser-continuous, optimiser-discrete-nlopt, "
+     "optimiser-continuous-nlopt, optimiser-discrete-nlopt-auglag, "
+     "optimiser-continuous-nlopt-auglag, optimiser-discrete-ceres)"},
     {"PlanNoGoals", "plan --task cubicle --goals 0 --iterations 10 --out /tmp/x", 2,
      "multigoal plan: error: --goals: '0' is not an integer >= 1 or 'all'"},
     {"PlanQueryOutOfRange", "plan --task cubicle --query 100 --iterations 10 --out /tmp/x", 2,
@@ -422,6 +424,26 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
   EXPECT_NE(slurp((dir / "summary.json").string()).find("\"status\": \"no_path\""),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "path.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// plan runs either family by its registry name: the optimiser on the same road, its iteration
+// budget its solver iterations summed over its starts, the goal it reaches ranked.
+TEST(CliPlan, RunsTheOptimiserByItsRegistryName) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("multigoal_cli_plan_opt_" + std::to_string(::getpid()));
+  const Result r =
+      run("plan --task cubicle --query 3 --goals 4 --planner optimiser-discrete --iterations 300 "
+          "--out " +
+          dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("solved: optimiser-discrete, 4 goals, path length ", 0), 0u) << r.out;
+  const std::string summary = slurp((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"planner\": \"optimiser-discrete\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"iterations\": 300"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"goal_rank\": "), std::string::npos) << summary;
+  const auto rows = lines(slurp((dir / "path.csv").string()));
+  ASSERT_GE(rows.size(), 3u);
   std::filesystem::remove_all(dir);
 }
 

@@ -14,9 +14,9 @@ namespace fs = std::filesystem;
 
 Row row(std::size_t query, double checkpoint, double length) {
   Row r;
-  r.key = {"cubicle", query, "RRTConnect*+S", "closest", "5", 1};
+  r.key = {"cubicle", query, "RRTConnect*+S", goalsets::Selection::kClosest, GoalCount(5), 1};
   r.goal_count = 5;
-  r.budget = "iterations";
+  r.budget = BudgetUnit::kIterations;
   r.checkpoint = checkpoint;
   r.solved = length > 0.0;
   r.path_length = length;

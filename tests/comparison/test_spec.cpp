@@ -12,11 +12,71 @@ namespace {
 SweepSpec threeByThree() {
   SweepSpec spec;
   spec.queries = {0, 4, 7};
-  spec.planners = {"RRTConnect*+S", "optimiser-discrete"};
-  spec.selections = {"closest"};
-  spec.goal_counts = {"1", "all"};
+  spec.planners = parsePlanners({"RRTConnect*+S", "optimiser-discrete"});
+  spec.selections = {goalsets::Selection::kClosest};
+  spec.goal_counts = {GoalCount(1), GoalCount::all()};
   spec.seeds = {1, 2, 3};
   return spec;
+}
+
+// The typed fields read their spellings and name the first that is not one.
+TEST(SpecFields, ParseTheirSpellingsAndNameTheFirstBadOne) {
+  auto message = [](auto parse) {
+    try {
+      parse();
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const auto ids = parsePlanners({"RRTConnect*+S", "optimiser-continuous-nlopt"});
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(ids[0].family, planners::Family::kSampling);
+  EXPECT_EQ(ids[1].family, planners::Family::kOptimiser);
+  EXPECT_EQ(ids[1].backend, optimisation::Backend::kNloptSlsqp);
+  EXPECT_EQ(message([] {
+              parsePlanners({"RRTConnect", "optimiser-discrete-ipopt"});
+            }).rfind("planners: unknown planner 'optimiser-discrete-ipopt' (known: ", 0),
+            0u);
+  EXPECT_EQ(parseSelections({"random", "closest"}),
+            (std::vector<goalsets::Selection>{goalsets::Selection::kRandom,
+                                              goalsets::Selection::kClosest}));
+  EXPECT_EQ(message([] {
+              parseSelections({"closest", "nearest"});
+            }),
+            "selections: 'nearest' is not one of random, closest");
+  EXPECT_EQ(message([] { parseSelections({"all"}); }),
+            "selections: 'all' is not one of random, closest (all goals: a goal count of all)");
+  EXPECT_EQ(parseGoalCounts({"1", "32", "all"}),
+            (std::vector<GoalCount>{GoalCount(1), GoalCount(32), GoalCount::all()}));
+  for (const char* bad : {"0", "-1", "3x", "", "ALL", "1e3"}) {
+    EXPECT_EQ(message([&] {
+                parseGoalCounts({"5", bad});
+              }),
+              "goal_counts: '" + std::string(bad) + "' is not a count >= 1 or 'all'")
+        << bad;
+  }
+}
+
+// A goal count: N or all, spelt as runs files write it, ordered by N with all last.
+TEST(GoalCount, SpellsOrdersAndResolvesAgainstThePool) {
+  EXPECT_EQ(GoalCount(32).toString(), "32");
+  EXPECT_EQ(GoalCount::all().toString(), "all");
+  EXPECT_EQ(GoalCount::parse("32"), GoalCount(32));
+  EXPECT_EQ(GoalCount::parse("all"), GoalCount::all());
+  EXPECT_FALSE(GoalCount::parse("0"));
+  EXPECT_THROW(GoalCount(0), InvalidArgument);
+  EXPECT_TRUE(GoalCount(1) < GoalCount(5));
+  EXPECT_TRUE(GoalCount(1000000) < GoalCount::all());
+  EXPECT_FALSE(GoalCount::all() < GoalCount::all());
+  EXPECT_EQ(GoalCount(5).of(200), 5u);
+  EXPECT_EQ(GoalCount::all().of(200), 200u);
+  EXPECT_EQ(GoalCount(5).count(), std::optional<std::size_t>(5));
+  EXPECT_FALSE(GoalCount::all().count());
+  EXPECT_EQ(parseBudgetUnit("s"), BudgetUnit::kSeconds);
+  EXPECT_EQ(parseBudgetUnit("iterations"), BudgetUnit::kIterations);
+  EXPECT_FALSE(parseBudgetUnit("it"));
+  EXPECT_STREQ(toString(BudgetUnit::kIterations), "iterations");
 }
 
 // Shards partition the run list: disjoint, together all of it, each in the list's order.
@@ -42,7 +102,7 @@ TEST(EnumerateRuns, ShardsPartitionTheRunList) {
 
 // A run's seed depends on the sweep's seed and the query, and on nothing else.
 TEST(RunSeed, MixesTheQueryIntoTheSeed) {
-  RunKey a{"cubicle", 0, "RRTConnect*+S", "random", "5", 1};
+  RunKey a{"cubicle", 0, "RRTConnect*+S", goalsets::Selection::kRandom, GoalCount(5), 1};
   RunKey b = a, c = a, d = a;
   b.query = 1;
   c.seed = 2;
@@ -92,18 +152,18 @@ TEST(Validate, NamesTheFieldAndTheProblem) {
   };
   SweepSpec spec = threeByThree();
   EXPECT_EQ(message(spec), "");
-  spec.planners = {"optimiser-discrete-ipopt"};
-  EXPECT_EQ(message(spec).rfind("planners: unknown planner 'optimiser-discrete-ipopt' (known: ", 0),
-            0u);
+  spec.planners = {planners::PlannerId{planners::Family::kOptimiser, "RRTConnect"}};
+  EXPECT_EQ(message(spec).rfind("planners: unknown planner 'RRTConnect' (known: ", 0), 0u);
+  spec = threeByThree();
+  spec.selections = {goalsets::Selection::kAll};
+  EXPECT_EQ(message(spec),
+            "selections: 'all' is not one of random, closest (all goals: a goal count of all)");
   spec = threeByThree();
   spec.queries = {3, 3};
   EXPECT_EQ(message(spec), "queries: query 3 is given twice (each run would be written twice)");
   spec = threeByThree();
   spec.checkpoints = {0.5, 0.2};
   EXPECT_EQ(message(spec), "checkpoints: must be positive and increasing, got 0.5,0.2");
-  spec = threeByThree();
-  spec.goal_counts = {"0"};
-  EXPECT_EQ(message(spec), "goal_counts: '0' is not a count >= 1 or 'all'");
   spec = threeByThree();
   spec.shard = 2;
   spec.shards = 2;

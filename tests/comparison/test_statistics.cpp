@@ -26,9 +26,9 @@ TEST(MeanInterval, IsTheTInterval) {
 Row row(std::size_t query, const std::string& goals, bool solved, double length, double time,
         int rank) {
   Row r;
-  r.key = {"t", query, "P", "random", goals, 1};
+  r.key = {"t", query, "P", goalsets::Selection::kRandom, *GoalCount::parse(goals), 1};
   r.goal_count = goals == "1" ? 1 : 4;
-  r.budget = "iterations";
+  r.budget = BudgetUnit::kIterations;
   r.checkpoint = 10;
   r.solved = solved;
   r.path_length = length;
@@ -44,7 +44,7 @@ TEST(Summarise, PairsTheImprovementByQueryAndSeed) {
                                  row(1, "4", true, 6.0, 2.5, 2),  row(2, "4", true, 1.0, 1.0, 4)};
   const auto s = summarise(rows);
   ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[0].goals, "1");
+  EXPECT_EQ(s[0].goals, GoalCount(1));
   EXPECT_EQ(s[0].solved, 2u);
   EXPECT_DOUBLE_EQ(s[0].length.mean, 7.0);
   const Summary& four = s[1];

@@ -22,6 +22,7 @@
 namespace multigoal::collision {
 
 using kinematics::Configuration;
+using kinematics::Path;
 
 /// \brief Two things in contact: a robot body and a scene object or another robot body.
 struct Contact {

@@ -15,7 +15,7 @@ namespace multigoal::collision {
 /// \brief "" when every waypoint and segment of `path` is valid in `world` (its checker,
 /// padding and motion resolution as set); otherwise what is wrong and where ("waypoint 3:
 /// forearm - shelf_wall_1", "segment 2 is in collision").
-std::string pathProblem(const CollisionWorld& world, const std::vector<Configuration>& path);
+std::string pathProblem(const CollisionWorld& world, const Path& path);
 
 class PathReferee {
  public:
@@ -23,7 +23,7 @@ class PathReferee {
   explicit PathReferee(const CollisionWorld& world, double resolution = 0.002);
 
   /// \brief pathProblem() in the exact world.
-  std::string reject(const std::vector<Configuration>& path) const;
+  std::string reject(const Path& path) const;
 
   const CollisionWorld& world() const { return exact_; }
 

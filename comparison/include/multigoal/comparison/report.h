@@ -23,9 +23,9 @@ struct ReportFiles {
 ReportFiles writeReport(const std::string& dir);
 
 /// \brief The OMPL benchmark log (ompl::tools::Benchmark's own writer, so that
-/// ompl_benchmark_statistics.py and Planner Arena read it) of the sampling planners' runs of
-/// one task, selection and N at the last checkpoint.
+/// ompl_benchmark_statistics.py and Planner Arena read it) of every planner's runs (both
+/// families) of one task, selection and N at the last checkpoint; "" when there are none.
 std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& task,
-                             const std::string& select, const std::string& goals);
+                             goalsets::Selection select, GoalCount goals);
 
 }  // namespace multigoal::comparison

@@ -16,7 +16,7 @@ namespace multigoal::comparison {
 struct Row {
   RunKey key;
   std::size_t goal_count = 0;  ///< Goal configurations handed to the planner.
-  std::string budget;          ///< "s" or "iterations".
+  BudgetUnit budget = BudgetUnit::kSeconds;
   double checkpoint = 0.0;
   bool solved = false;
   double path_length = 0.0;     ///< rad

@@ -8,29 +8,44 @@
 /// Planners are spelt as planners::plannerNames() lists them (the registry of both families).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/goalsets/goal_set.h"
+#include "multigoal/planners/registry.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::comparison {
 
+using goalsets::GoalCount;
+
+/// \brief What a sweep's checkpoints count: seconds of planning, or iterations (sampling:
+/// planner iterations; optimiser: solver iterations summed over its starts).
+enum class BudgetUnit { kSeconds, kIterations };
+
+/// \brief "s" or "iterations", as runs files and sweep.txt write the unit.
+const char* toString(BudgetUnit unit);
+std::optional<BudgetUnit> parseBudgetUnit(const std::string& text);
+
 struct SweepSpec {
   std::string task = "cubicle";      ///< Name (cubicle, vine) or task file.
   std::vector<std::size_t> queries;  ///< Query indices.
-  std::vector<std::string> planners = {"RRTConnect*+S", "optimiser-discrete"};
-  std::vector<std::string> selections = {"random", "closest"};
-  std::vector<std::string> goal_counts = {"1", "5", "32"};  ///< N, or "all".
+  std::vector<multigoal::planners::PlannerId> planners = {
+      multigoal::planners::plannerId("RRTConnect*+S"),
+      multigoal::planners::plannerId("optimiser-discrete")};
+  /// \brief Closest or random (all of the pool is a goal count, not a selection).
+  std::vector<goalsets::Selection> selections = {goalsets::Selection::kRandom,
+                                                 goalsets::Selection::kClosest};
+  std::vector<GoalCount> goal_counts = {GoalCount(1), GoalCount(5), GoalCount(32)};
   /// \brief Each run's random choices (the random-N subset, the planner's samples) take a seed
   /// mixed from one of these and the query index (runSeed), so that queries draw independently.
   std::vector<std::uint64_t> seeds = {1};
-  /// \brief Checkpoints, ascending: seconds of planning, or iterations with `by_iterations`
-  /// (sampling: planner iterations; optimiser: solver iterations summed over its starts).
-  /// The last is the run's budget.
+  /// \brief Checkpoints, ascending, in `unit`; the last is the run's budget.
   std::vector<double> checkpoints = {0.1, 0.2, 0.5, 1.0};
-  bool by_iterations = false;
+  BudgetUnit unit = BudgetUnit::kSeconds;
   /// \brief Select the N goals among the collision-free goal configurations (as a user
   /// checks IK solutions before planning), ranks counted among them; false: among all.
   bool collision_free_goals = true;
@@ -45,9 +60,11 @@ struct SweepSpec {
 struct RunKey {
   std::string task;
   std::size_t query = 0;
+  /// \brief The planner's registry name. Kept as its spelling, not a PlannerId: a runs file
+  /// may come from a build with a planner this one lacks, and its report must still read.
   std::string planner;
-  std::string select;
-  std::string goals;  ///< As asked: a count or "all".
+  goalsets::Selection select = goalsets::Selection::kClosest;
+  GoalCount goals = GoalCount(1);  ///< As asked: N or all.
   std::uint64_t seed = 1;
   /// \brief task/query/planner/select/goals/seed
   std::string id() const;
@@ -66,7 +83,14 @@ class SpecError : public InvalidArgument {
   std::string field_, problem_;
 };
 
-/// \brief Validates the spec (known planners, N >= 1 or "all", ascending positive
+/// \brief The spec's typed fields from their spellings, as a front end reads them (the
+/// registry's planner names; closest, random; N or all); SpecError naming the field and the
+/// first spelling that is not one.
+std::vector<multigoal::planners::PlannerId> parsePlanners(const std::vector<std::string>& names);
+std::vector<goalsets::Selection> parseSelections(const std::vector<std::string>& names);
+std::vector<GoalCount> parseGoalCounts(const std::vector<std::string>& texts);
+
+/// \brief Validates the spec (planners the registry knows, closest or random, ascending positive
 /// checkpoints, queries in range and distinct, a shard within its count); throws SpecError.
 void validate(const SweepSpec& spec, const tasks::Task& task);
 

@@ -21,7 +21,10 @@ Interval meanInterval(const std::vector<double>& values);
 
 /// \brief One group: task, planner, selection, N and checkpoint.
 struct Summary {
-  std::string task, planner, select, goals, budget;
+  std::string task, planner;
+  goalsets::Selection select = goalsets::Selection::kClosest;
+  GoalCount goals = GoalCount(1);
+  BudgetUnit budget = BudgetUnit::kSeconds;
   double checkpoint = 0.0;
   double goal_count = 0.0;  ///< Mean goals handed to the planner (N, or the set's size).
   std::size_t runs = 0, solved = 0;

@@ -68,6 +68,36 @@ class GoalSet {
   std::vector<Pose> flange_poses_;
 };
 
+/// \brief How many goal configurations a planner is handed: N >= 1, or all of the set it is
+/// selected from. Spelt "32" or "all" (runs files, sweep ids, the command line).
+class GoalCount {
+ public:
+  /// \brief N goals; InvalidArgument for 0.
+  explicit GoalCount(std::size_t n);
+  static GoalCount all();
+  /// \brief "32" or "all"; nothing for anything else ("0", "-1", "3x", "").
+  static std::optional<GoalCount> parse(const std::string& text);
+
+  bool isAll() const { return n_ == 0; }
+  /// \brief N; nothing for all.
+  std::optional<std::size_t> count() const {
+    return isAll() ? std::nullopt : std::optional<std::size_t>(n_);
+  }
+  /// \brief N, or `pool` for all.
+  std::size_t of(std::size_t pool) const { return isAll() ? pool : n_; }
+  std::string toString() const;
+
+  friend bool operator==(GoalCount a, GoalCount b) { return a.n_ == b.n_; }
+  friend bool operator!=(GoalCount a, GoalCount b) { return a.n_ != b.n_; }
+  /// \brief Ascending N, all last.
+  friend bool operator<(GoalCount a, GoalCount b) { return a.rank() < b.rank(); }
+
+ private:
+  GoalCount() = default;
+  std::size_t rank() const { return isAll() ? static_cast<std::size_t>(-1) : n_; }
+  std::size_t n_ = 0;  // 0: all
+};
+
 /// \brief How a planner is handed a subset of the goal set.
 enum class Selection { kClosest, kRandom, kAll };
 

@@ -72,7 +72,7 @@ struct OptimisationResult {
   enum class Status { kSolved, kNoFeasibleResult };
   Status status = Status::kNoFeasibleResult;
   std::string backend;
-  std::vector<Configuration> path;
+  Path path;
   double length = 0.0;   ///< Joint-space path length (rad).
   double cost = 0.0;     ///< F_s + F_o of the kept result.
   int iterations = 0;    ///< Summed over all starts.
@@ -92,7 +92,7 @@ struct OptimisationResult {
 
 /// \brief Why a result fails the dense re-check, or "" when it passes: every waypoint valid
 /// (limits, collisions) and every segment valid at the world's motion resolution.
-std::string recheck(const collision::CollisionWorld& world, const std::vector<Configuration>& path);
+std::string recheck(const collision::CollisionWorld& world, const Path& path);
 
 /// \brief Runs the multi-start over `goals` (already selected: closest-N or random-N). Throws
 /// InvalidArgument when the start is invalid or the goal set empty. `after_start` (optional)

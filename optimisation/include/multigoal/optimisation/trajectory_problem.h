@@ -53,6 +53,7 @@
 namespace multigoal::optimisation {
 
 using kinematics::Configuration;
+using kinematics::Path;
 using kinematics::Pose;
 
 struct ProblemOptions {
@@ -129,7 +130,7 @@ class TrajectoryProblem {
   std::vector<std::pair<int, int>> constraintPattern() const;
 
   /// \brief Start, waypoints and end as a path.
-  std::vector<Configuration> path(const Eigen::VectorXd& x) const;
+  Path path(const Eigen::VectorXd& x) const;
 
   /// \brief The problem's own copy of the world, with unpadded bodies: distances and their
   /// gradients are those of the bodies as they are.
@@ -176,8 +177,8 @@ class TrajectoryProblem {
 
   collision::CollisionWorld world_;  // a copy with the bodies as they are (no padding)
   Configuration start_;
-  Configuration end_;                   // fixed goal (discrete) or seed goal (continuous)
-  std::vector<Configuration> initial_;  // start, via..., end
+  Configuration end_;  // fixed goal (discrete) or seed goal (continuous)
+  Path initial_;       // start, via..., end
   /// \brief The initial polyline at fraction s of its joint-space length.
   Configuration initialAt(double s) const;
   std::optional<GoalPoseConstraint> goal_pose_;

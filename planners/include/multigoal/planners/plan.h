@@ -12,6 +12,7 @@
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/sampling/plan.h"
+#include "multigoal/tasks/task.h"
 
 namespace multigoal::planners {
 
@@ -21,6 +22,11 @@ namespace multigoal::planners {
 /// after it), an iteration budget the solver iterations summed over the starts (a start that
 /// begins under it runs to its own end). At each checkpoint (in the budget's unit) the best
 /// path of the starts finished by then; at the last, the optimiser's result.
+/// \brief The optimiser's options a task's query implies: the task's tool, and the free axis of
+/// the query's goal region when it has one (the rest at their defaults).
+optimisation::OptimiserOptions taskOptions(const tasks::TaskContext& context,
+                                           const tasks::Query& query);
+
 sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
                           const sampling::Budget& budget, std::uint64_t seed,
                           const std::vector<double>& checkpoints = {},

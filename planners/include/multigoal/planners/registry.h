@@ -37,6 +37,11 @@ struct PlannerId {
   optimisation::Backend backend = optimisation::Backend::kIpopt;
 };
 
+inline bool operator==(const PlannerId& a, const PlannerId& b) {
+  return a.family == b.family && a.name == b.name && a.mode == b.mode && a.backend == b.backend;
+}
+inline bool operator!=(const PlannerId& a, const PlannerId& b) { return !(a == b); }
+
 /// \brief The optimiser's spelling for a mode and backend: `optimiser-discrete`,
 /// `optimiser-continuous-nlopt`. Throws InvalidArgument when the backend cannot solve the mode.
 std::string optimiserName(optimisation::GoalMode mode, optimisation::Backend backend);

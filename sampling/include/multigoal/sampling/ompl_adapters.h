@@ -18,6 +18,7 @@
 namespace multigoal::sampling {
 
 using kinematics::Configuration;
+using kinematics::Path;
 
 /// \brief A 6-D RealVectorStateSpace bounded by the limits (joint i in [lower, upper]).
 std::shared_ptr<ompl::base::RealVectorStateSpace> makeStateSpace(

@@ -28,9 +28,9 @@ struct PlanResult {
   /// not reported: the result is kNoPath with the referee's reason, a checkpoint has no path.
   int referee_rejections = 0;
   std::string planner;
-  std::vector<Configuration> path;  ///< Start first, a goal configuration last.
-  double length = 0.0;              ///< Joint-space path length (rad).
-  double planning_time = 0.0;       ///< Seconds the planner ran.
+  Path path;                   ///< Start first, a goal configuration last.
+  double length = 0.0;         ///< Joint-space path length (rad).
+  double planning_time = 0.0;  ///< Seconds the planner ran.
   double time_to_first_solution = -1.0;
   std::uint64_t iterations = 0;
   struct Progress {
@@ -46,7 +46,7 @@ struct PlanResult {
     double at;  ///< The checkpoint, in the budget's unit (seconds or iterations).
     double time;
     std::uint64_t iterations;
-    std::vector<Configuration> path;  ///< Empty: no path yet.
+    Path path;  ///< Empty: no path yet.
     goalsets::GoalConfiguration goal;
   };
   std::vector<Snapshot> snapshots;
@@ -59,6 +59,15 @@ struct PlanResult {
 /// referee before it is reported (outside the planning time).
 PlanResult plan(const Problem& problem, const std::string& planner_name, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints = {});
+
+/// \brief Where a run with `checkpoints` is looked at: the checkpoints inside the budget (in
+/// its unit), ascending, then the whole budget. Every family's run keeps one snapshot each.
+std::vector<double> budgetMarks(const Budget& budget, const std::vector<double>& checkpoints);
+
+/// \brief The exact referee (collision::PathReferee) over a result, each distinct path once:
+/// a checkpoint's rejected path becomes no path; a rejected solved result becomes kNoPath with
+/// the referee's reason. Counts the rejections in `referee_rejections`.
+void refereeResult(const collision::CollisionWorld& world, PlanResult& result);
 
 /// \brief Whether RRTConnect* (seeded, no short-cutting) finds any path from `start` to one of
 /// the collision-free configurations of `goals` within `iterations`, with the world's checker.

@@ -150,15 +150,15 @@ class RRTConnectStar : public ompl::base::Planner {
   double heuristic(const kinematics::Configuration& q) const;
   bool sample(kinematics::Configuration& q);
   void refreshBest();
-  std::vector<kinematics::Configuration> bestPath() const;
-  std::vector<kinematics::Configuration> pathOf(const Connection& c) const;
+  kinematics::Path bestPath() const;
+  kinematics::Path pathOf(const Connection& c) const;
   Motion* rootOf(Motion* m) const;
   void shortcutAndInsert(const Connection& c);
   Motion* addVertex(Tree& tree, std::unique_ptr<Motion> m);
   int pickGoal();
   bool sampleEllipsoid(std::size_t goal, kinematics::Configuration& q);
-  std::vector<kinematics::Configuration> shortcutPath(std::vector<kinematics::Configuration> path);
-  void insertPath(const std::vector<kinematics::Configuration>& path, Motion* goal_root);
+  kinematics::Path shortcutPath(kinematics::Path path);
+  void insertPath(const kinematics::Path& path, Motion* goal_root);
   int rankOf(int goal_index) const;
   // The steps of solve(): the trees rooted at the start and every valid goal (once, at the
   // first call; false without a start); one iteration's extend and greedy connect, returning
