@@ -25,6 +25,9 @@ OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
   specs_.recognizedGoal = ob::GOAL_STATES;
   specs_.optimizingPaths = true;
   addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(best_cost_); });
+  addPlannerProgressProperty("iterations INTEGER", [this] {
+    return std::to_string(starts_.empty() ? 0 : starts_.back().iterations);
+  });
 }
 
 void OptimiserPlanner::clear() {
@@ -48,8 +51,18 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
         after.time = so_far.progress.empty() ? 0.0 : so_far.progress.back().first;
         after.iterations = static_cast<std::uint64_t>(so_far.iterations);
         if (so_far.status == optimisation::OptimisationResult::Status::kSolved) {
+          // The result so far is the best over the starts: a new one is an improvement, told
+          // through OMPL's intermediate-solution callback as the sampling planners tell theirs.
+          const bool improved = so_far.length < best_cost_;
           best_cost_ = so_far.length;
           after.path = so_far.path;
+          const auto& callback = pdef_->getIntermediateSolutionCallback();
+          if (improved && callback) {
+            const auto p = sampling::geometricPath(si_, so_far.path);
+            const std::vector<ob::State*>& states = p->getStates();
+            callback(this, std::vector<const ob::State*>(states.begin(), states.end()),
+                     ob::Cost(best_cost_));
+          }
         }
         starts_.push_back(std::move(after));
         return !ptc() && (max_iterations_ == 0 ||
@@ -58,14 +71,7 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
   if (result_.status != optimisation::OptimisationResult::Status::kSolved) {
     return ob::PlannerStatus::TIMEOUT;
   }
-  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-  ob::State* s = si_->allocState();
-  for (const auto& q : result_.path) {
-    fromConfiguration(q, s);
-    path->append(s);
-  }
-  si_->freeState(s);
-  pdef_->addSolutionPath(path, false, 0.0, getName());
+  pdef_->addSolutionPath(sampling::geometricPath(si_, result_.path), false, 0.0, getName());
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

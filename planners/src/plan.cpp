@@ -7,6 +7,7 @@
 #include "multigoal/collision/path_referee.h"
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/planners/optimiser_planner.h"
+#include "multigoal/sampling/ompl_adapters.h"
 
 namespace multigoal::planners {
 namespace {
@@ -63,36 +64,35 @@ PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
   problem.pdef->clearSolutionPaths();
   planner->setProblemDefinition(problem.pdef);
   planner->setup();
-  // The optimiser polls the condition between starts; its own budget bounds each start.
-  const ompl::base::PlannerStatus status =
-      planner->solve(by_iterations ? ompl::base::plannerNonTerminatingCondition()
-                                   : ompl::base::timedPlannerTerminationCondition(budget.seconds));
-  const auto& ours = *planner->as<OptimiserPlanner>();
-  const optimisation::OptimisationResult& r = ours.result();
-
   PlanResult result;
   result.planner = id.name;
-  result.reason = status.asString();
-  result.planning_time = r.seconds;
-  result.iterations = static_cast<std::uint64_t>(r.iterations);
-  for (const auto& st : ours.starts()) {
-    if (!st.path.empty()) {
-      result.time_to_first_solution = st.time;
-      break;
-    }
-  }
   // The goal a path reaches is the one nearest its end (the continuous mode's end slides), as
   // sampling::plan's ends exactly at one.
   const goalsets::GoalSet& goals = problem.goal->goalSet();
   auto goalOf = [&](const kinematics::Path& path) { return goals[goals.nearest(path.back())]; };
-  // Each improvement of the best path, after the start that found it.
-  for (const auto& st : ours.starts()) {
-    if (st.path.empty()) continue;
-    const double length = kinematics::pathLength(st.path);
-    if (result.progress.empty() || length < result.progress.back().cost) {
-      result.progress.push_back({st.time, length, goalOf(st.path).rank});
-    }
-  }
+  // Each improvement of the best path, told after the start that found it through OMPL's
+  // intermediate-solution callback (the road sampling::plan reads the sampling family's on).
+  const auto begin = std::chrono::steady_clock::now();
+  problem.pdef->setIntermediateSolutionCallback(
+      [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>& states,
+          const ompl::base::Cost cost) {
+        if (states.empty()) return;
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        const int rank = goals[goals.nearest(sampling::toConfiguration(states.back()))].rank;
+        result.progress.push_back({t, cost.value(), rank});
+      });
+  // The optimiser polls the condition between starts; its own budget bounds each start.
+  const ompl::base::PlannerStatus status =
+      planner->solve(by_iterations ? ompl::base::plannerNonTerminatingCondition()
+                                   : ompl::base::timedPlannerTerminationCondition(budget.seconds));
+  problem.pdef->setIntermediateSolutionCallback(nullptr);
+  const auto& ours = *planner->as<OptimiserPlanner>();
+  const optimisation::OptimisationResult& r = ours.result();
+  result.reason = status.asString();
+  result.planning_time = r.seconds;
+  result.iterations = static_cast<std::uint64_t>(r.iterations);
+  if (!result.progress.empty()) result.time_to_first_solution = result.progress.front().time;
   result.snapshots = snapshotsAfterStarts(ours, budget, marks);
   sampling::refereeResult(*problem.world, result);  // before the result: snapshots only
   for (auto& snap : result.snapshots) {

@@ -28,6 +28,18 @@ void fromConfiguration(const Configuration& q, ob::State* state) {
   for (int i = 0; i < kinematics::kNumJoints; ++i) v->values[i] = q[i];
 }
 
+std::shared_ptr<ompl::geometric::PathGeometric> geometricPath(const ob::SpaceInformationPtr& si,
+                                                              const Path& path) {
+  auto out = std::make_shared<ompl::geometric::PathGeometric>(si);
+  ob::State* s = si->allocState();
+  for (const auto& q : path) {
+    fromConfiguration(q, s);
+    out->append(s);  // copies the state
+  }
+  si->freeState(s);
+  return out;
+}
+
 CollisionValidityChecker::CollisionValidityChecker(
     const ob::SpaceInformationPtr& si, std::shared_ptr<const collision::CollisionWorld> world)
     : ob::StateValidityChecker(si), world_(std::move(world)) {}

@@ -76,9 +76,10 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
   ob::PlannerPtr planner = makePlanner(planner_name, problem.si, seed, budget.iterations);
   planner->setProblemDefinition(problem.pdef);
   planner->setup();
-  // A planner that declares max_iterations (RRTConnect*) counts its own iterations and keeps
-  // its own anytime record; OMPL's planners count one iteration per evaluation of their
-  // termination condition and report improvements through the intermediate-solution callback.
+  // A planner that declares max_iterations (RRTConnect*) counts its own iterations and reports
+  // them as the progress property "iterations INTEGER"; OMPL's planners count one iteration
+  // per evaluation of their termination condition. Every planner reports its improvements
+  // through the problem's intermediate-solution callback: the anytime record.
   const bool own_iterations = planner->params().hasParam("max_iterations");
   const auto& goals = problem.goal->goalSet();
 
@@ -86,22 +87,19 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  if (!own_iterations) {
-    auto rankOfState = [&](const ob::State* s) {
-      const int i = problem.goal->indexOf(s);
-      return i < 0 ? 0 : goals[static_cast<std::size_t>(i)].rank;
-    };
-    problem.pdef->setIntermediateSolutionCallback(
-        [&, rankOfState](const ob::Planner*, const std::vector<const ob::State*>& states,
-                         const ob::Cost cost) {
-          if (!result.progress.empty() && cost.value() >= result.progress.back().cost) return;
-          // OMPL hands the states goal-first for some planners: the goal end is the one in the set.
-          const int rank = states.empty()
-                               ? 0
-                               : std::max(rankOfState(states.front()), rankOfState(states.back()));
-          result.progress.push_back({elapsed(), cost.value(), rank});
-        });
-  }
+  auto rankOfState = [&](const ob::State* s) {
+    const int i = problem.goal->indexOf(s);
+    return i < 0 ? 0 : goals[static_cast<std::size_t>(i)].rank;
+  };
+  problem.pdef->setIntermediateSolutionCallback(
+      [&, rankOfState](const ob::Planner*, const std::vector<const ob::State*>& states,
+                       const ob::Cost cost) {
+        if (!result.progress.empty() && cost.value() >= result.progress.back().cost) return;
+        // OMPL hands the states goal-first for some planners: the goal end is the one in the set.
+        const int rank =
+            states.empty() ? 0 : std::max(rankOfState(states.front()), rankOfState(states.back()));
+        result.progress.push_back({elapsed(), cost.value(), rank});
+      });
   std::uint64_t evaluations = 0;
   auto iterations = [&]() -> std::uint64_t {
     if (!own_iterations) return evaluations;
@@ -137,13 +135,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
   problem.pdef->setIntermediateSolutionCallback(nullptr);
   result.iterations = iterations();
 
-  if (own_iterations) {
-    const auto& ours = *planner->as<RRTConnectStar>();
-    result.time_to_first_solution = ours.timeToFirstSolution();
-    for (const auto& p : ours.progress()) result.progress.push_back({p.time, p.cost, p.rank});
-  } else if (!result.progress.empty()) {
-    result.time_to_first_solution = result.progress.front().time;
-  }
+  if (!result.progress.empty()) result.time_to_first_solution = result.progress.front().time;
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     result.goal_index = solutionPath(problem, result.path);
     if (result.goal_index >= 0) {

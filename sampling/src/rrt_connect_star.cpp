@@ -623,15 +623,18 @@ void RRTConnectStar::shortcutAfter(int fresh, double before) {
 }
 
 void RRTConnectStar::publishBestPath() {
-  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-  ob::State* s = si_->allocState();
-  for (const auto& q : bestPath()) {
-    fromConfiguration(q, s);
-    path->append(s);
-  }
-  si_->freeState(s);
   pdef_->clearSolutionPaths();
-  pdef_->addSolutionPath(path, false, 0.0, getName());
+  pdef_->addSolutionPath(geometricPath(si_, bestPath()), false, 0.0, getName());
+}
+
+// OMPL's road for an anytime planner's improvements, as RRT* and BIT* take it: the problem's
+// intermediate-solution callback with the new best path, start first, and its length.
+void RRTConnectStar::reportImprovement() const {
+  const auto& callback = pdef_->getIntermediateSolutionCallback();
+  if (!callback) return;
+  const auto path = geometricPath(si_, bestPath());
+  const std::vector<ob::State*>& states = path->getStates();
+  callback(this, std::vector<const ob::State*>(states.begin(), states.end()), ob::Cost(best_cost_));
 }
 
 ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -668,6 +671,7 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
     shortcutAfter(fresh, before);
     if (best_cost_ < before) {
       progress_.push_back({elapsed(), iterations_, best_cost_, rankOf(bestGoal())});
+      reportImprovement();
     }
   }
   if (best_connection_ < 0) return ob::PlannerStatus::TIMEOUT;

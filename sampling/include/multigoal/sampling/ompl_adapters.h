@@ -10,6 +10,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <memory>
 
 #include "multigoal/collision/collision_world.h"
@@ -26,6 +27,11 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeStateSpace(
 
 Configuration toConfiguration(const ompl::base::State* state);
 void fromConfiguration(const Configuration& q, ompl::base::State* state);
+
+/// \brief A path as OMPL's geometric path on `si` (the start first), as a planner adds it to its
+/// problem or hands it to the intermediate-solution callback (`getStates()`).
+std::shared_ptr<ompl::geometric::PathGeometric> geometricPath(
+    const ompl::base::SpaceInformationPtr& si, const Path& path);
 
 /// \brief Valid when CollisionWorld::isValid says so (limits, self and world collision).
 class CollisionValidityChecker : public ompl::base::StateValidityChecker {

@@ -169,6 +169,7 @@ class RRTConnectStar : public ompl::base::Planner {
                        const std::function<double()>& elapsed);
   void shortcutAfter(int fresh, double before);
   void publishBestPath();
+  void reportImprovement() const;
 
   Options options_;
   Random rng_;
