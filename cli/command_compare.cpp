@@ -217,18 +217,21 @@ Command addCompareCommand(CLI::App& app) {
     // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
     const bool tty = ::isatty(STDERR_FILENO) != 0;
     std::size_t last_tenth = 0;
-    comparison::runSweep(spec, opt->out, [&](const comparison::SweepProgress& p) {
-      const std::string line = comparison::progressLine(p);
-      if (tty) {
-        std::cerr << '\r' << line << "\033[K" << std::flush;
-      } else if (p.total > 0) {
-        const std::size_t tenth = 10 * (p.skipped + p.done) / p.total;
-        if (tenth > last_tenth || (p.done == 0 && last_tenth == 0 && p.seconds < 0.6)) {
-          std::cerr << line << '\n';
-          last_tenth = std::max(last_tenth, tenth);
-        }
-      }
-    });
+    comparison::runSweep(
+        spec, opt->out,
+        [&](const comparison::SweepProgress& p) {
+          const std::string line = comparison::progressLine(p);
+          if (tty) {
+            std::cerr << '\r' << line << "\033[K" << std::flush;
+          } else if (p.total > 0) {
+            const std::size_t tenth = 10 * (p.skipped + p.done) / p.total;
+            if (tenth > last_tenth || (p.done == 0 && last_tenth == 0 && p.seconds < 0.6)) {
+              std::cerr << line << '\n';
+              last_tenth = std::max(last_tenth, tenth);
+            }
+          }
+        },
+        "multigoal compare");
     if (tty) std::cerr << '\n';
     if (opt->no_report) {
       out << "wrote " << opt->out << "/runs.csv\n";

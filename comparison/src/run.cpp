@@ -48,7 +48,8 @@ RunGoals runGoals(const RunKey& key, const SweepSpec& spec, const LoadedTask& lo
 // configuration left (none collision-free) it fails at every checkpoint without planning.
 sampling::PlanResult planRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,
                              const std::shared_ptr<const collision::CollisionWorld>& world,
-                             const goalsets::GoalSet& goals) {
+                             const goalsets::GoalSet& goals,
+                             const std::function<void(const std::string&)>& warn) {
   const auto& query = loaded.task.queries.at(key.query);
   if (goals.empty()) {
     sampling::PlanResult none;
@@ -65,24 +66,24 @@ sampling::PlanResult planRun(const RunKey& key, const SweepSpec& spec, const Loa
   sampling::PlanResult r =
       planners::plan(problem, planners::plannerId(key.planner), budget, runSeed(key),
                      spec.checkpoints, planners::taskOptions(loaded.context, query));
-  if (r.referee_rejections > 0) {
+  if (r.referee_rejections > 0 && warn) {
     // A checker let a path through that FCL's exact re-check refuses: a bug, shown at once.
-    std::fprintf(stderr,
-                 "\nmultigoal compare: %d path(s) of run %s rejected by the exact re-check\n",
-                 r.referee_rejections, key.id().c_str());
+    warn(std::to_string(r.referee_rejections) + " path(s) of run " + key.id() +
+         " rejected by the exact re-check");
   }
   return r;
 }
 
 }  // namespace
 
-std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded) {
+std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,
+                            const std::function<void(const std::string&)>& warn) {
   const auto& start = loaded.task.queries.at(key.query).start;
   auto world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(loaded.task, loaded.context, key.query));
   world->setChecker(spec.checker);
   const RunGoals goals = runGoals(key, spec, loaded, *world);
-  const sampling::PlanResult run = planRun(key, spec, loaded, world, goals.selected);
+  const sampling::PlanResult run = planRun(key, spec, loaded, world, goals.selected, warn);
   auto nearest = [&](const goalsets::GoalSet& set) {
     return set.empty() ? 0.0 : (set[set.nearest(start)].q - start).norm();
   };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -71,7 +72,7 @@ std::set<std::string> resumeRunsFile(const std::string& runs_path, std::size_t c
 }  // namespace
 
 void runSweep(const SweepSpec& spec, const std::string& dir,
-              const std::function<void(const SweepProgress&)>& report) {
+              const std::function<void(const SweepProgress&)>& report, const std::string& program) {
   LoadedTask loaded{tasks::task(spec.task), {}};
   loaded.context = tasks::loadContext(loaded.task);
   tasks::validateStarts(loaded.task, loaded.context);
@@ -105,11 +106,16 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   runInWorkers(
       todo.size(), spec.jobs, runs_path,
       [&](std::size_t i) {
+        auto warn = [&](const std::string& message) {
+          std::fprintf(stderr, "\n%s: %s\n", program.c_str(), message.c_str());
+        };
         std::string text;
-        for (const Row& row : executeRun(todo[i], spec, loaded)) text += formatRow(row) + "\n";
+        for (const Row& row : executeRun(todo[i], spec, loaded, warn)) {
+          text += formatRow(row) + "\n";
+        }
         return text;
       },
-      [&](std::size_t i) { return "run " + todo[i].id(); }, "multigoal compare", tick);
+      [&](std::size_t i) { return "run " + todo[i].id(); }, program, tick);
   tick(progress.done, true);
 }
 

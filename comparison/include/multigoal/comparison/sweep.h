@@ -21,8 +21,10 @@ struct LoadedTask {
 };
 
 /// \brief Runs one run and returns its rows, one per checkpoint. Every planner is made by the
-/// registry (planners::makePlanner) from the run's planner name.
-std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& task);
+/// registry (planners::makePlanner) from the run's planner name. `warn` is told, in one line,
+/// of paths the exact re-check rejected (a checker bug: never expected).
+std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& task,
+                            const std::function<void(const std::string&)>& warn = {});
 
 struct SweepProgress {
   std::size_t total = 0;    ///< Runs of this sweep (this shard).
@@ -36,8 +38,11 @@ struct SweepProgress {
 /// already complete in the file are skipped; rows of an incomplete run (a torn write) are dropped
 /// first. `report` is called about twice a second from the calling thread. Throws DataError when
 /// DIR holds a sweep with other checkpoints.
+/// Messages the workers write to stderr (a failed run, a rejected path) begin with `program`,
+/// the front end's name.
 void runSweep(const SweepSpec& spec, const std::string& dir,
-              const std::function<void(const SweepProgress&)>& report = {});
+              const std::function<void(const SweepProgress&)>& report = {},
+              const std::string& program = "multigoal");
 
 /// \brief "[#####.....] 37/720 runs, 1.8 runs/s, about 6m20s left" for a terminal.
 std::string progressLine(const SweepProgress& progress);
