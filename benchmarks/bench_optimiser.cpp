@@ -5,12 +5,14 @@
 //                                    [--mode discrete|continuous] [--exact 1]
 //                                    [--tasks cubicle,vine] [--constraints 0|1]
 //                                    [--iterations I] [--select closest|random]
+//                                    [--prune 0|1] [--time SECONDS]
 //
 // Prints one row per task and backend: queries solved, starts feasible, median seconds per
 // start and per query, median length of the solved queries.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
   int iterations = optimisation::SolverOptions{}.max_iterations;
   std::string select = "closest";
   std::string task_list = "cubicle,vine";
+  bool prune = optimisation::OptimiserOptions{}.prune_by_bound;
+  double seconds = std::numeric_limits<double>::infinity();  // all starts of a query
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
     if (args[i] == "--goals") goals = static_cast<std::size_t>(std::stoul(args[i + 1]));
@@ -52,6 +56,8 @@ int main(int argc, char** argv) {
     if (args[i] == "--iterations") iterations = std::stoi(args[i + 1]);
     if (args[i] == "--select") select = args[i + 1];
     if (args[i] == "--tasks") task_list = args[i + 1];
+    if (args[i] == "--prune") prune = args[i + 1] == "1";
+    if (args[i] == "--time") seconds = std::stod(args[i + 1]);
   }
   const auto mode =
       optimisation::parseGoalMode(mode_name).value_or(optimisation::GoalMode::kDiscrete);
@@ -87,6 +93,8 @@ int main(int argc, char** argv) {
         options.use_distance_field = !exact;
         options.solver.use_constraints = constraints;
         options.solver.max_iterations = iterations;
+        options.prune_by_bound = prune;
+        options.max_seconds = seconds;
         const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
         solved += r.status == optimisation::OptimisationResult::Status::kSolved ? 1 : 0;
         feasible += r.feasible_starts;
@@ -103,9 +111,11 @@ int main(int argc, char** argv) {
           }
         }
         std::fprintf(
-            stderr, "%s %zu %s: %s %d/%d %.2f s\n", name, k, backend_name.c_str(),
+            stderr, "%s %zu %s: %s %d/%d %.2f s length %.4f rank %d iterations %d converged %d\n",
+            name, k, backend_name.c_str(),
             r.status == optimisation::OptimisationResult::Status::kSolved ? "solved" : "no",
-            r.feasible_starts, r.starts, r.seconds);
+            r.feasible_starts, r.starts, r.seconds, r.length, r.goal.rank, r.iterations,
+            r.converged_starts);
       }
       std::printf("| %s | %s | %s | %d/%d | %d/%d | %.2f | %.2f | %.2f | %.2f |\n", name,
                   backend_name.c_str(), mode_name.c_str(), solved, queries, feasible, starts,

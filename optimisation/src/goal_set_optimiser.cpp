@@ -233,6 +233,11 @@ OptimisationResult optimiseToGoalSet(
       if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
       break;
     }
+    // Every path to this goal is at least as long as the straight line to it.
+    if (options.prune_by_bound && options.mode == GoalMode::kDiscrete &&
+        !((goals[g].q - start).norm() < bestLength())) {
+      continue;
+    }
     ++best.starts;
     // An end point in collision cannot give a feasible result.
     if (world.isValid(goals[g].q)) record(solveStart(starts, goals[g], left), goals[g], best);

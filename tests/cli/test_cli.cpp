@@ -440,7 +440,13 @@ TEST(CliPlan, RunsTheOptimiserByItsRegistryName) {
   EXPECT_EQ(r.out.rfind("solved: optimiser-discrete, 4 goals, path length ", 0), 0u) << r.out;
   const std::string summary = slurp((dir / "summary.json").string());
   EXPECT_NE(summary.find("\"planner\": \"optimiser-discrete\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"iterations\": 300"), std::string::npos) << summary;
+  // Solver iterations summed over the starts: within the budget (a start begun under it may
+  // end past it by its own limit, 100), fewer when the lower bound skips starts.
+  const auto at = summary.find("\"iterations\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const long iterations = std::stol(summary.substr(at + 14));
+  EXPECT_GT(iterations, 0);
+  EXPECT_LT(iterations, 300 + 100);
   EXPECT_NE(summary.find("\"goal_rank\": "), std::string::npos) << summary;
   const auto rows = lines(slurp((dir / "path.csv").string()));
   ASSERT_GE(rows.size(), 3u);

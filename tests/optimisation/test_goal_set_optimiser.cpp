@@ -311,6 +311,7 @@ TEST_F(Optimiser, SolvesACubicleQuery) {
   const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, k).closest(start, 4);
   OptimiserOptions options;
   options.setTool(cubicle_context_->tool);
+  options.prune_by_bound = false;  // every start solved, to count the feasible ones
   const auto r = optimiseToGoalSet(world, start, goals, options);
   ASSERT_EQ(r.status, OptimisationResult::Status::kSolved) << r.stop_reason;
   EXPECT_EQ(recheck(world, r.path), "");
@@ -343,7 +344,8 @@ TEST_F(Optimiser, SolvesVineCuts) {
 }
 
 // Multi-start over the 32 closest goals keeps the best result, so it is never longer than
-// the closest goal's alone.
+// the closest goal's alone; skipping the starts the lower bound rules out changes nothing but
+// the work.
 TEST_F(Optimiser, ThirtyTwoGoalsAreNoWorseThanTheClosestOne) {
   const std::size_t k = 12;
   const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, k);
@@ -352,6 +354,7 @@ TEST_F(Optimiser, ThirtyTwoGoalsAreNoWorseThanTheClosestOne) {
   OptimiserOptions options;
   options.setTool(cubicle_context_->tool);
   options.solver.max_iterations = 30;
+  options.prune_by_bound = false;
   const auto one = optimiseToGoalSet(world, start, all.closest(start, 1), options);
   const auto many = optimiseToGoalSet(world, start, all.closest(start, 32), options);
   ASSERT_EQ(one.status, OptimisationResult::Status::kSolved) << one.stop_reason;
@@ -359,6 +362,12 @@ TEST_F(Optimiser, ThirtyTwoGoalsAreNoWorseThanTheClosestOne) {
   EXPECT_EQ(many.starts, 32);
   EXPECT_GT(many.feasible_starts, 1);
   EXPECT_LE(many.length, one.length + 1e-12);
+  options.prune_by_bound = true;
+  const auto pruned = optimiseToGoalSet(world, start, all.closest(start, 32), options);
+  EXPECT_LT(pruned.starts, 32);
+  EXPECT_LT(pruned.iterations, many.iterations);
+  EXPECT_NEAR(pruned.length, many.length, 1e-9);
+  EXPECT_EQ(pruned.goal.rank, many.goal.rank);
 }
 
 TEST_F(Optimiser, NoStartBeginsAfterTheTimeBudget) {
@@ -371,6 +380,30 @@ TEST_F(Optimiser, NoStartBeginsAfterTheTimeBudget) {
   EXPECT_EQ(r.starts, 0);
   EXPECT_EQ(r.status, OptimisationResult::Status::kNoFeasibleResult);
   EXPECT_EQ(r.stop_reason, "time budget");
+}
+
+// In free space the nearest goal's start ends on the straight line to it, no longer than the
+// straight line to any other goal: with the bound every later start is skipped, unsolved
+// ones are not, and the result is the same path either way.
+TEST_F(Optimiser, StartsThatCannotBeatTheBestAreSkipped) {
+  const auto& start = cubicle_->queries[1].start;
+  const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 4);
+  OptimiserOptions options;
+  options.problem.self_weight = 0.0;
+  options.use_distance_field = false;
+  const auto pruned = optimiseToGoalSet(emptyWorld(), start, goals, options);
+  options.prune_by_bound = false;
+  const auto all = optimiseToGoalSet(emptyWorld(), start, goals, options);
+  ASSERT_EQ(pruned.status, OptimisationResult::Status::kSolved) << pruned.stop_reason;
+  ASSERT_EQ(all.status, OptimisationResult::Status::kSolved) << all.stop_reason;
+  EXPECT_EQ(pruned.starts, 1);
+  EXPECT_EQ(all.starts, 4);
+  EXPECT_EQ(pruned.path, all.path);
+  EXPECT_EQ(pruned.goal.rank, 1);
+  // The continuous mode's end slides: the bound does not hold and nothing is skipped.
+  options.prune_by_bound = true;
+  options.mode = GoalMode::kContinuous;
+  EXPECT_EQ(optimiseToGoalSet(emptyWorld(), start, goals, options).starts, 4);
 }
 
 TEST_F(Optimiser, AStartInCollisionIsRejected) {

@@ -52,6 +52,9 @@ struct OptimiserOptions {
   /// \brief Try the goals in order of joint-space distance from the start (the nearest first),
   /// not in the order given: with a budget, the starts most likely to pay come first.
   bool nearest_first = true;
+  /// \brief Discrete mode: skip a goal whose straight-line distance from the start is no
+  /// shorter than the best path found (no path to it can be shorter: a lower bound).
+  bool prune_by_bound = true;
 
   /// \brief Takes X_FT and the approach from the task's tool.
   void setTool(const collision::Tool& tool) {
