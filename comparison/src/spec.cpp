@@ -6,6 +6,7 @@
 #include "format.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
+#include "multigoal/core/random.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/sampling/planner_factory.h"
 
@@ -76,8 +77,14 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
   if (spec.planners.empty()) throw SpecError("planners", "none given");
   for (const auto& p : spec.planners) {
     // A PlannerId built by hand, not by the registry, names nothing the registry makes.
-    if (planners::parsePlanner(p.name) != p) {
+    const auto known = planners::parsePlanner(p.name);
+    if (!known) {
       throw SpecError("planners", sampling::unknownPlanner(p.name, planners::plannerNames()));
+    }
+    if (*known != p) {
+      throw SpecError("planners", "'" + p.name +
+                                      "' is not the registry's planner of that name (family, "
+                                      "mode or backend differ): make it with parsePlanners");
     }
   }
   if (spec.selections.empty()) throw SpecError("selections", "none given");
@@ -139,12 +146,8 @@ std::vector<RunKey> enumerateRuns(const SweepSpec& spec, const std::string& task
   return runs;
 }
 
-// SplitMix64's finaliser over the sweep's seed and the query index (see the header).
 std::uint64_t runSeed(const RunKey& key) {
-  std::uint64_t z = key.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(key.query) + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return mixSeeds(key.seed, static_cast<std::uint64_t>(key.query));
 }
 
 std::string sweepDescription(const SweepSpec& spec) {

@@ -25,9 +25,6 @@ OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
   specs_.recognizedGoal = ob::GOAL_STATES;
   specs_.optimizingPaths = true;
   addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(best_cost_); });
-  addPlannerProgressProperty("iterations INTEGER", [this] {
-    return std::to_string(starts_.empty() ? 0 : starts_.back().iterations);
-  });
 }
 
 void OptimiserPlanner::clear() {
@@ -42,6 +39,7 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
   const auto* goal = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
   if (goal == nullptr) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   starts_.clear();
+  best_cost_ = std::numeric_limits<double>::infinity();
   const ob::State* start = pis_.nextStart();
   if (start == nullptr) return ob::PlannerStatus::INVALID_START;
   result_ = optimisation::optimiseToGoalSet(
@@ -50,21 +48,20 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
         AfterStart after;
         after.time = so_far.progress.empty() ? 0.0 : so_far.progress.back().first;
         after.iterations = static_cast<std::uint64_t>(so_far.iterations);
+        // The result so far is the best over the starts: a new one is an improvement, told
+        // through OMPL's intermediate-solution callback (after the start is recorded, so that
+        // starts().back() is the start that found it) as the sampling planners tell theirs.
+        const bool improved = so_far.status == optimisation::OptimisationResult::Status::kSolved &&
+                              so_far.length < best_cost_;
         if (so_far.status == optimisation::OptimisationResult::Status::kSolved) {
-          // The result so far is the best over the starts: a new one is an improvement, told
-          // through OMPL's intermediate-solution callback as the sampling planners tell theirs.
-          const bool improved = so_far.length < best_cost_;
           best_cost_ = so_far.length;
           after.path = so_far.path;
-          const auto& callback = pdef_->getIntermediateSolutionCallback();
-          if (improved && callback) {
-            const auto p = sampling::geometricPath(si_, so_far.path);
-            const std::vector<ob::State*>& states = p->getStates();
-            callback(this, std::vector<const ob::State*>(states.begin(), states.end()),
-                     ob::Cost(best_cost_));
-          }
         }
         starts_.push_back(std::move(after));
+        if (improved && pdef_->getIntermediateSolutionCallback()) {
+          sampling::reportIntermediateSolution(
+              *this, *pdef_, *sampling::geometricPath(si_, so_far.path), best_cost_);
+        }
         return !ptc() && (max_iterations_ == 0 ||
                           static_cast<std::uint64_t>(so_far.iterations) < max_iterations_);
       });

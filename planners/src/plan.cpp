@@ -71,42 +71,41 @@ PlanResult planOptimiser(const sampling::Problem& problem, const PlannerId& id,
   const goalsets::GoalSet& goals = problem.goal->goalSet();
   auto goalOf = [&](const kinematics::Path& path) { return goals[goals.nearest(path.back())]; };
   // Each improvement of the best path, told after the start that found it through OMPL's
-  // intermediate-solution callback (the road sampling::plan reads the sampling family's on).
-  const auto begin = std::chrono::steady_clock::now();
-  problem.pdef->setIntermediateSolutionCallback(
-      [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>& states,
-          const ompl::base::Cost cost) {
-        if (states.empty()) return;
-        const double t =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        const int rank = goals[goals.nearest(sampling::toConfiguration(states.back()))].rank;
-        result.progress.push_back({t, cost.value(), rank});
-      });
-  // The optimiser polls the condition between starts; its own budget bounds each start.
-  const ompl::base::PlannerStatus status =
-      planner->solve(by_iterations ? ompl::base::plannerNonTerminatingCondition()
-                                   : ompl::base::timedPlannerTerminationCondition(budget.seconds));
-  problem.pdef->setIntermediateSolutionCallback(nullptr);
+  // intermediate-solution callback (the road sampling::plan reads the sampling family's on),
+  // at the time of that start on the optimiser's own clock.
   const auto& ours = *planner->as<OptimiserPlanner>();
+  {
+    const sampling::IntermediateSolutionScope record(
+        *problem.pdef,
+        [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>& states,
+            const ompl::base::Cost cost) {
+          if (states.empty() || ours.starts().empty()) return;
+          const int rank = goals[goals.nearest(sampling::toConfiguration(states.back()))].rank;
+          result.progress.push_back({ours.starts().back().time, cost.value(), rank});
+        });
+    // The optimiser polls the condition between starts; its own budget bounds each start.
+    const ompl::base::PlannerStatus status = planner->solve(
+        by_iterations ? ompl::base::plannerNonTerminatingCondition()
+                      : ompl::base::timedPlannerTerminationCondition(budget.seconds));
+    result.reason = status.asString();
+  }
   const optimisation::OptimisationResult& r = ours.result();
-  result.reason = status.asString();
   result.planning_time = r.seconds;
   result.iterations = static_cast<std::uint64_t>(r.iterations);
   if (!result.progress.empty()) result.time_to_first_solution = result.progress.front().time;
   result.snapshots = snapshotsAfterStarts(ours, budget, marks);
-  sampling::refereeResult(*problem.world, result);  // before the result: snapshots only
+  if (!result.snapshots.back().path.empty()) {
+    result.status = PlanResult::Status::kSolved;
+    result.path = result.snapshots.back().path;
+  }
+  sampling::refereeResult(*problem.world, result);  // the snapshots' paths and the result's
   for (auto& snap : result.snapshots) {
     if (!snap.path.empty()) snap.goal = goalOf(snap.path);
   }
-  const auto& last = result.snapshots.back();
-  if (!last.path.empty()) {
-    result.status = PlanResult::Status::kSolved;
-    result.path = last.path;
+  if (result.status == PlanResult::Status::kSolved) {
     result.length = kinematics::pathLength(result.path);
     result.goal_index = static_cast<int>(goals.nearest(result.path.back()));
     result.goal = goals[static_cast<std::size_t>(result.goal_index)];
-  } else if (r.status == optimisation::OptimisationResult::Status::kSolved) {
-    result.reason = "path rejected by the exact re-check";
   }
   return result;
 }

@@ -28,6 +28,34 @@ void fromConfiguration(const Configuration& q, ob::State* state) {
   for (int i = 0; i < kinematics::kNumJoints; ++i) v->values[i] = q[i];
 }
 
+namespace {
+
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+}  // namespace
+
+void reportIntermediateSolution(const ob::Planner& planner, const ob::ProblemDefinition& pdef,
+                                const ompl::geometric::PathGeometric& path, double cost) {
+  const auto& callback = pdef.getIntermediateSolutionCallback();
+  if (!callback) return;
+  std::vector<const ob::State*> states;
+  for (unsigned int i = 0; i < path.getStateCount(); ++i) states.push_back(path.getState(i));
+  callback(&planner, states, ob::Cost(cost));
+}
+
+void seedStateSamplers(const ob::SpaceInformationPtr& si, std::uint64_t seed) {
+  auto allocated = std::make_shared<std::uint64_t>(0);
+  si->getStateSpace()->setStateSamplerAllocator([seed, allocated](const ob::StateSpace* space) {
+    return std::make_shared<SeededSampler>(space, omplSeed(seed, (*allocated)++));
+  });
+}
+
 std::shared_ptr<ompl::geometric::PathGeometric> geometricPath(const ob::SpaceInformationPtr& si,
                                                               const Path& path) {
   auto out = std::make_shared<ompl::geometric::PathGeometric>(si);

@@ -91,7 +91,8 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
     const int i = problem.goal->indexOf(s);
     return i < 0 ? 0 : goals[static_cast<std::size_t>(i)].rank;
   };
-  problem.pdef->setIntermediateSolutionCallback(
+  const IntermediateSolutionScope record(
+      *problem.pdef,
       [&, rankOfState](const ob::Planner*, const std::vector<const ob::State*>& states,
                        const ob::Cost cost) {
         if (!result.progress.empty() && cost.value() >= result.progress.back().cost) return;
@@ -132,10 +133,17 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
   }
   result.planning_time = elapsed();
   result.reason = status.asString();
-  problem.pdef->setIntermediateSolutionCallback(nullptr);
   result.iterations = iterations();
 
-  if (!result.progress.empty()) result.time_to_first_solution = result.progress.front().time;
+  // A planner that keeps its own clock of the first solution (RRTConnect*: found, before its
+  // short-cuts, in solve() time) says so in a progress property; otherwise the first path told.
+  const auto& properties = planner->getPlannerProgressProperties();
+  if (const auto first = properties.find("time to first solution REAL");
+      first != properties.end()) {
+    result.time_to_first_solution = std::stod(first->second());
+  } else if (!result.progress.empty()) {
+    result.time_to_first_solution = result.progress.front().time;
+  }
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     result.goal_index = solutionPath(problem, result.path);
     if (result.goal_index >= 0) {

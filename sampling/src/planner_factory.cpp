@@ -9,6 +9,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "multigoal/core/errors.h"
+#include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/sampling/restarting_rrt_connect.h"
 #include "multigoal/sampling/rrt_connect_star.h"
 
@@ -35,8 +36,8 @@ ompl::base::PlannerPtr makePlanner(const std::string& name,
     options.max_iterations = max_iterations;
     planner = std::make_shared<RRTConnectStar>(si, options);
   }
-  if (name == "RRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, false);
-  if (name == "MRRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, true);
+  if (name == "RRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, false, seed);
+  if (name == "MRRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, true, seed);
   if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
   if (name == "RRT*") planner = std::make_shared<og::RRTstar>(si);
   if (name == "InformedRRT*") planner = std::make_shared<og::InformedRRTstar>(si);
@@ -45,6 +46,7 @@ ompl::base::PlannerPtr makePlanner(const std::string& name,
   if (name == "AIT*") planner = std::make_shared<og::AITstar>(si);
   if (name == "LBTRRT") planner = std::make_shared<og::LBTRRT>(si);
   if (planner) {
+    seedStateSamplers(si, seed);
     // One spelling everywhere (OMPL calls RRT* "RRTstar", BIT* "kBITstar"): logs, results and
     // solution paths carry the name the planner was asked for by.
     planner->setName(name);

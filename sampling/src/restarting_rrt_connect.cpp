@@ -6,13 +6,31 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <limits>
 
+#include "multigoal/sampling/ompl_adapters.h"
+
 namespace multigoal::sampling {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-RestartingRRTConnect::RestartingRRTConnect(const ob::SpaceInformationPtr& si, bool restart)
+namespace {
+
+// OMPL's simplifier with its own generator seeded (its short-cuts pick random points).
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, const ob::GoalPtr& goal,
+                   std::uint_fast32_t seed)
+      : og::PathSimplifier(si, goal) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+}  // namespace
+
+RestartingRRTConnect::RestartingRRTConnect(const ob::SpaceInformationPtr& si, bool restart,
+                                           std::uint64_t seed)
     : ob::Planner(si, restart ? "MRRTConnect+S" : "RRTConnect+S"),
       restart_(restart),
+      seed_(seed),
       best_cost_(std::numeric_limits<double>::infinity()) {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.optimizingPaths = restart;
@@ -29,7 +47,10 @@ void RestartingRRTConnect::clear() {
 ob::PlannerStatus RestartingRRTConnect::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   std::shared_ptr<og::PathGeometric> best;
-  og::PathSimplifier simplifier(si_, pdef_->getGoal());
+  // Stream 2^32 + k: apart from the state samplers' streams 0, 1, ...
+  SeededSimplifier simplifier(
+      si_, pdef_->getGoal(),
+      omplSeed(seed_, (std::uint64_t{1} << 32) + static_cast<std::uint64_t>(runs_)));
   do {
     // A fresh problem with the same start and goal, so each run starts from empty trees.
     auto run_pdef = std::make_shared<ob::ProblemDefinition>(si_);
@@ -48,10 +69,7 @@ ob::PlannerStatus RestartingRRTConnect::solve(const ob::PlannerTerminationCondit
     if (cost < best_cost_) {
       best_cost_ = cost;
       best = path;
-      if (const auto& callback = pdef_->getIntermediateSolutionCallback()) {
-        std::vector<const ob::State*> states(path->getStates().begin(), path->getStates().end());
-        callback(this, states, ob::Cost(cost));
-      }
+      reportIntermediateSolution(*this, *pdef_, *path, cost);
     }
   } while (restart_ && !ptc);
   if (!best) return ob::PlannerStatus::TIMEOUT;

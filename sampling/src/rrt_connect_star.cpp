@@ -88,6 +88,8 @@ RRTConnectStar::RRTConnectStar(const ob::SpaceInformationPtr& si, Options option
     return std::to_string(best_connection_ < 0 ? 0 : rankOf(bestGoal()));
   });
   addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
+  addPlannerProgressProperty("time to first solution REAL",
+                             [this] { return std::to_string(first_solution_time_); });
 }
 
 RRTConnectStar::~RRTConnectStar() { freeExported(); }
@@ -123,7 +125,6 @@ void RRTConnectStar::clear() {
   goal_shortcut_cost_.clear();
   root_nn_.clear();
   focus_ = -1;
-  progress_.clear();
   iterations_ = 0;
   first_solution_time_ = -1.0;
   solve_seconds_ = 0.0;
@@ -630,11 +631,9 @@ void RRTConnectStar::publishBestPath() {
 // OMPL's road for an anytime planner's improvements, as RRT* and BIT* take it: the problem's
 // intermediate-solution callback with the new best path, start first, and its length.
 void RRTConnectStar::reportImprovement() const {
-  const auto& callback = pdef_->getIntermediateSolutionCallback();
-  if (!callback) return;
-  const auto path = geometricPath(si_, bestPath());
-  const std::vector<ob::State*>& states = path->getStates();
-  callback(this, std::vector<const ob::State*>(states.begin(), states.end()), ob::Cost(best_cost_));
+  if (pdef_->getIntermediateSolutionCallback()) {
+    reportIntermediateSolution(*this, *pdef_, *geometricPath(si_, bestPath()), best_cost_);
+  }
 }
 
 ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -670,7 +669,6 @@ ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& p
     refreshBest();
     shortcutAfter(fresh, before);
     if (best_cost_ < before) {
-      progress_.push_back({elapsed(), iterations_, best_cost_, rankOf(bestGoal())});
       reportImprovement();
     }
   }

@@ -153,7 +153,11 @@ TEST(Validate, NamesTheFieldAndTheProblem) {
   SweepSpec spec = threeByThree();
   EXPECT_EQ(message(spec), "");
   spec.planners = {planners::PlannerId{planners::Family::kOptimiser, "RRTConnect"}};
-  EXPECT_EQ(message(spec).rfind("planners: unknown planner 'RRTConnect' (known: ", 0), 0u);
+  EXPECT_EQ(message(spec),
+            "planners: 'RRTConnect' is not the registry's planner of that name (family, mode or "
+            "backend differ): make it with parsePlanners");
+  spec.planners = {planners::PlannerId{planners::Family::kSampling, "RRT#"}};
+  EXPECT_EQ(message(spec).rfind("planners: unknown planner 'RRT#' (known: ", 0), 0u);
   spec = threeByThree();
   spec.selections = {goalsets::Selection::kAll};
   EXPECT_EQ(message(spec),

@@ -383,8 +383,8 @@ TEST_F(Optimiser, NoStartBeginsAfterTheTimeBudget) {
 }
 
 // In free space the nearest goal's start ends on the straight line to it, no longer than the
-// straight line to any other goal: with the bound every later start is skipped, unsolved
-// ones are not, and the result is the same path either way.
+// straight line to any other goal: with the bound every later start is skipped, and the
+// result is the same path either way.
 TEST_F(Optimiser, StartsThatCannotBeatTheBestAreSkipped) {
   const auto& start = cubicle_->queries[1].start;
   const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 4);

@@ -143,6 +143,22 @@ TEST_F(Planning, ARunInSlicesIsTheSameRun) {
   ASSERT_EQ(baseline.snapshots.size(), 2u);
 }
 
+// OMPL's RRTConnect and the RRTConnect+S baselines repeat a run for a seed (their state
+// samplers and the simplifier are seeded per planner), and another seed draws other samples.
+TEST_F(Planning, OmplBaselinesRepeatARunForASeed) {
+  const Query q = load(*cubicle_, *cubicle_context_, 12);
+  for (const char* planner : {"RRTConnect", "RRTConnect+S", "MRRTConnect+S"}) {
+    const PlanResult a = run(q, 8, 20000, 7, planner);
+    const PlanResult b = run(q, 8, 20000, 7, planner);
+    const PlanResult c = run(q, 8, 20000, 8, planner);
+    ASSERT_EQ(a.status, PlanResult::Status::kSolved) << planner << ": " << a.reason;
+    ASSERT_EQ(c.status, PlanResult::Status::kSolved) << planner << ": " << c.reason;
+    EXPECT_EQ(a.path, b.path) << planner;
+    EXPECT_EQ(a.length, b.length) << planner;
+    EXPECT_NE(a.path, c.path) << planner;
+  }
+}
+
 TEST_F(Planning, ThirtyTwoGoalsGiveShorterPathsThanOneOnAverage) {
   // Cubicle queries 0-3 and the first cut of the first two vines (from the home pose).
   std::vector<Query> queries;

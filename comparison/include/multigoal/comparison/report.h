@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// \brief What `multigoal compare` and `multigoal report` write from a runs file: the summary
-/// (summary.csv, summary.md), the plots (gnuplot, PNG and SVG) and an OMPL benchmark log of
-/// the sampling runs.
+/// (summary.csv, summary.md), the plots (gnuplot, PNG and SVG) and OMPL benchmark logs of
+/// both families' runs.
 
 #include <string>
 #include <vector>

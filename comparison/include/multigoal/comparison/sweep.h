@@ -24,7 +24,7 @@ struct LoadedTask {
 /// registry (planners::makePlanner) from the run's planner name. `warn` is told, in one line,
 /// of paths the exact re-check rejected (a checker bug: never expected).
 std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& task,
-                            const std::function<void(const std::string&)>& warn = {});
+                            const std::function<void(const std::string&)>& warn);
 
 struct SweepProgress {
   std::size_t total = 0;    ///< Runs of this sweep (this shard).

@@ -11,6 +11,16 @@
 
 namespace multigoal {
 
+/// \brief One seed from a seed and a stream index (a query, a sampler), so that streams draw
+/// independently: SplitMix64's finaliser (Steele, Lea and Flood 2014) over
+/// seed * 0x9E3779B97F4A7C15 + stream + 1.
+inline std::uint64_t mixSeeds(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + stream + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 class Random {
  public:
   explicit Random(std::uint64_t seed) : engine_(seed) {}

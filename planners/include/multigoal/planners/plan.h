@@ -16,17 +16,19 @@
 
 namespace multigoal::planners {
 
-/// \brief Runs `id` on `problem` within `budget`. The sampling family: sampling::plan. The
-/// optimiser: OptimiserPlanner with `optimiser` (tool, free axis; its mode and backend are
-/// `id`'s), one start per goal nearest first; a time budget bounds all starts (no start begins
-/// after it), an iteration budget the solver iterations summed over the starts (a start that
-/// begins under it runs to its own end). At each checkpoint (in the budget's unit) the best
-/// path of the starts finished by then; at the last, the optimiser's result.
 /// \brief The optimiser's options a task's query implies: the task's tool, and the free axis of
 /// the query's goal region when it has one (the rest at their defaults).
 optimisation::OptimiserOptions taskOptions(const tasks::TaskContext& context,
                                            const tasks::Query& query);
 
+/// \brief Runs `id` on `problem` within `budget`. The sampling family: sampling::plan. The
+/// optimiser: OptimiserPlanner with `optimiser` (tool, free axis; its mode and backend are
+/// `id`'s), one start per goal nearest first (in the discrete mode skipping goals the lower
+/// bound rules out); a time budget bounds all starts (no start begins after it), an iteration
+/// budget the solver iterations summed over the starts (a start that begins under it runs to
+/// its own end). At each checkpoint (in the budget's unit) the best path of the starts
+/// finished by then; at the last, the optimiser's result. Either family's anytime record is
+/// what the planner tells OMPL's intermediate-solution callback.
 sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
                           const sampling::Budget& budget, std::uint64_t seed,
                           const std::vector<double>& checkpoints = {},

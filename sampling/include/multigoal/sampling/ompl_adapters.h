@@ -5,6 +5,7 @@
 /// GoalStates that remember each goal's tags.
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
@@ -14,6 +15,7 @@
 #include <memory>
 
 #include "multigoal/collision/collision_world.h"
+#include "multigoal/core/random.h"
 #include "multigoal/goalsets/goal_set.h"
 
 namespace multigoal::sampling {
@@ -32,6 +34,41 @@ void fromConfiguration(const Configuration& q, ompl::base::State* state);
 /// problem or hands it to the intermediate-solution callback (`getStates()`).
 std::shared_ptr<ompl::geometric::PathGeometric> geometricPath(
     const ompl::base::SpaceInformationPtr& si, const Path& path);
+
+/// \brief Tells `pdef`'s intermediate-solution callback, when it has one, of `planner`'s new
+/// best path and its cost: OMPL's road for an anytime planner's improvements.
+void reportIntermediateSolution(const ompl::base::Planner& planner,
+                                const ompl::base::ProblemDefinition& pdef,
+                                const ompl::geometric::PathGeometric& path, double cost);
+
+/// \brief Restores a problem's intermediate-solution callback to none when it goes out of
+/// scope (the callback a run sets captures the run's locals).
+class IntermediateSolutionScope {
+ public:
+  IntermediateSolutionScope(ompl::base::ProblemDefinition& pdef,
+                            ompl::base::ReportIntermediateSolutionFn callback)
+      : pdef_(pdef) {
+    pdef_.setIntermediateSolutionCallback(std::move(callback));
+  }
+  ~IntermediateSolutionScope() { pdef_.setIntermediateSolutionCallback(nullptr); }
+  IntermediateSolutionScope(const IntermediateSolutionScope&) = delete;
+  IntermediateSolutionScope& operator=(const IntermediateSolutionScope&) = delete;
+
+ private:
+  ompl::base::ProblemDefinition& pdef_;
+};
+
+/// \brief Seeds the state samplers `si`'s space hands out from now on: the k-th one drawn
+/// from `seed` mixed with k. OMPL's own samplers draw their seeds from one process-wide
+/// generator seeded from the clock, so a run of RRTConnect could not be repeated. (Planners'
+/// other generators, such as RRT*'s goal bias and the informed samplers, stay OMPL's.)
+void seedStateSamplers(const ompl::base::SpaceInformationPtr& si, std::uint64_t seed);
+
+/// \brief `seed` and a stream index as one seed for ompl::RNG::setLocalSeed (32 bits of
+/// mixSeeds).
+inline std::uint_fast32_t omplSeed(std::uint64_t seed, std::uint64_t stream) {
+  return static_cast<std::uint_fast32_t>(mixSeeds(seed, stream) & 0xFFFFFFFFULL);
+}
 
 /// \brief Valid when CollisionWorld::isValid says so (limits, self and world collision).
 class CollisionValidityChecker : public ompl::base::StateValidityChecker {

@@ -18,10 +18,12 @@ std::vector<std::string> plannerNames();
 /// factory and for the registry above both families (planners::plannerId).
 std::string unknownPlanner(const std::string& name, const std::vector<std::string>& known);
 
-/// \brief A planner by name. `seed` seeds RRTConnect*'s own generator; OMPL's planners draw from
-/// OMPL's global generator (seed it once per process with ompl::RNG::setSeed). Planners that
-/// have a "range" parameter (RRTConnect, RRT*, InformedRRT*, LBTRRT) get RRTConnect*'s 0.5 rad,
-/// so that every planner extends by the same step (RRTConnect+S and MRRTConnect+S keep OMPL's
+/// \brief A planner by name. `seed` seeds RRTConnect*'s own generator, the state samplers of
+/// `si`'s space (seedStateSamplers) and RRTConnect+S's simplifier, so that RRTConnect,
+/// RRTConnect+S and MRRTConnect+S repeat a run too; the other OMPL planners' own generators
+/// (RRT*'s goal bias, the informed samplers, LBTRRT's) stay OMPL's, seeded from the clock. Planners
+/// that have a "range" parameter (RRTConnect, RRT*, InformedRRT*, LBTRRT) get RRTConnect*'s 0.5
+/// rad, so that every planner extends by the same step (RRTConnect+S and MRRTConnect+S keep OMPL's
 /// default, 0.2 x the space's extent). The planner's getName() is `name`. Throws
 /// InvalidArgument for an unknown name, listing the known ones.
 ompl::base::PlannerPtr makePlanner(const std::string& name,

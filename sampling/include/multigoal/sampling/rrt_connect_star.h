@@ -72,15 +72,6 @@ class RRTConnectStar : public ompl::base::Planner {
     bool stop_at_first_solution = false;  ///< Return as soon as a path exists.
   };
 
-  /// \brief One point of the anytime record: after `iteration` iterations at `time` seconds,
-  /// the best cost and the rank of the goal the best path ends at.
-  struct Progress {
-    double time;
-    std::uint64_t iteration;
-    double cost;
-    int rank;
-  };
-
   /// \brief What the planner did with its iterations, counted (not timed), for explaining
   /// its anytime behaviour. Reset by clear(); summed over solve() calls.
   struct Statistics {
@@ -118,7 +109,6 @@ class RRTConnectStar : public ompl::base::Planner {
   /// tree. The states belong to the planner and live until clear() or its destruction.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  const std::vector<Progress>& progress() const { return progress_; }
   double bestCost() const;
   /// \brief Index (in the goal states) of the goal the best path ends at, or -1.
   int bestGoal() const;
@@ -126,6 +116,8 @@ class RRTConnectStar : public ompl::base::Planner {
   /// \brief The iteration budget (Options::max_iterations) for the next solve() calls: a run
   /// continues from its trees when solve() is called again.
   void setMaxIterations(std::uint64_t iterations) { options_.max_iterations = iterations; }
+  /// \brief When the first path was found (s of solve() time, summed over calls), or -1; also
+  /// the progress property "time to first solution REAL".
   double timeToFirstSolution() const { return first_solution_time_; }
   /// \brief The counters of the run so far (goal_root_vertices recounted on each call).
   Statistics statistics() const;
@@ -188,7 +180,6 @@ class RRTConnectStar : public ompl::base::Planner {
   std::vector<double> goal_shortcut_cost_;  // raw cost of the last path to g short-cut
   kinematics::Configuration start_;
   Eigen::Matrix<double, kinematics::kNumJoints, 1> lower_, upper_;
-  std::vector<Progress> progress_;
   std::uint64_t iterations_ = 0;
   double first_solution_time_ = -1.0;
   double solve_seconds_ = 0.0;  // time spent in solve() so far
