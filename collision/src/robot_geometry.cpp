@@ -1,5 +1,6 @@
 #include "multigoal/collision/robot_geometry.h"
 
+#include <cmath>
 #include <set>
 
 #include "multigoal/core/data_paths.h"
@@ -24,7 +25,8 @@ std::vector<Body> readBodies(const YamlFile& file, const YAML::Node& list, bool 
       body.link = 6;
     } else {
       const double link = file.number(file.required(item, named, "link"), named + ".link");
-      if (link != static_cast<int>(link) || link < 0 || link > 6) {
+      // The range first: converting a double outside int's range is undefined behaviour.
+      if (!(link >= 0 && link <= 6) || link != std::floor(link)) {
         file.fail(item["link"], named + ".link", "must be an integer in 0..6");
       }
       body.link = static_cast<int>(link);

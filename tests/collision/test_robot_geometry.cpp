@@ -49,5 +49,22 @@ TEST(LoadRobotGeometry, AScalarWhereAMapBelongsIsAFileLineError) {
   EXPECT_EQ(message.rfind(robot + ":3: ", 0), 0u) << message;
 }
 
+// A link index is read as a number: one beyond int's range (the robot_geometry fuzzer's
+// fuzz/corpus/robot_geometry/crash_link_overflow.yaml) was converted to int before its range
+// was checked, undefined behaviour that UBSan stopped on. Every bad index is one error.
+TEST(LoadRobotGeometry, ALinkIndexOutsideZeroToSixIsAFileLineError) {
+  for (const char* link : {"2e87", "7", "-1", "2.5", "-1e300"}) {
+    const std::string robot =
+        write("bad_link.yaml", std::string("robot: ur5\nbodies:\n  - {name: base, link: ") + link +
+                                   ", shape: sphere, radius: 0.1}\n");
+    EXPECT_EQ(errorOf([&] { loadRobotGeometry(robot); }),
+              robot + ":3: body 'base'.link: must be an integer in 0..6")
+        << link;
+  }
+  const std::string fuzzed =
+      std::string(MULTIGOAL_SOURCE_DIR) + "/fuzz/corpus/robot_geometry/crash_link_overflow.yaml";
+  EXPECT_NE(errorOf([&] { loadRobotGeometry(fuzzed); }), "no error");
+}
+
 }  // namespace
 }  // namespace multigoal::collision
