@@ -95,10 +95,14 @@ struct Starts {
   std::optional<Configuration> start_off;  // the approach's backed-off start
 };
 
-// One start's problem: towards `goal`, through the approach's offsets when there is one.
-TrajectoryProblem startProblem(const Starts& s, const goalsets::GoalConfiguration& goal) {
+// One start's problem: towards `goal`, through `initial`'s interior vertices when it is given,
+// else through the approach's offsets when there is one.
+TrajectoryProblem startProblem(const Starts& s, const goalsets::GoalConfiguration& goal,
+                               const Path* initial) {
   ProblemOptions po = s.problem;
-  if (s.options.approach_distance > 0.0) {
+  if (initial != nullptr) {
+    if (initial->size() > 2) po.via.assign(initial->begin() + 1, initial->end() - 1);
+  } else if (s.options.approach_distance > 0.0) {
     const auto goal_off = approachPoint(s.world.model(), goal.q, s.options.X_FT,
                                         s.options.approach_axis_T, s.options.approach_distance);
     if (s.start_off) po.via.push_back(*s.start_off);
@@ -143,8 +147,8 @@ struct StartOutcome {
 // re-check. Iterates are kept and re-checked afterwards, cheapest first, so that usually one
 // or two re-checks are made rather than one per iteration.
 StartOutcome solveStart(const Starts& s, const goalsets::GoalConfiguration& goal,
-                        double seconds_left) {
-  const TrajectoryProblem problem = startProblem(s, goal);
+                        double seconds_left, const Path* initial) {
+  const TrajectoryProblem problem = startProblem(s, goal, initial);
   std::vector<std::pair<double, Eigen::VectorXd>> iterates;
   SolverOptions solver = s.options.solver;
   solver.max_seconds = std::min(solver.max_seconds, seconds_left);
@@ -227,7 +231,17 @@ OptimisationResult optimiseToGoalSet(
                ? best.length
                : std::numeric_limits<double>::infinity();
   };
+  // The starts in order: the given initial paths (each to its end's goal), then every goal
+  // from its own initial path.
+  std::vector<std::pair<std::size_t, const Path*>> order;
+  for (const Path& p : options.initial_paths) {
+    if (p.size() < 2) throw InvalidArgument("an initial path needs a start and an end");
+    order.emplace_back(goals.nearest(p.back()), &p);
+  }
   for (const std::size_t g : startOrder(goals, start, options.nearest_first)) {
+    order.emplace_back(g, nullptr);
+  }
+  for (const auto& [g, initial] : order) {
     const double left = options.max_seconds - elapsed();
     if (left <= 0.0) {
       if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
@@ -235,12 +249,14 @@ OptimisationResult optimiseToGoalSet(
     }
     // Every path to this goal is at least as long as the straight line to it.
     if (options.prune_by_bound && options.mode == GoalMode::kDiscrete &&
-        !((goals[g].q - start).norm() < bestLength())) {
+        !((goals[g].q - start).norm() < std::min(bestLength(), options.incumbent_length))) {
       continue;
     }
     ++best.starts;
     // An end point in collision cannot give a feasible result.
-    if (world.isValid(goals[g].q)) record(solveStart(starts, goals[g], left), goals[g], best);
+    if (world.isValid(goals[g].q)) {
+      record(solveStart(starts, goals[g], left, initial), goals[g], best);
+    }
     best.progress.emplace_back(elapsed(), bestLength());
     if (after_start && !after_start(best)) break;
   }

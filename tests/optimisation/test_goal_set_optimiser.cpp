@@ -406,6 +406,52 @@ TEST_F(Optimiser, StartsThatCannotBeatTheBestAreSkipped) {
   EXPECT_EQ(optimiseToGoalSet(emptyWorld(), start, goals, options).starts, 4);
 }
 
+// An initial path (another planner's) is a start before the goals' own, through its vertices,
+// to the goal nearest its end. Two vertices are the straight line, the goal's own start; a
+// bent one reaches the same optimum in free space (a convex problem). A known path's length
+// (the incumbent) skips the goals that cannot beat it.
+TEST_F(Optimiser, InitialPathsAreStartsBeforeTheGoalsOwn) {
+  const auto& start = cubicle_->queries[1].start;
+  const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 1);
+  const Configuration& goal = goals[0].q;
+  OptimiserOptions options;
+  options.problem.self_weight = 0.0;
+  options.use_distance_field = false;
+  const auto own = optimiseToGoalSet(emptyWorld(), start, goals, options);
+  ASSERT_EQ(own.status, OptimisationResult::Status::kSolved) << own.stop_reason;
+
+  // The result after the first start only: the initial path's.
+  const auto first = [&](const OptimiserOptions& o) {
+    OptimisationResult after_one;
+    optimiseToGoalSet(emptyWorld(), start, goals, o, [&](const OptimisationResult& so_far) {
+      after_one = so_far;
+      return false;
+    });
+    return after_one;
+  };
+  options.initial_paths = {{start, goal}};
+  EXPECT_EQ(first(options).path, own.path);
+  EXPECT_EQ(optimiseToGoalSet(emptyWorld(), start, goals, options).path, own.path);
+
+  Configuration bend = 0.5 * (start + goal);
+  bend[1] += 0.4;
+  bend[2] -= 0.3;
+  options.initial_paths = {{start, bend, goal}};
+  const auto bent = first(options);
+  ASSERT_EQ(bent.status, OptimisationResult::Status::kSolved) << bent.stop_reason;
+  EXPECT_NE(bent.path, own.path);                         // it started elsewhere
+  EXPECT_NEAR(bent.length, (goal - start).norm(), 1e-3);  // and reached the straight line (rad)
+
+  options.initial_paths.clear();
+  options.incumbent_length = 0.5 * (goal - start).norm();
+  const auto none = optimiseToGoalSet(emptyWorld(), start, goals, options);
+  EXPECT_EQ(none.starts, 0);
+  EXPECT_EQ(none.status, OptimisationResult::Status::kNoFeasibleResult);
+
+  options.initial_paths = {{start}};
+  EXPECT_THROW(optimiseToGoalSet(emptyWorld(), start, goals, options), InvalidArgument);
+}
+
 TEST_F(Optimiser, AStartInCollisionIsRejected) {
   const auto world = tasks::collisionWorld(*cubicle_, *cubicle_context_, 0);
   Configuration bad;

@@ -55,6 +55,16 @@ struct OptimiserOptions {
   /// \brief Discrete mode: skip a goal whose straight-line distance from the start is no
   /// shorter than the best path found (no path to it can be shorter: a lower bound).
   bool prune_by_bound = true;
+  /// \brief Paths from the start to a goal of the set (another planner's: the hybrid's
+  /// sampled path), each tried as a start before the goals' own, in order: its interior
+  /// vertices are the initial path's via configurations (no approach offsets) and its end's
+  /// nearest goal is the start's goal. A path found elsewhere can be in another homotopy class
+  /// than the straight line or the approach, which a local method cannot leave.
+  std::vector<Path> initial_paths;
+  /// \brief The length of a path already known (the hybrid's sampled one): with
+  /// prune_by_bound, goals that cannot beat it are skipped as goals that cannot beat the best
+  /// found. It does not enter the result, which holds the optimiser's own paths only.
+  double incumbent_length = std::numeric_limits<double>::infinity();
 
   /// \brief Takes X_FT and the approach from the task's tool.
   void setTool(const collision::Tool& tool) {
