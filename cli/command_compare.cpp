@@ -62,7 +62,7 @@ struct CompareOptions {
   std::string task;
   std::string queries;
   std::string query_list;
-  std::string planners = "RRTConnect*+S,optimiser-discrete,optimiser-continuous";
+  std::string planners = "RRTConnect*+S,optimiser-discrete,optimiser-continuous,hybrid-discrete";
   std::string goals = "1,2,5,10,20,32,64,all";
   std::string select = "random,closest";
   std::string seeds = "1";
@@ -184,8 +184,8 @@ Command addCompareCommand(CLI::App& app) {
                   "Use Q queries spread evenly over the task (default: all)");
   cmd->add_option("--query-list", opt->query_list, "Or these query indices: 0,5,9");
   cmd->add_option("--planners", opt->planners,
-                  "Comma-separated: sampling planners by name, optimiser-discrete, "
-                  "optimiser-continuous, optimiser-MODE-BACKEND")
+                  "Comma-separated: sampling planners by name, optimiser-MODE[-BACKEND], "
+                  "hybrid-MODE[-BACKEND] (MODE discrete or continuous)")
       ->capture_default_str();
   cmd->add_option("--goals", opt->goals, "Numbers of goal configurations N (or all)")
       ->capture_default_str();

@@ -36,7 +36,8 @@ Command addPlanCommand(CLI::App& app) {
   cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
   cmd->add_option("--query", opt->query, "Query index")->capture_default_str();
   cmd->add_option("--planner", opt->planner,
-                  "Planner of either family: RRTConnect*+S, BIT*, ..., optimiser-discrete, ...")
+                  "Planner of any family: RRTConnect*+S, BIT*, ..., optimiser-discrete, ..., "
+                  "hybrid-discrete, ...")
       ->capture_default_str();
   cmd->add_option("--goals", opt->goals, "Number of goal configurations N, or 'all'")
       ->capture_default_str();
@@ -44,7 +45,7 @@ Command addPlanCommand(CLI::App& app) {
   cmd->add_option("--time", opt->time, "Planning time budget (s)");
   cmd->add_option("--iterations", opt->iterations,
                   "Iteration budget (bit-identical runs; the optimiser's: solver iterations "
-                  "summed over its starts)");
+                  "summed over its starts; the hybrid's: both together)");
   cmd->add_option("--seed", opt->seed, "Seed of the goal selection and the planner")
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();

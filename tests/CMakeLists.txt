@@ -55,6 +55,7 @@ multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.
 multigoal_add_test(test_optimiser_planner planners/test_optimiser_planner.cpp LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_registry planners/test_registry.cpp LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_plan planners/test_plan.cpp LIBS multigoal::planners multigoal::tasks)
+multigoal_add_test(test_hybrid_planner planners/test_hybrid_planner.cpp LIBS multigoal::planners multigoal::tasks)
 find_package(fcl REQUIRED)
 multigoal_add_test(test_distance_field collision/test_distance_field.cpp LIBS multigoal::collision fcl)
 multigoal_add_test(test_statistics comparison/test_statistics.cpp LIBS multigoal::comparison)

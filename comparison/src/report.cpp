@@ -319,7 +319,7 @@ Figure convergenceFigure(const TaskView& v, const std::string& planner) {
   return c;
 }
 
-// Both families on one chart.
+// Every planner (of every family) on one chart.
 Figure familiesFigure(const TaskView& v) {
   Figure b;
   b.stem = fileStem(v.task + "_families");
@@ -341,7 +341,7 @@ Figure familiesFigure(const TaskView& v) {
   b.data = bd.str();
   std::ostringstream bg;
   bg << terminal(b.stem, 1400, 600) << "set multiplot layout 1,2 title "
-     << gnuplotString(v.task + ": both planner families, " + formatNumber(v.last) + v.unit +
+     << gnuplotString(v.task + ": every planner, " + formatNumber(v.last) + v.unit +
                       " budget, means with 95% CI")
      << " noenhanced\nset logscale x 2\nset xlabel 'goal configurations N'\n"
      << "set ylabel 'path length (rad)'\n"
@@ -445,7 +445,7 @@ ReportFiles writeReport(const std::string& dir) {
   files.table = formatSummaryTable(summaries);
   writeFile(root / "summary.md", files.table, files);
 
-  // OMPL benchmark logs of every planner's runs (both families), one per task, selection and N.
+  // OMPL benchmark logs of every planner's runs (every family), one per task, selection and N.
   std::set<std::tuple<std::string, goalsets::Selection, GoalCount>> experiments;
   for (const Row& r : rows) experiments.insert({r.key.task, r.key.select, r.key.goals});
   if (!experiments.empty()) fs::create_directories(root / "ompl");

@@ -31,6 +31,7 @@ void OptimiserPlanner::clear() {
   ob::Planner::clear();
   result_ = {};
   starts_.clear();
+  end_ = {};
   best_cost_ = std::numeric_limits<double>::infinity();
 }
 
@@ -39,18 +40,19 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
   const auto* goal = dynamic_cast<const GoalSetStates*>(pdef_->getGoal().get());
   if (goal == nullptr) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   starts_.clear();
+  end_ = {};
   best_cost_ = std::numeric_limits<double>::infinity();
   const ob::State* start = pis_.nextStart();
   if (start == nullptr) return ob::PlannerStatus::INVALID_START;
   result_ = optimisation::optimiseToGoalSet(
       *world_, toConfiguration(start), goal->goalSet(), options_,
       [&](const optimisation::OptimisationResult& so_far) {
-        AfterStart after;
+        BestSoFar after;
         after.time = so_far.progress.empty() ? 0.0 : so_far.progress.back().first;
         after.iterations = static_cast<std::uint64_t>(so_far.iterations);
         // The result so far is the best over the starts: a new one is an improvement, told
         // through OMPL's intermediate-solution callback (after the start is recorded, so that
-        // starts().back() is the start that found it) as the sampling planners tell theirs.
+        // record().back() is the start that found it) as the sampling planners tell theirs.
         const bool improved = so_far.status == optimisation::OptimisationResult::Status::kSolved &&
                               so_far.length < best_cost_;
         if (so_far.status == optimisation::OptimisationResult::Status::kSolved) {
@@ -65,9 +67,11 @@ ob::PlannerStatus OptimiserPlanner::solve(const ob::PlannerTerminationCondition&
         return !ptc() && (max_iterations_ == 0 ||
                           static_cast<std::uint64_t>(so_far.iterations) < max_iterations_);
       });
+  end_ = {result_.seconds, static_cast<std::uint64_t>(result_.iterations), {}};
   if (result_.status != optimisation::OptimisationResult::Status::kSolved) {
     return ob::PlannerStatus::TIMEOUT;
   }
+  end_.path = result_.path;
   pdef_->addSolutionPath(sampling::geometricPath(si_, result_.path), false, 0.0, getName());
   return ob::PlannerStatus::EXACT_SOLUTION;
 }

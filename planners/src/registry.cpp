@@ -15,13 +15,30 @@ constexpr optimisation::Backend kBackends[] = {
     optimisation::Backend::kIpopt, optimisation::Backend::kNloptSlsqp,
     optimisation::Backend::kNloptAuglag, optimisation::Backend::kCeres};
 
-// Every optimiser planner the registry knows, in the order names are listed.
-std::vector<PlannerId> optimiserPlanners() {
+// "PREFIX-MODE" or "PREFIX-MODE-BACKEND" (Ipopt is the default backend).
+std::string modeBackendName(const std::string& prefix, optimisation::GoalMode mode,
+                            optimisation::Backend backend) {
+  if (const std::string why = optimisation::unsupportedMode(backend, mode); !why.empty()) {
+    throw InvalidArgument(why);
+  }
+  std::string name = prefix + "-" + optimisation::toString(mode);
+  if (backend != optimisation::Backend::kIpopt) name += std::string("-") + toString(backend);
+  return name;
+}
+
+// Every planner of the optimiser and hybrid families the registry knows, in the order names
+// are listed: the optimiser's, then the hybrid's.
+std::vector<PlannerId> modeBackendPlanners() {
   std::vector<PlannerId> out;
-  for (const auto backend : kBackends) {
-    for (const auto mode : kModes) {
-      if (!optimisation::unsupportedMode(backend, mode).empty()) continue;
-      out.push_back({Family::kOptimiser, optimiserName(mode, backend), mode, backend});
+  for (const Family family : {Family::kOptimiser, Family::kHybrid}) {
+    for (const auto backend : kBackends) {
+      for (const auto mode : kModes) {
+        if (!optimisation::unsupportedMode(backend, mode).empty()) continue;
+        out.push_back({family,
+                       family == Family::kOptimiser ? optimiserName(mode, backend)
+                                                    : hybridName(mode, backend),
+                       mode, backend});
+      }
     }
   }
   return out;
@@ -30,12 +47,11 @@ std::vector<PlannerId> optimiserPlanners() {
 }  // namespace
 
 std::string optimiserName(optimisation::GoalMode mode, optimisation::Backend backend) {
-  if (const std::string why = optimisation::unsupportedMode(backend, mode); !why.empty()) {
-    throw InvalidArgument(why);
-  }
-  std::string name = std::string("optimiser-") + optimisation::toString(mode);
-  if (backend != optimisation::Backend::kIpopt) name += std::string("-") + toString(backend);
-  return name;
+  return modeBackendName("optimiser", mode, backend);
+}
+
+std::string hybridName(optimisation::GoalMode mode, optimisation::Backend backend) {
+  return modeBackendName("hybrid", mode, backend);
 }
 
 std::optional<PlannerId> parsePlanner(const std::string& name) {
@@ -43,7 +59,7 @@ std::optional<PlannerId> parsePlanner(const std::string& name) {
   if (std::find(sampling_names.begin(), sampling_names.end(), name) != sampling_names.end()) {
     return PlannerId{Family::kSampling, name, {}, {}};
   }
-  for (const PlannerId& id : optimiserPlanners()) {
+  for (const PlannerId& id : modeBackendPlanners()) {
     if (id.name == name) return id;
   }
   return std::nullopt;
@@ -60,8 +76,8 @@ PlannerId plannerId(const std::string& name, std::optional<Family> family) {
 std::vector<std::string> plannerNames(std::optional<Family> family) {
   std::vector<std::string> names;
   if (!family || *family == Family::kSampling) names = sampling::plannerNames();
-  if (!family || *family == Family::kOptimiser) {
-    for (const PlannerId& id : optimiserPlanners()) names.push_back(id.name);
+  for (const PlannerId& id : modeBackendPlanners()) {
+    if (!family || *family == id.family) names.push_back(id.name);
   }
   return names;
 }
@@ -77,6 +93,10 @@ ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceI
   optimisation::OptimiserOptions options = settings.optimiser;
   options.mode = id.mode;
   options.backend = id.backend;
+  if (id.family == Family::kHybrid) {
+    return std::make_shared<HybridPlanner>(si, settings.world, options, settings.hybrid,
+                                           settings.seed, settings.max_iterations);
+  }
   return std::make_shared<OptimiserPlanner>(si, settings.world, options, settings.max_iterations);
 }
 

@@ -42,7 +42,12 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 void reportIntermediateSolution(const ob::Planner& planner, const ob::ProblemDefinition& pdef,
                                 const ompl::geometric::PathGeometric& path, double cost) {
-  const auto& callback = pdef.getIntermediateSolutionCallback();
+  reportIntermediateSolution(planner, pdef.getIntermediateSolutionCallback(), path, cost);
+}
+
+void reportIntermediateSolution(const ob::Planner& planner,
+                                const ob::ReportIntermediateSolutionFn& callback,
+                                const ompl::geometric::PathGeometric& path, double cost) {
   if (!callback) return;
   std::vector<const ob::State*> states;
   for (unsigned int i = 0; i < path.getStateCount(); ++i) states.push_back(path.getState(i));

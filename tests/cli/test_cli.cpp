@@ -169,7 +169,9 @@ const BadInput kBadInputs[] = {
      "RRTConnect*, RRTConnect+S, MRRTConnect+S, RRTConnect, RRT*, InformedRRT*, BIT*, ABIT*, "
      "AIT*, LBTRRT, optimiser-discrete, optimiser-continuous, optimiser-discrete-nlopt, "
      "optimiser-continuous-nlopt, optimiser-discrete-nlopt-auglag, "
-     "optimiser-continuous-nlopt-auglag, optimiser-discrete-ceres)"},
+     "optimiser-continuous-nlopt-auglag, optimiser-discrete-ceres, hybrid-discrete, "
+     "hybrid-continuous, hybrid-discrete-nlopt, hybrid-continuous-nlopt, "
+     "hybrid-discrete-nlopt-auglag, hybrid-continuous-nlopt-auglag, hybrid-discrete-ceres)"},
     {"PlanNoGoals", "plan --task cubicle --goals 0 --iterations 10 --out /tmp/x", 2,
      "multigoal plan: error: --goals: '0' is not an integer >= 1 or 'all'"},
     {"PlanQueryOutOfRange", "plan --task cubicle --query 100 --iterations 10 --out /tmp/x", 2,

@@ -1,31 +1,14 @@
 #include "multigoal/planners/plan.h"
 
 #include <gtest/gtest.h>
-#include <ompl/util/Console.h>
 
+#include "cubicle_query.h"
 #include "multigoal/kinematics/path_length.h"
-#include "multigoal/tasks/task.h"
 
 namespace multigoal::planners {
 namespace {
 
-class PlanRoad : public ::testing::Test {
- protected:
-  void SetUp() override {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    task_ = tasks::task("cubicle");
-    context_ = tasks::loadContext(task_);
-    world_ =
-        std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task_, context_, 12));
-    start_ = task_.queries[12].start;
-    goals_ = tasks::goalSet(task_, context_, 12).closest(start_, 3);
-  }
-  tasks::Task task_;
-  tasks::TaskContext context_;
-  std::shared_ptr<collision::CollisionWorld> world_;
-  kinematics::Configuration start_;
-  goalsets::GoalSet goals_;
-};
+using PlanRoad = CubicleQuery;
 
 // The optimiser through the OMPL road gives the path optimiseToGoalSet gives, to the bit,
 // with a snapshot per checkpoint and the iteration budget honoured between starts.

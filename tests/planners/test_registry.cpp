@@ -25,11 +25,14 @@ ompl::base::SpaceInformationPtr space() {
 TEST(Registry, EveryNameRoundTripsAndNamesItsPlanner) {
   const auto names = plannerNames();
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
-  // 11 sampling planners; the optimiser: 4 backends x 2 modes, less Ceres' continuous mode.
+  // 11 sampling planners; the optimiser: 4 backends x 2 modes, less Ceres' continuous mode;
+  // the hybrid one per optimiser.
   EXPECT_EQ(plannerNames(Family::kSampling).size(), 11u);
   EXPECT_EQ(plannerNames(Family::kOptimiser).size(), 7u);
-  EXPECT_EQ(names.size(), 18u);
+  EXPECT_EQ(plannerNames(Family::kHybrid).size(), 7u);
+  EXPECT_EQ(names.size(), 25u);
   PlannerSettings settings;
+  settings.optimiser.max_seconds = 1.0;  // the hybrid splits a budget
   const tasks::Task cubicle = tasks::task("cubicle");
   settings.world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(cubicle, tasks::loadContext(cubicle), 0));
@@ -81,6 +84,14 @@ TEST(Registry, OptimiserSpellingsAndCapabilities) {
   EXPECT_FALSE(parsePlanner("optimiser-discrete-ipopt"));
   EXPECT_FALSE(parsePlanner("optimiser-continuous-ceres"));
   EXPECT_FALSE(parsePlanner("optimiser"));
+  EXPECT_EQ(hybridName(GoalMode::kDiscrete, Backend::kIpopt), "hybrid-discrete");
+  const auto hybrid = parsePlanner("hybrid-continuous-nlopt-auglag");
+  ASSERT_TRUE(hybrid);
+  EXPECT_EQ(hybrid->family, Family::kHybrid);
+  EXPECT_EQ(hybrid->mode, GoalMode::kContinuous);
+  EXPECT_EQ(hybrid->backend, Backend::kNloptAuglag);
+  EXPECT_FALSE(parsePlanner("hybrid-continuous-ceres"));
+  EXPECT_FALSE(parsePlanner("hybrid"));
 }
 
 TEST(Registry, UnknownNamesListTheFamilyAsked) {

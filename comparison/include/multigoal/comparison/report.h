@@ -2,7 +2,7 @@
 /// \file
 /// \brief What `multigoal compare` and `multigoal report` write from a runs file: the summary
 /// (summary.csv, summary.md), the plots (gnuplot, PNG and SVG) and OMPL benchmark logs of
-/// both families' runs.
+/// every family's runs.
 
 #include <string>
 #include <vector>

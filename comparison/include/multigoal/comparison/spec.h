@@ -5,7 +5,7 @@
 /// run list, each run's seed, and the default experiment (checkpoints, query spreading) that
 /// `multigoal compare` and library users share.
 ///
-/// Planners are spelt as planners::plannerNames() lists them (the registry of both families).
+/// Planners are spelt as planners::plannerNames() lists them (the registry of every family).
 
 #include <cstdint>
 #include <optional>

@@ -9,10 +9,11 @@
 #include <ompl/base/Planner.h>
 
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/best_so_far.h"
 
 namespace multigoal::planners {
 
-class OptimiserPlanner : public ompl::base::Planner {
+class OptimiserPlanner : public ompl::base::Planner, public RecordsBestSoFar {
  public:
   /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. With
   /// `max_iterations` > 0 no start begins once the solver iterations summed over the starts
@@ -27,19 +28,17 @@ class OptimiserPlanner : public ompl::base::Planner {
 
   /// \brief The run after each start: seconds since solve() began, the solver iterations so
   /// far, and the best feasible path then (empty: none yet).
-  struct AfterStart {
-    double time = 0.0;
-    std::uint64_t iterations = 0;
-    std::vector<optimisation::Configuration> path;
-  };
-  const std::vector<AfterStart>& starts() const { return starts_; }
+  const std::vector<BestSoFar>& record() const override { return starts_; }
+  /// \brief The result's seconds, iterations and path (empty: no feasible result).
+  const BestSoFar& end() const override { return end_; }
 
  private:
   std::shared_ptr<const collision::CollisionWorld> world_;
   optimisation::OptimiserOptions options_;
   std::uint64_t max_iterations_;
   optimisation::OptimisationResult result_;
-  std::vector<AfterStart> starts_;
+  std::vector<BestSoFar> starts_;
+  BestSoFar end_;
   double best_cost_;
 };
 

@@ -27,8 +27,10 @@ optimisation::OptimiserOptions taskOptions(const tasks::TaskContext& context,
 /// bound rules out); a time budget bounds all starts (no start begins after it), an iteration
 /// budget the solver iterations summed over the starts (a start that begins under it runs to
 /// its own end). At each checkpoint (in the budget's unit) the best path of the starts
-/// finished by then; at the last, the optimiser's result. Either family's anytime record is
-/// what the planner tells OMPL's intermediate-solution callback.
+/// finished by then; at the last, the optimiser's result. The hybrid (HybridPlanner): the
+/// budget split between its sampling planner and its optimiser, at each checkpoint its best
+/// path by then. Every family's anytime record is what the planner tells OMPL's
+/// intermediate-solution callback.
 sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
                           const sampling::Budget& budget, std::uint64_t seed,
                           const std::vector<double>& checkpoints = {},

@@ -8,8 +8,9 @@
 /// Spellings: the sampling factory's names (`RRTConnect*+S`, `RRTConnect`, `BIT*`, ...), and
 /// the goal-set optimiser as `optimiser-MODE` (Ipopt, the default backend) or
 /// `optimiser-MODE-BACKEND` for another backend (MODE discrete or continuous; BACKEND nlopt,
-/// nlopt-auglag or ceres). A backend that cannot solve a mode (optimisation::solvesMode) has
-/// no name.
+/// nlopt-auglag or ceres), and the hybrid (RRTConnect*+S, then that optimiser from its path)
+/// as `hybrid-MODE` or `hybrid-MODE-BACKEND`. A backend that cannot solve a mode
+/// (optimisation::unsupportedMode) has no name in either family.
 
 #include <ompl/base/Planner.h>
 #include <cstdint>
@@ -20,12 +21,14 @@
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/hybrid_planner.h"
 
 namespace multigoal::planners {
 
 enum class Family {
   kSampling,   ///< The sampling factory's planners (sampling::makePlanner).
   kOptimiser,  ///< The goal-set optimiser (planners::OptimiserPlanner).
+  kHybrid,     ///< A sampling planner, then the optimiser (planners::HybridPlanner).
 };
 
 /// \brief A planner as the registry knows it. `name` is its one spelling; `mode` and
@@ -45,6 +48,9 @@ inline bool operator!=(const PlannerId& a, const PlannerId& b) { return !(a == b
 /// \brief The optimiser's spelling for a mode and backend: `optimiser-discrete`,
 /// `optimiser-continuous-nlopt`. Throws InvalidArgument when the backend cannot solve the mode.
 std::string optimiserName(optimisation::GoalMode mode, optimisation::Backend backend);
+/// \brief The hybrid's spelling for the optimiser it ends with: `hybrid-discrete`,
+/// `hybrid-continuous-nlopt`. Throws as optimiserName().
+std::string hybridName(optimisation::GoalMode mode, optimisation::Backend backend);
 
 /// \brief The planner spelt `name`, or nothing. Only the one spelling is accepted
 /// (`optimiser-discrete-ipopt` is not a second name of `optimiser-discrete`).
@@ -59,17 +65,19 @@ std::vector<std::string> plannerNames(std::optional<Family> family = std::nullop
 
 /// \brief What each run of a planner needs besides the OMPL problem: the world the optimiser
 /// computes its distances in (the sampling family checks through the SpaceInformation), the
-/// seed of RRTConnect*'s own generator, an iteration cap (0: none) and the optimiser's
-/// options other than mode and backend (tool, free axis, budget).
+/// seed of RRTConnect*'s own generator, an iteration cap (0: none), the optimiser's options
+/// other than mode and backend (tool, free axis, budget) and the hybrid's split.
 struct PlannerSettings {
   std::shared_ptr<const collision::CollisionWorld> world;
   std::uint64_t seed = 1;
   std::uint64_t max_iterations = 0;
   optimisation::OptimiserOptions optimiser;
+  HybridOptions hybrid;
 };
 
-/// \brief The planner as an ompl::base::Planner on `si`, named `id.name`. The optimiser needs
-/// `settings.world`; InvalidArgument without it.
+/// \brief The planner as an ompl::base::Planner on `si`, named `id.name`. The optimiser and the
+/// hybrid need `settings.world`; InvalidArgument without it. The hybrid needs a budget to split
+/// (`optimiser.max_seconds` or `max_iterations`).
 ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceInformationPtr& si,
                                    const PlannerSettings& settings);
 

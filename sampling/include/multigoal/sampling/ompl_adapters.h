@@ -40,22 +40,28 @@ std::shared_ptr<ompl::geometric::PathGeometric> geometricPath(
 void reportIntermediateSolution(const ompl::base::Planner& planner,
                                 const ompl::base::ProblemDefinition& pdef,
                                 const ompl::geometric::PathGeometric& path, double cost);
+/// \brief The same, to `callback` (nothing when it is empty).
+void reportIntermediateSolution(const ompl::base::Planner& planner,
+                                const ompl::base::ReportIntermediateSolutionFn& callback,
+                                const ompl::geometric::PathGeometric& path, double cost);
 
-/// \brief Restores a problem's intermediate-solution callback to none when it goes out of
-/// scope (the callback a run sets captures the run's locals).
+/// \brief Sets a problem's intermediate-solution callback for a scope and restores the one it
+/// had when the scope ends (the callback a run sets captures the run's locals; a planner that
+/// runs another inside it, the hybrid, listens to the inner one's reports and passes them on).
 class IntermediateSolutionScope {
  public:
   IntermediateSolutionScope(ompl::base::ProblemDefinition& pdef,
                             ompl::base::ReportIntermediateSolutionFn callback)
-      : pdef_(pdef) {
+      : pdef_(pdef), previous_(pdef.getIntermediateSolutionCallback()) {
     pdef_.setIntermediateSolutionCallback(std::move(callback));
   }
-  ~IntermediateSolutionScope() { pdef_.setIntermediateSolutionCallback(nullptr); }
+  ~IntermediateSolutionScope() { pdef_.setIntermediateSolutionCallback(previous_); }
   IntermediateSolutionScope(const IntermediateSolutionScope&) = delete;
   IntermediateSolutionScope& operator=(const IntermediateSolutionScope&) = delete;
 
  private:
   ompl::base::ProblemDefinition& pdef_;
+  ompl::base::ReportIntermediateSolutionFn previous_;
 };
 
 /// \brief Seeds the state samplers `si`'s space hands out from now on: the k-th one drawn

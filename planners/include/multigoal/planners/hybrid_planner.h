@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// \brief The hybrid family: a sampling planner finds a path to the goal set, then the goal-set
+/// optimiser refines it, the way practitioners combine the two (OMPL then TrajOpt in Tesseract,
+/// a graph seed then optimisation in cuRobo). The sampled path is the optimiser's first start
+/// (its vertices the initial path's via configurations, so that the optimiser begins in the
+/// sampled path's homotopy class, which a local method cannot change), its length the bound
+/// the optimiser's other starts must beat; the result is the shorter of the two families'.
+///
+/// The budget is split in three: the sampling planner runs until it has a path and
+/// `seed_fraction` of the budget is spent (the whole budget if it finds none); the optimiser
+/// runs for at most `refine_fraction` of it; the sampling planner then goes on, its tree kept,
+/// with what is left. With an iteration budget N, the sampling planner's iterations and the
+/// optimiser's solver iterations are counted together against N (the shares as fractions of
+/// N), so that a run is repeatable for a seed.
+
+#include <ompl/base/Planner.h>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/best_so_far.h"
+
+namespace multigoal::planners {
+
+struct HybridOptions {
+  std::string seeder = "RRTConnect*+S";  ///< A sampling planner of the factory.
+  /// \brief The share of the budget the sampling planner keeps once it has a path.
+  double seed_fraction = 0.25;
+  /// \brief The most of the budget the optimiser may take; the sampling planner goes on with
+  /// what it leaves. (The optimiser's objective trades length for clearance, so a short-cut
+  /// sampled path is rarely shortened by it, while the sampling planner's own improvements go
+  /// on: measured, issue 14.)
+  double refine_fraction = 0.25;
+};
+
+class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {
+ public:
+  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. The budget:
+  /// `optimiser.max_seconds` (time), or `max_iterations` > 0 (iterations; then solve()'s
+  /// condition should not terminate). `seed` seeds the sampling planner. Throws
+  /// InvalidArgument for an unknown seeder or a fraction outside (0, 1].
+  HybridPlanner(const ompl::base::SpaceInformationPtr& si,
+                std::shared_ptr<const collision::CollisionWorld> world,
+                optimisation::OptimiserOptions optimiser, HybridOptions hybrid, std::uint64_t seed,
+                std::uint64_t max_iterations = 0);
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+
+  /// \brief Each improvement of the best path, in order (sampled and optimised alike).
+  const std::vector<BestSoFar>& record() const override { return improvements_; }
+  /// \brief The run's end: its seconds, iterations (sampling plus solver) and best path.
+  const BestSoFar& end() const override { return final_; }
+  /// \brief The sampling planner's path, before the optimiser (empty: none found), and the
+  /// seconds and iterations of that phase.
+  const BestSoFar& sampled() const { return sampled_; }
+  /// \brief The optimiser's result (no feasible result when the sampling phase found no path).
+  const optimisation::OptimisationResult& optimised() const { return optimised_; }
+
+ private:
+  std::shared_ptr<const collision::CollisionWorld> world_;
+  optimisation::OptimiserOptions optimiser_;
+  HybridOptions hybrid_;
+  std::uint64_t seed_;
+  std::uint64_t max_iterations_;
+  std::vector<BestSoFar> improvements_;
+  BestSoFar final_, sampled_;
+  optimisation::OptimisationResult optimised_;
+  double best_cost_;
+};
+
+}  // namespace multigoal::planners

@@ -1,0 +1,133 @@
+#include "multigoal/planners/hybrid_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+
+#include "cubicle_query.h"
+#include "multigoal/core/errors.h"
+#include "multigoal/kinematics/path_length.h"
+#include "multigoal/planners/plan.h"
+#include "multigoal/planners/registry.h"
+
+namespace multigoal::planners {
+namespace {
+
+class Hybrid : public CubicleQuery {
+ protected:
+  void SetUp() override {
+    CubicleQuery::SetUp();
+    settings_.world = world_;
+    settings_.seed = 3;
+    settings_.max_iterations = kBudget;
+    settings_.optimiser.setTool(context_.tool);
+  }
+  // A run of the hybrid made by the registry, as OMPL would run it.
+  std::shared_ptr<HybridPlanner> solved(const sampling::Problem& problem) const {
+    problem.pdef->clearSolutionPaths();
+    problem.pdef->setOptimizationObjective(
+        std::make_shared<ompl::base::PathLengthOptimizationObjective>(problem.si));
+    auto planner = std::dynamic_pointer_cast<HybridPlanner>(
+        makePlanner(plannerId("hybrid-discrete-nlopt-auglag"), problem.si, settings_));
+    planner->setProblemDefinition(problem.pdef);
+    planner->setup();
+    EXPECT_EQ(planner->solve(ompl::base::plannerNonTerminatingCondition()),
+              ompl::base::PlannerStatus::EXACT_SOLUTION);
+    return planner;
+  }
+  static constexpr std::uint64_t kBudget = 2000;
+  PlannerSettings settings_;
+};
+
+// On an iteration budget the sampling phase is RRTConnect*+S's run of a quarter of the budget
+// with the same seed, to the bit (a second route to the same path); the optimiser and the
+// sampling planner's last phase can only shorten it; the record's improvements are strict and
+// its last is the result; a run repeats for its seed.
+TEST_F(Hybrid, SamplesAQuarterOfTheBudgetThenRefinesAndRepeats) {
+  const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
+  const auto hybrid = solved(problem);
+  sampling::Budget quarter;
+  quarter.iterations = kBudget / 4;
+  const auto alone = sampling::plan(problem, "RRTConnect*+S", quarter, settings_.seed);
+  ASSERT_EQ(alone.status, sampling::PlanResult::Status::kSolved) << alone.reason;
+  EXPECT_EQ(hybrid->sampled().path, alone.path);
+  EXPECT_EQ(hybrid->sampled().iterations, kBudget / 4);
+
+  const BestSoFar& end = hybrid->end();
+  ASSERT_FALSE(end.path.empty());
+  EXPECT_LE(kinematics::pathLength(end.path), alone.length);
+  EXPECT_EQ(end.path.front(), start_);
+  EXPECT_EQ(end.path.back(), goals_[goals_.nearest(end.path.back())].q);
+  // The optimiser ran, and its last start may end past the budget by one start's iterations.
+  EXPECT_GT(hybrid->optimised().starts, 0);
+  EXPECT_LE(end.iterations, kBudget + 100);
+  const auto& record = hybrid->record();
+  ASSERT_FALSE(record.empty());
+  EXPECT_EQ(record.back().path, end.path);
+  for (std::size_t i = 1; i < record.size(); ++i) {
+    EXPECT_LT(kinematics::pathLength(record[i].path), kinematics::pathLength(record[i - 1].path));
+    EXPECT_GE(record[i].iterations, record[i - 1].iterations);
+  }
+  EXPECT_EQ(solved(problem)->end().path, end.path);
+}
+
+// planners::plan runs the hybrid as the other families: its name, the referee, a snapshot per
+// checkpoint (none longer than the one before), the anytime record ending at the result.
+TEST_F(Hybrid, RunsOnThePlanRoad) {
+  const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
+  sampling::Budget budget;
+  budget.iterations = kBudget;
+  const sampling::PlanResult r = plan(problem, plannerId("hybrid-discrete-nlopt-auglag"), budget,
+                                      settings_.seed, {500, 1000}, settings_.optimiser);
+  ASSERT_EQ(r.status, sampling::PlanResult::Status::kSolved) << r.reason;
+  EXPECT_EQ(r.planner, "hybrid-discrete-nlopt-auglag");
+  EXPECT_EQ(r.referee_rejections, 0);
+  EXPECT_EQ(r.path, solved(problem)->end().path);
+  ASSERT_EQ(r.snapshots.size(), 3u);
+  for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
+    ASSERT_FALSE(r.snapshots[i].path.empty()) << i;
+    if (i > 0) {
+      EXPECT_LE(kinematics::pathLength(r.snapshots[i].path),
+                kinematics::pathLength(r.snapshots[i - 1].path));
+    }
+  }
+  EXPECT_EQ(r.snapshots.back().path, r.path);
+  ASSERT_FALSE(r.progress.empty());
+  for (std::size_t i = 1; i < r.progress.size(); ++i) {
+    EXPECT_LT(r.progress[i].cost, r.progress[i - 1].cost);
+  }
+  EXPECT_NEAR(r.progress.back().cost, r.length, 1e-9);
+  EXPECT_EQ(r.progress.back().rank, r.goal.rank);
+  EXPECT_GE(r.time_to_first_solution, 0.0);
+}
+
+TEST_F(Hybrid, BadSettingsAreNamed) {
+  const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
+  const auto message = [&](const PlannerSettings& s) -> std::string {
+    try {
+      makePlanner(plannerId("hybrid-discrete"), problem.si, s);
+    } catch (const InvalidArgument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  PlannerSettings s = settings_;
+  s.hybrid.seeder = "RRT#";
+  EXPECT_EQ(message(s).rfind("unknown planner 'RRT#' (known: RRTConnect*+S, ", 0), 0u);
+  s = settings_;
+  s.hybrid.seed_fraction = 0.0;
+  EXPECT_EQ(message(s), "hybrid: seed fraction 0.000000 is not in (0, 1]");
+  s = settings_;
+  s.hybrid.refine_fraction = 1.5;
+  EXPECT_EQ(message(s), "hybrid: refine fraction 1.500000 is not in (0, 1]");
+  s = settings_;
+  s.max_iterations = 0;
+  EXPECT_EQ(message(s), "hybrid: a budget is needed to split (max_seconds or iterations)");
+  s = settings_;
+  s.world.reset();
+  EXPECT_EQ(message(s), "planner hybrid-discrete: the optimiser needs the collision world");
+}
+
+}  // namespace
+}  // namespace multigoal::planners
