@@ -1,10 +1,12 @@
 #include "multigoal/core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -88,6 +90,36 @@ TEST(AtomicFile, RefusesWhatIsNotARegularFileAndSaysWhyWritesFail) {
   fs::create_symlink("/dev/full", to_full);
   EXPECT_EQ(refusal(to_full.string()),
             to_full.string() + ": a character device, not a regular file: not replaced");
+}
+
+// A write that fails part way (a full disk: ENOSPC; here a file-size limit, EFBIG, which the
+// test can set without a small file system) is the system's reason in one line; the target
+// keeps what it had and no temporary file is left beside it.
+TEST(AtomicFile, AWriteThatFailsPartWayLeavesTheTargetAsItWas) {
+  const fs::path dir = fs::temp_directory_path() / "multigoal_atomic_full";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "runs.csv";
+  std::ofstream(target) << "before\n";
+  struct rlimit before {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  struct rlimit small = before;
+  small.rlim_cur = 4096;
+  void (*const previous)(int) = std::signal(SIGXFSZ, SIG_IGN);  // else the write kills us
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  try {
+    AtomicFile out(target.string());
+    out.stream() << std::string(1 << 20, 'x');
+    out.commit();
+  } catch (const DataError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(message, target.string() + ": write failed (File too large)");
+  EXPECT_EQ(slurp(target), "before\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
 }
 
 }  // namespace
