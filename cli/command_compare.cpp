@@ -62,7 +62,8 @@ struct CompareOptions {
   std::string task;
   std::string queries;
   std::string query_list;
-  std::string planners = "RRTConnect*+S,optimiser-discrete,optimiser-continuous,hybrid-discrete";
+  std::string planners =
+      "RRTConnect*+S,optimiser-discrete,optimiser-continuous,hybrid-discrete-nlopt-auglag";
   std::string goals = "1,2,5,10,20,32,64,all";
   std::string select = "random,closest";
   std::string seeds = "1";

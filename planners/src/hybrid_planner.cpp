@@ -158,6 +158,11 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   if (!sampled_.path.empty() && budgetLeft()) {
     optimisation::OptimiserOptions options = optimiser_;
     options.initial_paths = {sampled_.path};
+    if (hybrid_.refine_cost_weight >= 0.0) {
+      options.solver.use_constraints = true;
+      options.problem.obstacle_weight = hybrid_.refine_cost_weight;
+      options.problem.self_weight = hybrid_.refine_cost_weight;
+    }
     options.incumbent_length = best_cost_;
     const double share = hybrid_.refine_fraction * optimiser_.max_seconds;
     if (!by_iterations) options.max_seconds = std::min(share, optimiser_.max_seconds - elapsed());

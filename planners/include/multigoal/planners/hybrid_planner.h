@@ -34,6 +34,15 @@ struct HybridOptions {
   /// sampled path is rarely shortened by it, while the sampling planner's own improvements go
   /// on: measured, issue 14.)
   double refine_fraction = 0.25;
+  /// \brief How the optimiser refines: with the clearance and segment-length constraints
+  /// (SolverOptions::use_constraints) keeping the path clear, and the obstacle and
+  /// self-collision costs weighted this much instead of the optimiser's own weights, so that
+  /// smoothness (for evenly spaced waypoints, length squared) is what is minimised. The
+  /// optimiser's own weights trade length for clearance: from a short-cut sampled path they
+  /// gave paths longer than it (cubicle, 2 s, 32 closest goals: hybrid +0.0% against
+  /// RRTConnect*+S with them, -3.0% with these; issue 14). A negative weight keeps the
+  /// optimiser's own weights and form.
+  double refine_cost_weight = 0.1;
 };
 
 class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {
