@@ -10,6 +10,7 @@
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
+#include "multigoal/tasks/task.h"
 
 namespace multigoal::planners {
 namespace {
@@ -100,6 +101,31 @@ TEST_F(Hybrid, RunsOnThePlanRoad) {
   EXPECT_NEAR(r.progress.back().cost, r.length, 1e-9);
   EXPECT_EQ(r.progress.back().rank, r.goal.rank);
   EXPECT_GE(r.time_to_first_solution, 0.0);
+}
+
+// Where a local method cannot get round a wire, a sampled path can: on vine cut 121 none of
+// the optimiser's 4 starts (one per closest goal, from the straight line) ends feasible; the
+// hybrid, starting the optimiser from RRTConnect*+S's path, solves it within the same budget.
+TEST(HybridOnTheVine, SolvesACutTheOptimiserAloneCannot) {
+  const tasks::Task vine = tasks::task("vine");
+  const tasks::TaskContext context = tasks::loadContext(vine);
+  constexpr int kCut = 121;
+  auto world =
+      std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(vine, context, kCut));
+  const auto& query = vine.queries[kCut];
+  const auto goals = tasks::goalSet(vine, context, kCut).closest(query.start, 4);
+  const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
+  sampling::Budget budget;
+  budget.iterations = 1500;
+  const auto options = taskOptions(context, query);
+  const auto alone =
+      plan(problem, plannerId("optimiser-discrete-nlopt-auglag"), budget, 1, {}, options);
+  EXPECT_EQ(alone.status, sampling::PlanResult::Status::kNoPath);
+  const auto hybrid =
+      plan(problem, plannerId("hybrid-discrete-nlopt-auglag"), budget, 1, {}, options);
+  ASSERT_EQ(hybrid.status, sampling::PlanResult::Status::kSolved) << hybrid.reason;
+  EXPECT_EQ(hybrid.referee_rejections, 0);
+  EXPECT_LE(hybrid.iterations, budget.iterations + 100);
 }
 
 TEST_F(Hybrid, BadSettingsAreNamed) {
