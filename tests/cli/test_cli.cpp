@@ -431,28 +431,31 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
 
 // plan runs either family by its registry name: the optimiser on the same road, its iteration
 // budget its solver iterations summed over its starts, the goal it reaches ranked.
-TEST(CliPlan, RunsTheOptimiserByItsRegistryName) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_cli_plan_opt_" + std::to_string(::getpid()));
-  const Result r =
-      run("plan --task cubicle --query 3 --goals 4 --planner optimiser-discrete --iterations 300 "
-          "--out " +
-          dir.string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("solved: optimiser-discrete, 4 goals, path length ", 0), 0u) << r.out;
-  const std::string summary = slurp((dir / "summary.json").string());
-  EXPECT_NE(summary.find("\"planner\": \"optimiser-discrete\""), std::string::npos) << summary;
-  // Solver iterations summed over the starts: within the budget (a start begun under it may
-  // end past it by its own limit, 100), fewer when the lower bound skips starts.
-  const auto at = summary.find("\"iterations\": ");
-  ASSERT_NE(at, std::string::npos) << summary;
-  const long iterations = std::stol(summary.substr(at + 14));
-  EXPECT_GT(iterations, 0);
-  EXPECT_LT(iterations, 300 + 100);
-  EXPECT_NE(summary.find("\"goal_rank\": "), std::string::npos) << summary;
-  const auto rows = lines(slurp((dir / "path.csv").string()));
-  ASSERT_GE(rows.size(), 3u);
-  std::filesystem::remove_all(dir);
+TEST(CliPlan, RunsTheOptimiserAndTheHybridByTheirRegistryNames) {
+  // RRTConnect*+S, the hybrid's first phase, needs more iterations than the optimiser's starts.
+  for (const auto& [planner, budget] : {std::pair<std::string, long>{"optimiser-discrete", 300},
+                                        {"hybrid-discrete-nlopt-auglag", 2000}}) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("multigoal_cli_plan_opt_" + std::to_string(::getpid()));
+    const Result r = run("plan --task cubicle --query 3 --goals 4 --planner " + planner +
+                         " --iterations " + std::to_string(budget) + " --out " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("solved: " + planner + ", 4 goals, path length ", 0), 0u) << r.out;
+    const std::string summary = slurp((dir / "summary.json").string());
+    EXPECT_NE(summary.find("\"planner\": \"" + planner + "\""), std::string::npos) << summary;
+    // Iterations (the optimiser's: solver iterations summed over the starts; the hybrid's:
+    // sampling and solver iterations together) within the budget: a start begun under it may
+    // end past it by its own limit, 100; fewer when the lower bound skips starts.
+    const auto at = summary.find("\"iterations\": ");
+    ASSERT_NE(at, std::string::npos) << summary;
+    const long iterations = std::stol(summary.substr(at + 14));
+    EXPECT_GT(iterations, 0);
+    EXPECT_LT(iterations, budget + 100);
+    EXPECT_NE(summary.find("\"goal_rank\": "), std::string::npos) << summary;
+    const auto rows = lines(slurp((dir / "path.csv").string()));
+    ASSERT_GE(rows.size(), 3u);
+    std::filesystem::remove_all(dir);
+  }
 }
 
 TEST(CliPlan, StartInCollisionIsRejected) {
