@@ -6,6 +6,8 @@
 #include <functional>
 #include <limits>
 
+#include <ompl/base/ScopedState.h>
+
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/planners/registry.h"
@@ -14,6 +16,7 @@
 
 namespace multigoal::planners {
 
+using sampling::fromConfiguration;
 using sampling::GoalSetStates;
 using sampling::toConfiguration;
 namespace ob = ompl::base;
@@ -43,6 +46,8 @@ HybridPlanner::HybridPlanner(const ob::SpaceInformationPtr& si,
   specs_.recognizedGoal = ob::GOAL_STATES;
   specs_.optimizingPaths = true;
   addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(best_cost_); });
+  addPlannerProgressProperty("time to first solution REAL",
+                             [this] { return std::to_string(first_solution_time_); });
 }
 
 void HybridPlanner::clear() {
@@ -52,6 +57,7 @@ void HybridPlanner::clear() {
   sampled_ = {};
   optimised_ = {};
   best_cost_ = std::numeric_limits<double>::infinity();
+  first_solution_time_ = -1.0;
 }
 
 ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -66,6 +72,8 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   sampled_ = {};
   optimised_ = {};
   best_cost_ = std::numeric_limits<double>::infinity();
+  first_solution_time_ = -1.0;
+  pdef_->clearSolutionPaths();  // what the problem holds is the seeder's from here on
   const auto begin = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -83,61 +91,84 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
     if (!own_iterations) return evaluations;
     return std::stoull(seeder->getPlannerProgressProperties().at("iterations INTEGER")());
   };
-  const auto sampledPath = [&] {
+  const auto optimiserIterations = [&] {
+    return static_cast<std::uint64_t>(std::max(0, optimised_.iterations));
+  };
+  const auto spent = [&] { return seederIterations() + optimiserIterations(); };
+  // A path from the start to a goal of the set (reported paths may come goal first, and some
+  // planners leave out an end), oriented start first; empty if it is not one.
+  const auto wholePath = [&](const auto& states) {
     kinematics::Path path;
-    if (!pdef_->hasExactSolution()) return path;
-    auto* solution = pdef_->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-    if (goal->indexOf(solution->getStates().back()) < 0) return path;
-    for (const ob::State* s : solution->getStates()) path.push_back(toConfiguration(s));
+    for (const ob::State* s : states) path.push_back(toConfiguration(s));
+    if (!path.empty() && path.front() != start) std::reverse(path.begin(), path.end());
+    if (path.size() < 2 || path.front() != start) return kinematics::Path{};
+    ob::ScopedState<> end(si_);
+    fromConfiguration(path.back(), end.get());
+    if (goal->indexOf(end.get()) < 0) return kinematics::Path{};
     return path;
   };
-  // An improvement, recorded and then told to the problem's callback as this planner's.
+  const auto sampledPath = [&] {
+    if (!pdef_->hasExactSolution()) return kinematics::Path{};
+    auto* solution = pdef_->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    return wholePath(solution->getStates());
+  };
+  // An improvement, recorded and then told to the problem's callback as this planner's, at the
+  // iterations spent so far (the seeder's and the optimiser's).
   const auto outer = pdef_->getIntermediateSolutionCallback();
-  const auto improved = [&](double cost, kinematics::Path path, std::uint64_t iterations) {
+  const auto improved = [&](double cost, kinematics::Path path) {
     best_cost_ = cost;
-    improvements_.push_back({elapsed(), iterations, std::move(path)});
+    improvements_.push_back({elapsed(), spent(), std::move(path)});
     sampling::reportIntermediateSolution(
         *this, outer, *sampling::geometricPath(si_, improvements_.back().path), cost);
   };
-  // The seeder's path once its solve() returns (RRTConnect* adds it then), when shorter than
-  // the best: an improvement not told yet.
+  // The seeder's path once its solve() returns (RRTConnect* adds it then), when it is new and
+  // shorter than the best (the tree's cost of the same path can differ in the last place).
   const auto takeSolution = [&] {
-    const kinematics::Path path = sampledPath();
-    if (path.empty()) return;
+    kinematics::Path path = sampledPath();
+    if (path.empty() || (!improvements_.empty() && improvements_.back().path == path)) return;
     const double length = kinematics::pathLength(path);
-    if (length < best_cost_) improved(length, path, seederIterations());
+    if (length < best_cost_ * (1.0 - 1e-12)) improved(length, std::move(path));
   };
   const sampling::IntermediateSolutionScope listen(
       *pdef_,
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
-        if (states.empty() || !(cost.value() < best_cost_)) return;
-        kinematics::Path path;
-        for (const ob::State* s : states) path.push_back(toConfiguration(s));
-        if (path.front() != start) std::reverse(path.begin(), path.end());  // goal first
-        improved(cost.value(), std::move(path), seederIterations());
+        if (!(cost.value() < best_cost_)) return;
+        if (kinematics::Path path = wholePath(states); !path.empty()) {
+          improved(cost.value(), std::move(path));
+        }
       });
-  // The seeder runs until `enough` (checked only once it has a path) or the budget (iterations:
-  // up to `limit`, its own count) ends, continuing its tree from any earlier solve().
+  // The seeder runs until `enough` once it has a path, or to the budget: the time budget, or
+  // `limit` iterations in its own count; its tree carries over between solve() calls.
   const auto found = [&] { return !improvements_.empty() || pdef_->hasExactSolution(); };
+  double seeder_origin = -1.0;  // when the seeder's clock began, on this planner's
   const auto runSeeder = [&](std::uint64_t limit, const std::function<bool()>& enough) {
     if (by_iterations && own_iterations) {
       seeder->params().setParam("max_iterations", std::to_string(limit));
-      seeder->solve(ptc);
-      return;
     }
+    if (seeder_origin < 0.0) seeder_origin = elapsed();
     seeder->solve(ob::PlannerTerminationCondition([&] {
       if (ptc() || (found() && enough())) return true;
-      return by_iterations && ++evaluations > limit;
+      if (!by_iterations) return elapsed() >= optimiser_.max_seconds;
+      return !own_iterations && ++evaluations > limit;
     }));
+    // The seeder's own clock of its first path (RRTConnect*: found, before its short-cuts, in
+    // solve() time summed over its calls, as sampling::plan reads it), on this planner's clock.
+    const auto& properties = seeder->getPlannerProgressProperties();
+    if (const auto first = properties.find("time to first solution REAL");
+        first_solution_time_ < 0.0 && first != properties.end()) {
+      const double t = std::stod(first->second());
+      if (t >= 0.0) first_solution_time_ = seeder_origin + t;
+    }
   };
+  const auto never = [] { return false; };
 
   // 1. The seeder, until it has a path and has spent its share of the budget.
   const auto share_iterations = static_cast<std::uint64_t>(
       std::ceil(hybrid_.seed_fraction * static_cast<double>(max_iterations_)));
   const double share_seconds = hybrid_.seed_fraction * optimiser_.max_seconds;
   if (by_iterations && own_iterations) {
-    runSeeder(share_iterations, [] { return false; });
-    if (!found() && !ptc()) runSeeder(max_iterations_, [] { return false; });
+    runSeeder(share_iterations, never);
+    if (!found() && !ptc()) runSeeder(max_iterations_, [] { return true; });
   } else {
     runSeeder(max_iterations_, [&] {
       return by_iterations ? evaluations >= share_iterations : elapsed() >= share_seconds;
@@ -145,12 +176,11 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   }
   takeSolution();
   sampled_ = {elapsed(), seederIterations(), sampledPath()};
+  if (first_solution_time_ < 0.0 && !improvements_.empty()) {
+    first_solution_time_ = improvements_.front().time;
+  }
 
   // 2. The optimiser from the sampled path first, then from the goals that could beat it.
-  const auto optimiserIterations = [&] {
-    return static_cast<std::uint64_t>(std::max(0, optimised_.iterations));
-  };
-  const auto spent = [&] { return seederIterations() + optimiserIterations(); };
   const auto budgetLeft = [&] {
     return !ptc() &&
            (by_iterations ? spent() < max_iterations_ : elapsed() < optimiser_.max_seconds);
@@ -158,7 +188,7 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   if (!sampled_.path.empty() && budgetLeft()) {
     optimisation::OptimiserOptions options = optimiser_;
     options.initial_paths = {sampled_.path};
-    if (hybrid_.refine_cost_weight >= 0.0) {
+    if (hybrid_.refine_cost_weight >= 0.0 && optimisation::takesConstraints(options.backend)) {
       options.solver.use_constraints = true;
       options.problem.obstacle_weight = hybrid_.refine_cost_weight;
       options.problem.self_weight = hybrid_.refine_cost_weight;
@@ -173,20 +203,18 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
     optimised_ = optimisation::optimiseToGoalSet(
         *world_, start, goal->goalSet(), options,
         [&](const optimisation::OptimisationResult& so_far) {
-          const std::uint64_t iterations =
-              sampled_.iterations + static_cast<std::uint64_t>(so_far.iterations);
+          optimised_.iterations = so_far.iterations;  // spent() counts them from here
           if (so_far.status == optimisation::OptimisationResult::Status::kSolved &&
               so_far.length < best_cost_) {
-            improved(so_far.length, so_far.path, iterations);
+            improved(so_far.length, so_far.path);
           }
-          return !ptc() && (!by_iterations || iterations < share_limit);
+          return !ptc() && (!by_iterations || spent() < share_limit);
         });
   }
 
   // 3. The seeder again, with what is left: its tree goes on improving its own path.
   if (!sampled_.path.empty() && budgetLeft()) {
-    runSeeder(max_iterations_ - std::min(max_iterations_, optimiserIterations()),
-              [] { return false; });
+    runSeeder(max_iterations_ - std::min(max_iterations_, optimiserIterations()), never);
     takeSolution();
   }
   final_.time = elapsed();

@@ -66,17 +66,6 @@ void finishResult(const sampling::Problem& problem, PlanResult& result) {
   }
 }
 
-// The rank of the goal nearest a reported path's end (a planner may hand the states goal
-// first: the end nearer a goal is the goal's).
-int reportedRank(const goalsets::GoalSet& goals, const std::vector<const ompl::base::State*>& s) {
-  const auto q_front = sampling::toConfiguration(s.front());
-  const auto q_back = sampling::toConfiguration(s.back());
-  const auto& g_front = goals[goals.nearest(q_front)];
-  const auto& g_back = goals[goals.nearest(q_back)];
-  return (g_front.q - q_front).squaredNorm() < (g_back.q - q_back).squaredNorm() ? g_front.rank
-                                                                                 : g_back.rank;
-}
-
 // The planner's settings for a run of `budget`.
 PlannerSettings runSettings(const sampling::Problem& problem, const sampling::Budget& budget,
                             std::uint64_t seed, const optimisation::OptimiserOptions& optimiser) {
@@ -119,8 +108,9 @@ PlanResult planRecorded(const sampling::Problem& problem, const PlannerId& id,
         [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>& states,
             const ompl::base::Cost cost) {
           if (states.empty() || ours->record().empty()) return;
-          result.progress.push_back(
-              {ours->record().back().time, cost.value(), reportedRank(goals, states)});
+          // Every recorded planner tells its paths start first.
+          const int rank = goals[goals.nearest(sampling::toConfiguration(states.back()))].rank;
+          result.progress.push_back({ours->record().back().time, cost.value(), rank});
         });
     const ompl::base::PlannerStatus status = planner->solve(
         budget.iterations > 0 ? ompl::base::plannerNonTerminatingCondition()
@@ -129,7 +119,15 @@ PlanResult planRecorded(const sampling::Problem& problem, const PlannerId& id,
   }
   result.planning_time = ours->end().time;
   result.iterations = ours->end().iterations;
-  if (!result.progress.empty()) result.time_to_first_solution = result.progress.front().time;
+  // A planner that keeps its own clock of the first solution (the hybrid: its sampling
+  // planner's) says so in a progress property, as for sampling::plan; else the first path told.
+  const auto& properties = planner->getPlannerProgressProperties();
+  if (const auto first = properties.find("time to first solution REAL");
+      first != properties.end()) {
+    result.time_to_first_solution = std::stod(first->second());
+  } else if (!result.progress.empty()) {
+    result.time_to_first_solution = result.progress.front().time;
+  }
   result.snapshots =
       snapshotsOf(ours->record(), ours->end(), budget, sampling::budgetMarks(budget, checkpoints));
   finishResult(problem, result);

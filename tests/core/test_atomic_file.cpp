@@ -6,7 +6,9 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -96,7 +98,8 @@ TEST(AtomicFile, RefusesWhatIsNotARegularFileAndSaysWhyWritesFail) {
 // test can set without a small file system) is the system's reason in one line; the target
 // keeps what it had and no temporary file is left beside it.
 TEST(AtomicFile, AWriteThatFailsPartWayLeavesTheTargetAsItWas) {
-  const fs::path dir = fs::temp_directory_path() / "multigoal_atomic_full";
+  const fs::path dir =
+      fs::temp_directory_path() / ("multigoal_atomic_full_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path target = dir / "runs.csv";
@@ -105,19 +108,27 @@ TEST(AtomicFile, AWriteThatFailsPartWayLeavesTheTargetAsItWas) {
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
   struct rlimit small = before;
   small.rlim_cur = 4096;
-  void (*const previous)(int) = std::signal(SIGXFSZ, SIG_IGN);  // else the write kills us
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
-  try {
-    AtomicFile out(target.string());
-    out.stream() << std::string(1 << 20, 'x');
-    out.commit();
-  } catch (const DataError& e) {
-    message = e.what();
+  {
+    // The limit and the ignored signal (else the write kills the process) last for this scope.
+    struct Limited {
+      struct rlimit before;
+      void (*previous)(int);
+      ~Limited() {
+        ::setrlimit(RLIMIT_FSIZE, &before);
+        std::signal(SIGXFSZ, previous);
+      }
+    } limited{before, std::signal(SIGXFSZ, SIG_IGN)};
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    try {
+      AtomicFile out(target.string());
+      out.stream() << std::string(1 << 20, 'x');
+      out.commit();
+    } catch (const DataError& e) {
+      message = e.what();
+    }
   }
-  ::setrlimit(RLIMIT_FSIZE, &before);
-  std::signal(SIGXFSZ, previous);
-  EXPECT_EQ(message, target.string() + ": write failed (File too large)");
+  EXPECT_EQ(message, target.string() + ": write failed (" + std::strerror(EFBIG) + ")");
   EXPECT_EQ(slurp(target), "before\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
 }

@@ -10,6 +10,7 @@
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
+#include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::planners {
@@ -24,18 +25,39 @@ class Hybrid : public CubicleQuery {
     settings_.max_iterations = kBudget;
     settings_.optimiser.setTool(context_.tool);
   }
-  // A run of the hybrid made by the registry, as OMPL would run it.
-  std::shared_ptr<HybridPlanner> solved(const sampling::Problem& problem) const {
+  // A run of the hybrid made by the registry, as OMPL would run it, under `settings`. Every
+  // entry of its record reaches the problem's callback once, in order, as a whole path from
+  // the start to a goal; the callback is the problem's again afterwards.
+  std::shared_ptr<HybridPlanner> solved(const sampling::Problem& problem,
+                                        const PlannerSettings& settings) const {
     problem.pdef->clearSolutionPaths();
     problem.pdef->setOptimizationObjective(
         std::make_shared<ompl::base::PathLengthOptimizationObjective>(problem.si));
     auto planner = std::dynamic_pointer_cast<HybridPlanner>(
-        makePlanner(plannerId("hybrid-discrete-nlopt-auglag"), problem.si, settings_));
+        makePlanner(plannerId("hybrid-discrete-nlopt-auglag"), problem.si, settings));
     planner->setProblemDefinition(problem.pdef);
     planner->setup();
+    std::vector<kinematics::Path> told;
+    const sampling::IntermediateSolutionScope listen(
+        *problem.pdef, [&](const ompl::base::Planner* by,
+                           const std::vector<const ompl::base::State*>& states, ompl::base::Cost) {
+          EXPECT_EQ(by, planner.get());
+          told.emplace_back();
+          for (const auto* s : states) told.back().push_back(sampling::toConfiguration(s));
+        });
     EXPECT_EQ(planner->solve(ompl::base::plannerNonTerminatingCondition()),
               ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(problem.pdef->getIntermediateSolutionCallback());  // ours, restored
+    EXPECT_EQ(told.size(), planner->record().size());
+    for (std::size_t i = 0; i < told.size() && i < planner->record().size(); ++i) {
+      EXPECT_EQ(told[i], planner->record()[i].path) << i;
+      EXPECT_EQ(told[i].front(), start_) << i;
+      EXPECT_EQ(told[i].back(), goals_[goals_.nearest(told[i].back())].q) << i;
+    }
     return planner;
+  }
+  std::shared_ptr<HybridPlanner> solved(const sampling::Problem& problem) const {
+    return solved(problem, settings_);
   }
   static constexpr std::uint64_t kBudget = 2000;
   PlannerSettings settings_;
@@ -100,12 +122,29 @@ TEST_F(Hybrid, RunsOnThePlanRoad) {
   }
   EXPECT_NEAR(r.progress.back().cost, r.length, 1e-9);
   EXPECT_EQ(r.progress.back().rank, r.goal.rank);
+  // The first path as RRTConnect*+S's own clock has it: found before its first short-cut, so
+  // before (or when) the first path is told.
   EXPECT_GE(r.time_to_first_solution, 0.0);
+  EXPECT_LE(r.time_to_first_solution, r.progress.front().time);
+}
+
+// On a time budget the hybrid stops by its own budget when the condition it is given never
+// does (OMPL's tools may give it a longer one): every phase watches the budget.
+TEST_F(Hybrid, ATimeBudgetEndsTheRunWithoutTheCondition) {
+  const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
+  PlannerSettings settings = settings_;
+  settings.max_iterations = 0;
+  settings.optimiser.max_seconds = 0.3;
+  const auto hybrid = solved(problem, settings);  // returns: the test would hang otherwise
+  EXPECT_GE(hybrid->end().time, 0.3);
+  ASSERT_FALSE(hybrid->record().empty());
+  for (const BestSoFar& b : hybrid->record()) EXPECT_LE(b.time, hybrid->end().time);
 }
 
 // Where a local method cannot get round a wire, a sampled path can: on vine cut 121 none of
 // the optimiser's 4 starts (one per closest goal, from the straight line) ends feasible; the
-// hybrid, starting the optimiser from RRTConnect*+S's path, solves it within the same budget.
+// hybrid solves it (its sampling phase finds the path its optimiser then starts from), each
+// within 1500 iterations of its own count.
 TEST(HybridOnTheVine, SolvesACutTheOptimiserAloneCannot) {
   const tasks::Task vine = tasks::task("vine");
   const tasks::TaskContext context = tasks::loadContext(vine);

@@ -22,6 +22,9 @@ enum class Backend {
 std::optional<Backend> parseBackend(
     const std::string& text);  ///< ipopt, nlopt, nlopt-auglag, ceres
 const char* toString(Backend backend);
+/// \brief Whether `backend` solves the constrained form (SolverOptions::use_constraints): Ipopt
+/// and NLopt do; Ceres solves the penalty form only and ignores the flag.
+inline bool takesConstraints(Backend backend) { return backend != Backend::kCeres; }
 
 struct SolverOptions {
   int max_iterations = 100;

@@ -78,6 +78,7 @@ class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {
   BestSoFar final_, sampled_;
   optimisation::OptimisationResult optimised_;
   double best_cost_;
+  double first_solution_time_ = -1.0;
 };
 
 }  // namespace multigoal::planners
