@@ -119,15 +119,7 @@ PlanResult planRecorded(const sampling::Problem& problem, const PlannerId& id,
   }
   result.planning_time = ours->end().time;
   result.iterations = ours->end().iterations;
-  // A planner that keeps its own clock of the first solution (the hybrid: its sampling
-  // planner's) says so in a progress property, as for sampling::plan; else the first path told.
-  const auto& properties = planner->getPlannerProgressProperties();
-  if (const auto first = properties.find("time to first solution REAL");
-      first != properties.end()) {
-    result.time_to_first_solution = std::stod(first->second());
-  } else if (!result.progress.empty()) {
-    result.time_to_first_solution = result.progress.front().time;
-  }
+  result.time_to_first_solution = sampling::timeToFirstSolution(*planner, result.progress);
   result.snapshots =
       snapshotsOf(ours->record(), ours->end(), budget, sampling::budgetMarks(budget, checkpoints));
   finishResult(problem, result);

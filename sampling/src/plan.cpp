@@ -42,6 +42,16 @@ std::vector<double> budgetMarks(const Budget& budget, const std::vector<double>&
   return marks;
 }
 
+double timeToFirstSolution(const ob::Planner& planner,
+                           const std::vector<PlanResult::Progress>& progress) {
+  const auto& properties = planner.getPlannerProgressProperties();
+  if (const auto first = properties.find("time to first solution REAL");
+      first != properties.end()) {
+    return std::stod(first->second());
+  }
+  return progress.empty() ? -1.0 : progress.front().time;
+}
+
 void refereeResult(const collision::CollisionWorld& world, PlanResult& result) {
   const collision::PathReferee referee(world);
   Path checked;
@@ -135,15 +145,7 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
   result.reason = status.asString();
   result.iterations = iterations();
 
-  // A planner that keeps its own clock of the first solution (RRTConnect*: found, before its
-  // short-cuts, in solve() time) says so in a progress property; otherwise the first path told.
-  const auto& properties = planner->getPlannerProgressProperties();
-  if (const auto first = properties.find("time to first solution REAL");
-      first != properties.end()) {
-    result.time_to_first_solution = std::stod(first->second());
-  } else if (!result.progress.empty()) {
-    result.time_to_first_solution = result.progress.front().time;
-  }
+  result.time_to_first_solution = timeToFirstSolution(*planner, result.progress);
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     result.goal_index = solutionPath(problem, result.path);
     if (result.goal_index >= 0) {

@@ -64,6 +64,13 @@ PlanResult plan(const Problem& problem, const std::string& planner_name, const B
 /// its unit), ascending, then the whole budget. Every family's run keeps one snapshot each.
 std::vector<double> budgetMarks(const Budget& budget, const std::vector<double>& checkpoints);
 
+/// \brief A run's time to its first solution: the planner's own clock of it when it keeps one
+/// (the progress property "time to first solution REAL": RRTConnect*'s, found before its
+/// short-cuts; the hybrid's, its sampling planner's), else the first path told (`progress`),
+/// else -1.
+double timeToFirstSolution(const ompl::base::Planner& planner,
+                           const std::vector<PlanResult::Progress>& progress);
+
 /// \brief The exact referee (collision::PathReferee) over a result, each distinct path once:
 /// a checkpoint's rejected path becomes no path; a rejected solved result becomes kNoPath with
 /// the referee's reason. Counts the rejections in `referee_rejections`.
