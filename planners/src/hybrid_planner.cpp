@@ -52,6 +52,10 @@ HybridPlanner::HybridPlanner(const ob::SpaceInformationPtr& si,
 
 void HybridPlanner::clear() {
   ob::Planner::clear();
+  forgetRun();
+}
+
+void HybridPlanner::forgetRun() {
   improvements_.clear();
   final_ = {};
   sampled_ = {};
@@ -67,12 +71,7 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   const ob::State* start_state = pis_.nextStart();
   if (start_state == nullptr) return ob::PlannerStatus::INVALID_START;
   const kinematics::Configuration start = toConfiguration(start_state);
-  improvements_.clear();
-  final_ = {};
-  sampled_ = {};
-  optimised_ = {};
-  best_cost_ = std::numeric_limits<double>::infinity();
-  first_solution_time_ = -1.0;
+  forgetRun();
   pdef_->clearSolutionPaths();  // what the problem holds is the seeder's from here on
   const auto begin = std::chrono::steady_clock::now();
   const auto elapsed = [&] {

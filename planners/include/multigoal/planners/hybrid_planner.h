@@ -69,6 +69,7 @@ class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {
   const optimisation::OptimisationResult& optimised() const { return optimised_; }
 
  private:
+  void forgetRun();  ///< The last run's record and results, gone.
   std::shared_ptr<const collision::CollisionWorld> world_;
   optimisation::OptimiserOptions optimiser_;
   HybridOptions hybrid_;
