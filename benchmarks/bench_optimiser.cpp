@@ -6,11 +6,13 @@
 //                                    [--tasks cubicle,vine] [--constraints 0|1]
 //                                    [--iterations I] [--select closest|random]
 //                                    [--prune 0|1] [--time SECONDS]
-//                                    [--hessian banded|limited-memory]
+//                                    [--hessian banded|limited-memory] [--vias K]
+//                                    [--offset K]
 //
 // Prints one row per task and backend: queries solved, starts feasible, median seconds per
 // start and per query, median seconds to the first feasible result (of the solved queries),
 // median iterations and cost evaluations per start, median length of the solved queries.
+// --offset shifts the spread queries by K (a held-out set); --vias sets random_via_starts.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +40,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   int queries = 4;
+  std::size_t offset = 0;  // shifts the spread queries: held-out sets for tuning checks
   std::size_t goals = 4;
   std::string backends = "ipopt,nlopt,ceres";
   std::string mode_name = "discrete";
@@ -47,10 +50,12 @@ int main(int argc, char** argv) {
   std::string select = "closest";
   std::string task_list = "cubicle,vine";
   bool prune = optimisation::OptimiserOptions{}.prune_by_bound;
+  int vias = optimisation::OptimiserOptions{}.random_via_starts;
   double seconds = std::numeric_limits<double>::infinity();  // all starts of a query
   auto hessian = optimisation::SolverOptions{}.hessian;
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
+    if (args[i] == "--offset") offset = static_cast<std::size_t>(std::stoul(args[i + 1]));
     if (args[i] == "--goals") goals = static_cast<std::size_t>(std::stoul(args[i + 1]));
     if (args[i] == "--backends") backends = args[i + 1];
     if (args[i] == "--mode") mode_name = args[i + 1];
@@ -60,6 +65,7 @@ int main(int argc, char** argv) {
     if (args[i] == "--select") select = args[i + 1];
     if (args[i] == "--tasks") task_list = args[i + 1];
     if (args[i] == "--prune") prune = args[i + 1] == "1";
+    if (args[i] == "--vias") vias = std::stoi(args[i + 1]);
     if (args[i] == "--time") seconds = std::stod(args[i + 1]);
     if (args[i] == "--hessian") {
       hessian = args[i + 1] == "limited-memory" ? optimisation::HessianApproximation::kLimitedMemory
@@ -90,7 +96,9 @@ int main(int argc, char** argv) {
           evaluations_per_start;
       for (int i = 0; i < queries; ++i) {
         const std::size_t k =
-            static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries);
+            (static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries) +
+             offset) %
+            task.queries.size();
         const auto world = tasks::collisionWorld(task, context, k);
         const auto& q = task.queries[k];
         const auto all = tasks::goalSet(task, context, k);
@@ -103,6 +111,7 @@ int main(int argc, char** argv) {
         options.solver.use_constraints = constraints;
         options.solver.max_iterations = iterations;
         options.prune_by_bound = prune;
+        options.random_via_starts = vias;
         options.max_seconds = seconds;
         options.solver.hessian = hessian;
         const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);

@@ -6,6 +6,7 @@
 
 #include "multigoal/collision/path_referee.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/random.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
 #include "multigoal/kinematics/path_length.h"
@@ -98,7 +99,7 @@ struct Starts {
 // One start's problem: towards `goal`, through `initial`'s interior vertices when it is given,
 // else through the approach's offsets when there is one.
 TrajectoryProblem startProblem(const Starts& s, const goalsets::GoalConfiguration& goal,
-                               const Path* initial) {
+                               const Path* initial, const Configuration* via) {
   ProblemOptions po = s.problem;
   if (initial != nullptr) {
     if (initial->size() > 2) po.via.assign(initial->begin() + 1, initial->end() - 1);
@@ -106,7 +107,10 @@ TrajectoryProblem startProblem(const Starts& s, const goalsets::GoalConfiguratio
     const auto goal_off = approachPoint(s.world.model(), goal.q, s.options.X_FT,
                                         s.options.approach_axis_T, s.options.approach_distance);
     if (s.start_off) po.via.push_back(*s.start_off);
+    if (via) po.via.push_back(*via);
     if (goal_off) po.via.push_back(*goal_off);
+  } else if (via) {
+    po.via.push_back(*via);
   }
   if (s.options.mode == GoalMode::kDiscrete) return TrajectoryProblem(s.world, s.start, goal.q, po);
   GoalPoseConstraint c;
@@ -147,8 +151,9 @@ struct StartOutcome {
 // re-check. Iterates are kept and re-checked afterwards, cheapest first, so that usually one
 // or two re-checks are made rather than one per iteration.
 StartOutcome solveStart(const Starts& s, const goalsets::GoalConfiguration& goal,
-                        double seconds_left, const Path* initial) {
-  const TrajectoryProblem problem = startProblem(s, goal, initial);
+                        double seconds_left, const Path* initial,
+                        const Configuration* via = nullptr) {
+  const TrajectoryProblem problem = startProblem(s, goal, initial, via);
   std::vector<std::pair<double, Eigen::VectorXd>> iterates;
   SolverOptions solver = s.options.solver;
   solver.max_seconds = std::min(solver.max_seconds, seconds_left);
@@ -174,6 +179,28 @@ StartOutcome solveStart(const Starts& s, const goalsets::GoalConfiguration& goal
     }
   }
   return out;
+}
+
+// A valid configuration about the middle of start and goal: each joint drawn uniformly within
+// max(kMinSpread, half the joint's travel) of the midpoint, inside the limits; nullopt when
+// kAttempts draws are all invalid.
+std::optional<Configuration> randomVia(const collision::CollisionWorld& world,
+                                       const Configuration& start, const Configuration& goal,
+                                       Random& rng) {
+  constexpr double kMinSpread = 0.5;  // rad
+  constexpr int kAttempts = 50;
+  const Configuration mid = 0.5 * (start + goal);
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    Configuration q;
+    for (int j = 0; j < 6; ++j) {
+      const double r = std::max(kMinSpread, 0.5 * std::abs(goal[j] - start[j]));
+      const double lo = std::max(world.limits().lower[j], mid[j] - r);
+      const double hi = std::min(world.limits().upper[j], mid[j] + r);
+      q[j] = rng.uniform(lo, hi);
+    }
+    if (world.isValid(q)) return q;
+  }
+  return std::nullopt;
 }
 
 // The start's outcome counted into the result, which keeps the shortest feasible path.
@@ -226,6 +253,7 @@ OptimisationResult optimiseToGoalSet(
                                      options.approach_distance);
   }
   OptimisationResult best;
+  Random rng(options.seed);
   best.backend = toString(options.backend);
   auto bestLength = [&] {
     return best.status == OptimisationResult::Status::kSolved
@@ -256,7 +284,22 @@ OptimisationResult optimiseToGoalSet(
     ++best.starts;
     // An end point in collision cannot give a feasible result.
     if (world.isValid(goals[g].q)) {
+      const int feasible = best.feasible_starts;
       record(solveStart(starts, goals[g], left, initial), goals[g], best);
+      // The goal's own start failed: its straight (or approach) path may pass a thin obstacle
+      // on the wrong side, which a local method cannot change; try it through random vias.
+      for (int v = 0;
+           v < options.random_via_starts && initial == nullptr && best.feasible_starts == feasible;
+           ++v) {
+        const double left_now = options.max_seconds - elapsed();
+        if (left_now <= 0.0) break;
+        const auto via = randomVia(world, start, goals[g].q, rng);
+        if (!via) break;
+        ++best.starts;
+        ++best.via_starts;
+        record(solveStart(starts, goals[g], left_now, nullptr, &*via), goals[g], best);
+        best.progress.emplace_back(elapsed(), bestLength());
+      }
     }
     best.progress.emplace_back(elapsed(), bestLength());
     if (after_start && !after_start(best)) break;

@@ -187,6 +187,9 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   if (!sampled_.path.empty() && budgetLeft()) {
     optimisation::OptimiserOptions options = optimiser_;
     options.initial_paths = {sampled_.path};
+    // The sampled path is the phase's way round obstacles: no random-via restarts, whose
+    // paths are long and could not beat it.
+    options.random_via_starts = 0;
     if (hybrid_.refine_cost_weight >= 0.0 && optimisation::takesConstraints(options.backend)) {
       options.solver.use_constraints = true;
       options.problem.obstacle_weight = hybrid_.refine_cost_weight;

@@ -93,6 +93,7 @@ ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceI
   optimisation::OptimiserOptions options = settings.optimiser;
   options.mode = id.mode;
   options.backend = id.backend;
+  options.seed = settings.seed;
   if (id.family == Family::kHybrid) {
     return std::make_shared<HybridPlanner>(si, settings.world, options, settings.hybrid,
                                            settings.seed, settings.max_iterations);

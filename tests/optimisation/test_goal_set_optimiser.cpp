@@ -369,7 +369,7 @@ TEST_F(Optimiser, ThirtyTwoGoalsAreNoWorseThanTheClosestOne) {
   const auto many = optimiseToGoalSet(world, start, all.closest(start, 32), options);
   ASSERT_EQ(one.status, OptimisationResult::Status::kSolved) << one.stop_reason;
   ASSERT_EQ(many.status, OptimisationResult::Status::kSolved) << many.stop_reason;
-  EXPECT_EQ(many.starts, 32);
+  EXPECT_EQ(many.starts - many.via_starts, 32);  // one own start per goal
   EXPECT_GT(many.feasible_starts, 1);
   EXPECT_LE(many.length, one.length + 1e-12);
   options.prune_by_bound = true;
@@ -460,6 +460,51 @@ TEST_F(Optimiser, InitialPathsAreStartsBeforeTheGoalsOwn) {
 
   options.initial_paths = {{start}};
   EXPECT_THROW(optimiseToGoalSet(emptyWorld(), start, goals, options), InvalidArgument);
+}
+
+// A goal whose own start gives no feasible result gets up to random_via_starts more, each
+// through a random valid via. The multi-start keeps the best, so vias never lengthen the
+// result. On vine cut 37 (its 2 closest goals, 50 iterations a start) the second goal's own
+// start fails and a via start to it beats the first goal's path: 5.30 against 5.94 rad when
+// this test was written. In free space every own start succeeds and no via is drawn. A seed
+// repeats a run bit for bit.
+TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
+  const std::size_t k = 37;
+  const auto world = tasks::collisionWorld(*vine_, *vine_context_, k);
+  const auto& query = vine_->queries[k];
+  const auto goals = tasks::goalSet(*vine_, *vine_context_, k).closest(query.start, 2);
+  OptimiserOptions options;
+  options.setTool(vine_context_->tool);
+  options.solver.max_iterations = 50;
+  options.prune_by_bound = false;
+  options.random_via_starts = 0;
+  const auto without = optimiseToGoalSet(world, query.start, goals, options);
+  options.random_via_starts = 2;
+  const auto with = optimiseToGoalSet(world, query.start, goals, options);
+  ASSERT_EQ(without.status, OptimisationResult::Status::kSolved) << without.stop_reason;
+  ASSERT_EQ(with.status, OptimisationResult::Status::kSolved) << with.stop_reason;
+  EXPECT_EQ(without.via_starts, 0);
+  EXPECT_GE(with.via_starts, 1);
+  EXPECT_LE(with.via_starts, 2 * static_cast<int>(goals.size()));
+  EXPECT_EQ(with.starts, without.starts + with.via_starts);
+  EXPECT_LT(with.length, without.length - 0.1);  // rad
+  EXPECT_EQ(recheck(world, with.path), "");
+  EXPECT_EQ(with.path.back(), with.goal.q);
+
+  const auto again = optimiseToGoalSet(world, query.start, goals, options);
+  EXPECT_EQ(again.path, with.path);
+  EXPECT_EQ(again.via_starts, with.via_starts);
+
+  const auto& start = cubicle_->queries[1].start;
+  OptimiserOptions free_space;
+  free_space.problem.self_weight = 0.0;
+  free_space.use_distance_field = false;
+  free_space.prune_by_bound = false;
+  const auto free = optimiseToGoalSet(
+      emptyWorld(), start, tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 2),
+      free_space);
+  EXPECT_EQ(free.feasible_starts, 2);
+  EXPECT_EQ(free.via_starts, 0);
 }
 
 TEST_F(Optimiser, AStartInCollisionIsRejected) {

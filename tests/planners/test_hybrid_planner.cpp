@@ -153,9 +153,10 @@ TEST_F(Hybrid, ATimeBudgetEndsTheRunWithoutTheCondition) {
 }
 
 // Where a local method cannot get round a wire, a sampled path can: on vine cut 121 none of
-// the optimiser's 4 starts (one per closest goal, from the straight line) ends feasible; the
-// hybrid solves it (its sampling phase finds the path its optimiser then starts from), each
-// within 1500 iterations of its own count.
+// the optimiser's 4 starts (one per closest goal, from the straight line; no random vias,
+// with which the optimiser alone solves it too) ends feasible; the hybrid solves it (its
+// sampling phase finds the path its optimiser then starts from), each within 1500 iterations
+// of its own count.
 TEST(HybridOnTheVine, SolvesACutTheOptimiserAloneCannot) {
   const tasks::Task vine = tasks::task("vine");
   const tasks::TaskContext context = tasks::loadContext(vine);
@@ -167,7 +168,8 @@ TEST(HybridOnTheVine, SolvesACutTheOptimiserAloneCannot) {
   const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
   sampling::Budget budget;
   budget.iterations = 1500;
-  const auto options = taskOptions(context, query);
+  auto options = taskOptions(context, query);
+  options.random_via_starts = 0;
   const auto alone =
       plan(problem, plannerId("optimiser-discrete-nlopt-auglag"), budget, 1, {}, options);
   EXPECT_EQ(alone.status, sampling::PlanResult::Status::kNoPath);

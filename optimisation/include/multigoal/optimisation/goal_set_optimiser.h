@@ -7,6 +7,7 @@
 /// point is free but constrained to the goal's task pose (or goal region), started from that
 /// goal configuration, so it can slide along the goal manifold.
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -65,6 +66,14 @@ struct OptimiserOptions {
   /// prune_by_bound, goals that cannot beat it are skipped as goals that cannot beat the best
   /// found. It does not enter the result, which holds the optimiser's own paths only.
   double incumbent_length = std::numeric_limits<double>::infinity();
+  /// \brief When a goal's own start (straight line or approach) gives no feasible result, up
+  /// to this many more starts to that goal, each through one valid via configuration drawn
+  /// about the middle of the start and the goal (each joint within max(0.5 rad, half its
+  /// travel) of the midpoint, inside the limits), until one is feasible: random restarts in
+  /// the spirit of CHOMP's (Zucker et al. 2013), for the thin obstacle that the straight line
+  /// passes on the wrong side. 0: none.
+  int random_via_starts = 2;
+  std::uint64_t seed = 1;  ///< Seeds the via draws: a run is repeatable for a seed.
 
   /// \brief Takes X_FT and the approach from the task's tool.
   void setTool(const collision::Tool& tool) {
@@ -94,6 +103,7 @@ struct OptimisationResult {
   int starts = 0;
   int converged_starts = 0;
   int feasible_starts = 0;  ///< Starts whose result passed the dense re-check.
+  int via_starts = 0;       ///< Of `starts`, those through a random via (random_via_starts).
   /// \brief The goal the kept result was started from (discrete: where it ends).
   goalsets::GoalConfiguration goal;
   /// \brief Continuous mode: the goal-set configuration nearest the result's end point.
