@@ -1,5 +1,6 @@
 #include "arguments.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -70,6 +71,47 @@ kinematics::Configuration parseConfiguration(const std::vector<std::string>& wor
   return q;
 }
 
+void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
+  cmd.add_option("--robot", single.robot, "Without --task: robot name (ur5, ...) or file");
+  cmd.add_option("--tool", single.tool, "Without --task: tool name (gripper, cutter) or file");
+  cmd.add_option("--profile", single.profile,
+                 "Without --task: joint-limit profile name or file (default full)");
+  cmd.add_option("--scene", single.scene,
+                 "Without --task: scene file (multigoal YAML, MoveIt planning-scene YAML or "
+                 "MoveIt .scene)");
+  if (!query) return;
+  cmd.add_option("--start", single.start, "Without --task: start configuration Q1 .. Q6 (rad)")
+      ->expected(6);
+  cmd.add_option("--goal-pose", single.goal_pose,
+                 "Without --task: a goal pose of the tool centre point in the scene frame, X Y "
+                 "Z QW QX QY QZ (repeatable)")
+      ->expected(7);
+}
+
+namespace {
+
+// --robot, --tool and --scene, each needed without --task.
+void requireSceneParts(const SingleQuery& single) {
+  for (const auto& [value, option] :
+       {std::pair{&single.robot, "--robot"}, std::pair{&single.tool, "--tool"},
+        std::pair{&single.scene, "--scene"}}) {
+    if (value->empty()) throw UsageError(std::string(option) + ": needed without --task");
+  }
+}
+
+}  // namespace
+
+tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configuration& q) {
+  requireSceneParts(single);
+  // The task's one query is the configuration itself, with the identity goal pose that
+  // singleQueryTask needs and `check` never reads.
+  goalsets::GoalPose unused;
+  unused.X_WT = kinematics::Pose::Identity();
+  return tasks::singleQueryTask(single.robot, single.tool,
+                                single.profile.empty() ? "full" : single.profile,
+                                collision::loadScene(single.scene), q, {unused});
+}
+
 tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
   if (!task.empty()) {
     if (single.given()) {
@@ -82,11 +124,7 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
   if (!single.given()) {
     throw UsageError("--task: give a task, or --robot, --tool, --scene, --start and --goal-pose");
   }
-  for (const auto& [value, option] :
-       {std::pair{&single.robot, "--robot"}, std::pair{&single.tool, "--tool"},
-        std::pair{&single.scene, "--scene"}}) {
-    if (value->empty()) throw UsageError(std::string(option) + ": needed without --task");
-  }
+  requireSceneParts(single);
   if (single.start.empty()) throw UsageError("--start: needed without --task");
   if (single.goal_pose.empty()) throw UsageError("--goal-pose: needed without --task");
   const kinematics::Configuration start = parseConfiguration(single.start, "--start");

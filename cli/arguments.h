@@ -15,6 +15,10 @@
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path.h"
 
+namespace CLI {
+class App;
+}
+
 namespace multigoal::cli {
 
 /// \brief Exit codes of the `multigoal` command.
@@ -59,9 +63,17 @@ struct SingleQuery {
   }
 };
 
+/// \brief Registers --robot, --tool, --profile and --scene on `cmd`, and with `query` also
+/// --start and --goal-pose, read into `single` (which must outlive the parse).
+void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query = true);
+
 /// \brief The task named by --task, or the one-query task built from `single`
 /// (tasks::singleQueryTask); UsageError when both or neither are given, or a part is missing.
 tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single);
+
+/// \brief `check`'s world without --task: the scene file with the robot, tool and profile (empty:
+/// full) of `single`; UsageError when a part is missing or --start/--goal-pose are given.
+tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configuration& q);
 
 /// \brief A query index in 0..count-1 given to `option`.
 std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option);

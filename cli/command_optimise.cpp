@@ -33,11 +33,15 @@ Command addOptimiseCommand(CLI::App& app) {
     bool constraints = false;
     bool exact = false;
     std::string checker = "spheres";
+    SingleQuery single;  // optimising without a task file: one query built from these
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "optimise", "Goal-set trajectory optimisation of one query (multi-start over the goals)");
-  cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
+  cmd->add_option("--task", opt->task,
+                  "Task name (cubicle, vine) or file; or, instead, --robot, --tool, --scene, "
+                  "--start and --goal-pose");
+  addSingleQueryOptions(*cmd, opt->single);
   cmd->add_option("--query", opt->query, "Query index")->capture_default_str();
   cmd->add_option("--backend", opt->backend, "ipopt | nlopt | nlopt-auglag | ceres")
       ->capture_default_str();
@@ -45,7 +49,9 @@ Command addOptimiseCommand(CLI::App& app) {
   cmd->add_option("--goals", opt->goals, "Number of goal configurations N, or 'all'")
       ->capture_default_str();
   cmd->add_option("--select", opt->select, "closest | random")->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "Seed of the random goal selection")->capture_default_str();
+  cmd->add_option("--seed", opt->seed,
+                  "Seed of the random goal selection and the random via starts")
+      ->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
   cmd->add_option("--time", opt->time, "Budget for all starts (s): no start begins after it")
       ->capture_default_str();
@@ -58,7 +64,7 @@ Command addOptimiseCommand(CLI::App& app) {
       ->capture_default_str();
 
   return [opt](std::ostream& out) {
-    const tasks::Task task = tasks::task(opt->task);
+    const tasks::Task task = taskOrQuery(opt->task, opt->single);
     const std::size_t q = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const auto backend = optimisation::parseBackend(opt->backend);
     if (!backend) {
@@ -95,6 +101,7 @@ Command addOptimiseCommand(CLI::App& app) {
     options.max_seconds = budget;
     options.solver.use_constraints = opt->constraints;
     options.use_distance_field = !opt->exact;
+    options.seed = seed;
     const auto result = optimisation::optimiseToGoalSet(world, query.start, goals, options);
 
     std::filesystem::create_directories(opt->out);
@@ -119,6 +126,7 @@ Command addOptimiseCommand(CLI::App& app) {
                               {"starts", result.starts},
                               {"converged_starts", result.converged_starts},
                               {"feasible_starts", result.feasible_starts},
+                              {"via_starts", result.via_starts},
                               {"stop_reason", result.stop_reason},
                               {"progress", progress},
                               {"goal", solved ? goalJson(result.goal) : nullptr}};

@@ -30,29 +30,14 @@ Command addPlanCommand(CLI::App& app) {
     std::string seed = "1";
     std::string out;
     std::string checker = "spheres";
-    // Planning without a task file: one query built from these.
-    std::string robot, tool, profile, scene;
-    std::vector<std::string> start;
-    std::vector<std::vector<std::string>> goal_pose;  // one list per --goal-pose
+    SingleQuery single;  // planning without a task file: one query built from these
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one query of a task to its goal set");
   cmd->add_option("--task", opt->task,
                   "Task name (cubicle, vine) or file; or, instead, --robot, --tool, --scene, "
                   "--start and --goal-pose");
-  cmd->add_option("--robot", opt->robot, "Without --task: robot name (ur5, ...) or file");
-  cmd->add_option("--tool", opt->tool, "Without --task: tool name (gripper, cutter) or file");
-  cmd->add_option("--profile", opt->profile,
-                  "Without --task: joint-limit profile name or file (default full)");
-  cmd->add_option("--scene", opt->scene,
-                  "Without --task: scene file (multigoal YAML, MoveIt planning-scene YAML or "
-                  "MoveIt .scene)");
-  cmd->add_option("--start", opt->start, "Without --task: start configuration Q1 .. Q6 (rad)")
-      ->expected(6);
-  cmd->add_option("--goal-pose", opt->goal_pose,
-                  "Without --task: a goal pose of the tool centre point in the scene frame, X Y "
-                  "Z QW QX QY QZ (repeatable)")
-      ->expected(7);
+  addSingleQueryOptions(*cmd, opt->single);
   cmd->add_option("--query", opt->query, "Query index")->capture_default_str();
   cmd->add_option("--planner", opt->planner,
                   "Planner of any family: RRTConnect*+S, BIT*, ..., optimiser-discrete, ..., "
@@ -73,8 +58,7 @@ Command addPlanCommand(CLI::App& app) {
       ->capture_default_str();
 
   return [opt](std::ostream& out) {
-    const tasks::Task task = taskOrQuery(
-        opt->task, {opt->robot, opt->tool, opt->profile, opt->scene, opt->start, opt->goal_pose});
+    const tasks::Task task = taskOrQuery(opt->task, opt->single);
     const std::size_t q = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const auto id = planners::parsePlanner(opt->planner);
     if (!id) {

@@ -63,11 +63,14 @@ Command addCheckCommand(CLI::App& app) {
     std::string query = "0";
     std::vector<std::string> config;
     std::string checker = "spheres";
+    SingleQuery single;  // checking without a task file: a scene with a robot and tool
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "check", "Is a configuration valid in a task's scene? Names the bodies in contact");
-  cmd->add_option("--task", opt->task, "Task name (cubicle, vine) or file")->required();
+  cmd->add_option("--task", opt->task,
+                  "Task name (cubicle, vine) or file; or, instead, --robot, --tool and --scene");
+  addSingleQueryOptions(*cmd, opt->single, false);
   cmd->add_option("--query", opt->query, "Query whose scene and allowed contacts to use")
       ->capture_default_str();
   cmd->add_option("--config", opt->config, "Configuration Q1..Q6 (rad)")
@@ -78,7 +81,15 @@ Command addCheckCommand(CLI::App& app) {
   return [opt](std::ostream& out) {
     const auto q = parseConfiguration(opt->config, "--config");
     const auto checker = parseChecker(opt->checker, "--checker");
-    const tasks::Task task = tasks::task(opt->task);
+    if (!opt->task.empty() && opt->single.given()) {
+      throw UsageError(
+          "--task and --robot/--tool/--profile/--scene: give a task, or a scene, not both");
+    }
+    if (opt->task.empty() && !opt->single.given()) {
+      throw UsageError("--task: give a task, or --robot, --tool and --scene");
+    }
+    const tasks::Task task =
+        opt->task.empty() ? taskOfScene(opt->single, q) : tasks::task(opt->task);
     const std::size_t k = parseQueryIndex(opt->query, task.queries.size(), "--query");
     const tasks::TaskContext context = tasks::loadContext(task);
     auto world = tasks::collisionWorld(task, context, k);

@@ -471,6 +471,49 @@ TEST(CliPlan, PlansAQueryWithoutATaskFile) {
   std::filesystem::remove_all(dir);
 }
 
+// optimise and check take the same scene, robot and tool without a task file: the optimiser
+// reaches a goal of the one query, check names the contact in the scene's world.
+TEST(CliPlan, OptimisesAndChecksWithoutATaskFile) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("multigoal_cli_optimise_single_" + std::to_string(::getpid()));
+  const std::string scene = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/two_boxes.yaml";
+  const std::string parts = " --robot ur5 --tool gripper --scene " + scene;
+  Result r = run("optimise" + parts +
+                 " --start 0.9 -1.6 1.6 -1.57 -1.57 0 --goal-pose 0.35 -0.35 0.25 0 1 0 0"
+                 " --goals 4 --out " +
+                 dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = slurp((dir / "summary.json").string());
+  EXPECT_NE(summary.find("\"task\": \"two_boxes\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"status\": \"solved\""), std::string::npos) << summary;
+  const auto rows = lines(slurp((dir / "path.csv").string()));
+  ASSERT_GE(rows.size(), 3u);
+  EXPECT_EQ(rows[1].rfind("0.9,-1.6,1.6,-1.57,-1.57,0", 0), 0u) << rows[1];
+  std::filesystem::remove_all(dir);
+
+  r = run("check" + parts + " --config 0.9 -1.6 1.6 -1.57 -1.57 0");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "valid\n");
+  r = run("check" + parts + " --config 0 0 3.14159 0 0 0");  // the elbow folded
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.out.rfind("invalid: ", 0), 0u) << r.out;
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"check --robot ur5 --scene " + scene + " --config 0 0 0 0 0 0",
+            "--tool: needed without --task"},
+           {"check --task cubicle --scene " + scene + " --config 0 0 0 0 0 0",
+            "give a task, or a scene, not both"},
+           {"check --config 0 0 0 0 0 0", "give a task, or --robot, --tool and --scene"},
+           {"optimise --robot ur5 --tool gripper --scene " + scene + " --start 0 0 0 0 0 0 --out " +
+                dir.string(),
+            "--goal-pose: needed without --task"}}) {
+    const Result b = run(args);
+    EXPECT_EQ(b.code, 2) << args;
+    EXPECT_NE(b.err.find(message), std::string::npos) << b.err;
+    EXPECT_EQ(lines(b.err).size(), 1u) << b.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 // plan runs either family by its registry name: the optimiser on the same road, its iteration
 // budget its solver iterations summed over its starts, the goal it reaches ranked.
 TEST(CliPlan, RunsTheOptimiserAndTheHybridByTheirRegistryNames) {
