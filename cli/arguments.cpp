@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <limits>
 
+#include "multigoal/collision/robot_geometry.h"
 #include "multigoal/collision/scene.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/pose.h"
 #include "multigoal/sampling/plan.h"
+#include "multigoal/tasks/moveit_request.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -71,6 +73,16 @@ kinematics::Configuration parseConfiguration(const std::vector<std::string>& wor
   return q;
 }
 
+void addBaseOptions(CLI::App& cmd, SingleQuery& single) {
+  cmd.add_option("--base", single.base,
+                 "The robot's base in the scene frame, X Y Z QW QX QY QZ (default: the scene "
+                 "frame is the base)")
+      ->expected(7);
+  cmd.add_option("--base-frame", single.base_frame,
+                 "Which base --base places: dh (the DH and controller frame, default) | "
+                 "base_link (the URDF's: dh turned by pi about z)");
+}
+
 void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
   cmd.add_option("--robot", single.robot, "Without --task: robot name (ur5, ...) or file");
   cmd.add_option("--tool", single.tool, "Without --task: tool name (gripper, cutter) or file");
@@ -79,6 +91,7 @@ void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
   cmd.add_option("--scene", single.scene,
                  "Without --task: scene file (multigoal YAML, MoveIt planning-scene YAML or "
                  "MoveIt .scene)");
+  addBaseOptions(cmd, single);
   if (!query) return;
   cmd.add_option("--start", single.start, "Without --task: start configuration Q1 .. Q6 (rad)")
       ->expected(6);
@@ -86,6 +99,19 @@ void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
                  "Without --task: a goal pose of the tool centre point in the scene frame, X Y "
                  "Z QW QX QY QZ (repeatable)")
       ->expected(7);
+  cmd.add_option("--request", single.request,
+                 "Without --task, instead of --start and --goal-pose: a MoveIt MotionPlanRequest "
+                 "YAML (a joint goal becomes its pose's whole goal set)");
+}
+
+kinematics::Pose sceneToBase(const SingleQuery& single) {
+  const auto frame = tasks::parseBaseFrame(single.base_frame.empty() ? "dh" : single.base_frame);
+  if (!frame) {
+    throw UsageError("--base-frame: '" + single.base_frame + "' is not one of dh, base_link");
+  }
+  const kinematics::Pose X_WB =
+      single.base.empty() ? kinematics::Pose::Identity() : parsePose(single.base, "--base");
+  return tasks::dhBaseInScene(X_WB, *frame).inverse();
 }
 
 namespace {
@@ -107,9 +133,9 @@ tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configurati
   // singleQueryTask needs and `check` never reads.
   goalsets::GoalPose unused;
   unused.X_WT = kinematics::Pose::Identity();
-  return tasks::singleQueryTask(single.robot, single.tool,
-                                single.profile.empty() ? "full" : single.profile,
-                                collision::loadScene(single.scene), q, {unused});
+  return tasks::singleQueryTask(
+      single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
+      tasks::sceneInFrame(collision::loadScene(single.scene), sceneToBase(single)), q, {unused});
 }
 
 tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
@@ -125,18 +151,33 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
     throw UsageError("--task: give a task, or --robot, --tool, --scene, --start and --goal-pose");
   }
   requireSceneParts(single);
-  if (single.start.empty()) throw UsageError("--start: needed without --task");
-  if (single.goal_pose.empty()) throw UsageError("--goal-pose: needed without --task");
-  const kinematics::Configuration start = parseConfiguration(single.start, "--start");
+  const kinematics::Pose X_DW = sceneToBase(single);
+  kinematics::Configuration start;
   std::vector<goalsets::GoalPose> goals;
-  for (std::size_t i = 0; i < single.goal_pose.size(); ++i) {
-    goalsets::GoalPose g;
-    g.X_WT = parsePose(single.goal_pose[i], "--goal-pose " + std::to_string(i + 1));
-    goals.push_back(g);
+  if (!single.request.empty()) {
+    if (!single.start.empty() || !single.goal_pose.empty()) {
+      throw UsageError("--request and --start/--goal-pose: the request holds both; give one");
+    }
+    const tasks::Query q =
+        tasks::requestQuery(tasks::readMotionPlanRequest(single.request),
+                            kinematics::urModel(single.robot), collision::tool(single.tool), X_DW);
+    start = q.start;
+    goals = q.goal_poses;
+  } else {
+    if (single.start.empty()) throw UsageError("--start: needed without --task or --request");
+    if (single.goal_pose.empty()) {
+      throw UsageError("--goal-pose: needed without --task or --request");
+    }
+    start = parseConfiguration(single.start, "--start");
+    for (std::size_t i = 0; i < single.goal_pose.size(); ++i) {
+      goalsets::GoalPose g;
+      g.X_WT = X_DW * parsePose(single.goal_pose[i], "--goal-pose " + std::to_string(i + 1));
+      goals.push_back(g);
+    }
   }
-  return tasks::singleQueryTask(single.robot, single.tool,
-                                single.profile.empty() ? "full" : single.profile,
-                                collision::loadScene(single.scene), start, std::move(goals));
+  return tasks::singleQueryTask(
+      single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
+      tasks::sceneInFrame(collision::loadScene(single.scene), X_DW), start, std::move(goals));
 }
 
 std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option) {

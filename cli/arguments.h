@@ -53,18 +53,32 @@ kinematics::Configuration parseConfiguration(const std::vector<std::string>& wor
 
 /// \brief What `plan` takes instead of --task: a robot, tool and profile (empty: full), a scene
 /// file, a start and goal poses (the words of each --goal-pose: X Y Z QW QX QY QZ).
+/// `request` (a MotionPlanRequest YAML) stands for the start and the goal poses; `base` (X Y Z
+/// QW QX QY QZ, the robot's base in the scene frame; empty: the identity) and `base_frame`
+/// ("dh" or "base_link"; empty: dh) place the robot in the scene.
 struct SingleQuery {
   std::string robot, tool, profile, scene;
   std::vector<std::string> start;
   std::vector<std::vector<std::string>> goal_pose;
+  std::string request;
+  std::vector<std::string> base;
+  std::string base_frame;
   bool given() const {
     return !robot.empty() || !tool.empty() || !profile.empty() || !scene.empty() ||
-           !start.empty() || !goal_pose.empty();
+           !start.empty() || !goal_pose.empty() || !request.empty() || !base.empty() ||
+           !base_frame.empty();
   }
 };
 
-/// \brief Registers --robot, --tool, --profile and --scene on `cmd`, and with `query` also
-/// --start and --goal-pose, read into `single` (which must outlive the parse).
+/// \brief X_DW, the scene frame seen from the robot's DH base, from --base and --base-frame.
+kinematics::Pose sceneToBase(const SingleQuery& single);
+
+/// \brief Registers --base and --base-frame on `cmd`, read into `single`.
+void addBaseOptions(CLI::App& cmd, SingleQuery& single);
+
+/// \brief Registers --robot, --tool, --profile, --scene, --base and --base-frame on `cmd`,
+/// and with `query` also --start, --goal-pose and --request, read into `single` (which must
+/// outlive the parse).
 void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query = true);
 
 /// \brief The task named by --task, or the one-query task built from `single`

@@ -7,6 +7,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/sampling/plan.h"
+#include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::cli {
@@ -136,6 +137,37 @@ Command addGenerateCommand(CLI::App& app) {
         << " scene(s)";
     if (opt->kind == "vine") out << "; " << *dropped << " cuts dropped as unreachable";
     out << "\n";
+    return static_cast<int>(kExitOk);
+  };
+}
+
+Command addImportCommand(CLI::App& app) {
+  struct Options {
+    std::string dir;
+    std::string out;
+    SingleQuery single;  // the robot, tool, profile and base; no scene, start or goal
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "import",
+      "Turn a MotionBenchMaker directory (sceneNNNN.yaml + requestNNNN.yaml) into a task file");
+  cmd->add_option("--dir", opt->dir, "Directory of scene and request pairs")->required();
+  cmd->add_option("--robot", opt->single.robot, "Robot name (ur5, ...) or file")->required();
+  cmd->add_option("--tool", opt->single.tool, "Tool name (gripper, cutter) or file")->required();
+  cmd->add_option("--profile", opt->single.profile,
+                  "Joint-limit profile name or file (default full)");
+  addBaseOptions(*cmd, opt->single);
+  cmd->add_option("--out", opt->out, "Output task file")->required();
+  return [opt](std::ostream& out) {
+    const kinematics::Pose X_DW = sceneToBase(opt->single);
+    const tasks::Task task =
+        tasks::importMotionBenchMaker(opt->dir, opt->single.robot, opt->single.tool,
+                                      opt->single.profile.empty() ? "full" : opt->single.profile,
+                                      X_DW.inverse(), tasks::BaseFrame::kDh);
+    tasks::loadContext(task);  // the robot, tool and profile exist and fit together
+    tasks::writeTask(task, opt->out);
+    out << "wrote " << opt->out << ": " << task.queries.size() << " queries, " << task.scenes.size()
+        << " scene(s)\n";
     return static_cast<int>(kExitOk);
   };
 }

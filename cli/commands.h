@@ -16,6 +16,7 @@ Command addGoalsCommand(CLI::App& app);
 Command addTaskCommand(CLI::App& app);
 Command addCheckCommand(CLI::App& app);
 Command addGenerateCommand(CLI::App& app);
+Command addImportCommand(CLI::App& app);
 Command addTimeCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addOptimiseCommand(CLI::App& app);

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   commands["task"] = addTaskCommand(app);
   commands["check"] = addCheckCommand(app);
   commands["generate-task"] = addGenerateCommand(app);
+  commands["import"] = addImportCommand(app);
   commands["time"] = addTimeCommand(app);
   commands["plan"] = addPlanCommand(app);
   commands["optimise"] = addOptimiseCommand(app);

@@ -1,8 +1,8 @@
 # libFuzzer targets, one per file reader (clang only: cmake -DCMAKE_CXX_COMPILER=clang++
 # -DMULTIGOAL_FUZZ=ON; scripts/fuzz builds and runs them). Each has a seed corpus from the
 # repository's data in fuzz/corpus/READER.
-set(MULTIGOAL_FUZZ_READERS task scene_yaml moveit_scene moveit_scene_yaml robot robot_geometry
-    tool profile path_csv runs_csv)
+set(MULTIGOAL_FUZZ_READERS task scene_yaml moveit_scene moveit_scene_yaml motion_plan_request robot
+    robot_geometry tool profile path_csv runs_csv)
 foreach(reader ${MULTIGOAL_FUZZ_READERS})
   set(extension ".yaml")
   if(reader STREQUAL "moveit_scene")

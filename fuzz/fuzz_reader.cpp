@@ -16,6 +16,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/goalsets/joint_limits.h"
 #include "multigoal/kinematics/ur_model.h"
+#include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path_csv.h"
 
@@ -39,6 +40,8 @@ void read(const std::string& path) {
     (void)collision::loadMoveItScene(path);
   } else if (reader == "moveit_scene_yaml") {
     (void)collision::loadScene(path);  // a planning scene by its `world` key
+  } else if (reader == "motion_plan_request") {
+    (void)tasks::readMotionPlanRequest(path);
   } else if (reader == "robot") {
     (void)kinematics::loadUrModel(path);
   } else if (reader == "robot_geometry") {

@@ -1,3 +1,4 @@
 multigoal_add_library(tasks
   SOURCES src/task.cpp src/task_writer.cpp src/cubicle_task.cpp src/vine_task.cpp
+          src/moveit_request.cpp
   PUBLIC_DEPS multigoal::collision multigoal::goalsets)

@@ -50,6 +50,7 @@ target_compile_definitions(test_robot_geometry PRIVATE MULTIGOAL_SOURCE_DIR="${P
 multigoal_add_test(test_collision_world collision/test_collision_world.cpp LIBS multigoal::collision)
 multigoal_add_test(test_sphere_checker collision/test_sphere_checker.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigoal::sampling)
+multigoal_add_test(test_moveit_request tasks/test_moveit_request.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)

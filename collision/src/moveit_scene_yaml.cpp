@@ -43,7 +43,9 @@ Eigen::VectorXd components(const YamlFile& file, const YAML::Node& node, const s
   return v;
 }
 
-Pose pose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+}  // namespace
+
+Pose readRosPose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
   static const char* const kXyz[] = {"x", "y", "z"};
   static const char* const kXyzw[] = {"x", "y", "z", "w"};
   if (!node.IsMap()) file.fail(node, where, "expected a map with position and orientation");
@@ -67,6 +69,8 @@ Pose pose(const YamlFile& file, const YAML::Node& node, const std::string& where
   }
   return X;
 }
+
+namespace {
 
 // shape_msgs/SolidPrimitive: its type by number or name, its dimensions in the message's order.
 Shape primitive(const YamlFile& file, const YAML::Node& node, const std::string& where) {
@@ -159,7 +163,7 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YAML::Node& root) {
       file.fail(object["planes"], named + ".planes", "planes are not supported; use primitives");
     }
     const Pose X_WO =
-        object["pose"] ? pose(file, object["pose"], named + ".pose") : Pose::Identity();
+        object["pose"] ? readRosPose(file, object["pose"], named + ".pose") : Pose::Identity();
     const YAML::Node primitives = file.required(object, named, "primitives");
     const YAML::Node poses = file.required(object, named, "primitive_poses");
     if (!primitives.IsSequence() || primitives.size() == 0) {
@@ -176,7 +180,7 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YAML::Node& root) {
       if (scene.find(placed.id) >= 0) file.fail(object["id"], named, "duplicate id " + placed.id);
       placed.shape = primitive(file, primitives[k], each);
       placed.X_WS =
-          X_WO * pose(file, poses[k], named + ".primitive_poses[" + std::to_string(k) + "]");
+          X_WO * readRosPose(file, poses[k], named + ".primitive_poses[" + std::to_string(k) + "]");
       scene.objects.push_back(placed);
     }
   }

@@ -3,10 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/pose.h"
@@ -512,6 +514,60 @@ TEST(CliPlan, OptimisesAndChecksWithoutATaskFile) {
     EXPECT_EQ(lines(b.err).size(), 1u) << b.err;
   }
   EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+// MoveIt's inputs: a MotionPlanRequest beside its scene, the robot placed by its base_link,
+// plans to the request's goal (a pose goal given in the world frame ends at the configuration
+// it was made from); `import` turns the directory into a task file that `task` reads back.
+TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
+  const std::string fixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
+  const std::string base =
+      " --base 0 0 0.5 0.7071067811865476 0 0 0.7071067811865476 --base-frame base_link";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("multigoal_cli_request_" + std::to_string(::getpid()));
+  const std::string request = "plan --robot ur5 --tool gripper --scene " + fixtures +
+                              "/scene0002.yaml --request " + fixtures + "/request0002.yaml" + base +
+                              " --goals 8 --iterations 2000";
+  Result r = run(request + " --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(slurp((dir / "path.csv").string()));
+  ASSERT_GE(rows.size(), 3u);
+  std::vector<double> last;
+  std::stringstream row(rows.back());
+  for (std::string cell; std::getline(row, cell, ',');) last.push_back(std::stod(cell));
+  const std::vector<double> goal = {0.3, -1.2, 1.4, -1.8, -1.57, 0.2};
+  ASSERT_EQ(last.size(), 6u);
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_NEAR(std::remainder(last[j] - goal[j], 2 * M_PI), 0.0, 1e-6) << rows.back();
+  }
+
+  const std::string task = (dir / "imported.yaml").string();
+  r = run("import --dir " + fixtures + " --robot ur5 --tool gripper" + base + " --out " + task);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + task + ": 2 queries, 2 scene(s)\n");
+  r = run("task --task " + task);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("every start configuration valid"), std::string::npos) << r.out;
+
+  const auto bad = dir / "bad";
+  for (const auto& [args, message, code] : std::vector<std::tuple<std::string, std::string, int>>{
+           {request + " --start 0 0 0 0 0 0", "--request and --start/--goal-pose", 2},
+           {"plan --robot ur5 --tool gripper --scene " + fixtures + "/scene0002.yaml --request " +
+                fixtures + "/request0002.yaml --base-frame tool0",
+            "--base-frame: 'tool0' is not one of dh, base_link", 2},
+           {"plan --robot ur5 --tool gripper --scene " + fixtures + "/scene0002.yaml --request " +
+                fixtures + "/scene0002.yaml",
+            "scene0002.yaml:", 3},
+           {"import --dir " + fixtures + "/scene0001.yaml --robot ur5 --tool gripper --out " +
+                bad.string(),
+            "scene0001.yaml: not a directory", 3}}) {
+    const Result b = run(args + (args.rfind("import", 0) == 0 ? "" : " --out " + bad.string()));
+    EXPECT_EQ(b.code, code) << args;
+    EXPECT_NE(b.err.find(message), std::string::npos) << b.err;
+    EXPECT_EQ(lines(b.err).size(), 1u) << b.err;
+    EXPECT_FALSE(std::filesystem::exists(bad));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // plan runs either family by its registry name: the optimiser on the same road, its iteration

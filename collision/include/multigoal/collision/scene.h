@@ -50,6 +50,11 @@ Scene loadMoveItScene(const std::string& path);
 /// object 'ID'.key: problem".
 Scene readMoveItPlanningScene(const YamlFile& file, const YAML::Node& root);
 
+/// \brief A geometry_msgs/Pose in YAML as MoveIt's messages hold it: `position` {x, y, z} or a
+/// list, `orientation` {x, y, z, w} or a list in that order (all zero: the identity), either
+/// optional; coordinates beyond kMaxExtent rejected. Throws DataError "FILE:LINE: WHERE...".
+Pose readRosPose(const YamlFile& file, const YAML::Node& node, const std::string& where);
+
 /// \brief By content: ".scene" files are MoveIt's text format; a YAML file whose top level has
 /// `world` is a MoveIt planning scene; any other YAML file is loadSceneYaml's format.
 Scene loadScene(const std::string& path);

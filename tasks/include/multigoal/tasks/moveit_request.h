@@ -1,0 +1,73 @@
+#pragma once
+/// \file
+/// \brief MoveIt's inputs as a task: a MotionPlanRequest in YAML (moveit_msgs, as `rostopic
+/// echo`, `ros2 topic echo` and MotionBenchMaker write it), the robot's base pose in the
+/// scene's frame, and a MotionBenchMaker directory of scene and request pairs as one task.
+///
+/// Frames. Our world frame is the robot's DH base frame (kinematics/, collision/). MoveIt's
+/// scenes and requests are in a world frame of their own, with the robot's URDF `base_link`
+/// somewhere in it; `base_link` is the DH base turned by pi about z (REP-103 against the
+/// controller's frame: at q = 0 the DH arm reaches along -x of the DH base, along +x of
+/// base_link). Joint values are the same in both. So a scene and its poses are brought into
+/// the DH frame by X_DW = (X_WB * Rz(pi))^-1 for a base_link pose X_WB, or X_WB^-1 for a DH one.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "multigoal/collision/robot_geometry.h"
+#include "multigoal/collision/scene.h"
+#include "multigoal/kinematics/ur_model.h"
+#include "multigoal/tasks/task.h"
+
+namespace multigoal::tasks {
+
+/// \brief Which robot frame a base pose gives.
+enum class BaseFrame {
+  kDh,        ///< The DH (controller) base frame, ours.
+  kBaseLink,  ///< The URDF's base_link: the DH base turned by pi about z.
+};
+/// \brief "dh" or "base_link"; nullopt otherwise.
+std::optional<BaseFrame> parseBaseFrame(const std::string& text);
+
+/// \brief X_WD, the DH base frame in the scene's frame, from the pose X_WB of `frame` there.
+Pose dhBaseInScene(const Pose& X_WB, BaseFrame frame);
+
+/// \brief The scene with every object's pose premultiplied by X_DW (the scene frame in the DH
+/// frame): the same objects, seen from the robot's base.
+collision::Scene sceneInFrame(const collision::Scene& scene, const Pose& X_DW);
+
+/// \brief What a MotionPlanRequest asks for, in its own terms.
+struct PlanRequest {
+  Configuration start = Configuration::Zero();
+  /// \brief One entry of goal_constraints[] each, in order (MoveIt takes any one of them):
+  /// six joint values (joint_constraints naming every arm joint) or the flange's (tool0's)
+  /// pose in the scene frame (position_constraints and orientation_constraints).
+  std::vector<Configuration> joint_goals;
+  std::vector<Pose> flange_goals;
+};
+
+/// \brief Reads a MotionPlanRequest (top level, or under `motion_plan_request` or `request`):
+/// start_state.joint_state {name[], position[]} matched by name (the six UR joints,
+/// shoulder_pan_joint ... wrist_3_joint, each name alone or after a prefix; other joints, a
+/// gripper's, ignored) and goal_constraints[]. Throws DataError "FILE:LINE: key: problem" for
+/// a missing or unknown joint, a request with no goal, a goal with only some joints, a pose
+/// goal on a link other than tool0 or without an orientation, a non-finite number.
+PlanRequest readMotionPlanRequest(const std::string& path);
+
+/// \brief A query from a request: its start, and one goal pose of the tool centre point per
+/// goal in the DH frame, every IK branch allowed (so a joint goal becomes its whole goal set:
+/// its pose, by forward kinematics, reached every way the arm can). `X_DW` as sceneInFrame's.
+Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
+                   const collision::Tool& tool, const Pose& X_DW);
+
+/// \brief MotionBenchMaker's layout as one task: every `sceneNNNN.yaml` in `dir` (any scene
+/// format loadScene reads) with its `requestNNNN.yaml`, in order of NNNN; query i has id NNNN
+/// and scene i. The robot, tool and profile are names or files as in a task file. Throws
+/// DataError naming the file for a scene without its request (or the reverse), an empty
+/// directory, or any error of the files themselves.
+Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
+                            const std::string& tool, const std::string& profile, const Pose& X_WB,
+                            BaseFrame frame);
+
+}  // namespace multigoal::tasks

@@ -1,0 +1,169 @@
+#include "multigoal/tasks/moveit_request.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "multigoal/core/errors.h"
+#include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/kinematics/pose.h"
+
+namespace multigoal::tasks {
+namespace {
+
+const std::string kFixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
+
+// The fixtures' base: base_link at (0, 0, 0.5) turned pi/2 about z in the scene's world.
+Pose fixtureBase() {
+  Pose X_WB = Pose::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WB.translation() = Eigen::Vector3d(0, 0, 0.5);
+  return X_WB;
+}
+
+Configuration goalConfiguration() {
+  Configuration q;
+  q << 0.3, -1.2, 1.4, -1.8, -1.57, 0.2;
+  return q;
+}
+
+// Whether some configuration of the set equals q up to whole turns of each joint.
+bool holdsEquivalent(const goalsets::GoalSet& set, const Configuration& q) {
+  for (const auto& g : set) {
+    bool same = true;
+    for (int j = 0; j < 6; ++j) same = same && std::abs(kinematics::wrapToPi(g.q[j] - q[j])) < 1e-6;
+    if (same) return true;
+  }
+  return false;
+}
+
+// base_link is the DH base turned by pi about z: at q = 0 the arm reaches along -x of the DH
+// frame and along +x of base_link, the same point seen both ways.
+TEST(BaseFrame, BaseLinkIsTheDhBaseTurnedByPiAboutZ) {
+  const auto model = kinematics::urModel("ur5");
+  const Eigen::Vector3d p_D = kinematics::flangePose(model, Configuration::Zero()).translation();
+  EXPECT_LT(p_D.x(), -0.8);
+  const Pose X_BD = dhBaseInScene(Pose::Identity(), BaseFrame::kBaseLink);  // D in base_link
+  const Eigen::Vector3d p_B = X_BD * p_D;
+  EXPECT_NEAR(p_B.x(), -p_D.x(), 1e-12);
+  EXPECT_NEAR(p_B.y(), -p_D.y(), 1e-12);
+  EXPECT_NEAR(p_B.z(), p_D.z(), 1e-12);
+  EXPECT_TRUE(dhBaseInScene(fixtureBase(), BaseFrame::kDh).isApprox(fixtureBase()));
+  EXPECT_EQ(parseBaseFrame("base_link"), BaseFrame::kBaseLink);
+  EXPECT_EQ(parseBaseFrame("dh"), BaseFrame::kDh);
+  EXPECT_FALSE(parseBaseFrame("tool0"));
+}
+
+TEST(MotionPlanRequest, ReadsJointAndPoseGoalsByJointName) {
+  const PlanRequest joint = readMotionPlanRequest(kFixtures + "/request0001.yaml");
+  Configuration start;
+  start << 0.9, -1.6, 1.6, -1.57, -1.57, 0.0;
+  EXPECT_EQ(joint.start, start);  // the gripper's joint left out
+  ASSERT_EQ(joint.joint_goals.size(), 1u);
+  EXPECT_EQ(joint.joint_goals[0], goalConfiguration());  // given out of order, read by name
+  EXPECT_TRUE(joint.flange_goals.empty());
+
+  const PlanRequest pose = readMotionPlanRequest(kFixtures + "/request0002.yaml");
+  EXPECT_EQ(pose.start, start);  // prefixed names
+  ASSERT_EQ(pose.flange_goals.size(), 1u);
+  const Pose X_WF = dhBaseInScene(fixtureBase(), BaseFrame::kBaseLink) *
+                    kinematics::flangePose(kinematics::urModel("ur5"), goalConfiguration());
+  EXPECT_LT(kinematics::translationError(pose.flange_goals[0], X_WF), 1e-9);
+  EXPECT_LT(kinematics::rotationError(pose.flange_goals[0], X_WF), 1e-9);
+}
+
+// The directory as a task: each scene seen from the robot's base, each goal the pose of the
+// tool centre point, so that the goal set holds the request's joint goal and every other way
+// to its pose; the pose goal, given in the world through base_link, lands on the same
+// configuration's pose.
+TEST(MotionBenchMaker, ImportsADirectoryAsATaskWithWholeGoalSets) {
+  const Task t = importMotionBenchMaker(kFixtures, "ur5", "gripper", "full", fixtureBase(),
+                                        BaseFrame::kBaseLink);
+  ASSERT_EQ(t.queries.size(), 2u);
+  ASSERT_EQ(t.scenes.size(), 2u);
+  EXPECT_EQ(t.name, "motion_bench_maker");
+  EXPECT_EQ(t.queries[0].id, "0001");
+  EXPECT_EQ(t.queries[1].scene, 1);
+  // The crate at world (-1, 1, 0.5) is at DH (-1, -1, 0): base_link turned by pi/2, then pi.
+  const Eigen::Vector3d crate = t.scenes[0].objects.at(0).X_WS.translation();
+  EXPECT_LT((crate - Eigen::Vector3d(-1.0, -1.0, 0.0)).norm(), 1e-12) << crate.transpose();
+  const TaskContext c = loadContext(t);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto goals = goalSet(t, c, k);
+    EXPECT_GT(goals.size(), 8u) << k;  // IK branches times equivalents
+    EXPECT_TRUE(holdsEquivalent(goals, goalConfiguration())) << k;
+    EXPECT_TRUE(collisionWorld(t, c, k).isValid(t.queries[k].start)) << k;
+  }
+  // The same pose through a DH base pose: the same goal set.
+  const Task dh =
+      importMotionBenchMaker(kFixtures, "ur5", "gripper", "full",
+                             dhBaseInScene(fixtureBase(), BaseFrame::kBaseLink), BaseFrame::kDh);
+  EXPECT_EQ(goalSet(dh, loadContext(dh), 1).size(), goalSet(t, c, 1).size());
+}
+
+// Bad requests and directories: DataError naming the file, the line and the key.
+TEST(MotionPlanRequest, BadInputNamesTheFileAndTheKey) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("multigoal_request_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string start =
+      "start_state:\n  joint_state:\n    name: [shoulder_pan_joint, shoulder_lift_joint, "
+      "elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n    position: [0, 0, 0, 0, 0, "
+      "0]\n";
+  const std::string pose_goal =
+      "goal_constraints:\n- position_constraints:\n  - link_name: LINK\n    constraint_region:\n"
+      "      primitive_poses:\n      - position: [0.3, 0.1, 0.4]\n  orientation_constraints:\n"
+      "  - {link_name: tool0, orientation: [0, 0, 0, 1]}\n";
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {start, "missing key 'goal_constraints'"},
+           {start + "goal_constraints: []\n", "the request has no goal"},
+           {"start_state:\n  joint_state:\n    name: [shoulder_pan_joint]\n    position: [0]\n"
+            "goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, position: 0}]}]\n",
+            "start_state.joint_state: no value for joint shoulder_lift_joint"},
+           {start + "goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, position: "
+                    "0}]}]\n",
+            "goal_constraints[0].joint_constraints: no value for joint shoulder_pan_joint"},
+           {start + "goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, position: "
+                    "nan}]}]\n",
+            "goal_constraints[0].joint_constraints[0].position"},
+           {start + "goal_constraints: [{name: x}]\n",
+            "goal_constraints[0]: neither joint constraints nor a pose goal"},
+           {start + std::string(pose_goal).replace(pose_goal.find("LINK"), 4, "ee_link"),
+            "link 'ee_link': only the flange, tool0, is understood"},
+           {start + "goal_constraints:\n- position_constraints:\n  - link_name: tool0\n",
+            "a pose goal needs orientation_constraints"},
+       }) {
+    const std::string path = (dir / "request.yaml").string();
+    std::ofstream(path) << text;
+    try {
+      readMotionPlanRequest(path);
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const DataError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
+      EXPECT_NE(what.find(message), std::string::npos) << what;
+    }
+  }
+  // A scene without its request, and a directory with no pairs.
+  std::ofstream((dir / "scene0007.yaml").string()) << "world: {collision_objects: []}\n";
+  try {
+    importMotionBenchMaker(dir.string(), "ur5", "gripper", "full", Pose::Identity(),
+                           BaseFrame::kDh);
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene0007.yaml: no request0007.yaml beside it"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(dir / "scene0007.yaml");
+  EXPECT_THROW(importMotionBenchMaker(dir.string(), "ur5", "gripper", "full", Pose::Identity(),
+                                      BaseFrame::kDh),
+               DataError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace multigoal::tasks
