@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "multigoal/collision/scene.h"
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 
@@ -25,11 +26,9 @@ namespace {
 
 class LineReader {
  public:
-  explicit LineReader(const std::string& path) : path_(path), in_(path) {
-    std::error_code error;
-    if (std::filesystem::is_directory(path, error)) {
-      throw DataError(path + ": is a directory, not a file");
-    }
+  explicit LineReader(const std::string& path) : path_(path) {
+    requireRegularFile(path);  // before the open, which blocks on a FIFO
+    in_.open(path);
     if (!in_) throw DataError(path + ": cannot open file");
   }
 

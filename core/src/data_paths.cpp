@@ -35,6 +35,16 @@ std::vector<std::string> listDataNames(const std::string& subdir) {
   return names;
 }
 
+void requireRegularFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw DataError(path + ": is a directory, not a file");
+  }
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw DataError(path + ": is not a regular file");
+  }
+}
+
 std::string resolveDataFile(const std::string& subdir, const std::string& name) {
   const bool is_path = name.find('/') != std::string::npos ||
                        (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);

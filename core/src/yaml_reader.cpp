@@ -4,8 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 
@@ -16,8 +18,15 @@ namespace {
 int lineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
 
 // yaml-cpp keeps every pair of a map but answers node[key] with the first: a repeated key
-// would be read as its first value without a word. Depth is bounded by yaml-cpp's parser.
-void checkUniqueKeys(const YAML::Node& node, const std::string& path) {
+// would be read as its first value without a word. Depth is bounded by yaml-cpp's parser;
+// breadth by `budget`, the nodes left to visit: an alias is walked again wherever it is used,
+// so nested aliases ("a billion laughs") would take exponential time here and in every
+// reader after it.
+void checkUniqueKeys(const YAML::Node& node, const std::string& path, std::size_t& budget) {
+  if (budget == 0) {
+    throw DataError(path + ": aliases expand to more nodes than the file could hold written out");
+  }
+  --budget;
   if (node.IsMap()) {
     std::map<std::string, int> lines;
     for (const auto& pair : node) {
@@ -29,10 +38,10 @@ void checkUniqueKeys(const YAML::Node& node, const std::string& path) {
                           "' is repeated (first on line " + std::to_string(it->second) + ")");
         }
       }
-      checkUniqueKeys(pair.second, path);
+      checkUniqueKeys(pair.second, path, budget);
     }
   } else if (node.IsSequence()) {
-    for (const auto& item : node) checkUniqueKeys(item, path);
+    for (const auto& item : node) checkUniqueKeys(item, path, budget);
   }
 }
 
@@ -43,15 +52,14 @@ DataError yamlError(const std::string& path, const YAML::Exception& error) {
 }
 
 YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
-  // A directory opens as a stream and fails on the first read with the C++ library's words.
-  std::error_code error;
-  if (std::filesystem::is_directory(path_, error)) {
-    throw DataError(path_ + ": is a directory, not a file");
-  }
-  std::ifstream in(path_);
+  // A directory opens as a stream and fails on the first read with the C++ library's words;
+  // a FIFO or a device would block the read or never end it.
+  requireRegularFile(path_);
+  std::ifstream in(path_, std::ios::binary);
   if (!in) throw DataError(path_ + ": cannot open file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   try {
-    root_ = YAML::Load(in);
+    root_ = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw DataError(path_ + ":" + std::to_string(lineOf(e.mark)) + ": nested " +
                     std::to_string(e.depth()) + " levels deep, more than the YAML parser allows");
@@ -59,7 +67,10 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
     throw DataError(path_ + ":" + std::to_string(lineOf(e.mark)) + ": " + e.msg);
   }
   if (!root_.IsMap()) throw DataError(path_ + ":1: expected a map at the top level");
-  checkUniqueKeys(root_, path_);
+  // Written out, a file holds at most one node per byte (a scalar, "[]" or "{}" takes one);
+  // 16 times that leaves room for the aliases a person writes, not for exponential ones.
+  std::size_t budget = 16 * text.size() + 100000;
+  checkUniqueKeys(root_, path_, budget);
 }
 
 void YamlFile::fail(const YAML::Node& node, const std::string& where,

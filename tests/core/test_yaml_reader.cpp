@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
@@ -70,6 +71,29 @@ TEST(YamlFile, DeepNestingSaysWhatItIs) {
   EXPECT_EQ(message.rfind(path + ":1: nested ", 0), 0u) << message;
   EXPECT_NE(message.find("levels deep, more than the YAML parser allows"), std::string::npos)
       << message;
+}
+
+// Aliases of aliases ("a billion laughs": 10^9 nodes from a few hundred bytes) and a FIFO are
+// refused at once rather than walked for ever or waited on; the aliases a person writes load.
+TEST(YamlFile, ExpandingAliasesAndFifosAreRefused) {
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + prev;
+    for (int k = 1; k < 10; ++k) laughs += ", " + prev;
+    laughs += "]\n";
+  }
+  const std::string path = writeTemp("laughs.yaml", laughs);
+  EXPECT_NE(errorOf([&] { YamlFile f(path); }).find("aliases expand"), std::string::npos);
+  std::filesystem::remove(path);
+  EXPECT_NO_THROW(YamlFile(writeTemp("aliases.yaml", "a: &p [1, 2, 3]\nb: [*p, *p, *p]\n")));
+
+  const std::string fifo = (std::filesystem::temp_directory_path() /
+                            ("multigoal_yaml_" + std::to_string(::getpid()) + "_fifo.yaml"))
+                               .string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf([&] { YamlFile f(fifo); }), fifo + ": is not a regular file");
+  std::filesystem::remove(fifo);
 }
 
 TEST(YamlFile, MissingFileAndNonFiniteAngle) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 
@@ -26,6 +27,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
 }  // namespace
 
 Waypoints readPathCsv(const std::string& file, int joints) {
+  requireRegularFile(file);  // before the open, which blocks on a FIFO
   std::ifstream in(file);
   if (!in) throw DataError(file + ": cannot open file");
   Waypoints path;
