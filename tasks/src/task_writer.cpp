@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 
 #include "multigoal/core/atomic_file.h"
@@ -42,26 +44,66 @@ std::string shapeFields(const collision::Shape& s) {
   return "";
 }
 
+// A string as a YAML double-quoted scalar: backslash, quote and control characters escaped,
+// so that no text (an object id from an imported scene, a file name) can end the string and
+// become structure.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// A string as a plain scalar where YAML reads it back as the same string (letters, digits and
+// _ . / - only, beginning with a letter, _, . or /, not a word YAML gives a meaning), else
+// quoted: the generated tasks keep their plain names, anything else cannot inject.
+std::string scalar(const std::string& text) {
+  static const char* const kWords[] = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"};
+  bool plain = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) ||
+                                 text[0] == '_' || text[0] == '.' || text[0] == '/');
+  for (const char c : text) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
+                      c == '/' || c == '-');
+  }
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* word : kWords) plain = plain && lower != word;
+  return plain ? text : quoted(text);
+}
+
 }  // namespace
 
 std::string formatTask(const Task& t) {
   std::ostringstream out;
   out << "# multigoal task file. Goal configurations are computed from the goal poses with the\n"
       << "# analytic IK (goalsets::computeGoalConfigurations), never stored.\n";
-  out << "name: " << t.name << "\nrobot: " << t.robot << "\ntool: " << t.tool
-      << "\nprofile: " << t.profile << "\n";
-  if (!t.generator.empty()) out << "generator: \"" << t.generator << "\"\n";
+  out << "name: " << scalar(t.name) << "\nrobot: " << scalar(t.robot)
+      << "\ntool: " << scalar(t.tool) << "\nprofile: " << scalar(t.profile) << "\n";
+  if (!t.generator.empty()) out << "generator: " << quoted(t.generator) << "\n";
   out << "scenes:\n";
   for (const auto& scene : t.scenes) {
-    out << "  - name: " << scene.name << "\n    objects:\n";
+    out << "  - name: " << scalar(scene.name) << "\n    objects:\n";
     for (const auto& o : scene.objects) {
-      out << "      - {id: " << o.id << ", " << shapeFields(o.shape) << ", " << poseFields(o.X_WS)
-          << "}\n";
+      out << "      - {id: " << scalar(o.id) << ", " << shapeFields(o.shape) << ", "
+          << poseFields(o.X_WS) << "}\n";
     }
   }
   out << "queries:\n";
   for (const auto& q : t.queries) {
-    out << "  - id: \"" << q.id << "\"\n    scene: " << q.scene << "\n    start: "
+    out << "  - id: " << quoted(q.id) << "\n    scene: " << q.scene << "\n    start: "
         << list({q.start[0], q.start[1], q.start[2], q.start[3], q.start[4], q.start[5]})
         << "\n    goal:\n      poses:\n";
     for (const auto& gp : q.goal_poses) {
@@ -77,7 +119,7 @@ std::string formatTask(const Task& t) {
     if (!q.allowed_contacts.empty()) {
       out << "    allowed_contacts:\n";
       for (const auto& [body, object] : q.allowed_contacts) {
-        out << "      - [" << body << ", " << object << "]\n";
+        out << "      - [" << scalar(body) << ", " << scalar(object) << "]\n";
       }
     }
   }

@@ -108,6 +108,39 @@ TEST(TaskFiles, WriteThenLoadGivesTheSameTask) {
   EXPECT_TRUE(back.queries[3].goal_poses[0].X_WT.isApprox(t.queries[3].goal_poses[0].X_WT, 0.0));
 }
 
+// Names from elsewhere (an imported scene's object ids, a directory's name) are data: quoted
+// where YAML would read them otherwise, they come back as they were and add no structure.
+TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
+  Task t = generateCubicleTask(5, 2);
+  const std::vector<std::string> names = {
+      "x, shape: sphere, radius: 0.01, position: [5, 5, 5]}\n      - {id: y",
+      "table, a", "we\"ird: #name", "back\\slash", "true", "0001", "", "tab\there", "-"};
+  t.name = names[2];
+  t.scenes[0].name = names[3];
+  t.scenes[0].objects.resize(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    t.scenes[0].objects[i].id = names[i];
+    t.scenes[0].objects[i].shape = collision::Shape::sphere(0.01);
+  }
+  t.queries[0].id = names[0];
+  t.queries[0].allowed_contacts = {{names[1], names[4]}};
+  t.generator = names[2];
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_task_names_" + std::to_string(::getpid()) + ".yaml");
+  writeTask(t, path.string());
+  const Task back = loadTask(path.string());
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.name, t.name);
+  EXPECT_EQ(back.scenes[0].name, t.scenes[0].name);
+  ASSERT_EQ(back.scenes[0].objects.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(back.scenes[0].objects[i].id, names[i]);
+  }
+  EXPECT_EQ(back.queries[0].id, names[0]);
+  EXPECT_EQ(back.queries[0].allowed_contacts, t.queries[0].allowed_contacts);
+  EXPECT_EQ(back.generator, t.generator);
+}
+
 TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
   const std::string good = slurp(kData + "/tasks/cubicle.yaml");
   struct Case {
