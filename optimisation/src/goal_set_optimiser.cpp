@@ -283,26 +283,35 @@ OptimisationResult optimiseToGoalSet(
     }
     ++best.starts;
     // An end point in collision cannot give a feasible result.
-    if (world.isValid(goals[g].q)) {
-      const int feasible = best.feasible_starts;
-      record(solveStart(starts, goals[g], left, initial), goals[g], best);
-      // The goal's own start failed: its straight (or approach) path may pass a thin obstacle
-      // on the wrong side, which a local method cannot change; try it through random vias.
-      for (int v = 0;
-           v < options.random_via_starts && initial == nullptr && best.feasible_starts == feasible;
-           ++v) {
-        const double left_now = options.max_seconds - elapsed();
-        if (left_now <= 0.0) break;
-        const auto via = randomVia(world, start, goals[g].q, rng);
-        if (!via) break;
-        ++best.starts;
-        ++best.via_starts;
-        record(solveStart(starts, goals[g], left_now, nullptr, &*via), goals[g], best);
-        best.progress.emplace_back(elapsed(), bestLength());
-      }
-    }
+    const bool reachable = world.isValid(goals[g].q);
+    const int feasible = best.feasible_starts;
+    if (reachable) record(solveStart(starts, goals[g], left, initial), goals[g], best);
     best.progress.emplace_back(elapsed(), bestLength());
     if (after_start && !after_start(best)) break;
+    if (!reachable || initial != nullptr) continue;
+    // The goal's own start failed: its straight (or approach) path may pass a thin obstacle on
+    // the wrong side, which a local method cannot change; try it through random vias, each a
+    // start of its own (the budget and the caller asked between them).
+    bool go_on = true;
+    for (int v = 0; go_on && v < options.random_via_starts && best.feasible_starts == feasible;
+         ++v) {
+      const double left_now = options.max_seconds - elapsed();
+      if (left_now <= 0.0) break;
+      const auto via = randomVia(world, start, goals[g].q, rng);
+      if (!via) break;
+      // A path through the via is no shorter than the straight lines to it and on.
+      if (options.prune_by_bound && options.mode == GoalMode::kDiscrete &&
+          !((*via - start).norm() + (goals[g].q - *via).norm() <
+            std::min(bestLength(), options.incumbent_length))) {
+        continue;
+      }
+      ++best.starts;
+      ++best.via_starts;
+      record(solveStart(starts, goals[g], left_now, nullptr, &*via), goals[g], best);
+      best.progress.emplace_back(elapsed(), bestLength());
+      go_on = !after_start || after_start(best);
+    }
+    if (!go_on) break;
   }
   best.seconds = elapsed();
   if (best.status == OptimisationResult::Status::kSolved) {

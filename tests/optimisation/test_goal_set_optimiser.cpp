@@ -480,7 +480,9 @@ TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
   options.random_via_starts = 0;
   const auto without = optimiseToGoalSet(world, query.start, goals, options);
   options.random_via_starts = 2;
-  const auto with = optimiseToGoalSet(world, query.start, goals, options);
+  int calls = 0;  // the caller is asked after every start, via starts included
+  const auto with = optimiseToGoalSet(world, query.start, goals, options,
+                                      [&](const OptimisationResult&) { return ++calls > 0; });
   ASSERT_EQ(without.status, OptimisationResult::Status::kSolved) << without.stop_reason;
   ASSERT_EQ(with.status, OptimisationResult::Status::kSolved) << with.stop_reason;
   EXPECT_EQ(without.via_starts, 0);
@@ -491,9 +493,17 @@ TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
   EXPECT_EQ(recheck(world, with.path), "");
   EXPECT_EQ(with.path.back(), with.goal.q);
 
+  EXPECT_EQ(calls, with.starts);
+
   const auto again = optimiseToGoalSet(world, query.start, goals, options);
   EXPECT_EQ(again.path, with.path);
   EXPECT_EQ(again.via_starts, with.via_starts);
+  // A caller that stops after the first via start (an iteration budget spent) gets no more.
+  const auto stopped = optimiseToGoalSet(
+      world, query.start, goals, options,
+      [](const OptimisationResult& so_far) { return so_far.via_starts < 1; });
+  EXPECT_EQ(stopped.via_starts, 1);
+  EXPECT_EQ(stopped.starts, without.starts + 1);
 
   const auto& start = cubicle_->queries[1].start;
   OptimiserOptions free_space;
