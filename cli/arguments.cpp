@@ -142,13 +142,15 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
   if (!task.empty()) {
     if (single.given()) {
       throw UsageError(
-          "--task and --robot/--tool/--profile/--scene/--start/--goal-pose: give a task, or a "
-          "scene with a start and goal poses, not both");
+          "--task and --robot/--tool/--profile/--scene/--start/--goal-pose/--request/--base: give "
+          "a task, or a scene with a start and goal poses (or a request), not both");
     }
     return tasks::task(task);
   }
   if (!single.given()) {
-    throw UsageError("--task: give a task, or --robot, --tool, --scene, --start and --goal-pose");
+    throw UsageError(
+        "--task: give a task, or --robot, --tool, --scene, --start and --goal-pose (or "
+        "--request)");
   }
   requireSceneParts(single);
   const kinematics::Pose X_DW = sceneToBase(single);
@@ -178,6 +180,11 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
   return tasks::singleQueryTask(
       single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
       tasks::sceneInFrame(collision::loadScene(single.scene), X_DW), start, std::move(goals));
+}
+
+void invalidStart(const SingleQuery& single, const std::string& query, const std::string& why) {
+  if (!single.request.empty()) throw DataError(single.request + ": start_state: " + why);
+  throw UsageError("query " + query + ": " + why);
 }
 
 std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option) {

@@ -89,6 +89,11 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single);
 /// full) of `single`; UsageError when a part is missing or --start/--goal-pose are given.
 tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configuration& q);
 
+/// \brief Throws for a start that `why` says is invalid: a DataError naming the request file
+/// when the start came from --request, else a UsageError naming the query.
+[[noreturn]] void invalidStart(const SingleQuery& single, const std::string& query,
+                               const std::string& why);
+
 /// \brief A query index in 0..count-1 given to `option`.
 std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option);
 

@@ -91,7 +91,7 @@ Command addOptimiseCommand(CLI::App& app) {
     world.setChecker(checker);
     const auto& query = task.queries[q];
     if (const std::string why = collision::startProblem(world, query.start); !why.empty()) {
-      throw UsageError("query " + opt->query + ": " + why);
+      invalidStart(opt->single, opt->query, why);
     }
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, query.start);

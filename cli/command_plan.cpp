@@ -91,7 +91,7 @@ Command addPlanCommand(CLI::App& app) {
     world->setChecker(checker);
     const auto& start = task.queries[q].start;
     if (const std::string why = collision::startProblem(*world, start); !why.empty()) {
-      throw UsageError("query " + opt->query + ": " + why);
+      invalidStart(opt->single, opt->query, why);
     }
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, start);

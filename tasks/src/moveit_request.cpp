@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -66,14 +67,35 @@ int armJoint(const std::string& name) {
   return -1;
 }
 
-// A link name that is the flange: tool0, alone or after a prefix.
-bool isFlange(const std::string& link) {
-  const std::string f = "tool0";
-  return link == f ||
-         (link.size() > f.size() + 1 && link.compare(link.size() - f.size(), f.size(), f) == 0 &&
-          link[link.size() - f.size() - 1] == '_');
+// Whether `name` is `frame`, alone or after a prefix ("ur5_tool0").
+bool names(const std::string& name, const std::string& frame) {
+  return name == frame || (name.size() > frame.size() + 1 &&
+                           name.compare(name.size() - frame.size(), frame.size(), frame) == 0 &&
+                           name[name.size() - frame.size() - 1] == '_');
 }
 
+// The UR description's frames other than base_link (ur_description, ur_robot_driver).
+constexpr std::array<const char*, 12> kRobotFrames = {
+    "base",         "base_link_inertia", "shoulder_link", "upper_arm_link", "forearm_link",
+    "wrist_1_link", "wrist_2_link",      "wrist_3_link",  "tool0",          "flange",
+    "ee_link",      "tool0_controller"};
+
+// A constraint's header.frame_id: false for the scene frame (none given, or a frame that is
+// not the robot's), true for base_link; another robot frame is refused.
+bool inBaseLink(const YamlFile& file, const YAML::Node& constraint, const std::string& where) {
+  const YAML::Node header = constraint["header"];
+  if (!header || !header.IsMap() || !header["frame_id"]) return false;
+  const std::string frame = file.text(header["frame_id"], where + ".header.frame_id");
+  if (names(frame, "base_link")) return true;
+  for (const char* robot : kRobotFrames) {
+    if (names(frame, robot)) {
+      file.fail(header["frame_id"], where + ".header.frame_id",
+                "a goal in the robot's frame '" + frame +
+                    "' is not understood; give it in the scene's frame or base_link");
+    }
+  }
+  return false;
+}
 // Six arm joint values from name -> value pairs, every arm joint once; `where` for messages.
 Configuration armConfiguration(const YamlFile& file, const YAML::Node& at,
                                const std::vector<std::pair<std::string, double>>& joints,
@@ -84,6 +106,9 @@ Configuration armConfiguration(const YamlFile& file, const YAML::Node& at,
     const int j = armJoint(name);
     if (j < 0) continue;
     if (seen[static_cast<std::size_t>(j)]) file.fail(at, where, "joint '" + name + "' twice");
+    // Joints turn a few turns at most: beyond 100 rad a value is a mistake, as on the command
+    // line (sin(1e308) would give an arbitrary goal pose).
+    if (!(std::abs(value) <= 100.0)) file.fail(at, where, "joint '" + name + "' is beyond 100 rad");
     seen[static_cast<std::size_t>(j)] = true;
     q[j] = value;
   }
@@ -113,9 +138,41 @@ Configuration startState(const YamlFile& file, const YAML::Node& request) {
   return armConfiguration(file, js, joints, "start_state.joint_state");
 }
 
-// The link frame's pose from a position and an orientation constraint on the flange.
-Pose flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string& where) {
-  const YAML::Node positions = goal["position_constraints"];
+// A list under `key` of `node`, or fails naming it.
+YAML::Node list(const YamlFile& file, const YAML::Node& node, const std::string& where,
+                const std::string& key) {
+  const YAML::Node l = file.required(node, where, key);
+  if (!l.IsSequence()) file.fail(l, where + "." + key, "expected a list");
+  return l;
+}
+
+// Three or four numbers as a map of `keys` or a list in that order.
+Eigen::VectorXd components(const YamlFile& file, const YAML::Node& node, const std::string& where,
+                           const std::vector<const char*>& keys) {
+  const int n = static_cast<int>(keys.size());
+  if (node.IsSequence()) return file.vector(node, where, n);
+  if (!node.IsMap()) file.fail(node, where, "expected a map or a list of " + std::to_string(n));
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) {
+    const char* key = keys[static_cast<std::size_t>(i)];
+    v[i] = file.number(file.required(node, where, key), where + "." + key);
+  }
+  return v;
+}
+
+// A goal's orientation: a zero quaternion is refused rather than read as the identity.
+Eigen::Matrix3d goalOrientation(const YamlFile& file, const YAML::Node& node,
+                                const std::string& where) {
+  Eigen::Vector4d q = components(file, node, where, {"x", "y", "z", "w"});
+  const double scale = q.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) file.fail(node, where, "the quaternion is zero");
+  q *= std::ldexp(1.0, -std::ilogb(scale));  // so that no norm overflows
+  return Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+}
+
+// The flange's pose from one position and one orientation constraint on tool0.
+FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string& where) {
+  const YAML::Node positions = list(file, goal, where, "position_constraints");
   const YAML::Node orientations = goal["orientation_constraints"];
   if (!orientations || !orientations.IsSequence() || orientations.size() == 0) {
     file.fail(goal, where, "a pose goal needs orientation_constraints (the whole pose)");
@@ -128,32 +185,38 @@ Pose flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string&
   const std::string pw = where + ".position_constraints[0]";
   const std::string ow = where + ".orientation_constraints[0]";
   for (const auto& [node, at] : {std::pair{p, pw}, std::pair{o, ow}}) {
+    if (!node.IsMap()) file.fail(node, at, "expected a map");
     const std::string link = file.text(file.required(node, at, "link_name"), at + ".link_name");
-    if (!isFlange(link)) {
+    if (!names(link, "tool0")) {
       file.fail(node, at + ".link_name",
                 "link '" + link + "': only the flange, tool0, is understood");
     }
   }
-  const YAML::Node region = file.required(p, pw, "constraint_region");
-  const YAML::Node poses = file.required(region, pw + ".constraint_region", "primitive_poses");
-  if (!poses.IsSequence() || poses.size() == 0) {
-    file.fail(region, pw + ".constraint_region.primitive_poses", "expected a list of poses");
+  FlangeGoal out;
+  out.in_base_link = inBaseLink(file, p, pw);
+  if (inBaseLink(file, o, ow) != out.in_base_link) {
+    file.fail(o, ow + ".header.frame_id", "not the frame of the position constraint");
   }
-  const Pose X_WR =
+  const YAML::Node region = file.required(p, pw, "constraint_region");
+  const YAML::Node poses = list(file, region, pw + ".constraint_region", "primitive_poses");
+  if (poses.size() != 1) {
+    file.fail(poses, pw + ".constraint_region.primitive_poses",
+              "expected one pose (the goal position), got " + std::to_string(poses.size()));
+  }
+  const Pose X_R =
       collision::readRosPose(file, poses[0], pw + ".constraint_region.primitive_poses[0]");
-  YAML::Node orientation_only(YAML::NodeType::Map);
-  orientation_only["orientation"] = file.required(o, ow, "orientation");
-  Pose X_WF = collision::readRosPose(file, orientation_only, ow);
+  out.X.linear() = goalOrientation(file, file.required(o, ow, "orientation"), ow + ".orientation");
   // The region's centre is where the link's target point must be: the link's origin is that
   // point less the offset, which is in the link's frame.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  if (p["target_point_offset"]) {
-    YAML::Node position_only(YAML::NodeType::Map);
-    position_only["position"] = p["target_point_offset"];
-    offset = collision::readRosPose(file, position_only, pw + ".target_point_offset").translation();
+  if (const YAML::Node t = p["target_point_offset"]) {
+    offset = components(file, t, pw + ".target_point_offset", {"x", "y", "z"});
+    if (!(offset.cwiseAbs().maxCoeff() <= collision::kMaxExtent)) {
+      file.fail(t, pw + ".target_point_offset", "beyond 1000 m");
+    }
   }
-  X_WF.translation() = X_WR.translation() - X_WF.linear() * offset;
-  return X_WF;
+  out.X.translation() = X_R.translation() - out.X.linear() * offset;
+  return out;
 }
 
 }  // namespace
@@ -161,23 +224,35 @@ Pose flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string&
 PlanRequest readMotionPlanRequest(const std::string& path) {
   const YamlFile file(path);
   try {
-    YAML::Node request = file.root();
-    if (!request.IsMap()) file.fail(request, "", "expected a MotionPlanRequest map");
+    // Nested under one of these keys by some tools; read through const nodes, since yaml-cpp's
+    // non-const operator[] adds what it does not find.
+    const YAML::Node& root = file.root();
+    YAML::Node request = root;
     for (const char* key : {"motion_plan_request", "request"}) {
-      if (request[key]) request = request[key];
+      const YAML::Node child = static_cast<const YAML::Node&>(request)[key];
+      if (!child) continue;
+      if (!child.IsMap()) file.fail(child, key, "expected a MotionPlanRequest map");
+      request.reset(child);
     }
     PlanRequest out;
     out.start = startState(file, request);
     const YAML::Node goals = file.required(request, "", "goal_constraints");
-    if (!goals.IsSequence() || goals.size() == 0) {
-      file.fail(goals, "goal_constraints", "the request has no goal");
-    }
+    if (!goals.IsSequence()) file.fail(goals, "goal_constraints", "expected a list of goals");
+    if (goals.size() == 0) file.fail(goals, "goal_constraints", "the request has no goal");
     for (std::size_t g = 0; g < goals.size(); ++g) {
       const std::string where = "goal_constraints[" + std::to_string(g) + "]";
       const YAML::Node goal = goals[g];
       if (!goal.IsMap()) file.fail(goal, where, "expected a map of constraints");
       const YAML::Node joints = goal["joint_constraints"];
-      if (joints && joints.IsSequence() && joints.size() > 0) {
+      if (joints && !joints.IsSequence()) {
+        file.fail(joints, where + ".joint_constraints", "expected a list");
+      }
+      const YAML::Node poses = goal["position_constraints"];
+      const bool has_pose = poses && (!poses.IsSequence() || poses.size() > 0);
+      if (joints && joints.size() > 0 && has_pose) {
+        file.fail(goal, where, "both joint and pose constraints: give one goal per entry");
+      }
+      if (joints && joints.size() > 0) {
         std::vector<std::pair<std::string, double>> values;
         for (std::size_t i = 0; i < joints.size(); ++i) {
           const std::string at = where + ".joint_constraints[" + std::to_string(i) + "]";
@@ -187,7 +262,7 @@ PlanRequest readMotionPlanRequest(const std::string& path) {
         }
         out.joint_goals.push_back(
             armConfiguration(file, joints, values, where + ".joint_constraints"));
-      } else if (goal["position_constraints"] && goal["position_constraints"].size() > 0) {
+      } else if (has_pose) {
         out.flange_goals.push_back(flangeGoal(file, goal, where));
       } else {
         file.fail(goal, where, "neither joint constraints nor a pose goal");
@@ -208,9 +283,11 @@ Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
     p.X_WT = kinematics::flangePose(model, g) * tool.X_FT;
     q.goal_poses.push_back(p);
   }
-  for (const Pose& X_WF : request.flange_goals) {
+  // base_link in the DH frame: the same turn by pi about z (its own inverse).
+  const Pose X_DB = dhBaseInScene(Pose::Identity(), BaseFrame::kBaseLink);
+  for (const FlangeGoal& g : request.flange_goals) {
     goalsets::GoalPose p;
-    p.X_WT = X_DW * X_WF * tool.X_FT;
+    p.X_WT = (g.in_base_link ? X_DB : X_DW) * g.X * tool.X_FT;
     q.goal_poses.push_back(p);
   }
   return q;
@@ -222,53 +299,97 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
   namespace fs = std::filesystem;
   std::error_code error;
   if (!fs::is_directory(dir, error)) throw DataError(dir + ": not a directory");
-  // NNNN -> (scene file, request file), in order of NNNN as text of one width or as number.
-  std::map<std::pair<std::size_t, std::string>, std::pair<std::string, std::string>> pairs;
-  const auto number = [](const std::string& name, const std::string& prefix) -> std::string {
-    const std::string suffix = ".yaml";
-    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
-      return "";
+  // The number of `name` as PREFIX + digits + one of `suffixes`, or "".
+  const auto number = [](const std::string& name, const std::string& prefix,
+                         std::initializer_list<const char*> suffixes) -> std::string {
+    for (const std::string suffix : suffixes) {
+      if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+        continue;
+      }
+      const std::string n = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+      const bool digits =
+          std::all_of(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+      if (digits && n.size() <= 9) return n;
     }
-    const std::string n = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-    return std::all_of(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c); }) ? n
-                                                                                            : "";
+    return "";
   };
+  // By number (scene1 and scene0001 are one problem, and an error): the files and their text.
+  struct Pair {
+    std::string n, scene, request;
+  };
+  std::map<long, Pair> pairs;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, error)) {
     const std::string name = entry.path().filename().string();
-    for (const auto& [prefix, is_scene] : {std::pair{"scene", true}, {"request", false}}) {
-      const std::string n = number(name, prefix);
+    for (const bool is_scene : {true, false}) {
+      const std::string n = is_scene ? number(name, "scene", {".yaml", ".scene"})
+                                     : number(name, "request", {".yaml"});
       if (n.empty()) continue;
-      auto& slot = pairs[{n.size(), n}];
-      (is_scene ? slot.first : slot.second) = entry.path().string();
+      Pair& slot = pairs[std::stol(n)];
+      std::string& file = is_scene ? slot.scene : slot.request;
+      if (!file.empty()) {
+        throw DataError(entry.path().string() + ": problem " + n + " again (also " + file + ")");
+      }
+      file = entry.path().string();
+      slot.n = n;
     }
   }
   if (error) throw DataError(dir + ": cannot be listed: " + error.message());
   if (pairs.empty()) throw DataError(dir + ": no sceneNNNN.yaml / requestNNNN.yaml pairs");
 
-  const kinematics::UrModel model = kinematics::urModel(robot);
-  const collision::Tool tool_data = collision::tool(tool);
-  const Pose X_DW = dhBaseInScene(X_WB, frame).inverse();
+  // Names stay names; files become absolute, so that the task loads from any directory.
+  const auto kept = [](const std::string& name_or_path) {
+    std::error_code e;
+    return fs::exists(name_or_path, e) ? fs::absolute(name_or_path).string() : name_or_path;
+  };
   Task task;
-  task.name = fs::path(dir).filename().empty() ? fs::path(dir).parent_path().filename().string()
-                                               : fs::path(dir).filename().string();
-  task.robot = robot;
-  task.tool = tool;
-  task.profile = profile;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(dir), error);
+  task.name = canonical.filename().empty() ? "imported" : canonical.filename().string();
+  task.robot = kept(robot);
+  task.tool = kept(tool);
+  task.profile = kept(profile);
   task.generator = "imported from a MotionBenchMaker directory";
+  const TaskContext context = loadContext(task);
+  const Pose X_DW = dhBaseInScene(X_WB, frame).inverse();
+  std::vector<std::string> request_files;
   for (const auto& [key, files] : pairs) {
-    const std::string& n = key.second;
-    if (files.first.empty()) throw DataError(files.second + ": no scene" + n + ".yaml beside it");
-    if (files.second.empty()) {
-      throw DataError(files.first + ": no request" + n + ".yaml beside it");
+    if (files.scene.empty()) {
+      throw DataError(files.request + ": no scene" + files.n + ".yaml beside it");
     }
-    collision::Scene scene = sceneInFrame(collision::loadScene(files.first), X_DW);
-    scene.name = "scene" + n;
-    Query q = requestQuery(readMotionPlanRequest(files.second), model, tool_data, X_DW);
-    q.id = n;
+    if (files.request.empty()) {
+      throw DataError(files.scene + ": no request" + files.n + ".yaml beside it");
+    }
+    collision::Scene scene = sceneInFrame(collision::loadScene(files.scene), X_DW);
+    scene.name = "scene" + files.n;
+    for (const collision::SceneObject& o : scene.objects) {
+      if (!(o.X_WS.translation().cwiseAbs().maxCoeff() <= collision::kMaxExtent)) {
+        throw DataError(files.scene + ": object '" + o.id +
+                        "' is beyond 1000 m of the robot's base once placed by the base pose");
+      }
+    }
+    Query q = requestQuery(readMotionPlanRequest(files.request), context.model, context.tool, X_DW);
+    q.id = files.n;
     q.scene = static_cast<int>(task.scenes.size());
     task.scenes.push_back(std::move(scene));
     task.queries.push_back(std::move(q));
+    request_files.push_back(files.request);
+  }
+  // Each query as a task's must be, the request named when it is not.
+  for (std::size_t k = 0; k < task.queries.size(); ++k) {
+    const collision::CollisionWorld world = collisionWorld(task, context, k);
+    if (const std::string why = collision::startProblem(world, task.queries[k].start);
+        !why.empty()) {
+      throw DataError(request_files[k] + ": start_state: " + why);
+    }
+    // goalSet's own error (std::domain_error, the CLI's "unreachable") names the task.
+    const auto& poses = task.queries[k].goal_poses;
+    if (goalsets::computeGoalConfigurations(context.model, context.limits, poses,
+                                            context.tool.X_FT)
+            .empty()) {
+      throw DataError(request_files[k] +
+                      ": goal_constraints: no goal configuration within the joint limits (the "
+                      "goal is out of reach)");
+    }
   }
   return task;
 }

@@ -455,8 +455,9 @@ TEST(CliPlan, PlansAQueryWithoutATaskFile) {
   const auto bad = dir / "bad";
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {"plan --task cubicle --scene " + scene,
-            "--task and --robot/--tool/--profile/--scene/--start/--goal-pose: give a task, or"},
-           {"plan --task cubicle --profile vine", "give a task, or a scene with a start"},
+            "--task and --robot/--tool/--profile/--scene/--start/--goal-pose/--request/--base: "
+            "give"},
+           {"plan --task cubicle --profile vine", "a task, or a scene with a start"},
            {"plan --robot ur5 --tool gripper --start 0 0 0 0 0 0 --goal-pose 0.3 0 0.3 1 0 0 0",
             "--scene: needed without --task"},
            {"plan --robot ur5 --tool gripper --scene " + scene +
@@ -550,6 +551,16 @@ TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
   EXPECT_NE(r.out.find("every start configuration valid"), std::string::npos) << r.out;
 
   const auto bad = dir / "bad";
+  // A start beyond the cubicle profile's limits is a fault of the request file, named.
+  const std::string outside = (dir / "outside.yaml").string();
+  {
+    std::ifstream in(fixtures + "/request0001.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string changed = text.str();
+    changed.replace(changed.find("[0.9, -1.6"), 4, "[7.0");
+    std::ofstream(outside) << changed;
+  }
   for (const auto& [args, message, code] : std::vector<std::tuple<std::string, std::string, int>>{
            {request + " --start 0 0 0 0 0 0", "--request and --start/--goal-pose", 2},
            {"plan --robot ur5 --tool gripper --scene " + fixtures + "/scene0002.yaml --request " +
@@ -558,6 +569,9 @@ TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
            {"plan --robot ur5 --tool gripper --scene " + fixtures + "/scene0002.yaml --request " +
                 fixtures + "/scene0002.yaml",
             "scene0002.yaml:", 3},
+           {"plan --robot ur5 --tool gripper --scene " + fixtures + "/scene0002.yaml --request " +
+                outside + " --goals 8 --iterations 10",
+            outside + ": start_state: start configuration is invalid: joint 1 outside limits", 3},
            {"import --dir " + fixtures + "/scene0001.yaml --robot ur5 --tool gripper --out " +
                 bad.string(),
             "scene0001.yaml: not a directory", 3}}) {

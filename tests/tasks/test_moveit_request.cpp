@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -71,8 +72,44 @@ TEST(MotionPlanRequest, ReadsJointAndPoseGoalsByJointName) {
   ASSERT_EQ(pose.flange_goals.size(), 1u);
   const Pose X_WF = dhBaseInScene(fixtureBase(), BaseFrame::kBaseLink) *
                     kinematics::flangePose(kinematics::urModel("ur5"), goalConfiguration());
-  EXPECT_LT(kinematics::translationError(pose.flange_goals[0], X_WF), 1e-9);
-  EXPECT_LT(kinematics::rotationError(pose.flange_goals[0], X_WF), 1e-9);
+  EXPECT_LT(kinematics::translationError(pose.flange_goals[0].X, X_WF), 1e-9);
+  EXPECT_LT(kinematics::rotationError(pose.flange_goals[0].X, X_WF), 1e-9);
+  EXPECT_FALSE(pose.flange_goals[0].in_base_link);  // frame_id world: the scene's frame
+}
+
+// A pose goal in base_link (header.frame_id) is the flange pose turned by pi about z from the
+// DH frame's, whatever the base pose: the query's goal is the configuration's pose.
+TEST(MotionPlanRequest, APoseGoalInBaseLinkIsTheDhPoseTurnedByPi) {
+  const auto model = kinematics::urModel("ur5");
+  const Pose X_DF = kinematics::flangePose(model, goalConfiguration());
+  const Pose X_BF = dhBaseInScene(Pose::Identity(), BaseFrame::kBaseLink) * X_DF;
+  const Eigen::Quaterniond r(X_BF.linear());
+  const Eigen::Vector3d p = X_BF.translation();
+  char text[1024];
+  std::snprintf(text, sizeof text,
+                "start_state: {joint_state: {name: [shoulder_pan_joint, shoulder_lift_joint, "
+                "elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint], position: [0.9, -1.6, "
+                "1.6, -1.57, -1.57, 0]}}\n"
+                "goal_constraints:\n"
+                "- position_constraints: [{header: {frame_id: base_link}, link_name: tool0,\n"
+                "    constraint_region: {primitive_poses: [{position: [%.17g, %.17g, %.17g]}]}}]\n"
+                "  orientation_constraints: [{header: {frame_id: base_link}, link_name: tool0,\n"
+                "    orientation: [%.17g, %.17g, %.17g, %.17g]}]\n",
+                p.x(), p.y(), p.z(), r.x(), r.y(), r.z(), r.w());
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_request_base_link_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << text;
+  const PlanRequest request = readMotionPlanRequest(path.string());
+  std::filesystem::remove(path);
+  ASSERT_EQ(request.flange_goals.size(), 1u);
+  EXPECT_TRUE(request.flange_goals[0].in_base_link);
+  const collision::Tool tool = collision::tool("gripper");
+  // A base pose far off changes nothing: the goal is relative to the robot.
+  const Query q = requestQuery(request, model, tool, fixtureBase().inverse());
+  ASSERT_EQ(q.goal_poses.size(), 1u);
+  const Pose expected = X_DF * tool.X_FT;
+  EXPECT_LT(kinematics::translationError(q.goal_poses[0].X_WT, expected), 1e-9);
+  EXPECT_LT(kinematics::rotationError(q.goal_poses[0].X_WT, expected), 1e-9);
 }
 
 // The directory as a task: each scene seen from the robot's base, each goal the pose of the
@@ -135,6 +172,20 @@ TEST(MotionPlanRequest, BadInputNamesTheFileAndTheKey) {
             "link 'ee_link': only the flange, tool0, is understood"},
            {start + "goal_constraints:\n- position_constraints:\n  - link_name: tool0\n",
             "a pose goal needs orientation_constraints"},
+           {start + std::string(pose_goal).replace(pose_goal.find("LINK"), 4,
+                                                   "tool0\n    header: {frame_id: wrist_3_link}"),
+            "a goal in the robot's frame 'wrist_3_link' is not understood"},
+           {start + std::string(pose_goal)
+                        .replace(pose_goal.find("LINK"), 4, "tool0")
+                        .replace(pose_goal.find("[0, 0, 0, 1]") + 1, 12, "[0, 0, 0, 0]"),
+            "orientation: the quaternion is zero"},
+           {start + "goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, position: "
+                    "1e308}]}]\n",
+            "joint 'elbow_joint' is beyond 100 rad"},
+           {start + "goal_constraints: {a: 1}\n", "goal_constraints: expected a list of goals"},
+           {start + "goal_constraints: [{position_constraints: {link_name: tool0}}]\n",
+            "goal_constraints[0].position_constraints: expected a list"},
+           {"motion_plan_request: 5\n", "motion_plan_request: expected a MotionPlanRequest map"},
        }) {
     const std::string path = (dir / "request.yaml").string();
     std::ofstream(path) << text;
@@ -147,6 +198,43 @@ TEST(MotionPlanRequest, BadInputNamesTheFileAndTheKey) {
       EXPECT_NE(what.find(message), std::string::npos) << what;
     }
   }
+  // Queries a task could not hold: a start in self-collision (the elbow folded), a goal out of
+  // reach; and one problem under two numbers.
+  const std::string fixtures = kFixtures + "/scene0001.yaml";
+  const auto importError = [&] {
+    try {
+      importMotionBenchMaker(dir.string(), "ur5", "gripper", "full", Pose::Identity(),
+                             BaseFrame::kDh);
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::filesystem::remove(dir / "request.yaml");
+  std::filesystem::copy_file(fixtures, dir / "scene0001.yaml");
+  const std::string request = (dir / "request0001.yaml").string();
+  std::ofstream(request) << std::string(start).replace(start.find("0, 0, 0, 0, 0, 0"), 16,
+                                                       "0, 0, 3.14159, 0, 0, 0")
+                         << "goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, "
+                            "position: 0}, {joint_name: shoulder_pan_joint, position: 0}, "
+                            "{joint_name: shoulder_lift_joint, position: -1.5}, {joint_name: "
+                            "wrist_1_joint, position: 0}, {joint_name: wrist_2_joint, position: "
+                            "0}, {joint_name: wrist_3_joint, position: 0}]}]\n";
+  EXPECT_NE(importError().find(request + ": start_state: start configuration is invalid"),
+            std::string::npos)
+      << importError();
+  std::string far = std::string(pose_goal).replace(pose_goal.find("LINK"), 4, "tool0");
+  far.replace(far.find("[0.3, 0.1, 0.4]"), 15, "[0.3, 0.1, 5.0]");
+  std::ofstream(request) << start << far;
+  EXPECT_NE(importError().find(request + ": goal_constraints: no goal configuration"),
+            std::string::npos)
+      << importError();
+  std::filesystem::copy_file(fixtures, dir / "scene1.yaml");
+  EXPECT_NE(importError().find(" again (also "), std::string::npos) << importError();
+  for (const char* f : {"scene1.yaml", "scene0001.yaml", "request0001.yaml"}) {
+    std::filesystem::remove(dir / f);
+  }
+
   // A scene without its request, and a directory with no pairs.
   std::ofstream((dir / "scene0007.yaml").string()) << "world: {collision_objects: []}\n";
   try {

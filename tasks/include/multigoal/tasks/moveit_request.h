@@ -37,22 +37,32 @@ Pose dhBaseInScene(const Pose& X_WB, BaseFrame frame);
 /// frame): the same objects, seen from the robot's base.
 collision::Scene sceneInFrame(const collision::Scene& scene, const Pose& X_DW);
 
+/// \brief A pose goal of a request: the flange's (tool0's) pose in the scene frame, or in the
+/// robot's base_link when the constraints' header.frame_id names it.
+struct FlangeGoal {
+  Pose X = Pose::Identity();
+  bool in_base_link = false;
+};
+
 /// \brief What a MotionPlanRequest asks for, in its own terms.
 struct PlanRequest {
   Configuration start = Configuration::Zero();
   /// \brief One entry of goal_constraints[] each, in order (MoveIt takes any one of them):
-  /// six joint values (joint_constraints naming every arm joint) or the flange's (tool0's)
-  /// pose in the scene frame (position_constraints and orientation_constraints).
+  /// six joint values (joint_constraints naming every arm joint) or a flange pose
+  /// (position_constraints and orientation_constraints).
   std::vector<Configuration> joint_goals;
-  std::vector<Pose> flange_goals;
+  std::vector<FlangeGoal> flange_goals;
 };
 
 /// \brief Reads a MotionPlanRequest (top level, or under `motion_plan_request` or `request`):
 /// start_state.joint_state {name[], position[]} matched by name (the six UR joints,
 /// shoulder_pan_joint ... wrist_3_joint, each name alone or after a prefix; other joints, a
-/// gripper's, ignored) and goal_constraints[]. Throws DataError "FILE:LINE: key: problem" for
-/// a missing or unknown joint, a request with no goal, a goal with only some joints, a pose
-/// goal on a link other than tool0 or without an orientation, a non-finite number.
+/// gripper's, ignored) and goal_constraints[]. Joint values beyond 100 rad are refused (as on
+/// the command line). A pose goal's header.frame_id is the scene frame unless it names
+/// base_link (then the pose is relative to it); another robot frame is refused. Throws
+/// DataError "FILE:LINE: key: problem" for a missing or repeated joint, a request with no
+/// goal, a goal with only some joints, a pose goal on a link other than tool0, without an
+/// orientation or with a zero quaternion, a non-finite number.
 PlanRequest readMotionPlanRequest(const std::string& path);
 
 /// \brief A query from a request: its start, and one goal pose of the tool centre point per
@@ -61,11 +71,14 @@ PlanRequest readMotionPlanRequest(const std::string& path);
 Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
                    const collision::Tool& tool, const Pose& X_DW);
 
-/// \brief MotionBenchMaker's layout as one task: every `sceneNNNN.yaml` in `dir` (any scene
-/// format loadScene reads) with its `requestNNNN.yaml`, in order of NNNN; query i has id NNNN
-/// and scene i. The robot, tool and profile are names or files as in a task file. Throws
-/// DataError naming the file for a scene without its request (or the reverse), an empty
-/// directory, or any error of the files themselves.
+/// \brief MotionBenchMaker's layout as one task: every `sceneNNNN.yaml` (or `.scene`) in `dir`
+/// with its `requestNNNN.yaml`, in order of NNNN; query i has id NNNN and scene i. The robot,
+/// tool and profile are names or files (kept as absolute paths, so that the task loads from
+/// anywhere). Every query is checked as a task's are: the start valid in its scene, a goal
+/// configuration within the limits, every object within collision::kMaxExtent of the base.
+/// Throws DataError naming the file for a scene without its request (or the reverse), two
+/// files of one number (scene1 and scene0001), an empty directory, a query that fails those
+/// checks, or any error of the files themselves.
 Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
                             const std::string& tool, const std::string& profile, const Pose& X_WB,
                             BaseFrame frame);
