@@ -270,10 +270,14 @@ OptimisationResult optimiseToGoalSet(
   for (const std::size_t g : startOrder(goals, start, options.nearest_first)) {
     order.emplace_back(g, nullptr);
   }
+  // Goals whose own start failed, for the via starts after every own start.
+  std::vector<std::size_t> failed;
+  bool stopped = false;  // by the caller or the budget
   for (const auto& [g, initial] : order) {
     const double left = options.max_seconds - elapsed();
     if (left <= 0.0) {
       if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
+      stopped = true;
       break;
     }
     // Every path to this goal is at least as long as the straight line to it.
@@ -286,19 +290,28 @@ OptimisationResult optimiseToGoalSet(
     const bool reachable = world.isValid(goals[g].q);
     const int feasible = best.feasible_starts;
     if (reachable) record(solveStart(starts, goals[g], left, initial), goals[g], best);
+    if (reachable && initial == nullptr && best.feasible_starts == feasible) failed.push_back(g);
     best.progress.emplace_back(elapsed(), bestLength());
-    if (after_start && !after_start(best)) break;
-    if (!reachable || initial != nullptr) continue;
-    // The goal's own start failed: its straight (or approach) path may pass a thin obstacle on
-    // the wrong side, which a local method cannot change; try it through random vias, each a
-    // start of its own (the budget and the caller asked between them).
-    bool go_on = true;
-    for (int v = 0; go_on && v < options.random_via_starts && best.feasible_starts == feasible;
-         ++v) {
-      const double left_now = options.max_seconds - elapsed();
-      if (left_now <= 0.0) break;
+    if (after_start && !after_start(best)) {
+      stopped = true;
+      break;
+    }
+  }
+  // A failed own start's straight (or approach) path may pass a thin obstacle on the wrong
+  // side, which a local method cannot change: those goals again through random vias, round
+  // by round in the same order, each a start of its own. After every own start, so that vias
+  // never take the budget of a goal not yet tried (on the vine they did: 12 -> 10 of 25).
+  std::vector<bool> solved(goals.size(), false);
+  for (int v = 0; !stopped && v < options.random_via_starts; ++v) {
+    for (const std::size_t g : failed) {
+      if (solved[g]) continue;
+      const double left = options.max_seconds - elapsed();
+      if (left <= 0.0) {
+        stopped = true;
+        break;
+      }
       const auto via = randomVia(world, start, goals[g].q, rng);
-      if (!via) break;
+      if (!via) continue;
       // A path through the via is no shorter than the straight lines to it and on.
       if (options.prune_by_bound && options.mode == GoalMode::kDiscrete &&
           !((*via - start).norm() + (goals[g].q - *via).norm() <
@@ -307,11 +320,15 @@ OptimisationResult optimiseToGoalSet(
       }
       ++best.starts;
       ++best.via_starts;
-      record(solveStart(starts, goals[g], left_now, nullptr, &*via), goals[g], best);
+      const int feasible = best.feasible_starts;
+      record(solveStart(starts, goals[g], left, nullptr, &*via), goals[g], best);
+      solved[g] = best.feasible_starts > feasible;
       best.progress.emplace_back(elapsed(), bestLength());
-      go_on = !after_start || after_start(best);
+      if (after_start && !after_start(best)) {
+        stopped = true;
+        break;
+      }
     }
-    if (!go_on) break;
   }
   best.seconds = elapsed();
   if (best.status == OptimisationResult::Status::kSolved) {

@@ -463,11 +463,11 @@ TEST_F(Optimiser, InitialPathsAreStartsBeforeTheGoalsOwn) {
 }
 
 // A goal whose own start gives no feasible result gets up to random_via_starts more, each
-// through a random valid via. The multi-start keeps the best, so vias never lengthen the
-// result. On vine cut 37 (its 2 closest goals, 50 iterations a start) the second goal's own
-// start fails and a via start to it beats the first goal's path: 5.30 against 5.94 rad when
-// this test was written. In free space every own start succeeds and no via is drawn. A seed
-// repeats a run bit for bit.
+// through a random valid via, after every goal's own start. The multi-start keeps the best,
+// so vias never lengthen the result. On vine cut 37 (its 2 closest goals, 50 iterations a start)
+// the second goal's own start fails and a via start to it beats the first goal's path: 5.30
+// against 5.94 rad when this test was written. In free space every own start succeeds and no via is
+// drawn. A seed repeats a run bit for bit.
 TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
   const std::size_t k = 37;
   const auto world = tasks::collisionWorld(*vine_, *vine_context_, k);
@@ -499,9 +499,9 @@ TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
   EXPECT_EQ(again.path, with.path);
   EXPECT_EQ(again.via_starts, with.via_starts);
   // A caller that stops after the first via start (an iteration budget spent) gets no more.
-  const auto stopped = optimiseToGoalSet(
-      world, query.start, goals, options,
-      [](const OptimisationResult& so_far) { return so_far.via_starts < 1; });
+  const auto stopped =
+      optimiseToGoalSet(world, query.start, goals, options,
+                        [](const OptimisationResult& so_far) { return so_far.via_starts < 1; });
   EXPECT_EQ(stopped.via_starts, 1);
   EXPECT_EQ(stopped.starts, without.starts + 1);
 

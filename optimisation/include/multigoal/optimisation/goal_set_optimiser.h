@@ -66,12 +66,13 @@ struct OptimiserOptions {
   /// prune_by_bound, goals that cannot beat it are skipped as goals that cannot beat the best
   /// found. It does not enter the result, which holds the optimiser's own paths only.
   double incumbent_length = std::numeric_limits<double>::infinity();
-  /// \brief When a goal's own start (straight line or approach) gives no feasible result, up
-  /// to this many more starts to that goal, each through one valid via configuration drawn
-  /// about the middle of the start and the goal (each joint within max(0.5 rad, half its
-  /// travel) of the midpoint, inside the limits), until one is feasible: random restarts in
-  /// the spirit of CHOMP's (Zucker et al. 2013), for the thin obstacle that the straight line
-  /// passes on the wrong side. 0: none.
+  /// \brief Up to this many more starts for each goal whose own start (straight line or
+  /// approach) gave no feasible result, each through one valid via configuration drawn about
+  /// the middle of the start and the goal (each joint within max(0.5 rad, half its travel) of
+  /// the midpoint, inside the limits): random restarts in the spirit of CHOMP's (Zucker et
+  /// al. 2013), for the thin obstacle the straight line passes on the wrong side. They run
+  /// after every goal's own start, round by round, with the budget left; a via whose straight
+  /// lines cannot beat the best path is skipped. 0: none.
   int random_via_starts = 2;
   std::uint64_t seed = 1;  ///< Seeds the via draws: a run is repeatable for a seed.
 
