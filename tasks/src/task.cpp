@@ -1,6 +1,7 @@
 #include "multigoal/tasks/task.h"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "multigoal/core/data_paths.h"
@@ -45,7 +46,20 @@ Task loadTask(const std::string& path) try {
     file.fail(scenes, "scenes", "expected a non-empty list of scenes");
   }
   for (std::size_t s = 0; s < scenes.size(); ++s) {
-    t.scenes.push_back(collision::readScene(file, scenes[s], "scenes[" + std::to_string(s) + "]."));
+    const std::string where = "scenes[" + std::to_string(s) + "]";
+    const YAML::Node scene = scenes[s];
+    if (!scene.IsMap() || !scene["file"]) {
+      t.scenes.push_back(collision::readScene(file, scene, where + "."));
+      continue;
+    }
+    // A scene file (any format loadScene reads), relative to the task file's directory.
+    if (scene["objects"]) file.fail(scene, where, "give objects or a file, not both");
+    std::filesystem::path scene_path = file.text(scene["file"], where + ".file");
+    if (scene_path.is_relative())
+      scene_path = std::filesystem::path(path).parent_path() / scene_path;
+    collision::Scene loaded = collision::loadScene(scene_path.string());
+    if (scene["name"]) loaded.name = file.text(scene["name"], where + ".name");
+    t.scenes.push_back(std::move(loaded));
   }
   const YAML::Node queries = file.required(root, "", "queries");
   if (!queries.IsSequence()) file.fail(queries, "queries", "expected a list of queries");

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "multigoal/collision/scene.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/goalsets/goal_region.h"
 #include "multigoal/kinematics/forward_kinematics.h"
@@ -114,7 +115,14 @@ TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
   Task t = generateCubicleTask(5, 2);
   const std::vector<std::string> names = {
       "x, shape: sphere, radius: 0.01, position: [5, 5, 5]}\n      - {id: y",
-      "table, a", "we\"ird: #name", "back\\slash", "true", "0001", "", "tab\there", "-"};
+      "table, a",
+      "we\"ird: #name",
+      "back\\slash",
+      "true",
+      "0001",
+      "",
+      "tab\there",
+      "-"};
   t.name = names[2];
   t.scenes[0].name = names[3];
   t.scenes[0].objects.resize(names.size());
@@ -139,6 +147,45 @@ TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
   EXPECT_EQ(back.queries[0].id, names[0]);
   EXPECT_EQ(back.queries[0].allowed_contacts, t.queries[0].allowed_contacts);
   EXPECT_EQ(back.generator, t.generator);
+}
+
+// A task may name its scene files (any format loadScene reads, relative to the task file)
+// instead of holding the objects; writing it back holds them.
+TEST(TaskFiles, ScenesMayBeFilesBesideTheTask) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("multigoal_task_scene_file_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "scenes");
+  std::filesystem::copy_file(std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/two_boxes.yaml",
+                             dir / "scenes" / "boxes.yaml");
+  const std::string text =
+      "name: files\nrobot: ur5\ntool: gripper\nprofile: full\n"
+      "scenes:\n  - {file: scenes/boxes.yaml}\n  - {file: scenes/boxes.yaml, name: again}\n"
+      "queries:\n  - id: a\n    scene: 1\n    start: [0.9, -1.6, 1.6, -1.57, -1.57, 0]\n"
+      "    goal:\n      poses:\n        - {position: [0.35, -0.35, 0.25], orientation: [0, 1, 0, "
+      "0]}\n";
+  std::ofstream((dir / "task.yaml").string()) << text;
+  const Task t = loadTask((dir / "task.yaml").string());
+  const collision::Scene direct =
+      collision::loadScene(std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/two_boxes.yaml");
+  ASSERT_EQ(t.scenes.size(), 2u);
+  EXPECT_EQ(t.scenes[0].name, "two_boxes");
+  EXPECT_EQ(t.scenes[1].name, "again");
+  ASSERT_EQ(t.scenes[1].objects.size(), direct.objects.size());
+  for (std::size_t i = 0; i < direct.objects.size(); ++i) {
+    EXPECT_EQ(t.scenes[1].objects[i].id, direct.objects[i].id);
+    EXPECT_TRUE(t.scenes[1].objects[i].X_WS.isApprox(direct.objects[i].X_WS));
+  }
+  EXPECT_TRUE(collisionWorld(t, loadContext(t), 0).isValid(t.queries[0].start));
+
+  std::ofstream((dir / "bad.yaml").string())
+      << std::string(text).replace(text.find("scenes/boxes.yaml"), 17, "scenes/none.yaml");
+  try {
+    loadTask((dir / "bad.yaml").string());
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenes/none.yaml"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
