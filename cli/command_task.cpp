@@ -164,7 +164,6 @@ Command addImportCommand(CLI::App& app) {
         tasks::importMotionBenchMaker(opt->dir, opt->single.robot, opt->single.tool,
                                       opt->single.profile.empty() ? "full" : opt->single.profile,
                                       X_DW.inverse(), tasks::BaseFrame::kDh);
-    tasks::loadContext(task);  // the robot, tool and profile exist and fit together
     tasks::writeTask(task, opt->out);
     out << "wrote " << opt->out << ": " << task.queries.size() << " queries, " << task.scenes.size()
         << " scene(s)\n";

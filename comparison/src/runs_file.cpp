@@ -7,6 +7,7 @@
 
 #include "format.h"
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/directory_lock.h"
 #include "multigoal/core/errors.h"
 
@@ -16,6 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string slurp(const std::string& path) {
+  requireRegularFile(path);  // before the open, which blocks on a FIFO
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": cannot be read");
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -102,6 +104,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
       throw DataError(input + ": not a sweep directory or its runs.csv");
     }
     const std::string d_path = (in / "sweep.txt").string();
+    requireRegularFile(d_path);
     std::ifstream d(d_path);
     if (!d) throw DataError(d_path + ": missing (not a sweep directory)");
     const std::string text((std::istreambuf_iterator<char>(d)), std::istreambuf_iterator<char>());

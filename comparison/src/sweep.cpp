@@ -8,6 +8,7 @@
 #include <set>
 
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/directory_lock.h"
 #include "multigoal/core/errors.h"
 #include "worker_pool.h"
@@ -22,6 +23,7 @@ namespace {
 void claimDirectory(const std::string& dir, const std::string& description) {
   const std::string description_path = (fs::path(dir) / "sweep.txt").string();
   if (fs::exists(description_path)) {
+    requireRegularFile(description_path);  // before the open, which blocks on a FIFO
     std::ifstream in(description_path);
     const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (old != description) {

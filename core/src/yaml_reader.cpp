@@ -1,6 +1,7 @@
 #include "multigoal/core/yaml_reader.h"
 
 #include <yaml-cpp/depthguard.h>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +25,9 @@ int lineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; 
 // reader after it.
 void checkUniqueKeys(const YAML::Node& node, const std::string& path, std::size_t& budget) {
   if (budget == 0) {
-    throw DataError(path + ": aliases expand to more nodes than the file could hold written out");
+    throw DataError(path +
+                    ": aliases expand to more nodes than the reader walks (16 a byte of "
+                    "the file, at least 10 million)");
   }
   --budget;
   if (node.IsMap()) {
@@ -68,8 +71,9 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   }
   if (!root_.IsMap()) throw DataError(path_ + ":1: expected a map at the top level");
   // Written out, a file holds at most one node per byte (a scalar, "[]" or "{}" takes one);
-  // 16 times that leaves room for the aliases a person writes, not for exponential ones.
-  std::size_t budget = 16 * text.size() + 100000;
+  // 16 times that, and at least 10^7 (a second's walk), leaves room for the aliases a person
+  // writes (a 300-object scene reused 300 times), not for exponential ones.
+  std::size_t budget = std::max<std::size_t>(16 * text.size(), 10000000);
   checkUniqueKeys(root_, path_, budget);
 }
 

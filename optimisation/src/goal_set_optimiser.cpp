@@ -307,17 +307,18 @@ OptimisationResult optimiseToGoalSet(
       if (solved[g]) continue;
       const double left = options.max_seconds - elapsed();
       if (left <= 0.0) {
+        if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
         stopped = true;
         break;
       }
+      // No path to this goal can beat the best any more: no via is drawn for it.
+      const double bound = std::min(bestLength(), options.incumbent_length);
+      const bool bounded = options.prune_by_bound && options.mode == GoalMode::kDiscrete;
+      if (bounded && !((goals[g].q - start).norm() < bound)) continue;
       const auto via = randomVia(world, start, goals[g].q, rng);
       if (!via) continue;
       // A path through the via is no shorter than the straight lines to it and on.
-      if (options.prune_by_bound && options.mode == GoalMode::kDiscrete &&
-          !((*via - start).norm() + (goals[g].q - *via).norm() <
-            std::min(bestLength(), options.incumbent_length))) {
-        continue;
-      }
+      if (bounded && !((*via - start).norm() + (goals[g].q - *via).norm() < bound)) continue;
       ++best.starts;
       ++best.via_starts;
       const int feasible = best.feasible_starts;

@@ -74,28 +74,33 @@ bool names(const std::string& name, const std::string& frame) {
                            name[name.size() - frame.size() - 1] == '_');
 }
 
-// The UR description's frames other than base_link (ur_description, ur_robot_driver).
-constexpr std::array<const char*, 12> kRobotFrames = {
-    "base",         "base_link_inertia", "shoulder_link", "upper_arm_link", "forearm_link",
-    "wrist_1_link", "wrist_2_link",      "wrist_3_link",  "tool0",          "flange",
-    "ee_link",      "tool0_controller"};
+// The UR description's frames other than base_link and base (ur_description).
+constexpr std::array<const char*, 11> kRobotFrames = {
+    "base_link_inertia", "shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link",
+    "wrist_2_link",      "wrist_3_link",  "tool0",          "flange",       "ee_link",
+    "tool0_controller"};
 
-// A constraint's header.frame_id: false for the scene frame (none given, or a frame that is
-// not the robot's), true for base_link; another robot frame is refused.
-bool inBaseLink(const YamlFile& file, const YAML::Node& constraint, const std::string& where) {
+// A constraint's header.frame_id (a leading '/' of ROS 1 dropped, as tf2 does): the robot's
+// base_link or base (the DH frame) with the joints' prefix, another robot frame refused, any
+// other frame (or none) the scene's.
+GoalFrame frameOf(const YamlFile& file, const YAML::Node& constraint, const std::string& where,
+                  const std::string& prefix) {
   const YAML::Node header = constraint["header"];
-  if (!header || !header.IsMap() || !header["frame_id"]) return false;
-  const std::string frame = file.text(header["frame_id"], where + ".header.frame_id");
-  if (names(frame, "base_link")) return true;
+  if (!header || !header.IsMap() || !header["frame_id"]) return GoalFrame::kScene;
+  std::string frame = file.text(header["frame_id"], where + ".header.frame_id");
+  if (!frame.empty() && frame.front() == '/') frame.erase(0, 1);
+  if (frame == prefix + "base_link") return GoalFrame::kBaseLink;
+  if (frame == prefix + "base") return GoalFrame::kDhBase;
   for (const char* robot : kRobotFrames) {
-    if (names(frame, robot)) {
+    if (frame == prefix + robot) {
       file.fail(header["frame_id"], where + ".header.frame_id",
                 "a goal in the robot's frame '" + frame +
-                    "' is not understood; give it in the scene's frame or base_link");
+                    "' is not understood; give it in the scene's frame, base_link or base");
     }
   }
-  return false;
+  return GoalFrame::kScene;
 }
+
 // Six arm joint values from name -> value pairs, every arm joint once; `where` for messages.
 Configuration armConfiguration(const YamlFile& file, const YAML::Node& at,
                                const std::vector<std::pair<std::string, double>>& joints,
@@ -121,7 +126,8 @@ Configuration armConfiguration(const YamlFile& file, const YAML::Node& at,
   return q;
 }
 
-Configuration startState(const YamlFile& file, const YAML::Node& request) {
+// The start, and in `prefix` what comes before the arm's joint names ("" or "ur5_").
+Configuration startState(const YamlFile& file, const YAML::Node& request, std::string& prefix) {
   const YAML::Node state = file.required(request, "", "start_state");
   const YAML::Node js = file.required(state, "start_state", "joint_state");
   const YAML::Node names = file.required(js, "start_state.joint_state", "name");
@@ -134,6 +140,10 @@ Configuration startState(const YamlFile& file, const YAML::Node& request) {
     const std::string at = "start_state.joint_state.position[" + std::to_string(i) + "]";
     joints.emplace_back(file.text(names[i], "start_state.joint_state.name"),
                         file.angle(positions[i], at));
+    if (armJoint(joints.back().first) == 0) {
+      prefix =
+          joints.back().first.substr(0, joints.back().first.size() - 18);  // shoulder_pan_joint
+    }
   }
   return armConfiguration(file, js, joints, "start_state.joint_state");
 }
@@ -171,7 +181,8 @@ Eigen::Matrix3d goalOrientation(const YamlFile& file, const YAML::Node& node,
 }
 
 // The flange's pose from one position and one orientation constraint on tool0.
-FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string& where) {
+FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string& where,
+                      const std::string& prefix) {
   const YAML::Node positions = list(file, goal, where, "position_constraints");
   const YAML::Node orientations = goal["orientation_constraints"];
   if (!orientations || !orientations.IsSequence() || orientations.size() == 0) {
@@ -193,8 +204,8 @@ FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::s
     }
   }
   FlangeGoal out;
-  out.in_base_link = inBaseLink(file, p, pw);
-  if (inBaseLink(file, o, ow) != out.in_base_link) {
+  out.frame = frameOf(file, p, pw, prefix);
+  if (frameOf(file, o, ow, prefix) != out.frame) {
     file.fail(o, ow + ".header.frame_id", "not the frame of the position constraint");
   }
   const YAML::Node region = file.required(p, pw, "constraint_region");
@@ -235,7 +246,8 @@ PlanRequest readMotionPlanRequest(const std::string& path) {
       request.reset(child);
     }
     PlanRequest out;
-    out.start = startState(file, request);
+    std::string prefix;
+    out.start = startState(file, request, prefix);
     const YAML::Node goals = file.required(request, "", "goal_constraints");
     if (!goals.IsSequence()) file.fail(goals, "goal_constraints", "expected a list of goals");
     if (goals.size() == 0) file.fail(goals, "goal_constraints", "the request has no goal");
@@ -263,7 +275,7 @@ PlanRequest readMotionPlanRequest(const std::string& path) {
         out.joint_goals.push_back(
             armConfiguration(file, joints, values, where + ".joint_constraints"));
       } else if (has_pose) {
-        out.flange_goals.push_back(flangeGoal(file, goal, where));
+        out.flange_goals.push_back(flangeGoal(file, goal, where, prefix));
       } else {
         file.fail(goal, where, "neither joint constraints nor a pose goal");
       }
@@ -287,7 +299,10 @@ Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
   const Pose X_DB = dhBaseInScene(Pose::Identity(), BaseFrame::kBaseLink);
   for (const FlangeGoal& g : request.flange_goals) {
     goalsets::GoalPose p;
-    p.X_WT = (g.in_base_link ? X_DB : X_DW) * g.X * tool.X_FT;
+    const Pose X_DG = g.frame == GoalFrame::kBaseLink ? X_DB
+                      : g.frame == GoalFrame::kDhBase ? Pose::Identity()
+                                                      : X_DW;
+    p.X_WT = X_DG * g.X * tool.X_FT;
     q.goal_poses.push_back(p);
   }
   return q;
@@ -310,7 +325,9 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
       const std::string n = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
       const bool digits =
           std::all_of(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
-      if (digits && n.size() <= 9) return n;
+      if (!digits) continue;
+      if (n.size() > 9) throw DataError(name + ": numbers of more than 9 digits are not read");
+      return n;
     }
     return "";
   };
@@ -330,6 +347,12 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
       if (!file.empty()) {
         throw DataError(entry.path().string() + ": problem " + n + " again (also " + file + ")");
       }
+      // scene0001 with request1: the same number written two ways, a mistake to point out
+      // (and which spelling names the query would depend on the listing's order).
+      if (!slot.n.empty() && slot.n != n) {
+        throw DataError(entry.path().string() + ": problem " + n + " written as " + slot.n +
+                        " beside it (" + (is_scene ? slot.request : slot.scene) + ")");
+      }
       file = entry.path().string();
       slot.n = n;
     }
@@ -337,10 +360,13 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
   if (error) throw DataError(dir + ": cannot be listed: " + error.message());
   if (pairs.empty()) throw DataError(dir + ": no sceneNNNN.yaml / requestNNNN.yaml pairs");
 
-  // Names stay names; files become absolute, so that the task loads from any directory.
+  // Names stay names; paths (as resolveDataFile tells them: a '/' or ".yaml") become
+  // absolute, so that the task loads from any directory.
   const auto kept = [](const std::string& name_or_path) {
-    std::error_code e;
-    return fs::exists(name_or_path, e) ? fs::absolute(name_or_path).string() : name_or_path;
+    const bool path =
+        name_or_path.find('/') != std::string::npos ||
+        (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
+    return path ? fs::absolute(name_or_path).lexically_normal().string() : name_or_path;
   };
   Task task;
   const fs::path canonical = fs::weakly_canonical(fs::absolute(dir), error);
@@ -383,8 +409,7 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
     }
     // goalSet's own error (std::domain_error, the CLI's "unreachable") names the task.
     const auto& poses = task.queries[k].goal_poses;
-    if (goalsets::computeGoalConfigurations(context.model, context.limits, poses,
-                                            context.tool.X_FT)
+    if (goalsets::computeGoalConfigurations(context.model, context.limits, poses, context.tool.X_FT)
             .empty()) {
       throw DataError(request_files[k] +
                       ": goal_constraints: no goal configuration within the joint limits (the "

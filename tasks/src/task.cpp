@@ -54,10 +54,18 @@ Task loadTask(const std::string& path) try {
     }
     // A scene file (any format loadScene reads), relative to the task file's directory.
     if (scene["objects"]) file.fail(scene, where, "give objects or a file, not both");
-    std::filesystem::path scene_path = file.text(scene["file"], where + ".file");
-    if (scene_path.is_relative())
+    const std::string named = file.text(scene["file"], where + ".file");
+    if (named.empty()) file.fail(scene["file"], where + ".file", "empty");
+    std::filesystem::path scene_path = named;
+    if (scene_path.is_relative()) {
       scene_path = std::filesystem::path(path).parent_path() / scene_path;
-    collision::Scene loaded = collision::loadScene(scene_path.string());
+    }
+    collision::Scene loaded;
+    try {
+      loaded = collision::loadScene(scene_path.string());
+    } catch (const DataError& e) {
+      file.fail(scene["file"], where + ".file '" + named + "'", e.what());
+    }
     if (scene["name"]) loaded.name = file.text(scene["name"], where + ".name");
     t.scenes.push_back(std::move(loaded));
   }

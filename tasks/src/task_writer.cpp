@@ -95,7 +95,9 @@ std::string formatTask(const Task& t) {
   if (!t.generator.empty()) out << "generator: " << quoted(t.generator) << "\n";
   out << "scenes:\n";
   for (const auto& scene : t.scenes) {
-    out << "  - name: " << scalar(scene.name) << "\n    objects:\n";
+    // An empty list written out: "objects:" alone would read back as null.
+    out << "  - name: " << scalar(scene.name)
+        << "\n    objects:" << (scene.objects.empty() ? " []" : "") << "\n";
     for (const auto& o : scene.objects) {
       out << "      - {id: " << scalar(o.id) << ", " << shapeFields(o.shape) << ", "
           << poseFields(o.X_WS) << "}\n";

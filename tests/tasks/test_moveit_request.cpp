@@ -74,7 +74,7 @@ TEST(MotionPlanRequest, ReadsJointAndPoseGoalsByJointName) {
                     kinematics::flangePose(kinematics::urModel("ur5"), goalConfiguration());
   EXPECT_LT(kinematics::translationError(pose.flange_goals[0].X, X_WF), 1e-9);
   EXPECT_LT(kinematics::rotationError(pose.flange_goals[0].X, X_WF), 1e-9);
-  EXPECT_FALSE(pose.flange_goals[0].in_base_link);  // frame_id world: the scene's frame
+  EXPECT_EQ(pose.flange_goals[0].frame, GoalFrame::kScene);  // frame_id world: the scene's frame
 }
 
 // A pose goal in base_link (header.frame_id) is the flange pose turned by pi about z from the
@@ -93,7 +93,7 @@ TEST(MotionPlanRequest, APoseGoalInBaseLinkIsTheDhPoseTurnedByPi) {
                 "goal_constraints:\n"
                 "- position_constraints: [{header: {frame_id: base_link}, link_name: tool0,\n"
                 "    constraint_region: {primitive_poses: [{position: [%.17g, %.17g, %.17g]}]}}]\n"
-                "  orientation_constraints: [{header: {frame_id: base_link}, link_name: tool0,\n"
+                "  orientation_constraints: [{header: {frame_id: /base_link}, link_name: tool0,\n"
                 "    orientation: [%.17g, %.17g, %.17g, %.17g]}]\n",
                 p.x(), p.y(), p.z(), r.x(), r.y(), r.z(), r.w());
   const auto path = std::filesystem::temp_directory_path() /
@@ -102,7 +102,7 @@ TEST(MotionPlanRequest, APoseGoalInBaseLinkIsTheDhPoseTurnedByPi) {
   const PlanRequest request = readMotionPlanRequest(path.string());
   std::filesystem::remove(path);
   ASSERT_EQ(request.flange_goals.size(), 1u);
-  EXPECT_TRUE(request.flange_goals[0].in_base_link);
+  EXPECT_EQ(request.flange_goals[0].frame, GoalFrame::kBaseLink);
   const collision::Tool tool = collision::tool("gripper");
   // A base pose far off changes nothing: the goal is relative to the robot.
   const Query q = requestQuery(request, model, tool, fixtureBase().inverse());

@@ -133,6 +133,7 @@ TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
   t.queries[0].id = names[0];
   t.queries[0].allowed_contacts = {{names[1], names[4]}};
   t.generator = names[2];
+  t.scenes.push_back(collision::Scene{"empty", {}});  // an imported scene may hold nothing
   const auto path = std::filesystem::temp_directory_path() /
                     ("multigoal_task_names_" + std::to_string(::getpid()) + ".yaml");
   writeTask(t, path.string());
@@ -147,6 +148,8 @@ TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
   EXPECT_EQ(back.queries[0].id, names[0]);
   EXPECT_EQ(back.queries[0].allowed_contacts, t.queries[0].allowed_contacts);
   EXPECT_EQ(back.generator, t.generator);
+  ASSERT_EQ(back.scenes.size(), 2u);
+  EXPECT_TRUE(back.scenes[1].objects.empty());
 }
 
 // A task may name its scene files (any format loadScene reads, relative to the task file)
@@ -183,7 +186,10 @@ TEST(TaskFiles, ScenesMayBeFilesBesideTheTask) {
     loadTask((dir / "bad.yaml").string());
     ADD_FAILURE() << "no error";
   } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("scenes/none.yaml"), std::string::npos) << e.what();
+    // The task, its line and the entry, then the scene file's own error.
+    const std::string expected =
+        (dir / "bad.yaml").string() + ":6: scenes[0].file 'scenes/none.yaml': ";
+    EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u) << e.what();
   }
   std::filesystem::remove_all(dir);
 }

@@ -37,11 +37,17 @@ Pose dhBaseInScene(const Pose& X_WB, BaseFrame frame);
 /// frame): the same objects, seen from the robot's base.
 collision::Scene sceneInFrame(const collision::Scene& scene, const Pose& X_DW);
 
-/// \brief A pose goal of a request: the flange's (tool0's) pose in the scene frame, or in the
-/// robot's base_link when the constraints' header.frame_id names it.
+/// \brief The frame a request's pose goal is given in (its constraints' header.frame_id).
+enum class GoalFrame {
+  kScene,     ///< The scene's (no frame_id, or one that is not the robot's).
+  kBaseLink,  ///< The robot's URDF base_link.
+  kDhBase,    ///< The robot's `base` frame: the DH and controller frame.
+};
+
+/// \brief A pose goal of a request: the flange's (tool0's) pose in `frame`.
 struct FlangeGoal {
   Pose X = Pose::Identity();
-  bool in_base_link = false;
+  GoalFrame frame = GoalFrame::kScene;
 };
 
 /// \brief What a MotionPlanRequest asks for, in its own terms.
@@ -58,8 +64,9 @@ struct PlanRequest {
 /// start_state.joint_state {name[], position[]} matched by name (the six UR joints,
 /// shoulder_pan_joint ... wrist_3_joint, each name alone or after a prefix; other joints, a
 /// gripper's, ignored) and goal_constraints[]. Joint values beyond 100 rad are refused (as on
-/// the command line). A pose goal's header.frame_id is the scene frame unless it names
-/// base_link (then the pose is relative to it); another robot frame is refused. Throws
+/// the command line). A pose goal's header.frame_id (a ROS 1 leading '/' dropped) is the
+/// robot's base_link or base (the DH frame) when it names them with the joints' prefix; any
+/// other robot frame is refused; every other frame is taken as the scene's. Throws
 /// DataError "FILE:LINE: key: problem" for a missing or repeated joint, a request with no
 /// goal, a goal with only some joints, a pose goal on a link other than tool0, without an
 /// orientation or with a zero quaternion, a non-finite number.

@@ -70,9 +70,9 @@ TaskContext loadContext(const Task& task);
 /// scene, the start and the tool centre point's goal poses, each with its IK branch (-1:
 /// every branch). Throws InvalidArgument when there is no goal pose, a branch is not -1..7 or
 /// the start is not finite.
-Task singleQueryTask(const std::string& robot, const std::string& tool,
-                     const std::string& profile, collision::Scene scene,
-                     const Configuration& start, std::vector<goalsets::GoalPose> goal_poses);
+Task singleQueryTask(const std::string& robot, const std::string& tool, const std::string& profile,
+                     collision::Scene scene, const Configuration& start,
+                     std::vector<goalsets::GoalPose> goal_poses);
 
 /// \brief Throws DataError "FILE: query 'ID': start configuration ..." for the first query whose
 /// start is outside the limits or in collision (naming the bodies in contact).
