@@ -53,25 +53,20 @@ constexpr std::array<const char*, 6> kJointNames = {"shoulder_pan_joint", "shoul
                                                     "elbow_joint",        "wrist_1_joint",
                                                     "wrist_2_joint",      "wrist_3_joint"};
 
-// The arm joint (0..5) that `name` is: the UR name alone or after a prefix ("ur5_", "left_");
-// -1 for any other joint.
-int armJoint(const std::string& name) {
-  for (int j = 0; j < 6; ++j) {
-    const std::string n = kJointNames[static_cast<std::size_t>(j)];
-    if (name == n) return j;
-    if (name.size() > n.size() && name.compare(name.size() - n.size(), n.size(), n) == 0 &&
-        name[name.size() - n.size() - 1] == '_') {
-      return j;
-    }
-  }
-  return -1;
-}
-
 // Whether `name` is `frame`, alone or after a prefix ("ur5_tool0").
 bool names(const std::string& name, const std::string& frame) {
   return name == frame || (name.size() > frame.size() + 1 &&
                            name.compare(name.size() - frame.size(), frame.size(), frame) == 0 &&
                            name[name.size() - frame.size() - 1] == '_');
+}
+
+// The arm joint (0..5) that `name` is: the UR name alone or after a prefix ("ur5_", "left_");
+// -1 for any other joint.
+int armJoint(const std::string& name) {
+  for (int j = 0; j < 6; ++j) {
+    if (names(name, kJointNames[static_cast<std::size_t>(j)])) return j;
+  }
+  return -1;
 }
 
 // The UR description's frames other than base_link and base (ur_description).
