@@ -30,10 +30,10 @@ namespace multigoal::collision {
 namespace {
 
 // A vector given as a map of named components or as a list in the same order.
-Eigen::VectorXd components(const YamlFile& file, const YAML::Node& node, const std::string& where,
+Eigen::VectorXd components(const YamlFile& file, const YamlNode& node, const std::string& where,
                            const char* const* names, int n) {
-  if (node.IsSequence()) return file.vector(node, where, n);
-  if (!node.IsMap()) {
+  if (node.isSequence()) return file.vector(node, where, n);
+  if (!node.isMap()) {
     file.fail(node, where, "expected a map of " + std::string(names[0]) + "... or a list");
   }
   Eigen::VectorXd v(n);
@@ -45,10 +45,10 @@ Eigen::VectorXd components(const YamlFile& file, const YAML::Node& node, const s
 
 }  // namespace
 
-Pose readRosPose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+Pose readRosPose(const YamlFile& file, const YamlNode& node, const std::string& where) {
   static const char* const kXyz[] = {"x", "y", "z"};
   static const char* const kXyzw[] = {"x", "y", "z", "w"};
-  if (!node.IsMap()) file.fail(node, where, "expected a map with position and orientation");
+  if (!node.isMap()) file.fail(node, where, "expected a map with position and orientation");
   Pose X = Pose::Identity();
   if (node["position"]) {
     const Eigen::Vector3d p = components(file, node["position"], where + ".position", kXyz, 3);
@@ -73,9 +73,9 @@ Pose readRosPose(const YamlFile& file, const YAML::Node& node, const std::string
 namespace {
 
 // shape_msgs/SolidPrimitive: its type by number or name, its dimensions in the message's order.
-Shape primitive(const YamlFile& file, const YAML::Node& node, const std::string& where) {
-  if (!node.IsMap()) file.fail(node, where, "expected a map with type and dimensions");
-  const YAML::Node type_node = file.required(node, where, "type");
+Shape primitive(const YamlFile& file, const YamlNode& node, const std::string& where) {
+  if (!node.isMap()) file.fail(node, where, "expected a map with type and dimensions");
+  const YamlNode type_node = file.required(node, where, "type");
   std::string type = file.text(type_node, where + ".type");
   std::transform(type.begin(), type.end(), type.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -89,11 +89,11 @@ Shape primitive(const YamlFile& file, const YAML::Node& node, const std::string&
                                                        : 0;
   if (n == 0) {
     file.fail(type_node, where + ".type",
-              "unknown primitive type '" + type_node.Scalar() +
+              "unknown primitive type '" + type_node.scalar() +
                   "' (known: 1 box, 2 sphere, 3 cylinder, 4 cone)");
   }
-  const YAML::Node dims = file.required(node, where, "dimensions");
-  if (!dims.IsSequence() || static_cast<int>(dims.size()) != n) {
+  const YamlNode dims = file.required(node, where, "dimensions");
+  if (!dims.isSequence() || static_cast<int>(dims.size()) != n) {
     file.fail(dims, where + ".dimensions",
               "a " + type + " has " + std::to_string(n) + " dimension" + (n > 1 ? "s" : "") +
                   (type == "box"      ? " [x, y, z]"
@@ -127,29 +127,29 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
-bool nonEmpty(const YAML::Node& node) { return node && node.IsSequence() && node.size() > 0; }
+bool nonEmpty(const YamlNode& node) { return node && node.isSequence() && node.size() > 0; }
 
 }  // namespace
 
-Scene readMoveItPlanningScene(const YamlFile& file, const YAML::Node& root) {
-  if (!root.IsMap()) file.fail(root, "", "expected a planning scene (a map with world)");
+Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
+  if (!root.isMap()) file.fail(root, "", "expected a planning scene (a map with world)");
   Scene scene;
   if (root["name"]) scene.name = file.text(root["name"], "name");
-  const YAML::Node world = file.required(root, "", "world");
-  if (!world.IsMap()) file.fail(world, "world", "expected a map with collision_objects");
-  const YAML::Node objects = world["collision_objects"];
-  if (!objects || objects.IsNull()) return scene;
-  if (!objects.IsSequence()) {
+  const YamlNode world = file.required(root, "", "world");
+  if (!world.isMap()) file.fail(world, "world", "expected a map with collision_objects");
+  const YamlNode objects = world["collision_objects"];
+  if (!objects || objects.isNull()) return scene;
+  if (!objects.isSequence()) {
     file.fail(objects, "world.collision_objects", "expected a list of collision objects");
   }
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    const YAML::Node object = objects[i];
+    const YamlNode object = objects[i];
     const std::string at = "world.collision_objects[" + std::to_string(i) + "]";
-    if (!object.IsMap()) file.fail(object, at, "expected a collision object (a map)");
+    if (!object.isMap()) file.fail(object, at, "expected a collision object (a map)");
     const std::string id = file.text(file.required(object, at, "id"), at + ".id");
     const std::string named = "object '" + id + "'";
     if (scene.find(id) >= 0) file.fail(object["id"], named, "duplicate id");
-    if (const YAML::Node op = object["operation"]; op) {
+    if (const YamlNode op = object["operation"]; op) {
       // A byte: 0 as rostopic echo writes it, the character "\0" as ros2 topic echo does.
       const std::string o = file.text(op, named + ".operation");
       if (o != "0" && o != std::string(1, '\0') && o != "ADD" && o != "add") {
@@ -164,12 +164,12 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YAML::Node& root) {
     }
     const Pose X_WO =
         object["pose"] ? readRosPose(file, object["pose"], named + ".pose") : Pose::Identity();
-    const YAML::Node primitives = file.required(object, named, "primitives");
-    const YAML::Node poses = file.required(object, named, "primitive_poses");
-    if (!primitives.IsSequence() || primitives.size() == 0) {
+    const YamlNode primitives = file.required(object, named, "primitives");
+    const YamlNode poses = file.required(object, named, "primitive_poses");
+    if (!primitives.isSequence() || primitives.size() == 0) {
       file.fail(primitives, named + ".primitives", "expected a non-empty list of primitives");
     }
-    if (!poses.IsSequence() || poses.size() != primitives.size()) {
+    if (!poses.isSequence() || poses.size() != primitives.size()) {
       file.fail(poses, named + ".primitive_poses",
                 "expected one pose per primitive (" + std::to_string(primitives.size()) + ")");
     }

@@ -10,12 +10,12 @@
 namespace multigoal::collision {
 namespace {
 
-std::vector<Body> readBodies(const YamlFile& file, const YAML::Node& list, bool tool) {
-  if (!list.IsSequence()) file.fail(list, "bodies", "expected a list of bodies");
+std::vector<Body> readBodies(const YamlFile& file, const YamlNode& list, bool tool) {
+  if (!list.isSequence()) file.fail(list, "bodies", "expected a list of bodies");
   std::vector<Body> bodies;
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node item = list[i];
+    const YamlNode item = list[i];
     const std::string at = "bodies[" + std::to_string(i) + "]";
     Body body;
     body.name = file.text(file.required(item, at, "name"), at + ".name");
@@ -40,14 +40,14 @@ std::vector<Body> readBodies(const YamlFile& file, const YAML::Node& list, bool 
 }
 
 std::vector<std::pair<std::string, std::string>> readPairs(const YamlFile& file,
-                                                           const YAML::Node& node) {
+                                                           const YamlNode& node) {
   std::vector<std::pair<std::string, std::string>> pairs;
   if (!node) return pairs;
-  if (!node.IsSequence()) file.fail(node, "allowed_pairs", "expected a list of [a, b] pairs");
+  if (!node.isSequence()) file.fail(node, "allowed_pairs", "expected a list of [a, b] pairs");
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const YAML::Node p = node[i];
+    const YamlNode p = node[i];
     const std::string at = "allowed_pairs[" + std::to_string(i) + "]";
-    if (!p.IsSequence() || p.size() != 2) file.fail(p, at, "expected a pair [a, b]");
+    if (!p.isSequence() || p.size() != 2) file.fail(p, at, "expected a pair [a, b]");
     pairs.emplace_back(file.text(p[0], at), file.text(p[1], at));
   }
   return pairs;
@@ -62,7 +62,7 @@ int RobotGeometry::find(const std::string& name) const {
   return -1;
 }
 
-RobotGeometry loadRobotGeometry(const std::string& path) try {
+RobotGeometry loadRobotGeometry(const std::string& path) {
   const YamlFile file(path);
   RobotGeometry geometry;
   geometry.robot = file.text(file.required(file.root(), "", "robot"), "robot");
@@ -76,23 +76,20 @@ RobotGeometry loadRobotGeometry(const std::string& path) try {
     }
   }
   return geometry;
-} catch (const YAML::Exception& e) {
-  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
-  throw yamlError(path, e);
 }
 
 RobotGeometry robotGeometry(const std::string& name_or_path) {
   return loadRobotGeometry(resolveDataFile("robots/collision", name_or_path));
 }
 
-Tool loadTool(const std::string& path) try {
+Tool loadTool(const std::string& path) {
   const YamlFile file(path);
   Tool t;
   t.name = file.text(file.required(file.root(), "", "name"), "name");
   t.bodies = readBodies(file, file.required(file.root(), "", "bodies"), true);
   t.X_FT = readPose(file, file.required(file.root(), "", "tool_centre_point"), "tool_centre_point");
   t.allowed_pairs = readPairs(file, file.root()["allowed_pairs"]);
-  if (const YAML::Node approach = file.root()["approach"]) {
+  if (const YamlNode approach = file.root()["approach"]) {
     const Eigen::VectorXd axis =
         file.vector(file.required(approach, "approach", "axis"), "approach.axis", 3);
     if (axis.norm() < 1e-9) file.fail(approach["axis"], "approach.axis", "zero axis");
@@ -104,9 +101,6 @@ Tool loadTool(const std::string& path) try {
     }
   }
   return t;
-} catch (const YAML::Exception& e) {
-  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
-  throw yamlError(path, e);
 }
 
 Tool tool(const std::string& name_or_path) {

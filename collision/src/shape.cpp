@@ -70,7 +70,7 @@ const char* toString(Shape::Type type) {
 
 namespace {
 
-Eigen::Vector3d point(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+Eigen::Vector3d point(const YamlFile& file, const YamlNode& node, const std::string& where) {
   const Eigen::Vector3d p = file.vector(node, where, 3);
   if (!(p.cwiseAbs().maxCoeff() <= kMaxExtent)) {
     file.fail(node, where, "coordinates beyond 1000 m");
@@ -78,19 +78,20 @@ Eigen::Vector3d point(const YamlFile& file, const YAML::Node& node, const std::s
   return p;
 }
 
-double positive(const YamlFile& file, const YAML::Node& node, const std::string& where,
+double positive(const YamlFile& file, const YamlNode& node, const std::string& where,
                 const char* key) {
-  const YAML::Node value = file.required(node, where, key);
+  const YamlNode value = file.required(node, where, key);
   const double v = file.number(value, where + "." + key);
-  if (!(v > 0.0)) file.fail(value, where + "." + key, "must be positive, got " + value.Scalar());
-  if (!(v <= kMaxExtent)) file.fail(value, where + "." + key, "beyond 1000 m: " + value.Scalar());
+  if (!(v > 0.0)) file.fail(value, where + "." + key, "must be positive, got " + value.scalar());
+  if (!(v <= kMaxExtent)) file.fail(value, where + "." + key, "beyond 1000 m: " + value.scalar());
   return v;
 }
 
 }  // namespace
 
-Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& where) {
+Pose readPose(const YamlFile& file, const YamlNode& node, const std::string& where) {
   Pose pose = Pose::Identity();
+  if (!node.isMap()) file.fail(node, where, "expected a map with position and orientation");
   if (node["position"]) pose.translation() = point(file, node["position"], where + ".position");
   if (node["orientation"]) {
     Eigen::Vector4d q = file.vector(node["orientation"], where + ".orientation", 4);
@@ -104,13 +105,12 @@ Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& w
   return pose;
 }
 
-PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node,
-                            const std::string& where) {
+PlacedShape readPlacedShape(const YamlFile& file, const YamlNode& node, const std::string& where) {
   PlacedShape out;
   const std::string type = file.text(file.required(node, where, "shape"), where + ".shape");
   const bool has_ends = node["from"] || node["to"];
   if (type == "box") {
-    const YAML::Node size = file.required(node, where, "size");
+    const YamlNode size = file.required(node, where, "size");
     const Eigen::VectorXd s = file.vector(size, where + ".size", 3);
     if (!(s.minCoeff() > 0.0)) file.fail(size, where + ".size", "box sizes must be positive");
     if (!(s.maxCoeff() <= kMaxExtent)) file.fail(size, where + ".size", "box sizes beyond 1000 m");

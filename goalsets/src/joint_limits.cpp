@@ -15,7 +15,7 @@ int JointLimits::firstViolation(const Configuration& q) const {
   return -1;
 }
 
-JointLimits loadJointLimits(const std::string& path) try {
+JointLimits loadJointLimits(const std::string& path) {
   const YamlFile file(path);
   JointLimits limits;
   limits.name = file.text(file.required(file.root(), "", "name"), "name");
@@ -30,9 +30,6 @@ JointLimits loadJointLimits(const std::string& path) try {
     }
   }
   return limits;
-} catch (const YAML::Exception& e) {
-  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
-  throw yamlError(path, e);
 }
 
 JointLimits jointLimitProfile(const std::string& name_or_path) {

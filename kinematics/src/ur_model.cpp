@@ -46,24 +46,24 @@ double UrModel::alpha(int i) {
   }
 }
 
-UrModel loadUrModel(const std::string& path) try {
+UrModel loadUrModel(const std::string& path) {
   const YamlFile file(path);
-  const YAML::Node& root = file.root();
+  const YamlNode& root = file.root();
   UrModel model;
   model.name = file.text(file.required(root, "", "name"), "name");
 
-  const YAML::Node dh = file.required(root, "", "dh");
+  const YamlNode dh = file.required(root, "", "dh");
   // A UR arm's DH lengths are under a metre and a half; beyond 100 m a value is a mistake
   // (1e308 made every configuration collision-free).
   auto length = [&](const char* key) {
-    const YAML::Node value = file.required(dh, "dh", key);
+    const YamlNode value = file.required(dh, "dh", key);
     const double v = file.number(value, std::string("dh.") + key);
     if (!(std::abs(v) <= 100.0)) file.fail(value, std::string("dh.") + key, "beyond 100 m");
     return v;
   };
   model.dh = {length("d1"), length("a2"), length("a3"), length("d4"), length("d5"), length("d6")};
 
-  const YAML::Node pos = file.required(root, "", "joint_position_limits");
+  const YamlNode pos = file.required(root, "", "joint_position_limits");
   model.lower_limit = file.vector(file.required(pos, "joint_position_limits", "lower"),
                                   "joint_position_limits.lower", kNumJoints, true);
   model.upper_limit = file.vector(file.required(pos, "joint_position_limits", "upper"),
@@ -75,7 +75,7 @@ UrModel loadUrModel(const std::string& path) try {
     }
   }
   auto positive = [&](const char* key) {
-    const YAML::Node node = file.required(file.required(root, "", key), key, "values");
+    const YamlNode node = file.required(file.required(root, "", key), key, "values");
     Configuration v = file.vector(node, std::string(key) + ".values", kNumJoints, true);
     for (int i = 0; i < kNumJoints; ++i) {
       if (!(v[i] > 0.0)) {
@@ -88,9 +88,6 @@ UrModel loadUrModel(const std::string& path) try {
   model.max_velocity = positive("joint_velocity_limits");
   model.max_acceleration = positive("joint_acceleration_limits");
   return model;
-} catch (const YAML::Exception& e) {
-  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
-  throw yamlError(path, e);
 }
 
 UrModel urModel(const std::string& name_or_path) {

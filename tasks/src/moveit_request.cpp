@@ -78,10 +78,10 @@ constexpr std::array<const char*, 11> kRobotFrames = {
 // A constraint's header.frame_id (a leading '/' of ROS 1 dropped, as tf2 does): the robot's
 // base_link or base (the DH frame) with the joints' prefix, another robot frame refused, any
 // other frame (or none) the scene's.
-GoalFrame frameOf(const YamlFile& file, const YAML::Node& constraint, const std::string& where,
+GoalFrame frameOf(const YamlFile& file, const YamlNode& constraint, const std::string& where,
                   const std::string& prefix) {
-  const YAML::Node header = constraint["header"];
-  if (!header || !header.IsMap() || !header["frame_id"]) return GoalFrame::kScene;
+  const YamlNode header = constraint["header"];
+  if (!header || !header.isMap() || !header["frame_id"]) return GoalFrame::kScene;
   std::string frame = file.text(header["frame_id"], where + ".header.frame_id");
   if (!frame.empty() && frame.front() == '/') frame.erase(0, 1);
   if (frame == prefix + "base_link") return GoalFrame::kBaseLink;
@@ -97,7 +97,7 @@ GoalFrame frameOf(const YamlFile& file, const YAML::Node& constraint, const std:
 }
 
 // Six arm joint values from name -> value pairs, every arm joint once; `where` for messages.
-Configuration armConfiguration(const YamlFile& file, const YAML::Node& at,
+Configuration armConfiguration(const YamlFile& file, const YamlNode& at,
                                const std::vector<std::pair<std::string, double>>& joints,
                                const std::string& where) {
   Configuration q = Configuration::Zero();
@@ -122,12 +122,12 @@ Configuration armConfiguration(const YamlFile& file, const YAML::Node& at,
 }
 
 // The start, and in `prefix` what comes before the arm's joint names ("" or "ur5_").
-Configuration startState(const YamlFile& file, const YAML::Node& request, std::string& prefix) {
-  const YAML::Node state = file.required(request, "", "start_state");
-  const YAML::Node js = file.required(state, "start_state", "joint_state");
-  const YAML::Node names = file.required(js, "start_state.joint_state", "name");
-  const YAML::Node positions = file.required(js, "start_state.joint_state", "position");
-  if (!names.IsSequence() || !positions.IsSequence() || names.size() != positions.size()) {
+Configuration startState(const YamlFile& file, const YamlNode& request, std::string& prefix) {
+  const YamlNode state = file.required(request, "", "start_state");
+  const YamlNode js = file.required(state, "start_state", "joint_state");
+  const YamlNode names = file.required(js, "start_state.joint_state", "name");
+  const YamlNode positions = file.required(js, "start_state.joint_state", "position");
+  if (!names.isSequence() || !positions.isSequence() || names.size() != positions.size()) {
     file.fail(js, "start_state.joint_state", "name and position must be lists of one length");
   }
   std::vector<std::pair<std::string, double>> joints;
@@ -144,19 +144,19 @@ Configuration startState(const YamlFile& file, const YAML::Node& request, std::s
 }
 
 // A list under `key` of `node`, or fails naming it.
-YAML::Node list(const YamlFile& file, const YAML::Node& node, const std::string& where,
-                const std::string& key) {
-  const YAML::Node l = file.required(node, where, key);
-  if (!l.IsSequence()) file.fail(l, where + "." + key, "expected a list");
+YamlNode list(const YamlFile& file, const YamlNode& node, const std::string& where,
+              const std::string& key) {
+  const YamlNode l = file.required(node, where, key);
+  if (!l.isSequence()) file.fail(l, where + "." + key, "expected a list");
   return l;
 }
 
 // Three or four numbers as a map of `keys` or a list in that order.
-Eigen::VectorXd components(const YamlFile& file, const YAML::Node& node, const std::string& where,
+Eigen::VectorXd components(const YamlFile& file, const YamlNode& node, const std::string& where,
                            const std::vector<const char*>& keys) {
   const int n = static_cast<int>(keys.size());
-  if (node.IsSequence()) return file.vector(node, where, n);
-  if (!node.IsMap()) file.fail(node, where, "expected a map or a list of " + std::to_string(n));
+  if (node.isSequence()) return file.vector(node, where, n);
+  if (!node.isMap()) file.fail(node, where, "expected a map or a list of " + std::to_string(n));
   Eigen::VectorXd v(n);
   for (int i = 0; i < n; ++i) {
     const char* key = keys[static_cast<std::size_t>(i)];
@@ -166,7 +166,7 @@ Eigen::VectorXd components(const YamlFile& file, const YAML::Node& node, const s
 }
 
 // A goal's orientation: a zero quaternion is refused rather than read as the identity.
-Eigen::Matrix3d goalOrientation(const YamlFile& file, const YAML::Node& node,
+Eigen::Matrix3d goalOrientation(const YamlFile& file, const YamlNode& node,
                                 const std::string& where) {
   Eigen::Vector4d q = components(file, node, where, {"x", "y", "z", "w"});
   const double scale = q.cwiseAbs().maxCoeff();
@@ -176,22 +176,22 @@ Eigen::Matrix3d goalOrientation(const YamlFile& file, const YAML::Node& node,
 }
 
 // The flange's pose from one position and one orientation constraint on tool0.
-FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::string& where,
+FlangeGoal flangeGoal(const YamlFile& file, const YamlNode& goal, const std::string& where,
                       const std::string& prefix) {
-  const YAML::Node positions = list(file, goal, where, "position_constraints");
-  const YAML::Node orientations = goal["orientation_constraints"];
-  if (!orientations || !orientations.IsSequence() || orientations.size() == 0) {
+  const YamlNode positions = list(file, goal, where, "position_constraints");
+  const YamlNode orientations = goal["orientation_constraints"];
+  if (!orientations || !orientations.isSequence() || orientations.size() == 0) {
     file.fail(goal, where, "a pose goal needs orientation_constraints (the whole pose)");
   }
   if (positions.size() != 1 || orientations.size() != 1) {
     file.fail(goal, where, "expected one position and one orientation constraint");
   }
-  const YAML::Node p = positions[0];
-  const YAML::Node o = orientations[0];
+  const YamlNode p = positions[0];
+  const YamlNode o = orientations[0];
   const std::string pw = where + ".position_constraints[0]";
   const std::string ow = where + ".orientation_constraints[0]";
   for (const auto& [node, at] : {std::pair{p, pw}, std::pair{o, ow}}) {
-    if (!node.IsMap()) file.fail(node, at, "expected a map");
+    if (!node.isMap()) file.fail(node, at, "expected a map");
     const std::string link = file.text(file.required(node, at, "link_name"), at + ".link_name");
     if (!names(link, "tool0")) {
       file.fail(node, at + ".link_name",
@@ -203,8 +203,8 @@ FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::s
   if (frameOf(file, o, ow, prefix) != out.frame) {
     file.fail(o, ow + ".header.frame_id", "not the frame of the position constraint");
   }
-  const YAML::Node region = file.required(p, pw, "constraint_region");
-  const YAML::Node poses = list(file, region, pw + ".constraint_region", "primitive_poses");
+  const YamlNode region = file.required(p, pw, "constraint_region");
+  const YamlNode poses = list(file, region, pw + ".constraint_region", "primitive_poses");
   if (poses.size() != 1) {
     file.fail(poses, pw + ".constraint_region.primitive_poses",
               "expected one pose (the goal position), got " + std::to_string(poses.size()));
@@ -215,7 +215,7 @@ FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::s
   // The region's centre is where the link's target point must be: the link's origin is that
   // point less the offset, which is in the link's frame.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  if (const YAML::Node t = p["target_point_offset"]) {
+  if (const YamlNode t = p["target_point_offset"]) {
     offset = components(file, t, pw + ".target_point_offset", {"x", "y", "z"});
     if (!(offset.cwiseAbs().maxCoeff() <= collision::kMaxExtent)) {
       file.fail(t, pw + ".target_point_offset", "beyond 1000 m");
@@ -229,56 +229,50 @@ FlangeGoal flangeGoal(const YamlFile& file, const YAML::Node& goal, const std::s
 
 PlanRequest readMotionPlanRequest(const std::string& path) {
   const YamlFile file(path);
-  try {
-    // Nested under one of these keys by some tools; read through const nodes, since yaml-cpp's
-    // non-const operator[] adds what it does not find.
-    const YAML::Node& root = file.root();
-    YAML::Node request = root;
-    for (const char* key : {"motion_plan_request", "request"}) {
-      const YAML::Node child = static_cast<const YAML::Node&>(request)[key];
-      if (!child) continue;
-      if (!child.IsMap()) file.fail(child, key, "expected a MotionPlanRequest map");
-      request.reset(child);
-    }
-    PlanRequest out;
-    std::string prefix;
-    out.start = startState(file, request, prefix);
-    const YAML::Node goals = file.required(request, "", "goal_constraints");
-    if (!goals.IsSequence()) file.fail(goals, "goal_constraints", "expected a list of goals");
-    if (goals.size() == 0) file.fail(goals, "goal_constraints", "the request has no goal");
-    for (std::size_t g = 0; g < goals.size(); ++g) {
-      const std::string where = "goal_constraints[" + std::to_string(g) + "]";
-      const YAML::Node goal = goals[g];
-      if (!goal.IsMap()) file.fail(goal, where, "expected a map of constraints");
-      const YAML::Node joints = goal["joint_constraints"];
-      if (joints && !joints.IsSequence()) {
-        file.fail(joints, where + ".joint_constraints", "expected a list");
-      }
-      const YAML::Node poses = goal["position_constraints"];
-      const bool has_pose = poses && (!poses.IsSequence() || poses.size() > 0);
-      if (joints && joints.size() > 0 && has_pose) {
-        file.fail(goal, where, "both joint and pose constraints: give one goal per entry");
-      }
-      if (joints && joints.size() > 0) {
-        std::vector<std::pair<std::string, double>> values;
-        for (std::size_t i = 0; i < joints.size(); ++i) {
-          const std::string at = where + ".joint_constraints[" + std::to_string(i) + "]";
-          values.emplace_back(
-              file.text(file.required(joints[i], at, "joint_name"), at + ".joint_name"),
-              file.angle(file.required(joints[i], at, "position"), at + ".position"));
-        }
-        out.joint_goals.push_back(
-            armConfiguration(file, joints, values, where + ".joint_constraints"));
-      } else if (has_pose) {
-        out.flange_goals.push_back(flangeGoal(file, goal, where, prefix));
-      } else {
-        file.fail(goal, where, "neither joint constraints nor a pose goal");
-      }
-    }
-    return out;
-  } catch (const YAML::Exception& e) {
-    throw yamlError(path, e);
+  // Nested under one of these keys by some tools.
+  YamlNode request = file.root();
+  for (const char* key : {"motion_plan_request", "request"}) {
+    const YamlNode child = request[key];
+    if (!child) continue;
+    if (!child.isMap()) file.fail(child, key, "expected a MotionPlanRequest map");
+    request = child;
   }
+  PlanRequest out;
+  std::string prefix;
+  out.start = startState(file, request, prefix);
+  const YamlNode goals = file.required(request, "", "goal_constraints");
+  if (!goals.isSequence()) file.fail(goals, "goal_constraints", "expected a list of goals");
+  if (goals.size() == 0) file.fail(goals, "goal_constraints", "the request has no goal");
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const std::string where = "goal_constraints[" + std::to_string(g) + "]";
+    const YamlNode goal = goals[g];
+    if (!goal.isMap()) file.fail(goal, where, "expected a map of constraints");
+    const YamlNode joints = goal["joint_constraints"];
+    if (joints && !joints.isSequence()) {
+      file.fail(joints, where + ".joint_constraints", "expected a list");
+    }
+    const YamlNode poses = goal["position_constraints"];
+    const bool has_pose = poses && (!poses.isSequence() || poses.size() > 0);
+    if (joints && joints.size() > 0 && has_pose) {
+      file.fail(goal, where, "both joint and pose constraints: give one goal per entry");
+    }
+    if (joints && joints.size() > 0) {
+      std::vector<std::pair<std::string, double>> values;
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        const std::string at = where + ".joint_constraints[" + std::to_string(i) + "]";
+        values.emplace_back(
+            file.text(file.required(joints[i], at, "joint_name"), at + ".joint_name"),
+            file.angle(file.required(joints[i], at, "position"), at + ".position"));
+      }
+      out.joint_goals.push_back(
+          armConfiguration(file, joints, values, where + ".joint_constraints"));
+    } else if (has_pose) {
+      out.flange_goals.push_back(flangeGoal(file, goal, where, prefix));
+    } else {
+      file.fail(goal, where, "neither joint constraints nor a pose goal");
+    }
+  }
+  return out;
 }
 
 Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,

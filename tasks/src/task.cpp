@@ -31,9 +31,9 @@ Pose quantise(const Pose& pose) {
                                                 quantise(quat.y()), quantise(quat.z()));
 }
 
-Task loadTask(const std::string& path) try {
+Task loadTask(const std::string& path) {
   const YamlFile file(path);
-  const YAML::Node& root = file.root();
+  const YamlNode& root = file.root();
   Task t;
   t.source = path;
   t.name = file.text(file.required(root, "", "name"), "name");
@@ -41,14 +41,14 @@ Task loadTask(const std::string& path) try {
   t.tool = file.text(file.required(root, "", "tool"), "tool");
   t.profile = file.text(file.required(root, "", "profile"), "profile");
   if (root["generator"]) t.generator = file.text(root["generator"], "generator");
-  const YAML::Node scenes = file.required(root, "", "scenes");
-  if (!scenes.IsSequence() || scenes.size() == 0) {
+  const YamlNode scenes = file.required(root, "", "scenes");
+  if (!scenes.isSequence() || scenes.size() == 0) {
     file.fail(scenes, "scenes", "expected a non-empty list of scenes");
   }
   for (std::size_t s = 0; s < scenes.size(); ++s) {
     const std::string where = "scenes[" + std::to_string(s) + "]";
-    const YAML::Node scene = scenes[s];
-    if (!scene.IsMap() || !scene["file"]) {
+    const YamlNode scene = scenes[s];
+    if (!scene.isMap() || !scene["file"]) {
       t.scenes.push_back(collision::readScene(file, scene, where + "."));
       continue;
     }
@@ -69,10 +69,10 @@ Task loadTask(const std::string& path) try {
     if (scene["name"]) loaded.name = file.text(scene["name"], where + ".name");
     t.scenes.push_back(std::move(loaded));
   }
-  const YAML::Node queries = file.required(root, "", "queries");
-  if (!queries.IsSequence()) file.fail(queries, "queries", "expected a list of queries");
+  const YamlNode queries = file.required(root, "", "queries");
+  if (!queries.isSequence()) file.fail(queries, "queries", "expected a list of queries");
   for (std::size_t k = 0; k < queries.size(); ++k) {
-    const YAML::Node node = queries[k];
+    const YamlNode node = queries[k];
     const std::string at = "queries[" + std::to_string(k) + "]";
     Query q;
     q.id = node["id"] ? file.text(node["id"], at + ".id") : std::to_string(k);
@@ -81,16 +81,16 @@ Task loadTask(const std::string& path) try {
       const double s = file.number(node["scene"], named + ".scene");
       if (s != std::floor(s) || s < 0 || s >= static_cast<double>(t.scenes.size())) {
         file.fail(node["scene"], named + ".scene",
-                  "no scene " + node["scene"].Scalar() + " (the task has " +
+                  "no scene " + node["scene"].scalar() + " (the task has " +
                       std::to_string(t.scenes.size()) + ")");
       }
       q.scene = static_cast<int>(s);
     }
     q.start = file.vector(file.required(node, named, "start"), named + ".start",
                           kinematics::kNumJoints, true);
-    const YAML::Node goal = file.required(node, named, "goal");
-    const YAML::Node poses = file.required(goal, named + ".goal", "poses");
-    if (!poses.IsSequence() || poses.size() == 0) {
+    const YamlNode goal = file.required(node, named, "goal");
+    const YamlNode poses = file.required(goal, named + ".goal", "poses");
+    if (!poses.isSequence() || poses.size() == 0) {
       file.fail(poses, named + ".goal.poses", "expected a non-empty list of poses");
     }
     for (std::size_t p = 0; p < poses.size(); ++p) {
@@ -109,7 +109,7 @@ Task loadTask(const std::string& path) try {
       q.goal_poses.push_back(gp);
     }
     if (goal["region"]) {
-      const YAML::Node region = goal["region"];
+      const YamlNode region = goal["region"];
       q.has_region = true;
       q.region.nominal = collision::readPose(file, region, named + ".goal.region");
       Eigen::Vector3d axis = file.vector(file.required(region, named + ".goal.region", "free_axis"),
@@ -121,10 +121,10 @@ Task loadTask(const std::string& path) try {
       q.region.free_axis_W = axis.normalized();
     }
     if (node["allowed_contacts"]) {
-      const YAML::Node list = node["allowed_contacts"];
-      if (!list.IsSequence()) file.fail(list, named + ".allowed_contacts", "expected pairs");
+      const YamlNode list = node["allowed_contacts"];
+      if (!list.isSequence()) file.fail(list, named + ".allowed_contacts", "expected pairs");
       for (std::size_t i = 0; i < list.size(); ++i) {
-        if (!list[i].IsSequence() || list[i].size() != 2) {
+        if (!list[i].isSequence() || list[i].size() != 2) {
           file.fail(list[i], named + ".allowed_contacts", "expected a pair [body, object]");
         }
         const std::string object = file.text(list[i][1], named + ".allowed_contacts");
@@ -137,9 +137,6 @@ Task loadTask(const std::string& path) try {
     t.queries.push_back(q);
   }
   return t;
-} catch (const YAML::Exception& e) {
-  // yaml-cpp's own errors (a key looked up in a scalar, a failed conversion): file:line too.
-  throw yamlError(path, e);
 }
 
 Task task(const std::string& name_or_path) {

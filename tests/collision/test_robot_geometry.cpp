@@ -1,4 +1,4 @@
-// Loading robot and tool bodies: yaml-cpp's own errors become file:line errors. The first case
+// Loading robot and tool bodies: a node of the wrong kind is a file:line error. The first case
 // is the crash the tool fuzzer found (fuzz/corpus/tool/crash_scalar_tcp.yaml): a scalar where
 // a map was expected made yaml-cpp throw past every handler (exit 4, or abort in the fuzzer).
 #include "multigoal/collision/robot_geometry.h"
@@ -37,7 +37,7 @@ TEST(LoadTool, AScalarWhereAMapBelongsIsAFileLineError) {
             "name: t\nbodies:\n  - {name: palm, shape: box, size: [0.1, 0.1, 0.1]}\n"
             "tool_centre_point: 15\n");
   EXPECT_EQ(errorOf([&] { loadTool(tool); }),
-            tool + ":4: operator[] call on a scalar (key: \"position\")");
+            tool + ":4: tool_centre_point: expected a map with position and orientation");
   const std::string fuzzed =
       std::string(MULTIGOAL_SOURCE_DIR) + "/fuzz/corpus/tool/crash_scalar_tcp.yaml";
   EXPECT_EQ(errorOf([&] { loadTool(fuzzed); }).rfind(fuzzed + ":9: ", 0), 0u);

@@ -52,7 +52,7 @@ TEST(YamlFile, SyntaxErrorHasLine) {
   EXPECT_NE(message.find(":3:"), std::string::npos) << message;
 }
 
-// Issue 15: yaml-cpp answers the first of two equal keys; the second was ignored silently.
+// Issue 15: the first of two equal keys was answered; the second was ignored silently.
 TEST(YamlFile, RepeatedKeysAreRefusedWithBothLines) {
   const std::string top = writeTemp("repeated.yaml", "name: a\nrobot: ur5\nrobot: ur10\n");
   EXPECT_EQ(errorOf([&] { YamlFile file(top); }),
@@ -94,6 +94,57 @@ TEST(YamlFile, ExpandingAliasesAndFifosAreRefused) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(errorOf([&] { YamlFile f(fifo); }), fifo + ": is not a regular file");
   std::filesystem::remove(fifo);
+}
+
+// The compact document answers as a node tree would: kinds, sizes, lines, missing keys and
+// indices as undefined nodes, an alias as its anchor's node.
+TEST(YamlFile, NodesAnswerWhatTheirTextHolds) {
+  const std::string path = writeTemp("nodes.yaml",
+                                     "name: a\n"
+                                     "empty:\n"
+                                     "list: &l [1, 'two', {k: v}]\n"
+                                     "again: *l\n"
+                                     "map:\n"
+                                     "  x: ~\n"
+                                     "  y: \"null\"\n");
+  const YamlFile file(path);
+  const YamlNode root = file.root();
+  ASSERT_TRUE(root.isMap());
+  EXPECT_EQ(root.size(), 5u);
+  EXPECT_EQ(root["name"].scalar(), "a");
+  EXPECT_EQ(root["name"].line(), 1);
+  EXPECT_TRUE(root["empty"].isNull());
+  EXPECT_FALSE(root["absent"]);
+  // A lookup in a scalar is a reader's mistake on unchecked data: an error, as in yaml-cpp.
+  EXPECT_EQ(errorOf([&] { (void)root["name"]["x"]; }),
+            path + ":1: expected a map or a list (looking up 'x'), got the scalar 'a'");
+  EXPECT_FALSE(root["empty"]["x"]);
+  const YamlNode list = root["list"];
+  ASSERT_TRUE(list.isSequence());
+  EXPECT_EQ(list.size(), 3u);
+  EXPECT_EQ(list.line(), 3);
+  EXPECT_EQ(list[1].scalar(), "two");
+  EXPECT_EQ(list[2]["k"].scalar(), "v");
+  EXPECT_FALSE(list[3]);
+  EXPECT_FALSE(list["0"]);
+  EXPECT_EQ(root["again"].size(), 3u);
+  EXPECT_EQ(root["again"][2]["k"].scalar(), "v");
+  EXPECT_TRUE(root["map"]["x"].isNull());
+  EXPECT_TRUE(root["map"]["y"].isScalar());
+  EXPECT_EQ(root["map"]["y"].line(), 7);
+  EXPECT_EQ(errorOf([&] { file.required(root["map"], "map", "x"); }),
+            path + ":6: map: missing key 'x'");
+  // An alias inside the node it names would make a cycle for every reader to walk.
+  const std::string cycle = writeTemp("cycle.yaml", "a: &c [1, *c]\n");
+  EXPECT_EQ(errorOf([&] { YamlFile f(cycle); }),
+            cycle + ":1: an alias refers to a node that holds it");
+  // A map with many keys: the repeat found is still the first in the file.
+  std::string many;
+  for (int i = 0; i < 40; ++i)
+    many += "k" + std::to_string(i % 30) + ": " + std::to_string(i) + "\n";
+  const std::string wide = writeTemp("wide.yaml", many);
+  EXPECT_EQ(errorOf([&] { YamlFile f(wide); }),
+            wide + ":31: key 'k0' is repeated (first on line 1)");
 }
 
 TEST(YamlFile, MissingFileAndNonFiniteAngle) {

@@ -1,6 +1,8 @@
 #include "multigoal/tasks/task.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -107,6 +109,53 @@ TEST(TaskFiles, WriteThenLoadGivesTheSameTask) {
   ASSERT_EQ(back.queries.size(), 10u);
   EXPECT_EQ(back.queries[3].start, t.queries[3].start);
   EXPECT_TRUE(back.queries[3].goal_poses[0].X_WT.isApprox(t.queries[3].goal_poses[0].X_WT, 0.0));
+}
+
+// Issue 15: a 50 MB task of 213,232 queries took 3.05 GB and 28 s to load (yaml-cpp's node
+// tree, about 14 KB a query); the compact document behind YamlFile takes 307 MB and 9 s. Here
+// a 10 MB task (the committed cubicle's queries repeated, 44,000 of them) loads in a child
+// whose address space may grow by 256 MB, where yaml-cpp's tree needed about 600 MB.
+// AddressSanitizer reserves terabytes of address space for its shadow: no limit there.
+TEST(TaskFiles, ALargeTaskLoadsInLittleMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "address space limits do not apply under AddressSanitizer";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "address space limits do not apply under AddressSanitizer";
+#endif
+#endif
+  Task big = task("cubicle");
+  const std::vector<Query> queries = big.queries;
+  big.queries.clear();
+  while (big.queries.size() < 44000) {
+    Query q = queries[big.queries.size() % queries.size()];
+    q.id = "q" + std::to_string(big.queries.size());
+    big.queries.push_back(q);
+  }
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_big_task_" + std::to_string(::getpid()) + ".yaml");
+  writeTask(big, path.string());
+  ASSERT_GT(std::filesystem::file_size(path), 10'000'000u);
+  long pages = 0;
+  std::ifstream("/proc/self/statm") >> pages;
+  const rlim_t limit = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE)) +
+                       (rlim_t{256} << 20);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlimit as{limit, limit};
+    if (::setrlimit(RLIMIT_AS, &as) != 0) ::_exit(3);
+    try {
+      ::_exit(loadTask(path.string()).queries.size() == 44000 ? 0 : 1);
+    } catch (...) {
+      ::_exit(2);  // std::bad_alloc: the limit was reached
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "2: out of memory, 1: wrong query count, 3: no limit";
 }
 
 // Names from elsewhere (an imported scene's object ids, a directory's name) are data: quoted

@@ -32,7 +32,7 @@ struct Scene {
 Scene loadSceneYaml(const std::string& path);
 
 /// \brief The `objects` list of a YAML node (a scene file or the scene section of a task).
-Scene readScene(const YamlFile& file, const YAML::Node& node, const std::string& where);
+Scene readScene(const YamlFile& file, const YamlNode& node, const std::string& where);
 
 /// \brief MoveIt's .scene text format (PlanningScene::saveGeometryToStream). An object with
 /// several shapes becomes objects "ID", "ID/1", "ID/2", ...; meshes are rejected.
@@ -48,12 +48,12 @@ Scene loadMoveItScene(const std::string& path);
 /// An object with several primitives becomes
 /// objects "ID", "ID/1", ...; meshes and planes are rejected. Throws DataError "FILE:LINE:
 /// object 'ID'.key: problem".
-Scene readMoveItPlanningScene(const YamlFile& file, const YAML::Node& root);
+Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root);
 
 /// \brief A geometry_msgs/Pose in YAML as MoveIt's messages hold it: `position` {x, y, z} or a
 /// list, `orientation` {x, y, z, w} or a list in that order (all zero: the identity), either
 /// optional; coordinates beyond kMaxExtent rejected. Throws DataError "FILE:LINE: WHERE...".
-Pose readRosPose(const YamlFile& file, const YAML::Node& node, const std::string& where);
+Pose readRosPose(const YamlFile& file, const YamlNode& node, const std::string& where);
 
 /// \brief By content: ".scene" files are MoveIt's text format; a YAML file whose top level has
 /// `world` is a MoveIt planning scene; any other YAML file is loadSceneYaml's format.

@@ -7,13 +7,10 @@
 
 #include "multigoal/kinematics/types.h"
 
-namespace YAML {
-class Node;
-}
-
 namespace multigoal {
 class YamlFile;
-}
+class YamlNode;
+}  // namespace multigoal
 
 namespace multigoal::collision {
 
@@ -53,9 +50,9 @@ struct PlacedShape {
   Shape shape;
   Pose pose = Pose::Identity();
 };
-PlacedShape readPlacedShape(const YamlFile& file, const YAML::Node& node, const std::string& where);
+PlacedShape readPlacedShape(const YamlFile& file, const YamlNode& node, const std::string& where);
 
 /// \brief A pose from YAML keys position and orientation (w x y z), both optional.
-Pose readPose(const YamlFile& file, const YAML::Node& node, const std::string& where);
+Pose readPose(const YamlFile& file, const YamlNode& node, const std::string& where);
 
 }  // namespace multigoal::collision
