@@ -42,9 +42,9 @@ struct YamlDocument {
   // A key or an index looked up in a scalar is a reader that took the wrong branch on data it
   // did not check; yaml-cpp threw there, and so does this, with the file and the line.
   [[noreturn]] void subscriptOfScalar(const Record& r, const std::string& what) const {
+    // The scalar itself is not echoed: it may span lines or hold a megabyte or control bytes.
     throw DataError(path + ":" + std::to_string(r.line) +
-                    ": expected a map or a list (looking up " + what + "), got the scalar '" +
-                    std::string(scalar(r)) + "'");
+                    ": expected a map or a list (looking up " + what + "), got a scalar");
   }
 
   YamlNode node(std::uint32_t index) const { return YamlNode(this, index); }
@@ -168,8 +168,12 @@ class Builder : public YAML::EventHandler {
       root_weight_ = weight;
       return;
     }
+    // Keys are not counted: a reader looks them up, it does not walk into them.
+    Open& parent = open_.back();
+    const bool key = document_.nodes[parent.node].kind == Kind::kMap &&
+                     (pending_.size() - parent.first_pending) % 2 == 0;
     pending_.push_back(node);
-    open_.back().weight = saturate(open_.back().weight + weight);
+    if (!key) parent.weight = saturate(parent.weight + weight);
   }
 
   void finish(std::uint32_t node, std::uint64_t weight, YAML::anchor_t anchor) {

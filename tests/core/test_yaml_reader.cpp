@@ -117,7 +117,7 @@ TEST(YamlFile, NodesAnswerWhatTheirTextHolds) {
   EXPECT_FALSE(root["absent"]);
   // A lookup in a scalar is a reader's mistake on unchecked data: an error, as in yaml-cpp.
   EXPECT_EQ(errorOf([&] { (void)root["name"]["x"]; }),
-            path + ":1: expected a map or a list (looking up 'x'), got the scalar 'a'");
+            path + ":1: expected a map or a list (looking up 'x'), got a scalar");
   EXPECT_FALSE(root["empty"]["x"]);
   const YamlNode list = root["list"];
   ASSERT_TRUE(list.isSequence());
