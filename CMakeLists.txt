@@ -85,6 +85,7 @@ add_subdirectory(optimisation)
 add_subdirectory(sampling)
 add_subdirectory(planners)
 add_subdirectory(comparison)
+add_subdirectory(view)
 add_subdirectory(cli)
 if(MULTIGOAL_BUILD_PYTHON AND NOT MULTIGOAL_SANITIZE AND NOT MULTIGOAL_FUZZ)
   # Here, not in python/: the tests run the interpreter found. Debian's, which has the numpy

@@ -29,6 +29,7 @@ Command addOptimiseCommand(CLI::App& app) {
     std::string select = "closest";
     std::string seed = "1";
     std::string out;
+    bool view = false;
     std::string time = "inf";
     bool constraints = false;
     bool exact = false;
@@ -53,6 +54,7 @@ Command addOptimiseCommand(CLI::App& app) {
                   "Seed of the random goal selection and the random via starts")
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
+  cmd->add_flag("--view", opt->view, "Also write view.html there: the 3D page of the run");
   cmd->add_option("--time", opt->time, "Budget for all starts (s): no start begins after it")
       ->capture_default_str();
   cmd->add_flag("--constraints", opt->constraints,
@@ -135,6 +137,7 @@ Command addOptimiseCommand(CLI::App& app) {
       summary["nearest_goal_distance"] = result.nearest_goal_distance;
     }
     writeRunSummary(opt->out, summary);
+    if (opt->view) writeRunView(task, context, q, opt->out);
     out << (solved ? "solved" : "no feasible result") << ": " << result.backend << " " << opt->mode
         << ", " << goals.size() << " goals, " << result.feasible_starts << "/" << result.starts
         << " starts feasible, path length " << (solved ? jsonNumber(result.length) : "-")

@@ -29,6 +29,7 @@ Command addPlanCommand(CLI::App& app) {
     std::string iterations;
     std::string seed = "1";
     std::string out;
+    bool view = false;
     std::string checker = "spheres";
     SingleQuery single;  // planning without a task file: one query built from these
   };
@@ -53,6 +54,7 @@ Command addPlanCommand(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "Seed of the goal selection and the planner")
       ->capture_default_str();
   cmd->add_option("--out", opt->out, "Directory for path.csv and summary.json")->required();
+  cmd->add_flag("--view", opt->view, "Also write view.html there: the 3D page of the run");
   cmd->add_option("--checker", opt->checker,
                   "Collision checker: spheres (SIMD, conservative) | fcl (exact)")
       ->capture_default_str();
@@ -124,6 +126,7 @@ Command addPlanCommand(CLI::App& app) {
                                {"iterations", result.iterations},
                                {"progress", progress},
                                {"goal", solved ? goalJson(result.goal) : nullptr}});
+    if (opt->view) writeRunView(task, context, q, opt->out);
     out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
         << goals.size() << " goals, path length " << (solved ? jsonNumber(result.length) : "-")
         << " rad, " << result.iterations << " iterations, " << std::setprecision(3)

@@ -23,5 +23,6 @@ Command addOptimiseCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
 Command addMergeCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 
 }  // namespace multigoal::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   commands["compare"] = addCompareCommand(app);
   commands["report"] = addReportCommand(app);
   commands["merge"] = addMergeCommand(app);
+  commands["view"] = addViewCommand(app);
 
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress chatter off
   std::string name = "multigoal";

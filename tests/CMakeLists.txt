@@ -99,3 +99,16 @@ if(TARGET multigoal_python)
   set_tests_properties(python_module PROPERTIES
                        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:multigoal_python>")
 endif()
+
+multigoal_add_test(test_view_page view/test_view_page.cpp LIBS multigoal::view)
+
+# The 3D page in headless chromium (puppeteer-core from view/web's npm lock). Left out of the
+# sanitizer build: the browser is not ours to sanitize, and the pages come from the same code.
+find_program(MULTIGOAL_CHROMIUM chromium)
+if(MULTIGOAL_VIEWER_BUILT AND MULTIGOAL_CHROMIUM AND NOT MULTIGOAL_SANITIZE)
+  add_test(NAME view_page_in_browser
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_page.sh $<TARGET_FILE:multigoal>
+                   ${PROJECT_SOURCE_DIR}/view/web ${CMAKE_CURRENT_BINARY_DIR}/view_page)
+  set_tests_properties(view_page_in_browser PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data;MULTIGOAL_CHROMIUM=${MULTIGOAL_CHROMIUM}")
+endif()

@@ -520,6 +520,63 @@ TEST(CliPlan, OptimisesAndChecksWithoutATaskFile) {
 // MoveIt's inputs: a MotionPlanRequest beside its scene, the robot placed by its base_link,
 // plans to the request's goal (a pose goal given in the world frame ends at the configuration
 // it was made from); `import` turns the directory into a task file that `task` reads back.
+// Issue 17: `view` writes one page from paths and run directories; a path of the wrong joint
+// count, a run without a path, an unknown query, labels that do not match and an unwritable
+// page are one-line errors with nothing written; a path off the query's start is a warning.
+TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
+  const std::string start =
+      "0.959131875,-2.219173262,-2.101649917,1.179230525,0.611664452,1.570796327";
+  const std::string good =
+      writeFile("view_good.csv", "q1,q2,q3,q4,q5,q6\n" + start + "\n0,-1.5,1.5,-1.5,-1.5,0\n");
+  const std::string page = good + ".html";
+  Result r =
+      run("view --task cubicle --query 0 --path " + good + " --label straight --out " + page);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out.rfind("wrote " + page + " (1 path, ", 0), 0u) << r.out;
+  const std::string html = slurp(page);
+  EXPECT_NE(html.find("\"label\":\"straight\""), std::string::npos);
+  std::filesystem::remove(page);
+
+  const std::string off = writeFile(
+      "view_off.csv", "q1,q2,q3,q4,q5,q6\n0,-1.5,1.5,-1.5,-1.5,0\n0,-1.5,1.5,-1.5,-1.5,1\n");
+  r = run("view --task cubicle --query 0 --path " + off + " --out " + page);
+  EXPECT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_EQ(lines(r.err)[0].rfind("multigoal view: warning: multigoal_cli_", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("does not start at the query's start"), std::string::npos);
+  std::filesystem::remove(page);
+
+  const std::string five = writeFile("view_five.csv", "q1,q2,q3,q4,q5\n0,0,0,0,0\n1,1,1,1,1\n");
+  r = run("view --task cubicle --path " + five + " --out " + page);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(five), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(page));
+
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("multigoal_cli_" + std::to_string(::getpid()) + "_view_run");
+  ASSERT_NE(run("plan --task vine --query 0 --iterations 50 --out " + dir.string()).code, 0);
+  r = run("view --task vine --path " + dir.string() + " --out " + page);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "multigoal view: error: " + dir.string() +
+                       ": no path.csv (the run's status is no_path)\n");
+  std::filesystem::remove_all(dir);
+
+  r = run("view --task cubicle --query 100 --path " + good + " --out " + page);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  r = run("view --task cubicle --path " + good + " --label a --label b --out " + page);
+  EXPECT_EQ(r.err, "multigoal view: error: --label: 2 labels for 1 paths\n");
+  EXPECT_EQ(r.code, 2);
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  r = run("view --task cubicle --path " + good + " --out " + folder);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(std::filesystem::exists(page));
+}
+
 TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
   const std::string fixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
   const std::string base =

@@ -1,0 +1,34 @@
+# The page of `multigoal view`: the C++ that computes what it draws, and the three.js viewer
+# (web/, from npm with its lock file: scripts/setup-deps runs npm ci) bundled by esbuild into
+# one script that the page inlines.
+find_package(nlohmann_json REQUIRED)
+find_program(MULTIGOAL_NODE node)
+set(viewer_js "${CMAKE_CURRENT_BINARY_DIR}/viewer.js")
+set(esbuild "${CMAKE_CURRENT_SOURCE_DIR}/web/node_modules/.bin/esbuild")
+if(MULTIGOAL_NODE AND EXISTS "${esbuild}")
+  add_custom_command(
+    OUTPUT "${viewer_js}"
+    COMMAND "${esbuild}" "${CMAKE_CURRENT_SOURCE_DIR}/web/src/viewer.js" --bundle --minify
+            --format=iife --legal-comments=none --log-level=warning "--outfile=${viewer_js}"
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/web/src/viewer.js"
+            "${CMAKE_CURRENT_SOURCE_DIR}/web/package-lock.json"
+    COMMENT "Bundling the viewer (three.js) with esbuild")
+  add_custom_target(multigoal_viewer_js ALL DEPENDS "${viewer_js}")
+  install(FILES "${viewer_js}" DESTINATION "${CMAKE_INSTALL_DATADIR}/multigoal/view")
+  set(MULTIGOAL_VIEWER_BUILT ON PARENT_SCOPE)
+else()
+  message(WARNING "view/web/node_modules is missing (run scripts/setup-deps): "
+                  "`multigoal view` will say that its viewer script was not built")
+  set(MULTIGOAL_VIEWER_BUILT OFF PARENT_SCOPE)
+endif()
+
+multigoal_add_library(view
+  SOURCES src/view_page.cpp
+  PUBLIC_DEPS multigoal::tasks multigoal::trajectory
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(multigoal_view PRIVATE
+  MULTIGOAL_VIEWER_BUILD_JS="${viewer_js}"
+  MULTIGOAL_VIEWER_INSTALL_JS="${CMAKE_INSTALL_FULL_DATADIR}/multigoal/view/viewer.js")
+if(TARGET multigoal_viewer_js)
+  add_dependencies(multigoal_view multigoal_viewer_js)
+endif()
