@@ -6,7 +6,7 @@ pybind11_add_module(multigoal_python NO_EXTRAS multigoal_python.cpp)
 set_target_properties(multigoal_python PROPERTIES OUTPUT_NAME multigoal
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(multigoal_python PRIVATE multigoal::planners multigoal::tasks
-                      multigoal::trajectory multigoal_warnings)
+                      multigoal::trajectory multigoal::view multigoal_warnings)
 set(MULTIGOAL_PYTHON_SITE
     lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
     CACHE STRING "Where `cmake --install` puts the Python module, under the prefix")

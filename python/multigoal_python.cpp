@@ -32,6 +32,7 @@
 #include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/time_optimal.h"
+#include "multigoal/view/view_page.h"
 
 namespace py = pybind11;
 
@@ -482,6 +483,33 @@ PYBIND11_MODULE(multigoal, m) {
       py::arg("iterations") = py::none(), py::arg("seed") = 1,
       "The goal-set optimiser (mode discrete or continuous; backend ipopt, nlopt, nlopt-auglag "
       "or ceres) through plan(): the same result dict.");
+
+  m.def(
+      "view",
+      [](const LoadedTask& t, long k, const py::list& paths, const std::string& out,
+         const std::optional<std::vector<std::string>>& labels) {
+        t.query(k);
+        if (labels && labels->size() != paths.size()) {
+          throw InvalidArgument("labels: " + std::to_string(labels->size()) + " labels for " +
+                                std::to_string(paths.size()) + " paths");
+        }
+        std::vector<view::ViewPath> drawn;
+        for (std::size_t i = 0; i < paths.size(); ++i) {
+          view::ViewPath v;
+          v.label = labels ? (*labels)[i] : "path " + std::to_string(i + 1);
+          for (const auto& q : pathFrom(paths[i])) v.waypoints.emplace_back(q);
+          drawn.push_back(std::move(v));
+        }
+        std::vector<std::string> warnings;
+        view::writeViewPage(out, view::viewData(t.task, t.context, static_cast<std::size_t>(k),
+                                                drawn, {}, &warnings));
+        return warnings;
+      },
+      py::arg("task"), py::arg("query"), py::arg("paths"), py::arg("out"),
+      py::arg("labels") = py::none(),
+      "Writes the 3D page of the query (as `multigoal view`): its scene, the arm, its goal set "
+      "and the paths (each an N x 6 array), animated. Returns the warnings (a path that does "
+      "not start at the query's start), also shown on the page.");
 
   m.def(
       "planners", [] { return planners::plannerNames(); },

@@ -170,3 +170,24 @@ def test_scenes_load_from_every_format_the_library_reads():
     assert yaml.objects == text.objects == ["table", "post", "post/1"]
     with pytest.raises(ValueError, match="cannot open|No such file|does not exist"):
         mg.Scene.load(str(FIXTURES / "no_such.yaml"))
+
+
+def test_view_writes_the_page_of_a_planned_query(tmp_path):
+    task = mg.Task("cubicle")
+    r = mg.plan(task, 0, planner="RRTConnect", goals="1", iterations=3000, seed=1)
+    assert r["solved"], r["reason"]
+    page = tmp_path / "page.html"
+    assert mg.view(task, 0, [r["path"]], str(page), labels=["RRTConnect"]) == []
+    html = page.read_text()
+    assert html.count("</script") == 2 and '"label":"RRTConnect"' in html
+    # A path elsewhere is drawn with a warning; a wrong shape or label count is refused.
+    moved = r["path"].copy()
+    moved[0, 0] += 0.5
+    warnings = mg.view(task, 0, [moved], str(page))
+    assert len(warnings) == 1 and "does not start at the query's start" in warnings[0]
+    with pytest.raises(ValueError):
+        mg.view(task, 0, [np.zeros((3, 5))], str(page))
+    with pytest.raises(ValueError, match="labels"):
+        mg.view(task, 0, [r["path"]], str(page), labels=["a", "b"])
+    with pytest.raises(ValueError):
+        mg.view(task, 100, [r["path"]], str(page))
