@@ -94,11 +94,13 @@ tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configurati
 [[noreturn]] void invalidStart(const SingleQuery& single, const std::string& query,
                                const std::string& why);
 
-/// \brief plan's and optimise's --view: the 3D page of the run in `dir` (its path.csv and
-/// summary.json, as `multigoal view` reads them) written to DIR/view.html, warnings on stderr.
-/// A run without a path gets no page, and an earlier run's page there is removed.
+/// \brief plan's and optimise's --view (`wanted`): the 3D page of the run in `dir` (its path.csv
+/// and summary.json, as `multigoal view` reads them) written to DIR/view.html, warnings on
+/// stderr as "COMMAND: warning: ...". A page that cannot be written is a warning: the run's
+/// outputs stand. Without --view, or for a run without a path, an earlier run's page there is
+/// removed.
 void writeRunView(const tasks::Task& task, const tasks::TaskContext& context, std::size_t query,
-                  const std::string& dir);
+                  const std::string& dir, bool wanted, const std::string& command);
 
 /// \brief A query index in 0..count-1 given to `option`.
 std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option);

@@ -137,7 +137,7 @@ Command addOptimiseCommand(CLI::App& app) {
       summary["nearest_goal_distance"] = result.nearest_goal_distance;
     }
     writeRunSummary(opt->out, summary);
-    if (opt->view) writeRunView(task, context, q, opt->out);
+    writeRunView(task, context, q, opt->out, opt->view, "multigoal optimise");
     out << (solved ? "solved" : "no feasible result") << ": " << result.backend << " " << opt->mode
         << ", " << goals.size() << " goals, " << result.feasible_starts << "/" << result.starts
         << " starts feasible, path length " << (solved ? jsonNumber(result.length) : "-")

@@ -126,7 +126,7 @@ Command addPlanCommand(CLI::App& app) {
                                {"iterations", result.iterations},
                                {"progress", progress},
                                {"goal", solved ? goalJson(result.goal) : nullptr}});
-    if (opt->view) writeRunView(task, context, q, opt->out);
+    writeRunView(task, context, q, opt->out, opt->view, "multigoal plan");
     out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
         << goals.size() << " goals, path length " << (solved ? jsonNumber(result.length) : "-")
         << " rad, " << result.iterations << " iterations, " << std::setprecision(3)

@@ -25,13 +25,14 @@ std::string text(const nlohmann::json& summary, const char* key) {
 }
 
 // A path.csv, or a plan/optimise output directory: its path.csv, and its summary.json's figures.
-view::ViewPath readRun(const std::string& given, std::size_t query, const std::string& query_id,
-                       std::vector<std::string>& warnings) {
+view::ViewPath readRun(const std::string& given, const std::string& task_name, std::size_t query,
+                       const std::string& query_id, std::vector<std::string>& warnings) {
   namespace fs = std::filesystem;
   view::ViewPath path;
   std::error_code ignored;
   if (!fs::is_directory(given, ignored)) {
     path.label = fs::path(given).filename().string();
+    path.source = given;
     path.waypoints = trajectory::readPathCsv(given, kinematics::kNumJoints);
     return path;
   }
@@ -49,8 +50,9 @@ view::ViewPath readRun(const std::string& given, std::size_t query, const std::s
   if (!fs::exists(csv, ignored)) {
     const std::string status = text(summary, "status");
     throw DataError(given + ": no path.csv" +
-                    (status.empty() ? "" : " (the run's status is " + status + ")"));
+                    (status.empty() ? "" : " (the run's status is " + messageText(status) + ")"));
   }
+  path.source = csv;
   path.waypoints = trajectory::readPathCsv(csv, kinematics::kNumJoints);
   const std::string planner = text(summary, "planner");
   const std::string goals = text(summary, "goals");
@@ -67,10 +69,14 @@ view::ViewPath readRun(const std::string& given, std::size_t query, const std::s
   if (const std::string i = text(summary, "iterations"); !i.empty()) {
     path.figures.emplace_back("iterations", i);
   }
+  const std::string ran_task = text(summary, "task");
   const std::string ran_query = text(summary, "query_id");
-  if (!ran_query.empty() && ran_query != query_id) {
-    warnings.push_back(given + ": planned for query " + ran_query + ", drawn with query " +
-                       query_id + " (index " + std::to_string(query) + ")");
+  if ((!ran_task.empty() && ran_task != task_name) ||
+      (!ran_query.empty() && ran_query != query_id)) {
+    warnings.push_back(messageText(given) + ": planned for " + messageText(ran_task) + " query " +
+                       messageText(ran_query) + ", drawn with " + messageText(task_name) +
+                       " query " + messageText(query_id) + " (index " + std::to_string(query) +
+                       ")");
   }
   return path;
 }
@@ -78,18 +84,26 @@ view::ViewPath readRun(const std::string& given, std::size_t query, const std::s
 }  // namespace
 
 void writeRunView(const tasks::Task& task, const tasks::TaskContext& context, std::size_t query,
-                  const std::string& dir) {
+                  const std::string& dir, bool wanted, const std::string& command) {
   namespace fs = std::filesystem;
   const fs::path page = fs::path(dir) / "view.html";
   std::error_code ignored;
-  if (!fs::exists(fs::path(dir) / "path.csv", ignored)) {
-    if (fs::is_regular_file(fs::symlink_status(page, ignored))) fs::remove(page);
+  if (!wanted || !fs::exists(fs::path(dir) / "path.csv", ignored)) {
+    if (fs::is_regular_file(fs::symlink_status(page, ignored))) fs::remove(page, ignored);
     return;
   }
   std::vector<std::string> warnings;
-  const std::vector<view::ViewPath> paths = {readRun(dir, query, task.queries[query].id, warnings)};
-  view::writeViewPage(page.string(), view::viewData(task, context, query, paths, {}, &warnings));
-  for (const auto& w : warnings) std::cerr << "multigoal: warning: " << w << '\n';
+  try {
+    const std::vector<view::ViewPath> paths = {
+        readRun(dir, task.name, query, task.queries[query].id, warnings)};
+    view::writeViewPage(page.string(), view::viewData(task, context, query, paths, {}, &warnings));
+  } catch (const std::exception& e) {
+    // The run's own outputs are written and stand; the page is an extra.
+    std::cerr << command << ": warning: view.html not written: " << messageText(e.what(), 400)
+              << '\n';
+    return;
+  }
+  for (const auto& w : warnings) std::cerr << command << ": warning: " << w << '\n';
 }
 
 Command addViewCommand(CLI::App& app) {
@@ -129,7 +143,7 @@ Command addViewCommand(CLI::App& app) {
     std::vector<std::string> warnings;
     std::vector<view::ViewPath> paths;
     for (std::size_t i = 0; i < opt->paths.size(); ++i) {
-      paths.push_back(readRun(opt->paths[i], q, task.queries[q].id, warnings));
+      paths.push_back(readRun(opt->paths[i], task.name, q, task.queries[q].id, warnings));
       if (!opt->labels.empty()) paths.back().label = opt->labels[i];
     }
     const std::string data = view::viewData(task, context, q, paths, {}, &warnings);

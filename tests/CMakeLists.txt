@@ -28,7 +28,8 @@ multigoal_add_test(test_equivalent_configurations goalsets/test_equivalent_confi
 multigoal_add_test(test_goal_set goalsets/test_goal_set.cpp LIBS multigoal::goalsets)
 multigoal_add_test(test_goal_region goalsets/test_goal_region.cpp LIBS multigoal::goalsets)
 multigoal_add_test(test_cli cli/test_cli.cpp LIBS multigoal::kinematics)
-target_compile_definitions(test_cli PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>")
+target_compile_definitions(test_cli PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>"
+                           MULTIGOAL_VIEWER_BUILT=$<BOOL:${MULTIGOAL_VIEWER_BUILT}>)
 add_dependencies(test_cli multigoal)
 
 # The installed package works from a plain find_package(multigoal): install this build into a
@@ -97,10 +98,12 @@ if(TARGET multigoal_python)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_multigoal.py)
   set_tests_properties(python_module PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:multigoal_python>")
+                       ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:multigoal_python>;MULTIGOAL_VIEWER_BUILT=$<BOOL:${MULTIGOAL_VIEWER_BUILT}>")
 endif()
 
-multigoal_add_test(test_view_page view/test_view_page.cpp LIBS multigoal::view)
+if(MULTIGOAL_VIEWER_BUILT)
+  multigoal_add_test(test_view_page view/test_view_page.cpp LIBS multigoal::view)
+endif()
 
 # The 3D page in headless chromium (puppeteer-core from view/web's npm lock). Left out of the
 # sanitizer build: the browser is not ours to sanitize, and the pages come from the same code.

@@ -2,10 +2,17 @@
 # (web/, from npm with its lock file: scripts/setup-deps runs npm ci) bundled by esbuild into
 # one script that the page inlines.
 find_package(nlohmann_json REQUIRED)
-find_program(MULTIGOAL_NODE node)
+option(MULTIGOAL_VIEWER "Bundle the 3D page's viewer (needs node and npm ci in view/web)" ON)
 set(viewer_js "${CMAKE_CURRENT_BINARY_DIR}/viewer.js")
 set(esbuild "${CMAKE_CURRENT_SOURCE_DIR}/web/node_modules/.bin/esbuild")
-if(MULTIGOAL_NODE AND EXISTS "${esbuild}")
+set(MULTIGOAL_VIEWER_BUILT OFF PARENT_SCOPE)
+if(MULTIGOAL_VIEWER)
+  find_program(MULTIGOAL_NODE node)
+  if(NOT MULTIGOAL_NODE OR NOT EXISTS "${esbuild}")
+    message(FATAL_ERROR "view/web/node_modules or node is missing: run scripts/setup-deps "
+                        "(it runs npm ci there), or configure with -DMULTIGOAL_VIEWER=OFF "
+                        "(then `multigoal view` says its viewer script was not built)")
+  endif()
   add_custom_command(
     OUTPUT "${viewer_js}"
     COMMAND "${esbuild}" "${CMAKE_CURRENT_SOURCE_DIR}/web/src/viewer.js" --bundle --minify
@@ -16,10 +23,6 @@ if(MULTIGOAL_NODE AND EXISTS "${esbuild}")
   add_custom_target(multigoal_viewer_js ALL DEPENDS "${viewer_js}")
   install(FILES "${viewer_js}" DESTINATION "${CMAKE_INSTALL_DATADIR}/multigoal/view")
   set(MULTIGOAL_VIEWER_BUILT ON PARENT_SCOPE)
-else()
-  message(WARNING "view/web/node_modules is missing (run scripts/setup-deps): "
-                  "`multigoal view` will say that its viewer script was not built")
-  set(MULTIGOAL_VIEWER_BUILT OFF PARENT_SCOPE)
 endif()
 
 multigoal_add_library(view

@@ -387,6 +387,8 @@ TEST(CliTime, BadPathFiles) {
       {"one.csv", "q1,q2,q3,q4,q5,q6\n1,2,3,4,5,6\n",
        ": a path needs at least two waypoints, got 1"},
       {"same.csv", "1,2,3,4,5,6\n1,2,3,4,5,6\n", ": every waypoint is the same; nothing to time"},
+      // 1e200 rad made the path's length infinite: "internal error" (exit 4) before.
+      {"far.csv", "0,0,0,0,0,0\n1e200,0,0,0,0,0\n", ":2: column 1: '1e200' is beyond 100 rad"},
   };
   for (const auto& c : cases) {
     const std::string path = writeFile(c.name, c.content);
@@ -517,13 +519,11 @@ TEST(CliPlan, OptimisesAndChecksWithoutATaskFile) {
   EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
-// MoveIt's inputs: a MotionPlanRequest beside its scene, the robot placed by its base_link,
-// plans to the request's goal (a pose goal given in the world frame ends at the configuration
-// it was made from); `import` turns the directory into a task file that `task` reads back.
 // Issue 17: `view` writes one page from paths and run directories; a path of the wrong joint
 // count, a run without a path, an unknown query, labels that do not match and an unwritable
 // page are one-line errors with nothing written; a path off the query's start is a warning.
 TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
+  if (!MULTIGOAL_VIEWER_BUILT) GTEST_SKIP() << "configured with -DMULTIGOAL_VIEWER=OFF";
   const std::string start =
       "0.959131875,-2.219173262,-2.101649917,1.179230525,0.611664452,1.570796327";
   const std::string good =
@@ -543,7 +543,8 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
   r = run("view --task cubicle --query 0 --path " + off + " --out " + page);
   EXPECT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
-  EXPECT_EQ(lines(r.err)[0].rfind("multigoal view: warning: multigoal_cli_", 0), 0u) << r.err;
+  EXPECT_EQ(lines(r.err)[0].rfind("multigoal view: warning: " + off + ": does not start", 0), 0u)
+      << r.err;
   EXPECT_NE(r.err.find("does not start at the query's start"), std::string::npos);
   std::filesystem::remove(page);
 
@@ -563,6 +564,21 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
                        ": no path.csv (the run's status is no_path)\n");
   std::filesystem::remove_all(dir);
 
+  // plan --view writes the page beside its outputs; a rerun without it (or without a path)
+  // leaves no page of another run there.
+  ASSERT_EQ(
+      run("plan --task cubicle --query 0 --planner RRTConnect --iterations 3000 --view --out " +
+          dir.string())
+          .code,
+      0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "view.html"));
+  ASSERT_EQ(run("plan --task cubicle --query 0 --planner RRTConnect --iterations 3000 --out " +
+                dir.string())
+                .code,
+            0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "view.html"));
+  std::filesystem::remove_all(dir);
+
   r = run("view --task cubicle --query 100 --path " + good + " --out " + page);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
@@ -577,6 +593,9 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
   EXPECT_FALSE(std::filesystem::exists(page));
 }
 
+// MoveIt's inputs: a MotionPlanRequest beside its scene, the robot placed by its base_link,
+// plans to the request's goal (a pose goal given in the world frame ends at the configuration
+// it was made from); `import` turns the directory into a task file that `task` reads back.
 TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
   const std::string fixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
   const std::string base =

@@ -1,6 +1,7 @@
 """The Python module against the library's own figures: the same IK, goal sets, checks and
 plans as the C++ tests and the command line, on explicit seeds and iteration budgets."""
 import math
+import os
 import pathlib
 
 import numpy as np
@@ -172,6 +173,8 @@ def test_scenes_load_from_every_format_the_library_reads():
         mg.Scene.load(str(FIXTURES / "no_such.yaml"))
 
 
+@pytest.mark.skipif(os.environ.get("MULTIGOAL_VIEWER_BUILT") == "0",
+                    reason="configured with -DMULTIGOAL_VIEWER=OFF")
 def test_view_writes_the_page_of_a_planned_query(tmp_path):
     task = mg.Task("cubicle")
     r = mg.plan(task, 0, planner="RRTConnect", goals="1", iterations=3000, seed=1)

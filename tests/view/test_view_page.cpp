@@ -28,7 +28,7 @@ struct Fixture {
   goalsets::GoalSet goals = goalsets::select(
       tasks::goalSet(task, context, 0), goalsets::Selection::kClosest, 1, 0, task.queries[0].start);
   ViewPath path() const {
-    return {"straight", {task.queries[0].start, goals[0].q}, {{"planner", "none"}}};
+    return {"straight", {task.queries[0].start, goals[0].q}, {{"planner", "none"}}, ""};
   }
 };
 
@@ -90,6 +90,19 @@ TEST(ViewData, BadPathsAreRefusedAndAWrongStartIsAWarning) {
   EXPECT_THROW(viewData(f.task, f.context, 0, {still}), InvalidArgument);
   EXPECT_THROW(viewData(f.task, f.context, 100, {f.path()}), InvalidArgument);
   EXPECT_THROW(viewData(f.task, f.context, 0, {}), InvalidArgument);
+  EXPECT_THROW(viewData(f.task, f.context, 0, std::vector<ViewPath>(kMaxPaths + 1, f.path())),
+               InvalidArgument);
+  ViewPath far = f.path();
+  far.waypoints[1][0] = 101.0;
+  EXPECT_THROW(viewData(f.task, f.context, 0, {far}), InvalidArgument);
+  // From a file: a DataError naming it, with its control characters shown as '?'.
+  far.source = "runs/a\nb.csv";
+  try {
+    viewData(f.task, f.context, 0, {far});
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()), "runs/a?b.csv: a joint value beyond 100 rad");
+  }
 
   ViewPath elsewhere = f.path();
   elsewhere.waypoints[0][0] += 0.5;

@@ -82,6 +82,41 @@ try {
   for (let i = 0; i < end.data.length; i += 4 * 7) if (differ(end, start, i)) moved += 1;
   check(moved > 50, `the pictures at t = 0 and at the end differ where the arm moved (${moved} sampled pixels)`);
 
+  // The first path's arm is drawn where the library's forward kinematics puts its links: with
+  // only link l's bodies drawn, the picture around link l's frame origin differs from the
+  // picture with no arm at all, for most links (a scene object may hide one or two; a link's
+  // bodies drawn at another link's frame would leave its own origin bare).
+  await page.evaluate(() => window.multigoalView.showArms(false));
+  await settle();
+  const without = await pixels();
+  const origins = await page.evaluate(() =>
+    window.multigoalView.linkOrigins(0).map((p) => window.multigoalView.project(p)));
+  let links_seen = 0;
+  for (let l = 1; l <= 6; ++l) {
+    await page.evaluate((link) => window.multigoalView.showOnlyLink(0, link), l);
+    await settle();
+    // The 13 x 13 pixels about the origin, clipped to the canvas.
+    const [lx, ly] = origins[l - 1].map(Math.round);
+    const x0 = Math.max(0, lx - 6), y0 = Math.max(0, ly - 6);
+    const w = Math.min(end.width, lx + 7) - x0, h = Math.min(end.height, ly + 7) - y0;
+    if (w <= 0 || h <= 0) continue;
+    const alone = await page.evaluate((a, b, c, d) => window.multigoalView.pixels(a, b, c, d), x0, y0, w, h);
+    let changed = 0;
+    for (let y = 0; y < h; ++y) {
+      for (let x = 0; x < w; ++x) {
+        const i = 4 * (y * w + x), j = 4 * ((y0 + y) * end.width + x0 + x);
+        const d = Math.abs(alone.data[i] - without.data[j]) + Math.abs(alone.data[i + 1] - without.data[j + 1]) +
+                  Math.abs(alone.data[i + 2] - without.data[j + 2]);
+        if (d > 30) changed += 1;
+      }
+    }
+    if (changed > 0.3 * w * h) links_seen += 1;
+  }
+  await page.evaluate(() => window.multigoalView.showArms(true));
+  await settle();
+  check(links_seen >= 4,
+        `the first path's links are drawn at their own frames (${links_seen} of 6 link origins show their link)`);
+
   const slider = await page.evaluate(() => document.getElementById('slider').value);
   const q = await page.evaluate(() => window.multigoalView.q[0]);
   const off = Math.max(...q.map((v, j) => Math.abs(v - goal[j])));

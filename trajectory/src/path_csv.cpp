@@ -52,6 +52,12 @@ Waypoints readPathCsv(const std::string& file, int joints) {
         throw DataError(where + "column " + std::to_string(j + 1) + ": '" +
                         cells[static_cast<std::size_t>(j)] + "' is not a finite number");
       }
+      // Joints turn through a few turns at most: beyond 100 rad (16 turns) a value is a
+      // mistake, and near the largest double a path's length overflows.
+      if (!(std::abs(*v) <= 100.0)) {
+        throw DataError(where + "column " + std::to_string(j + 1) + ": '" +
+                        cells[static_cast<std::size_t>(j)] + "' is beyond 100 rad");
+      }
       q[j] = *v;
     }
     path.push_back(q);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "multigoal/core/atomic_file.h"
@@ -22,15 +23,24 @@ namespace {
 using nlohmann::json;
 
 // 0.1 mm and 0.1 mrad are finer than a pixel of the page; they keep a page of three paths and
-// 256 goals near 1 MB.
-double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+// 256 goals near 1 MB. Divided (not multiplied by 1e-4), the result is the double nearest the
+// decimal, which prints in its few digits.
+double rounded(double v, double per_unit) { return std::round(v * per_unit) / per_unit; }
+
+std::string cut(const std::string& text) { return text.substr(0, kMaxText); }
+
+// A path's problem: DataError naming its file, or InvalidArgument naming its label.
+[[noreturn]] void badPath(const ViewPath& path, const std::string& problem) {
+  if (!path.source.empty()) throw DataError(messageText(path.source) + ": " + problem);
+  throw InvalidArgument(messageText(path.label) + ": " + problem);
+}
 
 json pose(const kinematics::Pose& X) {
   json out = json::array();
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out.push_back(rounded(X.linear()(r, c), 1e-4));
+    for (int c = 0; c < 3; ++c) out.push_back(rounded(X.linear()(r, c), 1e4));
   }
-  for (int r = 0; r < 3; ++r) out.push_back(rounded(X.translation()[r], 1e-4));
+  for (int r = 0; r < 3; ++r) out.push_back(rounded(X.translation()[r], 1e4));
   return out;
 }
 
@@ -57,7 +67,7 @@ json linkFrames(const kinematics::UrModel& model, const kinematics::Configuratio
 
 json joints(const Eigen::VectorXd& q) {
   json out = json::array();
-  for (int j = 0; j < q.size(); ++j) out.push_back(rounded(q[j], 1e-5));
+  for (int j = 0; j < q.size(); ++j) out.push_back(rounded(q[j], 1e5));
   return out;
 }
 
@@ -79,6 +89,10 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
                           std::to_string(task.queries.size()) + " queries");
   }
   if (paths.empty()) throw InvalidArgument("view: no path to draw");
+  if (paths.size() > kMaxPaths) {
+    throw InvalidArgument("view: " + std::to_string(paths.size()) + " paths, more than the " +
+                          std::to_string(kMaxPaths) + " a page draws");
+  }
   const tasks::Query& query = task.queries[k];
   const kinematics::UrModel& model = context.model;
   const goalsets::GoalSet goals = goalsets::select(tasks::goalSet(task, context, k),
@@ -116,43 +130,47 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
   for (const ViewPath& path : paths) {
     for (const auto& w : path.waypoints) {
       if (w.size() != kinematics::kNumJoints) {
-        throw InvalidArgument(path.label + ": waypoints of " + std::to_string(w.size()) +
-                              " joints, the robot " + model.name + " has " +
-                              std::to_string(kinematics::kNumJoints));
+        badPath(path, "waypoints of " + std::to_string(w.size()) + " joints, the robot " +
+                          model.name + " has " + std::to_string(kinematics::kNumJoints));
       }
-      if (!w.allFinite()) throw InvalidArgument(path.label + ": a waypoint is not finite");
+      if (!w.allFinite()) badPath(path, "a waypoint is not finite");
+      if (!(w.cwiseAbs().maxCoeff() <= 100.0)) badPath(path, "a joint value beyond 100 rad");
     }
     const trajectory::Waypoints distinct = trajectory::removeRepeatedWaypoints(path.waypoints);
-    if (distinct.size() < 2) {
-      throw InvalidArgument(path.label + ": fewer than two distinct waypoints; nothing to draw");
-    }
+    if (distinct.size() < 2) badPath(path, "fewer than two distinct waypoints; nothing to draw");
     const double off_start = (distinct.front() - query.start).norm();
     if (off_start > 1e-6) {
-      const std::string w = path.label + ": does not start at the query's start (" +
-                            fixed(off_start, 3) + " rad away)";
+      const std::string w = messageText(path.source.empty() ? path.label : path.source) +
+                            ": does not start at the query's start (" + fixed(off_start, 3) +
+                            " rad away)";
       data["warnings"].push_back(w);
       if (warnings) warnings->push_back(w);
     }
-    const trajectory::TimeOptimalTrajectory trajectory(distinct, model.max_velocity,
-                                                       model.max_acceleration);
+    std::optional<trajectory::TimeOptimalTrajectory> timed;
+    try {
+      timed.emplace(distinct, model.max_velocity, model.max_acceleration);
+    } catch (const InvalidArgument& e) {
+      badPath(path, e.what());  // too long to time: more phase-plane cells than are held
+    }
+    const trajectory::TimeOptimalTrajectory& trajectory = *timed;
     const double duration = trajectory.duration();
     const double rate = std::min(
         options.rate_hz, static_cast<double>(options.max_frames - 1) / std::max(duration, 1e-9));
     json times = json::array(), q = json::array(), frames = json::array(), tcp = json::array();
     for (const auto& s : trajectory.sampleAtRate(rate)) {
-      times.push_back(rounded(s.t, 1e-4));
+      times.push_back(rounded(s.t, 1e4));
       q.push_back(joints(s.q));
       frames.push_back(linkFrames(model, s.q));
       const Eigen::Vector3d p =
           (kinematics::flangePose(model, s.q) * context.tool.X_FT).translation();
-      tcp.push_back({rounded(p.x(), 1e-4), rounded(p.y(), 1e-4), rounded(p.z(), 1e-4)});
+      tcp.push_back({rounded(p.x(), 1e4), rounded(p.y(), 1e4), rounded(p.z(), 1e4)});
     }
 
     const std::size_t nearest = goals.nearest(distinct.back());
     const double off_goal = (goals[nearest].q - distinct.back()).norm();
     const bool at_goal = off_goal <= 1e-6;
     json figures = json::array();
-    for (const auto& [name, value] : path.figures) figures.push_back({name, value});
+    for (const auto& [name, value] : path.figures) figures.push_back({cut(name), cut(value)});
     figures.push_back({"path length", fixed(trajectory::pathLength(distinct), 3) + " rad"});
     figures.push_back({"execution time", fixed(duration, 3) + " s (time-optimal)"});
     const auto& g = goals[nearest];
@@ -162,7 +180,7 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
                            " (IK branch " + std::to_string(g.ik_index) + ", equivalent " +
                            std::to_string(g.equivalent_index) + ")"
                      : "none: ends " + fixed(off_goal, 3) + " rad from the nearest goal"});
-    data["paths"].push_back({{"label", path.label},
+    data["paths"].push_back({{"label", cut(path.label)},
                              {"figures", figures},
                              {"reached_goal", at_goal ? static_cast<long>(listed[nearest]) : -1L},
                              {"times", times},

@@ -218,17 +218,35 @@ function main() {
   goalsShown.addEventListener('change', showGoals);
 
   // For the browser test: the canvas as RGBA (drawn at its own size), and where a point lands.
-  state.pixels = () => {
+  // The canvas as RGBA, or the part of it from (x, y), w by h pixels.
+  state.pixels = (x = 0, y = 0, w = canvas.width, h = canvas.height) => {
     const c = document.createElement('canvas');
     c.width = canvas.width;
     c.height = canvas.height;
     const ctx = c.getContext('2d');
     ctx.drawImage(canvas, 0, 0);
-    return { width: c.width, height: c.height, data: Array.from(ctx.getImageData(0, 0, c.width, c.height).data) };
+    return { width: w, height: h, data: Array.from(ctx.getImageData(x, y, w, h).data) };
   };
-  state.showArms = (visible) => {
-    for (const p of paths) p.arm.visible = visible;
+  // Every arm shown or hidden, or only path `only`'s.
+  state.showArms = (visible, only = null) => {
+    paths.forEach((p, i) => {
+      if (only !== null && only !== i) return;
+      p.arm.visible = visible;
+      for (const group of p.arm.userData.links) group.visible = true;
+    });
+    if (only !== null) return;
     if (visible) showGoals(); else for (const a of goalArms) if (a !== null) a.visible = false;
+  };
+  // Only link `link` (0..6) of path i drawn, no other arm; showArms(true) draws them all again.
+  state.showOnlyLink = (i, link) => {
+    state.showArms(false);
+    paths[i].arm.visible = true;
+    paths[i].arm.userData.links.forEach((group, l) => { group.visible = l === link; });
+  };
+  // Where path i's link frames 1..6 are now (their origins), as the C++ side computed them.
+  state.linkOrigins = (i) => {
+    const f = paths[i].data.frames[frameAt(paths[i], state.time)];
+    return [0, 1, 2, 3, 4, 5].map((l) => [f[12 * l + 9], f[12 * l + 10], f[12 * l + 11]]);
   };
   state.project = (p) => {
     const v = new THREE.Vector3(p[0], p[1], p[2]).project(camera);

@@ -3,6 +3,7 @@
 /// \brief The exception types of multigoal. Outcomes of planning are values; exceptions are only
 /// for misuse and malformed input, and their messages name where the problem is.
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -32,5 +33,15 @@ class Interrupted : public std::runtime_error {
  private:
   int signal_;
 };
+
+/// \brief Text from a file or the command line as a message quotes it: control characters (a
+/// newline, an escape) as '?', at most `max` bytes, so that an error or a warning stays one line.
+inline std::string messageText(const std::string& text, std::size_t max = 200) {
+  std::string out = text.substr(0, max);
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return out;
+}
 
 }  // namespace multigoal

@@ -11,7 +11,8 @@
 namespace multigoal::trajectory {
 
 /// \brief Reads a path CSV with `joints` columns. Throws DataError "FILE:LINE: problem" for a
-/// wrong column count, a value that is not a finite number, or fewer than two waypoints.
+/// wrong column count, a value that is not a finite number or is beyond 100 rad, or fewer than
+/// two waypoints.
 Waypoints readPathCsv(const std::string& file, int joints);
 
 /// \brief Writes a path CSV (header q1..qN), atomically.

@@ -22,6 +22,9 @@ struct ViewPath {
   std::string label;
   trajectory::Waypoints waypoints;
   std::vector<std::pair<std::string, std::string>> figures;
+  /// \brief The file the path came from: errors about the path name it and are DataError;
+  /// empty for a path given in memory (errors name the label, InvalidArgument).
+  std::string source;
 };
 
 struct ViewOptions {
@@ -29,11 +32,19 @@ struct ViewOptions {
   std::size_t max_frames = 900;  ///< Per path: a longer trajectory is drawn at a lower rate.
 };
 
+/// \brief At most this many paths on a page (each is an arm and up to 900 frames), and labels
+/// and figures of at most kMaxText bytes (longer ones are cut): a page stays a few MB.
+inline constexpr std::size_t kMaxPaths = 8;
+inline constexpr std::size_t kMaxText = 200;
+
 /// \brief The page's data for query `k`, as JSON text. Adds the path's length, execution time
 /// (time-optimal, the robot's limits) and the rank of the goal it ends at to its figures.
-/// Throws InvalidArgument for a path of the wrong joint count, of fewer than two distinct
-/// waypoints or with a non-finite value. A path that does not start at the query's start is
-/// drawn with a warning, which is also appended to `warnings` (when given), one line each.
+/// Throws InvalidArgument for no path or more than kMaxPaths, a query out of range, and a path
+/// of the wrong joint count, of fewer than two distinct waypoints, with a value that is not
+/// finite or beyond 100 rad, or too long to time (DataError naming the file for a path with a
+/// `source`). A path that does not start at the query's start is drawn with a warning, which
+/// is also appended to `warnings` (when given), one line each. Text from a label or figure is
+/// written to messages with control characters as '?'.
 std::string viewData(const tasks::Task& task, const tasks::TaskContext& context, std::size_t k,
                      const std::vector<ViewPath>& paths, const ViewOptions& options = {},
                      std::vector<std::string>* warnings = nullptr);
