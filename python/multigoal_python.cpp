@@ -30,6 +30,7 @@
 #include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/sampling/ompl_adapters.h"
+#include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/time_optimal.h"
 #include "multigoal/view/view_page.h"
@@ -221,6 +222,28 @@ std::shared_ptr<LoadedTask> buildTask(const std::string& robot, const std::strin
   auto t = std::make_shared<LoadedTask>();
   t->task = tasks::singleQueryTask(robot, tool, profile, scene, configuration(start, "start"),
                                    std::move(goals));
+  t->context = tasks::loadContext(t->task);
+  return t;
+}
+
+// A task of one query from a MoveIt MotionPlanRequest, as `plan --request` builds it: the scene
+// seen from the robot's DH base, placed by `base` (the pose of `base_frame` in the scene).
+std::shared_ptr<LoadedTask> requestTask(const std::string& robot, const std::string& tool,
+                                        const std::string& profile, const collision::Scene& scene,
+                                        const std::string& request, const py::handle& base,
+                                        const std::string& base_frame) {
+  const auto frame = tasks::parseBaseFrame(base_frame);
+  if (!frame) {
+    throw InvalidArgument("base_frame: '" + base_frame + "' is not one of dh, base_link");
+  }
+  const kinematics::Pose X_WB = base.is_none() ? kinematics::Pose::Identity() : pose(base, "base");
+  const kinematics::Pose X_DW = tasks::dhBaseInScene(X_WB, *frame).inverse();
+  const tasks::Query q =
+      tasks::requestQuery(tasks::readMotionPlanRequest(request), kinematics::urModel(robot),
+                          collision::tool(tool), X_DW);
+  auto t = std::make_shared<LoadedTask>();
+  t->task = tasks::singleQueryTask(robot, tool, profile, tasks::sceneInFrame(scene, X_DW), q.start,
+                                   q.goal_poses);
   t->context = tasks::loadContext(t->task);
   return t;
 }
@@ -422,6 +445,15 @@ PYBIND11_MODULE(multigoal, m) {
                   "name or file, a Scene, the start and the tool centre point's goal poses "
                   "(each a 4x4 matrix or (position, quaternion w x y z)), optionally the IK "
                   "branch each is to be reached with (-1: every branch).")
+      .def_static("from_request", &requestTask, py::arg("robot"), py::arg("tool"),
+                  py::arg("profile"), py::arg("scene"), py::arg("request"),
+                  py::arg("base") = py::none(), py::arg("base_frame") = "dh",
+                  "A task of one query from a MoveIt MotionPlanRequest YAML file (as `plan "
+                  "--request`): its start, and each goal as a pose goal (a joint goal becomes "
+                  "its tool pose, so the query gets that pose's whole goal set), in the Scene. "
+                  "`base` places the robot in the scene (a 4x4 matrix or (position, quaternion "
+                  "w x y z)) by its `base_frame`: dh (the DH and controller frame) or base_link "
+                  "(the URDF's: dh turned by pi about z).")
       .def_property_readonly("name", [](const LoadedTask& t) { return t.task.name; })
       .def_property_readonly("robot", [](const LoadedTask& t) { return t.task.robot; })
       .def("__len__", [](const LoadedTask& t) { return t.task.queries.size(); })

@@ -194,3 +194,25 @@ def test_view_writes_the_page_of_a_planned_query(tmp_path):
         mg.view(task, 0, [r["path"]], str(page), labels=["a", "b"])
     with pytest.raises(ValueError):
         mg.view(task, 100, [r["path"]], str(page))
+
+
+def test_a_moveit_request_plans_to_its_pose_s_whole_goal_set():
+    fixtures = FIXTURES / "motion_bench_maker"
+    base = ([0, 0, 0.5], [0.7071067811865476, 0, 0, 0.7071067811865476])
+    task = mg.Task.from_request("ur5", "gripper", "full",
+                                mg.Scene.load(str(fixtures / "scene0002.yaml")),
+                                str(fixtures / "request0002.yaml"), base=base,
+                                base_frame="base_link")
+    # As `plan --request` (CliPlan.PlansAMoveItRequestAndImportsADirectory): the joint goal is
+    # one of its pose's goal configurations, and the plan ends there (up to whole turns).
+    goal = np.array([0.3, -1.2, 1.4, -1.8, -1.57, 0.2])
+    r = mg.plan(task, 0, goals="8", iterations=2000)
+    assert r["solved"], r["reason"]
+    turns = np.remainder(r["path"][-1] - goal + math.pi, 2 * math.pi) - math.pi
+    assert np.abs(turns).max() < 1e-6
+    with pytest.raises(ValueError, match="base_frame"):
+        mg.Task.from_request("ur5", "gripper", "full", mg.Scene("empty"),
+                             str(fixtures / "request0002.yaml"), base_frame="tool0")
+    with pytest.raises(ValueError, match="request0002.yaml.missing: cannot open file"):
+        mg.Task.from_request("ur5", "gripper", "full", mg.Scene("empty"),
+                             str(fixtures / "request0002.yaml") + ".missing")
