@@ -69,12 +69,19 @@ TEST(ViewData, FramesGoalsAndFiguresAreTheLibrarysOwn) {
                                         std::to_string(f.goals[0].equivalent_index) + ")");
 }
 
-TEST(ViewData, LongTrajectoriesAreDrawnWithFewerFrames) {
+TEST(ViewData, LongTrajectoriesAndLargeGoalSetsAreBounded) {
   const Fixture f;
   ViewOptions options;
   options.max_frames = 20;
   const json data = json::parse(viewData(f.task, f.context, 0, {f.path()}, options));
   EXPECT_LE(data["paths"][0]["times"].size(), 21u);  // sampleAtRate adds the last instant
+  // A goal set larger than kMaxGoals (the pose three times: 768 goals) lists the closest.
+  Fixture many;
+  auto& poses = many.task.queries[0].goal_poses;
+  poses = {poses[0], poses[0], poses[0]};
+  const json big = json::parse(viewData(many.task, many.context, 0, {many.path()}));
+  EXPECT_EQ(big["goals"].size(), kMaxGoals);
+  EXPECT_EQ(big["paths"][0]["reached_goal"], 0);
 }
 
 TEST(ViewData, BadPathsAreRefusedAndAWrongStartIsAWarning) {

@@ -102,6 +102,9 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return goals[a].rank < goals[b].rank; });
+  if (order.size() > kMaxGoals) order.resize(kMaxGoals);  // the closest
+  const std::size_t unlisted = order.size();
+  std::fill(listed.begin(), listed.end(), unlisted);
   for (std::size_t i = 0; i < order.size(); ++i) listed[order[i]] = i;
 
   json data;
@@ -180,13 +183,15 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
                            " (IK branch " + std::to_string(g.ik_index) + ", equivalent " +
                            std::to_string(g.equivalent_index) + ")"
                      : "none: ends " + fixed(off_goal, 3) + " rad from the nearest goal"});
-    data["paths"].push_back({{"label", cut(path.label)},
-                             {"figures", figures},
-                             {"reached_goal", at_goal ? static_cast<long>(listed[nearest]) : -1L},
-                             {"times", times},
-                             {"q", q},
-                             {"frames", frames},
-                             {"tcp", tcp}});
+    data["paths"].push_back(
+        {{"label", cut(path.label)},
+         {"figures", figures},
+         {"reached_goal",
+          at_goal && listed[nearest] != unlisted ? static_cast<long>(listed[nearest]) : -1L},
+         {"times", times},
+         {"q", q},
+         {"frames", frames},
+         {"tcp", tcp}});
   }
   // Text that is not UTF-8 (a task's name from its file) is written with U+FFFD.
   return data.dump(-1, ' ', false, json::error_handler_t::replace);

@@ -36,6 +36,8 @@ struct ViewOptions {
 /// and figures of at most kMaxText bytes (longer ones are cut): a page stays a few MB.
 inline constexpr std::size_t kMaxPaths = 8;
 inline constexpr std::size_t kMaxText = 200;
+/// \brief The goals drawn: the closest this many of a larger set (each about 500 bytes).
+inline constexpr std::size_t kMaxGoals = 512;
 
 /// \brief The page's data for query `k`, as JSON text. Adds the path's length, execution time
 /// (time-optimal, the robot's limits) and the rank of the goal it ends at to its figures.
