@@ -7,12 +7,13 @@
 //                                    [--iterations I] [--select closest|random]
 //                                    [--prune 0|1] [--time SECONDS]
 //                                    [--hessian banded|limited-memory] [--vias K]
-//                                    [--offset K]
+//                                    [--offset K] [--order distance|cost]
 //
 // Prints one row per task and backend: queries solved, starts feasible, median seconds per
 // start and per query, median seconds to the first feasible result (of the solved queries),
 // median iterations and cost evaluations per start, median length of the solved queries.
-// --offset shifts the spread queries by K (a held-out set); --vias sets random_via_starts.
+// --offset shifts the spread queries by K (a held-out set); --vias sets random_via_starts;
+// --order cost sets cheapest_initial_first.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   std::string task_list = "cubicle,vine";
   bool prune = optimisation::OptimiserOptions{}.prune_by_bound;
   int vias = optimisation::OptimiserOptions{}.random_via_starts;
+  bool cheapest = optimisation::OptimiserOptions{}.cheapest_initial_first;
   double seconds = std::numeric_limits<double>::infinity();  // all starts of a query
   auto hessian = optimisation::SolverOptions{}.hessian;
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
     if (args[i] == "--tasks") task_list = args[i + 1];
     if (args[i] == "--prune") prune = args[i + 1] == "1";
     if (args[i] == "--vias") vias = std::stoi(args[i + 1]);
+    if (args[i] == "--order") cheapest = args[i + 1] == "cost";
     if (args[i] == "--time") seconds = std::stod(args[i + 1]);
     if (args[i] == "--hessian") {
       hessian = args[i + 1] == "limited-memory" ? optimisation::HessianApproximation::kLimitedMemory
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
         options.solver.max_iterations = iterations;
         options.prune_by_bound = prune;
         options.random_via_starts = vias;
+        options.cheapest_initial_first = cheapest;
         options.max_seconds = seconds;
         options.solver.hessian = hessian;
         const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);

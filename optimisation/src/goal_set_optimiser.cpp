@@ -267,9 +267,19 @@ OptimisationResult optimiseToGoalSet(
     if (p.size() < 2) throw InvalidArgument("an initial path needs a start and an end");
     order.emplace_back(goals.nearest(p.back()), &p);
   }
-  for (const std::size_t g : startOrder(goals, start, options.nearest_first)) {
-    order.emplace_back(g, nullptr);
+  std::vector<std::size_t> own = startOrder(goals, start, options.nearest_first);
+  if (options.cheapest_initial_first) {
+    std::vector<double> initial_cost(goals.size(), std::numeric_limits<double>::infinity());
+    for (const std::size_t g : own) {
+      if (!world.isValid(goals[g].q)) continue;
+      const TrajectoryProblem p = startProblem(starts, goals[g], nullptr, nullptr);
+      initial_cost[g] = p.cost(p.initialGuess(), nullptr);
+    }
+    std::stable_sort(own.begin(), own.end(), [&](std::size_t a, std::size_t b) {
+      return initial_cost[a] < initial_cost[b];
+    });
   }
+  for (const std::size_t g : own) order.emplace_back(g, nullptr);
   // Goals whose own start failed, for the via starts after every own start.
   std::vector<std::size_t> failed;
   bool stopped = false;  // by the caller or the budget
@@ -286,6 +296,7 @@ OptimisationResult optimiseToGoalSet(
       continue;
     }
     ++best.starts;
+    best.start_goals.push_back(g);
     // An end point in collision cannot give a feasible result.
     const bool reachable = world.isValid(goals[g].q);
     const int feasible = best.feasible_starts;
@@ -320,6 +331,7 @@ OptimisationResult optimiseToGoalSet(
       // A path through the via is no shorter than the straight lines to it and on.
       if (bounded && !((*via - start).norm() + (goals[g].q - *via).norm() < bound)) continue;
       ++best.starts;
+      best.start_goals.push_back(g);
       ++best.via_starts;
       const int feasible = best.feasible_starts;
       record(solveStart(starts, goals[g], left, nullptr, &*via), goals[g], best);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/random.h"
@@ -468,6 +469,44 @@ TEST_F(Optimiser, InitialPathsAreStartsBeforeTheGoalsOwn) {
 // the second goal's own start fails and a via start to it beats the first goal's path: 5.30
 // against 5.94 rad when this test was written. In free space every own start succeeds and no via is
 // drawn. A seed repeats a run bit for bit.
+// Issue 14 item 3: with cheapest_initial_first the goals' own starts are tried in order of the
+// objective at their initial paths (the vine's cutter has no approach: the straight lines),
+// not of distance; a goal whose straight line runs through a wire comes after a clear one.
+TEST_F(Optimiser, OwnStartsAreTriedCheapestInitialPathFirst) {
+  const std::size_t k = 37;
+  const auto world = tasks::collisionWorld(*vine_, *vine_context_, k);
+  const auto& query = vine_->queries[k];
+  const auto goals = tasks::goalSet(*vine_, *vine_context_, k).closest(query.start, 8);
+  OptimiserOptions options;
+  options.setTool(vine_context_->tool);
+  ASSERT_EQ(options.approach_distance, 0.0);
+  options.solver.max_iterations = 3;
+  options.prune_by_bound = false;
+  options.random_via_starts = 0;
+  ProblemOptions problem = options.problem;
+  problem.field =
+      std::make_shared<collision::DistanceField>(collision::distanceField(world, options.field));
+  std::vector<double> cost;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    const TrajectoryProblem p(world, query.start, goals[g].q, problem);
+    cost.push_back(world.isValid(goals[g].q) ? p.cost(p.initialGuess(), nullptr)
+                                             : std::numeric_limits<double>::infinity());
+  }
+  const auto cheapest = optimiseToGoalSet(world, query.start, goals, options);
+  ASSERT_EQ(cheapest.start_goals.size(), goals.size());
+  for (std::size_t i = 1; i < goals.size(); ++i) {
+    EXPECT_LE(cost[cheapest.start_goals[i - 1]], cost[cheapest.start_goals[i]]) << i;
+  }
+  options.cheapest_initial_first = false;
+  const auto nearest = optimiseToGoalSet(world, query.start, goals, options);
+  ASSERT_EQ(nearest.start_goals.size(), goals.size());
+  for (std::size_t i = 1; i < goals.size(); ++i) {
+    EXPECT_LE((goals[nearest.start_goals[i - 1]].q - query.start).norm(),
+              (goals[nearest.start_goals[i]].q - query.start).norm());
+  }
+  EXPECT_NE(cheapest.start_goals, nearest.start_goals) << "the two orders coincide here";
+}
+
 TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
   const std::size_t k = 37;
   const auto world = tasks::collisionWorld(*vine_, *vine_context_, k);

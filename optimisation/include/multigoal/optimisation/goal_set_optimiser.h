@@ -53,6 +53,11 @@ struct OptimiserOptions {
   /// \brief Try the goals in order of joint-space distance from the start (the nearest first),
   /// not in the order given: with a budget, the starts most likely to pay come first.
   bool nearest_first = true;
+  /// \brief Try the goals in order of their own start's cost before it is solved (the
+  /// objective, smoothness plus obstacle penalty, at the straight or approach path), the
+  /// cheapest first, instead of by distance: a goal whose straight path runs through an
+  /// obstacle comes after one whose path is clear. Ties keep nearest_first's order.
+  bool cheapest_initial_first = true;
   /// \brief Discrete mode: skip a goal whose straight-line distance from the start is no
   /// shorter than the best path found (no path to it can be shorter: a lower bound).
   bool prune_by_bound = true;
@@ -105,6 +110,8 @@ struct OptimisationResult {
   int converged_starts = 0;
   int feasible_starts = 0;  ///< Starts whose result passed the dense re-check.
   int via_starts = 0;       ///< Of `starts`, those through a random via (random_via_starts).
+  /// \brief The goal of each start (an index into the goal set), in the order tried.
+  std::vector<std::size_t> start_goals;
   /// \brief The goal the kept result was started from (discrete: where it ends).
   goalsets::GoalConfiguration goal;
   /// \brief Continuous mode: the goal-set configuration nearest the result's end point.
