@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
 #include "multigoal/trajectory/path_csv.h"
 #include "multigoal/view/view_page.h"
 
@@ -62,9 +63,7 @@ view::ViewPath readRun(const std::string& given, const std::string& task_name, s
   if (!goals.empty())
     path.figures.emplace_back("goals given", goals + " (" + text(summary, "select") + ")");
   if (const auto t = summary.find("planning_time"); t != summary.end() && t->is_number()) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(3) << t->get<double>() << " s";
-    path.figures.emplace_back("planning time", s.str());
+    path.figures.emplace_back("planning time", formatFixed(t->get<double>(), 3) + " s");
   }
   if (const std::string i = text(summary, "iterations"); !i.empty()) {
     path.figures.emplace_back("iterations", i);

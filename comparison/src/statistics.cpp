@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "format.h"
+#include "multigoal/core/number_parsing.h"
 
 namespace multigoal::comparison {
 
@@ -129,14 +130,7 @@ namespace {
 
 std::string field(double v) { return std::isfinite(v) ? formatNumber(v) : ""; }
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+std::string fixed(double v, int digits) { return std::isfinite(v) ? formatFixed(v, digits) : "-"; }
 
 std::string withInterval(const Interval& i, int digits) {
   if (i.n == 0) return "-";

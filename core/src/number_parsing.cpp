@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 namespace multigoal {
 
@@ -11,6 +12,14 @@ std::string formatDouble(double value) {
   char buffer[32];  // the longest shortest form of a double is 24 characters
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, value + 0.0);  // -0 + 0 = +0
   return std::string(buffer, r.ptr);
+}
+
+std::string formatFixed(double value, int digits) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << value;
+  return s.str();
 }
 
 std::optional<double> parseDouble(const std::string& text) {

@@ -13,6 +13,7 @@
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/trajectory/time_optimal.h"
 
@@ -69,14 +70,6 @@ json joints(const Eigen::VectorXd& q) {
   json out = json::array();
   for (int j = 0; j < q.size(); ++j) out.push_back(rounded(q[j], 1e5));
   return out;
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
 }
 
 }  // namespace
@@ -144,7 +137,7 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
     const double off_start = (distinct.front() - query.start).norm();
     if (off_start > 1e-6) {
       const std::string w = messageText(path.source.empty() ? path.label : path.source) +
-                            ": does not start at the query's start (" + fixed(off_start, 3) +
+                            ": does not start at the query's start (" + formatFixed(off_start, 3) +
                             " rad away)";
       data["warnings"].push_back(w);
       if (warnings) warnings->push_back(w);
@@ -174,15 +167,15 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
     const bool at_goal = off_goal <= 1e-6;
     json figures = json::array();
     for (const auto& [name, value] : path.figures) figures.push_back({cut(name), cut(value)});
-    figures.push_back({"path length", fixed(trajectory::pathLength(distinct), 3) + " rad"});
-    figures.push_back({"execution time", fixed(duration, 3) + " s (time-optimal)"});
+    figures.push_back({"path length", formatFixed(trajectory::pathLength(distinct), 3) + " rad"});
+    figures.push_back({"execution time", formatFixed(duration, 3) + " s (time-optimal)"});
     const auto& g = goals[nearest];
     figures.push_back(
         {"goal", at_goal
                      ? "rank " + std::to_string(g.rank) + " of " + std::to_string(goals.size()) +
                            " (IK branch " + std::to_string(g.ik_index) + ", equivalent " +
                            std::to_string(g.equivalent_index) + ")"
-                     : "none: ends " + fixed(off_goal, 3) + " rad from the nearest goal"});
+                     : "none: ends " + formatFixed(off_goal, 3) + " rad from the nearest goal"});
     data["paths"].push_back(
         {{"label", cut(path.label)},
          {"figures", figures},

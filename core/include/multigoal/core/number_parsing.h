@@ -24,4 +24,7 @@ std::optional<long long> parseInteger(const std::string& text);
 /// -0 is written "0", infinities "inf" and "-inf", NaN "nan".
 std::string formatDouble(double value);
 
+/// \brief `value` with `digits` digits after the point, for people to read ("3.985").
+std::string formatFixed(double value, int digits);
+
 }  // namespace multigoal
