@@ -8,13 +8,17 @@
 //                                    [--prune 0|1] [--time SECONDS]
 //                                    [--hessian banded|limited-memory] [--vias K]
 //                                    [--offset K] [--order distance|cost]
+//                                    [--sampled K] [--sampled-share F]
 //
 // Prints one row per task and backend: queries solved, starts feasible, median seconds per
 // start and per query, median seconds to the first feasible result (of the solved queries),
 // median iterations and cost evaluations per start, median length of the solved queries.
 // --offset shifts the spread queries by K (a held-out set); --vias sets random_via_starts;
-// --order cost sets cheapest_initial_first.
+// --order cost sets cheapest_initial_first. --sampled K gives the optimiser, as its first
+// starts, RRTConnect+S paths to K distinct goals of the set (sampling::pathsToDistinctGoals),
+// found in the fraction F (default 0.25) of --time, which the sampling counts against.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -24,6 +28,8 @@
 
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/plan.h"
+#include "multigoal/sampling/ompl_adapters.h"
+#include "multigoal/sampling/paths_to_goals.h"
 #include "multigoal/tasks/task.h"
 
 namespace {
@@ -55,6 +61,8 @@ int main(int argc, char** argv) {
   bool cheapest = optimisation::OptimiserOptions{}.cheapest_initial_first;
   double seconds = std::numeric_limits<double>::infinity();  // all starts of a query
   auto hessian = optimisation::SolverOptions{}.hessian;
+  std::size_t sampled = 0;      // RRTConnect+S paths to distinct goals as the first starts
+  double sampled_share = 0.25;  // of the time budget, for all of them together
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
     if (args[i] == "--offset") offset = static_cast<std::size_t>(std::stoul(args[i + 1]));
@@ -70,6 +78,8 @@ int main(int argc, char** argv) {
     if (args[i] == "--vias") vias = std::stoi(args[i + 1]);
     if (args[i] == "--order") cheapest = args[i + 1] == "cost";
     if (args[i] == "--time") seconds = std::stod(args[i + 1]);
+    if (args[i] == "--sampled") sampled = static_cast<std::size_t>(std::stoul(args[i + 1]));
+    if (args[i] == "--sampled-share") sampled_share = std::stod(args[i + 1]);
     if (args[i] == "--hessian") {
       hessian = args[i + 1] == "limited-memory" ? optimisation::HessianApproximation::kLimitedMemory
                                                 : optimisation::HessianApproximation::kBanded;
@@ -118,7 +128,31 @@ int main(int argc, char** argv) {
         options.cheapest_initial_first = cheapest;
         options.max_seconds = seconds;
         options.solver.hessian = hessian;
-        const auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
+        // Sampled starts: RRTConnect+S to `sampled` distinct goals, one after another within
+        // the share; their time comes out of the optimiser's budget and is counted.
+        double sampling_seconds = 0.0;
+        std::size_t sampled_paths = 0;
+        if (sampled > 0) {
+          const auto begin = std::chrono::steady_clock::now();
+          const auto elapsed = [&] {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+          };
+          // The sampling planners' checker, as `multigoal plan` sets it.
+          auto sampling_world = std::make_shared<collision::CollisionWorld>(world);
+          sampling_world->setChecker(collision::CollisionWorld::Checker::kSpheres);
+          const auto problem = sampling::makeProblem(sampling_world, q.start, set);
+          const double share = sampled_share * seconds;
+          const auto paths =
+              sampling::pathsToDistinctGoals(problem.si, q.start, set, sampled, 1,
+                                             [&](std::size_t) { return elapsed() >= share; });
+          for (const auto& p : paths) options.initial_paths.push_back(p.path);
+          sampled_paths = paths.size();
+          sampling_seconds = elapsed();
+          options.max_seconds = seconds - sampling_seconds;
+        }
+        auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
+        r.seconds += sampling_seconds;
+        for (auto& point : r.progress) point.first += sampling_seconds;
         solved += r.status == optimisation::OptimisationResult::Status::kSolved ? 1 : 0;
         feasible += r.feasible_starts;
         starts += r.starts;
@@ -136,11 +170,13 @@ int main(int argc, char** argv) {
           }
         }
         std::fprintf(
-            stderr, "%s %zu %s: %s %d/%d %.2f s length %.4f rank %d iterations %d converged %d\n",
+            stderr,
+            "%s %zu %s: %s %d/%d %.2f s length %.4f rank %d iterations %d converged %d "
+            "sampled %zu in %.3f s\n",
             name, k, backend_name.c_str(),
             r.status == optimisation::OptimisationResult::Status::kSolved ? "solved" : "no",
             r.feasible_starts, r.starts, r.seconds, r.length, r.goal.rank, r.iterations,
-            r.converged_starts);
+            r.converged_starts, sampled_paths, sampling_seconds);
       }
       std::printf("| %s | %s | %s | %d/%d | %d/%d | %.3f | %.2f | %.3f | %.1f | %.1f | %.2f |\n",
                   name, backend_name.c_str(), mode_name.c_str(), solved, queries, feasible, starts,

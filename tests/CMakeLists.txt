@@ -54,6 +54,7 @@ multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigo
 multigoal_add_test(test_moveit_request tasks/test_moveit_request.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::sampling multigoal::tasks)
+multigoal_add_test(test_paths_to_goals sampling/test_paths_to_goals.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_trajectory_problem optimisation/test_trajectory_problem.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_optimiser_planner planners/test_optimiser_planner.cpp LIBS multigoal::planners multigoal::tasks)
