@@ -12,6 +12,8 @@
 #include "commands.h"
 #include "multigoal/comparison/report.h"
 #include "multigoal/comparison/sweep.h"
+#include "multigoal/comparison/sweep_view.h"
+#include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 
 namespace multigoal::cli {
@@ -52,10 +54,45 @@ std::string optionOf(const std::string& field, bool query_list) {
   return "--" + field;  // planners, seeds, checkpoints, jobs, shard
 }
 
+void addViewOptions(CLI::App& cmd, bool& view, std::string& view_query) {
+  cmd.add_flag("--view", view,
+               "Also write view.html: the 3D page of one query, each planner's median and "
+               "shortest paths at the smallest and largest N");
+  cmd.add_option("--view-query", view_query,
+                 "The query index that page draws (default: the sweep's first)");
+}
+
 void printReport(const comparison::ReportFiles& files, const std::string& dir, std::ostream& out) {
   out << files.table << "\nwrote " << dir << "/summary.csv, summary.md, ompl/*.log";
   out << (files.plotted ? ", plots/*.png and plots/*.svg\n"
                         : " (gnuplot is missing: plots/*.gp and .dat only)\n");
+}
+
+// --view: the sweep's 3D page, DIR/view.html, before the report (whose summary.md links it).
+// The sweep's outputs stand without it: what keeps it from being written is a warning.
+void writeView(const std::string& dir, const tasks::Task* task, std::optional<std::size_t> query,
+               const std::string& command, std::ostream& out) {
+  std::vector<std::string> warnings;
+  std::string page;
+  try {
+    page = comparison::writeSweepView(dir, task, query, warnings);
+  } catch (const std::exception& e) {
+    warnings.push_back("view.html not written: " + std::string(e.what()));
+  }
+  for (const auto& w : warnings)
+    std::cerr << command << ": warning: " << messageText(w, 400) << '\n';
+  if (!page.empty()) out << "wrote " << page << '\n';
+}
+
+// --view-query: a query index of the task (and, given `sweep`, one of the sweep's queries).
+std::optional<std::size_t> viewQuery(const std::string& text, const tasks::Task& task,
+                                     const std::vector<std::size_t>* sweep) {
+  if (text.empty()) return std::nullopt;
+  const std::size_t q = parseQueryIndex(text, task.queries.size(), "--view-query");
+  if (sweep != nullptr && std::find(sweep->begin(), sweep->end(), q) == sweep->end()) {
+    throw UsageError("--view-query: query " + text + " is not one of the sweep's queries");
+  }
+  return q;
 }
 
 struct CompareOptions {
@@ -76,6 +113,8 @@ struct CompareOptions {
   bool no_report = false;
   bool colliding = false;
   std::string checker = "spheres";
+  bool view = false;
+  std::string view_query;
 };
 
 std::vector<std::size_t> parseQueries(const CompareOptions& opt, const tasks::Task& task) {
@@ -210,10 +249,13 @@ Command addCompareCommand(CLI::App& app) {
   cmd->add_option("--checker", opt->checker,
                   "Collision checker: spheres (SIMD, conservative) | fcl (exact)")
       ->capture_default_str();
+  addViewOptions(*cmd, opt->view, opt->view_query);
 
   return [opt](std::ostream& out) {
     const tasks::Task task = tasks::task(opt->task);
     const comparison::SweepSpec spec = sweepSpec(*opt, task);
+    if (!opt->view && !opt->view_query.empty()) throw UsageError("--view-query: needs --view");
+    const auto view_query = viewQuery(opt->view_query, task, &spec.queries);  // or the first
 
     // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
     const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -234,6 +276,10 @@ Command addCompareCommand(CLI::App& app) {
         },
         "multigoal compare");
     if (tty) std::cerr << '\n';
+    if (opt->view) {
+      writeView(opt->out, &task, view_query.value_or(spec.queries.front()), "multigoal compare",
+                out);
+    }
     if (opt->no_report) {
       out << "wrote " << opt->out << "/runs.csv\n";
       return static_cast<int>(kExitOk);
@@ -244,12 +290,31 @@ Command addCompareCommand(CLI::App& app) {
 }
 
 Command addReportCommand(CLI::App& app) {
-  auto dir = std::make_shared<std::string>();
+  struct Options {
+    std::string dir;
+    bool view = false;
+    std::string view_query;
+  };
+  auto opt = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("report", "Redraw a sweep's summary and plots from its runs.csv");
-  cmd->add_option("dir", *dir, "The sweep's directory")->required();
-  return [dir](std::ostream& out) {
-    printReport(comparison::writeReport(*dir), *dir, out);
+  cmd->add_option("dir", opt->dir, "The sweep's directory")->required();
+  addViewOptions(*cmd, opt->view, opt->view_query);
+  return [opt](std::ostream& out) {
+    if (!opt->view && !opt->view_query.empty()) throw UsageError("--view-query: needs --view");
+    if (opt->view) {
+      // The task by the name its runs give, as compare was given it.
+      std::optional<std::size_t> query;
+      if (!opt->view_query.empty()) {
+        const auto v = parseInteger(opt->view_query);
+        if (!v || *v < 0) {
+          throw UsageError("--view-query: '" + opt->view_query + "' is not a query index");
+        }
+        query = static_cast<std::size_t>(*v);
+      }
+      writeView(opt->dir, nullptr, query, "multigoal report", out);
+    }
+    printReport(comparison::writeReport(opt->dir), opt->dir, out);
     return static_cast<int>(kExitOk);
   };
 }

@@ -13,4 +13,8 @@ std::string formatNumber(double value);
 /// they hold letters, digits and _+*.#=- only; "" when `label` does, else why not.
 std::string labelProblem(const std::string& label);
 
+/// \brief `text` as a file name's stem: letters, digits and '-' kept, '*' as "star", anything
+/// else '_' (no '/', no "..").
+std::string fileStem(const std::string& text);
+
 }  // namespace multigoal::comparison

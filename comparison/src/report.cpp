@@ -32,20 +32,6 @@ class LogWriter : public ompl::tools::Benchmark {
   CompleteExperiment& experiment() { return exp_; }
 };
 
-std::string fileStem(const std::string& text) {
-  std::string s;
-  for (char c : text) {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '-') {
-      s += c;
-    } else if (c == '*') {
-      s += "star";
-    } else {
-      s += '_';
-    }
-  }
-  return s;
-}
-
 std::string dat(double v) { return std::isfinite(v) ? formatNumber(v) : "NaN"; }
 
 // The x of a group: N as asked, or for "all" the mean size of the goal sets.
@@ -443,7 +429,14 @@ ReportFiles writeReport(const std::string& dir) {
   ReportFiles files;
   writeFile(root / "summary.csv", formatSummaryCsv(summaries), files);
   files.table = formatSummaryTable(summaries);
-  writeFile(root / "summary.md", files.table, files);
+  // The sweep's 3D page (compare --view, report --view), when there is one.
+  std::error_code ignored;
+  const bool page = fs::is_regular_file(root / "view.html", ignored);
+  writeFile(root / "summary.md",
+            files.table + (page ? "\n[The 3D page](view.html): one query's median and shortest "
+                                  "paths for each planner at the smallest and largest N.\n"
+                                : ""),
+            files);
 
   // OMPL benchmark logs of every planner's runs (every family), one per task, selection and N.
   std::set<std::tuple<std::string, goalsets::Selection, GoalCount>> experiments;

@@ -25,6 +25,20 @@ std::string labelProblem(const std::string& label) {
   return "";
 }
 
+std::string fileStem(const std::string& text) {
+  std::string s;
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '-') {
+      s += c;
+    } else if (c == '*') {
+      s += "star";
+    } else {
+      s += '_';
+    }
+  }
+  return s;
+}
+
 const std::string& csvHeader() {
   static const std::string header =
       "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"

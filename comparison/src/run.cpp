@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "format.h"
 #include "multigoal/comparison/sweep.h"
@@ -8,6 +9,7 @@
 #include "multigoal/planners/plan.h"
 #include "multigoal/sampling/plan.h"
 #include "multigoal/trajectory/path.h"
+#include "multigoal/trajectory/path_csv.h"
 #include "multigoal/trajectory/time_optimal.h"
 
 namespace multigoal::comparison {
@@ -76,8 +78,17 @@ sampling::PlanResult planRun(const RunKey& key, const SweepSpec& spec, const Loa
 
 }  // namespace
 
+std::string runPathFile(const std::string& dir, const RunKey& key) {
+  return (std::filesystem::path(dir) / "paths" /
+          (std::to_string(key.query) + "_" + fileStem(key.planner) + "_" +
+           goalsets::toString(key.select) + "_" + key.goals.toString() + "_" +
+           std::to_string(key.seed) + ".csv"))
+      .string();
+}
+
 std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,
-                            const std::function<void(const std::string&)>& warn) {
+                            const std::function<void(const std::string&)>& warn,
+                            kinematics::Path* path) {
   const auto& start = loaded.task.queries.at(key.query).start;
   auto world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(loaded.task, loaded.context, key.query));
@@ -115,6 +126,11 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
       row.time_to_first = run.time_to_first_solution;
     }
     rows.push_back(row);
+  }
+  if (path != nullptr) {
+    *path = run.snapshots.size() == spec.checkpoints.size() && !run.snapshots.empty()
+                ? run.snapshots.back().path
+                : kinematics::Path{};
   }
   return rows;
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "format.h"
+#include "multigoal/comparison/sweep.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/directory_lock.h"
@@ -143,6 +144,23 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   AtomicFile d((fs::path(dir) / "sweep.txt").string());
   d.stream() << description;
   d.commit();
+  // Each run's path file, before the rows (as a sweep writes them): from its input, or none.
+  for (const auto& id : order) {
+    const RunKey& key = runs.at(id).front().key;
+    const std::string from = runPathFile(fs::path(source.at(id)).parent_path().string(), key);
+    const std::string to = runPathFile(dir, key);
+    std::error_code ignored;
+    if (fs::exists(from, ignored)) {
+      if (fs::exists(to, ignored) && fs::equivalent(from, to, ignored)) continue;
+      const std::string text = slurp(from);
+      fs::create_directories(fs::path(to).parent_path());
+      AtomicFile path(to);
+      path.stream() << text;
+      path.commit();
+    } else {
+      fs::remove(to, ignored);
+    }
+  }
   AtomicFile out((fs::path(dir) / "runs.csv").string());
   out.stream() << csvHeader() << '\n';
   for (const auto& id : order) {

@@ -11,6 +11,7 @@
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/directory_lock.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/trajectory/path_csv.h"
 #include "worker_pool.h"
 
 namespace multigoal::comparison {
@@ -112,8 +113,17 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
           std::fprintf(stderr, "\n%s: %s\n", program.c_str(), message.c_str());
         };
         std::string text;
-        for (const Row& row : executeRun(todo[i], spec, loaded, warn)) {
+        kinematics::Path path;
+        for (const Row& row : executeRun(todo[i], spec, loaded, warn, &path)) {
           text += formatRow(row) + "\n";
+        }
+        const std::string path_file = runPathFile(dir, todo[i]);
+        if (!path.empty()) {
+          fs::create_directories(fs::path(path_file).parent_path());
+          trajectory::Waypoints waypoints(path.begin(), path.end());
+          trajectory::writePathCsv(waypoints, path_file);
+        } else {
+          fs::remove(path_file);  // an earlier, interrupted try's
         }
         return text;
       },

@@ -197,6 +197,161 @@ TEST_F(Compare, WritesPlotsAndALogOmplReads) {
   EXPECT_NE(log.find("solution length REAL\n"), std::string::npos);
 }
 
+// Issue 17: every solved run keeps its path at the last checkpoint (DIR/paths/, the length of
+// its row to 1e-9 rad), and `report --view` draws one query's median paths into DIR/view.html,
+// which summary.md links.
+TEST_F(Compare, KeepsEachSolvedRunsPathAndDrawsTheSweepsPage) {
+  const fs::path a = scratch() / "vine_a";
+  std::size_t solved = 0;
+  for (const auto& r : csv(a / "runs.csv")) {
+    if (r.size() < 11 || r[0] == "task" || r[8] != "1000") continue;
+    std::string planner;
+    for (char c : r[2])
+      planner += c == '*' ? std::string("star") : std::string(1, c == '+' ? '_' : c);
+    const fs::path file =
+        a / "paths" / (r[1] + "_" + planner + "_" + r[3] + "_" + r[4] + "_" + r[6] + ".csv");
+    EXPECT_EQ(fs::exists(file), r[9] == "1") << file;
+    if (r[9] != "1" || !fs::exists(file)) continue;
+    ++solved;
+    const auto rows = csv(file);
+    ASSERT_GE(rows.size(), 3u) << file;
+    EXPECT_EQ(rows[0][0], "q1");
+    double length = 0.0;
+    for (std::size_t i = 2; i < rows.size(); ++i) {
+      double d2 = 0.0;
+      for (std::size_t j = 0; j < 6; ++j) {
+        const double d = std::stod(rows[i][j]) - std::stod(rows[i - 1][j]);
+        d2 += d * d;
+      }
+      length += std::sqrt(d2);
+    }
+    EXPECT_NEAR(length, std::stod(r[10]), 1e-9) << file;
+  }
+  EXPECT_GT(solved, 4u);
+
+  const fs::path v = scratch() / "vine_view";
+  fs::remove_all(v);
+  fs::copy(a, v, fs::copy_options::recursive);
+  Result r = run("report " + v.string() + " --view --view-query 40");
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + (v / "view.html").string() + "\n"), std::string::npos) << r.out;
+  const std::string page = slurp(v / "view.html");
+  // Query 40's closest runs at N = 3 and N = 1, each planner's one seed: up to four paths,
+  // one for each such run that solved.
+  std::size_t drawn = 0;
+  for (const auto& row : csv(a / "runs.csv")) {
+    if (row.size() > 9 && row[1] == "40" && row[3] == "closest" && row[8] == "1000" &&
+        row[9] == "1") {
+      ++drawn;
+      EXPECT_NE(page.find("\"label\":\"" + row[2] + ", N = " + row[4] + "\""), std::string::npos)
+          << row[2];
+    }
+  }
+  EXPECT_GT(drawn, 0u);
+  std::size_t labels = 0;
+  for (std::size_t at = page.find("\"label\":\""); at != std::string::npos;
+       at = page.find("\"label\":\"", at + 1))
+    ++labels;
+  EXPECT_EQ(labels, drawn);
+  EXPECT_NE(slurp(v / "summary.md").find("[The 3D page](view.html)"), std::string::npos);
+
+  // Without the path files the page is not written, in one warning; the report still is.
+  fs::remove_all(v / "paths");
+  fs::remove(v / "view.html");
+  r = run("report " + v.string() + " --view");
+  EXPECT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_FALSE(fs::exists(v / "view.html"));
+  EXPECT_NE(r.err.find("multigoal report: warning: view.html not written: " + v.string() +
+                       ": no path of query 0 to draw\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(v / "summary.md").find("view.html"), std::string::npos);
+  // --view-query is a query of the sweep, and needs --view.
+  r = run(sweep("vine", queries("vine"), v) + " --view --view-query 7");
+  EXPECT_EQ(exitCode(r), 2);
+  EXPECT_EQ(r.err,
+            "multigoal compare: error: --view-query: query 7 is not one of the sweep's queries\n");
+  r = run(sweep("vine", queries("vine"), v) + " --view-query 40");
+  EXPECT_EQ(exitCode(r), 2);
+  EXPECT_EQ(r.err, "multigoal compare: error: --view-query: needs --view\n");
+}
+
+// The page's choice, on a runs file made here (one real path, under every run's name): per
+// planner and N the median run by length and the shortest, the largest N first, at most eight
+// paths, and one warning line for what is left out.
+TEST_F(Compare, TheSweepsPageDrawsMediansThenTheShortest) {
+  const fs::path a = scratch() / "vine_a", h = scratch() / "vine_by_hand";
+  fs::remove_all(h);
+  fs::create_directories(h / "paths");
+  fs::path real;
+  for (const auto& f : fs::directory_iterator(a / "paths")) {
+    if (f.path().filename().string().rfind("40_", 0) == 0) real = f.path();
+  }
+  ASSERT_FALSE(real.empty());
+  std::ofstream runs(h / "runs.csv");
+  runs << "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
+          "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all\n";
+  const auto row = [&](const std::string& planner, int goals, int seed, double length) {
+    runs << "vine,40," << planner << ",closest," << goals << "," << goals << "," << seed
+         << ",iterations,100,";
+    if (length > 0) {
+      runs << "1," << length << ",3,1,100,0.1,0.2,1.5,1.5\n";
+      fs::copy_file(real, h / "paths" /
+                              ("40_" + planner + "_closest_" + std::to_string(goals) + "_" +
+                               std::to_string(seed) + ".csv"));
+    } else {
+      runs << "0,,,,100,,0.2,1.5,1.5\n";
+    }
+  };
+  row("P1", 1, 1, 3.0);  // P1 at N = 1: seed 3 is the median (2 rad), seed 2 the shortest
+  row("P1", 1, 2, 1.0);
+  row("P1", 1, 3, 2.0);
+  row("P1", 1, 4, 4.0);
+  row("P1", 5, 1, 0.0);  // P1 at N = 5: none solved
+  for (int p = 2; p <= 6; ++p) row("P" + std::to_string(p), 1, 1, 4.0);
+  row("P2", 5, 1, 2.5);  // P2 at N = 5: first on the page
+  runs.flush();
+  const auto labels = [&] {
+    const std::string page = slurp(h / "view.html");
+    std::vector<std::string> found;
+    for (std::size_t at = page.find("\"label\":\""); at != std::string::npos;
+         at = page.find("\"label\":\"", at + 1)) {
+      found.push_back(page.substr(at + 9, page.find('"', at + 9) - at - 9));
+    }
+    return found;
+  };
+  Result r = run("report " + h.string() + " --view");
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_EQ(labels(), (std::vector<std::string>{"P2, N = 5", "P1, N = 1, median", "P2, N = 1",
+                                                "P3, N = 1", "P4, N = 1", "P5, N = 1", "P6, N = 1",
+                                                "P1, N = 1, shortest"}));
+  // A path's figures come before its label in the page's JSON (keys in order).
+  const std::string page = slurp(h / "view.html");
+  const auto figures_of = [&](const std::string& label) {
+    const std::size_t at = page.find("\"label\":\"" + label + "\"");
+    const std::size_t from = page.rfind("\"label\":", at - 1);
+    return page.substr(from == std::string::npos ? 0 : from, at - from);
+  };
+  EXPECT_NE(figures_of("P1, N = 1, median")
+                .find("[\"seed\",\"3\"],[\"run\",\"median of 4 solved (4 runs)\"]"),
+            std::string::npos);
+  EXPECT_NE(figures_of("P1, N = 1, shortest")
+                .find("[\"seed\",\"2\"],[\"run\",\"shortest of 4 solved (4 runs)\"]"),
+            std::string::npos);
+  EXPECT_EQ(r.err, "multigoal report: warning: P1, N = 5: no solved run of query 40 to draw\n");
+  // Three planners more: past eight paths, the shortest and the last medians are left out.
+  for (int p = 7; p <= 9; ++p) row("P" + std::to_string(p), 1, 1, 4.0);
+  runs.close();
+  r = run("report " + h.string() + " --view");
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_EQ(labels().size(), 8u);
+  EXPECT_EQ(labels().back(), "P7, N = 1");
+  EXPECT_NE(r.err.find("multigoal report: warning: 3 paths left out (a page holds at most 8): "
+                       "P8, N = 1; P9, N = 1; P1, N = 1, shortest\n"),
+            std::string::npos)
+      << r.err;
+}
+
 // OMPL's own reader (ompl-demos' ompl_benchmark_statistics, from scripts/setup-deps) loads the
 // log of both families' runs into its database with the runs and lengths of runs.csv.
 TEST_F(Compare, OmplsBenchmarkStatisticsReadsTheLog) {
@@ -301,6 +456,18 @@ TEST_F(Compare, ShardsMergeIntoTheWholeSweep) {
   const Result r = run("merge " + s0.string() + " " + s1.string() + " --out " + m.string());
   ASSERT_EQ(exitCode(r), 0) << r.err;
   EXPECT_EQ(deterministic(m / "runs.csv"), deterministic(scratch() / "cubicle_a" / "runs.csv"));
+  // Each run's path file comes along from its shard.
+  std::size_t paths = 0;
+  for (const fs::path& shard : {s0, s1}) {
+    for (const auto& f : fs::directory_iterator(shard / "paths")) {
+      ++paths;
+      EXPECT_EQ(slurp(m / "paths" / f.path().filename()), slurp(f.path())) << f.path();
+    }
+  }
+  EXPECT_GT(paths, 0u);
+  EXPECT_EQ(static_cast<std::size_t>(
+                std::distance(fs::directory_iterator(m / "paths"), fs::directory_iterator())),
+            paths);
   // A shard given twice (or as its runs.csv) merges to the same result: its runs agree.
   const fs::path m2 = scratch() / "merged2";
   ASSERT_EQ(exitCode(run("merge " + s0.string() + " " + (s1 / "runs.csv").string() + " " +

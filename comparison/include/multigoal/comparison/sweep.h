@@ -22,9 +22,17 @@ struct LoadedTask {
 
 /// \brief Runs one run and returns its rows, one per checkpoint. Every planner is made by the
 /// registry (planners::makePlanner) from the run's planner name. `warn` is told, in one line,
-/// of paths the exact re-check rejected (a checker bug: never expected).
+/// of paths the exact re-check rejected (a checker bug: never expected). With `path`, the
+/// run's path at its last checkpoint is put there (empty: none by then).
 std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& task,
-                            const std::function<void(const std::string&)>& warn);
+                            const std::function<void(const std::string&)>& warn,
+                            kinematics::Path* path = nullptr);
+
+/// \brief Where a sweep in `dir` keeps the path of run `key` at its last checkpoint (a path CSV,
+/// trajectory/path_csv.h; none for a run without a path then): DIR/paths/QUERY_PLANNER_SELECT_
+/// N_SEED.csv, the planner's name as a file stem ('*' as "star", other signs '_'). One task per
+/// directory, so the task is not in the name.
+std::string runPathFile(const std::string& dir, const RunKey& key);
 
 struct SweepProgress {
   std::size_t total = 0;    ///< Runs of this sweep (this shard).
@@ -34,7 +42,9 @@ struct SweepProgress {
 };
 
 /// \brief Runs the sweep into DIR/runs.csv with `spec.jobs` worker processes (one forked per
-/// run; each run single-threaded), each run's rows appended in one write when it finishes. Runs
+/// run; each run single-threaded), each run's rows appended in one write when it finishes, its
+/// path written to runPathFile() before them (atomically: a path file with no rows is a run
+/// that died before its rows, and is written again when the run is). Runs
 /// already complete in the file are skipped; rows of an incomplete run (a torn write) are dropped
 /// first. `report` is called about twice a second from the calling thread. Throws DataError when
 /// DIR holds a sweep with other checkpoints.
