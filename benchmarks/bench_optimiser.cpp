@@ -16,7 +16,8 @@
 // --offset shifts the spread queries by K (a held-out set); --vias sets random_via_starts;
 // --order cost sets cheapest_initial_first. --sampled K gives the optimiser, as its first
 // starts, RRTConnect+S paths to K distinct goals of the set (sampling::pathsToDistinctGoals),
-// found in the fraction F (default 0.25) of --time, which the sampling counts against.
+// found in the fraction F (default 0.25) of --time, which the sampling counts against (per
+// query and to the first feasible result; not per start).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -78,12 +79,20 @@ int main(int argc, char** argv) {
     if (args[i] == "--vias") vias = std::stoi(args[i + 1]);
     if (args[i] == "--order") cheapest = args[i + 1] == "cost";
     if (args[i] == "--time") seconds = std::stod(args[i + 1]);
-    if (args[i] == "--sampled") sampled = static_cast<std::size_t>(std::stoul(args[i + 1]));
+    if (args[i] == "--sampled") sampled = static_cast<std::size_t>(std::stoi(args[i + 1]));
     if (args[i] == "--sampled-share") sampled_share = std::stod(args[i + 1]);
     if (args[i] == "--hessian") {
       hessian = args[i + 1] == "limited-memory" ? optimisation::HessianApproximation::kLimitedMemory
                                                 : optimisation::HessianApproximation::kBanded;
     }
+  }
+  // The sampling's share of a finite budget: without one its runs would never be stopped.
+  if (sampled > 1000 || (sampled > 0 && (!std::isfinite(seconds) || !(sampled_share > 0.0) ||
+                                         !(sampled_share <= 1.0)))) {
+    std::fprintf(stderr,
+                 "bench_optimiser: --sampled K (0 to 1000) needs --time SECONDS and a "
+                 "--sampled-share in (0, 1]\n");
+    return 2;
   }
   const auto mode =
       optimisation::parseGoalMode(mode_name).value_or(optimisation::GoalMode::kDiscrete);
@@ -157,7 +166,7 @@ int main(int argc, char** argv) {
         feasible += r.feasible_starts;
         starts += r.starts;
         per_query.push_back(r.seconds);
-        per_start.push_back(r.seconds / std::max(1, r.starts));
+        per_start.push_back((r.seconds - sampling_seconds) / std::max(1, r.starts));
         iterations_per_start.push_back(static_cast<double>(r.iterations) / std::max(1, r.starts));
         evaluations_per_start.push_back(static_cast<double>(r.evaluations) / std::max(1, r.starts));
         if (r.status == optimisation::OptimisationResult::Status::kSolved) {

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -54,12 +56,21 @@ std::string optionOf(const std::string& field, bool query_list) {
   return "--" + field;  // planners, seeds, checkpoints, jobs, shard
 }
 
+// An earlier sweep page in DIR (a regular file: nothing else is removed).
+void removeStalePage(const std::string& dir) {
+  const auto page = std::filesystem::path(dir) / "view.html";
+  std::error_code ignored;
+  if (std::filesystem::is_regular_file(std::filesystem::symlink_status(page, ignored))) {
+    std::filesystem::remove(page, ignored);
+  }
+}
+
 void addViewOptions(CLI::App& cmd, bool& view, std::string& view_query) {
   cmd.add_flag("--view", view,
                "Also write view.html: the 3D page of one query, each planner's median and "
                "shortest paths at the smallest and largest N");
   cmd.add_option("--view-query", view_query,
-                 "The query index that page draws (default: the sweep's first)");
+                 "The query index that page draws (default: the lowest of the sweep's)");
 }
 
 void printReport(const comparison::ReportFiles& files, const std::string& dir, std::ostream& out) {
@@ -69,27 +80,34 @@ void printReport(const comparison::ReportFiles& files, const std::string& dir, s
 }
 
 // --view: the sweep's 3D page, DIR/view.html, before the report (whose summary.md links it).
-// The sweep's outputs stand without it: what keeps it from being written is a warning.
+// What keeps it from being drawn is a warning and removes an earlier page (summary.md would
+// link a page of other runs): the sweep's outputs stand without it. A query that is not the
+// sweep's, or a task to give, is a usage error; a malformed runs file is the report's error.
 void writeView(const std::string& dir, const tasks::Task* task, std::optional<std::size_t> query,
-               const std::string& command, std::ostream& out) {
+               const std::string& command, bool query_errors, std::ostream& out) {
   std::vector<std::string> warnings;
   std::string page;
   try {
     page = comparison::writeSweepView(dir, task, query, warnings);
-  } catch (const std::exception& e) {
-    warnings.push_back("view.html not written: " + std::string(e.what()));
+  } catch (const InvalidArgument& e) {
+    if (query_errors) throw UsageError(std::string("--view: ") + e.what());
+    warnings.push_back(std::string("view.html not written: ") + e.what());
   }
   for (const auto& w : warnings)
     std::cerr << command << ": warning: " << messageText(w, 400) << '\n';
-  if (!page.empty()) out << "wrote " << page << '\n';
+  if (page.empty()) {
+    removeStalePage(dir);
+  } else {
+    out << "wrote " << page << '\n';
+  }
 }
 
-// --view-query: a query index of the task (and, given `sweep`, one of the sweep's queries).
+// --view-query: a query index of the task, and one of the sweep's queries.
 std::optional<std::size_t> viewQuery(const std::string& text, const tasks::Task& task,
-                                     const std::vector<std::size_t>* sweep) {
+                                     const std::vector<std::size_t>& sweep) {
   if (text.empty()) return std::nullopt;
   const std::size_t q = parseQueryIndex(text, task.queries.size(), "--view-query");
-  if (sweep != nullptr && std::find(sweep->begin(), sweep->end(), q) == sweep->end()) {
+  if (std::find(sweep.begin(), sweep.end(), q) == sweep.end()) {
     throw UsageError("--view-query: query " + text + " is not one of the sweep's queries");
   }
   return q;
@@ -255,7 +273,7 @@ Command addCompareCommand(CLI::App& app) {
     const tasks::Task task = tasks::task(opt->task);
     const comparison::SweepSpec spec = sweepSpec(*opt, task);
     if (!opt->view && !opt->view_query.empty()) throw UsageError("--view-query: needs --view");
-    const auto view_query = viewQuery(opt->view_query, task, &spec.queries);  // or the first
+    const auto view_query = viewQuery(opt->view_query, task, spec.queries);
 
     // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
     const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -277,8 +295,9 @@ Command addCompareCommand(CLI::App& app) {
         "multigoal compare");
     if (tty) std::cerr << '\n';
     if (opt->view) {
-      writeView(opt->out, &task, view_query.value_or(spec.queries.front()), "multigoal compare",
-                out);
+      writeView(opt->out, &task, view_query, "multigoal compare", false, out);
+    } else {
+      removeStalePage(opt->out);  // of fewer runs, or of another query
     }
     if (opt->no_report) {
       out << "wrote " << opt->out << "/runs.csv\n";
@@ -294,16 +313,20 @@ Command addReportCommand(CLI::App& app) {
     std::string dir;
     bool view = false;
     std::string view_query;
+    std::string task;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("report", "Redraw a sweep's summary and plots from its runs.csv");
   cmd->add_option("dir", opt->dir, "The sweep's directory")->required();
   addViewOptions(*cmd, opt->view, opt->view_query);
+  cmd->add_option("--task", opt->task,
+                  "The task whose page --view draws, as compare was given it (default: the "
+                  "one task of the runs, by name)");
   return [opt](std::ostream& out) {
     if (!opt->view && !opt->view_query.empty()) throw UsageError("--view-query: needs --view");
+    if (!opt->view && !opt->task.empty()) throw UsageError("--task: needs --view");
     if (opt->view) {
-      // The task by the name its runs give, as compare was given it.
       std::optional<std::size_t> query;
       if (!opt->view_query.empty()) {
         const auto v = parseInteger(opt->view_query);
@@ -312,7 +335,9 @@ Command addReportCommand(CLI::App& app) {
         }
         query = static_cast<std::size_t>(*v);
       }
-      writeView(opt->dir, nullptr, query, "multigoal report", out);
+      std::optional<tasks::Task> task;
+      if (!opt->task.empty()) task = tasks::task(opt->task);
+      writeView(opt->dir, task ? &*task : nullptr, query, "multigoal report", true, out);
     }
     printReport(comparison::writeReport(opt->dir), opt->dir, out);
     return static_cast<int>(kExitOk);

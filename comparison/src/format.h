@@ -17,4 +17,9 @@ std::string labelProblem(const std::string& label);
 /// else '_' (no '/', no "..").
 std::string fileStem(const std::string& text);
 
+/// \brief `text` as a file name's stem that no other text shares (fileStem is not one-to-one):
+/// letters, digits and '-' kept, '_' as "__", '*' "_star", '+' "_plus", '.' "_dot", '#' "_hash",
+/// '=' "_eq", any other byte "_x" and two hex digits. Never holds '.', which can separate stems.
+std::string uniqueFileStem(const std::string& text);
+
 }  // namespace multigoal::comparison

@@ -39,6 +39,26 @@ std::string fileStem(const std::string& text) {
   return s;
 }
 
+std::string uniqueFileStem(const std::string& text) {
+  // A prefix-free code after '_': each escape is told apart by its second character.
+  static const std::pair<char, const char*> kEscapes[] = {
+      {'_', "__"}, {'*', "_star"}, {'+', "_plus"}, {'.', "_dot"}, {'#', "_hash"}, {'=', "_eq"}};
+  static const char* const kHex = "0123456789abcdef";
+  std::string s;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '-') {
+      s += c;
+      continue;
+    }
+    const auto* e = std::find_if(std::begin(kEscapes), std::end(kEscapes),
+                                 [c](const auto& escape) { return escape.first == c; });
+    s += e != std::end(kEscapes) ? std::string(e->second)
+                                 : std::string("_x") + kHex[u >> 4] + kHex[u & 15];
+  }
+  return s;
+}
+
 const std::string& csvHeader() {
   static const std::string header =
       "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"

@@ -80,9 +80,9 @@ sampling::PlanResult planRun(const RunKey& key, const SweepSpec& spec, const Loa
 
 std::string runPathFile(const std::string& dir, const RunKey& key) {
   return (std::filesystem::path(dir) / "paths" /
-          (std::to_string(key.query) + "_" + fileStem(key.planner) + "_" +
-           goalsets::toString(key.select) + "_" + key.goals.toString() + "_" +
-           std::to_string(key.seed) + ".csv"))
+          (uniqueFileStem(key.task) + "." + std::to_string(key.query) + "." +
+           uniqueFileStem(key.planner) + "." + goalsets::toString(key.select) + "." +
+           key.goals.toString() + "." + std::to_string(key.seed) + ".csv"))
       .string();
 }
 

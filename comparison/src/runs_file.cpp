@@ -91,7 +91,8 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   std::string description, first_input;
   std::vector<std::string> order;
   std::map<std::string, std::vector<Row>> runs;
-  std::map<std::string, std::string> source;  // run id -> the input it came from
+  std::map<std::string, std::string> source;             // run id -> the input it came from
+  std::map<std::string, std::vector<fs::path>> holders;  // run id -> every input holding it
   for (const auto& input : inputs) {
     // A shard is a sweep directory or its runs.csv; anything else (a mistyped directory, whose
     // parent may well be a sweep) is an error, not the parent.
@@ -122,6 +123,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
         static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
     const RunsFile f = readRunsFile(runs_path, checkpoints);
     for (const auto& id : f.order) {
+      holders[id].push_back(in);
       const std::vector<Row>& rows = f.runs.at(id);
       if (const auto seen = runs.find(id); seen != runs.end()) {
         // The same run in two shards (overlapping shards, or a rerun): it must agree to the bit.
@@ -139,25 +141,37 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
       source[id] = runs_path;
     }
   }
+  // Each run's path file from the first input that has one, read before anything is written.
+  std::map<std::string, std::string> paths;  // run id -> its path file's text
+  for (const auto& id : order) {
+    const RunKey& key = runs.at(id).front().key;
+    for (const auto& in : holders.at(id)) {
+      const std::string from = runPathFile(in.string(), key);
+      std::error_code ignored;
+      if (fs::is_symlink(from, ignored)) {
+        throw DataError(from + ": a symbolic link, not a run's path file");
+      }
+      if (fs::exists(from, ignored)) {
+        paths[id] = slurp(from);
+        break;
+      }
+    }
+  }
   fs::create_directories(dir);
   const DirectoryLock lock(dir);
   AtomicFile d((fs::path(dir) / "sweep.txt").string());
   d.stream() << description;
   d.commit();
-  // Each run's path file, before the rows (as a sweep writes them): from its input, or none.
+  // The path files before the rows, as a sweep writes them; a run without one has none here.
+  fs::create_directories(fs::path(dir) / "paths");
   for (const auto& id : order) {
-    const RunKey& key = runs.at(id).front().key;
-    const std::string from = runPathFile(fs::path(source.at(id)).parent_path().string(), key);
-    const std::string to = runPathFile(dir, key);
-    std::error_code ignored;
-    if (fs::exists(from, ignored)) {
-      if (fs::exists(to, ignored) && fs::equivalent(from, to, ignored)) continue;
-      const std::string text = slurp(from);
-      fs::create_directories(fs::path(to).parent_path());
+    const std::string to = runPathFile(dir, runs.at(id).front().key);
+    if (const auto it = paths.find(id); it != paths.end()) {
       AtomicFile path(to);
-      path.stream() << text;
+      path.stream() << it->second;
       path.commit();
     } else {
+      std::error_code ignored;
       fs::remove(to, ignored);
     }
   }

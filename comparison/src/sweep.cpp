@@ -83,6 +83,15 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   fs::create_directories(dir);
   const DirectoryLock lock(dir);  // one sweep per directory: no row lost or counted twice
 
+  // Where each run's path goes: made here, so that a directory that cannot hold them is one
+  // error before any run, not a failure in every worker.
+  const fs::path paths_dir = fs::path(dir) / "paths";
+  std::error_code made;
+  fs::create_directories(paths_dir, made);
+  if (made || !fs::is_directory(paths_dir)) {
+    throw DataError(paths_dir.string() + ": cannot be made a directory for the runs' paths" +
+                    (made ? " (" + made.message() + ")" : ""));
+  }
   claimDirectory(dir, sweepDescription(spec));
   const std::string runs_path = (fs::path(dir) / "runs.csv").string();
   const std::set<std::string> done_ids = resumeRunsFile(runs_path, spec.checkpoints.size());
@@ -117,13 +126,16 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
         for (const Row& row : executeRun(todo[i], spec, loaded, warn, &path)) {
           text += formatRow(row) + "\n";
         }
+        // The path before the rows; the rows stand without it (the page says it is missing).
         const std::string path_file = runPathFile(dir, todo[i]);
-        if (!path.empty()) {
-          fs::create_directories(fs::path(path_file).parent_path());
-          trajectory::Waypoints waypoints(path.begin(), path.end());
-          trajectory::writePathCsv(waypoints, path_file);
-        } else {
-          fs::remove(path_file);  // an earlier, interrupted try's
+        try {
+          if (!path.empty()) {
+            trajectory::writePathCsv(trajectory::Waypoints(path.begin(), path.end()), path_file);
+          } else {
+            fs::remove(path_file);  // an earlier, interrupted try's
+          }
+        } catch (const std::exception& e) {
+          warn("warning: run " + todo[i].id() + ": its path is not kept: " + e.what());
         }
         return text;
       },

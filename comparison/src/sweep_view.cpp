@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "format.h"
@@ -50,21 +51,52 @@ view::ViewPath viewPath(const Chosen& c, const std::string& dir) {
   return p;
 }
 
+// The task of the runs: `given`, or the one task they hold, by its name.
+tasks::Task runsTask(const std::vector<Row>& rows, const tasks::Task* given,
+                     const std::string& runs_path) {
+  if (given != nullptr) return *given;
+  std::set<std::string> names;
+  for (const Row& r : rows) names.insert(r.key.task);
+  if (names.size() > 1) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InvalidArgument(runs_path + " holds the runs of several tasks (" + list +
+                          "): give the task to draw");
+  }
+  const std::string& name = *names.begin();
+  // A name, not a file: text from a runs file is never a path to load.
+  if (name.find('.') != std::string::npos) {
+    throw InvalidArgument(runs_path + ": task '" + name +
+                          "' is not a task name (a file's?): give the task");
+  }
+  tasks::Task task = tasks::task(name);
+  if (task.name != name) {
+    throw InvalidArgument(runs_path + ": task '" + name + "' loads as a task named '" + task.name +
+                          "': give the task");
+  }
+  return task;
+}
+
 }  // namespace
 
 std::string writeSweepView(const std::string& dir, const tasks::Task* given,
                            std::optional<std::size_t> query, std::vector<std::string>& warnings) {
   const fs::path root(dir);
   const std::string runs_path = (root / "runs.csv").string();
-  const std::vector<Row> rows = readRows(runs_path);
-  if (rows.empty()) throw DataError(runs_path + ": no runs yet");
-  const tasks::Task task = given != nullptr ? *given : tasks::task(rows.front().key.task);
+  const std::vector<Row> all_rows = readRows(runs_path);
+  if (all_rows.empty()) throw DataError(runs_path + ": no runs yet");
+  const tasks::Task task = runsTask(all_rows, given, runs_path);
+  std::vector<Row> rows;
+  for (const Row& r : all_rows) {
+    if (r.key.task == task.name) rows.push_back(r);
+  }
+  if (rows.empty()) throw InvalidArgument(runs_path + ": no run of task " + task.name);
   std::size_t first = rows.front().key.query;
   for (const Row& r : rows) first = std::min(first, r.key.query);
   const std::size_t q = query.value_or(first);
   if (q >= task.queries.size()) {
-    throw InvalidArgument("view: query " + std::to_string(q) + " is not in task " + task.name +
-                          " (" + std::to_string(task.queries.size()) + " queries)");
+    throw InvalidArgument("query " + std::to_string(q) + ": task " + task.name + " has " +
+                          std::to_string(task.queries.size()) + " queries");
   }
   double last = 0.0;
   bool closest = false, any = false;
@@ -74,7 +106,7 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
     any = true;
     closest = closest || r.key.select == goalsets::Selection::kClosest;
   }
-  if (!any) throw DataError(runs_path + ": no run of query " + std::to_string(q));
+  if (!any) throw InvalidArgument("query " + std::to_string(q) + ": no run of it in " + runs_path);
   const auto select = closest ? goalsets::Selection::kClosest : goalsets::Selection::kRandom;
 
   // The runs of that query and selection at the last checkpoint, by planner (in the file's
@@ -118,18 +150,23 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
       const std::size_t runs = it->second.size();
       const std::size_t mid = (solved.size() - 1) / 2;
       medians.push_back({solved[mid], solved.size() > 1 ? "median" : "", solved.size(), runs});
-      if (mid > 0) shortest.push_back({solved.front(), "shortest", solved.size(), runs});
+      if (solved.front().path_length < solved[mid].path_length) {
+        shortest.push_back({solved.front(), "shortest", solved.size(), runs});
+      }
     }
   }
   std::vector<Chosen> chosen = medians;
   chosen.insert(chosen.end(), shortest.begin(), shortest.end());
 
+  // Each path read and checked on its own: one that cannot be drawn costs only itself.
+  const tasks::TaskContext context = tasks::loadContext(task);
   std::vector<view::ViewPath> paths;
   std::vector<std::string> left_out;
   for (const Chosen& c : chosen) {
+    const std::string file = runPathFile(dir, c.row.key);
     std::error_code ignored;
-    if (!fs::exists(runPathFile(dir, c.row.key), ignored)) {
-      warnings.push_back(label(c) + ": no path file " + runPathFile(dir, c.row.key) +
+    if (!fs::exists(file, ignored)) {
+      warnings.push_back(label(c) + ": no path file " + file +
                          " (a run from before sweeps kept their paths?)");
       continue;
     }
@@ -138,8 +175,12 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
       continue;
     }
     try {
-      paths.push_back(viewPath(c, dir));
+      view::ViewPath p = viewPath(c, dir);
+      view::checkViewPath(context.model, p);
+      paths.push_back(std::move(p));
     } catch (const DataError& e) {
+      warnings.push_back(label(c) + ": not drawn: " + e.what());
+    } catch (const InvalidArgument& e) {
       warnings.push_back(label(c) + ": not drawn: " + e.what());
     }
   }
@@ -151,11 +192,17 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
     warnings.push_back(line);
   }
   if (paths.empty()) {
-    throw DataError(dir + ": no path of query " + std::to_string(q) + " to draw");
+    warnings.push_back("view.html not written: no path of query " + std::to_string(q) +
+                       " to draw in " + dir);
+    return "";
   }
-  const tasks::TaskContext context = tasks::loadContext(task);
   const std::string page = (root / "view.html").string();
-  view::writeViewPage(page, view::viewData(task, context, q, paths, {}, &warnings));
+  try {
+    view::writeViewPage(page, view::viewData(task, context, q, paths, {}, &warnings));
+  } catch (const DataError& e) {  // no viewer script, a page that cannot be written
+    warnings.push_back(std::string("view.html not written: ") + e.what());
+    return "";
+  }
   return page;
 }
 

@@ -205,11 +205,16 @@ TEST_F(Compare, KeepsEachSolvedRunsPathAndDrawsTheSweepsPage) {
   std::size_t solved = 0;
   for (const auto& r : csv(a / "runs.csv")) {
     if (r.size() < 11 || r[0] == "task" || r[8] != "1000") continue;
+    // TASK.QUERY.PLANNER.SELECT.N.SEED.csv, '*' in a planner's name as "_star", '+' "_plus".
     std::string planner;
-    for (char c : r[2])
-      planner += c == '*' ? std::string("star") : std::string(1, c == '+' ? '_' : c);
+    for (char c : r[2]) {
+      planner += c == '*'   ? std::string("_star")
+                 : c == '+' ? std::string("_plus")
+                            : std::string(1, c);
+    }
     const fs::path file =
-        a / "paths" / (r[1] + "_" + planner + "_" + r[3] + "_" + r[4] + "_" + r[6] + ".csv");
+        a / "paths" /
+        ("vine." + r[1] + "." + planner + "." + r[3] + "." + r[4] + "." + r[6] + ".csv");
     EXPECT_EQ(fs::exists(file), r[9] == "1") << file;
     if (r[9] != "1" || !fs::exists(file)) continue;
     ++solved;
@@ -256,16 +261,41 @@ TEST_F(Compare, KeepsEachSolvedRunsPathAndDrawsTheSweepsPage) {
   EXPECT_NE(slurp(v / "summary.md").find("[The 3D page](view.html)"), std::string::npos);
 
   // Without the path files the page is not written, in one warning; the report still is.
+  // An earlier page goes, so that summary.md links none.
   fs::remove_all(v / "paths");
-  fs::remove(v / "view.html");
   r = run("report " + v.string() + " --view");
   EXPECT_EQ(exitCode(r), 0) << r.err;
   EXPECT_FALSE(fs::exists(v / "view.html"));
-  EXPECT_NE(r.err.find("multigoal report: warning: view.html not written: " + v.string() +
-                       ": no path of query 0 to draw\n"),
+  EXPECT_NE(r.err.find("multigoal report: warning: view.html not written: no path of query 0 "
+                       "to draw in " +
+                       v.string() + "\n"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(slurp(v / "summary.md").find("view.html"), std::string::npos);
+  // report's --view-query and --task name what the sweep holds: usage errors, nothing redrawn.
+  const std::string runs_csv = (v / "runs.csv").string();
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--view --view-query 7", "--view: query 7: no run of it in " + runs_csv},
+           {"--view --view-query 999", "--view: query 999: task vine has 303 queries"},
+           {"--view --view-query x", "--view-query: 'x' is not a query index"},
+           {"--view --task cubicle", "--view: " + runs_csv + ": no run of task cubicle"},
+           {"--task vine", "--task: needs --view"}}) {
+    fs::remove(v / "summary.md");
+    r = run("report " + v.string() + " " + args);
+    EXPECT_EQ(exitCode(r), 2) << args;
+    EXPECT_EQ(r.err, "multigoal report: error: " + message + "\n") << args;
+    EXPECT_FALSE(fs::exists(v / "summary.md")) << args;
+  }
+  // A directory that cannot hold the runs' paths is one error before any run.
+  fs::remove_all(v);
+  fs::create_directories(v);
+  std::ofstream(v / "paths") << "not a directory\n";
+  r = run(sweep("vine", queries("vine"), v));
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_EQ(r.err, "multigoal compare: error: " + (v / "paths").string() +
+                       ": cannot be made a directory for the runs' paths (Not a directory)\n");
+  EXPECT_FALSE(fs::exists(v / "runs.csv"));
+  EXPECT_FALSE(fs::exists(v / "sweep.txt"));
   // --view-query is a query of the sweep, and needs --view.
   r = run(sweep("vine", queries("vine"), v) + " --view --view-query 7");
   EXPECT_EQ(exitCode(r), 2);
@@ -285,7 +315,7 @@ TEST_F(Compare, TheSweepsPageDrawsMediansThenTheShortest) {
   fs::create_directories(h / "paths");
   fs::path real;
   for (const auto& f : fs::directory_iterator(a / "paths")) {
-    if (f.path().filename().string().rfind("40_", 0) == 0) real = f.path();
+    if (f.path().filename().string().rfind("vine.40.", 0) == 0) real = f.path();
   }
   ASSERT_FALSE(real.empty());
   std::ofstream runs(h / "runs.csv");
@@ -297,7 +327,7 @@ TEST_F(Compare, TheSweepsPageDrawsMediansThenTheShortest) {
     if (length > 0) {
       runs << "1," << length << ",3,1,100,0.1,0.2,1.5,1.5\n";
       fs::copy_file(real, h / "paths" /
-                              ("40_" + planner + "_closest_" + std::to_string(goals) + "_" +
+                              ("vine.40." + planner + ".closest." + std::to_string(goals) + "." +
                                std::to_string(seed) + ".csv"));
     } else {
       runs << "0,,,,100,,0.2,1.5,1.5\n";
@@ -468,6 +498,16 @@ TEST_F(Compare, ShardsMergeIntoTheWholeSweep) {
   EXPECT_EQ(static_cast<std::size_t>(
                 std::distance(fs::directory_iterator(m / "paths"), fs::directory_iterator())),
             paths);
+  // A run's path comes from whichever input has it: a copy of a shard without its paths,
+  // merged first into the shard itself, leaves every path file there.
+  const fs::path bare = scratch() / "shard0_bare";
+  fs::remove_all(bare);
+  fs::copy(s0, bare, fs::copy_options::recursive);
+  fs::remove_all(bare / "paths");
+  const auto before = std::distance(fs::directory_iterator(s0 / "paths"), fs::directory_iterator());
+  ASSERT_EQ(exitCode(run("merge " + bare.string() + " " + s0.string() + " --out " + s0.string())),
+            0);
+  EXPECT_EQ(std::distance(fs::directory_iterator(s0 / "paths"), fs::directory_iterator()), before);
   // A shard given twice (or as its runs.csv) merges to the same result: its runs agree.
   const fs::path m2 = scratch() / "merged2";
   ASSERT_EQ(exitCode(run("merge " + s0.string() + " " + (s1 / "runs.csv").string() + " " +

@@ -5,7 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
+#include "multigoal/comparison/sweep.h"
 #include "multigoal/core/errors.h"
 
 namespace multigoal::comparison {
@@ -54,6 +56,33 @@ class RunsFileTest : public ::testing::Test {
 };
 
 // A row reads back to the same line, to the bit.
+// Issue 17: each run keeps its path in a file of its own. Planner names that one escape-less
+// stem would join ('*' and "star", '+' '_' '.' alike) get distinct files, one file name each
+// (no separator, no '/'), under DIR/paths.
+TEST(RunPathFile, NoTwoRunsShareAFile) {
+  std::set<std::string> files;
+  const std::vector<std::string> planners = {"RRT*",    "RRTstar", "RRT_star", "a+b", "a_b",
+                                             "a.b",     "a#b",     "a=b",      "a-b", "a__b",
+                                             "a_plusb", "ab",      "a/b",      "a..b"};
+  for (const auto& planner : planners) {
+    for (const auto task : {"cubicle", "vine", "cubicle.x"}) {
+      RunKey key{task, 3, planner, goalsets::Selection::kClosest, GoalCount(5), 1};
+      const fs::path file = runPathFile("/sweep", key);
+      EXPECT_EQ(file.parent_path(), fs::path("/sweep/paths")) << planner;
+      EXPECT_EQ(file.extension(), ".csv");
+      files.insert(file.string());
+      // Another field, another file.
+      key.query = 33;
+      files.insert(runPathFile("/sweep", key));
+      key.goals = GoalCount::all();
+      files.insert(runPathFile("/sweep", key));
+    }
+  }
+  EXPECT_EQ(files.size(), planners.size() * 3 * 3);
+  const RunKey star{"cubicle", 3, "RRTConnect*+S", goalsets::Selection::kClosest, GoalCount(5), 2};
+  EXPECT_EQ(runPathFile("d", star), "d/paths/cubicle.3.RRTConnect_star_plusS.closest.5.2.csv");
+}
+
 TEST(Rows, FormatAndParseRoundTrip) {
   Row r = row(3, 20, 4.123456789012345);
   r.time_to_first = 1.0 / 3.0;

@@ -72,7 +72,34 @@ json joints(const Eigen::VectorXd& q) {
   return out;
 }
 
+// The path's distinct waypoints, and in `timed` its time-optimal trajectory; badPath for a
+// path that cannot be drawn.
+trajectory::Waypoints drawable(const kinematics::UrModel& model, const ViewPath& path,
+                               std::optional<trajectory::TimeOptimalTrajectory>& timed) {
+  for (const auto& w : path.waypoints) {
+    if (w.size() != kinematics::kNumJoints) {
+      badPath(path, "waypoints of " + std::to_string(w.size()) + " joints, the robot " +
+                        model.name + " has " + std::to_string(kinematics::kNumJoints));
+    }
+    if (!w.allFinite()) badPath(path, "a waypoint is not finite");
+    if (!(w.cwiseAbs().maxCoeff() <= 100.0)) badPath(path, "a joint value beyond 100 rad");
+  }
+  trajectory::Waypoints distinct = trajectory::removeRepeatedWaypoints(path.waypoints);
+  if (distinct.size() < 2) badPath(path, "fewer than two distinct waypoints; nothing to draw");
+  try {
+    timed.emplace(distinct, model.max_velocity, model.max_acceleration);
+  } catch (const InvalidArgument& e) {
+    badPath(path, e.what());  // too long to time: more phase-plane cells than are held
+  }
+  return distinct;
+}
+
 }  // namespace
+
+void checkViewPath(const kinematics::UrModel& model, const ViewPath& path) {
+  std::optional<trajectory::TimeOptimalTrajectory> timed;
+  drawable(model, path, timed);
+}
 
 std::string viewData(const tasks::Task& task, const tasks::TaskContext& context, std::size_t k,
                      const std::vector<ViewPath>& paths, const ViewOptions& options,
@@ -124,16 +151,8 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
 
   data["paths"] = json::array();
   for (const ViewPath& path : paths) {
-    for (const auto& w : path.waypoints) {
-      if (w.size() != kinematics::kNumJoints) {
-        badPath(path, "waypoints of " + std::to_string(w.size()) + " joints, the robot " +
-                          model.name + " has " + std::to_string(kinematics::kNumJoints));
-      }
-      if (!w.allFinite()) badPath(path, "a waypoint is not finite");
-      if (!(w.cwiseAbs().maxCoeff() <= 100.0)) badPath(path, "a joint value beyond 100 rad");
-    }
-    const trajectory::Waypoints distinct = trajectory::removeRepeatedWaypoints(path.waypoints);
-    if (distinct.size() < 2) badPath(path, "fewer than two distinct waypoints; nothing to draw");
+    std::optional<trajectory::TimeOptimalTrajectory> timed;
+    const trajectory::Waypoints distinct = drawable(model, path, timed);
     const double off_start = (distinct.front() - query.start).norm();
     if (off_start > 1e-6) {
       const std::string w = messageText(path.source.empty() ? path.label : path.source) +
@@ -141,12 +160,6 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
                             " rad away)";
       data["warnings"].push_back(w);
       if (warnings) warnings->push_back(w);
-    }
-    std::optional<trajectory::TimeOptimalTrajectory> timed;
-    try {
-      timed.emplace(distinct, model.max_velocity, model.max_acceleration);
-    } catch (const InvalidArgument& e) {
-      badPath(path, e.what());  // too long to time: more phase-plane cells than are held
     }
     const trajectory::TimeOptimalTrajectory& trajectory = *timed;
     const double duration = trajectory.duration();

@@ -61,8 +61,8 @@ RunsFile readRunsFile(const std::string& path, std::size_t checkpoints);
 /// \brief Joins the runs files of shards into DIR/runs.csv. Each input is a sweep directory
 /// (or its runs.csv) holding a runs.csv and the same sweep.txt; a run found in two inputs must
 /// have the same rows to the bit. Throws DataError naming the input otherwise, before anything
-/// is written. Each run's path file (runPathFile) comes along from the input its rows came
-/// from.
+/// is written. Each run's path file (runPathFile) comes along from the first input that has
+/// one (read before anything is written; a symbolic link there is refused).
 void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir);
 
 }  // namespace multigoal::comparison

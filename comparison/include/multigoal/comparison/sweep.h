@@ -29,9 +29,10 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
                             kinematics::Path* path = nullptr);
 
 /// \brief Where a sweep in `dir` keeps the path of run `key` at its last checkpoint (a path CSV,
-/// trajectory/path_csv.h; none for a run without a path then): DIR/paths/QUERY_PLANNER_SELECT_
-/// N_SEED.csv, the planner's name as a file stem ('*' as "star", other signs '_'). One task per
-/// directory, so the task is not in the name.
+/// trajectory/path_csv.h; none for a run without a path then):
+/// DIR/paths/TASK.QUERY.PLANNER.SELECT.N.SEED.csv, in the task's and planner's names '_' as
+/// "__", '*' "_star", '+' "_plus", '.' "_dot", '#' "_hash", '=' "_eq" (so "RRTConnect*+S" as
+/// "RRTConnect_star_plusS"): no two runs share a file.
 std::string runPathFile(const std::string& dir, const RunKey& key);
 
 struct SweepProgress {

@@ -51,6 +51,11 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
                      const std::vector<ViewPath>& paths, const ViewOptions& options = {},
                      std::vector<std::string>* warnings = nullptr);
 
+/// \brief Throws as viewData does for a path it cannot draw (of the wrong joint count, of fewer
+/// than two distinct waypoints, with a value that is not finite or beyond 100 rad, or too long
+/// to time): for a caller that draws what it can of several paths.
+void checkViewPath(const kinematics::UrModel& model, const ViewPath& path);
+
 /// \brief The viewer script the build bundled: $MULTIGOAL_VIEWER_JS when set, else the build
 /// tree's, else the installed one. Throws DataError when there is none (npm ci in view/web, as
 /// scripts/setup-deps does, and a rebuild make it).
