@@ -114,24 +114,28 @@ Command addOptimiseCommand(CLI::App& app) {
     for (const auto& [t, len] : result.progress) {
       if (std::isfinite(len)) progress.push_back({{"time", t}, {"cost", len}});
     }
-    nlohmann::json summary = {{"status", solved ? "solved" : "no_path"},
-                              {"task", task.name},
-                              {"query", q},
-                              {"planner", planners::optimiserName(*mode, *backend)},
-                              {"goals", goals.size()},
-                              {"select", opt->select},
-                              {"seed", seed},
-                              {"path_length", solved ? nlohmann::json(result.length) : nullptr},
-                              {"cost", solved ? nlohmann::json(result.cost) : nullptr},
-                              {"planning_time", result.seconds},
-                              {"iterations", result.iterations},
-                              {"starts", result.starts},
-                              {"converged_starts", result.converged_starts},
-                              {"feasible_starts", result.feasible_starts},
-                              {"via_starts", result.via_starts},
-                              {"stop_reason", result.stop_reason},
-                              {"progress", progress},
-                              {"goal", solved ? goalJson(result.goal) : nullptr}};
+    nlohmann::json summary = {
+        {"status", solved ? "solved" : "no_path"},
+        {"task", task.name},
+        {"query", q},
+        {"planner", planners::optimiserName(*mode, *backend)},
+        {"goals", goals.size()},
+        {"select", opt->select},
+        {"seed", seed},
+        {"path_length", solved ? nlohmann::json(result.length) : nullptr},
+        {"cost", solved ? nlohmann::json(result.cost) : nullptr},
+        {"planning_time", result.seconds},
+        {"iterations", result.iterations},
+        // No --time: all starts, no bound (null).
+        {"budget",
+         {{"seconds", std::isfinite(budget) ? nlohmann::json(budget) : nlohmann::json(nullptr)}}},
+        {"starts", result.starts},
+        {"converged_starts", result.converged_starts},
+        {"feasible_starts", result.feasible_starts},
+        {"via_starts", result.via_starts},
+        {"stop_reason", result.stop_reason},
+        {"progress", progress},
+        {"goal", solved ? goalJson(result.goal) : nullptr}};
     if (solved && *mode == optimisation::GoalMode::kContinuous) {
       summary["nearest_goal"] = goalJson(result.nearest_goal);
       summary["nearest_goal_distance"] = result.nearest_goal_distance;

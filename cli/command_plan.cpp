@@ -124,6 +124,9 @@ Command addPlanCommand(CLI::App& app) {
                                {"time_to_first_solution",
                                 first ? nlohmann::json(result.time_to_first_solution) : nullptr},
                                {"iterations", result.iterations},
+                               {"budget", budget.iterations > 0
+                                              ? nlohmann::json{{"iterations", budget.iterations}}
+                                              : nlohmann::json{{"seconds", budget.seconds}}},
                                {"progress", progress},
                                {"goal", solved ? goalJson(result.goal) : nullptr}});
     writeRunView(task, context, q, opt->out, opt->view, "multigoal plan");

@@ -68,6 +68,16 @@ view::ViewPath readRun(const std::string& given, const std::string& task_name, s
   if (const std::string i = text(summary, "iterations"); !i.empty()) {
     path.figures.emplace_back("iterations", i);
   }
+  // The budget the run was given: {"iterations": N} or {"seconds": T} (null: none).
+  if (const auto b = summary.find("budget"); b != summary.end() && b->is_object()) {
+    if (const auto n = b->find("iterations"); n != b->end() && n->is_number_unsigned()) {
+      path.figures.emplace_back("budget", n->dump() + " iterations");
+    } else if (const auto t = b->find("seconds"); t != b->end() && t->is_number()) {
+      path.figures.emplace_back("budget", formatFixed(t->get<double>(), 3) + " s");
+    } else if (t != b->end() && t->is_null()) {
+      path.figures.emplace_back("budget", "none (every start)");
+    }
+  }
   const std::string ran_task = text(summary, "task");
   const std::string ran_query = text(summary, "query_id");
   if ((!ran_task.empty() && ran_task != task_name) ||

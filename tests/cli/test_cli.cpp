@@ -572,6 +572,9 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
           .code,
       0);
   EXPECT_TRUE(std::filesystem::exists(dir / "view.html"));
+  // The run's budget is in its panel.
+  EXPECT_NE(slurp((dir / "view.html").string()).find("[\"budget\",\"3000 iterations\"]"),
+            std::string::npos);
   ASSERT_EQ(run("plan --task cubicle --query 0 --planner RRTConnect --iterations 3000 --out " +
                 dir.string())
                 .code,
@@ -715,6 +718,9 @@ TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
   const std::string summary = slurp((dir / "summary.json").string());
   // The registry's one spelling, as in a sweep's runs.csv and the OMPL logs.
   EXPECT_NE(summary.find("\"planner\": \"optimiser-discrete-ceres\""), std::string::npos)
+      << summary;
+  // No --time: no bound on its starts.
+  EXPECT_NE(summary.find("\"budget\": {\n    \"seconds\": null\n  }"), std::string::npos)
       << summary;
   EXPECT_EQ(std::filesystem::exists(dir / "path.csv"), r.code == 0);
   std::filesystem::remove_all(dir);
