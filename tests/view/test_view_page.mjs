@@ -117,6 +117,46 @@ try {
   check(links_seen >= 4,
         `the first path's links are drawn at their own frames (${links_seen} of 6 link origins show their link)`);
 
+  // One goal alone, chosen by its rank: drawn alone, its figures in the panel.
+  await page.evaluate(() => window.multigoalView.showArms(false));
+  const one = await page.evaluate(() => {
+    const v = window.multigoalView;
+    v.selectGoal(3);
+    return { shown: v.visibleGoals(), goal: v.selectedGoal,
+             text: document.getElementById('goal-info').textContent };
+  });
+  check(one.shown === 1 && one.goal && one.goal.rank === 3 && one.text.startsWith('goal of rank 3') &&
+        one.text.includes('IK branch' + one.goal.branch),
+        `a goal chosen by rank is drawn alone with its figures (${one.shown} shown: ${one.text})`);
+  // A click (no drag) on a ghost arm, the 8 closest goals shown (all of them would draw at a
+  // frame a second here), shows the goal it hit alone: here at the midpoint of goal 3's upper
+  // arm (from the shoulder's frame to the elbow's), on its bodies.
+  const [gx, gy] = await page.evaluate(() => {
+    const v = window.multigoalView;
+    const g = JSON.parse(document.getElementById('multigoal-data').textContent).goals[v.selectedGoal.index];
+    const mid = [0, 1, 2].map((c) => (g.frames[9 + c] + g.frames[12 + 9 + c]) / 2);
+    const goals = document.getElementById('goals');
+    goals.value = 'near';
+    goals.dispatchEvent(new Event('change'));
+    const canvas = document.getElementById('view');
+    const box = canvas.getBoundingClientRect();
+    const [x, y] = v.project(mid);
+    return [box.left + x * box.width / canvas.width, box.top + y * box.height / canvas.height];
+  });
+  await settle();
+  await page.mouse.click(gx, gy);
+  const clicked = await page.evaluate(() => window.multigoalView.selectedGoal);
+  check(clicked !== null && (await page.evaluate(() => window.multigoalView.visibleGoals())) === 1,
+        `a click on a ghost arm shows that goal alone (rank ${clicked && clicked.rank})`);
+  await page.evaluate(() => {
+    const goals = document.getElementById('goals');
+    goals.value = 'near';
+    goals.dispatchEvent(new Event('change'));
+    window.multigoalView.showArms(true);
+  });
+  await settle();
+  await settle();
+
   const slider = await page.evaluate(() => document.getElementById('slider').value);
   const q = await page.evaluate(() => window.multigoalView.q[0]);
   const off = Math.max(...q.map((v, j) => Math.abs(v - goal[j])));

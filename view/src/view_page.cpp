@@ -273,7 +273,9 @@ html, body { margin: 0; height: 100%; font: 12px/1.3 system-ui, sans-serif; colo
 <label>speed <select id="speed"><option value="0.25">0.25x</option><option value="0.5">0.5x</option>
 <option value="1" selected>1x</option><option value="2">2x</option></select></label>
 <label>goals <select id="goals"><option value="near" selected>reached and 8 closest</option>
-<option value="all">all</option><option value="none">none</option></select></label>
+<option value="all">all</option><option value="none">none</option>
+<option value="one">one, by rank (or click a ghost)</option></select></label>
+<label>rank <input id="goal-rank" type="number" min="1" value="1" step="1" style="width: 4em"></label>
 </div>
 <script type="application/json" id="multigoal-data">)"
                 << data << "</script>\n<script>\n"

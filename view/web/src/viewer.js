@@ -128,6 +128,8 @@ function main() {
         color: new THREE.Color().setHSL(hue, 0.8, 0.5), transparent: true, opacity: 0.18,
         depthWrite: false });
       goalArms[i] = makeArm(material);
+      goalArms[i].userData.goal = i;
+      goalArms[i].userData.material = material;
       poseArm(goalArms[i], g.frames, 0);
     }
     return goalArms[i];
@@ -190,14 +192,73 @@ function main() {
     return lo;
   }
 
+  // One goal alone ('one'): the goal of the rank asked, drawn less faint, its figures in the
+  // panel. data.goals is in rank order, so the rank's goal is found by its field, not its place.
+  const goalRank = document.getElementById('goal-rank');
+  goalRank.max = String(data.goals.length ? data.goals[data.goals.length - 1].rank : 1);
+  const goalBox = el('div', { class: 'path', id: 'goal-info' });
+  panel.append(goalBox);
+  state.selectedGoal = null;
   function showGoals() {
     const mode = goalsShown.value;
+    const rank = Number(goalRank.value);
+    let selected = null;
     data.goals.forEach((g, i) => {
-      const shown = mode === 'all' || (mode !== 'none' && (reached.has(i) || g.rank <= 8));
-      if (shown) goalArm(i).visible = true;
-      else if (goalArms[i] !== null) goalArms[i].visible = false;
+      const one = mode === 'one' && g.rank === rank;
+      if (one) selected = i;
+      const shown = mode === 'all' || one ||
+                    (mode !== 'none' && mode !== 'one' && (reached.has(i) || g.rank <= 8));
+      if (shown) {
+        goalArm(i).visible = true;
+        goalArm(i).userData.material.opacity = one ? 0.45 : 0.18;
+      } else if (goalArms[i] !== null) {
+        goalArms[i].visible = false;
+      }
     });
+    goalBox.replaceChildren();
+    state.selectedGoal = selected === null ? null : {
+      index: selected, rank: data.goals[selected].rank, branch: data.goals[selected].branch,
+      equivalent: data.goals[selected].equivalent };
+    if (selected !== null) {
+      const g = data.goals[selected];
+      goalBox.append(el('h2', {}, `goal of rank ${g.rank}` + (reached.has(selected) ? ' (reached)' : '')));
+      const table = el('table');
+      for (const [k, v] of [['IK branch', String(g.branch)], ['equivalent', String(g.equivalent)],
+                            ['q (rad)', g.q.map((x) => x.toFixed(2)).join(' ')]]) {
+        const row = el('tr');
+        row.append(el('th', {}, k), el('td', { class: k === 'q (rad)' ? 'joints' : '' }, v));
+        table.append(row);
+      }
+      goalBox.append(table);
+    } else if (mode === 'one') {
+      goalBox.append(el('p', { class: 'warning' }, `no goal of rank ${goalRank.value} on this page`));
+    }
   }
+  // Shows the goal of rank `rank` alone.
+  state.selectGoal = (rank) => {
+    goalsShown.value = 'one';
+    goalRank.value = String(rank);
+    showGoals();
+  };
+  state.visibleGoals = () => goalArms.filter((a) => a !== null && a.visible).length;
+
+  // A click (a press and release without a drag) on a ghost arm shows that goal alone.
+  const raycaster = new THREE.Raycaster();
+  let pressed = null;
+  canvas.addEventListener('pointerdown', (e) => { pressed = [e.clientX, e.clientY]; });
+  canvas.addEventListener('pointerup', (e) => {
+    if (pressed === null || Math.hypot(e.clientX - pressed[0], e.clientY - pressed[1]) > 4) return;
+    pressed = null;
+    const box = canvas.getBoundingClientRect();
+    raycaster.setFromCamera(new THREE.Vector2((e.clientX - box.left) / box.width * 2 - 1,
+                                              1 - (e.clientY - box.top) / box.height * 2), camera);
+    const shown = goalArms.filter((a) => a !== null && a.visible);
+    const hit = raycaster.intersectObjects(shown, true)[0];
+    if (!hit) return;
+    let arm = hit.object;
+    while (arm && arm.userData.goal === undefined) arm = arm.parent;
+    if (arm) state.selectGoal(data.goals[arm.userData.goal].rank);
+  });
 
   function setTime(t) {
     state.time = Math.min(Math.max(t, 0), state.duration);
@@ -216,6 +277,7 @@ function main() {
   play.addEventListener('click', () => (state.playing ? state.pause() : state.play()));
   slider.addEventListener('input', () => { state.pause(); setTime(state.duration * slider.value / 1000); });
   goalsShown.addEventListener('change', showGoals);
+  goalRank.addEventListener('input', () => { goalsShown.value = 'one'; showGoals(); });
 
   // For the browser test: the canvas as RGBA (drawn at its own size), and where a point lands.
   // The canvas as RGBA, or the part of it from (x, y), w by h pixels.
