@@ -4,7 +4,7 @@
 //   world:
 //     collision_objects:
 //       - id: ID
-//         header: {frame_id: F}                  (ignored: every object is in the scene frame)
+//         header: {frame_id: F}                  (optional; the scene's frame or a fixed one)
 //         pose: {position: P, orientation: Q}    (optional, newer MoveIt; primitives relative)
 //         operation: 0                           (optional; ADD only: 0, "\0" or "ADD")
 //         primitives:
@@ -14,7 +14,16 @@
 //           - {position: P, orientation: Q}
 // with P as {x, y, z} or [x, y, z] and Q as {x, y, z, w} or [x, y, z, w] (ROS order; all
 // zero is the identity, as MoveIt reads it). Every
-// other key of the message (robot_state, fixed_frame_transforms, colours, ...) is ignored.
+// other key of the message (robot_state, colours, ...) is ignored, except
+//   fixed_frame_transforms:                       (optional; geometry_msgs/TransformStamped[])
+//     - header: {frame_id: PLANNING_FRAME}
+//       child_frame_id: FIXED_FRAME
+//       transform: {translation: P, rotation: Q}
+// which places each fixed frame in the planning frame, as MoveIt writes them (MoveIt's own
+// dumps give every object in the planning frame). The scene's frame is that planning frame, or
+// without fixed frames the first frame an object names; an object in a fixed frame is placed
+// by its transform, and an object in any other frame (a robot link's, say: this reader knows
+// no robot) is refused.
 // Cylinders and cones are along their frame's z axis, centred on its origin, as in
 // shape_msgs/SolidPrimitive and in collision::Shape.
 #include <algorithm>
@@ -45,20 +54,29 @@ Eigen::VectorXd components(const YamlFile& file, const YamlNode& node, const std
 
 }  // namespace
 
-Pose readRosPose(const YamlFile& file, const YamlNode& node, const std::string& where) {
+namespace {
+
+// geometry_msgs/Pose or Transform: the translation under `position_key`, the rotation (a
+// quaternion x y z w) under `rotation_key`, each optional.
+Pose rosPose(const YamlFile& file, const YamlNode& node, const std::string& where,
+             const char* position_key, const char* rotation_key) {
   static const char* const kXyz[] = {"x", "y", "z"};
   static const char* const kXyzw[] = {"x", "y", "z", "w"};
-  if (!node.isMap()) file.fail(node, where, "expected a map with position and orientation");
+  if (!node.isMap()) {
+    file.fail(node, where,
+              std::string("expected a map with ") + position_key + " and " + rotation_key);
+  }
   Pose X = Pose::Identity();
-  if (node["position"]) {
-    const Eigen::Vector3d p = components(file, node["position"], where + ".position", kXyz, 3);
+  const std::string p_where = where + "." + position_key, r_where = where + "." + rotation_key;
+  if (node[position_key]) {
+    const Eigen::Vector3d p = components(file, node[position_key], p_where, kXyz, 3);
     if (!(p.cwiseAbs().maxCoeff() <= kMaxExtent)) {
-      file.fail(node["position"], where + ".position", "coordinates beyond 1000 m");
+      file.fail(node[position_key], p_where, "coordinates beyond 1000 m");
     }
     X.translation() = p;
   }
-  if (node["orientation"]) {
-    Eigen::Vector4d q = components(file, node["orientation"], where + ".orientation", kXyzw, 4);
+  if (node[rotation_key]) {
+    Eigen::Vector4d q = components(file, node[rotation_key], r_where, kXyzw, 4);
     // All zero is the identity, as MoveIt takes it (a ROS 1 Pose left unset has w = 0).
     // Otherwise scaled by a power of two first, so that no norm overflows (as readPose).
     const double scale = q.cwiseAbs().maxCoeff();
@@ -68,6 +86,12 @@ Pose readRosPose(const YamlFile& file, const YamlNode& node, const std::string& 
     }
   }
   return X;
+}
+
+}  // namespace
+
+Pose readRosPose(const YamlFile& file, const YamlNode& node, const std::string& where) {
+  return rosPose(file, node, where, "position", "orientation");
 }
 
 namespace {
@@ -129,6 +153,73 @@ std::string quoted(const std::string& text) {
 
 bool nonEmpty(const YamlNode& node) { return node && node.isSequence() && node.size() > 0; }
 
+// A header's frame_id ("" when there is none), ROS 1's leading '/' dropped as tf2 does.
+std::string frameId(const YamlFile& file, const YamlNode& header, const std::string& where) {
+  if (!header || header.isNull()) return "";
+  if (!header.isMap()) file.fail(header, where, "expected a map with frame_id");
+  if (!header["frame_id"] || header["frame_id"].isNull()) return "";
+  std::string frame = file.text(header["frame_id"], where + ".frame_id");
+  if (!frame.empty() && frame.front() == '/') frame.erase(0, 1);
+  return frame;
+}
+
+// The frames a scene's objects may name: its planning frame (the identity) and each fixed frame
+// of fixed_frame_transforms, placed in it.
+struct Frames {
+  std::string scene;  // "" until known
+  std::vector<std::pair<std::string, Pose>> fixed;
+};
+
+Frames fixedFrames(const YamlFile& file, const YamlNode& root) {
+  Frames frames;
+  const YamlNode list = root["fixed_frame_transforms"];
+  if (!list || list.isNull()) return frames;
+  if (!list.isSequence()) {
+    file.fail(list, "fixed_frame_transforms", "expected a list of transforms");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "fixed_frame_transforms[" + std::to_string(i) + "]";
+    const YamlNode t = list[i];
+    if (!t.isMap()) file.fail(t, at, "expected a transform (a map)");
+    const std::string parent = frameId(file, t["header"], at + ".header");
+    if (parent.empty()) file.fail(t, at + ".header.frame_id", "missing (the planning frame)");
+    if (!frames.scene.empty() && parent != frames.scene) {
+      file.fail(t["header"], at + ".header.frame_id",
+                "'" + parent + "', but an earlier transform's is '" + frames.scene +
+                    "' (all are in the planning frame)");
+    }
+    frames.scene = parent;
+    std::string child = file.text(file.required(t, at, "child_frame_id"), at + ".child_frame_id");
+    if (!child.empty() && child.front() == '/') child.erase(0, 1);
+    if (child.empty() || child == parent) {
+      file.fail(t["child_frame_id"], at + ".child_frame_id", "must name another frame");
+    }
+    for (const auto& [name, X] : frames.fixed) {
+      if (name == child) file.fail(t["child_frame_id"], at + ".child_frame_id", "given twice");
+    }
+    const Pose X = rosPose(file, file.required(t, at, "transform"), at + ".transform",
+                           "translation", "rotation");
+    frames.fixed.emplace_back(child, X);
+  }
+  return frames;
+}
+
+// Where an object's frame lies in the scene's frame; the first frame named fixes the scene's
+// when no fixed frames did.
+Pose objectFrame(const YamlFile& file, const YamlNode& object, const std::string& named,
+                 Frames& frames) {
+  const std::string frame = frameId(file, object["header"], named + ".header");
+  if (frame.empty()) return Pose::Identity();
+  if (frames.scene.empty()) frames.scene = frame;
+  if (frame == frames.scene) return Pose::Identity();
+  for (const auto& [name, X] : frames.fixed) {
+    if (name == frame) return X;
+  }
+  file.fail(object["header"], named + ".header.frame_id",
+            "'" + frame + "' is neither the scene's frame '" + frames.scene +
+                "' nor one of its fixed_frame_transforms");
+}
+
 }  // namespace
 
 Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
@@ -137,6 +228,7 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
   if (root["name"]) scene.name = file.text(root["name"], "name");
   const YamlNode world = file.required(root, "", "world");
   if (!world.isMap()) file.fail(world, "world", "expected a map with collision_objects");
+  Frames frames = fixedFrames(file, root);
   const YamlNode objects = world["collision_objects"];
   if (!objects || objects.isNull()) return scene;
   if (!objects.isSequence()) {
@@ -162,8 +254,9 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
     if (nonEmpty(object["planes"])) {
       file.fail(object["planes"], named + ".planes", "planes are not supported; use primitives");
     }
-    const Pose X_WO =
-        object["pose"] ? readRosPose(file, object["pose"], named + ".pose") : Pose::Identity();
+    const Pose X_WF = objectFrame(file, object, named, frames);
+    const Pose X_WO = X_WF * (object["pose"] ? readRosPose(file, object["pose"], named + ".pose")
+                                             : Pose::Identity());
     const YamlNode primitives = file.required(object, named, "primitives");
     const YamlNode poses = file.required(object, named, "primitive_poses");
     if (!primitives.isSequence() || primitives.size() == 0) {

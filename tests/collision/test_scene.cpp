@@ -175,6 +175,57 @@ TEST(MoveItPlanningSceneYaml, TakesTheEchoedByteAndAnUnsetOrientation) {
   EXPECT_EQ(scene.objects[0].X_WS.linear(), Eigen::Matrix3d::Identity());
 }
 
+// Objects in a frame of fixed_frame_transforms are placed by its transform; the planning frame
+// (the transforms' parent, ROS 1's leading '/' dropped) and no frame at all are the scene's.
+TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
+  const std::string sphere =
+      "    primitives: [{type: sphere, dimensions: [0.1]}]\n"
+      "    primitive_poses: [{position: [0.1, 0, 0], orientation: [0, 0, 0, 1]}]\n";
+  // "table" is 1 m up and turned by pi/2 about z: its x axis is the world's y.
+  const std::string fixed =
+      "fixed_frame_transforms:\n"
+      "- header: {frame_id: /world}\n"
+      "  child_frame_id: table\n"
+      "  transform: {translation: {x: 0, y: 0, z: 1}, "
+      "rotation: {x: 0, y: 0, z: 0.7071067811865476, w: 0.7071067811865476}}\n";
+  const Scene scene = loadScene(
+      write("frames.yaml", fixed +
+                               "world:\n  collision_objects:\n"
+                               "  - id: on_table\n    header: {frame_id: table}\n" +
+                               sphere + "  - id: in_world\n    header: {frame_id: world}\n" +
+                               sphere + "  - id: unframed\n" + sphere));
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_LT((scene.objects[0].X_WS.translation() - Eigen::Vector3d(0, 0.1, 1)).norm(), 1e-12);
+  EXPECT_LT((scene.objects[0].X_WS.linear().col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
+  EXPECT_EQ(scene.objects[1].X_WS.translation(), Eigen::Vector3d(0.1, 0, 0));
+  EXPECT_EQ(scene.objects[2].X_WS.translation(), Eigen::Vector3d(0.1, 0, 0));
+
+  // A frame neither the scene's nor fixed (a robot link's, say) is refused at its line; without
+  // fixed frames the first object's frame is the scene's.
+  std::string error =
+      errorOf(write("frames_bad.yaml", fixed +
+                                           "world:\n  collision_objects:\n  - id: held\n"
+                                           "    header: {frame_id: tool0}\n" +
+                                           sphere));
+  EXPECT_NE(error.find(":8: object 'held'.header.frame_id: 'tool0' is neither the scene's frame "
+                       "'world' nor one of its fixed_frame_transforms"),
+            std::string::npos)
+      << error;
+  error = errorOf(write("frames_two.yaml",
+                        "world:\n  collision_objects:\n  - id: a\n"
+                        "    header: {frame_id: base_link}\n" +
+                            sphere + "  - id: b\n    header: {frame_id: world}\n" + sphere));
+  EXPECT_NE(error.find("object 'b'.header.frame_id: 'world' is neither the scene's frame "
+                       "'base_link' nor one of its fixed_frame_transforms"),
+            std::string::npos)
+      << error;
+  error = errorOf(
+      write("frames_twice.yaml",
+            fixed + fixed.substr(std::string("fixed_frame_transforms:\n").size()) + "world: {}\n"));
+  EXPECT_NE(error.find("fixed_frame_transforms[1].child_frame_id: given twice"), std::string::npos)
+      << error;
+}
+
 TEST(MoveItPlanningSceneYaml, BadInputNamesFileLineObjectAndProblem) {
   struct Case {
     const char* name;
