@@ -23,6 +23,7 @@
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/collision/scene.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/goalsets/goal_region.h"
 #include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
@@ -203,11 +204,43 @@ std::shared_ptr<LoadedTask> loadTask(const std::string& name_or_path) {
   return t;
 }
 
+// A goal region as (nominal tool pose, free axis): the pose turned about the axis (in the
+// world frame, through the pose's origin) by any angle is a goal, as a vine cut's; the axis is
+// the nominal pose's tool y axis, as the continuous optimiser's region constraint takes it.
+goalsets::GoalRegion region(const py::handle& value) {
+  if (!(py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) ||
+      py::len(value) != 2) {
+    throw InvalidArgument("region: expected (nominal pose, free axis [x, y, z])");
+  }
+  const auto parts = py::reinterpret_borrow<py::sequence>(value);
+  goalsets::GoalRegion r;
+  r.nominal = placed(parts[0], "region's nominal pose");
+  const auto axis = py::array_t<double, py::array::forcecast>::ensure(parts[1]);
+  if (!axis || axis.ndim() != 1 || axis.shape(0) != 3) {
+    throw InvalidArgument("region: the free axis is not 3 numbers");
+  }
+  Eigen::Vector3d a(axis.at(0), axis.at(1), axis.at(2));
+  // Scaled by a power of two before the norm, as a task file's free_axis is.
+  const double scale = a.cwiseAbs().maxCoeff();
+  if (!std::isfinite(scale) || !(scale > 0.0)) {
+    throw InvalidArgument("region: the free axis is zero or not finite");
+  }
+  r.free_axis_W = (a * std::ldexp(1.0, -std::ilogb(scale))).normalized();
+  // The continuous optimiser keeps the tool's y axis along the free axis (a vine cut's cane).
+  if (r.nominal.linear().col(1).cross(r.free_axis_W).norm() > 1e-6) {
+    throw InvalidArgument(
+        "region: the free axis is not the nominal pose's tool y axis (a region turns the tool "
+        "about its own y axis)");
+  }
+  return r;
+}
+
 // A task of one query built from its parts (the Python way to plan without a task file).
-std::shared_ptr<LoadedTask> buildTask(const std::string& robot, const std::string& tool,
-                                      const std::string& profile, const collision::Scene& scene,
-                                      const py::handle& start, const py::sequence& goal_poses,
-                                      const std::vector<int>& branches) {
+std::shared_ptr<LoadedTask> buildTask(
+    const std::string& robot, const std::string& tool, const std::string& profile,
+    const collision::Scene& scene, const py::handle& start, const py::sequence& goal_poses,
+    const std::vector<int>& branches, const py::handle& region_of, int region_samples,
+    std::uint64_t seed, const std::vector<std::pair<std::string, std::string>>& allowed_contacts) {
   if (!branches.empty() && branches.size() != goal_poses.size()) {
     throw InvalidArgument("branches: " + std::to_string(branches.size()) + " for " +
                           std::to_string(goal_poses.size()) + " goal poses");
@@ -219,9 +252,31 @@ std::shared_ptr<LoadedTask> buildTask(const std::string& robot, const std::strin
     g.branch = branches.empty() ? -1 : branches[i];
     goals.push_back(g);
   }
+  std::optional<goalsets::GoalRegion> r;
+  if (!region_of.is_none()) r = region(region_of);
+  if (region_samples < 0 || region_samples > 1000 || (region_samples > 0 && !r)) {
+    throw InvalidArgument("region_samples: " + std::to_string(region_samples) +
+                          (r ? " is not 0..1000" : " without a region"));
+  }
+  // Sampled as the vine's cuts are: angles over the whole turn, at least 0.02 rad apart.
+  if (r && region_samples > 0) {
+    for (const Pose& X : r->sample(region_samples, seed, 0.02)) goals.push_back({X, -1});
+  }
+  for (const auto& [body, object] : allowed_contacts) {
+    if (scene.find(object) < 0) {
+      throw InvalidArgument("allowed_contacts: no scene object '" + object + "'");
+    }
+  }
   auto t = std::make_shared<LoadedTask>();
   t->task = tasks::singleQueryTask(robot, tool, profile, scene, configuration(start, "start"),
                                    std::move(goals));
+  tasks::Query& q = t->task.queries.front();
+  if (r) {
+    q.has_region = true;
+    q.region.nominal = r->nominal;
+    q.region.free_axis_W = r->free_axis_W;
+  }
+  q.allowed_contacts = allowed_contacts;
   t->context = tasks::loadContext(t->task);
   return t;
 }
@@ -440,11 +495,28 @@ PYBIND11_MODULE(multigoal, m) {
       .def(py::init(&loadTask), py::arg("name_or_path"), "A task by name (cubicle, vine) or file.")
       .def_static("build", &buildTask, py::arg("robot"), py::arg("tool"), py::arg("profile"),
                   py::arg("scene"), py::arg("start"), py::arg("goal_poses"),
-                  py::arg("branches") = std::vector<int>{},
+                  py::arg("branches") = std::vector<int>{}, py::arg("region") = py::none(),
+                  py::arg("region_samples") = 0, py::arg("seed") = 1,
+                  py::arg("allowed_contacts") = std::vector<std::pair<std::string, std::string>>{},
                   "A task of one query (index 0) from its parts: robot, tool and profile by "
                   "name or file, a Scene, the start and the tool centre point's goal poses "
                   "(each a 4x4 matrix or (position, quaternion w x y z)), optionally the IK "
-                  "branch each is to be reached with (-1: every branch).")
+                  "branch each is to be reached with (-1: every branch). `region` = (nominal "
+                  "pose, free axis) makes it a goal region (the pose turned about the axis, its "
+                  "tool y axis, as a vine cut: the continuous optimiser ends anywhere on it), "
+                  "`region_samples` "
+                  "goal poses drawn from it with `seed` are added, and `allowed_contacts` "
+                  "lists (robot or tool body, scene object) pairs that may touch (a cutter and "
+                  "its cane).")
+      .def(
+          "region",
+          [](const LoadedTask& t, long k) -> py::object {
+            const auto& q = t.query(k);
+            if (!q.has_region) return py::none();
+            return py::make_tuple(Eigen::Matrix4d(q.region.nominal.matrix()),
+                                  Eigen::Vector3d(q.region.free_axis_W));
+          },
+          py::arg("query"), "The query's goal region as (nominal pose 4x4, free axis), or None.")
       .def_static("from_request", &requestTask, py::arg("robot"), py::arg("tool"),
                   py::arg("profile"), py::arg("scene"), py::arg("request"),
                   py::arg("base") = py::none(), py::arg("base_frame") = "dh",

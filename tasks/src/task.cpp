@@ -119,6 +119,12 @@ Task loadTask(const std::string& path) {
       if (!(scale > 0.0)) file.fail(region, named + ".goal.region", "zero free_axis");
       axis *= std::ldexp(1.0, -std::ilogb(scale));
       q.region.free_axis_W = axis.normalized();
+      // The continuous optimiser keeps the tool's y axis along it (a vine cut's cane).
+      if (q.region.nominal.linear().col(1).cross(q.region.free_axis_W).norm() > 1e-3) {
+        file.fail(region["free_axis"], named + ".goal.region.free_axis",
+                  "not the region pose's tool y axis (a region turns the tool about its own y "
+                  "axis)");
+      }
     }
     if (node["allowed_contacts"]) {
       const YamlNode list = node["allowed_contacts"];

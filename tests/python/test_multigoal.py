@@ -164,6 +164,45 @@ def test_plans_without_a_task_file_in_a_scene_built_here():
         mg.Task.build("ur5", "gripper", "full", scene, start, [goal], branches=[0, 1])
 
 
+def test_a_goal_region_built_here_is_sampled_and_optimised_onto():
+    # The tool pointing down at one point, free to turn about its own y axis (the world's -y
+    # here): 6 sampled poses, each goal configuration's tool centre point at that point and its
+    # y axis along the free axis.
+    start = np.array([0.9, -1.6, 1.6, -1.57, -1.57, 0.0])
+    nominal = ([0.35, -0.35, 0.25], [0.0, 1.0, 0.0, 0.0])
+    task = mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [],
+                         region=(nominal, [0, -2, 0]), region_samples=6, seed=3)
+    pose, axis = task.region(0)
+    assert np.allclose(pose[:3, 3], nominal[0]) and np.allclose(axis, [0, -1, 0])
+    goals = task.goal_set(0)
+    assert sorted({g["pose"] for g in goals}) == list(range(6))
+    tcp = lambda q: mg.forward_kinematics("ur5", q) @ np.array([0, 0, 0.17, 1.0])
+    y_axis = lambda q: mg.forward_kinematics("ur5", q)[:3, 1]
+    for g in goals:
+        assert np.allclose(tcp(g["q"])[:3], nominal[0], atol=1e-6)
+        assert np.allclose(y_axis(g["q"]), [0, -1, 0], atol=1e-6)
+    # The continuous optimiser may end anywhere on the region, not only at the samples.
+    r = mg.optimise(task, 0, mode="continuous", goals="8", iterations=200, seed=1)
+    assert r["solved"], r["reason"]
+    end = r["path"][-1]
+    assert np.allclose(tcp(end)[:3], nominal[0], atol=1e-3)
+    assert abs(abs(y_axis(end)[1]) - 1) < 1e-3
+    assert mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal]).region(0) is None
+    with pytest.raises(ValueError, match="region: the free axis is zero or not finite"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [], region=(nominal, [0, 0, 0]),
+                      region_samples=2)
+    with pytest.raises(ValueError, match="region: the free axis is not the nominal pose's tool y"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [], region=(nominal, [0, 0, 1]),
+                      region_samples=2)
+    with pytest.raises(ValueError, match="region_samples: 3 without a region"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal], region_samples=3)
+    with pytest.raises(ValueError, match="allowed_contacts: no scene object 'cane'"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal],
+                      allowed_contacts=[("gripper_palm", "cane")])
+    with pytest.raises(ValueError, match="region: expected"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal], region=5)
+
+
 def test_scenes_load_from_every_format_the_library_reads():
     # MoveIt's planning scene in YAML and its .scene text: the same objects.
     yaml = mg.Scene.load(str(FIXTURES / "two_boxes.yaml"))

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -286,6 +287,32 @@ TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
       EXPECT_NE(message.find(c.message), std::string::npos) << c.name << ": " << message;
     }
   }
+}
+
+// A goal region turns the tool about its own y axis (the continuous optimiser keeps that axis
+// along the free axis): a free axis off it is refused at its line, not optimised to a wrong end.
+TEST(TaskFiles, AGoalRegionsFreeAxisIsTheToolsYAxis) {
+  std::string text = slurp(kData + "/tasks/vine.yaml");
+  const std::string from = "free_axis: [0.981232689, 0.188152555, 0.042202213]";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  const auto line = std::count(text.begin(), text.begin() + static_cast<long>(at), '\n') + 1;
+  text.replace(at, from.size(), "free_axis: [0, 0, 1]");
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("multigoal_bad_region_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << text;
+  try {
+    loadTask(path.string());
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(":" + std::to_string(line) + ": "), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(".goal.region.free_axis: not the region pose's tool y "
+                                         "axis"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
