@@ -1,6 +1,7 @@
 // multigoal compare / report / merge: the comparison sweep, its summary and plots.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -56,19 +57,20 @@ std::string optionOf(const std::string& field, bool query_list) {
   return "--" + field;  // planners, seeds, checkpoints, jobs, shard
 }
 
-// An earlier sweep page in DIR (a regular file: nothing else is removed).
-void removeStalePage(const std::string& dir) {
+// Removes an earlier sweep page in DIR (a regular file: nothing else is removed); whether there
+// was one.
+bool removeStalePage(const std::string& dir) {
   const auto page = std::filesystem::path(dir) / "view.html";
   std::error_code ignored;
-  if (std::filesystem::is_regular_file(std::filesystem::symlink_status(page, ignored))) {
-    std::filesystem::remove(page, ignored);
-  }
+  return std::filesystem::is_regular_file(std::filesystem::symlink_status(page, ignored)) &&
+         std::filesystem::remove(page, ignored);
 }
 
 void addViewOptions(CLI::App& cmd, bool& view, std::string& view_query) {
   cmd.add_flag("--view", view,
                "Also write view.html: the 3D page of one query, each planner's median and "
-               "shortest paths at the smallest and largest N");
+               "shortest paths at the smallest and largest N (compare without it removes an "
+               "earlier page once it has run new runs)");
   cmd.add_option("--view-query", view_query,
                  "The query index that page draws (default: the lowest of the sweep's)");
 }
@@ -91,6 +93,9 @@ void writeView(const std::string& dir, const tasks::Task* task, std::optional<st
     page = comparison::writeSweepView(dir, task, query, warnings);
   } catch (const InvalidArgument& e) {
     if (query_errors) throw UsageError(std::string("--view: ") + e.what());
+    warnings.push_back(std::string("view.html not written: ") + e.what());
+  } catch (const std::exception& e) {
+    if (query_errors) throw;  // report's: its runs file is the report's error too
     warnings.push_back(std::string("view.html not written: ") + e.what());
   }
   for (const auto& w : warnings)
@@ -278,9 +283,11 @@ Command addCompareCommand(CLI::App& app) {
     // Progress on stderr: one line redrawn on a terminal, a line per tenth otherwise.
     const bool tty = ::isatty(STDERR_FILENO) != 0;
     std::size_t last_tenth = 0;
+    std::size_t ran = 0;  // runs this call ran (not found done)
     comparison::runSweep(
         spec, opt->out,
         [&](const comparison::SweepProgress& p) {
+          ran = p.done;
           const std::string line = comparison::progressLine(p);
           if (tty) {
             std::cerr << '\r' << line << "\033[K" << std::flush;
@@ -295,9 +302,13 @@ Command addCompareCommand(CLI::App& app) {
         "multigoal compare");
     if (tty) std::cerr << '\n';
     if (opt->view) {
-      writeView(opt->out, &task, view_query, "multigoal compare", false, out);
-    } else {
-      removeStalePage(opt->out);  // of fewer runs, or of another query
+      // By default the lowest query of this sweep (not of earlier sweeps into DIR).
+      writeView(opt->out, &task,
+                view_query.value_or(*std::min_element(spec.queries.begin(), spec.queries.end())),
+                "multigoal compare", false, out);
+    } else if (ran > 0 && removeStalePage(opt->out)) {
+      std::cerr << "multigoal compare: removed " << opt->out
+                << "/view.html (drawn before these runs; --view draws it again)\n";
     }
     if (opt->no_report) {
       out << "wrote " << opt->out << "/runs.csv\n";

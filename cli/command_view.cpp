@@ -73,7 +73,7 @@ view::ViewPath readRun(const std::string& given, const std::string& task_name, s
     if (const auto n = b->find("iterations"); n != b->end() && n->is_number_unsigned()) {
       path.figures.emplace_back("budget", n->dump() + " iterations");
     } else if (const auto t = b->find("seconds"); t != b->end() && t->is_number()) {
-      path.figures.emplace_back("budget", formatFixed(t->get<double>(), 3) + " s");
+      path.figures.emplace_back("budget", t->dump() + " s");
     } else if (t != b->end() && t->is_null()) {
       path.figures.emplace_back("budget", "none (every start)");
     }

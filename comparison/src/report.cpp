@@ -431,7 +431,7 @@ ReportFiles writeReport(const std::string& dir) {
   files.table = formatSummaryTable(summaries);
   // The sweep's 3D page (compare --view, report --view), when there is one.
   std::error_code ignored;
-  const bool page = fs::is_regular_file(root / "view.html", ignored);
+  const bool page = fs::is_regular_file(fs::symlink_status(root / "view.html", ignored));
   writeFile(root / "summary.md",
             files.table + (page ? "\n[The 3D page](view.html): one query's median and shortest "
                                   "paths for each planner at the smallest and largest N.\n"

@@ -159,11 +159,22 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   }
   fs::create_directories(dir);
   const DirectoryLock lock(dir);
+  // A paths/ that cannot be a directory is refused before anything is written.
+  const fs::path paths_dir = fs::path(dir) / "paths";
+  std::error_code made;
+  fs::create_directories(paths_dir, made);
+  if (made || !fs::is_directory(paths_dir)) {
+    throw DataError(paths_dir.string() + ": cannot be made a directory for the runs' paths" +
+                    (made ? " (" + made.message() + ")" : ""));
+  }
+  // The merged runs are other runs than an earlier page drew.
+  if (std::error_code e; fs::is_regular_file(fs::symlink_status(fs::path(dir) / "view.html", e))) {
+    fs::remove(fs::path(dir) / "view.html", e);
+  }
   AtomicFile d((fs::path(dir) / "sweep.txt").string());
   d.stream() << description;
   d.commit();
   // The path files before the rows, as a sweep writes them; a run without one has none here.
-  fs::create_directories(fs::path(dir) / "paths");
   for (const auto& id : order) {
     const std::string to = runPathFile(dir, runs.at(id).front().key);
     if (const auto it = paths.find(id); it != paths.end()) {

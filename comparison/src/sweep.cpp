@@ -135,6 +135,8 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
             fs::remove(path_file);  // an earlier, interrupted try's
           }
         } catch (const std::exception& e) {
+          std::error_code ignored;
+          fs::remove(path_file, ignored);  // not an earlier try's path beside this try's rows
           warn("warning: run " + todo[i].id() + ": its path is not kept: " + e.what());
         }
         return text;

@@ -69,7 +69,13 @@ tasks::Task runsTask(const std::vector<Row>& rows, const tasks::Task* given,
     throw InvalidArgument(runs_path + ": task '" + name +
                           "' is not a task name (a file's?): give the task");
   }
-  tasks::Task task = tasks::task(name);
+  tasks::Task task;
+  try {
+    task = tasks::task(name);
+  } catch (const DataError&) {
+    throw InvalidArgument(runs_path + ": task '" + name +
+                          "' is not a built-in task (a file's?): give the task");
+  }
   if (task.name != name) {
     throw InvalidArgument(runs_path + ": task '" + name + "' loads as a task named '" + task.name +
                           "': give the task");
@@ -178,9 +184,7 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
       view::ViewPath p = viewPath(c, dir);
       view::checkViewPath(context.model, p);
       paths.push_back(std::move(p));
-    } catch (const DataError& e) {
-      warnings.push_back(label(c) + ": not drawn: " + e.what());
-    } catch (const InvalidArgument& e) {
+    } catch (const std::exception& e) {  // a file or a path that cannot be drawn or timed
       warnings.push_back(label(c) + ": not drawn: " + e.what());
     }
   }

@@ -259,6 +259,23 @@ TEST_F(Compare, KeepsEachSolvedRunsPathAndDrawsTheSweepsPage) {
     ++labels;
   EXPECT_EQ(labels, drawn);
   EXPECT_NE(slurp(v / "summary.md").find("[The 3D page](view.html)"), std::string::npos);
+  // compare without --view keeps the page while it runs nothing new, and removes it, saying so,
+  // once it has run another run.
+  r = run(sweep("vine", queries("vine"), v));
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_TRUE(fs::exists(v / "view.html")) << r.err;
+  r =
+      run("compare --task vine --query-list 0 --planners 'RRTConnect*+S' --goals 1 --select "
+          "closest --seeds 2 --iterations 1000 --jobs 1 --out " +
+          v.string());
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_FALSE(fs::exists(v / "view.html"));
+  EXPECT_NE(r.err.find("multigoal compare: removed " + v.string() +
+                       "/view.html (drawn before these runs; --view draws it again)\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(v / "summary.md").find("view.html"), std::string::npos);
+  ASSERT_EQ(exitCode(run("report " + v.string() + " --view --view-query 40")), 0);
 
   // Without the path files the page is not written, in one warning; the report still is.
   // An earlier page goes, so that summary.md links none.
@@ -504,10 +521,12 @@ TEST_F(Compare, ShardsMergeIntoTheWholeSweep) {
   fs::remove_all(bare);
   fs::copy(s0, bare, fs::copy_options::recursive);
   fs::remove_all(bare / "paths");
+  std::ofstream(s0 / "view.html") << "an earlier page\n";  // merged runs are other runs: it goes
   const auto before = std::distance(fs::directory_iterator(s0 / "paths"), fs::directory_iterator());
   ASSERT_EQ(exitCode(run("merge " + bare.string() + " " + s0.string() + " --out " + s0.string())),
             0);
   EXPECT_EQ(std::distance(fs::directory_iterator(s0 / "paths"), fs::directory_iterator()), before);
+  EXPECT_FALSE(fs::exists(s0 / "view.html"));
   // A shard given twice (or as its runs.csv) merges to the same result: its runs agree.
   const fs::path m2 = scratch() / "merged2";
   ASSERT_EQ(exitCode(run("merge " + s0.string() + " " + (s1 / "runs.csv").string() + " " +

@@ -55,7 +55,6 @@ class RunsFileTest : public ::testing::Test {
   fs::path dir_;
 };
 
-// A row reads back to the same line, to the bit.
 // Issue 17: each run keeps its path in a file of its own. Planner names that one escape-less
 // stem would join ('*' and "star", '+' '_' '.' alike) get distinct files, one file name each
 // (no separator, no '/'), under DIR/paths.
@@ -83,6 +82,7 @@ TEST(RunPathFile, NoTwoRunsShareAFile) {
   EXPECT_EQ(runPathFile("d", star), "d/paths/cubicle.3.RRTConnect_star_plusS.closest.5.2.csv");
 }
 
+// A row reads back to the same line, to the bit.
 TEST(Rows, FormatAndParseRoundTrip) {
   Row r = row(3, 20, 4.123456789012345);
   r.time_to_first = 1.0 / 3.0;

@@ -4,7 +4,8 @@
 // Opens the page from a file URL and checks: no console error or page error; the first frame
 // drawn (time reported); the picture changes where the robot stands when the arms are hidden; the
 // picture at t = 0 and at the end differ; at the slider's last position the first path's arm
-// shows its last waypoint (the goal configuration), read from the page's exposed state. Prints
+// shows its last waypoint (the goal configuration), read from the page's exposed state; a goal
+// chosen by rank, or by a click on its ghost, is drawn alone with its figures. Prints
 // the frames drawn in one second of playback (a figure, not asserted). Exit 0 when all hold.
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -117,37 +118,51 @@ try {
   check(links_seen >= 4,
         `the first path's links are drawn at their own frames (${links_seen} of 6 link origins show their link)`);
 
-  // One goal alone, chosen by its rank: drawn alone, its figures in the panel.
-  await page.evaluate(() => window.multigoalView.showArms(false));
+  // One goal alone, chosen by its rank: from the reached and 8 closest shown, only it is drawn,
+  // its figures in the panel.
   const one = await page.evaluate(() => {
     const v = window.multigoalView;
-    v.selectGoal(3);
-    return { shown: v.visibleGoals(), goal: v.selectedGoal,
-             text: document.getElementById('goal-info').textContent };
-  });
-  check(one.shown === 1 && one.goal && one.goal.rank === 3 && one.text.startsWith('goal of rank 3') &&
-        one.text.includes('IK branch' + one.goal.branch),
-        `a goal chosen by rank is drawn alone with its figures (${one.shown} shown: ${one.text})`);
-  // A click (no drag) on a ghost arm, the 8 closest goals shown (all of them would draw at a
-  // frame a second here), shows the goal it hit alone: here at the midpoint of goal 3's upper
-  // arm (from the shoulder's frame to the elbow's), on its bodies.
-  const [gx, gy] = await page.evaluate(() => {
-    const v = window.multigoalView;
-    const g = JSON.parse(document.getElementById('multigoal-data').textContent).goals[v.selectedGoal.index];
-    const mid = [0, 1, 2].map((c) => (g.frames[9 + c] + g.frames[12 + 9 + c]) / 2);
+    v.showArms(false);  // no path's arm in front of a ghost
     const goals = document.getElementById('goals');
     goals.value = 'near';
     goals.dispatchEvent(new Event('change'));
-    const canvas = document.getElementById('view');
-    const box = canvas.getBoundingClientRect();
-    const [x, y] = v.project(mid);
-    return [box.left + x * box.width / canvas.width, box.top + y * box.height / canvas.height];
+    const shownBefore = v.visibleGoals();
+    v.selectGoal(3);
+    return { before: shownBefore, shown: v.visibleGoals(), goal: v.selectedGoal,
+             text: document.getElementById('goal-info').textContent };
   });
-  await settle();
-  await page.mouse.click(gx, gy);
-  const clicked = await page.evaluate(() => window.multigoalView.selectedGoal);
-  check(clicked !== null && (await page.evaluate(() => window.multigoalView.visibleGoals())) === 1,
-        `a click on a ghost arm shows that goal alone (rank ${clicked && clicked.rank})`);
+  check(one.before >= 8 && one.shown === 1 && one.goal !== null && one.goal.rank === 3 &&
+        one.text.startsWith('goal of rank 3') && one.text.includes('IK branch' + one.goal.branch),
+        `a goal chosen by rank is drawn alone with its figures (${one.before} shown, then ` +
+        `${one.shown}: ${one.text})`);
+  // A click (no drag) on the ghost shown alone selects it again, by its own rank: at the
+  // centre of its upper arm's first body (the body's pose in its link's frame, that frame's
+  // pose in the goal's frames; each pose 9 rotation numbers by rows, then the translation).
+  if (one.goal !== null) {
+    const [gx, gy] = await page.evaluate(() => {
+      const v = window.multigoalView;
+      const data = JSON.parse(document.getElementById('multigoal-data').textContent);
+      const f = data.goals[v.selectedGoal.index].frames.slice(12, 24);  // link 2's frame
+      const t = data.bodies.find((b) => b.link === 2).pose.slice(9, 12);
+      const mid = [0, 1, 2].map((r) => f[3 * r] * t[0] + f[3 * r + 1] * t[1] + f[3 * r + 2] * t[2] + f[9 + r]);
+      v.selectedGoal = null;  // the click alone sets it again
+      const canvas = document.getElementById('view');
+      const box = canvas.getBoundingClientRect();
+      const [x, y] = v.project(mid);
+      return [box.left + x * box.width / canvas.width, box.top + y * box.height / canvas.height];
+    });
+    await settle();
+    await page.mouse.click(gx, gy);
+    const clicked = await page.evaluate(() => window.multigoalView.selectedGoal);
+    check(clicked !== null && clicked.rank === 3 &&
+          (await page.evaluate(() => window.multigoalView.visibleGoals())) === 1,
+          `a click on a ghost arm shows that goal alone (rank ${clicked && clicked.rank})`);
+    // A right-button click (a pan) selects nothing.
+    await page.evaluate(() => { window.multigoalView.selectedGoal = null; });
+    await page.mouse.click(gx, gy, { button: 'right' });
+    check((await page.evaluate(() => window.multigoalView.selectedGoal)) === null,
+          'a right-button click on a ghost arm selects nothing');
+  }
   await page.evaluate(() => {
     const goals = document.getElementById('goals');
     goals.value = 'near';

@@ -231,7 +231,8 @@ function main() {
       }
       goalBox.append(table);
     } else if (mode === 'one') {
-      goalBox.append(el('p', { class: 'warning' }, `no goal of rank ${goalRank.value} on this page`));
+      goalBox.append(el('p', { class: 'warning' }, goalRank.value === ''
+        ? 'type a rank, or click a ghost arm' : `no goal of rank ${goalRank.value} on this page`));
     }
   }
   // Shows the goal of rank `rank` alone.
@@ -242,20 +243,29 @@ function main() {
   };
   state.visibleGoals = () => goalArms.filter((a) => a !== null && a.visible).length;
 
-  // A click (a press and release without a drag) on a ghost arm shows that goal alone.
+  // A click (the main button pressed and released without a drag, one pointer only) on a
+  // ghost arm shows that goal alone; what is nearer the eye (a scene object, a path's arm)
+  // takes the click.
   const raycaster = new THREE.Raycaster();
-  let pressed = null;
-  canvas.addEventListener('pointerdown', (e) => { pressed = [e.clientX, e.clientY]; });
+  const pointers = new Map();  // pointerId -> where it went down
+  let click = null;
+  canvas.addEventListener('pointerdown', (e) => {
+    pointers.set(e.pointerId, [e.clientX, e.clientY]);
+    click = pointers.size === 1 && e.button === 0 ? e.pointerId : null;
+  });
+  canvas.addEventListener('pointercancel', (e) => { pointers.delete(e.pointerId); click = null; });
   canvas.addEventListener('pointerup', (e) => {
-    if (pressed === null || Math.hypot(e.clientX - pressed[0], e.clientY - pressed[1]) > 4) return;
-    pressed = null;
+    const down = pointers.get(e.pointerId);
+    pointers.delete(e.pointerId);
+    if (click !== e.pointerId || !down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+    click = null;
     const box = canvas.getBoundingClientRect();
     raycaster.setFromCamera(new THREE.Vector2((e.clientX - box.left) / box.width * 2 - 1,
                                               1 - (e.clientY - box.top) / box.height * 2), camera);
-    const shown = goalArms.filter((a) => a !== null && a.visible);
-    const hit = raycaster.intersectObjects(shown, true)[0];
-    if (!hit) return;
-    let arm = hit.object;
+    const shown = (o) => { for (; o; o = o.parent) if (!o.visible) return false; return true; };
+    const hit = raycaster.intersectObjects(scene.children, true)
+      .find((h) => h.object.isMesh && shown(h.object));
+    let arm = hit ? hit.object : null;
     while (arm && arm.userData.goal === undefined) arm = arm.parent;
     if (arm) state.selectGoal(data.goals[arm.userData.goal].rank);
   });

@@ -27,7 +27,8 @@ namespace multigoal::comparison {
 ///
 /// Throws DataError for a missing or malformed runs file; InvalidArgument for a query the task
 /// lacks or the runs do not hold, a runs file of several tasks with `task` null, or of a task
-/// whose name is not one (a file's: give the task).
+/// that is not a built-in one of that name (a file's: give the task). A task file that shares a
+/// built-in's name is drawn as the built-in unless it is given.
 std::string writeSweepView(const std::string& dir, const tasks::Task* task,
                            std::optional<std::size_t> query, std::vector<std::string>& warnings);
 
