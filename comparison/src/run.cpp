@@ -4,6 +4,7 @@
 
 #include "format.h"
 #include "multigoal/comparison/sweep.h"
+#include "multigoal/core/errors.h"
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/plan.h"
@@ -84,6 +85,16 @@ std::string runPathFile(const std::string& dir, const RunKey& key) {
            uniqueFileStem(key.planner) + "." + goalsets::toString(key.select) + "." +
            key.goals.toString() + "." + std::to_string(key.seed) + ".csv"))
       .string();
+}
+
+void makeRunPathDirectory(const std::string& dir) {
+  const std::filesystem::path paths = std::filesystem::path(dir) / "paths";
+  std::error_code made;
+  std::filesystem::create_directories(paths, made);
+  if (made || !std::filesystem::is_directory(paths)) {
+    throw DataError(paths.string() + ": cannot be made a directory for the runs' paths" +
+                    (made ? " (" + made.message() + ")" : ""));
+  }
 }
 
 std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,

@@ -160,13 +160,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   fs::create_directories(dir);
   const DirectoryLock lock(dir);
   // A paths/ that cannot be a directory is refused before anything is written.
-  const fs::path paths_dir = fs::path(dir) / "paths";
-  std::error_code made;
-  fs::create_directories(paths_dir, made);
-  if (made || !fs::is_directory(paths_dir)) {
-    throw DataError(paths_dir.string() + ": cannot be made a directory for the runs' paths" +
-                    (made ? " (" + made.message() + ")" : ""));
-  }
+  makeRunPathDirectory(dir);
   // The merged runs are other runs than an earlier page drew.
   if (std::error_code e; fs::is_regular_file(fs::symlink_status(fs::path(dir) / "view.html", e))) {
     fs::remove(fs::path(dir) / "view.html", e);

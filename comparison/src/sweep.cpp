@@ -85,13 +85,7 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
 
   // Where each run's path goes: made here, so that a directory that cannot hold them is one
   // error before any run, not a failure in every worker.
-  const fs::path paths_dir = fs::path(dir) / "paths";
-  std::error_code made;
-  fs::create_directories(paths_dir, made);
-  if (made || !fs::is_directory(paths_dir)) {
-    throw DataError(paths_dir.string() + ": cannot be made a directory for the runs' paths" +
-                    (made ? " (" + made.message() + ")" : ""));
-  }
+  makeRunPathDirectory(dir);
   claimDirectory(dir, sweepDescription(spec));
   const std::string runs_path = (fs::path(dir) / "runs.csv").string();
   const std::set<std::string> done_ids = resumeRunsFile(runs_path, spec.checkpoints.size());

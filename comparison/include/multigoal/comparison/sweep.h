@@ -35,6 +35,10 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
 /// "RRTConnect_star_plusS"): no two runs share a file.
 std::string runPathFile(const std::string& dir, const RunKey& key);
 
+/// \brief Makes DIR/paths, where runPathFile() puts the paths; DataError naming it when it
+/// cannot be a directory (a file of that name, no permission).
+void makeRunPathDirectory(const std::string& dir);
+
 struct SweepProgress {
   std::size_t total = 0;    ///< Runs of this sweep (this shard).
   std::size_t skipped = 0;  ///< Already in the runs file.
