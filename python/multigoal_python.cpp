@@ -225,9 +225,9 @@ goalsets::GoalRegion region(const py::handle& value) {
   if (!std::isfinite(scale) || !(scale > 0.0)) {
     throw InvalidArgument("region: the free axis is zero or not finite");
   }
-  r.free_axis_W = (a * std::ldexp(1.0, -std::ilogb(scale))).normalized();
+  r.free_axis_W = Eigen::Vector3d(kinematics::powerOfTwoScaled(a)).normalized();
   // The continuous optimiser keeps the tool's y axis along the free axis (a vine cut's cane).
-  if (r.nominal.linear().col(1).cross(r.free_axis_W).norm() > 1e-6) {
+  if (r.nominal.linear().col(1).cross(r.free_axis_W).norm() > 1e-3) {  // as task files' check
     throw InvalidArgument(
         "region: the free axis is not the nominal pose's tool y axis (a region turns the tool "
         "about its own y axis)");
@@ -254,11 +254,12 @@ std::shared_ptr<LoadedTask> buildTask(
   }
   std::optional<goalsets::GoalRegion> r;
   if (!region_of.is_none()) r = region(region_of);
-  if (region_samples < 0 || region_samples > 1000 || (region_samples > 0 && !r)) {
+  // Sampled as the vine's cuts are: angles over the whole turn, at least 0.02 rad apart, which
+  // leaves room for about 300 (random draws find 150 at once).
+  if (region_samples < 0 || region_samples > 150 || (region_samples > 0 && !r)) {
     throw InvalidArgument("region_samples: " + std::to_string(region_samples) +
-                          (r ? " is not 0..1000" : " without a region"));
+                          (r ? " is not 0..150" : " without a region"));
   }
-  // Sampled as the vine's cuts are: angles over the whole turn, at least 0.02 rad apart.
   if (r && region_samples > 0) {
     for (const Pose& X : r->sample(region_samples, seed, 0.02)) goals.push_back({X, -1});
   }

@@ -20,6 +20,7 @@
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
+#include "multigoal/kinematics/pose.h"
 
 namespace multigoal::collision {
 namespace {
@@ -102,9 +103,9 @@ Pose poseFrom(LineReader& r, const std::vector<double>& xyz, const std::vector<d
   const double scale = std::max(std::max(std::abs(xyzw[0]), std::abs(xyzw[1])),
                                 std::max(std::abs(xyzw[2]), std::abs(xyzw[3])));
   if (!(scale > 0.0)) r.fail("zero quaternion");
-  const double unit = std::ldexp(1.0, -std::ilogb(scale));
-  Eigen::Quaterniond q(unit * xyzw[3], unit * xyzw[0], unit * xyzw[1],
-                       unit * xyzw[2]);  // file order: x y z w
+  const Eigen::VectorXd u =
+      kinematics::powerOfTwoScaled(Eigen::Vector4d(xyzw[0], xyzw[1], xyzw[2], xyzw[3]));
+  Eigen::Quaterniond q(u[3], u[0], u[1], u[2]);  // file order: x y z w
   Pose pose = Pose::Identity();
   pose.linear() = q.normalized().toRotationMatrix();
   pose.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);

@@ -16,14 +16,15 @@
 // zero is the identity, as MoveIt reads it). Every
 // other key of the message (robot_state, colours, ...) is ignored, except
 //   fixed_frame_transforms:                       (optional; geometry_msgs/TransformStamped[])
-//     - header: {frame_id: PLANNING_FRAME}
-//       child_frame_id: FIXED_FRAME
-//       transform: {translation: P, rotation: Q}
-// which places each fixed frame in the planning frame, as MoveIt writes them (MoveIt's own
-// dumps give every object in the planning frame). The scene's frame is that planning frame, or
-// without fixed frames the first frame an object names; an object in a fixed frame is placed
-// by its transform, and an object in any other frame (a robot link's, say: this reader knows
-// no robot) is refused.
+//     - header: {frame_id: FIXED_FRAME}
+//       child_frame_id: PLANNING_FRAME
+//       transform: {translation: P, rotation: Q}  (FIXED_FRAME's pose in PLANNING_FRAME)
+// as MoveIt writes them (Transforms::copyTransforms: the child is its target frame, one entry
+// per known frame, the planning frame's own, the identity, among them; its dumps give every
+// object in the planning frame). The scene's frame is that planning frame, or without fixed
+// frames the first frame an object names; an object in a fixed frame is placed by its
+// transform, and an object in any other frame (a robot link's, say: this reader knows no
+// robot) is refused.
 // Cylinders and cones are along their frame's z axis, centred on its origin, as in
 // shape_msgs/SolidPrimitive and in collision::Shape.
 #include <algorithm>
@@ -34,6 +35,7 @@
 #include "multigoal/collision/scene.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/yaml_reader.h"
+#include "multigoal/kinematics/pose.h"
 
 namespace multigoal::collision {
 namespace {
@@ -81,7 +83,7 @@ Pose rosPose(const YamlFile& file, const YamlNode& node, const std::string& wher
     // Otherwise scaled by a power of two first, so that no norm overflows (as readPose).
     const double scale = q.cwiseAbs().maxCoeff();
     if (scale > 0.0) {
-      q *= std::ldexp(1.0, -std::ilogb(scale));
+      q = kinematics::powerOfTwoScaled(q);
       X.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
     }
   }
@@ -181,25 +183,33 @@ Frames fixedFrames(const YamlFile& file, const YamlNode& root) {
     const std::string at = "fixed_frame_transforms[" + std::to_string(i) + "]";
     const YamlNode t = list[i];
     if (!t.isMap()) file.fail(t, at, "expected a transform (a map)");
-    const std::string parent = frameId(file, t["header"], at + ".header");
-    if (parent.empty()) file.fail(t, at + ".header.frame_id", "missing (the planning frame)");
-    if (!frames.scene.empty() && parent != frames.scene) {
-      file.fail(t["header"], at + ".header.frame_id",
-                "'" + parent + "', but an earlier transform's is '" + frames.scene +
-                    "' (all are in the planning frame)");
+    // MoveIt's order: the fixed frame in the header, the planning frame as the child.
+    const std::string fixed = frameId(file, t["header"], at + ".header");
+    if (fixed.empty()) file.fail(t, at + ".header.frame_id", "missing (the fixed frame)");
+    std::string planning =
+        file.text(file.required(t, at, "child_frame_id"), at + ".child_frame_id");
+    if (!planning.empty() && planning.front() == '/') planning.erase(0, 1);
+    if (planning.empty()) file.fail(t["child_frame_id"], at + ".child_frame_id", "empty");
+    if (!frames.scene.empty() && planning != frames.scene) {
+      file.fail(t["child_frame_id"], at + ".child_frame_id",
+                "'" + planning + "', but an earlier transform's is '" + frames.scene +
+                    "' (all are to the planning frame)");
     }
-    frames.scene = parent;
-    std::string child = file.text(file.required(t, at, "child_frame_id"), at + ".child_frame_id");
-    if (!child.empty() && child.front() == '/') child.erase(0, 1);
-    if (child.empty() || child == parent) {
-      file.fail(t["child_frame_id"], at + ".child_frame_id", "must name another frame");
-    }
-    for (const auto& [name, X] : frames.fixed) {
-      if (name == child) file.fail(t["child_frame_id"], at + ".child_frame_id", "given twice");
-    }
+    frames.scene = planning;
     const Pose X = rosPose(file, file.required(t, at, "transform"), at + ".transform",
                            "translation", "rotation");
-    frames.fixed.emplace_back(child, X);
+    if (fixed == planning) {
+      // The planning frame's own entry: the identity, or the file contradicts itself.
+      if (!X.isApprox(Pose::Identity(), 1e-9)) {
+        file.fail(t["transform"], at + ".transform",
+                  "the planning frame '" + planning + "' placed other than at itself");
+      }
+      continue;
+    }
+    for (const auto& [name, placed] : frames.fixed) {
+      if (name == fixed) file.fail(t["header"], at + ".header.frame_id", "given twice");
+    }
+    frames.fixed.emplace_back(fixed, X);
   }
   return frames;
 }

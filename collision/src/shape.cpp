@@ -4,6 +4,7 @@
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/yaml_reader.h"
+#include "multigoal/kinematics/pose.h"
 
 namespace multigoal::collision {
 
@@ -99,7 +100,7 @@ Pose readPose(const YamlFile& file, const YamlNode& node, const std::string& whe
     // not overflow it; a power of two changes no bit of the normalised result.
     const double scale = q.cwiseAbs().maxCoeff();
     if (!(scale > 0.0)) file.fail(node["orientation"], where + ".orientation", "zero quaternion");
-    q *= std::ldexp(1.0, -std::ilogb(scale));
+    q = kinematics::powerOfTwoScaled(q);
     pose.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   }
   return pose;

@@ -2,10 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "multigoal/core/errors.h"
 
 namespace multigoal::kinematics {
+
+Eigen::VectorXd powerOfTwoScaled(const Eigen::VectorXd& v) {
+  const double scale = v.size() > 0 ? v.cwiseAbs().maxCoeff() : 0.0;
+  if (!std::isfinite(scale)) return v * std::numeric_limits<double>::quiet_NaN();
+  if (!(scale > 0.0)) return v;
+  const int e = std::ilogb(scale);
+  // scalbn per component, not a multiplication by 2^-e: that factor overflows for subnormals.
+  return v.unaryExpr([e](double c) { return std::scalbn(c, -e); });
+}
 
 Pose poseFromPositionQuaternion(double x, double y, double z, double qw, double qx, double qy,
                                 double qz) {
@@ -17,9 +27,9 @@ Pose poseFromPositionQuaternion(double x, double y, double z, double qw, double 
   const double scale = std::max({std::abs(qw), std::abs(qx), std::abs(qy), std::abs(qz)});
   if (!(scale > 0.0)) throw InvalidArgument("pose quaternion has zero norm");
   const int exponent = std::ilogb(scale);
-  const double unit = std::ldexp(1.0, -exponent);
-  Eigen::Quaterniond quat(unit * qw, unit * qx, unit * qy, unit * qz);
-  if (std::ldexp(quat.norm(), exponent) < 1e-12) {
+  const Eigen::VectorXd q = powerOfTwoScaled(Eigen::Vector4d(qw, qx, qy, qz));
+  Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+  if (std::scalbn(quat.norm(), exponent) < 1e-12) {
     throw InvalidArgument("pose quaternion has zero norm");
   }
   quat.normalize();

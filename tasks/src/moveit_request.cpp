@@ -25,6 +25,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/core/yaml_reader.h"
 #include "multigoal/kinematics/forward_kinematics.h"
+#include "multigoal/kinematics/pose.h"
 
 namespace multigoal::tasks {
 
@@ -171,7 +172,7 @@ Eigen::Matrix3d goalOrientation(const YamlFile& file, const YamlNode& node,
   Eigen::Vector4d q = components(file, node, where, {"x", "y", "z", "w"});
   const double scale = q.cwiseAbs().maxCoeff();
   if (!(scale > 0.0)) file.fail(node, where, "the quaternion is zero");
-  q *= std::ldexp(1.0, -std::ilogb(scale));  // so that no norm overflows
+  q = kinematics::powerOfTwoScaled(q);  // so that no norm overflows or underflows
   return Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
 }
 

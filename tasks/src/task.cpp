@@ -117,7 +117,7 @@ Task loadTask(const std::string& path) {
       // Scaled by a power of two before the norm (exact): large components must not overflow it.
       const double scale = axis.cwiseAbs().maxCoeff();
       if (!(scale > 0.0)) file.fail(region, named + ".goal.region", "zero free_axis");
-      axis *= std::ldexp(1.0, -std::ilogb(scale));
+      axis = kinematics::powerOfTwoScaled(axis);
       q.region.free_axis_W = axis.normalized();
       // The continuous optimiser keeps the tool's y axis along it (a vine cut's cane).
       if (q.region.nominal.linear().col(1).cross(q.region.free_axis_W).norm() > 1e-3) {

@@ -176,18 +176,24 @@ TEST(MoveItPlanningSceneYaml, TakesTheEchoedByteAndAnUnsetOrientation) {
 }
 
 // Objects in a frame of fixed_frame_transforms are placed by its transform; the planning frame
-// (the transforms' parent, ROS 1's leading '/' dropped) and no frame at all are the scene's.
+// (the transforms' child, as MoveIt writes them; ROS 1's leading '/' dropped) and no frame at
+// all are the scene's.
 TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
   const std::string sphere =
       "    primitives: [{type: sphere, dimensions: [0.1]}]\n"
       "    primitive_poses: [{position: [0.1, 0, 0], orientation: [0, 0, 0, 1]}]\n";
-  // "table" is 1 m up and turned by pi/2 about z: its x axis is the world's y.
+  // As MoveIt's Transforms::copyTransforms writes them: the fixed frame in the header, the
+  // planning frame as the child, the planning frame's own identity entry among them. "table" is
+  // 1 m up and turned by pi/2 about z: its x axis is the world's y.
   const std::string fixed =
       "fixed_frame_transforms:\n"
-      "- header: {frame_id: /world}\n"
-      "  child_frame_id: table\n"
+      "- header: {frame_id: table}\n"
+      "  child_frame_id: /world\n"
       "  transform: {translation: {x: 0, y: 0, z: 1}, "
-      "rotation: {x: 0, y: 0, z: 0.7071067811865476, w: 0.7071067811865476}}\n";
+      "rotation: {x: 0, y: 0, z: 0.7071067811865476, w: 0.7071067811865476}}\n"
+      "- header: {frame_id: world}\n"
+      "  child_frame_id: world\n"
+      "  transform: {translation: {x: 0, y: 0, z: 0}, rotation: {x: 0, y: 0, z: 0, w: 1}}\n";
   const Scene scene = loadScene(
       write("frames.yaml", fixed +
                                "world:\n  collision_objects:\n"
@@ -207,7 +213,7 @@ TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
                                            "world:\n  collision_objects:\n  - id: held\n"
                                            "    header: {frame_id: tool0}\n" +
                                            sphere));
-  EXPECT_NE(error.find(":8: object 'held'.header.frame_id: 'tool0' is neither the scene's frame "
+  EXPECT_NE(error.find(":11: object 'held'.header.frame_id: 'tool0' is neither the scene's frame "
                        "'world' nor one of its fixed_frame_transforms"),
             std::string::npos)
       << error;
@@ -222,8 +228,38 @@ TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
   error = errorOf(
       write("frames_twice.yaml",
             fixed + fixed.substr(std::string("fixed_frame_transforms:\n").size()) + "world: {}\n"));
-  EXPECT_NE(error.find("fixed_frame_transforms[1].child_frame_id: given twice"), std::string::npos)
+  EXPECT_NE(error.find("fixed_frame_transforms[2].header.frame_id: given twice"), std::string::npos)
       << error;
+  // Transforms to two planning frames, or the planning frame placed away from itself,
+  // contradict the file.
+  error = errorOf(write("frames_parents.yaml",
+                        "fixed_frame_transforms:\n"
+                        "- {header: {frame_id: a}, child_frame_id: world, transform: {}}\n"
+                        "- {header: {frame_id: b}, child_frame_id: base, transform: {}}\n"
+                        "world: {}\n"));
+  EXPECT_NE(error.find(":3: fixed_frame_transforms[1].child_frame_id: 'base', but an earlier "
+                       "transform's is 'world'"),
+            std::string::npos)
+      << error;
+  error = errorOf(
+      write("frames_self.yaml",
+            "fixed_frame_transforms:\n- header: {frame_id: world}\n  child_frame_id: world\n"
+            "  transform: {translation: {x: 1, y: 0, z: 0}, rotation: {x: 0, y: 0, z: 0, w: 1}}\n"
+            "world: {}\n"));
+  EXPECT_NE(error.find(":4: fixed_frame_transforms[0].transform: the planning frame 'world' "
+                       "placed other than at itself"),
+            std::string::npos)
+      << error;
+  // Components far below the smallest normal double still give a rotation, not NaN.
+  const Scene tiny =
+      loadScene(write("frames_tiny.yaml",
+                      "world:\n  collision_objects:\n  - id: a\n"
+                      "    primitives: [{type: sphere, dimensions: [0.1]}]\n"
+                      "    primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, "
+                      "1e-320, 1e-320]}]\n"));
+  ASSERT_EQ(tiny.objects.size(), 1u);
+  EXPECT_TRUE(tiny.objects[0].X_WS.matrix().allFinite());
+  EXPECT_LT((tiny.objects[0].X_WS.linear().col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
 }
 
 TEST(MoveItPlanningSceneYaml, BadInputNamesFileLineObjectAndProblem) {

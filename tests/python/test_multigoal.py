@@ -194,6 +194,9 @@ def test_a_goal_region_built_here_is_sampled_and_optimised_onto():
     with pytest.raises(ValueError, match="region: the free axis is not the nominal pose's tool y"):
         mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [], region=(nominal, [0, 0, 1]),
                       region_samples=2)
+    with pytest.raises(ValueError, match="region_samples: 151 is not 0..150"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [], region=(nominal, [0, 1, 0]),
+                      region_samples=151)
     with pytest.raises(ValueError, match="region_samples: 3 without a region"):
         mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal], region_samples=3)
     with pytest.raises(ValueError, match="allowed_contacts: no scene object 'cane'"):

@@ -9,6 +9,12 @@
 
 namespace multigoal::kinematics {
 
+/// \brief `v` times the power of two that brings its largest component into [1, 2): exact (no
+/// bit of a normalised result changes), and its norm then neither overflows nor underflows,
+/// for components near the largest double or subnormal alike. Zero stays zero; a component
+/// that is not finite makes the result not finite.
+Eigen::VectorXd powerOfTwoScaled(const Eigen::VectorXd& v);
+
 /// \brief A pose from a position and a quaternion (w, x, y, z). The quaternion is normalised;
 /// throws InvalidArgument when an entry is not finite or its norm is below 1e-12.
 Pose poseFromPositionQuaternion(double x, double y, double z, double qw, double qx, double qy,
