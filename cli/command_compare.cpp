@@ -57,15 +57,6 @@ std::string optionOf(const std::string& field, bool query_list) {
   return "--" + field;  // planners, seeds, checkpoints, jobs, shard
 }
 
-// Removes an earlier sweep page in DIR (a regular file: nothing else is removed); whether there
-// was one.
-bool removeStalePage(const std::string& dir) {
-  const auto page = std::filesystem::path(dir) / "view.html";
-  std::error_code ignored;
-  return std::filesystem::is_regular_file(std::filesystem::symlink_status(page, ignored)) &&
-         std::filesystem::remove(page, ignored);
-}
-
 void addViewOptions(CLI::App& cmd, bool& view, std::string& view_query) {
   cmd.add_flag("--view", view,
                "Also write view.html: the 3D page of one query, each planner's median and "
@@ -101,7 +92,7 @@ void writeView(const std::string& dir, const tasks::Task* task, std::optional<st
   for (const auto& w : warnings)
     std::cerr << command << ": warning: " << messageText(w, 400) << '\n';
   if (page.empty()) {
-    removeStalePage(dir);
+    comparison::removeSweepView(dir);
   } else {
     out << "wrote " << page << '\n';
   }
@@ -306,7 +297,7 @@ Command addCompareCommand(CLI::App& app) {
       writeView(opt->out, &task,
                 view_query.value_or(*std::min_element(spec.queries.begin(), spec.queries.end())),
                 "multigoal compare", false, out);
-    } else if (ran > 0 && removeStalePage(opt->out)) {
+    } else if (ran > 0 && comparison::removeSweepView(opt->out)) {
       std::cerr << "multigoal compare: removed " << opt->out
                 << "/view.html (drawn before these runs; --view draws it again)\n";
     }

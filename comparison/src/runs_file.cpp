@@ -7,6 +7,7 @@
 
 #include "format.h"
 #include "multigoal/comparison/sweep.h"
+#include "multigoal/comparison/sweep_view.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/directory_lock.h"
@@ -162,9 +163,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   // A paths/ that cannot be a directory is refused before anything is written.
   makeRunPathDirectory(dir);
   // The merged runs are other runs than an earlier page drew.
-  if (std::error_code e; fs::is_regular_file(fs::symlink_status(fs::path(dir) / "view.html", e))) {
-    fs::remove(fs::path(dir) / "view.html", e);
-  }
+  removeSweepView(dir);
   AtomicFile d((fs::path(dir) / "sweep.txt").string());
   d.stream() << description;
   d.commit();

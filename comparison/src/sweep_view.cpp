@@ -119,21 +119,18 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
   // order) and N.
   std::vector<std::string> planners;
   std::map<std::pair<std::string, GoalCount>, std::vector<Row>> groups;
-  std::vector<GoalCount> counts;
+  std::set<GoalCount> counts;
   for (const Row& r : rows) {
     if (r.key.query != q || r.key.select != select || r.checkpoint != last) continue;
     if (std::find(planners.begin(), planners.end(), r.key.planner) == planners.end()) {
       planners.push_back(r.key.planner);
     }
-    if (std::find(counts.begin(), counts.end(), r.key.goals) == counts.end()) {
-      counts.push_back(r.key.goals);
-    }
+    counts.insert(r.key.goals);
     groups[{r.key.planner, r.key.goals}].push_back(r);
   }
-  std::sort(counts.begin(), counts.end());
   std::vector<GoalCount> ends;
-  if (!counts.empty()) ends = {counts.back()};
-  if (counts.size() > 1) ends.push_back(counts.front());
+  if (!counts.empty()) ends = {*counts.rbegin()};
+  if (counts.size() > 1) ends.push_back(*counts.begin());
 
   // Medians of the largest N, of the smallest, then the shortest runs, in planner order.
   std::vector<Chosen> medians, shortest;
@@ -208,6 +205,12 @@ std::string writeSweepView(const std::string& dir, const tasks::Task* given,
     return "";
   }
   return page;
+}
+
+bool removeSweepView(const std::string& dir) {
+  const fs::path page = fs::path(dir) / "view.html";
+  std::error_code ignored;
+  return fs::is_regular_file(fs::symlink_status(page, ignored)) && fs::remove(page, ignored);
 }
 
 }  // namespace multigoal::comparison

@@ -32,4 +32,8 @@ namespace multigoal::comparison {
 std::string writeSweepView(const std::string& dir, const tasks::Task* task,
                            std::optional<std::size_t> query, std::vector<std::string>& warnings);
 
+/// \brief Removes DIR/view.html when it is a regular file (a link or anything else is left);
+/// whether it did. For callers whose runs are no longer the page's.
+bool removeSweepView(const std::string& dir);
+
 }  // namespace multigoal::comparison
