@@ -19,7 +19,9 @@ using kinematics::Configuration;
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-}
+// Vertices closer than this are one configuration (pathOf joins the trees at such a pair).
+constexpr double kSameConfiguration = 1e-12;
+}  // namespace
 
 struct RRTConnectStar::Motion {
   Configuration q;
@@ -295,6 +297,13 @@ void RRTConnectStar::updateCosts(Motion* m) {
 
 // RRT* insertion of q: the parent is the neighbour (or `must_consider`) that gives the lowest
 // cost through a valid motion; then the neighbours are rewired through the new vertex.
+//
+// A tree holds each configuration once: when a vertex at q exists (a short-cut path keeps
+// vertices of the path it came from, and ends at its goal), it is the answer, given the
+// cheaper parent when one of the neighbours offers it. A second copy would be a tie in every
+// later nearest-neighbour query, and GNAT breaks ties in its traversal order, which follows
+// pivots drawn from OMPL's global generator rather than the planner's seed: a run would not
+// repeat within one process.
 RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& q,
                                                Motion* must_consider, bool prune) {
   std::vector<Motion*> neighbours = near(tree, q);
@@ -302,6 +311,19 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
       std::find(neighbours.begin(), neighbours.end(), must_consider) == neighbours.end()) {
     neighbours.push_back(must_consider);
   }
+  Motion* same = nullptr;
+  for (Motion* n : neighbours) {
+    if ((n->q - q).norm() <= kSameConfiguration) {
+      same = n;
+      break;
+    }
+  }
+  auto descendsFromSame = [same](const Motion* n) {
+    for (const Motion* p = n; p != nullptr; p = p->parent) {
+      if (p == same) return true;
+    }
+    return false;
+  };
   std::vector<std::size_t> order(neighbours.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::vector<double> through(neighbours.size());
@@ -314,6 +336,10 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
   Motion* parent = nullptr;
   double cost = kInf;
   for (std::size_t i : order) {
+    if (same != nullptr) {
+      if (through[i] >= same->cost - 1e-12) break;  // no cheaper parent than its own
+      if (descendsFromSame(neighbours[i])) continue;
+    }
     const bool valid = motionValid(neighbours[i]->q, q);
     known[i] = valid ? 1 : -1;
     if (valid) {
@@ -321,6 +347,13 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
       cost = through[i];
       break;
     }
+  }
+  if (same != nullptr) {
+    if (parent != nullptr) {
+      reparent(same, parent, cost);
+      rewire(tree, same, neighbours, known);
+    }
+    return same;
   }
   if (parent == nullptr) {
     ++stats_.no_parent;
@@ -363,15 +396,19 @@ void RRTConnectStar::rewire(Tree& tree, Motion* m, const std::vector<Motion*>& n
     bool ancestor = false;
     for (Motion* p = m; p != nullptr; p = p->parent) ancestor = ancestor || p == n;
     if (ancestor) continue;
-    auto& siblings = n->parent->children;
-    siblings.erase(std::find(siblings.begin(), siblings.end(), n));
-    n->parent = m;
-    n->cost = through;
-    n->root = m->root;
-    m->children.push_back(n);
-    updateCosts(n);
+    reparent(n, m, through);
     ++stats_.rewires;
   }
+}
+
+void RRTConnectStar::reparent(Motion* n, Motion* parent, double cost) {
+  auto& siblings = n->parent->children;
+  siblings.erase(std::find(siblings.begin(), siblings.end(), n));
+  n->parent = parent;
+  n->cost = cost;
+  n->root = parent->root;
+  parent->children.push_back(n);
+  updateCosts(n);
 }
 
 RRTConnectStar::Motion* RRTConnectStar::addVertex(Tree& tree, std::unique_ptr<Motion> m) {
@@ -409,6 +446,10 @@ RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration
     return Extension::kTrapped;
   }
   if (lazy) {
+    if (d <= kSameConfiguration) {  // the tree holds the target already (see insert)
+      *added = nearest;
+      return Extension::kReached;
+    }
     if (!motionValid(nearest->q, q)) return Extension::kTrapped;
     auto lazy_motion = std::make_unique<Motion>();
     lazy_motion->q = q;

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -348,6 +350,57 @@ TEST_F(Planning, ExportsBothTreesAsPlannerData) {
   EXPECT_EQ(again.numVertices(), data.numVertices());
   EXPECT_EQ(again.numEdges(), data.numEdges());
   EXPECT_EQ(again.getStartVertex(0).getState(), data.getStartVertex(0).getState());
+}
+
+// A tree holds each configuration once, and no path has a zero-length step. The short-cut
+// paths the planner inserts into its start tree keep vertices of the paths they came from and
+// end at their goal, which the goal side's connect then reaches again: before the planner
+// reused the vertex there, these were copies, ties in every nearest-neighbour query that
+// GNAT broke by pivots from OMPL's global generator, and repeated runs in one process
+// differed (in 2 of 40, by a repeated goal at the path's end).
+TEST_F(Planning, EachTreeHoldsAConfigurationOnceAndPathsHaveNoZeroSteps) {
+  for (const auto* t : {cubicle_.get(), vine_.get()}) {
+    const auto& context = t == cubicle_.get() ? *cubicle_context_ : *vine_context_;
+    for (std::size_t k : {std::size_t{3}, std::size_t{12}}) {
+      const Query q = load(*t, context, k);
+      const Problem problem = makeProblem(q.world, q.start, q.all.closest(q.start, 8));
+      RRTConnectStar::Options options;
+      options.max_iterations = 3000;
+      options.seed = 1;
+      RRTConnectStar planner(problem.si, options);
+      planner.setProblemDefinition(problem.pdef);
+      planner.setup();
+      planner.solve(ompl::base::plannerNonTerminatingCondition());
+      const std::string where = t->name + " query " + std::to_string(k);
+      ASSERT_GT(planner.statistics().best_shortcuts, 0u) << where;
+      ompl::base::PlannerData data(problem.si);
+      planner.getPlannerData(data);
+      // Per tree, its configurations in lexicographic order: a copy would be a neighbour.
+      for (const int tag : {1, 2}) {
+        std::vector<Configuration> qs;
+        for (unsigned i = 0; i < data.numVertices(); ++i) {
+          if (data.getVertex(i).getTag() == tag) {
+            qs.push_back(toConfiguration(data.getVertex(i).getState()));
+          }
+        }
+        ASSERT_GT(qs.size(), 10u) << where;
+        std::sort(qs.begin(), qs.end(), [](const Configuration& a, const Configuration& b) {
+          return std::lexicographical_compare(a.data(), a.data() + a.size(), b.data(),
+                                              b.data() + b.size());
+        });
+        std::size_t copies = 0;
+        for (std::size_t i = 1; i < qs.size(); ++i) copies += qs[i] == qs[i - 1] ? 1u : 0u;
+        EXPECT_EQ(copies, 0u) << where << ", tree " << tag << " of " << qs.size() << " vertices";
+      }
+      ASSERT_TRUE(problem.pdef->hasExactSolution()) << where;
+      const auto& states =
+          problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates();
+      for (std::size_t i = 1; i < states.size(); ++i) {
+        EXPECT_GT((toConfiguration(states[i]) - toConfiguration(states[i - 1])).norm(), 1e-12)
+            << where << ", step " << i;
+      }
+    }
+  }
 }
 
 }  // namespace

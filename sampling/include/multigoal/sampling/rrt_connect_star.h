@@ -20,7 +20,10 @@
 /// another path. Path cost is Euclidean joint-space length; angles are never wrapped.
 ///
 /// Every random choice comes from the planner's own seeded generator: with an iteration budget
-/// a run is bit-identical for a seed.
+/// a run is bit-identical for a seed, in a fresh process or the hundredth run of one. For that
+/// a tree holds each configuration once (a short-cut path's vertex that the tree has already
+/// is that vertex): OMPL's GNAT breaks ties between equally near vertices by pivots from
+/// OMPL's global generator.
 
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
@@ -137,6 +140,8 @@ class RRTConnectStar : public ompl::base::Planner {
   void rewire(Tree& tree, Motion* m, const std::vector<Motion*>& neighbours,
               const std::vector<signed char>& known);
   void updateCosts(Motion* m);
+  // Moves n (not the root) under `parent` at `cost`, with its subtree's costs and goal.
+  void reparent(Motion* n, Motion* parent, double cost);
   std::vector<Motion*> near(Tree& tree, const kinematics::Configuration& q);
   bool motionValid(const kinematics::Configuration& a, const kinematics::Configuration& b) const;
   double heuristic(const kinematics::Configuration& q) const;
