@@ -13,6 +13,7 @@
 #include "multigoal/planners/registry.h"
 #include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/sampling/planner_factory.h"
+#include "multigoal/sampling/rrt_connect_star.h"
 
 namespace multigoal::planners {
 
@@ -234,8 +235,14 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
     if (length < best_cost_ * (1.0 - 1e-12)) improved(length, std::move(path));
   }
 
-  // 3. The seeder again, with what is left: its tree goes on improving its own path.
+  // 3. The seeder again, with what is left. Its tree goes on from the best path: an RRTConnect*
+  // seeder takes the optimiser's path when it is the best, so that its informed samples and
+  // short-cuts work on that path rather than on its own longer one.
   if (!sampled_.path.empty() && budgetLeft()) {
+    if (auto* star = dynamic_cast<sampling::RRTConnectStar*>(seeder.get());
+        star != nullptr && optimiser_best && hybrid_.hand_back) {
+      star->addPath(improvements_.back().path);
+    }
     runSeeder(max_iterations_ - std::min(max_iterations_, optimiserIterations()), never);
     takeSolution();
   }

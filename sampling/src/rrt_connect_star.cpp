@@ -538,14 +538,35 @@ Path RRTConnectStar::shortcutPath(Path path) {
 // InsertPath (Paulin et al., Fig. 4): each vertex of the short-cut path enters the start tree
 // by RRT* insertion with the previous path vertex among its candidate parents, so the whole
 // path is always recoverable from the tree.
-void RRTConnectStar::insertPath(const Path& path, Motion* goal_root) {
+// Inserts path[1..] into the start tree, each vertex considering the one before, and connects
+// its end to `goal_root`; false if a vertex finds no valid parent (the short-cut's own motions
+// were checked, so only a caller's path can end so).
+bool RRTConnectStar::insertPath(const Path& path, Motion* goal_root) {
   Motion* previous = start_tree_->motions.front().get();
   for (std::size_t i = 1; i < path.size(); ++i) {
     Motion* m = insert(*start_tree_, path[i], previous, false);
-    if (m == nullptr) return;  // cannot happen: the motion from `previous` is valid
+    if (m == nullptr) return false;
     previous = m;
   }
   connections_.push_back({previous, goal_root});
+  return true;
+}
+
+bool RRTConnectStar::addPath(const Path& path) {
+  if (!start_tree_ || path.size() < 2 || (path.front() - start_).norm() > kSameConfiguration) {
+    return false;
+  }
+  Motion* goal_root = nullptr;
+  for (const auto& m : goal_tree_->motions) {
+    if (m->parent == nullptr && (m->q - path.back()).norm() <= kSameConfiguration) {
+      goal_root = m.get();
+      break;
+    }
+  }
+  if (goal_root == nullptr || !insertPath(path, goal_root)) return false;
+  refreshBest();
+  publishBestPath();
+  return true;
 }
 
 // Short-cuts the path of a connection and inserts it into the start tree (a new connection).

@@ -118,6 +118,23 @@ TEST_F(Hybrid, ShortCutsTheOptimisersBestPathRepeatably) {
   EXPECT_EQ(solved(problem)->shortcut().path, cut);
 }
 
+// With the optimiser's path the best, the sampling planner's last phase goes on from it
+// (RRTConnectStar::addPath), its informed samples and short-cuts working on that path. On this
+// query the phase then shortens it (1.9241 rad from the short-cut's 1.9320), and without the
+// hand-back does not (the seeder's own path stays longer); the runs are the same up to there.
+TEST_F(Hybrid, HandsTheOptimisersBestPathToTheSamplingPlanner) {
+  const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
+  PlannerSettings without = settings_;
+  without.hybrid.hand_back = false;
+  const auto handed = solved(problem), kept = solved(problem, without);
+  ASSERT_FALSE(handed->shortcut().path.empty());
+  ASSERT_EQ(kept->shortcut().path, handed->shortcut().path);
+  const double cut = kinematics::pathLength(handed->shortcut().path);
+  EXPECT_LT(kinematics::pathLength(handed->end().path), cut - 1e-3);
+  EXPECT_NEAR(kinematics::pathLength(kept->end().path), cut, 1e-9);
+  EXPECT_EQ(handed->end().path.back(), handed->shortcut().path.back()) << "the same goal";
+}
+
 // planners::plan runs the hybrid as the other families: its name, the referee, a snapshot per
 // checkpoint (none longer than the one before), the anytime record ending at the result.
 TEST_F(Hybrid, RunsOnThePlanRoad) {

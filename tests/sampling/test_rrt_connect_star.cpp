@@ -13,6 +13,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "multigoal/core/errors.h"
+#include "multigoal/kinematics/path_length.h"
 #include "multigoal/sampling/plan.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/tasks/task.h"
@@ -401,6 +402,62 @@ TEST_F(Planning, EachTreeHoldsAConfigurationOnceAndPathsHaveNoZeroSteps) {
       }
     }
   }
+}
+
+// A caller's path joins the trees: before the first solve() there are none; a path that does
+// not run from the start to a valid goal of the problem, or through an obstacle, is refused;
+// a shorter path becomes the best at once (and the problem's solution), and the run goes on
+// from it, never longer.
+TEST_F(Planning, TakesACallersPathAndGoesOnFromIt) {
+  const Query q = load(*cubicle_, *cubicle_context_, 12);
+  const goalsets::GoalSet goals = q.all.closest(q.start, 8);
+  const Problem problem = makeProblem(q.world, q.start, goals);
+  const auto solveFor = [&](RRTConnectStar& p, std::uint64_t iterations) {
+    p.setMaxIterations(p.iterations() + iterations);
+    p.solve(ompl::base::plannerNonTerminatingCondition());
+  };
+  // The shorter path: a longer run's, with another seed.
+  RRTConnectStar::Options options;
+  options.seed = 2;
+  RRTConnectStar longer(problem.si, options);
+  longer.setProblemDefinition(problem.pdef);
+  longer.setup();
+  solveFor(longer, 6000);
+  ASSERT_TRUE(problem.pdef->hasExactSolution());
+  Path shorter;
+  for (const auto* s :
+       problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates()) {
+    shorter.push_back(toConfiguration(s));
+  }
+  problem.pdef->clearSolutionPaths();
+
+  options.seed = 1;
+  RRTConnectStar planner(problem.si, options);
+  planner.setProblemDefinition(problem.pdef);
+  planner.setup();
+  EXPECT_FALSE(planner.addPath(shorter)) << "no trees yet";
+  solveFor(planner, 300);
+  const double own = planner.bestCost();
+  ASSERT_LT(kinematics::pathLength(shorter), own - 1e-3) << "the fixture needs a shorter path";
+  Path off_start = shorter, off_goal = shorter, through = {q.start, shorter.back()};
+  off_start.front()[0] += 1e-3;
+  off_goal.back()[0] += 1e-3;
+  EXPECT_FALSE(planner.addPath(off_start));
+  EXPECT_FALSE(planner.addPath(off_goal));
+  EXPECT_FALSE(planner.addPath({q.start}));
+  ASSERT_FALSE(q.world->isMotionValid(through.front(), through.back()));
+  EXPECT_FALSE(planner.addPath(through)) << "the straight motion is blocked";
+  EXPECT_EQ(planner.bestCost(), own);
+
+  ASSERT_TRUE(planner.addPath(shorter));
+  EXPECT_LE(planner.bestCost(), kinematics::pathLength(shorter) + 1e-9);
+  const auto& states =
+      problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates();
+  EXPECT_EQ(toConfiguration(states.back()), shorter.back());
+  EXPECT_EQ(planner.bestGoal(), longer.bestGoal());
+  const double handed = planner.bestCost();
+  solveFor(planner, 300);
+  EXPECT_LE(planner.bestCost(), handed);
 }
 
 }  // namespace

@@ -14,7 +14,8 @@
 /// short-cut (OMPL's simplifier, seeded from `seed`: short-cuts and vertex reduction, one
 /// motion check a try, about 120 for the optimiser's 60 waypoints; an iteration budget does not
 /// count them, a time budget must have time left to begin them and may end them late by their
-/// milliseconds); the sampling planner then goes on, its tree kept, with what is left. With an
+/// milliseconds); the sampling planner then goes on, its tree kept, with what is left, an
+/// RRTConnect* seeder from the best path (HybridOptions::hand_back). With an
 /// iteration budget N, the sampling planner's iterations and the optimiser's solver iterations are
 /// counted together against N (the shares as fractions of N), so that a run is repeatable for a
 /// seed.
@@ -48,6 +49,13 @@ struct HybridOptions {
   /// RRTConnect*+S with them, -3.0% with these; issue 14). A negative weight keeps the
   /// optimiser's own weights and form.
   double refine_cost_weight = 0.1;
+  /// \brief Hand the best path, when it is the optimiser's (short-cut), to an RRTConnect*
+  /// seeder before it goes on (RRTConnectStar::addPath), so that its informed samples, pruning
+  /// and short-cuts work on that path rather than on its own longer one. Measured at 20,000
+  /// iterations, 32 closest goals, against the seeder going on from its own path: shorter on
+  /// 60 of 125 cubicle runs and longer on 6, but the means (-0.5 to +1.6%) are inside their
+  /// intervals, as the vine's are (-2.4 to +0.8%; issue 14).
+  bool hand_back = true;
 };
 
 class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {

@@ -119,6 +119,15 @@ class RRTConnectStar : public ompl::base::Planner {
   /// \brief The iteration budget (Options::max_iterations) for the next solve() calls: a run
   /// continues from its trees when solve() is called again.
   void setMaxIterations(std::uint64_t iterations) { options_.max_iterations = iterations; }
+  /// \brief Adds `path` to the trees as the planner adds its own short-cut paths: its vertices
+  /// go into the start tree by RRT* insertion (each may take a cheaper parent), and its end
+  /// joins the goal root there. The next solve() goes on from it: when it is the best path,
+  /// the informed samples and pruning are bounded by its length, and it is short-cut in turn.
+  /// No intermediate solution is reported (the path is the caller's). False, with nothing
+  /// added, before the first solve() (no trees), or when the path does not run from the start
+  /// to a valid goal configuration of the problem; false too when one of its motions is found
+  /// invalid, the vertices before it staying in the tree.
+  bool addPath(const kinematics::Path& path);
   /// \brief When the first path was found (s of solve() time, summed over calls), or -1; also
   /// the progress property "time to first solution REAL".
   double timeToFirstSolution() const { return first_solution_time_; }
@@ -155,7 +164,7 @@ class RRTConnectStar : public ompl::base::Planner {
   int pickGoal();
   bool sampleEllipsoid(std::size_t goal, kinematics::Configuration& q);
   kinematics::Path shortcutPath(kinematics::Path path);
-  void insertPath(const kinematics::Path& path, Motion* goal_root);
+  bool insertPath(const kinematics::Path& path, Motion* goal_root);
   int rankOf(int goal_index) const;
   // The steps of solve(): the trees rooted at the start and every valid goal (once, at the
   // first call; false without a start); one iteration's extend and greedy connect, returning
