@@ -133,7 +133,8 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   const sampling::IntermediateSolutionScope listen(
       *pdef_,
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
-        if (!(cost.value() < best_cost_)) return;
+        // Shorter than the best by more than rounding: a handed path's tree cost is its length.
+        if (!(cost.value() < best_cost_ * (1.0 - 1e-12))) return;
         if (kinematics::Path path = wholePath(states); !path.empty()) {
           improved(cost.value(), std::move(path));
         }

@@ -318,6 +318,7 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
       break;
     }
   }
+  const Configuration& at = same != nullptr ? same->q : q;
   auto descendsFromSame = [same](const Motion* n) {
     for (const Motion* p = n; p != nullptr; p = p->parent) {
       if (p == same) return true;
@@ -328,7 +329,7 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::vector<double> through(neighbours.size());
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
-    through[i] = neighbours[i]->cost + (neighbours[i]->q - q).norm();
+    through[i] = neighbours[i]->cost + (neighbours[i]->q - at).norm();
   }
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return through[a] < through[b]; });
@@ -340,7 +341,7 @@ RRTConnectStar::Motion* RRTConnectStar::insert(Tree& tree, const Configuration& 
       if (through[i] >= same->cost - 1e-12) break;  // no cheaper parent than its own
       if (descendsFromSame(neighbours[i])) continue;
     }
-    const bool valid = motionValid(neighbours[i]->q, q);
+    const bool valid = motionValid(neighbours[i]->q, at);
     known[i] = valid ? 1 : -1;
     if (valid) {
       parent = neighbours[i];
@@ -535,12 +536,11 @@ Path RRTConnectStar::shortcutPath(Path path) {
   return path;
 }
 
-// InsertPath (Paulin et al., Fig. 4): each vertex of the short-cut path enters the start tree
-// by RRT* insertion with the previous path vertex among its candidate parents, so the whole
-// path is always recoverable from the tree.
-// Inserts path[1..] into the start tree, each vertex considering the one before, and connects
-// its end to `goal_root`; false if a vertex finds no valid parent (the short-cut's own motions
-// were checked, so only a caller's path can end so).
+// InsertPath (Paulin et al., Fig. 4): each vertex of the path enters the start tree by RRT*
+// insertion with the previous path vertex among its candidate parents (a vertex the tree has
+// already keeps its own route, as cheap or cheaper), so the tree holds a path at most as long,
+// and the path's end is connected to `goal_root`. False if a vertex finds no valid parent,
+// which a path of valid motions cannot.
 bool RRTConnectStar::insertPath(const Path& path, Motion* goal_root) {
   Motion* previous = start_tree_->motions.front().get();
   for (std::size_t i = 1; i < path.size(); ++i) {
@@ -553,7 +553,7 @@ bool RRTConnectStar::insertPath(const Path& path, Motion* goal_root) {
 }
 
 bool RRTConnectStar::addPath(const Path& path) {
-  if (!start_tree_ || path.size() < 2 || (path.front() - start_).norm() > kSameConfiguration) {
+  if (!start_tree_ || path.size() < 2 || !((path.front() - start_).norm() <= kSameConfiguration)) {
     return false;
   }
   Motion* goal_root = nullptr;
@@ -563,7 +563,13 @@ bool RRTConnectStar::addPath(const Path& path) {
       break;
     }
   }
-  if (goal_root == nullptr || !insertPath(path, goal_root)) return false;
+  if (goal_root == nullptr) return false;
+  // Every motion first, so that a path is taken whole or not at all (a vertex the tree has
+  // already would be taken without the motion to it; isMotionValid refuses NaN).
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (!motionValid(path[i - 1], path[i])) return false;
+  }
+  if (!insertPath(path, goal_root)) return false;
   refreshBest();
   publishBestPath();
   return true;

@@ -120,8 +120,9 @@ TEST_F(Hybrid, ShortCutsTheOptimisersBestPathRepeatably) {
 
 // With the optimiser's path the best, the sampling planner's last phase goes on from it
 // (RRTConnectStar::addPath), its informed samples and short-cuts working on that path. On this
-// query the phase then shortens it (1.9241 rad from the short-cut's 1.9320), and without the
-// hand-back does not (the seeder's own path stays longer); the runs are the same up to there.
+// query the phase then shortens it (1.9241 rad from the short-cut's 1.9320), and ends shorter
+// than without the hand-back (1.9320: the seeder's own path stays longer); the runs are the
+// same up to there.
 TEST_F(Hybrid, HandsTheOptimisersBestPathToTheSamplingPlanner) {
   const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
   PlannerSettings without = settings_;
@@ -131,7 +132,7 @@ TEST_F(Hybrid, HandsTheOptimisersBestPathToTheSamplingPlanner) {
   ASSERT_EQ(kept->shortcut().path, handed->shortcut().path);
   const double cut = kinematics::pathLength(handed->shortcut().path);
   EXPECT_LT(kinematics::pathLength(handed->end().path), cut - 1e-3);
-  EXPECT_NEAR(kinematics::pathLength(kept->end().path), cut, 1e-9);
+  EXPECT_LT(kinematics::pathLength(handed->end().path), kinematics::pathLength(kept->end().path));
   EXPECT_EQ(handed->end().path.back(), handed->shortcut().path.back()) << "the same goal";
 }
 

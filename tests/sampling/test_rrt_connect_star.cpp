@@ -438,26 +438,37 @@ TEST_F(Planning, TakesACallersPathAndGoesOnFromIt) {
   EXPECT_FALSE(planner.addPath(shorter)) << "no trees yet";
   solveFor(planner, 300);
   const double own = planner.bestCost();
-  ASSERT_LT(kinematics::pathLength(shorter), own - 1e-3) << "the fixture needs a shorter path";
-  Path off_start = shorter, off_goal = shorter, through = {q.start, shorter.back()};
+  const RRTConnectStar::Statistics before = planner.statistics();
+  // Shorter by more than the improvement threshold (1%), so that the next solve() short-cuts it.
+  ASSERT_LT(kinematics::pathLength(shorter), 0.98 * own) << "the fixture needs a shorter path";
+  Path off_start = shorter, off_goal = shorter, not_a_number = shorter;
   off_start.front()[0] += 1e-3;
   off_goal.back()[0] += 1e-3;
+  not_a_number.front()[0] = std::nan("");
   EXPECT_FALSE(planner.addPath(off_start));
   EXPECT_FALSE(planner.addPath(off_goal));
+  EXPECT_FALSE(planner.addPath(not_a_number));
   EXPECT_FALSE(planner.addPath({q.start}));
+  // The straight motion to the path's goal is blocked: refused, and again below once the
+  // start tree has a vertex at that goal (as the planner's own short-cut paths leave theirs).
+  const Path through = {q.start, shorter.back()};
   ASSERT_FALSE(q.world->isMotionValid(through.front(), through.back()));
-  EXPECT_FALSE(planner.addPath(through)) << "the straight motion is blocked";
+  EXPECT_FALSE(planner.addPath(through));
   EXPECT_EQ(planner.bestCost(), own);
+  EXPECT_EQ(planner.statistics().start_vertices, before.start_vertices) << "nothing added";
 
   ASSERT_TRUE(planner.addPath(shorter));
+  EXPECT_FALSE(planner.addPath(through));
   EXPECT_LE(planner.bestCost(), kinematics::pathLength(shorter) + 1e-9);
   const auto& states =
       problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates();
   EXPECT_EQ(toConfiguration(states.back()), shorter.back());
   EXPECT_EQ(planner.bestGoal(), longer.bestGoal());
   const double handed = planner.bestCost();
+  const auto shortcuts = planner.statistics().best_shortcuts;
   solveFor(planner, 300);
   EXPECT_LE(planner.bestCost(), handed);
+  EXPECT_GT(planner.statistics().best_shortcuts, shortcuts) << "the handed path is short-cut";
 }
 
 }  // namespace

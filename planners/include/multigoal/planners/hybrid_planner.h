@@ -51,10 +51,13 @@ struct HybridOptions {
   double refine_cost_weight = 0.1;
   /// \brief Hand the best path, when it is the optimiser's (short-cut), to an RRTConnect*
   /// seeder before it goes on (RRTConnectStar::addPath), so that its informed samples, pruning
-  /// and short-cuts work on that path rather than on its own longer one. Measured at 20,000
-  /// iterations, 32 closest goals, against the seeder going on from its own path: shorter on
-  /// 60 of 125 cubicle runs and longer on 6, but the means (-0.5 to +1.6%) are inside their
-  /// intervals, as the vine's are (-2.4 to +0.8%; issue 14).
+  /// and short-cuts work on that path rather than on its own longer one. The discrete mode's
+  /// paths end at a goal configuration of the set and are handed; the continuous mode's end
+  /// anywhere on the goal pose or region, which is no vertex of the seeder's goal tree, and
+  /// are not. Measured against the seeder going on from its own path (32 closest goals; four
+  /// sweeps per task: 20,000 iterations, held-out queries, two more seeds, 2 s): shorter on 74
+  /// of 125 cubicle runs and longer on 11, on 31 of 102 vine runs and longer on 12, but every
+  /// mean is inside its interval (cubicle -0.5 to +1.6%, vine -2.4 to +0.8%; issue 14).
   bool hand_back = true;
 };
 

@@ -16,14 +16,16 @@
 /// has dropped by more than `improvement_threshold` (relative) since the last short-cut, the
 /// best path is short-cut for `shortcut_iterations` tries and its vertices are inserted into
 /// the start tree with RRT*'s own insertion, each one's neighbourhood widened to include the
-/// previous path vertex, so that the short-cut path stays in the tree and cannot degrade
-/// another path. Path cost is Euclidean joint-space length; angles are never wrapped.
+/// previous path vertex (a vertex the tree has already keeps its route, as cheap or cheaper),
+/// so that the tree holds a path no longer than the short-cut one and cannot degrade another
+/// path. Path cost is Euclidean joint-space length; angles are never wrapped.
 ///
 /// Every random choice comes from the planner's own seeded generator: with an iteration budget
 /// a run is bit-identical for a seed, in a fresh process or the hundredth run of one. For that
 /// a tree holds each configuration once (a short-cut path's vertex that the tree has already
-/// is that vertex): OMPL's GNAT breaks ties between equally near vertices by pivots from
-/// OMPL's global generator.
+/// is that vertex): OMPL's GNAT breaks ties between equally near vertices by its traversal
+/// order, which follows pivots from OMPL's global generator, and by address, and a vertex and
+/// its copy tie in every query.
 
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
@@ -122,11 +124,11 @@ class RRTConnectStar : public ompl::base::Planner {
   /// \brief Adds `path` to the trees as the planner adds its own short-cut paths: its vertices
   /// go into the start tree by RRT* insertion (each may take a cheaper parent), and its end
   /// joins the goal root there. The next solve() goes on from it: when it is the best path,
-  /// the informed samples and pruning are bounded by its length, and it is short-cut in turn.
-  /// No intermediate solution is reported (the path is the caller's). False, with nothing
-  /// added, before the first solve() (no trees), or when the path does not run from the start
-  /// to a valid goal configuration of the problem; false too when one of its motions is found
-  /// invalid, the vertices before it staying in the tree.
+  /// the informed samples and pruning are bounded by its length, and it is short-cut in turn
+  /// once the best cost has dropped by `improvement_threshold` since the last short-cut. No
+  /// intermediate solution is reported (the path is the caller's). False, with nothing added,
+  /// before the first solve() (no trees), or when the path does not run from the start (within
+  /// 1e-12) to a valid goal configuration of the problem, or one of its motions is invalid.
   bool addPath(const kinematics::Path& path);
   /// \brief When the first path was found (s of solve() time, summed over calls), or -1; also
   /// the progress property "time to first solution REAL".
