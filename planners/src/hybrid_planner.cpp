@@ -99,8 +99,7 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
   // A path from the start to a goal of the set (reported paths may come goal first, and some
   // planners leave out an end), oriented start first; empty if it is not one.
   const auto wholePath = [&](const auto& states) {
-    kinematics::Path path;
-    for (const ob::State* s : states) path.push_back(toConfiguration(s));
+    kinematics::Path path = sampling::toPath(states);
     if (!path.empty() && path.front() != start) std::reverse(path.begin(), path.end());
     if (path.size() < 2 || path.front() != start) return kinematics::Path{};
     ob::ScopedState<> end(si_);
@@ -229,8 +228,7 @@ ob::PlannerStatus HybridPlanner::solve(const ob::PlannerTerminationCondition& pt
                                           sampling::omplSeed(seed_, std::uint64_t{1} << 33));
     simplifier.shortcutPath(*geometric);
     simplifier.reduceVertices(*geometric);
-    kinematics::Path path;
-    for (const ob::State* s : geometric->getStates()) path.push_back(toConfiguration(s));
+    kinematics::Path path = sampling::toPath(geometric->getStates());
     shortcut_ = {elapsed(), spent(), path};
     const double length = kinematics::pathLength(path);
     if (length < best_cost_ * (1.0 - 1e-12)) improved(length, std::move(path));

@@ -40,7 +40,7 @@ std::vector<PathToGoal> pathsToDistinctGoals(const ob::SpaceInformationPtr& si,
     }
     const auto& states = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates();
     PathToGoal p;
-    for (const ob::State* s : states) p.path.push_back(toConfiguration(s));
+    p.path = toPath(states);
     const int at = goal->indexOf(states.back());
     if (at < 0 || p.path.size() < 2) break;  // not a path to the set: no more to take
     p.goal = left[static_cast<std::size_t>(at)];

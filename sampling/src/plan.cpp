@@ -24,7 +24,7 @@ int solutionPath(const Problem& problem, Path& path) {
   auto* solution = problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
   const int g = problem.goal->indexOf(solution->getStates().back());
   if (g < 0) return -1;
-  for (const ob::State* st : solution->getStates()) path.push_back(toConfiguration(st));
+  path = toPath(solution->getStates());
   return g;
 }
 

@@ -42,8 +42,7 @@ class Hybrid : public CubicleQuery {
         *problem.pdef, [&](const ompl::base::Planner* by,
                            const std::vector<const ompl::base::State*>& states, ompl::base::Cost) {
           EXPECT_EQ(by, planner.get());
-          told.emplace_back();
-          for (const auto* s : states) told.back().push_back(sampling::toConfiguration(s));
+          told.push_back(sampling::toPath(states));
         });
     EXPECT_EQ(planner->solve(ompl::base::plannerNonTerminatingCondition()),
               ompl::base::PlannerStatus::EXACT_SOLUTION);

@@ -424,11 +424,8 @@ TEST_F(Planning, TakesACallersPathAndGoesOnFromIt) {
   longer.setup();
   solveFor(longer, 6000);
   ASSERT_TRUE(problem.pdef->hasExactSolution());
-  Path shorter;
-  for (const auto* s :
-       problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates()) {
-    shorter.push_back(toConfiguration(s));
-  }
+  const Path shorter =
+      toPath(problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates());
   problem.pdef->clearSolutionPaths();
 
   options.seed = 1;

@@ -14,6 +14,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <memory>
+#include <vector>
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/core/random.h"
@@ -30,6 +31,16 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeStateSpace(
 
 Configuration toConfiguration(const ompl::base::State* state);
 void fromConfiguration(const Configuration& q, ompl::base::State* state);
+
+/// \brief The configurations of OMPL states, in order: a geometric path's getStates(), or the
+/// states an intermediate-solution callback is handed.
+template <typename StatePointer>
+Path toPath(const std::vector<StatePointer>& states) {
+  Path path;
+  path.reserve(states.size());
+  for (const ompl::base::State* s : states) path.push_back(toConfiguration(s));
+  return path;
+}
 
 /// \brief A path as OMPL's geometric path on `si` (the start first), as a planner adds it to its
 /// problem or hands it to the intermediate-solution callback (`getStates()`).
