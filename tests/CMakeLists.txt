@@ -8,7 +8,9 @@ function(multigoal_add_test name source)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main multigoal_warnings)
   target_compile_definitions(${name} PRIVATE
     MULTIGOAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-    MULTIGOAL_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+    MULTIGOAL_TEST_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+    $<$<BOOL:${MULTIGOAL_SANITIZE}>:MULTIGOAL_TEST_SANITIZED>)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endfunction()

@@ -300,7 +300,10 @@ TEST_F(Planning, EveryPlannerOfTheFactoryRunsOnTheSameGoalSet) {
       cubicle_context_->model, cubicle_context_->geometry, collision::Scene{},
       cubicle_context_->limits);
   for (const auto& name : plannerNames()) {
-    const PlanResult r = run(q, 32, 5000, 1, name);
+    // 5,000 validity checks, where RRT* needs over 1,000 for its first path here. MRRTConnect+S
+    // repeats whole RRTConnect+S runs until its budget ends, and 1,000 checks hold its first:
+    // at 5,000 it took over half of this test's time (8 of 15 s; 120 of 198 s instrumented).
+    const PlanResult r = run(q, 32, name == "MRRTConnect+S" ? 1000 : 5000, 1, name);
     EXPECT_EQ(r.planner, name);
     ASSERT_EQ(r.status, PlanResult::Status::kSolved) << name;
     expectDenselyValid(q, r);

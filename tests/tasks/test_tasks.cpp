@@ -16,6 +16,7 @@
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/pose.h"
 #include "multigoal/sampling/plan.h"
+#include "sanitized_build.h"
 
 namespace multigoal::tasks {
 namespace {
@@ -86,15 +87,25 @@ TEST(VineTask, LoadsWith303CutsOf80GoalsEachInsideTheirRegions) {
 
 // The vine generator plans each candidate cut (about 4 minutes for all 303), so the test
 // regenerates the first 24 cuts: the generator draws the same numbers whatever the count, so
-// they are the committed file's first 24, with the scenes they use.
+// they are the committed file's first 24, with the scenes they use. The sanitizer build takes
+// the first 16, among which one candidate is still dropped as unreachable: instrumented, 24
+// cuts took 223 s and 16 take 76 s.
 TEST(TaskGenerators, RegenerateTheCommittedFilesBitIdentically) {
   EXPECT_EQ(formatTask(generateCubicleTask(1)), slurp(kData + "/tasks/cubicle.yaml"));
   EXPECT_NE(formatTask(generateCubicleTask(2)), formatTask(generateCubicleTask(1)));
+  const std::size_t cuts = tests::kSanitizedBuild ? 16 : 24;
   const auto reach = sampling::reachabilityWithin(200000);
-  const Task head = generateVineTask(1, 24, {reach.test, reach.description});
+  int checked = 0;
+  auto counted = [&](const collision::CollisionWorld& world, const kinematics::Configuration& start,
+                     const goalsets::GoalSet& goals) {
+    ++checked;
+    return reach.test(world, start, goals);
+  };
+  const Task head = generateVineTask(1, static_cast<int>(cuts), {counted, reach.description});
+  EXPECT_GT(checked, static_cast<int>(cuts)) << "a candidate dropped as unreachable";
   Task committed = task("vine");
-  ASSERT_EQ(head.queries.size(), 24u);
-  committed.queries.resize(24);
+  ASSERT_EQ(head.queries.size(), cuts);
+  committed.queries.resize(cuts);
   committed.scenes.resize(static_cast<std::size_t>(committed.queries.back().scene) + 1);
   committed.source.clear();
   EXPECT_EQ(formatTask(head), formatTask(committed));

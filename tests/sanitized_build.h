@@ -1,0 +1,19 @@
+#pragma once
+/// \file
+/// \brief Whether this test binary is the sanitizer build (scripts/test-sanitizers: clang with
+/// AddressSanitizer and UndefinedBehaviorSanitizer, tests/CMakeLists defines
+/// MULTIGOAL_TEST_SANITIZED there).
+///
+/// Instrumented code runs 10 to 50 times slower than the Release build (the optimiser's Eigen
+/// kernels the most: 30-50 times). A test that repeats one piece of work many times may take a
+/// smaller count in that build, stated and measured beside the count; what it asserts stays.
+
+namespace multigoal::tests {
+
+#if defined(MULTIGOAL_TEST_SANITIZED)
+inline constexpr bool kSanitizedBuild = true;
+#else
+inline constexpr bool kSanitizedBuild = false;
+#endif
+
+}  // namespace multigoal::tests
