@@ -4,9 +4,10 @@
 /// AddressSanitizer and UndefinedBehaviorSanitizer, tests/CMakeLists defines
 /// MULTIGOAL_TEST_SANITIZED there).
 ///
-/// Instrumented code runs 10 to 50 times slower than the Release build (the optimiser's Eigen
-/// kernels the most: 30-50 times). A test that repeats one piece of work many times may take a
-/// smaller count in that build, stated and measured beside the count; what it asserts stays.
+/// Instrumented code runs 10 to 50 times slower than the Release build (the optimiser's tests
+/// the most: 15 to 48 times, its Eigen kernels no longer inlined). A test that repeats one piece of
+/// work many times may take a smaller count in that build, stated and measured beside the count;
+/// what it asserts stays.
 
 namespace multigoal::tests {
 

@@ -95,14 +95,15 @@ TEST(TaskGenerators, RegenerateTheCommittedFilesBitIdentically) {
   EXPECT_NE(formatTask(generateCubicleTask(2)), formatTask(generateCubicleTask(1)));
   const std::size_t cuts = tests::kSanitizedBuild ? 16 : 24;
   const auto reach = sampling::reachabilityWithin(200000);
-  int checked = 0;
+  int unreachable = 0;
   auto counted = [&](const collision::CollisionWorld& world, const kinematics::Configuration& start,
                      const goalsets::GoalSet& goals) {
-    ++checked;
-    return reach.test(world, start, goals);
+    const bool reached = reach.test(world, start, goals);
+    unreachable += reached ? 0 : 1;
+    return reached;
   };
   const Task head = generateVineTask(1, static_cast<int>(cuts), {counted, reach.description});
-  EXPECT_GT(checked, static_cast<int>(cuts)) << "a candidate dropped as unreachable";
+  EXPECT_GE(unreachable, 1) << "no candidate among the first " << cuts << " was unreachable";
   Task committed = task("vine");
   ASSERT_EQ(head.queries.size(), cuts);
   committed.queries.resize(cuts);
