@@ -606,12 +606,20 @@ bool RRTConnectStar::plantTrees() {
   auto root = std::make_unique<Motion>();
   root->q = start_;
   start_tree_->add(std::move(root));
-  // Roots nearest first: they are activated in this order.
+  // Roots nearest first: they are activated in this order. A goal set may hold one
+  // configuration twice (two IK branches meet at a singularity): it is one root, the first
+  // one's, since two roots there would tie in every nearest-neighbour query (see the header).
   for (const auto& [distance, i] : by_distance) {
     const ob::State* s = goal->getState(static_cast<unsigned>(i));
     if (!si_->isValid(s)) continue;  // goal configurations in collision are no roots
+    const Configuration q = toConfiguration(s);
+    if (std::any_of(goals_.begin(), goals_.end(), [&](const Configuration& earlier) {
+          return (earlier - q).norm() <= kSameConfiguration;
+        })) {
+      continue;
+    }
     auto g = std::make_unique<Motion>();
-    g->q = toConfiguration(s);
+    g->q = q;
     g->root = static_cast<int>(goals_.size());
     goals_.push_back(g->q);
     goal_index_.push_back(static_cast<int>(i));

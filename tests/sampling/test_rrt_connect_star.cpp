@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -58,6 +59,16 @@ PlanResult run(const Query& q, std::size_t goals, std::uint64_t iterations, std:
       random ? q.all.random(goals, seed, q.start) : q.all.closest(q.start, goals);
   const Problem problem = makeProblem(q.world, q.start, set);
   return plan(problem, planner, Budget{0.0, iterations}, seed);
+}
+
+// RRTConnect* with `options` on `problem`, solved until its iteration budget ends.
+std::unique_ptr<RRTConnectStar> solved(const Problem& problem,
+                                       const RRTConnectStar::Options& options) {
+  auto planner = std::make_unique<RRTConnectStar>(problem.si, options);
+  planner->setProblemDefinition(problem.pdef);
+  planner->setup();
+  planner->solve(ompl::base::plannerNonTerminatingCondition());
+  return planner;
 }
 
 // Every segment checked again with the bodies as they are (no padding) and 2 mm instead of
@@ -329,15 +340,12 @@ TEST_F(Planning, ExportsBothTreesAsPlannerData) {
   const Problem problem = makeProblem(q.world, q.start, goals);
   RRTConnectStar::Options options;
   options.max_iterations = 1500;
-  RRTConnectStar planner(problem.si, options);
-  planner.setProblemDefinition(problem.pdef);
-  planner.setup();
-  planner.solve(ompl::base::plannerNonTerminatingCondition());
+  const auto planner = solved(problem, options);
   ompl::base::PlannerData data(problem.si);
-  planner.getPlannerData(data);
+  planner->getPlannerData(data);
   EXPECT_EQ(data.numStartVertices(), 1u);
   EXPECT_EQ(data.numGoalVertices(), valid_goals);
-  const auto stats = planner.statistics();  // the trees' sizes by the planner's own count
+  const auto stats = planner->statistics();  // the trees' sizes by the planner's own count
   EXPECT_EQ(data.numVertices(), stats.start_vertices + stats.goal_vertices);
   EXPECT_GT(stats.start_vertices, 10u);
   EXPECT_EQ(data.numEdges(), data.numVertices() - 1 - valid_goals);
@@ -350,7 +358,7 @@ TEST_F(Planning, ExportsBothTreesAsPlannerData) {
   EXPECT_EQ(start_tree, stats.start_vertices);
   EXPECT_EQ(toConfiguration(data.getStartVertex(0).getState()), q.start);
   ompl::base::PlannerData again(problem.si);
-  planner.getPlannerData(again);
+  planner->getPlannerData(again);
   EXPECT_EQ(again.numVertices(), data.numVertices());
   EXPECT_EQ(again.numEdges(), data.numEdges());
   EXPECT_EQ(again.getStartVertex(0).getState(), data.getStartVertex(0).getState());
@@ -371,14 +379,11 @@ TEST_F(Planning, EachTreeHoldsAConfigurationOnceAndPathsHaveNoZeroSteps) {
       RRTConnectStar::Options options;
       options.max_iterations = 3000;
       options.seed = 1;
-      RRTConnectStar planner(problem.si, options);
-      planner.setProblemDefinition(problem.pdef);
-      planner.setup();
-      planner.solve(ompl::base::plannerNonTerminatingCondition());
+      const auto planner = solved(problem, options);
       const std::string where = t->name + " query " + std::to_string(k);
-      ASSERT_GT(planner.statistics().best_shortcuts, 0u) << where;
+      ASSERT_GT(planner->statistics().best_shortcuts, 0u) << where;
       ompl::base::PlannerData data(problem.si);
-      planner.getPlannerData(data);
+      planner->getPlannerData(data);
       // Per tree, its configurations in lexicographic order: a copy would be a neighbour.
       for (const int tag : {1, 2}) {
         std::vector<Configuration> qs;
@@ -405,6 +410,50 @@ TEST_F(Planning, EachTreeHoldsAConfigurationOnceAndPathsHaveNoZeroSteps) {
       }
     }
   }
+}
+
+// A goal set may hold one configuration twice (two IK branches meet at a singularity, or a
+// caller repeats a goal): the planner plants one root there, the first one's, so the run is
+// the run without the copy, vertex for vertex. Two roots there would tie in every
+// nearest-neighbour query.
+TEST_F(Planning, AGoalConfigurationGivenTwiceIsOneRoot) {
+  const Query q = load(*cubicle_, *cubicle_context_, 12);
+  const goalsets::GoalSet eight = q.all.closest(q.start, 8);
+  std::vector<goalsets::GoalConfiguration> listed(eight.begin(), eight.end());
+  listed.insert(listed.begin() + 3, eight[1]);
+  const goalsets::GoalSet with_copy(listed, eight.flangePoses());
+  std::size_t valid_goals = 0;
+  for (const auto& g : eight) valid_goals += q.world->isValid(g.q) ? 1u : 0u;
+  ASSERT_TRUE(q.world->isValid(eight[1].q)) << "the copied goal must be a root";
+  struct Run {
+    Path path;
+    std::size_t goal_vertices = 0;
+    std::size_t vertices = 0;
+  };
+  const auto solve = [&](const goalsets::GoalSet& goals) {
+    const Problem problem = makeProblem(q.world, q.start, goals);
+    RRTConnectStar::Options options;
+    options.max_iterations = 2000;
+    options.seed = 2;
+    const auto planner = solved(problem, options);
+    ompl::base::PlannerData data(problem.si);
+    planner->getPlannerData(data);
+    Run run;
+    run.goal_vertices = data.numGoalVertices();
+    run.vertices = data.numVertices();
+    if (problem.pdef->hasExactSolution()) {
+      run.path = toPath(
+          problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates());
+    }
+    return run;
+  };
+  const Run once = solve(eight);
+  const Run twice = solve(with_copy);
+  EXPECT_EQ(once.goal_vertices, valid_goals);
+  EXPECT_EQ(twice.goal_vertices, valid_goals);
+  ASSERT_GE(once.path.size(), 2u);
+  EXPECT_EQ(twice.path, once.path);
+  EXPECT_EQ(twice.vertices, once.vertices);
 }
 
 // A caller's path joins the trees: before the first solve() there are none; a path that does

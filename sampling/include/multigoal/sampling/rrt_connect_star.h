@@ -5,10 +5,10 @@
 /// planning with local optimization", arXiv 1708.06056; the bidirectional RRT* of S. Klemm et
 /// al., "RRT*-Connect: Faster, asymptotically optimal motion planning", IEEE ROBIO 2015.
 ///
-/// Two RRT* trees, one rooted at the start and one rooted at every goal configuration from the
-/// outset (unlike OMPL's RRTConnect, which adds goal roots only while its goal tree is small),
-/// grow towards the same samples with choose-parent and rewiring over the k nearest
-/// (k = ceil(e (1 + 1/d) log n), OMPL's RRT* rule), and connect greedily as in RRTConnect.
+/// Two RRT* trees, one rooted at the start and one rooted at every distinct collision-free goal
+/// configuration from the outset (unlike OMPL's RRTConnect, which adds goal roots only while its
+/// goal tree is small), grow towards the same samples with choose-parent and rewiring over the k
+/// nearest (k = ceil(e (1 + 1/d) log n), OMPL's RRT* rule), and connect greedily as in RRTConnect.
 /// Once a path exists, samples come from the union of the informed ellipsoids of the start and
 /// each goal (uniformly: an ellipsoid is picked by volume and a sample kept with probability one
 /// over the number of ellipsoids that contain it), and new vertices whose heuristic cost
