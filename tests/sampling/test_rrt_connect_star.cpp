@@ -419,16 +419,13 @@ TEST_F(Planning, EachTreeHoldsAConfigurationOnceAndPathsHaveNoZeroSteps) {
 TEST_F(Planning, AGoalConfigurationGivenTwiceIsOneRoot) {
   const Query q = load(*cubicle_, *cubicle_context_, 12);
   const goalsets::GoalSet eight = q.all.closest(q.start, 8);
-  std::vector<goalsets::GoalConfiguration> listed(eight.begin(), eight.end());
-  listed.insert(listed.begin() + 3, eight[1]);
-  const goalsets::GoalSet with_copy(listed, eight.flangePoses());
   std::size_t valid_goals = 0;
   for (const auto& g : eight) valid_goals += q.world->isValid(g.q) ? 1u : 0u;
-  ASSERT_TRUE(q.world->isValid(eight[1].q)) << "the copied goal must be a root";
   struct Run {
     Path path;
     std::size_t goal_vertices = 0;
     std::size_t vertices = 0;
+    int goal = -1;
   };
   const auto solve = [&](const goalsets::GoalSet& goals) {
     const Problem problem = makeProblem(q.world, q.start, goals);
@@ -441,6 +438,7 @@ TEST_F(Planning, AGoalConfigurationGivenTwiceIsOneRoot) {
     Run run;
     run.goal_vertices = data.numGoalVertices();
     run.vertices = data.numVertices();
+    run.goal = planner->bestGoal();
     if (problem.pdef->hasExactSolution()) {
       run.path = toPath(
           problem.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->getStates());
@@ -448,12 +446,17 @@ TEST_F(Planning, AGoalConfigurationGivenTwiceIsOneRoot) {
     return run;
   };
   const Run once = solve(eight);
-  const Run twice = solve(with_copy);
+  ASSERT_GE(once.goal, 0);
+  ASSERT_GE(once.path.size(), 2u);
+  // The same eight with a copy of the goal that run reached after them, at index 8.
+  std::vector<goalsets::GoalConfiguration> listed(eight.begin(), eight.end());
+  listed.push_back(eight[static_cast<std::size_t>(once.goal)]);
+  const Run twice = solve(goalsets::GoalSet(listed, eight.flangePoses()));
   EXPECT_EQ(once.goal_vertices, valid_goals);
   EXPECT_EQ(twice.goal_vertices, valid_goals);
-  ASSERT_GE(once.path.size(), 2u);
   EXPECT_EQ(twice.path, once.path);
   EXPECT_EQ(twice.vertices, once.vertices);
+  EXPECT_EQ(twice.goal, once.goal) << "the first copy is the goal reached";
 }
 
 // A caller's path joins the trees: before the first solve() there are none; a path that does

@@ -97,8 +97,8 @@ class RRTConnectStar : public ompl::base::Planner {
     std::uint64_t motion_checks = 0;   ///< Motions handed to the motion validator.
     std::uint64_t best_shortcuts = 0;  ///< Short-cuts of the best path.
     std::uint64_t goal_shortcuts = 0;  ///< Short-cuts of a connection to another goal.
-    /// \brief Vertices of the goal tree by the goal they descend from (index in the valid
-    /// goals, nearest first as ranked).
+    /// \brief Vertices of the goal tree by the goal they descend from (index in the distinct
+    /// valid goals, nearest first as ranked).
     std::vector<std::uint64_t> goal_root_vertices;
   };
 
@@ -186,8 +186,9 @@ class RRTConnectStar : public ompl::base::Planner {
   std::vector<Connection> connections_;
   int best_connection_ = -1;
   double best_cost_;
-  std::vector<kinematics::Configuration> goals_;  // valid goal configurations
-  std::vector<int> goal_index_;                   // their indices in the goal states
+  std::vector<kinematics::Configuration> goals_;  // distinct valid goal configurations
+  std::vector<int> goal_index_;                   // their indices in the goal states (a
+                                                  // repeated one's: its first copy's)
   std::vector<int> goal_rank_;                    // their ranks
   // Per goal root, the goal-tree vertices grown from it (by the root they were added under).
   std::vector<std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>> root_nn_;
