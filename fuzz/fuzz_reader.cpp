@@ -7,8 +7,10 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 #include "multigoal/collision/robot_geometry.h"
 #include "multigoal/collision/scene.h"
@@ -22,9 +24,13 @@
 
 namespace {
 
+// One file per fuzzer process, in TMPDIR, rewritten for each input and removed after it (a
+// crash leaves it, and libFuzzer keeps the input that caused it anyway).
 const std::string& inputPath() {
   static const std::string path =
-      "/tmp/multigoal_fuzz_" + std::to_string(::getpid()) + std::string(MULTIGOAL_FUZZ_EXTENSION);
+      (std::filesystem::temp_directory_path() /
+       ("multigoal_fuzz_" + std::to_string(::getpid()) + MULTIGOAL_FUZZ_EXTENSION))
+          .string();
   return path;
 }
 
@@ -69,5 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const multigoal::DataError&) {
   } catch (const multigoal::InvalidArgument&) {
   }
+  std::error_code ignored;
+  std::filesystem::remove(inputPath(), ignored);
   return 0;
 }

@@ -73,6 +73,7 @@ multigoal_add_test(test_runs_file comparison/test_runs_file.cpp LIBS multigoal::
 add_executable(test_compare comparison/test_compare.cpp)
 target_link_libraries(test_compare PRIVATE GTest::gtest_main multigoal_warnings)
 target_compile_definitions(test_compare PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>")
+target_include_directories(test_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_compare multigoal)
 add_test(NAME comparison_sweeps COMMAND test_compare)
 set_tests_properties(comparison_sweeps PROPERTIES TIMEOUT 600

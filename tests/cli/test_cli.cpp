@@ -1,7 +1,6 @@
 // The `multigoal` command end to end: output format, and one-line errors with exit codes.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +11,7 @@
 
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/pose.h"
+#include "scratch_dir.h"
 
 namespace {
 
@@ -31,9 +31,8 @@ std::string slurp(const std::string& path) {
 Result run(const std::string& args) {
   // ctest runs tests in parallel: each run gets files of its own.
   static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string stem =
-      "multigoal_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const auto dir = multigoal::tests::scratchDir();
+  const std::string stem = "cli_" + std::to_string(counter++);
   const std::string out = (dir / (stem + ".out")).string();
   const std::string err = (dir / (stem + ".err")).string();
   const std::string command = std::string(MULTIGOAL_EXE) + " " + args + " >" + out + " 2>" + err;
@@ -244,8 +243,7 @@ TEST(CliTask, SummaryAndAStartInCollision) {
   const std::string from =
       "start: [0.959131875, -2.219173262, -2.101649917, 1.179230525, 0.611664452, 1.570796327]";
   text.replace(text.find(from), from.size(), "start: [3.14159, -0.8, 0.8, -1.5, 0, 0]");
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_cli_task_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "cli_task.yaml";
   std::ofstream(path) << text;
   r = run("task --task " + path.string());
   EXPECT_EQ(r.code, 3);
@@ -257,8 +255,7 @@ TEST(CliTask, SummaryAndAStartInCollision) {
 }
 
 TEST(CliGenerateTask, WritesTheCommittedFileAndNothingOnFailure) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_cli_gen_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "cli_gen.yaml";
   const Result r = run("generate-task --kind cubicle --seed 1 --out " + path.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(path.string()),
@@ -270,8 +267,7 @@ TEST(CliGenerateTask, WritesTheCommittedFileAndNothingOnFailure) {
 }
 
 std::string writeFile(const std::string& name, const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_cli_" + std::to_string(::getpid()) + "_" + name);
+  const auto path = multigoal::tests::scratchDir() / ("cli_" + name);
   std::ofstream(path) << content;
   return path.string();
 }
@@ -411,8 +407,7 @@ TEST(CliTime, BadPathFiles) {
 }
 
 TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("multigoal_cli_plan_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "cli_plan";
   Result r =
       run("plan --task cubicle --query 3 --goals 8 --select random --iterations 1500 "
           "--seed 2 --out " +
@@ -438,8 +433,7 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
 // Planning without a task file: a robot, a tool, a scene file in MoveIt's YAML, a start and two
 // goal poses make a one-query task; the path starts at the start and the summary names it.
 TEST(CliPlan, PlansAQueryWithoutATaskFile) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_cli_plan_single_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "cli_plan_single";
   const std::string scene = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/two_boxes.yaml";
   const std::string query = "plan --robot ur5 --tool gripper --scene " + scene +
                             " --start 0.9 -1.6 1.6 -1.57 -1.57 0"
@@ -479,8 +473,7 @@ TEST(CliPlan, PlansAQueryWithoutATaskFile) {
 // optimise and check take the same scene, robot and tool without a task file: the optimiser
 // reaches a goal of the one query, check names the contact in the scene's world.
 TEST(CliPlan, OptimisesAndChecksWithoutATaskFile) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_cli_optimise_single_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "cli_optimise_single";
   const std::string scene = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/two_boxes.yaml";
   const std::string parts = " --robot ur5 --tool gripper --scene " + scene;
   Result r = run("optimise" + parts +
@@ -555,8 +548,7 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
   EXPECT_NE(r.err.find(five), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(page));
 
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_cli_" + std::to_string(::getpid()) + "_view_run");
+  const auto dir = multigoal::tests::scratchDir() / "cli_view_run";
   ASSERT_NE(run("plan --task vine --query 0 --iterations 50 --out " + dir.string()).code, 0);
   r = run("view --task vine --path " + dir.string() + " --out " + page);
   EXPECT_EQ(r.code, 3);
@@ -588,7 +580,7 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
   r = run("view --task cubicle --path " + good + " --label a --label b --out " + page);
   EXPECT_EQ(r.err, "multigoal view: error: --label: 2 labels for 1 paths\n");
   EXPECT_EQ(r.code, 2);
-  const std::string folder = std::filesystem::temp_directory_path().string();
+  const std::string folder = multigoal::tests::scratchDir().string();
   r = run("view --task cubicle --path " + good + " --out " + folder);
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
@@ -603,8 +595,7 @@ TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
   const std::string fixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
   const std::string base =
       " --base 0 0 0.5 0.7071067811865476 0 0 0.7071067811865476 --base-frame base_link";
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_cli_request_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "cli_request";
   const std::string request = "plan --robot ur5 --tool gripper --scene " + fixtures +
                               "/scene0002.yaml --request " + fixtures + "/request0002.yaml" + base +
                               " --goals 8 --iterations 2000";
@@ -669,8 +660,7 @@ TEST(CliPlan, RunsTheOptimiserAndTheHybridByTheirRegistryNames) {
   // RRTConnect*+S, the hybrid's first phase, needs more iterations than the optimiser's starts.
   for (const auto& [planner, budget] : {std::pair<std::string, long>{"optimiser-discrete", 300},
                                         {"hybrid-discrete-nlopt-auglag", 2000}}) {
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("multigoal_cli_plan_opt_" + std::to_string(::getpid()));
+    const auto dir = multigoal::tests::scratchDir() / "cli_plan_opt";
     const Result r = run("plan --task cubicle --query 3 --goals 4 --planner " + planner +
                          " --iterations " + std::to_string(budget) + " --out " + dir.string());
     ASSERT_EQ(r.code, 0) << r.err;
@@ -710,8 +700,7 @@ TEST(CliPlan, StartInCollisionIsRejected) {
 }
 
 TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_cli_optimise_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "cli_optimise";
   const Result r =
       run("optimise --task cubicle --query 5 --goals 1 --backend ceres --out " + dir.string());
   EXPECT_TRUE(r.code == 0 || r.code == 5) << r.err;
@@ -727,8 +716,7 @@ TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
 }
 
 TEST(CliBadRobotFile, NamesTheFileAndLine) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_cli_robot_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "cli_robot.yaml";
   std::ofstream(path) << "name: broken\ndh:\n  d1: 0.1\n  a2: x\n";
   const Result r = run("ik --robot " + path.string() + " --pose 0.4 0.3 0.45 0 1 0 0");
   EXPECT_EQ(r.code, 3);

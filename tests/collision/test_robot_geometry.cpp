@@ -4,7 +4,6 @@
 #include "multigoal/collision/robot_geometry.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -16,13 +15,13 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/core/random.h"
 #include "multigoal/kinematics/forward_kinematics.h"
+#include "scratch_dir.h"
 
 namespace multigoal::collision {
 namespace {
 
 std::string write(const std::string& name, const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_geometry_" + std::to_string(::getpid()) + "_" + name);
+  const auto path = multigoal::tests::scratchDir() / ("geometry_" + name);
   std::ofstream(path) << content;
   return path.string();
 }

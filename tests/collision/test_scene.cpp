@@ -1,12 +1,12 @@
 #include "multigoal/collision/scene.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "multigoal/core/errors.h"
+#include "scratch_dir.h"
 
 namespace multigoal::collision {
 namespace {
@@ -14,8 +14,7 @@ namespace {
 const std::string kFixtures = MULTIGOAL_TEST_FIXTURES_DIR;
 
 std::string write(const std::string& name, const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_scene_" + std::to_string(::getpid()) + "_" + name);
+  const auto path = multigoal::tests::scratchDir() / ("scene_" + name);
   std::ofstream(path) << content;
   return path.string();
 }

@@ -18,6 +18,8 @@
 #include <map>
 #include <sstream>
 
+#include "scratch_dir.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,8 +38,7 @@ std::string slurp(const fs::path& path) {
 
 fs::path scratch() {
   static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("multigoal_compare_" + std::to_string(::getpid()));
+    const fs::path d = multigoal::tests::scratchDir() / "compare";
     fs::remove_all(d);
     fs::create_directories(d);
     return d;

@@ -1,7 +1,6 @@
 #include "multigoal/comparison/runs_file.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 
 #include "multigoal/comparison/sweep.h"
 #include "multigoal/core/errors.h"
+#include "scratch_dir.h"
 
 namespace multigoal::comparison {
 namespace {
@@ -35,7 +35,7 @@ Row row(std::size_t query, double checkpoint, double length) {
 class RunsFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("multigoal_runs_file_" + std::to_string(::getpid()));
+    dir_ = multigoal::tests::scratchDir() / "runs_file";
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -4,7 +4,6 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "multigoal/core/errors.h"
+#include "scratch_dir.h"
 
 namespace multigoal {
 namespace {
@@ -28,7 +28,7 @@ std::string slurp(const fs::path& p) {
 }
 
 TEST(AtomicFile, CommitReplacesTargetAbandonLeavesItAlone) {
-  const fs::path dir = fs::temp_directory_path() / "multigoal_atomic_test";
+  const fs::path dir = multigoal::tests::scratchDir() / "atomic_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path target = dir / "out.csv";
@@ -61,7 +61,7 @@ std::string refusal(const std::string& target) {
 // Only a regular file or a missing path is replaced: a device node, a directory or a pipe at
 // the target is refused with what it is, and so is every failure to write, with the reason.
 TEST(AtomicFile, RefusesWhatIsNotARegularFileAndSaysWhyWritesFail) {
-  const fs::path dir = fs::temp_directory_path() / "multigoal_atomic_refuse";
+  const fs::path dir = multigoal::tests::scratchDir() / "atomic_refuse";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path full = dir / "full";
@@ -98,8 +98,7 @@ TEST(AtomicFile, RefusesWhatIsNotARegularFileAndSaysWhyWritesFail) {
 // test can set without a small file system) is the system's reason in one line; the target
 // keeps what it had and no temporary file is left beside it.
 TEST(AtomicFile, AWriteThatFailsPartWayLeavesTheTargetAsItWas) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("multigoal_atomic_full_" + std::to_string(::getpid()));
+  const fs::path dir = multigoal::tests::scratchDir() / "atomic_full";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path target = dir / "runs.csv";

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "multigoal/core/errors.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -17,8 +18,7 @@ namespace multigoal {
 namespace {
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("multigoal_lock_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path d = multigoal::tests::scratchDir() / ("lock_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -3,19 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 
 #include "multigoal/core/errors.h"
+#include "scratch_dir.h"
 
 namespace multigoal {
 namespace {
 
 std::string writeTemp(const std::string& name, const std::string& content) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_yaml_" + std::to_string(::getpid()) + "_" + name);
+  const auto path = multigoal::tests::scratchDir() / ("yaml_" + name);
   std::ofstream(path) << content;
   return path.string();
 }
@@ -88,9 +87,7 @@ TEST(YamlFile, ExpandingAliasesAndFifosAreRefused) {
   std::filesystem::remove(path);
   EXPECT_NO_THROW(YamlFile(writeTemp("aliases.yaml", "a: &p [1, 2, 3]\nb: [*p, *p, *p]\n")));
 
-  const std::string fifo = (std::filesystem::temp_directory_path() /
-                            ("multigoal_yaml_" + std::to_string(::getpid()) + "_fifo.yaml"))
-                               .string();
+  const std::string fifo = (multigoal::tests::scratchDir() / "yaml_fifo.yaml").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(errorOf([&] { YamlFile f(fifo); }), fifo + ": is not a regular file");
   std::filesystem::remove(fifo);
@@ -150,7 +147,7 @@ TEST(YamlFile, NodesAnswerWhatTheirTextHolds) {
 TEST(YamlFile, MissingFileAndNonFiniteAngle) {
   EXPECT_EQ(errorOf([] { YamlFile file("/nonexistent/x.yaml"); }),
             "/nonexistent/x.yaml: cannot open file");
-  const std::string directory = std::filesystem::temp_directory_path().string();
+  const std::string directory = multigoal::tests::scratchDir().string();
   EXPECT_EQ(errorOf([&] { YamlFile file(directory); }), directory + ": is a directory, not a file");
   const std::string path = writeTemp("angles.yaml", "v: [pi, .nan]\n");
   const YamlFile file(path);

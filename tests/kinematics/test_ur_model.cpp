@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
 #include "multigoal/core/errors.h"
+#include "scratch_dir.h"
 
 namespace multigoal::kinematics {
 namespace {
@@ -36,9 +36,7 @@ TEST(UrModel, AllSevenModelsLoadWithTheirDhTables) {
 class MalformedRobotFile : public ::testing::Test {
  protected:
   std::string write(const std::string& content) {
-    path_ = (std::filesystem::temp_directory_path() /
-             ("multigoal_bad_robot_" + std::to_string(::getpid()) + ".yaml"))
-                .string();
+    path_ = (multigoal::tests::scratchDir() / "bad_robot.yaml").string();
     std::ofstream(path_) << content;
     return path_;
   }

@@ -1,7 +1,6 @@
 #include "multigoal/tasks/moveit_request.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/pose.h"
+#include "scratch_dir.h"
 
 namespace multigoal::tasks {
 namespace {
@@ -96,8 +96,7 @@ TEST(MotionPlanRequest, APoseGoalInBaseLinkIsTheDhPoseTurnedByPi) {
                 "  orientation_constraints: [{header: {frame_id: /base_link}, link_name: tool0,\n"
                 "    orientation: [%.17g, %.17g, %.17g, %.17g]}]\n",
                 p.x(), p.y(), p.z(), r.x(), r.y(), r.z(), r.w());
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_request_base_link_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "request_base_link.yaml";
   std::ofstream(path) << text;
   const PlanRequest request = readMotionPlanRequest(path.string());
   std::filesystem::remove(path);
@@ -143,8 +142,7 @@ TEST(MotionBenchMaker, ImportsADirectoryAsATaskWithWholeGoalSets) {
 
 // Bad requests and directories: DataError naming the file, the line and the key.
 TEST(MotionPlanRequest, BadInputNamesTheFileAndTheKey) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("multigoal_request_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "request";
   std::filesystem::create_directories(dir);
   const std::string start =
       "start_state:\n  joint_state:\n    name: [shoulder_pan_joint, shoulder_lift_joint, "

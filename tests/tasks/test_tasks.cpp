@@ -17,6 +17,7 @@
 #include "multigoal/kinematics/pose.h"
 #include "multigoal/sampling/plan.h"
 #include "sanitized_build.h"
+#include "scratch_dir.h"
 
 namespace multigoal::tasks {
 namespace {
@@ -114,8 +115,7 @@ TEST(TaskGenerators, RegenerateTheCommittedFilesBitIdentically) {
 
 TEST(TaskFiles, WriteThenLoadGivesTheSameTask) {
   const Task t = generateCubicleTask(5, 10);
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_task_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "task.yaml";
   writeTask(t, path.string());
   const Task back = loadTask(path.string());
   EXPECT_EQ(formatTask(back), formatTask(t));
@@ -145,8 +145,7 @@ TEST(TaskFiles, ALargeTaskLoadsInLittleMemory) {
     q.id = "q" + std::to_string(big.queries.size());
     big.queries.push_back(q);
   }
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_big_task_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "big_task.yaml";
   writeTask(big, path.string());
   ASSERT_GT(std::filesystem::file_size(path), 10'000'000u);
   long pages = 0;
@@ -196,8 +195,7 @@ TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
   t.queries[0].allowed_contacts = {{names[1], names[4]}};
   t.generator = names[2];
   t.scenes.push_back(collision::Scene{"empty", {}});  // an imported scene may hold nothing
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_task_names_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "task_names.yaml";
   writeTask(t, path.string());
   const Task back = loadTask(path.string());
   std::filesystem::remove(path);
@@ -217,8 +215,7 @@ TEST(TaskFiles, NamesThatLookLikeYamlComeBackAsNames) {
 // A task may name its scene files (any format loadScene reads, relative to the task file)
 // instead of holding the objects; writing it back holds them.
 TEST(TaskFiles, ScenesMayBeFilesBesideTheTask) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("multigoal_task_scene_file_" + std::to_string(::getpid()));
+  const auto dir = multigoal::tests::scratchDir() / "task_scene_file";
   std::filesystem::create_directories(dir / "scenes");
   std::filesystem::copy_file(std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/two_boxes.yaml",
                              dir / "scenes" / "boxes.yaml");
@@ -287,8 +284,8 @@ TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
     const auto at = text.find(c.from);
     ASSERT_NE(at, std::string::npos) << c.name;
     text.replace(at, c.from.size(), c.to);
-    const auto path = std::filesystem::temp_directory_path() /
-                      ("multigoal_bad_task_" + std::to_string(::getpid()) + c.name + ".yaml");
+    const auto path =
+        multigoal::tests::scratchDir() / (std::string("bad_task_") + c.name + ".yaml");
     std::ofstream(path) << text;
     try {
       loadTask(path.string());
@@ -310,8 +307,7 @@ TEST(TaskFiles, AGoalRegionsFreeAxisIsTheToolsYAxis) {
   ASSERT_NE(at, std::string::npos);
   const auto line = std::count(text.begin(), text.begin() + static_cast<long>(at), '\n') + 1;
   text.replace(at, from.size(), "free_axis: [0, 0, 1]");
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("multigoal_bad_region_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = multigoal::tests::scratchDir() / "bad_region.yaml";
   std::ofstream(path) << text;
   try {
     loadTask(path.string());

@@ -4,7 +4,6 @@
 #include "multigoal/view/view_page.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/trajectory/time_optimal.h"
+#include "scratch_dir.h"
 
 namespace multigoal::view {
 namespace {
@@ -124,9 +124,7 @@ TEST(ViewPage, DataCannotEndThePagesScript) {
   const Fixture f;
   ViewPath path = f.path();
   path.label = "</script><script>alert(1)</script>";
-  const std::string page = (std::filesystem::temp_directory_path() /
-                            ("multigoal_view_" + std::to_string(::getpid()) + ".html"))
-                               .string();
+  const std::string page = (multigoal::tests::scratchDir() / "view.html").string();
   writeViewPage(page, viewData(f.task, f.context, 0, {path}));
   std::ifstream in(page);
   std::stringstream text;
@@ -141,7 +139,7 @@ TEST(ViewPage, DataCannotEndThePagesScript) {
   EXPECT_NE(html.find("\\u003c/script>\\u003cscript>alert(1)"), std::string::npos);
   std::filesystem::remove(page);
   // A directory is not replaced, and nothing is left beside it.
-  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string dir = multigoal::tests::scratchDir().string();
   EXPECT_THROW(writeViewPage(dir, "{}"), DataError);
 }
 
