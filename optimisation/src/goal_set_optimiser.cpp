@@ -72,6 +72,9 @@ std::optional<Configuration> backedOff(const kinematics::UrModel& model, const C
 
 namespace {
 
+// Goal configurations closer than this are one (rad; RRTConnect*'s roots use the same).
+constexpr double kSameConfiguration = 1e-12;
+
 // The goals in the order the starts try them: nearest to the start first (joint space), or
 // as given.
 std::vector<std::size_t> startOrder(const goalsets::GoalSet& goals, const Configuration& start,
@@ -267,7 +270,17 @@ OptimisationResult optimiseToGoalSet(
     if (p.size() < 2) throw InvalidArgument("an initial path needs a start and an end");
     order.emplace_back(goals.nearest(p.back()), &p);
   }
-  std::vector<std::size_t> own = startOrder(goals, start, options.nearest_first);
+  // A configuration given twice (two IK branches meeting at a singularity, a goal repeated) is
+  // one own start, the first copy's, as it is one root in RRTConnect*: a second would solve
+  // the same problem again.
+  std::vector<std::size_t> own;
+  for (const std::size_t g : startOrder(goals, start, options.nearest_first)) {
+    if (std::none_of(own.begin(), own.end(), [&](std::size_t earlier) {
+          return (goals[earlier].q - goals[g].q).norm() <= kSameConfiguration;
+        })) {
+      own.push_back(g);
+    }
+  }
   if (options.cheapest_initial_first) {
     std::vector<double> initial_cost(goals.size(), std::numeric_limits<double>::infinity());
     for (const std::size_t g : own) {

@@ -27,6 +27,14 @@ class Optimiser : public ::testing::Test {
     return collision::CollisionWorld(cubicle_context_->model, cubicle_context_->geometry,
                                      collision::Scene{}, cubicle_context_->limits);
   }
+  // For emptyWorld(): no distance field to build and no self-collision term, so that every
+  // start is the smoothness problem alone.
+  static OptimiserOptions freeSpaceOptions() {
+    OptimiserOptions options;
+    options.problem.self_weight = 0.0;
+    options.use_distance_field = false;
+    return options;
+  }
   // Cubicle query 1 to its closest goal in free space with smoothness only: a convex problem
   // whose optimum is the straight line; the guess bent off it by 0.1 rad.
   static TrajectoryProblem convexProblem(Eigen::VectorXd& x0) {
@@ -399,9 +407,7 @@ TEST_F(Optimiser, NoStartBeginsAfterTheTimeBudget) {
 TEST_F(Optimiser, StartsThatCannotBeatTheBestAreSkipped) {
   const auto& start = cubicle_->queries[1].start;
   const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 4);
-  OptimiserOptions options;
-  options.problem.self_weight = 0.0;
-  options.use_distance_field = false;
+  OptimiserOptions options = freeSpaceOptions();
   const auto pruned = optimiseToGoalSet(emptyWorld(), start, goals, options);
   options.prune_by_bound = false;
   const auto all = optimiseToGoalSet(emptyWorld(), start, goals, options);
@@ -417,6 +423,38 @@ TEST_F(Optimiser, StartsThatCannotBeatTheBestAreSkipped) {
   EXPECT_EQ(optimiseToGoalSet(emptyWorld(), start, goals, options).starts, 4);
 }
 
+// A goal set may hold one configuration twice (two IK branches meeting at a singularity, a
+// goal repeated): it is one own start, the first copy's, and the run is the run without the
+// copy. Four goals in free space, every start solved (no start is skipped by the bound).
+TEST_F(Optimiser, AGoalConfigurationGivenTwiceIsOneStart) {
+  const auto& start = cubicle_->queries[1].start;
+  const auto four = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 4);
+  OptimiserOptions options = freeSpaceOptions();
+  options.prune_by_bound = false;
+  const auto once = optimiseToGoalSet(emptyWorld(), start, four, options);
+  ASSERT_EQ(once.status, OptimisationResult::Status::kSolved) << once.stop_reason;
+  std::vector<goalsets::GoalConfiguration> listed(four.begin(), four.end());
+  listed.push_back(four[2]);
+  listed.insert(listed.begin(), four[3]);  // before its first copy, which is then index 4
+  const goalsets::GoalSet six(listed, four.flangePoses());
+  const auto twice = optimiseToGoalSet(emptyWorld(), start, six, options);
+  ASSERT_EQ(twice.status, OptimisationResult::Status::kSolved) << twice.stop_reason;
+  EXPECT_EQ(once.starts, 4);
+  EXPECT_EQ(twice.starts, 4);
+  // The same goals in the same order (index g of `four` is g + 1 of `six`).
+  ASSERT_EQ(twice.start_goals.size(), once.start_goals.size());
+  for (std::size_t i = 0; i < once.start_goals.size(); ++i) {
+    const std::size_t copy = twice.start_goals[i];
+    EXPECT_EQ(six[copy].q, four[once.start_goals[i]].q) << i;
+    EXPECT_NE(copy, 5u) << "the later copy of goal 2 was started";
+    if (once.start_goals[i] == 3) {
+      EXPECT_EQ(copy, 0u) << "the first copy of goal 3 is the start";
+    }
+  }
+  EXPECT_EQ(twice.path, once.path);
+  EXPECT_EQ(twice.iterations, once.iterations);
+}
+
 // An initial path (another planner's) is a start before the goals' own, through its vertices,
 // to the goal nearest its end. Two vertices are the straight line, the goal's own start; a
 // bent one reaches the same optimum in free space (a convex problem). A known path's length
@@ -425,9 +463,7 @@ TEST_F(Optimiser, InitialPathsAreStartsBeforeTheGoalsOwn) {
   const auto& start = cubicle_->queries[1].start;
   const auto goals = tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 1);
   const Configuration& goal = goals[0].q;
-  OptimiserOptions options;
-  options.problem.self_weight = 0.0;
-  options.use_distance_field = false;
+  OptimiserOptions options = freeSpaceOptions();
   const auto own = optimiseToGoalSet(emptyWorld(), start, goals, options);
   ASSERT_EQ(own.status, OptimisationResult::Status::kSolved) << own.stop_reason;
 
@@ -545,9 +581,7 @@ TEST_F(Optimiser, RandomViaStartsFollowAFailedStart) {
   EXPECT_EQ(stopped.starts, without.starts + 1);
 
   const auto& start = cubicle_->queries[1].start;
-  OptimiserOptions free_space;
-  free_space.problem.self_weight = 0.0;
-  free_space.use_distance_field = false;
+  OptimiserOptions free_space = freeSpaceOptions();
   free_space.prune_by_bound = false;
   const auto free = optimiseToGoalSet(
       emptyWorld(), start, tasks::goalSet(*cubicle_, *cubicle_context_, 1).closest(start, 2),

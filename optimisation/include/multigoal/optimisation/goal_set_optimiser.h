@@ -127,8 +127,9 @@ struct OptimisationResult {
 std::string recheck(const collision::CollisionWorld& world, const Path& path);
 
 /// \brief Runs the multi-start over `goals` (already selected: closest-N or random-N). Throws
-/// InvalidArgument when the start is invalid or the goal set empty. `after_start` (optional)
-/// sees the result so far after each start and may return false to stop early.
+/// InvalidArgument when the start is invalid or the goal set empty. A configuration the set
+/// holds twice (within 1e-12 rad) gets one own start, the first copy's. `after_start`
+/// (optional) sees the result so far after each start and may return false to stop early.
 OptimisationResult optimiseToGoalSet(
     const collision::CollisionWorld& world, const Configuration& start,
     const goalsets::GoalSet& goals, const OptimiserOptions& options,
