@@ -116,10 +116,15 @@ class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliBadInput, OneLineErrorAndExitCode) {
   const BadInput& c = GetParam();
-  const Result r = run(c.args);
+  // OUT in the arguments is a path in the scratch folder, which a refused command leaves alone.
+  const std::string out = (multigoal::tests::scratchDir() / "out").string();
+  std::string args = c.args;
+  if (const auto at = args.find("OUT"); at != std::string::npos) args.replace(at, 3, out);
+  const Result r = run(args);
   EXPECT_EQ(r.code, c.code) << r.err;
   EXPECT_EQ(r.err, std::string(c.message) + "\n");
   EXPECT_EQ(r.out, "") << "nothing half-written on stdout";
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing written to --out";
 }
 
 const BadInput kBadInputs[] = {
@@ -165,7 +170,7 @@ const BadInput kBadInputs[] = {
      "multigoal check: error: --query: '303' is not a query index in 0..302"},
     {"UnknownTask", "task --task kitchen", 3,
      "multigoal task: error: unknown task 'kitchen' (known: cubicle, vine)"},
-    {"PlanUnknownPlanner", "plan --task cubicle --planner RRT# --iterations 10 --out /tmp/x", 2,
+    {"PlanUnknownPlanner", "plan --task cubicle --planner RRT# --iterations 10 --out OUT", 2,
      "multigoal plan: error: --planner: unknown planner 'RRT#' (known: RRTConnect*+S, "
      "RRTConnect*, RRTConnect+S, MRRTConnect+S, RRTConnect, RRT*, InformedRRT*, BIT*, ABIT*, "
      "AIT*, LBTRRT, optimiser-discrete, optimiser-continuous, optimiser-discrete-nlopt, "
@@ -173,26 +178,26 @@ const BadInput kBadInputs[] = {
      "optimiser-continuous-nlopt-auglag, optimiser-discrete-ceres, hybrid-discrete, "
      "hybrid-continuous, hybrid-discrete-nlopt, hybrid-continuous-nlopt, "
      "hybrid-discrete-nlopt-auglag, hybrid-continuous-nlopt-auglag, hybrid-discrete-ceres)"},
-    {"PlanNoGoals", "plan --task cubicle --goals 0 --iterations 10 --out /tmp/x", 2,
+    {"PlanNoGoals", "plan --task cubicle --goals 0 --iterations 10 --out OUT", 2,
      "multigoal plan: error: --goals: '0' is not an integer >= 1 or 'all'"},
-    {"PlanQueryOutOfRange", "plan --task cubicle --query 100 --iterations 10 --out /tmp/x", 2,
+    {"PlanQueryOutOfRange", "plan --task cubicle --query 100 --iterations 10 --out OUT", 2,
      "multigoal plan: error: --query: '100' is not a query index in 0..99"},
-    {"PlanTwoBudgets", "plan --task cubicle --time 1 --iterations 10 --out /tmp/x", 2,
+    {"PlanTwoBudgets", "plan --task cubicle --time 1 --iterations 10 --out OUT", 2,
      "multigoal plan: error: --time and --iterations: give one budget, not both"},
-    {"PlanHugeTime", "plan --task cubicle --time 1e10 --out /tmp/x", 2,
+    {"PlanHugeTime", "plan --task cubicle --time 1e10 --out OUT", 2,
      "multigoal plan: error: --time: '1e10' is more than the longest budget, 1e6 s"},
-    {"OptimiseUnknownBackend", "optimise --task cubicle --backend snopt --out /tmp/x", 2,
+    {"OptimiseUnknownBackend", "optimise --task cubicle --backend snopt --out OUT", 2,
      "multigoal optimise: error: --backend: 'snopt' is not one of ipopt, nlopt, nlopt-auglag, "
      "ceres"},
     {"OptimiseCeresContinuous",
-     "optimise --task cubicle --backend ceres --mode continuous --out /tmp/x", 2,
+     "optimise --task cubicle --backend ceres --mode continuous --out OUT", 2,
      "multigoal optimise: error: --backend ceres solves the discrete mode only (its end point is "
      "fixed)"},
-    {"OptimiseBadMode", "optimise --task cubicle --mode sliding --out /tmp/x", 2,
+    {"OptimiseBadMode", "optimise --task cubicle --mode sliding --out OUT", 2,
      "multigoal optimise: error: --mode: 'sliding' is not one of discrete, continuous"},
-    {"OptimiseNoGoals", "optimise --task vine --goals 0 --out /tmp/x", 2,
+    {"OptimiseNoGoals", "optimise --task vine --goals 0 --out OUT", 2,
      "multigoal optimise: error: --goals: '0' is not an integer >= 1 or 'all'"},
-    {"GenerateUnknownKind", "generate-task --kind forest --out /tmp/x.yaml", 2,
+    {"GenerateUnknownKind", "generate-task --kind forest --out OUT", 2,
      "multigoal generate-task: error: --kind: 'forest' is not one of cubicle, vine"},
     {"TimeBadScale", "time --path /nonexistent.csv --velocity-scale 0", 2,
      "multigoal time: error: --velocity-scale: '0' is not a positive number"},
@@ -689,14 +694,15 @@ TEST(CliPlan, StartInCollisionIsRejected) {
       "start: [0.959131875, -2.219173262, -2.101649917, 1.179230525, 0.611664452, 1.570796327]";
   text.replace(text.find(from), from.size(), "start: [3.14159, -0.8, 0.8, -1.5, 0, 0]");
   const std::string path = writeFile("plan_task.yaml", text);
-  const Result r = run("plan --task " + path + " --iterations 10 --out /tmp/never");
+  const auto never = multigoal::tests::scratchDir() / "never";
+  const Result r = run("plan --task " + path + " --iterations 10 --out " + never.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("multigoal plan: error: query 0: start configuration is invalid: wrist1 - "
                         "shelf_wall_2",
                         0),
             0u)
       << r.err;
-  EXPECT_FALSE(std::filesystem::exists("/tmp/never/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(never / "summary.json"));
 }
 
 TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
