@@ -36,15 +36,8 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    const fs::path d = multigoal::tests::scratchDir() / "compare";
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+// The process's scratch folder (new, and removed when the process ends).
+const fs::path& scratch() { return multigoal::tests::scratchDir(); }
 
 Result run(const std::string& args, const std::string& env = "") {
   static int counter = 0;
@@ -566,12 +559,6 @@ TEST_F(Compare, ShardsMergeIntoTheWholeSweep) {
 }
 
 // The scratch directory goes when the tests are done.
-class Cleanup : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(scratch()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
-
 TEST(CompareErrors, OneLineMessagesAndExitCodes) {
   const fs::path d = scratch() / "errors";
   Result r = run("compare --task cubicle --goals 0 --out " + d.string());
