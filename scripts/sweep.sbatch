@@ -26,7 +26,8 @@
 #                                     array's task count, else the task fails before writing
 #
 # The shard index is the array index less the array's first index, the shard count the
-# array's task count: change --array to use more or fewer machines.
+# array's task count: change --array to use more or fewer machines, keeping its indices
+# consecutive (A-B; a step or a gap fails every task before writing).
 #
 # Output directory: OUT and OUT/shard-I are created when missing, but OUT's parent directory
 # must already exist on the node (results/ above, which the job logs need anyway). A missing
@@ -51,13 +52,57 @@ fail() {  # fail CODE MESSAGE: one line on stderr (the job log), then exit CODE
   exit "$1"
 }
 
-# The array: shard index and count. Nothing is written before these checks.
+# shown VALUE: VALUE for a one-line message, never evaluated: as given in single quotes, or in
+# bash's $'...' quoting (printf %q) where it holds a control character such as a newline.
+shown() {
+  if [[ "$1" == *[[:cntrl:]]* ]]; then printf '%q' "$1"; else printf "'%s'" "$1"; fi
+}
+
+# digits NAME VALUE: fail 2 unless VALUE (the setting NAME's) is 1 to 9 decimal digits. Every
+# number from the environment passes this before bash arithmetic sees it: $(( X )) evaluates
+# X's value as an expression, recursively, so a value such as 'A[$(command)]' would run the
+# command. Digits only (no sign, space or expression), and few enough to stay far below
+# 2^63; the arithmetic then reads them as 10#VALUE, so a leading zero is not octal.
+digits() {
+  [[ "$2" =~ ^[0-9]{1,9}$ ]] || fail 2 "$1=$(shown "$2"): not a non-negative integer"
+}
+
+# The array: shard index and count. Nothing is written before these checks. SLURM sets all
+# four variables in an array task; an empty one counts as unset.
 [ -n "${SLURM_ARRAY_TASK_ID:-}" ] ||
   fail 2 "not a job array task (submit with sbatch; --array sets the shards)"
-count="${SLURM_ARRAY_TASK_COUNT:-$((SLURM_ARRAY_TASK_MAX - SLURM_ARRAY_TASK_MIN + 1))}"
-shard="$((SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN))"
-if [ -n "${SHARDS:-}" ] && [ "$SHARDS" != "$count" ]; then
-  fail 2 "SHARDS=$SHARDS but the job array has $count tasks (--array); make them equal"
+for v in SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_MAX SLURM_ARRAY_TASK_COUNT; do
+  [ -z "${!v:-}" ] || digits "$v" "${!v}"
+done
+[ -n "${SLURM_ARRAY_TASK_MIN:-}" ] ||
+  fail 2 "SLURM_ARRAY_TASK_MIN is not set (the array's first index; SLURM sets it with SLURM_ARRAY_TASK_ID)"
+id=$((10#$SLURM_ARRAY_TASK_ID))
+min=$((10#$SLURM_ARRAY_TASK_MIN))
+if [ -n "${SLURM_ARRAY_TASK_MAX:-}" ]; then
+  max=$((10#$SLURM_ARRAY_TASK_MAX))
+  [ "$max" -ge "$min" ] ||
+    fail 2 "SLURM_ARRAY_TASK_MAX=$max is below SLURM_ARRAY_TASK_MIN=$min"
+fi
+if [ -n "${SLURM_ARRAY_TASK_COUNT:-}" ]; then
+  count=$((10#$SLURM_ARRAY_TASK_COUNT))
+  [ "$count" -ge 1 ] || fail 2 "SLURM_ARRAY_TASK_COUNT=$count: the job array has no tasks"
+  # The shard index is the array index less the first one, so the indices must be consecutive:
+  # with a step or a gap (--array=0-15:4, --array=0,2) some tasks would have no shard.
+  [ -z "${max:-}" ] || [ $((max - min + 1)) -eq "$count" ] ||
+    fail 2 "SLURM_ARRAY_TASK_COUNT=$count but SLURM_ARRAY_TASK_MIN=$min and SLURM_ARRAY_TASK_MAX=$max span $((max - min + 1)) indices: give --array consecutive indices (A-B, no step or gap)"
+elif [ -n "${max:-}" ]; then
+  count=$((max - min + 1))
+else
+  fail 2 "neither SLURM_ARRAY_TASK_COUNT nor SLURM_ARRAY_TASK_MAX is set (the array's size)"
+fi
+shard=$((id - min))
+[ "$shard" -ge 0 ] || fail 2 "SLURM_ARRAY_TASK_ID=$id is below SLURM_ARRAY_TASK_MIN=$min"
+[ "$shard" -lt "$count" ] ||
+  fail 2 "SLURM_ARRAY_TASK_ID=$id is shard $shard of a job array of $count tasks from SLURM_ARRAY_TASK_MIN=$min"
+if [ -n "${SHARDS:-}" ]; then
+  digits SHARDS "$SHARDS"
+  [ $((10#$SHARDS)) -eq "$count" ] ||
+    fail 2 "SHARDS=$SHARDS but the job array has $count tasks (--array); make them equal"
 fi
 
 # The sweep, defaults as in the full run.
@@ -70,10 +115,15 @@ budget="${BUDGET:---time 10}"
 out="${OUT:-results/$task}"
 multigoal="${MULTIGOAL:-build/cli/multigoal}"
 jobs="${JOBS:-${SLURM_CPUS_PER_TASK:-2}}"
+# --jobs takes a plain count; multigoal checks its range (1 and up).
+if [ -n "${JOBS:-}" ]; then digits JOBS "$jobs"
+elif [ -n "${SLURM_CPUS_PER_TASK:-}" ]; then digits SLURM_CPUS_PER_TASK "$jobs"
+fi
+jobs=$((10#$jobs))
 
 # BUDGET is two words, an option and its value; split it without globbing or evaluating it.
 [[ "$budget" =~ ^--(time|iterations)\ +[^[:space:]]+$ ]] ||
-  fail 2 "BUDGET='$budget' is not '--time SECONDS' or '--iterations I'"
+  fail 2 "BUDGET=$(shown "$budget") is not '--time SECONDS' or '--iterations I'"
 read -r -a budget_args <<<"$budget"
 
 queries=()

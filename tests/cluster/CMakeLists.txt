@@ -24,3 +24,9 @@ set_tests_properties(cluster_slurm cluster_parallel PROPERTIES
                      ENVIRONMENT "MULTIGOAL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 set_tests_properties(cluster_slurm PROPERTIES TIMEOUT 300)
 set_tests_properties(cluster_parallel PROPERTIES TIMEOUT 120)
+# cluster_sbatch_env: scripts/sweep.sbatch refuses hostile or malformed numbers from the
+# environment (SLURM_ARRAY_TASK_*, SHARDS, JOBS) before bash arithmetic can evaluate them, one
+# line and exit 2, nothing run or written. Needs neither SLURM nor the build; under a second.
+add_test(NAME cluster_sbatch_env
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbatch_env_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_sbatch_env PROPERTIES LABELS cluster TIMEOUT 60)
