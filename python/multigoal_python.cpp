@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "multigoal/collision/checked_trajectory.h"
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/collision/scene.h"
 #include "multigoal/core/errors.h"
@@ -622,18 +623,32 @@ PYBIND11_MODULE(multigoal, m) {
 
   m.def(
       "time_parameterise",
-      [](const py::handle& path, const std::string& robot, double deviation, double rate) {
+      [](const py::handle& path, const std::string& robot, double deviation, double rate,
+         const std::shared_ptr<LoadedTask>& task, long query) {
         const Path p = pathFrom(path);
-        const auto model = kinematics::urModel(robot);
+        const auto model = task ? task->context.model : kinematics::urModel(robot);
         trajectory::Waypoints w;
         for (const auto& q : p) {
           if (w.empty() || (q - w.back()).norm() > 0.0) w.push_back(q);
         }
         trajectory::TimeOptimalOptions options;
         options.max_deviation = deviation;
-        const trajectory::TimeOptimalTrajectory traj(w, model.max_velocity, model.max_acceleration,
-                                                     options);
-        const auto samples = traj.sampleAtRate(rate);
+        std::optional<trajectory::TimeOptimalTrajectory> traj;
+        if (task) {
+          task->query(query);  // in range
+          const collision::PathReferee referee(
+              tasks::collisionWorld(task->task, task->context, static_cast<std::size_t>(query)));
+          collision::CheckedTrajectory checked = collision::checkedTimeOptimal(
+              referee, w, model.max_velocity, model.max_acceleration, options);
+          if (!checked.trajectory) {
+            throw InvalidArgument("path: in collision in query " + std::to_string(query) + " of " +
+                                  task->task.name + ": " + checked.problem);
+          }
+          traj = std::move(checked.trajectory);
+        } else {
+          traj.emplace(w, model.max_velocity, model.max_acceleration, options);
+        }
+        const auto samples = traj->sampleAtRate(rate);
         py::array_t<double> t(static_cast<py::ssize_t>(samples.size()));
         py::array_t<double> q(
             {static_cast<py::ssize_t>(samples.size()), static_cast<py::ssize_t>(6)});
@@ -643,10 +658,13 @@ PYBIND11_MODULE(multigoal, m) {
           tw(static_cast<py::ssize_t>(i)) = samples[i].t;
           for (int j = 0; j < 6; ++j) qw(static_cast<py::ssize_t>(i), j) = samples[i].q[j];
         }
-        return py::make_tuple(traj.duration(), t, q);
+        return py::make_tuple(traj->duration(), t, q);
       },
       py::arg("path"), py::arg("robot") = "ur5", py::arg("deviation") = 0.1,
-      py::arg("rate") = 100.0,
+      py::arg("rate") = 100.0, py::arg("task") = nullptr, py::arg("query") = 0,
       "The time-optimal trajectory along the path (Kunz and Stilman) under the robot's joint "
-      "limits: (duration s, sample times, N x 6 positions at `rate` Hz).");
+      "limits: (duration s, sample times, N x 6 positions at `rate` Hz). With `task` (and "
+      "`query`), the task's robot, and the motion checked in that query's world by the exact "
+      "referee: a blend that touches is shrunk until clear; a path in collision is a "
+      "ValueError. Without a task the motion is not checked.");
 }

@@ -52,6 +52,8 @@ multigoal_add_test(test_robot_geometry collision/test_robot_geometry.cpp LIBS mu
 target_compile_definitions(test_robot_geometry PRIVATE MULTIGOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 multigoal_add_test(test_collision_world collision/test_collision_world.cpp LIBS multigoal::collision)
 multigoal_add_test(test_sphere_checker collision/test_sphere_checker.cpp LIBS multigoal::tasks)
+multigoal_add_test(test_checked_trajectory collision/test_checked_trajectory.cpp
+                   LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigoal::sampling)
 multigoal_add_test(test_moveit_request tasks/test_moveit_request.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)

@@ -282,14 +282,14 @@ TEST(CliTime, BothParameterisationsAndTheSampledTrajectory) {
   // a triangle of 2 sqrt(6.2 / 1.4) = 4.208834 s for both parameterisations.
   const std::string path =
       writeFile("path.csv", "q1,q2,q3,q4,q5,q6\n-3.1,0,0,0,0,0\n3.1,0,0,0,0,0\n");
-  const std::string out = writeFile("traj.csv", "");
-  const Result r = run("time --path " + path + " --rate 50 --out " + out);
+  const Result r = run("time --path " + path + " --rate 50");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("time_optimal_s: 4.208834\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stop_at_waypoints_s: 4.208834\n"), std::string::npos) << r.out;
-  const auto rows = lines(slurp(out));
-  EXPECT_EQ(rows.size(), 1u + 211u + 1u) << "header, 0..4.2 s at 50 Hz, and the end";
-  EXPECT_EQ(rows[0].substr(0, 12), "t,q1,q2,q3,q");
+  EXPECT_NE(r.out.find("samples: 212\n"), std::string::npos) << "0..4.2 s at 50 Hz, the end";
+  EXPECT_NE(r.out.find("collision_check: none (give --task to check the motion)\n"),
+            std::string::npos)
+      << r.out;
   // Halving the acceleration limit: 2 sqrt(6.2 / 0.7) s.
   const Result half = run("time --path " + path + " --acceleration-scale 0.5");
   EXPECT_NE(half.out.find("time_optimal_s: 5.952190\n"), std::string::npos) << half.out;
@@ -409,6 +409,47 @@ TEST(CliTime, BadPathFiles) {
             "multigoal time: error: --rate: '-5' is not a positive number\n");
   EXPECT_EQ(run("time --path " + ok + " --out x.csv").err,
             "multigoal time: error: --out needs --rate\n");
+  EXPECT_EQ(run("time --path " + ok + " --rate 5 --out x.csv").err,
+            "multigoal time: error: --out needs --task: a trajectory handed out is checked "
+            "against a world\n");
+}
+
+// Issue 32: the trajectory handed out is the checked one. Cubicle query 7's planned path is
+// clear, but its 0.1 rad blend at one corner put a gripper finger 3 mm into a shelf board at 26
+// of its 500 Hz samples; with --task that blend is shrunk and the motion written is clear. A
+// path through the shelf is refused, and nothing is written.
+TEST(CliTime, WithATaskTheTrajectoryIsCheckedAndItsTouchingBlendShrunk) {
+  const auto dir = multigoal::tests::scratchDir() / "cli_time_checked";
+  const Result planned =
+      run("plan --task cubicle --query 7 --goals 32 --iterations 2000 --seed 1 "
+          "--out " +
+          dir.string());
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  const std::string path = (dir / "path.csv").string();
+  const std::string out = (dir / "trajectory.csv").string();
+  const Result r = run("time --task cubicle --query 7 --path " + path + " --rate 500 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("time_optimal_s: 5.964995\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("collision_check: clear (exact, cubicle query 7), 1 blends shrunk, 0 "
+                       "corners passed at rest\n"),
+            std::string::npos)
+      << r.out;
+  const auto rows = lines(slurp(out));
+  EXPECT_EQ(rows.size(), 1u + 2984u) << "header, then 0..5.965 s at 500 Hz and the end";
+  // Unchecked, the same path takes 5.837 s (the blend that touches is the faster one).
+  const Result unchecked = run("time --path " + path);
+  EXPECT_NE(unchecked.out.find("time_optimal_s: 5.837105\n"), std::string::npos) << unchecked.out;
+  // A path into the shelf (its last waypoint has the arm through shelf board 1) is not timed.
+  const std::string through = writeFile("through_shelf.csv", "0,0,0,0,0,0\n3.14,0,0,0,0,0\n");
+  const std::string none = (dir / "none.csv").string();
+  const Result refused =
+      run("time --task cubicle --query 0 --path " + through + " --rate 10 --out " + none);
+  EXPECT_EQ(refused.code, 3) << refused.err;
+  EXPECT_NE(refused.err.find(": the path is in collision in query 0 of cubicle: "),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(none));
 }
 
 TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
@@ -530,7 +571,9 @@ TEST(CliView, WritesAPageAndRefusesBadPathsInOneLine) {
   Result r =
       run("view --task cubicle --query 0 --path " + good + " --label straight --out " + page);
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.err, "");
+  // Straight through the shelf: drawn as given, its motion said to be unchecked (issue 32).
+  EXPECT_EQ(r.err, "multigoal view: warning: " + good +
+                       ": in collision (segment 1 is in collision); its motion is not checked\n");
   EXPECT_EQ(r.out.rfind("wrote " + page + " (1 path, ", 0), 0u) << r.out;
   const std::string html = slurp(page);
   EXPECT_NE(html.find("\"label\":\"straight\""), std::string::npos);

@@ -135,6 +135,14 @@ def test_plans_a_cubicle_query_as_the_command_line_does():
     duration, times, samples = mg.time_parameterise(path)
     assert duration > 0 and times[-1] == pytest.approx(duration)
     np.testing.assert_allclose(samples[-1], path[-1], atol=1e-9)
+    # With the task, the motion is checked in the query's world by the exact referee (the C++
+    # tests sample it at 500 Hz); a blend is only ever shrunk, so it is never faster.
+    checked, _, clear = mg.time_parameterise(path, task=task, query=12, rate=500.0)
+    assert checked >= duration * (1 - 1e-9)
+    np.testing.assert_allclose(clear[-1], path[-1], atol=1e-9)
+    into_shelf = np.array([[0.0] * 6, [3.14, 0, 0, 0, 0, 0]])
+    with pytest.raises(ValueError, match="in collision in query 0 of cubicle: waypoint 1: "):
+        mg.time_parameterise(into_shelf, task=task, query=0)
 
 
 def test_plans_without_a_task_file_in_a_scene_built_here():
@@ -229,7 +237,9 @@ def test_view_writes_the_page_of_a_planned_query(tmp_path):
     moved = r["path"].copy()
     moved[0, 0] += 0.5
     warnings = mg.view(task, 0, [moved], str(page))
-    assert len(warnings) == 1 and "does not start at the query's start" in warnings[0]
+    assert any("does not start at the query's start" in w for w in warnings)
+    # Moved, it may also be in collision: then the page says its motion is not checked.
+    assert all("does not start" in w or "its motion is not checked" in w for w in warnings)
     with pytest.raises(ValueError):
         mg.view(task, 0, [np.zeros((3, 5))], str(page))
     with pytest.raises(ValueError, match="labels"):

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 
@@ -79,7 +80,7 @@ TEST(TimeOptimal, SampledTrajectoriesRespectLimitsAndStayNearThePath) {
   const double deviation = 0.1;
   for (int trial = 0; trial < 20; ++trial) {
     const Waypoints w = randomPath(rng, 8);
-    const TimeOptimalTrajectory traj(w, vmax, amax, {deviation, 0.05});
+    const TimeOptimalTrajectory traj(w, vmax, amax, {deviation, 0.05, {}});
     const auto samples = traj.sampleAtRate(500.0);
     ASSERT_GT(samples.size(), 2u);
     EXPECT_LT((samples.front().q - w.front()).norm(), 1e-12);
@@ -131,7 +132,7 @@ TEST(TimeOptimal, VanishingDeviationConvergesToStoppingAtTheCorners) {
   EXPECT_NEAR(stop, 3.381, 1e-3);
   double previous = 0.0;
   for (double d : {0.0, 1e-300, 1e-18, 1e-16, 1e-12, 1e-9}) {
-    const TimeOptimalTrajectory traj(w, vmax, amax, {d, 0.05});
+    const TimeOptimalTrajectory traj(w, vmax, amax, {d, 0.05, {}});
     // Within 1e-3 s of the stop-and-go time: a blend of deviation d saves O(sqrt(d)) s.
     EXPECT_NEAR(traj.duration(), stop, 1e-3) << "deviation " << d;
     const auto [v, a] = worstRatios(traj, vmax, amax, 1000.0);
@@ -140,7 +141,7 @@ TEST(TimeOptimal, VanishingDeviationConvergesToStoppingAtTheCorners) {
     previous = traj.duration();
   }
   // Larger blends are faster, continuously.
-  const double blended = TimeOptimalTrajectory(w, vmax, amax, {0.1, 0.05}).duration();
+  const double blended = TimeOptimalTrajectory(w, vmax, amax, {0.1, 0.05, {}}).duration();
   EXPECT_LT(blended, previous - 0.1);
 }
 
@@ -149,7 +150,7 @@ TEST(TimeOptimal, ReversalsStopAtTheTurn) {
   Eigen::VectorXd a = constant(0.0), b = constant(0.0);
   b[0] = 3.0;
   const Eigen::VectorXd v = constant(1.0), acc = constant(2.0);
-  const TimeOptimalTrajectory traj({a, b, a}, v, acc, {0.1, 0.05});
+  const TimeOptimalTrajectory traj({a, b, a}, v, acc, {0.1, 0.05, {}});
   EXPECT_NEAR(traj.duration(), 2.0 * restToRestDuration(3.0, 1.0, 2.0), 1e-9);
   const auto [wv, wa] = worstRatios(traj, v, acc, 1000.0);
   EXPECT_LE(wv, 1.0 + 1e-6);
@@ -172,13 +173,40 @@ TEST(TimeOptimal, LimitsHoldForEveryDeviationDownToZero) {
       amax[j] = rng.uniform(0.5, 5.0);
     }
     const double deviation = deviations[trial % 14];
-    const TimeOptimalTrajectory traj(w, vmax, amax, {deviation, 0.05});
+    const TimeOptimalTrajectory traj(w, vmax, amax, {deviation, 0.05, {}});
     const auto [v, a] = worstRatios(traj, vmax, amax, 500.0);
     EXPECT_LE(v, 1.0 + 1e-6) << "trial " << trial << ", deviation " << deviation;
     EXPECT_LE(a, 1.0 + 1e-2) << "trial " << trial << ", deviation " << deviation;
     EXPECT_LE(traj.duration(), stopAtWaypointsDuration(w, vmax, amax) + 1e-9)
         << "trial " << trial << ", deviation " << deviation;
   }
+}
+
+// A deviation of each corner's own (what the collision check shrinks): the same deviation at
+// every corner is the one-deviation path; 0 at a corner leaves it sharp and the others as they
+// were; each blend names its corner.
+TEST(TimeOptimal, EachCornerTakesItsOwnDeviation) {
+  const Waypoints w = {vec({0, 0}), vec({1, 0}), vec({1, 1}), vec({2, 1})};
+  const BlendedPath one(w, 0.1);
+  const BlendedPath each(w, std::vector<double>{0.1, 0.1, 0.1, 0.1});
+  EXPECT_EQ(each.pieceRadii(), one.pieceRadii());
+  EXPECT_EQ(each.length(), one.length());
+  const BlendedPath first_sharp(w, std::vector<double>{0.1, 0.0, 0.1, 0.1});
+  std::vector<int> corners;
+  for (std::size_t p = 0; p < first_sharp.pieces(); ++p) {
+    if (first_sharp.pieceCorner(p) >= 0) corners.push_back(first_sharp.pieceCorner(p));
+  }
+  EXPECT_EQ(corners, std::vector<int>{2});
+  const auto sharp = first_sharp.pieceStartsSharp();
+  EXPECT_EQ(std::count(sharp.begin(), sharp.end(), true), 1);
+  // Timing: a sharp corner is passed at rest, so it takes longer than the blended one.
+  const Eigen::VectorXd v = constant(1.0).head(2), a = constant(1.0).head(2);
+  TimeOptimalOptions options;
+  options.corner_deviations = {0.1, 0.0, 0.1, 0.1};
+  EXPECT_GT(TimeOptimalTrajectory(w, v, a, options).duration(),
+            TimeOptimalTrajectory(w, v, a).duration());
+  EXPECT_THROW(BlendedPath(w, std::vector<double>{0.1, 0.1}), InvalidArgument);
+  EXPECT_THROW(BlendedPath(w, std::vector<double>{0.1, -1.0, 0.1, 0.1}), InvalidArgument);
 }
 
 TEST(TimeOptimal, RefusesMoreSamplesThanItsLimit) {

@@ -24,7 +24,7 @@ struct Fixture {
   tasks::Task task = tasks::task("cubicle");
   tasks::TaskContext context = tasks::loadContext(task);
   // From query 0's start straight to its closest goal (through the shelf: the page draws what
-  // it is given; it does not check paths).
+  // it is given, and warns that its motion is not checked).
   goalsets::GoalSet goals = goalsets::select(
       tasks::goalSet(task, context, 0), goalsets::Selection::kClosest, 1, 0, task.queries[0].start);
   ViewPath path() const {
@@ -36,7 +36,8 @@ TEST(ViewData, FramesGoalsAndFiguresAreTheLibrarysOwn) {
   const Fixture f;
   std::vector<std::string> warnings;
   const json data = json::parse(viewData(f.task, f.context, 0, {f.path()}, {}, &warnings));
-  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(warnings, std::vector<std::string>{"straight: in collision (segment 1 is in "
+                                               "collision); its motion is not checked"});
   EXPECT_EQ(data["objects"].size(), f.task.scenes[0].objects.size());
   EXPECT_EQ(data["bodies"].size(), f.context.geometry.bodies.size());
   ASSERT_EQ(data["goals"].size(), 256u);
@@ -64,6 +65,9 @@ TEST(ViewData, FramesGoalsAndFiguresAreTheLibrarysOwn) {
   EXPECT_NEAR(p["tcp"][frames - 1][2].get<double>(), tcp.z(), 6e-5);
   // The run's own figures first, then the page's.
   EXPECT_EQ(p["figures"][0][0], "planner");
+  EXPECT_EQ(p["figures"][2][0], "execution time");
+  EXPECT_NE(p["figures"][2][1].get<std::string>().find("(time-optimal, in collision)"),
+            std::string::npos);
   EXPECT_EQ(p["figures"].back()[1], "rank 1 of 256 (IK branch " +
                                         std::to_string(f.goals[0].ik_index) + ", equivalent " +
                                         std::to_string(f.goals[0].equivalent_index) + ")");
@@ -115,7 +119,7 @@ TEST(ViewData, BadPathsAreRefusedAndAWrongStartIsAWarning) {
   elsewhere.waypoints[0][0] += 0.5;
   std::vector<std::string> warnings;
   const json data = json::parse(viewData(f.task, f.context, 0, {elsewhere}, {}, &warnings));
-  ASSERT_EQ(warnings.size(), 1u);
+  ASSERT_EQ(warnings.size(), 2u);  // and its motion is not checked: it is in collision
   EXPECT_EQ(warnings[0], "straight: does not start at the query's start (0.500 rad away)");
   EXPECT_EQ(data["warnings"][0], warnings[0]);
 }

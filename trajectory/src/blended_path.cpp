@@ -7,15 +7,41 @@
 
 namespace multigoal::trajectory {
 
-BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
-  if (!(max_deviation >= 0.0)) {
-    throw InvalidArgument("maximum deviation must be zero or positive");
-  }
-  const Waypoints w = removeRepeatedWaypoints(input);
+namespace {
+
+Waypoints distinctWaypoints(const Waypoints& input) {
+  Waypoints w = removeRepeatedWaypoints(input);
   if (w.size() < 2) {
     throw InvalidArgument("a path needs at least two distinct waypoints, got " +
                           std::to_string(w.size()));
   }
+  return w;
+}
+
+}  // namespace
+
+BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
+  if (!(max_deviation >= 0.0)) {
+    throw InvalidArgument("maximum deviation must be zero or positive");
+  }
+  const Waypoints w = distinctWaypoints(input);
+  build(w, std::vector<double>(w.size(), max_deviation));
+}
+
+BlendedPath::BlendedPath(const Waypoints& input, const std::vector<double>& deviations) {
+  const Waypoints w = distinctWaypoints(input);
+  if (deviations.size() != w.size()) {
+    throw InvalidArgument("corner deviations: " + std::to_string(deviations.size()) +
+                          " entries for a path of " + std::to_string(w.size()) +
+                          " distinct waypoints");
+  }
+  for (double d : deviations) {
+    if (!(d >= 0.0)) throw InvalidArgument("corner deviations must be zero or positive");
+  }
+  build(w, deviations);
+}
+
+void BlendedPath::build(const Waypoints& w, const std::vector<double>& deviations) {
   joints_ = w.front().size();
 
   // Blend at each interior waypoint: the arc touches both segments at distance `reach` from
@@ -32,7 +58,7 @@ BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
     const double angle = std::acos(cos_angle);
     if (angle < 1e-9) continue;  // straight on: no blend
     const double half = 0.5 * angle;
-    const double deviation_reach = max_deviation * std::sin(half) / (1.0 - std::cos(half));
+    const double deviation_reach = deviations[i] * std::sin(half) / (1.0 - std::cos(half));
     const double r =
         std::min({0.5 * (w[i] - w[i - 1]).norm(), 0.5 * (w[i + 1] - w[i]).norm(), deviation_reach});
     const double radius = r / std::tan(half);
@@ -44,6 +70,7 @@ BlendedPath::BlendedPath(const Waypoints& input, double max_deviation) {
     Piece& b = blends[i];
     b.circular = true;
     b.radius = radius;
+    b.corner = static_cast<int>(i);
     const Eigen::VectorXd bisector = (out - in).normalized();
     b.a = w[i] + bisector * (b.radius / std::cos(half));
     const Eigen::VectorXd arc_start = w[i] - reach[i] * in;

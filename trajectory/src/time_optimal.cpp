@@ -215,7 +215,8 @@ TimeOptimalTrajectory::TimeOptimalTrajectory(const Waypoints& waypoints,
                                              const Eigen::VectorXd& max_velocity,
                                              const Eigen::VectorXd& max_acceleration,
                                              const TimeOptimalOptions& options)
-    : path_(waypoints, options.max_deviation),
+    : path_(options.corner_deviations.empty() ? BlendedPath(waypoints, options.max_deviation)
+                                              : BlendedPath(waypoints, options.corner_deviations)),
       max_velocity_(max_velocity),
       max_acceleration_(max_acceleration) {
   const Eigen::Index m = path_.joints();

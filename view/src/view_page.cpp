@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "multigoal/collision/checked_trajectory.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
@@ -150,6 +151,9 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
   }
 
   data["paths"] = json::array();
+  // The motion drawn is the checked one: its blends passed by the exact referee of the query's
+  // world (shrunk where they touch). A path in collision is drawn as given, and says so.
+  const collision::PathReferee referee(tasks::collisionWorld(task, context, k));
   for (const ViewPath& path : paths) {
     std::optional<trajectory::TimeOptimalTrajectory> timed;
     const trajectory::Waypoints distinct = drawable(model, path, timed);
@@ -158,6 +162,16 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
       const std::string w = messageText(path.source.empty() ? path.label : path.source) +
                             ": does not start at the query's start (" + formatFixed(off_start, 3) +
                             " rad away)";
+      data["warnings"].push_back(w);
+      if (warnings) warnings->push_back(w);
+    }
+    collision::CheckedTrajectory checked = collision::checkedTimeOptimal(
+        referee, distinct, model.max_velocity, model.max_acceleration);
+    if (checked.trajectory) {
+      timed = std::move(checked.trajectory);
+    } else {
+      const std::string w = messageText(path.source.empty() ? path.label : path.source) +
+                            ": in collision (" + checked.problem + "); its motion is not checked";
       data["warnings"].push_back(w);
       if (warnings) warnings->push_back(w);
     }
@@ -181,7 +195,10 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
     json figures = json::array();
     for (const auto& [name, value] : path.figures) figures.push_back({cut(name), cut(value)});
     figures.push_back({"path length", formatFixed(trajectory::pathLength(distinct), 3) + " rad"});
-    figures.push_back({"execution time", formatFixed(duration, 3) + " s (time-optimal)"});
+    figures.push_back(
+        {"execution time",
+         formatFixed(duration, 3) + (checked.problem.empty() ? " s (time-optimal, checked)"
+                                                             : " s (time-optimal, in collision)")});
     const auto& g = goals[nearest];
     figures.push_back(
         {"goal", at_goal

@@ -29,6 +29,12 @@ class BlendedPath {
   /// is negative or NaN. A deviation of 0 leaves every corner sharp.
   BlendedPath(const Waypoints& waypoints, double max_deviation);
 
+  /// \brief The same with a deviation of its own at each corner: `deviations[i]` for waypoint i
+  /// of the path with repeats removed (removeRepeatedWaypoints), one entry per waypoint (the
+  /// ends' are unused). Throws InvalidArgument for a wrong count or an entry that is negative
+  /// or NaN.
+  BlendedPath(const Waypoints& waypoints, const std::vector<double>& deviations);
+
   double length() const { return length_; }
   Eigen::Index joints() const { return joints_; }
 
@@ -63,6 +69,10 @@ class BlendedPath {
   /// starts (a sharp corner, to be passed at rest).
   std::vector<bool> pieceStartsSharp() const;
 
+  /// \brief The waypoint (of the path with repeats removed) whose corner piece `piece` blends,
+  /// or -1 for a straight piece.
+  int pieceCorner(std::size_t piece) const { return pieces_.at(piece).corner; }
+
   /// \brief Whether the piece at s is a circular blend.
   bool isCircular(double s) const;
 
@@ -76,7 +86,9 @@ class BlendedPath {
     Eigen::VectorXd x;         // linear: unit direction; circular: unit vector centre -> arc start
     Eigen::VectorXd y;         // circular: unit tangent at the arc start
     double radius = 0.0;
+    int corner = -1;  // circular: the waypoint it blends
   };
+  void build(const Waypoints& distinct, const std::vector<double>& deviations);
   const Piece& pieceAt(double s) const;
 
   std::vector<Piece> pieces_;

@@ -27,6 +27,9 @@ namespace multigoal::trajectory {
 struct TimeOptimalOptions {
   double max_deviation = 0.1;  ///< Blend deviation from each interior waypoint (rad), >= 0.
   double path_step = 0.05;     ///< Largest cell on a blend (rad); blends also use R / 100.
+  /// \brief When not empty, a deviation for each corner instead of max_deviation: one entry per
+  /// waypoint of the path with repeats removed (BlendedPath's second constructor).
+  std::vector<double> corner_deviations;
 };
 
 /// \brief One sample of a trajectory: time, joint positions, velocities, accelerations.
