@@ -14,6 +14,7 @@
 #include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/tasks/task.h"
+#include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -117,6 +118,7 @@ Command addOptimiseCommand(CLI::App& app) {
     nlohmann::json summary = {
         {"status", solved ? "solved" : "no_path"},
         {"task", task.name},
+        {"task_digest", tasks::taskDigest(task, context)},
         {"query", q},
         {"planner", planners::optimiserName(*mode, *backend)},
         {"goals", goals.size()},

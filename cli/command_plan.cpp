@@ -15,6 +15,7 @@
 #include "multigoal/sampling/plan.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/tasks/task.h"
+#include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -113,6 +114,7 @@ Command addPlanCommand(CLI::App& app) {
     writeRunSummary(opt->out, {{"status", solved ? "solved" : "no_path"},
                                {"reason", result.reason},
                                {"task", task.name},
+                               {"task_digest", tasks::taskDigest(task, context)},
                                {"query", q},
                                {"query_id", task.queries[q].id},
                                {"planner", result.planner},

@@ -56,6 +56,7 @@ multigoal_add_test(test_checked_trajectory collision/test_checked_trajectory.cpp
                    LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigoal::sampling)
 multigoal_add_test(test_moveit_request tasks/test_moveit_request.cpp LIBS multigoal::tasks)
+multigoal_add_test(test_task_digest tasks/test_task_digest.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_paths_to_goals sampling/test_paths_to_goals.cpp LIBS multigoal::sampling multigoal::tasks)

@@ -18,8 +18,11 @@ std::string formatNumber(double value) { return formatDouble(value); }
 std::string labelProblem(const std::string& label) {
   if (label.empty()) return "empty";
   for (char c : label) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && std::strchr("_+*.#=-", c) == nullptr) {
-      return "'" + label + "' holds a character other than letters, digits and _+*.#=-";
+    // strchr finds a NUL byte too (the terminator): it is no label character.
+    if (!std::isalnum(static_cast<unsigned char>(c)) &&
+        (c == '\0' || std::strchr("_+*.#=-", c) == nullptr)) {
+      return "'" + messageText(label) +
+             "' holds a character other than letters, digits and _+*.#=-";
     }
   }
   return "";
@@ -59,11 +62,23 @@ std::string uniqueFileStem(const std::string& text) {
   return s;
 }
 
-const std::string& csvHeader() {
+const std::string& legacyCsvHeader() {
   static const std::string header =
       "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
       "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all";
   return header;
+}
+
+const std::string& csvHeader() {
+  static const std::string header = legacyCsvHeader() + ",task_digest";
+  return header;
+}
+
+std::string digestProblem(const std::string& digest) {
+  if (digest.size() != 16 || digest.find_first_not_of("0123456789abcdef") != std::string::npos) {
+    return "'" + messageText(digest, 40) + "' is not a task digest (16 hex digits)";
+  }
+  return "";
 }
 
 std::string formatRow(const Row& r) {
@@ -82,16 +97,19 @@ std::string formatRow(const Row& r) {
   if (r.solved && r.time_to_first >= 0.0) s += formatNumber(r.time_to_first);
   s += "," + formatNumber(r.elapsed);
   s += "," + formatNumber(r.lower_bound) + "," + formatNumber(r.lower_bound_all);
+  s += "," + r.task_digest;
   return s;
 }
 
-Row parseRow(const std::string& line, const std::string& where) {
+Row parseRow(const std::string& line, const std::string& where, bool legacy) {
   std::vector<std::string> f;
   std::stringstream in(line);
   for (std::string field; std::getline(in, field, ',');) f.push_back(field);
   if (!line.empty() && line.back() == ',') f.emplace_back();
-  if (f.size() != 18) {
-    throw DataError(where + ": expected 18 fields, found " + std::to_string(f.size()));
+  const std::size_t fields = legacy ? 18 : 19;
+  if (f.size() != fields) {
+    throw DataError(where + ": expected " + std::to_string(fields) + " fields, found " +
+                    std::to_string(f.size()));
   }
   static const char* names[] = {
       "task",      "query",      "planner",       "select",  "goals",       "goal_count",
@@ -157,6 +175,14 @@ Row parseRow(const std::string& line, const std::string& where) {
   r.elapsed = measure(15);
   r.lower_bound = measure(16);
   r.lower_bound_all = measure(17);
+  if (!legacy) {
+    // Empty: a row merged from shards written before digests.
+    if (!f[18].empty()) {
+      const std::string why = digestProblem(f[18]);
+      if (!why.empty()) throw DataError(where + ": task_digest: " + why);
+    }
+    r.task_digest = f[18];
+  }
   return r;
 }
 

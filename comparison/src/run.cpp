@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "format.h"
+#include "multigoal/collision/checked_trajectory.h"
 #include "multigoal/comparison/sweep.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/path_length.h"
@@ -16,14 +17,21 @@
 namespace multigoal::comparison {
 namespace {
 
-// The time-optimal duration of a path at the robot's limits; 0 for a path that does not move.
-double executionTime(const kinematics::Path& path, const kinematics::UrModel& model) {
+// The duration of the checked time-optimal trajectory of a path at the robot's limits (its
+// blends passed by the referee, shrunk where they touch); 0 for a path that does not move.
+double executionTime(const kinematics::Path& path, const kinematics::UrModel& model,
+                     const collision::PathReferee& referee) {
   trajectory::Waypoints w;
   for (const auto& q : path) w.emplace_back(q);
   w = trajectory::removeRepeatedWaypoints(w);
   if (w.size() < 2) return 0.0;
-  return trajectory::TimeOptimalTrajectory(w, model.max_velocity, model.max_acceleration)
-      .duration();
+  const collision::CheckedTrajectory checked =
+      collision::checkedTimeOptimal(referee, w, model.max_velocity, model.max_acceleration);
+  if (!checked.trajectory) {
+    // plan() hands out only refereed paths: a path in collision here is a defect.
+    throw std::logic_error("a reported path fails the referee: " + checked.problem);
+  }
+  return checked.trajectory->duration();
 }
 
 // The goal configurations of a run: the pool selection draws from (the collision-free ones by
@@ -111,6 +119,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
   };
 
   // One row per checkpoint, from the best path then.
+  const collision::PathReferee referee(*world);
   std::vector<Row> rows;
   const kinematics::Path* previous = nullptr;
   double previous_time = 0.0;
@@ -121,6 +130,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
     row.goal_count = goals.selected.size();
     row.lower_bound = nearest(goals.selected);
     row.lower_bound_all = nearest(goals.pool);
+    row.task_digest = loaded.digest;
     row.budget = spec.unit;
     row.checkpoint = spec.checkpoints[c];
     row.iterations = s.iterations;
@@ -129,7 +139,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
     if (row.solved) {
       row.path_length = kinematics::pathLength(s.path);
       if (previous == nullptr || *previous != s.path) {
-        previous_time = executionTime(s.path, loaded.context.model);
+        previous_time = executionTime(s.path, loaded.context.model, referee);
         previous = &s.path;
       }
       row.execution_time = previous_time;

@@ -30,18 +30,28 @@ std::string slurp(const std::string& path) {
 std::vector<Row> parseRuns(const std::string& text, const std::string& path) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != csvHeader()) {
+  if (!std::getline(in, line) || (line != csvHeader() && line != legacyCsvHeader())) {
     throw DataError(path + ":1: not a runs file (expected the header '" + csvHeader() + "')");
   }
+  const bool legacy = line == legacyCsvHeader();
   std::vector<Row> rows;
-  std::map<std::pair<std::string, double>, int> seen;  // run and checkpoint -> line
+  std::map<std::pair<std::string, double>, int> seen;          // run and checkpoint -> line
+  std::map<std::string, std::pair<std::string, int>> digests;  // task -> its digest, first line
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(number);
-    rows.push_back(parseRow(line, where));
+    rows.push_back(parseRow(line, where, legacy));
     const Row& r = rows.back();
+    // One task name, one content: rows of two tasks that share a name would be averaged
+    // together in every figure.
+    const auto [task, first] = digests.emplace(r.key.task, std::make_pair(r.task_digest, number));
+    if (!first && task->second.first != r.task_digest) {
+      throw DataError(where + ": task " + r.key.task + " with content digest '" + r.task_digest +
+                      "', but line " + std::to_string(task->second.second) + " has '" +
+                      task->second.first + "' (two tasks of one name)");
+    }
     const auto [it, fresh] = seen.emplace(std::make_pair(r.key.id(), r.checkpoint), number);
     if (!fresh) {
       throw DataError(where + ": run " + r.key.id() + " at checkpoint " +
@@ -115,8 +125,8 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
       description = text;
       first_input = input;
     } else if (text != description) {
-      throw DataError(d_path + ": another sweep than " + first_input +
-                      "'s (its sweep.txt differs)");
+      throw DataError(d_path + ": runs " + descriptionDifference(text, description) + " than " +
+                      first_input + "'s");
     }
     const std::string runs_path = (in / "runs.csv").string();
     if (!fs::is_regular_file(runs_path)) throw DataError(runs_path + ": missing (no runs yet)");

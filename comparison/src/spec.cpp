@@ -1,5 +1,6 @@
 #include "multigoal/comparison/spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -155,11 +156,34 @@ std::uint64_t runSeed(const RunKey& key) {
   return mixSeeds(key.seed, static_cast<std::uint64_t>(key.query));
 }
 
-std::string sweepDescription(const SweepSpec& spec) {
+std::string sweepDescription(const SweepSpec& spec, const std::string& task_digest) {
   return "budget: " + std::string(toString(spec.unit)) +
          "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
          "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\nchecker: " +
-         (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") + "\n";
+         (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") +
+         "\ntask: " + task_digest + "\n";
+}
+
+std::string descriptionDigest(const std::string& description) {
+  static const std::string kKey = "\ntask: ";
+  const auto at = description.find(kKey);
+  if (at == std::string::npos) return "";
+  const auto begin = at + kKey.size();
+  return description.substr(begin, description.find('\n', begin) - begin);
+}
+
+std::string descriptionDifference(const std::string& old, const std::string& description) {
+  const std::string a = descriptionDigest(old), b = descriptionDigest(description);
+  if (a != b) {
+    auto shown = [](const std::string& d) {
+      return d.empty() ? std::string("none, written before task digests") : messageText(d, 40);
+    };
+    return "of another task (content digest " + shown(a) + " against " + shown(b) + ")";
+  }
+  std::string summary = old;
+  while (!summary.empty() && summary.back() == '\n') summary.pop_back();
+  std::replace(summary.begin(), summary.end(), '\n', ';');
+  return "of a sweep with other checkpoints or goals (" + messageText(summary) + ")";
 }
 
 std::vector<double> timeCheckpoints(double seconds) {

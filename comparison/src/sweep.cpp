@@ -11,6 +11,7 @@
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/directory_lock.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
 #include "worker_pool.h"
 
@@ -28,12 +29,8 @@ void claimDirectory(const std::string& dir, const std::string& description) {
     std::ifstream in(description_path);
     const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (old != description) {
-      std::string summary = old;
-      while (!summary.empty() && summary.back() == '\n') summary.pop_back();
-      std::replace(summary.begin(), summary.end(), '\n', ';');
-      throw DataError(description_path +
-                      ": this directory holds a sweep with other checkpoints or goals (" + summary +
-                      "); use another --out");
+      throw DataError(description_path + ": this directory holds runs " +
+                      descriptionDifference(old, description) + "; use another --out");
     }
     return;
   }
@@ -50,8 +47,11 @@ void claimDirectory(const std::string& dir, const std::string& description) {
 }
 
 // The runs file ready to append to: created with its header, or with a torn write's rows
-// dropped (replaced whole); returns the ids of the runs already complete in it.
-std::set<std::string> resumeRunsFile(const std::string& runs_path, std::size_t checkpoints) {
+// dropped (replaced whole); returns the ids of the runs already complete in it. Every row must
+// be of the task `digest` names (sweep.txt says so; a runs file copied in from another sweep
+// would not).
+std::set<std::string> resumeRunsFile(const std::string& runs_path, std::size_t checkpoints,
+                                     const std::string& digest) {
   std::set<std::string> done_ids;
   if (!fs::exists(runs_path)) {
     AtomicFile f(runs_path);
@@ -60,7 +60,15 @@ std::set<std::string> resumeRunsFile(const std::string& runs_path, std::size_t c
     return done_ids;
   }
   const RunsFile existing = readRunsFile(runs_path, checkpoints);
-  for (const auto& id : existing.order) done_ids.insert(id);
+  for (const auto& id : existing.order) {
+    const std::string& other = existing.runs.at(id).front().task_digest;
+    if (other != digest) {
+      throw DataError(runs_path + ": run " + id + " is of task content " +
+                      (other.empty() ? std::string("none") : other) + ", this task's is " + digest +
+                      "; use another --out");
+    }
+    done_ids.insert(id);
+  }
   if (existing.torn) {
     AtomicFile f(runs_path);
     f.stream() << csvHeader() << '\n';
@@ -76,8 +84,9 @@ std::set<std::string> resumeRunsFile(const std::string& runs_path, std::size_t c
 
 void runSweep(const SweepSpec& spec, const std::string& dir,
               const std::function<void(const SweepProgress&)>& report, const std::string& program) {
-  LoadedTask loaded{tasks::task(spec.task), {}};
+  LoadedTask loaded{tasks::task(spec.task), {}, {}};
   loaded.context = tasks::loadContext(loaded.task);
+  loaded.digest = tasks::taskDigest(loaded.task, loaded.context);
   tasks::validateStarts(loaded.task, loaded.context);
   validate(spec, loaded.task);
   fs::create_directories(dir);
@@ -86,9 +95,10 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   // Where each run's path goes: made here, so that a directory that cannot hold them is one
   // error before any run, not a failure in every worker.
   makeRunPathDirectory(dir);
-  claimDirectory(dir, sweepDescription(spec));
+  claimDirectory(dir, sweepDescription(spec, loaded.digest));
   const std::string runs_path = (fs::path(dir) / "runs.csv").string();
-  const std::set<std::string> done_ids = resumeRunsFile(runs_path, spec.checkpoints.size());
+  const std::set<std::string> done_ids =
+      resumeRunsFile(runs_path, spec.checkpoints.size(), loaded.digest);
 
   const std::vector<RunKey> all = enumerateRuns(spec, loaded.task.name);
   std::vector<RunKey> todo;

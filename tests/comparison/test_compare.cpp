@@ -697,6 +697,67 @@ TEST(CompareErrors, SweepDirectoriesNeitherLoseNorDuplicateRows) {
   }
 }
 
+// Issue 32, item 1: a run is known by its task's content, not its name. The generator's second
+// seed is also named "cubicle", and its query 3 is another query than the built-in task's: a
+// sweep of it into a directory of the built-in task's runs is refused (it used to report the
+// old task's result as the new one's), and so is a merge of the two. A copy of the built-in
+// task under another path is the same task and resumes.
+TEST(CompareErrors, ATaskIsKnownByItsContentNotItsName) {
+  const fs::path second = scratch() / "cub2.yaml";
+  Result r = run("generate-task --kind cubicle --seed 2 --out " + second.string());
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  auto tiny = [](const std::string& task, const fs::path& dir) {
+    return "compare --task " + task +
+           " --query-list 3 --planners 'RRTConnect*+S' --goals 1 "
+           "--select closest --iterations 100 --no-report --out " +
+           dir.string();
+  };
+  const fs::path dir = scratch() / "by_content";
+  r = run(tiny("cubicle", dir));
+  ASSERT_EQ(exitCode(r), 0) << r.err;
+  const std::string description = slurp(dir / "sweep.txt");
+  const auto at = description.find("\ntask: ");
+  ASSERT_NE(at, std::string::npos) << description;
+  const std::string digest = description.substr(at + 7, 16);
+  const auto rows = csv(dir / "runs.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].back(), "task_digest");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i].back(), digest);
+  // `plan` names the same task by the same digest.
+  r = run("plan --task cubicle --query 3 --iterations 100 --out " + (scratch() / "plan3").string());
+  EXPECT_NE(slurp(scratch() / "plan3" / "summary.json").find("\"task_digest\": \"" + digest + "\""),
+            std::string::npos);
+
+  const std::string before = slurp(dir / "runs.csv");
+  r = run(tiny(second.string(), dir));
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_EQ(r.err.rfind("multigoal compare: error: " + (dir / "sweep.txt").string() +
+                            ": this directory holds runs of another task (content digest " +
+                            digest + " against ",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  EXPECT_EQ(slurp(dir / "runs.csv"), before) << "nothing run, nothing written";
+
+  const fs::path copy = scratch() / "shelf_copy.yaml";
+  const char* data = std::getenv("MULTIGOAL_DATA_DIR");  // ctest sets it
+  ASSERT_NE(data, nullptr);
+  fs::copy_file(fs::path(data) / "tasks" / "cubicle.yaml", copy);
+  r = run(tiny(copy.string(), dir));
+  EXPECT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_NE(r.err.find("1/1 runs (1 from before)"), std::string::npos) << r.err;
+
+  const fs::path other = scratch() / "by_content_2";
+  ASSERT_EQ(exitCode(run(tiny(second.string(), other))), 0);
+  r = run("merge " + dir.string() + " " + other.string() + " --out " +
+          (scratch() / "by_content_merged").string());
+  EXPECT_EQ(exitCode(r), 3);
+  EXPECT_NE(r.err.find(": runs of another task (content digest "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" against " + digest + ")"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch() / "by_content_merged" / "runs.csv"));
+}
+
 // Issue 15, item 9: an interrupt while gnuplot draws (system() leaves the signal to gnuplot
 // and its shell) is reported as one, 128 + the signal, with no temporary plot left behind.
 TEST(CompareErrors, AnInterruptedReportSaysSo) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "multigoal/core/errors.h"
+
 namespace multigoal::comparison {
 namespace {
 
@@ -73,12 +75,33 @@ TEST(Rows, ReadBackExactly) {
   const Row failed = parseRow(formatRow(row(3, "1", false, 0, 0, 0)), "x:3");
   EXPECT_FALSE(failed.solved);
   try {
-    parseRow("t,1,P,random,4,4,1,iterations,10,1,abc,0.1,2,77,,0.3,1.5,1.2", "runs.csv:9");
+    parseRow("t,1,P,random,4,4,1,iterations,10,1,abc,0.1,2,77,,0.3,1.5,1.2,0123456789abcdef",
+             "runs.csv:9");
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_STREQ(e.what(), "runs.csv:9: path_length: 'abc' is not a number");
   }
   EXPECT_THROW(parseRow("t,1,P", "runs.csv:2"), std::exception);
+  // The task digest is the row's provenance; a file written before digests has none.
+  const std::string legacy = "t,1,P,random,4,4,1,iterations,10,1,2.5,0.1,2,77,,0.3,1.5,1.2";
+  EXPECT_EQ(parseRow(legacy, "old.csv:2", true).task_digest, "");
+  EXPECT_EQ(parseRow(legacy + ",0123456789abcdef", "new.csv:2").task_digest, "0123456789abcdef");
+  auto error = [](const std::string& line) {
+    try {
+      parseRow(line, "runs.csv:4");
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(legacy), "runs.csv:4: expected 19 fields, found 18");
+  EXPECT_EQ(error(legacy + ",0123456789ABCDEF"),
+            "runs.csv:4: task_digest: '0123456789ABCDEF' is not a task digest (16 hex digits)");
+  // A NUL byte in a label (issue 32): strchr found the terminator, so it passed.
+  std::string nul = legacy + ",0123456789abcdef";
+  nul.insert(1, 1, '\0');
+  EXPECT_EQ(error(nul),
+            "runs.csv:4: task: 't?' holds a character other than letters, digits and _+*.#=-");
 }
 
 }  // namespace

@@ -32,17 +32,28 @@ struct Row {
   /// set selection draws from. path_length / lower_bound_all is the run's optimality gap.
   double lower_bound = 0.0;
   double lower_bound_all = 0.0;
+  /// \brief The task's content digest (tasks::taskDigest), the row's provenance: which task,
+  /// as the planner saw it, the run was of. Empty in a runs file written before digests.
+  std::string task_digest;
 };
 
 /// \brief The CSV header and a row as a line (no newline); numbers in the shortest form that
 /// reads back exactly, empty fields for what a failed run lacks.
 const std::string& csvHeader();
+/// \brief The header of runs files written before rows carried their task's digest (the same
+/// columns less the last, task_digest): still read, as rows without a digest.
+const std::string& legacyCsvHeader();
 std::string formatRow(const Row& row);
-/// \brief Parses one line; throws DataError naming `where` (FILE:LINE) and the field.
-Row parseRow(const std::string& line, const std::string& where);
+/// \brief Parses one line; throws DataError naming `where` (FILE:LINE) and the field. A
+/// `legacy` line has no task_digest field.
+Row parseRow(const std::string& line, const std::string& where, bool legacy = false);
+
+/// \brief "" when `digest` is a task digest (16 lower-case hex digits), else what is wrong.
+std::string digestProblem(const std::string& digest);
 
 /// \brief Every row of a runs file, in file order; throws DataError on a missing file, a bad
-/// header or line, or a run at one checkpoint found twice (FILE:LINE and the earlier line).
+/// header or line, a run at one checkpoint found twice (FILE:LINE and the earlier line), or two
+/// rows of one task name with different task digests (two tasks' runs in one file).
 std::vector<Row> readRows(const std::string& path);
 
 /// \brief A runs file as a sweep resumes it: rows grouped by run in file order, complete runs
@@ -59,10 +70,11 @@ struct RunsFile {
 RunsFile readRunsFile(const std::string& path, std::size_t checkpoints);
 
 /// \brief Joins the runs files of shards into DIR/runs.csv. Each input is a sweep directory
-/// (or its runs.csv) holding a runs.csv and the same sweep.txt; a run found in two inputs must
-/// have the same rows to the bit. Throws DataError naming the input otherwise, before anything
-/// is written. Each run's path file (runPathFile) comes along from the first input that has
-/// one (read before anything is written; a symbolic link there is refused).
+/// (or its runs.csv) holding a runs.csv and the same sweep.txt (so the same task's content: its
+/// digest is in sweep.txt; inputs of two tasks are refused naming both digests); a run found in two
+/// inputs must have the same rows to the bit. Throws DataError naming the input otherwise, before
+/// anything is written. Each run's path file (runPathFile) comes along from the first input that
+/// has one (read before anything is written; a symbolic link there is refused).
 void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir);
 
 }  // namespace multigoal::comparison

@@ -18,6 +18,7 @@ namespace multigoal::comparison {
 struct LoadedTask {
   tasks::Task task;
   tasks::TaskContext context;
+  std::string digest;  ///< tasks::taskDigest(task, context): every row carries it.
 };
 
 /// \brief Runs one run and returns its rows, one per checkpoint. Every planner is made by the
