@@ -54,6 +54,7 @@ std::string optionOf(const std::string& field, bool query_list) {
   if (field == "selections") return "--select";
   if (field == "goal_counts") return "--goals";
   if (field == "task") return "task name";
+  if (field == "runs") return "the sweep";
   return "--" + field;  // planners, seeds, checkpoints, jobs, shard
 }
 

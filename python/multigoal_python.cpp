@@ -279,6 +279,9 @@ std::shared_ptr<LoadedTask> buildTask(
     q.region.free_axis_W = r->free_axis_W;
   }
   q.allowed_contacts = allowed_contacts;
+  if (const std::string why = tasks::regionProblem(q); !why.empty()) {
+    throw InvalidArgument("goal_poses: " + why);
+  }
   t->context = tasks::loadContext(t->task);
   return t;
 }

@@ -125,8 +125,8 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
       description = text;
       first_input = input;
     } else if (text != description) {
-      throw DataError(d_path + ": runs " + descriptionDifference(text, description) + " than " +
-                      first_input + "'s");
+      throw DataError(d_path + ": not the sweep of " + first_input + ": it holds " +
+                      descriptionDifference(text, description));
     }
     const std::string runs_path = (in / "runs.csv").string();
     if (!fs::is_regular_file(runs_path)) throw DataError(runs_path + ": missing (no runs yet)");

@@ -122,6 +122,24 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
                                      " is given twice (each run would be written twice)");
     }
   }
+  // The run list is held whole (about 100 bytes a run): bound it before anything is written.
+  const double runs =
+      static_cast<double>(spec.queries.size()) * static_cast<double>(spec.planners.size()) *
+      static_cast<double>(spec.selections.size()) * static_cast<double>(spec.goal_counts.size()) *
+      static_cast<double>(spec.seeds.size());
+  if (runs > static_cast<double>(kMaxRuns)) {
+    const std::string count =
+        runs < 1e18 ? std::to_string(static_cast<std::uint64_t>(runs)) : formatNumber(runs);
+    throw SpecError("runs", count +
+                                " runs (queries x planners x selections x N x "
+                                "seeds = " +
+                                std::to_string(spec.queries.size()) + " x " +
+                                std::to_string(spec.planners.size()) + " x " +
+                                std::to_string(spec.selections.size()) + " x " +
+                                std::to_string(spec.goal_counts.size()) + " x " +
+                                std::to_string(spec.seeds.size()) + "), more than the " +
+                                std::to_string(kMaxRuns) + " one sweep lists");
+  }
   if (spec.jobs < 1) throw SpecError("jobs", "must be at least 1");
   if (spec.shards < 1 || spec.shard < 0 || spec.shard >= spec.shards) {
     throw SpecError("shard", std::to_string(spec.shard) + "/" + std::to_string(spec.shards) +
@@ -178,12 +196,12 @@ std::string descriptionDifference(const std::string& old, const std::string& des
     auto shown = [](const std::string& d) {
       return d.empty() ? std::string("none, written before task digests") : messageText(d, 40);
     };
-    return "of another task (content digest " + shown(a) + " against " + shown(b) + ")";
+    return "runs of another task (content digest " + shown(a) + " against " + shown(b) + ")";
   }
   std::string summary = old;
   while (!summary.empty() && summary.back() == '\n') summary.pop_back();
   std::replace(summary.begin(), summary.end(), '\n', ';');
-  return "of a sweep with other checkpoints or goals (" + messageText(summary) + ")";
+  return "a sweep with other checkpoints or goals (" + messageText(summary) + ")";
 }
 
 std::vector<double> timeCheckpoints(double seconds) {

@@ -29,7 +29,7 @@ void claimDirectory(const std::string& dir, const std::string& description) {
     std::ifstream in(description_path);
     const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (old != description) {
-      throw DataError(description_path + ": this directory holds runs " +
+      throw DataError(description_path + ": this directory holds " +
                       descriptionDifference(old, description) + "; use another --out");
     }
     return;

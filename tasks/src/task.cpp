@@ -6,7 +6,9 @@
 
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
 #include "multigoal/core/yaml_reader.h"
+#include "multigoal/goalsets/goal_region.h"
 #include "multigoal/kinematics/pose.h"
 
 namespace multigoal::tasks {
@@ -125,6 +127,9 @@ Task loadTask(const std::string& path) {
                   "not the region pose's tool y axis (a region turns the tool about its own y "
                   "axis)");
       }
+      if (const std::string why = regionProblem(q); !why.empty()) {
+        file.fail(region, named + ".goal.region", why);
+      }
     }
     if (node["allowed_contacts"]) {
       const YamlNode list = node["allowed_contacts"];
@@ -201,6 +206,24 @@ collision::CollisionWorld collisionWorld(const Task& t, const TaskContext& c, st
                                   t.scenes.at(static_cast<std::size_t>(q.scene)), c.limits);
   world.setAllowedContacts(q.allowed_contacts);
   return world;
+}
+
+std::string regionProblem(const Query& q) {
+  if (!q.has_region) return "";
+  goalsets::GoalRegion region;
+  region.nominal = q.region.nominal;
+  region.free_axis_W = q.region.free_axis_W;
+  for (std::size_t i = 0; i < q.goal_poses.size(); ++i) {
+    const Pose& X = q.goal_poses[i].X_WT;
+    if (region.contains(X, kOnRegionTolerance)) continue;
+    const double off = (X.translation() - region.nominal.translation()).norm();
+    return "goal pose " + std::to_string(i) + " is not on the goal region (" +
+           (off > kOnRegionTolerance
+                ? formatDouble(off) + " m from its origin"
+                : std::string("turned about another axis than its free axis")) +
+           ")";
+  }
+  return "";
 }
 
 void validateStarts(const Task& t, const TaskContext& c) {

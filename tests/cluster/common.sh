@@ -20,8 +20,9 @@ read -r -a sweep_budget <<<"$SWEEP_BUDGET"
 sweep_args=(--task "$SWEEP_TASK" --query-list "$SWEEP_QUERY_LIST" --planners "$SWEEP_PLANNERS"
             --goals "$SWEEP_GOALS" --select "$SWEEP_SELECT" --seeds "$SWEEP_SEEDS"
             "${sweep_budget[@]}")
-# runs.csv's header: 18 columns, the 15th and 16th (time_to_first, elapsed) measured in seconds.
-RUNS_HEADER='task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all'
+# runs.csv's header: 19 columns, the 15th and 16th (time_to_first, elapsed) measured in seconds,
+# the last the task's content digest (every shard's the same).
+RUNS_HEADER='task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all,task_digest'
 
 # How many shard processes run at once: one per core unless MULTIGOAL_CLUSTER_SLOTS says
 # otherwise (set it to 1 to keep the tests to one busy core). Each shard runs one worker.
@@ -45,12 +46,12 @@ now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
 
 # deterministic RUNS_CSV: its rows less the two measured-seconds columns, sorted (the header
-# first, checked). Fails on a row without 18 fields, so the columns dropped are the right ones.
+# first, checked). Fails on a row without 19 fields, so the columns dropped are the right ones.
 deterministic() {
   local file="$1"
   [ "$(head -n 1 "$file")" = "$RUNS_HEADER" ] || die "$file: unexpected header"
   awk -F, -v f="$file" '
-    NF != 18 { printf "%s:%d: %d fields, not 18\n", f, NR, NF > "/dev/stderr"; exit 1 }
+    NF != 19 { printf "%s:%d: %d fields, not 19\n", f, NR, NF > "/dev/stderr"; exit 1 }
     NR > 1 {
       line = ""
       for (i = 1; i <= NF; i++) if (i != 15 && i != 16) line = line (line == "" ? "" : ",") $i

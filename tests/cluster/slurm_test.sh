@@ -393,7 +393,7 @@ out="$(timeout "$(remaining)" sbatch --parsable --wait --chdir="$tmp/work" --out
   rc=$?
 got="$(cat "$tmp/logs/bad-merge-${out%%;*}.out")"
 [ "$rc" -eq 3 ] || die "merge of two sweeps: exit $rc, expected 3 ($got)"
-[[ "$got" == *"/other/shard-0/sweep.txt: another sweep than $tmp/sweep/shard-0's (its sweep.txt differs)"* ]] ||
+[[ "$got" == *"/other/shard-0/sweep.txt: not the sweep of $tmp/sweep/shard-0: it holds a sweep with other checkpoints or goals"* ]] ||
   die "merge of two sweeps: '$got'"
 [ ! -e "$tmp/bad-merge" ] || die "merge of two sweeps: $tmp/bad-merge was written"
 say "merge of two sweeps: exit 3: ${got//$tmp/\$TMP}"

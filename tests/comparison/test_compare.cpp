@@ -670,7 +670,16 @@ TEST(CompareErrors, SweepDirectoriesNeitherLoseNorDuplicateRows) {
     EXPECT_EQ(exitCode(r), 2) << option;
     EXPECT_EQ(r.err, std::string("multigoal compare: error: ") + message + "\n") << option;
   }
-  EXPECT_FALSE(fs::exists(scratch() / "usage" / "runs.csv"));
+  // Issue 32: a million seeds of four queries: refused before the run list is made.
+  r =
+      run("compare --task cubicle --queries 4 --planners 'RRTConnect*+S' --goals 1 --select "
+          "closest --seeds 1-1000000 --iterations 100 --no-report --out " +
+          (scratch() / "usage").string());
+  EXPECT_EQ(exitCode(r), 2);
+  EXPECT_EQ(r.err,
+            "multigoal compare: error: the sweep: 4000000 runs (queries x planners x selections x "
+            "N x seeds = 4 x 1 x 1 x 1 x 1000000), more than the 1000000 one sweep lists\n");
+  EXPECT_FALSE(fs::exists(scratch() / "usage"));
   // The report refuses figures that are not figures, and a run counted twice.
   const std::string good =
       "cubicle,0,RRTConnect*+S,closest,1,1,1,iterations,100,1,2,3,1,100,0.1,"
@@ -753,7 +762,8 @@ TEST(CompareErrors, ATaskIsKnownByItsContentNotItsName) {
   r = run("merge " + dir.string() + " " + other.string() + " --out " +
           (scratch() / "by_content_merged").string());
   EXPECT_EQ(exitCode(r), 3);
-  EXPECT_NE(r.err.find(": runs of another task (content digest "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(": it holds runs of another task (content digest "), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find(" against " + digest + ")"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(scratch() / "by_content_merged" / "runs.csv"));
 }

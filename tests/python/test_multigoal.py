@@ -212,6 +212,19 @@ def test_a_goal_region_built_here_is_sampled_and_optimised_onto():
                       allowed_contacts=[("gripper_palm", "cane")])
     with pytest.raises(ValueError, match="region: expected"):
         mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal], region=5)
+    # Issue 32: a goal pose beside its region (here, a region 5 m away) was a goal the continuous
+    # optimiser ended at, "solved" off the region. Poses given with a region lie on it.
+    far = ([5.35, -0.35, 0.25], [0.0, 1.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="goal pose 0 is not on the goal region \\(5 m from its"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [nominal], region=(far, [0, -1, 0]))
+    turned = ([0.35, -0.35, 0.25], [0.0, 0.0, 1.0, 0.0])  # about another axis than the free one
+    with pytest.raises(ValueError, match="goal pose 0 is not on the goal region \\(turned about"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [turned],
+                      region=(nominal, [0, -1, 0]))
+    # All on a region 5 m away: unreachable, said when its goal set is asked for.
+    with pytest.raises(Exception, match="none of its 2 goal poses is reachable"):
+        mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [], region=(far, [0, -1, 0]),
+                      region_samples=2).goal_set(0)
 
 
 def test_scenes_load_from_every_format_the_library_reads():

@@ -323,5 +323,29 @@ TEST(TaskFiles, AGoalRegionsFreeAxisIsTheToolsYAxis) {
   std::filesystem::remove(path);
 }
 
+// Issue 32: a goal pose given beside its query's region is refused at the region's line (the
+// continuous optimiser would end at it, off the region); the committed vine's poses all lie on
+// theirs (VineTask above).
+TEST(TaskFiles, AGoalPoseOffItsRegionIsRefused) {
+  std::string text = slurp(kData + "/tasks/vine.yaml");
+  const std::string key = "      region: {position: [";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const auto line = std::count(text.begin(), text.begin() + static_cast<long>(at), '\n') + 1;
+  text.insert(at + key.size(), "5");  // the region's x, 5 m further (or more) away
+  const auto path = multigoal::tests::scratchDir() / "region_away.yaml";
+  std::ofstream(path) << text;
+  try {
+    loadTask(path.string());
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(":" + std::to_string(line) + ": "), std::string::npos) << what;
+    EXPECT_NE(what.find(".goal.region: goal pose 0 is not on the goal region ("), std::string::npos)
+        << what;
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace multigoal::tasks

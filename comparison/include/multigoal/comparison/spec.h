@@ -90,8 +90,13 @@ std::vector<multigoal::planners::PlannerId> parsePlanners(const std::vector<std:
 std::vector<goalsets::Selection> parseSelections(const std::vector<std::string>& names);
 std::vector<GoalCount> parseGoalCounts(const std::vector<std::string>& texts);
 
+/// \brief The most runs one sweep lists (queries x planners x selections x N x seeds, before
+/// sharding): the run list is held whole.
+inline constexpr std::size_t kMaxRuns = 1'000'000;
+
 /// \brief Validates the spec (planners the registry knows, closest or random, ascending positive
-/// checkpoints, queries in range and distinct, a shard within its count); throws SpecError.
+/// checkpoints, queries in range and distinct, at most kMaxRuns runs (field "runs"), a shard
+/// within its count); throws SpecError.
 void validate(const SweepSpec& spec, const tasks::Task& task);
 
 /// \brief The runs of the spec in their fixed order (query, planner, selection, N, seed), this
@@ -112,8 +117,8 @@ std::string sweepDescription(const SweepSpec& spec, const std::string& task_dige
 /// \brief The task digest a sweep description records; "" for one written before digests.
 std::string descriptionDigest(const std::string& description);
 
-/// \brief Why the runs of description `old` are not those of `description`, in words: "of
-/// another task (content digest A against B)" when their task digests differ, else "of a sweep
+/// \brief Why the runs of description `old` are not those of `description`, in words: "runs of
+/// another task (content digest A against B)" when their task digests differ, else "a sweep
 /// with other checkpoints or goals (OLD on one line)".
 std::string descriptionDifference(const std::string& old, const std::string& description);
 

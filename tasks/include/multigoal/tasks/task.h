@@ -74,6 +74,16 @@ Task singleQueryTask(const std::string& robot, const std::string& tool, const st
                      collision::Scene scene, const Configuration& start,
                      std::vector<goalsets::GoalPose> goal_poses);
 
+/// \brief The tolerance of a goal pose on its query's region (m for the origin, and for the
+/// rotation's drift off the free axis): the quantised files hold 1e-9.
+inline constexpr double kOnRegionTolerance = 1e-6;
+
+/// \brief "" when every goal pose of `query` lies on its goal region (or it has none); else
+/// "goal pose I is not on the goal region (...)": a pose beside the region would be a goal the
+/// continuous optimiser ends at instead of the region. (A region whose poses are all out of
+/// reach is then an unreachable goal: goalSet() says so.)
+std::string regionProblem(const Query& query);
+
 /// \brief Throws DataError "FILE: query 'ID': start configuration ..." for the first query whose
 /// start is outside the limits or in collision (naming the bodies in contact).
 void validateStarts(const Task& task, const TaskContext& context);
