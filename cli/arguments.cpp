@@ -14,6 +14,7 @@
 #include "multigoal/kinematics/pose.h"
 #include "multigoal/sampling/plan.h"
 #include "multigoal/tasks/moveit_request.h"
+#include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -224,6 +225,43 @@ nlohmann::json goalJson(const goalsets::GoalConfiguration& goal) {
           {"equivalent_index", goal.equivalent_index},
           {"pose_index", goal.pose_index},
           {"rank", goal.rank}};
+}
+
+nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& context,
+                          std::size_t query, const sampling::PlanResult& result, std::size_t goals,
+                          const std::string& select, std::uint64_t seed,
+                          const sampling::Budget& budget) {
+  const bool solved = result.status == sampling::PlanResult::Status::kSolved;
+  nlohmann::json progress = nlohmann::json::array();
+  for (const auto& p : result.progress) {
+    progress.push_back({{"time", p.time}, {"cost", p.cost}, {"goal_rank", p.rank}});
+  }
+  const bool first = result.time_to_first_solution >= 0;
+  nlohmann::json spent;
+  if (budget.iterations > 0) {
+    spent = {{"iterations", budget.iterations}};
+  } else {
+    spent = {{"seconds", std::isfinite(budget.seconds) ? nlohmann::json(budget.seconds)
+                                                       : nlohmann::json(nullptr)}};
+  }
+  return {
+      {"status", solved ? "solved" : "no_path"},
+      {"reason", result.reason},
+      {"task", task.name},
+      {"task_digest", tasks::taskDigest(task, context)},
+      {"query", query},
+      {"query_id", task.queries.at(query).id},
+      {"planner", result.planner},
+      {"goals", goals},
+      {"select", select},
+      {"seed", seed},
+      {"path_length", solved ? nlohmann::json(result.length) : nullptr},
+      {"planning_time", result.planning_time},
+      {"time_to_first_solution", first ? nlohmann::json(result.time_to_first_solution) : nullptr},
+      {"iterations", result.iterations},
+      {"budget", spent},
+      {"progress", progress},
+      {"goal", solved ? goalJson(result.goal) : nullptr}};
 }
 
 void writeRunSummary(const std::string& dir, const nlohmann::json& summary) {

@@ -12,6 +12,7 @@
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/types.h"
+#include "multigoal/sampling/plan.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path.h"
 
@@ -128,6 +129,15 @@ std::string jsonNumber(double value);
 /// \brief A goal configuration's tags for summary.json: ik_index, equivalent_index,
 /// pose_index, rank.
 nlohmann::json goalJson(const goalsets::GoalConfiguration& goal);
+
+/// \brief summary.json of a planning run, the same for `plan` and `optimise`: status, reason,
+/// the task (name and content digest), query, planner, goals, selection, seed, path length,
+/// planning time, time to first solution, iterations, budget (seconds: null when unbounded),
+/// progress with goal ranks, the goal reached.
+nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& context,
+                          std::size_t query, const sampling::PlanResult& result, std::size_t goals,
+                          const std::string& select, std::uint64_t seed,
+                          const sampling::Budget& budget);
 
 /// \brief Writes DIR/summary.json whole (AtomicFile), two-space indented; JSON numbers in the
 /// shortest form that reads back, strings escaped by nlohmann-json.

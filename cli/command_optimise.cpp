@@ -14,7 +14,6 @@
 #include "multigoal/planners/plan.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/tasks/task.h"
-#include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -85,69 +84,57 @@ Command addOptimiseCommand(CLI::App& app) {
       throw UsageError("--select: '" + opt->select + "' is not one of closest, random");
     }
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
-    double budget = std::numeric_limits<double>::infinity();
-    if (opt->time != "inf") budget = parseSeconds(opt->time, "--time");
+    double seconds = std::numeric_limits<double>::infinity();  // every start runs
+    if (opt->time != "inf") seconds = parseSeconds(opt->time, "--time");
 
     const auto checker = parseChecker(opt->checker, "--checker");
     const tasks::TaskContext context = tasks::loadContext(task);
-    collision::CollisionWorld world = tasks::collisionWorld(task, context, q);
-    world.setChecker(checker);
+    auto world =
+        std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, q));
+    world->setChecker(checker);
     const auto& query = task.queries[q];
-    if (const std::string why = collision::startProblem(world, query.start); !why.empty()) {
+    if (const std::string why = collision::startProblem(*world, query.start); !why.empty()) {
       invalidStart(opt->single, opt->query, why);
     }
     const goalsets::GoalSet goals =
         goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, query.start);
+    // The road `plan` takes (the registry's planner, the exact referee on every path), with the
+    // optimiser's own options; its mode and backend are the planner's name.
     optimisation::OptimiserOptions options = planners::taskOptions(context, query);
-    options.backend = *backend;
-    options.mode = *mode;
-    options.max_seconds = budget;
     options.solver.use_constraints = opt->constraints;
     options.use_distance_field = !opt->exact;
-    options.seed = seed;
-    const auto result = optimisation::optimiseToGoalSet(world, query.start, goals, options);
+    sampling::Budget budget;
+    budget.seconds = seconds;
+    optimisation::OptimisationResult details;
+    const sampling::PlanResult result =
+        planners::plan(sampling::makeProblem(world, query.start, goals),
+                       planners::plannerId(planners::optimiserName(*mode, *backend)), budget, seed,
+                       {}, options, &details);
 
     std::filesystem::create_directories(opt->out);
-    const bool solved = result.status == optimisation::OptimisationResult::Status::kSolved;
+    const bool solved = result.status == sampling::PlanResult::Status::kSolved;
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
     writeRunPath(opt->out, solved ? &w : nullptr);
-    nlohmann::json progress = nlohmann::json::array();
-    for (const auto& [t, len] : result.progress) {
-      if (std::isfinite(len)) progress.push_back({{"time", t}, {"cost", len}});
-    }
-    nlohmann::json summary = {
-        {"status", solved ? "solved" : "no_path"},
-        {"task", task.name},
-        {"task_digest", tasks::taskDigest(task, context)},
-        {"query", q},
-        {"planner", planners::optimiserName(*mode, *backend)},
-        {"goals", goals.size()},
-        {"select", opt->select},
-        {"seed", seed},
-        {"path_length", solved ? nlohmann::json(result.length) : nullptr},
-        {"cost", solved ? nlohmann::json(result.cost) : nullptr},
-        {"planning_time", result.seconds},
-        {"iterations", result.iterations},
-        // No --time: all starts, no bound (null).
-        {"budget",
-         {{"seconds", std::isfinite(budget) ? nlohmann::json(budget) : nlohmann::json(nullptr)}}},
-        {"starts", result.starts},
-        {"converged_starts", result.converged_starts},
-        {"feasible_starts", result.feasible_starts},
-        {"via_starts", result.via_starts},
-        {"stop_reason", result.stop_reason},
-        {"progress", progress},
-        {"goal", solved ? goalJson(result.goal) : nullptr}};
+    nlohmann::json summary =
+        runSummary(task, context, q, result, goals.size(), opt->select, seed, budget);
+    // The optimiser's own figures beside the run's.
+    summary["cost"] = solved ? nlohmann::json(details.cost) : nullptr;
+    summary["starts"] = details.starts;
+    summary["converged_starts"] = details.converged_starts;
+    summary["feasible_starts"] = details.feasible_starts;
+    summary["via_starts"] = details.via_starts;
+    summary["stop_reason"] = details.stop_reason;
     if (solved && *mode == optimisation::GoalMode::kContinuous) {
-      summary["nearest_goal"] = goalJson(result.nearest_goal);
-      summary["nearest_goal_distance"] = result.nearest_goal_distance;
+      summary["nearest_goal"] = goalJson(details.nearest_goal);
+      summary["nearest_goal_distance"] = details.nearest_goal_distance;
     }
     writeRunSummary(opt->out, summary);
     writeRunView(task, context, q, opt->out, opt->view, "multigoal optimise");
-    out << (solved ? "solved" : "no feasible result") << ": " << result.backend << " " << opt->mode
-        << ", " << goals.size() << " goals, " << result.feasible_starts << "/" << result.starts
-        << " starts feasible, path length " << (solved ? jsonNumber(result.length) : "-")
-        << " rad, " << std::setprecision(3) << result.seconds << " s; wrote " << opt->out << '\n';
+    out << (solved ? "solved" : "no feasible result (" + result.reason + ")") << ": "
+        << details.backend << " " << opt->mode << ", " << goals.size() << " goals, "
+        << details.feasible_starts << "/" << details.starts << " starts feasible, path length "
+        << (solved ? jsonNumber(result.length) : "-") << " rad, " << std::setprecision(3)
+        << result.planning_time << " s; wrote " << opt->out << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

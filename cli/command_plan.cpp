@@ -15,7 +15,6 @@
 #include "multigoal/sampling/plan.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/tasks/task.h"
-#include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -106,31 +105,8 @@ Command addPlanCommand(CLI::App& app) {
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
     writeRunPath(opt->out, solved ? &w : nullptr);
-    nlohmann::json progress = nlohmann::json::array();
-    for (const auto& p : result.progress) {
-      progress.push_back({{"time", p.time}, {"cost", p.cost}, {"goal_rank", p.rank}});
-    }
-    const bool first = result.time_to_first_solution >= 0;
-    writeRunSummary(opt->out, {{"status", solved ? "solved" : "no_path"},
-                               {"reason", result.reason},
-                               {"task", task.name},
-                               {"task_digest", tasks::taskDigest(task, context)},
-                               {"query", q},
-                               {"query_id", task.queries[q].id},
-                               {"planner", result.planner},
-                               {"goals", goals.size()},
-                               {"select", opt->select},
-                               {"seed", seed},
-                               {"path_length", solved ? nlohmann::json(result.length) : nullptr},
-                               {"planning_time", result.planning_time},
-                               {"time_to_first_solution",
-                                first ? nlohmann::json(result.time_to_first_solution) : nullptr},
-                               {"iterations", result.iterations},
-                               {"budget", budget.iterations > 0
-                                              ? nlohmann::json{{"iterations", budget.iterations}}
-                                              : nlohmann::json{{"seconds", budget.seconds}}},
-                               {"progress", progress},
-                               {"goal", solved ? goalJson(result.goal) : nullptr}});
+    writeRunSummary(opt->out,
+                    runSummary(task, context, q, result, goals.size(), opt->select, seed, budget));
     writeRunView(task, context, q, opt->out, opt->view, "multigoal plan");
     out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
         << goals.size() << " goals, path length " << (solved ? jsonNumber(result.length) : "-")

@@ -4,11 +4,13 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "multigoal/collision/path_referee.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/planners/best_so_far.h"
+#include "multigoal/planners/optimiser_planner.h"
 #include "multigoal/sampling/ompl_adapters.h"
 
 namespace multigoal::planners {
@@ -89,7 +91,14 @@ PlannerSettings runSettings(const sampling::Problem& problem, const sampling::Bu
 PlanResult planRecorded(const sampling::Problem& problem, const PlannerId& id,
                         const sampling::Budget& budget, std::uint64_t seed,
                         const std::vector<double>& checkpoints,
-                        const optimisation::OptimiserOptions& optimiser) {
+                        const optimisation::OptimiserOptions& optimiser,
+                        optimisation::OptimisationResult* optimiser_result) {
+  const bool unbounded = budget.iterations == 0 && !std::isfinite(budget.seconds);
+  if (unbounded && (id.family != Family::kOptimiser || !(budget.seconds > 0.0))) {
+    throw InvalidArgument("planner " + id.name +
+                          ": an unbounded time budget is the optimiser's "
+                          "alone (every start runs)");
+  }
   const ompl::base::PlannerPtr planner =
       makePlanner(id, problem.si, runSettings(problem, budget, seed, optimiser));
   const auto* ours = dynamic_cast<const RecordsBestSoFar*>(planner.get());
@@ -112,9 +121,10 @@ PlanResult planRecorded(const sampling::Problem& problem, const PlannerId& id,
           const int rank = goals[goals.nearest(sampling::toConfiguration(states.back()))].rank;
           result.progress.push_back({ours->record().back().time, cost.value(), rank});
         });
-    const ompl::base::PlannerStatus status = planner->solve(
-        budget.iterations > 0 ? ompl::base::plannerNonTerminatingCondition()
-                              : ompl::base::timedPlannerTerminationCondition(budget.seconds));
+    const ompl::base::PlannerStatus status =
+        planner->solve(budget.iterations > 0 || unbounded
+                           ? ompl::base::plannerNonTerminatingCondition()
+                           : ompl::base::timedPlannerTerminationCondition(budget.seconds));
     result.reason = status.asString();
   }
   result.planning_time = ours->end().time;
@@ -123,6 +133,11 @@ PlanResult planRecorded(const sampling::Problem& problem, const PlannerId& id,
   result.snapshots =
       snapshotsOf(ours->record(), ours->end(), budget, sampling::budgetMarks(budget, checkpoints));
   finishResult(problem, result);
+  if (optimiser_result != nullptr) {
+    if (const auto* o = dynamic_cast<const OptimiserPlanner*>(planner.get())) {
+      *optimiser_result = o->result();
+    }
+  }
   return result;
 }
 
@@ -139,11 +154,17 @@ optimisation::OptimiserOptions taskOptions(const tasks::TaskContext& context,
 sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
                           const sampling::Budget& budget, std::uint64_t seed,
                           const std::vector<double>& checkpoints,
-                          const optimisation::OptimiserOptions& optimiser) {
+                          const optimisation::OptimiserOptions& optimiser,
+                          optimisation::OptimisationResult* optimiser_result) {
   if (id.family == Family::kSampling) {
+    if (!std::isfinite(budget.seconds) && budget.iterations == 0) {
+      throw InvalidArgument("planner " + id.name +
+                            ": an unbounded time budget is the "
+                            "optimiser's alone (every start runs)");
+    }
     return sampling::plan(problem, id.name, budget, seed, checkpoints);
   }
-  return planRecorded(problem, id, budget, seed, checkpoints, optimiser);
+  return planRecorded(problem, id, budget, seed, checkpoints, optimiser, optimiser_result);
 }
 
 }  // namespace multigoal::planners

@@ -764,6 +764,37 @@ TEST(CliOptimise, WritesASummaryWhateverTheOutcome) {
   std::filesystem::remove_all(dir);
 }
 
+// Issue 32, item 8: `optimise` is the road `plan` takes (the registry's planner, the exact
+// referee on the path it reports) and writes plan's summary.json with the optimiser's figures
+// beside it: the same path as `plan --planner optimiser-discrete-nlopt-auglag`, to the byte.
+TEST(CliOptimise, IsThePlanRoadWithTheOptimisersFigures) {
+  const auto a = multigoal::tests::scratchDir() / "cli_optimise_road";
+  const auto b = multigoal::tests::scratchDir() / "cli_plan_road";
+  const Result o =
+      run("optimise --task cubicle --query 12 --goals 3 --backend nlopt-auglag "
+          "--time 100 --out " +
+          a.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const Result p =
+      run("plan --task cubicle --query 12 --goals 3 --planner "
+          "optimiser-discrete-nlopt-auglag --time 100 --out " +
+          b.string());
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(slurp((a / "path.csv").string()), slurp((b / "path.csv").string()));
+  const std::string summary = slurp((a / "summary.json").string());
+  for (const char* key :
+       {"\"reason\": ", "\"query_id\": \"", "\"time_to_first_solution\": ", "\"task_digest\": \"",
+        "\"goal_rank\": ", "\"feasible_starts\": ", "\"stop_reason\": "}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key << summary;
+  }
+  const std::string planned = slurp((b / "summary.json").string());
+  const auto length = [](const std::string& text) {
+    const auto at = text.find("\"path_length\": ");
+    return text.substr(at, text.find('\n', at) - at);
+  };
+  EXPECT_EQ(length(summary), length(planned));
+}
+
 TEST(CliBadRobotFile, NamesTheFileAndLine) {
   const auto path = multigoal::tests::scratchDir() / "cli_robot.yaml";
   std::ofstream(path) << "name: broken\ndh:\n  d1: 0.1\n  a2: x\n";

@@ -30,10 +30,14 @@ optimisation::OptimiserOptions taskOptions(const tasks::TaskContext& context,
 /// finished by then; at the last, the optimiser's result. The hybrid (HybridPlanner): the
 /// budget split between its sampling planner and its optimiser, at each checkpoint its best
 /// path by then. Every family's anytime record is what the planner tells OMPL's
-/// intermediate-solution callback.
+/// intermediate-solution callback. An optimiser run (not the sampling family's, not the hybrid)
+/// may have an unbounded time budget (seconds = infinity: every start runs), and with
+/// `optimiser_result` its OptimisationResult (starts, cost, stop reason) is put there; the
+/// path to report is the PlanResult's, which the referee passed.
 sampling::PlanResult plan(const sampling::Problem& problem, const PlannerId& id,
                           const sampling::Budget& budget, std::uint64_t seed,
                           const std::vector<double>& checkpoints = {},
-                          const optimisation::OptimiserOptions& optimiser = {});
+                          const optimisation::OptimiserOptions& optimiser = {},
+                          optimisation::OptimisationResult* optimiser_result = nullptr);
 
 }  // namespace multigoal::planners
