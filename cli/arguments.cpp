@@ -80,8 +80,9 @@ void addBaseOptions(CLI::App& cmd, SingleQuery& single) {
                  "frame is the base)")
       ->expected(7);
   cmd.add_option("--base-frame", single.base_frame,
-                 "Which base --base places: dh (the DH and controller frame, default) | "
-                 "base_link (the URDF's: dh turned by pi about z)");
+                 "Which base --base places: base_link (the URDF's, MoveIt's planning frame: the "
+                 "default for MoveIt's inputs) | dh (the DH and controller frame, turned by pi "
+                 "about z from base_link: the default for multigoal's own scenes)");
 }
 
 void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
@@ -105,8 +106,15 @@ void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
                  "YAML (a joint goal becomes its pose's whole goal set)");
 }
 
-kinematics::Pose sceneToBase(const SingleQuery& single) {
-  const auto frame = tasks::parseBaseFrame(single.base_frame.empty() ? "dh" : single.base_frame);
+bool moveItInput(const SingleQuery& single) {
+  return !single.request.empty() ||
+         (!single.scene.empty() && collision::isMoveItScene(single.scene));
+}
+
+kinematics::Pose sceneToBase(const SingleQuery& single, bool moveit) {
+  const std::string given =
+      single.base_frame.empty() ? (moveit ? "base_link" : "dh") : single.base_frame;
+  const auto frame = tasks::parseBaseFrame(given);
   if (!frame) {
     throw UsageError("--base-frame: '" + single.base_frame + "' is not one of dh, base_link");
   }
@@ -134,9 +142,11 @@ tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configurati
   // singleQueryTask needs and `check` never reads.
   goalsets::GoalPose unused;
   unused.X_WT = kinematics::Pose::Identity();
-  return tasks::singleQueryTask(
-      single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
-      tasks::sceneInFrame(collision::loadScene(single.scene), sceneToBase(single)), q, {unused});
+  return tasks::singleQueryTask(single.robot, single.tool,
+                                single.profile.empty() ? "full" : single.profile,
+                                tasks::sceneInFrame(collision::loadScene(single.scene),
+                                                    sceneToBase(single, moveItInput(single))),
+                                q, {unused});
 }
 
 tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
@@ -154,7 +164,7 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
         "--request)");
   }
   requireSceneParts(single);
-  const kinematics::Pose X_DW = sceneToBase(single);
+  const kinematics::Pose X_DW = sceneToBase(single, moveItInput(single));
   kinematics::Configuration start;
   std::vector<goalsets::GoalPose> goals;
   if (!single.request.empty()) {

@@ -56,7 +56,9 @@ kinematics::Configuration parseConfiguration(const std::vector<std::string>& wor
 /// file, a start and goal poses (the words of each --goal-pose: X Y Z QW QX QY QZ).
 /// `request` (a MotionPlanRequest YAML) stands for the start and the goal poses; `base` (X Y Z
 /// QW QX QY QZ, the robot's base in the scene frame; empty: the identity) and `base_frame`
-/// ("dh" or "base_link"; empty: dh) place the robot in the scene.
+/// ("dh" or "base_link"; empty: MoveIt's convention for MoveIt's inputs, a request or a MoveIt
+/// scene, whose planning frame is the URDF's base_link; dh for the project's own scenes) place
+/// the robot in the scene.
 struct SingleQuery {
   std::string robot, tool, profile, scene;
   std::vector<std::string> start;
@@ -71,8 +73,12 @@ struct SingleQuery {
   }
 };
 
-/// \brief X_DW, the scene frame seen from the robot's DH base, from --base and --base-frame.
-kinematics::Pose sceneToBase(const SingleQuery& single);
+/// \brief X_DW, the scene frame seen from the robot's DH base, from --base and --base-frame
+/// (without --base-frame, base_link when `moveit`: the input is MoveIt's, else dh).
+kinematics::Pose sceneToBase(const SingleQuery& single, bool moveit);
+
+/// \brief Whether the single query's input is MoveIt's: a request, or a MoveIt scene file.
+bool moveItInput(const SingleQuery& single);
 
 /// \brief Registers --base and --base-frame on `cmd`, read into `single`.
 void addBaseOptions(CLI::App& cmd, SingleQuery& single);

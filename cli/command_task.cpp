@@ -151,7 +151,11 @@ Command addImportCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "import",
       "Turn a MotionBenchMaker directory (sceneNNNN.yaml + requestNNNN.yaml) into a task file");
-  cmd->add_option("--dir", opt->dir, "Directory of scene and request pairs")->required();
+  cmd->add_option("--dir", opt->dir,
+                  "Directory of scene and request pairs (MoveIt's messages: "
+                  "the robot's base_link at the scene's origin unless --base "
+                  "says otherwise)")
+      ->required();
   cmd->add_option("--robot", opt->single.robot, "Robot name (ur5, ...) or file")->required();
   cmd->add_option("--tool", opt->single.tool, "Tool name (gripper, cutter) or file")->required();
   cmd->add_option("--profile", opt->single.profile,
@@ -159,7 +163,7 @@ Command addImportCommand(CLI::App& app) {
   addBaseOptions(*cmd, opt->single);
   cmd->add_option("--out", opt->out, "Output task file")->required();
   return [opt](std::ostream& out) {
-    const kinematics::Pose X_DW = sceneToBase(opt->single);
+    const kinematics::Pose X_DW = sceneToBase(opt->single, true);  // MotionBenchMaker's: MoveIt's
     const tasks::Task task =
         tasks::importMotionBenchMaker(opt->dir, opt->single.robot, opt->single.tool,
                                       opt->single.profile.empty() ? "full" : opt->single.profile,

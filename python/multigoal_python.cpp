@@ -236,12 +236,25 @@ goalsets::GoalRegion region(const py::handle& value) {
   return r;
 }
 
+// X_DW: the scene frame seen from the robot's DH base, the robot placed by `base` (the pose of
+// `base_frame` in the scene; None: at the scene's origin), as the CLI's --base and --base-frame.
+kinematics::Pose sceneToBase(const py::handle& base, const std::string& base_frame) {
+  const auto frame = tasks::parseBaseFrame(base_frame);
+  if (!frame) {
+    throw InvalidArgument("base_frame: '" + base_frame + "' is not one of dh, base_link");
+  }
+  const kinematics::Pose X_WB = base.is_none() ? kinematics::Pose::Identity() : pose(base, "base");
+  return tasks::dhBaseInScene(X_WB, *frame).inverse();
+}
+
 // A task of one query built from its parts (the Python way to plan without a task file).
 std::shared_ptr<LoadedTask> buildTask(
     const std::string& robot, const std::string& tool, const std::string& profile,
     const collision::Scene& scene, const py::handle& start, const py::sequence& goal_poses,
     const std::vector<int>& branches, const py::handle& region_of, int region_samples,
-    std::uint64_t seed, const std::vector<std::pair<std::string, std::string>>& allowed_contacts) {
+    std::uint64_t seed, const std::vector<std::pair<std::string, std::string>>& allowed_contacts,
+    const py::handle& base, const std::string& base_frame) {
+  const kinematics::Pose X_DW = sceneToBase(base, base_frame);
   if (!branches.empty() && branches.size() != goal_poses.size()) {
     throw InvalidArgument("branches: " + std::to_string(branches.size()) + " for " +
                           std::to_string(goal_poses.size()) + " goal poses");
@@ -249,12 +262,16 @@ std::shared_ptr<LoadedTask> buildTask(
   std::vector<goalsets::GoalPose> goals;
   for (std::size_t i = 0; i < goal_poses.size(); ++i) {
     goalsets::GoalPose g;
-    g.X_WT = pose(goal_poses[i], "goal pose " + std::to_string(i));
+    g.X_WT = X_DW * pose(goal_poses[i], "goal pose " + std::to_string(i));
     g.branch = branches.empty() ? -1 : branches[i];
     goals.push_back(g);
   }
   std::optional<goalsets::GoalRegion> r;
-  if (!region_of.is_none()) r = region(region_of);
+  if (!region_of.is_none()) {
+    r = region(region_of);
+    r->nominal = X_DW * r->nominal;
+    r->free_axis_W = X_DW.linear() * r->free_axis_W;
+  }
   // Sampled as the vine's cuts are: angles over the whole turn, at least 0.02 rad apart, which
   // leaves room for about 300 (random draws find 150 at once).
   if (region_samples < 0 || region_samples > 150 || (region_samples > 0 && !r)) {
@@ -270,8 +287,8 @@ std::shared_ptr<LoadedTask> buildTask(
     }
   }
   auto t = std::make_shared<LoadedTask>();
-  t->task = tasks::singleQueryTask(robot, tool, profile, scene, configuration(start, "start"),
-                                   std::move(goals));
+  t->task = tasks::singleQueryTask(robot, tool, profile, tasks::sceneInFrame(scene, X_DW),
+                                   configuration(start, "start"), std::move(goals));
   tasks::Query& q = t->task.queries.front();
   if (r) {
     q.has_region = true;
@@ -292,12 +309,7 @@ std::shared_ptr<LoadedTask> requestTask(const std::string& robot, const std::str
                                         const std::string& profile, const collision::Scene& scene,
                                         const std::string& request, const py::handle& base,
                                         const std::string& base_frame) {
-  const auto frame = tasks::parseBaseFrame(base_frame);
-  if (!frame) {
-    throw InvalidArgument("base_frame: '" + base_frame + "' is not one of dh, base_link");
-  }
-  const kinematics::Pose X_WB = base.is_none() ? kinematics::Pose::Identity() : pose(base, "base");
-  const kinematics::Pose X_DW = tasks::dhBaseInScene(X_WB, *frame).inverse();
+  const kinematics::Pose X_DW = sceneToBase(base, base_frame);
   const tasks::Query q =
       tasks::requestQuery(tasks::readMotionPlanRequest(request), kinematics::urModel(robot),
                           collision::tool(tool), X_DW);
@@ -503,6 +515,7 @@ PYBIND11_MODULE(multigoal, m) {
                   py::arg("branches") = std::vector<int>{}, py::arg("region") = py::none(),
                   py::arg("region_samples") = 0, py::arg("seed") = 1,
                   py::arg("allowed_contacts") = std::vector<std::pair<std::string, std::string>>{},
+                  py::arg("base") = py::none(), py::arg("base_frame") = "dh",
                   "A task of one query (index 0) from its parts: robot, tool and profile by "
                   "name or file, a Scene, the start and the tool centre point's goal poses "
                   "(each a 4x4 matrix or (position, quaternion w x y z)), optionally the IK "
@@ -512,7 +525,9 @@ PYBIND11_MODULE(multigoal, m) {
                   "`region_samples` "
                   "goal poses drawn from it with `seed` are added, and `allowed_contacts` "
                   "lists (robot or tool body, scene object) pairs that may touch (a cutter and "
-                  "its cane).")
+                  "its cane). The scene, poses and region are in the scene's frame; `base` "
+                  "places the robot in it as from_request's does (default: the robot's DH base "
+                  "at the scene's origin, as the project's own scenes are).")
       .def(
           "region",
           [](const LoadedTask& t, long k) -> py::object {
@@ -524,13 +539,14 @@ PYBIND11_MODULE(multigoal, m) {
           py::arg("query"), "The query's goal region as (nominal pose 4x4, free axis), or None.")
       .def_static("from_request", &requestTask, py::arg("robot"), py::arg("tool"),
                   py::arg("profile"), py::arg("scene"), py::arg("request"),
-                  py::arg("base") = py::none(), py::arg("base_frame") = "dh",
+                  py::arg("base") = py::none(), py::arg("base_frame") = "base_link",
                   "A task of one query from a MoveIt MotionPlanRequest YAML file (as `plan "
                   "--request`): its start, and each goal as a pose goal (a joint goal becomes "
                   "its tool pose, so the query gets that pose's whole goal set), in the Scene. "
                   "`base` places the robot in the scene (a 4x4 matrix or (position, quaternion "
-                  "w x y z)) by its `base_frame`: dh (the DH and controller frame) or base_link "
-                  "(the URDF's: dh turned by pi about z).")
+                  "w x y z)) by its `base_frame`: base_link (the URDF's, MoveIt's planning frame: "
+                  "the default, as for every MoveIt input) or dh (the DH and controller frame, "
+                  "base_link turned by pi about z).")
       .def_property_readonly("name", [](const LoadedTask& t) { return t.task.name; })
       .def_property_readonly("robot", [](const LoadedTask& t) { return t.task.robot; })
       .def("__len__", [](const LoadedTask& t) { return t.task.queries.size(); })

@@ -20,11 +20,12 @@
 //       child_frame_id: PLANNING_FRAME
 //       transform: {translation: P, rotation: Q}  (FIXED_FRAME's pose in PLANNING_FRAME)
 // as MoveIt writes them (Transforms::copyTransforms: the child is its target frame, one entry
-// per known frame, the planning frame's own, the identity, among them; its dumps give every
-// object in the planning frame). The scene's frame is that planning frame, or without fixed
-// frames the first frame an object names; an object in a fixed frame is placed by its
-// transform, and an object in any other frame (a robot link's, say: this reader knows no
-// robot) is refused.
+// per known frame, the planning frame's own, the identity, among them, which MotionBenchMaker's
+// files give without a header; its dumps give every object in the planning frame). The scene's
+// frame is that planning frame, decided by the scene alone: without fixed frames it is "world".
+// An object with no frame is in it; one in a fixed frame is placed by its transform; one in any
+// other frame (a robot link's, say: its place depends on the robot's state, and this reader
+// knows no robot) is refused, never taken for the scene's frame.
 // Cylinders and cones are along their frame's z axis, centred on its origin, as in
 // shape_msgs/SolidPrimitive and in collision::Shape.
 #include <algorithm>
@@ -183,9 +184,8 @@ Frames fixedFrames(const YamlFile& file, const YamlNode& root) {
     const std::string at = "fixed_frame_transforms[" + std::to_string(i) + "]";
     const YamlNode t = list[i];
     if (!t.isMap()) file.fail(t, at, "expected a transform (a map)");
-    // MoveIt's order: the fixed frame in the header, the planning frame as the child.
-    const std::string fixed = frameId(file, t["header"], at + ".header");
-    if (fixed.empty()) file.fail(t, at + ".header.frame_id", "missing (the fixed frame)");
+    // MoveIt's order: the fixed frame in the header, the planning frame as the child. Without a
+    // header (or frame), the entry is the planning frame's own.
     std::string planning =
         file.text(file.required(t, at, "child_frame_id"), at + ".child_frame_id");
     if (!planning.empty() && planning.front() == '/') planning.erase(0, 1);
@@ -196,6 +196,8 @@ Frames fixedFrames(const YamlFile& file, const YamlNode& root) {
                     "' (all are to the planning frame)");
     }
     frames.scene = planning;
+    std::string fixed = frameId(file, t["header"], at + ".header");
+    if (fixed.empty()) fixed = planning;
     const Pose X = rosPose(file, file.required(t, at, "transform"), at + ".transform",
                            "translation", "rotation");
     if (fixed == planning) {
@@ -214,20 +216,21 @@ Frames fixedFrames(const YamlFile& file, const YamlNode& root) {
   return frames;
 }
 
-// Where an object's frame lies in the scene's frame; the first frame named fixes the scene's
-// when no fixed frames did.
+// The scene's frame when no fixed_frame_transforms names one (MoveIt's and tf2's world frame).
+constexpr const char* kDefaultSceneFrame = "world";
+
+// Where an object's frame lies in the scene's frame.
 Pose objectFrame(const YamlFile& file, const YamlNode& object, const std::string& named,
-                 Frames& frames) {
+                 const Frames& frames) {
   const std::string frame = frameId(file, object["header"], named + ".header");
-  if (frame.empty()) return Pose::Identity();
-  if (frames.scene.empty()) frames.scene = frame;
-  if (frame == frames.scene) return Pose::Identity();
+  if (frame.empty() || frame == frames.scene) return Pose::Identity();
   for (const auto& [name, X] : frames.fixed) {
     if (name == frame) return X;
   }
   file.fail(object["header"], named + ".header.frame_id",
             "'" + frame + "' is neither the scene's frame '" + frames.scene +
-                "' nor one of its fixed_frame_transforms");
+                "' nor one of its fixed_frame_transforms (a robot link's frame is placed by the "
+                "robot's state, which a scene file does not fix)");
 }
 
 }  // namespace
@@ -239,6 +242,7 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
   const YamlNode world = file.required(root, "", "world");
   if (!world.isMap()) file.fail(world, "world", "expected a map with collision_objects");
   Frames frames = fixedFrames(file, root);
+  if (frames.scene.empty()) frames.scene = kDefaultSceneFrame;
   const YamlNode objects = world["collision_objects"];
   if (!objects || objects.isNull()) return scene;
   if (!objects.isSequence()) {

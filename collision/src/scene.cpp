@@ -40,14 +40,25 @@ Scene loadSceneYaml(const std::string& path) {
   return readScene(file, file.root(), "");
 }
 
+namespace {
+
+bool isMoveItText(const std::string& path) {
+  return path.size() > 6 && path.compare(path.size() - 6, 6, ".scene") == 0;
+}
+
+bool isMoveItYaml(const YamlFile& file) { return file.root().isMap() && file.root()["world"]; }
+
+}  // namespace
+
 Scene loadScene(const std::string& path) {
-  if (path.size() > 6 && path.compare(path.size() - 6, 6, ".scene") == 0) {
-    return loadMoveItScene(path);
-  }
+  if (isMoveItText(path)) return loadMoveItScene(path);
   const YamlFile file(path);
-  if (file.root().isMap() && file.root()["world"])
-    return readMoveItPlanningScene(file, file.root());
+  if (isMoveItYaml(file)) return readMoveItPlanningScene(file, file.root());
   return readScene(file, file.root(), "");
+}
+
+bool isMoveItScene(const std::string& path) {
+  return isMoveItText(path) || isMoveItYaml(YamlFile(path));
 }
 
 }  // namespace multigoal::collision

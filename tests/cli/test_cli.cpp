@@ -659,6 +659,19 @@ TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
   for (std::size_t j = 0; j < 6; ++j) {
     EXPECT_NEAR(std::remainder(last[j] - goal[j], 2 * M_PI), 0.0, 1e-6) << rows.back();
   }
+  // Issue 32: MoveIt's inputs are in MoveIt's frame unless asked otherwise: without
+  // --base-frame, --base places base_link (the same run, to the byte), not the DH base.
+  const auto moveit_default = multigoal::tests::scratchDir() / "cli_request_default";
+  std::string unframed = request;
+  unframed.erase(unframed.find(" --base-frame base_link"), 23);
+  r = run(unframed + " --out " + moveit_default.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp((moveit_default / "path.csv").string()), slurp((dir / "path.csv").string()));
+  std::string as_dh = unframed + " --base-frame dh";
+  r = run(as_dh + " --out " + (moveit_default / "dh").string());
+  EXPECT_TRUE(r.code != 0 || slurp((moveit_default / "dh" / "path.csv").string()) !=
+                                 slurp((dir / "path.csv").string()))
+      << "the DH base is another place";
 
   const std::string task = (dir / "imported.yaml").string();
   r = run("import --dir " + fixtures + " --robot ur5 --tool gripper" + base + " --out " + task);

@@ -205,8 +205,9 @@ TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
   EXPECT_EQ(scene.objects[1].X_WS.translation(), Eigen::Vector3d(0.1, 0, 0));
   EXPECT_EQ(scene.objects[2].X_WS.translation(), Eigen::Vector3d(0.1, 0, 0));
 
-  // A frame neither the scene's nor fixed (a robot link's, say) is refused at its line; without
-  // fixed frames the first object's frame is the scene's.
+  // A frame neither the scene's nor fixed (a robot link's, say) is refused at its line. The
+  // scene's frame comes from the scene alone, never from its objects: without fixed frames it
+  // is "world" (issue 32: objects that all named base_link were read as if it were the world).
   std::string error =
       errorOf(write("frames_bad.yaml", fixed +
                                            "world:\n  collision_objects:\n  - id: held\n"
@@ -219,9 +220,30 @@ TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
   error = errorOf(write("frames_two.yaml",
                         "world:\n  collision_objects:\n  - id: a\n"
                         "    header: {frame_id: base_link}\n" +
-                            sphere + "  - id: b\n    header: {frame_id: world}\n" + sphere));
-  EXPECT_NE(error.find("object 'b'.header.frame_id: 'world' is neither the scene's frame "
-                       "'base_link' nor one of its fixed_frame_transforms"),
+                            sphere + "  - id: b\n    header: {frame_id: base_link}\n" + sphere));
+  EXPECT_NE(error.find(":4: object 'a'.header.frame_id: 'base_link' is neither the scene's frame "
+                       "'world' nor one of its fixed_frame_transforms"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(loadScene(write("frames_world.yaml",
+                            "world:\n  collision_objects:\n  - id: a\n"
+                            "    header: {frame_id: world}\n" +
+                                sphere))
+                .objects.size(),
+            1u);
+  // MotionBenchMaker writes the planning frame's own entry without a header: the identity.
+  const Scene headless =
+      loadScene(write("frames_headless.yaml",
+                      "fixed_frame_transforms:\n  - transform:\n      rotation: [0, 0, 0, 1]\n"
+                      "      translation: [0, 0, 0]\n    child_frame_id: world\n"
+                      "world:\n  collision_objects:\n  - id: a\n    header: {frame_id: world}\n" +
+                          sphere));
+  EXPECT_EQ(headless.objects.size(), 1u);
+  error = errorOf(write("frames_headless_moved.yaml",
+                        "fixed_frame_transforms:\n  - transform:\n      rotation: [0, 0, 0, 1]\n"
+                        "      translation: [1, 0, 0]\n    child_frame_id: world\nworld: {}\n"));
+  EXPECT_NE(error.find("fixed_frame_transforms[0].transform: the planning frame 'world' placed "
+                       "other than at itself"),
             std::string::npos)
       << error;
   error = errorOf(

@@ -275,6 +275,23 @@ def test_a_moveit_request_plans_to_its_pose_s_whole_goal_set():
     assert r["solved"], r["reason"]
     turns = np.remainder(r["path"][-1] - goal + math.pi, 2 * math.pi) - math.pi
     assert np.abs(turns).max() < 1e-6
+    # MoveIt's frame is the default for a request (issue 32): base_link, not the DH base.
+    default = mg.Task.from_request("ur5", "gripper", "full",
+                                   mg.Scene.load(str(fixtures / "scene0002.yaml")),
+                                   str(fixtures / "request0002.yaml"), base=base)
+    np.testing.assert_array_equal(default.start(0), task.start(0))
+    assert [g["q"].tolist() for g in default.goal_set(0)] == \
+        [g["q"].tolist() for g in task.goal_set(0)]
+    # Task.build takes the same base and base_frame (its default: the DH base at the origin).
+    start = np.array([0.9, -1.6, 1.6, -1.57, -1.57, 0.0])
+    pose = ([0.35, -0.35, 0.25], [0.0, 1.0, 0.0, 0.0])
+    plain = mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [pose])
+    placed = mg.Task.build("ur5", "gripper", "full", mg.Scene(), start,
+                           [([-0.35, 0.35, 0.25], [0.0, 0.0, 1.0, 0.0])], base=([0, 0, 0], [1, 0, 0, 0]),
+                           base_frame="base_link")
+    def configurations(t):
+        return sorted(tuple(np.round(g["q"], 6)) for g in t.goal_set(0))
+    assert configurations(plain) == configurations(placed)
     with pytest.raises(ValueError, match="base_frame"):
         mg.Task.from_request("ur5", "gripper", "full", mg.Scene("empty"),
                              str(fixtures / "request0002.yaml"), base_frame="tool0")

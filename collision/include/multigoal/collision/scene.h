@@ -59,4 +59,8 @@ Pose readRosPose(const YamlFile& file, const YamlNode& node, const std::string& 
 /// `world` is a MoveIt planning scene; any other YAML file is loadSceneYaml's format.
 Scene loadScene(const std::string& path);
 
+/// \brief Whether loadScene reads `path` as one of MoveIt's formats (whose frame is MoveIt's
+/// planning frame, the URDF's, not the DH base); throws as loadScene for a file it cannot read.
+bool isMoveItScene(const std::string& path);
+
 }  // namespace multigoal::collision
