@@ -94,6 +94,9 @@ void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
                  "Without --task: scene file (multigoal YAML, MoveIt planning-scene YAML or "
                  "MoveIt .scene)");
   addBaseOptions(cmd, single);
+  cmd.add_option("--allow", single.allow,
+                 "Without --task: BODY:OBJECT, a robot or tool body and a scene object that may "
+                 "touch (the base standing on a table: base:table); repeatable");
   if (!query) return;
   cmd.add_option("--start", single.start, "Without --task: start configuration Q1 .. Q6 (rad)")
       ->expected(6);
@@ -136,24 +139,45 @@ void requireSceneParts(const SingleQuery& single) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> allowedContacts(const SingleQuery& single,
+                                                                 const collision::Scene& scene) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const std::string& text : single.allow) {
+    const auto colon = text.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
+      throw UsageError("--allow: '" + messageText(text) + "' is not BODY:OBJECT");
+    }
+    const std::string object = text.substr(colon + 1);
+    if (scene.find(object) < 0) {
+      throw UsageError("--allow: '" + messageText(text) + "': the scene has no object '" +
+                       messageText(object) + "'");
+    }
+    pairs.emplace_back(text.substr(0, colon), object);
+  }
+  return pairs;
+}
+
 tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configuration& q) {
   requireSceneParts(single);
   // The task's one query is the configuration itself, with the identity goal pose that
   // singleQueryTask needs and `check` never reads.
   goalsets::GoalPose unused;
   unused.X_WT = kinematics::Pose::Identity();
-  return tasks::singleQueryTask(single.robot, single.tool,
-                                single.profile.empty() ? "full" : single.profile,
-                                tasks::sceneInFrame(collision::loadScene(single.scene),
-                                                    sceneToBase(single, moveItInput(single))),
-                                q, {unused});
+  tasks::Task t = tasks::singleQueryTask(
+      single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
+      tasks::sceneInFrame(collision::loadScene(single.scene),
+                          sceneToBase(single, moveItInput(single))),
+      q, {unused});
+  t.queries.front().allowed_contacts = allowedContacts(single, t.scenes.front());
+  return t;
 }
 
 tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
   if (!task.empty()) {
     if (single.given()) {
       throw UsageError(
-          "--task and --robot/--tool/--profile/--scene/--start/--goal-pose/--request/--base: give "
+          "--task and "
+          "--robot/--tool/--profile/--scene/--start/--goal-pose/--request/--base/--allow: give "
           "a task, or a scene with a start and goal poses (or a request), not both");
     }
     return tasks::task(task);
@@ -188,9 +212,11 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
       goals.push_back(g);
     }
   }
-  return tasks::singleQueryTask(
+  tasks::Task t = tasks::singleQueryTask(
       single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
       tasks::sceneInFrame(collision::loadScene(single.scene), X_DW), start, std::move(goals));
+  t.queries.front().allowed_contacts = allowedContacts(single, t.scenes.front());
+  return t;
 }
 
 void invalidStart(const SingleQuery& single, const std::string& query, const std::string& why) {

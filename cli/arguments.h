@@ -66,10 +66,11 @@ struct SingleQuery {
   std::string request;
   std::vector<std::string> base;
   std::string base_frame;
+  std::vector<std::string> allow;  ///< BODY:OBJECT, contacts the query allows
   bool given() const {
     return !robot.empty() || !tool.empty() || !profile.empty() || !scene.empty() ||
            !start.empty() || !goal_pose.empty() || !request.empty() || !base.empty() ||
-           !base_frame.empty();
+           !base_frame.empty() || !allow.empty();
   }
 };
 

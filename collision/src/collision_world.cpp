@@ -96,6 +96,30 @@ CollisionWorld::CollisionWorld(kinematics::UrModel model, RobotGeometry geometry
   computeSweepRadii();
   allowed_contact_.assign(geometry_.bodies.size() * scene_.objects.size(), 0);
   build();
+  computeStaticContacts();
+}
+
+void CollisionWorld::computeStaticContacts() {
+  // The base never moves: whether it touches an object is the scene's property, asked of FCL
+  // once, with the base grown by kStaticContactTolerance so that a face laid exactly on another
+  // (a table top at the base's foot) is a contact whatever rounding says, wherever it is centred.
+  static_contacts_.clear();
+  Fcl& f = *fcl_;
+  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
+    const Body& body = geometry_.bodies[i];
+    if (body.link != 0) continue;
+    fcl::CollisionObjectd grown(makeGeometry(body.shape, kStaticContactTolerance), body.X_LS);
+    grown.computeAABB();
+    grown.setUserData(&f.body_tags[i]);
+    for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+      if (allowed_contact_[i * scene_.objects.size() + o]) continue;
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      fcl::collide(&grown, f.objects[o].get(), request, result);
+      if (result.isCollision())
+        static_contacts_.push_back({body.name, scene_.objects[o].id, false});
+    }
+  }
 }
 
 void CollisionWorld::computeSweepRadii() {
@@ -179,6 +203,7 @@ void CollisionWorld::setAllowedContacts(
                      static_cast<std::size_t>(o)] = 1;
   }
   allowed_contact_names_ = pairs;
+  computeStaticContacts();
   buildSpheres();
 }
 
@@ -331,22 +356,7 @@ void CollisionWorld::setChecker(Checker checker, const SphereCheckerOptions& opt
 
 void CollisionWorld::buildSpheres() {
   spheres_.reset();
-  static_contacts_.clear();
   if (checker_ != Checker::kSpheres) return;
-  // Static bodies against the scene: the same at every configuration, so asked of FCL once.
-  Fcl& f = *fcl_;
-  for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
-    if (geometry_.bodies[i].link != 0 || scene_.objects.empty()) continue;
-    f.bodies[i]->setTransform(geometry_.bodies[i].X_LS);
-    f.bodies[i]->computeAABB();
-    WorldQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i)};
-    f.manager.collide(f.bodies[i].get(), &query, collideCallback);
-    if (query.found) {
-      static_contacts_.push_back({geometry_.bodies[i].name,
-                                  scene_.objects[static_cast<std::size_t>(query.object)].id,
-                                  false});
-    }
-  }
   spheres_ = std::make_unique<SphereChecker>(model_, geometry_, scene_, self_pairs_,
                                              allowed_contact_, padding_, sphere_options_);
 }
@@ -406,6 +416,12 @@ ValidityReport CollisionWorld::checkFcl(const Configuration& q, bool all_contact
     report.valid = false;
     return report;
   }
+  // The base's contacts are the same at every configuration (computeStaticContacts).
+  for (const Contact& c : static_contacts_) {
+    report.valid = false;
+    report.contacts.push_back(c);
+    if (!all_contacts) return report;
+  }
   Fcl& f = *fcl_;
   placeBodies(q);
   const std::size_t n = geometry_.bodies.size();
@@ -430,6 +446,7 @@ ValidityReport CollisionWorld::checkFcl(const Configuration& q, bool all_contact
   }
   if (scene_.objects.empty()) return report;
   for (std::size_t i = 0; i < n; ++i) {
+    if (geometry_.bodies[i].link == 0) continue;  // the base: decided once, above
     WorldQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i)};
     f.manager.collide(f.bodies[i].get(), &query, collideCallback);
     if (query.found) {

@@ -205,6 +205,19 @@ collision::CollisionWorld collisionWorld(const Task& t, const TaskContext& c, st
   collision::CollisionWorld world(c.model, c.geometry,
                                   t.scenes.at(static_cast<std::size_t>(q.scene)), c.limits);
   world.setAllowedContacts(q.allowed_contacts);
+  if (!world.staticContacts().empty()) {
+    std::string touching;
+    for (const auto& contact : world.staticContacts()) {
+      touching += (touching.empty() ? "" : ", ") + messageText(contact.body) + " - " +
+                  messageText(contact.other);
+    }
+    const auto& first = world.staticContacts().front();
+    throw DataError((t.source.empty() ? t.name : t.source) + ": query '" + q.id +
+                    "': the robot's base touches the scene whatever the arm does (" + touching +
+                    "): allow it (a task's allowed_contacts: [" + messageText(first.body) + ", " +
+                    messageText(first.other) + "], or --allow " + messageText(first.body) + ":" +
+                    messageText(first.other) + ") or move the object");
+  }
   return world;
 }
 

@@ -497,7 +497,8 @@ TEST(CliPlan, PlansAQueryWithoutATaskFile) {
   const auto bad = dir / "bad";
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {"plan --task cubicle --scene " + scene,
-            "--task and --robot/--tool/--profile/--scene/--start/--goal-pose/--request/--base: "
+            "--task and "
+            "--robot/--tool/--profile/--scene/--start/--goal-pose/--request/--base/--allow: "
             "give"},
            {"plan --task cubicle --profile vine", "a task, or a scene with a start"},
            {"plan --robot ur5 --tool gripper --start 0 0 0 0 0 0 --goal-pose 0.3 0 0.3 1 0 0 0",
@@ -806,6 +807,33 @@ TEST(CliOptimise, IsThePlanRoadWithTheOptimisersFigures) {
     return text.substr(at, text.find('\n', at) - at);
   };
   EXPECT_EQ(length(summary), length(planned));
+}
+
+// Issue 32, item 7: a robot standing on a table touches it whatever the arm does: said once,
+// naming the contact and how to allow it, not a per-configuration verdict of rounding.
+TEST(CliCheck, ABaseOnATableIsNamedOnceOrAllowed) {
+  const std::string scene = writeFile(
+      "table.yaml",
+      "name: table\nobjects:\n  - {id: table, shape: box, size: [1, 1, 0.02], position: [0.3, "
+      "0, -0.01]}\n");
+  const std::string check =
+      "check --robot ur5 --tool gripper --scene " + scene + " --config 0.3 -1.2 1.4 -0.5 1.1 0.2";
+  Result r = run(check);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err,
+            "multigoal check: error: table: query '0': the robot's base touches the scene "
+            "whatever the arm does (base - table): allow it (a task's allowed_contacts: [base, "
+            "table], or --allow base:table) or move the object\n");
+  r = run(check + " --allow base:table");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "valid\n");
+  r = run(check + " --allow base");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "multigoal check: error: --allow: 'base' is not BODY:OBJECT\n");
+  r = run(check + " --allow base:chair");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "multigoal check: error: --allow: 'base:chair': the scene has no object 'chair'\n");
 }
 
 TEST(CliBadRobotFile, NamesTheFileAndLine) {

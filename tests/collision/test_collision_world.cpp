@@ -5,6 +5,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/core/random.h"
 #include "multigoal/core/yaml_reader.h"
+#include "multigoal/goalsets/joint_limits.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 
 namespace multigoal::collision {
@@ -303,6 +304,44 @@ TEST_F(CubicleWorld, MotionThroughTheShelfIsInvalid) {
   Configuration b = a;
   b[5] += 1e-3;
   EXPECT_TRUE(world_.isMotionValid(a, b));
+}
+
+// Issue 32, item 7: a robot standing on a table. The base never moves, so its contact with a
+// static object is the scene's property, found once (within 1e-6 m: faces laid on each other
+// touch however rounding falls) and allowed by the user, not a per-configuration verdict: the
+// same table top at z = 0 centred under the base or 0.3 m away touches; 0.1 mm lower it does
+// not. Both checkers agree, and a contact left makes every configuration invalid, naming it.
+TEST(StaticContacts, ABaseOnATableIsTheScenesPropertyNotRounding) {
+  const kinematics::UrModel model = kinematics::urModel("ur5");
+  const RobotGeometry geometry = robotGeometry("ur5");
+  const Configuration q = config(0.3, -1.2, 1.4, -0.5, 1.1, 0.2);
+  auto world = [&](double x, double top, CollisionWorld::Checker checker) {
+    SceneObject table;
+    table.id = "table";
+    table.shape = Shape::box(1.0, 1.0, 0.02);
+    table.X_WS.translation() << x, 0.0, top - 0.01;
+    Scene scene;
+    scene.objects.push_back(table);
+    CollisionWorld w(model, geometry, scene, goalsets::jointLimitProfile("full"));
+    w.setChecker(checker);
+    return w;
+  };
+  for (const auto checker : {CollisionWorld::Checker::kFcl, CollisionWorld::Checker::kSpheres}) {
+    for (const double x : {0.0, 0.3, 0.123456789}) {
+      CollisionWorld on = world(x, 0.0, checker);
+      ASSERT_EQ(on.staticContacts().size(), 1u) << x;
+      EXPECT_EQ(on.staticContacts()[0].body, "base");
+      EXPECT_EQ(on.staticContacts()[0].other, "table");
+      EXPECT_FALSE(on.isValid(q));
+      EXPECT_EQ(on.check(q).describe(), "base - table");
+      on.setAllowedContacts({{"base", "table"}});
+      EXPECT_TRUE(on.staticContacts().empty());
+      EXPECT_TRUE(on.isValid(q)) << on.check(q).describe();
+      const CollisionWorld below = world(x, -1e-4, checker);
+      EXPECT_TRUE(below.staticContacts().empty());
+      EXPECT_TRUE(below.isValid(q));
+    }
+  }
 }
 
 }  // namespace

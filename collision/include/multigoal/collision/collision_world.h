@@ -99,6 +99,14 @@ class CollisionWorld {
     return allowed_contact_names_;
   }
 
+  /// \brief The base's contacts with scene objects (less allowed ones): a property of the scene,
+  /// not of a configuration, found once when the world is built (or its allowed contacts set),
+  /// with the base grown by kStaticContactTolerance so that two faces laid on each other are a
+  /// contact however rounding falls. While any is left, no configuration is valid (each report
+  /// lists them); tasks::collisionWorld refuses such a world, naming them.
+  const std::vector<Contact>& staticContacts() const { return static_contacts_; }
+  static constexpr double kStaticContactTolerance = 1e-6;  ///< m
+
   /// \brief Inside the limits, no self-collision between checked pairs, no contact with the
   /// scene except allowed ones.
   bool isValid(const Configuration& q) const;
@@ -156,6 +164,7 @@ class CollisionWorld {
   struct Fcl;
   void build();
   void buildSpheres();
+  void computeStaticContacts();
   void computeSweepRadii();
   ValidityReport checkFcl(const Configuration& q, bool all_contacts) const;
   /// \brief Forward kinematics at q into the FCL frames, and every body placed at its link's

@@ -88,7 +88,9 @@ std::string regionProblem(const Query& query);
 /// start is outside the limits or in collision (naming the bodies in contact).
 void validateStarts(const Task& task, const TaskContext& context);
 
-/// \brief A collision world for query `k`: its scene and allowed contacts.
+/// \brief A collision world for query `k`: its scene and allowed contacts. Throws DataError
+/// "FILE: query 'ID': the robot's base touches the scene ..." when the base touches an object it
+/// is not allowed to (CollisionWorld::staticContacts: no configuration could be valid).
 collision::CollisionWorld collisionWorld(const Task& task, const TaskContext& context,
                                          std::size_t k);
 
