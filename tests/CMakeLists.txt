@@ -33,6 +33,9 @@ multigoal_add_test(test_cli cli/test_cli.cpp LIBS multigoal::kinematics)
 target_compile_definitions(test_cli PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>"
                            MULTIGOAL_VIEWER_BUILT=$<BOOL:${MULTIGOAL_VIEWER_BUILT}>)
 add_dependencies(test_cli multigoal)
+multigoal_add_test(test_full_disk cli/test_full_disk.cpp)
+target_compile_definitions(test_full_disk PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>")
+add_dependencies(test_full_disk multigoal)
 
 # The installed package works from a plain find_package(multigoal): install this build into a
 # temporary prefix, then configure, build and run a tiny consumer project against it.

@@ -47,6 +47,22 @@ void writeFile(const fs::path& path, const std::string& text, ReportFiles& files
   files.written.push_back(path.string());
 }
 
+// Whether the file at `path` is a whole PNG (its signature first, its IEND chunk last) or SVG
+// (its closing tag last).
+bool wholePlot(const std::string& path, const std::string& fmt) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (fmt == "png") {
+    static const std::string kSignature("\x89PNG\r\n\x1a\n", 8);
+    static const std::string kEnd("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+    return bytes.size() >= kSignature.size() + kEnd.size() && bytes.rfind(kSignature, 0) == 0 &&
+           bytes.compare(bytes.size() - kEnd.size(), kEnd.size(), kEnd) == 0;
+  }
+  const auto last = bytes.find_last_not_of(" \t\r\n");
+  return last != std::string::npos && last + 1 >= 6 &&
+         bytes.compare(last + 1 - 6, 6, "</svg>") == 0;
+}
+
 // A gnuplot string literal holding `text` as data: single-quoted, where only '' stands for a
 // quote and nothing is interpreted, so no label (from a runs file, a task file or the command
 // line) can end the string and reach gnuplot's commands; control characters are dropped.
@@ -423,6 +439,7 @@ std::string omplBenchmarkLog(const std::vector<Row>& rows, const std::string& ta
 
 ReportFiles writeReport(const std::string& dir) {
   const fs::path root(dir);
+  refuseLinksInside(dir, kSweepSubdirectories);
   const std::vector<Row> rows = readRows((root / "runs.csv").string());
   if (rows.empty()) throw DataError((root / "runs.csv").string() + ": no runs yet");
   const std::vector<Summary> summaries = summarise(rows);
@@ -441,7 +458,7 @@ ReportFiles writeReport(const std::string& dir) {
   // OMPL benchmark logs of every planner's runs (every family), one per task, selection and N.
   std::set<std::tuple<std::string, goalsets::Selection, GoalCount>> experiments;
   for (const Row& r : rows) experiments.insert({r.key.task, r.key.select, r.key.goals});
-  if (!experiments.empty()) fs::create_directories(root / "ompl");
+  if (!experiments.empty()) makeOutputDirectory((root / "ompl").string());
   for (const auto& [task, select, goals] : experiments) {
     const std::string log = omplBenchmarkLog(rows, task, select, goals);
     if (!log.empty()) {
@@ -452,7 +469,7 @@ ReportFiles writeReport(const std::string& dir) {
   }
 
   const fs::path plots = root / "plots";
-  fs::create_directories(plots);
+  makeOutputDirectory(plots.string());
   const bool have_gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
   files.plotted = have_gnuplot;
   for (const Figure& f : figures(summaries)) {
@@ -487,6 +504,13 @@ ReportFiles writeReport(const std::string& dir) {
         throw std::runtime_error("gnuplot failed on " + (plots / (f.stem + ".gp")).string());
       }
       const fs::path target = plots / (f.stem + "." + fmt);
+      // gnuplot exits 0 on a full disk and leaves a truncated file: only a whole one replaces
+      // the previous plot.
+      if (!wholePlot(tmp.string(), fmt)) {
+        fs::remove(tmp);
+        throw DataError(target.string() + ": gnuplot wrote an incomplete " + fmt +
+                        " (is the disk full?); the previous file is kept");
+      }
       fs::rename(tmp, target);
       files.written.push_back(target.string());
     }

@@ -5,6 +5,7 @@
 #include "format.h"
 #include "multigoal/collision/checked_trajectory.h"
 #include "multigoal/comparison/sweep.h"
+#include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
@@ -96,13 +97,7 @@ std::string runPathFile(const std::string& dir, const RunKey& key) {
 }
 
 void makeRunPathDirectory(const std::string& dir) {
-  const std::filesystem::path paths = std::filesystem::path(dir) / "paths";
-  std::error_code made;
-  std::filesystem::create_directories(paths, made);
-  if (made || !std::filesystem::is_directory(paths)) {
-    throw DataError(paths.string() + ": cannot be made a directory for the runs' paths" +
-                    (made ? " (" + made.message() + ")" : ""));
-  }
+  makeOutputDirectory((std::filesystem::path(dir) / "paths").string());
 }
 
 std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,

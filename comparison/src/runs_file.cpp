@@ -97,8 +97,9 @@ RunsFile readRunsFile(const std::string& path, std::size_t checkpoints) {
   return f;
 }
 
-void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
+std::vector<std::string> mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   if (inputs.empty()) throw InvalidArgument("merge: no inputs");
+  std::vector<std::string> warnings;
   std::string description, first_input;
   std::vector<std::string> order;
   std::map<std::string, std::vector<Row>> runs;
@@ -117,6 +118,8 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
       throw DataError(input + ": not a sweep directory or its runs.csv");
     }
     const std::string d_path = (in / "sweep.txt").string();
+    // A shard's files are read as they are there: a link inside it is not followed.
+    refuseLinksInside(in.string(), kSweepSubdirectories);
     requireRegularFile(d_path);
     std::ifstream d(d_path);
     if (!d) throw DataError(d_path + ": missing (not a sweep directory)");
@@ -133,6 +136,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
     const std::size_t checkpoints =
         static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
     const RunsFile f = readRunsFile(runs_path, checkpoints);
+    if (f.order.empty()) warnings.push_back(runs_path + ": no runs (an empty shard?)");
     for (const auto& id : f.order) {
       holders[id].push_back(in);
       const std::vector<Row>& rows = f.runs.at(id);
@@ -170,6 +174,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
   }
   fs::create_directories(dir);
   const DirectoryLock lock(dir);
+  refuseLinksInside(dir, kSweepSubdirectories);
   // A paths/ that cannot be a directory is refused before anything is written.
   makeRunPathDirectory(dir);
   // The merged runs are other runs than an earlier page drew.
@@ -195,6 +200,7 @@ void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir) {
     for (const Row& row : runs.at(id)) out.stream() << formatRow(row) << '\n';
   }
   out.commit();
+  return warnings;
 }
 
 }  // namespace multigoal::comparison

@@ -91,6 +91,8 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   validate(spec, loaded.task);
   fs::create_directories(dir);
   const DirectoryLock lock(dir);  // one sweep per directory: no row lost or counted twice
+  // Nothing inside is followed as a link (a planted one would send writes elsewhere).
+  refuseLinksInside(dir, kSweepSubdirectories);
 
   // Where each run's path goes: made here, so that a directory that cannot hold them is one
   // error before any run, not a failure in every worker.
@@ -130,22 +132,17 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
         for (const Row& row : executeRun(todo[i], spec, loaded, warn, &path)) {
           text += formatRow(row) + "\n";
         }
-        // The path before the rows; the rows stand without it (the page says it is missing).
+        // The path on disk before the rows: a run whose path could not be kept (a full disk) is
+        // not recorded, so that a resume runs it again; the sweep stops with the file's error.
         const std::string path_file = runPathFile(dir, todo[i]);
-        try {
-          if (!path.empty()) {
-            trajectory::writePathCsv(trajectory::Waypoints(path.begin(), path.end()), path_file);
-          } else {
-            fs::remove(path_file);  // an earlier, interrupted try's
-          }
-        } catch (const std::exception& e) {
-          std::error_code ignored;
-          fs::remove(path_file, ignored);  // not an earlier try's path beside this try's rows
-          warn("warning: run " + todo[i].id() + ": its path is not kept: " + e.what());
+        if (!path.empty()) {
+          trajectory::writePathCsv(trajectory::Waypoints(path.begin(), path.end()), path_file);
+        } else {
+          fs::remove(path_file);  // an earlier, interrupted try's
         }
         return text;
       },
-      [&](std::size_t i) { return "run " + todo[i].id(); }, program, tick);
+      [&](std::size_t i) { return "run " + todo[i].id(); }, tick);
   tick(progress.done, true);
 }
 

@@ -24,6 +24,9 @@ std::string formatFixed(double value, int digits) {
 
 std::optional<double> parseDouble(const std::string& text) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return std::nullopt;
+  // Decimal only: strtod also reads C's hexadecimal floats ("0x1p-3"), which no file or
+  // command line of ours writes and a person would not read as a number.
+  if (text.find_first_of("xX") != std::string::npos) return std::nullopt;
   errno = 0;
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);

@@ -74,6 +74,32 @@ std::uint32_t lineOf(const YAML::Mark& mark) {
 // is walked again wherever a reader meets it, so nested aliases ("a billion laughs") would take
 // exponential time in every reader: each node carries its expanded size (saturated just above
 // `budget`), and the document is refused when the root's is beyond the budget.
+// Notes whether a further document holds anything, and builds nothing. An empty one (the
+// "---" that `ros2 topic echo` writes after each message) holds nothing.
+class NextDocument : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { line = mark.line + 1; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { content = true; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    content = true;
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    content = true;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    content = true;
+  }
+  void OnMapEnd() override {}
+  int line = 0;
+  bool content = false;
+};
+
 class Builder : public YAML::EventHandler {
  public:
   Builder(YamlDocument& document, const std::string& path, std::uint64_t budget)
@@ -309,6 +335,14 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
   try {
     YAML::Parser parser(in);
     parser.HandleNextDocument(builder);
+    // A second document ("---" and more) would be ignored: refused, so that nothing in the
+    // file is; empty ones after the first are nothing to ignore.
+    for (NextDocument next; parser.HandleNextDocument(next);) {
+      if (next.content) {
+        throw DataError(path_ + ":" + std::to_string(next.line) +
+                        ": a second YAML document; a file holds one");
+      }
+    }
   } catch (const YAML::DeepRecursion& e) {
     throw DataError(path_ + ":" + std::to_string(lineOf(e.mark)) + ": nested " +
                     std::to_string(e.depth()) + " levels deep, more than the YAML parser allows");

@@ -73,6 +73,12 @@ int runKilledAfterRows(const std::string& args, const fs::path& runs, std::size_
   return status;
 }
 
+// A name for a scratch folder from a path inside a sweep ("paths/x.csv" -> "paths_x.csv").
+std::string fileName(std::string text) {
+  std::replace(text.begin(), text.end(), '/', '_');
+  return text;
+}
+
 int exitCode(const Result& r) { return WIFEXITED(r.status) ? WEXITSTATUS(r.status) : -1; }
 
 std::vector<std::vector<std::string>> csv(const fs::path& path) {
@@ -304,7 +310,7 @@ TEST_F(Compare, KeepsEachSolvedRunsPathAndDrawsTheSweepsPage) {
   r = run(sweep("vine", queries("vine"), v));
   EXPECT_EQ(exitCode(r), 3);
   EXPECT_EQ(r.err, "multigoal compare: error: " + (v / "paths").string() +
-                       ": cannot be made a directory for the runs' paths (Not a directory)\n");
+                       ": cannot be made a directory (Not a directory)\n");
   EXPECT_FALSE(fs::exists(v / "runs.csv"));
   EXPECT_FALSE(fs::exists(v / "sweep.txt"));
   // --view-query is a query of the sweep, and needs --view.
@@ -664,6 +670,10 @@ TEST(CompareErrors, SweepDirectoriesNeitherLoseNorDuplicateRows) {
       {"--jobs 4294967297", "--jobs: '4294967297' is not a count from 1 to 1024"},
       {"--seeds 0-9223372036854775807",
        "--seeds: '0-9223372036854775807' has more than 1000000 seeds"},
+      // Issue 32: --checkpoints used to override the budget without a word.
+      {"--checkpoints 10,50",
+       "--checkpoints: the last, 50, is the budget, but --iterations is 100: give one, or make "
+       "them agree"},
   };
   for (const auto& [option, message] : usage) {
     r = run(tiny + " " + option + " --out " + (scratch() / "usage").string());
@@ -766,6 +776,101 @@ TEST(CompareErrors, ATaskIsKnownByItsContentNotItsName) {
       << r.err;
   EXPECT_NE(r.err.find(" against " + digest + ")"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(scratch() / "by_content_merged" / "runs.csv"));
+}
+
+// Issue 32, item 9: nothing inside a sweep directory is followed as a link. A link planted there
+// (paths/, ompl/, plots/, runs.csv, view.html, a run's path file; a shard's paths/ that merge
+// reads) is refused in one line, and nothing is written where it points.
+TEST(CompareErrors, LinksInASweepDirectoryAreNeverFollowed) {
+  const fs::path elsewhere = scratch() / "elsewhere";
+  fs::create_directories(elsewhere);
+  std::ofstream(elsewhere / "victim.csv") << "keep\n";
+  auto tiny = [](const fs::path& dir, const std::string& queries = "12",
+                 const std::string& extra = "") {
+    return "compare --task cubicle --query-list " + queries +
+           " --planners 'RRTConnect*+S' --goals 1 "
+           "--select closest --iterations 2000 --out " +
+           dir.string() + extra;
+  };
+  // A good sweep to plant links beside.
+  const fs::path good = scratch() / "links_good";
+  ASSERT_EQ(exitCode(run(tiny(good))), 0);
+  std::string path_file;
+  for (const auto& e : fs::directory_iterator(good / "paths")) path_file = e.path().filename();
+  ASSERT_FALSE(path_file.empty()) << "query 12 solved, so its path is kept";
+
+  struct Case {
+    std::string name;  // what is a link
+    std::string target;
+    bool directory;
+  };
+  for (const Case& c :
+       {Case{"paths", "", true}, Case{"ompl", "", true}, Case{"plots", "", true},
+        Case{"runs.csv", "victim.csv", false}, Case{"view.html", "victim.csv", false},
+        Case{"paths/" + path_file, "victim.csv", false}}) {
+    const fs::path dir = scratch() / ("links_" + fileName(c.name));
+    fs::remove_all(dir);
+    fs::copy(good, dir, fs::copy_options::recursive);
+    fs::remove_all(dir / c.name);
+    fs::create_symlink(c.directory ? elsewhere : elsewhere / c.target, dir / c.name);
+    // A second query: a run to write (and, for runs.csv, a file to append to).
+    const Result r = run(tiny(dir, "12,3", " --view"));
+    EXPECT_EQ(exitCode(r), 3) << c.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(": a symbolic link, not followed"), std::string::npos) << c.name << r.err;
+    // Refused before any run: no progress line, the error alone.
+    EXPECT_EQ(r.err, "multigoal compare: error: " + (dir / c.name).string() +
+                         ": a symbolic link, not followed\n");
+    EXPECT_EQ(slurp(elsewhere / "victim.csv"), "keep\n") << c.name;
+    EXPECT_EQ(std::distance(fs::directory_iterator(elsewhere), fs::directory_iterator{}), 1)
+        << c.name << ": something was written where the link points";
+  }
+  // merge reads a shard's files as they are: a linked paths/ there is refused too.
+  const fs::path shard = scratch() / "links_shard";
+  fs::remove_all(shard);
+  fs::copy(good, shard, fs::copy_options::recursive);
+  fs::remove_all(shard / "paths");
+  fs::create_symlink(elsewhere, shard / "paths");
+  const Result m =
+      run("merge " + shard.string() + " --out " + (scratch() / "links_merged").string());
+  EXPECT_EQ(exitCode(m), 3) << m.err;
+  EXPECT_EQ(m.err, "multigoal merge: error: " + (shard / "paths").string() +
+                       ": a symbolic link, not followed\n");
+  EXPECT_FALSE(fs::exists(scratch() / "links_merged" / "runs.csv"));
+}
+
+// Issue 32: an empty shard is merged with a word about it; a task name with a newline is
+// refused in one line.
+TEST(CompareErrors, AnEmptyShardIsSaidAndANewlineStaysInItsLine) {
+  const fs::path good = scratch() / "shard_good";
+  const std::string sweep =
+      "compare --task cubicle --query-list 3 --planners 'RRTConnect*+S' --goals 1 --select "
+      "closest --iterations 100 --no-report --out ";
+  ASSERT_EQ(exitCode(run(sweep + good.string())), 0);
+  const fs::path empty = scratch() / "shard_empty";
+  fs::create_directories(empty);
+  fs::copy_file(good / "sweep.txt", empty / "sweep.txt");
+  const std::string runs = slurp(good / "runs.csv");
+  std::ofstream(empty / "runs.csv") << runs.substr(0, runs.find('\n') + 1);  // the header alone
+  Result r = run("merge " + good.string() + " " + empty.string() + " --out " +
+                 (scratch() / "shard_merged").string());
+  EXPECT_EQ(exitCode(r), 0) << r.err;
+  EXPECT_EQ(r.err, "multigoal merge: warning: " + (empty / "runs.csv").string() +
+                       ": no runs (an empty shard?)\n");
+  EXPECT_EQ(csv(scratch() / "shard_merged" / "runs.csv").size(), 5u);
+
+  const fs::path named = scratch() / "newline_task.yaml";
+  const char* data = std::getenv("MULTIGOAL_DATA_DIR");
+  ASSERT_NE(data, nullptr);
+  std::string text = slurp(fs::path(data) / "tasks" / "cubicle.yaml");
+  text.replace(text.find("name: cubicle"), 13, "name: \"cub\\nicle\"");
+  std::ofstream(named) << text;
+  r = run("compare --task " + named.string() +
+          " --queries 1 --planners 'RRTConnect*+S' --goals 1 "
+          "--select closest --iterations 100 --out " +
+          (scratch() / "newline").string());
+  EXPECT_EQ(exitCode(r), 2) << r.err;
+  EXPECT_NE(r.err.find("'cub?icle' holds a character other than"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 // Issue 15, item 9: an interrupt while gnuplot draws (system() leaves the signal to gnuplot

@@ -80,18 +80,25 @@ TEST(AtomicFile, RefusesWhatIsNotARegularFileAndSaysWhyWritesFail) {
   const fs::path missing = dir / "no" / "such" / "out.csv";
   EXPECT_EQ(refusal(missing.string()),
             missing.string() + ": cannot be written (No such file or directory)");
-  // A link is written through: the file it names changes, the link stays a link.
+  // A link is never followed (issue 32: a link planted in an output directory sent the write
+  // elsewhere): refused, the file it names and the link as they were.
   const fs::path file = dir / "real.csv", link = dir / "link.csv";
   std::ofstream(file) << "old\n";
   fs::create_symlink(file, link);
-  EXPECT_EQ(refusal(link.string()), "");
+  EXPECT_EQ(refusal(link.string()),
+            link.string() +
+                ": a symbolic link, not followed: not replaced (write to the file it "
+                "names, or remove the link)");
   EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(slurp(file), "x");
-  // A link to a device is refused like the device (generate-task --out /dev/full).
-  const fs::path to_full = dir / "to_full";
+  EXPECT_EQ(slurp(file), "old\n");
+  // A link to a device, or dangling, is refused the same way (generate-task --out /dev/full
+  // through a link).
+  const fs::path to_full = dir / "to_full", dangling = dir / "dangling";
   fs::create_symlink("/dev/full", to_full);
-  EXPECT_EQ(refusal(to_full.string()),
-            to_full.string() + ": a character device, not a regular file: not replaced");
+  fs::create_symlink(dir / "nowhere", dangling);
+  EXPECT_NE(refusal(to_full.string()).find(": a symbolic link, not followed"), std::string::npos);
+  EXPECT_NE(refusal(dangling.string()).find(": a symbolic link, not followed"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "nowhere"));
 }
 
 // A write that fails part way (a full disk: ENOSPC; here a file-size limit, EFBIG, which the

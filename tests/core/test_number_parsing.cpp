@@ -21,6 +21,10 @@ TEST(ParseDouble, AcceptsWholeNumbersOnly) {
   EXPECT_FALSE(parseDouble("1e999"));
   EXPECT_TRUE(std::isnan(*parseDouble("nan")));
   EXPECT_TRUE(std::isinf(*parseDouble("inf")));
+  // Issue 32: C's hexadecimal floats, which strtod reads, are no decimal number.
+  EXPECT_FALSE(parseDouble("0x1p-3"));
+  EXPECT_FALSE(parseDouble("-0X1.8p1"));
+  EXPECT_FALSE(parseAngle("0x1p1*pi"));
 }
 
 TEST(ParseAngle, MultiplesOfPi) {

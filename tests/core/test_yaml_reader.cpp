@@ -44,6 +44,16 @@ TEST(YamlFile, MissingKeyAndWrongCount) {
             path + ":1: v: expected 3 numbers, got 2");
 }
 
+// Issue 32: a second document was silently ignored; it is refused at its line. The empty ones
+// `ros2 topic echo` writes after a message ("---") hold nothing and are read past.
+TEST(YamlFile, ASecondDocumentIsRefusedAnEmptyOneIsNot) {
+  const std::string two = writeTemp("two.yaml", "a: 1\n---\nb: 2\n");
+  EXPECT_EQ(errorOf([&] { YamlFile file(two); }),
+            two + ":2: a second YAML document; a file holds one");
+  const std::string echoed = writeTemp("echoed.yaml", "a: 1\n---\n");
+  EXPECT_EQ(errorOf([&] { YamlFile file(echoed); }), "");
+}
+
 TEST(YamlFile, SyntaxErrorHasLine) {
   const std::string path = writeTemp("syntax.yaml", "a: 1\nb: [1, 2\nc: 3\n");
   const std::string message = errorOf([&] { YamlFile file(path); });

@@ -69,15 +69,19 @@ Waypoints readPathCsv(const std::string& file, int joints) {
   return path;
 }
 
+void writePathCsv(const Waypoints& path, std::ostream& out) {
+  const Eigen::Index n = path.empty() ? 0 : path.front().size();
+  for (Eigen::Index j = 0; j < n; ++j) out << (j ? ",q" : "q") << j + 1;
+  out << '\n';
+  for (const auto& q : path) {
+    for (Eigen::Index j = 0; j < n; ++j) out << (j ? "," : "") << formatDouble(q[j]);
+    out << '\n';
+  }
+}
+
 void writePathCsv(const Waypoints& path, const std::string& file) {
   AtomicFile out(file);
-  const Eigen::Index n = path.empty() ? 0 : path.front().size();
-  for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? ",q" : "q") << j + 1;
-  out.stream() << '\n';
-  for (const auto& q : path) {
-    for (Eigen::Index j = 0; j < n; ++j) out.stream() << (j ? "," : "") << formatDouble(q[j]);
-    out.stream() << '\n';
-  }
+  writePathCsv(path, out.stream());
   out.commit();
 }
 

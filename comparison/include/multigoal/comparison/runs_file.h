@@ -12,6 +12,10 @@
 
 namespace multigoal::comparison {
 
+/// \brief The folders inside a sweep directory (its runs' paths, plots and OMPL logs): none of
+/// them, nor any entry of theirs or of the directory, is followed as a symbolic link.
+inline const std::vector<std::string> kSweepSubdirectories = {"paths", "plots", "ompl"};
+
 /// \brief One CSV row: a run at one checkpoint.
 struct Row {
   RunKey key;
@@ -75,6 +79,8 @@ RunsFile readRunsFile(const std::string& path, std::size_t checkpoints);
 /// inputs must have the same rows to the bit. Throws DataError naming the input otherwise, before
 /// anything is written. Each run's path file (runPathFile) comes along from the first input that
 /// has one (read before anything is written; a symbolic link there is refused).
-void mergeRuns(const std::vector<std::string>& inputs, const std::string& dir);
+/// Returns a warning for each input without a run (an empty or header-only runs.csv: a shard
+/// with nothing assigned, or the wrong directory), which is merged as it is.
+std::vector<std::string> mergeRuns(const std::vector<std::string>& inputs, const std::string& dir);
 
 }  // namespace multigoal::comparison

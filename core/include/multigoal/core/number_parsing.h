@@ -9,8 +9,9 @@
 namespace multigoal {
 
 /// \brief Parses the whole of `text` as a decimal floating-point number. Returns nothing when
-/// the text is empty, has trailing characters or is out of range. NaN and infinity parse (as
-/// strtod does); callers that need finite values check with std::isfinite.
+/// the text is empty, has trailing characters, is out of range or is a hexadecimal float
+/// ("0x1p-3", which strtod reads). NaN and infinity parse (as strtod does); callers that need
+/// finite values check with std::isfinite.
 std::optional<double> parseDouble(const std::string& text);
 
 /// \brief Parses an angle in radians written as a number or as a multiple of pi:

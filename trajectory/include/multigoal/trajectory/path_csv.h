@@ -17,6 +17,8 @@ Waypoints readPathCsv(const std::string& file, int joints);
 
 /// \brief Writes a path CSV (header q1..qN), atomically.
 void writePathCsv(const Waypoints& path, const std::string& file);
+/// \brief The same text into `out` (an AtomicFile's stream that commits with others).
+void writePathCsv(const Waypoints& path, std::ostream& out);
 
 /// \brief Writes sampled trajectory rows, atomically.
 void writeTrajectoryCsv(const std::vector<TrajectorySample>& samples, const std::string& file);
