@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "multigoal/collision/robot_geometry.h"
 #include "multigoal/collision/scene.h"
@@ -245,15 +246,6 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option) {
   return static_cast<std::uint64_t>(*seed);
 }
 
-void writeRunPath(const std::string& dir, const trajectory::Waypoints* path) {
-  const std::filesystem::path file = std::filesystem::path(dir) / "path.csv";
-  if (path) {
-    trajectory::writePathCsv(*path, file.string());
-  } else if (std::filesystem::is_regular_file(std::filesystem::symlink_status(file))) {
-    std::filesystem::remove(file);
-  }
-}
-
 std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }
 
 nlohmann::json goalJson(const goalsets::GoalConfiguration& goal) {
@@ -300,11 +292,26 @@ nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& con
       {"goal", solved ? goalJson(result.goal) : nullptr}};
 }
 
-void writeRunSummary(const std::string& dir, const nlohmann::json& summary) {
-  AtomicFile file((std::filesystem::path(dir) / "summary.json").string());
+void writeRunFiles(const std::string& dir, const trajectory::Waypoints* path,
+                   const nlohmann::json& summary) {
+  const std::filesystem::path file = std::filesystem::path(dir) / "path.csv";
+  std::optional<AtomicFile> path_file;
+  if (path) {
+    path_file.emplace(file.string());
+    trajectory::writePathCsv(*path, path_file->stream());
+    path_file->finish();
+  }
+  AtomicFile summary_file((std::filesystem::path(dir) / "summary.json").string());
   // Text that is not UTF-8 (a task's name from its file) is written with U+FFFD, not refused.
-  file.stream() << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
-  file.commit();
+  summary_file.stream() << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                        << '\n';
+  summary_file.finish();
+  if (path_file) {
+    path_file->commit();
+  } else if (std::filesystem::is_regular_file(std::filesystem::symlink_status(file))) {
+    std::filesystem::remove(file);
+  }
+  summary_file.commit();
 }
 
 collision::CollisionWorld::Checker parseChecker(const std::string& text,

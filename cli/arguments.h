@@ -125,9 +125,13 @@ double parseSeconds(const std::string& text, const std::string& option);
 /// \brief --checker: "spheres" (the SIMD sphere checker, the default for planning) or "fcl".
 collision::CollisionWorld::Checker parseChecker(const std::string& text, const std::string& option);
 
-/// \brief DIR/path.csv for a solved run; for a run without a path, removes the path.csv an
-/// earlier run left there, so that it never stands beside a no_path summary.
-void writeRunPath(const std::string& dir, const trajectory::Waypoints* path);
+/// \brief DIR/path.csv (for a solved run) and DIR/summary.json (runSummary's, two-space indented,
+/// JSON numbers in the shortest form that reads back, strings escaped by nlohmann-json): both
+/// written whole before either replaces its file (a full disk leaves the earlier pair as it
+/// was); for a run without a path, the path.csv an earlier run left there is removed, so that
+/// it never stands beside a no_path summary.
+void writeRunFiles(const std::string& dir, const trajectory::Waypoints* path,
+                   const nlohmann::json& summary);
 
 /// \brief A double for text output: the shortest text that reads back to it, or "null" when
 /// not finite.
@@ -145,9 +149,5 @@ nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& con
                           std::size_t query, const sampling::PlanResult& result, std::size_t goals,
                           const std::string& select, std::uint64_t seed,
                           const sampling::Budget& budget);
-
-/// \brief Writes DIR/summary.json whole (AtomicFile), two-space indented; JSON numbers in the
-/// shortest form that reads back, strings escaped by nlohmann-json.
-void writeRunSummary(const std::string& dir, const nlohmann::json& summary);
 
 }  // namespace multigoal::cli

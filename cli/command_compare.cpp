@@ -184,7 +184,18 @@ void parseBudget(const CompareOptions& opt, comparison::SweepSpec& spec) {
     spec.checkpoints =
         comparison::timeCheckpoints(opt.time.empty() ? 1.0 : parseSeconds(opt.time, "--time"));
   }
-  if (!opt.checkpoints.empty()) spec.checkpoints = parseList(opt.checkpoints, "--checkpoints");
+  if (!opt.checkpoints.empty()) {
+    const std::vector<double> given = parseList(opt.checkpoints, "--checkpoints");
+    // The last checkpoint is the budget: with --time or --iterations too, they must agree.
+    const std::string budget = !opt.iterations.empty() ? "--iterations" : "--time";
+    if ((!opt.time.empty() || !opt.iterations.empty()) && !given.empty() &&
+        given.back() != spec.checkpoints.back()) {
+      throw UsageError("--checkpoints: the last, " + formatDouble(given.back()) +
+                       ", is the budget, but " + budget + " is " +
+                       formatDouble(spec.checkpoints.back()) + ": give one, or make them agree");
+    }
+    spec.checkpoints = given;
+  }
 }
 
 // --jobs J and --shard I/N.
@@ -358,7 +369,9 @@ Command addMergeCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Directory for the merged runs.csv and its report")
       ->required();
   return [opt](std::ostream& out) {
-    comparison::mergeRuns(opt->inputs, opt->out);
+    for (const auto& w : comparison::mergeRuns(opt->inputs, opt->out)) {
+      std::cerr << "multigoal merge: warning: " << messageText(w, 4000) << '\n';
+    }
     printReport(comparison::writeReport(opt->out), opt->out, out);
     return static_cast<int>(kExitOk);
   };

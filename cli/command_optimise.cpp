@@ -1,6 +1,7 @@
 #include <charconv>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <ostream>
@@ -114,7 +115,6 @@ Command addOptimiseCommand(CLI::App& app) {
     std::filesystem::create_directories(opt->out);
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
-    writeRunPath(opt->out, solved ? &w : nullptr);
     nlohmann::json summary =
         runSummary(task, context, q, result, goals.size(), opt->select, seed, budget);
     // The optimiser's own figures beside the run's.
@@ -128,13 +128,15 @@ Command addOptimiseCommand(CLI::App& app) {
       summary["nearest_goal"] = goalJson(details.nearest_goal);
       summary["nearest_goal_distance"] = details.nearest_goal_distance;
     }
-    writeRunSummary(opt->out, summary);
+    writeRunFiles(opt->out, solved ? &w : nullptr, summary);
     writeRunView(task, context, q, opt->out, opt->view, "multigoal optimise");
-    out << (solved ? "solved" : "no feasible result (" + result.reason + ")") << ": "
-        << details.backend << " " << opt->mode << ", " << goals.size() << " goals, "
-        << details.feasible_starts << "/" << details.starts << " starts feasible, path length "
-        << (solved ? jsonNumber(result.length) : "-") << " rad, " << std::setprecision(3)
-        << result.planning_time << " s; wrote " << opt->out << '\n';
+    // A run without a path is not a result: its line goes to stderr, stdout stays empty (exit 5).
+    std::ostream& said = solved ? out : std::cerr;
+    said << (solved ? "solved" : "multigoal optimise: no feasible result (" + result.reason + ")")
+         << ": " << details.backend << " " << opt->mode << ", " << goals.size() << " goals, "
+         << details.feasible_starts << "/" << details.starts << " starts feasible, path length "
+         << (solved ? jsonNumber(result.length) : "-") << " rad, " << std::setprecision(3)
+         << result.planning_time << " s; wrote " << opt->out << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

@@ -1,6 +1,7 @@
 #include <charconv>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -104,14 +105,16 @@ Command addPlanCommand(CLI::App& app) {
     std::filesystem::create_directories(opt->out);
     const bool solved = result.status == sampling::PlanResult::Status::kSolved;
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
-    writeRunPath(opt->out, solved ? &w : nullptr);
-    writeRunSummary(opt->out,
-                    runSummary(task, context, q, result, goals.size(), opt->select, seed, budget));
+    writeRunFiles(opt->out, solved ? &w : nullptr,
+                  runSummary(task, context, q, result, goals.size(), opt->select, seed, budget));
     writeRunView(task, context, q, opt->out, opt->view, "multigoal plan");
-    out << (solved ? "solved" : "no path (" + result.reason + ")") << ": " << result.planner << ", "
-        << goals.size() << " goals, path length " << (solved ? jsonNumber(result.length) : "-")
-        << " rad, " << result.iterations << " iterations, " << std::setprecision(3)
-        << result.planning_time << " s; wrote " << opt->out << '\n';
+    // A run without a path is not a result: its line goes to stderr, stdout stays empty (exit 5).
+    std::ostream& said = solved ? out : std::cerr;
+    said << (solved ? "solved" : "multigoal plan: no path (" + result.reason + ")") << ": "
+         << result.planner << ", " << goals.size() << " goals, path length "
+         << (solved ? jsonNumber(result.length) : "-") << " rad, " << result.iterations
+         << " iterations, " << std::setprecision(3) << result.planning_time << " s; wrote "
+         << opt->out << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

@@ -10,6 +10,14 @@
 
 #include "multigoal/core/errors.h"
 
+namespace {
+
+// An error's text as one line: a newline or another control character from a file or the
+// command line (a task named "a\nb") shows as '?', so that every error stays one line.
+std::string line(const char* text) { return multigoal::messageText(text, 4000); }
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace multigoal::cli;
   CLI::App app{"multigoal: robot-arm motion planning to a goal set of configurations"};
@@ -46,31 +54,31 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     if (!app.get_subcommands().empty()) name += " " + app.get_subcommands().front()->get_name();
-    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
+    std::cerr << name << ": error: " << line(e.what()) << " (see --help)\n";
     return kExitUsage;
   } catch (const UsageError& e) {
-    std::cerr << name << ": error: " << e.what() << '\n';
+    std::cerr << name << ": error: " << line(e.what()) << '\n';
     return kExitUsage;
   } catch (const multigoal::InvalidArgument& e) {
-    std::cerr << name << ": error: " << e.what() << '\n';
+    std::cerr << name << ": error: " << line(e.what()) << '\n';
     return kExitUsage;
   } catch (const multigoal::DataError& e) {
-    std::cerr << name << ": error: " << e.what() << '\n';
+    std::cerr << name << ": error: " << line(e.what()) << '\n';
     return kExitData;
   } catch (const std::filesystem::filesystem_error& e) {
     // An output directory that cannot be made or a file that cannot be moved: what and why.
     const std::string path = e.path1().empty() ? "" : e.path1().string() + ": ";
-    std::cerr << name << ": error: " << path << e.code().message() << '\n';
+    std::cerr << name << ": error: " << line((path + e.code().message()).c_str()) << '\n';
     return kExitData;
   } catch (const multigoal::Interrupted& e) {
     std::cerr << name << ": interrupted (signal " << e.signal()
               << "); every file written is complete, run it again to finish\n";
     return 128 + e.signal();
   } catch (const std::domain_error& e) {
-    std::cerr << name << ": " << e.what() << '\n';
+    std::cerr << name << ": " << line(e.what()) << '\n';
     return kExitUnreachable;
   } catch (const std::exception& e) {
-    std::cerr << name << ": internal error: " << e.what() << '\n';
+    std::cerr << name << ": internal error: " << line(e.what()) << '\n';
     return kExitInternal;
   }
 }

@@ -109,6 +109,9 @@ Task loadTask(const std::string& path) {
         gp.branch = static_cast<int>(b);
       }
       q.goal_poses.push_back(gp);
+      if (const std::string why = repeatedGoalPose(q.goal_poses); !why.empty()) {
+        file.fail(poses[p], pat, why);
+      }
     }
     if (goal["region"]) {
       const YamlNode region = goal["region"];
@@ -166,6 +169,9 @@ Task singleQueryTask(const std::string& robot, const std::string& tool, const st
                             " is not -1 (every branch) or 0..7");
     }
   }
+  if (const std::string why = repeatedGoalPose(goal_poses); !why.empty()) {
+    throw InvalidArgument(why);
+  }
   Task t;
   t.name = scene.name.empty() ? "scene" : scene.name;
   t.robot = robot;
@@ -219,6 +225,18 @@ collision::CollisionWorld collisionWorld(const Task& t, const TaskContext& c, st
                     messageText(first.other) + ") or move the object");
   }
   return world;
+}
+
+std::string repeatedGoalPose(const std::vector<goalsets::GoalPose>& poses) {
+  for (std::size_t j = 1; j < poses.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      if (poses[i].branch == poses[j].branch && poses[i].X_WT.matrix() == poses[j].X_WT.matrix()) {
+        return "goal pose " + std::to_string(j) + " repeats goal pose " + std::to_string(i) +
+               " (the same pose and IK branch)";
+      }
+    }
+  }
+  return "";
 }
 
 std::string regionProblem(const Query& q) {

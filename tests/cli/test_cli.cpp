@@ -470,6 +470,10 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
   // the same directory, the solved run's path.csv does not stay beside the no_path summary.
   r = run("plan --task cubicle --query 3 --goals 8 --iterations 1 --out " + dir.string());
   EXPECT_EQ(r.code, 5) << r.err;
+  // No result on stdout; the one line that says so on stderr (issue 32).
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("multigoal plan: no path (", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(slurp((dir / "summary.json").string()).find("\"status\": \"no_path\""),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "path.csv"));

@@ -323,6 +323,31 @@ TEST(TaskFiles, AGoalRegionsFreeAxisIsTheToolsYAxis) {
   std::filesystem::remove(path);
 }
 
+// Issue 32: a goal pose given twice was expanded twice (1,536 configurations from one pose
+// given three times): refused at its line.
+TEST(TaskFiles, ARepeatedGoalPoseIsRefused) {
+  std::string text = slurp(kData + "/tasks/cubicle.yaml");
+  const auto poses = text.find("      poses:\n");
+  ASSERT_NE(poses, std::string::npos);
+  const auto first = poses + std::string("      poses:\n").size();
+  const std::string pose = text.substr(first, text.find('\n', first) + 1 - first);
+  text.insert(first + pose.size(), pose);
+  const auto line = std::count(text.begin(), text.begin() + static_cast<long>(first), '\n') + 2;
+  const auto path = multigoal::tests::scratchDir() / "pose_twice.yaml";
+  std::ofstream(path) << text;
+  try {
+    loadTask(path.string());
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(":" + std::to_string(line) + ": "), std::string::npos) << what;
+    EXPECT_NE(what.find("goal pose 1 repeats goal pose 0 (the same pose and IK branch)"),
+              std::string::npos)
+        << what;
+  }
+  std::filesystem::remove(path);
+}
+
 // Issue 32: a goal pose given beside its query's region is refused at the region's line (the
 // continuous optimiser would end at it, off the region); the committed vine's poses all lie on
 // theirs (VineTask above).

@@ -74,6 +74,11 @@ Task singleQueryTask(const std::string& robot, const std::string& tool, const st
                      collision::Scene scene, const Configuration& start,
                      std::vector<goalsets::GoalPose> goal_poses);
 
+/// \brief "" when no goal pose repeats an earlier one (the same pose, to the bit, and the same
+/// branch); else "goal pose J repeats goal pose I": each would be expanded into the same goal
+/// configurations again (1,536 from one pose given three times).
+std::string repeatedGoalPose(const std::vector<goalsets::GoalPose>& poses);
+
 /// \brief The tolerance of a goal pose on its query's region (m for the origin, and for the
 /// rotation's drift off the free axis): the quantised files hold 1e-9.
 inline constexpr double kOnRegionTolerance = 1e-6;
