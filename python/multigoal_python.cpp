@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <initializer_list>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -45,6 +46,72 @@ namespace {
 using kinematics::Configuration;
 using kinematics::Path;
 using kinematics::Pose;
+
+// Arguments taken as Python objects and checked here, so that a wrong type or a value out of
+// range is one ValueError naming the argument (pybind's own conversion would raise TypeError
+// with every signature of the function), with the command line's limits.
+std::string shown(const py::handle& value) {
+  return messageText(py::repr(value).cast<std::string>(), 60);
+}
+
+bool isInteger(const py::handle& value) {
+  return py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value);
+}
+
+// An int (not a bool) from `lo` to `hi`.
+long long integerArg(const py::handle& value, const std::string& name, long long lo, long long hi) {
+  int overflow = 0;
+  const long long v = isInteger(value) ? PyLong_AsLongLongAndOverflow(value.ptr(), &overflow) : 0;
+  if (!isInteger(value) || overflow != 0 || v < lo || v > hi) {
+    throw InvalidArgument(name + ": " + shown(value) + " is not an integer from " +
+                          std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return v;
+}
+
+// A seed: an int from 0 to 2^64 - 1, as the command line's --seed.
+std::uint64_t seedArg(const py::handle& value) {
+  if (isInteger(value)) {
+    const unsigned long long v = PyLong_AsUnsignedLongLong(value.ptr());
+    if (!PyErr_Occurred()) return v;
+    PyErr_Clear();
+  }
+  throw InvalidArgument("seed: " + shown(value) + " is not an integer from 0 to " +
+                        std::to_string(std::numeric_limits<std::uint64_t>::max()));
+}
+
+// A real number (an int or a float, not a string or a bool).
+double numberArg(const py::handle& value, const std::string& name) {
+  if (!(isInteger(value) || py::isinstance<py::float_>(value))) {
+    throw InvalidArgument(name + ": " + shown(value) + " is not a number");
+  }
+  return value.cast<double>();
+}
+
+// A text argument.
+std::string textArg(const py::handle& value, const std::string& name) {
+  if (!py::isinstance<py::str>(value)) {
+    throw InvalidArgument(name + ": " + shown(value) + " is not a string");
+  }
+  return value.cast<std::string>();
+}
+
+// A query index (its range is the task's to check).
+long queryArg(const py::handle& value) {
+  return static_cast<long>(integerArg(value, "query", std::numeric_limits<long>::min(),
+                                      std::numeric_limits<long>::max()));
+}
+
+// A goal count: N (an int or its text) or "all".
+std::string goalsArg(const py::handle& value) {
+  if (isInteger(value)) {
+    return std::to_string(integerArg(value, "goals", 1, std::numeric_limits<long long>::max()));
+  }
+  if (!py::isinstance<py::str>(value)) {
+    throw InvalidArgument("goals: " + shown(value) + " is not a count >= 1 or 'all'");
+  }
+  return value.cast<std::string>();
+}
 
 // A 6-vector of finite joint values from any sequence or array; `what` names it in errors.
 Configuration configuration(const py::handle& value, const char* what) {
@@ -83,6 +150,12 @@ Pose pose(const py::handle& value, const std::string& what) {
     if (!p || !r || p.ndim() != 1 || p.shape(0) != 3 || r.ndim() != 1 || r.shape(0) != 4) {
       throw InvalidArgument(what + ": expected a position of 3 and a quaternion of 4 numbers");
     }
+    // As the command line's poses: within 1000 m.
+    for (py::ssize_t i = 0; i < 3; ++i) {
+      if (!(std::abs(p.at(i)) <= collision::kMaxExtent)) {
+        throw InvalidArgument(what + ": position " + std::to_string(i + 1) + " is beyond 1000 m");
+      }
+    }
     // The library's own checks: finite entries, a quaternion of non-zero length (normalised).
     try {
       return kinematics::poseFromPositionQuaternion(p.at(0), p.at(1), p.at(2), r.at(0), r.at(1),
@@ -100,6 +173,9 @@ Pose pose(const py::handle& value, const std::string& what) {
     for (int j = 0; j < 4; ++j) h(i, j) = m.at(i, j);
   }
   if (!h.allFinite()) throw InvalidArgument(what + ": not finite");
+  if (!(h.topRightCorner<3, 1>().cwiseAbs().maxCoeff() <= collision::kMaxExtent)) {
+    throw InvalidArgument(what + ": position beyond 1000 m");
+  }
   const Eigen::Matrix3d R = h.topLeftCorner<3, 3>();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
       R.determinant() < 0.0 ||
@@ -166,6 +242,10 @@ Path pathFrom(const py::handle& value) {
     for (int j = 0; j < 6; ++j) q[j] = a.at(i, j);
     if (!q.allFinite()) {
       throw InvalidArgument("path: waypoint " + std::to_string(i) + " is not finite");
+    }
+    // As the command line's path files: beyond 100 rad a joint value is a mistake.
+    if (!(q.cwiseAbs().maxCoeff() <= 100.0)) {
+      throw InvalidArgument("path: waypoint " + std::to_string(i) + " has a joint beyond 100 rad");
     }
     path.push_back(q);
   }
@@ -251,9 +331,14 @@ kinematics::Pose sceneToBase(const py::handle& base, const std::string& base_fra
 std::shared_ptr<LoadedTask> buildTask(
     const std::string& robot, const std::string& tool, const std::string& profile,
     const collision::Scene& scene, const py::handle& start, const py::sequence& goal_poses,
-    const std::vector<int>& branches, const py::handle& region_of, int region_samples,
-    std::uint64_t seed, const std::vector<std::pair<std::string, std::string>>& allowed_contacts,
+    const std::vector<int>& branches, const py::handle& region_of,
+    const py::handle& region_samples_arg, const py::handle& seed_arg,
+    const std::vector<std::pair<std::string, std::string>>& allowed_contacts,
     const py::handle& base, const std::string& base_frame) {
+  const std::uint64_t seed = seedArg(seed_arg);
+  const long long region_samples =
+      integerArg(region_samples_arg, "region_samples", std::numeric_limits<long long>::min(),
+                 std::numeric_limits<long long>::max());
   const kinematics::Pose X_DW = sceneToBase(base, base_frame);
   if (!branches.empty() && branches.size() != goal_poses.size()) {
     throw InvalidArgument("branches: " + std::to_string(branches.size()) + " for " +
@@ -279,7 +364,9 @@ std::shared_ptr<LoadedTask> buildTask(
                           (r ? " is not 0..150" : " without a region"));
   }
   if (r && region_samples > 0) {
-    for (const Pose& X : r->sample(region_samples, seed, 0.02)) goals.push_back({X, -1});
+    for (const Pose& X : r->sample(static_cast<int>(region_samples), seed, 0.02)) {
+      goals.push_back({X, -1});
+    }
   }
   for (const auto& [body, object] : allowed_contacts) {
     if (scene.find(object) < 0) {
@@ -353,11 +440,21 @@ goalsets::GoalSet selectGoals(const LoadedTask& t, long k, const std::string& go
   return goalsets::select(all, *selection, count->of(all.size()), seed, q.start);
 }
 
-py::dict plan(const LoadedTask& t, long k, const std::string& planner, const std::string& goals,
-              const std::string& select, std::optional<double> time,
-              std::optional<long long> iterations, std::uint64_t seed) {
+py::dict plan(const LoadedTask& t, const py::handle& query, const py::handle& planner_arg,
+              const py::handle& goals_arg, const py::handle& select_arg, const py::handle& time,
+              const py::handle& iterations, const py::handle& seed_arg) {
+  const long k = queryArg(query);
+  const std::string planner = textArg(planner_arg, "planner");
+  const std::string goals = goalsArg(goals_arg);
+  const std::string select = textArg(select_arg, "select");
+  const std::uint64_t seed = seedArg(seed_arg);
   const auto id = planners::plannerId(planner);
-  const auto budget = budgetOf(time, iterations);
+  const auto budget =
+      budgetOf(time.is_none() ? std::nullopt : std::optional<double>(numberArg(time, "time")),
+               iterations.is_none()
+                   ? std::nullopt
+                   : std::optional<long long>(integerArg(iterations, "iterations", 1,
+                                                         std::numeric_limits<long long>::max())));
   const auto& q = t.query(k);
   auto world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(t.task, t.context, static_cast<std::size_t>(k)));
@@ -468,32 +565,45 @@ PYBIND11_MODULE(multigoal, m) {
                   "text.")
       .def(
           "add_box",
-          [](collision::Scene& s, const std::string& id, const Eigen::Vector3d& size,
+          [](collision::Scene& s, const py::handle& id, const py::handle& size_arg,
              const py::handle& at) {
-            addObject(s, "box", id, {size.x(), size.y(), size.z()}, "sizes",
-                      collision::Shape::box(size.x(), size.y(), size.z()), at);
+            const auto size =
+                py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(size_arg);
+            if (!size || size.ndim() != 1 || size.shape(0) != 3) {
+              throw InvalidArgument("box '" + textArg(id, "id") + "': size " + shown(size_arg) +
+                                    " is not 3 numbers");
+            }
+            addObject(s, "box", textArg(id, "id"), {size.at(0), size.at(1), size.at(2)}, "sizes",
+                      collision::Shape::box(size.at(0), size.at(1), size.at(2)), at);
           },
           py::arg("id"), py::arg("size"), py::arg("pose"))
       .def(
           "add_sphere",
-          [](collision::Scene& s, const std::string& id, double radius, const py::handle& at) {
-            addObject(s, "sphere", id, {radius}, "radius", collision::Shape::sphere(radius), at);
+          [](collision::Scene& s, const py::handle& id, const py::handle& radius_arg,
+             const py::handle& at) {
+            const double radius = numberArg(radius_arg, "radius");
+            addObject(s, "sphere", textArg(id, "id"), {radius}, "radius",
+                      collision::Shape::sphere(radius), at);
           },
           py::arg("id"), py::arg("radius"), py::arg("pose"))
       .def(
           "add_cylinder",
-          [](collision::Scene& s, const std::string& id, double radius, double length,
-             const py::handle& at) {
-            addObject(s, "cylinder", id, {radius, length}, "radius and length",
+          [](collision::Scene& s, const py::handle& id, const py::handle& radius_arg,
+             const py::handle& length_arg, const py::handle& at) {
+            const double radius = numberArg(radius_arg, "radius");
+            const double length = numberArg(length_arg, "length");
+            addObject(s, "cylinder", textArg(id, "id"), {radius, length}, "radius and length",
                       collision::Shape::cylinder(radius, length), at);
           },
           py::arg("id"), py::arg("radius"), py::arg("length"), py::arg("pose"),
           "A cylinder along its frame's z axis, centred on its origin.")
       .def(
           "add_capsule",
-          [](collision::Scene& s, const std::string& id, double radius, double length,
-             const py::handle& at) {
-            addObject(s, "capsule", id, {radius, length}, "radius and length",
+          [](collision::Scene& s, const py::handle& id, const py::handle& radius_arg,
+             const py::handle& length_arg, const py::handle& at) {
+            const double radius = numberArg(radius_arg, "radius");
+            const double length = numberArg(length_arg, "length");
+            addObject(s, "capsule", textArg(id, "id"), {radius, length}, "radius and length",
                       collision::Shape::capsule(radius, length), at);
           },
           py::arg("id"), py::arg("radius"), py::arg("length"), py::arg("pose"),
@@ -530,8 +640,8 @@ PYBIND11_MODULE(multigoal, m) {
                   "at the scene's origin, as the project's own scenes are).")
       .def(
           "region",
-          [](const LoadedTask& t, long k) -> py::object {
-            const auto& q = t.query(k);
+          [](const LoadedTask& t, const py::handle& query) -> py::object {
+            const auto& q = t.query(queryArg(query));
             if (!q.has_region) return py::none();
             return py::make_tuple(Eigen::Matrix4d(q.region.nominal.matrix()),
                                   Eigen::Vector3d(q.region.free_axis_W));
@@ -551,14 +661,18 @@ PYBIND11_MODULE(multigoal, m) {
       .def_property_readonly("robot", [](const LoadedTask& t) { return t.task.robot; })
       .def("__len__", [](const LoadedTask& t) { return t.task.queries.size(); })
       .def(
-          "start", [](const LoadedTask& t, long k) { return Eigen::VectorXd(t.query(k).start); },
+          "start",
+          [](const LoadedTask& t, const py::handle& query) {
+            return Eigen::VectorXd(t.query(queryArg(query)).start);
+          },
           py::arg("query"))
       .def(
           "goal_set",
-          [](const LoadedTask& t, long k, const std::string& goals, const std::string& select,
-             std::uint64_t seed) {
+          [](const LoadedTask& t, const py::handle& query, const py::handle& goals,
+             const py::handle& select, const py::handle& seed) {
             py::list out;
-            const auto set = selectGoals(t, k, goals, select, seed);
+            const auto set = selectGoals(t, queryArg(query), goalsArg(goals),
+                                         textArg(select, "select"), seedArg(seed));
             for (std::size_t i = 0; i < set.size(); ++i) {
               out.append(goalDict(set[i], static_cast<int>(i)));
             }
@@ -570,7 +684,8 @@ PYBIND11_MODULE(multigoal, m) {
           "random with the seed, each a dict of q, pose, branch, equivalent and rank.")
       .def(
           "check",
-          [](const LoadedTask& t, long k, const py::handle& q) {
+          [](const LoadedTask& t, const py::handle& query, const py::handle& q) {
+            const long k = queryArg(query);
             t.query(k);
             const auto world =
                 tasks::collisionWorld(t.task, t.context, static_cast<std::size_t>(k));
@@ -595,13 +710,14 @@ PYBIND11_MODULE(multigoal, m) {
 
   m.def(
       "optimise",
-      [](const LoadedTask& t, long k, const std::string& mode, const std::string& backend,
-         const std::string& goals, const std::string& select, std::optional<double> time,
-         std::optional<long long> iterations, std::uint64_t seed) {
+      [](const LoadedTask& t, const py::handle& query, const py::handle& mode,
+         const py::handle& backend, const py::handle& goals, const py::handle& select,
+         const py::handle& time, const py::handle& iterations, const py::handle& seed) {
         // The optimiser's registry name: Ipopt is the default and has no suffix.
+        const std::string b = textArg(backend, "backend");
         const std::string name =
-            "optimiser-" + mode + (backend == "ipopt" ? std::string() : "-" + backend);
-        return plan(t, k, name, goals, select, time, iterations, seed);
+            "optimiser-" + textArg(mode, "mode") + (b == "ipopt" ? std::string() : "-" + b);
+        return plan(t, query, py::str(name), goals, select, time, iterations, seed);
       },
       py::arg("task"), py::arg("query"), py::arg("mode") = "discrete", py::arg("backend") = "ipopt",
       py::arg("goals") = "32", py::arg("select") = "closest", py::arg("time") = py::none(),
@@ -611,9 +727,25 @@ PYBIND11_MODULE(multigoal, m) {
 
   m.def(
       "view",
-      [](const LoadedTask& t, long k, const py::list& paths, const std::string& out,
-         const std::optional<std::vector<std::string>>& labels) {
+      [](const LoadedTask& t, const py::handle& query, const py::handle& paths_arg,
+         const py::handle& out_arg, const py::handle& labels_arg) {
+        const long k = queryArg(query);
         t.query(k);
+        const std::string out = textArg(out_arg, "out");
+        if (!py::isinstance<py::list>(paths_arg)) {
+          throw InvalidArgument("paths: " + shown(paths_arg) + " is not a list of N x 6 arrays");
+        }
+        const auto paths = py::reinterpret_borrow<py::list>(paths_arg);
+        std::optional<std::vector<std::string>> labels;
+        if (!labels_arg.is_none()) {
+          if (!py::isinstance<py::list>(labels_arg) && !py::isinstance<py::tuple>(labels_arg)) {
+            throw InvalidArgument("labels: " + shown(labels_arg) + " is not a list of strings");
+          }
+          labels.emplace();
+          for (const auto& l : py::reinterpret_borrow<py::sequence>(labels_arg)) {
+            labels->push_back(textArg(l, "labels"));
+          }
+        }
         if (labels && labels->size() != paths.size()) {
           throw InvalidArgument("labels: " + std::to_string(labels->size()) + " labels for " +
                                 std::to_string(paths.size()) + " paths");
@@ -642,8 +774,13 @@ PYBIND11_MODULE(multigoal, m) {
 
   m.def(
       "time_parameterise",
-      [](const py::handle& path, const std::string& robot, double deviation, double rate,
-         const std::shared_ptr<LoadedTask>& task, long query) {
+      [](const py::handle& path, const py::handle& robot_arg, const py::handle& deviation_arg,
+         const py::handle& rate_arg, const std::shared_ptr<LoadedTask>& task,
+         const py::handle& query_arg) {
+        const std::string robot = textArg(robot_arg, "robot");
+        const double deviation = numberArg(deviation_arg, "deviation");
+        const double rate = numberArg(rate_arg, "rate");
+        const long query = queryArg(query_arg);
         const Path p = pathFrom(path);
         const auto model = task ? task->context.model : kinematics::urModel(robot);
         trajectory::Waypoints w;

@@ -89,7 +89,7 @@ def test_bad_input_raises_with_the_library_s_words(tmp_path):
         scene.add_box("b", [0.1, -1, 0.1], np.eye(4))
     with pytest.raises(ValueError, match="box 'b': sizes must be positive and at most 1000 m"):
         scene.add_box("b", [1e200, 1, 1], np.eye(4))
-    with pytest.raises(ValueError, match="sphere 's' pose: coordinates beyond 1000 m"):
+    with pytest.raises(ValueError, match="sphere 's' pose: position 1 is beyond 1000 m"):
         scene.add_sphere("s", 0.1, ([1e155, 0, 0], [1, 0, 0, 0]))
     scene.add_box("b", [0.1, 0.1, 0.1], np.eye(4))
     with pytest.raises(ValueError, match="'b': id already used"):
@@ -298,3 +298,37 @@ def test_a_moveit_request_plans_to_its_pose_s_whole_goal_set():
     with pytest.raises(ValueError, match="request0002.yaml.missing: cannot open file"):
         mg.Task.from_request("ur5", "gripper", "full", mg.Scene("empty"),
                              str(fixtures / "request0002.yaml") + ".missing")
+
+
+def test_bad_arguments_are_one_line_value_errors():
+    # Issue 32: a wrong type or a value out of range was a TypeError listing every signature
+    # (4-7 lines); each is one ValueError naming the argument, with the command line's limits.
+    task = mg.Task("cubicle")
+    path = np.zeros((2, 6))
+    path[1, 0] = 0.5
+    cases = [
+        (lambda: mg.plan(task, 12, iterations=10, seed=-1), "seed: -1 is not an integer"),
+        (lambda: mg.plan(task, 12, iterations=10, seed=2**64), "seed: 18446744073709551616"),
+        (lambda: mg.plan(task, 12, iterations=2**63), "iterations: 9223372036854775808"),
+        (lambda: mg.plan(task, 1.5, iterations=10), "query: 1.5 is not an integer"),
+        (lambda: mg.plan(task, 12, time="1"), "time: '1' is not a number"),
+        (lambda: mg.plan(task, 12, goals=[5], iterations=10), "goals: [5] is not a count"),
+        (lambda: mg.Scene().add_box("b", [0.1, 0.2], ([0, 0, 0], [1, 0, 0, 0])),
+         "size [0.1, 0.2] is not 3 numbers"),
+        (lambda: mg.Task.build("ur5", "gripper", "full", mg.Scene(), np.zeros(6), [],
+                               region_samples=2**40), "region_samples: 1099511627776 without a region"),
+        (lambda: mg.view(task, 0, (path,), "x.html"), "paths: "),
+        (lambda: mg.view(task, 0, [path], "x.html", labels=[5]), "labels: 5 is not a string"),
+        (lambda: mg.time_parameterise(path * 1e6), "has a joint beyond 100 rad"),
+        (lambda: mg.ik("ur5", ([1e308, 0, 0], [1, 0, 0, 0])), "position 1 is beyond 1000 m"),
+        (lambda: mg.Task.from_request("ur5", "gripper", "full", mg.Scene(),
+                                      str(FIXTURES / "motion_bench_maker" / "request0002.yaml"),
+                                      base=([5000, 0, 0], [1, 0, 0, 0])), "beyond 1000 m"),
+    ]
+    for call, message in cases:
+        with pytest.raises(ValueError) as e:
+            call()
+        assert message in str(e.value), str(e.value)
+        assert "\n" not in str(e.value), str(e.value)
+    # An int is a goal count too.
+    assert len(task.goal_set(12, goals=5)) == 5
