@@ -127,39 +127,41 @@ void expectFullDiskError(const Result& r, const std::string& command, const fs::
   EXPECT_EQ(errors, 1) << r.err;
 }
 
+// Every writer of the command, each with its output on the small disk; `again` changes each
+// one's input (a seed, a count, a rate, a tool) so that it has new content to write.
+std::vector<std::pair<std::string, std::string>> writerCommands(const fs::path& d, bool again) {
+  const std::string fixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
+  const std::string path = (d / "plan" / "path.csv").string();
+  return {
+      {"plan", "plan --task cubicle --query 3 --goals 8 --select random --iterations 1500 --seed " +
+                   std::string(again ? "3" : "2") + " --out " + (d / "plan").string()},
+      {"optimise", "optimise --task cubicle --query 12 --goals " + std::string(again ? "4" : "3") +
+                       " --backend nlopt-auglag --time 100 --out " + (d / "optimise").string()},
+      {"time", "time --task cubicle --query 3 --path " + path + " --rate " + (again ? "60" : "50") +
+                   " --out " + (d / "trajectory.csv").string()},
+      {"generate-task", "generate-task --kind cubicle --seed " + std::string(again ? "2" : "1") +
+                            " --out " + (d / "task.yaml").string()},
+      {"import", "import --dir " + fixtures + " --robot ur5 --tool " +
+                     (again ? "cutter" : "gripper") +
+                     " --base 0 0 0.5 0.7071067811865476 0 0 0.7071067811865476 --out " +
+                     (d / "imported.yaml").string()},
+      {"view", "view --task cubicle --query 3 --path " + path + " --label " +
+                   (again ? "again" : "first") + " --out " + (d / "view.html").string()},
+      {"compare",
+       "compare --task cubicle --planners 'RRTConnect*+S' --goals 1 --select closest "
+       "--iterations 300 --query-list " +
+           std::string(again ? "3,12" : "3") + " --out " + (d / "sweep").string()},
+      {"merge", "merge " + (d / "sweep").string() + " --out " + (d / "merged").string()},
+      {"report", "report " + (d / "sweep").string()},
+  };
+}
+
 TEST(CliFullDisk, EveryWriterFailsInOneLineAndKeepsWhatWasThere) {
   SmallDisk disk(multigoal::tests::scratchDir() / "small_disk");
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
   const fs::path d = disk.dir();
-  const std::string fixtures = std::string(MULTIGOAL_TEST_FIXTURES_DIR) + "/motion_bench_maker";
-  const std::string sweep =
-      "compare --task cubicle --planners 'RRTConnect*+S' --goals 1 --select closest "
-      "--iterations 300 --out " +
-      (d / "sweep").string();
   // Good outputs first, with room to spare.
-  const std::vector<std::pair<std::string, std::string>> writers = {
-      {"plan",
-       "plan --task cubicle --query 3 --goals 8 --select random --iterations 1500 --seed 2 "
-       "--out " +
-           (d / "plan").string()},
-      {"optimise",
-       "optimise --task cubicle --query 12 --goals 3 --backend nlopt-auglag --time 100 "
-       "--out " +
-           (d / "optimise").string()},
-      {"time", "time --task cubicle --query 3 --path " + (d / "plan" / "path.csv").string() +
-                   " --rate 50 --out " + (d / "trajectory.csv").string()},
-      {"generate-task", "generate-task --kind cubicle --out " + (d / "task.yaml").string()},
-      {"import", "import --dir " + fixtures +
-                     " --robot ur5 --tool gripper --base 0 0 0.5 0.7071067811865476 0 0 "
-                     "0.7071067811865476 --out " +
-                     (d / "imported.yaml").string()},
-      {"view", "view --task cubicle --query 3 --path " + (d / "plan" / "path.csv").string() +
-                   " --out " + (d / "view.html").string()},
-      {"compare", sweep + " --query-list 3"},
-      {"merge", "merge " + (d / "sweep").string() + " --out " + (d / "merged").string()},
-      {"report", "report " + (d / "sweep").string()},
-  };
-  for (const auto& [name, command] : writers) {
+  for (const auto& [name, command] : writerCommands(d, false)) {
     const Result r = run(command);
     ASSERT_EQ(r.code, 0) << command << "\n" << r.err;
   }
@@ -168,30 +170,7 @@ TEST(CliFullDisk, EveryWriterFailsInOneLineAndKeepsWhatWasThere) {
 
   // The same writers on a full disk (a second seed, another query: new content to write).
   disk.fill(0);
-  const std::vector<std::pair<std::string, std::string>> again = {
-      {"plan",
-       "plan --task cubicle --query 3 --goals 8 --select random --iterations 1500 --seed 3 "
-       "--out " +
-           (d / "plan").string()},
-      {"optimise",
-       "optimise --task cubicle --query 12 --goals 4 --backend nlopt-auglag --time 100 "
-       "--out " +
-           (d / "optimise").string()},
-      {"time", "time --task cubicle --query 3 --path " + (d / "plan" / "path.csv").string() +
-                   " --rate 60 --out " + (d / "trajectory.csv").string()},
-      {"generate-task",
-       "generate-task --kind cubicle --seed 2 --out " + (d / "task.yaml").string()},
-      {"import", "import --dir " + fixtures +
-                     " --robot ur5 --tool cutter --base 0 0 0.5 0.7071067811865476 0 0 "
-                     "0.7071067811865476 --out " +
-                     (d / "imported.yaml").string()},
-      {"view", "view --task cubicle --query 3 --path " + (d / "plan" / "path.csv").string() +
-                   " --label again --out " + (d / "view.html").string()},
-      {"compare", sweep + " --query-list 3,12"},
-      {"merge", "merge " + (d / "sweep").string() + " --out " + (d / "merged").string()},
-      {"report", "report " + (d / "sweep").string()},
-  };
-  for (const auto& [name, command] : again) {
+  for (const auto& [name, command] : writerCommands(d, true)) {
     expectFullDiskError(run(command), name, d, "No space left on device");
     EXPECT_EQ(changes(before, snapshot(d)), "") << name;
   }

@@ -298,6 +298,22 @@ TEST(TaskFiles, BadInputNamesFileLineQueryAndProblem) {
   }
 }
 
+// Loads `text` as a task file and expects its one-line refusal at `line` with `message` in it.
+void expectRefusedAt(const std::string& text, const std::string& name, long line,
+                     const std::string& message) {
+  const auto path = multigoal::tests::scratchDir() / name;
+  std::ofstream(path) << text;
+  try {
+    loadTask(path.string());
+    ADD_FAILURE() << name << ": no error";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(":" + std::to_string(line) + ": "), std::string::npos) << what;
+    EXPECT_NE(what.find(message), std::string::npos) << what;
+  }
+  std::filesystem::remove(path);
+}
+
 // A goal region turns the tool about its own y axis (the continuous optimiser keeps that axis
 // along the free axis): a free axis off it is refused at its line, not optimised to a wrong end.
 TEST(TaskFiles, AGoalRegionsFreeAxisIsTheToolsYAxis) {
@@ -307,20 +323,8 @@ TEST(TaskFiles, AGoalRegionsFreeAxisIsTheToolsYAxis) {
   ASSERT_NE(at, std::string::npos);
   const auto line = std::count(text.begin(), text.begin() + static_cast<long>(at), '\n') + 1;
   text.replace(at, from.size(), "free_axis: [0, 0, 1]");
-  const auto path = multigoal::tests::scratchDir() / "bad_region.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadTask(path.string());
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find(":" + std::to_string(line) + ": "), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find(".goal.region.free_axis: not the region pose's tool y "
-                                         "axis"),
-              std::string::npos)
-        << e.what();
-  }
-  std::filesystem::remove(path);
+  expectRefusedAt(text, "bad_region.yaml", line,
+                  ".goal.region.free_axis: not the region pose's tool y axis");
 }
 
 // Issue 32: a goal pose given twice was expanded twice (1,536 configurations from one pose
@@ -333,19 +337,8 @@ TEST(TaskFiles, ARepeatedGoalPoseIsRefused) {
   const std::string pose = text.substr(first, text.find('\n', first) + 1 - first);
   text.insert(first + pose.size(), pose);
   const auto line = std::count(text.begin(), text.begin() + static_cast<long>(first), '\n') + 2;
-  const auto path = multigoal::tests::scratchDir() / "pose_twice.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadTask(path.string());
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(":" + std::to_string(line) + ": "), std::string::npos) << what;
-    EXPECT_NE(what.find("goal pose 1 repeats goal pose 0 (the same pose and IK branch)"),
-              std::string::npos)
-        << what;
-  }
-  std::filesystem::remove(path);
+  expectRefusedAt(text, "pose_twice.yaml", line,
+                  "goal pose 1 repeats goal pose 0 (the same pose and IK branch)");
 }
 
 // Issue 32: a goal pose given beside its query's region is refused at the region's line (the
@@ -358,18 +351,8 @@ TEST(TaskFiles, AGoalPoseOffItsRegionIsRefused) {
   ASSERT_NE(at, std::string::npos);
   const auto line = std::count(text.begin(), text.begin() + static_cast<long>(at), '\n') + 1;
   text.insert(at + key.size(), "5");  // the region's x, 5 m further (or more) away
-  const auto path = multigoal::tests::scratchDir() / "region_away.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadTask(path.string());
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(":" + std::to_string(line) + ": "), std::string::npos) << what;
-    EXPECT_NE(what.find(".goal.region: goal pose 0 is not on the goal region ("), std::string::npos)
-        << what;
-  }
-  std::filesystem::remove(path);
+  expectRefusedAt(text, "region_away.yaml", line,
+                  ".goal.region: goal pose 0 is not on the goal region (");
 }
 
 }  // namespace
