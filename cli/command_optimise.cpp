@@ -10,6 +10,7 @@
 #include "arguments.h"
 #include "commands.h"
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/plan.h"
@@ -136,7 +137,7 @@ Command addOptimiseCommand(CLI::App& app) {
          << ": " << details.backend << " " << opt->mode << ", " << goals.size() << " goals, "
          << details.feasible_starts << "/" << details.starts << " starts feasible, path length "
          << (solved ? jsonNumber(result.length) : "-") << " rad, " << std::setprecision(3)
-         << result.planning_time << " s; wrote " << opt->out << '\n';
+         << result.planning_time << " s; wrote " << messageText(opt->out) << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

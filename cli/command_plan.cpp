@@ -114,7 +114,7 @@ Command addPlanCommand(CLI::App& app) {
          << result.planner << ", " << goals.size() << " goals, path length "
          << (solved ? jsonNumber(result.length) : "-") << " rad, " << result.iterations
          << " iterations, " << std::setprecision(3) << result.planning_time << " s; wrote "
-         << opt->out << '\n';
+         << messageText(opt->out) << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

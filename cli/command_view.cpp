@@ -107,12 +107,14 @@ void writeRunView(const tasks::Task& task, const tasks::TaskContext& context, st
         readRun(dir, task.name, query, task.queries[query].id, warnings)};
     view::writeViewPage(page.string(), view::viewData(task, context, query, paths, {}, &warnings));
   } catch (const std::exception& e) {
-    // The run's own outputs are written and stand; the page is an extra.
+    // The run's own outputs are written and stand; the page is an extra, and an earlier run's
+    // page does not stay beside them.
+    if (fs::is_regular_file(fs::symlink_status(page, ignored))) fs::remove(page, ignored);
     std::cerr << command << ": warning: view.html not written: " << messageText(e.what(), 400)
               << '\n';
     return;
   }
-  for (const auto& w : warnings) std::cerr << command << ": warning: " << w << '\n';
+  for (const auto& w : warnings) std::cerr << command << ": warning: " << messageText(w) << '\n';
 }
 
 Command addViewCommand(CLI::App& app) {

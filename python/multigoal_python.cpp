@@ -54,15 +54,25 @@ std::string shown(const py::handle& value) {
   return messageText(py::repr(value).cast<std::string>(), 60);
 }
 
+// An integer: a Python int or anything with __index__ (numpy's integers), not a bool.
 bool isInteger(const py::handle& value) {
-  return py::isinstance<py::int_>(value) && !py::isinstance<py::bool_>(value);
+  return PyIndex_Check(value.ptr()) && !py::isinstance<py::bool_>(value);
+}
+
+// The value as a Python int (numpy's integers through __index__); empty when it is none.
+py::object asInt(const py::handle& value) {
+  if (!isInteger(value)) return py::object();
+  py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+  if (!index) PyErr_Clear();
+  return index;
 }
 
 // An int (not a bool) from `lo` to `hi`.
 long long integerArg(const py::handle& value, const std::string& name, long long lo, long long hi) {
   int overflow = 0;
-  const long long v = isInteger(value) ? PyLong_AsLongLongAndOverflow(value.ptr(), &overflow) : 0;
-  if (!isInteger(value) || overflow != 0 || v < lo || v > hi) {
+  const py::object i = asInt(value);
+  const long long v = i ? PyLong_AsLongLongAndOverflow(i.ptr(), &overflow) : 0;
+  if (!i || overflow != 0 || v < lo || v > hi) {
     throw InvalidArgument(name + ": " + shown(value) + " is not an integer from " +
                           std::to_string(lo) + " to " + std::to_string(hi));
   }
@@ -71,8 +81,8 @@ long long integerArg(const py::handle& value, const std::string& name, long long
 
 // A seed: an int from 0 to 2^64 - 1, as the command line's --seed.
 std::uint64_t seedArg(const py::handle& value) {
-  if (isInteger(value)) {
-    const unsigned long long v = PyLong_AsUnsignedLongLong(value.ptr());
+  if (const py::object i = asInt(value)) {
+    const unsigned long long v = PyLong_AsUnsignedLongLong(i.ptr());
     if (!PyErr_Occurred()) return v;
     PyErr_Clear();
   }
@@ -80,9 +90,10 @@ std::uint64_t seedArg(const py::handle& value) {
                         std::to_string(std::numeric_limits<std::uint64_t>::max()));
 }
 
-// A real number (an int or a float, not a string or a bool).
+// A real number (an int or a float, numpy's too; not a string or a bool).
 double numberArg(const py::handle& value, const std::string& name) {
-  if (!(isInteger(value) || py::isinstance<py::float_>(value))) {
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bool_>(value) ||
+      !(isInteger(value) || PyFloat_Check(value.ptr()) || py::hasattr(value, "__float__"))) {
     throw InvalidArgument(name + ": " + shown(value) + " is not a number");
   }
   return value.cast<double>();
@@ -153,7 +164,8 @@ Pose pose(const py::handle& value, const std::string& what) {
     // As the command line's poses: within 1000 m.
     for (py::ssize_t i = 0; i < 3; ++i) {
       if (!(std::abs(p.at(i)) <= collision::kMaxExtent)) {
-        throw InvalidArgument(what + ": position " + std::to_string(i + 1) + " is beyond 1000 m");
+        throw InvalidArgument(what + ": position " + std::to_string(i + 1) +
+                              " is not a finite number within 1000 m");
       }
     }
     // The library's own checks: finite entries, a quaternion of non-zero length (normalised).
@@ -197,11 +209,13 @@ Pose placed(const py::handle& value, const std::string& what) {
   return X;
 }
 
-// A message as the exception's text; bytes that are not UTF-8 (a file's, quoted in it) are
-// replaced, not allowed to empty the message.
-void raise(PyObject* type, const char* message) {
+// A message as the exception's text, one line (a control character from a file or an argument
+// shown as '?'); bytes that are not UTF-8 (a file's, quoted in it) are replaced, not allowed to
+// empty the message.
+void raise(PyObject* type, const char* raw) {
+  const std::string message = messageText(raw, 4000);
   PyObject* text =
-      PyUnicode_DecodeUTF8(message, static_cast<Py_ssize_t>(std::strlen(message)), "replace");
+      PyUnicode_DecodeUTF8(message.data(), static_cast<Py_ssize_t>(message.size()), "replace");
   PyErr_SetObject(type, text);
   Py_XDECREF(text);
 }

@@ -137,7 +137,13 @@ std::vector<std::string> mergeRuns(const std::vector<std::string>& inputs, const
         static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
     const RunsFile f = readRunsFile(runs_path, checkpoints);
     if (f.order.empty()) warnings.push_back(runs_path + ": no runs (an empty shard?)");
+    const std::string digest = descriptionDigest(text);
     for (const auto& id : f.order) {
+      const std::string& own = f.runs.at(id).front().task_digest;
+      if (!digest.empty() && own != digest) {
+        throw DataError(runs_path + ": run " + id + " is of task content '" + own +
+                        "', its sweep.txt says " + digest);
+      }
       holders[id].push_back(in);
       const std::vector<Row>& rows = f.runs.at(id);
       if (const auto seen = runs.find(id); seen != runs.end()) {

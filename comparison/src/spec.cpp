@@ -140,6 +140,20 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
                                 std::to_string(spec.seeds.size()) + "), more than the " +
                                 std::to_string(kMaxRuns) + " one sweep lists");
   }
+  // A value given twice would list its runs twice: the runs file would hold each run twice.
+  auto once = [](const auto& values, const char* field, auto spell) {
+    std::set<std::string> seen;
+    for (const auto& v : values) {
+      if (!seen.insert(spell(v)).second) {
+        throw SpecError(field,
+                        "'" + spell(v) + "' is given twice (each run would be written twice)");
+      }
+    }
+  };
+  once(spec.planners, "planners", [](const auto& p) { return p.name; });
+  once(spec.selections, "selections", [](auto s) { return std::string(goalsets::toString(s)); });
+  once(spec.goal_counts, "goal_counts", [](const auto& g) { return g.toString(); });
+  once(spec.seeds, "seeds", [](auto s) { return std::to_string(s); });
   if (spec.jobs < 1) throw SpecError("jobs", "must be at least 1");
   if (spec.shards < 1 || spec.shard < 0 || spec.shard >= spec.shards) {
     throw SpecError("shard", std::to_string(spec.shard) + "/" + std::to_string(spec.shards) +
@@ -174,20 +188,29 @@ std::uint64_t runSeed(const RunKey& key) {
   return mixSeeds(key.seed, static_cast<std::uint64_t>(key.query));
 }
 
-std::string sweepDescription(const SweepSpec& spec, const std::string& task_digest) {
+std::string sweepDescription(const SweepSpec& spec, const std::string& task_digest,
+                             const std::string& task_name) {
   return "budget: " + std::string(toString(spec.unit)) +
          "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
          "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\nchecker: " +
          (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") +
-         "\ntask: " + task_digest + "\n";
+         "\ntask: " + task_digest + "\ntask name: " + task_name + "\n";
 }
 
-std::string descriptionDigest(const std::string& description) {
-  static const std::string kKey = "\ntask: ";
-  const auto at = description.find(kKey);
+namespace {
+
+std::string descriptionLine(const std::string& description, const std::string& key) {
+  const std::string line = "\n" + key + ": ";
+  const auto at = description.find(line);
   if (at == std::string::npos) return "";
-  const auto begin = at + kKey.size();
+  const auto begin = at + line.size();
   return description.substr(begin, description.find('\n', begin) - begin);
+}
+
+}  // namespace
+
+std::string descriptionDigest(const std::string& description) {
+  return descriptionLine(description, "task");
 }
 
 std::string descriptionDifference(const std::string& old, const std::string& description) {
@@ -197,6 +220,12 @@ std::string descriptionDifference(const std::string& old, const std::string& des
       return d.empty() ? std::string("none, written before task digests") : messageText(d, 40);
     };
     return "runs of another task (content digest " + shown(a) + " against " + shown(b) + ")";
+  }
+  const std::string n = descriptionLine(old, "task name"),
+                    m = descriptionLine(description, "task name");
+  if (n != m) {
+    return "runs of the same task under another name ('" + messageText(n, 40) + "', not '" +
+           messageText(m, 40) + "': every run's key holds it)";
   }
   std::string summary = old;
   while (!summary.empty() && summary.back() == '\n') summary.pop_back();

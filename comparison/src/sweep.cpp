@@ -97,7 +97,7 @@ void runSweep(const SweepSpec& spec, const std::string& dir,
   // Where each run's path goes: made here, so that a directory that cannot hold them is one
   // error before any run, not a failure in every worker.
   makeRunPathDirectory(dir);
-  claimDirectory(dir, sweepDescription(spec, loaded.digest));
+  claimDirectory(dir, sweepDescription(spec, loaded.digest, loaded.task.name));
   const std::string runs_path = (fs::path(dir) / "runs.csv").string();
   const std::set<std::string> done_ids =
       resumeRunsFile(runs_path, spec.checkpoints.size(), loaded.digest);

@@ -670,6 +670,8 @@ TEST(CompareErrors, SweepDirectoriesNeitherLoseNorDuplicateRows) {
       {"--jobs 4294967297", "--jobs: '4294967297' is not a count from 1 to 1024"},
       {"--seeds 0-9223372036854775807",
        "--seeds: '0-9223372036854775807' has more than 1000000 seeds"},
+      // Issue 32: a value given twice listed its runs twice, and the directory was refused after.
+      {"--seeds 1,1", "--seeds: '1' is given twice (each run would be written twice)"},
       // Issue 32: --checkpoints used to override the budget without a word.
       {"--checkpoints 10,50",
        "--checkpoints: the last, 50, is the budget, but --iterations is 100: give one, or make "
@@ -766,6 +768,17 @@ TEST(CompareErrors, ATaskIsKnownByItsContentNotItsName) {
   r = run(tiny(copy.string(), dir));
   EXPECT_EQ(exitCode(r), 0) << r.err;
   EXPECT_NE(r.err.find("1/1 runs (1 from before)"), std::string::npos) << r.err;
+  // The same content under another name: every run's key holds the name, so it is refused
+  // rather than run again beside the old runs.
+  std::string renamed_text = slurp(copy);
+  renamed_text.replace(renamed_text.find("name: cubicle"), 13, "name: shelf");
+  const fs::path renamed = scratch() / "shelf_renamed.yaml";
+  std::ofstream(renamed) << renamed_text;
+  r = run(tiny(renamed.string(), dir));
+  EXPECT_EQ(exitCode(r), 3) << r.err;
+  EXPECT_NE(r.err.find("holds runs of the same task under another name ('cubicle', not 'shelf'"),
+            std::string::npos)
+      << r.err;
 
   const fs::path other = scratch() / "by_content_2";
   ASSERT_EQ(exitCode(run(tiny(second.string(), other))), 0);

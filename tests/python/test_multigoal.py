@@ -89,7 +89,7 @@ def test_bad_input_raises_with_the_library_s_words(tmp_path):
         scene.add_box("b", [0.1, -1, 0.1], np.eye(4))
     with pytest.raises(ValueError, match="box 'b': sizes must be positive and at most 1000 m"):
         scene.add_box("b", [1e200, 1, 1], np.eye(4))
-    with pytest.raises(ValueError, match="sphere 's' pose: position 1 is beyond 1000 m"):
+    with pytest.raises(ValueError, match="sphere 's' pose: position 1 is not a finite number within 1000 m"):
         scene.add_sphere("s", 0.1, ([1e155, 0, 0], [1, 0, 0, 0]))
     scene.add_box("b", [0.1, 0.1, 0.1], np.eye(4))
     with pytest.raises(ValueError, match="'b': id already used"):
@@ -320,15 +320,16 @@ def test_bad_arguments_are_one_line_value_errors():
         (lambda: mg.view(task, 0, (path,), "x.html"), "paths: "),
         (lambda: mg.view(task, 0, [path], "x.html", labels=[5]), "labels: 5 is not a string"),
         (lambda: mg.time_parameterise(path * 1e6), "has a joint beyond 100 rad"),
-        (lambda: mg.ik("ur5", ([1e308, 0, 0], [1, 0, 0, 0])), "position 1 is beyond 1000 m"),
+        (lambda: mg.ik("ur5", ([1e308, 0, 0], [1, 0, 0, 0])), "position 1 is not a finite number within 1000 m"),
         (lambda: mg.Task.from_request("ur5", "gripper", "full", mg.Scene(),
                                       str(FIXTURES / "motion_bench_maker" / "request0002.yaml"),
-                                      base=([5000, 0, 0], [1, 0, 0, 0])), "beyond 1000 m"),
+                                      base=([5000, 0, 0], [1, 0, 0, 0])), "not a finite number within 1000 m"),
     ]
     for call, message in cases:
         with pytest.raises(ValueError) as e:
             call()
         assert message in str(e.value), str(e.value)
         assert "\n" not in str(e.value), str(e.value)
-    # An int is a goal count too.
+    # An int is a goal count too, and numpy's integers are integers.
     assert len(task.goal_set(12, goals=5)) == 5
+    assert len(task.goal_set(np.int64(12), goals=np.int64(5), seed=np.uint64(3))) == 5

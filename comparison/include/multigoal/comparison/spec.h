@@ -112,14 +112,16 @@ std::uint64_t runSeed(const RunKey& key);
 /// \brief What fixes a sweep directory's meaning (sweep.txt): budget unit, checkpoints, goal
 /// pool, checker and the task's content digest (tasks::taskDigest). Runs of two sweeps with
 /// different descriptions never share a file.
-std::string sweepDescription(const SweepSpec& spec, const std::string& task_digest);
+std::string sweepDescription(const SweepSpec& spec, const std::string& task_digest,
+                             const std::string& task_name);
 
 /// \brief The task digest a sweep description records; "" for one written before digests.
 std::string descriptionDigest(const std::string& description);
 
 /// \brief Why the runs of description `old` are not those of `description`, in words: "runs of
-/// another task (content digest A against B)" when their task digests differ, else "a sweep
-/// with other checkpoints or goals (OLD on one line)".
+/// another task (content digest A against B)" when their task digests differ, "runs of the same
+/// task under another name" when only its name does, else "a sweep with other checkpoints or
+/// goals (OLD on one line)".
 std::string descriptionDifference(const std::string& old, const std::string& description);
 
 /// \brief The default checkpoints of a time budget: 0.1, 0.2, 0.5, 1, 2, 5 and 10 s below it,
