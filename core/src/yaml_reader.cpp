@@ -74,6 +74,9 @@ std::uint32_t lineOf(const YAML::Mark& mark) {
 // is walked again wherever a reader meets it, so nested aliases ("a billion laughs") would take
 // exponential time in every reader: each node carries its expanded size (saturated just above
 // `budget`), and the document is refused when the root's is beyond the budget.
+// Empty documents read after a file's one document before the file is refused.
+constexpr int kMaxEmptyDocuments = 16;
+
 // Notes whether a further document holds anything, and builds nothing. An empty one (the
 // "---" that `ros2 topic echo` writes after each message) holds nothing.
 class NextDocument : public YAML::EventHandler {
@@ -336,11 +339,18 @@ YamlFile::YamlFile(std::string path) : path_(std::move(path)) {
     YAML::Parser parser(in);
     parser.HandleNextDocument(builder);
     // A second document ("---" and more) would be ignored: refused, so that nothing in the
-    // file is; empty ones after the first are nothing to ignore.
-    for (NextDocument next; parser.HandleNextDocument(next);) {
+    // file is; empty ones after the first are nothing to ignore. yaml-cpp can report empty
+    // documents without end on some malformed input (found by the fuzzer), so a few are read.
+    NextDocument next;
+    for (int more = 0; parser.HandleNextDocument(next); ++more) {
       if (next.content) {
         throw DataError(path_ + ":" + std::to_string(next.line) +
                         ": a second YAML document; a file holds one");
+      }
+      if (more >= kMaxEmptyDocuments) {
+        throw DataError(path_ + ":" + std::to_string(next.line) + ": more than " +
+                        std::to_string(kMaxEmptyDocuments) +
+                        " empty YAML documents after the first");
       }
     }
   } catch (const YAML::DeepRecursion& e) {
