@@ -5,10 +5,10 @@
 #include <ceres/ceres.h>
 #include <algorithm>
 
-#include <chrono>
 #include <cmath>
 
 #include "multigoal/core/errors.h"
+#include "multigoal/core/stopwatch.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/optimisation/backends.h"
 
@@ -105,7 +105,7 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   if (problem.continuous()) {
     throw InvalidArgument("the Ceres backend solves the discrete mode only (end point fixed)");
   }
-  const auto begin = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const int n = problem.segments();
   Path q = problem.path(x0);  // q[0] start, q[n] end: held constant
   ceres::Problem cp;
@@ -175,7 +175,7 @@ SolveResult solveCeres(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   }
   result.converged = result.reason == StopReason::kConverged;
   result.message = summary.message;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  result.seconds = clock.seconds();
   return result;
 }
 

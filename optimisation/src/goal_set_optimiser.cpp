@@ -1,7 +1,7 @@
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/core/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 #include "multigoal/collision/path_referee.h"
@@ -242,10 +242,8 @@ OptimisationResult optimiseToGoalSet(
   if (const std::string why = unsupportedMode(options.backend, options.mode); !why.empty()) {
     throw InvalidArgument(why);
   }
-  const auto begin = std::chrono::steady_clock::now();
-  const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  };
+  const Stopwatch clock;
+  const auto elapsed = [&clock] { return clock.seconds(); };
   Starts starts{world, start, goals, options, options.problem, std::nullopt};
   if (options.use_distance_field && !starts.problem.field) {
     starts.problem.field =

@@ -7,13 +7,13 @@
 // used: tol, the acceptable-point test (below), max_iter, max_cpu_time,
 // hessian_approximation, linear_solver mumps, print_level 0, sb yes.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 #include <limits>
 
+#include "multigoal/core/stopwatch.h"
 #include "multigoal/optimisation/backends.h"
 
 namespace multigoal::optimisation {
@@ -260,7 +260,7 @@ const char* messageOf(Ipopt::SolverReturn s) {
 
 SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
                        const SolverOptions& options) {
-  const auto begin = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   Ipopt::SmartPtr<TrajectoryNlp> nlp =
       new TrajectoryNlp(problem, x0, options.use_constraints,
                         options.hessian == HessianApproximation::kBanded, options.on_iterate);
@@ -302,7 +302,7 @@ SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
     return result;
   }
   app->OptimizeTNLP(nlp);  // its outcome: nlp->status_, from finalize_solution
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  result.seconds = clock.seconds();
   result.x = nlp->solution_.size() == x0.size() ? nlp->solution_ : x0;
   result.cost = nlp->final_cost_;
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); IsValid(stats)) {

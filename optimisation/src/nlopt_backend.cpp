@@ -1,12 +1,12 @@
 // NLopt backends on the same problem: SLSQP with the clearance inequalities and goal
 // equalities, or the augmented Lagrangian (AUGLAG) around L-BFGS. NLopt writes inequalities
 // as c(x) <= 0, so they are negated.
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <nlopt.hpp>
 
+#include "multigoal/core/stopwatch.h"
 #include "multigoal/optimisation/backends.h"
 
 namespace multigoal::optimisation {
@@ -70,7 +70,7 @@ void equalities(unsigned m, double* result, unsigned n, const double* x, double*
 
 SolveResult solveNlopt(const TrajectoryProblem& problem, const Eigen::VectorXd& x0,
                        const SolverOptions& options, bool auglag) {
-  const auto begin = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const auto n = static_cast<unsigned>(problem.variables());
   nlopt::opt opt(auglag ? nlopt::AUGLAG : nlopt::LD_SLSQP, n);
   if (auglag) {
@@ -122,7 +122,7 @@ SolveResult solveNlopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   result.cost = problem.cost(result.x, nullptr);
   result.iterations = context.evaluations;
   result.evaluations = context.evaluations;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  result.seconds = clock.seconds();
   return result;
 }
 

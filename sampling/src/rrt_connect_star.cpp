@@ -1,4 +1,5 @@
 #include "multigoal/sampling/rrt_connect_star.h"
+#include "multigoal/core/stopwatch.h"
 
 #include <unordered_map>
 
@@ -6,7 +7,6 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -714,21 +714,16 @@ void RRTConnectStar::reportImprovement() const {
 
 ob::PlannerStatus RRTConnectStar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
-  const auto start_time = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   // Times are since the first solve() call's start, summed over calls: a run in slices (the
   // comparison's checkpoints) keeps one clock.
   const double offset = solve_seconds_;
-  const std::function<double()> elapsed = [&] {
-    return offset +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-  };
+  const std::function<double()> elapsed = [&] { return offset + clock.seconds(); };
   struct AddToClock {
     double& total;
-    std::chrono::steady_clock::time_point begin;
-    ~AddToClock() {
-      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    }
-  } add_to_clock{solve_seconds_, start_time};
+    const Stopwatch& clock;
+    ~AddToClock() { total += clock.seconds(); }
+  } add_to_clock{solve_seconds_, clock};
   if (!start_tree_ && !plantTrees()) return ob::PlannerStatus::INVALID_START;
   // No valid goal configuration: nothing to grow, now or in a later call.
   if (goals_.empty()) return ob::PlannerStatus::INVALID_GOAL;
