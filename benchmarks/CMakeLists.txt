@@ -13,7 +13,7 @@ target_link_libraries(bench_trajectory PRIVATE multigoal::trajectory benchmark::
 
 # Not a Google Benchmark: a program whose tables go into the README.
 add_executable(bench_planners bench_planners.cpp)
-target_link_libraries(bench_planners PRIVATE multigoal::sampling multigoal::tasks
+target_link_libraries(bench_planners PRIVATE multigoal::planners multigoal::tasks
                       multigoal_warnings)
 
 add_executable(bench_optimiser bench_optimiser.cpp)
@@ -22,5 +22,5 @@ target_link_libraries(bench_optimiser PRIVATE multigoal::planners multigoal::tas
 
 # Not a Google Benchmark: RRTConnect*+S's anytime behaviour on goal sets, with its counters.
 add_executable(bench_convergence bench_convergence.cpp)
-target_link_libraries(bench_convergence PRIVATE multigoal::sampling multigoal::tasks
+target_link_libraries(bench_convergence PRIVATE multigoal::planners multigoal::tasks
                       multigoal_warnings)

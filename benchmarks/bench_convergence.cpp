@@ -12,14 +12,15 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "multigoal/core/stopwatch.h"
+#include "multigoal/planners/query.h"
+#include "multigoal/planners/registry.h"
 #include "multigoal/sampling/ompl_adapters.h"
-#include "multigoal/sampling/planner_factory.h"
 #include "multigoal/sampling/rrt_connect_star.h"
 #include "multigoal/tasks/task.h"
 
@@ -79,32 +80,34 @@ int main(int argc, char** argv) {
   checkpoints.push_back(iterations);
 
   for (std::size_t k : queries) {
-    auto world =
-        std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, k));
-    if (!fcl) world->setChecker(collision::CollisionWorld::Checker::kSpheres);
-    const auto& start = task.queries[k].start;
-    const goalsets::GoalSet computed = tasks::goalSet(task, context, k);
-    std::vector<goalsets::GoalConfiguration> pool;
-    for (const auto& g : computed) {
-      if (world->isValid(g.q)) pool.push_back(g);
-    }
-    const goalsets::GoalSet all(pool, computed.flangePoses());
     for (const auto& goals_text : split(goals_arg, ',')) {
-      const std::size_t n = goals_text == "all" ? all.size() : std::stoul(goals_text);
       for (const auto& seed_text : split(seeds_arg, ',')) {
-        const std::uint64_t seed = std::stoull(seed_text);
-        const goalsets::GoalSet goals =
-            goalsets::select(all, *goalsets::parseSelection(select), n, seed + 1000 * k, start);
+        // The query as `multigoal plan` and a sweep's run prepare it (goals and seed alike).
+        planners::GoalChoice choice;
+        choice.select = *goalsets::parseSelection(select);
+        choice.count = *goalsets::GoalCount::parse(goals_text);
+        choice.seed = std::stoull(seed_text);
+        const planners::PreparedQuery query =
+            planners::prepareQuery(task, context, k, choice,
+                                   fcl ? collision::CollisionWorld::Checker::kFcl
+                                       : collision::CollisionWorld::Checker::kSpheres);
+        const auto& start = query.start;
+        const goalsets::GoalSet& goals = query.goals;
+        const std::uint64_t seed = choice.seed;
         double bound = 1e300;
         for (const auto& g : goals) bound = std::min(bound, (g.q - start).norm());
-        const sampling::Problem problem = sampling::makeProblem(world, start, goals);
+        const sampling::Problem problem = sampling::makeProblem(query.world, start, goals);
         ompl::base::PlannerPtr planner;
         if (options_arg.empty()) {
-          planner = sampling::makePlanner(planner_name, problem.si, seed, 0);
+          planners::PlannerSettings settings;
+          settings.seed = query.seed;
+          planner = planners::makePlanner(
+              planners::plannerId(planner_name, planners::Family::kSampling), problem.si, settings);
         } else {
-          // name=value,... over RRTConnect*+S's options (ablations).
+          // name=value,... over RRTConnect*+S's own options: an ablation of the planner's
+          // internals, which the registry does not expose.
           sampling::RRTConnectStar::Options o;
-          o.seed = seed;
+          o.seed = query.seed;
           for (const auto& kv : split(options_arg, ',')) {
             const auto eq = kv.find('=');
             const std::string key = kv.substr(0, eq);
@@ -127,7 +130,7 @@ int main(int argc, char** argv) {
         }
         std::printf("%s,%zu,%s,%s,%llu,%.3f", task_name.c_str(), k, select.c_str(),
                     goals_text.c_str(), static_cast<unsigned long long>(seed), bound);
-        const auto t0 = std::chrono::steady_clock::now();
+        const Stopwatch clock;
         for (std::uint64_t c : checkpoints) {
           ours->setMaxIterations(c);
           planner->solve(ompl::base::plannerNonTerminatingCondition());
@@ -138,8 +141,7 @@ int main(int argc, char** argv) {
             std::printf(",-");
           }
         }
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double seconds = clock.seconds();
         const int g = ours->bestGoal();
         std::printf(",rank=%d,it=%llu,%.2fs\n", g < 0 ? 0 : goals[static_cast<std::size_t>(g)].rank,
                     static_cast<unsigned long long>(ours->iterations()), seconds);
@@ -152,8 +154,8 @@ int main(int argc, char** argv) {
                << s.start_vertices << " V_goal " << s.goal_vertices << " connect " << s.connections
                << "/" << s.connect_attempts << " shortcuts " << s.shortcuts_accepted << "/"
                << s.shortcuts_tried << " rewires " << s.rewires << " motions " << s.motion_checks
-               << " best_sc " << s.best_shortcuts << " goal_sc " << s.goal_shortcuts
-               << " goal_ext " << s.goal_extensions << "\n  goal-root vertices:";
+               << " best_sc " << s.best_shortcuts << " goal_sc " << s.goal_shortcuts << " goal_ext "
+               << s.goal_extensions << "\n  goal-root vertices:";
           for (auto v : s.goal_root_vertices) line << ' ' << v;
           std::printf("%s\n", line.str().c_str());
         }

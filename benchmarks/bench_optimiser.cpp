@@ -19,7 +19,6 @@
 // found in the fraction F (default 0.25) of --time, which the sampling counts against (per
 // query and to the first feasible result; not per start).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -27,8 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "multigoal/core/stopwatch.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/plan.h"
+#include "multigoal/planners/query.h"
 #include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/sampling/paths_to_goals.h"
 #include "multigoal/tasks/task.h"
@@ -121,31 +122,31 @@ int main(int argc, char** argv) {
             (static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries) +
              offset) %
             task.queries.size();
-        const auto world = tasks::collisionWorld(task, context, k);
+        // The query as `multigoal optimise --checker fcl --seed 1` prepares it.
+        planners::GoalChoice choice;
+        choice.select = *goalsets::parseSelection(select);
+        choice.count = goalsets::GoalCount(goals);
+        const planners::PreparedQuery query = planners::prepareQuery(
+            task, context, k, choice, collision::CollisionWorld::Checker::kFcl);
+        const auto& world = *query.world;
+        const auto& set = query.goals;
         const auto& q = task.queries[k];
-        const auto all = tasks::goalSet(task, context, k);
-        const auto set =
-            select == "random" ? all.random(goals, 1, q.start) : all.closest(q.start, goals);
-        optimisation::OptimiserOptions options = planners::taskOptions(context, q);
-        options.backend = *backend;
-        options.mode = mode;
+        optimisation::OptimiserOptions options = query.optimiser;
         options.use_distance_field = !exact;
         options.solver.use_constraints = constraints;
         options.solver.max_iterations = iterations;
         options.prune_by_bound = prune;
         options.random_via_starts = vias;
         options.cheapest_initial_first = cheapest;
-        options.max_seconds = seconds;
         options.solver.hessian = hessian;
+        double budget_seconds = seconds;
         // Sampled starts: RRTConnect+S to `sampled` distinct goals, one after another within
         // the share; their time comes out of the optimiser's budget and is counted.
         double sampling_seconds = 0.0;
         std::size_t sampled_paths = 0;
         if (sampled > 0) {
-          const auto begin = std::chrono::steady_clock::now();
-          const auto elapsed = [&] {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-          };
+          const Stopwatch clock;
+          const auto elapsed = [&clock] { return clock.seconds(); };
           // The sampling planners' checker, as `multigoal plan` sets it.
           auto sampling_world = std::make_shared<collision::CollisionWorld>(world);
           sampling_world->setChecker(collision::CollisionWorld::Checker::kSpheres);
@@ -157,9 +158,14 @@ int main(int argc, char** argv) {
           for (const auto& p : paths) options.initial_paths.push_back(p.path);
           sampled_paths = paths.size();
           sampling_seconds = elapsed();
-          options.max_seconds = seconds - sampling_seconds;
+          budget_seconds = seconds - sampling_seconds;
         }
-        auto r = optimisation::optimiseToGoalSet(world, q.start, set, options);
+        // The run on the one road (the registry's optimiser, the referee); its details from the
+        // optimiser's own result.
+        optimisation::OptimisationResult r;
+        planners::plan(query, planners::plannerId(planners::optimiserName(mode, *backend)),
+                       planners::Budget::ofSeconds(std::max(1e-6, budget_seconds)), {}, &options,
+                       &r);
         r.seconds += sampling_seconds;
         for (auto& point : r.progress) point.first += sampling_seconds;
         solved += r.status == optimisation::OptimisationResult::Status::kSolved ? 1 : 0;

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "multigoal/sampling/plan.h"
-#include "multigoal/sampling/planner_factory.h"
+#include "multigoal/planners/plan.h"
+#include "multigoal/planners/query.h"
 #include "multigoal/tasks/task.h"
 
 namespace {
@@ -104,13 +104,14 @@ int main(int argc, char** argv) {
   }
   int queries = 8;
   double seconds = 5.0;
-  std::vector<std::string> planners = sampling::plannerNames();
+  std::vector<std::string> names =
+      multigoal::planners::plannerNames(multigoal::planners::Family::kSampling);
   std::string out = "bench_planners.csv";
   bool fcl = false;  // --checker fcl: FCL for every check instead of the sphere checker
   for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
     if (args[i] == "--queries") queries = std::stoi(args[i + 1]);
     if (args[i] == "--time") seconds = std::stod(args[i + 1]);
-    if (args[i] == "--planners") planners = split(args[i + 1], ',');
+    if (args[i] == "--planners") names = split(args[i + 1], ',');
     if (args[i] == "--out") out = args[i + 1];
     if (args[i] == "--checker") fcl = args[i + 1] == "fcl";
   }
@@ -124,15 +125,17 @@ int main(int argc, char** argv) {
     for (int i = 0; i < queries; ++i) {
       const std::size_t k =
           static_cast<std::size_t>(i) * task.queries.size() / static_cast<std::size_t>(queries);
-      auto world =
-          std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, k));
-      if (!fcl) world->setChecker(collision::CollisionWorld::Checker::kSpheres);
-      const auto& start = task.queries[k].start;
-      const auto goals = tasks::goalSet(task, context, k).closest(start, 32);
-      for (const auto& planner : planners) {
-        const sampling::Problem problem = sampling::makeProblem(world, start, goals);
-        const auto r = sampling::plan(problem, planner, sampling::Budget{seconds, 0}, k + 1);
-        const bool solved = r.status == sampling::PlanResult::Status::kSolved;
+      // The query as `multigoal plan --query K --goals 32 --seed 1` prepares it.
+      planners::GoalChoice choice;
+      choice.count = goalsets::GoalCount(32);
+      const auto query = planners::prepareQuery(task, context, k, choice,
+                                                fcl ? collision::CollisionWorld::Checker::kFcl
+                                                    : collision::CollisionWorld::Checker::kSpheres);
+      for (const auto& planner : names) {
+        const auto r =
+            planners::plan(query, planners::plannerId(planner, planners::Family::kSampling),
+                           planners::Budget::ofSeconds(seconds));
+        const bool solved = r.solved();
         csv << name << ',' << k << ',' << planner << ',' << (solved ? 1 : 0) << ','
             << (solved ? r.time_to_first_solution : -1.0);
         for (double t : kCheckpoints) {

@@ -13,7 +13,7 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/pose.h"
-#include "multigoal/sampling/plan.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task_digest.h"
 #include "multigoal/trajectory/path_csv.h"
@@ -234,10 +234,10 @@ std::size_t parseQueryIndex(const std::string& text, std::size_t count, const st
   return static_cast<std::size_t>(*k);
 }
 
-std::size_t parseGoalCount(const std::string& text, const std::string& option) {
+goalsets::GoalCount parseGoalCount(const std::string& text, const std::string& option) {
   const auto n = goalsets::GoalCount::parse(text);
   if (!n) throw UsageError(option + ": '" + text + "' is not an integer >= 1 or 'all'");
-  return n->of(std::numeric_limits<std::size_t>::max());
+  return *n;
 }
 
 std::uint64_t parseSeed(const std::string& text, const std::string& option) {
@@ -256,21 +256,21 @@ nlohmann::json goalJson(const goalsets::GoalConfiguration& goal) {
 }
 
 nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& context,
-                          std::size_t query, const sampling::PlanResult& result, std::size_t goals,
+                          std::size_t query, const planners::PlanResult& result, std::size_t goals,
                           const std::string& select, std::uint64_t seed,
-                          const sampling::Budget& budget) {
-  const bool solved = result.status == sampling::PlanResult::Status::kSolved;
+                          const planners::Budget& budget) {
+  const bool solved = result.solved();
   nlohmann::json progress = nlohmann::json::array();
   for (const auto& p : result.progress) {
     progress.push_back({{"time", p.time}, {"cost", p.cost}, {"goal_rank", p.rank}});
   }
   const bool first = result.time_to_first_solution >= 0;
   nlohmann::json spent;
-  if (budget.iterations > 0) {
-    spent = {{"iterations", budget.iterations}};
+  if (budget.byIterations()) {
+    spent = {{"iterations", budget.iterations()}};
   } else {
-    spent = {{"seconds", std::isfinite(budget.seconds) ? nlohmann::json(budget.seconds)
-                                                       : nlohmann::json(nullptr)}};
+    spent = {{"seconds",
+              budget.isUnbounded() ? nlohmann::json(nullptr) : nlohmann::json(budget.seconds())}};
   }
   return {
       {"status", solved ? "solved" : "no_path"},
@@ -316,20 +316,38 @@ void writeRunFiles(const std::string& dir, const trajectory::Waypoints* path,
 
 collision::CollisionWorld::Checker parseChecker(const std::string& text,
                                                 const std::string& option) {
-  if (text == "spheres") return collision::CollisionWorld::Checker::kSpheres;
-  if (text == "fcl") return collision::CollisionWorld::Checker::kFcl;
+  if (const auto checker = collision::parseChecker(text)) return *checker;
   throw UsageError(option + ": '" + text + "' is not one of spheres, fcl");
 }
 
 double parseSeconds(const std::string& text, const std::string& option) {
   const auto t = parseDouble(text);
-  if (!t || !std::isfinite(*t) || !(*t > 0.0)) {
-    throw UsageError(option + ": '" + text + "' is not a positive number of seconds");
-  }
-  if (*t > sampling::Budget::kMaxSeconds) {
-    throw UsageError(option + ": '" + text + "' is more than the longest budget, 1e6 s");
-  }
+  const std::string why =
+      t ? planners::Budget::secondsProblem(*t) : "is not a positive number of seconds";
+  if (!why.empty()) throw UsageError(option + ": '" + text + "' " + why);
   return *t;
+}
+
+void requireGoals(const planners::PreparedQuery& prepared, const std::string& query,
+                  bool colliding) {
+  if (!prepared.goals.empty()) return;
+  throw DataError("query " + query +
+                  (colliding ? ": no goal configuration"
+                             : ": no collision-free goal configuration (--with-colliding-goals "
+                               "takes every one)"));
+}
+
+planners::Budget parseBudget(const std::string& time, const std::string& iterations) {
+  if (!time.empty() && !iterations.empty()) {
+    throw UsageError("--time and --iterations: give one budget, not both");
+  }
+  if (!iterations.empty()) {
+    const auto n = parseInteger(iterations);
+    if (!n || *n < 1) throw UsageError("--iterations: '" + iterations + "' is not an integer >= 1");
+    return planners::Budget::ofIterations(static_cast<std::uint64_t>(*n));
+  }
+  if (!time.empty()) return planners::Budget::ofSeconds(parseSeconds(time, "--time"));
+  return planners::Budget{};
 }
 
 }  // namespace multigoal::cli

@@ -12,7 +12,7 @@
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/types.h"
-#include "multigoal/sampling/plan.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path.h"
 
@@ -113,14 +113,21 @@ void writeRunView(const tasks::Task& task, const tasks::TaskContext& context, st
 /// \brief A query index in 0..count-1 given to `option`.
 std::size_t parseQueryIndex(const std::string& text, std::size_t count, const std::string& option);
 
-/// \brief --goals: an integer >= 1, or "all" (the largest size_t).
-std::size_t parseGoalCount(const std::string& text, const std::string& option);
+/// \brief --goals: an integer >= 1, or "all".
+goalsets::GoalCount parseGoalCount(const std::string& text, const std::string& option);
 
 /// \brief --seed: an integer >= 0.
 std::uint64_t parseSeed(const std::string& text, const std::string& option);
 
-/// \brief A positive, finite number of seconds; UsageError otherwise.
+/// \brief A positive, finite number of seconds, at most the longest budget; UsageError otherwise.
 double parseSeconds(const std::string& text, const std::string& option);
+
+/// \brief DataError when the prepared query `query` has no goal configuration to plan to.
+void requireGoals(const planners::PreparedQuery& prepared, const std::string& query,
+                  bool colliding);
+
+/// \brief A run's budget from --time and --iterations (at most one given; neither: one second).
+planners::Budget parseBudget(const std::string& time, const std::string& iterations);
 
 /// \brief --checker: "spheres" (the SIMD sphere checker, the default for planning) or "fcl".
 collision::CollisionWorld::Checker parseChecker(const std::string& text, const std::string& option);
@@ -146,8 +153,8 @@ nlohmann::json goalJson(const goalsets::GoalConfiguration& goal);
 /// planning time, time to first solution, iterations, budget (seconds: null when unbounded),
 /// progress with goal ranks, the goal reached.
 nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& context,
-                          std::size_t query, const sampling::PlanResult& result, std::size_t goals,
+                          std::size_t query, const planners::PlanResult& result, std::size_t goals,
                           const std::string& select, std::uint64_t seed,
-                          const sampling::Budget& budget);
+                          const planners::Budget& budget);
 
 }  // namespace multigoal::cli

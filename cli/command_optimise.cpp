@@ -14,12 +14,12 @@
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/plan.h"
+#include "multigoal/planners/query.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
-namespace {}  // namespace
 
 Command addOptimiseCommand(CLI::App& app) {
   struct Options {
@@ -36,6 +36,7 @@ Command addOptimiseCommand(CLI::App& app) {
     bool constraints = false;
     bool exact = false;
     std::string checker = "spheres";
+    bool colliding = false;
     SingleQuery single;  // optimising without a task file: one query built from these
   };
   auto opt = std::make_shared<Options>();
@@ -66,6 +67,8 @@ Command addOptimiseCommand(CLI::App& app) {
   cmd->add_option("--checker", opt->checker,
                   "Checker of the result: spheres (SIMD, conservative) | fcl (exact)")
       ->capture_default_str();
+  cmd->add_flag("--with-colliding-goals", opt->colliding,
+                "Choose goals from every goal configuration, not only the collision-free ones");
 
   return [opt](std::ostream& out) {
     const tasks::Task task = taskOrQuery(opt->task, opt->single);
@@ -80,44 +83,40 @@ Command addOptimiseCommand(CLI::App& app) {
     if (const std::string why = optimisation::unsupportedMode(*backend, *mode); !why.empty()) {
       throw UsageError("--backend " + why);
     }
-    const std::size_t count = parseGoalCount(opt->goals, "--goals");
+    const goalsets::GoalCount count = parseGoalCount(opt->goals, "--goals");
     const auto selection = goalsets::parseSelection(opt->select);
     if (!selection || *selection == goalsets::Selection::kAll) {
       throw UsageError("--select: '" + opt->select + "' is not one of closest, random");
     }
-    const std::uint64_t seed = parseSeed(opt->seed, "--seed");
-    double seconds = std::numeric_limits<double>::infinity();  // every start runs
-    if (opt->time != "inf") seconds = parseSeconds(opt->time, "--time");
+    planners::GoalChoice choice;
+    choice.select = *selection;
+    choice.count = count;
+    choice.seed = parseSeed(opt->seed, "--seed");
+    choice.collision_free = !opt->colliding;
+    const planners::Budget budget =
+        opt->time == "inf" ? planners::Budget::unbounded()  // every start runs
+                           : planners::Budget::ofSeconds(parseSeconds(opt->time, "--time"));
 
     const auto checker = parseChecker(opt->checker, "--checker");
     const tasks::TaskContext context = tasks::loadContext(task);
-    auto world =
-        std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, q));
-    world->setChecker(checker);
-    const auto& query = task.queries[q];
-    if (const std::string why = collision::startProblem(*world, query.start); !why.empty()) {
-      invalidStart(opt->single, opt->query, why);
-    }
-    const goalsets::GoalSet goals =
-        goalsets::select(tasks::goalSet(task, context, q), *selection, count, seed, query.start);
+    const planners::PreparedQuery query = planners::prepareQuery(task, context, q, choice, checker);
+    if (!query.start_problem.empty()) invalidStart(opt->single, opt->query, query.start_problem);
+    requireGoals(query, opt->query, opt->colliding);
     // The road `plan` takes (the registry's planner, the exact referee on every path), with the
     // optimiser's own options; its mode and backend are the planner's name.
-    optimisation::OptimiserOptions options = planners::taskOptions(context, query);
+    optimisation::OptimiserOptions options = query.optimiser;
     options.solver.use_constraints = opt->constraints;
     options.use_distance_field = !opt->exact;
-    sampling::Budget budget;
-    budget.seconds = seconds;
     optimisation::OptimisationResult details;
-    const sampling::PlanResult result =
-        planners::plan(sampling::makeProblem(world, query.start, goals),
-                       planners::plannerId(planners::optimiserName(*mode, *backend)), budget, seed,
-                       {}, options, &details);
+    const planners::PlanResult result =
+        planners::plan(query, planners::plannerId(planners::optimiserName(*mode, *backend)), budget,
+                       {}, &options, &details);
 
     std::filesystem::create_directories(opt->out);
-    const bool solved = result.status == sampling::PlanResult::Status::kSolved;
+    const bool solved = result.solved();
     const trajectory::Waypoints w(result.path.begin(), result.path.end());
     nlohmann::json summary =
-        runSummary(task, context, q, result, goals.size(), opt->select, seed, budget);
+        runSummary(task, context, q, result, query.goals.size(), opt->select, choice.seed, budget);
     // The optimiser's own figures beside the run's.
     summary["cost"] = solved ? nlohmann::json(details.cost) : nullptr;
     summary["starts"] = details.starts;
@@ -134,7 +133,7 @@ Command addOptimiseCommand(CLI::App& app) {
     // A run without a path is not a result: its line goes to stderr, stdout stays empty (exit 5).
     std::ostream& said = solved ? out : std::cerr;
     said << (solved ? "solved" : "multigoal optimise: no feasible result (" + result.reason + ")")
-         << ": " << details.backend << " " << opt->mode << ", " << goals.size() << " goals, "
+         << ": " << details.backend << " " << opt->mode << ", " << query.goals.size() << " goals, "
          << details.feasible_starts << "/" << details.starts << " starts feasible, path length "
          << (solved ? jsonNumber(result.length) : "-") << " rad, " << std::setprecision(3)
          << result.planning_time << " s; wrote " << messageText(opt->out) << '\n';

@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
-#include "multigoal/sampling/plan.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task.h"
 
@@ -121,7 +121,7 @@ Command addGenerateCommand(CLI::App& app) {
     if (opt->kind == "cubicle") {
       task = tasks::generateCubicleTask(seed);
     } else if (opt->kind == "vine") {
-      const auto reach = sampling::reachabilityWithin(kReachIterations);
+      const auto reach = planners::reachabilityWithin(kReachIterations);
       auto counted = [test = reach.test, dropped](const collision::CollisionWorld& world,
                                                   const kinematics::Configuration& start,
                                                   const goalsets::GoalSet& goals) {

@@ -31,6 +31,7 @@
 #include "multigoal/kinematics/inverse_kinematics.h"
 #include "multigoal/kinematics/pose.h"
 #include "multigoal/planners/plan.h"
+#include "multigoal/planners/query.h"
 #include "multigoal/planners/registry.h"
 #include "multigoal/sampling/ompl_adapters.h"
 #include "multigoal/tasks/moveit_request.h"
@@ -271,9 +272,12 @@ py::dict goalDict(const goalsets::GoalConfiguration& g, int index) {
   d["index"] = index;
   d["q"] = Eigen::VectorXd(g.q);
   d["pose"] = g.pose_index;
+  d["ik_index"] = g.ik_index;
+  d["equivalent_index"] = g.equivalent_index;
+  d["rank"] = g.rank;
+  // The names before 2026-12-24, kept for one release.
   d["branch"] = g.ik_index;
   d["equivalent"] = g.equivalent_index;
-  d["rank"] = g.rank;
   return d;
 }
 
@@ -421,63 +425,69 @@ std::shared_ptr<LoadedTask> requestTask(const std::string& robot, const std::str
   return t;
 }
 
-sampling::Budget budgetOf(std::optional<double> time, std::optional<long long> iterations) {
-  if (time && iterations) throw InvalidArgument("time and iterations: give one budget, not both");
-  sampling::Budget budget;
-  if (iterations) {
-    if (*iterations < 1) throw InvalidArgument("iterations: must be at least 1");
-    budget.iterations = static_cast<std::uint64_t>(*iterations);
-  } else if (time) {
-    if (!(*time > 0.0) || !std::isfinite(*time)) {
-      throw InvalidArgument("time: must be a positive number of seconds");
-    }
-    if (*time > sampling::Budget::kMaxSeconds) {
-      throw InvalidArgument("time: more than the longest budget, 1e6 s");
-    }
-    budget.seconds = *time;
-  } else {
-    throw InvalidArgument("give a budget: time=SECONDS or iterations=N");
+// A run's budget from time= and iterations=: one of them, by the Budget's one rule.
+planners::Budget budgetOf(const py::handle& time, const py::handle& iterations) {
+  if (!time.is_none() && !iterations.is_none()) {
+    throw InvalidArgument("time and iterations: give one budget, not both");
   }
-  return budget;
+  if (!iterations.is_none()) {
+    return planners::Budget::ofIterations(static_cast<std::uint64_t>(
+        integerArg(iterations, "iterations", 1, std::numeric_limits<long long>::max())));
+  }
+  if (time.is_none()) throw InvalidArgument("give a budget: time=SECONDS or iterations=N");
+  const double seconds = numberArg(time, "time");
+  if (const std::string why = planners::Budget::secondsProblem(seconds); !why.empty()) {
+    throw InvalidArgument("time: " + shown(time) + " " + why);
+  }
+  return planners::Budget::ofSeconds(seconds);
 }
 
-goalsets::GoalSet selectGoals(const LoadedTask& t, long k, const std::string& goals,
-                              const std::string& select, std::uint64_t seed) {
-  const auto& q = t.query(k);
+// The query prepared as `multigoal plan` prepares it: the same goals for the same choice.
+planners::PreparedQuery prepared(const LoadedTask& t, const py::handle& query,
+                                 const py::handle& goals_arg, const py::handle& select_arg,
+                                 const py::handle& seed_arg, const py::handle& collision_free,
+                                 const py::handle& checker_arg) {
+  const long k = queryArg(query);
+  t.query(k);
+  const std::string goals = goalsArg(goals_arg);
   const auto count = goalsets::GoalCount::parse(goals);
   if (!count) throw InvalidArgument("goals: '" + goals + "' is not a number >= 1 or 'all'");
+  const std::string select = textArg(select_arg, "select");
   const auto selection = goalsets::parseSelection(select);
   if (!selection || *selection == goalsets::Selection::kAll) {
     throw InvalidArgument("select: '" + select + "' is not one of closest, random");
   }
-  const auto all = tasks::goalSet(t.task, t.context, static_cast<std::size_t>(k));
-  return goalsets::select(all, *selection, count->of(all.size()), seed, q.start);
+  if (!py::isinstance<py::bool_>(collision_free)) {
+    throw InvalidArgument("collision_free: " + shown(collision_free) + " is not True or False");
+  }
+  const std::string checker = textArg(checker_arg, "checker");
+  const auto parsed = collision::parseChecker(checker);
+  if (!parsed) throw InvalidArgument("checker: '" + checker + "' is not one of spheres, fcl");
+  planners::GoalChoice choice;
+  choice.select = *selection;
+  choice.count = *count;
+  choice.seed = seedArg(seed_arg);
+  choice.collision_free = collision_free.cast<bool>();
+  return planners::prepareQuery(t.task, t.context, static_cast<std::size_t>(k), choice, *parsed);
 }
 
 py::dict plan(const LoadedTask& t, const py::handle& query, const py::handle& planner_arg,
               const py::handle& goals_arg, const py::handle& select_arg, const py::handle& time,
-              const py::handle& iterations, const py::handle& seed_arg) {
-  const long k = queryArg(query);
+              const py::handle& iterations, const py::handle& seed_arg,
+              const py::handle& collision_free, const py::handle& checker) {
   const std::string planner = textArg(planner_arg, "planner");
-  const std::string goals = goalsArg(goals_arg);
-  const std::string select = textArg(select_arg, "select");
-  const std::uint64_t seed = seedArg(seed_arg);
   const auto id = planners::plannerId(planner);
-  const auto budget =
-      budgetOf(time.is_none() ? std::nullopt : std::optional<double>(numberArg(time, "time")),
-               iterations.is_none()
-                   ? std::nullopt
-                   : std::optional<long long>(integerArg(iterations, "iterations", 1,
-                                                         std::numeric_limits<long long>::max())));
-  const auto& q = t.query(k);
-  auto world = std::make_shared<collision::CollisionWorld>(
-      tasks::collisionWorld(t.task, t.context, static_cast<std::size_t>(k)));
-  if (const std::string why = collision::startProblem(*world, q.start); !why.empty()) {
-    throw InvalidArgument("query " + std::to_string(k) + ": " + why);
+  const planners::Budget budget = budgetOf(time, iterations);
+  const planners::PreparedQuery q =
+      prepared(t, query, goals_arg, select_arg, seed_arg, collision_free, checker);
+  if (!q.start_problem.empty()) {
+    throw InvalidArgument("query " + std::to_string(q.index) + ": " + q.start_problem);
   }
-  const goalsets::GoalSet set = selectGoals(t, k, goals, select, seed);
-  if (set.empty()) throw InvalidArgument("query " + std::to_string(k) + ": no goal configuration");
-  sampling::PlanResult r;
+  if (q.goals.empty()) {
+    throw InvalidArgument("query " + std::to_string(q.index) +
+                          ": no goal configuration to plan to (collision_free=False takes all)");
+  }
+  planners::PlanResult r;
   {
     // Planning holds no Python object, so other Python threads run meanwhile; but Debian's
     // sequential MUMPS (Ipopt's) keeps global state, so the optimiser and the hybrid, which may
@@ -486,18 +496,19 @@ py::dict plan(const LoadedTask& t, const py::handle& query, const py::handle& pl
     static std::mutex solver;
     std::unique_lock<std::mutex> one_at_a_time(solver, std::defer_lock);
     if (id.family != planners::Family::kSampling) one_at_a_time.lock();
-    const sampling::Problem problem = sampling::makeProblem(world, q.start, set);
-    r = planners::plan(problem, id, budget, seed, {}, planners::taskOptions(t.context, q));
+    r = planners::plan(q, id, budget);
   }
-  const bool solved = r.status == sampling::PlanResult::Status::kSolved;
+  const bool solved = r.solved();
   py::dict d;
   d["solved"] = solved;
   d["reason"] = r.reason;
   d["planner"] = r.planner;
   d["path"] = solved ? py::object(pathArray(r.path)) : py::object(py::none());
-  d["length"] = solved ? py::object(py::float_(r.length)) : py::object(py::none());
+  d["path_length"] = solved ? py::object(py::float_(r.length)) : py::object(py::none());
+  d["length"] = d["path_length"];  // the name before 2026-12-24; kept for one release
   d["goal"] = solved ? py::object(goalDict(r.goal, r.goal_index)) : py::object(py::none());
-  d["goals"] = set.size();
+  d["goals"] = q.goals.size();
+  d["seed"] = q.seed;
   d["planning_time"] = r.planning_time;
   d["time_to_first_solution"] = r.time_to_first_solution >= 0
                                     ? py::object(py::float_(r.time_to_first_solution))
@@ -683,19 +694,21 @@ PYBIND11_MODULE(multigoal, m) {
       .def(
           "goal_set",
           [](const LoadedTask& t, const py::handle& query, const py::handle& goals,
-             const py::handle& select, const py::handle& seed) {
+             const py::handle& select, const py::handle& seed, const py::handle& collision_free,
+             const py::handle& checker) {
             py::list out;
-            const auto set = selectGoals(t, queryArg(query), goalsArg(goals),
-                                         textArg(select, "select"), seedArg(seed));
+            const auto set = prepared(t, query, goals, select, seed, collision_free, checker).goals;
             for (std::size_t i = 0; i < set.size(); ++i) {
               out.append(goalDict(set[i], static_cast<int>(i)));
             }
             return out;
           },
           py::arg("query"), py::arg("goals") = "all", py::arg("select") = "closest",
-          py::arg("seed") = 1,
-          "The query's goal configurations: N (or 'all') selected closest to the start or at "
-          "random with the seed, each a dict of q, pose, branch, equivalent and rank.")
+          py::arg("seed") = 1, py::arg("collision_free") = true, py::arg("checker") = "spheres",
+          "The goal configurations plan() hands the planner for the same arguments: N (or "
+          "'all') of the query's (collision_free: only those valid by the checker) closest to "
+          "the start or at random with the run's seed, each a dict of q, pose, ik_index, "
+          "equivalent_index and rank.")
       .def(
           "check",
           [](const LoadedTask& t, const py::handle& query, const py::handle& q) {
@@ -711,31 +724,47 @@ PYBIND11_MODULE(multigoal, m) {
           py::arg("query"), py::arg("q"),
           "(valid, 'valid' or why not, [(body, other), ...]) for q in the query's scene.");
 
-  m.def("plan", &plan, py::arg("task"), py::arg("query"), py::arg("planner") = "RRTConnect*+S",
-        py::arg("goals") = "32", py::arg("select") = "closest", py::arg("time") = py::none(),
-        py::arg("iterations") = py::none(), py::arg("seed") = 1,
+  m.def("plan", &plan, py::arg("task"), py::arg("query"),
+        py::arg("planner") = planners::kDefaultPlanner, py::arg("goals") = "32",
+        py::arg("select") = "closest", py::arg("time") = py::none(),
+        py::arg("iterations") = py::none(), py::arg("seed") = 1, py::arg("collision_free") = true,
+        py::arg("checker") = "spheres",
         "Plans a query of the task to its goal set with any planner of the registry "
         "(multigoal.planners()), within time=SECONDS (at most 1e6) or iterations=N (runs that "
         "repeat bit for bit for a seed with RRTConnect*+S, the optimiser and the hybrid; OMPL's "
         "BIT* family seeds itself from the clock). "
-        "Returns a dict: solved, reason, planner, path (N x 6 array), length (rad), goal "
-        "(index, q, pose, branch, equivalent, rank), goals, planning_time, "
+        "The query is prepared as `multigoal plan` prepares it (goals chosen from the "
+        "collision-free ones by the checker, the run's seed mixed from seed and query), so the "
+        "same arguments give the CLI's path. Returns a dict: solved, reason, planner, path "
+        "(N x 6 array), path_length (rad; alias length), goal (index, q, pose, ik_index, "
+        "equivalent_index, rank), goals, seed (the run's), planning_time, "
         "time_to_first_solution, iterations, progress [(time, length, rank)].");
 
   m.def(
       "optimise",
-      [](const LoadedTask& t, const py::handle& query, const py::handle& mode,
-         const py::handle& backend, const py::handle& goals, const py::handle& select,
-         const py::handle& time, const py::handle& iterations, const py::handle& seed) {
-        // The optimiser's registry name: Ipopt is the default and has no suffix.
-        const std::string b = textArg(backend, "backend");
-        const std::string name =
-            "optimiser-" + textArg(mode, "mode") + (b == "ipopt" ? std::string() : "-" + b);
-        return plan(t, query, py::str(name), goals, select, time, iterations, seed);
+      [](const LoadedTask& t, const py::handle& query, const py::handle& mode_arg,
+         const py::handle& backend_arg, const py::handle& goals, const py::handle& select,
+         const py::handle& time, const py::handle& iterations, const py::handle& seed,
+         const py::handle& collision_free, const py::handle& checker) {
+        // The optimiser's registry name, as the registry spells it.
+        const std::string mode_text = textArg(mode_arg, "mode");
+        const std::string b = textArg(backend_arg, "backend");
+        const auto mode = optimisation::parseGoalMode(mode_text);
+        if (!mode) {
+          throw InvalidArgument("mode: '" + mode_text + "' is not one of discrete, continuous");
+        }
+        const auto backend = optimisation::parseBackend(b);
+        if (!backend) {
+          throw InvalidArgument("backend: '" + b +
+                                "' is not one of ipopt, nlopt, nlopt-auglag, ceres");
+        }
+        return plan(t, query, py::str(planners::optimiserName(*mode, *backend)), goals, select,
+                    time, iterations, seed, collision_free, checker);
       },
       py::arg("task"), py::arg("query"), py::arg("mode") = "discrete", py::arg("backend") = "ipopt",
       py::arg("goals") = "32", py::arg("select") = "closest", py::arg("time") = py::none(),
-      py::arg("iterations") = py::none(), py::arg("seed") = 1,
+      py::arg("iterations") = py::none(), py::arg("seed") = 1, py::arg("collision_free") = true,
+      py::arg("checker") = "spheres",
       "The goal-set optimiser (mode discrete or continuous; backend ipopt, nlopt, nlopt-auglag "
       "or ceres) through plan(): the same result dict.");
 
@@ -785,6 +814,9 @@ PYBIND11_MODULE(multigoal, m) {
   m.def(
       "planners", [] { return planners::plannerNames(); },
       "Every planner name, of the three families.");
+  m.def(
+      "planner_table", [] { return planners::plannerTable(); },
+      "Every planner as (name, what it is), the registry's order.");
 
   m.def(
       "time_parameterise",

@@ -1,7 +1,7 @@
 find_package(ompl REQUIRED)
 multigoal_add_library(sampling
   SOURCES src/ompl_adapters.cpp src/rrt_connect_star.cpp src/restarting_rrt_connect.cpp
-          src/planner_factory.cpp src/plan.cpp src/paths_to_goals.cpp
+          src/planner_factory.cpp src/paths_to_goals.cpp
   PUBLIC_DEPS multigoal::collision multigoal::goalsets ${OMPL_LIBRARIES})
 # OMPL 1.5's headers trip -Wpedantic: include them as system headers.
 target_include_directories(multigoal_sampling SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -578,6 +578,16 @@ std::vector<PairDistance> CollisionWorld::selfDistances(const Configuration& q,
   return out;
 }
 
+std::optional<CollisionWorld::Checker> parseChecker(const std::string& text) {
+  if (text == "spheres") return CollisionWorld::Checker::kSpheres;
+  if (text == "fcl") return CollisionWorld::Checker::kFcl;
+  return std::nullopt;
+}
+
+const char* toString(CollisionWorld::Checker checker) {
+  return checker == CollisionWorld::Checker::kSpheres ? "spheres" : "fcl";
+}
+
 std::string startProblem(const CollisionWorld& world, const Configuration& start) {
   const ValidityReport report = world.check(start);
   return report.valid ? "" : "start configuration is invalid: " + report.describe();

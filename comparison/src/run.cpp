@@ -10,7 +10,7 @@
 #include "multigoal/kinematics/path_length.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/plan.h"
-#include "multigoal/sampling/plan.h"
+#include "multigoal/planners/query.h"
 #include "multigoal/trajectory/path.h"
 #include "multigoal/trajectory/path_csv.h"
 #include "multigoal/trajectory/time_optimal.h"
@@ -35,49 +35,18 @@ double executionTime(const kinematics::Path& path, const kinematics::UrModel& mo
   return checked.trajectory->duration();
 }
 
-// The goal configurations of a run: the pool selection draws from (the collision-free ones by
-// default), the pool ranked from the start, and the run's N of them.
-struct RunGoals {
-  goalsets::GoalSet pool, ranked, selected;
-};
-
-RunGoals runGoals(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,
-                  const collision::CollisionWorld& world) {
-  const auto& start = loaded.task.queries.at(key.query).start;
-  const goalsets::GoalSet computed = tasks::goalSet(loaded.task, loaded.context, key.query);
-  std::vector<goalsets::GoalConfiguration> pool;
-  for (const auto& g : computed) {
-    if (!spec.collision_free_goals || world.isValid(g.q)) pool.push_back(g);
-  }
-  RunGoals goals{goalsets::GoalSet(pool, computed.flangePoses()), {}, {}};
-  goals.ranked = goals.pool.rankedFrom(start);
-  goals.selected = goalsets::select(goals.pool, key.select, key.goals.of(goals.pool.size()),
-                                    runSeed(key), start);
-  return goals;
-}
-
-// The run itself, by whichever family the registry says the planner is of; with no goal
-// configuration left (none collision-free) it fails at every checkpoint without planning.
-sampling::PlanResult planRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,
-                             const std::shared_ptr<const collision::CollisionWorld>& world,
-                             const goalsets::GoalSet& goals,
+// The run itself, by whichever family the registry says the planner is of, on the query
+// prepared as every caller prepares it; with no goal configuration (none collision-free) it
+// fails at every checkpoint without planning.
+planners::PlanResult planRun(const RunKey& key, const SweepSpec& spec,
+                             const planners::PreparedQuery& query,
                              const std::function<void(const std::string&)>& warn) {
-  const auto& query = loaded.task.queries.at(key.query);
-  if (goals.empty()) {
-    sampling::PlanResult none;
-    none.snapshots.resize(spec.checkpoints.size());
-    return none;
-  }
-  sampling::Budget budget;
-  if (spec.unit == BudgetUnit::kIterations) {
-    budget.iterations = static_cast<std::uint64_t>(spec.checkpoints.back());
-  } else {
-    budget.seconds = spec.checkpoints.back();
-  }
-  const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
-  sampling::PlanResult r =
-      planners::plan(problem, planners::plannerId(key.planner), budget, runSeed(key),
-                     spec.checkpoints, planners::taskOptions(loaded.context, query));
+  const planners::Budget budget =
+      spec.unit == BudgetUnit::kIterations
+          ? planners::Budget::ofIterations(static_cast<std::uint64_t>(spec.checkpoints.back()))
+          : planners::Budget::ofSeconds(spec.checkpoints.back());
+  planners::PlanResult r =
+      planners::plan(query, planners::plannerId(key.planner), budget, spec.checkpoints);
   if (r.referee_rejections > 0 && warn) {
     // A checker let a path through that FCL's exact re-check refuses: a bug, shown at once.
     warn(std::to_string(r.referee_rejections) + " path(s) of run " + key.id() +
@@ -103,18 +72,21 @@ void makeRunPathDirectory(const std::string& dir) {
 std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const LoadedTask& loaded,
                             const std::function<void(const std::string&)>& warn,
                             kinematics::Path* path) {
-  const auto& start = loaded.task.queries.at(key.query).start;
-  auto world = std::make_shared<collision::CollisionWorld>(
-      tasks::collisionWorld(loaded.task, loaded.context, key.query));
-  world->setChecker(spec.checker);
-  const RunGoals goals = runGoals(key, spec, loaded, *world);
-  const sampling::PlanResult run = planRun(key, spec, loaded, world, goals.selected, warn);
+  planners::GoalChoice choice;
+  choice.select = key.select;
+  choice.count = key.goals;
+  choice.seed = key.seed;
+  choice.collision_free = spec.collision_free_goals;
+  const planners::PreparedQuery query =
+      planners::prepareQuery(loaded.task, loaded.context, key.query, choice, spec.checker);
+  const auto& start = query.start;
+  const planners::PlanResult run = planRun(key, spec, query, warn);
   auto nearest = [&](const goalsets::GoalSet& set) {
     return set.empty() ? 0.0 : (set[set.nearest(start)].q - start).norm();
   };
 
   // One row per checkpoint, from the best path then.
-  const collision::PathReferee referee(*world);
+  const collision::PathReferee referee(*query.world);
   std::vector<Row> rows;
   const kinematics::Path* previous = nullptr;
   double previous_time = 0.0;
@@ -122,9 +94,9 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
     const auto& s = run.snapshots[c];
     Row row;
     row.key = key;
-    row.goal_count = goals.selected.size();
-    row.lower_bound = nearest(goals.selected);
-    row.lower_bound_all = nearest(goals.pool);
+    row.goal_count = query.goals.size();
+    row.lower_bound = nearest(query.goals);
+    row.lower_bound_all = nearest(query.pool);
     row.task_digest = loaded.digest;
     row.budget = spec.unit;
     row.checkpoint = spec.checkpoints[c];
@@ -138,7 +110,7 @@ std::vector<Row> executeRun(const RunKey& key, const SweepSpec& spec, const Load
         previous = &s.path;
       }
       row.execution_time = previous_time;
-      row.goal_rank = goals.ranked[goals.ranked.nearest(s.path.back())].rank;
+      row.goal_rank = query.ranked[query.ranked.nearest(s.path.back())].rank;
       row.time_to_first = run.time_to_first_solution;
     }
     rows.push_back(row);

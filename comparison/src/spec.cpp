@@ -8,9 +8,9 @@
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/core/random.h"
+#include "multigoal/planners/budget.h"
+#include "multigoal/planners/query.h"
 #include "multigoal/planners/registry.h"
-#include "multigoal/sampling/plan.h"
-#include "multigoal/sampling/planner_factory.h"
 
 namespace multigoal::comparison {
 
@@ -49,7 +49,7 @@ std::vector<planners::PlannerId> parsePlanners(const std::vector<std::string>& n
   std::vector<planners::PlannerId> out;
   for (const auto& name : names) {
     const auto id = planners::parsePlanner(name);
-    if (!id) throw SpecError("planners", sampling::unknownPlanner(name, planners::plannerNames()));
+    if (!id) throw SpecError("planners", planners::unknownPlanner(name));
     out.push_back(*id);
   }
   return out;
@@ -81,7 +81,7 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
     // A PlannerId built by hand, not by the registry, names nothing the registry makes.
     const auto known = planners::parsePlanner(p.name);
     if (!known) {
-      throw SpecError("planners", sampling::unknownPlanner(p.name, planners::plannerNames()));
+      throw SpecError("planners", planners::unknownPlanner(p.name));
     }
     if (*known != p) {
       throw SpecError("planners", "'" + p.name +
@@ -102,7 +102,7 @@ void validate(const SweepSpec& spec, const tasks::Task& task) {
       throw SpecError("checkpoints",
                       "must be positive and increasing, got " + joinNumbers(spec.checkpoints));
     }
-    if (spec.unit == BudgetUnit::kSeconds && c > sampling::Budget::kMaxSeconds) {
+    if (spec.unit == BudgetUnit::kSeconds && c > planners::Budget::kMaxSeconds) {
       throw SpecError("checkpoints",
                       "beyond the longest time budget, 1e6 s, got " + formatNumber(c));
     }
@@ -184,17 +184,15 @@ std::vector<RunKey> enumerateRuns(const SweepSpec& spec, const std::string& task
   return runs;
 }
 
-std::uint64_t runSeed(const RunKey& key) {
-  return mixSeeds(key.seed, static_cast<std::uint64_t>(key.query));
-}
+std::uint64_t runSeed(const RunKey& key) { return planners::runSeed(key.seed, key.query); }
 
 std::string sweepDescription(const SweepSpec& spec, const std::string& task_digest,
                              const std::string& task_name) {
   return "budget: " + std::string(toString(spec.unit)) +
          "\ncheckpoints: " + joinNumbers(spec.checkpoints) +
-         "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") + "\nchecker: " +
-         (spec.checker == collision::CollisionWorld::Checker::kSpheres ? "spheres" : "fcl") +
-         "\ntask: " + task_digest + "\ntask name: " + task_name + "\n";
+         "\ngoals: " + (spec.collision_free_goals ? "collision-free" : "all") +
+         "\nchecker: " + collision::toString(spec.checker) + "\ntask: " + task_digest +
+         "\ntask name: " + task_name + "\n";
 }
 
 namespace {

@@ -15,13 +15,14 @@ namespace ob = ompl::base;
 
 OptimiserPlanner::OptimiserPlanner(const ob::SpaceInformationPtr& si,
                                    std::shared_ptr<const collision::CollisionWorld> world,
-                                   optimisation::OptimiserOptions options,
-                                   std::uint64_t max_iterations)
+                                   optimisation::OptimiserOptions options, const Budget& budget)
     : ob::Planner(si, optimiserName(options.mode, options.backend)),
       world_(std::move(world)),
-      options_(options),
-      max_iterations_(max_iterations),
+      options_(std::move(options)),
+      max_iterations_(budget.iterations()),
       best_cost_(std::numeric_limits<double>::infinity()) {
+  options_.max_seconds =
+      budget.byIterations() ? std::numeric_limits<double>::infinity() : budget.seconds();
   specs_.recognizedGoal = ob::GOAL_STATES;
   specs_.optimizingPaths = true;
   addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(best_cost_); });

@@ -67,10 +67,37 @@ std::optional<PlannerId> parsePlanner(const std::string& name) {
 
 PlannerId plannerId(const std::string& name, std::optional<Family> family) {
   const auto id = parsePlanner(name);
-  if (!id || (family && id->family != *family)) {
-    throw InvalidArgument(sampling::unknownPlanner(name, plannerNames(family)));
-  }
+  if (!id || (family && id->family != *family)) throw InvalidArgument(unknownPlanner(name, family));
   return *id;
+}
+
+std::string unknownPlanner(const std::string& name, std::optional<Family> family) {
+  return sampling::unknownPlanner(name, plannerNames(family));
+}
+
+std::string plannerHelp() {
+  std::string sampling_names, others;
+  for (const auto& s : sampling::plannerNames()) {
+    sampling_names += (sampling_names.empty() ? "" : ", ") + s;
+  }
+  return "Planner of any family: " + sampling_names +
+         "; optimiser-MODE[-BACKEND] and hybrid-MODE[-BACKEND] (MODE discrete | continuous, "
+         "BACKEND nlopt | nlopt-auglag | ceres; Ipopt by default)";
+}
+
+std::vector<std::pair<std::string, std::string>> plannerTable() {
+  std::vector<std::pair<std::string, std::string>> rows;
+  for (const auto& p : sampling::samplingPlanners()) rows.emplace_back(p.name, p.description);
+  for (const PlannerId& id : modeBackendPlanners()) {
+    const std::string solver =
+        std::string(id.mode == optimisation::GoalMode::kDiscrete ? "to the goal configurations"
+                                                                 : "to the goal poses") +
+        ", solved by " + optimisation::toString(id.backend);
+    rows.emplace_back(id.name, id.family == Family::kOptimiser
+                                   ? "the goal-set optimiser " + solver
+                                   : "RRTConnect*+S, then the goal-set optimiser " + solver);
+  }
+  return rows;
 }
 
 std::vector<std::string> plannerNames(std::optional<Family> family) {
@@ -85,7 +112,7 @@ std::vector<std::string> plannerNames(std::optional<Family> family) {
 ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceInformationPtr& si,
                                    const PlannerSettings& settings) {
   if (id.family == Family::kSampling) {
-    return sampling::makePlanner(id.name, si, settings.seed, settings.max_iterations);
+    return sampling::makePlanner(id.name, si, settings.seed, settings.budget.iterations());
   }
   if (!settings.world) {
     throw InvalidArgument("planner " + id.name + ": the optimiser needs the collision world");
@@ -96,9 +123,9 @@ ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceI
   options.seed = settings.seed;
   if (id.family == Family::kHybrid) {
     return std::make_shared<HybridPlanner>(si, settings.world, options, settings.hybrid,
-                                           settings.seed, settings.max_iterations);
+                                           settings.seed, settings.budget);
   }
-  return std::make_shared<OptimiserPlanner>(si, settings.world, options, settings.max_iterations);
+  return std::make_shared<OptimiserPlanner>(si, settings.world, options, settings.budget);
 }
 
 }  // namespace multigoal::planners

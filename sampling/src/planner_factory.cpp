@@ -18,34 +18,77 @@ namespace og = ompl::geometric;
 
 namespace {
 constexpr double kDefaultRange = 0.5;
+
+struct Entry {
+  SamplingPlanner planner;
+  ompl::base::PlannerPtr (*make)(const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,
+                                 std::uint64_t max_iterations);
+};
+
+ompl::base::PlannerPtr rrtConnectStar(const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,
+                                      std::uint64_t max_iterations, bool shortcut) {
+  RRTConnectStar::Options options;
+  options.shortcut = shortcut;
+  options.seed = seed;
+  options.max_iterations = max_iterations;
+  return std::make_shared<RRTConnectStar>(si, options);
+}
+
+template <class Planner>
+ompl::base::PlannerPtr omplPlanner(const ompl::base::SpaceInformationPtr& si, std::uint64_t,
+                                   std::uint64_t) {
+  return std::make_shared<Planner>(si);
+}
+
+// The one table: name, what it is, how it is made.
+const std::vector<Entry>& table() {
+  static const std::vector<Entry> entries = {
+      {{"RRTConnect*+S", "the paper's RRTConnect* with integrated short-cutting"},
+       [](const auto& si, auto seed, auto n) { return rrtConnectStar(si, seed, n, true); }},
+      {{"RRTConnect*", "RRTConnect* without short-cutting"},
+       [](const auto& si, auto seed, auto n) { return rrtConnectStar(si, seed, n, false); }},
+      {{"RRTConnect+S", "OMPL's RRTConnect restarted, each path short-cut"},
+       [](const auto& si, auto seed, auto) -> ompl::base::PlannerPtr {
+         return std::make_shared<RestartingRRTConnect>(si, false, seed);
+       }},
+      {{"MRRTConnect+S", "RRTConnect+S, the best path kept across restarts"},
+       [](const auto& si, auto seed, auto) -> ompl::base::PlannerPtr {
+         return std::make_shared<RestartingRRTConnect>(si, true, seed);
+       }},
+      {{"RRTConnect", "OMPL's RRTConnect: the first path"}, &omplPlanner<og::RRTConnect>},
+      {{"RRT*", "OMPL's RRT*"}, &omplPlanner<og::RRTstar>},
+      {{"InformedRRT*", "OMPL's Informed RRT*"}, &omplPlanner<og::InformedRRTstar>},
+      {{"BIT*", "OMPL's Batch Informed Trees"}, &omplPlanner<og::BITstar>},
+      {{"ABIT*", "OMPL's Advanced BIT*"}, &omplPlanner<og::ABITstar>},
+      {{"AIT*", "OMPL's Adaptively Informed Trees"}, &omplPlanner<og::AITstar>},
+      {{"LBTRRT", "OMPL's Lower Bound Tree RRT"}, &omplPlanner<og::LBTRRT>},
+  };
+  return entries;
+}
+
 }  // namespace
 
+const std::vector<SamplingPlanner>& samplingPlanners() {
+  static const std::vector<SamplingPlanner> planners = [] {
+    std::vector<SamplingPlanner> out;
+    for (const Entry& e : table()) out.push_back(e.planner);
+    return out;
+  }();
+  return planners;
+}
+
 std::vector<std::string> plannerNames() {
-  return {"RRTConnect*+S", "RRTConnect*", "RRTConnect+S", "MRRTConnect+S", "RRTConnect", "RRT*",
-          "InformedRRT*",  "BIT*",        "ABIT*",        "AIT*",          "LBTRRT"};
+  std::vector<std::string> names;
+  for (const Entry& e : table()) names.emplace_back(e.planner.name);
+  return names;
 }
 
 ompl::base::PlannerPtr makePlanner(const std::string& name,
                                    const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,
                                    std::uint64_t max_iterations) {
-  ompl::base::PlannerPtr planner;
-  if (name == "RRTConnect*+S" || name == "RRTConnect*") {
-    RRTConnectStar::Options options;
-    options.shortcut = name == "RRTConnect*+S";
-    options.seed = seed;
-    options.max_iterations = max_iterations;
-    planner = std::make_shared<RRTConnectStar>(si, options);
-  }
-  if (name == "RRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, false, seed);
-  if (name == "MRRTConnect+S") planner = std::make_shared<RestartingRRTConnect>(si, true, seed);
-  if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
-  if (name == "RRT*") planner = std::make_shared<og::RRTstar>(si);
-  if (name == "InformedRRT*") planner = std::make_shared<og::InformedRRTstar>(si);
-  if (name == "BIT*") planner = std::make_shared<og::BITstar>(si);
-  if (name == "ABIT*") planner = std::make_shared<og::ABITstar>(si);
-  if (name == "AIT*") planner = std::make_shared<og::AITstar>(si);
-  if (name == "LBTRRT") planner = std::make_shared<og::LBTRRT>(si);
-  if (planner) {
+  for (const Entry& e : table()) {
+    if (name != e.planner.name) continue;
+    ompl::base::PlannerPtr planner = e.make(si, seed, max_iterations);
     seedStateSamplers(si, seed);
     // One spelling everywhere (OMPL calls RRT* "RRTstar", BIT* "kBITstar"): logs, results and
     // solution paths carry the name the planner was asked for by.

@@ -414,31 +414,31 @@ TEST(CliTime, BadPathFiles) {
             "against a world\n");
 }
 
-// Issue 32: the trajectory handed out is the checked one. Cubicle query 7's planned path is
-// clear, but its 0.1 rad blend at one corner put a gripper finger 3 mm into a shelf board at 26
-// of its 500 Hz samples; with --task that blend is shrunk and the motion written is clear. A
-// path through the shelf is refused, and nothing is written.
+// Issue 32: the trajectory handed out is the checked one. Cubicle query 5's planned path (2,000
+// iterations, seed 1) is clear, but one of its 0.1 rad corner blends touches the scene; with
+// --task that blend is shrunk and the motion written is clear (and slower). A path through the
+// shelf is refused, and nothing is written.
 TEST(CliTime, WithATaskTheTrajectoryIsCheckedAndItsTouchingBlendShrunk) {
   const auto dir = multigoal::tests::scratchDir() / "cli_time_checked";
   const Result planned =
-      run("plan --task cubicle --query 7 --goals 32 --iterations 2000 --seed 1 "
+      run("plan --task cubicle --query 5 --goals 32 --iterations 2000 --seed 1 "
           "--out " +
           dir.string());
   ASSERT_EQ(planned.code, 0) << planned.err;
   const std::string path = (dir / "path.csv").string();
   const std::string out = (dir / "trajectory.csv").string();
-  const Result r = run("time --task cubicle --query 7 --path " + path + " --rate 500 --out " + out);
+  const Result r = run("time --task cubicle --query 5 --path " + path + " --rate 500 --out " + out);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("time_optimal_s: 5.964995\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("collision_check: clear (exact, cubicle query 7), 1 blends shrunk, 0 "
+  EXPECT_NE(r.out.find("time_optimal_s: 6.829926\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("collision_check: clear (exact, cubicle query 5), 1 blends shrunk, 0 "
                        "corners passed at rest\n"),
             std::string::npos)
       << r.out;
   const auto rows = lines(slurp(out));
-  EXPECT_EQ(rows.size(), 1u + 2984u) << "header, then 0..5.965 s at 500 Hz and the end";
-  // Unchecked, the same path takes 5.837 s (the blend that touches is the faster one).
+  EXPECT_EQ(rows.size(), 1u + 3416u) << "header, then 0..6.830 s at 500 Hz and the end";
+  // Unchecked, the same path takes 6.685 s (the blend that touches is the faster one).
   const Result unchecked = run("time --path " + path);
-  EXPECT_NE(unchecked.out.find("time_optimal_s: 5.837105\n"), std::string::npos) << unchecked.out;
+  EXPECT_NE(unchecked.out.find("time_optimal_s: 6.685352\n"), std::string::npos) << unchecked.out;
   // A path into the shelf (its last waypoint has the arm through shelf board 1) is not timed.
   const std::string through = writeFile("through_shelf.csv", "0,0,0,0,0,0\n3.14,0,0,0,0,0\n");
   const std::string none = (dir / "none.csv").string();
@@ -847,6 +847,42 @@ TEST(CliBadRobotFile, NamesTheFileAndLine) {
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.err,
             "multigoal ik: error: " + path.string() + ":4: dh.a2: expected a number, got 'x'\n");
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 33: `plan` with a sweep row's task, query, planner, selection, N and seed, at the sweep's
+// iteration budget, gives that run's path to the bit, for every family: the sweep and `plan`
+// prepare the query by one builder (the collision-free pool, the run's seed mixed from seed and
+// query) and run it by one plan(). The sweep looks at its checkpoints in between; the sampling
+// planners' sliced solves continue one run.
+TEST(CliPlan, ReproducesASweepRowOfEachFamily) {
+  const auto dir = multigoal::tests::scratchDir() / "cli_plan_reproduces_sweep";
+  std::filesystem::remove_all(dir);
+  const Result sweep =
+      run("compare --task cubicle --query-list 3 --planners 'RRTConnect*+S,optimiser-discrete,"
+          "hybrid-discrete' --goals 8 --select random --seeds 2 --iterations 1200 --jobs 1 "
+          "--no-report --out " +
+          (dir / "sweep").string());
+  ASSERT_EQ(sweep.code, 0) << sweep.err;
+  for (const auto& [planner, stem] : std::vector<std::pair<std::string, std::string>>{
+           {"RRTConnect*+S", "RRTConnect_star_plusS"},
+           {"optimiser-discrete", "optimiser-discrete"},
+           {"hybrid-discrete", "hybrid-discrete"}}) {
+    const auto out = dir / stem;
+    const Result r =
+        run("plan --task cubicle --query 3 --planner '" + planner +
+            "' --goals 8 --select random --seed 2 --iterations 1200 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << planner << ": " << r.err;
+    const std::string row_path =
+        (dir / "sweep" / "paths" / ("cubicle.3." + stem + ".random.8.2.csv")).string();
+    ASSERT_TRUE(std::filesystem::exists(row_path)) << row_path;
+    const std::string planned = slurp((out / "path.csv").string());
+    EXPECT_FALSE(planned.empty()) << planner;
+    EXPECT_EQ(planned, slurp(row_path)) << planner;
+  }
 }
 
 }  // namespace

@@ -48,11 +48,10 @@ TEST(CheckedTrajectory, PlannedPathsOnBothTasksAreTimedClear) {
     const auto& start = task.queries[c.query].start;
     const goalsets::GoalSet goals = goalsets::select(tasks::goalSet(task, context, c.query),
                                                      goalsets::Selection::kClosest, 32, 1, start);
-    sampling::Budget budget;
-    budget.iterations = 2000;
-    const sampling::PlanResult r = planners::plan(sampling::makeProblem(world, start, goals),
-                                                  planners::plannerId("RRTConnect*+S"), budget, 1);
-    ASSERT_EQ(r.status, sampling::PlanResult::Status::kSolved) << c.task << ' ' << c.query;
+    const planners::PlanResult r = planners::plan(sampling::makeProblem(world, start, goals),
+                                                  planners::plannerId("RRTConnect*+S"),
+                                                  planners::Budget::ofIterations(2000), 1);
+    ASSERT_TRUE(r.solved()) << c.task << ' ' << c.query;
     const trajectory::Waypoints w(r.path.begin(), r.path.end());
     const PathReferee referee(*world);
     const auto& v = context.model.max_velocity;

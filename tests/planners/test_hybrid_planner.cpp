@@ -22,7 +22,7 @@ class Hybrid : public CubicleQuery {
     CubicleQuery::SetUp();
     settings_.world = world_;
     settings_.seed = 3;
-    settings_.max_iterations = kBudget;
+    settings_.budget = Budget::ofIterations(kBudget);
     settings_.optimiser.setTool(context_.tool);
   }
   // A run of the hybrid made by the registry, as OMPL would run it, under `settings`. Every
@@ -69,10 +69,9 @@ class Hybrid : public CubicleQuery {
 TEST_F(Hybrid, SamplesAQuarterOfTheBudgetThenRefinesAndRepeats) {
   const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
   const auto hybrid = solved(problem);
-  sampling::Budget quarter;
-  quarter.iterations = kBudget / 4;
-  const auto alone = sampling::plan(problem, "RRTConnect*+S", quarter, settings_.seed);
-  ASSERT_EQ(alone.status, sampling::PlanResult::Status::kSolved) << alone.reason;
+  const auto alone =
+      plan(problem, plannerId("RRTConnect*+S"), Budget::ofIterations(kBudget / 4), settings_.seed);
+  ASSERT_TRUE(alone.solved()) << alone.reason;
   EXPECT_EQ(hybrid->sampled().path, alone.path);
   EXPECT_EQ(hybrid->sampled().iterations, kBudget / 4);
 
@@ -139,11 +138,10 @@ TEST_F(Hybrid, HandsTheOptimisersBestPathToTheSamplingPlanner) {
 // checkpoint (none longer than the one before), the anytime record ending at the result.
 TEST_F(Hybrid, RunsOnThePlanRoad) {
   const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
-  sampling::Budget budget;
-  budget.iterations = kBudget;
-  const sampling::PlanResult r = plan(problem, plannerId("hybrid-discrete-nlopt-auglag"), budget,
-                                      settings_.seed, {500, 1000}, settings_.optimiser);
-  ASSERT_EQ(r.status, sampling::PlanResult::Status::kSolved) << r.reason;
+  const PlanResult r =
+      plan(problem, plannerId("hybrid-discrete-nlopt-auglag"), Budget::ofIterations(kBudget),
+           settings_.seed, {500, 1000}, settings_.optimiser);
+  ASSERT_TRUE(r.solved()) << r.reason;
   EXPECT_EQ(r.planner, "hybrid-discrete-nlopt-auglag");
   EXPECT_EQ(r.referee_rejections, 0);
   EXPECT_EQ(r.path, solved(problem)->end().path);
@@ -176,8 +174,7 @@ TEST_F(Hybrid, RunsOnThePlanRoad) {
 TEST_F(Hybrid, ATimeBudgetEndsTheRunWithoutTheCondition) {
   const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
   PlannerSettings settings = settings_;
-  settings.max_iterations = 0;
-  settings.optimiser.max_seconds = 0.5;
+  settings.budget = Budget::ofSeconds(0.5);
   auto hybrid = std::dynamic_pointer_cast<HybridPlanner>(
       makePlanner(plannerId("hybrid-discrete-nlopt-auglag"), problem.si, settings));
   hybrid->setProblemDefinition(problem.pdef);
@@ -206,18 +203,19 @@ TEST(HybridOnTheVine, SolvesACutTheOptimiserAloneCannot) {
   const auto& query = vine.queries[kCut];
   const auto goals = tasks::goalSet(vine, context, kCut).closest(query.start, 4);
   const sampling::Problem problem = sampling::makeProblem(world, query.start, goals);
-  sampling::Budget budget;
-  budget.iterations = 1500;
-  auto options = taskOptions(context, query);
+  const Budget budget = Budget::ofIterations(1500);
+  optimisation::OptimiserOptions options;  // the task's: its tool and the cut's free axis
+  options.setTool(context.tool);
+  if (query.has_region) options.free_axis_W = query.region.free_axis_W;
   options.random_via_starts = 0;
   const auto alone =
       plan(problem, plannerId("optimiser-discrete-nlopt-auglag"), budget, 1, {}, options);
-  EXPECT_EQ(alone.status, sampling::PlanResult::Status::kNoPath);
+  EXPECT_FALSE(alone.solved());
   const auto hybrid =
       plan(problem, plannerId("hybrid-discrete-nlopt-auglag"), budget, 1, {}, options);
-  ASSERT_EQ(hybrid.status, sampling::PlanResult::Status::kSolved) << hybrid.reason;
+  ASSERT_TRUE(hybrid.solved()) << hybrid.reason;
   EXPECT_EQ(hybrid.referee_rejections, 0);
-  EXPECT_LE(hybrid.iterations, budget.iterations + 100);
+  EXPECT_LE(hybrid.iterations, budget.iterations() + 100);
 }
 
 TEST_F(Hybrid, BadSettingsAreNamed) {
@@ -240,8 +238,8 @@ TEST_F(Hybrid, BadSettingsAreNamed) {
   s.hybrid.refine_fraction = 1.5;
   EXPECT_EQ(message(s), "hybrid: refine fraction 1.500000 is not in (0, 1]");
   s = settings_;
-  s.max_iterations = 0;
-  EXPECT_EQ(message(s), "hybrid: a budget is needed to split (max_seconds or iterations)");
+  s.budget = Budget::unbounded();
+  EXPECT_EQ(message(s), "hybrid: a bounded budget is needed to split");
   s = settings_;
   s.world.reset();
   EXPECT_EQ(message(s), "planner hybrid-discrete: the optimiser needs the collision world");

@@ -29,7 +29,8 @@ TEST(OptimiserPlanner, RunsThroughOmplOnTheSameProblemAndReportsItsBestCost) {
   optimisation::OptimiserOptions options;
   options.backend = optimisation::Backend::kCeres;
   options.setTool(context.tool);
-  auto planner = std::make_shared<OptimiserPlanner>(problem.si, world, options);
+  auto planner =
+      std::make_shared<OptimiserPlanner>(problem.si, world, options, Budget::unbounded());
   planner->setProblemDefinition(problem.pdef);
   planner->setup();
   ASSERT_EQ(planner->solve(ompl::base::plannerNonTerminatingCondition()),
@@ -47,7 +48,7 @@ TEST(OptimiserPlanner, RunsThroughOmplOnTheSameProblemAndReportsItsBestCost) {
 
   // The termination condition is checked between starts.
   problem.pdef->clearSolutionPaths();
-  auto once = std::make_shared<OptimiserPlanner>(problem.si, world, options);
+  auto once = std::make_shared<OptimiserPlanner>(problem.si, world, options, Budget::unbounded());
   once->setProblemDefinition(problem.pdef);
   once->setup();
   int polls = 0;

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "cubicle_query.h"
+#include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/path_length.h"
 
@@ -17,14 +21,12 @@ TEST_F(PlanRoad, OptimiserMatchesTheDirectCallAndKeepsItsCheckpoints) {
   optimisation::OptimiserOptions options;
   options.setTool(context_.tool);
   const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
-  sampling::Budget budget;
-  budget.iterations = 100000;  // every start runs
-  const sampling::PlanResult r =
-      plan(problem, plannerId("optimiser-discrete-ceres"), budget, 1, {20, 40}, options);
+  const PlanResult r = plan(problem, plannerId("optimiser-discrete-ceres"),
+                            Budget::ofIterations(100000), 1, {20, 40}, options);  // every start
   options.backend = optimisation::Backend::kCeres;
   const auto direct = optimisation::optimiseToGoalSet(*world_, start_, goals_, options);
   ASSERT_EQ(direct.status, optimisation::OptimisationResult::Status::kSolved);
-  ASSERT_EQ(r.status, sampling::PlanResult::Status::kSolved) << r.reason;
+  ASSERT_TRUE(r.solved()) << r.reason;
   EXPECT_EQ(r.planner, "optimiser-discrete-ceres");
   EXPECT_EQ(r.path, direct.path);
   EXPECT_EQ(r.length, kinematics::pathLength(direct.path));
@@ -48,23 +50,36 @@ TEST_F(PlanRoad, OptimiserMatchesTheDirectCallAndKeepsItsCheckpoints) {
   EXPECT_GE(r.time_to_first_solution, 0.0);
 
   // A budget below the first start's iterations: one start, then no other begins.
-  budget.iterations = 1;
-  const sampling::PlanResult one =
-      plan(problem, plannerId("optimiser-discrete-ceres"), budget, 1, {}, options);
+  const PlanResult one =
+      plan(problem, plannerId("optimiser-discrete-ceres"), Budget::ofIterations(1), 1, {}, options);
   EXPECT_LT(one.iterations, r.iterations);
   ASSERT_EQ(one.snapshots.size(), 1u);
 }
 
-// The sampling family goes through sampling::plan: the same result as calling it directly.
-TEST_F(PlanRoad, SamplingIsSamplingPlan) {
+// Budgets are checked where they are made, by one rule.
+TEST(Budgets, AreCheckedOnceWithTheirLimits) {
+  EXPECT_EQ(Budget::secondsProblem(2.0), "");
+  EXPECT_EQ(Budget::secondsProblem(Budget::kMaxSeconds), "");
+  for (const double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity(), 2e6}) {
+    EXPECT_NE(Budget::secondsProblem(bad), "") << bad;
+    EXPECT_THROW(Budget::ofSeconds(bad), InvalidArgument) << bad;
+  }
+  EXPECT_THROW(Budget::ofIterations(0), InvalidArgument);
+  const Budget iterations = Budget::ofIterations(500);
+  EXPECT_TRUE(iterations.byIterations());
+  EXPECT_EQ(iterations.total(), 500.0);
+  EXPECT_FALSE(Budget::ofSeconds(0.5).byIterations());
+  EXPECT_EQ(Budget::ofSeconds(0.5).total(), 0.5);
+  EXPECT_TRUE(Budget::unbounded().isUnbounded());
+  EXPECT_EQ(Budget{}.seconds(), 1.0);
+}
+
+// Only the optimiser runs on an unbounded budget (every start).
+TEST_F(PlanRoad, AnUnboundedBudgetIsTheOptimisersAlone) {
   const sampling::Problem problem = sampling::makeProblem(world_, start_, goals_);
-  sampling::Budget budget;
-  budget.iterations = 1500;
-  const auto a = plan(problem, plannerId("RRTConnect*+S"), budget, 3, {500});
-  const auto b = sampling::plan(problem, "RRTConnect*+S", budget, 3, {500});
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.snapshots.size(), b.snapshots.size());
-  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_THROW(plan(problem, plannerId("RRTConnect*+S"), Budget::unbounded(), 1), InvalidArgument);
+  EXPECT_THROW(plan(problem, plannerId("hybrid-discrete"), Budget::unbounded(), 1),
+               InvalidArgument);
 }
 
 // Every UR model plans: its arm swings 2 rad about the base to a goal pose past a wall that
@@ -99,12 +114,9 @@ TEST(EveryUrModel, PlansAroundAWallScaledToItsReach) {
         std::make_shared<collision::CollisionWorld>(tasks::collisionWorld(task, context, 0));
     ASSERT_FALSE(world->isMotionValid(start, swung)) << name << ": the wall must block the swing";
     const goalsets::GoalSet goals = tasks::goalSet(task, context, 0).closest(start, 8);
-    sampling::Budget budget;
-    budget.iterations = 1500;
-    const auto result =
-        plan(sampling::makeProblem(world, start, goals), plannerId("RRTConnect*+S"), budget, 1);
-    ASSERT_EQ(result.status, sampling::PlanResult::Status::kSolved)
-        << name << ": " << result.reason;
+    const auto result = plan(sampling::makeProblem(world, start, goals), plannerId("RRTConnect*+S"),
+                             Budget::ofIterations(1500), 1);
+    ASSERT_TRUE(result.solved()) << name << ": " << result.reason;
     EXPECT_EQ(result.referee_rejections, 0) << name;
     EXPECT_EQ(result.path.front(), start) << name;
     ASSERT_GE(result.goal_index, 0) << name;

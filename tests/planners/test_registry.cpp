@@ -32,7 +32,7 @@ TEST(Registry, EveryNameRoundTripsAndNamesItsPlanner) {
   EXPECT_EQ(plannerNames(Family::kHybrid).size(), 7u);
   EXPECT_EQ(names.size(), 25u);
   PlannerSettings settings;
-  settings.optimiser.max_seconds = 1.0;  // the hybrid splits a budget
+  settings.budget = Budget::ofSeconds(1.0);  // the hybrid splits a budget
   const tasks::Task cubicle = tasks::task("cubicle");
   settings.world = std::make_shared<collision::CollisionWorld>(
       tasks::collisionWorld(cubicle, tasks::loadContext(cubicle), 0));
@@ -50,7 +50,7 @@ TEST(Registry, EveryNameRoundTripsAndNamesItsPlanner) {
 TEST(Registry, SettingsAreOmplParameters) {
   PlannerSettings settings;
   settings.seed = 7;
-  settings.max_iterations = 300;
+  settings.budget = Budget::ofIterations(300);
   const auto si = space();
   const auto ours = makePlanner(plannerId("RRTConnect*"), si, settings);
   std::string value;

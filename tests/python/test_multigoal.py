@@ -119,10 +119,14 @@ def test_plans_a_cubicle_query_as_the_command_line_does():
     assert path.shape[1] == 6
     np.testing.assert_array_equal(path[0], task.start(12))
     np.testing.assert_array_equal(path[-1], r["goal"]["q"])
-    assert abs(np.linalg.norm(np.diff(path, axis=0), axis=1).sum() - r["length"]) < 1e-9
+    assert abs(np.linalg.norm(np.diff(path, axis=0), axis=1).sum() - r["path_length"]) < 1e-9
+    assert r["length"] == r["path_length"]  # the name before 2026-12-24, kept for one release
     assert 1 <= r["goal"]["rank"] <= 3
-    # Every waypoint is valid in the query's scene, and the run repeats for its seed.
-    assert all(task.check(12, q)[0] for q in path)
+    # The sphere checker plans, the exact referee passed the path (FCL, unpadded; waypoints that
+    # short-cuts put between checked states may lie inside the 5 mm padding that task.check
+    # reports), and the run repeats for its seed.
+    duration, _, _ = mg.time_parameterise(path, task=task, query=12)  # raises if in collision
+    assert duration > 0.0
     again = mg.plan(task, 12, planner="RRTConnect*+S", goals="3", iterations=3000, seed=1)
     np.testing.assert_array_equal(again["path"], path)
     # The optimiser runs through the same call, and by its own name.
@@ -130,7 +134,7 @@ def test_plans_a_cubicle_query_as_the_command_line_does():
     assert o["solved"], o["reason"]
     same = mg.optimise(task, 12, backend="nlopt-auglag", goals="3", iterations=600)
     assert same["planner"] == o["planner"] and same["length"] == o["length"]
-    with pytest.raises(ValueError, match="unknown planner 'optimiser-discrete-snopt'"):
+    with pytest.raises(ValueError, match="backend: 'snopt' is not one of ipopt, nlopt"):
         mg.optimise(task, 12, backend="snopt", iterations=10)
     duration, times, samples = mg.time_parameterise(path)
     assert duration > 0 and times[-1] == pytest.approx(duration)
@@ -157,15 +161,20 @@ def test_plans_without_a_task_file_in_a_scene_built_here():
     task = mg.Task.build("ur5", "gripper", "full", scene, start, [goal])
     free = mg.Task.build("ur5", "gripper", "full", mg.Scene(), start, [goal])
     assert len(task) == 1
-    assert len(task.goal_set(0)) == 512  # 8 IK solutions x 64 equivalents in the full profile
+    # 8 IK solutions x 64 equivalents in the full profile; plan() draws from the 384 of them that
+    # the sphere checker finds clear of the table, the wall and the arm itself.
+    assert len(task.goal_set(0, collision_free=False)) == 512
+    clear = task.goal_set(0)
+    assert len(clear) == 384
+    assert all(task.check(0, g["q"])[0] for g in clear)
     closest = task.goal_set(0, goals="1")[0]["q"]
     blocked = [task.check(0, start + s * (closest - start)) for s in np.linspace(0, 1, 11)]
     assert any("wall" in why for valid, why, _ in blocked if not valid)
     r = mg.plan(task, 0, goals="8", iterations=3000, seed=2)
     f = mg.plan(free, 0, goals="8", iterations=3000, seed=2)
     assert r["solved"] and f["solved"], (r["reason"], f["reason"])
-    assert all(task.check(0, q)[0] for q in r["path"])
-    assert r["length"] > f["length"] + 0.1
+    mg.time_parameterise(r["path"], task=task, query=0)  # the exact referee: raises if not clear
+    assert r["path_length"] > f["path_length"] + 0.1
     with pytest.raises(ValueError, match="no goal pose given"):
         mg.Task.build("ur5", "gripper", "full", scene, start, [])
     with pytest.raises(ValueError, match="branches: 2 for 1 goal poses"):
@@ -333,3 +342,22 @@ def test_bad_arguments_are_one_line_value_errors():
     # An int is a goal count too, and numpy's integers are integers.
     assert len(task.goal_set(12, goals=5)) == 5
     assert len(task.goal_set(np.int64(12), goals=np.int64(5), seed=np.uint64(3))) == 5
+
+
+@pytest.mark.parametrize("planner", ["RRTConnect*+S", "optimiser-discrete", "hybrid-discrete"])
+def test_plan_gives_the_command_lines_path_for_the_same_inputs(planner, tmp_path):
+    # One query builder and one plan() under both: the same goals (the collision-free pool, the
+    # run's seed mixed from seed and query), the same checker, the same path to the bit.
+    exe = os.environ.get("MULTIGOAL_EXE")
+    if not exe:
+        pytest.skip("MULTIGOAL_EXE not set: run through ctest")
+    import subprocess
+    out = tmp_path / "run"
+    subprocess.run([exe, "plan", "--task", "cubicle", "--query", "3", "--planner", planner,
+                    "--goals", "8", "--select", "random", "--seed", "2", "--iterations", "1200",
+                    "--out", str(out)], check=True, capture_output=True)
+    cli = np.loadtxt(out / "path.csv", delimiter=",", skiprows=1)
+    r = mg.plan(mg.Task("cubicle"), 3, planner=planner, goals="8", select="random",
+                iterations=1200, seed=2)
+    assert r["solved"], r["reason"]
+    np.testing.assert_array_equal(r["path"], cli)

@@ -15,12 +15,21 @@
 
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/path_length.h"
-#include "multigoal/sampling/plan.h"
+#include "multigoal/planners/plan.h"
 #include "multigoal/sampling/planner_factory.h"
 #include "multigoal/tasks/task.h"
 
 namespace multigoal::sampling {
 namespace {
+
+using planners::Budget;
+using planners::PlanResult;
+
+// A run through the one road (the registry's planner, planners::plan), by name.
+PlanResult plan(const Problem& problem, const std::string& planner, const Budget& budget,
+                std::uint64_t seed, const std::vector<double>& checkpoints = {}) {
+  return planners::plan(problem, planners::plannerId(planner), budget, seed, checkpoints);
+}
 
 struct Query {
   std::shared_ptr<collision::CollisionWorld> world;
@@ -58,7 +67,7 @@ PlanResult run(const Query& q, std::size_t goals, std::uint64_t iterations, std:
   const goalsets::GoalSet set =
       random ? q.all.random(goals, seed, q.start) : q.all.closest(q.start, goals);
   const Problem problem = makeProblem(q.world, q.start, set);
-  return plan(problem, planner, Budget{0.0, iterations}, seed);
+  return plan(problem, planner, Budget::ofIterations(iterations), seed);
 }
 
 // RRTConnect* with `options` on `problem`, solved until its iteration budget ends.
@@ -127,9 +136,9 @@ TEST_F(Planning, ARunInSlicesIsTheSameRun) {
   const Query q = load(*cubicle_, *cubicle_context_, 1);
   const goalsets::GoalSet set = q.all.closest(q.start, 32);
   const PlanResult whole =
-      plan(makeProblem(q.world, q.start, set), "RRTConnect*+S", Budget{0.0, 1200}, 5);
+      plan(makeProblem(q.world, q.start, set), "RRTConnect*+S", Budget::ofIterations(1200), 5);
   const PlanResult sliced = plan(makeProblem(q.world, q.start, set), "RRTConnect*+S",
-                                 Budget{0.0, 1200}, 5, {100, 300, 600});
+                                 Budget::ofIterations(1200), 5, {100, 300, 600});
   ASSERT_EQ(whole.status, PlanResult::Status::kSolved);
   EXPECT_EQ(sliced.path, whole.path);
   EXPECT_EQ(sliced.iterations, whole.iterations);
@@ -153,7 +162,7 @@ TEST_F(Planning, ARunInSlicesIsTheSameRun) {
   }
   // OMPL's planners resume too: RRTConnect's snapshots count its condition's evaluations.
   const PlanResult baseline =
-      plan(makeProblem(q.world, q.start, set), "RRTConnect", Budget{0.0, 3000}, 5, {1000});
+      plan(makeProblem(q.world, q.start, set), "RRTConnect", Budget::ofIterations(3000), 5, {1000});
   ASSERT_EQ(baseline.snapshots.size(), 2u);
 }
 
@@ -267,7 +276,8 @@ TEST_F(Planning, MoreClosestGoalsNeverMakePathsLongerAtTheSameBudget) {
           const goalsets::GoalSet set = free.closest(q.start, counts[n]);
           const Problem problem = makeProblem(q.world, q.start, set);
           const std::vector<double> halves = {budget / 2.0, static_cast<double>(budget)};
-          const PlanResult r = plan(problem, "RRTConnect*+S", Budget{0.0, budget}, seed, halves);
+          const PlanResult r =
+              plan(problem, "RRTConnect*+S", Budget::ofIterations(budget), seed, halves);
           const bool solved = r.status == PlanResult::Status::kSolved;
           lengths[n].push_back(solved ? r.length : 0.0);
           if (solved && !r.snapshots.front().path.empty() &&

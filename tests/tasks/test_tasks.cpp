@@ -15,7 +15,7 @@
 #include "multigoal/goalsets/goal_region.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/pose.h"
-#include "multigoal/sampling/plan.h"
+#include "multigoal/planners/plan.h"
 #include "sanitized_build.h"
 #include "scratch_dir.h"
 
@@ -95,7 +95,7 @@ TEST(TaskGenerators, RegenerateTheCommittedFilesBitIdentically) {
   EXPECT_EQ(formatTask(generateCubicleTask(1)), slurp(kData + "/tasks/cubicle.yaml"));
   EXPECT_NE(formatTask(generateCubicleTask(2)), formatTask(generateCubicleTask(1)));
   const std::size_t cuts = tests::kSanitizedBuild ? 16 : 24;
-  const auto reach = sampling::reachabilityWithin(200000);
+  const auto reach = planners::reachabilityWithin(200000);
   int unreachable = 0;
   auto counted = [&](const collision::CollisionWorld& world, const kinematics::Configuration& start,
                      const goalsets::GoalSet& goals) {

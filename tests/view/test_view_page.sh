@@ -17,7 +17,7 @@ mkdir -p "$out"
 "$multigoal" view --task cubicle --query 0 --path "$out/cubicle_rrtcs" --path "$out/cubicle_rrtc" \
   --path "$out/cubicle_opt" --out "$out/cubicle.html"
 "$multigoal" plan --task vine --query 0 --planner 'RRTConnect*+S' --iterations 20000 --out "$out/vine_rrtcs" >/dev/null
-"$multigoal" plan --task vine --query 0 --planner RRTConnect --iterations 20000 --out "$out/vine_rrtc" >/dev/null
+"$multigoal" plan --task vine --query 0 --planner RRTConnect --iterations 60000 --out "$out/vine_rrtc" >/dev/null
 "$multigoal" view --task vine --query 0 --path "$out/vine_rrtcs" --path "$out/vine_rrtc" --out "$out/vine.html"
 for task in cubicle vine; do
   bytes=$(stat -c %s "$out/$task.html")

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -196,5 +197,11 @@ class CollisionWorld {
 /// configuration is invalid: WHY" (ValidityReport::describe), for the caller to raise with its
 /// own context (a query, a task file) and error type.
 std::string startProblem(const CollisionWorld& world, const Configuration& start);
+
+/// \brief "spheres" (the sphere checker, every planning run's default: `plan`, `compare`,
+/// Python) or "fcl" (exact; the default of a CollisionWorld made directly); nothing otherwise.
+std::optional<CollisionWorld::Checker> parseChecker(const std::string& text);
+/// \brief "spheres" or "fcl".
+const char* toString(CollisionWorld::Checker checker);
 
 }  // namespace multigoal::collision

@@ -28,6 +28,7 @@
 
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/best_so_far.h"
+#include "multigoal/planners/budget.h"
 
 namespace multigoal::planners {
 
@@ -63,14 +64,15 @@ struct HybridOptions {
 
 class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {
  public:
-  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. The budget:
-  /// `optimiser.max_seconds` (time), or `max_iterations` > 0 (iterations; then solve()'s
-  /// condition should not terminate). `seed` seeds the sampling planner. Throws
-  /// InvalidArgument for an unknown seeder or a fraction outside (0, 1].
+  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. `budget` is the
+  /// one split between the phases (with an iteration budget solve()'s condition should not
+  /// terminate); `optimiser.max_seconds` and `max_iterations` are set by the hybrid for its
+  /// optimiser phase. `seed` seeds the sampling planner. Throws InvalidArgument for an unknown
+  /// seeder, a fraction outside (0, 1] or an unbounded budget.
   HybridPlanner(const ompl::base::SpaceInformationPtr& si,
                 std::shared_ptr<const collision::CollisionWorld> world,
                 optimisation::OptimiserOptions optimiser, HybridOptions hybrid, std::uint64_t seed,
-                std::uint64_t max_iterations = 0);
+                const Budget& budget);
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
 
@@ -89,12 +91,13 @@ class HybridPlanner : public ompl::base::Planner, public RecordsBestSoFar {
   const BestSoFar& shortcut() const { return shortcut_; }
 
  private:
+  class Run;         ///< One solve(): its phases, in order, over one shared iteration count.
   void forgetRun();  ///< The last run's record and results, gone.
   std::shared_ptr<const collision::CollisionWorld> world_;
   optimisation::OptimiserOptions optimiser_;
   HybridOptions hybrid_;
   std::uint64_t seed_;
-  std::uint64_t max_iterations_;
+  Budget budget_;
   std::vector<BestSoFar> improvements_;
   BestSoFar final_, sampled_, shortcut_;
   optimisation::OptimisationResult optimised_;

@@ -10,17 +10,19 @@
 
 #include "multigoal/optimisation/goal_set_optimiser.h"
 #include "multigoal/planners/best_so_far.h"
+#include "multigoal/planners/budget.h"
 
 namespace multigoal::planners {
 
 class OptimiserPlanner : public ompl::base::Planner, public RecordsBestSoFar {
  public:
-  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. With
-  /// `max_iterations` > 0 no start begins once the solver iterations summed over the starts
-  /// reach it (the iteration budget of a reproducible run).
+  /// \brief `world` must outlive the planner; the goal must be a GoalSetStates. A time budget
+  /// bounds all starts (`options.max_seconds`: no start begins after it; unbounded: every start
+  /// runs); with an iteration budget no start begins once the solver iterations summed over the
+  /// starts reach it (the budget of a reproducible run).
   OptimiserPlanner(const ompl::base::SpaceInformationPtr& si,
                    std::shared_ptr<const collision::CollisionWorld> world,
-                   optimisation::OptimiserOptions options, std::uint64_t max_iterations = 0);
+                   optimisation::OptimiserOptions options, const Budget& budget);
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
 

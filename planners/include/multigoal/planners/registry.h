@@ -21,6 +21,7 @@
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/optimisation/goal_set_optimiser.h"
+#include "multigoal/planners/budget.h"
 #include "multigoal/planners/hybrid_planner.h"
 
 namespace multigoal::planners {
@@ -63,21 +64,36 @@ PlannerId plannerId(const std::string& name, std::optional<Family> family = std:
 /// \brief Every name, the sampling family's first; `family` limits it to one family.
 std::vector<std::string> plannerNames(std::optional<Family> family = std::nullopt);
 
+/// \brief The planner a run gets when none is named: the paper's RRTConnect*+S.
+inline constexpr const char* kDefaultPlanner = "RRTConnect*+S";
+
+/// \brief "unknown planner 'NAME' (known: ...)" with `family`'s names (both families' when unset).
+std::string unknownPlanner(const std::string& name, std::optional<Family> family = std::nullopt);
+
+/// \brief The help line of a --planner option, from the registry's names.
+std::string plannerHelp();
+
+/// \brief Each planner's name and one line on what it is, the registry's order: the table the
+/// README, `multigoal planners` and Python's planners() show.
+std::vector<std::pair<std::string, std::string>> plannerTable();
+
 /// \brief What each run of a planner needs besides the OMPL problem: the world the optimiser
 /// computes its distances in (the sampling family checks through the SpaceInformation), the
-/// seed of RRTConnect*'s own generator, an iteration cap (0: none), the optimiser's options
-/// other than mode and backend (tool, free axis, budget) and the hybrid's split.
+/// seed, the run's budget (every family takes it here: RRTConnect* and the optimiser count
+/// their iterations against an iteration budget, the optimiser bounds its starts by a time
+/// budget, the hybrid splits either), the optimiser's options other than mode, backend and
+/// budget (tool, free axis, solver) and the hybrid's split.
 struct PlannerSettings {
   std::shared_ptr<const collision::CollisionWorld> world;
   std::uint64_t seed = 1;
-  std::uint64_t max_iterations = 0;
+  Budget budget;
   optimisation::OptimiserOptions optimiser;
   HybridOptions hybrid;
 };
 
 /// \brief The planner as an ompl::base::Planner on `si`, named `id.name`. The optimiser and the
-/// hybrid need `settings.world`; InvalidArgument without it. The hybrid needs a budget to split
-/// (`optimiser.max_seconds` or `max_iterations`).
+/// hybrid need `settings.world`; InvalidArgument without it. The hybrid needs a bounded budget to
+/// split.
 ompl::base::PlannerPtr makePlanner(const PlannerId& id, const ompl::base::SpaceInformationPtr& si,
                                    const PlannerSettings& settings);
 
