@@ -4,6 +4,7 @@
 #include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
+#include "multigoal/planners/plan.h"
 
 int main() {
   using namespace multigoal;
@@ -14,6 +15,15 @@ int main() {
   const auto ik = kinematics::inverseKinematics(ur5, X_BF);
   const auto goals =
       goalsets::computeGoalConfigurations(ur5, goalsets::jointLimitProfile("cubicle"), {X_BF});
-  std::printf("consumer: %d IK solutions, %zu goals\n", ik.count, goals.size());
-  return ik.count == 8 && goals.size() == 256 ? 0 : 1;
+  // A run on the one road, as the README shows it: the query built, then planned.
+  const tasks::Task task = tasks::task("cubicle");
+  const tasks::TaskContext context = tasks::loadContext(task);
+  const planners::GoalChoice choice;  // 32 closest collision-free, seed 1
+  const auto query = planners::prepareQuery(task, context, 12, choice,
+                                            collision::CollisionWorld::Checker::kSpheres);
+  const planners::PlanResult r = planners::plan(query, planners::plannerId("RRTConnect*+S"),
+                                                planners::Budget::ofIterations(3000));
+  std::printf("consumer: %d IK solutions, %zu goals; planned %s, %.3f rad to rank %d\n", ik.count,
+              goals.size(), r.solved() ? "solved" : "no path", r.length, r.goal.rank);
+  return ik.count == 8 && goals.size() == 256 && r.solved() ? 0 : 1;
 }
