@@ -62,16 +62,46 @@ std::string uniqueFileStem(const std::string& text) {
   return s;
 }
 
-const std::string& legacyCsvHeader() {
-  static const std::string header =
-      "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
-      "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all";
-  return header;
+namespace {
+
+// The columns of a runs file, in order: the header, the parser's field count and the names its
+// errors give all come from this list. Times and lengths carry summary.json's names.
+constexpr const char* kColumns[] = {
+    "task",          "query",          "planner",         "select",     "goals",
+    "goal_count",    "seed",           "budget",          "checkpoint", "solved",
+    "path_length",   "execution_time", "goal_rank",       "iterations", "time_to_first_solution",
+    "planning_time", "lower_bound",    "lower_bound_all", "task_digest"};
+constexpr std::size_t kColumnCount = sizeof(kColumns) / sizeof(kColumns[0]);
+enum Column : std::size_t { kTimeToFirst = 14, kPlanningTime = 15, kTaskDigest = 18 };
+
+// The header with the first `count` columns; `old_names`: time_to_first and elapsed, as files
+// written before 2026-12-24 name them.
+std::string header(std::size_t count, bool old_names) {
+  std::string h;
+  for (std::size_t i = 0; i < count; ++i) {
+    const char* name = kColumns[i];
+    if (old_names && i == kTimeToFirst) name = "time_to_first";
+    if (old_names && i == kPlanningTime) name = "elapsed";
+    h += (i ? "," : "") + std::string(name);
+  }
+  return h;
 }
 
+}  // namespace
+
 const std::string& csvHeader() {
-  static const std::string header = legacyCsvHeader() + ",task_digest";
-  return header;
+  static const std::string h = header(kColumnCount, false);
+  return h;
+}
+
+const std::string& previousCsvHeader() {
+  static const std::string h = header(kColumnCount, true);
+  return h;
+}
+
+const std::string& legacyCsvHeader() {
+  static const std::string h = header(kColumnCount - 1, true);
+  return h;
 }
 
 std::string digestProblem(const std::string& digest) {
@@ -106,15 +136,12 @@ Row parseRow(const std::string& line, const std::string& where, bool legacy) {
   std::stringstream in(line);
   for (std::string field; std::getline(in, field, ',');) f.push_back(field);
   if (!line.empty() && line.back() == ',') f.emplace_back();
-  const std::size_t fields = legacy ? 18 : 19;
+  const std::size_t fields = legacy ? kColumnCount - 1 : kColumnCount;
   if (f.size() != fields) {
     throw DataError(where + ": expected " + std::to_string(fields) + " fields, found " +
                     std::to_string(f.size()));
   }
-  static const char* names[] = {
-      "task",      "query",      "planner",       "select",  "goals",       "goal_count",
-      "seed",      "budget",     "checkpoint",    "solved",  "path_length", "execution_time",
-      "goal_rank", "iterations", "time_to_first", "elapsed", "lower_bound", "lower_bound_all"};
+  const auto& names = kColumns;
   auto number = [&](int i) {
     const auto v = parseDouble(f[static_cast<std::size_t>(i)]);
     if (!v)
@@ -169,19 +196,19 @@ Row parseRow(const std::string& line, const std::string& where, bool legacy) {
     r.path_length = measure(10);
     r.execution_time = measure(11);
     r.goal_rank = static_cast<int>(integer(12));
-    if (!f[14].empty()) r.time_to_first = measure(14);
+    if (!f[kTimeToFirst].empty()) r.time_to_first = measure(kTimeToFirst);
   }
   r.iterations = static_cast<std::uint64_t>(integer(13));
-  r.elapsed = measure(15);
+  r.elapsed = measure(kPlanningTime);
   r.lower_bound = measure(16);
   r.lower_bound_all = measure(17);
   if (!legacy) {
     // Empty: a row merged from shards written before digests.
-    if (!f[18].empty()) {
-      const std::string why = digestProblem(f[18]);
+    if (!f[kTaskDigest].empty()) {
+      const std::string why = digestProblem(f[kTaskDigest]);
       if (!why.empty()) throw DataError(where + ": task_digest: " + why);
     }
-    r.task_digest = f[18];
+    r.task_digest = f[kTaskDigest];
   }
   return r;
 }

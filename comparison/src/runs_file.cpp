@@ -30,7 +30,8 @@ std::string slurp(const std::string& path) {
 std::vector<Row> parseRuns(const std::string& text, const std::string& path) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || (line != csvHeader() && line != legacyCsvHeader())) {
+  if (!std::getline(in, line) ||
+      (line != csvHeader() && line != previousCsvHeader() && line != legacyCsvHeader())) {
     throw DataError(path + ":1: not a runs file (expected the header '" + csvHeader() + "')");
   }
   const bool legacy = line == legacyCsvHeader();

@@ -20,9 +20,9 @@ read -r -a sweep_budget <<<"$SWEEP_BUDGET"
 sweep_args=(--task "$SWEEP_TASK" --query-list "$SWEEP_QUERY_LIST" --planners "$SWEEP_PLANNERS"
             --goals "$SWEEP_GOALS" --select "$SWEEP_SELECT" --seeds "$SWEEP_SEEDS"
             "${sweep_budget[@]}")
-# runs.csv's header: 19 columns, the 15th and 16th (time_to_first, elapsed) measured in seconds,
+# runs.csv's header: 19 columns, the 15th and 16th (time_to_first_solution, planning_time) measured in seconds,
 # the last the task's content digest (every shard's the same).
-RUNS_HEADER='task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,lower_bound_all,task_digest'
+RUNS_HEADER='task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,execution_time,goal_rank,iterations,time_to_first_solution,planning_time,lower_bound,lower_bound_all,task_digest'
 
 # How many shard processes run at once: one per core unless MULTIGOAL_CLUSTER_SLOTS says
 # otherwise (set it to 1 to keep the tests to one busy core). Each shard runs one worker.
@@ -74,7 +74,7 @@ same_sweep() {
     diff <(printf '%s\n' "$a") <(printf '%s\n' "$b") | head -n 20 >&2
     die "$what: merged runs differ from the one-process sweep"
   fi
-  say "$what: merged runs.csv = the one-process sweep ($rows rows; all columns but time_to_first and elapsed, rows sorted)"
+  say "$what: merged runs.csv = the one-process sweep ($rows rows; all columns but time_to_first_solution and planning_time, rows sorted)"
 }
 
 # whole_runs RUNS_CSV: how many whole runs the file holds (0 when it does not exist yet).

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -90,6 +92,49 @@ TEST(Rows, FormatAndParseRoundTrip) {
   EXPECT_EQ(formatRow(parseRow(line, "x:2")), line);
   Row failed = row(3, 20, 0.0);
   EXPECT_EQ(formatRow(parseRow(formatRow(failed), "x:2")), formatRow(failed));
+}
+
+// Issue 33: the header names the times as summary.json does; a file written before (its
+// columns the same, time_to_first and elapsed) is read for one release, rows alike.
+TEST_F(RunsFileTest, TheHeaderSpeaksSummaryJsonsNamesAndReadsThePreviousOnes) {
+  EXPECT_EQ(csvHeader(),
+            "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
+            "execution_time,goal_rank,iterations,time_to_first_solution,planning_time,lower_bound,"
+            "lower_bound_all,task_digest");
+  EXPECT_EQ(previousCsvHeader(),
+            "task,query,planner,select,goals,goal_count,seed,budget,checkpoint,solved,path_length,"
+            "execution_time,goal_rank,iterations,time_to_first,elapsed,lower_bound,"
+            "lower_bound_all,task_digest");
+  EXPECT_EQ(legacyCsvHeader() + ",task_digest", previousCsvHeader());
+  const std::string d = (dir_ / "previous").string();
+  fs::create_directories(d);
+  Row r = row(0, 10, 5.0);
+  r.time_to_first = 0.25;
+  r.task_digest = "0123456789abcdef";
+  Row later = row(0, 20, 4.0);
+  later.task_digest = r.task_digest;
+  {
+    std::ofstream out(d + "/runs.csv");
+    out << previousCsvHeader() << '\n' << formatRow(r) << '\n' << formatRow(later) << '\n';
+  }
+  const RunsFile f = readRunsFile(d + "/runs.csv", 2);
+  ASSERT_EQ(f.order.size(), 1u);
+  EXPECT_EQ(f.runs.at(f.order[0]).front().time_to_first, 0.25);
+  EXPECT_EQ(formatRow(f.runs.at(f.order[0]).front()), formatRow(r));
+  // A field's error names the column as the header now does.
+  std::vector<std::string> fields;
+  std::stringstream line(formatRow(r));
+  for (std::string field; std::getline(line, field, ',');) fields.push_back(field);
+  ASSERT_EQ(fields.size(), 19u);
+  fields[15] = "x";
+  std::string bad;
+  for (const auto& field : fields) bad += (bad.empty() ? "" : ",") + field;
+  try {
+    parseRow(bad, "x:2");
+    ADD_FAILURE() << "a planning_time of 'x' was read";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()), "x:2: planning_time: 'x' is not a number");
+  }
 }
 
 // Resuming keeps complete runs only and says the file must be rewritten.

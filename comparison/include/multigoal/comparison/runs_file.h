@@ -42,10 +42,15 @@ struct Row {
 };
 
 /// \brief The CSV header and a row as a line (no newline); numbers in the shortest form that
-/// reads back exactly, empty fields for what a failed run lacks.
+/// reads back exactly, empty fields for what a failed run lacks. The times carry summary.json's
+/// names: time_to_first_solution and planning_time (the seconds the run had planned by the
+/// checkpoint).
 const std::string& csvHeader();
-/// \brief The header of runs files written before rows carried their task's digest (the same
-/// columns less the last, task_digest): still read, as rows without a digest.
+/// \brief The same columns as files written before 2026-12-24 name them (time_to_first,
+/// elapsed): read for one release.
+const std::string& previousCsvHeader();
+/// \brief The header of runs files written before rows carried their task's digest (the
+/// previous names, less the last column, task_digest): still read, as rows without a digest.
 const std::string& legacyCsvHeader();
 std::string formatRow(const Row& row);
 /// \brief Parses one line; throws DataError naming `where` (FILE:LINE) and the field. A
