@@ -66,94 +66,87 @@ float* aligned(std::vector<float>& buffer, std::size_t floats) {
   return reinterpret_cast<float*>(address);
 }
 
-}  // namespace
+// The sphere model of a robot in a scene: the kernel's floats and the scalar route's doubles,
+// built once, a piece at a time; the checker only stores what this returns.
+struct Built {
+  detail::SphereModel kernel;
+  detail::ScalarModel scalar;
+};
 
-SphereChecker::SphereChecker(const kinematics::UrModel& model, const RobotGeometry& geometry,
-                             const Scene& scene, const std::vector<std::pair<int, int>>& self_pairs,
-                             const std::vector<char>& allowed_contact, double padding,
-                             const SphereCheckerOptions& options)
-    : model_(std::make_unique<detail::SphereModel>()),
-      scalar_(std::make_unique<detail::ScalarModel>(detail::ScalarModel{model, scene})) {
-  if (!(options.margin >= 0.0) || !(padding >= 0.0) || options.cluster < 1) {
-    throw InvalidArgument("sphere checker: margin and padding must be >= 0, cluster >= 1");
-  }
-  if (geometry.bodies.size() > static_cast<std::size_t>(detail::kMaxBodies)) {
-    throw InvalidArgument("sphere checker: more than " + std::to_string(detail::kMaxBodies) +
-                          " bodies");
-  }
-  detail::SphereModel& m = *model_;
+// The DH constants of the kernel's single-precision forward kinematics.
+void addJoints(const kinematics::UrModel& model, detail::SphereModel& m) {
   for (int i = 0; i < kinematics::kNumJoints; ++i) {
     m.d[i] = static_cast<float>(model.d(i + 1));
     m.a[i] = static_cast<float>(model.a(i + 1));
     const double alpha = kinematics::UrModel::alpha(i + 1);
     m.alpha_sign[i] = alpha > 1e-9 ? 1 : (alpha < -1e-9 ? -1 : 0);
   }
+}
+
+// Body `b`: its covering balls grown by padding and margin (each with the inner ball that lies
+// inside its padded body), clustered for culling, and its capsule when it is one.
+void addBody(const Body& body, std::size_t b, double padding, const SphereCheckerOptions& options,
+             Built& built) {
+  detail::SphereModel& m = built.kernel;
+  detail::ScalarModel& scalar = built.scalar;
   const double grow = padding + options.margin;
-  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
-    const Body& body = geometry.bodies[b];
-    // A body that never moves (the base) is tested as the exact shape it is, like the scene.
-    std::vector<Ball> balls;
-    if (body.link > 0) {
-      balls = coverShape(body.shape, options.protrusion, options.capsule_protrusion);
-    }
-    std::vector<double> inner;  // radius of the ball about each centre inside the padded body
-    for (Ball& ball : balls) {
-      inner.push_back(
-          std::max(0.0, -signedDistance(body.shape, ball.centre) + padding - options.margin));
-      ball.centre = body.X_LS * ball.centre;
-      ball.radius += grow;
-      scalar_->ball_body.push_back(static_cast<int>(b));
-      scalar_->ball_centre.push_back(ball.centre);
-      scalar_->ball_radius.push_back(ball.radius);
-    }
-    m.body_link.push_back(body.link);
-    const Ball all = balls.empty() ? Ball{} : enclose(balls, 0, balls.size());
-    push3(m.body_centre, all.centre);
-    m.body_radius.push_back(up(all.radius));
-    m.body_first_cluster.push_back(static_cast<int>(m.clusters()));
-    const auto per = static_cast<std::size_t>(options.cluster);
-    int clusters = 0;
-    for (std::size_t first = 0; first < balls.size(); first += per, ++clusters) {
-      const std::size_t count = std::min(per, balls.size() - first);
-      const Ball c = enclose(balls, first, count);
-      push3(m.cluster_centre, c.centre);
-      m.cluster_radius.push_back(up(c.radius));
-      m.cluster_first_ball.push_back(static_cast<int>(m.balls()));
-      m.cluster_balls.push_back(static_cast<int>(count));
-      for (std::size_t i = first; i < first + count; ++i) {
-        push3(m.ball_centre, balls[i].centre);
-        m.ball_radius.push_back(up(balls[i].radius));
-        m.ball_inner_radius.push_back(static_cast<float>(inner[i]));
-      }
-    }
-    m.body_clusters.push_back(clusters);
-    if (body.shape.type == Shape::Type::kCapsule && body.shape.length > 0.0) {
-      m.body_capsule.push_back(static_cast<int>(m.capsule_radius.size()));
-      const Eigen::Vector3d half(0.0, 0.0, 0.5 * body.shape.length);
-      push3(m.capsule_from, body.X_LS * (-half));
-      push3(m.capsule_to, body.X_LS * half);
-      scalar_->capsule_from.push_back(body.X_LS * (-half));
-      scalar_->capsule_to.push_back(body.X_LS * half);
-      scalar_->capsule_radius.push_back(body.shape.radius + grow);
-      m.capsule_radius.push_back(up(body.shape.radius + grow));
-      m.capsule_inner_radius.push_back(
-          static_cast<float>(body.shape.radius + padding - options.margin));
-      m.capsule_inverse_length_sq.push_back(
-          static_cast<float>(1.0 / (body.shape.length * body.shape.length)));
-    } else {
-      m.body_capsule.push_back(-1);
+  // A body that never moves (the base) is tested as the exact shape it is, like the scene.
+  std::vector<Ball> balls;
+  if (body.link > 0) balls = coverShape(body.shape, options.protrusion, options.capsule_protrusion);
+  std::vector<double> inner;  // radius of the ball about each centre inside the padded body
+  for (Ball& ball : balls) {
+    inner.push_back(
+        std::max(0.0, -signedDistance(body.shape, ball.centre) + padding - options.margin));
+    ball.centre = body.X_LS * ball.centre;
+    ball.radius += grow;
+    scalar.ball_body.push_back(static_cast<int>(b));
+    scalar.ball_centre.push_back(ball.centre);
+    scalar.ball_radius.push_back(ball.radius);
+  }
+  m.body_link.push_back(body.link);
+  const Ball all = balls.empty() ? Ball{} : enclose(balls, 0, balls.size());
+  push3(m.body_centre, all.centre);
+  m.body_radius.push_back(up(all.radius));
+  m.body_first_cluster.push_back(static_cast<int>(m.clusters()));
+  const auto per = static_cast<std::size_t>(options.cluster);
+  int clusters = 0;
+  for (std::size_t first = 0; first < balls.size(); first += per, ++clusters) {
+    const std::size_t count = std::min(per, balls.size() - first);
+    const Ball c = enclose(balls, first, count);
+    push3(m.cluster_centre, c.centre);
+    m.cluster_radius.push_back(up(c.radius));
+    m.cluster_first_ball.push_back(static_cast<int>(m.balls()));
+    m.cluster_balls.push_back(static_cast<int>(count));
+    for (std::size_t i = first; i < first + count; ++i) {
+      push3(m.ball_centre, balls[i].centre);
+      m.ball_radius.push_back(up(balls[i].radius));
+      m.ball_inner_radius.push_back(static_cast<float>(inner[i]));
     }
   }
-  // Pairs of moving bodies test balls against balls; a moving body against a static one tests
-  // its balls against the static body's shape, which joins the scene's objects below.
-  std::vector<SceneObject> objects = scene.objects;
-  std::vector<int> static_body;  // per object: the static body it is, or -1
-  static_body.assign(objects.size(), -1);
-  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
-    if (geometry.bodies[b].link != 0) continue;
-    objects.push_back({geometry.bodies[b].name, geometry.bodies[b].shape, geometry.bodies[b].X_LS});
-    static_body.push_back(static_cast<int>(b));
+  m.body_clusters.push_back(clusters);
+  if (body.shape.type == Shape::Type::kCapsule && body.shape.length > 0.0) {
+    m.body_capsule.push_back(static_cast<int>(m.capsule_radius.size()));
+    const Eigen::Vector3d half(0.0, 0.0, 0.5 * body.shape.length);
+    push3(m.capsule_from, body.X_LS * (-half));
+    push3(m.capsule_to, body.X_LS * half);
+    scalar.capsule_from.push_back(body.X_LS * (-half));
+    scalar.capsule_to.push_back(body.X_LS * half);
+    scalar.capsule_radius.push_back(body.shape.radius + grow);
+    m.capsule_radius.push_back(up(body.shape.radius + grow));
+    m.capsule_inner_radius.push_back(
+        static_cast<float>(body.shape.radius + padding - options.margin));
+    m.capsule_inverse_length_sq.push_back(
+        static_cast<float>(1.0 / (body.shape.length * body.shape.length)));
+  } else {
+    m.body_capsule.push_back(-1);
   }
+}
+
+// Pairs of moving bodies test balls against balls; a moving body against a static one tests
+// its balls against the static body's shape, which joins the scene's objects (addStatic).
+void addSelfPairs(const RobotGeometry& geometry, const std::vector<std::pair<int, int>>& self_pairs,
+                  Built& built) {
+  detail::SphereModel& m = built.kernel;
   for (const auto& [i, j] : self_pairs) {
     const int li = geometry.bodies[static_cast<std::size_t>(i)].link;
     const int lj = geometry.bodies[static_cast<std::size_t>(j)].link;
@@ -162,61 +155,78 @@ SphereChecker::SphereChecker(const kinematics::UrModel& model, const RobotGeomet
       const auto bi = static_cast<std::size_t>(i), bj = static_cast<std::size_t>(j);
       const bool i_capsule = m.body_capsule[bi] >= 0, j_capsule = m.body_capsule[bj] >= 0;
       bool swap = i_capsule && !j_capsule;
-      if (i_capsule && j_capsule) {
-        swap = scalar_->ballsOf(i) > scalar_->ballsOf(j);
-      }
+      if (i_capsule && j_capsule) swap = built.scalar.ballsOf(i) > built.scalar.ballsOf(j);
       m.pair_a.push_back(swap ? j : i);
       m.pair_b.push_back(swap ? i : j);
     }
   }
-  for (const SceneObject& object : objects) {
-    const Shape& s = object.shape;
-    const Eigen::Matrix3d R = object.X_WS.linear();
-    Eigen::Vector3d half = Eigen::Vector3d::Zero();
-    double radius = 0.0;
-    int type = detail::kBoxObject;
-    Eigen::Vector3d extent = Eigen::Vector3d::Zero();  // half size of the world-aligned box
-    switch (s.type) {
-      case Shape::Type::kBox:
-        half = 0.5 * s.size;
-        extent = R.cwiseAbs() * half;
-        break;
-      case Shape::Type::kSphere:
-        type = detail::kSphereObject;
-        radius = s.radius;
-        extent.setConstant(radius);
-        break;
-      case Shape::Type::kCapsule:
-        type = detail::kCapsuleObject;
-        half.z() = 0.5 * s.length;
-        radius = s.radius;
-        extent = R.col(2).cwiseAbs() * half.z() + Eigen::Vector3d::Constant(radius);
-        break;
-      case Shape::Type::kCylinder:
-      case Shape::Type::kCone:  // tested as the cylinder that holds it
-        type = detail::kCylinderObject;
-        half.z() = 0.5 * s.length;
-        radius = s.radius;
-        extent = R.col(2).cwiseAbs() * half.z() + Eigen::Vector3d::Constant(radius);
-        break;
-    }
-    m.object_type.push_back(type);
-    push3(m.object_centre, object.X_WS.translation());
-    for (int k = 0; k < 3; ++k) push3(m.object_axes, R.col(k));
-    for (int k = 0; k < 3; ++k) m.object_half.push_back(up(half[k]));
-    m.object_radius.push_back(up(radius));
-    // Grown by a millimetre: the box only culls, rounding must never drop a pair.
-    push3(m.object_min, object.X_WS.translation() - extent - Eigen::Vector3d::Constant(1e-3));
-    push3(m.object_max, object.X_WS.translation() + extent + Eigen::Vector3d::Constant(1e-3));
+}
+
+// The objects the balls are tested against: the scene's, then the static bodies'.
+void addStatic(const RobotGeometry& geometry, const Scene& scene, Built& built) {
+  built.scalar.objects = scene.objects;
+  built.scalar.static_body.assign(scene.objects.size(), -1);
+  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+    if (geometry.bodies[b].link != 0) continue;
+    built.scalar.objects.push_back(
+        {geometry.bodies[b].name, geometry.bodies[b].shape, geometry.bodies[b].X_LS});
+    built.scalar.static_body.push_back(static_cast<int>(b));
   }
-  if (allowed_contact.size() != geometry.bodies.size() * scene.objects.size()) {
-    throw InvalidArgument("sphere checker: allowed-contact table has the wrong size");
+}
+
+// One object in the kernel's form: its type, frame, half sizes and radius, and the
+// world-aligned box that culls it.
+void addObject(const SceneObject& object, detail::SphereModel& m) {
+  const Shape& s = object.shape;
+  const Eigen::Matrix3d R = object.X_WS.linear();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  int type = detail::kBoxObject;
+  Eigen::Vector3d extent = Eigen::Vector3d::Zero();  // half size of the world-aligned box
+  switch (s.type) {
+    case Shape::Type::kBox:
+      half = 0.5 * s.size;
+      extent = R.cwiseAbs() * half;
+      break;
+    case Shape::Type::kSphere:
+      type = detail::kSphereObject;
+      radius = s.radius;
+      extent.setConstant(radius);
+      break;
+    case Shape::Type::kCapsule:
+      type = detail::kCapsuleObject;
+      half.z() = 0.5 * s.length;
+      radius = s.radius;
+      extent = R.col(2).cwiseAbs() * half.z() + Eigen::Vector3d::Constant(radius);
+      break;
+    case Shape::Type::kCylinder:
+    case Shape::Type::kCone:  // tested as the cylinder that holds it
+      type = detail::kCylinderObject;
+      half.z() = 0.5 * s.length;
+      radius = s.radius;
+      extent = R.col(2).cwiseAbs() * half.z() + Eigen::Vector3d::Constant(radius);
+      break;
   }
+  m.object_type.push_back(type);
+  push3(m.object_centre, object.X_WS.translation());
+  for (int k = 0; k < 3; ++k) push3(m.object_axes, R.col(k));
+  for (int k = 0; k < 3; ++k) m.object_half.push_back(up(half[k]));
+  m.object_radius.push_back(up(radius));
+  // Grown by a millimetre: the box only culls, rounding must never drop a pair.
+  push3(m.object_min, object.X_WS.translation() - extent - Eigen::Vector3d::Constant(1e-3));
+  push3(m.object_max, object.X_WS.translation() + extent + Eigen::Vector3d::Constant(1e-3));
+}
+
+// Which body and object pairs are skipped: a scene object the caller allows the body to touch,
+// a static body the body is not checked against.
+void addAllowed(const Scene& scene, const std::vector<std::pair<int, int>>& self_pairs,
+                const std::vector<char>& allowed_contact, Built& built) {
+  detail::SphereModel& m = built.kernel;
   const std::size_t n = m.objects();
   m.allowed.assign(m.bodies() * n, 0);
   for (std::size_t b = 0; b < m.bodies(); ++b) {
     for (std::size_t o = 0; o < n; ++o) {
-      const int sb = static_body[o];
+      const int sb = built.scalar.static_body[o];
       bool skip;
       if (sb < 0) {
         skip = allowed_contact[b * scene.objects.size() + o] != 0;
@@ -228,8 +238,43 @@ SphereChecker::SphereChecker(const kinematics::UrModel& model, const RobotGeomet
       m.allowed[b * n + o] = skip ? 1 : 0;
     }
   }
-  scalar_->static_body = static_body;
-  scalar_->objects = objects;
+}
+
+Built buildModels(const kinematics::UrModel& model, const RobotGeometry& geometry,
+                  const Scene& scene, const std::vector<std::pair<int, int>>& self_pairs,
+                  const std::vector<char>& allowed_contact, double padding,
+                  const SphereCheckerOptions& options) {
+  if (!(options.margin >= 0.0) || !(padding >= 0.0) || options.cluster < 1) {
+    throw InvalidArgument("sphere checker: margin and padding must be >= 0, cluster >= 1");
+  }
+  if (geometry.bodies.size() > static_cast<std::size_t>(detail::kMaxBodies)) {
+    throw InvalidArgument("sphere checker: more than " + std::to_string(detail::kMaxBodies) +
+                          " bodies");
+  }
+  if (allowed_contact.size() != geometry.bodies.size() * scene.objects.size()) {
+    throw InvalidArgument("sphere checker: allowed-contact table has the wrong size");
+  }
+  Built built{detail::SphereModel{}, detail::ScalarModel{model, scene}};
+  addJoints(model, built.kernel);
+  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+    addBody(geometry.bodies[b], b, padding, options, built);
+  }
+  addStatic(geometry, scene, built);
+  addSelfPairs(geometry, self_pairs, built);
+  for (const SceneObject& object : built.scalar.objects) addObject(object, built.kernel);
+  addAllowed(scene, self_pairs, allowed_contact, built);
+  return built;
+}
+
+}  // namespace
+
+SphereChecker::SphereChecker(const kinematics::UrModel& model, const RobotGeometry& geometry,
+                             const Scene& scene, const std::vector<std::pair<int, int>>& self_pairs,
+                             const std::vector<char>& allowed_contact, double padding,
+                             const SphereCheckerOptions& options) {
+  Built built = buildModels(model, geometry, scene, self_pairs, allowed_contact, padding, options);
+  model_ = std::make_unique<detail::SphereModel>(std::move(built.kernel));
+  scalar_ = std::make_unique<detail::ScalarModel>(std::move(built.scalar));
 }
 
 SphereChecker::~SphereChecker() = default;

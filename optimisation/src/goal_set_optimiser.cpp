@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "multigoal/collision/path_referee.h"
 #include "multigoal/core/errors.h"
@@ -229,6 +230,113 @@ void record(const StartOutcome& o, const goalsets::GoalConfiguration& goal,
   best.stop_reason = o.solve.describe();
 }
 
+// The own starts in order: the given initial paths (each to its end's goal), then every goal
+// from its own initial path, nearest first (or the cheapest initial path first).
+std::vector<std::pair<std::size_t, const Path*>> ownStarts(const Starts& s) {
+  const goalsets::GoalSet& goals = s.goals;
+  std::vector<std::pair<std::size_t, const Path*>> order;
+  for (const Path& p : s.options.initial_paths) {
+    if (p.size() < 2) throw InvalidArgument("an initial path needs a start and an end");
+    order.emplace_back(goals.nearest(p.back()), &p);
+  }
+  // A configuration given twice (two IK branches meeting at a singularity, a goal repeated) is
+  // one own start, the first copy's, as it is one root in RRTConnect*: a second would solve
+  // the same problem again.
+  std::vector<std::size_t> own;
+  for (const std::size_t g : startOrder(goals, s.start, s.options.nearest_first)) {
+    if (std::none_of(own.begin(), own.end(), [&](std::size_t earlier) {
+          return (goals[earlier].q - goals[g].q).norm() <= kSameConfiguration;
+        })) {
+      own.push_back(g);
+    }
+  }
+  if (s.options.cheapest_initial_first) {
+    std::vector<double> initial_cost(goals.size(), std::numeric_limits<double>::infinity());
+    for (const std::size_t g : own) {
+      if (!s.world.isValid(goals[g].q)) continue;
+      const TrajectoryProblem p = startProblem(s, goals[g], nullptr, nullptr);
+      initial_cost[g] = p.cost(p.initialGuess(), nullptr);
+    }
+    std::stable_sort(own.begin(), own.end(), [&](std::size_t a, std::size_t b) {
+      return initial_cost[a] < initial_cost[b];
+    });
+  }
+  for (const std::size_t g : own) order.emplace_back(g, nullptr);
+  return order;
+}
+
+// The multi-start loop's state: the result so far, the budget, the bound and the caller's say,
+// the same for an own start and a via start.
+class MultiStart {
+ public:
+  MultiStart(const Starts& s, const std::function<bool(const OptimisationResult&)>& after_start)
+      : s_(s), after_start_(after_start), rng_(s.options.seed) {
+    best_.backend = toString(s.options.backend);
+  }
+
+  bool stopped() const { return stopped_; }
+  Random& rng() { return rng_; }
+
+  // The seconds left of the budget; none left stops the run (its reason the time budget when
+  // nothing was found).
+  std::optional<double> timeLeft() {
+    const double left = s_.options.max_seconds - clock_.seconds();
+    if (left > 0.0) return left;
+    if (best_.status != OptimisationResult::Status::kSolved) best_.stop_reason = "time budget";
+    stopped_ = true;
+    return std::nullopt;
+  }
+
+  // Whether a path no shorter than `lower` could still beat the best and the incumbent (always,
+  // unless the discrete mode prunes by the bound).
+  bool canBeat(double lower) const {
+    const bool bounded = s_.options.prune_by_bound && s_.options.mode == GoalMode::kDiscrete;
+    return !bounded || lower < std::min(bestLength(), s_.options.incumbent_length);
+  }
+
+  // One start to goal `g`, counted (solved only when `solve`: an end point in collision cannot
+  // give a feasible result); whether it gave a feasible path.
+  bool start(std::size_t g, double left, const Path* initial, const Configuration* via,
+             bool solve) {
+    ++best_.starts;
+    best_.start_goals.push_back(g);
+    if (via != nullptr) ++best_.via_starts;
+    const int feasible = best_.feasible_starts;
+    if (solve) record(solveStart(s_, s_.goals[g], left, initial, via), s_.goals[g], best_);
+    return best_.feasible_starts > feasible;
+  }
+
+  // After a start: its point of the progress record, then the caller's say; false once stopped.
+  bool after() {
+    best_.progress.emplace_back(clock_.seconds(), bestLength());
+    if (after_start_ && !after_start_(best_)) stopped_ = true;
+    return !stopped_;
+  }
+
+  OptimisationResult finish() {
+    best_.seconds = clock_.seconds();
+    if (best_.status == OptimisationResult::Status::kSolved) {
+      best_.nearest_goal = s_.goals[s_.goals.nearest(best_.path.back())];
+      best_.nearest_goal_distance = (best_.nearest_goal.q - best_.path.back()).norm();
+    }
+    return std::move(best_);
+  }
+
+ private:
+  double bestLength() const {
+    return best_.status == OptimisationResult::Status::kSolved
+               ? best_.length
+               : std::numeric_limits<double>::infinity();
+  }
+
+  const Starts& s_;
+  const std::function<bool(const OptimisationResult&)>& after_start_;
+  const Stopwatch clock_;
+  Random rng_;
+  OptimisationResult best_;
+  bool stopped_ = false;  // by the caller or the budget
+};
+
 }  // namespace
 
 OptimisationResult optimiseToGoalSet(
@@ -242,9 +350,8 @@ OptimisationResult optimiseToGoalSet(
   if (const std::string why = unsupportedMode(options.backend, options.mode); !why.empty()) {
     throw InvalidArgument(why);
   }
-  const Stopwatch clock;
-  const auto elapsed = [&clock] { return clock.seconds(); };
   Starts starts{world, start, goals, options, options.problem, std::nullopt};
+  MultiStart run(starts, after_start);  // its clock counts the distance field's time too
   if (options.use_distance_field && !starts.problem.field) {
     starts.problem.field =
         std::make_shared<collision::DistanceField>(collision::distanceField(world, options.field));
@@ -253,113 +360,39 @@ OptimisationResult optimiseToGoalSet(
     starts.start_off = approachPoint(world.model(), start, options.X_FT, options.approach_axis_T,
                                      options.approach_distance);
   }
-  OptimisationResult best;
-  Random rng(options.seed);
-  best.backend = toString(options.backend);
-  auto bestLength = [&] {
-    return best.status == OptimisationResult::Status::kSolved
-               ? best.length
-               : std::numeric_limits<double>::infinity();
-  };
-  // The starts in order: the given initial paths (each to its end's goal), then every goal
-  // from its own initial path.
-  std::vector<std::pair<std::size_t, const Path*>> order;
-  for (const Path& p : options.initial_paths) {
-    if (p.size() < 2) throw InvalidArgument("an initial path needs a start and an end");
-    order.emplace_back(goals.nearest(p.back()), &p);
-  }
-  // A configuration given twice (two IK branches meeting at a singularity, a goal repeated) is
-  // one own start, the first copy's, as it is one root in RRTConnect*: a second would solve
-  // the same problem again.
-  std::vector<std::size_t> own;
-  for (const std::size_t g : startOrder(goals, start, options.nearest_first)) {
-    if (std::none_of(own.begin(), own.end(), [&](std::size_t earlier) {
-          return (goals[earlier].q - goals[g].q).norm() <= kSameConfiguration;
-        })) {
-      own.push_back(g);
-    }
-  }
-  if (options.cheapest_initial_first) {
-    std::vector<double> initial_cost(goals.size(), std::numeric_limits<double>::infinity());
-    for (const std::size_t g : own) {
-      if (!world.isValid(goals[g].q)) continue;
-      const TrajectoryProblem p = startProblem(starts, goals[g], nullptr, nullptr);
-      initial_cost[g] = p.cost(p.initialGuess(), nullptr);
-    }
-    std::stable_sort(own.begin(), own.end(), [&](std::size_t a, std::size_t b) {
-      return initial_cost[a] < initial_cost[b];
-    });
-  }
-  for (const std::size_t g : own) order.emplace_back(g, nullptr);
   // Goals whose own start failed, for the via starts after every own start.
   std::vector<std::size_t> failed;
-  bool stopped = false;  // by the caller or the budget
-  for (const auto& [g, initial] : order) {
-    const double left = options.max_seconds - elapsed();
-    if (left <= 0.0) {
-      if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
-      stopped = true;
-      break;
-    }
+  for (const auto& [g, initial] : ownStarts(starts)) {
+    const auto left = run.timeLeft();
+    if (!left) break;
     // Every path to this goal is at least as long as the straight line to it.
-    if (options.prune_by_bound && options.mode == GoalMode::kDiscrete &&
-        !((goals[g].q - start).norm() < std::min(bestLength(), options.incumbent_length))) {
-      continue;
-    }
-    ++best.starts;
-    best.start_goals.push_back(g);
-    // An end point in collision cannot give a feasible result.
+    if (!run.canBeat((goals[g].q - start).norm())) continue;
     const bool reachable = world.isValid(goals[g].q);
-    const int feasible = best.feasible_starts;
-    if (reachable) record(solveStart(starts, goals[g], left, initial), goals[g], best);
-    if (reachable && initial == nullptr && best.feasible_starts == feasible) failed.push_back(g);
-    best.progress.emplace_back(elapsed(), bestLength());
-    if (after_start && !after_start(best)) {
-      stopped = true;
-      break;
-    }
+    const bool feasible = run.start(g, *left, initial, nullptr, reachable);
+    if (reachable && initial == nullptr && !feasible) failed.push_back(g);
+    if (!run.after()) break;
   }
   // A failed own start's straight (or approach) path may pass a thin obstacle on the wrong
   // side, which a local method cannot change: those goals again through random vias, round
   // by round in the same order, each a start of its own. After every own start, so that vias
   // never take the budget of a goal not yet tried (on the vine they did: 12 -> 10 of 25).
   std::vector<bool> solved(goals.size(), false);
-  for (int v = 0; !stopped && v < options.random_via_starts; ++v) {
+  for (int v = 0; !run.stopped() && v < options.random_via_starts; ++v) {
     for (const std::size_t g : failed) {
       if (solved[g]) continue;
-      const double left = options.max_seconds - elapsed();
-      if (left <= 0.0) {
-        if (best.status != OptimisationResult::Status::kSolved) best.stop_reason = "time budget";
-        stopped = true;
-        break;
-      }
+      const auto left = run.timeLeft();
+      if (!left) break;
       // No path to this goal can beat the best any more: no via is drawn for it.
-      const double bound = std::min(bestLength(), options.incumbent_length);
-      const bool bounded = options.prune_by_bound && options.mode == GoalMode::kDiscrete;
-      if (bounded && !((goals[g].q - start).norm() < bound)) continue;
-      const auto via = randomVia(world, start, goals[g].q, rng);
+      if (!run.canBeat((goals[g].q - start).norm())) continue;
+      const auto via = randomVia(world, start, goals[g].q, run.rng());
       if (!via) continue;
       // A path through the via is no shorter than the straight lines to it and on.
-      if (bounded && !((*via - start).norm() + (goals[g].q - *via).norm() < bound)) continue;
-      ++best.starts;
-      best.start_goals.push_back(g);
-      ++best.via_starts;
-      const int feasible = best.feasible_starts;
-      record(solveStart(starts, goals[g], left, nullptr, &*via), goals[g], best);
-      solved[g] = best.feasible_starts > feasible;
-      best.progress.emplace_back(elapsed(), bestLength());
-      if (after_start && !after_start(best)) {
-        stopped = true;
-        break;
-      }
+      if (!run.canBeat((*via - start).norm() + (goals[g].q - *via).norm())) continue;
+      solved[g] = run.start(g, *left, nullptr, &*via, true);
+      if (!run.after()) break;
     }
   }
-  best.seconds = elapsed();
-  if (best.status == OptimisationResult::Status::kSolved) {
-    best.nearest_goal = goals[goals.nearest(best.path.back())];
-    best.nearest_goal_distance = (best.nearest_goal.q - best.path.back()).norm();
-  }
-  return best;
+  return run.finish();
 }
 
 }  // namespace multigoal::optimisation
