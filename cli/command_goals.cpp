@@ -26,7 +26,9 @@ Command addGoalsCommand(CLI::App& app) {
       "goals", "The goal set of a flange pose: IK solutions x equivalent configurations, as CSV");
   cmd->add_option("--robot", opt->robot, "Robot name (ur3, ur5, ...) or robot file")
       ->capture_default_str();
-  cmd->add_option("--limits", opt->limits, "Joint-limit profile (full, cubicle, vine) or file")
+  // --profile as plan and import spell it; --limits, its name before 2026-12-24, for one release.
+  cmd->add_option("--profile,--limits", opt->limits,
+                  "Joint-limit profile (full, cubicle, vine) or file")
       ->capture_default_str();
   cmd->add_option("--pose", opt->pose, "Flange pose in the base frame: X Y Z QW QX QY QZ")
       ->required()
@@ -34,7 +36,9 @@ Command addGoalsCommand(CLI::App& app) {
   cmd->add_option("--start", opt->start, "Start configuration Q1..Q6 (rad): adds distance, rank")
       ->expected(0, 32);
   cmd->add_option("--select", opt->select, "closest | random | all")->capture_default_str();
-  cmd->add_option("--count", opt->count, "How many goals to select (default: all)");
+  // --goals N|all as plan and compare spell it; --count, its name before 2026-12-24.
+  cmd->add_option("--goals,--count", opt->count,
+                  "How many goals to select, N or all (default: all)");
   cmd->add_option("--seed", opt->seed, "Seed of the random selection")->capture_default_str();
   cmd->add_option("--q6", opt->q6_hint, "q6 to use at a wrist singularity (rad)")
       ->capture_default_str();
@@ -51,12 +55,8 @@ Command addGoalsCommand(CLI::App& app) {
     if (*selection == goalsets::Selection::kClosest && !start) {
       throw UsageError("--select closest needs --start");
     }
-    std::size_t count = std::numeric_limits<std::size_t>::max();
-    if (!opt->count.empty()) {
-      const auto n = parseInteger(opt->count);
-      if (!n || *n < 1) throw UsageError("--count: '" + opt->count + "' is not an integer >= 1");
-      count = static_cast<std::size_t>(*n);
-    }
+    const goalsets::GoalCount count =
+        opt->count.empty() ? goalsets::GoalCount::all() : parseGoalCount(opt->count, "--goals");
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
 
     const kinematics::UrModel model = kinematics::urModel(opt->robot);
@@ -67,7 +67,8 @@ Command addGoalsCommand(CLI::App& app) {
     if (all.empty()) {
       throw std::domain_error("pose unreachable within profile '" + limits.name + "'");
     }
-    const goalsets::GoalSet chosen = goalsets::select(all, *selection, count, seed, start);
+    const goalsets::GoalSet chosen =
+        goalsets::select(all, *selection, count.of(all.size()), seed, start);
 
     out << "ik_index,equivalent_index,q1,q2,q3,q4,q5,q6";
     if (start) out << ",distance,rank";

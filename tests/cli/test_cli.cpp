@@ -79,7 +79,7 @@ TEST(CliIk, PrintsOneRowPerSolutionThatReachesThePose) {
 }
 
 TEST(CliGoals, CubicleProfileGives256RowsAndRanksWithAStart) {
-  Result r = run(std::string("goals --robot ur5 --limits cubicle ") + kPose);
+  Result r = run(std::string("goals --robot ur5 --profile cubicle ") + kPose);
   ASSERT_EQ(r.code, 0) << r.err;
   auto rows = lines(r.out);
   EXPECT_EQ(rows.size(), 257u);
@@ -95,7 +95,8 @@ TEST(CliGoals, CubicleProfileGives256RowsAndRanksWithAStart) {
     EXPECT_EQ(rows[i].substr(rows[i].rfind(',') + 1), std::to_string(i));
   }
   const Result a =
-      run(std::string("goals --limits vine ") + kPose + " --select random --count 4 --seed 9");
+      run(std::string("goals --profile vine ") + kPose + " --select random --goals 4 --seed 9");
+  // The names before 2026-12-24 (--limits, --count) still read, for one release.
   const Result b =
       run(std::string("goals --limits vine ") + kPose + " --select random --count 4 --seed 9");
   EXPECT_EQ(a.code, 0) << a.err;
@@ -150,8 +151,8 @@ const BadInput kBadInputs[] = {
      "multigoal goals: error: --start: expected 6 numbers (Q1 Q2 Q3 Q4 Q5 Q6, radians), got 3"},
     {"ClosestWithoutStart", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select closest", 2,
      "multigoal goals: error: --select closest needs --start"},
-    {"BadCount", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select random --count 0", 2,
-     "multigoal goals: error: --count: '0' is not an integer >= 1"},
+    {"BadCount", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select random --goals 0", 2,
+     "multigoal goals: error: --goals: '0' is not an integer >= 1 or 'all'"},
     {"BadSelection", "goals --pose 0.4 0.3 0.45 0 1 0 0 --select best", 2,
      "multigoal goals: error: --select: 'best' is not one of closest, random, all"},
     {"MissingPose", "ik", 2, "multigoal ik: error: --pose is required (see --help)"},
