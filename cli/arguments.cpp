@@ -328,6 +328,61 @@ double parseSeconds(const std::string& text, const std::string& option) {
   return *t;
 }
 
+void addRunOptions(CLI::App& cmd, RunOptions& run, const std::string& seed_help,
+                   const std::string& checker_help) {
+  cmd.add_option("--task", run.task,
+                 "Task name (cubicle, vine) or file; or, instead, --robot, --tool, --scene, "
+                 "--start and --goal-pose");
+  addSingleQueryOptions(cmd, run.single);
+  cmd.add_option("--query", run.query, "Query index")->capture_default_str();
+  cmd.add_option("--goals", run.goals, "Number of goal configurations N, or 'all'")
+      ->capture_default_str();
+  cmd.add_option("--select", run.select, "closest | random")->capture_default_str();
+  cmd.add_option("--seed", run.seed, seed_help)->capture_default_str();
+  cmd.add_flag("--with-colliding-goals", run.colliding,
+               "Choose goals from every goal configuration, not only the collision-free ones");
+  cmd.add_option("--checker", run.checker, checker_help)->capture_default_str();
+  cmd.add_option("--out", run.out, "Directory for path.csv and summary.json")->required();
+  cmd.add_flag("--view", run.view, "Also write view.html there: the 3D page of the run");
+}
+
+PreparedRun prepareRun(const RunOptions& run) {
+  PreparedRun p;
+  p.task = taskOrQuery(run.task, run.single);
+  p.index = parseQueryIndex(run.query, p.task.queries.size(), "--query");
+  planners::GoalChoice choice;
+  choice.count = parseGoalCount(run.goals, "--goals");
+  const auto selection = goalsets::parseSelection(run.select);
+  if (!selection || *selection == goalsets::Selection::kAll) {
+    throw UsageError("--select: '" + run.select + "' is not one of closest, random");
+  }
+  choice.select = *selection;
+  choice.seed = parseSeed(run.seed, "--seed");
+  choice.collision_free = !run.colliding;
+  p.seed = choice.seed;
+  const auto checker = parseChecker(run.checker, "--checker");
+  p.context = tasks::loadContext(p.task);
+  p.query = planners::prepareQuery(p.task, p.context, p.index, choice, checker);
+  if (!p.query.start_problem.empty()) invalidStart(run.single, run.query, p.query.start_problem);
+  requireGoals(p.query, run.query, run.colliding);
+  return p;
+}
+
+bool writeRun(const RunOptions& run, const PreparedRun& prepared,
+              const planners::PlanResult& result, const planners::Budget& budget,
+              const nlohmann::json& extra, const std::string& command) {
+  std::filesystem::create_directories(run.out);
+  const bool solved = result.solved();
+  const trajectory::Waypoints w(result.path.begin(), result.path.end());
+  nlohmann::json summary =
+      runSummary(prepared.task, prepared.context, prepared.index, result,
+                 prepared.query.goals.size(), run.select, prepared.seed, budget);
+  if (extra.is_object()) summary.update(extra);
+  writeRunFiles(run.out, solved ? &w : nullptr, summary);
+  writeRunView(prepared.task, prepared.context, prepared.index, run.out, run.view, command);
+  return solved;
+}
+
 void requireGoals(const planners::PreparedQuery& prepared, const std::string& query,
                   bool colliding) {
   if (!prepared.goals.empty()) return;

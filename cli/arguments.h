@@ -122,6 +122,46 @@ std::uint64_t parseSeed(const std::string& text, const std::string& option);
 /// \brief A positive, finite number of seconds, at most the longest budget; UsageError otherwise.
 double parseSeconds(const std::string& text, const std::string& option);
 
+/// \brief What `plan` and `optimise` share: the query (a task's, or the one the single-query
+/// options build), the goal choice, the checker and the output directory.
+struct RunOptions {
+  std::string task;
+  std::string query = "0";
+  std::string goals = "32";
+  std::string select = "closest";
+  std::string seed = "1";
+  std::string checker = "spheres";
+  bool colliding = false;
+  std::string out;
+  bool view = false;
+  SingleQuery single;  // without a task file: one query built from these
+};
+
+/// \brief Registers `run`'s options on `cmd`: --task and the single-query options, --query,
+/// --goals, --select, --seed (`seed_help`), --with-colliding-goals, --checker (`checker_help`),
+/// --out and --view.
+void addRunOptions(CLI::App& cmd, RunOptions& run, const std::string& seed_help,
+                   const std::string& checker_help);
+
+/// \brief A run's query, prepared by the one query builder from `run`'s options: the task and
+/// its context, the query's index, and the prepared query (goals, world, seed). Usage errors
+/// name the option; a start in contact and a query without goals are reported as `plan`
+/// reports them.
+struct PreparedRun {
+  tasks::Task task;
+  tasks::TaskContext context;
+  std::size_t index = 0;
+  std::uint64_t seed = 1;  ///< As given (--seed); the run's own is query.seed.
+  planners::PreparedQuery query;
+};
+PreparedRun prepareRun(const RunOptions& run);
+
+/// \brief path.csv and summary.json (with `extra` merged in) of the run's result, and view.html
+/// with --view; whether the run solved.
+bool writeRun(const RunOptions& run, const PreparedRun& prepared,
+              const planners::PlanResult& result, const planners::Budget& budget,
+              const nlohmann::json& extra, const std::string& command);
+
 /// \brief DataError when the prepared query `query` has no goal configuration to plan to.
 void requireGoals(const planners::PreparedQuery& prepared, const std::string& query,
                   bool colliding);

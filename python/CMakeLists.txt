@@ -2,7 +2,9 @@
 # (PYTHONPATH=build/python), installed by `cmake --install` into the Python site path under the
 # install prefix (PREFIX/lib/pythonX.Y/dist-packages, on Debian's sys.path for /usr/local).
 # NO_EXTRAS: no link-time optimisation (its serial-LTRANS note is a warning) and no strip.
-pybind11_add_module(multigoal_python NO_EXTRAS multigoal_python.cpp)
+pybind11_add_module(multigoal_python NO_EXTRAS module.cpp arguments.cpp loaded_task.cpp
+                    bind_kinematics.cpp bind_scene.cpp bind_task.cpp bind_planning.cpp
+                    bind_view.cpp bind_trajectory.cpp)
 set_target_properties(multigoal_python PROPERTIES OUTPUT_NAME multigoal
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(multigoal_python PRIVATE multigoal::planners multigoal::tasks
