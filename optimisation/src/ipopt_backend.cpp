@@ -279,7 +279,7 @@ SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   // iterations in a row (or at once when a line search fails at such a point: Ipopt's own
   // rule), the constraints met to 1e-6 and complementarity to Ipopt's default, whatever the
   // dual infeasibility (acceptable_tol out of reach). 3 iterations rather than 5 or 10: as
-  // successful and 5-40% faster (bench_optimiser, 4 cubicle queries, 32 goals).
+  // successful and faster (docs/benchmarks.md).
   constexpr int kSettledIterations = 3;
   app->Options()->SetNumericValue("acceptable_tol", 1e20);
   app->Options()->SetNumericValue("acceptable_obj_change_tol", options.tolerance);
@@ -287,9 +287,7 @@ SolveResult solveIpopt(const TrajectoryProblem& problem, const Eigen::VectorXd& 
   app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
   // The restoration phase takes these too (Ipopt falls back from resto.* to them). Keeping
   // its old test there (resto.acceptable_tol 10 tol, no objective-change test) was tried and
-  // not kept: the 25-query bench solved fewer constrained queries with it (22 and 7 against
-  // 23 and 9, cubicle and vine; a build ran beside it) and no start was seen to end
-  // infeasible without it.
+  // not kept: it solved fewer constrained queries (docs/benchmarks.md).
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   if (std::isfinite(options.max_seconds)) {
     app->Options()->SetNumericValue("max_cpu_time", options.max_seconds);

@@ -5,8 +5,7 @@
 ///
 /// yaml-cpp parses (its event parser); the document is kept compactly: a 16-byte record a node,
 /// 4 bytes a child, the scalars' text in one buffer, an alias as a second reference to its
-/// node. Loading a 50 MB task file of 213,232 queries peaks at 307 MB and takes 9 s, where
-/// yaml-cpp's own node tree took 3.05 GB and 28 s.
+/// node: a tenth of yaml-cpp's own node tree in memory (measured: docs/benchmarks.md).
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -44,7 +44,7 @@ struct SolverOptions {
   double max_seconds = std::numeric_limits<double>::infinity();
   /// \brief Clearance and segment-length inequalities (Ipopt, NLopt); the goal equalities are
   /// always kept. Off by default: the penalty form (CHOMP's) is as successful on the tasks and
-  /// about 3 times faster with Ipopt (bench_optimiser --constraints 0|1).
+  /// faster with Ipopt (docs/benchmarks.md).
   bool use_constraints = false;
   /// \brief Sees each iterate with its cost, on every backend: Ipopt's accepted iterates (its
   /// intermediate callback), Ceres' (an iteration callback), and for NLopt, which reports no

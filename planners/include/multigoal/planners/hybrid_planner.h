@@ -46,19 +46,16 @@ struct HybridOptions {
   /// self-collision costs weighted this much instead of the optimiser's own weights, so that
   /// smoothness (for evenly spaced waypoints, length squared) is what is minimised. The
   /// optimiser's own weights trade length for clearance: from a short-cut sampled path they
-  /// gave paths longer than it (cubicle, 2 s, 32 closest goals: hybrid +0.0% against
-  /// RRTConnect*+S with them, -3.0% with these; issue 14). A negative weight keeps the
-  /// optimiser's own weights and form.
+  /// gave paths no shorter than it (docs/benchmarks.md). A negative weight keeps the optimiser's
+  /// own weights and form.
   double refine_cost_weight = 0.1;
   /// \brief Hand the best path, when it is the optimiser's (short-cut), to an RRTConnect*
   /// seeder before it goes on (RRTConnectStar::addPath), so that its informed samples, pruning
   /// and short-cuts work on that path rather than on its own longer one. The discrete mode's
   /// paths end at a goal configuration of the set and are handed; the continuous mode's end
   /// anywhere on the goal pose or region, which is no vertex of the seeder's goal tree, and
-  /// are not. Measured against the seeder going on from its own path (32 closest goals; four
-  /// sweeps per task: 20,000 iterations, held-out queries, two more seeds, 2 s): shorter on 74
-  /// of 125 cubicle runs and longer on 11, on 31 of 102 vine runs and longer on 12, but every
-  /// mean is inside its interval (cubicle -0.5 to +1.6%, vine -2.4 to +0.8%; issue 14).
+  /// are not. Shorter more often than longer against the seeder going on from its own path,
+  /// every mean inside its interval (docs/benchmarks.md).
   bool hand_back = true;
 };
 

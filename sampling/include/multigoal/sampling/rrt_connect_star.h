@@ -44,8 +44,8 @@ class RRTConnectStar : public ompl::base::Planner {
  public:
   struct Options {
     /// \brief Largest extension (rad). OMPL's default, 0.2 x the space's extent, is 5.8 rad
-    /// here and makes every choose-parent and rewire check a long motion; 0.5 rad found
-    /// first solutions 3-6 times sooner on cubicle queries (measured, 1 s budgets).
+    /// here and makes every choose-parent and rewire check a long motion; 0.5 rad finds
+    /// first solutions sooner (measured: docs/benchmarks.md).
     double range = 0.5;
     bool shortcut = true;                 ///< Integrated short-cutting (+S).
     double improvement_threshold = 0.01;  ///< Relative cost drop that triggers a short-cut.
@@ -68,9 +68,7 @@ class RRTConnectStar : public ompl::base::Planner {
     /// best path), samples from its informed ellipsoid once a path exists, and extends and
     /// connects from the vertices grown from that goal's root. Without it the goal tree grows
     /// from wherever one root first got out of its narrow place (a bin, the canes) and the
-    /// other roots never do (measured on cubicle query 15: 1,293 vertices from one root, 10
-    /// from the closest goal's, after 20,000 iterations; the path ended at rank 18, 11.7 rad
-    /// against 4.9 rad with the closest goal alone).
+    /// other roots never do (measured: docs/benchmarks.md).
     bool allocate_goals = true;
     std::uint64_t seed = 1;
     std::uint64_t max_iterations = 0;     ///< 0: stop only on the termination condition.
