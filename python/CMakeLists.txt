@@ -9,6 +9,10 @@ set_target_properties(multigoal_python PROPERTIES OUTPUT_NAME multigoal
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(multigoal_python PRIVATE multigoal::planners multigoal::tasks
                       multigoal::trajectory multigoal::view multigoal_warnings)
+# The libraries' symbols stay inside the module: calls between them bind directly, as in the
+# multigoal executable, not through the PLT (a shared object's default, which made planning
+# about 5% slower than the CLI's on the same path; issue 33).
+target_link_options(multigoal_python PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
 set(MULTIGOAL_PYTHON_SITE
     lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
     CACHE STRING "Where `cmake --install` puts the Python module, under the prefix")
