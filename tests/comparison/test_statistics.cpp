@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "multigoal/core/errors.h"
 
@@ -62,6 +63,86 @@ TEST(Summarise, PairsTheImprovementByQueryAndSeed) {
   EXPECT_DOUBLE_EQ(four.median_rank, 3.0);
   EXPECT_DOUBLE_EQ(four.rank_90, 4.0);
   EXPECT_DOUBLE_EQ(four.goal_count, 4.0);
+}
+
+// Issue 34: the intervals and tests a reviewer asks for, against values computed by hand.
+TEST(Statistics, WilsonIntervalsMatchTheirFormula) {
+  // 8 of 10: centre (0.8 + z^2/20) / (1 + z^2/10), half-width z sqrt(0.016 + z^2/400) / (1 +
+  // z^2/10), z = 1.959964: [0.4902, 0.9433].
+  const Bounds eight = wilsonInterval(8, 10);
+  EXPECT_NEAR(eight.lo, 0.49016, 1e-4);
+  EXPECT_NEAR(eight.hi, 0.94332, 1e-4);
+  // All solved: the upper end is 1, the lower end n / (n + z^2).
+  const Bounds all = wilsonInterval(25, 25);
+  EXPECT_DOUBLE_EQ(all.hi, 1.0);
+  EXPECT_NEAR(all.lo, 25.0 / (25.0 + 1.959964 * 1.959964), 1e-6);
+  EXPECT_DOUBLE_EQ(wilsonInterval(0, 10).lo, 0.0);
+  EXPECT_TRUE(std::isnan(wilsonInterval(0, 0).lo));
+}
+
+TEST(Statistics, TTestPValuesAndHolmsAdjustment) {
+  // 1..5: mean 3, standard error sqrt(2.5 / 5), t = 4.2426 on 4 degrees of freedom: p = 0.0132.
+  EXPECT_NEAR(tTestPValue({1, 2, 3, 4, 5}), 0.013235, 1e-5);
+  EXPECT_NEAR(tTestPValue({-1, -2, -3, -4, -5}), 0.013235, 1e-5);  // two-sided
+  EXPECT_TRUE(std::isnan(tTestPValue({1.0})));
+  EXPECT_EQ(tTestPValue({2.0, 2.0, 2.0}), 0.0);
+  EXPECT_EQ(tTestPValue({0.0, 0.0}), 1.0);
+  // Holm: sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2, 1, made monotone; a NaN is no test.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto h = holmAdjusted({0.01, 0.04, nan, 0.03, 0.005});
+  ASSERT_EQ(h.size(), 5u);
+  EXPECT_NEAR(h[0], 0.03, 1e-12);
+  EXPECT_NEAR(h[1], 0.06, 1e-12);
+  EXPECT_TRUE(std::isnan(h[2]));
+  EXPECT_NEAR(h[3], 0.06, 1e-12);
+  EXPECT_NEAR(h[4], 0.02, 1e-12);
+  EXPECT_EQ(holmAdjusted({0.6, 0.7})[1], 1.0);  // at most 1
+}
+
+TEST(Statistics, TheBootstrapIntervalIsSeededAndHoldsTheMean) {
+  const std::vector<double> skewed = {2, 3, 3, 4, 5, 6, 8, 12, 20, 45};  // mean 10.8
+  const Bounds a = bootstrapInterval(skewed), b = bootstrapInterval(skewed);
+  EXPECT_EQ(a.lo, b.lo);  // the same resamples for the same seed
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_LT(a.lo, 10.8);
+  EXPECT_GT(a.hi, 10.8);
+  EXPECT_GT(a.lo, 2.0);
+  EXPECT_LT(a.hi, 45.0);
+  // Skewed to the right: the interval reaches farther above the mean than below.
+  EXPECT_GT(a.hi - 10.8, 10.8 - a.lo);
+  // About as wide as the t-interval on symmetric data (within a fifth).
+  std::vector<double> even;
+  for (int i = 0; i < 40; ++i) even.push_back(static_cast<double>(i % 10));
+  const Bounds e = bootstrapInterval(even);
+  const Interval t = meanInterval(even);
+  EXPECT_NEAR(e.hi - e.lo, 2.0 * t.half_width, 0.2 * 2.0 * t.half_width);
+  const Bounds constant = bootstrapInterval({3.0, 3.0, 3.0});
+  EXPECT_EQ(constant.lo, 3.0);
+  EXPECT_EQ(constant.hi, 3.0);
+  EXPECT_TRUE(std::isnan(bootstrapInterval({1.0}).lo));
+  EXPECT_NE(bootstrapInterval(skewed, 10000, 2).lo, a.lo);
+}
+
+// The summary carries them: success with Wilson's interval, the improvement's bootstrap interval,
+// p-value and Holm's adjustment over the planner's N and checkpoints.
+TEST(Summarise, CarriesSuccessIntervalsBootstrapAndHolm) {
+  const std::vector<Row> rows = {row(0, "1", true, 4.0, 2.0, 1),  row(1, "1", true, 10.0, 5.0, 1),
+                                 row(2, "1", false, 0.0, 0.0, 0), row(0, "4", true, 2.0, 1.5, 3),
+                                 row(1, "4", true, 6.0, 2.5, 2),  row(2, "4", true, 1.0, 1.0, 4)};
+  const auto s = summarise(rows);
+  ASSERT_EQ(s.size(), 2u);
+  const Bounds w = wilsonInterval(2, 3);
+  EXPECT_EQ(s[0].success.lo, w.lo);
+  EXPECT_EQ(s[0].success.hi, w.hi);
+  EXPECT_TRUE(std::isnan(s[0].length_improvement_p));  // N = 1 is the baseline
+  EXPECT_DOUBLE_EQ(s[1].length_improvement_p, tTestPValue({50.0, 40.0}));
+  EXPECT_DOUBLE_EQ(s[1].length_improvement_p_holm, s[1].length_improvement_p);  // one test
+  EXPECT_EQ(s[1].length_improvement_bootstrap.lo, bootstrapInterval({50.0, 40.0}).lo);
+  const std::string csv = formatSummaryCsv(s);
+  EXPECT_NE(csv.find(",success_rate,success_ci95_lo,success_ci95_hi,length_improvement_boot_lo,"),
+            std::string::npos);
+  EXPECT_NE(csv.find("length_improvement_p_holm,time_improvement_p,time_improvement_p_holm\n"),
+            std::string::npos);
 }
 
 TEST(Rows, ReadBackExactly) {
