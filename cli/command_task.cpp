@@ -111,15 +111,19 @@ Command addGenerateCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "generate-task", "Generate the cubicle or vine task file from a seed (bit-identical)");
-  cmd->add_option("--kind", opt->kind, "cubicle | vine")->required();
+  cmd->add_option("--kind", opt->kind,
+                  "cubicle | cubicle-wide (its starts over the whole joint range) | vine")
+      ->required();
   cmd->add_option("--seed", opt->seed, "Seed")->capture_default_str();
   cmd->add_option("--out", opt->out, "Output task file")->required();
   return [opt](std::ostream& out) {
     const std::uint64_t seed = parseSeed(opt->seed, "--seed");
     tasks::Task task;
     auto dropped = std::make_shared<int>(0);
-    if (opt->kind == "cubicle") {
-      task = tasks::generateCubicleTask(seed);
+    if (opt->kind == "cubicle" || opt->kind == "cubicle-wide") {
+      task = tasks::generateCubicleTask(seed, 100,
+                                        opt->kind == "cubicle" ? tasks::CubicleStarts::kPrincipal
+                                                               : tasks::CubicleStarts::kWholeRange);
     } else if (opt->kind == "vine") {
       const auto reach = planners::reachabilityWithin(kReachIterations);
       auto counted = [test = reach.test, dropped](const collision::CollisionWorld& world,
@@ -131,7 +135,7 @@ Command addGenerateCommand(CLI::App& app) {
       };
       task = tasks::generateVineTask(seed, 303, {counted, reach.description});
     } else {
-      throw UsageError("--kind: '" + opt->kind + "' is not one of cubicle, vine");
+      throw UsageError("--kind: '" + opt->kind + "' is not one of cubicle, cubicle-wide, vine");
     }
     tasks::writeTask(task, opt->out);
     out << "wrote " << opt->out << ": " << task.queries.size() << " queries, " << task.scenes.size()

@@ -6,6 +6,7 @@
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/random.h"
+#include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
 #include "multigoal/tasks/task.h"
 
@@ -84,13 +85,14 @@ std::string binName(int bin) {
 
 }  // namespace
 
-Task generateCubicleTask(std::uint64_t seed, int queries) {
+Task generateCubicleTask(std::uint64_t seed, int queries, CubicleStarts start_range) {
+  const bool wide = start_range == CubicleStarts::kWholeRange;
   Task t;
-  t.name = "cubicle";
+  t.name = wide ? "cubicle-wide" : "cubicle";
   t.robot = "ur5";
   t.tool = "gripper";
   t.profile = "cubicle";
-  t.generator = "cubicle seed " + std::to_string(seed);
+  t.generator = std::string(wide ? "cubicle-wide" : "cubicle") + " seed " + std::to_string(seed);
   t.scenes.push_back(shelf());
   const TaskContext context = loadContext(t);
   collision::CollisionWorld world(context.model, context.geometry, t.scenes[0], context.limits);
@@ -100,11 +102,24 @@ Task generateCubicleTask(std::uint64_t seed, int queries) {
   for (int b = 0; b < bins; ++b)
     poses.push_back(cubiclePose(kRows - 1 - b / kColumns, b % kColumns));
 
-  // Start configurations per bin: the valid IK solutions, joints in [-pi, pi).
+  // Start configurations per bin: the valid IK solutions, joints in [-pi, pi); or, over the
+  // whole range, the valid goal configurations of the bin (every equivalent in the profile).
   std::vector<std::vector<Configuration>> starts(static_cast<std::size_t>(bins));
   for (int b = 0; b < bins; ++b) {
-    const Pose X_BF = poses[static_cast<std::size_t>(b)] * context.tool.X_FT.inverse();
-    for (const auto& q : kinematics::inverseKinematics(context.model, X_BF)) {
+    const Pose& X_WT = poses[static_cast<std::size_t>(b)];
+    std::vector<Configuration> candidates;
+    if (wide) {
+      for (const auto& g : goalsets::computeGoalConfigurations(
+               context.model, context.limits, std::vector<Pose>{X_WT}, context.tool.X_FT)) {
+        candidates.push_back(g.q);
+      }
+    } else {
+      const Pose X_BF = X_WT * context.tool.X_FT.inverse();
+      for (const auto& q : kinematics::inverseKinematics(context.model, X_BF)) {
+        candidates.push_back(q);
+      }
+    }
+    for (const auto& q : candidates) {
       const Configuration qq = quantise(q);
       if (world.isValid(qq)) starts[static_cast<std::size_t>(b)].push_back(qq);
     }

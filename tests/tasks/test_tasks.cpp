@@ -113,6 +113,32 @@ TEST(TaskGenerators, RegenerateTheCommittedFilesBitIdentically) {
   EXPECT_EQ(formatTask(head), formatTask(committed));
 }
 
+// Issue 34: the cubicle task with its starts over the whole joint range. The same seed draws the
+// same cubicles (query ids alike); each start is a collision-free goal configuration of its
+// start cubicle, now anywhere in the profile's range rather than in [-pi, pi).
+TEST(TaskGenerators, TheWideCubicleTaskDrawsTheSameCubiclesWithStartsAnywhere) {
+  const Task wide = generateCubicleTask(1, 100, CubicleStarts::kWholeRange);
+  EXPECT_EQ(formatTask(wide), slurp(kData + "/tasks/cubicle-wide.yaml"));
+  EXPECT_EQ(wide.name, "cubicle-wide");
+  const Task cubicle = task("cubicle");
+  ASSERT_EQ(wide.queries.size(), cubicle.queries.size());
+  const TaskContext context = loadContext(wide);
+  int outside = 0;
+  for (std::size_t k = 0; k < wide.queries.size(); ++k) {
+    const Query& q = wide.queries[k];
+    EXPECT_EQ(q.id, cubicle.queries[k].id) << k;
+    EXPECT_TRUE(q.goal_poses[0].X_WT.isApprox(cubicle.queries[k].goal_poses[0].X_WT, 0.0)) << k;
+    EXPECT_TRUE(collisionWorld(wide, context, k).isValid(q.start)) << k;
+    EXPECT_TRUE(context.limits.contains(q.start)) << k;
+    outside += (q.start.array().abs() > M_PI).any() ? 1 : 0;
+    // The start reaches the same tool pose as the cubicle task's start of that query.
+    const Pose X_a = kinematics::flangePose(context.model, q.start);
+    const Pose X_b = kinematics::flangePose(context.model, cubicle.queries[k].start);
+    EXPECT_LT((X_a.translation() - X_b.translation()).norm(), 1e-6) << k;
+  }
+  EXPECT_EQ(outside, 98);  // of 100: the profile's range, not [-pi, pi)
+}
+
 TEST(TaskFiles, WriteThenLoadGivesTheSameTask) {
   const Task t = generateCubicleTask(5, 10);
   const auto path = multigoal::tests::scratchDir() / "task.yaml";

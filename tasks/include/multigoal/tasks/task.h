@@ -130,7 +130,13 @@ struct ReachabilityCheck {
 /// generator keeps a cut only when `check` (if given) says its goal set is reachable from its
 /// start: a cut whose goals sit in a pocket of the canes that the arm cannot enter is no
 /// planning benchmark.
-Task generateCubicleTask(std::uint64_t seed, int queries = 100);
+/// Where a cubicle query's start lies: at an IK solution of its start cubicle with the joints in
+/// [-pi, pi) (the task `cubicle`), or at any of its goal configurations, every IK solution and
+/// every equivalent within the profile (`cubicle-wide`: the joints anywhere in their range, as
+/// a robot that has worked a while has them). The same seed draws the same cubicles either way.
+enum class CubicleStarts { kPrincipal, kWholeRange };
+Task generateCubicleTask(std::uint64_t seed, int queries = 100,
+                         CubicleStarts starts = CubicleStarts::kPrincipal);
 Task generateVineTask(std::uint64_t seed, int cuts = 303, const ReachabilityCheck& check = {});
 
 }  // namespace multigoal::tasks
