@@ -2,8 +2,11 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/util/Console.h>
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <mutex>
 
 #include "multigoal/collision/path_referee.h"
 #include "multigoal/core/errors.h"
@@ -18,6 +21,37 @@ namespace multigoal::planners {
 namespace {
 
 namespace ob = ompl::base;
+
+// OMPL's messages, for a library user as for the CLI: to stderr, warnings and errors only, unless
+// the program has asked otherwise (another handler installed, or a level other than OMPL's
+// default, debug) before its first run. OMPL's own handler prints debug and info lines on stdout.
+class StderrOutput : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char* filename,
+           int line) override {
+    static const char* const kLevels[] = {"Debug", "Info", "Warning", "Error"};
+    const int l = static_cast<int>(level);
+    std::cerr << (l >= 0 && l < 4 ? kLevels[l] : "OMPL") << ": " << text;
+    if (level >= ompl::msg::LOG_WARN && filename != nullptr) {
+      std::cerr << " (" << filename << ":" << line << ")";
+    }
+    std::cerr << '\n';
+  }
+};
+
+void quietOmplOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    static StderrOutput to_stderr;
+    if (dynamic_cast<ompl::msg::OutputHandlerSTD*>(ompl::msg::getOutputHandler()) == nullptr) {
+      return;  // the program's own handler
+    }
+    ompl::msg::useOutputHandler(&to_stderr);
+    if (ompl::msg::getLogLevel() == ompl::msg::LOG_DEBUG) {
+      ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    }
+  });
+}
 
 // The problem's exact solution, when it ends at a goal of the set: its configurations and the
 // goal's index (-1 and no path otherwise: some planners end within a tolerance of a goal).
@@ -287,6 +321,7 @@ PlanResult plan(const sampling::Problem& problem, const PlannerId& id, const Bud
                 std::uint64_t seed, const std::vector<double>& checkpoints,
                 const optimisation::OptimiserOptions& optimiser,
                 optimisation::OptimisationResult* optimiser_result) {
+  quietOmplOnce();
   if (id.family == Family::kSampling) {
     if (budget.isUnbounded()) {
       throw InvalidArgument("planner " + id.name +

@@ -20,3 +20,7 @@ run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${CMAKE_COMMAND} -E env --unset=MULTIGOAL_DATA_DIR
     MULTIGOAL_DATA_DIR=${WORK_DIR}/prefix/share/multigoal ${WORK_DIR}/build/consumer)
 message("${last_output}")
+# A library user's stdout is the program's own: OMPL's messages go to stderr, warnings and up.
+if(last_output MATCHES "Debug:|Info:")
+  message(FATAL_ERROR "OMPL's messages reached the consumer's stdout:\n${last_output}")
+endif()

@@ -40,7 +40,9 @@ PlanResult plan(const PreparedQuery& query, const PlannerId& id, const Budget& b
 /// its optimiser. Every family's anytime record is what the planner tells OMPL's
 /// intermediate-solution callback. Only the optimiser takes an unbounded budget; with
 /// `optimiser_result` its OptimisationResult (starts, cost, stop reason) is put there (the path
-/// to report is the PlanResult's, which the referee passed).
+/// to report is the PlanResult's, which the referee passed). The first run sends OMPL's messages
+/// to stderr at warning level, unless the program has installed its own OMPL output handler or
+/// set another level before it.
 PlanResult plan(const sampling::Problem& problem, const PlannerId& id, const Budget& budget,
                 std::uint64_t seed, const std::vector<double>& checkpoints = {},
                 const optimisation::OptimiserOptions& optimiser = {},
