@@ -170,7 +170,7 @@ const BadInput kBadInputs[] = {
     {"CheckQueryOutOfRange", "check --task vine --query 303 --config 0 -1 1 0 0 0", 2,
      "multigoal check: error: --query: '303' is not a query index in 0..302"},
     {"UnknownTask", "task --task kitchen", 3,
-     "multigoal task: error: unknown task 'kitchen' (known: cubicle, vine)"},
+     "multigoal task: error: unknown task 'kitchen' (known: cubicle, cubicle-wide, vine)"},
     {"PlanUnknownPlanner", "plan --task cubicle --planner RRT# --iterations 10 --out OUT", 2,
      "multigoal plan: error: --planner: unknown planner 'RRT#' (known: RRTConnect*+S, "
      "RRTConnect*, RRTConnect+S, MRRTConnect+S, RRTConnect, RRT*, InformedRRT*, BIT*, ABIT*, "
@@ -199,7 +199,7 @@ const BadInput kBadInputs[] = {
     {"OptimiseNoGoals", "optimise --task vine --goals 0 --out OUT", 2,
      "multigoal optimise: error: --goals: '0' is not an integer >= 1 or 'all'"},
     {"GenerateUnknownKind", "generate-task --kind forest --out OUT", 2,
-     "multigoal generate-task: error: --kind: 'forest' is not one of cubicle, vine"},
+     "multigoal generate-task: error: --kind: 'forest' is not one of cubicle, cubicle-wide, vine"},
     {"TimeBadScale", "time --path /nonexistent.csv --velocity-scale 0", 2,
      "multigoal time: error: --velocity-scale: '0' is not a positive number"},
 };
