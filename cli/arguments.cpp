@@ -364,7 +364,7 @@ PreparedRun prepareRun(const RunOptions& run) {
   p.context = tasks::loadContext(p.task);
   p.query = planners::prepareQuery(p.task, p.context, p.index, choice, checker);
   if (!p.query.start_problem.empty()) invalidStart(run.single, run.query, p.query.start_problem);
-  requireGoals(p.query, run.query, run.colliding);
+  requireGoals(p.query, run.query);
   return p;
 }
 
@@ -383,13 +383,11 @@ bool writeRun(const RunOptions& run, const PreparedRun& prepared,
   return solved;
 }
 
-void requireGoals(const planners::PreparedQuery& prepared, const std::string& query,
-                  bool colliding) {
+void requireGoals(const planners::PreparedQuery& prepared, const std::string& query) {
   if (!prepared.goals.empty()) return;
-  throw DataError("query " + query +
-                  (colliding ? ": no goal configuration"
-                             : ": no collision-free goal configuration (--with-colliding-goals "
-                               "takes every one)"));
+  throw DataError(
+      "query " + query + ": " +
+      (prepared.no_goals.empty() ? std::string("no goal configuration") : prepared.no_goals));
 }
 
 planners::Budget parseBudget(const std::string& time, const std::string& iterations) {

@@ -162,9 +162,9 @@ bool writeRun(const RunOptions& run, const PreparedRun& prepared,
               const planners::PlanResult& result, const planners::Budget& budget,
               const nlohmann::json& extra, const std::string& command);
 
-/// \brief DataError when the prepared query `query` has no goal configuration to plan to.
-void requireGoals(const planners::PreparedQuery& prepared, const std::string& query,
-                  bool colliding);
+/// \brief DataError when the prepared query `query` has no goal configuration to plan to, saying
+/// why (PreparedQuery::no_goals).
+void requireGoals(const planners::PreparedQuery& prepared, const std::string& query);
 
 /// \brief A run's budget from --time and --iterations (at most one given; neither: one second).
 planners::Budget parseBudget(const std::string& time, const std::string& iterations);

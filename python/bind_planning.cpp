@@ -45,8 +45,8 @@ py::dict plan(const LoadedTask& t, const py::handle& query, const py::handle& pl
     throw InvalidArgument("query " + std::to_string(q.index) + ": " + q.start_problem);
   }
   if (q.goals.empty()) {
-    throw InvalidArgument("query " + std::to_string(q.index) +
-                          ": no goal configuration to plan to (collision_free=False takes all)");
+    throw InvalidArgument("query " + std::to_string(q.index) + ": " +
+                          (q.no_goals.empty() ? std::string("no goal configuration") : q.no_goals));
   }
   planners::PlanResult r;
   {

@@ -37,6 +37,18 @@ PreparedQuery prepareQuery(const tasks::Task& task, const tasks::TaskContext& co
     if (!choice.collision_free || world->isValid(g.q)) pool.push_back(g);
   }
   prepared.pool = goalsets::GoalSet(pool, computed.flangePoses());
+  if (computed.empty()) {
+    prepared.no_goals = "no goal configuration: the goal poses are out of reach within profile '" +
+                        context.limits.name + "'";
+  } else if (pool.empty()) {
+    std::string contacts;
+    const goalsets::GoalSet closest = computed.closest(q.start, 3);
+    for (const auto& g : closest) {
+      contacts += (contacts.empty() ? "" : "; ") + world->check(g.q, false).describe();
+    }
+    prepared.no_goals = "every one of the " + std::to_string(computed.size()) +
+                        " goal configurations is in contact (the closest: " + contacts + ")";
+  }
   prepared.ranked = prepared.pool.rankedFrom(q.start);
   prepared.goals = goalsets::select(prepared.pool, choice.select,
                                     choice.count.of(prepared.pool.size()), prepared.seed, q.start);

@@ -887,3 +887,30 @@ TEST(CliPlan, ReproducesASweepRowOfEachFamily) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 35: a goal set every configuration of which is in contact says so, with the contacts of
+// the closest goals as `check` words them, instead of a planner's "Invalid goal"; nothing is
+// written.
+TEST(CliPlan, AGoalSetAllInContactSaysWhatTouches) {
+  const std::string scene =
+      writeFile("blocked.yaml",
+                "name: blocked\nobjects:\n  - {id: blocker, shape: box, size: [0.12, 0.12, 0.12], "
+                "position: [0.35, -0.35, 0.25], orientation: [1, 0, 0, 0]}\n");
+  const auto out = multigoal::tests::scratchDir() / "cli_plan_blocked";
+  const Result r = run("plan --robot ur5 --tool gripper --scene " + scene +
+                       " --start 0.9 -1.6 1.6 -1.57 -1.57 0 --goal-pose 0.35 -0.35 0.25 0 1 0 0"
+                       " --iterations 100 --out " +
+                       out.string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("multigoal plan: error: query 0: every one of the 512 goal "
+                        "configurations is in contact (the closest: gripper_finger_left - blocker",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "summary.json"));
+}
+
+}  // namespace

@@ -361,3 +361,14 @@ def test_plan_gives_the_command_lines_path_for_the_same_inputs(planner, tmp_path
                 iterations=1200, seed=2)
     assert r["solved"], r["reason"]
     np.testing.assert_array_equal(r["path"], cli)
+
+
+def test_a_goal_set_all_in_contact_says_what_touches():
+    scene = mg.Scene("blocked")
+    scene.add_box("blocker", [0.12, 0.12, 0.12], ([0.35, -0.35, 0.25], [1, 0, 0, 0]))
+    task = mg.Task.build("ur5", "gripper", "full", scene,
+                         np.array([0.9, -1.6, 1.6, -1.57, -1.57, 0.0]),
+                         [([0.35, -0.35, 0.25], [0, 1, 0, 0])])
+    with pytest.raises(ValueError, match="every one of the 512 goal configurations is in contact "
+                                         r"\(the closest: gripper_finger_left - blocker"):
+        mg.plan(task, 0, iterations=100)

@@ -49,6 +49,10 @@ struct PreparedQuery {
   optimisation::OptimiserOptions optimiser;
   /// \brief "" when the start is valid, else collision::startProblem's words.
   std::string start_problem;
+  /// \brief Why the pool is empty ("" when it is not): the goal poses out of reach within the
+  /// profile, or every goal configuration in contact, with the contacts of the closest three
+  /// as `check` words them ("closest goals in contact: gripper_finger_left - shelf_wall_1; ...").
+  std::string no_goals;
 };
 
 /// \brief Query `query` of `task` prepared for a run. Throws InvalidArgument for a query index
