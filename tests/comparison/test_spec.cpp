@@ -170,7 +170,7 @@ TEST(Validate, NamesTheFieldAndTheProblem) {
   EXPECT_EQ(message(spec), "checkpoints: must be positive and increasing, got 0.5,0.2");
   spec = threeByThree();
   spec.unit = BudgetUnit::kSeconds;
-  spec.checkpoints = {1.0, 1e10};  // past OMPL's nanosecond clock (sampling::Budget)
+  spec.checkpoints = {1.0, 1e10};  // past OMPL's nanosecond clock (planners::Budget)
   EXPECT_EQ(message(spec), "checkpoints: beyond the longest time budget, 1e6 s, got 1e+10");
   spec = threeByThree();
   spec.shard = 2;

@@ -40,11 +40,16 @@ Row row(std::size_t query, const std::string& goals, bool solved, double length,
   return r;
 }
 
+// Three queries with one goal and with four; query 2 has no path with one goal.
+std::vector<Row> pairedRuns() {
+  return {row(0, "1", true, 4.0, 2.0, 1),  row(1, "1", true, 10.0, 5.0, 1),
+          row(2, "1", false, 0.0, 0.0, 0), row(0, "4", true, 2.0, 1.5, 3),
+          row(1, "4", true, 6.0, 2.5, 2),  row(2, "4", true, 1.0, 1.0, 4)};
+}
+
 // The improvement over one goal pairs runs by query and seed, over those solved both ways.
 TEST(Summarise, PairsTheImprovementByQueryAndSeed) {
-  const std::vector<Row> rows = {row(0, "1", true, 4.0, 2.0, 1),  row(1, "1", true, 10.0, 5.0, 1),
-                                 row(2, "1", false, 0.0, 0.0, 0), row(0, "4", true, 2.0, 1.5, 3),
-                                 row(1, "4", true, 6.0, 2.5, 2),  row(2, "4", true, 1.0, 1.0, 4)};
+  const std::vector<Row> rows = pairedRuns();
   const auto s = summarise(rows);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].goals, GoalCount(1));
@@ -126,9 +131,7 @@ TEST(Statistics, TheBootstrapIntervalIsSeededAndHoldsTheMean) {
 // The summary carries them: success with Wilson's interval, the improvement's bootstrap interval,
 // p-value and Holm's adjustment over the planner's N and checkpoints.
 TEST(Summarise, CarriesSuccessIntervalsBootstrapAndHolm) {
-  const std::vector<Row> rows = {row(0, "1", true, 4.0, 2.0, 1),  row(1, "1", true, 10.0, 5.0, 1),
-                                 row(2, "1", false, 0.0, 0.0, 0), row(0, "4", true, 2.0, 1.5, 3),
-                                 row(1, "4", true, 6.0, 2.5, 2),  row(2, "4", true, 1.0, 1.0, 4)};
+  const std::vector<Row> rows = pairedRuns();
   const auto s = summarise(rows);
   ASSERT_EQ(s.size(), 2u);
   const Bounds w = wilsonInterval(2, 3);
