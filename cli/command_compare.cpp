@@ -68,8 +68,8 @@ void addViewOptions(CLI::App& cmd, bool& view, std::string& view_query) {
 }
 
 void printReport(const comparison::ReportFiles& files, const std::string& dir, std::ostream& out) {
-  out << files.table << "\nwrote " << dir << "/summary.csv, summary.md, ompl/*.log";
-  out << (files.plotted ? ", plots/*.png and plots/*.svg\n"
+  out << files.table << "\nwrote " << dir << "/summary.csv, summary.md, best_paths.csv, ompl/*.log";
+  out << (files.plotted ? ", plots/*.png and plots/*.svg, *_figures.md\n"
                         : " (gnuplot is missing: plots/*.gp and .dat only)\n");
 }
 

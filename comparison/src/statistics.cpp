@@ -312,4 +312,65 @@ std::string formatSummaryTable(const std::vector<Summary>& summaries) {
   return s.str();
 }
 
+std::vector<BestPath> bestKnownPaths(const std::vector<Row>& rows) {
+  std::vector<std::string> tasks;
+  std::map<std::pair<std::string, std::size_t>, BestPath> best;
+  for (const Row& r : rows) {
+    if (std::find(tasks.begin(), tasks.end(), r.key.task) == tasks.end()) {
+      tasks.push_back(r.key.task);
+    }
+    if (!r.solved) continue;
+    const auto key = std::make_pair(r.key.task, r.key.query);
+    const auto found = best.find(key);
+    const auto better = [&](const BestPath& b) {
+      return std::make_tuple(r.path_length, r.key.id(), r.checkpoint) <
+             std::make_tuple(b.path_length, b.run.id(), b.checkpoint);
+    };
+    if (found == best.end() || better(found->second)) {
+      best[key] =
+          BestPath{r.key.task, r.key.query, r.path_length, r.goal_rank, r.key, r.checkpoint};
+    }
+  }
+  std::vector<BestPath> out;
+  for (const auto& task : tasks) {
+    for (const auto& [key, b] : best) {
+      if (key.first == task) out.push_back(b);
+    }
+  }
+  return out;
+}
+
+std::string formatBestPathsCsv(const std::vector<BestPath>& best) {
+  std::ostringstream s;
+  s << "task,query,path_length,goal_rank,planner,select,goals,seed,checkpoint\n";
+  for (const BestPath& b : best) {
+    s << b.task << ',' << b.query << ',' << formatNumber(b.path_length) << ',' << b.goal_rank << ','
+      << b.run.planner << ',' << goalsets::toString(b.run.select) << ',' << b.run.goals.toString()
+      << ',' << b.run.seed << ',' << formatNumber(b.checkpoint) << '\n';
+  }
+  return s.str();
+}
+
+std::string formatBestPathsLines(const std::vector<BestPath>& best) {
+  std::vector<std::string> tasks;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> closest;  // rank 1, queries
+  for (const BestPath& b : best) {
+    if (!closest.count(b.task)) tasks.push_back(b.task);
+    auto& [at_closest, queries] = closest[b.task];
+    at_closest += b.goal_rank == 1 ? 1 : 0;
+    ++queries;
+  }
+  std::ostringstream s;
+  for (const auto& task : tasks) {
+    const auto [k, n] = closest[task];
+    const Bounds w = wilsonInterval(k, n);
+    s << "- `" << task << "`: the best known path (the shortest of every run here) ends at the "
+      << "closest goal on " << k << " of " << n << " solved queries ("
+      << formatFixed(100.0 * static_cast<double>(k) / static_cast<double>(n), 0) << "%, 95% "
+      << formatFixed(100.0 * w.lo, 0) << "-" << formatFixed(100.0 * w.hi, 0)
+      << "%); best_paths.csv has each query's.\n";
+  }
+  return s.str();
+}
+
 }  // namespace multigoal::comparison

@@ -197,6 +197,84 @@ TEST_F(Compare, WritesPlotsAndALogOmplReads) {
   EXPECT_NE(log.find("solution length REAL\n"), std::string::npos);
 }
 
+// Issue 34: each task's page of figures links only figures that were drawn; the rank density
+// accounts for every run at every checkpoint (its shares sum to 100%, "no path" the unsolved
+// share of runs.csv); best_paths.csv holds each query's shortest path in runs.csv.
+TEST_F(Compare, DrawsAPageOfFiguresPerTaskAndTheBestKnownPaths) {
+  const fs::path a = scratch() / "cubicle_a";
+  const std::string page = slurp(a / "cubicle_figures.md");
+  std::size_t links = 0;
+  for (auto at = page.find("](plots/"); at != std::string::npos;
+       at = page.find("](plots/", at + 1)) {
+    const std::string png = page.substr(at + 2, page.find(')', at) - at - 2);
+    EXPECT_TRUE(fs::exists(a / png)) << png;
+    ++links;
+  }
+  // Per planner: goals, improvement, rank and convergence; and the families.
+  EXPECT_EQ(links, 2u * 4 + 1) << page;
+  EXPECT_TRUE(fs::exists(a / "plots" / "cubicle_RRTConnectstar_S_improvement.png"));
+  const std::string summary = slurp(a / "summary.md");
+  EXPECT_NE(summary.find("Figures: [`cubicle`](cubicle_figures.md)."), std::string::npos)
+      << summary;
+
+  // The rank density of RRTConnect*+S, closest, N = 3 (its largest).
+  std::map<std::pair<std::string, std::string>, double> unsolved;  // select, checkpoint
+  std::map<std::pair<std::string, std::string>, double> runs;
+  std::map<std::string, std::pair<double, std::string>> shortest;  // query: length, rank
+  for (const auto& r : csv(a / "runs.csv")) {
+    if (r.size() < 13 || r[0] == "task") continue;
+    if (r[9] == "1") {
+      const double length = std::stod(r[10]);
+      auto [it, added] = shortest.try_emplace(r[1], length, r[12]);
+      if (!added && length < it->second.first) it->second = {length, r[12]};
+    }
+    if (r[2] != "RRTConnect*+S" || r[4] != "3") continue;
+    runs[{r[3], r[8]}] += 1;
+    unsolved[{r[3], r[8]}] += r[9] == "1" ? 0 : 1;
+  }
+  const std::vector<std::string> checkpoints = {"100", "250", "500", "1000"};
+  std::istringstream density(slurp(a / "plots" / "cubicle_RRTConnectstar_S_rank.dat"));
+  std::map<std::pair<std::string, std::string>, double> total;  // select, checkpoint index
+  std::map<std::pair<std::string, std::string>, double> none;
+  std::string select;
+  for (std::string line; std::getline(density, line);) {
+    if (line.rfind("# random N = 3", 0) == 0 || line.rfind("# closest N = 3", 0) == 0) {
+      select = line.substr(2, line.find(' ', 2) - 2);
+    }
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    std::string c, bin;
+    double share = 0;
+    f >> c >> bin >> share;
+    total[{select, c}] += share;
+    if (bin == "0") none[{select, c}] = share;
+  }
+  ASSERT_EQ(total.size(), 2u * checkpoints.size()) << "random and closest, each checkpoint";
+  for (const auto& [key, sum] : total) EXPECT_NEAR(sum, 100.0, 1e-9) << key.first;
+  for (const char* name : {"random", "closest"}) {
+    for (std::size_t c = 0; c < checkpoints.size(); ++c) {
+      const auto k = std::make_pair(std::string(name), checkpoints[c]);
+      const double expected = 100.0 * unsolved[k] / runs[k];
+      EXPECT_NEAR((none[{name, std::to_string(c)}]), expected, 1e-9) << name;
+    }
+  }
+
+  // best_paths.csv: each query's shortest path and its goal rank.
+  std::size_t queries = 0;
+  for (const auto& r : csv(a / "best_paths.csv")) {
+    if (r[0] == "task") continue;
+    ASSERT_TRUE(shortest.count(r[1])) << r[1];
+    EXPECT_EQ(std::stod(r[2]), shortest[r[1]].first) << r[1];
+    EXPECT_EQ(r[3], shortest[r[1]].second) << r[1];
+    ++queries;
+  }
+  EXPECT_EQ(queries, shortest.size());
+  EXPECT_NE(summary.find("- `cubicle`: the best known path (the shortest of every run here) ends "
+                         "at the closest goal on "),
+            std::string::npos)
+      << summary;
+}
+
 // Issue 17: every solved run keeps its path at the last checkpoint (DIR/paths/, the length of
 // its row to 1e-9 rad), and `report --view` draws one query's median paths into DIR/view.html,
 // which summary.md links.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -146,6 +147,37 @@ TEST(Summarise, CarriesSuccessIntervalsBootstrapAndHolm) {
             std::string::npos);
   EXPECT_NE(csv.find("length_improvement_p_holm,time_improvement_p,time_improvement_p_holm\n"),
             std::string::npos);
+}
+
+// The best known path of a query is its shortest over every run and checkpoint, whatever the
+// rows' order; of equal lengths, the least run id's.
+TEST(BestKnownPaths, AreEachQuerysShortestInAnyOrder) {
+  std::vector<Row> rows = pairedRuns();
+  Row tie = row(1, "4", true, 6.0, 2.5, 1);
+  tie.key.planner = "A";  // "t/1/A/..." < "t/1/P/...": it wins the tie
+  rows.push_back(tie);
+  const auto best = bestKnownPaths(rows);
+  ASSERT_EQ(best.size(), 3u);
+  EXPECT_EQ(best[0].query, 0u);
+  EXPECT_DOUBLE_EQ(best[0].path_length, 2.0);
+  EXPECT_EQ(best[0].goal_rank, 3);
+  EXPECT_EQ(best[1].run.planner, "A");
+  EXPECT_EQ(best[1].goal_rank, 1);
+  EXPECT_EQ(best[2].goal_rank, 4);
+  std::reverse(rows.begin(), rows.end());
+  const auto reversed = bestKnownPaths(rows);
+  for (std::size_t i = 0; i < best.size(); ++i) {
+    EXPECT_EQ(reversed[i].run.id(), best[i].run.id());
+  }
+  // One query of three ends at the closest goal: Wilson's interval of 1/3 is 6.1-79.2%.
+  EXPECT_EQ(formatBestPathsLines(best),
+            "- `t`: the best known path (the shortest of every run here) ends at the closest goal "
+            "on 1 of 3 solved queries (33%, 95% 6-79%); best_paths.csv has each query's.\n");
+  EXPECT_EQ(formatBestPathsCsv(best).rfind(
+                "task,query,path_length,goal_rank,planner,select,goals,seed,checkpoint\n"
+                "t,0,2,3,P,random,4,1,10\n",
+                0),
+            0u);
 }
 
 TEST(Rows, ReadBackExactly) {

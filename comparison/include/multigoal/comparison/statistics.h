@@ -80,6 +80,26 @@ struct Summary {
 
 std::vector<Summary> summarise(const std::vector<Row>& rows);
 
+/// \brief The shortest path any run of a query found (over every planner, selection, N, seed
+/// and checkpoint of the rows) and the rank of the goal it ends at: 1 when the closest goal
+/// configuration to the start was the best one known.
+struct BestPath {
+  std::string task;
+  std::size_t query = 0;
+  double path_length = 0.0;  ///< rad
+  int goal_rank = 0;
+  RunKey run;               ///< The run that found it (of equal lengths, the least run id).
+  double checkpoint = 0.0;  ///< Its first checkpoint with that path.
+};
+/// \brief One per task and query that some row solved: tasks in the order they first appear,
+/// queries ascending. Each one is the same for the same rows in any order.
+std::vector<BestPath> bestKnownPaths(const std::vector<Row>& rows);
+/// \brief best_paths.csv text: one line per task and query.
+std::string formatBestPathsCsv(const std::vector<BestPath>& best);
+/// \brief Per task, a Markdown line: on how many of its solved queries the best known path ends
+/// at the closest goal, with Wilson's 95% interval.
+std::string formatBestPathsLines(const std::vector<BestPath>& best);
+
 /// \brief summary.csv text: one line per group.
 std::string formatSummaryCsv(const std::vector<Summary>& summaries);
 /// \brief A Markdown table of the groups at each task's last checkpoint.
