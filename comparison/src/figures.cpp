@@ -112,6 +112,14 @@ std::string curvesPlot(const std::string& file, const std::string& data,
 
 std::string percent(double fraction) { return dat(100.0 * fraction); }
 
+// The share of a group's runs that found a path (%), and its Wilson interval's ends: three
+// columns of a figure's data.
+std::string successPercent(const Summary& s) {
+  const double rate =
+      s.runs == 0 ? 0.0 : static_cast<double>(s.solved) / static_cast<double>(s.runs);
+  return percent(rate) + ' ' + percent(s.success.lo) + ' ' + percent(s.success.hi);
+}
+
 // A label in a Markdown caption, as code (labels hold no backquote).
 std::string code(const std::string& label) { return "`" + label + "`"; }
 
@@ -198,16 +206,14 @@ Figure goalsFigure(const TaskView& v, const std::string& planner) {
     const auto groups = v.at(planner, select, v.last);
     for (const Summary* s : groups) {
       const bool base = s->goals == GoalCount(1);
-      const double rate =
-          s->runs == 0 ? 0.0 : static_cast<double>(s->solved) / static_cast<double>(s->runs);
       d << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
         << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width) << ' '
         << (base ? "0" : dat(s->length_improvement.mean)) << ' '
         << (base ? "0" : dat(s->length_improvement.half_width)) << ' '
         << (base ? "0" : dat(s->time_improvement.mean)) << ' '
         << (base ? "0" : dat(s->time_improvement.half_width)) << ' ' << s->solved << ' ' << s->runs
-        << ' ' << percent(rate) << ' ' << percent(s->success.lo) << ' ' << percent(s->success.hi)
-        << ' ' << dat(s->time_to_first.mean) << ' ' << dat(s->time_to_first.half_width) << '\n';
+        << ' ' << successPercent(*s) << ' ' << dat(s->time_to_first.mean) << ' '
+        << dat(s->time_to_first.half_width) << '\n';
     }
     endBlock(d, groups.empty());
   }
@@ -440,12 +446,9 @@ Figure familiesFigure(const TaskView& v) {
          << "\n# N length ci execution_time ci success_% success_lo_% success_hi_%\n";
       const auto groups = v.at(planner, select, v.last);
       for (const Summary* s : groups) {
-        const double rate =
-            s->runs == 0 ? 0.0 : static_cast<double>(s->solved) / static_cast<double>(s->runs);
         bd << dat(goalsAxis(*s)) << ' ' << dat(s->length.mean) << ' ' << dat(s->length.half_width)
            << ' ' << dat(s->execution_time.mean) << ' ' << dat(s->execution_time.half_width) << ' '
-           << percent(rate) << ' ' << percent(s->success.lo) << ' ' << percent(s->success.hi)
-           << '\n';
+           << successPercent(*s) << '\n';
       }
       endBlock(bd, groups.empty());
       curves.push_back({curves.size(), planner + ", " + goalsets::toString(select)});
