@@ -162,7 +162,8 @@ Command addImportCommand(CLI::App& app) {
                   "says otherwise)")
       ->required();
   cmd->add_option("--robot", opt->single.robot, "Robot name (ur5, ...) or file")->required();
-  cmd->add_option("--tool", opt->single.tool, "Tool name (gripper, cutter) or file")->required();
+  cmd->add_option("--tool", opt->single.tool, "Tool name (gripper, cutter, flange: none) or file")
+      ->required();
   cmd->add_option("--profile", opt->single.profile,
                   "Joint-limit profile name or file (default full)");
   addBaseOptions(*cmd, opt->single);

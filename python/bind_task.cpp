@@ -49,7 +49,9 @@ void bindTask(py::module_& m) {
                   py::arg("base") = py::none(), py::arg("base_frame") = "base_link",
                   "A task of one query from a MoveIt MotionPlanRequest YAML file (as `plan "
                   "--request`): its start, and each goal as a pose goal (a joint goal becomes "
-                  "its tool pose, so the query gets that pose's whole goal set), in the Scene. "
+                  "its tool pose, so the query gets that pose's whole goal set), in `scene`: a "
+                  "Scene, or a scene file's name, whose robot_state is the start where the "
+                  "request names none. "
                   "`base` places the robot in the scene (a 4x4 matrix or (position, quaternion "
                   "w x y z)) by its `base_frame`: base_link (the URDF's, MoveIt's planning frame: "
                   "the default, as for every MoveIt input) or dh (the DH and controller frame, "

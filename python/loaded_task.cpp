@@ -7,6 +7,7 @@
 
 #include "multigoal/collision/collision_world.h"
 #include "multigoal/collision/robot_geometry.h"
+#include "multigoal/collision/scene.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/goalsets/goal_region.h"
 #include "multigoal/goalsets/goal_set.h"
@@ -143,13 +144,24 @@ std::shared_ptr<LoadedTask> buildTask(
 }
 
 std::shared_ptr<LoadedTask> requestTask(const std::string& robot, const std::string& tool,
-                                        const std::string& profile, const collision::Scene& scene,
+                                        const std::string& profile, const py::handle& scene_arg,
                                         const std::string& request, const py::handle& base,
                                         const std::string& base_frame) {
   const kinematics::Pose X_DW = sceneToBase(base, base_frame);
+  // A scene file (its robot_state the start where the request gives none), or a Scene.
+  std::string scene_file;
+  collision::Scene scene;
+  if (py::isinstance<py::str>(scene_arg)) {
+    scene_file = scene_arg.cast<std::string>();
+    scene = collision::loadScene(scene_file);
+  } else if (py::isinstance<collision::Scene>(scene_arg)) {
+    scene = scene_arg.cast<collision::Scene>();
+  } else {
+    throw InvalidArgument("scene: " + shown(scene_arg) + " is neither a Scene nor a file name");
+  }
   const tasks::Query q =
-      tasks::requestQuery(tasks::readMotionPlanRequest(request), kinematics::urModel(robot),
-                          collision::tool(tool), X_DW);
+      tasks::requestQuery(tasks::readMotionPlanRequest(request, scene_file),
+                          kinematics::urModel(robot), collision::tool(tool), X_DW);
   auto t = std::make_shared<LoadedTask>();
   t->task = tasks::singleQueryTask(robot, tool, profile, tasks::sceneInFrame(scene, X_DW), q.start,
                                    q.goal_poses);

@@ -38,8 +38,10 @@ std::shared_ptr<LoadedTask> buildTask(
 
 /// A task of one query from a MoveIt MotionPlanRequest, as `plan --request` builds it: the
 /// scene seen from the robot's DH base, placed by `base` (the pose of `base_frame` in the scene).
+/// `scene` is a Scene, or a scene file's name (whose robot_state is the start where the request
+/// names none).
 std::shared_ptr<LoadedTask> requestTask(const std::string& robot, const std::string& tool,
-                                        const std::string& profile, const collision::Scene& scene,
+                                        const std::string& profile, const py::handle& scene,
                                         const std::string& request, const py::handle& base,
                                         const std::string& base_frame);
 

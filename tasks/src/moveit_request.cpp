@@ -1,7 +1,7 @@
 // MoveIt's MotionPlanRequest in YAML, as `rostopic echo`, `ros2 topic echo` and
 // MotionBenchMaker write it. Read here:
-//   start_state:
-//     joint_state: {name: [N, ...], position: [Q, ...]}
+//   start_state:                               (absent, or naming no arm joint: the scene's
+//     joint_state: {name: [N, ...], position: [Q, ...]}     robot_state.joint_state instead)
 //   goal_constraints:                          (any one of them: MoveIt's meaning)
 //     - joint_constraints:
 //         - {joint_name: N, position: Q, ...}  (tolerances ignored: the goal is the value)
@@ -11,8 +11,11 @@
 //           constraint_region: {primitive_poses: [{position: P}]}
 //       orientation_constraints:
 //         - {link_name: tool0, orientation: Q}
-// with P and Q as collision::readRosPose reads them. Every other key (group_name,
-// planner_id, allowed_planning_time, workspace_parameters, ...) is ignored.
+//   allowed_planning_time: S                   (optional; 0: unset)
+//   max_velocity_scaling_factor: F             (optional, in [0, 1]; 0: unset, that is 1)
+//   max_acceleration_scaling_factor: F         (likewise)
+// with P and Q as collision::readRosPose reads them. Every other key (group_name, planner_id,
+// num_planning_attempts, workspace_parameters, path_constraints, ...) is ignored.
 #include "multigoal/tasks/moveit_request.h"
 
 #include <algorithm>
@@ -50,9 +53,7 @@ collision::Scene sceneInFrame(const collision::Scene& scene, const Pose& X_DW) {
 
 namespace {
 
-constexpr std::array<const char*, 6> kJointNames = {"shoulder_pan_joint", "shoulder_lift_joint",
-                                                    "elbow_joint",        "wrist_1_joint",
-                                                    "wrist_2_joint",      "wrist_3_joint"};
+constexpr const auto& kJointNames = kinematics::kUrJointNames;
 
 // Whether `name` is `frame`, alone or after a prefix ("ur5_tool0").
 bool names(const std::string& name, const std::string& frame) {
@@ -122,26 +123,86 @@ Configuration armConfiguration(const YamlFile& file, const YamlNode& at,
   return q;
 }
 
-// The start, and in `prefix` what comes before the arm's joint names ("" or "ur5_").
-Configuration startState(const YamlFile& file, const YamlNode& request, std::string& prefix) {
-  const YamlNode state = file.required(request, "", "start_state");
-  const YamlNode js = file.required(state, "start_state", "joint_state");
-  const YamlNode names = file.required(js, "start_state.joint_state", "name");
-  const YamlNode positions = file.required(js, "start_state.joint_state", "position");
+// A joint_state's {name[], position[]} as name -> value pairs; in `prefix` what comes before
+// the arm's joint names ("" or "ur5_"), when it names shoulder_pan_joint.
+std::vector<std::pair<std::string, double>> jointState(const YamlFile& file, const YamlNode& js,
+                                                       const std::string& where,
+                                                       std::string& prefix) {
+  if (!js.isMap()) file.fail(js, where, "expected a map with name and position");
+  const YamlNode names = file.required(js, where, "name");
+  const YamlNode positions = file.required(js, where, "position");
   if (!names.isSequence() || !positions.isSequence() || names.size() != positions.size()) {
-    file.fail(js, "start_state.joint_state", "name and position must be lists of one length");
+    file.fail(js, where, "name and position must be lists of one length");
   }
   std::vector<std::pair<std::string, double>> joints;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string at = "start_state.joint_state.position[" + std::to_string(i) + "]";
-    joints.emplace_back(file.text(names[i], "start_state.joint_state.name"),
-                        file.angle(positions[i], at));
+    const std::string at = where + ".position[" + std::to_string(i) + "]";
+    joints.emplace_back(file.text(names[i], where + ".name"), file.angle(positions[i], at));
     if (armJoint(joints.back().first) == 0) {
       prefix =
           joints.back().first.substr(0, joints.back().first.size() - 18);  // shoulder_pan_joint
     }
   }
-  return armConfiguration(file, js, joints, "start_state.joint_state");
+  return joints;
+}
+
+bool namesAnArmJoint(const std::vector<std::pair<std::string, double>>& joints) {
+  return std::any_of(joints.begin(), joints.end(),
+                     [](const auto& joint) { return armJoint(joint.first) >= 0; });
+}
+
+// The start: the request's start_state, or where it names no arm joint the robot_state of the
+// scene file `scene`. In `prefix` what comes before the arm's joint names.
+Configuration startState(const YamlFile& file, const YamlNode& request, const std::string& scene,
+                         std::string& prefix, bool& from_scene) {
+  from_scene = false;
+  const YamlNode state = request["start_state"];
+  if (state && !state.isNull() && !state.isMap()) {
+    file.fail(state, "start_state", "expected a robot state (a map with joint_state)");
+  }
+  if (state && state.isMap() && state["joint_state"]) {
+    const YamlNode js = state["joint_state"];
+    const auto joints = jointState(file, js, "start_state.joint_state", prefix);
+    if (namesAnArmJoint(joints)) {
+      return armConfiguration(file, js, joints, "start_state.joint_state");
+    }
+  }
+  // MoveIt plans from the scene's robot state with the request's start applied over it.
+  const bool given = state && !state.isNull();
+  const YamlNode at = given ? state : request;
+  const std::string why = given ? "names no arm joint" : "missing";
+  if (scene.empty()) {
+    file.fail(at, "start_state",
+              why + ", and no planning scene is given whose robot_state would be the start");
+  }
+  const bool yaml = scene.size() < 6 || scene.compare(scene.size() - 6, 6, ".scene") != 0;
+  if (yaml) {
+    const YamlFile scene_file(scene);
+    const YamlNode root = scene_file.root();
+    const YamlNode robot = root.isMap() ? root["robot_state"] : YamlNode();
+    if (robot && robot.isMap() && robot["joint_state"]) {
+      const YamlNode js = robot["joint_state"];
+      const auto joints = jointState(scene_file, js, "robot_state.joint_state", prefix);
+      if (namesAnArmJoint(joints)) {
+        from_scene = true;
+        return armConfiguration(scene_file, js, joints, "robot_state.joint_state");
+      }
+    }
+  }
+  file.fail(at, "start_state",
+            why + ", and the scene " + scene +
+                (yaml ? " has no robot_state naming the arm's joints either"
+                      : " is a .scene file, which holds no robot state"));
+}
+
+// An optional number of `request` in [lo, hi]; `unset` when the key is absent.
+double boundedNumber(const YamlFile& file, const YamlNode& request, const char* key, double lo,
+                     double hi, double unset, const std::string& range) {
+  const YamlNode node = request[key];
+  if (!node || node.isNull()) return unset;
+  const double v = file.number(node, key);
+  if (!(v >= lo && v <= hi)) file.fail(node, key, "must be in " + range);
+  return v;
 }
 
 // A list under `key` of `node`, or fails naming it.
@@ -228,7 +289,7 @@ FlangeGoal flangeGoal(const YamlFile& file, const YamlNode& goal, const std::str
 
 }  // namespace
 
-PlanRequest readMotionPlanRequest(const std::string& path) {
+PlanRequest readMotionPlanRequest(const std::string& path, const std::string& scene) {
   const YamlFile file(path);
   // Nested under one of these keys by some tools.
   YamlNode request = file.root();
@@ -240,7 +301,16 @@ PlanRequest readMotionPlanRequest(const std::string& path) {
   }
   PlanRequest out;
   std::string prefix;
-  out.start = startState(file, request, prefix);
+  out.start = startState(file, request, scene, prefix, out.start_from_scene);
+  out.allowed_planning_time = boundedNumber(file, request, "allowed_planning_time", 0.0, 1e6, 0.0,
+                                            "[0, 1e6] s (0: unset, the caller's budget)");
+  // MoveIt's meaning: a factor in (0, 1] scales the limits, 0 (unset) is 1.
+  for (const auto& [key, factor] :
+       {std::pair{"max_velocity_scaling_factor", &out.velocity_scaling},
+        std::pair{"max_acceleration_scaling_factor", &out.acceleration_scaling}}) {
+    *factor = boundedNumber(file, request, key, 0.0, 1.0, 0.0, "[0, 1] (0: unset, that is 1)");
+    if (*factor == 0.0) *factor = 1.0;
+  }
   const YamlNode goals = file.required(request, "", "goal_constraints");
   if (!goals.isSequence()) file.fail(goals, "goal_constraints", "expected a list of goals");
   if (goals.size() == 0) file.fail(goals, "goal_constraints", "the request has no goal");
@@ -368,6 +438,7 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
   const TaskContext context = loadContext(task);
   const Pose X_DW = dhBaseInScene(X_WB, frame).inverse();
   std::vector<std::string> request_files;
+  std::vector<std::string> start_sources;  // "FILE: start_state" or "SCENE: robot_state"
   for (const auto& [key, files] : pairs) {
     if (files.scene.empty()) {
       throw DataError(files.request + ": no scene" + files.n + ".yaml beside it");
@@ -383,19 +454,23 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
                         "' is beyond 1000 m of the robot's base once placed by the base pose");
       }
     }
-    Query q = requestQuery(readMotionPlanRequest(files.request), context.model, context.tool, X_DW);
+    const PlanRequest request = readMotionPlanRequest(files.request, files.scene);
+    Query q = requestQuery(request, context.model, context.tool, X_DW);
     q.id = files.n;
     q.scene = static_cast<int>(task.scenes.size());
     task.scenes.push_back(std::move(scene));
     task.queries.push_back(std::move(q));
     request_files.push_back(files.request);
+    // Where the start came from, for a start the checks below refuse.
+    start_sources.push_back(request.start_from_scene ? files.scene + ": robot_state"
+                                                     : files.request + ": start_state");
   }
   // Each query as a task's must be, the request named when it is not.
   for (std::size_t k = 0; k < task.queries.size(); ++k) {
     const collision::CollisionWorld world = collisionWorld(task, context, k);
     if (const std::string why = collision::startProblem(world, task.queries[k].start);
         !why.empty()) {
-      throw DataError(request_files[k] + ": start_state: " + why);
+      throw DataError(start_sources[k] + ": " + why);
     }
     // goalSet's own error (std::domain_error, the CLI's "unreachable") names the task.
     const auto& poses = task.queries[k].goal_poses;

@@ -11,6 +11,7 @@
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/pose.h"
 #include "scratch_dir.h"
+#include "tasks/holds_equivalent.h"
 
 namespace multigoal::tasks {
 namespace {
@@ -31,15 +32,7 @@ Configuration goalConfiguration() {
   return q;
 }
 
-// Whether some configuration of the set equals q up to whole turns of each joint.
-bool holdsEquivalent(const goalsets::GoalSet& set, const Configuration& q) {
-  for (const auto& g : set) {
-    bool same = true;
-    for (int j = 0; j < 6; ++j) same = same && std::abs(kinematics::wrapToPi(g.q[j] - q[j])) < 1e-6;
-    if (same) return true;
-  }
-  return false;
-}
+using multigoal::tests::holdsEquivalent;
 
 // base_link is the DH base turned by pi about z: at q = 0 the arm reaches along -x of the DH
 // frame and along +x of base_link, the same point seen both ways.
@@ -140,6 +133,58 @@ TEST(MotionBenchMaker, ImportsADirectoryAsATaskWithWholeGoalSets) {
   EXPECT_EQ(goalSet(dh, loadContext(dh), 1).size(), goalSet(t, c, 1).size());
 }
 
+// allowed_planning_time and the scaling factors as MoveIt reads them (0: unset), and the start
+// from the scene's robot_state where the request names no arm joint (MoveIt plans from the
+// scene's state with the request's applied over it).
+TEST(MotionPlanRequest, ReadsTheBudgetTheScalingAndTheScenesStart) {
+  const PlanRequest fixture = readMotionPlanRequest(kFixtures + "/request0001.yaml");
+  EXPECT_EQ(fixture.allowed_planning_time, 1.0);
+  EXPECT_EQ(fixture.velocity_scaling, 1.0);  // not given
+  EXPECT_FALSE(fixture.start_from_scene);
+  const auto dir = multigoal::tests::scratchDir() / "scaling";
+  std::filesystem::create_directories(dir);
+  const std::string goal =
+      "goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, position: 1.4}, "
+      "{joint_name: shoulder_pan_joint, position: 0.3}, {joint_name: shoulder_lift_joint, "
+      "position: -1.2}, {joint_name: wrist_1_joint, position: -1.8}, {joint_name: wrist_2_joint, "
+      "position: -1.57}, {joint_name: wrist_3_joint, position: 0.2}]}]\n";
+  const std::string request = (dir / "request.yaml").string();
+  std::ofstream(request) << "allowed_planning_time: 0\nmax_velocity_scaling_factor: 0.5\n"
+                            "max_acceleration_scaling_factor: 0\n"
+                         << "start_state: {joint_state: {name: [finger], position: [0.04]}}\n"
+                         << goal;
+  const std::string scene = (dir / "scene.yaml").string();
+  std::ofstream(scene) << "robot_state:\n  joint_state:\n    name: [ur5_wrist_3_joint, "
+                          "ur5_shoulder_pan_joint, ur5_shoulder_lift_joint, ur5_elbow_joint, "
+                          "ur5_wrist_1_joint, ur5_wrist_2_joint, finger]\n"
+                          "    position: [0.6, 0.1, -1.5, 1.2, -1.3, -1.57, 0]\n"
+                          "world: {collision_objects: []}\n";
+  const PlanRequest r = readMotionPlanRequest(request, scene);
+  EXPECT_EQ(r.allowed_planning_time, 0.0);  // unset: the caller's budget
+  EXPECT_EQ(r.velocity_scaling, 0.5);
+  EXPECT_EQ(r.acceleration_scaling, 1.0);  // 0 is unset, and MoveIt's 1
+  EXPECT_TRUE(r.start_from_scene);
+  Configuration expected;
+  expected << 0.1, -1.5, 1.2, -1.3, -1.57, 0.6;  // by name, the prefix allowed
+  EXPECT_EQ(r.start, expected);
+  // A request's own start wins over the scene's.
+  EXPECT_EQ(readMotionPlanRequest(kFixtures + "/request0001.yaml", scene).start, fixture.start);
+  // A scene without an arm in its robot_state names both files' problem in the request's.
+  std::ofstream(scene) << "robot_state: {joint_state: {name: [finger], position: [0]}}\n"
+                          "world: {collision_objects: []}\n";
+  try {
+    readMotionPlanRequest(request, scene);
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(request + ":"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("start_state: names no arm joint, and the scene " + scene +
+                                         " has no robot_state naming the arm's joints"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // Bad requests and directories: DataError naming the file, the line and the key.
 TEST(MotionPlanRequest, BadInputNamesTheFileAndTheKey) {
   const auto dir = multigoal::tests::scratchDir() / "request";
@@ -184,6 +229,17 @@ TEST(MotionPlanRequest, BadInputNamesTheFileAndTheKey) {
            {start + "goal_constraints: [{position_constraints: {link_name: tool0}}]\n",
             "goal_constraints[0].position_constraints: expected a list"},
            {"motion_plan_request: 5\n", "motion_plan_request: expected a MotionPlanRequest map"},
+           {"goal_constraints: [{joint_constraints: [{joint_name: elbow_joint, position: 0}]}]\n",
+            "start_state: missing, and no planning scene is given whose robot_state would be "
+            "the start"},
+           {"start_state: {joint_state: {name: [gripper_joint], position: [0]}}\n",
+            "start_state: names no arm joint, and no planning scene"},
+           {start + "allowed_planning_time: -1\n", "allowed_planning_time: must be in [0, 1e6] s"},
+           {start + "allowed_planning_time: .nan\n", "allowed_planning_time"},
+           {start + "max_velocity_scaling_factor: 1.5\n",
+            "max_velocity_scaling_factor: must be in [0, 1]"},
+           {start + "max_acceleration_scaling_factor: -0.1\n",
+            "max_acceleration_scaling_factor: must be in [0, 1]"},
        }) {
     const std::string path = (dir / "request.yaml").string();
     std::ofstream(path) << text;

@@ -2,6 +2,7 @@
 /// \file
 /// \brief UR-family arm models from their DH tables, kept as data in data/robots/*.yaml.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct UrModel {
   /// \brief alpha_i of the DH table, i in 1..6.
   static double alpha(int i);
 };
+
+/// \brief The joints' names, base to flange, as the UR description (ur_description) and its
+/// controllers name them: the names in MoveIt's messages and in a JointTrajectory.
+inline constexpr std::array<const char*, 6> kUrJointNames = {
+    "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
 
 /// \brief Loads a robot file. Throws DataError naming the file, line and key on malformed data
 /// (missing keys, non-numbers, wrong counts, lower limit above upper, non-positive speeds).

@@ -58,19 +58,35 @@ struct PlanRequest {
   /// (position_constraints and orientation_constraints).
   std::vector<Configuration> joint_goals;
   std::vector<FlangeGoal> flange_goals;
+  /// \brief allowed_planning_time (s), 0 when the request leaves it unset (MoveIt's default
+  /// message): the budget `plan --request` takes when none is given.
+  double allowed_planning_time = 0.0;
+  /// \brief max_velocity_scaling_factor and max_acceleration_scaling_factor, in (0, 1]: the
+  /// fractions of the robot's joint limits the timed trajectory may use. 0 in the file (unset)
+  /// is 1, as MoveIt takes it.
+  double velocity_scaling = 1.0;
+  double acceleration_scaling = 1.0;
+  /// \brief Whether `start` is the scene's robot_state (the request named no arm joint).
+  bool start_from_scene = false;
 };
 
 /// \brief Reads a MotionPlanRequest (top level, or under `motion_plan_request` or `request`):
 /// start_state.joint_state {name[], position[]} matched by name (the six UR joints,
 /// shoulder_pan_joint ... wrist_3_joint, each name alone or after a prefix; other joints, a
-/// gripper's, ignored) and goal_constraints[]. Joint values beyond 100 rad are refused (as on
-/// the command line). A pose goal's header.frame_id (a ROS 1 leading '/' dropped) is the
-/// robot's base_link or base (the DH frame) when it names them with the joints' prefix; any
-/// other robot frame is refused; every other frame is taken as the scene's. Throws
-/// DataError "FILE:LINE: key: problem" for a missing or repeated joint, a request with no
-/// goal, a goal with only some joints, a pose goal on a link other than tool0, without an
-/// orientation or with a zero quaternion, a non-finite number.
-PlanRequest readMotionPlanRequest(const std::string& path);
+/// gripper's, ignored), goal_constraints[], allowed_planning_time and the two scaling factors.
+/// Where the request has no start_state, or one that names no arm joint, the start is the
+/// robot_state.joint_state of the planning scene `scene` (a MoveIt scene YAML; MoveIt plans
+/// from the scene's state with the request's applied over it); without a scene, or when it has
+/// none either, that is an error. A start_state naming some arm joints but not all is refused
+/// (say every arm joint). Joint values beyond 100 rad are refused (as on the command line). A
+/// pose goal's header.frame_id (a ROS 1 leading '/' dropped) is the robot's base_link or base
+/// (the DH frame) when it names them with the joints' prefix; any other robot frame is refused;
+/// every other frame is taken as the scene's. Throws DataError "FILE:LINE: key: problem" for a
+/// missing or repeated joint, a request with no goal, a goal with only some joints, a pose goal
+/// on a link other than tool0, without an orientation or with a zero quaternion, a non-finite
+/// number, a negative planning time or one beyond planners' longest budget (1e6 s), a scaling
+/// factor outside [0, 1].
+PlanRequest readMotionPlanRequest(const std::string& path, const std::string& scene = "");
 
 /// \brief A query from a request: its start, and one goal pose of the tool centre point per
 /// goal in the DH frame, every IK branch allowed (so a joint goal becomes its whole goal set:
