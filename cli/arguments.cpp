@@ -6,16 +6,21 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <tuple>
 
+#include "multigoal/collision/checked_trajectory.h"
+#include "multigoal/collision/path_referee.h"
 #include "multigoal/collision/robot_geometry.h"
 #include "multigoal/collision/scene.h"
 #include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/pose.h"
+#include "multigoal/kinematics/ur_model.h"
 #include "multigoal/planners/plan.h"
 #include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task_digest.h"
+#include "multigoal/trajectory/joint_trajectory.h"
 #include "multigoal/trajectory/path_csv.h"
 
 namespace multigoal::cli {
@@ -88,7 +93,8 @@ void addBaseOptions(CLI::App& cmd, SingleQuery& single) {
 
 void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query) {
   cmd.add_option("--robot", single.robot, "Without --task: robot name (ur5, ...) or file");
-  cmd.add_option("--tool", single.tool, "Without --task: tool name (gripper, cutter) or file");
+  cmd.add_option("--tool", single.tool,
+                 "Without --task: tool name (gripper, cutter, flange: none) or file");
   cmd.add_option("--profile", single.profile,
                  "Without --task: joint-limit profile name or file (default full)");
   cmd.add_option("--scene", single.scene,
@@ -173,7 +179,8 @@ tasks::Task taskOfScene(const SingleQuery& single, const kinematics::Configurati
   return t;
 }
 
-tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
+tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single,
+                        std::optional<tasks::PlanRequest>* request) {
   if (!task.empty()) {
     if (single.given()) {
       throw UsageError(
@@ -196,9 +203,10 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single) {
     if (!single.start.empty() || !single.goal_pose.empty()) {
       throw UsageError("--request and --start/--goal-pose: the request holds both; give one");
     }
-    const tasks::Query q =
-        tasks::requestQuery(tasks::readMotionPlanRequest(single.request),
-                            kinematics::urModel(single.robot), collision::tool(single.tool), X_DW);
+    const tasks::PlanRequest read = tasks::readMotionPlanRequest(single.request, single.scene);
+    const tasks::Query q = tasks::requestQuery(read, kinematics::urModel(single.robot),
+                                               collision::tool(single.tool), X_DW);
+    if (request) *request = read;
     start = q.start;
     goals = q.goal_poses;
   } else {
@@ -293,23 +301,37 @@ nlohmann::json runSummary(const tasks::Task& task, const tasks::TaskContext& con
 }
 
 void writeRunFiles(const std::string& dir, const trajectory::Waypoints* path,
+                   const std::vector<trajectory::TrajectorySample>* trajectory,
                    const nlohmann::json& summary) {
-  const std::filesystem::path file = std::filesystem::path(dir) / "path.csv";
+  const std::filesystem::path path_file_name = std::filesystem::path(dir) / "path.csv";
+  const std::filesystem::path trajectory_file_name = std::filesystem::path(dir) / "trajectory.yaml";
   std::optional<AtomicFile> path_file;
+  std::optional<AtomicFile> trajectory_file;
   if (path) {
-    path_file.emplace(file.string());
+    path_file.emplace(path_file_name.string());
     trajectory::writePathCsv(*path, path_file->stream());
     path_file->finish();
+  }
+  if (trajectory) {
+    trajectory_file.emplace(trajectory_file_name.string());
+    const std::vector<std::string> names(kinematics::kUrJointNames.begin(),
+                                         kinematics::kUrJointNames.end());
+    trajectory::writeJointTrajectoryYaml(*trajectory, names, trajectory_file->stream());
+    trajectory_file->finish();
   }
   AtomicFile summary_file((std::filesystem::path(dir) / "summary.json").string());
   // Text that is not UTF-8 (a task's name from its file) is written with U+FFFD, not refused.
   summary_file.stream() << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
                         << '\n';
   summary_file.finish();
-  if (path_file) {
-    path_file->commit();
-  } else if (std::filesystem::is_regular_file(std::filesystem::symlink_status(file))) {
-    std::filesystem::remove(file);
+  // An earlier run's file that this run has none of goes, so that none stands beside it.
+  for (const auto& [file, name] : {std::pair{&path_file, &path_file_name},
+                                   std::pair{&trajectory_file, &trajectory_file_name}}) {
+    if (*file) {
+      (*file)->commit();
+    } else if (std::filesystem::is_regular_file(std::filesystem::symlink_status(*name))) {
+      std::filesystem::remove(*name);
+    }
   }
   summary_file.commit();
 }
@@ -342,13 +364,24 @@ void addRunOptions(CLI::App& cmd, RunOptions& run, const std::string& seed_help,
   cmd.add_flag("--with-colliding-goals", run.colliding,
                "Choose goals from every goal configuration, not only the collision-free ones");
   cmd.add_option("--checker", run.checker, checker_help)->capture_default_str();
-  cmd.add_option("--out", run.out, "Directory for path.csv and summary.json")->required();
+  cmd.add_option("--out", run.out,
+                 "Directory for path.csv, trajectory.yaml (the timed, checked motion as a ROS "
+                 "JointTrajectory) and summary.json")
+      ->required();
+  cmd.add_option("--rate", run.rate, "Points per second of trajectory.yaml (Hz)")
+      ->capture_default_str();
   cmd.add_flag("--view", run.view, "Also write view.html there: the 3D page of the run");
 }
 
 PreparedRun prepareRun(const RunOptions& run) {
   PreparedRun p;
-  p.task = taskOrQuery(run.task, run.single);
+  // A controller's rate: up to 10 kHz (at most a million points, 100 s of motion at that rate).
+  const auto rate = parseDouble(run.rate);
+  if (!rate || !(*rate > 0.0 && *rate <= 1e4)) {
+    throw UsageError("--rate: '" + run.rate + "' is not a rate in (0, 10000] Hz");
+  }
+  p.rate = *rate;
+  p.task = taskOrQuery(run.task, run.single, &p.request);
   p.index = parseQueryIndex(run.query, p.task.queries.size(), "--query");
   planners::GoalChoice choice;
   choice.count = parseGoalCount(run.goals, "--goals");
@@ -363,7 +396,27 @@ PreparedRun prepareRun(const RunOptions& run) {
   const auto checker = parseChecker(run.checker, "--checker");
   p.context = tasks::loadContext(p.task);
   p.query = planners::prepareQuery(p.task, p.context, p.index, choice, checker);
-  if (!p.query.start_problem.empty()) invalidStart(run.single, run.query, p.query.start_problem);
+  if (!p.query.start_problem.empty()) {
+    // A start from the scene's robot_state (the request named none) is the scene file's fault.
+    if (p.request && p.request->start_from_scene) {
+      throw DataError(run.single.scene + ": robot_state: " + p.query.start_problem);
+    }
+    invalidStart(run.single, run.query, p.query.start_problem);
+  }
+  // The request's scaling factors keep every limit where the parameterisation takes it.
+  if (p.request) {
+    using Trajectory = trajectory::TimeOptimalTrajectory;
+    for (const auto& [factor, limits, key] :
+         {std::tuple{p.request->velocity_scaling, &p.context.model.max_velocity,
+                     "max_velocity_scaling_factor"},
+          std::tuple{p.request->acceleration_scaling, &p.context.model.max_acceleration,
+                     "max_acceleration_scaling_factor"}}) {
+      if (!((*limits * factor).minCoeff() >= Trajectory::kMinLimit)) {
+        throw DataError(run.single.request + ": " + key + ": " + formatDouble(factor) +
+                        " puts a joint's limit below 1e-6 (rad/s or rad/s^2)");
+      }
+    }
+  }
   requireGoals(p.query, run.query);
   return p;
 }
@@ -377,8 +430,46 @@ bool writeRun(const RunOptions& run, const PreparedRun& prepared,
   nlohmann::json summary =
       runSummary(prepared.task, prepared.context, prepared.index, result,
                  prepared.query.goals.size(), run.select, prepared.seed, budget);
+  // The motion a robot executes: the path timed under the limits, every blend re-checked by
+  // the exact referee (the sweep's execution time for the same path).
+  const double velocity_scale = prepared.request ? prepared.request->velocity_scaling : 1.0;
+  const double acceleration_scale = prepared.request ? prepared.request->acceleration_scaling : 1.0;
+  std::vector<trajectory::TrajectorySample> samples;
+  nlohmann::json timing = nullptr;
+  if (solved) {
+    const collision::PathReferee referee(*prepared.query.world);
+    const collision::CheckedTrajectory checked = collision::executedTrajectory(
+        referee, w, prepared.context.model.max_velocity * velocity_scale,
+        prepared.context.model.max_acceleration * acceleration_scale);
+    if (checked.trajectory) {
+      const double points = checked.trajectory->duration() * prepared.rate + 2.0;
+      if (!(points <= static_cast<double>(trajectory::TimeOptimalTrajectory::kMaxSamples))) {
+        throw UsageError("--rate: " + formatDouble(prepared.rate) + " Hz over the " +
+                         formatDouble(checked.trajectory->duration()) +
+                         " s motion is more than a million points; give a lower rate");
+      }
+      samples = checked.trajectory->sampleAtRate(prepared.rate);
+    } else {
+      // A path that does not move: one point, at rest.
+      trajectory::TrajectorySample still;
+      still.q = w.front();
+      still.qd = still.qdd = Eigen::VectorXd::Zero(w.front().size());
+      samples.push_back(still);
+    }
+    timing = {{"file", "trajectory.yaml"},
+              {"points", samples.size()},
+              {"rate_hz", prepared.rate},
+              {"blends_shrunk", checked.corners_shrunk},
+              {"corners_passed_at_rest", checked.corners_stopped}};
+    summary["execution_time"] = checked.trajectory ? checked.trajectory->duration() : 0.0;
+  } else {
+    summary["execution_time"] = nullptr;
+  }
+  summary["trajectory"] = timing;
+  summary["velocity_scaling"] = velocity_scale;
+  summary["acceleration_scaling"] = acceleration_scale;
   if (extra.is_object()) summary.update(extra);
-  writeRunFiles(run.out, solved ? &w : nullptr, summary);
+  writeRunFiles(run.out, solved ? &w : nullptr, solved ? &samples : nullptr, summary);
   writeRunView(prepared.task, prepared.context, prepared.index, run.out, run.view, command);
   return solved;
 }

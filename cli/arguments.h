@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,8 +14,10 @@
 #include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/types.h"
 #include "multigoal/planners/plan.h"
+#include "multigoal/tasks/moveit_request.h"
 #include "multigoal/tasks/task.h"
 #include "multigoal/trajectory/path.h"
+#include "multigoal/trajectory/time_optimal.h"
 
 namespace CLI {
 class App;
@@ -91,7 +94,10 @@ void addSingleQueryOptions(CLI::App& cmd, SingleQuery& single, bool query = true
 
 /// \brief The task named by --task, or the one-query task built from `single`
 /// (tasks::singleQueryTask); UsageError when both or neither are given, or a part is missing.
-tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single);
+/// With --request, the request as read (its start resolved against the scene's robot_state)
+/// is put in `request` where given.
+tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single,
+                        std::optional<tasks::PlanRequest>* request = nullptr);
 
 /// \brief `check`'s world without --task: the scene file with the robot, tool and profile (empty:
 /// full) of `single`; UsageError when a part is missing or --start/--goal-pose are given.
@@ -134,12 +140,13 @@ struct RunOptions {
   bool colliding = false;
   std::string out;
   bool view = false;
-  SingleQuery single;  // without a task file: one query built from these
+  std::string rate = "100";  ///< trajectory.yaml's points per second
+  SingleQuery single;        // without a task file: one query built from these
 };
 
 /// \brief Registers `run`'s options on `cmd`: --task and the single-query options, --query,
 /// --goals, --select, --seed (`seed_help`), --with-colliding-goals, --checker (`checker_help`),
-/// --out and --view.
+/// --out, --rate and --view.
 void addRunOptions(CLI::App& cmd, RunOptions& run, const std::string& seed_help,
                    const std::string& checker_help);
 
@@ -153,11 +160,16 @@ struct PreparedRun {
   std::size_t index = 0;
   std::uint64_t seed = 1;  ///< As given (--seed); the run's own is query.seed.
   planners::PreparedQuery query;
+  /// \brief With --request, the request: its planning time and scaling factors.
+  std::optional<tasks::PlanRequest> request;
+  double rate = 100.0;  ///< --rate (Hz)
 };
 PreparedRun prepareRun(const RunOptions& run);
 
-/// \brief path.csv and summary.json (with `extra` merged in) of the run's result, and view.html
-/// with --view; whether the run solved.
+/// \brief The run's outputs in --out: path.csv, trajectory.yaml (the timed trajectory a robot
+/// executes, collision::executedTrajectory's, as a JointTrajectory at --rate, the robot's
+/// limits scaled by the request's factors) and summary.json (runSummary's with the execution
+/// time, the scaling and `extra` merged in), and view.html with --view; whether the run solved.
 bool writeRun(const RunOptions& run, const PreparedRun& prepared,
               const planners::PlanResult& result, const planners::Budget& budget,
               const nlohmann::json& extra, const std::string& command);
@@ -172,12 +184,14 @@ planners::Budget parseBudget(const std::string& time, const std::string& iterati
 /// \brief --checker: "spheres" (the SIMD sphere checker, the default for planning) or "fcl".
 collision::CollisionWorld::Checker parseChecker(const std::string& text, const std::string& option);
 
-/// \brief DIR/path.csv (for a solved run) and DIR/summary.json (runSummary's, two-space indented,
-/// JSON numbers in the shortest form that reads back, strings escaped by nlohmann-json): both
-/// written whole before either replaces its file (a full disk leaves the earlier pair as it
-/// was); for a run without a path, the path.csv an earlier run left there is removed, so that
-/// it never stands beside a no_path summary.
+/// \brief DIR/path.csv and DIR/trajectory.yaml (for a solved run: the path, and the samples
+/// as a JointTrajectory of the UR joints) and DIR/summary.json (two-space indented, JSON
+/// numbers in the shortest form that reads back, strings escaped by nlohmann-json): all
+/// written whole before any replaces its file (a full disk leaves the earlier files as they
+/// were); for a run without a path, the path.csv and trajectory.yaml an earlier run left there
+/// are removed, so that they never stand beside a no_path summary.
 void writeRunFiles(const std::string& dir, const trajectory::Waypoints* path,
+                   const std::vector<trajectory::TrajectorySample>* trajectory,
                    const nlohmann::json& summary);
 
 /// \brief A double for text output: the shortest text that reads back to it, or "null" when

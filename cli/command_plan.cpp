@@ -32,7 +32,8 @@ Command addPlanCommand(CLI::App& app) {
                 "from both, as in a sweep's run of that seed",
                 "Collision checker: spheres (SIMD, conservative) | fcl (exact)");
   cmd->add_option("--planner", opt->planner, planners::plannerHelp())->capture_default_str();
-  cmd->add_option("--time", opt->time, "Planning time budget (s)");
+  cmd->add_option("--time", opt->time,
+                  "Planning time budget (s; default 1, or a --request's allowed_planning_time)");
   cmd->add_option("--iterations", opt->iterations,
                   "Iteration budget (bit-identical runs; the optimiser's: solver iterations "
                   "summed over its starts; the hybrid's: both together)");
@@ -40,18 +41,27 @@ Command addPlanCommand(CLI::App& app) {
   return [opt](std::ostream& out) {
     const auto id = planners::parsePlanner(opt->planner);
     if (!id) throw UsageError("--planner: " + planners::unknownPlanner(opt->planner));
-    const planners::Budget budget = parseBudget(opt->time, opt->iterations);
+    planners::Budget budget = parseBudget(opt->time, opt->iterations);
     const PreparedRun run = prepareRun(opt->run);
+    // A request's allowed_planning_time is the budget where no option gives one.
+    std::string budget_source = opt->time.empty() && opt->iterations.empty() ? "default" : "option";
+    if (budget_source == "default" && run.request && run.request->allowed_planning_time > 0.0) {
+      budget = planners::Budget::ofSeconds(run.request->allowed_planning_time);
+      budget_source = "request";
+    }
     const planners::PlanResult result = planners::plan(run.query, *id, budget);
-    const bool solved =
-        writeRun(opt->run, run, result, budget, nlohmann::json::object(), "multigoal plan");
+    const bool solved = writeRun(opt->run, run, result, budget, {{"budget_source", budget_source}},
+                                 "multigoal plan");
     // A run without a path is not a result: its line goes to stderr, stdout stays empty (exit 5).
     std::ostream& said = solved ? out : std::cerr;
     said << (solved ? "solved" : "multigoal plan: no path (" + result.reason + ")") << ": "
          << result.planner << ", " << run.query.goals.size() << " goals, path length "
          << (solved ? jsonNumber(result.length) : "-") << " rad, " << result.iterations
-         << " iterations, " << std::setprecision(3) << result.planning_time << " s; wrote "
-         << messageText(opt->run.out) << '\n';
+         << " iterations, " << std::setprecision(3) << result.planning_time << " s"
+         << (budget_source == "request"
+                 ? " (the request's allowed_planning_time, " + jsonNumber(budget.seconds()) + " s)"
+                 : std::string())
+         << "; wrote " << messageText(opt->run.out) << '\n';
     return solved ? static_cast<int>(kExitOk) : static_cast<int>(kExitNoPath);
   };
 }

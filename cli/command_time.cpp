@@ -6,10 +6,12 @@
 #include "arguments.h"
 #include "commands.h"
 #include "multigoal/collision/checked_trajectory.h"
+#include "multigoal/core/atomic_file.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/ur_model.h"
 #include "multigoal/tasks/task.h"
+#include "multigoal/trajectory/joint_trajectory.h"
 #include "multigoal/trajectory/path_csv.h"
 #include "multigoal/trajectory/time_optimal.h"
 
@@ -67,8 +69,9 @@ Command addTimeCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--rate", opt->rate, "Sample the trajectory at this rate (Hz)");
   cmd->add_option("--out", opt->out,
-                  "Write the sampled trajectory CSV here (needs --rate and --task: a trajectory "
-                  "handed out is a checked one)");
+                  "Write the sampled trajectory here: a ROS JointTrajectory for a .yaml name, "
+                  "else CSV (t, q, qd, qdd) (needs --rate and --task: a trajectory handed out is "
+                  "a checked one)");
   return [opt](std::ostream& out) {
     const double vs = positiveNumber(opt->velocity_scale, "--velocity-scale");
     const double as = positiveNumber(opt->acceleration_scale, "--acceleration-scale");
@@ -132,7 +135,16 @@ Command addTimeCommand(CLI::App& app) {
     if (rate > 0.0) {
       const auto samples = traj.sampleAtRate(rate);
       if (!opt->out.empty()) {
-        trajectory::writeTrajectoryCsv(samples, opt->out);
+        const std::string& file = opt->out;
+        if (file.size() > 5 && file.compare(file.size() - 5, 5, ".yaml") == 0) {
+          AtomicFile yaml(file);
+          const std::vector<std::string> names(kinematics::kUrJointNames.begin(),
+                                               kinematics::kUrJointNames.end());
+          trajectory::writeJointTrajectoryYaml(samples, names, yaml.stream());
+          yaml.commit();
+        } else {
+          trajectory::writeTrajectoryCsv(samples, file);
+        }
         out << "wrote " << samples.size() << " samples to " << opt->out << '\n';
       } else {
         out << "samples: " << samples.size() << '\n';

@@ -58,9 +58,28 @@ multigoal_add_test(test_sphere_checker collision/test_sphere_checker.cpp LIBS mu
 multigoal_add_test(test_checked_trajectory collision/test_checked_trajectory.cpp
                    LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_tasks tasks/test_tasks.cpp LIBS multigoal::tasks multigoal::planners)
+# Published problems, unpacked as they are (tests/fixtures/published/README.md).
+set(MULTIGOAL_PUBLISHED_ARCHIVE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/published/ur5_box_cage.tar.bz2)
+set(MULTIGOAL_PUBLISHED_DIR ${CMAKE_CURRENT_BINARY_DIR}/published/ur5_box_cage)
+file(REMOVE_RECURSE ${MULTIGOAL_PUBLISHED_DIR})
+file(MAKE_DIRECTORY ${MULTIGOAL_PUBLISHED_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar xjf ${MULTIGOAL_PUBLISHED_ARCHIVE}
+                WORKING_DIRECTORY ${MULTIGOAL_PUBLISHED_DIR} RESULT_VARIABLE MULTIGOAL_UNPACKED)
+if(NOT MULTIGOAL_UNPACKED EQUAL 0)
+  message(FATAL_ERROR "cannot unpack ${MULTIGOAL_PUBLISHED_ARCHIVE}: ${MULTIGOAL_UNPACKED}")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MULTIGOAL_PUBLISHED_ARCHIVE})
+multigoal_add_test(test_published_problems tasks/test_published_problems.cpp
+                   LIBS multigoal::tasks multigoal::planners)
+file(SHA256 ${MULTIGOAL_PUBLISHED_ARCHIVE} MULTIGOAL_PUBLISHED_SHA256)
+target_compile_definitions(test_published_problems PRIVATE
+                           MULTIGOAL_PUBLISHED_DIR="${MULTIGOAL_PUBLISHED_DIR}"
+                           MULTIGOAL_PUBLISHED_SHA256="${MULTIGOAL_PUBLISHED_SHA256}")
 multigoal_add_test(test_moveit_request tasks/test_moveit_request.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_task_digest tasks/test_task_digest.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)
+multigoal_add_test(test_joint_trajectory trajectory/test_joint_trajectory.cpp
+                   LIBS multigoal::trajectory)
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_paths_to_goals sampling/test_paths_to_goals.cpp LIBS multigoal::sampling multigoal::tasks)
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)

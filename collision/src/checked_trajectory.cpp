@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "multigoal/core/errors.h"
 
@@ -94,6 +95,17 @@ CheckedTrajectory checkedTimeOptimal(const PathReferee& referee, const trajector
     if (out.corner_deviations[c] == 0.0 && asked[c] > 0.0) ++out.corners_stopped;
   }
   return out;
+}
+
+CheckedTrajectory executedTrajectory(const PathReferee& referee, const trajectory::Waypoints& path,
+                                     const Eigen::VectorXd& max_velocity,
+                                     const Eigen::VectorXd& max_acceleration) {
+  if (trajectory::removeRepeatedWaypoints(path).size() < 2) return {};
+  CheckedTrajectory checked = checkedTimeOptimal(referee, path, max_velocity, max_acceleration);
+  if (!checked.trajectory) {
+    throw std::logic_error("a reported path fails the exact referee: " + checked.problem);
+  }
+  return checked;
 }
 
 }  // namespace multigoal::collision

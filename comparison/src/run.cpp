@@ -18,21 +18,14 @@
 namespace multigoal::comparison {
 namespace {
 
-// The duration of the checked time-optimal trajectory of a path at the robot's limits (its
-// blends passed by the referee, shrunk where they touch); 0 for a path that does not move.
+// The duration of the trajectory a robot executes along a reported path, as `plan` times it;
+// 0 for a path that does not move.
 double executionTime(const kinematics::Path& path, const kinematics::UrModel& model,
                      const collision::PathReferee& referee) {
-  trajectory::Waypoints w;
-  for (const auto& q : path) w.emplace_back(q);
-  w = trajectory::removeRepeatedWaypoints(w);
-  if (w.size() < 2) return 0.0;
+  const trajectory::Waypoints w(path.begin(), path.end());
   const collision::CheckedTrajectory checked =
-      collision::checkedTimeOptimal(referee, w, model.max_velocity, model.max_acceleration);
-  if (!checked.trajectory) {
-    // plan() hands out only refereed paths: a path in collision here is a defect.
-    throw std::logic_error("a reported path fails the referee: " + checked.problem);
-  }
-  return checked.trajectory->duration();
+      collision::executedTrajectory(referee, w, model.max_velocity, model.max_acceleration);
+  return checked.trajectory ? checked.trajectory->duration() : 0.0;
 }
 
 // The run itself, by whichever family the registry says the planner is of, on the query

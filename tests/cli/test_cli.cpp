@@ -467,6 +467,29 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
   const auto rows = lines(slurp((dir / "path.csv").string()));
   ASSERT_GE(rows.size(), 3u);
   EXPECT_EQ(rows[0], "q1,q2,q3,q4,q5,q6");
+  // Beside them the timed motion as a JointTrajectory: the UR joints' names, one point per
+  // 1/100 s and the last at the end, as many as the summary says; its duration is the one
+  // `time` gives the same path in the same query's world (a second road to it).
+  const std::string yaml = slurp((dir / "trajectory.yaml").string());
+  EXPECT_EQ(yaml.rfind("header:\n", 0), 0u) << yaml.substr(0, 200);
+  EXPECT_NE(yaml.find("joint_names:\n- 'shoulder_pan_joint'\n- 'shoulder_lift_joint'\n"),
+            std::string::npos);
+  const auto number = [&](const std::string& text, const std::string& key) {
+    const auto at = text.find(key);
+    return at == std::string::npos ? -1.0 : std::stod(text.substr(at + key.size()));
+  };
+  std::size_t points = 0;
+  for (auto at = yaml.find("- positions:"); at != std::string::npos;
+       at = yaml.find("- positions:", at + 1)) {
+    ++points;
+  }
+  EXPECT_EQ(static_cast<double>(points), number(summary, "\"points\": "));
+  const double execution = number(summary, "\"execution_time\": ");
+  EXPECT_GT(execution, 0.5);
+  EXPECT_NEAR(static_cast<double>(points), std::ceil(execution * 100.0) + 1.0, 1.0);
+  const Result timed = run("time --task cubicle --query 3 --path " + (dir / "path.csv").string());
+  ASSERT_EQ(timed.code, 0) << timed.err;
+  EXPECT_NEAR(number(timed.out, "time_optimal_s: "), execution, 1e-6) << timed.out;
   // One iteration cannot find a path: a status with its own exit code, not a crash. Rerun into
   // the same directory, the solved run's path.csv does not stay beside the no_path summary.
   r = run("plan --task cubicle --query 3 --goals 8 --iterations 1 --out " + dir.string());
@@ -478,6 +501,7 @@ TEST(CliPlan, WritesPathAndSummaryOrReportsNoPath) {
   EXPECT_NE(slurp((dir / "summary.json").string()).find("\"status\": \"no_path\""),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "path.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "trajectory.yaml"));
   std::filesystem::remove_all(dir);
 }
 
@@ -655,6 +679,23 @@ TEST(CliPlan, PlansAMoveItRequestAndImportsADirectory) {
                               " --goals 8 --iterations 2000";
   Result r = run(request + " --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp((dir / "summary.json").string()).find("\"budget_source\": \"option\""),
+            std::string::npos);
+  // Without --time or --iterations, the request's allowed_planning_time (1 s in request0001)
+  // is the budget, said on the line (stdout or, without a path, stderr) and in the summary.
+  {
+    const auto budget_dir = multigoal::tests::scratchDir() / "cli_request_budget";
+    const Result b =
+        run("plan --robot ur5 --tool gripper --scene " + fixtures + "/scene0001.yaml --request " +
+            fixtures + "/request0001.yaml" + base + " --goals 8 --out " + budget_dir.string());
+    ASSERT_TRUE(b.code == 0 || b.code == 5) << b.err;
+    EXPECT_NE((b.out + b.err).find(" s (the request's allowed_planning_time, 1 s); wrote "),
+              std::string::npos)
+        << b.out << b.err;
+    const std::string summary = slurp((budget_dir / "summary.json").string());
+    EXPECT_NE(summary.find("\"budget_source\": \"request\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"seconds\": 1.0"), std::string::npos) << summary;
+  }
   const auto rows = lines(slurp((dir / "path.csv").string()));
   ASSERT_GE(rows.size(), 3u);
   std::vector<double> last;

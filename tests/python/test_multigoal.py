@@ -125,7 +125,7 @@ def test_plans_a_cubicle_query_as_the_command_line_does():
     # The sphere checker plans, the exact referee passed the path (FCL, unpadded; waypoints that
     # short-cuts put between checked states may lie inside the 5 mm padding that task.check
     # reports), and the run repeats for its seed.
-    duration, _, _ = mg.time_parameterise(path, task=task, query=12)  # raises if in collision
+    duration, *_ = mg.time_parameterise(path, task=task, query=12)  # raises if in collision
     assert duration > 0.0
     again = mg.plan(task, 12, planner="RRTConnect*+S", goals="3", iterations=3000, seed=1)
     np.testing.assert_array_equal(again["path"], path)
@@ -136,12 +136,28 @@ def test_plans_a_cubicle_query_as_the_command_line_does():
     assert same["planner"] == o["planner"] and same["length"] == o["length"]
     with pytest.raises(ValueError, match="backend: 'snopt' is not one of ipopt, nlopt"):
         mg.optimise(task, 12, backend="snopt", iterations=10)
-    duration, times, samples = mg.time_parameterise(path)
+    duration, times, samples, velocities, accelerations = mg.time_parameterise(path)
     assert duration > 0 and times[-1] == pytest.approx(duration)
     np.testing.assert_allclose(samples[-1], path[-1], atol=1e-9)
+    # Velocities and accelerations beside the positions: at rest at both ends, within the
+    # robot's limits (the UR5's pi rad/s and 1.4 rad/s^2; 1% on a blend's acceleration, as
+    # tests/trajectory/test_time_optimal.cpp allows), and the velocities the
+    # positions' slopes (central differences at 100 Hz, within 1.4 * 0.01 rad/s).
+    assert velocities.shape == accelerations.shape == samples.shape
+    np.testing.assert_allclose(velocities[[0, -1]], 0.0, atol=1e-6)
+    assert np.abs(velocities).max() <= np.pi + 1e-6
+    assert np.abs(accelerations).max() <= 1.4 * 1.01  # within a blend, as the C++ tests allow
+    slopes = (samples[2:] - samples[:-2]) / (times[2:] - times[:-2])[:, None]
+    np.testing.assert_allclose(slopes[:-1], velocities[1:-2], atol=1.4 * 0.01)
+    # Scaled limits, as a request's factors: half the speed and acceleration, never faster.
+    slow, *_ = mg.time_parameterise(path, velocity_scale=0.5, acceleration_scale=0.5)
+    assert slow > duration * 1.4
+    # The task's robot; naming another beside it is refused.
+    with pytest.raises(ValueError, match="robot: 'ur10' is not the task's robot 'ur5'"):
+        mg.time_parameterise(path, robot="ur10", task=task, query=12)
     # With the task, the motion is checked in the query's world by the exact referee (the C++
     # tests sample it at 500 Hz); a blend is only ever shrunk, so it is never faster.
-    checked, _, clear = mg.time_parameterise(path, task=task, query=12, rate=500.0)
+    checked, _, clear, *_ = mg.time_parameterise(path, task=task, query=12, rate=500.0)
     assert checked >= duration * (1 - 1e-9)
     np.testing.assert_allclose(clear[-1], path[-1], atol=1e-9)
     into_shelf = np.array([[0.0] * 6, [3.14, 0, 0, 0, 0, 0]])
@@ -291,6 +307,12 @@ def test_a_moveit_request_plans_to_its_pose_s_whole_goal_set():
     np.testing.assert_array_equal(default.start(0), task.start(0))
     assert [g["q"].tolist() for g in default.goal_set(0)] == \
         [g["q"].tolist() for g in task.goal_set(0)]
+    # The scene as a file name: the same task.
+    named = mg.Task.from_request("ur5", "gripper", "full", str(fixtures / "scene0002.yaml"),
+                                 str(fixtures / "request0002.yaml"), base=base)
+    np.testing.assert_array_equal(named.start(0), task.start(0))
+    with pytest.raises(ValueError, match="scene: 5 is neither a Scene nor a file name"):
+        mg.Task.from_request("ur5", "gripper", "full", 5, str(fixtures / "request0002.yaml"))
     # Task.build takes the same base and base_frame (its default: the DH base at the origin).
     start = np.array([0.9, -1.6, 1.6, -1.57, -1.57, 0.0])
     pose = ([0.35, -0.35, 0.25], [0.0, 1.0, 0.0, 0.0])
@@ -329,6 +351,7 @@ def test_bad_arguments_are_one_line_value_errors():
         (lambda: mg.view(task, 0, (path,), "x.html"), "paths: "),
         (lambda: mg.view(task, 0, [path], "x.html", labels=[5]), "labels: 5 is not a string"),
         (lambda: mg.time_parameterise(path * 1e6), "has a joint beyond 100 rad"),
+        (lambda: mg.time_parameterise(path, velocity_scale=1.5), "velocity_scale: 1.5 is not in"),
         (lambda: mg.ik("ur5", ([1e308, 0, 0], [1, 0, 0, 0])), "position 1 is not a finite number within 1000 m"),
         (lambda: mg.Task.from_request("ur5", "gripper", "full", mg.Scene(),
                                       str(FIXTURES / "motion_bench_maker" / "request0002.yaml"),

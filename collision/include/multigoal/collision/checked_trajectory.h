@@ -46,6 +46,16 @@ CheckedTrajectory checkedTimeOptimal(const PathReferee& referee, const trajector
                                      const Eigen::VectorXd& max_acceleration,
                                      const trajectory::TimeOptimalOptions& options = {});
 
+/// \brief The trajectory a robot executes along a reported path (one plan() handed out, which
+/// the referee passed): checkedTimeOptimal under the limits with the default options (a 0.1 rad
+/// deviation at each corner), the one rule of `plan`, `optimise` and the comparison's
+/// execution times. A path that does not move (fewer than two distinct waypoints) has no
+/// trajectory and no problem. Throws std::logic_error when the referee rejects the path: a
+/// reported path in collision is a defect, never a motion to hand out.
+CheckedTrajectory executedTrajectory(const PathReferee& referee, const trajectory::Waypoints& path,
+                                     const Eigen::VectorXd& max_velocity,
+                                     const Eigen::VectorXd& max_acceleration);
+
 /// \brief "" when the piece `piece` of `blended` (a blend or a straight piece) passes the
 /// referee, checked as chords within 1e-5 rad of it; otherwise what is wrong.
 std::string pieceProblem(const PathReferee& referee, const trajectory::BlendedPath& blended,
