@@ -190,6 +190,29 @@ try {
 } finally {
   await browser.close();
 }
+
+// In a browser without WebGL the page says so instead of showing an empty canvas.
+const plain = await puppeteer.launch({
+  executablePath: process.env.MULTIGOAL_CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--disable-webgl', '--disable-3d-apis', '--disable-gpu'],
+});
+try {
+  const page = await plain.newPage();
+  await page.goto(pathToFileURL(page_file).href, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.multigoalView && window.multigoalView.ready,
+                             { timeout: 20000 });
+  const shown = await page.evaluate(() => {
+    const note = document.getElementById('no-webgl');
+    return { webgl: window.multigoalView.webgl, text: note ? note.textContent : null,
+             canvas: document.getElementById('view') !== null };
+  });
+  check(shown.webgl === false && shown.text !== null &&
+        shown.text.startsWith('WebGL is not available in this browser') && !shown.canvas,
+        `without WebGL the page says so (${shown.text})`);
+} finally {
+  await plain.close();
+}
 if (failures.length) {
   console.log(`${failures.length} check(s) failed`);
   process.exit(1);

@@ -52,12 +52,35 @@ function geometryOf(shape) {
   }
 }
 
+// Without WebGL (disabled, or no GPU and no software fallback) the page says so where the
+// picture would be, instead of showing an empty canvas; the controls stay, inert.
+function showNoWebGL(canvas, error) {
+  const note = el('div', { id: 'no-webgl', role: 'alert' },
+                  'WebGL is not available in this browser, so the 3D view cannot be drawn. ' +
+                  'Turn on hardware acceleration (or WebGL) in the browser\'s settings, or open ' +
+                  'this page in another browser.');
+  note.style.cssText = 'position: absolute; inset: 0 0 44px 0; display: flex; align-items: center; ' +
+                       'justify-content: center; padding: 2em; font: 16px sans-serif; ' +
+                       'text-align: center; background: #f4f4f0';
+  canvas.replaceWith(note);
+  state.webgl = false;
+  state.webglError = String(error && error.message ? error.message : error);
+  state.ready = true;
+}
+
 function main() {
   state.timings = { script: performance.now() };
   const data = JSON.parse(document.getElementById('multigoal-data').textContent);
   state.timings.parsed = performance.now();
   const canvas = document.getElementById('view');
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  } catch (e) {
+    showNoWebGL(canvas, e);
+    return;
+  }
+  state.webgl = true;
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   state.timings.context = performance.now();
   const scene = new THREE.Scene();
