@@ -406,13 +406,14 @@ PreparedRun prepareRun(const RunOptions& run) {
   // The request's scaling factors keep every limit where the parameterisation takes it.
   if (p.request) {
     using Trajectory = trajectory::TimeOptimalTrajectory;
-    for (const auto& [factor, limits, key] :
-         {std::tuple{p.request->velocity_scaling, &p.context.model.max_velocity,
-                     "max_velocity_scaling_factor"},
-          std::tuple{p.request->acceleration_scaling, &p.context.model.max_acceleration,
-                     "max_acceleration_scaling_factor"}}) {
+    for (const auto& [factor, line, limits, key] :
+         {std::tuple{p.request->velocity_scaling, p.request->velocity_scaling_line,
+                     &p.context.model.max_velocity, "max_velocity_scaling_factor"},
+          std::tuple{p.request->acceleration_scaling, p.request->acceleration_scaling_line,
+                     &p.context.model.max_acceleration, "max_acceleration_scaling_factor"}}) {
       if (!((*limits * factor).minCoeff() >= Trajectory::kMinLimit)) {
-        throw DataError(run.single.request + ": " + key + ": " + formatDouble(factor) +
+        throw DataError(run.single.request + ":" + std::to_string(line) + ": " + key + ": " +
+                        formatDouble(factor) +
                         " puts a joint's limit below 1e-6 (rad/s or rad/s^2)");
       }
     }
@@ -424,7 +425,6 @@ PreparedRun prepareRun(const RunOptions& run) {
 bool writeRun(const RunOptions& run, const PreparedRun& prepared,
               const planners::PlanResult& result, const planners::Budget& budget,
               const nlohmann::json& extra, const std::string& command) {
-  std::filesystem::create_directories(run.out);
   const bool solved = result.solved();
   const trajectory::Waypoints w(result.path.begin(), result.path.end());
   nlohmann::json summary =
@@ -469,6 +469,8 @@ bool writeRun(const RunOptions& run, const PreparedRun& prepared,
   summary["velocity_scaling"] = velocity_scale;
   summary["acceleration_scaling"] = acceleration_scale;
   if (extra.is_object()) summary.update(extra);
+  // Made only now: a run refused above leaves no directory behind.
+  std::filesystem::create_directories(run.out);
   writeRunFiles(run.out, solved ? &w : nullptr, solved ? &samples : nullptr, summary);
   writeRunView(prepared.task, prepared.context, prepared.index, run.out, run.view, command);
   return solved;

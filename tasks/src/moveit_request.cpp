@@ -24,6 +24,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <tuple>
 
 #include "multigoal/core/errors.h"
 #include "multigoal/core/yaml_reader.h"
@@ -180,6 +181,9 @@ Configuration startState(const YamlFile& file, const YamlNode& request, const st
     const YamlFile scene_file(scene);
     const YamlNode root = scene_file.root();
     const YamlNode robot = root.isMap() ? root["robot_state"] : YamlNode();
+    if (robot && !robot.isNull() && !robot.isMap()) {
+      scene_file.fail(robot, "robot_state", "expected a robot state (a map with joint_state)");
+    }
     if (robot && robot.isMap() && robot["joint_state"]) {
       const YamlNode js = robot["joint_state"];
       const auto joints = jointState(scene_file, js, "robot_state.joint_state", prefix);
@@ -195,11 +199,13 @@ Configuration startState(const YamlFile& file, const YamlNode& request, const st
                       : " is a .scene file, which holds no robot state"));
 }
 
-// An optional number of `request` in [lo, hi]; `unset` when the key is absent.
+// An optional number of `request` in [lo, hi]; `unset` when the key is absent. Its line in
+// `line` where given (0 when absent).
 double boundedNumber(const YamlFile& file, const YamlNode& request, const char* key, double lo,
-                     double hi, double unset, const std::string& range) {
+                     double hi, double unset, const std::string& range, int* line = nullptr) {
   const YamlNode node = request[key];
   if (!node || node.isNull()) return unset;
+  if (line) *line = node.line();
   const double v = file.number(node, key);
   if (!(v >= lo && v <= hi)) file.fail(node, key, "must be in " + range);
   return v;
@@ -305,10 +311,13 @@ PlanRequest readMotionPlanRequest(const std::string& path, const std::string& sc
   out.allowed_planning_time = boundedNumber(file, request, "allowed_planning_time", 0.0, 1e6, 0.0,
                                             "[0, 1e6] s (0: unset, the caller's budget)");
   // MoveIt's meaning: a factor in (0, 1] scales the limits, 0 (unset) is 1.
-  for (const auto& [key, factor] :
-       {std::pair{"max_velocity_scaling_factor", &out.velocity_scaling},
-        std::pair{"max_acceleration_scaling_factor", &out.acceleration_scaling}}) {
-    *factor = boundedNumber(file, request, key, 0.0, 1.0, 0.0, "[0, 1] (0: unset, that is 1)");
+  for (const auto& [key, factor, line] :
+       {std::tuple{"max_velocity_scaling_factor", &out.velocity_scaling,
+                   &out.velocity_scaling_line},
+        std::tuple{"max_acceleration_scaling_factor", &out.acceleration_scaling,
+                   &out.acceleration_scaling_line}}) {
+    *factor =
+        boundedNumber(file, request, key, 0.0, 1.0, 0.0, "[0, 1] (0: unset, that is 1)", line);
     if (*factor == 0.0) *factor = 1.0;
   }
   const YamlNode goals = file.required(request, "", "goal_constraints");

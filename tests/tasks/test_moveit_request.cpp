@@ -163,12 +163,23 @@ TEST(MotionPlanRequest, ReadsTheBudgetTheScalingAndTheScenesStart) {
   EXPECT_EQ(r.allowed_planning_time, 0.0);  // unset: the caller's budget
   EXPECT_EQ(r.velocity_scaling, 0.5);
   EXPECT_EQ(r.acceleration_scaling, 1.0);  // 0 is unset, and MoveIt's 1
+  EXPECT_EQ(r.velocity_scaling_line, 2);   // for the caller's messages
+  EXPECT_EQ(r.acceleration_scaling_line, 3);
   EXPECT_TRUE(r.start_from_scene);
   Configuration expected;
   expected << 0.1, -1.5, 1.2, -1.3, -1.57, 0.6;  // by name, the prefix allowed
   EXPECT_EQ(r.start, expected);
   // A request's own start wins over the scene's.
   EXPECT_EQ(readMotionPlanRequest(kFixtures + "/request0001.yaml", scene).start, fixture.start);
+  // A robot_state that is not a robot state is the scene's error, at its line.
+  std::ofstream(scene) << "world: {collision_objects: []}\nrobot_state: [1, 2, 3]\n";
+  try {
+    readMotionPlanRequest(request, scene);
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(scene + ":2: robot_state: expected a robot state", 0), 0u)
+        << e.what();
+  }
   // A scene without an arm in its robot_state names both files' problem in the request's.
   std::ofstream(scene) << "robot_state: {joint_state: {name: [finger], position: [0]}}\n"
                           "world: {collision_objects: []}\n";

@@ -66,6 +66,9 @@ struct PlanRequest {
   /// is 1, as MoveIt takes it.
   double velocity_scaling = 1.0;
   double acceleration_scaling = 1.0;
+  /// \brief Their lines in the file (0 when not given), for the caller's messages.
+  int velocity_scaling_line = 0;
+  int acceleration_scaling_line = 0;
   /// \brief Whether `start` is the scene's robot_state (the request named no arm joint).
   bool start_from_scene = false;
 };
