@@ -24,6 +24,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "multigoal/core/errors.h"
@@ -152,22 +153,27 @@ bool namesAnArmJoint(const std::vector<std::pair<std::string, double>>& joints) 
                      [](const auto& joint) { return armJoint(joint.first) >= 0; });
 }
 
+// The arm's configuration in the moveit_msgs/RobotState `state`, found at `key` of `file`: nullopt
+// where it is absent or null, has no joint_state, or names no arm joint.
+std::optional<Configuration> armState(const YamlFile& file, const YamlNode& state,
+                                      const std::string& key, std::string& prefix) {
+  if (!state || state.isNull()) return std::nullopt;
+  if (!state.isMap()) file.fail(state, key, "expected a robot state (a map with joint_state)");
+  const YamlNode js = state["joint_state"];
+  if (!js) return std::nullopt;
+  const std::string where = key + ".joint_state";
+  const auto joints = jointState(file, js, where, prefix);
+  if (!namesAnArmJoint(joints)) return std::nullopt;
+  return armConfiguration(file, js, joints, where);
+}
+
 // The start: the request's start_state, or where it names no arm joint the robot_state of the
 // scene file `scene`. In `prefix` what comes before the arm's joint names.
 Configuration startState(const YamlFile& file, const YamlNode& request, const std::string& scene,
                          std::string& prefix, bool& from_scene) {
   from_scene = false;
   const YamlNode state = request["start_state"];
-  if (state && !state.isNull() && !state.isMap()) {
-    file.fail(state, "start_state", "expected a robot state (a map with joint_state)");
-  }
-  if (state && state.isMap() && state["joint_state"]) {
-    const YamlNode js = state["joint_state"];
-    const auto joints = jointState(file, js, "start_state.joint_state", prefix);
-    if (namesAnArmJoint(joints)) {
-      return armConfiguration(file, js, joints, "start_state.joint_state");
-    }
-  }
+  if (const auto q = armState(file, state, "start_state", prefix)) return *q;
   // MoveIt plans from the scene's robot state with the request's start applied over it.
   const bool given = state && !state.isNull();
   const YamlNode at = given ? state : request;
@@ -181,16 +187,9 @@ Configuration startState(const YamlFile& file, const YamlNode& request, const st
     const YamlFile scene_file(scene);
     const YamlNode root = scene_file.root();
     const YamlNode robot = root.isMap() ? root["robot_state"] : YamlNode();
-    if (robot && !robot.isNull() && !robot.isMap()) {
-      scene_file.fail(robot, "robot_state", "expected a robot state (a map with joint_state)");
-    }
-    if (robot && robot.isMap() && robot["joint_state"]) {
-      const YamlNode js = robot["joint_state"];
-      const auto joints = jointState(scene_file, js, "robot_state.joint_state", prefix);
-      if (namesAnArmJoint(joints)) {
-        from_scene = true;
-        return armConfiguration(scene_file, js, joints, "robot_state.joint_state");
-      }
+    if (const auto q = armState(scene_file, robot, "robot_state", prefix)) {
+      from_scene = true;
+      return *q;
     }
   }
   file.fail(at, "start_state",
