@@ -37,9 +37,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # Where the robot, profile and task data live: the source tree while building, the install
-# prefix once installed. The environment variable MULTIGOAL_DATA_DIR overrides both at run time.
+# prefix once installed (found from the installed program's own place, so that the prefix can be
+# moved; core/include/multigoal/core/data_paths.h). MULTIGOAL_DATA_DIR overrides both at run time.
 set(MULTIGOAL_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 set(MULTIGOAL_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/multigoal")
+set(MULTIGOAL_INSTALL_DATA_SUBDIR "${CMAKE_INSTALL_DATADIR}/multigoal")  # under the prefix
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -75,6 +77,23 @@ function(multigoal_add_library name)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
+# Before the libraries: core/ needs to know where the module is installed.
+set(MULTIGOAL_PYTHON OFF)
+if(MULTIGOAL_BUILD_PYTHON AND NOT MULTIGOAL_SANITIZE AND NOT MULTIGOAL_FUZZ)
+  # Here, not in python/: the tests run the interpreter found. Debian's, which has the numpy
+  # and pytest that scripts/setup-deps installs, unless one is named (-DPython3_EXECUTABLE=):
+  # not whatever pyenv or venv shim comes first on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  set(MULTIGOAL_PYTHON_SITE
+      lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+      CACHE STRING "Where `cmake --install` puts the Python module, under the prefix")
+  set(MULTIGOAL_PYTHON ON)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(kinematics)
 add_subdirectory(goalsets)
@@ -87,22 +106,14 @@ add_subdirectory(planners)
 add_subdirectory(view)
 add_subdirectory(comparison)
 add_subdirectory(cli)
-if(MULTIGOAL_BUILD_PYTHON AND NOT MULTIGOAL_SANITIZE AND NOT MULTIGOAL_FUZZ)
-  # Here, not in python/: the tests run the interpreter found. Debian's, which has the numpy
-  # and pytest that scripts/setup-deps installs, unless one is named (-DPython3_EXECUTABLE=):
-  # not whatever pyenv or venv shim comes first on PATH.
-  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
-  endif()
-  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
-  find_package(pybind11 CONFIG REQUIRED)
+if(MULTIGOAL_PYTHON)
   add_subdirectory(python)
 endif()
 if(MULTIGOAL_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/multigoal)
+install(DIRECTORY data/ DESTINATION ${MULTIGOAL_INSTALL_DATA_SUBDIR})
 install(EXPORT multigoalTargets NAMESPACE multigoal::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multigoal)
 configure_package_config_file(cmake/multigoalConfig.cmake.in
@@ -112,6 +123,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/multigoalConfigVers
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/multigoalConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/multigoalConfigVersion.cmake
+              cmake/multigoal_installed_data_dir.cpp.in
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/multigoal)
 
 if(MULTIGOAL_BUILD_TESTS)

@@ -8,7 +8,9 @@
 #include "arguments.h"
 #include "commands.h"
 
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/version.h"
 
 namespace {
 
@@ -37,6 +39,20 @@ int main(int argc, char** argv) {
   commands["merge"] = addMergeCommand(app);
   commands["view"] = addViewCommand(app);
 
+  // `multigoal --version`: which build this is, and the data directory it reads.
+  app.set_version_flag(
+      "--version",
+      [] {
+        std::string data;
+        try {
+          data = multigoal::dataDirectory();
+        } catch (const multigoal::DataError& e) {
+          data = std::string("none (") + e.what() + ")";
+        }
+        return std::string("multigoal ") + multigoal::version() + "\ndata: " + line(data.c_str());
+      },
+      "Print the version and the data directory, and exit");
+
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // OMPL's progress chatter off
   std::string name = "multigoal";
   try {
@@ -51,6 +67,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     if (!app.get_subcommands().empty()) name += " " + app.get_subcommands().front()->get_name();

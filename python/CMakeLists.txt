@@ -13,7 +13,4 @@ target_link_libraries(multigoal_python PRIVATE multigoal::planners multigoal::ta
 # multigoal executable, not through the PLT (a shared object's default, which made planning
 # about 5% slower than the CLI's on the same path; issue 33).
 target_link_options(multigoal_python PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
-set(MULTIGOAL_PYTHON_SITE
-    lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
-    CACHE STRING "Where `cmake --install` puts the Python module, under the prefix")
 install(TARGETS multigoal_python LIBRARY DESTINATION ${MULTIGOAL_PYTHON_SITE})

@@ -16,7 +16,9 @@
 
 #include "arguments.h"
 #include "bindings.h"
+#include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/version.h"
 
 PYBIND11_MODULE(multigoal, m) {
   using namespace multigoal;
@@ -38,6 +40,11 @@ PYBIND11_MODULE(multigoal, m) {
       raise(PyExc_ValueError, e.what());
     }
   });
+
+  m.attr("__version__") = version();
+  m.def("data_directory", &dataDirectory,
+        "The data directory the module reads (robots, profiles, tasks): $MULTIGOAL_DATA_DIR, "
+        "else the one of the prefix the module is installed in, else the source tree's data/.");
 
   // Scene and Task before the functions that take them, so that their signatures name the
   // classes.

@@ -37,8 +37,9 @@ multigoal_add_test(test_full_disk cli/test_full_disk.cpp)
 target_compile_definitions(test_full_disk PRIVATE MULTIGOAL_EXE="$<TARGET_FILE:multigoal>")
 add_dependencies(test_full_disk multigoal)
 
-# The installed package works from a plain find_package(multigoal): install this build into a
-# temporary prefix, then configure, build and run a tiny consumer project against it.
+# The installed package stands alone: install this build into a temporary prefix, move it, then
+# run the command and the Python module from there, and build and run two consumer projects
+# against it (find_package(multigoal), and its goal-set component alone).
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND}
                  -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -46,9 +47,12 @@ add_test(NAME consumer_find_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
                  "-DCONSUMER_FLAGS=$<$<BOOL:${MULTIGOAL_SANITIZE}>:${MULTIGOAL_SANITIZE_FLAGS}>"
                  -DCONSUMER_CXX=${CMAKE_CXX_COMPILER}
+                 "-DPYTHON=$<$<BOOL:${MULTIGOAL_PYTHON}>:${Python3_EXECUTABLE}>"
+                 -DPYTHON_SITE=${MULTIGOAL_PYTHON_SITE}
+                 -DVIEWER=${MULTIGOAL_VIEWER_BUILT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 300
-                     PASS_REGULAR_EXPRESSION "consumer: 8 IK solutions, 256 goals")
+# Its exit status decides (every check in the script is a FATAL_ERROR).
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
 
 multigoal_add_test(test_scene collision/test_scene.cpp LIBS multigoal::collision)
 multigoal_add_test(test_robot_geometry collision/test_robot_geometry.cpp LIBS multigoal::collision)

@@ -21,7 +21,7 @@ if(MULTIGOAL_VIEWER)
             "${CMAKE_CURRENT_SOURCE_DIR}/web/package-lock.json"
     COMMENT "Bundling the viewer (three.js) with esbuild")
   add_custom_target(multigoal_viewer_js ALL DEPENDS "${viewer_js}")
-  install(FILES "${viewer_js}" DESTINATION "${CMAKE_INSTALL_DATADIR}/multigoal/view")
+  install(FILES "${viewer_js}" DESTINATION "${MULTIGOAL_INSTALL_DATA_SUBDIR}/view")
   set(MULTIGOAL_VIEWER_BUILT ON PARENT_SCOPE)
 endif()
 
@@ -30,8 +30,7 @@ multigoal_add_library(view
   PUBLIC_DEPS multigoal::tasks multigoal::trajectory
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(multigoal_view PRIVATE
-  MULTIGOAL_VIEWER_BUILD_JS="${viewer_js}"
-  MULTIGOAL_VIEWER_INSTALL_JS="${CMAKE_INSTALL_FULL_DATADIR}/multigoal/view/viewer.js")
+  MULTIGOAL_VIEWER_BUILD_JS="${viewer_js}")
 if(TARGET multigoal_viewer_js)
   add_dependencies(multigoal_view multigoal_viewer_js)
 endif()

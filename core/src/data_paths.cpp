@@ -1,13 +1,107 @@
 #include "multigoal/core/data_paths.h"
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "multigoal/core/errors.h"
 
+// Defined (weak) by the source file that an installed package's CMake configuration adds to every
+// program linking multigoal: that package's data directory. Absent elsewhere.
+// Hidden: each program or module resolves it when it is linked, never from another one loaded
+// beside it.
+extern "C" __attribute__((weak, visibility("hidden"))) const char* multigoal_installed_data_dir();
+
 namespace multigoal {
 namespace fs = std::filesystem;
+
+namespace {
+
+bool holdsData(const fs::path& dir) {
+  std::error_code ignored;
+  return !dir.empty() && fs::is_directory(dir / "robots", ignored);
+}
+
+// The prefix that SUBDIR (relative, whole components) ends DIR in: "/opt/mg" for
+// "/opt/mg/lib/python3.11/dist-packages" and "lib/python3.11/dist-packages"; else empty.
+fs::path prefixBefore(fs::path dir, const fs::path& subdir) {
+  if (subdir.empty() || subdir.is_absolute()) return {};
+  std::vector<fs::path> parts;  // "lib/python3.11/dist-packages/" has an empty last one
+  for (const fs::path& part : subdir) {
+    if (!part.empty() && part != ".") parts.push_back(part);
+  }
+  for (auto part = parts.rbegin(); part != parts.rend(); ++part) {
+    if (dir.filename() != *part) return {};
+    dir = dir.parent_path();
+  }
+  return dir;
+}
+
+// The directories of the files this code runs from: the shared object that holds it (the Python
+// module), then the executable (/proc/self/exe: dladdr names the main program by its argv[0]).
+std::vector<fs::path> findImageDirectories() {
+  std::vector<fs::path> dirs;
+  std::error_code ec;
+  static const char anchor = 0;
+  Dl_info info{};
+  link_map* image = nullptr;
+  if (dladdr1(&anchor, &info, reinterpret_cast<void**>(&image), RTLD_DL_LINKMAP) != 0 &&
+      image != nullptr && image->l_name != nullptr && *image->l_name != '\0') {
+    const fs::path file = fs::weakly_canonical(image->l_name, ec);  // absolute when it exists
+    if (!ec && fs::is_regular_file(file, ec)) dirs.push_back(file.parent_path());
+  }
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path());
+  return dirs;
+}
+
+// Found once, when first asked; and asked when the library is loaded, before a program can change
+// its working directory (a module loaded by a relative path is named relative to it).
+const std::vector<fs::path>& imageDirectories() {
+  static const std::vector<fs::path> dirs = findImageDirectories();
+  return dirs;
+}
+[[maybe_unused]] const bool kImageDirectoriesFound = !imageDirectories().empty();
+
+bool inside(const fs::path& dir, const char* root_name) {
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(root_name, ec);
+  if (ec || root.empty()) return false;
+  const auto mismatch = std::mismatch(root.begin(), root.end(), dir.begin(), dir.end());
+  return mismatch.first == root.end();
+}
+
+}  // namespace
+
+std::optional<std::string> installedDataDirectory(std::string* looked) {
+  std::vector<fs::path> candidates;
+  // A program built against an installed package: the prefix its CMake package was found in.
+  if (multigoal_installed_data_dir != nullptr) {
+    const char* dir = multigoal_installed_data_dir();
+    if (dir != nullptr && *dir != '\0') candidates.emplace_back(dir);
+  }
+  // An installed program or module: its own prefix, wherever the prefix was moved. One of the
+  // build tree: the source tree's data.
+  for (const fs::path& dir : imageDirectories()) {
+    for (const char* subdir : {MULTIGOAL_INSTALL_BIN_SUBDIR, MULTIGOAL_INSTALL_PYTHON_SUBDIR}) {
+      const fs::path prefix = prefixBefore(dir, subdir);
+      if (!prefix.empty()) candidates.push_back(prefix / MULTIGOAL_INSTALL_DATA_SUBDIR);
+    }
+    if (inside(dir, MULTIGOAL_BUILD_DIR)) candidates.emplace_back(MULTIGOAL_SOURCE_DATA_DIR);
+  }
+  candidates.emplace_back(MULTIGOAL_INSTALL_DATA_DIR);  // the prefix configured at build time
+  candidates.emplace_back(MULTIGOAL_SOURCE_DATA_DIR);
+  for (auto candidate = candidates.begin(); candidate != candidates.end(); ++candidate) {
+    if (holdsData(*candidate)) return candidate->string();
+    if (looked != nullptr && std::find(candidates.begin(), candidate, *candidate) == candidate) {
+      *looked += (looked->empty() ? "" : ", ") + candidate->string();
+    }
+  }
+  return std::nullopt;
+}
 
 std::string dataDirectory() {
   if (const char* env = std::getenv("MULTIGOAL_DATA_DIR"); env != nullptr && *env != '\0') {
@@ -16,12 +110,9 @@ std::string dataDirectory() {
     }
     return env;
   }
-  for (const char* candidate : {MULTIGOAL_INSTALL_DATA_DIR, MULTIGOAL_SOURCE_DATA_DIR}) {
-    if (fs::is_directory(fs::path(candidate) / "robots")) return candidate;
-  }
-  throw DataError(std::string("no multigoal data directory: looked in ") +
-                  MULTIGOAL_INSTALL_DATA_DIR + " and " + MULTIGOAL_SOURCE_DATA_DIR +
-                  "; set MULTIGOAL_DATA_DIR");
+  std::string looked;
+  if (auto dir = installedDataDirectory(&looked)) return *dir;
+  throw DataError("no multigoal data directory: looked in " + looked + "; set MULTIGOAL_DATA_DIR");
 }
 
 std::vector<std::string> listDataNames(const std::string& subdir) {
@@ -62,6 +153,7 @@ std::string resolveDataFile(const std::string& subdir, const std::string& name) 
   for (const auto& n : listDataNames(subdir)) known += (known.empty() ? "" : ", ") + n;
   std::string noun = subdir;
   if (!noun.empty() && noun.back() == 's') noun.pop_back();
+  if (known.empty()) known = "none in " + (fs::path(dataDirectory()) / subdir).string();
   throw DataError("unknown " + noun + " '" + name + "' (known: " + known + ")");
 }
 

@@ -53,6 +53,38 @@ std::vector<std::string> lines(const std::string& text) {
 // A pose the UR5 reaches with 8 solutions (from FK of a well-conditioned configuration).
 const char* kPose = "--pose -0.4 0.3 0.45 0 1 0 0";
 
+// `--version`: the version and the data directory the command reads ($MULTIGOAL_DATA_DIR, set by
+// ctest to the source tree's data/).
+TEST(CliVersion, PrintsTheVersionAndTheDataDirectory) {
+  const Result r = run("--version");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            std::string("multigoal 0.1.0\ndata: ") + std::getenv("MULTIGOAL_DATA_DIR") + "\n");
+  EXPECT_EQ(r.err, "");
+}
+
+// A data directory that is not one, or holds no robots: one line naming it, exit code 3.
+TEST(CliDataDirectory, NamesADataDirectoryThatIsNotOneOrHoldsNoRobots) {
+  const std::string data = std::getenv("MULTIGOAL_DATA_DIR");
+  const auto empty = multigoal::tests::scratchDir() / "cli_empty_data";
+  std::filesystem::create_directories(empty);
+  const std::string file = (empty / "a_file").string();
+  std::ofstream(file) << "x";
+  ::setenv("MULTIGOAL_DATA_DIR", file.c_str(), 1);
+  const Result not_a_directory = run(std::string("ik --robot ur5 ") + kPose);
+  ::setenv("MULTIGOAL_DATA_DIR", empty.c_str(), 1);
+  const Result no_robots = run(std::string("ik --robot ur5 ") + kPose);
+  ::setenv("MULTIGOAL_DATA_DIR", data.c_str(), 1);
+  std::filesystem::remove_all(empty);
+  EXPECT_EQ(not_a_directory.code, 3);
+  EXPECT_EQ(not_a_directory.err,
+            "multigoal ik: error: MULTIGOAL_DATA_DIR=" + file + " is not a directory\n");
+  EXPECT_EQ(no_robots.code, 3);
+  EXPECT_EQ(no_robots.err, "multigoal ik: error: unknown robot 'ur5' (known: none in " +
+                               (empty / "robots").string() + ")\n");
+  EXPECT_EQ(not_a_directory.out + no_robots.out, "");
+}
+
 TEST(CliIk, PrintsOneRowPerSolutionThatReachesThePose) {
   const Result r = run(std::string("ik --robot ur5 ") + kPose);
   ASSERT_EQ(r.code, 0) << r.err;

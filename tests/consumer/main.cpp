@@ -1,6 +1,7 @@
 // A user's program built against the installed multigoal package.
 #include <cstdio>
 
+#include "multigoal/core/data_paths.h"
 #include "multigoal/goalsets/goal_set.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 #include "multigoal/kinematics/inverse_kinematics.h"
@@ -23,7 +24,8 @@ int main() {
                                             collision::CollisionWorld::Checker::kSpheres);
   const planners::PlanResult r = planners::plan(query, planners::plannerId("RRTConnect*+S"),
                                                 planners::Budget::ofIterations(3000));
-  std::printf("consumer: %d IK solutions, %zu goals; planned %s, %.3f rad to rank %d\n", ik.count,
-              goals.size(), r.solved() ? "solved" : "no path", r.length, r.goal.rank);
+  std::printf("consumer: %d IK solutions, %zu goals; planned %s, %.3f rad to rank %d\ndata: %s\n",
+              ik.count, goals.size(), r.solved() ? "solved" : "no path", r.length, r.goal.rank,
+              dataDirectory().c_str());
   return ik.count == 8 && goals.size() == 256 && r.solved() ? 0 : 1;
 }

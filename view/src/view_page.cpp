@@ -225,13 +225,18 @@ std::string viewerBundlePath() {
   if (const char* env = std::getenv("MULTIGOAL_VIEWER_JS"); env && *env) {
     candidates.emplace_back(env);
   } else {
-    candidates = {MULTIGOAL_VIEWER_BUILD_JS, MULTIGOAL_VIEWER_INSTALL_JS};
+    // Installed beside the prefix's data (DATA/view/viewer.js, wherever the prefix was moved,
+    // whatever $MULTIGOAL_DATA_DIR says); else this build's.
+    if (const auto data = installedDataDirectory()) {
+      candidates.push_back((std::filesystem::path(*data) / "view" / "viewer.js").string());
+    }
+    candidates.emplace_back(MULTIGOAL_VIEWER_BUILD_JS);
   }
   for (const auto& c : candidates) {
     std::error_code ignored;
     if (std::filesystem::is_regular_file(c, ignored)) return c;
   }
-  throw DataError(candidates.front() +
+  throw DataError(candidates.back() +
                   ": the page's viewer script was not built (run scripts/setup-deps, which "
                   "installs it with npm ci in view/web, then rebuild)");
 }

@@ -2,14 +2,25 @@
 /// \file
 /// \brief Where multigoal finds its data (robots, joint-limit profiles, tasks).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace multigoal {
 
-/// \brief The data directory: $MULTIGOAL_DATA_DIR when set, else the installed data directory
-/// when it exists, else the source tree's data/ folder. Throws DataError when none exists.
+/// \brief The data directory: $MULTIGOAL_DATA_DIR when set (DataError when it is not a
+/// directory), else installedDataDirectory(). Throws DataError naming every place looked in when
+/// none holds data.
 std::string dataDirectory();
+
+/// \brief The data directory found without $MULTIGOAL_DATA_DIR: the first of these that holds a
+/// robots/ folder. For a program built against an installed CMake package, that package's
+/// PREFIX/share/multigoal; for the installed `multigoal` command (PREFIX/bin) or Python module
+/// (PREFIX/lib/pythonX.Y/dist-packages), the one of the prefix it runs from, wherever the prefix
+/// was moved; for one of the build tree, the source tree's data/; then the prefix configured at
+/// build time, then the source tree's data/. None: nullopt, and `looked` (when given) gets the
+/// places looked in, comma-separated.
+std::optional<std::string> installedDataDirectory(std::string* looked = nullptr);
 
 /// \brief Before a reader opens `path`: throws DataError "PATH: is a directory, not a file" or
 /// "PATH: is not a regular file" (a FIFO or a device, whose read would block or never end); a
