@@ -40,10 +40,10 @@ fs::path prefixBefore(fs::path dir, const fs::path& subdir) {
   return dir;
 }
 
-// The directories of the files this code runs from: the shared object that holds it (the Python
-// module), then the executable (/proc/self/exe: dladdr names the main program by its argv[0]).
+// The directory of the file this code runs from: the shared object that holds it (the Python
+// module), else the executable (/proc/self/exe: dladdr names the main program by its argv[0]).
+// Not both: the interpreter that loaded a module says nothing about the module's prefix.
 std::vector<fs::path> findImageDirectories() {
-  std::vector<fs::path> dirs;
   std::error_code ec;
   static const char anchor = 0;
   Dl_info info{};
@@ -51,11 +51,12 @@ std::vector<fs::path> findImageDirectories() {
   if (dladdr1(&anchor, &info, reinterpret_cast<void**>(&image), RTLD_DL_LINKMAP) != 0 &&
       image != nullptr && image->l_name != nullptr && *image->l_name != '\0') {
     const fs::path file = fs::weakly_canonical(image->l_name, ec);  // absolute when it exists
-    if (!ec && fs::is_regular_file(file, ec)) dirs.push_back(file.parent_path());
+    if (!ec && fs::is_regular_file(file, ec)) return {file.parent_path()};
+    return {};
   }
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path());
-  return dirs;
+  if (!ec) return {exe.parent_path()};
+  return {};
 }
 
 // Found once, when first asked; and asked when the library is loaded, before a program can change
@@ -76,28 +77,44 @@ bool inside(const fs::path& dir, const char* root_name) {
 
 }  // namespace
 
-std::optional<std::string> installedDataDirectory(std::string* looked) {
-  std::vector<fs::path> candidates;
+bool runsFromBuildTree() {
+  const auto& dirs = imageDirectories();
+  return std::any_of(dirs.begin(), dirs.end(),
+                     [](const fs::path& dir) { return inside(dir, MULTIGOAL_BUILD_DIR); });
+}
+
+std::vector<std::string> dataDirectoryCandidates() {
+  std::vector<std::string> own;
   // A program built against an installed package: the prefix its CMake package was found in.
   if (multigoal_installed_data_dir != nullptr) {
     const char* dir = multigoal_installed_data_dir();
-    if (dir != nullptr && *dir != '\0') candidates.emplace_back(dir);
+    if (dir != nullptr && *dir != '\0') own.emplace_back(dir);
   }
-  // An installed program or module: its own prefix, wherever the prefix was moved. One of the
-  // build tree: the source tree's data.
+  // An installed program or module: its own prefix, wherever the prefix was moved.
   for (const fs::path& dir : imageDirectories()) {
     for (const char* subdir : {MULTIGOAL_INSTALL_BIN_SUBDIR, MULTIGOAL_INSTALL_PYTHON_SUBDIR}) {
       const fs::path prefix = prefixBefore(dir, subdir);
-      if (!prefix.empty()) candidates.push_back(prefix / MULTIGOAL_INSTALL_DATA_SUBDIR);
+      const std::string data = (prefix / MULTIGOAL_INSTALL_DATA_SUBDIR).string();
+      if (!prefix.empty() && std::find(own.begin(), own.end(), data) == own.end()) {
+        own.push_back(data);
+      }
     }
-    if (inside(dir, MULTIGOAL_BUILD_DIR)) candidates.emplace_back(MULTIGOAL_SOURCE_DATA_DIR);
   }
-  candidates.emplace_back(MULTIGOAL_INSTALL_DATA_DIR);  // the prefix configured at build time
-  candidates.emplace_back(MULTIGOAL_SOURCE_DATA_DIR);
-  for (auto candidate = candidates.begin(); candidate != candidates.end(); ++candidate) {
-    if (holdsData(*candidate)) return candidate->string();
-    if (looked != nullptr && std::find(candidates.begin(), candidate, *candidate) == candidate) {
-      *looked += (looked->empty() ? "" : ", ") + candidate->string();
+  // Nothing leads an installed copy back to the build machine's trees.
+  if (!own.empty()) return own;
+  if (runsFromBuildTree()) return {MULTIGOAL_SOURCE_DATA_DIR};
+  return {MULTIGOAL_INSTALL_DATA_DIR};  // a program of unknown place: the prefix configured
+}
+
+std::optional<std::string> installedDataDirectory(std::string* looked) {
+  for (const std::string& candidate : dataDirectoryCandidates()) {
+    if (holdsData(candidate)) return candidate;
+    if (looked != nullptr) {
+      std::error_code ec;
+      const char* why = fs::is_directory(candidate, ec) ? " (no robots/ in it)"
+                        : fs::exists(candidate, ec)     ? " (not a directory)"
+                                                        : " (missing)";
+      *looked += (looked->empty() ? "" : ", ") + candidate + why;
     }
   }
   return std::nullopt;
@@ -105,8 +122,11 @@ std::optional<std::string> installedDataDirectory(std::string* looked) {
 
 std::string dataDirectory() {
   if (const char* env = std::getenv("MULTIGOAL_DATA_DIR"); env != nullptr && *env != '\0') {
-    if (!fs::is_directory(env)) {
-      throw DataError(std::string("MULTIGOAL_DATA_DIR=") + env + " is not a directory");
+    std::error_code ec;
+    if (!fs::is_directory(env, ec)) {
+      throw DataError(
+          std::string("MULTIGOAL_DATA_DIR=") + env + " is not a directory" +
+          (ec && ec != std::errc::no_such_file_or_directory ? " (" + ec.message() + ")" : ""));
     }
     return env;
   }

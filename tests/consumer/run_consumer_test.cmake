@@ -84,4 +84,17 @@ if(rc EQUAL 0 OR at EQUAL -1)
   message(FATAL_ERROR "find_package(multigoal COMPONENTS nosuch) was not refused by name "
                       "(${rc}):\n${out}\n${err}")
 endif()
+# Without its data, an installed copy says so: nothing leads it back to the build machine's
+# trees, whose data would hide the broken install.
+file(RENAME ${prefix}/share/multigoal/robots ${prefix}/share/multigoal/robots.away)
+execute_process(COMMAND ${no_data_dir} ${prefix}/bin/multigoal ik --robot ur5
+                        --pose -0.4 0.3 0.45 0 1 0 0
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(RENAME ${prefix}/share/multigoal/robots.away ${prefix}/share/multigoal/robots)
+set(expected "no multigoal data directory: looked in ${prefix}/share/multigoal (no robots/ in it)")
+string(FIND "${err}" "${expected}" at)
+if(NOT rc EQUAL 3 OR at EQUAL -1 OR NOT out STREQUAL "")
+  message(FATAL_ERROR "an installed copy without its data did not say so (${rc}):\n${out}\n${err}")
+endif()
+
 message("consumer test: every check passed")

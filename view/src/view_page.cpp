@@ -221,24 +221,28 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
 }
 
 std::string viewerBundlePath() {
-  std::vector<std::string> candidates;
+  std::error_code ec;
   if (const char* env = std::getenv("MULTIGOAL_VIEWER_JS"); env && *env) {
-    candidates.emplace_back(env);
-  } else {
-    // Installed beside the prefix's data (DATA/view/viewer.js, wherever the prefix was moved,
-    // whatever $MULTIGOAL_DATA_DIR says); else this build's.
-    if (const auto data = installedDataDirectory()) {
-      candidates.push_back((std::filesystem::path(*data) / "view" / "viewer.js").string());
+    if (!std::filesystem::is_regular_file(env, ec)) {
+      throw DataError(std::string("MULTIGOAL_VIEWER_JS=") + env + " is not a file");
     }
-    candidates.emplace_back(MULTIGOAL_VIEWER_BUILD_JS);
+    return env;
   }
+  // Installed beside the prefix's data (DATA/view/viewer.js, wherever the prefix was moved,
+  // whatever $MULTIGOAL_DATA_DIR says); for a program of the build tree, the build's.
+  std::vector<std::string> candidates;
+  for (const std::string& data : dataDirectoryCandidates()) {
+    candidates.push_back((std::filesystem::path(data) / "view" / "viewer.js").string());
+  }
+  if (runsFromBuildTree()) candidates.emplace_back(MULTIGOAL_VIEWER_BUILD_JS);
+  std::string looked;
   for (const auto& c : candidates) {
-    std::error_code ignored;
-    if (std::filesystem::is_regular_file(c, ignored)) return c;
+    if (std::filesystem::is_regular_file(c, ec)) return c;
+    looked += (looked.empty() ? "" : ", ") + c;
   }
-  throw DataError(candidates.back() +
-                  ": the page's viewer script was not built (run scripts/setup-deps, which "
-                  "installs it with npm ci in view/web, then rebuild)");
+  throw DataError("no viewer script for the 3D page: looked in " + looked +
+                  " (the build bundles it where scripts/setup-deps has run npm ci in view/web, "
+                  "and `cmake --install` installs it beside the data)");
 }
 
 void writeViewPage(const std::string& path, const std::string& data_json) {

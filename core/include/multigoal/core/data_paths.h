@@ -8,18 +8,26 @@
 
 namespace multigoal {
 
-/// \brief The data directory: $MULTIGOAL_DATA_DIR when set (DataError when it is not a
-/// directory), else installedDataDirectory(). Throws DataError naming every place looked in when
+/// \brief The data directory: $MULTIGOAL_DATA_DIR when set and not empty (DataError when it is
+/// not a directory; a relative one is taken from the working directory of each call), else
+/// installedDataDirectory(). Throws DataError naming every place looked in when
 /// none holds data.
 std::string dataDirectory();
 
-/// \brief The data directory found without $MULTIGOAL_DATA_DIR: the first of these that holds a
-/// robots/ folder. For a program built against an installed CMake package, that package's
-/// PREFIX/share/multigoal; for the installed `multigoal` command (PREFIX/bin) or Python module
+/// \brief Where the data directory is looked for without $MULTIGOAL_DATA_DIR, in order. For a
+/// program built against an installed CMake package, that package's PREFIX/share/multigoal; for
+/// the installed `multigoal` command (PREFIX/bin) or Python module
 /// (PREFIX/lib/pythonX.Y/dist-packages), the one of the prefix it runs from, wherever the prefix
-/// was moved; for one of the build tree, the source tree's data/; then the prefix configured at
-/// build time, then the source tree's data/. None: nullopt, and `looked` (when given) gets the
-/// places looked in, comma-separated.
+/// was moved: those alone, so that nothing leads an installed copy back to the build machine's
+/// trees. Else, for a program of the build tree, the source tree's data/; else the prefix
+/// configured at build time.
+std::vector<std::string> dataDirectoryCandidates();
+
+/// \brief Whether the running program or module is one of this build tree's.
+bool runsFromBuildTree();
+
+/// \brief The first of dataDirectoryCandidates() that holds a robots/ folder. None: nullopt,
+/// and `looked` (when given) gets each place with why it was passed over, comma-separated.
 std::optional<std::string> installedDataDirectory(std::string* looked = nullptr);
 
 /// \brief Before a reader opens `path`: throws DataError "PATH: is a directory, not a file" or

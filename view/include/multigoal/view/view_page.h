@@ -56,10 +56,11 @@ std::string viewData(const tasks::Task& task, const tasks::TaskContext& context,
 /// to time): for a caller that draws what it can of several paths.
 void checkViewPath(const kinematics::UrModel& model, const ViewPath& path);
 
-/// \brief The viewer script the build bundled: $MULTIGOAL_VIEWER_JS when set, else the one
-/// installed beside the data (installedDataDirectory()/view/viewer.js), else the build tree's.
-/// Throws DataError when there is none (npm ci in view/web, as scripts/setup-deps does, and a
-/// rebuild make it).
+/// \brief The viewer script the build bundled: $MULTIGOAL_VIEWER_JS when set (DataError when it
+/// is not a file), else the one installed beside the data (view/viewer.js of each of
+/// dataDirectoryCandidates()), else, for a program of the build tree, the build's. Throws
+/// DataError naming each place looked in when there is none (npm ci in view/web, as
+/// scripts/setup-deps does, and a rebuild make it).
 std::string viewerBundlePath();
 
 /// \brief Writes the page (the viewer and `data_json`) to `path` atomically.
