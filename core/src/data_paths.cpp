@@ -40,10 +40,10 @@ fs::path prefixBefore(fs::path dir, const fs::path& subdir) {
   return dir;
 }
 
-// The directory of the file this code runs from: the shared object that holds it (the Python
-// module), else the executable (/proc/self/exe: dladdr names the main program by its argv[0]).
-// Not both: the interpreter that loaded a module says nothing about the module's prefix.
-std::vector<fs::path> findImageDirectories() {
+// The directory of the file this code runs from (empty when unknown): the shared object that holds
+// it (the Python module), else the executable (/proc/self/exe: dladdr names the main program by its
+// argv[0]). Not both: the interpreter that loaded a module says nothing about the module's prefix.
+fs::path findImageDirectory() {
   std::error_code ec;
   static const char anchor = 0;
   Dl_info info{};
@@ -51,21 +51,19 @@ std::vector<fs::path> findImageDirectories() {
   if (dladdr1(&anchor, &info, reinterpret_cast<void**>(&image), RTLD_DL_LINKMAP) != 0 &&
       image != nullptr && image->l_name != nullptr && *image->l_name != '\0') {
     const fs::path file = fs::weakly_canonical(image->l_name, ec);  // absolute when it exists
-    if (!ec && fs::is_regular_file(file, ec)) return {file.parent_path()};
-    return {};
+    return !ec && fs::is_regular_file(file, ec) ? file.parent_path() : fs::path();
   }
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) return {exe.parent_path()};
-  return {};
+  return ec ? fs::path() : exe.parent_path();
 }
 
 // Found once, when first asked; and asked when the library is loaded, before a program can change
 // its working directory (a module loaded by a relative path is named relative to it).
-const std::vector<fs::path>& imageDirectories() {
-  static const std::vector<fs::path> dirs = findImageDirectories();
-  return dirs;
+const fs::path& imageDirectory() {
+  static const fs::path dir = findImageDirectory();
+  return dir;
 }
-[[maybe_unused]] const bool kImageDirectoriesFound = !imageDirectories().empty();
+[[maybe_unused]] const bool kImageDirectoryFound = !imageDirectory().empty();
 
 bool inside(const fs::path& dir, const char* root_name) {
   std::error_code ec;
@@ -77,11 +75,7 @@ bool inside(const fs::path& dir, const char* root_name) {
 
 }  // namespace
 
-bool runsFromBuildTree() {
-  const auto& dirs = imageDirectories();
-  return std::any_of(dirs.begin(), dirs.end(),
-                     [](const fs::path& dir) { return inside(dir, MULTIGOAL_BUILD_DIR); });
-}
+bool runsFromBuildTree() { return inside(imageDirectory(), MULTIGOAL_BUILD_DIR); }
 
 std::vector<std::string> dataDirectoryCandidates() {
   std::vector<std::string> own;
@@ -91,14 +85,9 @@ std::vector<std::string> dataDirectoryCandidates() {
     if (dir != nullptr && *dir != '\0') own.emplace_back(dir);
   }
   // An installed program or module: its own prefix, wherever the prefix was moved.
-  for (const fs::path& dir : imageDirectories()) {
-    for (const char* subdir : {MULTIGOAL_INSTALL_BIN_SUBDIR, MULTIGOAL_INSTALL_PYTHON_SUBDIR}) {
-      const fs::path prefix = prefixBefore(dir, subdir);
-      const std::string data = (prefix / MULTIGOAL_INSTALL_DATA_SUBDIR).string();
-      if (!prefix.empty() && std::find(own.begin(), own.end(), data) == own.end()) {
-        own.push_back(data);
-      }
-    }
+  for (const char* subdir : {MULTIGOAL_INSTALL_BIN_SUBDIR, MULTIGOAL_INSTALL_PYTHON_SUBDIR}) {
+    const fs::path prefix = prefixBefore(imageDirectory(), subdir);
+    if (!prefix.empty()) own.push_back((prefix / MULTIGOAL_INSTALL_DATA_SUBDIR).string());
   }
   // Nothing leads an installed copy back to the build machine's trees.
   if (!own.empty()) return own;
