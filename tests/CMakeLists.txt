@@ -79,6 +79,32 @@ file(SHA256 ${MULTIGOAL_PUBLISHED_ARCHIVE} MULTIGOAL_PUBLISHED_SHA256)
 target_compile_definitions(test_published_problems PRIVATE
                            MULTIGOAL_PUBLISHED_DIR="${MULTIGOAL_PUBLISHED_DIR}"
                            MULTIGOAL_PUBLISHED_SHA256="${MULTIGOAL_PUBLISHED_SHA256}")
+# The robots' published meshes and the UR5 + Robotiq URDF, as they are: the URDF beside the
+# meshes it names (meshes/... and package://meshes/... both resolve in robots/ur5/).
+set(MULTIGOAL_ROBOTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/published/robots)
+file(REMOVE_RECURSE ${MULTIGOAL_ROBOTS_DIR})
+file(MAKE_DIRECTORY ${MULTIGOAL_ROBOTS_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar xjf
+                        ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/published/collision_meshes.tar.bz2
+                WORKING_DIRECTORY ${MULTIGOAL_ROBOTS_DIR} RESULT_VARIABLE MULTIGOAL_UNPACKED)
+if(NOT MULTIGOAL_UNPACKED EQUAL 0)
+  message(FATAL_ERROR "cannot unpack collision_meshes.tar.bz2: ${MULTIGOAL_UNPACKED}")
+endif()
+configure_file(fixtures/published/ur5_robotiq85.urdf ${MULTIGOAL_ROBOTS_DIR}/ur5/ur5_robotiq85.urdf
+               COPYONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/published/collision_meshes.tar.bz2)
+file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/published/collision_meshes.tar.bz2
+     MULTIGOAL_MESHES_SHA256)
+file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/published/ur5_robotiq85.urdf
+     MULTIGOAL_URDF_SHA256)
+multigoal_add_test(test_urdf_fragment collision/test_urdf_fragment.cpp
+                   LIBS multigoal::tasks multigoal::planners)
+target_compile_definitions(test_urdf_fragment PRIVATE
+                           MULTIGOAL_ROBOTS_DIR="${MULTIGOAL_ROBOTS_DIR}"
+                           MULTIGOAL_PUBLISHED_DIR="${MULTIGOAL_PUBLISHED_DIR}"
+                           MULTIGOAL_MESHES_SHA256="${MULTIGOAL_MESHES_SHA256}"
+                           MULTIGOAL_URDF_SHA256="${MULTIGOAL_URDF_SHA256}")
 multigoal_add_test(test_moveit_request tasks/test_moveit_request.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_task_digest tasks/test_task_digest.cpp LIBS multigoal::tasks)
 multigoal_add_test(test_time_optimal trajectory/test_time_optimal.cpp LIBS multigoal::trajectory)

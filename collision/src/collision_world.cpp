@@ -1,6 +1,7 @@
 #include "multigoal/collision/collision_world.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cone.h>
@@ -11,16 +12,76 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
+#include "multigoal/collision/distance_field.h"
+#include "multigoal/collision/sphere_cover.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 
 namespace multigoal::collision {
 namespace {
 
+// FCL's bounding-volume tree of a mesh, built once per mesh and shared by every world that
+// holds it (worlds are built per query and copied per thread; a tree of 40,000 triangles takes
+// milliseconds). Entries of meshes that no longer exist are dropped as new ones come.
+// A tree shared by worlds on several threads: every CollisionObject's constructor recomputes
+// its geometry's local box, which for a shared tree would be a write racing with the other
+// threads' reads; here it is computed once, under the cache's lock, before the tree is shared.
+class SharedTree : public fcl::BVHModel<fcl::OBBRSSd> {
+ public:
+  void computeLocalAABB() override {
+    if (computed_) return;
+    fcl::BVHModel<fcl::OBBRSSd>::computeLocalAABB();
+    computed_ = true;
+  }
+
+ private:
+  bool computed_ = false;
+};
+
+std::shared_ptr<fcl::CollisionGeometryd> meshGeometry(
+    const std::shared_ptr<const TriangleMesh>& mesh) {
+  using Tree = SharedTree;
+  static std::mutex mutex;
+  static std::map<const TriangleMesh*,
+                  std::pair<std::weak_ptr<const TriangleMesh>, std::shared_ptr<Tree>>>
+      trees;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto found = trees.find(mesh.get());
+  if (found != trees.end() && found->second.first.lock() == mesh) return found->second.second;
+  for (auto it = trees.begin(); it != trees.end();) {
+    it = it->second.first.expired() ? trees.erase(it) : std::next(it);
+  }
+  auto tree = std::make_shared<Tree>();
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh->triangles.size());
+  for (const auto& t : mesh->triangles) {
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                           static_cast<std::size_t>(t[2]));
+  }
+  tree->beginModel(static_cast<int>(triangles.size()), static_cast<int>(mesh->vertices.size()));
+  tree->addSubModel(mesh->vertices, triangles);
+  tree->endModel();
+  tree->computeLocalAABB();
+  trees[mesh.get()] = {mesh, tree};
+  return tree;
+}
+
+// How far the balls that let FCL skip a mesh may reach past it (m): small enough that most
+// objects a mesh does not touch are passed over, large enough for few balls.
+// (The sphere checker's: one cover per mesh to compute.)
+const double kMeshPrefilter = SphereCheckerOptions{}.mesh_protrusion;
+
 // The shape grown by `padding` in every direction (for a cylinder or cone, the cylinder that
-// holds the grown shape: its flat ends move out too).
+// holds the grown shape: its flat ends move out too). A mesh cannot be grown.
 std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(Shape s, double padding = 0.0) {
+  if (s.type == Shape::Type::kMesh) {
+    if (padding > 0.0) throw InvalidArgument("a mesh body cannot be grown");
+    if (!s.mesh) throw InvalidArgument("a mesh shape without its mesh");
+    return meshGeometry(s.mesh);
+  }
   s.radius += padding;
   s.size += Eigen::Vector3d::Constant(2.0 * padding);
   if (padding > 0.0 && (s.type == Shape::Type::kCylinder || s.type == Shape::Type::kCone)) {
@@ -38,6 +99,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(Shape s, double padding = 
       return std::make_shared<fcl::Capsuled>(s.radius, s.length);
     case Shape::Type::kCone:
       return std::make_shared<fcl::Coned>(s.radius, s.length);
+    case Shape::Type::kMesh:
+      break;
   }
   throw InvalidArgument("unknown shape type");
 }
@@ -54,6 +117,19 @@ struct CollisionWorld::Fcl {
   std::vector<Tag> body_tags;
   std::vector<Tag> object_tags;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> bodies;
+  // Per body, the padding its FCL geometry lacks: a mesh cannot be grown, so the other side
+  // of each of its pairs grows instead: `grown_objects` are the scene's objects grown by it,
+  // `grown_bodies` the primitive bodies grown by twice the padding (their own and the mesh's).
+  // A grown box or cylinder holds the Minkowski sum with the ball, so a mesh is never let
+  // nearer than its padding; it may be kept up to (sqrt 3 - 1) x padding farther at corners.
+  // Empty when no body is an ungrown mesh.
+  std::vector<double> ungrown;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> grown_objects;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> grown_bodies;
+  // Per body, for meshes only: balls that hold its surface (sphere_cover.h), in its frame. An
+  // object that no ball comes within the padding of is no contact, and FCL is not asked (its
+  // mesh tests take milliseconds); the others are FCL's to decide.
+  std::vector<std::vector<Ball>> mesh_balls;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   // Per query: link frames of the last configuration placed.
@@ -108,7 +184,9 @@ void CollisionWorld::computeStaticContacts() {
   for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
     const Body& body = geometry_.bodies[i];
     if (body.link != 0) continue;
-    fcl::CollisionObjectd grown(makeGeometry(body.shape, kStaticContactTolerance), body.X_LS);
+    // A mesh cannot be grown: its triangles are tested as they lie.
+    const double grow = body.shape.type == Shape::Type::kMesh ? 0.0 : kStaticContactTolerance;
+    fcl::CollisionObjectd grown(makeGeometry(body.shape, grow), body.X_LS);
     grown.computeAABB();
     grown.setUserData(&f.body_tags[i]);
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
@@ -145,8 +223,12 @@ void CollisionWorld::build() {
     fcl_->body_tags[i] = {true, static_cast<int>(i)};
     // Only moving bodies are padded: a static one (the base) moves no point between checks.
     const double grow = geometry_.bodies[i].link > 0 ? padding_ : 0.0;
-    auto obj =
-        std::make_unique<fcl::CollisionObjectd>(makeGeometry(geometry_.bodies[i].shape, grow));
+    const bool mesh = geometry_.bodies[i].shape.type == Shape::Type::kMesh;
+    fcl_->ungrown.push_back(mesh ? grow : 0.0);
+    fcl_->mesh_balls.push_back(mesh ? coverShape(geometry_.bodies[i].shape, kMeshPrefilter)
+                                    : std::vector<Ball>());
+    auto obj = std::make_unique<fcl::CollisionObjectd>(
+        makeGeometry(geometry_.bodies[i].shape, mesh ? 0.0 : grow));
     obj->setUserData(&fcl_->body_tags[i]);
     fcl_->bodies.push_back(std::move(obj));
   }
@@ -162,6 +244,19 @@ void CollisionWorld::build() {
   }
   fcl_->manager.registerObjects(raw);
   fcl_->manager.setup();
+  if (std::any_of(fcl_->ungrown.begin(), fcl_->ungrown.end(), [](double g) { return g > 0.0; })) {
+    for (const auto& object : scene_.objects) {
+      fcl_->grown_objects.push_back(std::make_unique<fcl::CollisionObjectd>(
+          makeGeometry(object.shape, padding_), object.X_WS));
+      fcl_->grown_objects.back()->computeAABB();
+    }
+    for (const auto& body : geometry_.bodies) {
+      const bool mesh = body.shape.type == Shape::Type::kMesh;
+      fcl_->grown_bodies.push_back(mesh ? nullptr
+                                        : std::make_unique<fcl::CollisionObjectd>(makeGeometry(
+                                              body.shape, (body.link > 0 ? 2.0 : 1.0) * padding_)));
+    }
+  }
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -251,6 +346,20 @@ ScenePair scenePair(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2,
   return p;
 }
 
+// Whether two objects come closer than `gap` (touch, for gap 0): the padding of a body whose
+// geometry could not be grown.
+bool touches(const fcl::CollisionObjectd* a, const fcl::CollisionObjectd* b, double gap) {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(a, b, request, result);
+  if (result.isCollision()) return true;
+  if (!(gap > 0.0)) return false;
+  fcl::DistanceRequestd dreq;
+  fcl::DistanceResultd dres;
+  fcl::distance(a, b, dreq, dres);
+  return dres.min_distance < gap;
+}
+
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
   auto* q = static_cast<WorldQuery*>(data);
   const ScenePair pair = scenePair(o1, o2, *q->allowed, q->objects, q->body);
@@ -258,10 +367,7 @@ bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void*
   fcl::CollisionObjectd* body = pair.body;
   fcl::CollisionObjectd* object = pair.object;
   const int index = pair.index;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(body, object, request, result);
-  if (result.isCollision()) {
+  if (touches(body, object, 0.0)) {
     q->found = true;
     q->object = index;
     return true;  // stop: this body is in collision
@@ -272,21 +378,23 @@ bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void*
 // Signed distance between two FCL objects with witness points, a on o1 and b on o2, and the
 // unit direction n in which moving o1 increases the distance. FCL's signed distance (GJK, and
 // EPA in penetration) is accurate, but FCL 0.7's EPA aborts on an assertion for some
-// penetrations of cylinders (seen with the vine's canes); for pairs with a cylinder or cone,
+// penetrations of cylinders (seen with the vine's canes), and libccd's GJK distance between a
+// triangle and a shape is -1 when they overlap; for pairs with a cylinder, cone or mesh,
 // overlaps go through fcl::collide's contact (libccd's MPR, a coarser depth) instead.
 struct SignedDistance {
   double distance;
   Eigen::Vector3d on_first, on_second, normal;
 };
 
-bool hasCylinder(const fcl::CollisionObjectd* o) {
+bool needsContactDepth(const fcl::CollisionObjectd* o) {
   const auto type = o->collisionGeometry()->getNodeType();
-  return type == fcl::GEOM_CYLINDER || type == fcl::GEOM_CONE;
+  return type == fcl::GEOM_CYLINDER || type == fcl::GEOM_CONE ||
+         o->collisionGeometry()->getObjectType() == fcl::OT_BVH;
 }
 
 SignedDistance signedDistance(const fcl::CollisionObjectd* o1, const fcl::CollisionObjectd* o2) {
   SignedDistance out;
-  const bool avoid_epa = hasCylinder(o1) || hasCylinder(o2);
+  const bool avoid_epa = needsContactDepth(o1) || needsContactDepth(o2);
   if (avoid_epa) {
     fcl::CollisionRequestd creq(1, true);
     creq.gjk_solver_type = fcl::GST_LIBCCD;
@@ -429,16 +537,29 @@ ValidityReport CollisionWorld::checkFcl(const Configuration& q, bool all_contact
   for (const auto& [i, j] : self_pairs_) {
     const auto ui = static_cast<std::size_t>(i);
     const auto uj = static_cast<std::size_t>(j);
-    const double reach =
-        geometry_.bodies[ui].shape.boundingRadius() + geometry_.bodies[uj].shape.boundingRadius();
+    const double gap = f.ungrown[ui] + f.ungrown[uj];
+    // Each body as FCL tests it: grown by the padding (a moving primitive's geometry, or the
+    // gap that stands for a mesh's), so the bounding balls grow by it too.
+    const double grown = (geometry_.bodies[ui].link > 0 ? padding_ : 0.0) +
+                         (geometry_.bodies[uj].link > 0 ? padding_ : 0.0);
+    const double reach = geometry_.bodies[ui].shape.boundingRadius() +
+                         geometry_.bodies[uj].shape.boundingRadius() + grown;
     if ((f.bodies[ui]->getTranslation() - f.bodies[uj]->getTranslation()).squaredNorm() >
         reach * reach) {
       continue;
     }
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(f.bodies[ui].get(), f.bodies[uj].get(), request, result);
-    if (result.isCollision()) {
+    // A mesh against a primitive: the primitive grown for both; two meshes: their distance.
+    const fcl::CollisionObjectd* a = f.bodies[ui].get();
+    const fcl::CollisionObjectd* b = f.bodies[uj].get();
+    double left = gap;
+    if (gap > 0.0 && f.ungrown[ui] > 0.0 && f.grown_bodies[uj]) {
+      b = f.grown_bodies[uj].get();
+      left = 0.0;
+    } else if (gap > 0.0 && f.ungrown[uj] > 0.0 && f.grown_bodies[ui]) {
+      a = f.grown_bodies[ui].get();
+      left = 0.0;
+    }
+    if (touches(a, b, left)) {
       report.valid = false;
       report.contacts.push_back({geometry_.bodies[ui].name, geometry_.bodies[uj].name, true});
       if (!all_contacts) return report;
@@ -448,7 +569,38 @@ ValidityReport CollisionWorld::checkFcl(const Configuration& q, bool all_contact
   for (std::size_t i = 0; i < n; ++i) {
     if (geometry_.bodies[i].link == 0) continue;  // the base: decided once, above
     WorldQuery query{&allowed_contact_, scene_.objects.size(), static_cast<int>(i)};
-    f.manager.collide(f.bodies[i].get(), &query, collideCallback);
+    if (!f.mesh_balls[i].empty()) {
+      // A mesh: each object in turn (its box would miss objects within its padding), past its
+      // balls first. A ball whose centre lies at least its radius plus the padding from the
+      // object holds no point nearer than the padding (signed distance changes no faster than
+      // the point moves); the balls hold the surface.
+      const double gap = f.ungrown[i];
+      const double r = geometry_.bodies[i].shape.boundingRadius() + gap;
+      const Pose X_WB(f.bodies[i]->getTransform());
+      for (std::size_t o = 0; o < scene_.objects.size() && !query.found; ++o) {
+        if (allowed_contact_[i * scene_.objects.size() + o]) continue;
+        const SceneObject& object = scene_.objects[o];
+        const double reach = r + object.shape.boundingRadius();
+        if ((X_WB.translation() - object.X_WS.translation()).squaredNorm() > reach * reach) {
+          continue;
+        }
+        const Pose X_SB = object.X_WS.inverse() * X_WB;
+        const bool near =
+            std::any_of(f.mesh_balls[i].begin(), f.mesh_balls[i].end(), [&](const Ball& ball) {
+              // (a hair of slack for rounding: FCL decides the rest)
+              return signedDistance(object.shape, X_SB * ball.centre) < ball.radius + gap + 1e-9;
+            });
+        if (!near) continue;
+        const fcl::CollisionObjectd* other =
+            gap > 0.0 ? f.grown_objects[o].get() : f.objects[o].get();
+        if (touches(f.bodies[i].get(), other, 0.0)) {
+          query.found = true;
+          query.object = static_cast<int>(o);
+        }
+      }
+    } else {
+      f.manager.collide(f.bodies[i].get(), &query, collideCallback);
+    }
     if (query.found) {
       report.valid = false;
       report.contacts.push_back({geometry_.bodies[i].name,
@@ -518,8 +670,13 @@ void CollisionWorld::placeBodies(const Configuration& q) const {
   f.frames = kinematics::forwardKinematics(model_, q);
   for (std::size_t i = 0; i < geometry_.bodies.size(); ++i) {
     const Body& body = geometry_.bodies[i];
-    f.bodies[i]->setTransform(f.frames[static_cast<std::size_t>(body.link)] * body.X_LS);
+    const Pose X_WS = f.frames[static_cast<std::size_t>(body.link)] * body.X_LS;
+    f.bodies[i]->setTransform(X_WS);
     f.bodies[i]->computeAABB();
+    if (!f.grown_bodies.empty() && f.grown_bodies[i]) {
+      f.grown_bodies[i]->setTransform(X_WS);
+      f.grown_bodies[i]->computeAABB();
+    }
   }
 }
 
@@ -537,7 +694,8 @@ std::vector<BodyDistance> CollisionWorld::bodyDistances(const Configuration& q) 
     }
     BodyDistance& d = query.best;
     if (d.object >= 0) {
-      d.distance += padding_;  // report the distance of the body as it is
+      // Report the distance of the body as it is (a mesh is, already).
+      if (body.link > 0) d.distance += padding_ - f.ungrown[i];
       if (body.link > 0) {
         d.gradient =
             (kinematics::pointJacobian(f.frames, body.link, d.point_on_body_W).transpose() *
@@ -565,7 +723,7 @@ std::vector<PairDistance> CollisionWorld::selfDistances(const Configuration& q,
     PairDistance d;
     d.body_a = i;
     d.body_b = j;
-    d.distance = sd.distance + 2.0 * padding_;
+    d.distance = sd.distance + 2.0 * padding_ - f.ungrown[ui] - f.ungrown[uj];
     const Eigen::Vector3d& n = sd.normal;
     const int la = geometry_.bodies[ui].link, lb = geometry_.bodies[uj].link;
     Eigen::Matrix<double, 3, kinematics::kNumJoints> ja = Eigen::Matrix<double, 3, 6>::Zero();

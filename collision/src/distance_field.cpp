@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "multigoal/collision/collision_world.h"
+#include "multigoal/collision/sphere_cover.h"
 #include "multigoal/core/errors.h"
 
 namespace multigoal::collision {
@@ -52,6 +53,10 @@ double signedDistance(const Shape& shape, const Eigen::Vector3d& p) {
                             Eigen::Vector2d(shape.radius, 0.5 * shape.length));
     case Shape::Type::kCone:
       return coneDistance(Eigen::Vector2d(p.head<2>().norm(), p.z()), shape.radius, shape.length);
+    case Shape::Type::kMesh:
+      // Its surface, as FCL checks it: never negative.
+      if (!shape.mesh) throw InvalidArgument("signed distance: a mesh shape without its mesh");
+      return shape.mesh->distance(p);
   }
   return std::numeric_limits<double>::infinity();
 }
@@ -84,6 +89,8 @@ DistanceField::DistanceField(const Scene& scene, const std::vector<int>& objects
       case Shape::Type::kCylinder:
       case Shape::Type::kCone:
         half << shape.radius, shape.radius, 0.5 * shape.length;
+        break;
+      case Shape::Type::kMesh:  // the bounding ball's cube
         break;
     }
     const Eigen::Vector3d extent = object.X_WS.linear().cwiseAbs() * half;
@@ -259,6 +266,10 @@ std::vector<BodySphere> coveringSpheres(const RobotGeometry& geometry, double sp
               [](const Eigen::Vector3d&, const Eigen::Vector3d&) { return true; });
         break;
       }
+      case Shape::Type::kMesh:
+        // Its surface's cover, no ball reaching more than `spacing` past it.
+        for (const Ball& ball : coverShape(s, spacing)) add(ball.centre, ball.radius);
+        break;
     }
   }
   return out;

@@ -1,14 +1,19 @@
 #include "multigoal/collision/robot_geometry.h"
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <set>
 
+#include "multigoal/collision/urdf_fragment.h"
 #include "multigoal/core/data_paths.h"
 #include "multigoal/core/errors.h"
 #include "multigoal/core/yaml_reader.h"
 
 namespace multigoal::collision {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::vector<Body> readBodies(const YamlFile& file, const YamlNode& list, bool tool) {
   if (!list.isSequence()) file.fail(list, "bodies", "expected a list of bodies");
@@ -86,8 +91,60 @@ Tool loadTool(const std::string& path) {
   const YamlFile file(path);
   Tool t;
   t.name = file.text(file.required(file.root(), "", "name"), "name");
-  t.bodies = readBodies(file, file.required(file.root(), "", "bodies"), true);
-  t.X_FT = readPose(file, file.required(file.root(), "", "tool_centre_point"), "tool_centre_point");
+  const YamlNode urdf = file.root()["urdf"];
+  const YamlNode listed = file.root()["bodies"];
+  if (!urdf && !listed) file.fail(file.root(), "", "missing key 'bodies' (or 'urdf')");
+  if (listed) t.bodies = readBodies(file, listed, true);
+  // Frames a tool centre point may be given in: the flange's, or a link of the URDF's.
+  std::map<std::string, Pose> frames;
+  if (urdf) {
+    if (!urdf.isMap()) file.fail(urdf, "urdf", "expected a map with file, root, flange");
+    UrdfFragmentSource source;
+    // Files named relative to the tool file, as a user writes them beside it.
+    const fs::path here = fs::path(path).parent_path();
+    auto relative = [&](const std::string& name) {
+      return fs::path(name).is_absolute() ? name : (here / name).lexically_normal().string();
+    };
+    source.urdf = relative(file.text(file.required(urdf, "urdf", "file"), "urdf.file"));
+    source.root = file.text(file.required(urdf, "urdf", "root"), "urdf.root");
+    if (urdf["flange"]) source.flange = file.text(urdf["flange"], "urdf.flange");
+    if (urdf["package_directory"]) {
+      source.package_directory =
+          relative(file.text(urdf["package_directory"], "urdf.package_directory"));
+    }
+    if (const YamlNode joints = urdf["joints"]) {
+      if (!joints.isSequence())
+        file.fail(joints, "urdf.joints", "expected a list of {name, position}");
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        const std::string at = "urdf.joints[" + std::to_string(i) + "]";
+        const YamlNode j = joints[i];
+        if (!j.isMap()) file.fail(j, at, "expected a map with name and position");
+        const std::string name = file.text(file.required(j, at, "name"), at + ".name");
+        if (source.joints.count(name)) file.fail(j, at, "joint '" + name + "' given twice");
+        source.joints[name] = file.number(file.required(j, at, "position"), at + ".position");
+      }
+    }
+    UrdfFragment fragment = readUrdfFragment(source);
+    for (auto& body : fragment.bodies) {
+      for (const auto& mine : t.bodies) {
+        if (mine.name == body.name)
+          file.fail(listed, "bodies", "body '" + body.name + "' is also a URDF link's");
+      }
+      t.bodies.push_back(std::move(body));
+    }
+    frames = std::move(fragment.X_F_link);
+  }
+  const YamlNode tcp = file.required(file.root(), "", "tool_centre_point");
+  t.X_FT = readPose(file, tcp, "tool_centre_point");
+  if (tcp.isMap() && tcp["link"]) {
+    const std::string link = file.text(tcp["link"], "tool_centre_point.link");
+    const auto frame = frames.find(link);
+    if (frame == frames.end()) {
+      file.fail(tcp["link"], "tool_centre_point.link",
+                "'" + link + "' is not a link of the tool's URDF fragment (or its flange)");
+    }
+    t.X_FT = frame->second * t.X_FT;
+  }
   t.allowed_pairs = readPairs(file, file.root()["allowed_pairs"]);
   if (const YamlNode approach = file.root()["approach"]) {
     const Eigen::VectorXd axis =

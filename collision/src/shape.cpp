@@ -38,6 +38,16 @@ Shape Shape::capsule(double radius, double length) {
   return s;
 }
 
+Shape Shape::triangles(std::shared_ptr<const TriangleMesh> mesh) {
+  if (!mesh) throw InvalidArgument("mesh shape: no mesh");
+  mesh->check();
+  Shape s;
+  s.type = Type::kMesh;
+  s.radius = mesh->boundingRadius();
+  s.mesh = std::move(mesh);
+  return s;
+}
+
 double Shape::boundingRadius() const {
   switch (type) {
     case Type::kBox:
@@ -49,6 +59,8 @@ double Shape::boundingRadius() const {
     case Type::kCylinder:
     case Type::kCone:
       return std::hypot(0.5 * length, radius);
+    case Type::kMesh:
+      return radius;
   }
   return 0.0;
 }
@@ -65,6 +77,8 @@ const char* toString(Shape::Type type) {
       return "capsule";
     case Shape::Type::kCone:
       return "cone";
+    case Shape::Type::kMesh:
+      return "mesh";
   }
   return "?";
 }

@@ -92,11 +92,20 @@ void addBody(const Body& body, std::size_t b, double padding, const SphereChecke
   const double grow = padding + options.margin;
   // A body that never moves (the base) is tested as the exact shape it is, like the scene.
   std::vector<Ball> balls;
-  if (body.link > 0) balls = coverShape(body.shape, options.protrusion, options.capsule_protrusion);
+  if (body.link > 0) {
+    const bool mesh = body.shape.type == Shape::Type::kMesh;
+    balls = coverShape(body.shape, mesh ? options.mesh_protrusion : options.protrusion,
+                       options.capsule_protrusion);
+  }
   std::vector<double> inner;  // radius of the ball about each centre inside the padded body
   for (Ball& ball : balls) {
+    // A mesh's cover is its geometry here: a ball that touches is a contact, without asking
+    // FCL, whose mesh tests take milliseconds. The planner so keeps a mesh up to `protrusion`
+    // farther from objects than it must; the referee checks the mesh itself.
     inner.push_back(
-        std::max(0.0, -signedDistance(body.shape, ball.centre) + padding - options.margin));
+        body.shape.type == Shape::Type::kMesh
+            ? ball.radius + grow
+            : std::max(0.0, -signedDistance(body.shape, ball.centre) + padding - options.margin));
     ball.centre = body.X_LS * ball.centre;
     ball.radius += grow;
     scalar.ball_body.push_back(static_cast<int>(b));
@@ -206,6 +215,9 @@ void addObject(const SceneObject& object, detail::SphereModel& m) {
       radius = s.radius;
       extent = R.col(2).cwiseAbs() * half.z() + Eigen::Vector3d::Constant(radius);
       break;
+    case Shape::Type::kMesh:
+      throw InvalidArgument("sphere checker: scene object '" + object.id +
+                            "' is a mesh (scenes hold primitives)");
   }
   m.object_type.push_back(type);
   push3(m.object_centre, object.X_WS.translation());

@@ -1,12 +1,33 @@
 #include "multigoal/collision/sphere_cover.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <numeric>
 
 #include "multigoal/collision/distance_field.h"
 #include "multigoal/core/errors.h"
 
+#include <Eigen/Geometry>
+
 namespace multigoal::collision {
 namespace {
+
+// A cell's two halves across its longest side: their half sizes, and the offset of their
+// centres from the cell's (minus, plus).
+struct Halves {
+  Eigen::Vector3d half, offset;
+};
+Halves halves(const Eigen::Vector3d& half) {
+  int axis = 0;
+  half.maxCoeff(&axis);
+  Halves out{half, Eigen::Vector3d::Zero()};
+  out.half[axis] *= 0.5;
+  out.offset[axis] = out.half[axis];
+  return out;
+}
 
 void splitCells(const Shape& shape, const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
                 double protrusion, std::vector<Ball>& out) {
@@ -17,14 +38,106 @@ void splitCells(const Shape& shape, const Eigen::Vector3d& centre, const Eigen::
     out.push_back({centre, radius});
     return;
   }
-  int axis = 0;
-  half.maxCoeff(&axis);
-  Eigen::Vector3d h = half;
-  h[axis] *= 0.5;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  offset[axis] = h[axis];
-  splitCells(shape, centre - offset, h, protrusion, out);
-  splitCells(shape, centre + offset, h, protrusion, out);
+  const Halves h = halves(half);
+  splitCells(shape, centre - h.offset, h.half, protrusion, out);
+  splitCells(shape, centre + h.offset, h.half, protrusion, out);
+}
+
+// The mesh's surface: cells of its bounding box split as splitCells does, with the unsigned
+// distance to the nearest triangle. Each cell holds the triangles whose boxes meet its own box
+// grown by its circumradius r: every triangle within r of its centre (the ball of radius r
+// lies in that grown box), so its nearest distance is exact whenever it is at most r, which is
+// all that its decisions need. A child's grown box lies inside its parent's (a smaller box,
+// a smaller radius), so the parent's list holds the child's. A triangle's bounding ball spares
+// the exact distance of most of them.
+struct MeshCells {
+  const TriangleMesh& mesh;
+  std::vector<Eigen::AlignedBox3d> box;      // per triangle
+  std::vector<Eigen::Vector3d> ball_centre;  // its vertices' centroid
+  std::vector<double> ball_radius;           // and the farthest vertex from it
+  double protrusion;
+  std::vector<Ball>& out;
+
+  void split(const Eigen::Vector3d& centre, const Eigen::Vector3d& half,
+             const std::vector<std::size_t>& candidates) const {
+    const double radius = half.norm();
+    const Eigen::Vector3d reach = half + Eigen::Vector3d::Constant(radius);
+    const Eigen::AlignedBox3d grown(centre - reach, centre + reach);
+    double d = std::numeric_limits<double>::infinity();
+    std::vector<std::size_t> mine;
+    mine.reserve(candidates.size());
+    for (std::size_t t : candidates) {
+      if (!grown.intersects(box[t])) continue;
+      mine.push_back(t);
+      if ((ball_centre[t] - centre).norm() - ball_radius[t] >= d) continue;  // not nearer
+      d = std::min(d, mesh.distance(t, centre));
+    }
+    if (d > radius) return;  // no triangle meets the cell
+    if (radius + d <= protrusion) {
+      if (out.size() >= kMaxMeshBalls) {
+        throw InvalidArgument("sphere cover: mesh " + messageText(mesh.source) +
+                              " needs more than " + std::to_string(kMaxMeshBalls) +
+                              " balls at protrusion " + std::to_string(protrusion) + " m");
+      }
+      out.push_back({centre, radius});
+      return;
+    }
+    const Halves h = halves(half);
+    split(centre - h.offset, h.half, mine);
+    split(centre + h.offset, h.half, mine);
+  }
+};
+
+std::vector<Ball> splitMesh(const TriangleMesh& mesh, double protrusion) {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : mesh.vertices) box.extend(v);
+  std::vector<std::size_t> all(mesh.triangles.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  // A flat mesh has a zero-thickness box: its cells get a hair of depth to split in.
+  const Eigen::Vector3d half = (0.5 * box.sizes()).cwiseMax(1e-9);
+  std::vector<Ball> out;
+  MeshCells cells{mesh, {}, {}, {}, protrusion, out};
+  for (const auto& t : mesh.triangles) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    Eigen::AlignedBox3d b;
+    for (int i : t) {
+      c += mesh.vertices[static_cast<std::size_t>(i)];
+      b.extend(mesh.vertices[static_cast<std::size_t>(i)]);
+    }
+    c /= 3.0;
+    cells.box.push_back(b);
+    double r = 0.0;
+    for (int i : t) r = std::max(r, (mesh.vertices[static_cast<std::size_t>(i)] - c).norm());
+    cells.ball_centre.push_back(c);
+    cells.ball_radius.push_back(r);
+  }
+  cells.split(box.center(), half, all);
+  return out;
+}
+
+// A mesh's cover, computed once per mesh and protrusion (a world is built per query, and a
+// tool's meshes hold tens of thousands of triangles); entries of meshes gone are dropped.
+std::vector<Ball> coverMesh(const std::shared_ptr<const TriangleMesh>& mesh, double protrusion) {
+  struct Entry {
+    std::weak_ptr<const TriangleMesh> mesh;
+    double protrusion;
+    std::vector<Ball> balls;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> covers;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const Entry& e : covers) {
+      if (e.protrusion == protrusion && e.mesh.lock() == mesh) return e.balls;
+    }
+  }
+  std::vector<Ball> balls = splitMesh(*mesh, protrusion);
+  const std::lock_guard<std::mutex> lock(mutex);
+  covers.erase(
+      std::remove_if(covers.begin(), covers.end(), [](const Entry& e) { return e.mesh.expired(); }),
+      covers.end());
+  covers.push_back({mesh, protrusion, balls});
+  return balls;
 }
 
 }  // namespace
@@ -53,6 +166,10 @@ std::vector<Ball> coverShape(const Shape& shape, double protrusion, double round
     }
     case Shape::Type::kBox:
       splitCells(shape, Eigen::Vector3d::Zero(), 0.5 * shape.size, protrusion, out);
+      break;
+    case Shape::Type::kMesh:
+      if (!shape.mesh) throw InvalidArgument("sphere cover: a mesh shape without its mesh");
+      out = coverMesh(shape.mesh, protrusion);
       break;
     case Shape::Type::kCone:
       splitCells(shape, Eigen::Vector3d::Zero(),

@@ -45,6 +45,13 @@ class Canonical {
   }
   Canonical& shape(const collision::Shape& s) {
     integer(static_cast<int>(s.type)).vector(s.size).number(s.radius).number(s.length);
+    if (s.mesh) {
+      // Every vertex and triangle: a task is bound to its meshes' content, not their names.
+      integer(static_cast<long long>(s.mesh->vertices.size()));
+      for (const auto& v : s.mesh->vertices) vector(v);
+      integer(static_cast<long long>(s.mesh->triangles.size()));
+      for (const auto& t : s.mesh->triangles) integer(t[0]).integer(t[1]).integer(t[2]);
+    }
     return *this;
   }
   Canonical& pairs(const std::vector<std::pair<std::string, std::string>>& pairs) {

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "multigoal/core/atomic_file.h"
+#include "multigoal/core/errors.h"
 #include "multigoal/core/number_parsing.h"
 #include "multigoal/tasks/task.h"
 
@@ -40,6 +41,8 @@ std::string shapeFields(const collision::Shape& s) {
     case T::kCone:
       return std::string("shape: ") + collision::toString(s.type) +
              ", radius: " + formatDouble(s.radius) + ", length: " + formatDouble(s.length);
+    case T::kMesh:
+      throw InvalidArgument("task writer: a scene object is a mesh (scenes hold primitives)");
   }
   return "";
 }

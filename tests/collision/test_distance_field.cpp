@@ -29,6 +29,8 @@ std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape& s) {
       return std::make_shared<fcl::Capsuled>(s.radius, s.length);
     case Shape::Type::kCone:
       return std::make_shared<fcl::Coned>(s.radius, s.length);
+    case Shape::Type::kMesh:  // tests/collision/test_urdf_fragment.cpp
+      break;
   }
   return nullptr;
 }

@@ -67,7 +67,7 @@ endif()
 
 # The goal-set component needs none of the planners' dependencies.
 set(disabled "")
-foreach(package fcl hwy OpenSSL ompl Boost NLopt Ceres nlohmann_json PkgConfig)
+foreach(package fcl hwy urdfdom assimp OpenSSL ompl Boost NLopt Ceres nlohmann_json PkgConfig)
   list(APPEND disabled -DCMAKE_DISABLE_FIND_PACKAGE_${package}=ON)
 endforeach()
 run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR}/goalsets -B ${WORK_DIR}/goalsets ${configure}

@@ -1,8 +1,8 @@
 // MotionBenchMaker's published UR5 problems (tests/fixtures/published/), read as they are
 // distributed: every problem of the box and cage scenarios imports unedited, each request's
 // start, planning time and scaling as the file says, each joint goal inside the goal set that
-// its pose gives, and the problems plan. The robot is bare to its flange (the `flange` tool):
-// the problems' own Robotiq gripper is not yet described.
+// its pose gives, and the problems plan. The robot is bare to its flange (the `flange` tool);
+// tests/collision/test_urdf_fragment.cpp plans them with their own Robotiq gripper.
 #include <gtest/gtest.h>
 
 #include <cmath>

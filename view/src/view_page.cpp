@@ -50,6 +50,18 @@ json shape(const collision::Shape& s) {
   json out = {{"type", collision::toString(s.type)}};
   if (s.type == collision::Shape::Type::kBox) {
     out["size"] = {s.size.x(), s.size.y(), s.size.z()};
+  } else if (s.type == collision::Shape::Type::kMesh && s.mesh) {
+    // To a tenth of a millimetre, as the page draws it.
+    json vertices = json::array();
+    for (const auto& v : s.mesh->vertices) {
+      for (int k = 0; k < 3; ++k) vertices.push_back(rounded(v[k], 1e4));
+    }
+    json triangles = json::array();
+    for (const auto& t : s.mesh->triangles) {
+      for (int i : t) triangles.push_back(i);
+    }
+    out["vertices"] = std::move(vertices);
+    out["triangles"] = std::move(triangles);
   } else {
     out["radius"] = s.radius;
     if (s.type != collision::Shape::Type::kSphere) out["length"] = s.length;

@@ -39,7 +39,8 @@ function setPose(object, p, offset = 0) {
   object.matrixWorldNeedsUpdate = true;
 }
 
-// FCL's shapes: centred on their frame, axes along z; three.js builds them along y.
+// FCL's shapes: centred on their frame, axes along z; three.js builds them along y. A mesh
+// is in its frame as it is.
 function geometryOf(shape) {
   const alongZ = (g) => g.rotateX(Math.PI / 2);
   switch (shape.type) {
@@ -48,6 +49,14 @@ function geometryOf(shape) {
     case 'cylinder': return alongZ(new THREE.CylinderGeometry(shape.radius, shape.radius, shape.length, 20));
     case 'capsule': return alongZ(new THREE.CapsuleGeometry(shape.radius, shape.length, 6, 16));
     case 'cone': return alongZ(new THREE.ConeGeometry(shape.radius, shape.length, 20));
+    case 'mesh': {
+      // Its triangles as the page has them: vertices (x y z, flat) and three indices each.
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(shape.vertices, 3));
+      g.setIndex(shape.triangles);
+      g.computeVertexNormals();
+      return g;
+    }
     default: throw new Error('unknown shape ' + shape.type);
   }
 }

@@ -1,10 +1,13 @@
 #pragma once
 /// \file
 /// \brief Collision primitives. Each is centred on its own frame, with the axis of cylinders,
-/// capsules and cones along the frame's z (FCL's convention).
+/// capsules and cones along the frame's z (FCL's convention). A mesh is its triangles' surface,
+/// in the shape's frame (robot and tool bodies only: scenes hold primitives).
 
+#include <memory>
 #include <string>
 
+#include "multigoal/collision/triangle_mesh.h"
 #include "multigoal/kinematics/types.h"
 
 namespace multigoal {
@@ -17,16 +20,19 @@ namespace multigoal::collision {
 using kinematics::Pose;
 
 struct Shape {
-  enum class Type { kBox, kSphere, kCylinder, kCapsule, kCone };
+  enum class Type { kBox, kSphere, kCylinder, kCapsule, kCone, kMesh };
   Type type = Type::kSphere;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< Box edge lengths (m).
-  double radius = 0.0;                             ///< Sphere, cylinder, capsule, cone.
+  double radius = 0.0;  ///< Sphere, cylinder, capsule, cone; mesh: the farthest vertex's distance.
   double length = 0.0;  ///< Cylinder, cone: height; capsule: length of the axis segment.
+  std::shared_ptr<const TriangleMesh> mesh;  ///< Mesh: its surface (shared, never changed).
 
   static Shape box(double x, double y, double z);
   static Shape sphere(double radius);
   static Shape cylinder(double radius, double length);
   static Shape capsule(double radius, double length);
+  /// \brief Throws InvalidArgument for a null mesh or one whose invariant does not hold.
+  static Shape triangles(std::shared_ptr<const TriangleMesh> mesh);
 
   /// \brief Radius of a sphere about the shape's origin that contains it.
   double boundingRadius() const;

@@ -26,6 +26,12 @@
 /// CollisionWorld asks FCL. So the sphere checker answers as FCL would, fast wherever the
 /// answer is clear, and configurations near contact (a cutter at its cut) are decided exactly.
 ///
+/// Meshes are the exception: a mesh body's balls (within `mesh_protrusion` of its surface) are
+/// contacts as soon as they touch, because FCL's answer for a mesh costs milliseconds (asking
+/// it made planning with the Robotiq gripper's meshes 100 times slower). With this checker a
+/// mesh must so keep up to `mesh_protrusion` plus the padding clear of objects: a start or goal
+/// nearer than that, valid by `CollisionWorld::check` (FCL), is invalid to the planner.
+///
 /// Speed: per batch of lanes, forward kinematics once (vector sine and cosine), then one
 /// bounding ball per body against the primitives whose boxes meet the batch's box, then the
 /// body's clusters of balls, then its balls; self-collision pairs likewise. Highway dispatches
@@ -51,6 +57,13 @@ struct SphereCheckerOptions {
   double protrusion = 0.004;
   /// \brief The same for capsules (m), whose balls sit in one row on the axis.
   double capsule_protrusion = 0.0002;
+  /// \brief The same for meshes (m). A mesh's balls are contacts as they touch (its surface
+  /// has no inside to hold inner balls), so this is also how much farther than it must the
+  /// planner keeps a mesh from objects; their count grows with the mesh's area over its square.
+  /// 1 cm by measurement on MotionBenchMaker's UR5 box and cage problems with the Robotiq
+  /// 2F-85 (docs/benchmarks.md): 4 mm gave 15,000 balls to the tool and a quarter of the
+  /// iterations, and more problems unsolved within 1 s.
+  double mesh_protrusion = 0.01;
   /// \brief Growth for single-precision rounding (m).
   double margin = 2e-5;
   /// \brief Balls per cluster (one bounding ball each) inside a body.

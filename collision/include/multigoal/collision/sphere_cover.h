@@ -16,6 +16,9 @@ struct Ball {
   double radius = 0.0;
 };
 
+/// \brief The most balls a mesh's cover may have.
+inline constexpr std::size_t kMaxMeshBalls = 1'000'000;
+
 /// \brief Balls, in the shape's frame, whose union contains the shape and lies within
 /// `protrusion` metres of it.
 ///
@@ -31,10 +34,15 @@ struct Ball {
 /// of the bounding box that meets the shape, so their balls cover it. Deep cells stay large:
 /// the count grows with the surface area over protrusion^2.
 ///
+/// Meshes are their surface (FCL checks them as triangles): the same split of their vertices'
+/// bounding box, with the unsigned distance to the nearest triangle for d, so that each kept
+/// ball holds a cell that the surface meets and reaches at most `protrusion` past it.
+///
 /// Capsules take `round_protrusion` instead when it is positive: their balls cost little (one
 /// row along the axis), so they can be held much closer than boxes and cylinders.
 ///
-/// Throws InvalidArgument for a protrusion that is not positive and finite.
+/// Throws InvalidArgument for a protrusion that is not positive and finite, and for a mesh that
+/// needs more than kMaxMeshBalls (a mesh metres across at millimetres).
 std::vector<Ball> coverShape(const Shape& shape, double protrusion, double round_protrusion = 0.0);
 
 }  // namespace multigoal::collision
