@@ -91,6 +91,8 @@ if(MULTIGOAL_BUILD_PYTHON AND NOT MULTIGOAL_SANITIZE AND NOT MULTIGOAL_FUZZ)
   set(MULTIGOAL_PYTHON_SITE
       lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
       CACHE STRING "Where `cmake --install` puts the Python module, under the prefix")
+  set(MULTIGOAL_PIP_PYTHON_SITE
+      lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
   set(MULTIGOAL_PYTHON ON)
 endif()
 

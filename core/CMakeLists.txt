@@ -12,4 +12,6 @@ target_compile_definitions(multigoal_core PRIVATE
   # PREFIX/lib/pythonX.Y/dist-packages/multigoal*.so beside PREFIX/share/multigoal.
   MULTIGOAL_INSTALL_DATA_SUBDIR="${MULTIGOAL_INSTALL_DATA_SUBDIR}"
   MULTIGOAL_INSTALL_BIN_SUBDIR="${CMAKE_INSTALL_BINDIR}"
-  MULTIGOAL_INSTALL_PYTHON_SUBDIR="${MULTIGOAL_PYTHON_SITE}")
+  MULTIGOAL_INSTALL_PYTHON_SUBDIR="${MULTIGOAL_PYTHON_SITE}"
+  # `pip install .` (setup.py): PREFIX/lib/pythonX.Y/site-packages, the data in PREFIX/share.
+  MULTIGOAL_PIP_PYTHON_SUBDIR="${MULTIGOAL_PIP_PYTHON_SITE}")

@@ -161,6 +161,16 @@ if(TARGET multigoal_python)
                        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:multigoal_python>;MULTIGOAL_VIEWER_BUILT=$<BOOL:${MULTIGOAL_VIEWER_BUILT}>;MULTIGOAL_EXE=$<TARGET_FILE:multigoal>")
 endif()
 
+# `pip install .` into a fresh virtual environment, from this build tree (pyproject.toml).
+if(TARGET multigoal_python)
+  add_test(NAME python_pip_install
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pip_work
+                   -DVIEWER=${MULTIGOAL_VIEWER_BUILT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pip_install_test.cmake)
+  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600)
+endif()
+
 if(MULTIGOAL_VIEWER_BUILT)
   multigoal_add_test(test_view_page view/test_view_page.cpp LIBS multigoal::view)
 endif()

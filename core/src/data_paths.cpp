@@ -85,7 +85,8 @@ std::vector<std::string> dataDirectoryCandidates() {
     if (dir != nullptr && *dir != '\0') own.emplace_back(dir);
   }
   // An installed program or module: its own prefix, wherever the prefix was moved.
-  for (const char* subdir : {MULTIGOAL_INSTALL_BIN_SUBDIR, MULTIGOAL_INSTALL_PYTHON_SUBDIR}) {
+  for (const char* subdir : {MULTIGOAL_INSTALL_BIN_SUBDIR, MULTIGOAL_INSTALL_PYTHON_SUBDIR,
+                             MULTIGOAL_PIP_PYTHON_SUBDIR}) {
     const fs::path prefix = prefixBefore(imageDirectory(), subdir);
     if (!prefix.empty()) own.push_back((prefix / MULTIGOAL_INSTALL_DATA_SUBDIR).string());
   }
