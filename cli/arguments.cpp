@@ -199,11 +199,13 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single,
   const kinematics::Pose X_DW = sceneToBase(single, moveItInput(single));
   kinematics::Configuration start;
   std::vector<goalsets::GoalPose> goals;
+  std::string prefix;  // of the request's joint names, which its link names carry too
   if (!single.request.empty()) {
     if (!single.start.empty() || !single.goal_pose.empty()) {
       throw UsageError("--request and --start/--goal-pose: the request holds both; give one");
     }
     const tasks::PlanRequest read = tasks::readMotionPlanRequest(single.request, single.scene);
+    prefix = read.joint_prefix;
     const tasks::Query q = tasks::requestQuery(read, kinematics::urModel(single.robot),
                                                collision::tool(single.tool), X_DW);
     if (request) *request = read;
@@ -224,7 +226,19 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single,
   tasks::Task t = tasks::singleQueryTask(
       single.robot, single.tool, single.profile.empty() ? "full" : single.profile,
       tasks::sceneInFrame(collision::loadScene(single.scene), X_DW), start, std::move(goals));
-  t.queries.front().allowed_contacts = allowedContacts(single, t.scenes.front());
+  auto& allowed = t.queries.front().allowed_contacts;
+  allowed = allowedContacts(single, t.scenes.front());
+  // A MoveIt scene's own matrix allows what it names, as `import` takes it.
+  const collision::AllowedCollisionMatrix matrix =
+      collision::loadAllowedCollisionMatrix(single.scene);
+  if (!matrix.pairs.empty() || !matrix.always.empty()) {
+    const auto from_matrix =
+        tasks::matrixContacts(matrix, collision::robotGeometry(kinematics::urModel(t.robot).name),
+                              collision::tool(t.tool), t.scenes.front(), prefix);
+    for (const auto& pair : from_matrix.contacts) {
+      if (std::find(allowed.begin(), allowed.end(), pair) == allowed.end()) allowed.push_back(pair);
+    }
+  }
   return t;
 }
 

@@ -170,13 +170,15 @@ Command addImportCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output task file")->required();
   return [opt](std::ostream& out) {
     const kinematics::Pose X_DW = sceneToBase(opt->single, true);  // MotionBenchMaker's: MoveIt's
+    std::vector<std::string> notes;
     const tasks::Task task =
         tasks::importMotionBenchMaker(opt->dir, opt->single.robot, opt->single.tool,
                                       opt->single.profile.empty() ? "full" : opt->single.profile,
-                                      X_DW.inverse(), tasks::BaseFrame::kDh);
+                                      X_DW.inverse(), tasks::BaseFrame::kDh, &notes);
     tasks::writeTask(task, opt->out);
     out << "wrote " << opt->out << ": " << task.queries.size() << " queries, " << task.scenes.size()
         << " scene(s)\n";
+    for (const std::string& note : notes) out << note << "\n";
     return static_cast<int>(kExitOk);
   };
 }

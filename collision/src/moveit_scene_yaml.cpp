@@ -13,8 +13,9 @@
 //         primitive_poses:
 //           - {position: P, orientation: Q}
 // with P as {x, y, z} or [x, y, z] and Q as {x, y, z, w} or [x, y, z, w] (ROS order; all
-// zero is the identity, as MoveIt reads it). Every
-// other key of the message (robot_state, colours, ...) is ignored, except
+// zero is the identity, as MoveIt reads it). The allowed_collision_matrix is read apart
+// (readAllowedCollisionMatrix); robot_state is the request reader's. Every other key of the
+// message (colours, link_padding, ...) is ignored, except
 //   fixed_frame_transforms:                       (optional; geometry_msgs/TransformStamped[])
 //     - header: {frame_id: FIXED_FRAME}
 //       child_frame_id: PLANNING_FRAME
@@ -31,6 +32,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "multigoal/collision/scene.h"
@@ -292,6 +294,90 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
     }
   }
   return scene;
+}
+
+namespace {
+
+// A bool as YAML 1.2's core schema writes it.
+bool flag(const YamlFile& file, const YamlNode& node, const std::string& where) {
+  const std::string text = node.isScalar() ? node.scalar() : "";
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  file.fail(node, where, "expected true or false");
+}
+
+// A list of names, each once.
+std::vector<std::string> names(const YamlFile& file, const YamlNode& node,
+                               const std::string& where) {
+  std::vector<std::string> out;
+  if (!node || node.isNull()) return out;
+  if (!node.isSequence()) file.fail(node, where, "expected a list of names");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out.push_back(file.text(node[i], where));
+    if (!seen.insert(out.back()).second) {
+      file.fail(node[i], where, "name " + quoted(out.back()) + " twice");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+AllowedCollisionMatrix readAllowedCollisionMatrix(const YamlFile& file, const YamlNode& root) {
+  AllowedCollisionMatrix acm;
+  const YamlNode node = root.isMap() ? root["allowed_collision_matrix"] : YamlNode();
+  if (!node || node.isNull()) return acm;
+  const std::string at = "allowed_collision_matrix";
+  if (!node.isMap()) file.fail(node, at, "expected a map with entry_names and entry_values");
+  const std::vector<std::string> entries = names(file, node["entry_names"], at + ".entry_names");
+  const YamlNode values = node["entry_values"];
+  const std::size_t n = entries.size();
+  if (n > 0 && (!values.isSequence() || values.size() != n)) {
+    file.fail(values ? values : node, at + ".entry_values",
+              "expected one row per entry name (" + std::to_string(n) + ")");
+  }
+  if (n == 0 && values && !values.isNull() && values.size() > 0) {
+    file.fail(values, at + ".entry_values", "rows without entry_names");
+  }
+  std::vector<std::vector<char>> matrix(n, std::vector<char>(n, 0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string row_at = at + ".entry_values[" + std::to_string(i) + "]";
+    YamlNode row = values[i];
+    if (row.isMap()) row = file.required(row, row_at, "enabled");  // AllowedCollisionEntry
+    if (!row.isSequence() || row.size() != n) {
+      file.fail(row, row_at, "expected " + std::to_string(n) + " values, one per entry name");
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      matrix[i][j] = flag(file, row[j], row_at + "[" + std::to_string(j) + "]") ? 1 : 0;
+      if (j < i && matrix[i][j] != matrix[j][i]) {
+        file.fail(row[j], row_at + "[" + std::to_string(j) + "]",
+                  "differs from entry_values[" + std::to_string(j) + "][" + std::to_string(i) +
+                      "] (" + quoted(entries[i]) + " and " + quoted(entries[j]) +
+                      "): the matrix must be symmetric");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (matrix[i][j]) acm.pairs.emplace_back(entries[i], entries[j]);
+    }
+  }
+  const std::vector<std::string> defaults =
+      names(file, node["default_entry_names"], at + ".default_entry_names");
+  const YamlNode default_values = node["default_entry_values"];
+  if (!defaults.empty() &&
+      (!default_values.isSequence() || default_values.size() != defaults.size())) {
+    file.fail(
+        default_values ? default_values : node, at + ".default_entry_values",
+        "expected one value per default entry name (" + std::to_string(defaults.size()) + ")");
+  }
+  for (std::size_t i = 0; i < defaults.size(); ++i) {
+    if (flag(file, default_values[i], at + ".default_entry_values[" + std::to_string(i) + "]")) {
+      acm.always.push_back(defaults[i]);
+    }
+  }
+  return acm;
 }
 
 }  // namespace multigoal::collision

@@ -57,6 +57,13 @@ Scene loadScene(const std::string& path) {
   return readScene(file, file.root(), "");
 }
 
+AllowedCollisionMatrix loadAllowedCollisionMatrix(const std::string& path) {
+  if (isMoveItText(path)) return {};
+  const YamlFile file(path);
+  return isMoveItYaml(file) ? readAllowedCollisionMatrix(file, file.root())
+                            : AllowedCollisionMatrix{};
+}
+
 bool isMoveItScene(const std::string& path) {
   return isMoveItText(path) || isMoveItYaml(YamlFile(path));
 }

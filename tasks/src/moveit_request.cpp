@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <tuple>
 
 #include "multigoal/core/errors.h"
@@ -351,6 +352,7 @@ PlanRequest readMotionPlanRequest(const std::string& path, const std::string& sc
       file.fail(goal, where, "neither joint constraints nor a pose goal");
     }
   }
+  out.joint_prefix = prefix;
   return out;
 }
 
@@ -376,9 +378,99 @@ Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
   return q;
 }
 
+namespace {
+
+// The DH frame a UR description's link moves with (its base's frames 0, the flange's 6), or -1.
+int urLinkFrame(const std::string& link) {
+  static const std::array<std::pair<const char*, int>, 12> kLinks = {{{"base_link", 0},
+                                                                      {"base", 0},
+                                                                      {"base_link_inertia", 0},
+                                                                      {"shoulder_link", 1},
+                                                                      {"upper_arm_link", 2},
+                                                                      {"forearm_link", 3},
+                                                                      {"wrist_1_link", 4},
+                                                                      {"wrist_2_link", 5},
+                                                                      {"wrist_3_link", 6},
+                                                                      {"flange", 6},
+                                                                      {"tool0", 6},
+                                                                      {"ee_link", 6}}};
+  for (const auto& [name, frame] : kLinks) {
+    if (link == name) return frame;
+  }
+  return -1;
+}
+
+// Whether `name` is `base` or one of its parts ("ID/1" of an object, "LINK/2" of a tool link).
+bool partOf(const std::string& name, const std::string& base) {
+  return name == base || (name.size() > base.size() + 1 &&
+                          name.compare(0, base.size(), base) == 0 && name[base.size()] == '/' &&
+                          std::all_of(name.begin() + static_cast<std::ptrdiff_t>(base.size()) + 1,
+                                      name.end(), [](unsigned char c) { return std::isdigit(c); }));
+}
+
+}  // namespace
+
+MatrixContacts matrixContacts(const collision::AllowedCollisionMatrix& matrix,
+                              const collision::RobotGeometry& robot, const collision::Tool& tool,
+                              const collision::Scene& scene, const std::string& prefix) {
+  // A name's bodies and objects, by index into `bodies` and scene.objects.
+  std::vector<std::string> bodies;
+  for (const auto& b : robot.bodies) bodies.push_back(b.name);
+  for (const auto& b : tool.bodies) bodies.push_back(b.name);
+  const auto resolve = [&](const std::string& name) {
+    std::pair<std::vector<std::size_t>, std::vector<std::size_t>> found;
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      if (partOf(scene.objects[o].id, name)) found.second.push_back(o);
+    }
+    const std::string unprefixed =
+        name.compare(0, prefix.size(), prefix) == 0 ? name.substr(prefix.size()) : "";
+    const int frame = urLinkFrame(unprefixed);
+    for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
+      if (robot.bodies[b].name == name || robot.bodies[b].link == frame) found.first.push_back(b);
+    }
+    for (std::size_t b = 0; b < tool.bodies.size(); ++b) {
+      if (partOf(tool.bodies[b].name, name)) found.first.push_back(robot.bodies.size() + b);
+    }
+    return found;
+  };
+  MatrixContacts out;
+  std::set<std::pair<std::size_t, std::size_t>> contacts;
+  std::set<std::string> unmatched;
+  const auto note = [&](const std::string& name, bool none) {
+    if (none && unmatched.insert(name).second) out.unmatched.push_back(name);
+  };
+  std::vector<std::size_t> every_body(bodies.size()), every_object(scene.objects.size());
+  for (std::size_t i = 0; i < every_body.size(); ++i) every_body[i] = i;
+  for (std::size_t i = 0; i < every_object.size(); ++i) every_object[i] = i;
+  const auto allow = [&](const std::vector<std::size_t>& body,
+                         const std::vector<std::size_t>& obj) {
+    for (const std::size_t b : body) {
+      for (const std::size_t o : obj) contacts.emplace(b, o);
+    }
+  };
+  for (const auto& [a, b] : matrix.pairs) {
+    const auto [a_bodies, a_objects] = resolve(a);
+    const auto [b_bodies, b_objects] = resolve(b);
+    note(a, a_bodies.empty() && a_objects.empty());
+    note(b, b_bodies.empty() && b_objects.empty());
+    allow(a_bodies, b_objects);
+    allow(b_bodies, a_objects);
+    if (!a_bodies.empty() && !b_bodies.empty()) ++out.self_pairs;
+  }
+  for (const std::string& name : matrix.always) {
+    const auto [own_bodies, own_objects] = resolve(name);
+    note(name, own_bodies.empty() && own_objects.empty());
+    allow(own_bodies, every_object);
+    allow(every_body, own_objects);
+    if (!own_bodies.empty()) ++out.self_pairs;
+  }
+  for (const auto& [b, o] : contacts) out.contacts.emplace_back(bodies[b], scene.objects[o].id);
+  return out;
+}
+
 Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
                             const std::string& tool, const std::string& profile, const Pose& X_WB,
-                            BaseFrame frame) {
+                            BaseFrame frame, std::vector<std::string>* notes) {
   namespace fs = std::filesystem;
   std::error_code error;
   if (!fs::is_directory(dir, error)) throw DataError(dir + ": not a directory");
@@ -444,7 +536,11 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
   task.profile = kept(profile);
   task.generator = "imported from a MotionBenchMaker directory";
   const TaskContext context = loadContext(task);
+  const collision::RobotGeometry arm = collision::robotGeometry(context.model.name);
   const Pose X_DW = dhBaseInScene(X_WB, frame).inverse();
+  std::size_t self_pairs = 0, with_matrix = 0;  // the most in one scene; scenes with one
+  std::set<std::string> unmatched_seen;
+  std::string unmatched;
   std::vector<std::string> request_files;
   std::vector<std::string> start_sources;  // "FILE: start_state" or "SCENE: robot_state"
   for (const auto& [key, files] : pairs) {
@@ -464,6 +560,20 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
     }
     const PlanRequest request = readMotionPlanRequest(files.request, files.scene);
     Query q = requestQuery(request, context.model, context.tool, X_DW);
+    const collision::AllowedCollisionMatrix matrix =
+        collision::loadAllowedCollisionMatrix(files.scene);
+    if (!matrix.pairs.empty() || !matrix.always.empty()) {
+      ++with_matrix;
+      const MatrixContacts allowed =
+          matrixContacts(matrix, arm, context.tool, scene, request.joint_prefix);
+      q.allowed_contacts = allowed.contacts;
+      self_pairs = std::max(self_pairs, allowed.self_pairs);
+      for (const std::string& name : allowed.unmatched) {
+        if (unmatched_seen.insert(name).second) {
+          unmatched += (unmatched.empty() ? "" : ", ") + messageText(name);
+        }
+      }
+    }
     q.id = files.n;
     q.scene = static_cast<int>(task.scenes.size());
     task.scenes.push_back(std::move(scene));
@@ -488,6 +598,17 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
                       ": goal_constraints: no goal configuration within the joint limits (the "
                       "goal is out of reach)");
     }
+  }
+  if (notes && with_matrix > 0) {
+    std::size_t contacts = 0;
+    for (const Query& q : task.queries) contacts += q.allowed_contacts.size();
+    std::string line = "allowed_collision_matrix of " + std::to_string(with_matrix) +
+                       " scene(s): " + std::to_string(contacts) +
+                       " body-object contact(s) allowed; up to " + std::to_string(self_pairs) +
+                       " entries between links per scene left checked (the robot's and the "
+                       "tool's own allowed pairs apply)";
+    if (!unmatched.empty()) line += "; no body or object here for " + unmatched;
+    notes->push_back(line);
   }
   return task;
 }

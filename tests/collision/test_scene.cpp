@@ -283,6 +283,78 @@ TEST(MoveItPlanningSceneYaml, PlacesObjectsGivenInAFixedFrame) {
   EXPECT_LT((tiny.objects[0].X_WS.linear().col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
 }
 
+// The matrix as MotionBenchMaker writes it (rows as lists) and as ros2 topic echo prints
+// AllowedCollisionEntry (rows as maps of `enabled`), with default entries: each true pair once.
+TEST(MoveItPlanningSceneYaml, ReadsTheAllowedCollisionMatrix) {
+  const std::string lists = write("acm_lists.yaml",
+                                  "allowed_collision_matrix:\n"
+                                  "  entry_names: [a, b, c]\n"
+                                  "  entry_values:\n"
+                                  "    - [false, true, false]\n"
+                                  "    - [true, false, True]\n"
+                                  "    - [false, true, false]\n"
+                                  "  default_entry_names: [d, e]\n"
+                                  "  default_entry_values: [true, false]\n"
+                                  "world: {collision_objects: []}\n");
+  const std::string maps = write("acm_maps.yaml",
+                                 "allowed_collision_matrix:\n"
+                                 "  entry_names:\n  - a\n  - b\n  - c\n"
+                                 "  entry_values:\n"
+                                 "  - enabled:\n    - false\n    - true\n    - false\n"
+                                 "  - enabled:\n    - true\n    - false\n    - true\n"
+                                 "  - enabled:\n    - false\n    - true\n    - false\n"
+                                 "  default_entry_names:\n  - d\n"
+                                 "  default_entry_values:\n  - true\n"
+                                 "world: {collision_objects: []}\n");
+  for (const std::string& path : {lists, maps}) {
+    const AllowedCollisionMatrix acm = loadAllowedCollisionMatrix(path);
+    using Pairs = std::vector<std::pair<std::string, std::string>>;
+    EXPECT_EQ(acm.pairs, (Pairs{{"a", "b"}, {"b", "c"}})) << path;
+    EXPECT_EQ(acm.always, std::vector<std::string>{"d"}) << path;
+  }
+  // None, and none in a scene that is not MoveIt's.
+  EXPECT_TRUE(loadAllowedCollisionMatrix(write("acm_none.yaml", "world: {}\n")).pairs.empty());
+  EXPECT_TRUE(loadAllowedCollisionMatrix(kFixtures + "/scene.yaml").pairs.empty());
+}
+
+TEST(MoveItPlanningSceneYaml, BadAllowedCollisionMatrixNamesTheLineAndTheEntry) {
+  struct Case {
+    const char* name;
+    const char* matrix;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"short", "  entry_names: [a, b]\n  entry_values:\n    - [false, true]\n    - [true]\n",
+       ":5: allowed_collision_matrix.entry_values[1]: expected 2 values, one per entry name"},
+      {"rows", "  entry_names: [a, b]\n  entry_values:\n    - [false, true]\n",
+       ":4: allowed_collision_matrix.entry_values: expected one row per entry name (2)"},
+      {"word", "  entry_names: [a, b]\n  entry_values:\n    - [false, yes]\n    - [yes, false]\n",
+       ":4: allowed_collision_matrix.entry_values[0][1]: expected true or false"},
+      {"mirror",
+       "  entry_names: [a, b]\n  entry_values:\n    - [false, true]\n    - [false, false]\n",
+       ":5: allowed_collision_matrix.entry_values[1][0]: differs from entry_values[0][1] ('b' and "
+       "'a'): the matrix must be symmetric"},
+      {"twice",
+       "  entry_names: [a, a]\n  entry_values:\n    - [false, true]\n    - [true, false]\n",
+       ":2: allowed_collision_matrix.entry_names: name 'a' twice"},
+      {"defaults", "  default_entry_names: [a, b]\n  default_entry_values: [true]\n",
+       ":3: allowed_collision_matrix.default_entry_values: expected one value per default entry "
+       "name (2)"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = write(
+        std::string("acm_") + c.name + ".yaml",
+        std::string("allowed_collision_matrix:\n") + c.matrix + "world: {collision_objects: []}\n");
+    std::string error = "no error";
+    try {
+      loadAllowedCollisionMatrix(path);
+    } catch (const DataError& e) {
+      error = e.what();
+    }
+    EXPECT_EQ(error, path + c.message) << c.name;
+  }
+}
+
 TEST(MoveItPlanningSceneYaml, BadInputNamesFileLineObjectAndProblem) {
   struct Case {
     const char* name;

@@ -133,6 +133,55 @@ TEST(MotionBenchMaker, ImportsADirectoryAsATaskWithWholeGoalSets) {
   EXPECT_EQ(goalSet(dh, loadContext(dh), 1).size(), goalSet(t, c, 1).size());
 }
 
+// The matrix's names as MoveIt's: objects by id (all parts of one of several primitives), tool
+// bodies by the link they come from, the arm's bodies by name or by the UR link (with the
+// joints' prefix) of the DH frame they move with. Body-object entries are allowed contacts;
+// link-link entries are counted and left to the models' own pairs; names of nothing are said.
+TEST(AllowedCollisionMatrix, BodyObjectEntriesBecomeAllowedContacts) {
+  const collision::RobotGeometry arm = collision::robotGeometry("ur5");
+  collision::Tool tool;
+  for (const char* name : {"finger_link", "finger_link/2"}) {
+    collision::Body b;
+    b.name = name;
+    b.link = 6;
+    b.shape = collision::Shape::sphere(0.01);
+    tool.bodies.push_back(b);
+  }
+  collision::Scene scene;
+  for (const char* id : {"Cube1", "bin", "bin/1"}) {
+    collision::SceneObject o;
+    o.id = id;
+    o.shape = collision::Shape::sphere(0.1);
+    scene.objects.push_back(o);
+  }
+  collision::AllowedCollisionMatrix matrix;
+  matrix.pairs = {{"finger_link", "Cube1"},
+                  {"ur5_wrist_1_link", "bin"},
+                  {"ur5_shoulder_link", "ur5_upper_arm_link"},
+                  {"box_link", "ur5_base_link"},
+                  {"Cube1", "bin"},
+                  {"wrist2", "Cube1"}};
+  const MatrixContacts m = matrixContacts(matrix, arm, tool, scene, "ur5_");
+  using Pairs = std::vector<std::pair<std::string, std::string>>;
+  // wrist_1_link moves with DH frame 4, whose body is the wrist-2 housing `wrist2`.
+  EXPECT_EQ(m.contacts, (Pairs{{"wrist2", "Cube1"},
+                               {"wrist2", "bin"},
+                               {"wrist2", "bin/1"},
+                               {"finger_link", "Cube1"},
+                               {"finger_link/2", "Cube1"}}));
+  EXPECT_EQ(m.self_pairs, 1u);
+  EXPECT_EQ(m.unmatched, std::vector<std::string>{"box_link"});
+  // Without the prefix the arm's link names are nobody's.
+  EXPECT_EQ(matrixContacts(matrix, arm, tool, scene, "").unmatched,
+            (std::vector<std::string>{"ur5_wrist_1_link", "ur5_shoulder_link", "ur5_upper_arm_link",
+                                      "box_link", "ur5_base_link"}));
+  // A default entry: the object with every body.
+  collision::AllowedCollisionMatrix always;
+  always.always = {"Cube1"};
+  const MatrixContacts all = matrixContacts(always, arm, tool, scene, "");
+  EXPECT_EQ(all.contacts.size(), arm.bodies.size() + tool.bodies.size());
+}
+
 // allowed_planning_time and the scaling factors as MoveIt reads them (0: unset), and the start
 // from the scene's robot_state where the request names no arm joint (MoveIt plans from the
 // scene's state with the request's applied over it).

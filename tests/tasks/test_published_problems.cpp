@@ -42,9 +42,15 @@ TEST(PublishedProblems, EveryProblemImportsWithItsRequestAsWrittenAndItsGoalInIt
   for (const char* scenario : {"box_ur5", "cage_ur5"}) {
     SCOPED_TRACE(scenario);
     const std::string dir = kProblems + "/" + scenario;
-    const Task t =
-        importMotionBenchMaker(dir, "ur5", "flange", "full", urdfBase(), BaseFrame::kBaseLink);
+    std::vector<std::string> notes;
+    const Task t = importMotionBenchMaker(dir, "ur5", "flange", "full", urdfBase(),
+                                          BaseFrame::kBaseLink, &notes);
     ASSERT_EQ(t.queries.size(), 100u);
+    // Every scene's allowed_collision_matrix pairs links of the arm and its gripper only (the
+    // SRDF's disabled pairs): no contact with an object is allowed, and the note says so.
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_EQ(notes[0].rfind("allowed_collision_matrix of 100 scene(s): 0 body-object", 0), 0u)
+        << notes[0];
     ASSERT_EQ(t.scenes.size(), 100u);
     const TaskContext context = loadContext(t);
     int goals_free = 0;
@@ -53,6 +59,7 @@ TEST(PublishedProblems, EveryProblemImportsWithItsRequestAsWrittenAndItsGoalInIt
       const std::string scene = dir + "/scene" + q.id + ".yaml";
       const std::string request = dir + "/request" + q.id + ".yaml";
       const PlanRequest r = readMotionPlanRequest(request, scene);
+      EXPECT_TRUE(q.allowed_contacts.empty()) << scene;
       // Every request of both scenarios: 60 s to plan, both scaling factors unset (0: 1).
       EXPECT_EQ(r.allowed_planning_time, 60.0) << request;
       EXPECT_EQ(r.velocity_scaling, 1.0) << request;
@@ -74,6 +81,25 @@ TEST(PublishedProblems, EveryProblemImportsWithItsRequestAsWrittenAndItsGoalInIt
     EXPECT_GE(goals_free, 90) << goals_free << " of 100";
     RecordProperty(std::string("goals_free_") + scenario, goals_free);
   }
+}
+
+// One published scene's matrix through the bare arm: of its true entries, 5 pair two arm links
+// that have bodies here (base-shoulder, shoulder-upper arm, upper arm-forearm, forearm-wrist 1,
+// wrist 1-wrist 2: adjacent, never checked anyway); the others name the gripper's links, which
+// the flange tool has not, the pedestal's box_link, and wrist_3_link and ee_link, which move
+// with the flange, where the UR5's own bodies have none.
+TEST(PublishedProblems, TheirAllowedCollisionMatrixNamesTheArmAndGripperLinks) {
+  const std::string scene = kProblems + "/box_ur5/scene0001.yaml";
+  const collision::AllowedCollisionMatrix matrix = collision::loadAllowedCollisionMatrix(scene);
+  EXPECT_EQ(matrix.pairs.size(), 90u);
+  EXPECT_TRUE(matrix.always.empty());
+  const MatrixContacts m =
+      matrixContacts(matrix, collision::robotGeometry("ur5"), collision::tool("flange"),
+                     collision::loadScene(scene), "");
+  EXPECT_TRUE(m.contacts.empty());
+  EXPECT_EQ(m.self_pairs, 5u);
+  EXPECT_EQ(m.unmatched.size(), 14u);
+  EXPECT_EQ(m.unmatched.front(), "box_link");
 }
 
 // One problem of each scenario planned as `plan` would, with the 32 closest collision-free goal

@@ -4,6 +4,7 @@
 /// from multigoal's YAML scenes or from MoveIt's .scene text format.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "multigoal/collision/shape.h"
@@ -49,6 +50,27 @@ Scene loadMoveItScene(const std::string& path);
 /// objects "ID", "ID/1", ...; meshes and planes are rejected. Throws DataError "FILE:LINE:
 /// object 'ID'.key: problem".
 Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root);
+
+/// \brief A planning scene's allowed_collision_matrix (moveit_msgs/AllowedCollisionMatrix): the
+/// pairs of names whose entry is true, each once in the file's order (the row's name first),
+/// and the names whose default entry is true (allowed to touch anything). Its names are the
+/// robot's link names and the objects' ids; what they stand for is the caller's to decide.
+struct AllowedCollisionMatrix {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::vector<std::string> always;
+};
+
+/// \brief The `allowed_collision_matrix` of a MoveIt planning scene's YAML `root` (empty
+/// without one): entry_names[] with entry_values[] as N rows of N booleans, each row a list
+/// or, as ros2 topic echo prints AllowedCollisionEntry, a map {enabled: [...]};
+/// default_entry_names[] with default_entry_values[]. Throws DataError "FILE:LINE:
+/// allowed_collision_matrix.KEY: problem" for a repeated name, a row of another length, a value
+/// that is not true or false, an entry that differs from its mirror across the diagonal.
+AllowedCollisionMatrix readAllowedCollisionMatrix(const YamlFile& file, const YamlNode& root);
+
+/// \brief The allowed_collision_matrix of the scene file `path` when loadScene reads it as a
+/// MoveIt planning scene in YAML; empty for any other scene.
+AllowedCollisionMatrix loadAllowedCollisionMatrix(const std::string& path);
 
 /// \brief A geometry_msgs/Pose in YAML as MoveIt's messages hold it: `position` {x, y, z} or a
 /// list, `orientation` {x, y, z, w} or a list in that order (all zero: the identity), either

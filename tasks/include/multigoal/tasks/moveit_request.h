@@ -71,6 +71,9 @@ struct PlanRequest {
   int acceleration_scaling_line = 0;
   /// \brief Whether `start` is the scene's robot_state (the request named no arm joint).
   bool start_from_scene = false;
+  /// \brief What comes before the arm's joint names in the file ("" or "ur5_"): the robot's
+  /// link names carry it too.
+  std::string joint_prefix;
 };
 
 /// \brief Reads a MotionPlanRequest (top level, or under `motion_plan_request` or `request`):
@@ -97,6 +100,24 @@ PlanRequest readMotionPlanRequest(const std::string& path, const std::string& sc
 Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
                    const collision::Tool& tool, const Pose& X_DW);
 
+/// \brief What a planning scene's allowed_collision_matrix allows here. Its names are matched
+/// to scene objects by id (an object of several primitives is all of its parts), to tool bodies
+/// by the URDF link they come from, to robot bodies by name or by the UR description's link
+/// name (base_link, shoulder_link, ... wrist_3_link, tool0; with `prefix`) of the DH frame they
+/// move with. A true entry between a body and an object becomes an allowed contact (as a task's
+/// allowed_contacts). Entries between two links are not applied: the robot's and the tool's
+/// collision models name their own allowed pairs, for their own shapes (the matrix's were found
+/// for the meshes MoveIt checked), so they stay checked here, which is the stricter choice.
+struct MatrixContacts {
+  std::vector<std::pair<std::string, std::string>> contacts;  ///< (body, object), sorted
+  std::size_t self_pairs = 0;  ///< True entries between two links with bodies: left checked.
+  /// \brief Names in a true entry with no collision body and no object here, in order.
+  std::vector<std::string> unmatched;
+};
+MatrixContacts matrixContacts(const collision::AllowedCollisionMatrix& matrix,
+                              const collision::RobotGeometry& robot, const collision::Tool& tool,
+                              const collision::Scene& scene, const std::string& prefix);
+
 /// \brief MotionBenchMaker's layout as one task: every `sceneNNNN.yaml` (or `.scene`) in `dir`
 /// with its `requestNNNN.yaml`, in order of NNNN; query i has id NNNN and scene i. The robot,
 /// tool and profile are names or files (kept as absolute paths, so that the task loads from
@@ -104,9 +125,11 @@ Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
 /// configuration within the limits, every object within collision::kMaxExtent of the base.
 /// Throws DataError naming the file for a scene without its request (or the reverse), two
 /// files of one number (scene1 and scene0001), an empty directory, a query that fails those
-/// checks, or any error of the files themselves.
+/// checks, or any error of the files themselves. Each scene's allowed_collision_matrix gives
+/// its query's allowed contacts (matrixContacts); `notes`, where given, receives one line on
+/// what the matrices held that was not applied.
 Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
                             const std::string& tool, const std::string& profile, const Pose& X_WB,
-                            BaseFrame frame);
+                            BaseFrame frame, std::vector<std::string>* notes = nullptr);
 
 }  // namespace multigoal::tasks
