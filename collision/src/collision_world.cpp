@@ -18,6 +18,7 @@
 #include "multigoal/collision/distance_field.h"
 #include "multigoal/collision/sphere_cover.h"
 #include "multigoal/core/errors.h"
+#include "multigoal/core/number_parsing.h"
 #include "multigoal/kinematics/forward_kinematics.h"
 
 namespace multigoal::collision {
@@ -746,9 +747,20 @@ const char* toString(CollisionWorld::Checker checker) {
   return checker == CollisionWorld::Checker::kSpheres ? "spheres" : "fcl";
 }
 
+std::string refusal(const CollisionWorld& world, const Configuration& q) {
+  const ValidityReport report = world.check(q);
+  if (!report.valid) return report.describe();
+  const SphereChecker* spheres = world.sphereChecker();
+  if (!spheres || spheres->classify(q) != SphereChecker::Verdict::kContact) return "";
+  return "free by FCL, but a mesh's sphere cover, which reaches up to " +
+         formatDouble(world.sphereOptions().mesh_protrusion) +
+         " m past it, touches an object or body (keep meshes that far clear, or check with "
+         "--checker fcl)";
+}
+
 std::string startProblem(const CollisionWorld& world, const Configuration& start) {
-  const ValidityReport report = world.check(start);
-  return report.valid ? "" : "start configuration is invalid: " + report.describe();
+  const std::string why = refusal(world, start);
+  return why.empty() ? "" : "start configuration is invalid: " + why;
 }
 
 }  // namespace multigoal::collision

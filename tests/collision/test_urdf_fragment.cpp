@@ -42,6 +42,14 @@ UrdfFragmentSource robotiq() {
   return s;
 }
 
+// The FT-300 and the 2F-85 as a tool, with no tool centre point of its own.
+Tool robotiqTool() {
+  Tool tool;
+  tool.name = "robotiq";
+  tool.bodies = readUrdfFragment(robotiq()).bodies;
+  return tool;
+}
+
 // A URDF origin, composed by hand: R = Rz(yaw) Ry(pitch) Rx(roll).
 Pose origin(double x, double y, double z, double roll, double pitch, double yaw) {
   Pose X = Pose::Identity();
@@ -170,12 +178,7 @@ TEST(UrdfFragment, EachMeshCoverHoldsItsSurfaceWithinItsProtrusion) {
 // a contact of that body, and moved 2 cm beyond the tool's reach it is none (the world with no
 // padding, as the referee's is).
 TEST(UrdfFragment, FclChecksTheMeshes) {
-  const UrdfFragment f = readUrdfFragment(robotiq());
-  RobotGeometry geometry = robotGeometry("ur5");
-  Tool tool;
-  tool.name = "robotiq";
-  tool.bodies = f.bodies;
-  geometry = withTool(geometry, tool);
+  const RobotGeometry geometry = withTool(robotGeometry("ur5"), robotiqTool());
   const kinematics::UrModel model = kinematics::urModel("ur5");
   kinematics::Configuration q;
   q << 0.3, -1.2, 1.4, -1.8, -1.5, 0.2;
@@ -204,13 +207,53 @@ TEST(UrdfFragment, FclChecksTheMeshes) {
   EXPECT_TRUE(apart.check(q, true).valid) << apart.check(q, true).describe();
 }
 
+// A configuration free by FCL with an object just past a mesh, within the reach of its sphere
+// cover: the planner's checker refuses it, and refusal() and startProblem() say why, not
+// "invalid" alone; 5 cm away it is free to both.
+TEST(UrdfFragment, AStartWithinTheMeshCoverIsRefusedWithItsReason) {
+  const Tool tool = robotiqTool();
+  const RobotGeometry geometry = withTool(robotGeometry("ur5"), tool);
+  const kinematics::UrModel model = kinematics::urModel("ur5");
+  kinematics::Configuration q;
+  q << 0.3, -1.2, 1.4, -1.8, -1.5, 0.2;
+  const Pose X_WF = kinematics::forwardKinematics(model, q)[6];
+  // The tool's farthest vertex along the flange's z: nothing of it lies beyond.
+  Eigen::Vector3d tip(0.0, 0.0, -1.0);
+  for (const Body& b : tool.bodies) {
+    for (const Eigen::Vector3d& v : b.shape.mesh->vertices) {
+      if ((b.X_LS * v).z() > tip.z()) tip = b.X_LS * v;
+    }
+  }
+  const goalsets::JointLimits limits = goalsets::jointLimitProfile("full");
+  const auto world = [&](double beyond) {
+    Scene scene;
+    SceneObject probe{"probe", Shape::sphere(0.001), Pose::Identity()};
+    probe.X_WS.translation() = X_WF * (tip + Eigen::Vector3d(0.0, 0.0, beyond + 0.001));
+    scene.objects.push_back(probe);
+    CollisionWorld w(model, geometry, scene, limits);
+    w.setPadding(0.0);
+    w.setChecker(CollisionWorld::Checker::kSpheres);
+    return w;
+  };
+  // 0.3 mm past the farthest vertex (the cover's balls reach less past a corner than the 1 cm
+  // they may elsewhere; at 1 mm this corner is already clear of them).
+  const CollisionWorld near = world(0.0003);
+  EXPECT_TRUE(near.check(q).valid);  // FCL: 0.3 mm clear
+  EXPECT_FALSE(near.isValid(q));     // the planner's checker: within the cover
+  const std::string why = startProblem(near, q);
+  EXPECT_EQ(why.rfind("start configuration is invalid: free by FCL, but a mesh's sphere cover", 0),
+            0u)
+      << why;
+  EXPECT_NE(why.find("0.01 m"), std::string::npos) << why;
+  const CollisionWorld far = world(0.05);
+  EXPECT_TRUE(far.isValid(q));
+  EXPECT_EQ(refusal(far, q), "");
+}
+
 // The sphere checker never calls a configuration free that FCL finds in contact: random
 // configurations near a wall of boxes, the tool's meshes in the model.
 TEST(UrdfFragment, TheSphereCheckerIsSoundOnTheMeshes) {
-  const UrdfFragment f = readUrdfFragment(robotiq());
-  Tool tool;
-  tool.name = "robotiq";
-  tool.bodies = f.bodies;
+  const Tool tool = robotiqTool();
   const RobotGeometry geometry = withTool(robotGeometry("ur5"), tool);
   const kinematics::UrModel model = kinematics::urModel("ur5");
   Scene scene;

@@ -92,6 +92,7 @@ class CollisionWorld {
     std::uint64_t uncertain = 0;
   };
   SphereCounts sphereCounts() const { return sphere_counts_; }
+  const SphereCheckerOptions& sphereOptions() const { return sphere_options_; }
 
   /// \brief Robot body / scene object pairs that may touch (the cutter and the cane it cuts).
   /// Throws InvalidArgument for an unknown name.
@@ -192,10 +193,16 @@ class CollisionWorld {
   mutable SphereCounts sphere_counts_;
 };
 
+/// \brief Why a planner checking with `world` refuses `q`, "" when it does not: FCL's verdict
+/// (ValidityReport::describe), or, where FCL finds `q` free and the sphere checker does not,
+/// that a mesh's ball cover, which may reach up to mesh_protrusion past its surface, touches
+/// something (the sphere checker's one conservative case: see sphere_checker.h).
+std::string refusal(const CollisionWorld& world, const Configuration& q);
+
 /// \brief The one rule for a planning start, kept here for the planners, the optimiser, the
 /// task loader and the commands: "" when `world` finds `start` valid, else "start
-/// configuration is invalid: WHY" (ValidityReport::describe), for the caller to raise with its
-/// own context (a query, a task file) and error type.
+/// configuration is invalid: WHY" (refusal), for the caller to raise with its own context (a
+/// query, a task file) and error type.
 std::string startProblem(const CollisionWorld& world, const Configuration& start);
 
 /// \brief "spheres" (the sphere checker, every planning run's default: `plan`, `compare`,
