@@ -231,7 +231,7 @@ tasks::Task taskOrQuery(const std::string& task, const SingleQuery& single,
   // A MoveIt scene's own matrix allows what it names, as `import` takes it.
   const collision::AllowedCollisionMatrix matrix =
       collision::loadAllowedCollisionMatrix(single.scene);
-  if (!matrix.pairs.empty() || !matrix.always.empty()) {
+  if (!matrix.empty()) {
     const auto from_matrix =
         tasks::matrixContacts(matrix, collision::robotGeometry(kinematics::urModel(t.robot).name),
                               collision::tool(t.tool), t.scenes.front(), prefix);

@@ -747,8 +747,8 @@ const char* toString(CollisionWorld::Checker checker) {
   return checker == CollisionWorld::Checker::kSpheres ? "spheres" : "fcl";
 }
 
-std::string refusal(const CollisionWorld& world, const Configuration& q) {
-  const ValidityReport report = world.check(q);
+std::string refusal(const CollisionWorld& world, const Configuration& q, bool all_contacts) {
+  const ValidityReport report = world.check(q, all_contacts);
   if (!report.valid) return report.describe();
   const SphereChecker* spheres = world.sphereChecker();
   if (!spheres || spheres->classify(q) != SphereChecker::Verdict::kContact) return "";

@@ -170,6 +170,7 @@ Scene loadMoveItScene(const std::string& path) {
       if (type_words.size() != 1) r.fail("expected a shape type");
       SceneObject object;
       object.id = s == 0 ? id : id + "/" + std::to_string(s);
+      object.moveit_id = id;
       object.shape = readShape(r, type_words[0]);
       const auto xyz = position(r, r.numbers(3, "shape position"));
       const auto xyzw = r.numbers(4, "shape orientation x y z w");

@@ -286,6 +286,7 @@ Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root) {
       const std::string each = named + ".primitives[" + std::to_string(k) + "]";
       SceneObject placed;
       placed.id = k == 0 ? id : id + "/" + std::to_string(k);
+      placed.moveit_id = id;
       if (scene.find(placed.id) >= 0) file.fail(object["id"], named, "duplicate id " + placed.id);
       placed.shape = primitive(file, primitives[k], each);
       placed.X_WS =
@@ -316,13 +317,49 @@ std::vector<std::string> names(const YamlFile& file, const YamlNode& node,
   for (std::size_t i = 0; i < node.size(); ++i) {
     out.push_back(file.text(node[i], where));
     if (!seen.insert(out.back()).second) {
-      file.fail(node[i], where, "name " + quoted(out.back()) + " twice");
+      file.fail(node[i], where, "name " + quoted(messageText(out.back())) + " twice");
     }
   }
   return out;
 }
 
+// Values given for `count` names: a list of that length; absent, null or [] when none.
+void requireCount(const YamlFile& file, const YamlNode& values, const YamlNode& parent,
+                  const std::string& where, std::size_t count, const std::string& what) {
+  const bool none = !values || values.isNull() || (values.isSequence() && values.size() == 0);
+  if (count == 0 && !none) file.fail(values, where, "values without names");
+  if (count > 0 && (!values.isSequence() || values.size() != count)) {
+    file.fail(values ? values : parent, where,
+              "expected one " + what + " per name (" + std::to_string(count) + ")");
+  }
+}
+
 }  // namespace
+
+bool AllowedCollisionMatrix::allows(const std::string& a, const std::string& b) const {
+  const auto at = [this](const std::string& n) {
+    const auto it = std::find(names.begin(), names.end(), n);
+    return it == names.end() ? names.size() : static_cast<std::size_t>(it - names.begin());
+  };
+  const std::size_t i = at(a), j = at(b);
+  if (i < names.size() && j < names.size()) return enabled[i][j] != 0;
+  const auto fallback = [this](const std::string& n) -> int {
+    for (const auto& [name, value] : defaults) {
+      if (name == n) return value ? 1 : 0;
+    }
+    return -1;
+  };
+  const int da = fallback(a), db = fallback(b);
+  if (da < 0 && db < 0) return false;
+  return da != 0 && db != 0;  // one absent (-1) is no veto; a false one is
+}
+
+bool AllowedCollisionMatrix::empty() const {
+  for (const auto& row : enabled) {
+    if (std::find(row.begin(), row.end(), 1) != row.end()) return false;
+  }
+  return std::none_of(defaults.begin(), defaults.end(), [](const auto& d) { return d.second; });
+}
 
 AllowedCollisionMatrix readAllowedCollisionMatrix(const YamlFile& file, const YamlNode& root) {
   AllowedCollisionMatrix acm;
@@ -330,17 +367,11 @@ AllowedCollisionMatrix readAllowedCollisionMatrix(const YamlFile& file, const Ya
   if (!node || node.isNull()) return acm;
   const std::string at = "allowed_collision_matrix";
   if (!node.isMap()) file.fail(node, at, "expected a map with entry_names and entry_values");
-  const std::vector<std::string> entries = names(file, node["entry_names"], at + ".entry_names");
+  acm.names = names(file, node["entry_names"], at + ".entry_names");
+  const std::size_t n = acm.names.size();
   const YamlNode values = node["entry_values"];
-  const std::size_t n = entries.size();
-  if (n > 0 && (!values.isSequence() || values.size() != n)) {
-    file.fail(values ? values : node, at + ".entry_values",
-              "expected one row per entry name (" + std::to_string(n) + ")");
-  }
-  if (n == 0 && values && !values.isNull() && values.size() > 0) {
-    file.fail(values, at + ".entry_values", "rows without entry_names");
-  }
-  std::vector<std::vector<char>> matrix(n, std::vector<char>(n, 0));
+  requireCount(file, values, node, at + ".entry_values", n, "row");
+  // Row by row, each checked before it is kept, so that memory follows the file's size.
   for (std::size_t i = 0; i < n; ++i) {
     const std::string row_at = at + ".entry_values[" + std::to_string(i) + "]";
     YamlNode row = values[i];
@@ -348,34 +379,26 @@ AllowedCollisionMatrix readAllowedCollisionMatrix(const YamlFile& file, const Ya
     if (!row.isSequence() || row.size() != n) {
       file.fail(row, row_at, "expected " + std::to_string(n) + " values, one per entry name");
     }
+    std::vector<char>& kept = acm.enabled.emplace_back(n, 0);
     for (std::size_t j = 0; j < n; ++j) {
-      matrix[i][j] = flag(file, row[j], row_at + "[" + std::to_string(j) + "]") ? 1 : 0;
-      if (j < i && matrix[i][j] != matrix[j][i]) {
-        file.fail(row[j], row_at + "[" + std::to_string(j) + "]",
+      const std::string cell = row_at + "[" + std::to_string(j) + "]";
+      kept[j] = flag(file, row[j], cell) ? 1 : 0;
+      if (j < i && kept[j] != acm.enabled[j][i]) {
+        file.fail(row[j], cell,
                   "differs from entry_values[" + std::to_string(j) + "][" + std::to_string(i) +
-                      "] (" + quoted(entries[i]) + " and " + quoted(entries[j]) +
-                      "): the matrix must be symmetric");
+                      "] (" + quoted(messageText(acm.names[i])) + " and " +
+                      quoted(messageText(acm.names[j])) + "): the matrix must be symmetric");
       }
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (matrix[i][j]) acm.pairs.emplace_back(entries[i], entries[j]);
     }
   }
   const std::vector<std::string> defaults =
       names(file, node["default_entry_names"], at + ".default_entry_names");
   const YamlNode default_values = node["default_entry_values"];
-  if (!defaults.empty() &&
-      (!default_values.isSequence() || default_values.size() != defaults.size())) {
-    file.fail(
-        default_values ? default_values : node, at + ".default_entry_values",
-        "expected one value per default entry name (" + std::to_string(defaults.size()) + ")");
-  }
+  requireCount(file, default_values, node, at + ".default_entry_values", defaults.size(), "value");
   for (std::size_t i = 0; i < defaults.size(); ++i) {
-    if (flag(file, default_values[i], at + ".default_entry_values[" + std::to_string(i) + "]")) {
-      acm.always.push_back(defaults[i]);
-    }
+    acm.defaults.emplace_back(
+        defaults[i],
+        flag(file, default_values[i], at + ".default_entry_values[" + std::to_string(i) + "]"));
   }
   return acm;
 }

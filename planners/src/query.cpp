@@ -44,7 +44,7 @@ PreparedQuery prepareQuery(const tasks::Task& task, const tasks::TaskContext& co
     std::string contacts;
     const goalsets::GoalSet closest = computed.closest(q.start, 3);
     for (const auto& g : closest) {
-      contacts += (contacts.empty() ? "" : "; ") + collision::refusal(*world, g.q);
+      contacts += (contacts.empty() ? "" : "; ") + collision::refusal(*world, g.q, false);
     }
     prepared.no_goals = "every one of the " + std::to_string(computed.size()) +
                         " goal configurations is in contact (the closest: " + contacts + ")";

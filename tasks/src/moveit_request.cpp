@@ -380,32 +380,36 @@ Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
 
 namespace {
 
-// The DH frame a UR description's link moves with (its base's frames 0, the flange's 6), or -1.
-int urLinkFrame(const std::string& link) {
-  static const std::array<std::pair<const char*, int>, 12> kLinks = {{{"base_link", 0},
-                                                                      {"base", 0},
-                                                                      {"base_link_inertia", 0},
-                                                                      {"shoulder_link", 1},
-                                                                      {"upper_arm_link", 2},
-                                                                      {"forearm_link", 3},
-                                                                      {"wrist_1_link", 4},
-                                                                      {"wrist_2_link", 5},
-                                                                      {"wrist_3_link", 6},
-                                                                      {"flange", 6},
-                                                                      {"tool0", 6},
-                                                                      {"ee_link", 6}}};
-  for (const auto& [name, frame] : kLinks) {
-    if (link == name) return frame;
+// The links of the UR description (ur_description) that carry the collision geometry of DH frame
+// `frame`, as a MoveIt matrix names them: ROS 1's base_link, ROS 2's base_link_inertia.
+std::vector<const char*> urLinks(int frame) {
+  switch (frame) {
+    case 0:
+      return {"base_link", "base_link_inertia"};
+    case 1:
+      return {"shoulder_link"};
+    case 2:
+      return {"upper_arm_link"};
+    case 3:
+      return {"forearm_link"};
+    case 4:
+      return {"wrist_1_link"};
+    case 5:
+      return {"wrist_2_link"};
+    default:
+      return {"wrist_3_link"};
   }
-  return -1;
 }
 
-// Whether `name` is `base` or one of its parts ("ID/1" of an object, "LINK/2" of a tool link).
-bool partOf(const std::string& name, const std::string& base) {
-  return name == base || (name.size() > base.size() + 1 &&
-                          name.compare(0, base.size(), base) == 0 && name[base.size()] == '/' &&
-                          std::all_of(name.begin() + static_cast<std::ptrdiff_t>(base.size()) + 1,
-                                      name.end(), [](unsigned char c) { return std::isdigit(c); }));
+// A tool body's link: urdf_fragment names them LINK, LINK/2, ... (a hand-written one: its name).
+std::string toolLink(const std::string& body) {
+  const auto slash = body.rfind('/');
+  if (slash == std::string::npos || slash + 1 == body.size() ||
+      !std::all_of(body.begin() + static_cast<std::ptrdiff_t>(slash) + 1, body.end(),
+                   [](unsigned char c) { return std::isdigit(c) != 0; })) {
+    return body;
+  }
+  return body.substr(0, slash);
 }
 
 }  // namespace
@@ -413,58 +417,53 @@ bool partOf(const std::string& name, const std::string& base) {
 MatrixContacts matrixContacts(const collision::AllowedCollisionMatrix& matrix,
                               const collision::RobotGeometry& robot, const collision::Tool& tool,
                               const collision::Scene& scene, const std::string& prefix) {
-  // A name's bodies and objects, by index into `bodies` and scene.objects.
-  std::vector<std::string> bodies;
-  for (const auto& b : robot.bodies) bodies.push_back(b.name);
-  for (const auto& b : tool.bodies) bodies.push_back(b.name);
-  const auto resolve = [&](const std::string& name) {
-    std::pair<std::vector<std::size_t>, std::vector<std::size_t>> found;
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-      if (partOf(scene.objects[o].id, name)) found.second.push_back(o);
+  std::set<std::string> mentioned(matrix.names.begin(), matrix.names.end());
+  for (const auto& entry : matrix.defaults) mentioned.insert(entry.first);
+  // Each body as the matrix names it: the first of its link's names the matrix mentions.
+  std::vector<std::pair<std::string, std::string>> bodies;  // (body, link)
+  for (const collision::Body& b : robot.bodies) {
+    std::string link = prefix + urLinks(b.link).front();
+    for (const char* name : urLinks(b.link)) {
+      if (mentioned.count(prefix + name)) {
+        link = prefix + name;
+        break;
+      }
     }
-    const std::string unprefixed =
-        name.compare(0, prefix.size(), prefix) == 0 ? name.substr(prefix.size()) : "";
-    const int frame = urLinkFrame(unprefixed);
-    for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
-      if (robot.bodies[b].name == name || robot.bodies[b].link == frame) found.first.push_back(b);
-    }
-    for (std::size_t b = 0; b < tool.bodies.size(); ++b) {
-      if (partOf(tool.bodies[b].name, name)) found.first.push_back(robot.bodies.size() + b);
-    }
-    return found;
-  };
+    bodies.emplace_back(b.name, link);
+  }
+  for (const collision::Body& b : tool.bodies) bodies.emplace_back(b.name, toolLink(b.name));
+  std::set<std::string> known;
+  for (const auto& body : bodies) known.insert(body.second);
   MatrixContacts out;
-  std::set<std::pair<std::size_t, std::size_t>> contacts;
-  std::set<std::string> unmatched;
-  const auto note = [&](const std::string& name, bool none) {
-    if (none && unmatched.insert(name).second) out.unmatched.push_back(name);
-  };
-  std::vector<std::size_t> every_body(bodies.size()), every_object(scene.objects.size());
-  for (std::size_t i = 0; i < every_body.size(); ++i) every_body[i] = i;
-  for (std::size_t i = 0; i < every_object.size(); ++i) every_object[i] = i;
-  const auto allow = [&](const std::vector<std::size_t>& body,
-                         const std::vector<std::size_t>& obj) {
-    for (const std::size_t b : body) {
-      for (const std::size_t o : obj) contacts.emplace(b, o);
+  for (const auto& [body, link] : bodies) {
+    for (const collision::SceneObject& o : scene.objects) {
+      const std::string& id = o.moveit_id.empty() ? o.id : o.moveit_id;
+      known.insert(id);
+      if (matrix.allows(link, id)) out.contacts.emplace_back(body, o.id);
     }
+  }
+  // What the matrix allows that is not applied: links with links (counted), names of nothing.
+  const auto link = [&](const std::string& n) {
+    return std::any_of(bodies.begin(), bodies.end(), [&](const auto& b) { return b.second == n; });
   };
-  for (const auto& [a, b] : matrix.pairs) {
-    const auto [a_bodies, a_objects] = resolve(a);
-    const auto [b_bodies, b_objects] = resolve(b);
-    note(a, a_bodies.empty() && a_objects.empty());
-    note(b, b_bodies.empty() && b_objects.empty());
-    allow(a_bodies, b_objects);
-    allow(b_bodies, a_objects);
-    if (!a_bodies.empty() && !b_bodies.empty()) ++out.self_pairs;
+  std::vector<char> in_true_entry(matrix.names.size(), 0);
+  for (std::size_t i = 0; i < matrix.names.size(); ++i) {
+    for (std::size_t j = i + 1; j < matrix.names.size(); ++j) {
+      if (!matrix.enabled[i][j]) continue;
+      in_true_entry[i] = in_true_entry[j] = 1;
+      if (link(matrix.names[i]) && link(matrix.names[j])) ++out.self_pairs;
+    }
   }
-  for (const std::string& name : matrix.always) {
-    const auto [own_bodies, own_objects] = resolve(name);
-    note(name, own_bodies.empty() && own_objects.empty());
-    allow(own_bodies, every_object);
-    allow(every_body, own_objects);
-    if (!own_bodies.empty()) ++out.self_pairs;
+  std::set<std::string> said;
+  const auto note = [&](const std::string& n) {
+    if (!known.count(n) && said.insert(n).second) out.unmatched.push_back(n);
+  };
+  for (std::size_t i = 0; i < matrix.names.size(); ++i) {
+    if (in_true_entry[i]) note(matrix.names[i]);
   }
-  for (const auto& [b, o] : contacts) out.contacts.emplace_back(bodies[b], scene.objects[o].id);
+  for (const auto& [name, value] : matrix.defaults) {
+    if (value) note(name);
+  }
   return out;
 }
 
@@ -562,7 +561,7 @@ Task importMotionBenchMaker(const std::string& dir, const std::string& robot,
     Query q = requestQuery(request, context.model, context.tool, X_DW);
     const collision::AllowedCollisionMatrix matrix =
         collision::loadAllowedCollisionMatrix(files.scene);
-    if (!matrix.pairs.empty() || !matrix.always.empty()) {
+    if (!matrix.empty()) {
       ++with_matrix;
       const MatrixContacts allowed =
           matrixContacts(matrix, arm, context.tool, scene, request.joint_prefix);

@@ -308,13 +308,26 @@ TEST(MoveItPlanningSceneYaml, ReadsTheAllowedCollisionMatrix) {
                                  "world: {collision_objects: []}\n");
   for (const std::string& path : {lists, maps}) {
     const AllowedCollisionMatrix acm = loadAllowedCollisionMatrix(path);
-    using Pairs = std::vector<std::pair<std::string, std::string>>;
-    EXPECT_EQ(acm.pairs, (Pairs{{"a", "b"}, {"b", "c"}})) << path;
-    EXPECT_EQ(acm.always, std::vector<std::string>{"d"}) << path;
+    EXPECT_EQ(acm.names, (std::vector<std::string>{"a", "b", "c"})) << path;
+    EXPECT_TRUE(acm.allows("a", "b") && acm.allows("b", "a") && acm.allows("c", "b")) << path;
+    EXPECT_FALSE(acm.allows("a", "c") || acm.allows("a", "a")) << path;
+    // d's default: with any name but an entry pair of false, as MoveIt looks it up.
+    EXPECT_TRUE(acm.allows("d", "a") && acm.allows("zz", "d")) << path;
+    EXPECT_FALSE(acm.allows("zz", "a")) << path;  // no entry and no default: checked
+    EXPECT_FALSE(acm.empty()) << path;
   }
+  // e's false default vetoes d's true one.
+  EXPECT_FALSE(loadAllowedCollisionMatrix(lists).allows("d", "e"));
+  // An entry of false is not overridden by a default of true: the entry comes first.
+  AllowedCollisionMatrix m;
+  m.names = {"wrist", "can"};
+  m.enabled = {{0, 0}, {0, 0}};
+  m.defaults = {{"wrist", true}};
+  EXPECT_FALSE(m.allows("wrist", "can"));
+  EXPECT_TRUE(m.allows("wrist", "bin"));
   // None, and none in a scene that is not MoveIt's.
-  EXPECT_TRUE(loadAllowedCollisionMatrix(write("acm_none.yaml", "world: {}\n")).pairs.empty());
-  EXPECT_TRUE(loadAllowedCollisionMatrix(kFixtures + "/scene.yaml").pairs.empty());
+  EXPECT_TRUE(loadAllowedCollisionMatrix(write("acm_none.yaml", "world: {}\n")).empty());
+  EXPECT_TRUE(loadAllowedCollisionMatrix(kFixtures + "/scene.yaml").empty());
 }
 
 TEST(MoveItPlanningSceneYaml, BadAllowedCollisionMatrixNamesTheLineAndTheEntry) {
@@ -327,7 +340,11 @@ TEST(MoveItPlanningSceneYaml, BadAllowedCollisionMatrixNamesTheLineAndTheEntry) 
       {"short", "  entry_names: [a, b]\n  entry_values:\n    - [false, true]\n    - [true]\n",
        ":5: allowed_collision_matrix.entry_values[1]: expected 2 values, one per entry name"},
       {"rows", "  entry_names: [a, b]\n  entry_values:\n    - [false, true]\n",
-       ":4: allowed_collision_matrix.entry_values: expected one row per entry name (2)"},
+       ":4: allowed_collision_matrix.entry_values: expected one row per name (2)"},
+      {"orphans", "  entry_values: garbage\n",
+       ":2: allowed_collision_matrix.entry_values: values without names"},
+      {"orphan_defaults", "  default_entry_values: [true, 7]\n",
+       ":2: allowed_collision_matrix.default_entry_values: values without names"},
       {"word", "  entry_names: [a, b]\n  entry_values:\n    - [false, yes]\n    - [yes, false]\n",
        ":4: allowed_collision_matrix.entry_values[0][1]: expected true or false"},
       {"mirror",
@@ -338,8 +355,7 @@ TEST(MoveItPlanningSceneYaml, BadAllowedCollisionMatrixNamesTheLineAndTheEntry) 
        "  entry_names: [a, a]\n  entry_values:\n    - [false, true]\n    - [true, false]\n",
        ":2: allowed_collision_matrix.entry_names: name 'a' twice"},
       {"defaults", "  default_entry_names: [a, b]\n  default_entry_values: [true]\n",
-       ":3: allowed_collision_matrix.default_entry_values: expected one value per default entry "
-       "name (2)"},
+       ":3: allowed_collision_matrix.default_entry_values: expected one value per name (2)"},
   };
   for (const auto& c : cases) {
     const std::string path = write(

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -133,10 +134,26 @@ TEST(MotionBenchMaker, ImportsADirectoryAsATaskWithWholeGoalSets) {
   EXPECT_EQ(goalSet(dh, loadContext(dh), 1).size(), goalSet(t, c, 1).size());
 }
 
-// The matrix's names as MoveIt's: objects by id (all parts of one of several primitives), tool
-// bodies by the link they come from, the arm's bodies by name or by the UR link (with the
-// joints' prefix) of the DH frame they move with. Body-object entries are allowed contacts;
-// link-link entries are counted and left to the models' own pairs; names of nothing are said.
+// A matrix of `names` with these pairs true.
+collision::AllowedCollisionMatrix matrixOf(
+    const std::vector<std::string>& names,
+    const std::vector<std::pair<std::string, std::string>>& allowed) {
+  collision::AllowedCollisionMatrix m;
+  m.names = names;
+  m.enabled.assign(names.size(), std::vector<char>(names.size(), 0));
+  const auto at = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  for (const auto& [a, b] : allowed) m.enabled[at(a)][at(b)] = m.enabled[at(b)][at(a)] = 1;
+  return m;
+}
+
+// The matrix's names as MoveIt's: objects by their MoveIt id (every primitive of one, and no
+// other object that only looks like a part), tool bodies by the link they come from, the
+// arm's bodies by the UR link (with the joints' prefix) of the DH frame they move with, never
+// by our body names (an object may be called `base`). Body-object entries are allowed
+// contacts; link-link entries are counted and left to the models' own pairs; names of nothing
+// are said.
 TEST(AllowedCollisionMatrix, BodyObjectEntriesBecomeAllowedContacts) {
   const collision::RobotGeometry arm = collision::robotGeometry("ur5");
   collision::Tool tool;
@@ -148,36 +165,42 @@ TEST(AllowedCollisionMatrix, BodyObjectEntriesBecomeAllowedContacts) {
     tool.bodies.push_back(b);
   }
   collision::Scene scene;
-  for (const char* id : {"Cube1", "bin", "bin/1"}) {
+  for (const auto& [id, moveit_id] :
+       {std::pair{"Cube1", ""}, std::pair{"bin", "bin"}, std::pair{"bin/1", "bin"},
+        std::pair{"bin/2", "bin/2"}, std::pair{"base", "base"}}) {
     collision::SceneObject o;
     o.id = id;
+    o.moveit_id = moveit_id;
     o.shape = collision::Shape::sphere(0.1);
     scene.objects.push_back(o);
   }
-  collision::AllowedCollisionMatrix matrix;
-  matrix.pairs = {{"finger_link", "Cube1"},
-                  {"ur5_wrist_1_link", "bin"},
-                  {"ur5_shoulder_link", "ur5_upper_arm_link"},
-                  {"box_link", "ur5_base_link"},
-                  {"Cube1", "bin"},
-                  {"wrist2", "Cube1"}};
+  const collision::AllowedCollisionMatrix matrix =
+      matrixOf({"finger_link", "Cube1", "ur5_wrist_1_link", "bin", "ur5_shoulder_link",
+                "ur5_upper_arm_link", "box_link", "ur5_base_link", "base", "wrist2"},
+               {{"finger_link", "Cube1"},
+                {"ur5_wrist_1_link", "bin"},
+                {"ur5_shoulder_link", "ur5_upper_arm_link"},
+                {"box_link", "ur5_base_link"},
+                {"Cube1", "bin"},
+                {"base", "Cube1"},
+                {"wrist2", "Cube1"}});
   const MatrixContacts m = matrixContacts(matrix, arm, tool, scene, "ur5_");
   using Pairs = std::vector<std::pair<std::string, std::string>>;
-  // wrist_1_link moves with DH frame 4, whose body is the wrist-2 housing `wrist2`.
-  EXPECT_EQ(m.contacts, (Pairs{{"wrist2", "Cube1"},
-                               {"wrist2", "bin"},
+  // wrist_1_link moves with DH frame 4, whose body is the wrist-2 housing `wrist2`; `bin/2` is
+  // an object of its own, `base` an object, not the arm's base; `wrist2` names no link.
+  EXPECT_EQ(m.contacts, (Pairs{{"wrist2", "bin"},
                                {"wrist2", "bin/1"},
                                {"finger_link", "Cube1"},
                                {"finger_link/2", "Cube1"}}));
   EXPECT_EQ(m.self_pairs, 1u);
-  EXPECT_EQ(m.unmatched, std::vector<std::string>{"box_link"});
+  EXPECT_EQ(m.unmatched, (std::vector<std::string>{"box_link", "wrist2"}));
   // Without the prefix the arm's link names are nobody's.
   EXPECT_EQ(matrixContacts(matrix, arm, tool, scene, "").unmatched,
             (std::vector<std::string>{"ur5_wrist_1_link", "ur5_shoulder_link", "ur5_upper_arm_link",
-                                      "box_link", "ur5_base_link"}));
-  // A default entry: the object with every body.
+                                      "box_link", "ur5_base_link", "wrist2"}));
+  // A default entry of true: the object with every body.
   collision::AllowedCollisionMatrix always;
-  always.always = {"Cube1"};
+  always.defaults = {{"Cube1", true}};
   const MatrixContacts all = matrixContacts(always, arm, tool, scene, "");
   EXPECT_EQ(all.contacts.size(), arm.bodies.size() + tool.bodies.size());
 }

@@ -91,8 +91,13 @@ TEST(PublishedProblems, EveryProblemImportsWithItsRequestAsWrittenAndItsGoalInIt
 TEST(PublishedProblems, TheirAllowedCollisionMatrixNamesTheArmAndGripperLinks) {
   const std::string scene = kProblems + "/box_ur5/scene0001.yaml";
   const collision::AllowedCollisionMatrix matrix = collision::loadAllowedCollisionMatrix(scene);
-  EXPECT_EQ(matrix.pairs.size(), 90u);
-  EXPECT_TRUE(matrix.always.empty());
+  ASSERT_EQ(matrix.names.size(), 20u);
+  int allowed = 0;
+  for (std::size_t i = 0; i < 20; ++i) {
+    for (std::size_t j = i + 1; j < 20; ++j) allowed += matrix.enabled[i][j];
+  }
+  EXPECT_EQ(allowed, 90);
+  EXPECT_TRUE(matrix.defaults.empty());
   const MatrixContacts m =
       matrixContacts(matrix, collision::robotGeometry("ur5"), collision::tool("flange"),
                      collision::loadScene(scene), "");

@@ -197,7 +197,8 @@ class CollisionWorld {
 /// (ValidityReport::describe), or, where FCL finds `q` free and the sphere checker does not,
 /// that a mesh's ball cover, which may reach up to mesh_protrusion past its surface, touches
 /// something (the sphere checker's one conservative case: see sphere_checker.h).
-std::string refusal(const CollisionWorld& world, const Configuration& q);
+/// `all_contacts` as for CollisionWorld::check.
+std::string refusal(const CollisionWorld& world, const Configuration& q, bool all_contacts = true);
 
 /// \brief The one rule for a planning start, kept here for the planners, the optimiser, the
 /// task loader and the commands: "" when `world` finds `start` valid, else "start

@@ -12,9 +12,18 @@
 namespace multigoal::collision {
 
 struct SceneObject {
+  SceneObject() = default;
+  SceneObject(std::string id_, Shape shape_, const Pose& X_WS_ = Pose::Identity(),
+              std::string moveit_id_ = "")
+      : id(std::move(id_)), shape(shape_), X_WS(X_WS_), moveit_id(std::move(moveit_id_)) {}
+
   std::string id;
   Shape shape;
   Pose X_WS = Pose::Identity();  ///< The shape's frame in the world.
+  /// \brief The MoveIt collision object this is a primitive of, where the scene is MoveIt's
+  /// (its primitives become objects "ID", "ID/1", ...): the name its allowed collision matrix
+  /// gives it. "" elsewhere: the id is the name.
+  std::string moveit_id;
 };
 
 struct Scene {
@@ -51,21 +60,28 @@ Scene loadMoveItScene(const std::string& path);
 /// object 'ID'.key: problem".
 Scene readMoveItPlanningScene(const YamlFile& file, const YamlNode& root);
 
-/// \brief A planning scene's allowed_collision_matrix (moveit_msgs/AllowedCollisionMatrix): the
-/// pairs of names whose entry is true, each once in the file's order (the row's name first),
-/// and the names whose default entry is true (allowed to touch anything). Its names are the
-/// robot's link names and the objects' ids; what they stand for is the caller's to decide.
+/// \brief A planning scene's allowed_collision_matrix (moveit_msgs/AllowedCollisionMatrix). Its
+/// names are the robot's link names and the objects' ids; what they stand for is the caller's.
 struct AllowedCollisionMatrix {
-  std::vector<std::pair<std::string, std::string>> pairs;
-  std::vector<std::string> always;
+  std::vector<std::string> names;          ///< entry_names
+  std::vector<std::vector<char>> enabled;  ///< entry_values: names.size() rows, symmetric
+  std::vector<std::pair<std::string, bool>> defaults;  ///< default_entry_names and values
+
+  /// \brief MoveIt's rule (collision_detection::AllowedCollisionMatrix::getAllowedCollision):
+  /// the entry of `a` and `b` where both are entry names; else their default entries, a false
+  /// one winning; else false (checked).
+  bool allows(const std::string& a, const std::string& b) const;
+  /// \brief Whether the matrix allows anything at all.
+  bool empty() const;
 };
 
 /// \brief The `allowed_collision_matrix` of a MoveIt planning scene's YAML `root` (empty
 /// without one): entry_names[] with entry_values[] as N rows of N booleans, each row a list
 /// or, as ros2 topic echo prints AllowedCollisionEntry, a map {enabled: [...]};
 /// default_entry_names[] with default_entry_values[]. Throws DataError "FILE:LINE:
-/// allowed_collision_matrix.KEY: problem" for a repeated name, a row of another length, a value
-/// that is not true or false, an entry that differs from its mirror across the diagonal.
+/// allowed_collision_matrix.KEY: problem" for a repeated name, a row of another length (before
+/// it is stored: memory follows the file), a value that is not true or false, an entry that
+/// differs from its mirror across the diagonal, values without names.
 AllowedCollisionMatrix readAllowedCollisionMatrix(const YamlFile& file, const YamlNode& root);
 
 /// \brief The allowed_collision_matrix of the scene file `path` when loadScene reads it as a

@@ -100,18 +100,20 @@ PlanRequest readMotionPlanRequest(const std::string& path, const std::string& sc
 Query requestQuery(const PlanRequest& request, const kinematics::UrModel& model,
                    const collision::Tool& tool, const Pose& X_DW);
 
-/// \brief What a planning scene's allowed_collision_matrix allows here. Its names are matched
-/// to scene objects by id (an object of several primitives is all of its parts), to tool bodies
-/// by the URDF link they come from, to robot bodies by name or by the UR description's link
-/// name (base_link, shoulder_link, ... wrist_3_link, tool0; with `prefix`) of the DH frame they
-/// move with. A true entry between a body and an object becomes an allowed contact (as a task's
-/// allowed_contacts). Entries between two links are not applied: the robot's and the tool's
+/// \brief What a planning scene's allowed_collision_matrix allows here. Each body gets the name
+/// MoveIt gives its link: an arm body the UR description's link (with `prefix`) of the DH frame
+/// it moves with (base_link or base_link_inertia, whichever the matrix names; shoulder_link ...
+/// wrist_3_link), a tool body the URDF link it comes from (LINK for LINK/2); each object its
+/// MoveIt id (every primitive of a collision object). A body and an object the matrix allows
+/// (AllowedCollisionMatrix::allows, MoveIt's rule) are an allowed contact, as a task's
+/// allowed_contacts. Entries between two links are not applied: the robot's and the tool's
 /// collision models name their own allowed pairs, for their own shapes (the matrix's were found
-/// for the meshes MoveIt checked), so they stay checked here, which is the stricter choice.
+/// for the meshes MoveIt checked), so they stay checked here, the stricter choice.
 struct MatrixContacts {
-  std::vector<std::pair<std::string, std::string>> contacts;  ///< (body, object), sorted
+  std::vector<std::pair<std::string, std::string>> contacts;  ///< (body, object): their order
   std::size_t self_pairs = 0;  ///< True entries between two links with bodies: left checked.
-  /// \brief Names in a true entry with no collision body and no object here, in order.
+  /// \brief Names in a true entry or a true default with no body's link and no object here,
+  /// in the matrix's order.
   std::vector<std::string> unmatched;
 };
 MatrixContacts matrixContacts(const collision::AllowedCollisionMatrix& matrix,
