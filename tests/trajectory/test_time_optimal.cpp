@@ -223,10 +223,10 @@ TEST(TimeOptimal, RefusesMoreSamplesThanItsLimit) {
                  InvalidArgument)
         << limit;
   }
-  // Memory is bounded: a random walk of 15,000 waypoints needs about 2.4 million cells (about
-  // 1 GB) and is refused before anything that size is allocated.
+  // Memory is bounded: a random walk of 200,000 waypoints needs about 31 million cells (about
+  // 5 GB) and is refused before anything that size is allocated.
   Random rng(3);
-  EXPECT_THROW(TimeOptimalTrajectory(randomPath(rng, 15000), constant(1.0), constant(1.0)),
+  EXPECT_THROW(TimeOptimalTrajectory(randomPath(rng, 200000), constant(1.0), constant(1.0)),
                InvalidArgument);
   EXPECT_NEAR(
       TimeOptimalTrajectory(singleJointMove(3.0), constant(1e-6), constant(1e-6)).duration(),

@@ -26,40 +26,116 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // lo(x) <= u <= hi(x), lo = max_c (-A_c - B_c x), hi = min_c (A_c - B_c x). Each joint j
 // gives three constraints: -a_j <= q'_j u + q''_j x <= a_j at the cell's start, and the
 // same at its middle and end, where x is x + ds u and x + 2 ds u, i.e. with q'_j + ds q''_j
-// and q'_j + 2 ds q''_j in place of q'_j. Straight cells have B = 0.
+// and q'_j + 2 ds q''_j in place of q'_j. Straight cells have B = 0. The rows are not stored:
+// each pass computes a cell's from the path's derivatives at its ends and middle, so memory
+// is the cells' alone, a few doubles each.
 struct TimeOptimalTrajectory::PhaseGrid {
   struct GridCell {
     std::size_t piece;
-    double u0;  // where the cell starts in its piece's own arc length
-    double s0, ds;
-    bool straight;
-    bool rest;   // starts at a sharp corner: passed at rest
+    double u0, u1;  // where the cell starts and ends in its piece's own arc length
+    double s0;
     double cap;  // velocity and acceleration limit curves, the lower of both ends
+    bool straight;
+    bool rest;  // starts at a sharp corner: passed at rest
   };
   std::vector<GridCell> cells;
-  std::vector<double> A, B;  // `width` rows per cell
-  std::size_t width = 0;
-  double hi(std::size_t k, double x) const {
+};
+
+namespace {
+
+// A cell's constraint rows, those of joints that move along it (the others bound nothing).
+struct Rows {
+  static constexpr int kMax = 48;  // 3 per joint, at most 16 joints
+  int n = 0;
+  double A[kMax], B[kMax];
+  double hi(double x) const {
     double v = kHuge;
-    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::min(v, A[c] - B[c] * x);
+    for (int c = 0; c < n; ++c) v = std::min(v, A[c] - B[c] * x);
     return v;
   }
-  double lo(std::size_t k, double x) const {
+  double lo(double x) const {
     double v = -kHuge;
-    for (std::size_t c = k * width; c < (k + 1) * width; ++c) v = std::max(v, -A[c] - B[c] * x);
+    for (int c = 0; c < n; ++c) v = std::max(v, -A[c] - B[c] * x);
     return v;
   }
 };
+
+// The path's derivatives at a cell's start (slot 0), middle (1) and end (2; blends only),
+// walking the cells either way: consecutive cells of a blend share an end, the same arc length
+// computed the same way, whose derivatives are reused rather than evaluated again.
+class CellDerivatives {
+ public:
+  CellDerivatives(const BlendedPath& path, Eigen::Index m)
+      : path_(path), d1_(3, Eigen::VectorXd(m)), d2_(3, Eigen::VectorXd(m)) {}
+
+  void of(std::size_t piece, double u0, double u1, bool straight) {
+    if (straight) {
+      evaluate(0, piece, u0);
+      known_ = false;
+      return;
+    }
+    const bool same = known_ && piece == piece_;
+    if (same && u0 == end_) {  // forward: the last end is this start
+      swap(0, 2);
+      evaluate(2, piece, u1);
+    } else if (same && u1 == start_) {  // backward: the last start is this end
+      swap(0, 2);
+      evaluate(0, piece, u0);
+    } else {
+      evaluate(0, piece, u0);
+      evaluate(2, piece, u1);
+    }
+    evaluate(1, piece, 0.5 * (u0 + u1));
+    known_ = true;
+    piece_ = piece;
+    start_ = u0;
+    end_ = u1;
+  }
+  const Eigen::VectorXd& d1(int slot) const { return d1_[static_cast<std::size_t>(slot)]; }
+  const Eigen::VectorXd& d2(int slot) const { return d2_[static_cast<std::size_t>(slot)]; }
+
+ private:
+  void evaluate(int slot, std::size_t piece, double u) {
+    const auto k = static_cast<std::size_t>(slot);
+    path_.derivativesInPiece(piece, u, d1_[k], d2_[k]);
+  }
+  void swap(int a, int b) {
+    d1_[static_cast<std::size_t>(a)].swap(d1_[static_cast<std::size_t>(b)]);
+    d2_[static_cast<std::size_t>(a)].swap(d2_[static_cast<std::size_t>(b)]);
+  }
+  const BlendedPath& path_;
+  std::vector<Eigen::VectorXd> d1_, d2_;
+  bool known_ = false;
+  std::size_t piece_ = 0;
+  double start_ = 0.0, end_ = 0.0;
+};
+
+// The rows of a cell of length ds from the derivatives at its start, middle and end.
+void cellRows(const CellDerivatives& d, bool straight, double ds,
+              const Eigen::VectorXd& max_acceleration, Rows& r) {
+  r.n = 0;
+  const Eigen::VectorXd &d1 = d.d1(0), &d2 = d.d2(0);
+  for (Eigen::Index j = 0; j < d1.size(); ++j) {
+    const int ends = straight ? 1 : 3;
+    const double tangents[3] = {d1[j], straight ? 0.0 : d.d1(1)[j] + ds * d.d2(1)[j],
+                                straight ? 0.0 : d.d1(2)[j] + 2.0 * ds * d.d2(2)[j]};
+    const double curvatures[3] = {d2[j], straight ? 0.0 : d.d2(1)[j], straight ? 0.0 : d.d2(2)[j]};
+    for (int e = 0; e < ends; ++e) {
+      if (std::abs(tangents[e]) <= kTangentEps) continue;
+      r.A[r.n] = max_acceleration[j] / std::abs(tangents[e]);
+      r.B[r.n] = straight ? 0.0 : curvatures[e] / tangents[e];
+      ++r.n;
+    }
+  }
+}
+
+}  // namespace
 
 TimeOptimalTrajectory::PhaseGrid TimeOptimalTrajectory::buildGrid(
     const TimeOptimalOptions& options) const {
   const Eigen::Index m = path_.joints();
   PhaseGrid phase;
   std::vector<PhaseGrid::GridCell>& grid = phase.cells;
-  std::vector<double>& A = phase.A;
-  std::vector<double>& B = phase.B;
-  phase.width = static_cast<std::size_t>(3 * m);
-  const std::size_t width = phase.width;
   const auto bounds = path_.pieceBoundaries();
   const auto radii = path_.pieceRadii();
   const auto sharp = path_.pieceStartsSharp();
@@ -76,12 +152,11 @@ TimeOptimalTrajectory::PhaseGrid TimeOptimalTrajectory::buildGrid(
   if (total_cells > kMaxCells) {
     throw InvalidArgument("the path needs " + std::to_string(total_cells) +
                           " phase-plane cells, more than the limit of " +
-                          std::to_string(kMaxCells) + " (about 460 bytes each)");
+                          std::to_string(kMaxCells) + " (about " + std::to_string(kBytesPerCell) +
+                          " bytes each)");
   }
   grid.reserve(total_cells);
-  A.assign(total_cells * width, kInf);
-  B.assign(total_cells * width, 0.0);
-  Eigen::VectorXd d1(m), d2(m), d1r(m), d2r(m), d1m(m), d2m(m);
+  Eigen::VectorXd d1(m), d2(m), d1r(m), d2r(m);
   for (std::size_t p = 0; p + 1 < bounds.size(); ++p) {
     // In the piece's own arc length, so that its two ends are evaluated in it exactly.
     const double len = path_.pieceLength(p);
@@ -92,27 +167,10 @@ TimeOptimalTrajectory::PhaseGrid TimeOptimalTrajectory::buildGrid(
     for (int c = 0; c < count; ++c) {
       const double u0 = len * c / count;
       const double u1 = c + 1 == count ? len : len * (c + 1) / count;
-      const double ds = u1 - u0;
       path_.derivativesInPiece(p, u1, d1r, d2r);
-      if (!straight) path_.derivativesInPiece(p, 0.5 * (u0 + u1), d1m, d2m);
       const double cap_end = capFrom(d1r, d2r, !straight);
       grid.push_back(
-          {p, u0, bounds[p] + u0, ds, straight, c == 0 && sharp[p], std::min(cap_start, cap_end)});
-      const std::size_t base = (grid.size() - 1) * width;
-      for (Eigen::Index j = 0; j < m; ++j) {
-        const int ends = straight ? 1 : 3;
-        const double tangents[3] = {d1[j], straight ? 0.0 : d1m[j] + ds * d2m[j],
-                                    straight ? 0.0 : d1r[j] + 2.0 * ds * d2r[j]};
-        const double curvatures[3] = {d2[j], straight ? 0.0 : d2m[j], straight ? 0.0 : d2r[j]};
-        for (int e = 0; e < ends; ++e) {
-          if (std::abs(tangents[e]) <= kTangentEps) continue;
-          const std::size_t k = base + static_cast<std::size_t>(3 * j + e);
-          A[k] = max_acceleration_[j] / std::abs(tangents[e]);
-          B[k] = straight ? 0.0 : curvatures[e] / tangents[e];
-        }
-      }
-      d1.swap(d1r);
-      d2.swap(d2r);
+          {p, u0, u1, bounds[p] + u0, std::min(cap_start, cap_end), straight, c == 0 && sharp[p]});
       cap_start = cap_end;
     }
   }
@@ -121,43 +179,48 @@ TimeOptimalTrajectory::PhaseGrid TimeOptimalTrajectory::buildGrid(
 
 std::vector<double> TimeOptimalTrajectory::backwardPass(const PhaseGrid& phase) const {
   const auto& grid = phase.cells;
-  const auto& A = phase.A;
-  const auto& B = phase.B;
-  const std::size_t width = phase.width;
   const std::size_t n = grid.size();
+  CellDerivatives d(path_, path_.joints());
+  Rows r;
   // Backward from rest at the end: x_max[k], the highest x at the start of cell k from which
   // the rest of the path can still be followed within the limits. With u = lo_k(x), the
   // condition x + 2 ds lo_k(x) <= x_max[k + 1] is one linear bound on x per constraint.
   std::vector<double> x_max(n + 1, 0.0);
   for (std::size_t k = n; k-- > 0;) {
     const PhaseGrid::GridCell& g = grid[k];
+    const double ds = g.u1 - g.u0;
+    d.of(g.piece, g.u0, g.u1, g.straight);
+    cellRows(d, g.straight, ds, max_acceleration_, r);
     double bound = g.cap * g.cap;
     if (k > 0) bound = std::min(bound, grid[k - 1].cap * grid[k - 1].cap);
-    for (std::size_t c = k * width; c < (k + 1) * width; ++c) {
-      if (!std::isfinite(A[c])) continue;
-      const double slope = 1.0 - 2.0 * g.ds * B[c];
-      if (slope > 0.0) bound = std::min(bound, (x_max[k + 1] + 2.0 * g.ds * A[c]) / slope);
-      if (g.straight) continue;
+    for (int c = 0; c < r.n; ++c) {
+      const double slope = 1.0 - 2.0 * ds * r.B[c];
+      if (slope > 0.0) bound = std::min(bound, (x_max[k + 1] + 2.0 * ds * r.A[c]) / slope);
+    }
+    if (!g.straight) {
       // The cell's own acceleration limit: some u satisfies every row while lo(x) <= hi(x),
-      // i.e. -A_c - B_c x <= A_d - B_d x for every pair, x <= (A_c + A_d) / (B_d - B_c)
-      // where B_d > B_c. The caps at the cell's ends use the exact q' there; the rows at its
-      // middle and end use q' shifted by the speed change across the cell, and can close
-      // first near a switching point.
-      for (std::size_t d = k * width; d < (k + 1) * width; ++d) {
-        if (std::isfinite(A[d]) && B[d] > B[c]) {
-          bound = std::min(bound, (A[c] + A[d]) / (B[d] - B[c]));
+      // i.e. -A_c - B_c x <= A_d - B_d x for every pair, x <= (A_c + A_d) / |B_c - B_d|. The
+      // caps at the cell's ends use the exact q' there; the rows at its middle and end use q'
+      // shifted by the speed change across the cell, and can close first near a switching
+      // point. Each pair once; the quotient only where it may be the lower bound.
+      for (int c = 0; c < r.n; ++c) {
+        for (int e = c + 1; e < r.n; ++e) {
+          const double gap = std::abs(r.B[c] - r.B[e]);
+          const double room = r.A[c] + r.A[e];
+          if (gap > 0.0 && room < bound * gap) bound = std::min(bound, room / gap);
         }
       }
     }
     x_max[k] = g.rest ? 0.0 : std::max(0.0, bound);
   }
-
   return x_max;
 }
 
 void TimeOptimalTrajectory::forwardPass(const PhaseGrid& phase, const std::vector<double>& x_max) {
   const auto& grid = phase.cells;
   const std::size_t n = grid.size();
+  CellDerivatives d(path_, path_.joints());
+  Rows r;
   // Forward from rest at the largest admissible acceleration below the backward curve.
   cells_.reserve(n);
   double x = 0.0;
@@ -168,30 +231,32 @@ void TimeOptimalTrajectory::forwardPass(const PhaseGrid& phase, const std::vecto
     c.piece = g.piece;
     c.u0 = g.u0;
     c.s0 = g.s0;
-    c.ds = g.ds;
+    c.ds = g.u1 - g.u0;
     c.t0 = t;
     c.v0 = std::sqrt(x);
+    d.of(g.piece, g.u0, g.u1, g.straight);
+    cellRows(d, g.straight, c.ds, max_acceleration_, r);
     if (g.straight) {
       // Accelerate at A, cruise at the cap, decelerate at A to the highest admissible end.
-      const double a = std::min(phase.hi(k, 0.0), kHuge);
-      const double x_end = std::min({x_max[k + 1], x + 2.0 * a * g.ds, g.cap * g.cap});
+      const double a = std::min(r.hi(0.0), kHuge);
+      const double x_end = std::min({x_max[k + 1], x + 2.0 * a * c.ds, g.cap * g.cap});
       c.v1 = std::sqrt(x_end);
       c.accel = c.decel = a;
-      const double peak2 = std::min(g.cap * g.cap, 0.5 * (x + x_end) + a * g.ds);
+      const double peak2 = std::min(g.cap * g.cap, 0.5 * (x + x_end) + a * c.ds);
       c.peak = std::sqrt(std::max({peak2, x, x_end}));
       c.t_accel = (c.peak - c.v0) / a;
       c.t_decel = (c.peak - c.v1) / a;
       const double cruise =
-          g.ds - (c.peak * c.peak - x) / (2 * a) - (c.peak * c.peak - x_end) / (2 * a);
+          c.ds - (c.peak * c.peak - x) / (2 * a) - (c.peak * c.peak - x_end) / (2 * a);
       c.t_cruise = c.peak > 0.0 ? std::max(0.0, cruise) / c.peak : 0.0;
       x = x_end;
     } else {
-      double u = std::min(phase.hi(k, x), (x_max[k + 1] - x) / (2.0 * g.ds));
-      u = std::max(u, phase.lo(k, x));  // below lo only by rounding
-      const double x_end = std::min(std::max(0.0, x + 2.0 * g.ds * u), x_max[k + 1]);
-      u = (x_end - x) / (2.0 * g.ds);
+      double u = std::min(r.hi(x), (x_max[k + 1] - x) / (2.0 * c.ds));
+      u = std::max(u, r.lo(x));  // below lo only by rounding
+      const double x_end = std::min(std::max(0.0, x + 2.0 * c.ds * u), x_max[k + 1]);
+      u = (x_end - x) / (2.0 * c.ds);
       c.v1 = std::sqrt(x_end);
-      const double duration = 2.0 * g.ds / std::max(c.v0 + c.v1, 1e-300);
+      const double duration = 2.0 * c.ds / std::max(c.v0 + c.v1, 1e-300);
       if (u >= 0.0) {
         c.accel = u;
         c.decel = 0.0;

@@ -62,10 +62,11 @@ class TimeOptimalTrajectory {
 
   static constexpr std::size_t kMaxSamples = 1'000'000;
   /// Memory is linear in the cells of the phase plane: one per straight segment and about
-  /// 100 per radian a blend turns, about 460 bytes each while constructing and 130 after
-  /// (about 70 KB per waypoint on a random walk of +-0.5 rad steps). More cells than this
-  /// (about 1 GB) are refused with InvalidArgument.
-  static constexpr std::size_t kMaxCells = 2'000'000;
+  /// 100 per radian a blend turns, about kBytesPerCell each while constructing and 104 after
+  /// (about 25 KB per waypoint on a random walk of +-0.5 rad steps). More cells than this
+  /// (about 4 GB) are refused with InvalidArgument.
+  static constexpr std::size_t kMaxCells = 25'000'000;
+  static constexpr std::size_t kBytesPerCell = 160;
   /// The range accepted for every velocity (rad/s) and acceleration (rad/s^2) limit: wide
   /// enough for any arm, narrow enough that no squared speed in the phase plane underflows.
   static constexpr double kMinLimit = 1e-6;
@@ -84,9 +85,10 @@ class TimeOptimalTrajectory {
   /// Throws std::logic_error when a cell's profile breaks a joint's limit at its ends.
   void checkLimits() const;
   double capFrom(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2, bool circular) const;
-  // The steps of the constructor: the phase-plane grid and its constraint rows; the backward
-  // pass (the highest admissible x = sdot^2 at each cell's start); the forward pass, which
-  // fills cells_ and duration_.
+  // The steps of the constructor: the phase-plane grid (its cells; each pass computes their
+  // constraint rows again rather than keeping them); the backward pass (the highest
+  // admissible x = sdot^2 at each cell's start); the forward pass, which fills cells_ and
+  // duration_.
   struct PhaseGrid;
   PhaseGrid buildGrid(const TimeOptimalOptions& options) const;
   std::vector<double> backwardPass(const PhaseGrid& grid) const;
