@@ -223,8 +223,8 @@ TEST(TimeOptimal, RefusesMoreSamplesThanItsLimit) {
                  InvalidArgument)
         << limit;
   }
-  // Memory is bounded: a random walk of 200,000 waypoints needs about 31 million cells (about
-  // 5 GB) and is refused before anything that size is allocated.
+  // Memory is bounded: a random walk of 200,000 waypoints needs about 31.7 million cells
+  // (about 4.3 GB) and is refused before anything that size is allocated.
   Random rng(3);
   EXPECT_THROW(TimeOptimalTrajectory(randomPath(rng, 200000), constant(1.0), constant(1.0)),
                InvalidArgument);

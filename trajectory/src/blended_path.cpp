@@ -160,7 +160,7 @@ void BlendedPath::derivativesInPiece(std::size_t piece, double u,
   const double phi = std::clamp(u, 0.0, p.length) / p.radius;
   const double c = std::cos(phi), sn = std::sin(phi);
   tangent = -sn * p.x + c * p.y;
-  curvature = -(c * p.x + sn * p.y) / p.radius;
+  curvature = (-1.0 / p.radius) * (c * p.x + sn * p.y);
 }
 
 bool BlendedPath::isCircular(double s) const { return pieceAt(s).circular; }

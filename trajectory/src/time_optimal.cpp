@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -31,10 +32,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // is the cells' alone, a few doubles each.
 struct TimeOptimalTrajectory::PhaseGrid {
   struct GridCell {
-    std::size_t piece;
-    double u0, u1;  // where the cell starts and ends in its piece's own arc length
-    double s0;
-    double cap;  // velocity and acceleration limit curves, the lower of both ends
+    double u0, u1;        // where the cell starts and ends in its piece's own arc length
+    double cap;           // velocity and acceleration limit curves, the lower of both ends
+    std::uint32_t piece;  // fewer pieces than kMaxCells
     bool straight;
     bool rest;  // starts at a sharp corner: passed at rest
   };
@@ -62,11 +62,17 @@ struct Rows {
 
 // The path's derivatives at a cell's start (slot 0), middle (1) and end (2; blends only),
 // walking the cells either way: consecutive cells of a blend share an end, the same arc length
-// computed the same way, whose derivatives are reused rather than evaluated again.
+// computed the same way, whose derivatives are reused rather than evaluated again. On a blend's
+// arc q' = -sin(phi) x + cos(phi) y and q'' = -(cos(phi) x + sin(phi) y) / R are linear in
+// (cos, sin), so the middle's are the ends' sum over 2 cos(dphi / 2), one cosine a blend
+// (its cells are of one length) instead of a sine and a cosine a cell.
 class CellDerivatives {
  public:
   CellDerivatives(const BlendedPath& path, Eigen::Index m)
-      : path_(path), d1_(3, Eigen::VectorXd(m)), d2_(3, Eigen::VectorXd(m)) {}
+      : path_(path),
+        radii_(path.pieceRadii()),
+        d1_(3, Eigen::VectorXd(m)),
+        d2_(3, Eigen::VectorXd(m)) {}
 
   void of(std::size_t piece, double u0, double u1, bool straight) {
     if (straight) {
@@ -85,7 +91,12 @@ class CellDerivatives {
       evaluate(0, piece, u0);
       evaluate(2, piece, u1);
     }
-    evaluate(1, piece, 0.5 * (u0 + u1));
+    if (piece != half_piece_) {
+      half_ = 0.5 / std::cos(0.5 * (u1 - u0) / radii_[piece]);
+      half_piece_ = piece;
+    }
+    d1_[1] = half_ * (d1_[0] + d1_[2]);
+    d2_[1] = half_ * (d2_[0] + d2_[2]);
     known_ = true;
     piece_ = piece;
     start_ = u0;
@@ -104,10 +115,12 @@ class CellDerivatives {
     d2_[static_cast<std::size_t>(a)].swap(d2_[static_cast<std::size_t>(b)]);
   }
   const BlendedPath& path_;
+  const std::vector<double> radii_;
   std::vector<Eigen::VectorXd> d1_, d2_;
   bool known_ = false;
-  std::size_t piece_ = 0;
+  std::size_t piece_ = 0, half_piece_ = static_cast<std::size_t>(-1);
   double start_ = 0.0, end_ = 0.0;
+  double half_ = 0.5;  // 1 / (2 cos(dphi / 2)) of half_piece_'s cells
 };
 
 // The rows of a cell of length ds from the derivatives at its start, middle and end.
@@ -122,8 +135,9 @@ void cellRows(const CellDerivatives& d, bool straight, double ds,
     const double curvatures[3] = {d2[j], straight ? 0.0 : d.d2(1)[j], straight ? 0.0 : d.d2(2)[j]};
     for (int e = 0; e < ends; ++e) {
       if (std::abs(tangents[e]) <= kTangentEps) continue;
-      r.A[r.n] = max_acceleration[j] / std::abs(tangents[e]);
-      r.B[r.n] = straight ? 0.0 : curvatures[e] / tangents[e];
+      const double inverse = 1.0 / tangents[e];  // one division a row
+      r.A[r.n] = max_acceleration[j] * std::abs(inverse);
+      r.B[r.n] = straight ? 0.0 : curvatures[e] * inverse;
       ++r.n;
     }
   }
@@ -169,8 +183,8 @@ TimeOptimalTrajectory::PhaseGrid TimeOptimalTrajectory::buildGrid(
       const double u1 = c + 1 == count ? len : len * (c + 1) / count;
       path_.derivativesInPiece(p, u1, d1r, d2r);
       const double cap_end = capFrom(d1r, d2r, !straight);
-      grid.push_back(
-          {p, u0, u1, bounds[p] + u0, std::min(cap_start, cap_end), straight, c == 0 && sharp[p]});
+      grid.push_back({u0, u1, std::min(cap_start, cap_end), static_cast<std::uint32_t>(p), straight,
+                      c == 0 && sharp[p]});
       cap_start = cap_end;
     }
   }
@@ -202,7 +216,14 @@ std::vector<double> TimeOptimalTrajectory::backwardPass(const PhaseGrid& phase) 
       // i.e. -A_c - B_c x <= A_d - B_d x for every pair, x <= (A_c + A_d) / |B_c - B_d|. The
       // caps at the cell's ends use the exact q' there; the rows at its middle and end use q'
       // shifted by the speed change across the cell, and can close first near a switching
-      // point. Each pair once; the quotient only where it may be the lower bound.
+      // point. g(x) = hi(x) - lo(x) is concave with g(0) > 0, so where the rows still meet at
+      // x = bound no pair's quotient is below it, and the pairs need not be visited (most
+      // cells, away from switching points); else each pair once, dividing only where the
+      // quotient may lower the bound.
+      if (r.lo(bound) <= r.hi(bound)) {
+        x_max[k] = g.rest ? 0.0 : std::max(0.0, bound);
+        continue;
+      }
       for (int c = 0; c < r.n; ++c) {
         for (int e = c + 1; e < r.n; ++e) {
           const double gap = std::abs(r.B[c] - r.B[e]);
@@ -230,7 +251,6 @@ void TimeOptimalTrajectory::forwardPass(const PhaseGrid& phase, const std::vecto
     Cell c{};
     c.piece = g.piece;
     c.u0 = g.u0;
-    c.s0 = g.s0;
     c.ds = g.u1 - g.u0;
     c.t0 = t;
     c.v0 = std::sqrt(x);
@@ -365,8 +385,9 @@ double TimeOptimalTrajectory::capFrom(const Eigen::VectorXd& d1, const Eigen::Ve
       if (std::abs(d2[i]) > 0.0) cap2 = std::min(cap2, max_acceleration_[i] / std::abs(d2[i]));
       continue;
     }
-    room[moving] = max_acceleration_[i] / std::abs(d1[i]);
-    ratio[moving] = d2[i] / d1[i];
+    const double inverse = 1.0 / d1[i];
+    room[moving] = max_acceleration_[i] * std::abs(inverse);
+    ratio[moving] = d2[i] * inverse;
     ++moving;
   }
   for (int i = 0; i < moving; ++i) {

@@ -62,11 +62,11 @@ class TimeOptimalTrajectory {
 
   static constexpr std::size_t kMaxSamples = 1'000'000;
   /// Memory is linear in the cells of the phase plane: one per straight segment and about
-  /// 100 per radian a blend turns, about kBytesPerCell each while constructing and 104 after
-  /// (about 25 KB per waypoint on a random walk of +-0.5 rad steps). More cells than this
-  /// (about 4 GB) are refused with InvalidArgument.
+  /// 100 per radian a blend turns, about kBytesPerCell each while constructing and 96 after
+  /// (about 22 KB per waypoint on a random walk of +-0.5 rad steps). More cells than this
+  /// (about 3.4 GB) are refused with InvalidArgument.
   static constexpr std::size_t kMaxCells = 25'000'000;
-  static constexpr std::size_t kBytesPerCell = 160;
+  static constexpr std::size_t kBytesPerCell = 136;
   /// The range accepted for every velocity (rad/s) and acceleration (rad/s^2) limit: wide
   /// enough for any arm, narrow enough that no squared speed in the phase plane underflows.
   static constexpr double kMinLimit = 1e-6;
@@ -76,7 +76,7 @@ class TimeOptimalTrajectory {
   struct Cell {
     std::size_t piece;  // of path_, and where the cell starts in its own arc length
     double u0;
-    double s0, ds, t0;
+    double ds, t0;
     double v0, peak, v1;
     double accel, decel;  // magnitudes used within the cell
     double t_accel, t_cruise, t_decel;
