@@ -5,3 +5,6 @@ multigoal_add_library(sampling
   PUBLIC_DEPS multigoal::collision multigoal::goalsets ${OMPL_LIBRARIES})
 # OMPL 1.5's headers trip -Wpedantic: include them as system headers.
 target_include_directories(multigoal_sampling SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+# nanoflann (header only): the planner's nearest-neighbour k-d tree, private to its sources.
+find_path(MULTIGOAL_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+target_include_directories(multigoal_sampling SYSTEM PRIVATE ${MULTIGOAL_NANOFLANN_INCLUDE_DIR})

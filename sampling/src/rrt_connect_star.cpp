@@ -4,13 +4,13 @@
 #include <unordered_map>
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
+#include "joint_nearest.h"
 #include "multigoal/sampling/ompl_adapters.h"
 
 namespace multigoal::sampling {
@@ -34,14 +34,11 @@ struct RRTConnectStar::Motion {
 struct RRTConnectStar::Tree {
   bool is_start = true;
   std::vector<std::unique_ptr<Motion>> motions;
-  ompl::NearestNeighborsGNATNoThreadSafety<Motion*> nn;
-  Tree() {
-    nn.setDistanceFunction([](const Motion* a, const Motion* b) { return (a->q - b->q).norm(); });
-  }
+  JointNearest<Motion*> nn;
   Motion* add(std::unique_ptr<Motion> m) {
     Motion* raw = m.get();
     motions.push_back(std::move(m));
-    nn.add(raw);
+    nn.add(raw, raw->q);
     return raw;
   }
 };
@@ -280,10 +277,8 @@ std::vector<RRTConnectStar::Motion*> RRTConnectStar::near(Tree& tree, const Conf
   const double n = static_cast<double>(tree.motions.size());
   const double k_rrg = std::exp(1.0) * (1.0 + 1.0 / kinematics::kNumJoints);
   const auto k = static_cast<std::size_t>(std::ceil(k_rrg * std::log(n + 1.0)));
-  Motion probe;
-  probe.q = q;
   std::vector<Motion*> out;
-  tree.nn.nearestK(&probe, k, out);
+  tree.nn.nearestK(q, k, out);
   return out;
 }
 
@@ -416,7 +411,7 @@ RRTConnectStar::Motion* RRTConnectStar::addVertex(Tree& tree, std::unique_ptr<Mo
   Motion* raw = tree.add(std::move(m));
   if (!tree.is_start && options_.allocate_goals) {
     // Indexed under the goal it was grown for (its root may change with rewiring later).
-    root_nn_[static_cast<std::size_t>(focus_ >= 0 ? focus_ : raw->root)]->add(raw);
+    root_nn_[static_cast<std::size_t>(focus_ >= 0 ? focus_ : raw->root)]->add(raw, raw->q);
   }
   return raw;
 }
@@ -424,12 +419,10 @@ RRTConnectStar::Motion* RRTConnectStar::addVertex(Tree& tree, std::unique_ptr<Mo
 RRTConnectStar::Extension RRTConnectStar::extend(Tree& tree, const Configuration& target,
                                                  Motion** added, bool lazy) {
   if (!tree.is_start) ++stats_.goal_extensions;
-  Motion probe;
-  probe.q = target;
   // The goal side grows from the focus goal's own vertices.
   Motion* nearest = !tree.is_start && focus_ >= 0
-                        ? root_nn_[static_cast<std::size_t>(focus_)]->nearest(&probe)
-                        : tree.nn.nearest(&probe);
+                        ? root_nn_[static_cast<std::size_t>(focus_)]->nearest(target)
+                        : tree.nn.nearest(target);
   const double d = (target - nearest->q).norm();
   const bool reach = d <= range_;
   const Configuration q =
@@ -629,14 +622,12 @@ bool RRTConnectStar::plantTrees() {
     goal_shortcut_cost_.push_back(kInf);
     goal_tree_->motions.push_back(std::move(g));
   }
-  for (const auto& g : goal_tree_->motions) goal_tree_->nn.add(g.get());
+  for (const auto& g : goal_tree_->motions) goal_tree_->nn.add(g.get(), g->q);
   root_nn_.clear();
   if (options_.allocate_goals) {
     for (std::size_t g = 0; g < goals_.size(); ++g) {
-      root_nn_.push_back(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>());
-      root_nn_.back()->setDistanceFunction(
-          [](const Motion* x, const Motion* y) { return (x->q - y->q).norm(); });
-      root_nn_.back()->add(goal_tree_->motions[g].get());
+      root_nn_.push_back(std::make_unique<JointNearest<Motion*>>());
+      root_nn_.back()->add(goal_tree_->motions[g].get(), goal_tree_->motions[g]->q);
     }
   }
   return true;

@@ -23,12 +23,11 @@
 /// Every random choice comes from the planner's own seeded generator: with an iteration budget
 /// a run is bit-identical for a seed, in a fresh process or the hundredth run of one. For that
 /// a tree holds each configuration once (a short-cut path's vertex that the tree has already
-/// is that vertex): OMPL's GNAT breaks ties between equally near vertices by its traversal
-/// order, which follows pivots from OMPL's global generator, and by address, and a vertex and
-/// its copy tie in every query.
+/// is that vertex): a vertex and its copy would tie in every nearest-neighbour query. The
+/// neighbours come from a k-d tree (nanoflann's; OMPL's GNAT drew its pivots from OMPL's global
+/// generator, and broke ties by them and by address).
 
 #include <ompl/base/Planner.h>
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -39,6 +38,9 @@
 #include "multigoal/kinematics/types.h"
 
 namespace multigoal::sampling {
+
+template <typename Item>
+class JointNearest;
 
 class RRTConnectStar : public ompl::base::Planner {
  public:
@@ -189,7 +191,7 @@ class RRTConnectStar : public ompl::base::Planner {
                                                   // repeated one's: its first copy's)
   std::vector<int> goal_rank_;                    // their ranks
   // Per goal root, the goal-tree vertices grown from it (by the root they were added under).
-  std::vector<std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>> root_nn_;
+  std::vector<std::unique_ptr<JointNearest<Motion*>>> root_nn_;
   int focus_ = -1;                          // the goal this iteration works on, or -1
   std::vector<double> goal_bound_;          // |start - g|: no path to g is shorter
   std::vector<double> goal_shortcut_cost_;  // raw cost of the last path to g short-cut
