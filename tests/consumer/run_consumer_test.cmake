@@ -56,8 +56,11 @@ string(REPLACE ";" " " flags "${CONSUMER_FLAGS}")
 set(configure -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${CONSUMER_CXX} "-DCMAKE_CXX_FLAGS=${flags}"
     "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
-run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build ${configure})
+run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build ${configure}
+    -DMULTIGOAL_README=${CONSUMER_SOURCE_DIR}/../../README.md)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${no_data_dir} ${WORK_DIR}/build/readme_example)
+message("README: ${last_output}")
 run(${no_data_dir} ${WORK_DIR}/build/consumer)
 expect_moved_data("consumer")
 # A library user's stdout is the program's own: OMPL's messages go to stderr, warnings and up.
