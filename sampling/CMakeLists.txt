@@ -6,5 +6,8 @@ multigoal_add_library(sampling
 # OMPL 1.5's headers trip -Wpedantic: include them as system headers.
 target_include_directories(multigoal_sampling SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 # nanoflann (header only): the planner's nearest-neighbour k-d tree, private to its sources.
-find_path(MULTIGOAL_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_path(MULTIGOAL_NANOFLANN_INCLUDE_DIR nanoflann.hpp)
+if(NOT MULTIGOAL_NANOFLANN_INCLUDE_DIR)
+  message(FATAL_ERROR "nanoflann.hpp not found: install libnanoflann-dev (scripts/setup-deps)")
+endif()
 target_include_directories(multigoal_sampling SYSTEM PRIVATE ${MULTIGOAL_NANOFLANN_INCLUDE_DIR})

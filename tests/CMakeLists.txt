@@ -112,6 +112,10 @@ multigoal_add_test(test_joint_trajectory trajectory/test_joint_trajectory.cpp
                    LIBS multigoal::trajectory)
 multigoal_add_test(test_rrt_connect_star sampling/test_rrt_connect_star.cpp LIBS multigoal::planners multigoal::tasks)
 multigoal_add_test(test_paths_to_goals sampling/test_paths_to_goals.cpp LIBS multigoal::sampling multigoal::tasks)
+multigoal_add_test(test_joint_nearest sampling/test_joint_nearest.cpp LIBS multigoal::sampling)
+# The index is private to the sampling library: its header from the source, nanoflann's beside.
+target_include_directories(test_joint_nearest PRIVATE ${PROJECT_SOURCE_DIR}/sampling/src)
+target_include_directories(test_joint_nearest SYSTEM PRIVATE ${MULTIGOAL_NANOFLANN_INCLUDE_DIR})
 multigoal_add_test(test_goal_set_optimiser optimisation/test_goal_set_optimiser.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_trajectory_problem optimisation/test_trajectory_problem.cpp LIBS multigoal::optimisation multigoal::tasks)
 multigoal_add_test(test_optimiser_planner planners/test_optimiser_planner.cpp LIBS multigoal::planners multigoal::tasks)

@@ -56,7 +56,7 @@ class JointNearest {
     squared_.resize(k);
     nanoflann::KNNResultSet<double, std::size_t> result(k);
     result.init(indices_.data(), squared_.data());
-    index_->findNeighbors(result, q.data(), nanoflann::SearchParams(32, 0.0, true));
+    index_->findNeighbors(result, q.data(), kSearch);
     for (std::size_t i = 0; i < result.size(); ++i) out.push_back(items_[indices_[i]]);
   }
 
@@ -75,6 +75,12 @@ class JointNearest {
   using Index = nanoflann::KDTreeSingleIndexDynamicAdaptor<Metric, Points, kDim, std::size_t>;
   using Params = nanoflann::KDTreeSingleIndexAdaptorParams;
   static constexpr std::size_t kLeaf = 16;
+  // Exact (eps 0), nearest first; nanoflann 1.5 renamed SearchParams.
+#if NANOFLANN_VERSION >= 0x150
+  inline static const nanoflann::SearchParameters kSearch = nanoflann::SearchParameters(0.0f, true);
+#else
+  inline static const nanoflann::SearchParams kSearch = nanoflann::SearchParams(32, 0.0f, true);
+#endif
 
   Points points_;
   std::vector<Item> items_;

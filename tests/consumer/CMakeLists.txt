@@ -17,11 +17,12 @@ if(MULTIGOAL_README)
   string(SUBSTRING "${rest}" ${open} -1 rest)
   string(FIND "${rest}" "```" close)
   string(SUBSTRING "${rest}" 0 ${close} block)
-  string(REGEX MATCHALL "#include[^\n]*\n" includes "${block}")
-  string(REGEX REPLACE "#include[^\n]*\n" "" body "${block}")
+  # Lines that begin with #include (a leading newline lets the first line match as the others).
+  string(REGEX MATCHALL "\n#include[^\n]*" includes "\n${block}")
+  string(REGEX REPLACE "\n#include[^\n]*" "" body "\n${block}")
   string(REPLACE ";" "" includes "${includes}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp
-       "// Generated from ${MULTIGOAL_README}.\n${includes}#include <cstdio>\n\nint main() {\n${body}"
+       "// Generated from ${MULTIGOAL_README}.${includes}\n#include <cstdio>\n\nint main() {${body}"
        "  std::printf(\"readme example: %s, %.3f rad\\n\", r.solved() ? \"solved\" : \"no path\", "
        "r.length);\n  return r.solved() ? 0 : 1;\n}\n")
   add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)

@@ -138,7 +138,7 @@ Eigen::VectorXd BlendedPath::curvature(double s) const {
   const Piece& p = pieceAt(s);
   if (!p.circular) return Eigen::VectorXd::Zero(joints_);
   const double phi = std::clamp(s - p.start, 0.0, p.length) / p.radius;
-  return -(std::cos(phi) * p.x + std::sin(phi) * p.y) / p.radius;
+  return (-1.0 / p.radius) * (std::cos(phi) * p.x + std::sin(phi) * p.y);  // as derivativesInPiece
 }
 
 void BlendedPath::derivatives(double s, Eigen::Ref<Eigen::VectorXd> tangent,
